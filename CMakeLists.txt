@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.20)
+project(tvplan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(TVPLAN_WERROR "Treat warnings as errors" OFF)
+option(TVPLAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(TVPLAN_BENCH "Build benchmarks under tools/" ON)
+
+add_compile_options(-Wall -Wextra)
+if(TVPLAN_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(TVPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tinyxml2 REQUIRED)
+find_package(assimp 5.2 REQUIRED)
+find_package(fcl 0.7 REQUIRED)
+find_package(muparser REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+# The core library: every component under src/ except the command-line front end.
+# Components are folders (model, io, kinematics, dynamics, collision, trajectory,
+# rating, planner, render); each has a small public header named after the folder.
+file(GLOB_RECURSE TVPLAN_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+list(FILTER TVPLAN_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
+add_library(tvplan_core STATIC ${TVPLAN_CORE_SOURCES})
+target_include_directories(tvplan_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(tvplan_core PUBLIC TVPLAN_VERSION="${PROJECT_VERSION}")
+target_link_libraries(tvplan_core PUBLIC Eigen3::Eigen fcl tinyxml2::tinyxml2 assimp::assimp
+  muparser::muparser nlohmann_json::nlohmann_json PkgConfig::OSMESA PkgConfig::CAIRO)
+
+file(GLOB TVPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(tvplan ${TVPLAN_CLI_SOURCES})
+target_link_libraries(tvplan PRIVATE tvplan_core CLI11::CLI11)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+if(TVPLAN_BENCH)
+  add_subdirectory(tools)
+endif()

@@ -1,0 +1,2 @@
+#include <iostream>
+int main() { std::cout << "tvplan " << TVPLAN_VERSION << "\n"; return 0; }

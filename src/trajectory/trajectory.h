@@ -1,0 +1,84 @@
+// tvplan — base-point trajectories and the exact trajectories generated from them (ch. 5).
+//
+// A base-point trajectory is what the planner edits (move, insert, delete base points);
+// an exact Trajectory, generated from it, is what the ratings evaluate. Section i of a
+// trajectory runs from base point i to base point i+1.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "model/model.h"
+
+namespace tvplan {
+
+/// A time configuration (q, t) (section 4.3).
+struct BasePoint {
+  Eigen::VectorXd q; ///< configuration [rad | m], one value per Dof
+  double t = 0;      ///< [s]
+};
+
+/// Base points with strictly increasing times, at least δ apart (section 5.2). The first and
+/// last are the task's start and goal; the robot rests there.
+struct BasePointTrajectory {
+  std::vector<BasePoint> points;
+  int num_sections() const { return static_cast<int>(points.size()) - 1; }
+};
+
+/// Position, velocity and acceleration of every configuration dimension at one time.
+struct TrajectoryState {
+  Eigen::VectorXd q;   ///< [rad | m]
+  Eigen::VectorXd qd;  ///< [rad/s | m/s]
+  Eigen::VectorXd qdd; ///< [rad/s² | m/s²]
+};
+
+/// Per-dimension bounds on the position inside one section [rad | m].
+struct SectionBounds {
+  Eigen::VectorXd q_min, q_max;
+};
+
+/// An exact trajectory (chapter 5). Immutable once generated; evaluate() may be called concurrently.
+class Trajectory {
+ public:
+  virtual ~Trajectory() = default;
+  virtual TrajectoryType type() const = 0;
+  virtual const BasePointTrajectory& base_points() const = 0;
+  int num_sections() const { return base_points().num_sections(); }
+  double start_time() const { return base_points().points.front().t; }
+  double end_time() const { return base_points().points.back().t; }
+  /// State at time t (clamped to [start, end]; at rest outside).
+  virtual void evaluate(double t, TrajectoryState& state) const = 0;
+  /// The section containing t: i with t_i ≤ t < t_{i+1} (the last section includes its end).
+  virtual int section_of(double t) const = 0;
+  /// Tight (or conservative) bounds on q over section i, used by the dynamic collision test.
+  virtual SectionBounds section_bounds(int section) const = 0;
+  /// Maximal |q̇| per dimension over section i [rad/s | m/s], conservative.
+  virtual Eigen::VectorXd section_max_speed(int section) const = 0;
+  /// Sections whose exact motion changes when base point k changes: [first, last] inclusive
+  /// (cubic and bang-bang point-to-point: k-1..k; bang-bang path: k-2..k+1, clipped).
+  virtual std::pair<int, int> affected_sections(int base_point) const = 0;
+};
+
+/// Generates the exact trajectory of `type` through the base points. `dofs` gives the
+/// velocity/acceleration limits some types use to shape blends. Throws InputError if the
+/// base points are not strictly increasing in time or sizes disagree.
+std::unique_ptr<Trajectory> make_trajectory(TrajectoryType type, const BasePointTrajectory& base_points,
+                                            const std::vector<Dof>& dofs);
+
+/// Allowed area of base point k (section 5.2, eq. 5.3): the interval its time may move in,
+/// keeping δ to its neighbours, and per dimension the interval [q_lo, q_hi] within which the
+/// exact trajectory is guaranteed to stay on its adjacent sections.
+struct AllowedArea {
+  double t_lo = 0, t_hi = 0;   ///< [s]
+  Eigen::VectorXd q_lo, q_hi;  ///< [rad | m]
+};
+AllowedArea allowed_area(const BasePointTrajectory& base_points, int k, double delta);
+
+/// Editing operations (section 5.2). Each returns false (and leaves the trajectory unchanged)
+/// when the result would break strictly increasing times with spacing ≥ δ, or would move the
+/// start or goal.
+bool insert_base_point(BasePointTrajectory& bp, int before_index, const BasePoint& p, double delta);
+bool delete_base_point(BasePointTrajectory& bp, int index);
+bool move_base_point(BasePointTrajectory& bp, int index, const BasePoint& p, double delta);
+
+}  // namespace tvplan

@@ -1,0 +1,11 @@
+# Benchmarks: built with the project, never run by ctest.
+find_package(benchmark QUIET)
+file(GLOB TVPLAN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+if(benchmark_FOUND)
+  foreach(src ${TVPLAN_BENCH_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE tvplan_core benchmark::benchmark)
+    target_compile_definitions(${name} PRIVATE TVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()
