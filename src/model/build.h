@@ -17,6 +17,12 @@ namespace tvplan {
 /// Throws InputError naming `file` and the offending element's source_line.
 void finalize_robot(RobotModel& robot, const std::string& file = "");
 
+/// Fixed origin of a joint from modified (Craig) Denavit–Hartenberg parameters of the link
+/// before it: X_PJ = Rot_x(alpha)·Trans_x(a)·Trans_z(d)·Rot_z(theta_offset). Craig's form is
+/// the one whose joint motion is a rotation about / translation along the local z axis after
+/// a fixed transform, which is how tvplan moves joints. [m, rad]
+Pose dh_origin(double a, double alpha, double d, double theta_offset);
+
 /// Tessellated primitives, centred at the shape frame origin (cylinder axis = z).
 /// `segments` is the number of facets around a circle; the mesh is inscribed in the primitive.
 TriangleMesh tessellate_box(const Eigen::Vector3d& size);
