@@ -32,6 +32,15 @@ struct TrajectoryState {
   Eigen::VectorXd qdd; ///< [rad/s² | m/s²]
 };
 
+/// A trajectory sampled at times t[i] (what the CSV holds, and what pictures and `verify` read).
+/// states[i] holds q, q̇, q̈ per configuration dimension; effort[i] the torque/force per joint
+/// [N·m | N] (empty vectors when unknown).
+struct SampledTrajectory {
+  std::vector<double> t;                 ///< [s], increasing
+  std::vector<TrajectoryState> states;
+  std::vector<Eigen::VectorXd> effort;
+};
+
 /// Per-dimension bounds on the position inside one section [rad | m].
 struct SectionBounds {
   Eigen::VectorXd q_min, q_max;
