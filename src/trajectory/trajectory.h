@@ -74,6 +74,11 @@ class Trajectory {
 std::unique_ptr<Trajectory> make_trajectory(TrajectoryType type, const BasePointTrajectory& base_points,
                                             const std::vector<Dof>& dofs);
 
+/// Samples `trajectory` every dt [s] from its start to its end inclusive (the last sample is
+/// exactly at the end time; times are start + i·dt, computed without accumulating error).
+/// Efforts are left empty. Throws InputError if dt is not positive.
+SampledTrajectory sample_trajectory(const Trajectory& trajectory, double dt);
+
 /// Allowed area of base point k (section 5.2, eq. 5.3): the interval its time may move in,
 /// keeping δ to its neighbours, and per dimension the interval [q_lo, q_hi] within which the
 /// exact trajectory is guaranteed to stay on its adjacent sections.
