@@ -1,0 +1,380 @@
+// Configuration-space slices shaded by the collision rating (dissertation figure 7.7, section
+// 7.2: "the darker a region is, the worse the configuration of the robot is"), in the two
+// kinds the dissertation shows: two joints at a fixed time (its figures 4.8/7.7 left) and
+// time × one joint (figures 4.9/7.7 right), the other joints following the trajectory.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <tuple>
+
+#include "render/canvas.h"
+#include "render/render.h"
+
+namespace tvplan {
+namespace {
+
+using render_detail::Axes;
+using render_detail::Canvas;
+using render_detail::DisplayUnit;
+using render_detail::HAlign;
+using render_detail::VAlign;
+using render_detail::draw_text;
+using render_detail::hex_colour;
+using render_detail::set_colour;
+
+const Rgb kPath = hex_colour(0x1F5FBF);
+const Rgb kStart = hex_colour(0x1A9641);
+const Rgb kGoal = hex_colour(0xD7191C);
+const Rgb kNow = hex_colour(0xF08C00);
+
+JointType dof_type(const RobotModel& robot, int d) {
+  const int j = robot.dofs[d].primary_joint;
+  return j >= 0 && j < robot.num_joints() ? robot.joints[j].type : JointType::Revolute;
+}
+
+std::pair<double, double> trajectory_range(const SampledTrajectory& tr, int d) {
+  double lo = kInfinity, hi = -kInfinity;
+  for (const auto& s : tr.states) {
+    lo = std::min(lo, s.q[d]);
+    hi = std::max(hi, s.q[d]);
+  }
+  return {lo, hi};
+}
+
+/// The axis range of dimension d [rad | m]: its limits; where a limit is infinite, a full
+/// turn (revolute) or the trajectory's range with a margin (prismatic), always covering the
+/// trajectory.
+std::pair<double, double> dof_range(const RobotModel& robot, const SampledTrajectory& tr, int d) {
+  const Dof& dof = robot.dofs[d];
+  auto [tlo, thi] = trajectory_range(tr, d);
+  double lo = dof.lower, hi = dof.upper;
+  if (dof_type(robot, d) == JointType::Revolute) {
+    if (!std::isfinite(lo)) lo = std::min(-M_PI, tlo);
+    if (!std::isfinite(hi)) hi = std::max(M_PI, thi);
+  } else {
+    const double pad = std::max(0.25 * (thi - tlo), 0.1);
+    if (!std::isfinite(lo)) lo = tlo - pad;
+    if (!std::isfinite(hi)) hi = thi + pad;
+  }
+  lo = std::min(lo, tlo);
+  hi = std::max(hi, thi);
+  if (!(hi > lo)) {
+    lo -= 0.5;
+    hi += 0.5;
+  }
+  return {lo, hi};
+}
+
+std::string dof_label(const RobotModel& robot, int d) {
+  const std::string name = robot.dofs[d].name.empty() ? "q" + std::to_string(d + 1) : robot.dofs[d].name;
+  return name + " [" + render_detail::position_unit(dof_type(robot, d)).name + "]";
+}
+
+std::string dof_name(const RobotModel& robot, int d) {
+  return robot.dofs[d].name.empty() ? "q" + std::to_string(d + 1) : robot.dofs[d].name;
+}
+
+void marker_circle(cairo_t* cr, double x, double y, double r, const Rgb& fill) {
+  cairo_new_path(cr);
+  cairo_arc(cr, x, y, r, 0, 2 * M_PI);
+  set_colour(cr, fill);
+  cairo_fill_preserve(cr);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_set_line_width(cr, 1.5);
+  cairo_stroke(cr);
+}
+
+void marker_square(cairo_t* cr, double x, double y, double r, const Rgb& fill) {
+  cairo_new_path(cr);
+  cairo_rectangle(cr, x - r, y - r, 2 * r, 2 * r);
+  set_colour(cr, fill);
+  cairo_fill_preserve(cr);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_set_line_width(cr, 1.5);
+  cairo_stroke(cr);
+}
+
+void marker_ring(cairo_t* cr, double x, double y, double r, const Rgb& c) {
+  cairo_new_path(cr);
+  cairo_arc(cr, x, y, r, 0, 2 * M_PI);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_set_line_width(cr, 5);
+  cairo_stroke_preserve(cr);
+  set_colour(cr, c);
+  cairo_set_line_width(cr, 2.5);
+  cairo_stroke(cr);
+}
+
+/// Grey level of a rating: white when free; any collision at most 0.82 so the boundary is
+/// plain, down to 0.10 at `scale`. The square root spreads shallow collisions, which matter
+/// most for the planner's gradual improvement, over more shades.
+double shade(double rating, double scale) {
+  if (rating <= 0) return 1;
+  return 0.82 - 0.72 * std::sqrt(std::min(rating / scale, 1.0));
+}
+
+}  // namespace
+
+std::vector<int> dofs_by_motion(const RobotModel& robot, const SampledTrajectory& tr) {
+  render_detail::check_trajectory(tr, robot.num_dofs(), "c-space");
+  std::vector<double> motion(robot.num_dofs());
+  for (int d = 0; d < robot.num_dofs(); ++d) {
+    auto [lo, hi] = trajectory_range(tr, d);
+    const Dof& dof = robot.dofs[d];
+    double span = dof.upper - dof.lower;
+    if (!std::isfinite(span) || !(span > 0)) span = dof_type(robot, d) == JointType::Revolute ? 2 * M_PI : 1.0;
+    motion[d] = (hi - lo) / span;
+  }
+  std::vector<int> order(robot.num_dofs());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return motion[a] > motion[b]; });
+  return order;
+}
+
+CspaceLayout render_cspace(const RobotModel& robot, const SampledTrajectory& tr, const BasePointTrajectory* base_points,
+                           const ConfigurationRating& rating, const CspaceOptions& o, const std::string& path) {
+  const bool joint_joint = o.kind == CspaceOptions::Kind::JointJoint;
+  render_detail::check_trajectory(tr, robot.num_dofs(), "c-space");
+  if (!rating) throw InputError("c-space: no rating function given");
+  if (robot.num_dofs() < (joint_joint ? 2 : 1))
+    throw InputError("c-space: a joint × joint slice needs a robot with at least two configuration dimensions");
+  if (o.resolution_x < 2 || o.resolution_y < 2 || o.resolution_x > 4096 || o.resolution_y > 4096)
+    throw InputError("c-space: resolution must lie in 2…4096 cells per axis");
+  if (o.plot_width < 64 || o.plot_height < 64 || o.plot_width > 8192 || o.plot_height > 8192)
+    throw InputError("c-space: plot size must lie in 64…8192 px a side");
+  if (!(o.rating_scale >= 0) || !std::isfinite(o.rating_scale)) throw InputError("c-space: rating scale must be ≥ 0");
+  auto check_dof = [&](int d, const char* which) {
+    if (d < -1 || d >= robot.num_dofs())
+      throw InputError(std::string("c-space: ") + which + " dimension " + std::to_string(d) + " is not one of the robot's " +
+                       std::to_string(robot.num_dofs()));
+  };
+  check_dof(o.x_dof, "horizontal");
+  check_dof(o.y_dof, "vertical");
+  if (base_points)
+    for (size_t k = 0; k < base_points->points.size(); ++k)
+      if (base_points->points[k].q.size() != robot.num_dofs())
+        throw InputError("c-space: base point " + std::to_string(k) + " has the wrong number of positions");
+
+  CspaceLayout L;
+  const std::vector<int> by_motion = dofs_by_motion(robot, tr);
+  auto pick = [&](int exclude) {
+    for (int d : by_motion)
+      if (d != exclude) return d;
+    return by_motion.front();
+  };
+  if (joint_joint) {
+    L.x_dof = o.x_dof >= 0 ? o.x_dof : pick(o.y_dof);
+    L.y_dof = o.y_dof >= 0 ? o.y_dof : pick(L.x_dof);
+    if (L.x_dof == L.y_dof) throw InputError("c-space: the two axes must show different dimensions");
+  } else {
+    L.x_dof = -1;
+    L.y_dof = o.y_dof >= 0 ? o.y_dof : by_motion.front();
+  }
+  const double t0 = tr.t.front(), t1 = tr.t.back();
+  L.time = o.time ? *o.time : (t0 + t1) / 2;
+  if (!std::isfinite(L.time)) throw InputError("c-space: slice time must be finite");
+  if (joint_joint) {
+    std::tie(L.x_min, L.x_max) = dof_range(robot, tr, L.x_dof);
+  } else {
+    L.x_min = t0;
+    L.x_max = t1 > t0 ? t1 : t0 + 1;
+  }
+  std::tie(L.y_min, L.y_max) = dof_range(robot, tr, L.y_dof);
+
+  // Rate every cell centre. Row iy = 0 is the bottom of the vertical axis.
+  const int nx = o.resolution_x, ny = o.resolution_y;
+  std::vector<double> cell(static_cast<size_t>(nx) * ny);
+  const double dx = (L.x_max - L.x_min) / nx, dy = (L.y_max - L.y_min) / ny;
+  Eigen::VectorXd q_slice = configuration_at(tr, L.time);
+  for (int ix = 0; ix < nx; ++ix) {
+    const double xv = L.x_min + (ix + 0.5) * dx;
+    double t = L.time;
+    Eigen::VectorXd q = q_slice;
+    if (!joint_joint) {
+      t = xv;
+      q = configuration_at(tr, t);
+    }
+    for (int iy = 0; iy < ny; ++iy) {
+      if (joint_joint) q[L.x_dof] = xv;
+      q[L.y_dof] = L.y_min + (iy + 0.5) * dy;
+      const double r = rating(q, t);
+      if (!(r >= 0) || !std::isfinite(r))
+        throw InputError("c-space: the rating function returned " + std::to_string(r) +
+                         " (a rating must be finite and ≥ 0)");
+      cell[static_cast<size_t>(iy) * nx + ix] = r;
+      L.max_rating = std::max(L.max_rating, r);
+    }
+  }
+  const double scale = o.rating_scale > 0 ? o.rating_scale : (L.max_rating > 0 ? L.max_rating : 1);
+
+  // Layout [px].
+  const double fs = 14;
+  const int left = 96, top = 78, bottom = 70, legend_w = 190;
+  L.plot_x = left;
+  L.plot_y = top;
+  L.plot_w = o.plot_width;
+  L.plot_h = o.plot_height;
+  L.width = left + L.plot_w + 28 + legend_w;
+  L.height = top + L.plot_h + bottom;
+  Canvas canvas(L.width, L.height);
+  cairo_t* cr = canvas.cr();
+
+  // The cells as a small image, scaled up with nearest-neighbour filtering so each cell is a
+  // crisp block and boundaries land within a pixel of the cell edge.
+  {
+    cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, nx, ny);
+    cairo_surface_flush(img);
+    unsigned char* data = cairo_image_surface_get_data(img);
+    const int stride = cairo_image_surface_get_stride(img);
+    for (int iy = 0; iy < ny; ++iy) {
+      auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<size_t>(ny - 1 - iy) * stride);
+      for (int ix = 0; ix < nx; ++ix) {
+        const auto g = static_cast<std::uint32_t>(std::lround(255 * shade(cell[static_cast<size_t>(iy) * nx + ix], scale)));
+        row[ix] = 0xFF000000u | (g << 16) | (g << 8) | g;
+      }
+    }
+    cairo_surface_mark_dirty(img);
+    cairo_save(cr);
+    cairo_rectangle(cr, L.plot_x, L.plot_y, L.plot_w, L.plot_h);
+    cairo_clip(cr);
+    cairo_translate(cr, L.plot_x, L.plot_y);
+    cairo_scale(cr, static_cast<double>(L.plot_w) / nx, static_cast<double>(L.plot_h) / ny);
+    cairo_set_source_surface(cr, img, 0, 0);
+    cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+    cairo_paint(cr);
+    cairo_restore(cr);
+    cairo_surface_destroy(img);
+  }
+
+  // Axes in display units.
+  const DisplayUnit yu = render_detail::position_unit(dof_type(robot, L.y_dof));
+  const DisplayUnit xu = joint_joint ? render_detail::position_unit(dof_type(robot, L.x_dof)) : DisplayUnit{1, "s"};
+  Axes ax;
+  ax.px = L.plot_x;
+  ax.py = L.plot_y;
+  ax.pw = L.plot_w;
+  ax.ph = L.plot_h;
+  ax.x0 = L.x_min * xu.factor;
+  ax.x1 = L.x_max * xu.factor;
+  ax.y0 = L.y_min * yu.factor;
+  ax.y1 = L.y_max * yu.factor;
+  render_detail::AxisStyle style;
+  style.font_size = fs;
+  style.grid = false;  // grid lines would read as obstacle boundaries
+  style.x_ticks = std::max(3, L.plot_w / 80);
+  style.y_ticks = std::max(3, L.plot_h / 70);
+  render_detail::draw_axes(cr, ax, joint_joint ? dof_label(robot, L.x_dof) : "time [s]", dof_label(robot, L.y_dof), style);
+
+  // Overlays: the planned trajectory, base points, start, goal (and q(t) of the slice).
+  auto px = [&](const Eigen::VectorXd& q, double t) { return ax.sx((joint_joint ? q[L.x_dof] : t) * xu.factor); };
+  auto py = [&](const Eigen::VectorXd& q) { return ax.sy(q[L.y_dof] * yu.factor); };
+  cairo_save(cr);
+  cairo_rectangle(cr, L.plot_x, L.plot_y, L.plot_w, L.plot_h);
+  cairo_clip(cr);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_new_path(cr);
+  for (size_t i = 0; i < tr.t.size(); ++i) {
+    const double x = px(tr.states[i].q, tr.t[i]), y = py(tr.states[i].q);
+    if (i == 0) cairo_move_to(cr, x, y);
+    else cairo_line_to(cr, x, y);
+  }
+  // A white casing under the line keeps it visible over dark (colliding) cells.
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+  cairo_set_line_width(cr, 5);
+  cairo_stroke_preserve(cr);
+  set_colour(cr, kPath);
+  cairo_set_line_width(cr, 2.5);
+  cairo_stroke(cr);
+  if (base_points)
+    for (const BasePoint& b : base_points->points) marker_circle(cr, px(b.q, b.t), py(b.q), 4, kPath);
+  const Eigen::VectorXd& qs = tr.states.front().q;
+  const Eigen::VectorXd& qg = tr.states.back().q;
+  if (joint_joint) {
+    const Eigen::VectorXd qn = configuration_at(tr, L.time);
+    marker_ring(cr, px(qn, L.time), py(qn), 8, kNow);
+  }
+  marker_circle(cr, px(qs, t0), py(qs), 7, kStart);
+  marker_square(cr, px(qg, t1), py(qg), 6, kGoal);
+  cairo_restore(cr);
+
+  // Title.
+  std::string title = o.title;
+  const std::string who = robot.name.empty() ? "robot" : robot.name;
+  if (title.empty())
+    title = joint_joint ? who + ": c-space " + dof_name(robot, L.x_dof) + " \u00d7 " + dof_name(robot, L.y_dof) +
+                              " at t = " + render_detail::format_fixed(L.time, 2) + " s"
+                        : who + ": c-space time \u00d7 " + dof_name(robot, L.y_dof);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  draw_text(cr, title, L.plot_x, 32, 19, HAlign::Left, VAlign::Baseline, true);
+  cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+  draw_text(cr, "shaded by collision rating; other joints follow the planned trajectory", L.plot_x, 56, 13);
+
+  // Legend and colour bar.
+  const double lx = L.plot_x + L.plot_w + 28;
+  double ly = L.plot_y + 6;
+  auto legend_text = [&](const std::string& s) {
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    draw_text(cr, s, lx + 30, ly, 13, HAlign::Left, VAlign::Middle);
+    ly += 24;
+  };
+  cairo_new_path(cr);
+  cairo_move_to(cr, lx, ly);
+  cairo_line_to(cr, lx + 22, ly);
+  set_colour(cr, kPath);
+  cairo_set_line_width(cr, 2.5);
+  cairo_stroke(cr);
+  legend_text("trajectory");
+  if (base_points) {
+    marker_circle(cr, lx + 11, ly, 4, kPath);
+    legend_text("base points");
+  }
+  marker_circle(cr, lx + 11, ly, 7, kStart);
+  legend_text("start");
+  marker_square(cr, lx + 11, ly, 6, kGoal);
+  legend_text("goal");
+  if (joint_joint) {
+    marker_ring(cr, lx + 11, ly, 8, kNow);
+    legend_text("q(t) at slice time");
+  }
+  ly += 14;
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  draw_text(cr, "collision rating", lx, ly, 13, HAlign::Left, VAlign::Middle, true);
+  ly += 16;
+  const double bar_h = std::min(180.0, L.plot_y + L.plot_h - ly - 8), bar_w = 20;
+  if (bar_h > 40) {
+    // Top of the bar = `scale` (darkest), bottom = just above 0; a white box below for "free".
+    const int steps = static_cast<int>(bar_h);
+    for (int k = 0; k < steps; ++k) {
+      const double r = scale * (steps - k - 0.5) / steps;
+      const double g = shade(r, scale);
+      cairo_set_source_rgb(cr, g, g, g);
+      cairo_rectangle(cr, lx, ly + k, bar_w, 1);
+      cairo_fill(cr);
+    }
+    cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
+    cairo_set_line_width(cr, 1);
+    cairo_rectangle(cr, lx + 0.5, ly + 0.5, bar_w - 1, bar_h - 1);
+    cairo_stroke(cr);
+    const render_detail::Ticks t = render_detail::nice_ticks(0, scale, 4);
+    for (double v : t.values) {
+      if (v <= 0) continue;
+      const double y = ly + bar_h * (1 - v / scale);
+      cairo_move_to(cr, lx + bar_w, std::round(y) + 0.5);
+      cairo_line_to(cr, lx + bar_w + 4, std::round(y) + 0.5);
+      cairo_stroke(cr);
+      draw_text(cr, render_detail::format_fixed(v, t.decimals), lx + bar_w + 7, y, 12, HAlign::Left, VAlign::Middle);
+    }
+    const double fy = ly + bar_h + 8;
+    cairo_rectangle(cr, lx + 0.5, fy + 0.5, bar_w - 1, 13);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
+    cairo_stroke(cr);
+    draw_text(cr, "0 (free)", lx + bar_w + 7, fy + 7, 12, HAlign::Left, VAlign::Middle);
+  }
+  canvas.write_png(path);
+  return L;
+}
+
+}  // namespace tvplan

@@ -1,0 +1,195 @@
+// tvplan — pictures: scene frame strips, configuration-space slices, joint plots.
+//
+// Nothing here reads scene files or knows the planner: callers hand in a Scene, a robot, a
+// sampled trajectory (and, for c-space slices, a rating callback). Every function writes one
+// PNG atomically (temporary file + rename) and throws InputError if it cannot. Output is
+// deterministic: the same input gives a byte-identical PNG.
+//
+// 3-D frames go through the small OffscreenRenderer interface (OSMesa today, so that an EGL
+// back end can replace it when Mesa drops OSMesa); 2-D drawing and text use cairo.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/model.h"
+#include "trajectory/trajectory.h"
+
+namespace tvplan {
+
+// ---------------------------------------------------------------------------------------------
+// Off-screen 3-D rendering back end.
+
+/// A colour with components in [0, 1].
+struct Rgb {
+  float r = 0, g = 0, b = 0;
+};
+
+/// A perspective camera in the world frame.
+struct RenderView {
+  Eigen::Vector3d eye{3, -3, 2};   ///< [m]
+  Eigen::Vector3d target{0, 0, 0}; ///< [m]
+  Eigen::Vector3d up{0, 0, 1};
+  double fov_deg = 40;             ///< vertical field of view [deg]
+  double z_near = 0.01;            ///< [m], > 0
+  double z_far = 100;              ///< [m], > z_near
+};
+
+/// 8-bit RGBA pixels, top row first (the PNG order), 4 bytes per pixel, straight alpha.
+struct RgbaImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> pixels; ///< width·height·4 bytes
+  const std::uint8_t* at(int x, int y) const { return &pixels[(static_cast<size_t>(y) * width + x) * 4]; }
+};
+
+/// Draws lit triangle meshes and unlit lines into an off-screen buffer of fixed size.
+/// One frame: begin_frame, any number of draw calls, read_rgba. Not thread-safe; one per thread.
+class OffscreenRenderer {
+ public:
+  virtual ~OffscreenRenderer() = default;
+  virtual int width() const = 0;
+  virtual int height() const = 0;
+  /// Clears colour and depth to `background` and sets the camera (aspect = width/height).
+  virtual void begin_frame(const RenderView& view, const Rgb& background) = 0;
+  /// Draws `mesh` (vertices in the shape frame S) at pose X_WS, shaded by two directional
+  /// lights. Normals are smoothed across edges flatter than a crease angle, so tessellated
+  /// cylinders and spheres look round while boxes keep sharp edges.
+  virtual void draw_mesh(const TriangleMesh& mesh, const Pose& X_WS, const Rgb& colour) = 0;
+  /// Draws unlit line segments (endpoints in pairs, world frame) `width_px` pixels wide.
+  virtual void draw_lines(const std::vector<Eigen::Vector3d>& endpoints, const Rgb& colour, double width_px) = 0;
+  /// The finished frame, top row first.
+  virtual RgbaImage read_rgba() = 0;
+};
+
+/// The OSMesa (llvmpipe) back end: a compatibility-profile context with fixed-function GL.
+/// Throws InputError if the size is not positive, exceeds OSMesa's maximum, or no context
+/// can be created.
+std::unique_ptr<OffscreenRenderer> make_osmesa_renderer(int width, int height);
+
+// ---------------------------------------------------------------------------------------------
+// Scene frame strips.
+
+/// One robot and the trajectory it follows, for a strip.
+struct RobotMotionView {
+  const RobotModel* robot = nullptr;
+  const SampledTrajectory* trajectory = nullptr;
+};
+
+struct StripOptions {
+  int frames = 8;            ///< frames spread evenly over [first, last] trajectory time, both included
+  int columns = 0;           ///< frames per row; 0: all in one row up to 4, else rows of 4
+  int frame_width = 400;     ///< [px] of one frame in the PNG
+  int frame_height = 300;    ///< [px]
+  int supersample = 3;       ///< frames are rendered this many times larger and box-filtered down (anti-aliasing)
+  /// Camera override. Unset: scene.camera decides. If set (or scene.camera) with
+  /// automatic = true, the scene is framed automatically looking along target − eye with that
+  /// up vector and field of view; with automatic = false it is used as given.
+  std::optional<CameraSettings> camera;
+  bool floor_grid = true;
+  std::string title;         ///< "" → "<scene name> — robot motion"
+};
+
+/// Layout of a written strip (pixels of the PNG), returned for callers and tests.
+struct StripLayout {
+  int width = 0, height = 0;                 ///< whole PNG [px]
+  std::vector<double> times;                 ///< [s] of each frame
+  std::vector<std::array<int, 4>> frame_box; ///< x, y, w, h of each frame's 3-D image in the PNG [px]
+  RenderView view;                           ///< the camera used for every frame
+};
+
+/// Renders `options.frames` frames of the robots moving among the scene's obstacles and writes
+/// them, labelled with their times, into one PNG at `path`. Throws InputError on bad input
+/// (empty trajectory, size mismatch, bad options) or if the file cannot be written.
+StripLayout render_scene_strip(const Scene& scene, const RobotModel& robot, const SampledTrajectory& trajectory,
+                               const StripOptions& options, const std::string& path);
+StripLayout render_scene_strip(const Scene& scene, const std::vector<RobotMotionView>& robots,
+                               const StripOptions& options, const std::string& path);
+
+/// The camera render_scene_strip uses: fitted to the bounding box of the robots' links over
+/// the trajectories and of the obstacles over the same time span (plus the floor), unless the
+/// camera settings in force say otherwise. `aspect` = width / height.
+RenderView strip_view(const Scene& scene, const std::vector<RobotMotionView>& robots, const StripOptions& options,
+                      double aspect);
+
+/// One frame, rendered with `renderer` at time t into its buffer (no labels). Used by
+/// render_scene_strip; exposed for tests and other outputs (e.g. video frames).
+RgbaImage render_frame(OffscreenRenderer& renderer, const Scene& scene, const std::vector<RobotMotionView>& robots,
+                       double t, const RenderView& view, bool floor_grid);
+
+/// Configuration of a sampled trajectory at time t: cubic Hermite between samples when
+/// velocities are present, else linear; clamped to the first/last sample outside.
+Eigen::VectorXd configuration_at(const SampledTrajectory& trajectory, double t);
+
+// ---------------------------------------------------------------------------------------------
+// Configuration-space slices (dissertation figure 7.7: darker = worse rating).
+
+/// Collision rating of configuration q at time t; 0 = free, larger = deeper in collision.
+using ConfigurationRating = std::function<double(const Eigen::VectorXd& q, double t)>;
+
+struct CspaceOptions {
+  enum class Kind {
+    JointJoint, ///< joint x_dof × joint y_dof at time `time`
+    TimeJoint,  ///< time × joint y_dof
+  };
+  Kind kind = Kind::JointJoint;
+  int x_dof = -1;             ///< JointJoint: dimension on the horizontal axis; -1: the one moving most
+  int y_dof = -1;             ///< dimension on the vertical axis; -1: the (next) one moving most
+  std::optional<double> time; ///< JointJoint: slice time [s]; unset: middle of the trajectory
+  int resolution_x = 120;     ///< cells along the horizontal axis
+  int resolution_y = 120;     ///< cells along the vertical axis
+  int plot_width = 480;       ///< [px] of the shaded area
+  int plot_height = 480;      ///< [px]
+  double rating_scale = 0;    ///< rating drawn darkest; 0: the largest in the slice
+  std::string title;          ///< "" → names the slice
+};
+
+/// Where the shaded area landed in the PNG and what its axes span, for callers and tests.
+/// Cell (ix, iy) covers pixels plot_x + [ix, ix+1)·plot_w/nx, rows counted from the top for
+/// the upper end of the vertical axis.
+struct CspaceLayout {
+  int width = 0, height = 0;      ///< whole PNG [px]
+  int plot_x = 0, plot_y = 0;     ///< top-left of the shaded area [px]
+  int plot_w = 0, plot_h = 0;     ///< [px]
+  double x_min = 0, x_max = 0;    ///< horizontal axis range [rad | m | s] (SI, as rated)
+  double y_min = 0, y_max = 0;    ///< vertical axis range [rad | m]
+  int x_dof = -1, y_dof = -1;     ///< x_dof = -1 for the time axis
+  double time = 0;                ///< JointJoint: slice time [s]
+  double max_rating = 0;          ///< largest rating found in the slice
+};
+
+/// Rates every cell centre of the slice with `rating` (the other dimensions following the
+/// trajectory: at `time` for JointJoint, at each cell's time for TimeJoint) and draws it with
+/// the trajectory, its base points (optional), start and goal overlaid, axes in deg (revolute),
+/// m (prismatic) and s. Throws InputError on bad options or if the file cannot be written.
+CspaceLayout render_cspace(const RobotModel& robot, const SampledTrajectory& trajectory,
+                           const BasePointTrajectory* base_points, const ConfigurationRating& rating,
+                           const CspaceOptions& options, const std::string& path);
+
+/// The dimensions render_cspace picks by default: ordered by how far they move along the
+/// trajectory relative to their limit span (largest first; ties: lower index first).
+std::vector<int> dofs_by_motion(const RobotModel& robot, const SampledTrajectory& trajectory);
+
+// ---------------------------------------------------------------------------------------------
+// Joint plots (dissertation figure 9.11: torque over time against its limit).
+
+struct PlotOptions {
+  int panel_width = 360;   ///< [px] of one panel's plot area
+  int panel_height = 110;  ///< [px]
+  std::string title;       ///< "" → "<robot name> — joint positions, velocities, torques"
+};
+
+/// One row per joint: position, velocity and (if the trajectory carries effort) torque/force
+/// over time, with the joint's limits dashed; torque beyond its limit ±θ_j drawn in red.
+/// Joint values follow the dependency functions (Def. 4.6). Throws InputError on bad input or
+/// if the file cannot be written.
+void render_plots(const RobotModel& robot, const SampledTrajectory& trajectory, const PlotOptions& options,
+                  const std::string& path);
+
+}  // namespace tvplan

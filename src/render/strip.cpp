@@ -1,0 +1,371 @@
+// Scene frame strips: the robot moving among the obstacles, N frames over [start, goal].
+#include <algorithm>
+#include <cmath>
+
+#include "kinematics/kinematics.h"
+#include "render/canvas.h"
+#include "render/render.h"
+
+namespace tvplan {
+namespace {
+
+using render_detail::Canvas;
+using render_detail::HAlign;
+using render_detail::VAlign;
+using render_detail::draw_text;
+using render_detail::hex_colour;
+
+// Colours: robot links in cool hues (one each, cycling), static obstacles grey, moving
+// obstacles warm, so the three kinds read apart at a glance and in grey-scale print
+// (the warm hues are lighter than the link hues).
+const unsigned kLinkPalette[] = {0x2F6DB5, 0x2A9D8F, 0x6A4C93, 0x4C9A2A, 0x1B4F8A, 0x3FA7D6, 0x8E5AA8, 0x237A57};
+const unsigned kBaseColour = 0x5B6470;
+const unsigned kStaticColour = 0xA3A3A3;
+const unsigned kMovingPalette[] = {0xE8831A, 0xD64933, 0xE0B020};
+const Rgb kBackground{1, 1, 1};
+const Rgb kFloor{0.93f, 0.93f, 0.92f};
+const Rgb kGrid{0.74f, 0.74f, 0.74f};
+
+Rgb link_colour(int robot_index, int link) {
+  if (link == 0) return hex_colour(kBaseColour);
+  const int n = sizeof kLinkPalette / sizeof kLinkPalette[0];
+  return hex_colour(kLinkPalette[(link - 1 + 3 * robot_index) % n]);
+}
+Rgb moving_colour(int k) {
+  const int n = sizeof kMovingPalette / sizeof kMovingPalette[0];
+  return hex_colour(kMovingPalette[k % n]);
+}
+
+void check_robots(const std::vector<RobotMotionView>& robots) {
+  if (robots.empty()) throw InputError("scene strip: no robot to draw");
+  for (size_t r = 0; r < robots.size(); ++r) {
+    if (!robots[r].robot || !robots[r].trajectory) throw InputError("scene strip: robot or trajectory missing");
+    render_detail::check_trajectory(*robots[r].trajectory, robots[r].robot->num_dofs(),
+                                    "scene strip, robot '" + robots[r].robot->name + "'");
+  }
+}
+
+std::pair<double, double> time_span(const std::vector<RobotMotionView>& robots) {
+  double t0 = kInfinity, t1 = -kInfinity;
+  for (const auto& r : robots) {
+    t0 = std::min(t0, r.trajectory->t.front());
+    t1 = std::max(t1, r.trajectory->t.back());
+  }
+  return {t0, t1};
+}
+
+struct Box {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInfinity), hi = Eigen::Vector3d::Constant(-kInfinity);
+  void add(const Eigen::Vector3d& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  bool empty() const { return !(lo.x() <= hi.x()); }
+};
+
+void add_mesh(Box& box, const TriangleMesh& mesh, const Pose& X_WS) {
+  for (const auto& v : mesh.vertices) box.add(X_WS * v);
+}
+
+/// Bounding box of the robots over their trajectories and the obstacles over the time span.
+Box scene_box(const Scene& scene, const std::vector<RobotMotionView>& robots) {
+  const auto [t0, t1] = time_span(robots);
+  // 64 instants: fine enough that the box misses at most a sliver of a fast swing (the
+  // camera leaves a margin), cheap for meshes of some 10⁴ vertices.
+  const int samples = t1 > t0 ? 64 : 1;
+  Box box;
+  for (const auto& r : robots) {
+    KinematicsData data = make_kinematics_data(*r.robot);
+    for (int k = 0; k < samples; ++k) {
+      const double t = samples == 1 ? t0 : t0 + (t1 - t0) * k / (samples - 1);
+      forward_kinematics(*r.robot, configuration_at(*r.trajectory, t), data);
+      for (int l = 0; l < r.robot->num_links(); ++l)
+        for (const Shape& s : r.robot->links[l].shapes) add_mesh(box, s.mesh, data.X_WL[l] * s.X_FS);
+    }
+  }
+  for (const Obstacle& o : scene.obstacles) {
+    const int n = o.is_static() ? 1 : samples;
+    for (int k = 0; k < n; ++k) {
+      const double t = n == 1 ? t0 : t0 + (t1 - t0) * k / (n - 1);
+      const Pose X_WO = o.motion->pose(t);
+      for (const Shape& s : o.shapes) add_mesh(box, s.mesh, X_WO * s.X_FS);
+    }
+  }
+  if (box.empty()) {
+    box.add(Eigen::Vector3d(-1, -1, 0));
+    box.add(Eigen::Vector3d(1, 1, 1));
+  }
+  return box;
+}
+
+double floor_height(const Box& box) { return std::min(0.0, box.lo.z()); }
+
+/// The floor grid's extent and spacing: the box's footprint grown by 10 %, in whole cells.
+struct FloorGrid {
+  double x0, x1, y0, y1, z, step;
+};
+FloorGrid floor_grid(const Box& box) {
+  const double ex = box.hi.x() - box.lo.x(), ey = box.hi.y() - box.lo.y();
+  const double extent = std::max({ex, ey, 0.1});
+  FloorGrid g;
+  g.step = render_detail::nice_step(extent / 10);
+  const double m = 0.1 * extent;
+  g.x0 = std::floor((box.lo.x() - m) / g.step) * g.step;
+  g.x1 = std::ceil((box.hi.x() + m) / g.step) * g.step;
+  g.y0 = std::floor((box.lo.y() - m) / g.step) * g.step;
+  g.y1 = std::ceil((box.hi.y() + m) / g.step) * g.step;
+  g.z = floor_height(box);
+  return g;
+}
+
+const CameraSettings& camera_in_force(const Scene& scene, const StripOptions& options) {
+  return options.camera ? *options.camera : scene.camera;
+}
+
+void check_camera(const CameraSettings& c) {
+  const Eigen::Vector3d d = c.target - c.eye;
+  if (!c.eye.allFinite() || !c.target.allFinite() || !c.up.allFinite() || !(d.norm() > 0))
+    throw InputError("camera: eye and target must be finite and differ");
+  if (!(d.normalized().cross(c.up).norm() > 1e-9 * c.up.norm()) || !(c.up.norm() > 0))
+    throw InputError("camera: the up vector must not be zero or parallel to the view direction");
+  if (!(c.fov_deg > 0 && c.fov_deg < 180)) throw InputError("camera: field of view must lie in (0, 180) deg");
+}
+
+std::string time_label(double t, int decimals) { return "t = " + render_detail::format_fixed(t, decimals) + " s"; }
+
+/// Averages each ss×ss block (box filter): the anti-aliasing step of supersampling.
+RgbaImage downsample(const RgbaImage& big, int ss) {
+  RgbaImage out;
+  out.width = big.width / ss;
+  out.height = big.height / ss;
+  out.pixels.assign(static_cast<size_t>(out.width) * out.height * 4, 0);
+  const unsigned n = static_cast<unsigned>(ss * ss);
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x)
+      for (int c = 0; c < 4; ++c) {
+        unsigned sum = 0;
+        for (int j = 0; j < ss; ++j)
+          for (int i = 0; i < ss; ++i) sum += big.at(x * ss + i, y * ss + j)[c];
+        out.pixels[(static_cast<size_t>(y) * out.width + x) * 4 + c] = static_cast<std::uint8_t>((sum + n / 2) / n);
+      }
+  return out;
+}
+
+void legend_swatch(cairo_t* cr, double x, double y, double s, const Rgb& c) {
+  cairo_rectangle(cr, x, y, s, s);
+  render_detail::set_colour(cr, c);
+  cairo_fill_preserve(cr);
+  cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+  cairo_set_line_width(cr, 0.8);
+  cairo_stroke(cr);
+}
+
+}  // namespace
+
+RenderView strip_view(const Scene& scene, const std::vector<RobotMotionView>& robots, const StripOptions& options,
+                      double aspect) {
+  check_robots(robots);
+  const CameraSettings& cam = camera_in_force(scene, options);
+  check_camera(cam);
+  if (!(aspect > 0) || !std::isfinite(aspect)) throw InputError("camera: aspect ratio must be positive");
+  Box box = scene_box(scene, robots);
+  if (options.floor_grid) {
+    const FloorGrid g = floor_grid(box);
+    box.add(Eigen::Vector3d(g.x0, g.y0, g.z));
+    box.add(Eigen::Vector3d(g.x1, g.y1, g.z));
+  }
+  std::vector<Eigen::Vector3d> corners;
+  for (int k = 0; k < 8; ++k)
+    corners.emplace_back(k & 1 ? box.hi.x() : box.lo.x(), k & 2 ? box.hi.y() : box.lo.y(), k & 4 ? box.hi.z() : box.lo.z());
+
+  RenderView v;
+  v.fov_deg = cam.fov_deg;
+  v.up = cam.up;
+  const Eigen::Vector3d f = (cam.target - cam.eye).normalized();
+  if (cam.automatic) {
+    // Fit the box exactly: with the eye at c + a·r + b·u − D·f, a corner p (offsets x, y, z
+    // along r, u, f from the centre c) lies inside the left/right frustum planes iff
+    // a − tD ≤ x + t·z and a + tD ≥ x − t·z, t = tan(half horizontal fov). The tightest
+    // (a, D) meet both extremes: a = (L + R)/2, D = (R − L)/(2t); likewise vertically; the
+    // larger D wins and the other direction keeps equal slack on both sides.
+    const Eigen::Vector3d r = f.cross(cam.up).normalized();
+    const Eigen::Vector3d u = r.cross(f);
+    const Eigen::Vector3d c = (box.lo + box.hi) / 2;
+    const double margin = 1.08;  // the scene fills about 92 % of the frame
+    const double tv = std::tan(cam.fov_deg * M_PI / 360) / margin;
+    const double th = tv * aspect;
+    double lx = kInfinity, rx = -kInfinity, ly = kInfinity, ry = -kInfinity;
+    for (const auto& p : corners) {
+      const Eigen::Vector3d d = p - c;
+      const double x = d.dot(r), y = d.dot(u), z = d.dot(f);
+      lx = std::min(lx, x + th * z);
+      rx = std::max(rx, x - th * z);
+      ly = std::min(ly, y + tv * z);
+      ry = std::max(ry, y - tv * z);
+    }
+    const double a = (lx + rx) / 2, b = (ly + ry) / 2;
+    const double D = std::max({(rx - lx) / (2 * th), (ry - ly) / (2 * tv), 1e-3});
+    v.eye = c + a * r + b * u - D * f;
+    v.target = v.eye + D * f;
+  } else {
+    v.eye = cam.eye;
+    v.target = cam.target;
+  }
+  // Depth range from the box as seen from the eye; points behind the camera do not count.
+  double dmin = kInfinity, dmax = 0;
+  for (const auto& p : corners) {
+    const double d = (p - v.eye).dot(f);
+    if (d > 0) {
+      dmin = std::min(dmin, d);
+      dmax = std::max(dmax, d);
+    }
+  }
+  if (!(dmax > 0)) dmax = 10 * (cam.target - cam.eye).norm();
+  v.z_far = 2 * dmax;
+  // A depth ratio of at most 10⁴ keeps the 24-bit depth buffer free of z-fighting.
+  v.z_near = std::max(std::isfinite(dmin) ? 0.5 * dmin : 0.0, v.z_far * 1e-4);
+  return v;
+}
+
+RgbaImage render_frame(OffscreenRenderer& renderer, const Scene& scene, const std::vector<RobotMotionView>& robots,
+                       double t, const RenderView& view, bool with_floor) {
+  check_robots(robots);
+  renderer.begin_frame(view, kBackground);
+  // Supersampled renders get proportionally wider lines, so the grid keeps its weight.
+  const double line_scale = std::max(1.0, renderer.height() / 300.0);
+  if (with_floor) {
+    const FloorGrid g = floor_grid(scene_box(scene, robots));
+    // The floor sits a hair below the grid lines so they never z-fight with it.
+    const double below = 1e-3 * (g.x1 - g.x0);
+    TriangleMesh quad;
+    quad.vertices = {{g.x0, g.y0, g.z - below}, {g.x1, g.y0, g.z - below}, {g.x1, g.y1, g.z - below}, {g.x0, g.y1, g.z - below}};
+    quad.triangles = {{0, 1, 2}, {0, 2, 3}};
+    renderer.draw_mesh(quad, Pose::Identity(), kFloor);
+    std::vector<Eigen::Vector3d> lines;
+    const int nx = static_cast<int>(std::lround((g.x1 - g.x0) / g.step)), ny = static_cast<int>(std::lround((g.y1 - g.y0) / g.step));
+    for (int i = 0; i <= nx; ++i) {
+      const double x = g.x0 + i * g.step;
+      lines.emplace_back(x, g.y0, g.z);
+      lines.emplace_back(x, g.y1, g.z);
+    }
+    for (int j = 0; j <= ny; ++j) {
+      const double y = g.y0 + j * g.step;
+      lines.emplace_back(g.x0, y, g.z);
+      lines.emplace_back(g.x1, y, g.z);
+    }
+    renderer.draw_lines(lines, kGrid, line_scale);
+  }
+  int moving = 0;
+  for (const Obstacle& o : scene.obstacles) {
+    const Pose X_WO = o.motion->pose(t);
+    const Rgb c = o.is_static() ? hex_colour(kStaticColour) : moving_colour(moving++);
+    for (const Shape& s : o.shapes) renderer.draw_mesh(s.mesh, X_WO * s.X_FS, c);
+  }
+  for (size_t r = 0; r < robots.size(); ++r) {
+    const RobotModel& robot = *robots[r].robot;
+    KinematicsData data = make_kinematics_data(robot);
+    forward_kinematics(robot, configuration_at(*robots[r].trajectory, t), data);
+    for (int l = 0; l < robot.num_links(); ++l)
+      for (const Shape& s : robot.links[l].shapes)
+        renderer.draw_mesh(s.mesh, data.X_WL[l] * s.X_FS, link_colour(static_cast<int>(r), l));
+  }
+  return renderer.read_rgba();
+}
+
+StripLayout render_scene_strip(const Scene& scene, const RobotModel& robot, const SampledTrajectory& trajectory,
+                               const StripOptions& options, const std::string& path) {
+  return render_scene_strip(scene, std::vector<RobotMotionView>{{&robot, &trajectory}}, options, path);
+}
+
+StripLayout render_scene_strip(const Scene& scene, const std::vector<RobotMotionView>& robots,
+                               const StripOptions& options, const std::string& path) {
+  check_robots(robots);
+  if (options.frames < 1 || options.frames > 200) throw InputError("scene strip: frames must lie in 1…200");
+  if (options.columns < 0) throw InputError("scene strip: columns must not be negative");
+  if (options.frame_width < 16 || options.frame_height < 16 || options.frame_width > 4096 || options.frame_height > 4096)
+    throw InputError("scene strip: frame size must lie in 16…4096 px a side");
+  if (options.supersample < 1 || options.supersample > 8) throw InputError("scene strip: supersample must lie in 1…8");
+
+  const int n = options.frames;
+  const int cols = options.columns > 0 ? std::min(options.columns, n) : (n <= 4 ? n : 4);
+  const int rows = (n + cols - 1) / cols;
+  const int fw = options.frame_width, fh = options.frame_height;
+  const double aspect = static_cast<double>(fw) / fh;
+
+  StripLayout layout;
+  layout.view = strip_view(scene, robots, options, aspect);
+  const auto [t0, t1] = time_span(robots);
+  for (int k = 0; k < n; ++k) layout.times.push_back(n == 1 ? t0 : t0 + (t1 - t0) * k / (n - 1));
+  // Decimals that tell neighbouring frames apart (at least one, at most four).
+  const double dt = n > 1 ? (t1 - t0) / (n - 1) : 1;
+  const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(std::max(dt, 1e-9)) + 1e-9)) + 1, 1, 4);
+
+  // Layout [px]: title and legend on top, then a grid of frames, each with its time above.
+  const double title_size = 20, label_size = 15, legend_size = 14;
+  const int margin = 20, gap = 14, caption = 26, top = 88;
+  layout.width = 2 * margin + cols * fw + (cols - 1) * gap;
+  layout.height = top + rows * (caption + fh) + (rows - 1) * gap + margin;
+  Canvas canvas(layout.width, layout.height);
+  cairo_t* cr = canvas.cr();
+
+  auto renderer = make_osmesa_renderer(fw * options.supersample, fh * options.supersample);
+  for (int k = 0; k < n; ++k) {
+    const int col = k % cols, row = k / cols;
+    const int x = margin + col * (fw + gap);
+    const int y = top + row * (caption + fh + gap) + caption;
+    const RgbaImage big = render_frame(*renderer, scene, robots, layout.times[k], layout.view, options.floor_grid);
+    render_detail::blit(canvas, downsample(big, options.supersample), x, y);
+    layout.frame_box.push_back({x, y, fw, fh});
+    cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
+    cairo_set_line_width(cr, 1);
+    cairo_rectangle(cr, x - 0.5, y - 0.5, fw + 1, fh + 1);
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    draw_text(cr, time_label(layout.times[k], decimals), x + 2, y - 7, label_size, HAlign::Left, VAlign::Baseline, true);
+    if (k == 0 || k == n - 1) {
+      cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);
+      draw_text(cr, k == 0 ? "start" : "goal", x + fw - 2, y - 7, label_size, HAlign::Right);
+    }
+  }
+
+  // Title and legend.
+  std::string title = options.title;
+  if (title.empty()) title = (scene.name.empty() ? std::string("scene") : scene.name) + " \u2014 robot motion";
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  draw_text(cr, title, margin, 32, title_size, HAlign::Left, VAlign::Baseline, true);
+  double lx = margin;
+  const double ly = 50, sw = 14;
+  auto item = [&](const std::vector<Rgb>& swatches, const std::string& text) {
+    for (const Rgb& c : swatches) {
+      legend_swatch(cr, lx, ly, sw, c);
+      lx += sw + 2;
+    }
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    draw_text(cr, text, lx + 4, ly + sw / 2, legend_size, HAlign::Left, VAlign::Middle);
+    lx += 4 + render_detail::text_width(cr, text, legend_size) + 22;
+  };
+  int max_links = 0;
+  for (const auto& r : robots) max_links = std::max(max_links, r.robot->num_links());
+  std::vector<Rgb> links;
+  for (int l = 0; l < std::min(max_links, 5); ++l) links.push_back(link_colour(0, l));
+  item(links, robots.size() > 1 ? "robot links (one colour each; base dark)" : "robot links (base dark)");
+  int n_static = 0, n_moving = 0;
+  for (const Obstacle& o : scene.obstacles) (o.is_static() ? n_static : n_moving)++;
+  if (n_static > 0) item({hex_colour(kStaticColour)}, "static obstacle");
+  if (n_moving > 0) {
+    std::vector<Rgb> mc;
+    for (int k = 0; k < std::min(n_moving, 3); ++k) mc.push_back(moving_colour(k));
+    item(mc, n_moving > 1 ? "moving obstacles" : "moving obstacle");
+  }
+  if (options.floor_grid) {
+    const FloorGrid g = floor_grid(scene_box(scene, robots));
+    const int dec = std::max(0, static_cast<int>(std::ceil(-std::log10(g.step) - 1e-9)));
+    cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
+    draw_text(cr, "floor grid " + render_detail::format_fixed(g.step, dec) + " m", lx, ly + sw / 2, legend_size,
+              HAlign::Left, VAlign::Middle);
+  }
+  canvas.write_png(path);
+  return layout;
+}
+
+}  // namespace tvplan
