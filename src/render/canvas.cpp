@@ -128,9 +128,21 @@ double nice_step(double rough) {
   return n * p;
 }
 
+static Ticks nice_ticks_exact(double lo, double hi, int target);
+
 Ticks nice_ticks(double lo, double hi, int target) {
-  Ticks t;
   if (!(hi > lo)) hi = lo + 1;
+  // At least three labelled ticks, so every axis shows its scale and direction: ask for
+  // more until the nice step gives them (a 1-2-5 step divides any range into ≥ 3 by target 7).
+  for (int want = std::max(1, target); want < target + 8; ++want) {
+    Ticks t = nice_ticks_exact(lo, hi, want);
+    if (t.values.size() >= 3) return t;
+  }
+  return nice_ticks_exact(lo, hi, target + 8);
+}
+
+static Ticks nice_ticks_exact(double lo, double hi, int target) {
+  Ticks t;
   t.step = nice_step((hi - lo) / std::max(1, target));
   const double first = std::ceil(lo / t.step - 1e-9) * t.step;
   for (int k = 0;; ++k) {

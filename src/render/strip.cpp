@@ -63,24 +63,32 @@ struct Box {
   bool empty() const { return !(lo.x() <= hi.x()); }
 };
 
-void add_mesh(Box& box, const TriangleMesh& mesh, const Pose& X_WS) {
-  for (const auto& v : mesh.vertices) box.add(X_WS * v);
+/// The 8 corners of a mesh's bounding box in its own frame, placed at X_WS: a tight enough
+/// stand-in for the mesh when framing the camera, and cheap for meshes of any size.
+void add_shape_corners(std::vector<Eigen::Vector3d>& out, const TriangleMesh& mesh, const Pose& X_WS) {
+  if (mesh.vertices.empty()) return;
+  Box local;
+  for (const auto& v : mesh.vertices) local.add(v);
+  for (int k = 0; k < 8; ++k)
+    out.push_back(X_WS * Eigen::Vector3d(k & 1 ? local.hi.x() : local.lo.x(), k & 2 ? local.hi.y() : local.lo.y(),
+                                         k & 4 ? local.hi.z() : local.lo.z()));
 }
 
-/// Bounding box of the robots over their trajectories and the obstacles over the time span.
-Box scene_box(const Scene& scene, const std::vector<RobotMotionView>& robots) {
+/// Points whose hull holds the robots over their trajectories and the obstacles over the same
+/// time span: the shapes' box corners at sampled instants.
+std::vector<Eigen::Vector3d> scene_points(const Scene& scene, const std::vector<RobotMotionView>& robots) {
   const auto [t0, t1] = time_span(robots);
-  // 64 instants: fine enough that the box misses at most a sliver of a fast swing (the
-  // camera leaves a margin), cheap for meshes of some 10⁴ vertices.
+  // 64 instants: fine enough that a fast swing between two of them is missed by at most a
+  // sliver (the camera leaves a margin), and cheap.
   const int samples = t1 > t0 ? 64 : 1;
-  Box box;
+  std::vector<Eigen::Vector3d> pts;
   for (const auto& r : robots) {
     KinematicsData data = make_kinematics_data(*r.robot);
     for (int k = 0; k < samples; ++k) {
       const double t = samples == 1 ? t0 : t0 + (t1 - t0) * k / (samples - 1);
       forward_kinematics(*r.robot, configuration_at(*r.trajectory, t), data);
       for (int l = 0; l < r.robot->num_links(); ++l)
-        for (const Shape& s : r.robot->links[l].shapes) add_mesh(box, s.mesh, data.X_WL[l] * s.X_FS);
+        for (const Shape& s : r.robot->links[l].shapes) add_shape_corners(pts, s.mesh, data.X_WL[l] * s.X_FS);
     }
   }
   for (const Obstacle& o : scene.obstacles) {
@@ -88,14 +96,24 @@ Box scene_box(const Scene& scene, const std::vector<RobotMotionView>& robots) {
     for (int k = 0; k < n; ++k) {
       const double t = n == 1 ? t0 : t0 + (t1 - t0) * k / (n - 1);
       const Pose X_WO = o.motion->pose(t);
-      for (const Shape& s : o.shapes) add_mesh(box, s.mesh, X_WO * s.X_FS);
+      for (const Shape& s : o.shapes) add_shape_corners(pts, s.mesh, X_WO * s.X_FS);
     }
   }
-  if (box.empty()) {
-    box.add(Eigen::Vector3d(-1, -1, 0));
-    box.add(Eigen::Vector3d(1, 1, 1));
+  if (pts.empty()) {  // nothing to draw: frame a unit box at the origin
+    pts.emplace_back(-1, -1, 0);
+    pts.emplace_back(1, 1, 1);
   }
-  return box;
+  return pts;
+}
+
+Box bounding_box(const std::vector<Eigen::Vector3d>& pts) {
+  Box b;
+  for (const auto& p : pts) b.add(p);
+  return b;
+}
+
+Box scene_box(const Scene& scene, const std::vector<RobotMotionView>& robots) {
+  return bounding_box(scene_points(scene, robots));
 }
 
 double floor_height(const Box& box) { return std::min(0.0, box.lo.z()); }
@@ -168,22 +186,29 @@ RenderView strip_view(const Scene& scene, const std::vector<RobotMotionView>& ro
   const CameraSettings& cam = camera_in_force(scene, options);
   check_camera(cam);
   if (!(aspect > 0) || !std::isfinite(aspect)) throw InputError("camera: aspect ratio must be positive");
-  Box box = scene_box(scene, robots);
+  // The camera frames the objects; the floor grid is background and may run off the frame
+  // (framing it too would shrink the scene to a small island in the middle).
+  const std::vector<Eigen::Vector3d> points = scene_points(scene, robots);
+  const Box box = bounding_box(points);
+  auto corners_of = [](const Box& b) {
+    std::vector<Eigen::Vector3d> c;
+    for (int k = 0; k < 8; ++k)
+      c.emplace_back(k & 1 ? b.hi.x() : b.lo.x(), k & 2 ? b.hi.y() : b.lo.y(), k & 4 ? b.hi.z() : b.lo.z());
+    return c;
+  };
+  Box depth_box = box;
   if (options.floor_grid) {
     const FloorGrid g = floor_grid(box);
-    box.add(Eigen::Vector3d(g.x0, g.y0, g.z));
-    box.add(Eigen::Vector3d(g.x1, g.y1, g.z));
+    depth_box.add(Eigen::Vector3d(g.x0, g.y0, g.z));
+    depth_box.add(Eigen::Vector3d(g.x1, g.y1, g.z));
   }
-  std::vector<Eigen::Vector3d> corners;
-  for (int k = 0; k < 8; ++k)
-    corners.emplace_back(k & 1 ? box.hi.x() : box.lo.x(), k & 2 ? box.hi.y() : box.lo.y(), k & 4 ? box.hi.z() : box.lo.z());
 
   RenderView v;
   v.fov_deg = cam.fov_deg;
   v.up = cam.up;
   const Eigen::Vector3d f = (cam.target - cam.eye).normalized();
   if (cam.automatic) {
-    // Fit the box exactly: with the eye at c + a·r + b·u − D·f, a corner p (offsets x, y, z
+    // Fit the points exactly: with the eye at c + a·r + b·u − D·f, a point p (offsets x, y, z
     // along r, u, f from the centre c) lies inside the left/right frustum planes iff
     // a − tD ≤ x + t·z and a + tD ≥ x − t·z, t = tan(half horizontal fov). The tightest
     // (a, D) meet both extremes: a = (L + R)/2, D = (R − L)/(2t); likewise vertically; the
@@ -195,7 +220,7 @@ RenderView strip_view(const Scene& scene, const std::vector<RobotMotionView>& ro
     const double tv = std::tan(cam.fov_deg * M_PI / 360) / margin;
     const double th = tv * aspect;
     double lx = kInfinity, rx = -kInfinity, ly = kInfinity, ry = -kInfinity;
-    for (const auto& p : corners) {
+    for (const auto& p : points) {
       const Eigen::Vector3d d = p - c;
       const double x = d.dot(r), y = d.dot(u), z = d.dot(f);
       lx = std::min(lx, x + th * z);
@@ -213,7 +238,7 @@ RenderView strip_view(const Scene& scene, const std::vector<RobotMotionView>& ro
   }
   // Depth range from the box as seen from the eye; points behind the camera do not count.
   double dmin = kInfinity, dmax = 0;
-  for (const auto& p : corners) {
+  for (const auto& p : corners_of(depth_box)) {
     const double d = (p - v.eye).dot(f);
     if (d > 0) {
       dmin = std::min(dmin, d);
