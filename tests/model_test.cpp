@@ -1,12 +1,304 @@
 #include <gtest/gtest.h>
 
+#include <map>
+
+#include "model/build.h"
 #include "model/model.h"
+#include "sample_robots.h"
 
 namespace tvplan {
+namespace {
+
 TEST(Model, PoseCoordinatesYawPitchRoll) {
   PoseCoordinates c;
   c.x = 1; c.yaw = M_PI / 2;
   Pose X = to_pose(c);
   EXPECT_NEAR((X * Eigen::Vector3d(1, 0, 0) - Eigen::Vector3d(1, 1, 0)).norm(), 0, 1e-12);
 }
+
+// ---- finalize_robot: topology (section 4.1) -------------------------------------------------
+
+using BoolMatrix = std::vector<std::vector<bool>>;
+BoolMatrix from_ints(const std::vector<std::vector<int>>& m) {
+  BoolMatrix b;
+  for (const auto& row : m) {
+    b.emplace_back();
+    for (int v : row) b.back().push_back(v != 0);
+  }
+  return b;
+}
+
+TEST(ModelTopology, BranchedRobotPreviousAndNextJoints) {
+  const RobotModel r = sample::branched_gripper_robot();
+  // Joints: 0 turn, 1 shoulder, 2 wrist, 3 finger_left, 4 finger_right. previous(i, j): j lies on
+  // the path from the base to i (Def. 4.8 without the joint itself).
+  const BoolMatrix previous = from_ints({{0, 0, 0, 0, 0},
+                                         {1, 0, 0, 0, 0},
+                                         {1, 1, 0, 0, 0},
+                                         {1, 1, 1, 0, 0},
+                                         {1, 1, 1, 0, 0}});
+  EXPECT_EQ(r.topology.previous, previous);
+  BoolMatrix next(5, std::vector<bool>(5));
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) next[i][j] = previous[j][i];
+  EXPECT_EQ(r.topology.next, next);
+  EXPECT_EQ(r.topology.joint_order, (std::vector<int>{0, 1, 2, 3, 4}));
+}
+
+TEST(ModelTopology, BranchedRobotModifiedClosureOverDimensions) {
+  const RobotModel r = sample::branched_gripper_robot();
+  // Dimensions 0 turn, 1 shoulder, 2 wrist, 3 grip (both fingers). The fingers do not move each
+  // other, so grip does not precede itself.
+  const BoolMatrix dof_previous = from_ints({{0, 0, 0, 0},
+                                             {1, 0, 0, 0},
+                                             {1, 1, 0, 0},
+                                             {1, 1, 1, 0}});
+  EXPECT_EQ(r.topology.dof_previous, dof_previous);
+  EXPECT_EQ(r.topology.dof_order_bottom_up, (std::vector<int>{0, 1, 2, 3}));
+}
+
+TEST(ModelTopology, SoftGripperDimensionMovesItself) {
+  // The soft gripper of Def. 4.11: a chain of three joints where joints 1 and 3 share dimension
+  // 0 and joint 2 has dimension 1. Dimension 0 moves dimension 1 (J1 before J2) and dimension 1
+  // moves dimension 0 (J2 before J3): the modified closure is not triangular.
+  RobotModel r;
+  r.name = "soft";
+  r.links = {sample::make_link("l0"), sample::make_link("l1"), sample::make_link("l2"), sample::make_link("l3")};
+  r.joints = {sample::make_joint("j1", JointType::Revolute, 0, 1, Pose::Identity(), -1, 1, 1, 0),
+              sample::make_joint("j2", JointType::Revolute, 1, 2, Pose::Identity(), -1, 1, 1, 1),
+              sample::make_joint("j3", JointType::Revolute, 2, 3, Pose::Identity(), -1, 1, 1, 0)};
+  r.dofs = {sample::make_dof("a"), sample::make_dof("b")};
+  finalize_robot(r);
+  EXPECT_EQ(r.topology.dof_previous, from_ints({{1, 1}, {1, 0}}));
+  EXPECT_EQ(r.topology.dof_order_bottom_up, (std::vector<int>{0, 1}));
+}
+
+TEST(ModelTopology, JointOrderIsParentsFirstWhateverTheListOrder) {
+  // Joints listed tip first: joint_order must still be base → tips.
+  RobotModel r;
+  r.links = {sample::make_link("l0"), sample::make_link("l1"), sample::make_link("l2")};
+  r.joints = {sample::make_joint("outer", JointType::Revolute, 1, 2, Pose::Identity(), -1, 1, 1, -1),
+              sample::make_joint("inner", JointType::Revolute, 0, 1, Pose::Identity(), -1, 1, 1, -1)};
+  finalize_robot(r);
+  EXPECT_EQ(r.topology.joint_order, (std::vector<int>{1, 0}));
+  // Joints without a dimension get one each, in base → tip order.
+  ASSERT_EQ(r.num_dofs(), 2);
+  EXPECT_EQ(r.dofs[0].name, "inner");
+  EXPECT_EQ(r.joints[1].dof, 0);
+  EXPECT_EQ(r.joints[0].dof, 1);
+  EXPECT_EQ(r.topology.dof_order_bottom_up, (std::vector<int>{0, 1}));
+  EXPECT_TRUE(r.topology.previous[0][1]);
+  EXPECT_FALSE(r.topology.previous[1][0]);
+}
+
+TEST(ModelTopology, DependentJointsImplyDimensionLimits) {
+  const RobotModel r = sample::branched_gripper_robot();
+  // left θ = x + 0.01 ∈ [0, 0.05] → x ∈ [−0.01, 0.04]; right θ = −x − 0.01 ∈ [−0.04, 0] →
+  // x ∈ [−0.01, 0.03]. The tolerance covers rounding of (θ − b)/a.
+  EXPECT_NEAR(r.dofs[3].lower, -0.01, 1e-15);
+  EXPECT_NEAR(r.dofs[3].upper, 0.03, 1e-15);
+  EXPECT_EQ(r.dofs[3].primary_joint, 3);
+  EXPECT_EQ(r.dofs[3].name, "grip");
+  EXPECT_DOUBLE_EQ(r.dofs[0].lower, sample::deg(-170));
+}
+
+TEST(ModelTopology, VelocityLimitScalesWithDependency) {
+  RobotModel r;
+  r.links = {sample::make_link("l0"), sample::make_link("l1"), sample::make_link("l2")};
+  r.joints = {sample::make_joint("a", JointType::Prismatic, 0, 1, Pose::Identity(), -1, 1, 1, 0),
+              sample::make_joint("b", JointType::Prismatic, 1, 2, Pose::Identity(), -1, 1, 1, 0)};
+  r.joints[0].max_velocity = 2;
+  r.joints[1].dep_a = 4;  // b moves four times as fast as x: |ẋ| ≤ 2 / 4
+  r.joints[1].max_velocity = 2;
+  r.dofs = {sample::make_dof("x")};
+  finalize_robot(r);
+  EXPECT_DOUBLE_EQ(r.dofs[0].max_velocity, 0.5);
+  EXPECT_DOUBLE_EQ(r.dofs[0].lower, -0.25);
+  EXPECT_DOUBLE_EQ(r.dofs[0].upper, 0.25);
+}
+
+TEST(ModelTopology, AdjacentLinksExcludedFromSelfCollision) {
+  const RobotModel r = sample::branched_gripper_robot();
+  const std::vector<std::pair<int, int>> expected = {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {3, 5}};
+  EXPECT_EQ(r.self_collision_excluded, expected);
+}
+
+// ---- finalize_robot: bad input --------------------------------------------------------------
+
+RobotModel three_link_chain() {
+  RobotModel r;
+  r.name = "chain";
+  r.links = {sample::make_link("l0"), sample::make_link("l1"), sample::make_link("l2")};
+  r.joints = {sample::make_joint("j1", JointType::Revolute, 0, 1, Pose::Identity(), -1, 1, 1, 0),
+              sample::make_joint("j2", JointType::Revolute, 1, 2, Pose::Identity(), -1, 1, 1, 1)};
+  r.dofs = {sample::make_dof("j1"), sample::make_dof("j2")};
+  r.source_line = 3;
+  r.links[0].source_line = 4;
+  r.links[1].source_line = 5;
+  r.links[2].source_line = 6;
+  r.joints[0].source_line = 7;
+  r.joints[1].source_line = 8;
+  return r;
+}
+
+/// Runs finalize_robot and returns the error; fails the test if none is thrown.
+InputError finalize_error(RobotModel r) {
+  try {
+    finalize_robot(r, "robot.xml");
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "finalize_robot accepted a bad robot";
+  return InputError("");
+}
+
+TEST(ModelFinalize, ChainIsAccepted) {
+  RobotModel r = three_link_chain();
+  EXPECT_NO_THROW(finalize_robot(r, "robot.xml"));
+}
+
+TEST(ModelFinalize, CycleIsRejected) {
+  RobotModel r = three_link_chain();
+  r.joints[0].parent_link = 2;  // l2 → l1 → l2: neither reaches the base
+  const InputError e = finalize_error(r);
+  EXPECT_EQ(e.file(), "robot.xml");
+  EXPECT_TRUE(e.line() == 7 || e.line() == 8) << e.what();
+  EXPECT_NE(e.message().find("cycle"), std::string::npos) << e.what();
+}
+
+TEST(ModelFinalize, TwoParentsAreRejected) {
+  RobotModel r = three_link_chain();
+  r.joints[1].child_link = 1;
+  r.joints[1].parent_link = 0;
+  const InputError e = finalize_error(r);
+  EXPECT_EQ(e.line(), 8);
+  EXPECT_NE(e.message().find("two parents"), std::string::npos) << e.what();
+  EXPECT_NE(e.message().find("l1"), std::string::npos) << e.what();
+}
+
+TEST(ModelFinalize, UnknownParentIsRejected) {
+  RobotModel r = three_link_chain();
+  r.joints[1].parent_link = 7;
+  const InputError e = finalize_error(r);
+  EXPECT_EQ(e.line(), 8);
+  EXPECT_NE(e.message().find("unknown parent"), std::string::npos) << e.what();
+  EXPECT_EQ(std::string(e.what()).rfind("robot.xml:8: ", 0), 0u) << e.what();
+}
+
+TEST(ModelFinalize, LowerAboveUpperIsRejected) {
+  RobotModel r = three_link_chain();
+  r.joints[0].lower = 2;
+  const InputError e = finalize_error(r);
+  EXPECT_EQ(e.line(), 7);
+  EXPECT_NE(e.message().find("j1"), std::string::npos) << e.what();
+  EXPECT_NE(e.message().find("lower limit"), std::string::npos) << e.what();
+}
+
+TEST(ModelFinalize, NegativeEffortIsRejected) {
+  RobotModel r = three_link_chain();
+  r.joints[1].max_effort = -1;
+  const InputError e = finalize_error(r);
+  EXPECT_EQ(e.line(), 8);
+  EXPECT_NE(e.message().find("effort"), std::string::npos) << e.what();
+}
+
+TEST(ModelFinalize, DisconnectedLinkIsRejected) {
+  RobotModel r = three_link_chain();
+  r.links.push_back(sample::make_link("loose"));
+  r.links.back().source_line = 9;
+  const InputError e = finalize_error(r);
+  EXPECT_EQ(e.line(), 9);
+  EXPECT_NE(e.message().find("loose"), std::string::npos) << e.what();
+}
+
+TEST(ModelFinalize, EmptyImpliedRangeIsRejected) {
+  RobotModel r = three_link_chain();
+  r.joints[1].dof = 0;
+  r.joints[1].dep_b = 5;  // υ2 = x + 5 ∈ [−1, 1] needs x ∈ [−6, −4], but υ1 = x needs x ∈ [−1, 1]
+  r.dofs.pop_back();
+  const InputError e = finalize_error(r);
+  EXPECT_NE(e.message().find("no valid value"), std::string::npos) << e.what();
+}
+
+TEST(ModelFinalize, UnknownDimensionIsRejected) {
+  RobotModel r = three_link_chain();
+  r.joints[1].dof = 5;
+  const InputError e = finalize_error(r);
+  EXPECT_EQ(e.line(), 8);
+}
+
+TEST(ModelFinalize, ZeroDependencySlopeIsRejected) {
+  RobotModel r = three_link_chain();
+  r.joints[0].dep_a = 0;
+  EXPECT_EQ(finalize_error(r).line(), 7);
+}
+
+// ---- tessellation ---------------------------------------------------------------------------
+
+/// Closed and consistently oriented: every directed edge appears exactly once and its reverse
+/// exactly once. Also returns the enclosed volume by the divergence theorem (positive iff the
+/// triangles face outward).
+double check_closed_and_volume(const TriangleMesh& m) {
+  std::map<std::pair<int, int>, int> edges;
+  double volume = 0;
+  for (const auto& t : m.triangles) {
+    for (int k = 0; k < 3; ++k) ++edges[{t[k], t[(k + 1) % 3]}];
+    volume += m.vertices[t[0]].dot(m.vertices[t[1]].cross(m.vertices[t[2]])) / 6;
+  }
+  for (const auto& [e, n] : edges) {
+    EXPECT_EQ(n, 1) << "edge " << e.first << "-" << e.second << " used " << n << " times";
+    auto rev = edges.find({e.second, e.first});
+    EXPECT_TRUE(rev != edges.end() && rev->second == 1) << "edge " << e.first << "-" << e.second << " has no twin";
+  }
+  return volume;
+}
+
+TEST(ModelTessellate, BoxIsClosedOutwardAndExact) {
+  const TriangleMesh m = tessellate_box(Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(m.triangles.size(), 12u);
+  // A box is represented exactly: volume to rounding.
+  EXPECT_NEAR(check_closed_and_volume(m), 6.0, 1e-12);
+}
+
+TEST(ModelTessellate, CylinderIsClosedOutwardAndInscribed) {
+  const int n = 24;
+  const TriangleMesh m = tessellate_cylinder(0.5, 2, n);
+  // Inscribed prism over a regular n-gon: V = n/2·r²·sin(2π/n)·h exactly.
+  EXPECT_NEAR(check_closed_and_volume(m), n / 2.0 * 0.25 * std::sin(2 * M_PI / n) * 2, 1e-12);
+  for (const auto& v : m.vertices) EXPECT_LE(std::hypot(v.x(), v.y()), 0.5 + 1e-12);
+}
+
+TEST(ModelTessellate, SphereIsClosedOutwardAndInscribed) {
+  const double ball = 4.0 / 3.0 * M_PI * 0.027;
+  for (int n : {16, 64}) {
+    const TriangleMesh m = tessellate_sphere(0.3, n);
+    const double v = check_closed_and_volume(m);
+    // An inscribed polyhedron is smaller than the ball. The volume lost by the chords of a
+    // latitude–longitude grid shrinks like 1/n²: about 6.3% at 16 segments, 0.4% at 64
+    // (measured 6.26% and 0.40%); the bounds leave a margin above those.
+    EXPECT_LT(v, ball);
+    EXPECT_GT(v, (n == 16 ? 0.93 : 0.995) * ball) << n << " segments";
+    for (const auto& p : m.vertices) EXPECT_NEAR(p.norm(), 0.3, 1e-12);
+  }
+}
+
+TEST(ModelTessellate, BadSizesAreRejected) {
+  EXPECT_THROW(tessellate_box(Eigen::Vector3d(1, 0, 1)), InputError);
+  EXPECT_THROW(tessellate_cylinder(-1, 1), InputError);
+  EXPECT_THROW(tessellate_sphere(1, 2), InputError);
+}
+
+// ---- DH -------------------------------------------------------------------------------------
+
+TEST(ModelDh, CraigOrderIsRotXTransXTransZRotZ) {
+  const double a = 0.3, alpha = M_PI / 2, d = 0.2, theta = M_PI / 2;
+  const Pose X = dh_origin(a, alpha, d, theta);
+  // Origin: Rot_x(α)·(a, 0, d) = (a, −d, 0) for α = 90° (Rot_x(90°) maps z to −y).
+  EXPECT_NEAR((X.translation() - Eigen::Vector3d(a, -d, 0)).norm(), 0, 1e-15);
+  // Axes: x' = Rot_x(α)·Rot_z(θ)·x = Rot_x(α)·y = z; z' = Rot_x(α)·z = −y.
+  EXPECT_NEAR((X.linear().col(0) - Eigen::Vector3d(0, 0, 1)).norm(), 0, 1e-15);
+  EXPECT_NEAR((X.linear().col(2) - Eigen::Vector3d(0, -1, 0)).norm(), 0, 1e-15);
+}
+
+}  // namespace
 }  // namespace tvplan

@@ -1,0 +1,275 @@
+// tvplan — checking a robot tree and computing its topology (dissertation section 4.1).
+//
+// The dissertation describes the robot as a rooted directed tree of links (Def. 4.1) given by
+// a Boolean matrix B (b_ij true iff link j follows link i through one joint), closes it
+// transitively (Def. 4.5: B* = I ∨ B ∨ B² ∨ … ∨ B^(n-1)) and derives the sets of previous and
+// next joints from B* (Def. 4.8–4.10). With dependent joints (Def. 4.6: joint j follows
+// configuration dimension d(j) through f_j(x) = a_j·x + b_j) it modifies the closure
+// (Def. 4.11: (B̂*)_ij = ∨_{l: d(l) = d(i)} (B*)_lj), so that a joint "moves" everything any
+// joint of its dimension moves. The OCR of those definitions is garbled; the reading above is
+// the one consistent with the worked soft-gripper example (lines ~1750–1790).
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <sstream>
+
+#include "model/build.h"
+
+namespace tvplan {
+namespace {
+
+std::string joint_label(const Joint& j, int index) {
+  return j.name.empty() ? "joint #" + std::to_string(index) : "joint '" + j.name + "'";
+}
+std::string link_label(const Link& l, int index) {
+  return l.name.empty() ? "link #" + std::to_string(index) : "link '" + l.name + "'";
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+/// Warshall's algorithm: the reflexive transitive closure I ∨ B ∨ … ∨ B^(n-1) of Def. 4.5,
+/// computed in O(n³) instead of by Boolean powers (same result).
+std::vector<std::vector<bool>> transitive_closure(std::vector<std::vector<bool>> c) {
+  const size_t n = c.size();
+  for (size_t i = 0; i < n; ++i) c[i][i] = true;
+  for (size_t k = 0; k < n; ++k)
+    for (size_t i = 0; i < n; ++i)
+      if (c[i][k])
+        for (size_t j = 0; j < n; ++j)
+          if (c[k][j]) c[i][j] = true;
+  return c;
+}
+
+void check_joint_values(const RobotModel& robot, const std::string& file) {
+  for (int j = 0; j < robot.num_joints(); ++j) {
+    const Joint& jt = robot.joints[j];
+    const std::string who = joint_label(jt, j);
+    if (std::isnan(jt.lower) || std::isnan(jt.upper) || jt.lower > jt.upper)
+      throw InputError(file, jt.source_line,
+                       who + ": lower limit " + number(jt.lower) + " is greater than upper limit " + number(jt.upper));
+    if (!(jt.max_effort >= 0))
+      throw InputError(file, jt.source_line, who + ": maximum effort " + number(jt.max_effort) + " is negative");
+    if (!(jt.max_velocity >= 0))
+      throw InputError(file, jt.source_line, who + ": maximum velocity " + number(jt.max_velocity) + " is negative");
+    if (!(jt.max_acceleration >= 0))
+      throw InputError(file, jt.source_line,
+                       who + ": maximum acceleration " + number(jt.max_acceleration) + " is negative");
+    if (!std::isfinite(jt.dep_a) || jt.dep_a == 0 || !std::isfinite(jt.dep_b))
+      throw InputError(file, jt.source_line,
+                       who + ": dependency f(x) = a·x + b needs a finite non-zero a and a finite b (a = " +
+                           number(jt.dep_a) + ", b = " + number(jt.dep_b) + ")");
+    if (!jt.X_PJ.matrix().allFinite())
+      throw InputError(file, jt.source_line, who + ": origin transform is not finite");
+  }
+  for (int l = 0; l < robot.num_links(); ++l) {
+    const Link& lk = robot.links[l];
+    if (!(lk.mass.mass >= 0) || !std::isfinite(lk.mass.mass))
+      throw InputError(file, lk.source_line, link_label(lk, l) + ": mass " + number(lk.mass.mass) + " is not a finite non-negative value");
+    if (!lk.mass.inertia.allFinite() || !lk.mass.centre_of_mass.allFinite())
+      throw InputError(file, lk.source_line, link_label(lk, l) + ": inertia or centre of mass is not finite");
+  }
+}
+
+/// The tree checks of Def. 4.1: every link but the base has exactly one parent joint, every
+/// parent is a known link, and every link is reachable from the base (no cycle).
+void check_and_link_tree(RobotModel& robot, const std::string& file) {
+  const int nl = robot.num_links();
+  if (nl == 0) throw InputError(file, robot.source_line, "robot '" + robot.name + "' has no links");
+  for (Link& l : robot.links) {
+    l.parent_joint = -1;
+    l.child_joints.clear();
+  }
+  for (int j = 0; j < robot.num_joints(); ++j) {
+    const Joint& jt = robot.joints[j];
+    const std::string who = joint_label(jt, j);
+    if (jt.parent_link < 0 || jt.parent_link >= nl)
+      throw InputError(file, jt.source_line, who + ": unknown parent link (index " + std::to_string(jt.parent_link) + ")");
+    if (jt.child_link < 0 || jt.child_link >= nl)
+      throw InputError(file, jt.source_line, who + ": unknown child link (index " + std::to_string(jt.child_link) + ")");
+    if (jt.child_link == 0)
+      throw InputError(file, jt.source_line, who + ": the base " + link_label(robot.links[0], 0) + " cannot be a child");
+    if (jt.child_link == jt.parent_link)
+      throw InputError(file, jt.source_line, who + ": connects " + link_label(robot.links[jt.child_link], jt.child_link) + " to itself (cycle)");
+    Link& child = robot.links[jt.child_link];
+    if (child.parent_joint >= 0)
+      throw InputError(file, jt.source_line,
+                       link_label(child, jt.child_link) + " has two parents: " + joint_label(robot.joints[child.parent_joint], child.parent_joint) +
+                           " and " + who);
+    child.parent_joint = j;
+    robot.links[jt.parent_link].child_joints.push_back(j);
+  }
+  for (int l = 1; l < nl; ++l)
+    if (robot.links[l].parent_joint < 0)
+      throw InputError(file, robot.links[l].source_line, link_label(robot.links[l], l) + " is not connected to the robot by any joint");
+
+  // Breadth-first from the base: joint_order lists parents before children. A link that has a
+  // parent but is not reached lies on a cycle (its ancestors never lead to the base).
+  std::vector<bool> reached(nl, false);
+  reached[0] = true;
+  std::vector<int>& order = robot.topology.joint_order;
+  order.clear();
+  std::queue<int> pending;
+  pending.push(0);
+  while (!pending.empty()) {
+    const int l = pending.front();
+    pending.pop();
+    for (int j : robot.links[l].child_joints) {
+      const int c = robot.joints[j].child_link;
+      if (reached[c]) continue;  // cannot happen with one parent each, kept as a guard
+      reached[c] = true;
+      order.push_back(j);
+      pending.push(c);
+    }
+  }
+  for (int l = 1; l < nl; ++l)
+    if (!reached[l]) {
+      const Joint& jt = robot.joints[robot.links[l].parent_joint];
+      throw InputError(file, jt.source_line,
+                       link_label(robot.links[l], l) + " lies on a cycle of joints and is not reachable from the base " +
+                           link_label(robot.links[0], 0));
+    }
+}
+
+/// Assigns dimensions and primary joints, then the dimension limits implied by every joint that
+/// follows a dimension (Def. 4.6: the valid x are those with υ_min ≤ a·x + b ≤ υ_max for all j
+/// with d(j) = i; each is an interval, so their intersection is one too).
+void complete_dofs(RobotModel& robot, const std::string& file) {
+  // A joint without a dimension becomes the primary joint of a new dimension of its own.
+  for (int j : robot.topology.joint_order) {
+    Joint& jt = robot.joints[j];
+    if (jt.dof >= 0) continue;
+    jt.dof = robot.num_dofs();
+    Dof d;
+    d.name = jt.name;
+    d.primary_joint = j;
+    robot.dofs.push_back(d);
+  }
+  const int nd = robot.num_dofs();
+  std::vector<std::vector<int>> members(nd);
+  for (int j : robot.topology.joint_order) {
+    const Joint& jt = robot.joints[j];
+    if (jt.dof >= nd)
+      throw InputError(file, jt.source_line,
+                       joint_label(jt, j) + ": configuration dimension " + std::to_string(jt.dof) + " does not exist (robot has " +
+                           std::to_string(nd) + ")");
+    members[jt.dof].push_back(j);
+  }
+  for (int i = 0; i < nd; ++i) {
+    Dof& d = robot.dofs[i];
+    if (members[i].empty())
+      throw InputError(file, robot.source_line, "configuration dimension " + std::to_string(i) + " ('" + d.name + "') is followed by no joint");
+    if (d.primary_joint >= 0) {
+      if (d.primary_joint >= robot.num_joints() || robot.joints[d.primary_joint].dof != i)
+        throw InputError(file, robot.source_line,
+                         "configuration dimension " + std::to_string(i) + " ('" + d.name + "'): primary joint does not follow it");
+    } else {
+      // The first (nearest the base) joint with the identity dependency, else the first joint.
+      d.primary_joint = members[i].front();
+      for (int j : members[i])
+        if (robot.joints[j].dep_a == 1 && robot.joints[j].dep_b == 0) {
+          d.primary_joint = j;
+          break;
+        }
+    }
+    if (d.name.empty()) d.name = robot.joints[d.primary_joint].name;
+    if (std::isnan(d.lower) || std::isnan(d.upper) || d.lower > d.upper)
+      throw InputError(file, robot.source_line, "configuration dimension '" + d.name + "': lower limit is greater than upper limit");
+    for (int j : members[i]) {
+      const Joint& jt = robot.joints[j];
+      // Invert υ = a·x + b at both limits; a < 0 swaps them. ±∞ stays ±∞ (a is finite, non-zero).
+      double lo = (jt.lower - jt.dep_b) / jt.dep_a;
+      double hi = (jt.upper - jt.dep_b) / jt.dep_a;
+      if (jt.dep_a < 0) std::swap(lo, hi);
+      d.lower = std::max(d.lower, lo);
+      d.upper = std::min(d.upper, hi);
+      const double abs_a = std::fabs(jt.dep_a);
+      d.max_velocity = std::min(d.max_velocity, jt.max_velocity / abs_a);
+      d.max_acceleration = std::min(d.max_acceleration, jt.max_acceleration / abs_a);
+    }
+    if (d.lower > d.upper) {
+      const Joint& jt = robot.joints[members[i].back()];
+      throw InputError(file, jt.source_line,
+                       "configuration dimension '" + d.name + "': the limits of its joints leave no valid value (implied range [" +
+                           number(d.lower) + ", " + number(d.upper) + "])");
+    }
+  }
+}
+
+void compute_topology(RobotModel& robot) {
+  const int nl = robot.num_links(), nj = robot.num_joints(), nd = robot.num_dofs();
+  // B over links (Def. 4.1, eq. 4.1) and its closure (Def. 4.5, eq. 4.2).
+  std::vector<std::vector<bool>> B(nl, std::vector<bool>(nl, false));
+  for (const Joint& jt : robot.joints) B[jt.parent_link][jt.child_link] = true;
+  const std::vector<std::vector<bool>> Bs = transitive_closure(B);
+
+  // Joint j lies on the path from the base to joint i iff j's child link reaches i's parent
+  // link in B* (Def. 4.8). This is never true for j = i (the tree is acyclic).
+  Topology& T = robot.topology;
+  T.previous.assign(nj, std::vector<bool>(nj, false));
+  T.next.assign(nj, std::vector<bool>(nj, false));
+  for (int i = 0; i < nj; ++i)
+    for (int j = 0; j < nj; ++j)
+      if (Bs[robot.joints[j].child_link][robot.joints[i].parent_link]) {
+        T.previous[i][j] = true;
+        T.next[j][i] = true;
+      }
+
+  // Modified closure (Def. 4.11) lifted to dimensions: dimension l moves dimension k when a
+  // joint of l precedes a joint of k. The diagonal is true only when one joint of a dimension
+  // moves another joint of the same dimension (e.g. the soft gripper).
+  T.dof_previous.assign(nd, std::vector<bool>(nd, false));
+  for (int i = 0; i < nj; ++i)
+    for (int j = 0; j < nj; ++j)
+      if (T.previous[i][j]) T.dof_previous[robot.joints[i].dof][robot.joints[j].dof] = true;
+
+  // Bottom-up order of dimensions: "the first joint of the dependent joints gives the position
+  // in the bottom-up or top-down sequence" (section 8.2, line ~5651). joint_order is
+  // breadth-first, so the first joint met is the one nearest the base.
+  T.dof_order_bottom_up.clear();
+  std::vector<bool> seen(nd, false);
+  for (int j : T.joint_order) {
+    const int d = robot.joints[j].dof;
+    if (!seen[d]) {
+      seen[d] = true;
+      T.dof_order_bottom_up.push_back(d);
+    }
+  }
+}
+
+}  // namespace
+
+void finalize_robot(RobotModel& robot, const std::string& file) {
+  check_joint_values(robot, file);
+  check_and_link_tree(robot, file);
+  complete_dofs(robot, file);
+  compute_topology(robot);
+
+  for (auto& p : robot.self_collision_excluded) {
+    if (p.first > p.second) std::swap(p.first, p.second);
+    if (p.first < 0 || p.second >= robot.num_links())
+      throw InputError(file, robot.source_line, "self-collision exclusion names an unknown link");
+  }
+  for (const Joint& jt : robot.joints)
+    robot.self_collision_excluded.emplace_back(std::min(jt.parent_link, jt.child_link), std::max(jt.parent_link, jt.child_link));
+  std::sort(robot.self_collision_excluded.begin(), robot.self_collision_excluded.end());
+  robot.self_collision_excluded.erase(std::unique(robot.self_collision_excluded.begin(), robot.self_collision_excluded.end()),
+                                      robot.self_collision_excluded.end());
+}
+
+// Craig's modified DH: the joint frame follows the previous link frame by Rot_x(α)·Trans_x(a)
+// ·Trans_z(d)·Rot_z(θ_offset); the joint variable then acts about/along the new z axis
+// (section 4.1.1: iD_j is "the Denavit–Hartenberg notation of a joint in zero position").
+Pose dh_origin(double a, double alpha, double d, double theta_offset) {
+  Pose X = Pose::Identity();
+  X.rotate(Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitX()));
+  X.translate(Eigen::Vector3d(a, 0, d));
+  X.rotate(Eigen::AngleAxisd(theta_offset, Eigen::Vector3d::UnitZ()));
+  return X;
+}
+
+}  // namespace tvplan
