@@ -288,6 +288,103 @@ TEST(ModelTessellate, BadSizesAreRejected) {
   EXPECT_THROW(tessellate_sphere(1, 2), InputError);
 }
 
+// ---- mass properties (Mirtich 1996) ---------------------------------------------------------
+
+double relative_error(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) { return (a - b).norm() / b.norm(); }
+
+TEST(ModelMassProperties, BoxMatchesClosedForm) {
+  // A box is represented exactly by its 12 triangles, so only rounding separates Mirtich's
+  // integrals from the closed form: 1e-9 relative is far above that (~1e-15).
+  const Eigen::Vector3d size(0.3, 0.5, 1.1);
+  const double density = 2700;
+  const MassProperties mp = mesh_mass_properties(tessellate_box(size), density);
+  const double m = density * size.prod();
+  EXPECT_NEAR(mp.mass, m, 1e-9 * m);
+  EXPECT_LT(mp.centre_of_mass.norm(), 1e-9 * size.norm());
+  const MassProperties ref = sample::solid_box_mass(m, size, Eigen::Vector3d::Zero());
+  EXPECT_LT(relative_error(mp.inertia, ref.inertia), 1e-9);
+}
+
+TEST(ModelMassProperties, MovedAndTurnedBoxHasProductsOfInertia) {
+  // The same box with its vertices rotated and shifted: the centre of mass moves with it and
+  // the inertia about it becomes R·I·Rᵀ (non-zero products). Exact mesh: 1e-9 relative.
+  const Eigen::Vector3d size(0.3, 0.5, 1.1);
+  const Pose X = sample::translation(2, -1, 5) * Pose(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  TriangleMesh mesh = tessellate_box(size);
+  for (auto& v : mesh.vertices) v = X * v;
+  const MassProperties mp = mesh_mass_properties(mesh, 1000);
+  const double m = 1000 * size.prod();
+  EXPECT_NEAR(mp.mass, m, 1e-9 * m);
+  EXPECT_LT((mp.centre_of_mass - X.translation()).norm(), 1e-9 * X.translation().norm());
+  const Eigen::Matrix3d ref = X.linear() * sample::solid_box_mass(m, size, Eigen::Vector3d::Zero()).inertia * X.linear().transpose();
+  EXPECT_GT(std::fabs(ref(0, 1)), 1e-3 * ref.norm());  // the test has products of inertia to get right
+  EXPECT_LT(relative_error(mp.inertia, ref), 1e-9);
+}
+
+TEST(ModelMassProperties, TessellatedSphereWithinOnePercent) {
+  // Inscribed 96-segment latitude-longitude sphere: the polyhedron loses volume (and radial
+  // moment) of order (π/n)²; measured 0.18% in mass and 0.3% in inertia. 1% bounds both with
+  // margin while still failing for a wrong formula (a factor, or a missing parallel-axis term).
+  const double r = 0.25, density = 7800;
+  const MassProperties mp = mesh_mass_properties(tessellate_sphere(r, 96), density);
+  const double m = density * 4.0 / 3.0 * M_PI * r * r * r;
+  EXPECT_NEAR(mp.mass, m, 0.01 * m);
+  EXPECT_LT(mp.centre_of_mass.norm(), 1e-9);  // symmetric mesh: only rounding
+  const Eigen::Matrix3d ref = (2.0 / 5.0 * m * r * r) * Eigen::Matrix3d::Identity();
+  EXPECT_LT(relative_error(mp.inertia, ref), 0.01);
+}
+
+TEST(ModelMassProperties, TessellatedCylinderWithinOnePercent) {
+  // Inscribed 64-gon prism: area loss 1 − sin(2π/n)/(2π/n) ≈ 0.16%, and the polar moment loses
+  // about twice that; 1% bounds both with margin.
+  const double r = 0.1, h = 0.8, density = 1200;
+  const MassProperties mp = mesh_mass_properties(tessellate_cylinder(r, h, 64), density);
+  const double m = density * M_PI * r * r * h;
+  EXPECT_NEAR(mp.mass, m, 0.01 * m);
+  EXPECT_LT(mp.centre_of_mass.norm(), 1e-9);
+  const double ixx = m * (3 * r * r + h * h) / 12, izz = m * r * r / 2;
+  EXPECT_NEAR(mp.inertia(0, 0), ixx, 0.01 * ixx);
+  EXPECT_NEAR(mp.inertia(1, 1), ixx, 0.01 * ixx);
+  EXPECT_NEAR(mp.inertia(2, 2), izz, 0.01 * izz);
+  EXPECT_LT(std::fabs(mp.inertia(0, 1)) + std::fabs(mp.inertia(0, 2)) + std::fabs(mp.inertia(1, 2)), 1e-9 * izz);
+}
+
+TEST(ModelMassProperties, InsideOutMeshIsRejected) {
+  TriangleMesh mesh = tessellate_box(Eigen::Vector3d(1, 1, 1));
+  for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
+  EXPECT_THROW(mesh_mass_properties(mesh, 1000), InputError);
+  EXPECT_THROW(mesh_mass_properties(TriangleMesh{}, 1000), InputError);
+}
+
+TEST(ModelMassProperties, CombiningTwoHalvesGivesTheWhole) {
+  // Two 0.5 × 1 × 1 boxes side by side along x make a 1 × 1 × 1 box: combining by the
+  // parallel-axis theorem must reproduce the closed form (exact arithmetic but for rounding).
+  const Eigen::Vector3d half(0.5, 1, 1);
+  const MassProperties h = sample::solid_box_mass(1, half, Eigen::Vector3d::Zero());
+  // The second half is turned by 180° about z: a symmetric box, so nothing changes but the pose
+  // is exercised.
+  const MassProperties whole = combine_mass_properties(
+      {h, h}, {sample::translation(-0.25, 0, 0), sample::translation(0.25, 0, 0) * sample::rot_z(M_PI)});
+  const MassProperties ref = sample::solid_box_mass(2, Eigen::Vector3d(1, 1, 1), Eigen::Vector3d::Zero());
+  EXPECT_DOUBLE_EQ(whole.mass, 2);
+  EXPECT_LT(whole.centre_of_mass.norm(), 1e-15);
+  EXPECT_LT(relative_error(whole.inertia, ref.inertia), 1e-12);
+  EXPECT_THROW(combine_mass_properties({h}, {}), InputError);
+}
+
+TEST(ModelMassProperties, CombiningMovesTheCentreOfMass) {
+  // Point-like masses 1 kg at x = 0 and 3 kg at x = 1 (zero own inertia): com 0.75; inertia
+  // about the com Σ m·d² for the y and z axes = 1·0.75² + 3·0.25² = 0.75.
+  MassProperties a, b;
+  a.mass = 1;
+  b.mass = 3;
+  const MassProperties c = combine_mass_properties({a, b}, {Pose::Identity(), sample::translation(1, 0, 0)});
+  EXPECT_DOUBLE_EQ(c.centre_of_mass.x(), 0.75);
+  EXPECT_NEAR(c.inertia(1, 1), 0.75, 1e-15);
+  EXPECT_NEAR(c.inertia(2, 2), 0.75, 1e-15);
+  EXPECT_NEAR(c.inertia(0, 0), 0, 1e-15);
+}
+
 // ---- DH -------------------------------------------------------------------------------------
 
 TEST(ModelDh, CraigOrderIsRotXTransXTransZRotZ) {
