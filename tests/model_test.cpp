@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
+#include <thread>
 
 #include "model/build.h"
 #include "model/model.h"
@@ -383,6 +385,192 @@ TEST(ModelMassProperties, CombiningMovesTheCentreOfMass) {
   EXPECT_NEAR(c.inertia(1, 1), 0.75, 1e-15);
   EXPECT_NEAR(c.inertia(2, 2), 0.75, 1e-15);
   EXPECT_NEAR(c.inertia(0, 0), 0, 1e-15);
+}
+
+// ---- obstacle motions (section 4.2) ---------------------------------------------------------
+
+/// Poses from formulas are compositions of a few libm calls: 1e-12 is rounding-level slack.
+void expect_pose_near(const Pose& a, const Pose& b, double tol = 1e-12) {
+  EXPECT_LT((a.matrix() - b.matrix()).cwiseAbs().maxCoeff(), tol) << "\n" << a.matrix() << "\nvs\n" << b.matrix();
+}
+
+TEST(ModelMotion, StaticMotionIsConstant) {
+  const Pose X = sample::translation(1, 2, 3) * sample::rot_z(0.3);
+  const auto m = make_static_motion(X);
+  EXPECT_TRUE(m->is_static());
+  expect_pose_near(m->pose(-5), X);
+  expect_pose_near(m->pose(1e6), X);
+}
+
+TEST(ModelMotion, FormulaPoseMatchesTheFormulaWithUnits) {
+  // Written in centimetres and degrees.
+  const auto m = make_formula_motion({"50*t", "10*sin(t)", "", "90*t", "pi", "2"}, 0.01, M_PI / 180, 0, "scene.xml", 3);
+  EXPECT_FALSE(m->is_static());
+  for (double t : {0.0, 0.7, 2.5, -1.0}) {
+    PoseCoordinates c;
+    c.x = 0.5 * t;
+    c.y = 0.1 * std::sin(t);
+    c.z = 0;
+    c.yaw = M_PI / 2 * t;
+    c.pitch = M_PI * M_PI / 180;  // "pi" degrees
+    c.roll = 2 * M_PI / 180;
+    expect_pose_near(m->pose(t), to_pose(c));
+  }
+}
+
+TEST(ModelMotion, ConstantFormulasAreStatic) {
+  const auto m = make_formula_motion({"1", "2", "3", "0", "0", "pi/2"}, 1, 1, 0, "scene.xml", 3);
+  EXPECT_TRUE(m->is_static());
+}
+
+TEST(ModelMotion, PeriodicFormulaRepeats) {
+  // x(t) = t·(4 − t) returns to 0 at t = 4.
+  const auto m = make_formula_motion({"t*(4-t)", "0", "0", "0", "0", "0"}, 1, 1, 4, "scene.xml", 3);
+  // Wrapping subtracts a multiple of the period: rounding of t − 4k, well under 1e-12 here.
+  expect_pose_near(m->pose(5), m->pose(1));
+  expect_pose_near(m->pose(9.5), m->pose(1.5));
+  expect_pose_near(m->pose(-1), m->pose(3));
+  EXPECT_NEAR(m->pose(5).translation().x(), 3, 1e-12);
+}
+
+TEST(ModelMotion, PeriodicFormulaThatJumpsIsRejected) {
+  EXPECT_THROW(make_formula_motion({"t", "0", "0", "0", "0", "0"}, 1, 1, 2, "scene.xml", 3), InputError);
+  // Turning by a full revolution per period is continuous as a pose, even though yaw is not.
+  EXPECT_NO_THROW(make_formula_motion({"0", "0", "0", "2*pi*t", "0", "0"}, 1, 1, 1, "scene.xml", 3));
+}
+
+TEST(ModelMotion, UnknownNameIsRejectedWithFileLineAndName) {
+  try {
+    make_formula_motion({"t", "t + speed*2", "0", "0", "0", "0"}, 1, 1, 0, "scene.xml", 12);
+    FAIL() << "unknown name accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "scene.xml");
+    EXPECT_EQ(e.line(), 12);
+    EXPECT_NE(e.message().find("'speed'"), std::string::npos) << e.what();
+    EXPECT_NE(e.message().find("'y'"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("scene.xml:12: ", 0), 0u) << e.what();
+  }
+}
+
+TEST(ModelMotion, MalformedFormulasAreRejected) {
+  EXPECT_THROW(make_formula_motion({"sin(t", "0", "0", "0", "0", "0"}, 1, 1, 0, "s.xml", 1), InputError);
+  EXPECT_THROW(make_formula_motion({"t=3", "0", "0", "0", "0", "0"}, 1, 1, 0, "s.xml", 1), InputError);
+  EXPECT_THROW(make_formula_motion({"1, 2", "0", "0", "0", "0", "0"}, 1, 1, 0, "s.xml", 1), InputError);
+  EXPECT_THROW(make_formula_motion({"1/t", "0", "0", "0", "0", "0"}, 1, 1, 0, "s.xml", 1), InputError);
+  EXPECT_THROW(make_formula_motion({"t", "0", "0", "0", "0", "0"}, 1, 1, -1, "s.xml", 1), InputError);
+  // Comparisons are not assignments.
+  EXPECT_NO_THROW(make_formula_motion({"t<=1 ? t : 1", "t>=2", "t==1", "t!=1", "0", "0"}, 1, 1, 0, "s.xml", 1));
+}
+
+TEST(ModelMotion, FormulaMotionIsSafeToCallConcurrently) {
+  // Several threads evaluating one motion must each get the pose of their own t (a shared
+  // parser variable would mix them up). The serial results are the reference: equal bit for bit.
+  const auto m = make_formula_motion({"sin(t)", "cos(2*t)", "t/10", "t", "0.1*t", "-t"}, 1, 1, 0, "s.xml", 1);
+  const int n = 2000;
+  std::vector<Pose> serial(n);
+  for (int i = 0; i < n; ++i) serial[i] = m->pose(0.01 * i);
+  std::vector<std::vector<Pose>> results(4, std::vector<Pose>(n));
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 4; ++k)
+    threads.emplace_back([&, k] {
+      for (int r = 0; r < n; ++r) {
+        const int i = (r * 7 + k * 13) % n;
+        results[k][i] = m->pose(0.01 * i);
+      }
+    });
+  for (auto& th : threads) th.join();
+  for (int k = 0; k < 4; ++k)
+    for (int i = 0; i < n; ++i) ASSERT_TRUE(results[k][i].matrix() == serial[i].matrix()) << "thread " << k << " t " << 0.01 * i;
+}
+
+std::vector<Keyframe> sample_keyframes() {
+  std::vector<Keyframe> k(3);
+  k[0].t = 1;
+  k[1].t = 3;
+  k[1].pose.x = 2;
+  k[1].pose.yaw = 1;
+  k[2].t = 4;
+  k[2].pose.x = 2;
+  k[2].pose.y = 3;
+  k[2].pose.yaw = 1;
+  return k;
+}
+
+TEST(ModelMotion, KeyframesInterpolateLinearlyAndHold) {
+  const auto m = make_keyframe_motion(sample_keyframes(), 0);
+  EXPECT_FALSE(m->is_static());
+  PoseCoordinates c;
+  expect_pose_near(m->pose(0), to_pose(c));  // held before the first
+  c.x = 1;
+  c.yaw = 0.5;
+  expect_pose_near(m->pose(2), to_pose(c));  // half way through the first piece
+  c.x = 2;
+  c.yaw = 1;
+  c.y = 0.75;
+  expect_pose_near(m->pose(3.25), to_pose(c));
+  c.y = 3;
+  expect_pose_near(m->pose(10), to_pose(c));  // held after the last
+}
+
+TEST(ModelMotion, PeriodicKeyframesRepeat) {
+  std::vector<Keyframe> k(3);
+  k[0].t = 0;
+  k[1].t = 1;
+  k[1].pose.z = 0.5;
+  k[2].t = 2;
+  const auto m = make_keyframe_motion(k, 3);  // rests at the start pose during [2, 3)
+  expect_pose_near(m->pose(3.5), m->pose(0.5));
+  expect_pose_near(m->pose(-2.5), m->pose(0.5));
+  EXPECT_NEAR(m->pose(7).translation().z(), 0.5, 1e-12);
+  EXPECT_NEAR(m->pose(5.5).translation().z(), 0, 1e-12);
+}
+
+TEST(ModelMotion, BadKeyframesAreRejected) {
+  std::vector<Keyframe> k = sample_keyframes();
+  EXPECT_THROW(make_keyframe_motion(k, 10), InputError);  // ends elsewhere than it starts: jumps each period
+  EXPECT_THROW(make_keyframe_motion(k, 3), InputError);   // keyframe after the period
+  k[1].t = 1;
+  EXPECT_THROW(make_keyframe_motion(k, 0), InputError);   // not strictly increasing
+  EXPECT_THROW(make_keyframe_motion({}, 0), InputError);
+}
+
+TEST(ModelMotion, KeyframeSigmaTranslationIsExact) {
+  // Pieces: (0,0,0) → (2,0,0) in 2 s: 1 m/s; → (2,3,0) in 1 s: 3 m/s. Angular: yaw 1 rad in 2 s.
+  const MaxSpeed s = keyframe_max_speed(sample_keyframes());
+  EXPECT_DOUBLE_EQ(s.translational, 3);
+  EXPECT_DOUBLE_EQ(s.rotational, 0.5);
+}
+
+TEST(ModelMotion, KeyframeSigmaRotationIsTheTrueMaximum) {
+  // Yaw, pitch and roll change together and pitch crosses −90°, where ‖ω‖ is largest
+  // (ω² = ψ̇² + θ̇² + φ̇² − 2ψ̇φ̇·sin θ, ψ̇φ̇ > 0). Dense sampling must approach σ from below:
+  // every finite-difference speed is an average of ‖ω‖ over its interval (≤ σ), and with 20000
+  // intervals the peak is resolved to well within 1e-4 relative (‖ω‖ is smooth there).
+  std::vector<Keyframe> k(2);
+  k[0].t = 0;
+  k[0].pose.pitch = -2.0;
+  k[1].t = 2;
+  k[1].pose.yaw = 3;
+  k[1].pose.pitch = 0.0;
+  k[1].pose.roll = 2;
+  const MaxSpeed s = keyframe_max_speed(k);
+  const double exact = std::sqrt(1.5 * 1.5 + 1.0 + 1.0 + 2 * 1.5 * 1.0);  // sin θ = −1 at θ = −π/2
+  EXPECT_NEAR(s.rotational, exact, 1e-12);
+  const auto m = make_keyframe_motion(k, 0);
+  const MaxSpeed sampled = sampled_max_speed(*m, 0, 2, 20000);
+  EXPECT_LE(sampled.rotational, s.rotational * (1 + 1e-12));
+  EXPECT_GT(sampled.rotational, s.rotational * (1 - 1e-4));
+  // The simple bound |ψ̇| + |θ̇| + |φ̇| = 3.5 would be looser than the exact √7.25 ≈ 2.693.
+  EXPECT_LT(s.rotational, 3.5);
+}
+
+TEST(ModelMotion, SampledSpeedOfAFormula) {
+  // x = 2t, yaw = 0.1t: exactly 2 m/s and 0.1 rad/s at every interval (up to rounding).
+  const auto m = make_formula_motion({"2*t", "0", "0", "0.1*t", "0", "0"}, 1, 1, 0, "s.xml", 1);
+  const MaxSpeed s = sampled_max_speed(*m, 0, 10, 100);
+  EXPECT_NEAR(s.translational, 2, 1e-9);
+  EXPECT_NEAR(s.rotational, 0.1, 1e-9);
+  EXPECT_THROW(sampled_max_speed(*m, 1, 1, 10), InputError);
 }
 
 // ---- DH -------------------------------------------------------------------------------------
