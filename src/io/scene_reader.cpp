@@ -1,0 +1,988 @@
+// tvplan io — the scene reader: RobS-style XML (dissertation ch. 4) to the SI model of model.h.
+//
+// The RobS system of the dissertation described scenes in XML with a DTD (section 9.1.1); its
+// DTD is not printed there, so this format is rebuilt from what chapter 4 says a scene holds:
+// a robot as a tree of links and joints (section 4.1; joints move about/along their local z
+// axis after a fixed origin transform, Def. 4.6 dependency functions f_j(x) = a·x + b), link
+// boundaries and mass properties (section 4.1.2), obstacles with a pose o_i(t) =
+// (x, y, z, yaw, pitch, roll) and a maximal speed vector σ (section 4.2), start and goal time
+// configurations (section 4.5) and the parameters of Table 8.1. schemas/FORMAT.md documents
+// every element; schemas/tvplan-scene.xsd states the same structure for xmllint.
+//
+// Reading happens in two passes. The first checks structure against a table of element rules
+// that mirrors the XSD (allowed attributes, required attributes, which children in which
+// order and how many), so the reader accepts what the schema accepts. The second converts
+// values to SI and checks what a schema cannot: ranges, the link tree, dependencies, limits,
+// formulas and σ. Every problem is one InputError `file:line: message`.
+#include <muParser.h>
+#include <tinyxml2.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "io/io.h"
+#include "io/mesh_file.h"
+#include "io/numbers.h"
+#include "model/build.h"
+
+namespace tvplan {
+namespace {
+
+using io_detail::format_short;
+using io_detail::NumberStatus;
+using tinyxml2::XMLAttribute;
+using tinyxml2::XMLElement;
+using tinyxml2::XMLNode;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kMany = std::numeric_limits<int>::max();
+
+std::string tag(const char* name) { return std::string("<") + name + ">"; }
+std::string tag(const XMLElement* e) { return tag(e->Name()); }
+
+std::string join(const std::vector<std::string>& items, const std::string& separator) {
+  std::string s;
+  for (std::size_t i = 0; i < items.size(); ++i) s += (i ? separator : "") + items[i];
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Structure rules: the XSD's content models as a table.
+
+struct AttributeRule {
+  std::string name;
+  bool required = false;
+};
+/// Children of an element come in groups, in the order of the groups; members of one group
+/// may interleave. `min`/`max` bound the number of children of the group.
+struct GroupRule {
+  std::vector<std::string> members;
+  int min = 0;
+  int max = kMany;
+};
+struct ElementRule {
+  std::vector<AttributeRule> attributes;
+  std::vector<GroupRule> groups;
+};
+using Rules = std::map<std::string, ElementRule>;
+
+Rules make_rules() {
+  const std::vector<std::string> shapes = {"box", "cylinder", "sphere", "mesh"};
+  const std::vector<AttributeRule> pose_coordinates = {{"x"}, {"y"}, {"z"}, {"yaw"}, {"pitch"}, {"roll"}};
+  auto with = [](std::vector<AttributeRule> a, const std::vector<AttributeRule>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  };
+  Rules r;
+  r["scene"] = {{},
+                {{{"units"}, 0, 1},
+                 {{"gravity"}, 0, 1},
+                 {{"parameters"}, 0, 1},
+                 {{"camera"}, 0, 1},
+                 {{"robot"}, 1, kMany},
+                 {{"obstacle"}, 0, kMany},
+                 {{"task"}, 1, kMany}}};
+  r["units"] = {{{"length"}, {"angle"}}, {}};
+  r["gravity"] = {{{"xyz", true}}, {}};
+  r["parameters"] = {{{"trajectory_type"},
+                      {"precision"},
+                      {"collision_factor"},
+                      {"collision_exponent"},
+                      {"torque_factor"},
+                      {"torque_exponent"},
+                      {"epsilon"},
+                      {"zero"},
+                      {"step_size_revolute"},
+                      {"step_size_prismatic"},
+                      {"step_size_time"},
+                      {"time_distance"},
+                      {"search"},
+                      {"random_start"},
+                      {"max_random"},
+                      {"random_set"},
+                      {"time_limit"},
+                      {"seed"}},
+                     {}};
+  r["camera"] = {{{"eye"}, {"target"}, {"up"}, {"fov"}}, {}};
+  r["robot"] = {{{"name", true}},
+                {{{"origin"}, 0, 1}, {{"link"}, 1, kMany}, {{"joint"}, 0, kMany}, {{"self_collision"}, 0, 1}}};
+  r["origin"] = {{{"xyz"}, {"rpy"}}, {}};
+  r["link"] = {{{"name", true}}, {{shapes, 0, kMany}, {{"inertial"}, 0, 1}, {{"collision_centre"}, 0, 1}}};
+  r["box"] = {{{"size", true}, {"xyz"}, {"rpy"}}, {}};
+  r["cylinder"] = {{{"radius", true}, {"length", true}, {"xyz"}, {"rpy"}, {"segments"}}, {}};
+  r["sphere"] = {{{"radius", true}, {"xyz"}, {"segments"}}, {}};
+  r["mesh"] = {{{"file", true}, {"scale"}, {"xyz"}, {"rpy"}}, {}};
+  r["inertial"] = {{{"mass"}, {"com"}, {"inertia"}, {"density"}}, {}};
+  r["collision_centre"] = {{{"xyz", true}}, {}};
+  r["joint"] = {{{"name", true}, {"type", true}, {"parent", true}, {"child", true}},
+                {{{"origin", "dh"}, 0, 1}, {{"limit"}, 1, 1}, {{"follows"}, 0, 1}}};
+  r["dh"] = {{{"a"}, {"alpha"}, {"d"}, {"theta"}}, {}};
+  r["limit"] = {{{"lower", true}, {"upper", true}, {"effort", true}, {"velocity"}, {"acceleration"}}, {}};
+  r["follows"] = {{{"joint", true}, {"factor"}, {"offset"}}, {}};
+  r["self_collision"] = {{{"exclude_adjacent"}}, {{{"exclude"}, 0, kMany}}};
+  r["exclude"] = {{{"link1", true}, {"link2", true}}, {}};
+  r["obstacle"] = {{{"name", true}}, {{shapes, 1, kMany}, {{"pose", "formula", "keyframes"}, 0, 1}}};
+  r["pose"] = {pose_coordinates, {}};
+  r["formula"] = {with(pose_coordinates, {{"period"}}), {{{"max_speed"}, 1, 1}}};
+  r["max_speed"] = {{{"translational", true}, {"rotational", true}}, {}};
+  r["keyframes"] = {{{"period"}}, {{{"keyframe"}, 1, kMany}}};
+  r["keyframe"] = {with({{"t", true}}, pose_coordinates), {}};
+  r["task"] = {{{"name", true}, {"robot"}}, {{{"start"}, 1, 1}, {{"goal"}, 1, 1}}};
+  r["start"] = {{{"t", true}, {"q", true}}, {}};
+  r["goal"] = r["start"];
+  return r;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+/// A formula obstacle waiting for the σ check, which needs the tasks' time span.
+struct CompiledFormula {
+  std::string attribute;
+  std::unique_ptr<mu::Parser> parser;
+  std::unique_ptr<double> t;  ///< the variable `t` the parser reads (stable address)
+};
+struct PendingSigmaCheck {
+  const XMLElement* formula = nullptr;
+  const XMLElement* max_speed = nullptr;
+  std::vector<CompiledFormula> formulas;
+  double period = 0;
+  std::shared_ptr<const ObstacleMotion> motion;
+  MaxSpeed declared;
+};
+
+class SceneParser {
+ public:
+  explicit SceneParser(const std::string& path) : file_(path), rules_(make_rules()) {
+    dir_ = std::filesystem::path(path).parent_path();
+  }
+
+  Scene parse(const std::string& text);
+
+ private:
+  // --- failing ---
+  [[noreturn]] void fail(int line, const std::string& message) const { throw InputError(file_, line, message); }
+  [[noreturn]] void fail(const XMLElement* e, const std::string& message) const { fail(e->GetLineNum(), message); }
+  [[noreturn]] void fail_attr(const XMLElement* e, const XMLAttribute* a, const std::string& message) const {
+    fail(a->GetLineNum(), tag(e) + " attribute " + a->Name() + "=\"" + a->Value() + "\": " + message);
+  }
+  [[noreturn]] void fail_attr(const XMLElement* e, const char* name, const std::string& message) const {
+    fail_attr(e, e->FindAttribute(name), message);
+  }
+
+  // --- structure ---
+  void check_structure(const XMLElement* e) const;
+
+  // --- attribute values ---
+  const XMLAttribute* required(const XMLElement* e, const char* name) const {
+    const XMLAttribute* a = e->FindAttribute(name);
+    if (a == nullptr) fail(e, tag(e) + " needs attribute '" + name + "'");
+    return a;
+  }
+  double number(const XMLElement* e, const XMLAttribute* a) const {
+    double v = 0;
+    switch (io_detail::parse_number(a->Value(), v)) {
+      case NumberStatus::Ok: return v;
+      case NumberStatus::NotANumber: fail_attr(e, a, "not a number");
+      case NumberStatus::NotFinite: fail_attr(e, a, "not a finite number");
+    }
+    return v;
+  }
+  double number(const XMLElement* e, const char* name) const { return number(e, required(e, name)); }
+  double number(const XMLElement* e, const char* name, double fallback) const {
+    const XMLAttribute* a = e->FindAttribute(name);
+    return a ? number(e, a) : fallback;
+  }
+  std::vector<double> numbers(const XMLElement* e, const XMLAttribute* a, int count) const;
+  Eigen::Vector3d vec3(const XMLElement* e, const char* name, const Eigen::Vector3d& fallback) const {
+    const XMLAttribute* a = e->FindAttribute(name);
+    if (a == nullptr) return fallback;
+    const std::vector<double> v = numbers(e, a, 3);
+    return {v[0], v[1], v[2]};
+  }
+  std::uint64_t unsigned_integer(const XMLElement* e, const char* name, std::uint64_t fallback) const;
+  bool boolean(const XMLElement* e, const char* name, bool fallback) const;
+  std::string choice(const XMLElement* e, const char* name, const std::vector<std::string>& options,
+                     const std::string& fallback) const;
+  std::string name_of(const XMLElement* e, const char* attribute = "name") const;
+
+  double positive(const XMLElement* e, const char* name, double fallback) const {
+    const double v = number(e, name, fallback);
+    if (e->FindAttribute(name) && !(v > 0)) fail_attr(e, name, "must be positive");
+    return v;
+  }
+  double non_negative(const XMLElement* e, const char* name, double fallback) const {
+    const double v = number(e, name, fallback);
+    if (e->FindAttribute(name) && v < 0) fail_attr(e, name, "must not be negative");
+    return v;
+  }
+
+  /// xyz [length] and rpy = roll pitch yaw [angle], R = Rz(yaw)·Ry(pitch)·Rx(roll) as for obstacles.
+  Pose xyz_rpy(const XMLElement* e) const {
+    const Eigen::Vector3d xyz = vec3(e, "xyz", Eigen::Vector3d::Zero()) * units_.length;
+    const Eigen::Vector3d rpy = vec3(e, "rpy", Eigen::Vector3d::Zero()) * units_.angle;
+    PoseCoordinates c;
+    c.x = xyz.x(), c.y = xyz.y(), c.z = xyz.z(), c.roll = rpy.x(), c.pitch = rpy.y(), c.yaw = rpy.z();
+    return to_pose(c);
+  }
+  PoseCoordinates pose_coordinates(const XMLElement* e) const {
+    PoseCoordinates c;
+    c.x = number(e, "x", 0) * units_.length;
+    c.y = number(e, "y", 0) * units_.length;
+    c.z = number(e, "z", 0) * units_.length;
+    c.yaw = number(e, "yaw", 0) * units_.angle;
+    c.pitch = number(e, "pitch", 0) * units_.angle;
+    c.roll = number(e, "roll", 0) * units_.angle;
+    return c;
+  }
+
+  // --- scene parts ---
+  void parse_units(const XMLElement* e);
+  void parse_parameters(const XMLElement* e, PlannerParameters& p) const;
+  void parse_camera(const XMLElement* e, CameraSettings& c) const;
+  RobotModel parse_robot(const XMLElement* e) const;
+  Shape parse_shape(const XMLElement* e) const;
+  void parse_inertial(const XMLElement* e, Link& link) const;
+  Obstacle parse_obstacle(const XMLElement* e, std::vector<PendingSigmaCheck>& pending) const;
+  std::shared_ptr<const ObstacleMotion> parse_formula(const XMLElement* e, PendingSigmaCheck& check) const;
+  std::shared_ptr<const ObstacleMotion> parse_keyframes(const XMLElement* e, MaxSpeed& sigma) const;
+  Task parse_task(const XMLElement* e, const Scene& scene) const;
+  Eigen::VectorXd parse_configuration(const XMLElement* e, const RobotModel& robot, const std::string& task) const;
+  void check_sigma(PendingSigmaCheck& check, double t0, double t1) const;
+
+  double unit_of(JointType type) const { return type == JointType::Revolute ? units_.angle : units_.length; }
+  const std::string& unit_name(JointType type) const {
+    return type == JointType::Revolute ? units_.angle_name : units_.length_name;
+  }
+
+  std::string file_;
+  std::filesystem::path dir_;
+  Rules rules_;
+  Units units_;
+};
+
+std::vector<double> SceneParser::numbers(const XMLElement* e, const XMLAttribute* a, int count) const {
+  const auto pieces = io_detail::split_whitespace(a->Value());
+  if (count >= 0 && static_cast<int>(pieces.size()) != count)
+    fail_attr(e, a, "needs " + std::to_string(count) + " numbers, found " + std::to_string(pieces.size()));
+  std::vector<double> values;
+  for (std::string_view piece : pieces) {
+    double v = 0;
+    switch (io_detail::parse_number(piece, v)) {
+      case NumberStatus::Ok: break;
+      case NumberStatus::NotANumber: fail_attr(e, a, "'" + std::string(piece) + "' is not a number");
+      case NumberStatus::NotFinite: fail_attr(e, a, "'" + std::string(piece) + "' is not a finite number");
+    }
+    values.push_back(v);
+  }
+  return values;
+}
+
+std::uint64_t SceneParser::unsigned_integer(const XMLElement* e, const char* name, std::uint64_t fallback) const {
+  const XMLAttribute* a = e->FindAttribute(name);
+  if (a == nullptr) return fallback;
+  std::string_view s = io_detail::trim(a->Value());
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  std::uint64_t v = 0;
+  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size() || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    fail_attr(e, a, "not a non-negative integer");
+  return v;
+}
+
+bool SceneParser::boolean(const XMLElement* e, const char* name, bool fallback) const {
+  const XMLAttribute* a = e->FindAttribute(name);
+  if (a == nullptr) return fallback;
+  const std::string_view s = io_detail::trim(a->Value());
+  if (s == "true" || s == "1") return true;
+  if (s == "false" || s == "0") return false;
+  fail_attr(e, a, "expected true or false");
+}
+
+std::string SceneParser::choice(const XMLElement* e, const char* name, const std::vector<std::string>& options,
+                                const std::string& fallback) const {
+  const XMLAttribute* a = e->FindAttribute(name);
+  if (a == nullptr) return fallback;
+  const std::string s(io_detail::trim(a->Value()));
+  if (std::find(options.begin(), options.end(), s) != options.end()) return s;
+  fail_attr(e, a, "expected one of " + join(options, ", "));
+}
+
+std::string SceneParser::name_of(const XMLElement* e, const char* attribute) const {
+  const XMLAttribute* a = required(e, attribute);
+  const std::string s = a->Value();
+  // Names become CSV column names and file names: keep them to identifier-like characters.
+  auto ok_first = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
+  auto ok_rest = [&](char c) { return ok_first(c) || std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-'; };
+  if (s.empty() || !ok_first(s[0]) || !std::all_of(s.begin() + 1, s.end(), ok_rest))
+    fail_attr(e, a, "a name starts with a letter or '_' and continues with letters, digits, '_', '.' or '-'");
+  return s;
+}
+
+void SceneParser::check_structure(const XMLElement* e) const {
+  const auto found = rules_.find(e->Name());
+  const ElementRule& rule = found->second;  // callers check that the element is known
+  std::vector<std::string> allowed_attributes;
+  for (const AttributeRule& r : rule.attributes) allowed_attributes.push_back(r.name);
+  for (const XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+    if (std::find(allowed_attributes.begin(), allowed_attributes.end(), a->Name()) == allowed_attributes.end())
+      fail(a->GetLineNum(), "unknown attribute '" + std::string(a->Name()) + "' of " + tag(e) +
+                                (allowed_attributes.empty() ? " (it takes none)" : " (allowed: " + join(allowed_attributes, ", ") + ")"));
+  }
+  for (const AttributeRule& r : rule.attributes)
+    if (r.required) required(e, r.name.c_str());
+
+  std::vector<std::string> allowed_children;
+  for (const GroupRule& g : rule.groups) allowed_children.insert(allowed_children.end(), g.members.begin(), g.members.end());
+  std::vector<int> counts(rule.groups.size(), 0);
+  int current_group = 0;
+  std::string last_name;
+  for (const XMLNode* n = e->FirstChild(); n; n = n->NextSibling()) {
+    if (n->ToComment()) continue;
+    if (const auto* text = n->ToText()) {
+      const std::string_view s = io_detail::trim(text->Value());
+      if (!s.empty()) fail(n->GetLineNum(), "unexpected text '" + std::string(s.substr(0, 40)) + "' in " + tag(e));
+      continue;
+    }
+    const XMLElement* child = n->ToElement();
+    if (child == nullptr) fail(n->GetLineNum(), "unexpected markup in " + tag(e));
+    int group = -1;
+    for (std::size_t g = 0; g < rule.groups.size(); ++g) {
+      const auto& m = rule.groups[g].members;
+      if (std::find(m.begin(), m.end(), child->Name()) != m.end()) group = static_cast<int>(g);
+    }
+    if (group < 0)
+      fail(child, "unknown element " + tag(child) + " in " + tag(e) +
+                      (allowed_children.empty() ? " (it takes no elements)" : " (allowed: " + join(allowed_children, ", ") + ")"));
+    if (group < current_group) fail(child, tag(child) + " must come before " + tag(last_name.c_str()) + " in " + tag(e));
+    if (group > current_group || last_name.empty()) last_name = child->Name();
+    current_group = group;
+    const GroupRule& g = rule.groups[group];
+    if (++counts[group] > g.max) {
+      std::vector<std::string> tags;
+      for (const auto& m : g.members) tags.push_back(tag(m.c_str()));
+      fail(child, tag(e) + " may have only one " + (tags.size() == 1 ? tags[0] : "of " + join(tags, ", ")));
+    }
+    check_structure(child);
+  }
+  for (std::size_t g = 0; g < rule.groups.size(); ++g) {
+    const GroupRule& group = rule.groups[g];
+    if (counts[g] >= group.min) continue;
+    std::vector<std::string> tags;
+    for (const auto& m : group.members) tags.push_back(tag(m.c_str()));
+    if (tags.size() > 1)
+      fail(e, tag(e) + " needs at least one of " + join(tags, ", "));
+    fail(e, tag(e) + (group.max == 1 ? " needs a " : " needs at least one ") + tags[0]);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+
+void SceneParser::parse_units(const XMLElement* e) {
+  units_.length_name = choice(e, "length", {"m", "cm", "mm"}, "m");
+  units_.angle_name = choice(e, "angle", {"rad", "deg"}, "rad");
+  units_.length = units_.length_name == "m" ? 1 : units_.length_name == "cm" ? 0.01 : 0.001;
+  units_.angle = units_.angle_name == "rad" ? 1 : kPi / 180;
+}
+
+void SceneParser::parse_parameters(const XMLElement* e, PlannerParameters& p) const {
+  const std::string type = choice(e, "trajectory_type", {"cubic_point_to_point", "bang_bang_point_to_point", "bang_bang_path"},
+                                  "bang_bang_path");
+  p.trajectory_type = type == "cubic_point_to_point"       ? TrajectoryType::CubicPointToPoint
+                      : type == "bang_bang_point_to_point" ? TrajectoryType::BangBangPointToPoint
+                                                           : TrajectoryType::BangBangPath;
+  // Table 8.1: the precision and the step sizes are given in the scene's units.
+  p.precision = positive(e, "precision", p.precision / units_.length) * units_.length;
+  p.collision_factor = non_negative(e, "collision_factor", p.collision_factor);
+  p.collision_exponent = positive(e, "collision_exponent", p.collision_exponent);
+  p.torque_factor = non_negative(e, "torque_factor", p.torque_factor);
+  p.torque_exponent = positive(e, "torque_exponent", p.torque_exponent);
+  p.epsilon = non_negative(e, "epsilon", p.epsilon);
+  p.zero = non_negative(e, "zero", p.zero);
+  p.step_size_revolute = positive(e, "step_size_revolute", p.step_size_revolute / units_.angle) * units_.angle;
+  p.step_size_prismatic = positive(e, "step_size_prismatic", p.step_size_prismatic / units_.length) * units_.length;
+  p.step_size_time = positive(e, "step_size_time", p.step_size_time);
+  p.time_distance = positive(e, "time_distance", p.time_distance);
+  const std::string search = choice(e, "search", {"bottom_up", "top_down", "best"}, "bottom_up");
+  p.search = search == "bottom_up" ? SearchStrategy::BottomUp : search == "top_down" ? SearchStrategy::TopDown : SearchStrategy::Best;
+  p.random_start = boolean(e, "random_start", p.random_start);
+  const std::uint64_t max_random = unsigned_integer(e, "max_random", static_cast<std::uint64_t>(p.max_random));
+  if (max_random > 1000000000) fail_attr(e, "max_random", "must be at most 1000000000");
+  p.max_random = static_cast<int>(max_random);
+  const std::uint64_t random_set = unsigned_integer(e, "random_set", static_cast<std::uint64_t>(p.random_set));
+  if (random_set < 1 || random_set > 1000000000) fail_attr(e, "random_set", "must be between 1 and 1000000000");
+  p.random_set = static_cast<int>(random_set);
+  p.time_limit = positive(e, "time_limit", p.time_limit);
+  p.seed = unsigned_integer(e, "seed", p.seed);
+}
+
+void SceneParser::parse_camera(const XMLElement* e, CameraSettings& c) const {
+  const bool has_eye = e->FindAttribute("eye") != nullptr, has_target = e->FindAttribute("target") != nullptr;
+  if (has_eye != has_target) fail(e, "<camera> needs both eye and target, or neither (automatic framing)");
+  c.automatic = !has_eye;
+  c.eye = vec3(e, "eye", c.eye / units_.length) * units_.length;
+  c.target = vec3(e, "target", c.target / units_.length) * units_.length;
+  c.up = vec3(e, "up", c.up);
+  const double fov = number(e, "fov", c.fov_deg * kPi / 180 / units_.angle) * units_.angle * 180 / kPi;
+  if (!(fov > 0 && fov < 180)) fail_attr(e, "fov", "must lie between 0 and 180 degrees");
+  c.fov_deg = fov;
+  if (c.up.norm() == 0) fail_attr(e, "up", "must not be the zero vector");
+  if (!c.automatic) {
+    const Eigen::Vector3d view = c.target - c.eye;
+    if (view.norm() == 0) fail_attr(e, "target", "must differ from eye");
+    // sin of the angle between view and up; below 1e-9 no image plane orientation follows.
+    if (view.normalized().cross(c.up.normalized()).norm() < 1e-9) fail_attr(e, "up", "is parallel to the viewing direction");
+  }
+}
+
+Shape SceneParser::parse_shape(const XMLElement* e) const {
+  Shape s;
+  s.source_line = e->GetLineNum();
+  s.X_FS = xyz_rpy(e);
+  const std::string kind = e->Name();
+  auto segments = [&]() {
+    const std::uint64_t n = unsigned_integer(e, "segments", 32);
+    if (n < 3 || n > 1024) fail_attr(e, "segments", "must be between 3 and 1024");
+    return static_cast<int>(n);
+  };
+  if (kind == "box") {
+    const XMLAttribute* a = required(e, "size");
+    const std::vector<double> size = numbers(e, a, 3);
+    if (!(size[0] > 0 && size[1] > 0 && size[2] > 0)) fail_attr(e, a, "every edge length must be positive");
+    s.kind = Shape::Kind::Box;
+    s.box_size = Eigen::Vector3d(size[0], size[1], size[2]) * units_.length;
+    s.mesh = tessellate_box(s.box_size);
+  } else if (kind == "cylinder") {
+    s.kind = Shape::Kind::Cylinder;
+    s.radius = positive(e, "radius", 0) * units_.length;
+    s.length = positive(e, "length", 0) * units_.length;
+    s.mesh = tessellate_cylinder(s.radius, s.length, segments());
+  } else if (kind == "sphere") {
+    s.kind = Shape::Kind::Sphere;
+    s.radius = positive(e, "radius", 0) * units_.length;
+    s.mesh = tessellate_sphere(s.radius, segments());
+  } else {
+    s.kind = Shape::Kind::Mesh;
+    const XMLAttribute* file = required(e, "file");
+    const double scale = positive(e, "scale", 1);
+    const std::filesystem::path written(file->Value());
+    if (written.empty()) fail_attr(e, file, "names no file");
+    const std::filesystem::path resolved = written.is_absolute() ? written : (dir_ / written).lexically_normal();
+    s.mesh_file = resolved.string();
+    s.mesh_scale = scale * units_.length;
+    std::string why;
+    if (!io_detail::read_mesh_file(s.mesh_file, s.mesh_scale, s.mesh, why)) fail_attr(e, file, "'" + s.mesh_file + "': " + why);
+  }
+  return s;
+}
+
+void SceneParser::parse_inertial(const XMLElement* e, Link& link) const {
+  const XMLAttribute* density = e->FindAttribute("density");
+  if (density) {
+    if (e->FindAttribute("mass") || e->FindAttribute("com") || e->FindAttribute("inertia"))
+      fail(e, "<inertial> takes either density or mass (with com and inertia), not both");
+    const double rho = number(e, density);
+    if (!(rho > 0)) fail_attr(e, density, "must be positive");
+    if (link.shapes.empty()) fail_attr(e, density, "link '" + link.name + "' has no shape to fill");
+    // Uniform density over all shapes of the link: Mirtich's polyhedral mass properties per
+    // shape, combined in the link frame by the parallel-axis theorem (section 4.1.2: m_i, g_i, I_i).
+    std::vector<MassProperties> bodies;
+    std::vector<Pose> poses;
+    for (const Shape& s : link.shapes) {
+      try {
+        bodies.push_back(mesh_mass_properties(s.mesh, rho));
+      } catch (const InputError& error) {
+        fail(s.source_line, "cannot compute the mass properties of this shape of link '" + link.name + "': " + error.message());
+      }
+      poses.push_back(s.X_FS);
+    }
+    link.mass = combine_mass_properties(bodies, poses);
+    return;
+  }
+  const XMLAttribute* mass = e->FindAttribute("mass");
+  if (mass == nullptr) fail(e, "<inertial> needs attribute 'mass' or 'density'");
+  link.mass.mass = number(e, mass);
+  if (link.mass.mass < 0) fail_attr(e, mass, "a mass must not be negative");
+  link.mass.centre_of_mass = vec3(e, "com", Eigen::Vector3d::Zero()) * units_.length;
+  link.mass.inertia.setZero();  // without `inertia` a point mass
+  if (const XMLAttribute* inertia = e->FindAttribute("inertia")) {
+    const std::vector<double> v = numbers(e, inertia, 6);  // ixx ixy ixz iyy iyz izz [kg·m²]
+    Eigen::Matrix3d I;
+    I << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
+    const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I, Eigen::EigenvaluesOnly).eigenvalues();
+    if (!(moments[0] > 0))
+      fail_attr(e, inertia, "the inertia tensor is not positive definite (principal moments " + format_short(moments[0]) + ", " +
+                                format_short(moments[1]) + ", " + format_short(moments[2]) + " kg·m²)");
+    // Principal moments of a real body satisfy I1 + I2 >= I3 (equality for a flat plate); the
+    // relative 1e-9 allows rounding in the eigenvalues of such a plate.
+    if (moments[0] + moments[1] < moments[2] * (1 - 1e-9))
+      fail_attr(e, inertia, "the principal moments " + format_short(moments[0]) + ", " + format_short(moments[1]) + ", " +
+                                format_short(moments[2]) + " kg·m² violate the triangle inequality of a rigid body");
+    link.mass.inertia = I;
+  }
+}
+
+RobotModel SceneParser::parse_robot(const XMLElement* e) const {
+  RobotModel robot;
+  robot.name = name_of(e);
+  robot.source_line = e->GetLineNum();
+  if (const XMLElement* origin = e->FirstChildElement("origin")) robot.X_WB = xyz_rpy(origin);
+
+  // Links: the first is the base L0 (section 4.1: the root of the tree, static in the world).
+  std::map<std::string, int> link_index;
+  std::vector<const XMLElement*> link_elements;
+  for (const XMLElement* l = e->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+    Link link;
+    link.name = name_of(l);
+    link.source_line = l->GetLineNum();
+    if (link_index.count(link.name))
+      fail_attr(l, "name", "robot '" + robot.name + "' already has a link of that name (line " +
+                               std::to_string(robot.links[link_index[link.name]].source_line) + ")");
+    for (const XMLElement* c = l->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      const std::string n = c->Name();
+      if (n == "box" || n == "cylinder" || n == "sphere" || n == "mesh") link.shapes.push_back(parse_shape(c));
+    }
+    if (const XMLElement* inertial = l->FirstChildElement("inertial")) parse_inertial(inertial, link);
+    // Collision centre (ch. 7): by default the link frame origin, i.e. the joint origin.
+    if (const XMLElement* centre = l->FirstChildElement("collision_centre"))
+      link.collision_centre = vec3(centre, "xyz", Eigen::Vector3d::Zero()) * units_.length;
+    link_index[link.name] = static_cast<int>(robot.links.size());
+    robot.links.push_back(std::move(link));
+    link_elements.push_back(l);
+  }
+
+  // Joints: parent and child by name; the tree is checked here so that messages name the
+  // scene's elements (finalize_robot checks again for models built in code).
+  std::map<std::string, int> joint_index;
+  std::vector<const XMLElement*> joint_elements;
+  for (const XMLElement* je = e->FirstChildElement("joint"); je; je = je->NextSiblingElement("joint")) {
+    Joint j;
+    j.name = name_of(je);
+    j.source_line = je->GetLineNum();
+    if (joint_index.count(j.name))
+      fail_attr(je, "name", "robot '" + robot.name + "' already has a joint of that name (line " +
+                                std::to_string(robot.joints[joint_index[j.name]].source_line) + ")");
+    j.type = choice(je, "type", {"revolute", "prismatic"}, "") == "revolute" ? JointType::Revolute : JointType::Prismatic;
+    for (const char* end : {"parent", "child"}) {
+      const XMLAttribute* a = required(je, end);
+      const auto it = link_index.find(a->Value());
+      if (it == link_index.end()) fail_attr(je, a, "robot '" + robot.name + "' has no link of that name");
+      (std::string(end) == "parent" ? j.parent_link : j.child_link) = it->second;
+    }
+    const Link& child = robot.links[j.child_link];
+    if (j.parent_link == j.child_link) fail_attr(je, "child", "a joint cannot connect link '" + child.name + "' to itself");
+    if (j.child_link == 0)
+      fail_attr(je, "child", "link '" + child.name + "' is the base of robot '" + robot.name +
+                                 "' (its first link) and cannot be the child of a joint");
+    if (child.parent_joint >= 0)
+      fail_attr(je, "child", "link '" + child.name + "' already is the child of joint '" + robot.joints[child.parent_joint].name +
+                                 "' (line " + std::to_string(robot.joints[child.parent_joint].source_line) +
+                                 "); a link has one parent");
+    robot.links[j.child_link].parent_joint = static_cast<int>(robot.joints.size());
+    robot.links[j.parent_link].child_joints.push_back(static_cast<int>(robot.joints.size()));
+
+    // Fixed origin X_PJ (section 4.1, iD_j at joint value 0): xyz + rpy, or modified DH.
+    if (const XMLElement* origin = je->FirstChildElement("origin")) j.X_PJ = xyz_rpy(origin);
+    if (const XMLElement* dh = je->FirstChildElement("dh"))
+      j.X_PJ = dh_origin(number(dh, "a", 0) * units_.length, number(dh, "alpha", 0) * units_.angle,
+                         number(dh, "d", 0) * units_.length, number(dh, "theta", 0) * units_.angle);
+
+    const XMLElement* limit = je->FirstChildElement("limit");
+    const double unit = unit_of(j.type);
+    const XMLAttribute* lower = required(limit, "lower");
+    const XMLAttribute* upper = required(limit, "upper");
+    j.lower = number(limit, lower) * unit;
+    j.upper = number(limit, upper) * unit;
+    if (j.lower > j.upper) fail_attr(limit, lower, std::string("above upper=\"") + upper->Value() + "\"");
+    j.max_effort = non_negative(limit, "effort", 0);  // [N·m | N], always SI
+    j.max_velocity = positive(limit, "velocity", kInfinity) * unit;
+    j.max_acceleration = positive(limit, "acceleration", kInfinity) * unit;
+
+    joint_index[j.name] = static_cast<int>(robot.joints.size());
+    robot.joints.push_back(std::move(j));
+    joint_elements.push_back(je);
+  }
+
+  // Every link but the base hangs from exactly one joint, and following parents from any link
+  // must reach the base (a rooted directed tree, Def. 4.1).
+  for (int l = 1; l < robot.num_links(); ++l) {
+    if (robot.links[l].parent_joint < 0)
+      fail(link_elements[l], "link '" + robot.links[l].name + "' is not the child of any joint; every link but the base '" +
+                                 robot.links[0].name + "' needs a parent joint");
+  }
+  for (int l = 1; l < robot.num_links(); ++l) {
+    std::vector<std::string> path;
+    int at = l;
+    while (at != 0 && static_cast<int>(path.size()) <= robot.num_links()) {
+      path.push_back(robot.links[at].name);
+      at = robot.joints[robot.links[at].parent_joint].parent_link;
+    }
+    if (at != 0) {
+      // `path` ran round a cycle; name the links on it once.
+      std::vector<std::string> cycle;
+      for (const std::string& n : path) {
+        if (std::find(cycle.begin(), cycle.end(), n) != cycle.end()) break;
+        cycle.push_back(n);
+      }
+      fail(link_elements[l], "link '" + robot.links[l].name + "' is not connected to the base '" + robot.links[0].name +
+                                 "': its parent joints form a cycle through links " + join(cycle, ", "));
+    }
+  }
+
+  // Configuration dimensions (Def. 4.6): one per independent joint, in file order; a joint
+  // with <follows> takes the dimension of the joint it follows, θ_j = a·x + b.
+  std::vector<double> dof_unit;
+  for (std::size_t j = 0; j < robot.joints.size(); ++j) {
+    if (joint_elements[j]->FirstChildElement("follows")) continue;
+    Joint& joint = robot.joints[j];
+    joint.dof = robot.num_dofs();
+    joint.dep_a = 1;
+    joint.dep_b = 0;
+    Dof dof;
+    dof.name = joint.name;
+    dof.primary_joint = static_cast<int>(j);
+    robot.dofs.push_back(dof);
+    dof_unit.push_back(unit_of(joint.type));
+  }
+  for (std::size_t j = 0; j < robot.joints.size(); ++j) {
+    const XMLElement* follows = joint_elements[j]->FirstChildElement("follows");
+    if (follows == nullptr) continue;
+    Joint& joint = robot.joints[j];
+    const XMLAttribute* target = required(follows, "joint");
+    const auto it = joint_index.find(target->Value());
+    if (it == joint_index.end()) fail_attr(follows, target, "robot '" + robot.name + "' has no joint of that name");
+    if (it->second == static_cast<int>(j)) fail_attr(follows, target, "a joint cannot follow itself");
+    const Joint& primary = robot.joints[it->second];
+    if (primary.dof < 0) {
+      const XMLAttribute* next = joint_elements[it->second]->FirstChildElement("follows")->FindAttribute("joint");
+      fail_attr(follows, target, "joint '" + primary.name + "' itself follows joint '" + next->Value() +
+                                     "'; name the independent joint");
+    }
+    const double factor = number(follows, "factor", 1);
+    if (factor == 0) fail_attr(follows, "factor", "must not be 0 (a joint that never moves needs no dimension)");
+    const double offset = number(follows, "offset", 0);
+    // factor is [unit of this joint per unit of the followed joint], offset [unit of this joint].
+    joint.dof = primary.dof;
+    joint.dep_a = factor * unit_of(joint.type) / dof_unit[primary.dof];
+    joint.dep_b = offset * unit_of(joint.type);
+  }
+
+  // Limits of each dimension: the values x keeping every joint following it within its limits
+  // (Def. 4.6, the bounds ω^l, ω^u); speeds and accelerations likewise, as f_j is linear.
+  for (int d = 0; d < robot.num_dofs(); ++d) {
+    Dof& dof = robot.dofs[d];
+    for (std::size_t j = 0; j < robot.joints.size(); ++j) {
+      const Joint& joint = robot.joints[j];
+      if (joint.dof != d) continue;
+      double lo = (joint.lower - joint.dep_b) / joint.dep_a, hi = (joint.upper - joint.dep_b) / joint.dep_a;
+      if (joint.dep_a < 0) std::swap(lo, hi);
+      dof.lower = std::max(dof.lower, lo);
+      dof.upper = std::min(dof.upper, hi);
+      dof.max_velocity = std::min(dof.max_velocity, joint.max_velocity / std::abs(joint.dep_a));
+      dof.max_acceleration = std::min(dof.max_acceleration, joint.max_acceleration / std::abs(joint.dep_a));
+      if (dof.lower > dof.upper)
+        fail(joint_elements[j], "no value of dimension '" + dof.name + "' keeps joint '" + joint.name + "' and joint '" +
+                                    robot.joints[dof.primary_joint].name + "' within their limits");
+    }
+  }
+
+  // Self-collision: adjacent links are excluded unless exclude_adjacent="false".
+  bool exclude_adjacent = true;
+  std::vector<std::pair<int, int>> excluded;
+  if (const XMLElement* sc = e->FirstChildElement("self_collision")) {
+    exclude_adjacent = boolean(sc, "exclude_adjacent", true);
+    for (const XMLElement* x = sc->FirstChildElement("exclude"); x; x = x->NextSiblingElement("exclude")) {
+      int ends[2];
+      for (int k = 0; k < 2; ++k) {
+        const XMLAttribute* a = required(x, k == 0 ? "link1" : "link2");
+        const auto it = link_index.find(a->Value());
+        if (it == link_index.end()) fail_attr(x, a, "robot '" + robot.name + "' has no link of that name");
+        ends[k] = it->second;
+      }
+      if (ends[0] == ends[1]) fail_attr(x, "link2", "a link is never tested against itself");
+      excluded.emplace_back(std::min(ends[0], ends[1]), std::max(ends[0], ends[1]));
+    }
+  }
+
+  finalize_robot(robot, file_);
+
+  if (!exclude_adjacent) {
+    auto& list = robot.self_collision_excluded;
+    list.erase(std::remove_if(list.begin(), list.end(),
+                              [&](const std::pair<int, int>& p) {
+                                for (const Joint& j : robot.joints)
+                                  if (std::make_pair(std::min(j.parent_link, j.child_link), std::max(j.parent_link, j.child_link)) == p) return true;
+                                return false;
+                              }),
+               list.end());
+  }
+  robot.self_collision_excluded.insert(robot.self_collision_excluded.end(), excluded.begin(), excluded.end());
+  std::sort(robot.self_collision_excluded.begin(), robot.self_collision_excluded.end());
+  robot.self_collision_excluded.erase(std::unique(robot.self_collision_excluded.begin(), robot.self_collision_excluded.end()),
+                                      robot.self_collision_excluded.end());
+  return robot;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+std::shared_ptr<const ObstacleMotion> SceneParser::parse_formula(const XMLElement* e, PendingSigmaCheck& check) const {
+  // Section 4.2: o_i(t) = (x, y, z, yaw, pitch, roll), each a formula of t. Each formula is
+  // compiled here once to name the attribute in messages; make_formula_motion builds the motion.
+  std::array<std::string, 6> formulas;
+  const char* names[6] = {"x", "y", "z", "yaw", "pitch", "roll"};
+  for (int k = 0; k < 6; ++k) {
+    const XMLAttribute* a = e->FindAttribute(names[k]);
+    formulas[k] = a ? a->Value() : "0";
+    if (a == nullptr) continue;
+    CompiledFormula f;
+    f.attribute = names[k];
+    f.t = std::make_unique<double>(0);
+    f.parser = std::make_unique<mu::Parser>();
+    try {
+      f.parser->DefineVar("t", f.t.get());
+      f.parser->DefineConst("pi", kPi);
+      f.parser->SetExpr(formulas[k]);
+      f.parser->Eval();
+    } catch (const mu::Parser::exception_type& error) {
+      const std::string token = error.GetToken();
+      const bool is_name = !token.empty() && (std::isalpha(static_cast<unsigned char>(token[0])) || token[0] == '_');
+      if (error.GetCode() == mu::ecUNASSIGNABLE_TOKEN && is_name)
+        fail_attr(e, a, "unknown name '" + token + "' (a formula may use t [s], pi and muparser's functions)");
+      fail_attr(e, a, "the formula does not parse: " + error.GetMsg());
+    }
+    if (f.parser->GetNumResults() != 1)
+      fail_attr(e, a, "a formula gives one value, this one gives " + std::to_string(f.parser->GetNumResults()));
+    check.formulas.push_back(std::move(f));
+  }
+  check.period = non_negative(e, "period", 0);
+  check.formula = e;
+  const XMLElement* max_speed = e->FirstChildElement("max_speed");
+  check.max_speed = max_speed;
+  check.declared.translational = non_negative(max_speed, "translational", 0) * units_.length;
+  check.declared.rotational = non_negative(max_speed, "rotational", 0) * units_.angle;
+  check.motion = make_formula_motion(formulas, units_.length, units_.angle, check.period, file_, e->GetLineNum());
+  return check.motion;
+}
+
+std::shared_ptr<const ObstacleMotion> SceneParser::parse_keyframes(const XMLElement* e, MaxSpeed& sigma) const {
+  std::vector<Keyframe> keyframes;
+  const XMLElement* last = nullptr;
+  for (const XMLElement* k = e->FirstChildElement("keyframe"); k; k = k->NextSiblingElement("keyframe")) {
+    Keyframe f;
+    f.t = number(k, "t");
+    if (last && !(f.t > keyframes.back().t))
+      fail_attr(k, "t", std::string("not after the previous keyframe's t=\"") + last->Attribute("t") + "\"");
+    f.pose = pose_coordinates(k);
+    keyframes.push_back(f);
+    last = k;
+  }
+  const double period = positive(e, "period", 0);
+  if (period > 0) {
+    // o(t) = o(fmod(t, period)): the keyframes must fit in one period and the last pose must be
+    // the first, or the motion would jump where it repeats (σ would be infinite).
+    if (keyframes.front().t < 0) fail_attr(e->FirstChildElement("keyframe"), "t", "with a period, keyframe times start at 0 or later");
+    if (keyframes.back().t > period)
+      fail_attr(last, "t", std::string("beyond the period=\"") + e->Attribute("period") + "\" of <keyframes>");
+    const PoseCoordinates& a = keyframes.front().pose;
+    const PoseCoordinates& b = keyframes.back().pose;
+    const double da[6] = {a.x, a.y, a.z, a.yaw, a.pitch, a.roll}, db[6] = {b.x, b.y, b.z, b.yaw, b.pitch, b.roll};
+    for (int i = 0; i < 6; ++i)
+      // 1e-12 relative: the same number written twice converts to the same double; this only
+      // forgives rounding of equal values written differently (e.g. 0.1 and 1e-1).
+      if (std::abs(da[i] - db[i]) > 1e-12 * (1 + std::abs(da[i])))
+        fail(last, "with a period the last keyframe must repeat the pose of the first (line " +
+                       std::to_string(e->FirstChildElement("keyframe")->GetLineNum()) + "), or the motion jumps where it repeats");
+  }
+  sigma = keyframe_max_speed(keyframes);  // exact for piecewise-linear motion
+  return make_keyframe_motion(std::move(keyframes), period);
+}
+
+Obstacle SceneParser::parse_obstacle(const XMLElement* e, std::vector<PendingSigmaCheck>& pending) const {
+  Obstacle o;
+  o.name = name_of(e);
+  o.source_line = e->GetLineNum();
+  for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    const std::string n = c->Name();
+    if (n == "box" || n == "cylinder" || n == "sphere" || n == "mesh") o.shapes.push_back(parse_shape(c));
+  }
+  if (const XMLElement* pose = e->FirstChildElement("pose")) {
+    o.motion = make_static_motion(to_pose(pose_coordinates(pose)));
+  } else if (const XMLElement* formula = e->FirstChildElement("formula")) {
+    PendingSigmaCheck check;
+    o.motion = parse_formula(formula, check);
+    o.sigma = check.declared;
+    pending.push_back(std::move(check));
+  } else if (const XMLElement* keyframes = e->FirstChildElement("keyframes")) {
+    o.motion = parse_keyframes(keyframes, o.sigma);
+  } else {
+    o.motion = make_static_motion(Pose::Identity());
+  }
+  return o;
+}
+
+void SceneParser::check_sigma(PendingSigmaCheck& check, double t0, double t1) const {
+  // One sample per millisecond, at least 1000 and at most 10^6 over the span: finer than any
+  // obstacle motion a planner with δ ≈ 0.03 s can react to, and fast to evaluate.
+  const int samples = static_cast<int>(std::clamp(std::ceil((t1 - t0) / 1e-3), 1000.0, 1e6));
+  for (CompiledFormula& f : check.formulas) {
+    for (int i = 0; i <= samples; ++i) {
+      const double t = t0 + (t1 - t0) * i / samples;
+      *f.t = check.period > 0 ? std::fmod(t, check.period) : t;
+      if (check.period > 0 && *f.t < 0) *f.t += check.period;
+      const double v = f.parser->Eval();
+      if (!std::isfinite(v))
+        fail_attr(check.formula, f.attribute.c_str(), "the formula is not finite at t = " + format_short(t) + " s");
+    }
+  }
+  const MaxSpeed seen = sampled_max_speed(*check.motion, t0, t1, samples);
+  // Finite differences of an exactly linear formula reproduce its speed up to rounding; the
+  // relative 1e-9 forgives that rounding and nothing a real excess could hide in.
+  const std::string span = " over the tasks' time span [" + format_short(t0) + ", " + format_short(t1) + "] s";
+  if (seen.translational > check.declared.translational * (1 + 1e-9) + 1e-12)
+    fail_attr(check.max_speed, "translational", "the formula moves faster, up to " +
+                                                    format_short(seen.translational / units_.length) + " " + units_.length_name +
+                                                    "/s" + span);
+  if (seen.rotational > check.declared.rotational * (1 + 1e-9) + 1e-12)
+    fail_attr(check.max_speed, "rotational", "the formula turns faster, up to " + format_short(seen.rotational / units_.angle) +
+                                                 " " + units_.angle_name + "/s" + span);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+Eigen::VectorXd SceneParser::parse_configuration(const XMLElement* e, const RobotModel& robot, const std::string& task) const {
+  const XMLAttribute* a = required(e, "q");
+  const std::vector<double> values = numbers(e, a, -1);
+  if (static_cast<int>(values.size()) != robot.num_dofs())
+    fail_attr(e, a, "robot '" + robot.name + "' has " + std::to_string(robot.num_dofs()) + " configuration dimensions, found " +
+                        std::to_string(values.size()) + " values");
+  // Each dimension is written in the unit of its primary joint (angle for revolute, length for prismatic).
+  Eigen::VectorXd q(robot.num_dofs());
+  for (int d = 0; d < robot.num_dofs(); ++d) q[d] = values[d] * unit_of(robot.joints[robot.dofs[d].primary_joint].type);
+  for (const Joint& j : robot.joints) {
+    const double theta = j.dep_a * q[j.dof] + j.dep_b;
+    // Values written at a limit convert to the limit's double, or within rounding of it for
+    // dependent joints (a·x + b); 1e-12 relative covers that rounding only.
+    const double slack = 1e-12 * (1 + std::abs(theta));
+    if (theta < j.lower - slack || theta > j.upper + slack) {
+      const double unit = unit_of(j.type);
+      fail_attr(e, a, "task '" + task + "' puts joint '" + j.name + "' at " + format_short(theta / unit) + " " + unit_name(j.type) +
+                          ", outside its limits [" + format_short(j.lower / unit) + ", " + format_short(j.upper / unit) + "]");
+    }
+  }
+  return q;
+}
+
+Task SceneParser::parse_task(const XMLElement* e, const Scene& scene) const {
+  Task task;
+  task.name = name_of(e);
+  task.source_line = e->GetLineNum();
+  if (const XMLAttribute* robot = e->FindAttribute("robot")) {
+    const auto it = std::find_if(scene.robots.begin(), scene.robots.end(), [&](const RobotModel& r) { return r.name == robot->Value(); });
+    if (it == scene.robots.end()) fail_attr(e, robot, "the scene has no robot of that name");
+    task.robot = static_cast<int>(it - scene.robots.begin());
+  } else if (scene.robots.size() > 1) {
+    fail(e, "<task> needs attribute 'robot' when the scene has several robots");
+  }
+  const RobotModel& robot = scene.robots[task.robot];
+  const XMLElement* start = e->FirstChildElement("start");
+  const XMLElement* goal = e->FirstChildElement("goal");
+  task.t_start = number(start, "t");
+  task.q_start = parse_configuration(start, robot, task.name);
+  task.t_goal = number(goal, "t");
+  task.q_goal = parse_configuration(goal, robot, task.name);
+  // Section 4.5: t_s < t_g.
+  if (!(task.t_goal > task.t_start))
+    fail_attr(goal, "t", std::string("the goal time must be after the start time t=\"") + start->Attribute("t") + "\"");
+  return task;
+}
+
+Scene SceneParser::parse(const std::string& text) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+    std::string detail = doc.ErrorStr();
+    const std::size_t colon = detail.find(": ", detail.find("Line number="));
+    detail = colon == std::string::npos ? "" : " (" + detail.substr(colon + 2) + ")";
+    std::string what;
+    switch (doc.ErrorID()) {
+      case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: what = "the document is empty"; break;
+      case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: what = "a closing tag does not match the open element"; break;
+      case tinyxml2::XML_ERROR_PARSING_ELEMENT: what = "an element is not closed or is malformed"; break;
+      case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: what = "an attribute is malformed or repeated"; break;
+      case tinyxml2::XML_ERROR_PARSING_COMMENT: what = "a comment is not closed"; break;
+      default: what = doc.ErrorName(); break;
+    }
+    fail(doc.ErrorLineNum(), "malformed XML: " + what + detail);
+  }
+  const XMLElement* root = doc.RootElement();
+  for (const XMLNode* n = doc.FirstChild(); n; n = n->NextSibling()) {
+    if (n->ToElement() && n != root) fail(n->GetLineNum(), "malformed XML: a second top-level element <" + std::string(n->Value()) + ">");
+    if (const auto* t = n->ToText(); t && !io_detail::trim(t->Value()).empty())
+      fail(n->GetLineNum(), "malformed XML: text outside <scene>");
+  }
+  if (root == nullptr) fail(1, "malformed XML: no element");
+  if (std::string(root->Name()) != "scene")
+    fail(root, "the top-level element is " + tag(root) + ", a scene file starts with <scene>");
+  check_structure(root);
+
+  Scene scene;
+  scene.source_file = file_;
+  scene.name = std::filesystem::path(file_).stem().string();
+  if (const XMLElement* u = root->FirstChildElement("units")) parse_units(u);
+  scene.units = units_;
+  if (const XMLElement* g = root->FirstChildElement("gravity"))
+    scene.gravity = vec3(g, "xyz", Eigen::Vector3d::Zero()) * units_.length;  // [length unit/s²]
+  if (const XMLElement* p = root->FirstChildElement("parameters")) parse_parameters(p, scene.parameters);
+  if (const XMLElement* c = root->FirstChildElement("camera")) parse_camera(c, scene.camera);
+
+  std::map<std::string, int> lines;
+  auto unique = [&](const XMLElement* e, const std::string& kind, const std::string& name) {
+    const std::string key = kind + "\n" + name;
+    if (lines.count(key))
+      fail_attr(e, "name", "the scene already has " + kind + " of that name (line " + std::to_string(lines[key]) + ")");
+    lines[key] = e->GetLineNum();
+  };
+  for (const XMLElement* r = root->FirstChildElement("robot"); r; r = r->NextSiblingElement("robot")) {
+    unique(r, "a robot", name_of(r));
+    scene.robots.push_back(parse_robot(r));
+  }
+  std::vector<PendingSigmaCheck> pending;
+  for (const XMLElement* o = root->FirstChildElement("obstacle"); o; o = o->NextSiblingElement("obstacle")) {
+    unique(o, "an obstacle", name_of(o));
+    scene.obstacles.push_back(parse_obstacle(o, pending));
+  }
+  for (const XMLElement* t = root->FirstChildElement("task"); t; t = t->NextSiblingElement("task")) {
+    unique(t, "a task", name_of(t));
+    scene.tasks.push_back(parse_task(t, scene));
+  }
+  // σ must bound the formula's speed wherever the planner looks: over every task's time span.
+  double t0 = kInfinity, t1 = -kInfinity;
+  for (const Task& t : scene.tasks) t0 = std::min(t0, t.t_start), t1 = std::max(t1, t.t_goal);
+  for (PendingSigmaCheck& check : pending) check_sigma(check, t0, t1);
+  return scene;
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& xml_text, const std::string& path) { return SceneParser(path).parse(xml_text); }
+
+Scene load_scene(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot open the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path, 0, "cannot read the scene file");
+  return parse_scene(text.str(), path);
+}
+
+}  // namespace tvplan
