@@ -1,0 +1,441 @@
+#include "collision/collision.h"
+
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "collision/detail/bvh.h"
+
+namespace tvplan {
+
+namespace {
+
+using detail::MeshGeometry;
+using detail::Vec3;
+
+std::array<Eigen::Vector3d, 3> reference_points(const MeshGeometry* mesh) {
+  // Section 6.3: x = origin, y = (max|v_x|, max|v_y|, max|v_z|), z = (−y_1, −y_2, y_3); the
+  // triangle they span stands in for the body when measuring how far it moves.
+  Eigen::Vector3d y = Eigen::Vector3d::Zero();
+  if (mesh)
+    for (const Vec3& v : mesh->vertices) y = y.cwiseMax(v.cwiseAbs());
+  return {Eigen::Vector3d::Zero(), y, Eigen::Vector3d(-y.x(), -y.y(), y.z())};
+}
+
+void check_fcl_type(const MeshGeometry* mesh, const std::string& owner) {
+  // The only pair type in the world is OBBRSS mesh against OBBRSS mesh, which FCL supports for
+  // collision and distance. Anything else would be silently "no collision" in FCL: refuse it.
+  if (mesh && (mesh->bvh->getObjectType() != fcl::OT_BVH || mesh->bvh->getNodeType() != fcl::BV_OBBRSS))
+    throw InputError(owner + ": unsupported collision geometry type (only OBBRSS meshes are supported)");
+}
+
+bool spheres_apart(const MeshGeometry& a, const Pose& X_WA, const MeshGeometry& b, const Pose& X_WB, double d) {
+  return ((X_WA * a.sphere_centre) - (X_WB * b.sphere_centre)).norm() - a.sphere_radius - b.sphere_radius > d;
+}
+
+bool is_active(const std::vector<char>* active, int l) { return !active || (*active)[static_cast<size_t>(l)]; }
+
+}  // namespace
+
+CollisionWorld make_collision_world(const Scene& scene, int robot) {
+  if (robot < 0 || robot >= static_cast<int>(scene.robots.size()))
+    throw InputError("robot index " + std::to_string(robot) + " outside [0, " + std::to_string(scene.robots.size()) +
+                     ")");
+  CollisionWorld w;
+  w.scene = &scene;
+  w.robot = robot;
+  const RobotModel& r = scene.robots[static_cast<size_t>(robot)];
+  const int n = r.num_links();
+  w.links.resize(static_cast<size_t>(n));
+  for (int l = 0; l < n; ++l) {
+    const Link& link = r.links[static_cast<size_t>(l)];
+    LinkCollisionGeometry& g = w.links[static_cast<size_t>(l)];
+    g.name = link.name;
+    g.mesh = detail::build_geometry(link.shapes, "link '" + link.name + "'");
+    check_fcl_type(g.mesh.get(), "link '" + link.name + "'");
+    g.collision_centre = link.collision_centre;
+    if (g.mesh)
+      for (const Vec3& v : g.mesh->vertices) {
+        g.extension = std::max(g.extension, (v - g.collision_centre).norm());
+        g.vertex_radius = std::max(g.vertex_radius, v.norm());
+      }
+    g.reference_points = reference_points(g.mesh.get());
+  }
+  for (const Joint& j : r.joints) {
+    if (j.child_link < 0 || j.child_link >= n || j.parent_link < 0 || j.parent_link >= n)
+      throw InputError("", j.source_line, "joint '" + j.name + "': parent or child link outside the robot");
+    w.links[static_cast<size_t>(j.child_link)].parent = j.parent_link;
+  }
+  // Depth of every link (steps to the base): orders links base → tips; a cycle is refused.
+  std::vector<int> depth(static_cast<size_t>(n), -1);
+  for (int l = 0; l < n; ++l) {
+    int k = l, steps = 0;
+    while (k > 0 && w.links[static_cast<size_t>(k)].parent >= 0 && steps <= n) {
+      k = w.links[static_cast<size_t>(k)].parent;
+      ++steps;
+    }
+    if (steps > n || (k != 0 && l != 0))
+      throw InputError("", r.links[static_cast<size_t>(l)].source_line,
+                       "link '" + r.links[static_cast<size_t>(l)].name + "' is not connected to the base link");
+    depth[static_cast<size_t>(l)] = steps;
+  }
+  w.link_order.resize(static_cast<size_t>(n));
+  for (int l = 0; l < n; ++l) w.link_order[static_cast<size_t>(l)] = l;
+  std::stable_sort(w.link_order.begin(), w.link_order.end(),
+                   [&](int a, int b) { return depth[static_cast<size_t>(a)] < depth[static_cast<size_t>(b)]; });
+  auto is_ancestor = [&](int a, int b) {  // a on the path from b to the base, a ≠ b
+    for (int k = w.links[static_cast<size_t>(b)].parent; k >= 0; k = w.links[static_cast<size_t>(k)].parent)
+      if (k == a) return true;
+    return false;
+  };
+  std::set<std::pair<int, int>> excluded;
+  for (auto [a, b] : r.self_collision_excluded) excluded.insert({std::min(a, b), std::max(a, b)});
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b)
+      if (w.links[static_cast<size_t>(a)].mesh && w.links[static_cast<size_t>(b)].mesh && !excluded.count({a, b}))
+        w.self_pairs.emplace_back(a, b);
+  // Section 7.2: C_l counts the triangles of "the environment minus the link itself and its
+  // following links"; a self-collision along a chain is charged to the link farther out.
+  for (int l = 0; l < n; ++l)
+    for (int k = 0; k < n; ++k)
+      if (k != l && w.links[static_cast<size_t>(k)].mesh && !is_ancestor(l, k) &&
+          !excluded.count({std::min(l, k), std::max(l, k)}))
+        w.links[static_cast<size_t>(l)].rating_partners.push_back(k);
+
+  w.obstacles.resize(scene.obstacles.size());
+  for (size_t o = 0; o < scene.obstacles.size(); ++o) {
+    const Obstacle& ob = scene.obstacles[o];
+    ObstacleCollisionGeometry& g = w.obstacles[o];
+    g.name = ob.name;
+    if (!ob.motion) throw InputError("", ob.source_line, "obstacle '" + ob.name + "' has no motion");
+    g.mesh = detail::build_geometry(ob.shapes, "obstacle '" + ob.name + "'");
+    check_fcl_type(g.mesh.get(), "obstacle '" + ob.name + "'");
+    if (g.mesh)
+      for (const Vec3& v : g.mesh->vertices) g.radius = std::max(g.radius, v.norm());
+    g.reference_points = reference_points(g.mesh.get());
+    g.is_static = ob.is_static();
+    g.sigma = ob.sigma;
+  }
+  return w;
+}
+
+CollisionData make_collision_data(const CollisionWorld& world) {
+  CollisionData d;
+  d.X_WL.assign(world.links.size(), Pose::Identity());
+  d.X_WO.assign(world.obstacles.size(), Pose::Identity());
+  for (const LinkCollisionGeometry& g : world.links)
+    d.link_objects.push_back(g.mesh ? std::make_unique<fcl::CollisionObjectd>(g.mesh->bvh) : nullptr);
+  for (const ObstacleCollisionGeometry& g : world.obstacles)
+    d.obstacle_objects.push_back(g.mesh ? std::make_unique<fcl::CollisionObjectd>(g.mesh->bvh) : nullptr);
+  d.collision_request = fcl::CollisionRequestd(1, false);
+  return d;
+}
+
+void place_bodies(const CollisionWorld& world, CollisionData& data, const std::vector<Pose>& X_WL, double t) {
+  if (X_WL.size() != world.links.size())
+    throw InputError("place_bodies: " + std::to_string(X_WL.size()) + " link poses for " +
+                     std::to_string(world.links.size()) + " links");
+  data.t = t;
+  for (size_t l = 0; l < X_WL.size(); ++l) {
+    data.X_WL[l] = X_WL[l];
+    if (data.link_objects[l]) {
+      data.link_objects[l]->setTransform(X_WL[l]);
+      data.link_objects[l]->computeAABB();
+    }
+  }
+  for (size_t o = 0; o < world.obstacles.size(); ++o) {
+    data.X_WO[o] = world.scene->obstacles[o].motion->pose(t);
+    if (data.obstacle_objects[o]) {
+      data.obstacle_objects[o]->setTransform(data.X_WO[o]);
+      data.obstacle_objects[o]->computeAABB();
+    }
+  }
+}
+
+namespace {
+
+bool fcl_pair_collides(CollisionData& data, const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+  data.collision_result.clear();
+  fcl::collide(&a, &b, data.collision_request, data.collision_result);
+  return data.collision_result.isCollision();
+}
+
+// Visits every tested pair with triangles on both sides: links base → tips against all
+// obstacles, then the self pairs. f(pair) returns true to stop; returns whether it stopped.
+template <class F>
+bool for_each_pair(const CollisionWorld& world, F&& f) {
+  for (int l : world.link_order) {
+    const auto& L = world.links[static_cast<size_t>(l)];
+    if (!L.mesh) continue;
+    for (int o = 0; o < world.num_obstacles(); ++o) {
+      const auto& O = world.obstacles[static_cast<size_t>(o)];
+      if (!O.mesh) continue;
+      if (f(CollisionPair{l, BodyId::obstacle(o)})) return true;
+    }
+  }
+  for (auto [a, b] : world.self_pairs)
+    if (f(CollisionPair{a, BodyId::link(b)})) return true;
+  return false;
+}
+
+const MeshGeometry& other_mesh(const CollisionWorld& world, BodyId b) {
+  return b.kind == BodyId::Kind::Link ? *world.links[static_cast<size_t>(b.index)].mesh
+                                      : *world.obstacles[static_cast<size_t>(b.index)].mesh;
+}
+const Pose& other_pose(const CollisionData& data, BodyId b) {
+  return b.kind == BodyId::Kind::Link ? data.X_WL[static_cast<size_t>(b.index)] : data.X_WO[static_cast<size_t>(b.index)];
+}
+const fcl::CollisionObjectd& other_object(const CollisionData& data, BodyId b) {
+  return b.kind == BodyId::Kind::Link ? *data.link_objects[static_cast<size_t>(b.index)]
+                                      : *data.obstacle_objects[static_cast<size_t>(b.index)];
+}
+bool has_mesh(const CollisionWorld& world, BodyId b) {
+  return b.kind == BodyId::Kind::Link ? world.links[static_cast<size_t>(b.index)].mesh != nullptr
+                                      : world.obstacles[static_cast<size_t>(b.index)].mesh != nullptr;
+}
+
+bool pair_collides(const CollisionWorld& world, CollisionData& data, const CollisionPair& p) {
+  const MeshGeometry& A = *world.links[static_cast<size_t>(p.link)].mesh;
+  if (spheres_apart(A, data.X_WL[static_cast<size_t>(p.link)], other_mesh(world, p.other), other_pose(data, p.other), 0))
+    return false;
+  return fcl_pair_collides(data, *data.link_objects[static_cast<size_t>(p.link)], other_object(data, p.other));
+}
+
+}  // namespace
+
+bool in_collision(const CollisionWorld& world, CollisionData& data, CollisionPair* first) {
+  return for_each_pair(world, [&](const CollisionPair& p) {
+    if (!pair_collides(world, data, p)) return false;
+    if (first) *first = p;
+    return true;
+  });
+}
+
+std::vector<CollisionPair> colliding_pairs(const CollisionWorld& world, CollisionData& data) {
+  std::vector<CollisionPair> out;
+  for_each_pair(world, [&](const CollisionPair& p) {
+    if (pair_collides(world, data, p)) out.push_back(p);
+    return false;
+  });
+  return out;
+}
+
+bool free_with_safety_distances(const CollisionWorld& world, CollisionData& data, const SafetyDistanceSet& s,
+                                const std::vector<char>* active, std::vector<char>* link_free, CollisionPair* blocking) {
+  if (s.link.size() != world.links.size() || s.obstacle.size() != world.obstacles.size())
+    throw InputError("free_with_safety_distances: safety distances sized for another world");
+  if (link_free) link_free->assign(world.links.size(), 1);
+  bool all_free = true;
+  detail::TraversalCounters counters;
+  auto fail = [&](const CollisionPair& p) {
+    if (all_free && blocking) *blocking = p;
+    all_free = false;
+  };
+  for (int l : world.link_order) {
+    const auto& L = world.links[static_cast<size_t>(l)];
+    if (!L.mesh || !is_active(active, l)) continue;
+    const Pose X_LW = data.X_WL[static_cast<size_t>(l)].inverse();
+    for (int o = 0; o < world.num_obstacles(); ++o) {
+      const auto& O = world.obstacles[static_cast<size_t>(o)];
+      if (!O.mesh) continue;
+      const double d = s.link[static_cast<size_t>(l)] + s.obstacle[static_cast<size_t>(o)];
+      if (detail::free_with_distance(*L.mesh, *O.mesh, X_LW * data.X_WO[static_cast<size_t>(o)], d, data.stack,
+                                     &counters))
+        continue;
+      fail({l, BodyId::obstacle(o)});
+      if (!link_free) {
+        data.triangle_tests += counters.triangle_tests;
+        return false;
+      }
+      (*link_free)[static_cast<size_t>(l)] = 0;
+      break;
+    }
+  }
+  for (auto [a, b] : world.self_pairs) {
+    if (!is_active(active, a) || !is_active(active, b)) continue;
+    if (link_free && !(*link_free)[static_cast<size_t>(a)] && !(*link_free)[static_cast<size_t>(b)]) continue;
+    const double d = s.link[static_cast<size_t>(a)] + s.link[static_cast<size_t>(b)];
+    const Pose X_AB = data.X_WL[static_cast<size_t>(a)].inverse() * data.X_WL[static_cast<size_t>(b)];
+    if (detail::free_with_distance(*world.links[static_cast<size_t>(a)].mesh, *world.links[static_cast<size_t>(b)].mesh,
+                                   X_AB, d, data.stack, &counters))
+      continue;
+    fail({b, BodyId::link(a)});
+    if (!link_free) break;
+    (*link_free)[static_cast<size_t>(a)] = 0;
+    (*link_free)[static_cast<size_t>(b)] = 0;
+  }
+  data.triangle_tests += counters.triangle_tests;
+  return all_free;
+}
+
+bool free_with_safety_distance(const CollisionWorld& world, CollisionData& data, double d) {
+  // One distance d for every pair, robot–obstacle and link–link alike (the static test of
+  // section 7.2, and what rate_configuration() calls free).
+  for (int l : world.link_order) {
+    const auto& L = world.links[static_cast<size_t>(l)];
+    if (!L.mesh) continue;
+    const Pose X_LW = data.X_WL[static_cast<size_t>(l)].inverse();
+    for (int o = 0; o < world.num_obstacles(); ++o) {
+      const auto& O = world.obstacles[static_cast<size_t>(o)];
+      if (O.mesh && !detail::free_with_distance(*L.mesh, *O.mesh, X_LW * data.X_WO[static_cast<size_t>(o)], d,
+                                                data.stack))
+        return false;
+    }
+  }
+  for (auto [a, b] : world.self_pairs) {
+    const Pose X_AB = data.X_WL[static_cast<size_t>(a)].inverse() * data.X_WL[static_cast<size_t>(b)];
+    if (!detail::free_with_distance(*world.links[static_cast<size_t>(a)].mesh, *world.links[static_cast<size_t>(b)].mesh,
+                                    X_AB, d, data.stack))
+      return false;
+  }
+  return true;
+}
+
+bool pair_free_with_distance(const CollisionWorld& world, CollisionData& data, const CollisionPair& p, double d) {
+  if (!world.links[static_cast<size_t>(p.link)].mesh || !has_mesh(world, p.other)) return true;
+  const Pose X_AB = data.X_WL[static_cast<size_t>(p.link)].inverse() * other_pose(data, p.other);
+  return detail::free_with_distance(*world.links[static_cast<size_t>(p.link)].mesh, other_mesh(world, p.other), X_AB, d,
+                                    data.stack);
+}
+
+double pair_distance(const CollisionWorld& world, CollisionData& data, const CollisionPair& p) {
+  if (!world.links[static_cast<size_t>(p.link)].mesh || !has_mesh(world, p.other)) return kInfinity;
+  data.distance_result.clear();
+  fcl::distance(data.link_objects[static_cast<size_t>(p.link)].get(), &other_object(data, p.other),
+                data.distance_request, data.distance_result);
+  return std::max(0.0, data.distance_result.min_distance);
+}
+
+double minimum_distance(const CollisionWorld& world, CollisionData& data, CollisionPair* closest) {
+  double best = kInfinity;
+  for_each_pair(world, [&](const CollisionPair& p) {
+    const double d = pair_distance(world, data, p);
+    if (d < best) {
+      best = d;
+      if (closest) *closest = p;
+    }
+    return best == 0;
+  });
+  return best;
+}
+
+std::vector<TriangleContact> triangle_contacts(const CollisionWorld& world, CollisionData& data, int link, BodyId other,
+                                               double d) {
+  std::vector<TriangleContact> out;
+  const auto& L = world.links[static_cast<size_t>(link)];
+  if (!L.mesh || !has_mesh(world, other)) return out;
+  const Pose& X_WL = data.X_WL[static_cast<size_t>(link)];
+  const Pose X_LB = X_WL.inverse() * other_pose(data, other);
+  detail::for_each_near_pair(*L.mesh, other_mesh(world, other), X_LB, d, data.stack,
+                             [&](int ia, int ib, const detail::Triangle& ta, const detail::Triangle& tb) {
+                               if (detail::separated_by_planes(ta, tb, d)) return true;
+                               TriangleContact c;
+                               c.link_triangle = ia;
+                               c.other_triangle = ib;
+                               c.intersection = detail::intersect_triangles(ta, tb);
+                               c.intersecting = c.intersection.num_points > 0;
+                               c.distance = c.intersecting ? 0 : detail::triangle_distance(ta, tb);
+                               if (!c.intersecting && !(c.distance < d)) return true;
+                               for (int k = 0; k < c.intersection.num_points; ++k)
+                                 c.intersection.p[static_cast<size_t>(k)] = X_WL * c.intersection.p[static_cast<size_t>(k)];
+                               out.push_back(c);
+                               return true;
+                             });
+  return out;
+}
+
+namespace {
+
+// C_l of section 7.2 for one link with safety distance d. The OCR'd equations are garbled;
+// reconstructed as follows (o = collision centre o_l, r_l = extension, d_r = triangle distance):
+//   c_o(a, b) = min over the intersection segment of |s − o|      if a and b intersect
+//             = max_i |v_{a,i} − o| + d_r(a, b)                   if 0 < d_r(a, b) < d
+//             = ∞                                                 otherwise
+//   C_l = r_l + d − min_{a,b} c_o(a, b)   if some triangle pair of l intersects
+//       = d − min_{a,b} d_r(a, b)         else, if some pair is closer than d
+//       = 0                               else.
+// The "+ d_r" sign is the one that makes a near pair rate lower the farther apart it is; we take
+// the closest point of the segment to o rather than its nearer end point (the same for the
+// usual segment, and continuous as the segment slides). Intersections rate ≥ d (c ≤ r_l), near
+// misses in (0, d): deeper collisions rate higher.
+double link_collision_value(const CollisionWorld& world, CollisionData& data, int l, double d,
+                            const std::vector<char>* active) {
+  const auto& L = world.links[static_cast<size_t>(l)];
+  if (!L.mesh) return 0;
+  const Vec3& o = L.collision_centre;
+  bool any_intersection = false, any_near = false;
+  double min_c = kInfinity, min_dr = kInfinity;
+  const Pose X_LW = data.X_WL[static_cast<size_t>(l)].inverse();
+  auto visit = [&](const MeshGeometry& B, const Pose& X_WB) {
+    if (spheres_apart(*L.mesh, data.X_WL[static_cast<size_t>(l)], B, X_WB, d)) return;
+    detail::for_each_near_pair(*L.mesh, B, X_LW * X_WB, d, data.stack,
+                               [&](int, int, const detail::Triangle& ta, const detail::Triangle& tb) {
+                                 ++data.triangle_tests;
+                                 if (detail::separated_by_planes(ta, tb, d)) return true;
+                                 const detail::TriangleIntersection x = detail::intersect_triangles(ta, tb);
+                                 if (x.num_points > 0) {
+                                   any_intersection = true;
+                                   min_c = std::min(min_c, detail::distance_to_intersection(o, x));
+                                   return true;
+                                 }
+                                 const double dr = detail::triangle_distance(ta, tb);
+                                 if (!(dr < d)) return true;
+                                 any_near = true;
+                                 min_dr = std::min(min_dr, dr);
+                                 const double far = std::max({(ta.v0 - o).norm(), (ta.v1 - o).norm(), (ta.v2 - o).norm()});
+                                 min_c = std::min(min_c, far + dr);
+                                 return true;
+                               });
+  };
+  for (int ob = 0; ob < world.num_obstacles(); ++ob)
+    if (world.obstacles[static_cast<size_t>(ob)].mesh)
+      visit(*world.obstacles[static_cast<size_t>(ob)].mesh, data.X_WO[static_cast<size_t>(ob)]);
+  for (int k : L.rating_partners)
+    if (is_active(active, k)) visit(*world.links[static_cast<size_t>(k)].mesh, data.X_WL[static_cast<size_t>(k)]);
+  if (any_intersection) return std::max(0.0, L.extension + d - min_c);
+  if (any_near) return d - min_dr;
+  return 0;
+}
+
+}  // namespace
+
+double rate_configuration(const CollisionWorld& world, CollisionData& data, double d, std::vector<double>* per_link,
+                          const std::vector<char>* active) {
+  // Ĉ_l (section 7.2): 0 for the base in the thesis, which assumes a base that is never hit;
+  // tvplan rates the base against moving obstacles too (a rating of 0 must mean free), but does
+  // not propagate it: the base's collision is no fault of its children. Otherwise
+  //   Ĉ_l = C_l          if Ĉ_p(l) = 0,
+  //   Ĉ_l = r_l + d      if Ĉ_p(l) ≠ 0 (a link collides completely when its parent collides),
+  // and the rating is C(υ, t, d) = Σ_l Ĉ_l.
+  std::vector<double> local;
+  std::vector<double>& hat = per_link ? *per_link : local;
+  hat.assign(world.links.size(), 0.0);
+  double total = 0;
+  for (int l : world.link_order) {
+    const auto& L = world.links[static_cast<size_t>(l)];
+    double value = 0;
+    const int p = L.parent;
+    if (p > 0 && hat[static_cast<size_t>(p)] != 0)
+      value = L.extension + d;
+    else if (is_active(active, l))
+      value = link_collision_value(world, data, l, d, active);
+    hat[static_cast<size_t>(l)] = value;
+    total += value;
+  }
+  return total;
+}
+
+std::string body_name(const CollisionWorld& world, BodyId body) {
+  if (body.kind == BodyId::Kind::Link) return "link '" + world.links[static_cast<size_t>(body.index)].name + "'";
+  return "obstacle '" + world.obstacles[static_cast<size_t>(body.index)].name + "'";
+}
+
+std::string describe(const CollisionWorld& world, const CollisionPair& pair) {
+  return body_name(world, BodyId::link(pair.link)) + " collides with " + body_name(world, pair.other);
+}
+
+}  // namespace tvplan

@@ -1,0 +1,185 @@
+// tvplan — the collision world of one robot among the obstacles of a scene (chapter 7).
+//
+// CollisionWorld is immutable, built once from a Scene and a robot index: one FCL
+// BVHModel<OBBRSSd> per link (all shapes of a link merged, in the link frame) and per obstacle
+// (in the obstacle frame), shared read-only. CollisionData is the per-query scratch (FCL
+// collision objects, requests, results, traversal stack); one per thread.
+//
+// A query starts with place_bodies(world, data, X_WL, t), which puts the links at the poses
+// X_WL (KinematicsData::X_WL) and every obstacle at its pose X_WO(t); the queries then read
+// `data`. Frames: X_AB is the pose of B in A (FCL's monogram notation); W is the world.
+//
+// Only mesh–mesh pairs exist here (every shape is a TriangleMesh), and FCL supports mesh–mesh
+// OBBRSS collision and distance; make_collision_world() refuses any other geometry type, so
+// an unsupported pair can never be reported as "no collision".
+//
+// Meshes are surfaces: a body wholly inside another is not a collision (FCL does the same).
+// The planner relies on free start and goal configurations for this (section 7.2).
+#pragma once
+
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/collision_request.h>
+#include <fcl/narrowphase/collision_result.h>
+#include <fcl/narrowphase/distance_request.h>
+#include <fcl/narrowphase/distance_result.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "collision/detail/triangle.h"
+#include "model/model.h"
+
+namespace tvplan {
+
+namespace detail {
+struct MeshGeometry;
+}
+
+/// A body of the collision world: a link of the robot or an obstacle of the scene.
+struct BodyId {
+  enum class Kind { Link, Obstacle };
+  Kind kind = Kind::Link;
+  int index = -1;  ///< into RobotModel::links or Scene::obstacles
+  static BodyId link(int i) { return {Kind::Link, i}; }
+  static BodyId obstacle(int i) { return {Kind::Obstacle, i}; }
+  bool operator==(const BodyId& o) const { return kind == o.kind && index == o.index; }
+  bool operator!=(const BodyId& o) const { return !(*this == o); }
+};
+
+/// A link of the robot against another body (an obstacle or another link).
+struct CollisionPair {
+  int link = -1;
+  BodyId other;
+};
+
+/// Collision data of one link, fixed at construction.
+struct LinkCollisionGeometry {
+  std::string name;
+  std::shared_ptr<const detail::MeshGeometry> mesh; ///< null if the link has no triangles
+  Eigen::Vector3d collision_centre = Eigen::Vector3d::Zero(); ///< o_l [m], link frame (section 7.2)
+  double extension = 0;      ///< r_l = max |v − o_l| over the link's vertices [m] (section 7.2)
+  double vertex_radius = 0;  ///< max |v| about the link frame origin [m] (link-chain bound, 7.3)
+  /// Reference points x_l, y_l, z_l in the link frame (section 6.3 / 7.3): the origin, the
+  /// per-axis extension (max |v_x|, max |v_y|, max |v_z|) and its mirror (−, −, +).
+  std::array<Eigen::Vector3d, 3> reference_points;
+  int parent = -1;                   ///< parent link, −1 for the base
+  std::vector<int> rating_partners;  ///< links whose triangles count for C_l (not l, not its descendants, not excluded)
+};
+
+/// Collision data of one obstacle, fixed at construction.
+struct ObstacleCollisionGeometry {
+  std::string name;
+  std::shared_ptr<const detail::MeshGeometry> mesh; ///< null if the obstacle has no triangles
+  double radius = 0;          ///< e_O: max distance of a vertex from the obstacle frame origin [m] (section 7.3)
+  std::array<Eigen::Vector3d, 3> reference_points; ///< as for links, obstacle frame [m]
+  bool is_static = true;
+  MaxSpeed sigma;             ///< σ of section 4.2
+};
+
+/// The immutable collision world of robot `robot` of `scene`. The scene must outlive it.
+struct CollisionWorld {
+  const Scene* scene = nullptr;
+  int robot = 0;
+  std::vector<LinkCollisionGeometry> links;
+  std::vector<ObstacleCollisionGeometry> obstacles;
+  std::vector<std::pair<int, int>> self_pairs; ///< link pairs (a < b) tested for self-collision, both with triangles
+  std::vector<int> link_order;                 ///< links base → tips (parents before children)
+  const RobotModel& robot_model() const { return scene->robots[static_cast<size_t>(robot)]; }
+  int num_links() const { return static_cast<int>(links.size()); }
+  int num_obstacles() const { return static_cast<int>(obstacles.size()); }
+};
+
+/// Builds the world. Throws InputError (naming the shape's source line) for malformed meshes
+/// or a bad robot index.
+CollisionWorld make_collision_world(const Scene& scene, int robot);
+
+/// Per-query scratch: FCL objects, requests and results, placements of all bodies.
+struct CollisionData {
+  std::vector<Pose> X_WL;  ///< link poses of the current placement
+  std::vector<Pose> X_WO;  ///< obstacle poses at time t
+  double t = 0;            ///< [s]
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> link_objects;     ///< null for links without triangles
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> obstacle_objects; ///< null for obstacles without triangles
+  fcl::CollisionRequestd collision_request;
+  fcl::CollisionResultd collision_result;
+  fcl::DistanceRequestd distance_request;
+  fcl::DistanceResultd distance_result;
+  std::vector<std::pair<int, int>> stack;  ///< tree-descent scratch
+  long long triangle_tests = 0;            ///< leaf pairs examined by the safety-distance and rating descents
+};
+CollisionData make_collision_data(const CollisionWorld& world);
+
+/// Places the links at X_WL (size num_links) and every obstacle at X_WO(t).
+void place_bodies(const CollisionWorld& world, CollisionData& data, const std::vector<Pose>& X_WL, double t);
+
+/// Yes/no collision of the placed bodies: every link against every obstacle, and the
+/// self-collision pairs (FCL collide, early exit). If `first` is given it receives the first
+/// colliding pair found (links base → tips).
+bool in_collision(const CollisionWorld& world, CollisionData& data, CollisionPair* first = nullptr);
+
+/// Every colliding pair of the placed bodies (for messages and tests).
+std::vector<CollisionPair> colliding_pairs(const CollisionWorld& world, CollisionData& data);
+
+/// Safety distances of one static test (section 7.3): the pair (link l, obstacle o) must be
+/// farther apart than link[l] + obstacle[o], the pair of links (a, b) farther than
+/// link[a] + link[b]. Static obstacles normally carry 0.
+struct SafetyDistanceSet {
+  std::vector<double> link;     ///< [m], one per link
+  std::vector<double> obstacle; ///< [m], one per obstacle
+};
+
+/// "Free with safety distances" (section 7.2) by descending the bounding-volume trees; never
+/// calls fcl::distance. `active` (size num_links, optional) restricts the test to those links;
+/// pairs of an active with an inactive link are skipped (the caller proved them free).
+/// If `link_free` is given, every active link is decided and link_free[l] says whether it is
+/// free (inactive links: true); otherwise the test stops at the first pair too close.
+/// `blocking` receives the first pair found too close. Returns true if all tested links are free.
+bool free_with_safety_distances(const CollisionWorld& world, CollisionData& data, const SafetyDistanceSet& distances,
+                                const std::vector<char>* active = nullptr, std::vector<char>* link_free = nullptr,
+                                CollisionPair* blocking = nullptr);
+
+/// Same, with one safety distance d for every pair (robot against everything).
+bool free_with_safety_distance(const CollisionWorld& world, CollisionData& data, double d);
+
+/// One pair: true if `pair.link` and `pair.other` are farther apart than d ≥ 0 (the same
+/// descent; for tests and for naming what blocks a link).
+bool pair_free_with_distance(const CollisionWorld& world, CollisionData& data, const CollisionPair& pair, double d);
+
+/// Minimum distance between the placed bodies over all tested pairs (FCL distance; 0 when
+/// in collision) [m]. Slow: for tests and reports, never for planning. `closest` gets the pair.
+double minimum_distance(const CollisionWorld& world, CollisionData& data, CollisionPair* closest = nullptr);
+
+/// Minimum distance of one pair (FCL distance) [m].
+double pair_distance(const CollisionWorld& world, CollisionData& data, const CollisionPair& pair);
+
+/// A pair of triangles of a link and another body that intersect or are closer than d.
+struct TriangleContact {
+  int link_triangle = -1;   ///< index into the link's merged mesh
+  int other_triangle = -1;  ///< index into the other body's merged mesh
+  bool intersecting = false;
+  detail::TriangleIntersection intersection; ///< the intersection segment (or coplanar polygon), world frame
+  double distance = 0;      ///< exact triangle distance [m] (0 when intersecting)
+};
+
+/// Triangle pairs of `link` against `other` that intersect or are closer than d ≥ 0, with
+/// their intersection segments (FCL gives only triangle indices; section 7.2 needs segments).
+std::vector<TriangleContact> triangle_contacts(const CollisionWorld& world, CollisionData& data, int link,
+                                               BodyId other, double d);
+
+/// The collision rating of the placed configuration with safety distance d (section 7.2):
+/// Σ_l Ĉ_l with the per-link value C_l measured from the collision centre o_l and parent
+/// propagation. 0 exactly when every link is free with d. `per_link` (optional) receives Ĉ_l.
+/// `active` (optional) rates only those links and pairs with other active links; the others
+/// count as free (the caller proved them so).
+double rate_configuration(const CollisionWorld& world, CollisionData& data, double d,
+                          std::vector<double>* per_link = nullptr, const std::vector<char>* active = nullptr);
+
+/// "link 'forearm'", "obstacle 'cube'".
+std::string body_name(const CollisionWorld& world, BodyId body);
+/// "link 'forearm' collides with obstacle 'cube'".
+std::string describe(const CollisionWorld& world, const CollisionPair& pair);
+
+}  // namespace tvplan

@@ -1,0 +1,100 @@
+#include "collision/detail/bvh.h"
+
+#include <cmath>
+
+#include "model/error.h"
+
+namespace tvplan::detail {
+
+std::shared_ptr<const MeshGeometry> build_geometry(const std::vector<Shape>& shapes, const std::string& owner) {
+  auto g = std::make_shared<MeshGeometry>();
+  for (size_t s = 0; s < shapes.size(); ++s) {
+    const Shape& shape = shapes[s];
+    const int offset = static_cast<int>(g->vertices.size());
+    const int nv = static_cast<int>(shape.mesh.vertices.size());
+    for (const Eigen::Vector3d& v : shape.mesh.vertices) {
+      if (!v.allFinite())
+        throw InputError("", shape.source_line, owner + ": a mesh vertex is not a finite number");
+      g->vertices.push_back(shape.X_FS * v);
+    }
+    for (const Eigen::Vector3i& t : shape.mesh.triangles) {
+      for (int k = 0; k < 3; ++k)
+        if (t[k] < 0 || t[k] >= nv)
+          throw InputError("", shape.source_line,
+                           owner + ": triangle vertex index " + std::to_string(t[k]) + " outside [0, " +
+                               std::to_string(nv) + ")");
+      g->triangles.push_back(t + Eigen::Vector3i::Constant(offset));
+      g->triangle_shape.push_back(static_cast<int>(s));
+    }
+  }
+  if (g->triangles.empty()) return nullptr;
+
+  // Bounding sphere about the box centre of the vertices: the cheap whole-body bound.
+  Eigen::Vector3d lo = g->vertices.front(), hi = lo;
+  for (const Vec3& v : g->vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  g->sphere_centre = (lo + hi) / 2;
+  for (const Vec3& v : g->vertices) g->sphere_radius = std::max(g->sphere_radius, (v - g->sphere_centre).norm());
+
+  std::vector<fcl::Vector3d> ps(g->vertices.begin(), g->vertices.end());
+  std::vector<fcl::Triangle> ts;
+  ts.reserve(g->triangles.size());
+  for (const Eigen::Vector3i& t : g->triangles)
+    ts.emplace_back(static_cast<size_t>(t[0]), static_cast<size_t>(t[1]), static_cast<size_t>(t[2]));
+  g->bvh = std::make_shared<Bvh>();
+  if (g->bvh->beginModel(static_cast<int>(ts.size()), static_cast<int>(ps.size())) != fcl::BVH_OK ||
+      g->bvh->addSubModel(ps, ts) != fcl::BVH_OK || g->bvh->endModel() != fcl::BVH_OK)
+    throw InputError(owner + ": FCL could not build the bounding-volume tree");
+  g->bvh->computeLocalAABB();
+  return g;
+}
+
+bool boxes_separated(const Eigen::Matrix3d& R, const Vec3& T, const Vec3& a, const Vec3& b, double d) {
+  // Gottschalk et al.'s fifteen axes with the safety distance d added to the projected radii
+  // (section 7.2: "r_A(L) + r_B(L) + d"). For the nine cross axes L = A_i × B_j, the
+  // projections are of the unnormalised L, so d is scaled by |L| = sqrt(1 − R_ij²).
+  // 1e-6 is added to |R| as FCL does: it widens the radii (never a false "separated") and
+  // keeps near-parallel cross axes from deciding on rounding noise.
+  constexpr double reps = 1e-6;
+  Eigen::Matrix3d Bf = R.cwiseAbs();
+  Bf.array() += reps;
+
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(T[i]) > a[i] + Bf.row(i).dot(b) + d) return true;
+  for (int j = 0; j < 3; ++j)
+    if (std::abs(R.col(j).dot(T)) > b[j] + Bf.col(j).dot(a) + d) return true;
+
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double t = std::abs(T[i2] * R(i1, j) - T[i1] * R(i2, j));
+      const double r = a[i1] * Bf(i2, j) + a[i2] * Bf(i1, j) + b[j1] * Bf(i, j2) + b[j2] * Bf(i, j1);
+      // |L|² = 1 − R_ij² for unit axes; the 2e-6 covers rounding in R (it only enlarges d·|L|).
+      const double len = d > 0 ? std::sqrt(std::min(1.0, std::max(0.0, 1 - R(i, j) * R(i, j)) + 2e-6)) : 0;
+      if (t > r + d * len) return true;
+    }
+  }
+  return false;
+}
+
+bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
+                        TraversalStack& stack, TraversalCounters* counters) {
+  // Whole-body bound first: bounding spheres farther apart than d.
+  const Vec3 cB = X_AB * B.sphere_centre;
+  if ((cB - A.sphere_centre).norm() - A.sphere_radius - B.sphere_radius > d) return true;
+  bool free = true;
+  long long leaves = 0;
+  for_each_near_pair(A, B, X_AB, d, stack, [&](int, int, const Triangle& ta, const Triangle& tb) {
+    ++leaves;
+    if (triangles_farther_than(ta, tb, d)) return true;
+    free = false;
+    return false;
+  });
+  if (counters) counters->triangle_tests += leaves;
+  return free;
+}
+
+}  // namespace tvplan::detail

@@ -1,0 +1,117 @@
+// tvplan — descent of two FCL bounding-volume trees with a safety distance (section 7.2).
+//
+// FCL 0.7 has no security margin and its mesh distance is slow (API-NOTES), so the test
+// "free with safety distance d" descends FCL's OBBRSS trees itself: the separating-axis test
+// of Gottschalk et al. on the oriented boxes, with d added to the projected radii, stopping at
+// the first axis whose gap exceeds d; at the leaves an exact triangle distance > d.
+#pragma once
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/math/bv/OBBRSS.h>
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "collision/detail/triangle.h"
+#include "model/model.h"
+
+namespace tvplan::detail {
+
+using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
+
+/// The geometry of one link or obstacle: all its shapes merged into one mesh in the body frame.
+struct MeshGeometry {
+  std::shared_ptr<Bvh> bvh;                          ///< FCL tree, shared read-only by every query
+  std::vector<Vec3> vertices;                        ///< [m], body frame (same order as the tree's)
+  std::vector<Eigen::Vector3i> triangles;            ///< same order as the tree's primitives
+  std::vector<int> triangle_shape;                   ///< shape index of each triangle (for messages)
+  Vec3 sphere_centre = Vec3::Zero();                 ///< bounding sphere of all vertices, body frame [m]
+  double sphere_radius = 0;                          ///< [m]
+  Triangle triangle(int i) const {
+    const Eigen::Vector3i& t = triangles[static_cast<size_t>(i)];
+    return {vertices[static_cast<size_t>(t[0])], vertices[static_cast<size_t>(t[1])],
+            vertices[static_cast<size_t>(t[2])]};
+  }
+};
+
+/// Builds the tree of the merged shapes (vertices transformed by each shape's X_FS).
+/// Returns null if the shapes hold no triangle. Throws InputError on malformed meshes.
+std::shared_ptr<const MeshGeometry> build_geometry(const std::vector<Shape>& shapes, const std::string& owner);
+
+/// Counters of one descent (for benchmarks and tests).
+struct TraversalCounters {
+  long long triangle_tests = 0; ///< leaf pairs whose boxes were not separated
+};
+
+/// Reusable stack of node pairs (scratch, one per thread).
+using TraversalStack = std::vector<std::pair<int, int>>;
+
+/// True if the distance between A and B is greater than d ≥ 0 [m], B placed in A's frame by
+/// X_AB. Sound: "true" is only returned when every triangle pair is farther apart than d.
+bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
+                        TraversalStack& stack, TraversalCounters* counters = nullptr);
+
+/// Calls f(ia, ib, ta, tb) for every triangle pair whose boxes are not separated by d, with
+/// both triangles expressed in A's frame. f returns false to stop the descent early.
+template <class F>
+void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
+                        TraversalStack& stack, F&& f);
+
+/// The separating-axis test of two oriented boxes with safety distance d (section 7.2):
+/// true if some one of the fifteen axes shows a gap greater than d. R, T place box b in the
+/// frame of box a (rotation and centre offset); ea, eb are half-extents.
+bool boxes_separated(const Eigen::Matrix3d& R, const Vec3& T, const Vec3& ea, const Vec3& eb, double d);
+
+// ---- implementation of the template --------------------------------------------------------
+
+/// Relative placement of node b in node a, given X_AB of the models (as FCL's OBB overlap does).
+inline bool nodes_separated(const fcl::OBBd& a, const fcl::OBBd& b, const Eigen::Matrix3d& R0, const Vec3& T0,
+                            double d) {
+  const Eigen::Matrix3d Rb = R0 * b.axis;
+  const Vec3 t = R0 * b.To + T0 - a.To;
+  return boxes_separated(a.axis.transpose() * Rb, a.axis.transpose() * t, a.extent, b.extent, d);
+}
+
+template <class F>
+void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
+                        TraversalStack& stack, F&& f) {
+  const Eigen::Matrix3d R0 = X_AB.linear();
+  const Vec3 T0 = X_AB.translation();
+  const Bvh& a = *A.bvh;
+  const Bvh& b = *B.bvh;
+  stack.clear();
+  stack.emplace_back(0, 0);
+  while (!stack.empty()) {
+    const auto [i, j] = stack.back();
+    stack.pop_back();
+    const auto& na = a.getBV(i);
+    const auto& nb = b.getBV(j);
+    if (nodes_separated(na.bv.obb, nb.bv.obb, R0, T0, d)) continue;
+    // BVNodeBase: first_child < 0 marks a leaf holding primitive −(first_child + 1); inner
+    // nodes have children first_child and first_child + 1 (isLeaf / primitiveId / leftChild).
+    const bool leaf_a = na.first_child < 0, leaf_b = nb.first_child < 0;
+    if (leaf_a && leaf_b) {
+      const int ia = -(na.first_child + 1), ib = -(nb.first_child + 1);
+      const Triangle ta = A.triangle(ia);
+      Triangle tb = B.triangle(ib);
+      tb.v0 = R0 * tb.v0 + T0;
+      tb.v1 = R0 * tb.v1 + T0;
+      tb.v2 = R0 * tb.v2 + T0;
+      if (!f(ia, ib, ta, tb)) return;
+      continue;
+    }
+    // Split the larger box (section 7.2: "each child of the larger box is tested against the
+    // smaller box"); a leaf cannot be split.
+    const bool split_a = !leaf_a && (leaf_b || na.bv.obb.extent.squaredNorm() > nb.bv.obb.extent.squaredNorm());
+    if (split_a) {
+      stack.emplace_back(na.first_child + 1, j);
+      stack.emplace_back(na.first_child, j);
+    } else {
+      stack.emplace_back(i, nb.first_child + 1);
+      stack.emplace_back(i, nb.first_child);
+    }
+  }
+}
+
+}  // namespace tvplan::detail

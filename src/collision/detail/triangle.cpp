@@ -1,0 +1,336 @@
+#include "collision/detail/triangle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tvplan::detail {
+
+namespace {
+
+double clamp01(double x) { return x < 0 ? 0 : (x > 1 ? 1 : x); }
+
+const Vec3& vertex(const Triangle& t, int i) { return i == 0 ? t.v0 : (i == 1 ? t.v1 : t.v2); }
+
+Vec3 normal(const Triangle& t) { return (t.v1 - t.v0).cross(t.v2 - t.v0); }
+
+double max_edge_squared(const Triangle& t) {
+  return std::max({(t.v1 - t.v0).squaredNorm(), (t.v2 - t.v1).squaredNorm(), (t.v0 - t.v2).squaredNorm()});
+}
+
+// A triangle counts as degenerate (a segment or a point) when its area is below 1e-12 of its
+// longest edge squared: then its normal carries no direction we could trust. Mesh files do
+// contain such slivers; their edges still take part in every test.
+bool degenerate(const Triangle& t, const Vec3& n) {
+  const double e2 = max_edge_squared(t);
+  return n.squaredNorm() <= 1e-24 * e2 * e2 || e2 == 0;
+}
+
+// Relative tolerance below which a signed plane distance counts as zero. It only decides
+// between "touching" and "just apart" at the level of rounding (1e-12 of the scene scale),
+// far below any safety distance or precision the planner uses.
+constexpr double kPlaneEps = 1e-12;
+
+// Clips the convex polygon poly (n points) to the half-space m·(x − o) ≥ 0, in place.
+int clip(std::array<Vec3, 8>& poly, int n, const Vec3& m, const Vec3& o) {
+  std::array<Vec3, 8> out;
+  int k = 0;
+  for (int i = 0; i < n; ++i) {
+    const Vec3& P = poly[i];
+    const Vec3& Q = poly[(i + 1) % n];
+    const double dp = m.dot(P - o), dq = m.dot(Q - o);
+    if (dp >= 0) out[k++] = P;
+    if ((dp > 0 && dq < 0) || (dp < 0 && dq > 0)) out[k++] = P + (Q - P) * (dp / (dp - dq));
+    if (k >= 7) break;  // a triangle clipped by three planes has at most 6 corners
+  }
+  for (int i = 0; i < k; ++i) poly[i] = out[i];
+  return k;
+}
+
+// Intersection of two coplanar triangles: a clipped by the three inner half-spaces of b.
+TriangleIntersection coplanar_intersection(const Triangle& a, const Triangle& b, const Vec3& nb) {
+  std::array<Vec3, 8> poly{a.v0, a.v1, a.v2};
+  int n = 3;
+  for (int i = 0; i < 3 && n > 0; ++i) {
+    const Vec3& p = vertex(b, i);
+    const Vec3& q = vertex(b, (i + 1) % 3);
+    n = clip(poly, n, nb.cross(q - p), p);  // nb × edge points into b for counter-clockwise b
+  }
+  TriangleIntersection x;
+  if (n == 0) return x;
+  x.coplanar = true;
+  x.num_points = std::min(n, 6);
+  for (int i = 0; i < x.num_points; ++i) x.p[i] = poly[i];
+  return x;
+}
+
+// The points where triangle t crosses the plane with signed distances d[i] of its vertices
+// (some of different sign or zero): the two extreme points along direction D.
+void plane_cut(const Triangle& t, const double d[3], const Vec3& D, Vec3& lo, Vec3& hi, double& slo, double& shi) {
+  slo = std::numeric_limits<double>::infinity();
+  shi = -slo;
+  auto take = [&](const Vec3& p) {
+    const double s = D.dot(p);
+    if (s < slo) { slo = s; lo = p; }
+    if (s > shi) { shi = s; hi = p; }
+  };
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    if (d[i] == 0) take(vertex(t, i));
+    if ((d[i] > 0 && d[j] < 0) || (d[i] < 0 && d[j] > 0))
+      take(vertex(t, i) + (vertex(t, j) - vertex(t, i)) * (d[i] / (d[i] - d[j])));
+  }
+}
+
+// Signed distances (scaled by |n|) of t's vertices to the plane (n, o), snapped to zero
+// within the rounding tolerance. Returns +1 / −1 if all are strictly on one side, else 0.
+int plane_side(const Triangle& t, const Vec3& n, const Vec3& o, double scale, double d[3]) {
+  const double eps = kPlaneEps * n.norm() * scale;
+  int pos = 0, neg = 0;
+  for (int i = 0; i < 3; ++i) {
+    d[i] = n.dot(vertex(t, i) - o);
+    if (std::abs(d[i]) <= eps) d[i] = 0;
+    pos += d[i] > 0;
+    neg += d[i] < 0;
+  }
+  if (pos == 3) return 1;
+  if (neg == 3) return -1;
+  return 0;
+}
+
+double edges_distance_squared(const Triangle& a, const Triangle& b, Vec3* on_a, Vec3* on_b) {
+  double best = std::numeric_limits<double>::infinity();
+  Vec3 pa, pb;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double s = segment_segment_closest(vertex(a, i), vertex(a, (i + 1) % 3), vertex(b, j),
+                                               vertex(b, (j + 1) % 3), pa, pb);
+      if (s < best) {
+        best = s;
+        if (on_a) *on_a = pa;
+        if (on_b) *on_b = pb;
+      }
+    }
+  return best;
+}
+
+}  // namespace
+
+double segment_segment_closest(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1, Vec3& on_p, Vec3& on_q) {
+  // Minimise |p0 + s·d1 − q0 − t·d2|² over s, t ∈ [0, 1]: the unconstrained minimiser in s,
+  // then t for that s, re-solving s whenever t had to be clamped.
+  const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  double s = 0, t = 0;
+  if (a == 0 && e == 0) {
+    s = t = 0;
+  } else if (a == 0) {
+    t = clamp01(f / e);
+  } else {
+    const double c = d1.dot(r);
+    if (e == 0) {
+      s = clamp01(-c / a);
+    } else {
+      const double b = d1.dot(d2);
+      const double denom = a * e - b * b;  // ≥ 0; zero for parallel segments
+      s = denom > 0 ? clamp01((b * f - c * e) / denom) : 0;
+      t = (b * s + f) / e;
+      if (t < 0) {
+        t = 0;
+        s = clamp01(-c / a);
+      } else if (t > 1) {
+        t = 1;
+        s = clamp01((b - c) / a);
+      }
+    }
+  }
+  on_p = p0 + d1 * s;
+  on_q = q0 + d2 * t;
+  return (on_p - on_q).squaredNorm();
+}
+
+Vec3 point_segment_closest(const Vec3& p, const Vec3& s0, const Vec3& s1) {
+  const Vec3 d = s1 - s0;
+  const double l2 = d.squaredNorm();
+  if (l2 == 0) return s0;
+  return s0 + d * clamp01(d.dot(p - s0) / l2);
+}
+
+double point_triangle_closest(const Vec3& p, const Triangle& t, Vec3& on_t) {
+  const Vec3& a = t.v0;
+  const Vec3& b = t.v1;
+  const Vec3& c = t.v2;
+  if (degenerate(t, normal(t))) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 q = point_segment_closest(p, vertex(t, i), vertex(t, (i + 1) % 3));
+      const double s = (q - p).squaredNorm();
+      if (s < best) { best = s; on_t = q; }
+    }
+    return best;
+  }
+  // Voronoi regions of the vertices, edges and face (Ericson, Real-Time Collision Detection 5.1.5).
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) { on_t = a; return (p - a).squaredNorm(); }
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) { on_t = b; return (p - b).squaredNorm(); }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    on_t = a + ab * (d1 / (d1 - d3));
+    return (p - on_t).squaredNorm();
+  }
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) { on_t = c; return (p - c).squaredNorm(); }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    on_t = a + ac * (d2 / (d2 - d6));
+    return (p - on_t).squaredNorm();
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    on_t = b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+    return (p - on_t).squaredNorm();
+  }
+  const double denom = 1 / (va + vb + vc);
+  on_t = a + ab * (vb * denom) + ac * (vc * denom);
+  return (p - on_t).squaredNorm();
+}
+
+TriangleIntersection intersect_triangles(const Triangle& a, const Triangle& b) {
+  TriangleIntersection x;
+  const Vec3 na = normal(a), nb = normal(b);
+  if (degenerate(a, na) || degenerate(b, nb)) {
+    // A sliver is a segment: it meets the other triangle where their distance vanishes.
+    Vec3 pa, pb;
+    const double scale = std::sqrt(std::max(max_edge_squared(a), max_edge_squared(b)));
+    const double dist = triangle_distance(a, b, &pa, &pb);
+    if (dist <= kPlaneEps * scale) {
+      x.num_points = 2;
+      x.p[0] = x.p[1] = pa;
+    }
+    return x;
+  }
+  const double scale = std::sqrt(std::max(max_edge_squared(a), max_edge_squared(b)));
+  double da[3], db[3];
+  if (plane_side(b, na, a.v0, scale, db) != 0) return x;
+  if (plane_side(a, nb, b.v0, scale, da) != 0) return x;
+  if (da[0] == 0 && da[1] == 0 && da[2] == 0) return coplanar_intersection(a, b, nb);
+  if (db[0] == 0 && db[1] == 0 && db[2] == 0) return coplanar_intersection(b, a, na);
+  const Vec3 D = na.cross(nb);  // direction of the line where the two planes meet
+  if (D.squaredNorm() == 0) return coplanar_intersection(a, b, nb);
+  Vec3 alo, ahi, blo, bhi;
+  double salo, sahi, sblo, sbhi;
+  plane_cut(a, da, D, alo, ahi, salo, sahi);
+  plane_cut(b, db, D, blo, bhi, sblo, sbhi);
+  // The intersection is the overlap of the two cuts along the common line.
+  const double lo = std::max(salo, sblo), hi = std::min(sahi, sbhi);
+  if (lo > hi) return x;
+  x.num_points = 2;
+  x.p[0] = salo >= sblo ? alo : blo;
+  x.p[1] = sahi <= sbhi ? ahi : bhi;
+  return x;
+}
+
+double triangle_distance(const Triangle& a, const Triangle& b, Vec3* on_a, Vec3* on_b) {
+  const Vec3 na = normal(a), nb = normal(b);
+  const bool deg = degenerate(a, na) || degenerate(b, nb);
+  if (!deg) {
+    // Intersecting triangles are at distance 0; an edge–edge / vertex–face minimum would
+    // miss an edge piercing a face. Only triangles that straddle each other's planes can meet.
+    const double scale = std::sqrt(std::max(max_edge_squared(a), max_edge_squared(b)));
+    double da[3], db[3];
+    if (plane_side(b, na, a.v0, scale, db) == 0 && plane_side(a, nb, b.v0, scale, da) == 0) {
+      const TriangleIntersection x = intersect_triangles(a, b);
+      if (x.num_points > 0) {
+        if (on_a) *on_a = x.p[0];
+        if (on_b) *on_b = x.p[0];
+        return 0;
+      }
+    }
+  }
+  Vec3 pa, pb;
+  double best = edges_distance_squared(a, b, &pa, &pb);
+  if (deg) {
+    // For a sliver, an edge of the other triangle piercing it is an edge–edge contact; its
+    // own edges piercing the other (full) triangle are found where they cross its plane.
+    const Triangle* full = degenerate(a, na) ? &b : &a;
+    const Triangle* sliver = full == &a ? &b : &a;
+    const Vec3 nf = normal(*full);
+    if (!degenerate(*full, nf)) {
+      for (int i = 0; i < 3; ++i) {
+        const Vec3& p = vertex(*sliver, i);
+        const Vec3& q = vertex(*sliver, (i + 1) % 3);
+        const double dp = nf.dot(p - full->v0), dq = nf.dot(q - full->v0);
+        if ((dp > 0 && dq > 0) || (dp < 0 && dq < 0) || dp == dq) continue;
+        const Vec3 hit = p + (q - p) * (dp / (dp - dq));
+        Vec3 c;
+        const double s = point_triangle_closest(hit, *full, c);
+        if (s < best) {
+          best = s;
+          pa = full == &a ? c : hit;
+          pb = full == &a ? hit : c;
+        }
+      }
+    }
+  }
+  Vec3 c;
+  for (int i = 0; i < 3; ++i) {
+    const double s = point_triangle_closest(vertex(a, i), b, c);
+    if (s < best) { best = s; pa = vertex(a, i); pb = c; }
+    const double r = point_triangle_closest(vertex(b, i), a, c);
+    if (r < best) { best = r; pa = c; pb = vertex(b, i); }
+  }
+  if (on_a) *on_a = pa;
+  if (on_b) *on_b = pb;
+  return std::sqrt(best);
+}
+
+bool separated_by_planes(const Triangle& a, const Triangle& b, double d) {
+  const Vec3 na = normal(a), nb = normal(b);
+  const double la = na.norm(), lb = nb.norm();
+  if (la > 0) {
+    const double s0 = na.dot(b.v0 - a.v0), s1 = na.dot(b.v1 - a.v0), s2 = na.dot(b.v2 - a.v0);
+    const double lim = d * la;
+    if (std::min({s0, s1, s2}) > lim || std::max({s0, s1, s2}) < -lim) return true;
+  }
+  if (lb > 0) {
+    const double s0 = nb.dot(a.v0 - b.v0), s1 = nb.dot(a.v1 - b.v0), s2 = nb.dot(a.v2 - b.v0);
+    const double lim = d * lb;
+    if (std::min({s0, s1, s2}) > lim || std::max({s0, s1, s2}) < -lim) return true;
+  }
+  return false;
+}
+
+bool triangles_farther_than(const Triangle& a, const Triangle& b, double d) {
+  // The plane projections decide most leaf pairs of a tree descent; the exact distance the rest.
+  return separated_by_planes(a, b, d) || triangle_distance(a, b) > d;
+}
+
+double distance_to_intersection(const Vec3& p, const TriangleIntersection& x) {
+  if (x.num_points == 0) return std::numeric_limits<double>::infinity();
+  if (!x.coplanar || x.num_points < 3) {
+    const Vec3 q = point_segment_closest(p, x.p[0], x.p[x.num_points > 1 ? 1 : 0]);
+    return (q - p).norm();
+  }
+  // Convex polygon: inside test against its plane (Newell normal), else the nearest edge.
+  Vec3 n = Vec3::Zero();
+  for (int i = 0; i < x.num_points; ++i) n += x.p[i].cross(x.p[(i + 1) % x.num_points]);
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < x.num_points; ++i) {
+    const Vec3 q = point_segment_closest(p, x.p[i], x.p[(i + 1) % x.num_points]);
+    best = std::min(best, (q - p).norm());
+  }
+  const double n2 = n.squaredNorm();
+  if (n2 == 0) return best;
+  const Vec3 proj = p - n * (n.dot(p - x.p[0]) / n2);
+  for (int i = 0; i < x.num_points; ++i) {
+    const Vec3 e = x.p[(i + 1) % x.num_points] - x.p[i];
+    if (n.dot(e.cross(proj - x.p[i])) < 0) return best;
+  }
+  return std::min(best, (p - proj).norm());
+}
+
+}  // namespace tvplan::detail

@@ -1,0 +1,457 @@
+// Tests of the collision world (src/collision/): FCL yes/no and distance against closed forms,
+// the safety-distance descent against FCL distance, triangle geometry, intersection segments,
+// self-collision, moving obstacles, and the graded static rating of section 7.2.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "collision/collision.h"
+#include "collision/detail/bvh.h"
+#include "collision/detail/triangle.h"
+#include "model/build.h"
+
+namespace tvplan {
+namespace {
+
+using detail::Triangle;
+using detail::Vec3;
+
+constexpr double kPi = 3.14159265358979323846;
+
+Pose translation(double x, double y, double z) {
+  Pose X = Pose::Identity();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  return X;
+}
+
+Pose random_pose(std::mt19937_64& rng, double extent) {
+  std::uniform_real_distribution<double> u(-extent, extent);
+  std::normal_distribution<double> n(0, 1);
+  Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
+  q.normalize();
+  Pose X = Pose::Identity();
+  X.linear() = q.toRotationMatrix();
+  X.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng));
+  return X;
+}
+
+/// Obstacle motion for tests: fixed, or translating with constant velocity from p0.
+class TestMotion : public ObstacleMotion {
+ public:
+  TestMotion(const Pose& X0, const Eigen::Vector3d& velocity) : X0_(X0), v_(velocity) {}
+  Pose pose(double t) const override {
+    Pose X = X0_;
+    X.translation() += v_ * t;
+    return X;
+  }
+  bool is_static() const override { return v_.isZero(); }
+
+ private:
+  Pose X0_;
+  Eigen::Vector3d v_;
+};
+
+Shape box(const Eigen::Vector3d& size, const Pose& X_FS = Pose::Identity()) {
+  Shape s;
+  s.kind = Shape::Kind::Box;
+  s.box_size = size;
+  s.X_FS = X_FS;
+  s.mesh = tessellate_box(size);
+  return s;
+}
+
+Shape sphere(double r, int segments, const Pose& X_FS = Pose::Identity()) {
+  Shape s;
+  s.kind = Shape::Kind::Sphere;
+  s.radius = r;
+  s.X_FS = X_FS;
+  s.mesh = tessellate_sphere(r, segments);
+  return s;
+}
+
+Obstacle obstacle(const std::string& name, std::vector<Shape> shapes, const Pose& X0,
+                  const Eigen::Vector3d& v = Eigen::Vector3d::Zero()) {
+  Obstacle o;
+  o.name = name;
+  o.shapes = std::move(shapes);
+  o.motion = std::make_shared<TestMotion>(X0, v);
+  o.sigma.translational = v.norm();
+  return o;
+}
+
+/// A robot of `links.size()` links in a chain (link i+1 hangs from link i by a revolute joint
+/// at the link frame origin); poses are given to the collision world directly, so the joints
+/// only define the tree. Adjacent links are excluded from self-collision, as finalize_robot does.
+RobotModel chain_robot(std::vector<std::vector<Shape>> links) {
+  RobotModel r;
+  r.name = "chain";
+  for (size_t i = 0; i < links.size(); ++i) {
+    Link l;
+    l.name = "link" + std::to_string(i);
+    l.shapes = std::move(links[i]);
+    r.links.push_back(l);
+  }
+  for (size_t i = 1; i < r.links.size(); ++i) {
+    Joint j;
+    j.name = "joint" + std::to_string(i);
+    j.parent_link = static_cast<int>(i) - 1;
+    j.child_link = static_cast<int>(i);
+    j.dof = static_cast<int>(i) - 1;
+    r.joints.push_back(j);
+    r.links[i - 1].child_joints.push_back(static_cast<int>(i) - 1);
+    r.links[i].parent_joint = static_cast<int>(i) - 1;
+    r.self_collision_excluded.emplace_back(static_cast<int>(i) - 1, static_cast<int>(i));
+  }
+  return r;
+}
+
+struct World {
+  Scene scene;
+  CollisionWorld world;
+  CollisionData data;
+  World(RobotModel robot, std::vector<Obstacle> obstacles) {
+    scene.robots.push_back(std::move(robot));
+    scene.obstacles = std::move(obstacles);
+    world = make_collision_world(scene, 0);
+    data = make_collision_data(world);
+  }
+  World(const World&) = delete;
+  void place(const std::vector<Pose>& X_WL, double t = 0) { place_bodies(world, data, X_WL, t); }
+};
+
+// ---- triangle geometry ----------------------------------------------------------------------
+
+TEST(CollisionTriangles, IntersectionSegmentOfKnownPair) {
+  // a lies in z = 0; b stands in the plane x = 0.5 and crosses z = 0 for y ∈ [0, 2].
+  // a meets x = 0.5 for y ∈ [0, 1.5] (x + y ≤ 2), so the segment is (0.5, 0, 0)–(0.5, 1.5, 0).
+  const Triangle a{{0, 0, 0}, {2, 0, 0}, {0, 2, 0}};
+  const Triangle b{{0.5, -1, -1}, {0.5, 3, -1}, {0.5, 1, 1}};
+  const detail::TriangleIntersection x = detail::intersect_triangles(a, b);
+  ASSERT_EQ(x.num_points, 2);
+  EXPECT_FALSE(x.coplanar);
+  Vec3 p0 = x.p[0], p1 = x.p[1];
+  if (p0.y() > p1.y()) std::swap(p0, p1);
+  // 1e-12: the end points come from one division each; rounding only.
+  EXPECT_LT((p0 - Vec3(0.5, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((p1 - Vec3(0.5, 1.5, 0)).norm(), 1e-12);
+  EXPECT_EQ(detail::triangle_distance(a, b), 0);
+  // Distance of a point to the segment: (0.5, 3, 0) is 1.5 beyond its far end.
+  EXPECT_NEAR(detail::distance_to_intersection(Vec3(0.5, 3, 0), x), 1.5, 1e-12);
+}
+
+TEST(CollisionTriangles, CoplanarOverlapIsAPolygon) {
+  const Triangle a{{0, 0, 0}, {2, 0, 0}, {0, 2, 0}};
+  const Triangle b{{0.5, 0.5, 0}, {3, 0.5, 0}, {0.5, 3, 0}};
+  const detail::TriangleIntersection x = detail::intersect_triangles(a, b);
+  ASSERT_GE(x.num_points, 3);
+  EXPECT_TRUE(x.coplanar);
+  // The overlap is the triangle (0.5,0.5), (1.5,0.5), (0.5,1.5): every corner satisfies both.
+  for (int i = 0; i < x.num_points; ++i) {
+    const Vec3& p = x.p[static_cast<size_t>(i)];
+    EXPECT_GE(p.x(), 0.5 - 1e-12);  // 1e-12: rounding of the clipping
+    EXPECT_GE(p.y(), 0.5 - 1e-12);
+    EXPECT_LE(p.x() + p.y(), 2 + 1e-12);
+  }
+  // A point above the overlap's interior is at its height from it.
+  EXPECT_NEAR(detail::distance_to_intersection(Vec3(0.7, 0.7, 3), x), 3, 1e-12);
+  // Shifted off the plane by 1e-3 the pair no longer meets, and the distance is that shift.
+  Triangle c = b;
+  c.v0.z() = c.v1.z() = c.v2.z() = 1e-3;
+  EXPECT_EQ(detail::intersect_triangles(a, c).num_points, 0);
+  EXPECT_NEAR(detail::triangle_distance(a, c), 1e-3, 1e-15);
+}
+
+TEST(CollisionTriangles, DistanceMatchesDenseSampling) {
+  // The exact distance may never exceed the distance of any two sampled points of the
+  // triangles, and must come within the sampling resolution of the sampled minimum.
+  const uint64_t seed = 20240611;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto random_triangle = [&](double shift) {
+    return Triangle{{u(rng) + shift, u(rng), u(rng)}, {u(rng) + shift, u(rng), u(rng)}, {u(rng) + shift, u(rng), u(rng)}};
+  };
+  const int n = 24;  // barycentric grid resolution
+  for (int trial = 0; trial < 200; ++trial) {
+    const Triangle a = random_triangle(0), b = random_triangle(trial % 2 ? 1.5 : 0.3);
+    Vec3 pa, pb;
+    const double d = detail::triangle_distance(a, b, &pa, &pb);
+    EXPECT_NEAR((pa - pb).norm(), d, 1e-12);  // the reported points realise the distance
+    double sampled = kInfinity;
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j) {
+        const Vec3 p = a.v0 + (a.v1 - a.v0) * (double(i) / n) + (a.v2 - a.v0) * (double(j) / n);
+        Vec3 q;
+        sampled = std::min(sampled, std::sqrt(detail::point_triangle_closest(p, b, q)));
+      }
+    EXPECT_LE(d, sampled + 1e-12);  // rounding only
+    // A grid of spacing h on a (edges ≤ 2√3) leaves every point of a within h·2√3 of a sample.
+    EXPECT_GE(d, sampled - 2 * std::sqrt(3.0) * 2 / n * 1.01);
+    EXPECT_EQ(detail::triangles_farther_than(a, b, d * 0.99), d > 0);
+    EXPECT_FALSE(detail::triangles_farther_than(a, b, d * 1.01 + 1e-12));
+  }
+}
+
+TEST(CollisionTriangles, BoxSeparationWithSafetyDistance) {
+  // Two unit cubes (half-extent 0.5), b shifted by 1.3 along x: gap 0.3.
+  const Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  const Vec3 e(0.5, 0.5, 0.5);
+  EXPECT_TRUE(detail::boxes_separated(R, Vec3(1.3, 0, 0), e, e, 0.29));
+  EXPECT_FALSE(detail::boxes_separated(R, Vec3(1.3, 0, 0), e, e, 0.31));
+  // Rotated 45° about z: its corner reaches 0.5·√2 along x, gap 1.3 − 0.5 − 0.7071 = 0.0929.
+  const Eigen::Matrix3d Rz = Eigen::AngleAxisd(kPi / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const double gap = 1.3 - 0.5 - 0.5 * std::sqrt(2.0);
+  EXPECT_TRUE(detail::boxes_separated(Rz, Vec3(1.3, 0, 0), e, e, gap - 1e-3));
+  EXPECT_FALSE(detail::boxes_separated(Rz, Vec3(1.3, 0, 0), e, e, gap + 1e-3));
+}
+
+// ---- the world: yes/no, distance, safety distance -------------------------------------------
+
+TEST(CollisionWorld, BoxAgainstBoxMatchesClosedForm) {
+  World w(chain_robot({{box({1, 1, 1})}}), {obstacle("cube", {box({1, 1, 1})}, translation(1.3, 0, 0))});
+  for (double x : {-0.4, 0.0, 0.2, 0.29, 0.31, 0.5, 1.0}) {
+    w.place({translation(x, 0, 0)});
+    const double gap = 1.3 - 1 - x;  // faces at 0.5 + x and 0.8
+    EXPECT_EQ(in_collision(w.world, w.data), gap < 0) << "x = " << x;
+    // FCL's mesh distance is exact up to rounding; 1e-9 [m] covers it.
+    EXPECT_NEAR(minimum_distance(w.world, w.data), std::max(0.0, gap), 1e-9) << "x = " << x;
+    if (gap > 0) {
+      EXPECT_TRUE(free_with_safety_distance(w.world, w.data, gap - 1e-6));
+      EXPECT_FALSE(free_with_safety_distance(w.world, w.data, gap + 1e-6));
+    } else {
+      EXPECT_FALSE(free_with_safety_distance(w.world, w.data, 0));
+    }
+  }
+  // Rotated by 45° about z, the link's edge is 0.5·√2 from its centre.
+  Pose X = translation(0, 0, 0);
+  X.linear() = Eigen::AngleAxisd(kPi / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  w.place({X});
+  EXPECT_NEAR(minimum_distance(w.world, w.data), 0.8 - 0.5 * std::sqrt(2.0), 1e-9);
+  EXPECT_FALSE(in_collision(w.world, w.data));
+}
+
+TEST(CollisionWorld, SphereAgainstSphereMatchesClosedForm) {
+  // Tessellated spheres are inscribed (vertices on the sphere). With an even number of
+  // meridians both have a vertex on the x axis at the equator, the extreme points along x, so
+  // the mesh distance of two spheres side by side along x equals the gap of the true spheres.
+  const double r = 0.3;
+  World w(chain_robot({{sphere(r, 32)}}), {obstacle("ball", {sphere(r, 32)}, translation(1, 0, 0))});
+  for (double x : {0.0, 0.2, 0.39, 0.41, 0.6}) {
+    w.place({translation(x, 0, 0)});
+    const double gap = 1 - x - 2 * r;
+    EXPECT_NEAR(minimum_distance(w.world, w.data), std::max(0.0, gap), 1e-9) << x;  // rounding
+    EXPECT_EQ(in_collision(w.world, w.data), gap < 0) << x;
+    if (gap > 0) {
+      EXPECT_TRUE(free_with_safety_distance(w.world, w.data, gap * 0.999)) << x;
+      EXPECT_FALSE(free_with_safety_distance(w.world, w.data, gap * 1.001)) << x;
+    }
+  }
+}
+
+TEST(CollisionWorld, SafetyDistanceAgreesWithFclDistance) {
+  // Random poses of a non-convex link (two boxes in an L) against a tessellated sphere and a
+  // rotated box. free-with-d must hold exactly when the FCL distance exceeds d; both compute
+  // exact triangle distances, so they may disagree only within rounding: 1e-9 [m].
+  const uint64_t seed = 7001;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> ud(0, 0.4);
+  Pose X_S = Pose::Identity();
+  X_S.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  World w(chain_robot({{box({0.6, 0.1, 0.1}, translation(0.3, 0, 0)), box({0.1, 0.5, 0.1}, translation(0.55, 0.25, 0))}}),
+          {obstacle("ball", {sphere(0.25, 16)}, translation(0.5, 0, 0)),
+           obstacle("slab", {box({0.2, 0.7, 0.3}, X_S)}, translation(-0.4, 0.2, 0.1))});
+  int free_count = 0, near_count = 0, colliding = 0;
+  const double tol = 1e-9;
+  for (int trial = 0; trial < 400; ++trial) {
+    w.place({random_pose(rng, 0.7)});
+    const double d = ud(rng);
+    for (int o = 0; o < 2; ++o) {
+      const double dist = pair_distance(w.world, w.data, {0, BodyId::obstacle(o)});
+      const bool free = pair_free_with_distance(w.world, w.data, {0, BodyId::obstacle(o)}, d);
+      if (dist > d + tol) {
+        EXPECT_TRUE(free) << "trial " << trial << " obstacle " << o << " distance " << dist << " d " << d;
+        ++free_count;
+      } else if (dist < d - tol) {
+        EXPECT_FALSE(free) << "trial " << trial << " obstacle " << o << " distance " << dist << " d " << d;
+        dist == 0 ? ++colliding : ++near_count;
+      }
+    }
+  }
+  std::printf("free %d, within d %d, colliding %d\n", free_count, near_count, colliding);
+  EXPECT_GT(free_count, 50);  // the sample covers both outcomes
+  EXPECT_GT(near_count, 50);
+  EXPECT_GT(colliding, 20);
+}
+
+TEST(CollisionWorld, TriangleContactsGiveSegmentsOnBothSurfaces) {
+  // Two unit cubes, the obstacle shifted by (0.6, 0.3, 0.2) and turned 10° about x: their
+  // surfaces cross; every intersection segment end point lies on both cube surfaces.
+  Pose X_O = translation(0.6, 0.3, 0.2);
+  X_O.linear() = Eigen::AngleAxisd(10 * kPi / 180, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  World w(chain_robot({{box({1, 1, 1})}}), {obstacle("cube", {box({1, 1, 1})}, X_O)});
+  w.place({Pose::Identity()});
+  const auto contacts = triangle_contacts(w.world, w.data, 0, BodyId::obstacle(0), 0);
+  ASSERT_FALSE(contacts.empty());
+  double length = 0;
+  auto on_surface = [](const Vec3& p) { return std::abs(p.cwiseAbs().maxCoeff() - 0.5) < 1e-9; };  // rounding
+  for (const TriangleContact& c : contacts) {
+    ASSERT_TRUE(c.intersecting);
+    ASSERT_FALSE(c.intersection.coplanar);
+    for (int k = 0; k < 2; ++k) {
+      const Vec3& p = c.intersection.p[static_cast<size_t>(k)];
+      EXPECT_TRUE(on_surface(p)) << p.transpose();
+      EXPECT_TRUE(on_surface(X_O.inverse() * p)) << p.transpose();
+    }
+    length += (c.intersection.p[1] - c.intersection.p[0]).norm();
+  }
+  EXPECT_GT(length, 0.5);  // the crossing curve runs around the overlapping corner region
+  // Near pairs without intersection appear only with d > 0, each with its exact distance.
+  w.place({translation(-0.15 - 0.45, 0, 0)});  // now apart
+  ASSERT_FALSE(in_collision(w.world, w.data));
+  const double dist = minimum_distance(w.world, w.data);
+  EXPECT_TRUE(triangle_contacts(w.world, w.data, 0, BodyId::obstacle(0), dist * 0.999).empty());
+  const auto near = triangle_contacts(w.world, w.data, 0, BodyId::obstacle(0), dist + 0.01);
+  ASSERT_FALSE(near.empty());
+  double closest = kInfinity;
+  for (const auto& c : near) {
+    EXPECT_FALSE(c.intersecting);
+    closest = std::min(closest, c.distance);
+  }
+  EXPECT_NEAR(closest, dist, 1e-9);  // both exact triangle distances; rounding
+}
+
+TEST(CollisionWorld, SelfCollisionSkipsExcludedPairs) {
+  // Three boxes; link 1 and 2 are adjacent (excluded), link 0 and 2 are not.
+  World w(chain_robot({{box({0.4, 0.4, 0.4})}, {box({0.4, 0.4, 0.4})}, {box({0.4, 0.4, 0.4})}}), {});
+  ASSERT_EQ(w.world.self_pairs.size(), 1u);
+  // All three overlap each other: only (0, 2) counts.
+  w.place({Pose::Identity(), translation(0.1, 0, 0), translation(0.2, 0, 0)});
+  CollisionPair p;
+  ASSERT_TRUE(in_collision(w.world, w.data, &p));
+  EXPECT_EQ(describe(w.world, p), "link 'link0' collides with link 'link2'");
+  // Links 0 and 1 overlap, 2 far away: adjacent overlap is ignored.
+  w.place({Pose::Identity(), translation(0.1, 0, 0), translation(2, 0, 0)});
+  EXPECT_FALSE(in_collision(w.world, w.data));
+  // Link 2 is 2 − 0.2 − 0.2 = 1.6 from link 0 (its only tested partner).
+  EXPECT_TRUE(free_with_safety_distance(w.world, w.data, 1.59));
+  EXPECT_FALSE(free_with_safety_distance(w.world, w.data, 1.61));
+  // The rating charges the self-collision to the link farther out (section 7.2).
+  w.place({Pose::Identity(), translation(0, 2, 0), translation(0.2, 0, 0)});
+  std::vector<double> per_link;
+  EXPECT_GT(rate_configuration(w.world, w.data, 0, &per_link), 0);
+  EXPECT_EQ(per_link[0], 0);
+  EXPECT_EQ(per_link[1], 0);
+  EXPECT_GT(per_link[2], 0);
+}
+
+TEST(CollisionWorld, MovingObstacleCollidesOnlyWhileItPasses) {
+  // A cube moving along x at 1 m/s from x = −3 crosses a unit-cube link at the origin while
+  // −1 < −3 + t < 1, i.e. for t ∈ (2, 4).
+  World w(chain_robot({{box({1, 1, 1})}}),
+          {obstacle("pusher", {box({1, 1, 1})}, translation(-3, 0, 0), Eigen::Vector3d(1, 0, 0))});
+  for (double t : {0.0, 1.5, 1.99, 2.01, 3.0, 3.99, 4.01, 5.0}) {
+    w.place({Pose::Identity()}, t);
+    const bool expected = t > 2 && t < 4;
+    CollisionPair p;
+    EXPECT_EQ(in_collision(w.world, w.data, &p), expected) << "t = " << t;
+    if (expected) {
+      EXPECT_EQ(describe(w.world, p), "link 'link0' collides with obstacle 'pusher'");
+      EXPECT_EQ(colliding_pairs(w.world, w.data).size(), 1u);
+    }
+    EXPECT_NEAR(minimum_distance(w.world, w.data), std::max(0.0, std::abs(-3 + t) - 1), 1e-9) << t;
+  }
+}
+
+TEST(CollisionWorld, MalformedMeshIsAnInputError) {
+  Shape s = box({1, 1, 1});
+  s.source_line = 17;
+  s.mesh.triangles[3] = Eigen::Vector3i(0, 1, 99);
+  Scene scene;
+  scene.robots.push_back(chain_robot({{s}}));
+  try {
+    make_collision_world(scene, 0);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 17);
+    EXPECT_NE(std::string(e.what()).find("link 'link0'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(make_collision_world(scene, 1), InputError);
+}
+
+// ---- the static rating (section 7.2) --------------------------------------------------------
+
+/// A link box spanning x ∈ [0, 1] of its frame (collision centre at the origin) pulled out of a
+/// big box obstacle whose face is at world x = 0.6; `shift` moves the link by −shift along x.
+TEST(CollisionRating, StaticRatingFallsMonotonicallyToZero) {
+  const Eigen::Vector3d size(1, 0.1, 0.1);
+  RobotModel robot = chain_robot({{}, {box(size, translation(0.5, 0, 0))}});
+  World w(std::move(robot), {obstacle("wall", {box({2, 2, 2})}, translation(1.6, 0, 0))});
+  const double d = 0.05;
+  double last = kInfinity;
+  int zero_from = -1;
+  for (int i = 0; i <= 60; ++i) {
+    const double shift = 0.01 * i + 0.005;  // odd half-centimetres: never face-to-face with the wall
+    w.place({Pose::Identity(), translation(-shift, 0, 0)});
+    std::vector<double> per_link;
+    const double r = rate_configuration(w.world, w.data, d, &per_link);
+    EXPECT_EQ(r, per_link[1]);
+    // While the link pierces the wall (shift < 0.4) the intersection is the outline of the link's
+    // cross-section at link-frame x = 0.6 + shift, nearest to the centre at (0.6 + shift, 0.05, 0);
+    // the rating is r_l + d − |that point|, r_l the distance of a far corner (1, ±0.05, ±0.05).
+    const double r_l = std::sqrt(1 + 2 * 0.05 * 0.05);
+    if (shift < 0.4) {
+      EXPECT_NEAR(r, r_l + d - std::hypot(0.6 + shift, 0.05), 1e-9) << shift;  // exact geometry; rounding
+      EXPECT_TRUE(in_collision(w.world, w.data));
+    } else if (shift < 0.4 + d) {
+      EXPECT_NEAR(r, d - (shift - 0.4), 1e-9) << shift;  // within d: the violated part of d
+    } else {
+      EXPECT_EQ(r, 0) << shift;
+      EXPECT_TRUE(free_with_safety_distance(w.world, w.data, d));
+      if (zero_from < 0) zero_from = i;
+    }
+    EXPECT_LT(r, last + 1e-12) << "rating must not rise as the link leaves, shift " << shift;
+    if (r > 0) EXPECT_LT(r, last) << shift;  // strictly graded while in contact
+    last = r;
+  }
+  EXPECT_GT(zero_from, 0);
+}
+
+TEST(CollisionRating, RatingFallsAsMovingObstacleLeaves) {
+  // The same link held still; the wall moves away along +x at 0.1 m/s.
+  RobotModel robot = chain_robot({{}, {box({1, 0.1, 0.1}, translation(0.5, 0, 0))}});
+  World w(std::move(robot), {obstacle("wall", {box({2, 2, 2})}, translation(1.6, 0, 0), Eigen::Vector3d(0.1, 0, 0))});
+  const double d = 0.02;
+  double last = kInfinity;
+  bool reached_zero = false;
+  for (int i = 0; i <= 50; ++i) {
+    const double t = 0.1 * i + 0.05;
+    w.place({Pose::Identity(), Pose::Identity()}, t);
+    const double r = rate_configuration(w.world, w.data, d);
+    EXPECT_LE(r, last) << "t = " << t;
+    if (r > 0) EXPECT_LT(r, last) << t;
+    if (r == 0) reached_zero = true;
+    last = r;
+  }
+  EXPECT_TRUE(reached_zero);
+}
+
+TEST(CollisionRating, ParentCollisionPropagatesToChildren) {
+  // Link 1 pierces the obstacle; link 2, hanging from it, is far from everything but counts as
+  // colliding completely: Ĉ_2 = r_2 + d (section 7.2).
+  RobotModel robot = chain_robot({{}, {box({0.2, 0.2, 0.2})}, {box({0.2, 0.2, 0.2}, translation(0.3, 0, 0))}});
+  World w(std::move(robot), {obstacle("post", {box({0.3, 0.3, 2})}, translation(0.1, 0, 0))});
+  w.place({Pose::Identity(), Pose::Identity(), translation(0, 3, 0)});
+  std::vector<double> per_link;
+  const double d = 0.01;
+  rate_configuration(w.world, w.data, d, &per_link);
+  EXPECT_GT(per_link[1], 0);
+  EXPECT_DOUBLE_EQ(per_link[2], w.world.links[2].extension + d);
+  // Once link 1 is free, link 2 is rated on its own: free.
+  w.place({Pose::Identity(), translation(0, -3, 0), translation(0, 3, 0)});
+  EXPECT_EQ(rate_configuration(w.world, w.data, d, &per_link), 0);
+}
+
+}  // namespace
+}  // namespace tvplan
