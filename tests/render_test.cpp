@@ -240,6 +240,13 @@ TEST(Render, RobotPixelsFillItsProjectedBoundingBox) {
   const int W = 240, H = 180;
   StripOptions o;
   o.floor_grid = false;
+  // A fixed camera that sees the robot off-centre (up and to the left), so a mirrored or
+  // flipped image cannot pass.
+  CameraSettings cam;
+  cam.automatic = false;
+  cam.eye = {2.2, -2.6, 0.9};
+  cam.target = {0.5, 0.3, 0.0};
+  o.camera = cam;
   const RenderView v = strip_view(scene, robots, o, double(W) / H);
   auto renderer = make_osmesa_renderer(W, H);
   const RgbaImage img = render_frame(*renderer, scene, robots, 0.5, v, false);
@@ -268,14 +275,37 @@ TEST(Render, RobotPixelsFillItsProjectedBoundingBox) {
   EXPECT_GE(drawn.x1, want.x1 - 3);
   EXPECT_LE(drawn.y0, want.y0 + 2);
   EXPECT_GE(drawn.y1, want.y1 - 3);
-  // Automatic framing: the robot inside the frame, filling it along one direction but for the
-  // 8 % margin the camera keeps (fit factor 1.08 → 92.6 % of the frame; 88 % allows for the
-  // shapes' bounding boxes being looser than their silhouettes).
-  EXPECT_GE(want.x0, 0);
-  EXPECT_LE(want.x1, W);
-  EXPECT_GE(want.y0, 0);
-  EXPECT_LE(want.y1, H);
-  EXPECT_GT(std::max((want.x1 - want.x0) / W, (want.y1 - want.y0) / H), 0.88);
+  // Off-centre as intended: the robot's box centre lies left of and above the image centre.
+  EXPECT_LT((want.x0 + want.x1) / 2, W / 2.0 - 10);
+  EXPECT_LT((want.y0 + want.y1) / 2, H / 2.0 - 10);
+}
+
+TEST(Render, AutomaticCameraFramesTheScene) {
+  const RobotModel robot = two_link_arm();
+  Scene scene;
+  const SampledTrajectory tr = line_trajectory(q2(-1.2, 0.3), q2(1.5, 1.9), 2, 40);
+  const std::vector<RobotMotionView> robots{{&robot, &tr}};
+  for (double aspect : {4.0 / 3, 0.6}) {
+    const int W = static_cast<int>(300 * aspect), H = 300;
+    const RenderView v = strip_view(scene, robots, StripOptions{}, double(W) / H);
+    PixelBox all;
+    for (size_t i = 0; i < tr.t.size(); ++i) {
+      const PixelBox b = projected_robot_box(robot, tr.states[i].q, v, W, H);
+      all.add(b.x0, b.y0);
+      all.add(b.x1, b.y1);
+    }
+    // The robot stays inside the frame over the whole motion and fills it along one direction
+    // but for the margin the camera keeps (fit factor 1.08 → 92.6 %; 88 % allows for the camera
+    // fitting 64 instants while this checks the 41 samples).
+    EXPECT_GE(all.x0, 0) << aspect;
+    EXPECT_LE(all.x1, W) << aspect;
+    EXPECT_GE(all.y0, 0) << aspect;
+    EXPECT_LE(all.y1, H) << aspect;
+    EXPECT_GT(std::max((all.x1 - all.x0) / W, (all.y1 - all.y0) / H), 0.88) << aspect;
+    // Centred: equal slack on opposite sides in both directions (0.5 px of rounding).
+    EXPECT_NEAR(all.x0, W - all.x1, 0.5) << aspect;
+    EXPECT_NEAR(all.y0, H - all.y1, 0.5) << aspect;
+  }
 }
 
 TEST(Render, CameraOverridesAreUsedAsGiven) {

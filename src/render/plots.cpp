@@ -209,7 +209,11 @@ void render_plots(const RobotModel& robot, const SampledTrajectory& tr, const Pl
   legend(kLimit, true, 1.5, "position / velocity limit");
   if (have_effort) {
     legend(kTorqueLimit, true, 1.5, "torque limit \u00b1\u03b8");
-    legend(kOver, false, 2.4, "over the limit");
+    // Shown only when some torque does exceed its limit, so its presence alone tells.
+    bool over = false;
+    for (int j = 0; j < nj; ++j)
+      for (double v : eff[j].v) over = over || v > eff[j].upper || v < eff[j].lower;
+    if (over) legend(kOver, false, 2.4, "over the limit");
   }
 
   const char* headers[3] = {"position", "velocity", "torque / force"};

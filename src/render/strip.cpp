@@ -228,8 +228,37 @@ RenderView strip_view(const Scene& scene, const std::vector<RobotMotionView>& ro
       ly = std::min(ly, y + tv * z);
       ry = std::max(ry, y - tv * z);
     }
-    const double a = (lx + rx) / 2, b = (ly + ry) / 2;
-    const double D = std::max({(rx - lx) / (2 * th), (ry - ly) / (2 * tv), 1e-3});
+    double a = (lx + rx) / 2, b = (ly + ry) / 2;
+    const double Dh = (rx - lx) / (2 * th), Dv = (ry - ly) / (2 * tv);
+    const double D = std::max({Dh, Dv, 1e-3});
+    // The direction that did not set D has room to spare; centre the picture in it: choose
+    // its offset so the projected extremes (x_i − a)/(D + z_i) are symmetric about the
+    // image centre. Their max + min decreases in the offset: bisect (60 halvings reach
+    // rounding level from any scene size).
+    auto centre_offset = [&](bool horizontal) {
+      double lo = kInfinity, hi = -kInfinity;
+      std::vector<std::pair<double, double>> xz;
+      for (const auto& p : points) {
+        const Eigen::Vector3d d = p - c;
+        const double x = d.dot(horizontal ? r : u);
+        xz.emplace_back(x, d.dot(f) + D);
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+      for (int k = 0; k < 60; ++k) {
+        const double mid = (lo + hi) / 2;
+        double pmax = -kInfinity, pmin = kInfinity;
+        for (const auto& [x, depth] : xz) {
+          const double p = (x - mid) / std::max(depth, 1e-12);
+          pmax = std::max(pmax, p);
+          pmin = std::min(pmin, p);
+        }
+        (pmax + pmin > 0 ? lo : hi) = mid;
+      }
+      return (lo + hi) / 2;
+    };
+    if (Dh >= Dv) b = centre_offset(false);
+    else a = centre_offset(true);
     v.eye = c + a * r + b * u - D * f;
     v.target = v.eye + D * f;
   } else {
