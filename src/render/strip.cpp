@@ -354,10 +354,56 @@ StripLayout render_scene_strip(const Scene& scene, const std::vector<RobotMotion
   const double dt = n > 1 ? (t1 - t0) / (n - 1) : 1;
   const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(std::max(dt, 1e-9)) + 1e-9)) + 1, 1, 4);
 
+  // Legend items: swatches and text, laid out in as many lines as the width needs.
+  struct LegendItem {
+    std::vector<Rgb> swatches;
+    std::string text;
+    double width = 0;  ///< [px]
+  };
+  std::vector<LegendItem> legend;
+  {
+    int max_links = 0;
+    for (const auto& r : robots) max_links = std::max(max_links, r.robot->num_links());
+    std::vector<Rgb> links;
+    for (int l = 0; l < std::min(max_links, 5); ++l) links.push_back(link_colour(0, l));
+    legend.push_back({links, "robot links (one colour per link, base dark)"});
+    int n_static = 0, n_moving = 0;
+    for (const Obstacle& o : scene.obstacles) (o.is_static() ? n_static : n_moving)++;
+    if (n_static > 0) legend.push_back({{hex_colour(kStaticColour)}, n_static > 1 ? "static obstacles" : "static obstacle"});
+    if (n_moving > 0) {
+      std::vector<Rgb> mc;
+      for (int k = 0; k < std::min(n_moving, 3); ++k) mc.push_back(moving_colour(k));
+      legend.push_back({mc, n_moving > 1 ? "moving obstacles" : "moving obstacle"});
+    }
+    if (options.floor_grid) {
+      const FloorGrid g = floor_grid(scene_box(scene, robots));
+      const int dec = std::max(0, static_cast<int>(std::ceil(-std::log10(g.step) - 1e-9)));
+      legend.push_back({{}, "floor grid " + render_detail::format_fixed(g.step, dec) + " m"});
+    }
+  }
+
   // Layout [px]: title and legend on top, then a grid of frames, each with its time above.
-  const double title_size = 20, label_size = 15, legend_size = 14;
-  const int margin = 20, gap = 14, caption = 26, top = 88;
+  const double title_size = 20, label_size = 15, legend_size = 14, swatch = 14, line_h = 24;
+  const int margin = 20, gap = 14, caption = 26;
   layout.width = 2 * margin + cols * fw + (cols - 1) * gap;
+  std::vector<std::pair<double, int>> legend_at;  // x [px] and line of each item
+  {
+    Canvas measure(1, 1);
+    double x = margin;
+    int line = 0;
+    for (LegendItem& it : legend) {
+      it.width = it.swatches.size() * (swatch + 2) + (it.swatches.empty() ? 0 : 4) +
+                 render_detail::text_width(measure.cr(), it.text, legend_size);
+      if (x > margin && x + it.width > layout.width - margin) {
+        x = margin;
+        ++line;
+      }
+      legend_at.emplace_back(x, line);
+      x += it.width + 22;
+    }
+  }
+  const int legend_lines = legend_at.empty() ? 0 : legend_at.back().second + 1;
+  const int top = 50 + static_cast<int>(legend_lines * line_h) + 14;
   layout.height = top + rows * (caption + fh) + (rows - 1) * gap + margin;
   Canvas canvas(layout.width, layout.height);
   cairo_t* cr = canvas.cr();
@@ -387,36 +433,17 @@ StripLayout render_scene_strip(const Scene& scene, const std::vector<RobotMotion
   if (title.empty()) title = (scene.name.empty() ? std::string("scene") : scene.name) + " \u2014 robot motion";
   cairo_set_source_rgb(cr, 0, 0, 0);
   draw_text(cr, title, margin, 32, title_size, HAlign::Left, VAlign::Baseline, true);
-  double lx = margin;
-  const double ly = 50, sw = 14;
-  auto item = [&](const std::vector<Rgb>& swatches, const std::string& text) {
-    for (const Rgb& c : swatches) {
-      legend_swatch(cr, lx, ly, sw, c);
-      lx += sw + 2;
+  for (size_t k = 0; k < legend.size(); ++k) {
+    double x = legend_at[k].first;
+    const double y = 50 + legend_at[k].second * line_h;
+    for (const Rgb& c : legend[k].swatches) {
+      legend_swatch(cr, x, y, swatch, c);
+      x += swatch + 2;
     }
-    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-    draw_text(cr, text, lx + 4, ly + sw / 2, legend_size, HAlign::Left, VAlign::Middle);
-    lx += 4 + render_detail::text_width(cr, text, legend_size) + 22;
-  };
-  int max_links = 0;
-  for (const auto& r : robots) max_links = std::max(max_links, r.robot->num_links());
-  std::vector<Rgb> links;
-  for (int l = 0; l < std::min(max_links, 5); ++l) links.push_back(link_colour(0, l));
-  item(links, robots.size() > 1 ? "robot links (one colour each; base dark)" : "robot links (base dark)");
-  int n_static = 0, n_moving = 0;
-  for (const Obstacle& o : scene.obstacles) (o.is_static() ? n_static : n_moving)++;
-  if (n_static > 0) item({hex_colour(kStaticColour)}, "static obstacle");
-  if (n_moving > 0) {
-    std::vector<Rgb> mc;
-    for (int k = 0; k < std::min(n_moving, 3); ++k) mc.push_back(moving_colour(k));
-    item(mc, n_moving > 1 ? "moving obstacles" : "moving obstacle");
-  }
-  if (options.floor_grid) {
-    const FloorGrid g = floor_grid(scene_box(scene, robots));
-    const int dec = std::max(0, static_cast<int>(std::ceil(-std::log10(g.step) - 1e-9)));
-    cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
-    draw_text(cr, "floor grid " + render_detail::format_fixed(g.step, dec) + " m", lx, ly + sw / 2, legend_size,
-              HAlign::Left, VAlign::Middle);
+    if (!legend[k].swatches.empty()) x += 4;
+    const double grey = legend[k].swatches.empty() ? 0.35 : 0.1;
+    cairo_set_source_rgb(cr, grey, grey, grey);
+    draw_text(cr, legend[k].text, x, y + swatch / 2, legend_size, HAlign::Left, VAlign::Middle);
   }
   canvas.write_png(path);
   return layout;
