@@ -1,2 +1,139 @@
+// tvplan — the command-line front end. It parses arguments (CLI11) and dispatches to the
+// sub-commands in commands.h; all work happens in the tvplan_core library.
+#include <CLI/CLI.hpp>
+#include <cstring>
 #include <iostream>
-int main() { std::cout << "tvplan " << TVPLAN_VERSION << "\n"; return 0; }
+
+#include "cli/commands.h"
+#include "model/error.h"
+
+namespace {
+
+using namespace tvplan::cli;
+
+void add_parameter_options(CLI::App& app, ParameterOverrides& o) {
+  const char* g = "Planner parameters (Table 8.1; override the scene's <parameters>)";
+  app.add_option("--trajectory-type", o.trajectory_type, "bang-bang-path (default) | bang-bang-p2p | cubic-p2p")
+      ->group(g)->check(CLI::IsMember({"bang-bang-path", "bang-bang-p2p", "cubic-p2p"}));
+  app.add_option("--precision", o.precision, "rating precision p [m]: max movement of any point between rated instants")->group(g);
+  app.add_option("--epsilon", o.epsilon, "epsilon of the epsilon-smaller relation (Def. 8.4)")->group(g);
+  app.add_option("--zero", o.zero, "optimisation bound c_o of the zero relation (Def. 8.5)")->group(g);
+  app.add_option("--step-revolute", o.step_revolute_deg, "initial step size for revolute dimensions [deg]")->group(g);
+  app.add_option("--step-prismatic", o.step_prismatic, "initial step size for prismatic dimensions [m]")->group(g);
+  app.add_option("--step-time", o.step_time, "initial step size for base-point times [s]")->group(g);
+  app.add_option("--time-distance", o.time_distance, "minimal time between base points delta [s]")->group(g);
+  app.add_option("--search", o.search, "bottom-up (default) | top-down | best")
+      ->group(g)->check(CLI::IsMember({"bottom-up", "top-down", "best"}));
+  app.add_flag("--random-start{true},--fixed-start{false}", o.random_start, "start the move list at a random dimension")->group(g);
+  app.add_option("--max-random", o.max_random, "random moves allowed before giving up")->group(g);
+  app.add_option("--random-set", o.random_set, "random trajectories generated before the best is taken")->group(g);
+  app.add_option("--time-limit", o.time_limit, "wall-clock limit [s]; stops with the best trajectory found")->group(g);
+  app.add_option("--seed", o.seed, "random seed; same scene and seed give byte-identical outputs")->group(g);
+}
+
+void add_render_options(CLI::App& app, RenderOptions& r) {
+  const char* g = "Pictures";
+  app.add_option("--frames", r.frames, "frames in the scene strip (default 8)")->group(g)->check(CLI::Range(1, 64));
+  app.add_option("--width", r.width, "frame width [px]")->group(g)->check(CLI::Range(16, 8192));
+  app.add_option("--height", r.height, "frame height [px]")->group(g)->check(CLI::Range(16, 8192));
+  app.add_option("--camera-eye", r.camera_eye, "camera position x y z [m] (default: frames the scene)")->group(g)->expected(3);
+  app.add_option("--camera-target", r.camera_target, "point looked at x y z [m]")->group(g)->expected(3);
+  app.add_option("--camera-up", r.camera_up, "up direction x y z")->group(g)->expected(3);
+  app.add_option("--camera-fov", r.camera_fov_deg, "vertical field of view [deg]")->group(g);
+}
+
+bool is_subcommand(const char* s) {
+  for (const char* c : {"plan", "check", "rate", "verify", "render", "batch", "help"})
+    if (std::strcmp(s, c) == 0) return true;
+  return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // `tvplan scene.xml ...` is short for `tvplan plan scene.xml ...`.
+  std::vector<std::string> args(argv, argv + argc);
+  if (argc > 1 && argv[1][0] != '-' && !is_subcommand(argv[1])) args.insert(args.begin() + 1, "plan");
+
+  CLI::App app{"tvplan " TVPLAN_VERSION
+               " - motion planning for tree robots among obstacles that move on known schedules.\n"
+               "Plans a collision-free trajectory within torque limits from a start to a goal time\n"
+               "configuration (Glavina-style local search over base points, after the RobS dissertation).\n\n"
+               "  tvplan SCENE.xml [-o DIR]        plan (same as `tvplan plan`)\n"
+               "Exit status: 0 solved / valid, 1 not solved / violation found, 2 bad input or usage.",
+               "tvplan"};
+  app.set_version_flag("--version", std::string(TVPLAN_VERSION));
+  app.require_subcommand(1);
+  app.fallthrough(false);
+
+  PlanOptions plan;
+  auto* plan_cmd = app.add_subcommand("plan", "Plan the scene's task; write trajectory CSV, base points, summary and pictures");
+  plan_cmd->add_option("scene", plan.scene, "scene file (XML)")->required()->check(CLI::ExistingFile);
+  plan_cmd->add_option("-o,--out", plan.out_dir, "output folder (default: out/<scene>)");
+  plan_cmd->add_option("--task", plan.task, "index of the task to plan (default 0)")->check(CLI::NonNegativeNumber);
+  plan_cmd->add_option("--dt", plan.dt, "sample spacing of the trajectory CSV [s] (default 0.01)")->check(CLI::PositiveNumber);
+  plan_cmd->add_flag("-q,--quiet", plan.quiet, "no progress on stderr");
+  plan_cmd->add_flag("!--no-render", plan.render.enabled, "skip the PNG pictures");
+  add_parameter_options(*plan_cmd, plan.overrides);
+  add_render_options(*plan_cmd, plan.render);
+
+  std::string check_scene;
+  auto* check_cmd = app.add_subcommand("check", "Summarise a scene; check each start and goal is within limits and collision-free");
+  check_cmd->add_option("scene", check_scene, "scene file (XML)")->required()->check(CLI::ExistingFile);
+
+  RateOptions rate;
+  auto* rate_cmd = app.add_subcommand("rate", "Rate the straight start-to-goal trajectory (or given base points) section by section");
+  rate_cmd->add_option("scene", rate.scene, "scene file (XML)")->required()->check(CLI::ExistingFile);
+  rate_cmd->add_option("--basepoints", rate.basepoints, "base-point CSV (t, one column per dimension)")->check(CLI::ExistingFile);
+  rate_cmd->add_option("--task", rate.task, "task index")->check(CLI::NonNegativeNumber);
+  add_parameter_options(*rate_cmd, rate.overrides);
+
+  VerifyOptions verify;
+  auto* verify_cmd = app.add_subcommand("verify", "Re-check a trajectory CSV independently of the planner");
+  verify_cmd->add_option("scene", verify.scene, "scene file (XML)")->required()->check(CLI::ExistingFile);
+  verify_cmd->add_option("trajectory", verify.trajectory, "trajectory CSV written by tvplan")->required()->check(CLI::ExistingFile);
+  verify_cmd->add_option("--task", verify.task, "task index")->check(CLI::NonNegativeNumber);
+  verify_cmd->add_option("--precision", verify.overrides.precision, "precision p [m] of the interval collision test");
+
+  RenderCommandOptions render;
+  auto* render_cmd = app.add_subcommand("render", "Draw the pictures for an existing trajectory CSV");
+  render_cmd->add_option("scene", render.scene, "scene file (XML)")->required()->check(CLI::ExistingFile);
+  render_cmd->add_option("trajectory", render.trajectory, "trajectory CSV")->required()->check(CLI::ExistingFile);
+  render_cmd->add_option("--basepoints", render.basepoints, "base-point CSV to overlay")->check(CLI::ExistingFile);
+  render_cmd->add_option("-o,--out", render.out_dir, "output folder (default: out/<scene>)");
+  render_cmd->add_option("--task", render.task, "task index")->check(CLI::NonNegativeNumber);
+  add_render_options(*render_cmd, render.render);
+
+  BatchOptions batch;
+  batch.self = argv[0];
+  auto* batch_cmd = app.add_subcommand("batch", "Plan every scene under the folders, one tvplan process per scene");
+  batch_cmd->add_option("dirs", batch.dirs, "folders searched recursively for *.xml scenes")->required()->check(CLI::ExistingDirectory);
+  batch_cmd->add_option("-o,--out", batch.out_dir, "output root: one folder per scene plus batch-summary.{csv,md}");
+  batch_cmd->add_option("-j,--jobs", batch.jobs, "scenes planned at once (default 1)")->check(CLI::Range(1, 256));
+  batch_cmd->add_option("--plan-args", batch.plan_args, "arguments passed to every `tvplan plan` (quote them)")->allow_extra_args(false);
+
+  try {
+    std::vector<const char*> cargs;
+    for (auto& a : args) cargs.push_back(a.c_str());
+    app.parse(static_cast<int>(cargs.size()), cargs.data());
+  } catch (const CLI::ParseError& e) {
+    int rc = app.exit(e);
+    return rc == 0 ? 0 : kExitBadInput;
+  }
+
+  try {
+    if (*plan_cmd) return run_plan(plan);
+    if (*check_cmd) return run_check(check_scene);
+    if (*rate_cmd) return run_rate(rate);
+    if (*verify_cmd) return run_verify(verify);
+    if (*render_cmd) return run_render(render);
+    if (*batch_cmd) return run_batch(batch);
+  } catch (const tvplan::InputError& e) {
+    std::cerr << "tvplan: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "tvplan: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return kExitBadInput;
+}
