@@ -412,7 +412,9 @@ TEST(CollisionRating, StaticRatingFallsMonotonicallyToZero) {
       if (zero_from < 0) zero_from = i;
     }
     EXPECT_LT(r, last + 1e-12) << "rating must not rise as the link leaves, shift " << shift;
-    if (r > 0) EXPECT_LT(r, last) << shift;  // strictly graded while in contact
+    if (r > 0) {
+      EXPECT_LT(r, last) << shift;  // strictly graded while in contact
+    }
     last = r;
   }
   EXPECT_GT(zero_from, 0);
@@ -430,7 +432,9 @@ TEST(CollisionRating, RatingFallsAsMovingObstacleLeaves) {
     w.place({Pose::Identity(), Pose::Identity()}, t);
     const double r = rate_configuration(w.world, w.data, d);
     EXPECT_LE(r, last) << "t = " << t;
-    if (r > 0) EXPECT_LT(r, last) << t;
+    if (r > 0) {
+      EXPECT_LT(r, last) << t;
+    }
     if (r == 0) reached_zero = true;
     last = r;
   }
