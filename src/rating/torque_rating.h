@@ -1,0 +1,67 @@
+// tvplan — the torque and force rating of trajectory sections (section 6.3, eqs. 6.9/6.10,
+// algorithm rateTorqueAndForce).
+//
+// r_t of a section is found from the efforts at sample times chosen by reference-point
+// movement: no reference point of the robot moves more than the precision p between two
+// consecutive samples (intervals are bisected until that holds). For each joint the largest
+// relative overload δ(|τ_j| − θ_j)/θ_j over the samples is kept, and r_t is their sum over the
+// joints — as rateTorqueAndForce computes it (eq. 6.10 writes the maximum over time of the sum;
+// the algorithm sums the per-joint maxima, which is never smaller and stays graded when two
+// joints peak at different times). r_t is zero exactly when no sample exceeds any limit.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "dynamics/dynamics.h"
+#include "kinematics/kinematics.h"
+#include "model/model.h"
+#include "trajectory/trajectory.h"
+
+namespace tvplan {
+
+/// The three reference points x_l, y_l, z_l of a link (section 6.3), in its link frame [m]:
+/// the origin, y = (max |v_x|, max |v_y|, max |v_z|) over the vertices v of all its shapes,
+/// and z = (−y_x, −y_y, y_z). A link without shapes has all three at its origin. They stand
+/// for the link's size and orientation; section 7.3 reuses them for the approximate safety
+/// distances.
+using LinkReferencePoints = std::array<Eigen::Vector3d, 3>;
+std::vector<LinkReferencePoints> link_reference_points(const RobotModel& robot);
+
+/// getMaxMovement: the largest distance [m] any reference point of any moving link travels
+/// between the link poses X_WL_a and X_WL_b (per link, as forward_kinematics leaves them).
+double max_reference_movement(const std::vector<LinkReferencePoints>& points, const std::vector<Pose>& X_WL_a,
+                              const std::vector<Pose>& X_WL_b);
+
+/// Outcome of rating one section (or interval).
+struct TorqueRating {
+  double rating = 0;              ///< r_t ≥ 0: Σ_j of joint_overload
+  Eigen::VectorXd joint_overload; ///< per joint: max over the samples of δ(|τ_j| − θ_j)/θ_j (θ_j = 0: of |τ_j| per N·m or N)
+  long long evaluations = 0;      ///< Newton–Euler evaluations (= samples) used
+};
+
+/// Per-thread scratch for rate_torque, sized for one robot by make_torque_rating_data().
+struct TorqueRatingData {
+  std::vector<LinkReferencePoints> reference_points; ///< of the robot, fixed
+  DynamicsData dynamics;
+  KinematicsData kinematics;
+  /// One bisection level each: the state and link poses at that level's midpoint; end_state and
+  /// end_poses hold the interval's start [0] and end [1]. Every time is evaluated once.
+  std::vector<TrajectoryState> level_state;
+  std::vector<std::vector<Pose>> level_poses;
+  std::array<TrajectoryState, 2> end_state;
+  std::array<std::vector<Pose>, 2> end_poses;
+};
+TorqueRatingData make_torque_rating_data(const RobotModel& robot);
+
+/// Rates section `section` of `trajectory` (from base point section to section+1) with
+/// precision p [m] under gravity_W [m/s²] (world frame). Throws InputError for a section out of
+/// range, p ≤ 0, or a trajectory whose size does not match the robot.
+TorqueRating rate_torque(const RobotModel& robot, TorqueRatingData& data, const Trajectory& trajectory, int section,
+                         double precision, const Eigen::Vector3d& gravity_W);
+
+/// The same over any interval [t_s, t_g] (t_s < t_g) of the trajectory.
+TorqueRating rate_torque_interval(const RobotModel& robot, TorqueRatingData& data, const Trajectory& trajectory, double t_s,
+                                  double t_g, double precision, const Eigen::Vector3d& gravity_W);
+
+}  // namespace tvplan
