@@ -1,0 +1,368 @@
+#include "rating/collision_rating.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace tvplan {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// 2·sin(min(δ, π)/2): the largest chord of a circle of radius 1 swept by an angle δ ≥ 0
+/// (the thesis writes √(2(1 − cos δ)) with cos δ = −1 beyond π, the same value).
+double chord(double delta) { return 2 * std::sin(std::min(std::abs(delta), kPi) / 2); }
+
+/// Bisection depth after which an interval is rated whatever its safety distances (with
+/// d = max(p, largest pair distance), so still sound). 2⁻⁴⁰ of a section is far below any
+/// time step that matters; it only guards against a trajectory whose speeds do not shrink.
+constexpr int kMaxDepth = 40;
+
+class StopWatch {
+ public:
+  explicit StopWatch(double& sink) : sink_(sink), start_(std::chrono::steady_clock::now()) {}
+  ~StopWatch() { sink_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  StopWatch(const StopWatch&) = delete;
+  StopWatch& operator=(const StopWatch&) = delete;
+
+ private:
+  double& sink_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+/// World positions of the reference points of every link and moving obstacle at one time
+/// (section 6.3), for the approximate safety distances.
+struct ReferenceSample {
+  double t = 0;
+  std::vector<std::array<Eigen::Vector3d, 3>> links, obstacles;
+};
+
+void check_section(const Trajectory& trajectory, int section, double precision) {
+  if (section < 0 || section >= trajectory.num_sections())
+    throw InputError("collision rating: section " + std::to_string(section) + " outside [0, " +
+                     std::to_string(trajectory.num_sections()) + ")");
+  if (!(precision > 0) || !std::isfinite(precision))
+    throw InputError("collision rating: precision must be a positive number of metres, not " + std::to_string(precision));
+}
+
+std::string format_time(double t) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4g", t);
+  return buf;
+}
+
+/// One section's bisection: its inputs, the scratch of the exact bounds, and the statistics.
+struct Section {
+  const CollisionWorld& world;
+  CollisionRatingData& data;
+  const Trajectory& trajectory;
+  double p;
+  SafetyDistances mode;
+  double t0 = 0, t1 = 0;
+  SectionBounds bounds;
+  Eigen::VectorXd speed, q_lo, q_hi;
+  TrajectoryState ref_state;
+  KinematicsData ref_kinematics;
+  CollisionRatingStatistics stats;
+
+  Section(const CollisionWorld& w, CollisionRatingData& d, const Trajectory& tr, int section, double precision,
+          SafetyDistances m)
+      : world(w), data(d), trajectory(tr), p(precision), mode(m) {
+    check_section(tr, section, precision);
+    const RobotModel& robot = w.robot_model();
+    const auto& points = tr.base_points().points;
+    if (points.front().q.size() != robot.num_dofs())
+      throw InputError("collision rating: the trajectory has " + std::to_string(points.front().q.size()) +
+                       " configuration dimensions, the robot " + std::to_string(robot.num_dofs()));
+    t0 = points[static_cast<size_t>(section)].t;
+    t1 = points[static_cast<size_t>(section) + 1].t;
+    if (m == SafetyDistances::Exact) {
+      bounds = tr.section_bounds(section);
+      speed = tr.section_max_speed(section);
+    } else {
+      ref_kinematics = make_kinematics_data(robot);
+    }
+    d.distances.link.assign(w.links.size(), 0.0);
+    d.distances.obstacle.assign(w.obstacles.size(), 0.0);
+  }
+};
+
+/// Reference points of links (from link poses X_WL) and moving obstacles at time t.
+void reference_sample(const Section& s, double t, const std::vector<Pose>& X_WL, ReferenceSample& r) {
+  r.t = t;
+  r.links.resize(s.world.links.size());
+  for (size_t l = 0; l < s.world.links.size(); ++l)
+    for (size_t k = 0; k < 3; ++k) r.links[l][k] = X_WL[l] * s.world.links[l].reference_points[k];
+  r.obstacles.resize(s.world.obstacles.size());
+  for (size_t o = 0; o < s.world.obstacles.size(); ++o) {
+    if (s.world.obstacles[o].is_static) continue;
+    const Pose X_WO = s.world.scene->obstacles[o].motion->pose(t);
+    for (size_t k = 0; k < 3; ++k) r.obstacles[o][k] = X_WO * s.world.obstacles[o].reference_points[k];
+  }
+}
+
+/// Reference points at time t, evaluating the trajectory into the section's own scratch.
+void reference_sample_at(Section& s, double t, ReferenceSample& r) {
+  s.trajectory.evaluate(t, s.ref_state);
+  forward_kinematics(s.world.robot_model(), s.ref_state.q, s.ref_kinematics);
+  reference_sample(s, t, s.ref_kinematics.X_WL, r);
+}
+
+double movement(const std::array<Eigen::Vector3d, 3>& x, const std::array<Eigen::Vector3d, 3>& y) {
+  double d = 0;
+  for (size_t k = 0; k < 3; ++k) d = std::max(d, (x[k] - y[k]).norm());
+  return d;
+}
+
+/// The largest safety distance of a pair among the active links (robot–obstacle, self).
+double largest_pair_distance(const Section& s, const std::vector<char>& active) {
+  const SafetyDistanceSet& d = s.data.distances;
+  double obstacle_max = -1;  // stays −1 when no obstacle has triangles
+  for (size_t o = 0; o < s.world.obstacles.size(); ++o)
+    if (s.world.obstacles[o].mesh) obstacle_max = std::max(obstacle_max, d.obstacle[o]);
+  double m = 0;
+  if (obstacle_max >= 0)
+    for (size_t l = 0; l < s.world.links.size(); ++l)
+      if (active[l] && s.world.links[l].mesh) m = std::max(m, d.link[l] + obstacle_max);
+  for (auto [a, b] : s.world.self_pairs)
+    if (active[static_cast<size_t>(a)] && active[static_cast<size_t>(b)])
+      m = std::max(m, d.link[static_cast<size_t>(a)] + d.link[static_cast<size_t>(b)]);
+  return m;
+}
+
+/// Places robot and obstacles at the middle t_m of [ta, tb] (the test configuration q(t_m) of
+/// the exact trajectory), fills data.distances for the interval and returns the largest pair
+/// safety distance. In approximate mode, `a` and `b` are the reference samples at ta and tb and
+/// `m` receives the one at t_m.
+double place_interval(Section& s, double ta, double tb, const std::vector<char>& active, const ReferenceSample* a,
+                      const ReferenceSample* b, ReferenceSample* m) {
+  const double tm = (ta + tb) / 2, h = (tb - ta) / 2;
+  CollisionRatingData& data = s.data;
+  s.trajectory.evaluate(tm, data.state);
+  forward_kinematics(s.world.robot_model(), data.state.q, data.kinematics);
+  place_bodies(s.world, data.collision, data.kinematics.X_WL, tm);
+  if (s.mode == SafetyDistances::Exact) {
+    // Section 7.3: over [t_m − h, t_m + h] every dimension stays within the section's bounds
+    // and within (max speed)·h of q(t_m).
+    const Eigen::VectorXd& qm = data.state.q;
+    s.q_lo.resize(qm.size());
+    s.q_hi.resize(qm.size());
+    for (Eigen::Index k = 0; k < qm.size(); ++k) {
+      const double reach = s.speed[k] * h;
+      s.q_lo[k] = std::min(qm[k], std::max(s.bounds.q_min[k], qm[k] - reach));
+      s.q_hi[k] = std::max(qm[k], std::min(s.bounds.q_max[k], qm[k] + reach));
+    }
+    link_chain_safety_distances(s.world, data, qm, s.q_lo, s.q_hi, data.distances.link);
+    for (size_t o = 0; o < s.world.obstacles.size(); ++o) {
+      const auto& O = s.world.obstacles[o];
+      data.distances.obstacle[o] = O.is_static ? 0.0 : obstacle_safety_distance(O, h);
+    }
+  } else {
+    // getSafetyDist = getMaxMovement / 2 (section 7.4). tvplan tests at q(t_m) rather than at
+    // the mean of the end configurations, so it measures from the middle to either end.
+    reference_sample(s, tm, data.kinematics.X_WL, *m);
+    for (size_t l = 0; l < s.world.links.size(); ++l)
+      data.distances.link[l] = std::max(movement(a->links[l], m->links[l]), movement(b->links[l], m->links[l]));
+    for (size_t o = 0; o < s.world.obstacles.size(); ++o)
+      data.distances.obstacle[o] =
+          s.world.obstacles[o].is_static
+              ? 0.0
+              : std::max(movement(a->obstacles[o], m->obstacles[o]), movement(b->obstacles[o], m->obstacles[o]));
+  }
+  ++s.stats.intervals;
+  return largest_pair_distance(s, active);
+}
+
+/// rateCollision (section 7.4) on [ta, tb] for the active links.
+double rate_interval(Section& s, double ta, double tb, int depth, const std::vector<char>& active,
+                     const ReferenceSample* a, const ReferenceSample* b) {
+  s.stats.max_depth = std::max(s.stats.max_depth, depth);
+  ReferenceSample m;
+  const double largest = place_interval(s, ta, tb, active, a, b, &m);
+  CollisionData& cd = s.data.collision;
+  if (largest <= s.p || depth >= kMaxDepth) {
+    // Safety distances within the precision: rate the configuration with d = p, which covers
+    // every pair's own distance (max(p, …) only matters at the depth guard).
+    StopWatch w(s.stats.test_seconds);
+    ++s.stats.tests;
+    ++s.stats.rated_tests;
+    return rate_configuration(s.world, cd, std::max(s.p, largest), nullptr, &active);
+  }
+  std::vector<char> link_free;
+  bool free;
+  {
+    StopWatch w(s.stats.test_seconds);
+    ++s.stats.tests;
+    free = free_with_safety_distances(s.world, cd, s.data.distances, &active, &link_free);
+  }
+  if (free) return 0;
+  // Links found free here are free over the whole interval: not tested again below (7.4).
+  std::vector<char> still(active.size());
+  for (size_t l = 0; l < active.size(); ++l) still[l] = active[l] && !link_free[l];
+  const double tm = (ta + tb) / 2;
+  const double left = rate_interval(s, ta, tm, depth + 1, still, a, &m);
+  const double right = rate_interval(s, tm, tb, depth + 1, still, &m, b);
+  return std::max(left, right);
+}
+
+}  // namespace
+
+void CollisionRatingStatistics::add(const CollisionRatingStatistics& o) {
+  tests += o.tests;
+  rated_tests += o.rated_tests;
+  intervals += o.intervals;
+  max_depth = std::max(max_depth, o.max_depth);
+  test_seconds += o.test_seconds;
+}
+
+CollisionRatingData make_collision_rating_data(const CollisionWorld& world) {
+  const RobotModel& robot = world.robot_model();
+  CollisionRatingData d;
+  d.kinematics = make_kinematics_data(robot);
+  d.collision = make_collision_data(world);
+  d.distances.link.assign(world.links.size(), 0.0);
+  d.distances.obstacle.assign(world.obstacles.size(), 0.0);
+  // The joint whose child each link is, then each link's chain of joints from the base.
+  std::vector<int> joint_of(world.links.size(), -1);
+  for (int j = 0; j < robot.num_joints(); ++j) joint_of[static_cast<size_t>(robot.joints[static_cast<size_t>(j)].child_link)] = j;
+  d.chains.resize(world.links.size());
+  for (size_t l = 0; l < world.links.size(); ++l) {
+    for (int k = static_cast<int>(l); joint_of[static_cast<size_t>(k)] >= 0;) {
+      const int j = joint_of[static_cast<size_t>(k)];
+      d.chains[l].push_back(j);
+      k = robot.joints[static_cast<size_t>(j)].parent_link;
+      if (d.chains[l].size() > world.links.size()) throw InputError("collision rating: the robot's joints form a cycle");
+    }
+    std::reverse(d.chains[l].begin(), d.chains[l].end());
+  }
+  return d;
+}
+
+void link_chain_safety_distances(const CollisionWorld& world, const CollisionRatingData& data,
+                                 const Eigen::VectorXd& q_mid, const Eigen::VectorXd& q_lo,
+                                 const Eigen::VectorXd& q_hi, std::vector<double>& D) {
+  // Section 7.3, D_l = Σ_{i ∈ chain(l)} [λ_i·√(2(1 − cos Δυ_i))·Σ e + (1 − λ_i)·Δυ_i] with
+  // λ_i = 1 for revolute joints. The thesis's Σ e (link extensions out to l) is made a proof
+  // here: R_i = Σ_{joints j after i} (|offset of j| + max |θ_j| if prismatic) + vertex radius of l,
+  // which bounds the distance of every point of l from joint i's origin over the whole box
+  // q_lo ≤ q ≤ q_hi. Moving the joints one at a time from θ(q_mid) to θ(q) (the triangle
+  // inequality over the steps) shows that the sum bounds the total displacement.
+  const RobotModel& robot = world.robot_model();
+  D.assign(world.links.size(), 0.0);
+  for (size_t l = 0; l < world.links.size(); ++l) {
+    const std::vector<int>& chain = data.chains[l];
+    double R = world.links[l].vertex_radius;
+    double total = 0;
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      const Joint& j = robot.joints[static_cast<size_t>(*it)];
+      if (j.dof < 0 || j.dof >= q_mid.size())
+        throw InputError("", j.source_line, "joint '" + j.name + "' follows no configuration dimension");
+      const auto k = static_cast<Eigen::Index>(j.dof);
+      const double a = std::abs(j.dep_a);
+      const double delta = a * std::max(q_mid[k] - q_lo[k], q_hi[k] - q_mid[k]);  // max |θ − θ(q_mid)|
+      if (j.type == JointType::Revolute) {
+        total += chord(delta) * R;
+        R += j.X_PJ.translation().norm();
+      } else {
+        total += delta;
+        const double travel = std::max(std::abs(j.dep_a * q_lo[k] + j.dep_b), std::abs(j.dep_a * q_hi[k] + j.dep_b));
+        R += j.X_PJ.translation().norm() + travel;
+      }
+    }
+    D[l] = total;
+  }
+}
+
+double obstacle_safety_distance(const ObstacleCollisionGeometry& obstacle, double h) {
+  // Section 7.3: d ≥ Δp + Δo = σ_t·Δt + √(2(1 − cos(σ_r·Δt)))·e_O, Δt = h the half-interval: the
+  // origin moves at most σ_t·h, and a rotation by at most σ_r·h moves a point at distance ≤ e_O
+  // from the origin by at most that chord.
+  return obstacle.sigma.translational * h + chord(obstacle.sigma.rotational * h) * obstacle.radius;
+}
+
+CollisionRatingResult rate_collision(const CollisionWorld& world, CollisionRatingData& data, const Trajectory& trajectory,
+                                     int section, double precision, SafetyDistances mode) {
+  Section s(world, data, trajectory, section, precision, mode);
+  const std::vector<char> active(world.links.size(), 1);
+  CollisionRatingResult result;
+  if (mode == SafetyDistances::Approximate) {
+    ReferenceSample a, b;
+    reference_sample_at(s, s.t0, a);
+    reference_sample_at(s, s.t1, b);
+    result.rating = rate_interval(s, s.t0, s.t1, 0, active, &a, &b);
+  } else {
+    result.rating = rate_interval(s, s.t0, s.t1, 0, active, nullptr, nullptr);
+  }
+  result.statistics = s.stats;
+  return result;
+}
+
+double rate_collision_at(const CollisionWorld& world, CollisionRatingData& data, const Eigen::VectorXd& q, double t,
+                         double d, std::vector<double>* per_link) {
+  if (q.size() != world.robot_model().num_dofs())
+    throw InputError("collision rating: configuration of size " + std::to_string(q.size()) + " for a robot with " +
+                     std::to_string(world.robot_model().num_dofs()) + " dimensions");
+  forward_kinematics(world.robot_model(), q, data.kinematics);
+  place_bodies(world, data.collision, data.kinematics.X_WL, t);
+  return rate_configuration(world, data.collision, d, per_link);
+}
+
+namespace {
+
+/// Left-to-right search for the first collision (exact safety distances).
+bool search_collision(Section& s, double ta, double tb, int depth, const std::vector<char>& active,
+                      SectionCollision& out) {
+  const double largest = place_interval(s, ta, tb, active, nullptr, nullptr, nullptr);
+  const double tm = (ta + tb) / 2;
+  CollisionData& cd = s.data.collision;
+  std::vector<char> link_free;
+  if (largest <= s.p || depth >= kMaxDepth) {
+    CollisionPair pair;
+    if (in_collision(s.world, cd, &pair)) {
+      out.status = SectionCollision::Status::Collision;
+      out.t = tm;
+      out.pair = pair;
+      return true;
+    }
+    CollisionPair blocking;
+    if (out.status == SectionCollision::Status::Free &&
+        !free_with_safety_distances(s.world, cd, s.data.distances, &active, nullptr, &blocking)) {
+      out.status = SectionCollision::Status::TooClose;
+      out.t = tm;
+      out.pair = blocking;
+    }
+    return false;
+  }
+  if (free_with_safety_distances(s.world, cd, s.data.distances, &active, &link_free)) return false;
+  std::vector<char> still(active.size());
+  for (size_t l = 0; l < active.size(); ++l) still[l] = active[l] && !link_free[l];
+  return search_collision(s, ta, tm, depth + 1, still, out) || search_collision(s, tm, tb, depth + 1, still, out);
+}
+
+}  // namespace
+
+SectionCollision first_collision(const CollisionWorld& world, CollisionRatingData& data, const Trajectory& trajectory,
+                                 int section, double precision) {
+  Section s(world, data, trajectory, section, precision, SafetyDistances::Exact);
+  SectionCollision out;
+  search_collision(s, s.t0, s.t1, 0, std::vector<char>(world.links.size(), 1), out);
+  char p[32];
+  std::snprintf(p, sizeof p, "%g", precision);
+  switch (out.status) {
+    case SectionCollision::Status::Free:
+      out.message = "section " + std::to_string(section) + " is free";
+      break;
+    case SectionCollision::Status::Collision:
+      out.message = describe(world, out.pair) + " at t = " + format_time(out.t) + " s";
+      break;
+    case SectionCollision::Status::TooClose:
+      out.message = body_name(world, BodyId::link(out.pair.link)) + " comes within " + p + " m of " +
+                    body_name(world, out.pair.other) + " near t = " + format_time(out.t) + " s";
+      break;
+  }
+  return out;
+}
+
+}  // namespace tvplan

@@ -1,0 +1,94 @@
+// tvplan — the collision rating of trajectory sections (sections 7.3 and 7.4).
+//
+// A section [t_i, t_{i+1}] is tested by static tests at the midpoints of time intervals, each
+// with safety distances large enough to cover every movement of robot and obstacles inside
+// the interval (the dynamic collision test, 7.3). Where a test is not free and the safety
+// distances still exceed the precision p, the interval is bisected (rateCollision, 7.4).
+// Once they are at most p, the configuration is rated with safety distance p (section 7.2),
+// and the section's rating is the largest such value: 0 means the section is free.
+//
+// Two kinds of safety distance (enum SafetyDistances, rating.h):
+//   Exact        — sound. Link l: the link-chain bound D_l of 7.3 from the trajectory's
+//                  per-dimension bounds and speeds over the section; obstacle O: the σ bound
+//                  σ_t·h + 2·sin(min(σ_r·h, π)/2)·e_O with h the half-interval.
+//   Approximate  — the movement of reference points between the interval's ends and its middle
+//                  (7.3, end; 6.3): smaller, usually right, not guaranteed.
+#pragma once
+
+#include <vector>
+
+#include "collision/collision.h"
+#include "kinematics/kinematics.h"
+#include "rating/rating.h"
+#include "trajectory/trajectory.h"
+
+namespace tvplan {
+
+/// Per-query scratch of the collision rating (one per thread).
+struct CollisionRatingData {
+  KinematicsData kinematics;
+  CollisionData collision;
+  TrajectoryState state;
+  SafetyDistanceSet distances;
+  std::vector<std::vector<int>> chains;  ///< per link: the joints from the base to it, base first
+};
+CollisionRatingData make_collision_rating_data(const CollisionWorld& world);
+
+/// Counters of one or more section ratings.
+struct CollisionRatingStatistics {
+  long long tests = 0;        ///< static tests (safety-distance tests and rated tests)
+  long long rated_tests = 0;  ///< of which rated (safety distances ≤ p)
+  long long intervals = 0;    ///< time intervals examined
+  int max_depth = 0;          ///< deepest bisection level
+  double test_seconds = 0;    ///< wall time inside the static tests [s]
+  void add(const CollisionRatingStatistics& o);
+};
+
+struct CollisionRatingResult {
+  double rating = 0;  ///< r_c ≥ 0 (max over rated instants of Σ_l Ĉ_l); 0 = free with the safety distances used
+  CollisionRatingStatistics statistics;
+};
+
+/// rateCollision (section 7.4) of section `section` of `trajectory` with precision p [m] (the
+/// largest safety distance of a pair at a rated instant). Links found free in an interval are
+/// not tested again in its sub-intervals; configurations are rated only once all safety
+/// distances are ≤ p. Throws InputError for a bad section index or p ≤ 0.
+CollisionRatingResult rate_collision(const CollisionWorld& world, CollisionRatingData& data, const Trajectory& trajectory,
+                                     int section, double precision, SafetyDistances mode);
+
+/// Rating of one static configuration q at time t with safety distance d ≥ 0 [m] (for
+/// configuration-space pictures). `per_link` (optional) receives Ĉ_l.
+double rate_collision_at(const CollisionWorld& world, CollisionRatingData& data, const Eigen::VectorXd& q, double t,
+                         double d, std::vector<double>* per_link = nullptr);
+
+/// The first collision of a section, for `tvplan verify` messages.
+struct SectionCollision {
+  enum class Status {
+    Free,       ///< proven free with the exact safety distances
+    Collision,  ///< a configuration of the section collides (at t, between pair.link and pair.other)
+    TooClose,   ///< no sampled configuration collides, but at t pair.link comes within p of pair.other
+  };
+  Status status = Status::Free;
+  double t = 0;        ///< [s]
+  CollisionPair pair;
+  std::string message; ///< e.g. "link 'forearm' collides with obstacle 'cube' at t = 3.2 s"
+};
+/// Searches the section left to right with the exact safety distances and precision p [m].
+SectionCollision first_collision(const CollisionWorld& world, CollisionRatingData& data, const Trajectory& trajectory,
+                                 int section, double precision);
+
+/// The link-chain bound of section 7.3: D[l] ≥ the distance any point of link l can move when
+/// the configuration moves from q_mid to any q with q_lo ≤ q ≤ q_hi (q_lo ≤ q_mid ≤ q_hi). Per
+/// joint i on the way from the base to l: a revolute joint turning by at most δ_i moves the
+/// points by at most 2·sin(min(δ_i, π)/2)·R_i, R_i the largest distance of a point of l from the
+/// joint's origin (sum of the joint offsets after it, prismatic travel included, plus the
+/// link's vertex radius); a prismatic joint by δ_i. The sum over the chain bounds the total.
+void link_chain_safety_distances(const CollisionWorld& world, const CollisionRatingData& data,
+                                 const Eigen::VectorXd& q_mid, const Eigen::VectorXd& q_lo,
+                                 const Eigen::VectorXd& q_hi, std::vector<double>& D);
+
+/// The σ bound of section 7.3 for an obstacle over a time interval of half-length h [s]:
+/// how far any point of its geometry can move from where it is at the interval's middle [m].
+double obstacle_safety_distance(const ObstacleCollisionGeometry& obstacle, double h);
+
+}  // namespace tvplan
