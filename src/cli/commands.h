@@ -1,0 +1,94 @@
+// tvplan command line: the sub-commands, each a free function taking plain options.
+// main.cpp only parses arguments into these structs and dispatches; every command returns
+// the process exit status (0 solved/valid, 1 planned-but-not-solved/violation, 2 bad input).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/model.h"
+
+namespace tvplan::cli {
+
+enum ExitStatus { kExitOk = 0, kExitNotSolved = 1, kExitBadInput = 2 };
+
+/// Planner parameters given on the command line; unset ones keep the scene's values.
+struct ParameterOverrides {
+  std::optional<std::string> trajectory_type; ///< cubic-p2p | bang-bang-p2p | bang-bang-path
+  std::optional<double> precision;            ///< [m]
+  std::optional<double> epsilon;
+  std::optional<double> zero;
+  std::optional<double> step_revolute_deg;    ///< [deg]
+  std::optional<double> step_prismatic;       ///< [m]
+  std::optional<double> step_time;            ///< [s]
+  std::optional<double> time_distance;        ///< [s]
+  std::optional<std::string> search;          ///< bottom-up | top-down | best
+  std::optional<bool> random_start;
+  std::optional<int> max_random;
+  std::optional<int> random_set;
+  std::optional<double> time_limit;           ///< [s]
+  std::optional<unsigned long long> seed;
+};
+/// Applies overrides to `p`; throws InputError naming the option for a bad value.
+void apply_overrides(const ParameterOverrides& o, PlannerParameters& p);
+
+/// Options of the pictures.
+struct RenderOptions {
+  bool enabled = true;
+  int frames = 8;
+  int width = 0;   ///< frame strip width [px]; 0 = default
+  int height = 0;  ///< [px]; 0 = default
+  std::optional<std::vector<double>> camera_eye, camera_target, camera_up; ///< [m]
+  std::optional<double> camera_fov_deg;
+};
+
+struct PlanOptions {
+  std::string scene;
+  std::string out_dir;          ///< "" = ./out/<scene>
+  int task = 0;
+  double dt = 0.01;             ///< CSV sample spacing [s]
+  bool quiet = false;
+  ParameterOverrides overrides;
+  RenderOptions render;
+};
+int run_plan(const PlanOptions& o);
+
+int run_check(const std::string& scene);
+
+struct RateOptions {
+  std::string scene;
+  std::string basepoints;       ///< "" = the straight start→goal trajectory
+  int task = 0;
+  ParameterOverrides overrides;
+};
+int run_rate(const RateOptions& o);
+
+struct VerifyOptions {
+  std::string scene;
+  std::string trajectory;
+  int task = 0;
+  ParameterOverrides overrides;
+};
+int run_verify(const VerifyOptions& o);
+
+struct RenderCommandOptions {
+  std::string scene;
+  std::string trajectory;
+  std::string basepoints;       ///< optional base points overlay
+  std::string out_dir;
+  int task = 0;
+  RenderOptions render;
+};
+int run_render(const RenderCommandOptions& o);
+
+struct BatchOptions {
+  std::vector<std::string> dirs;
+  std::string out_dir = "out/batch";
+  int jobs = 1;
+  std::vector<std::string> plan_args; ///< passed through to every `tvplan plan` child
+  std::string self;                   ///< path of this executable
+};
+int run_batch(const BatchOptions& o);
+
+}  // namespace tvplan::cli
