@@ -1,0 +1,783 @@
+// tvplan — the planner of chapter 8 (functions move, moveSection, moveInterval, addSection,
+// deleteSection, randomSection and planTrajectory of sections 8.2–8.3).
+//
+// The pseudo-code in the OCR text is garbled in places; where we had to reconstruct its intent
+// the comment next to the code says so. Indices here are 0-based: section s runs from base
+// point s to base point s+1 (the dissertation's S_i runs from b_{i-1} to b_i).
+#include "planner/planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <utility>
+
+#include "planner/global_rating.h"
+
+namespace tvplan {
+
+const char* to_string(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::Solved: return "solved";
+    case PlanStatus::NotSolved: return "not solved";
+    case PlanStatus::TimeLimit: return "time limit";
+    case PlanStatus::InvalidStart: return "invalid start";
+    case PlanStatus::InvalidGoal: return "invalid goal";
+  }
+  return "unknown";
+}
+
+namespace {
+
+void require(bool ok, const std::string& message) {
+  if (!ok) throw InputError("planner parameters: " + message);
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+void validate_parameters(const PlannerParameters& p) {
+  auto positive = [](double v) { return v > 0 && !std::isnan(v); };
+  auto finite_positive = [](double v) { return v > 0 && std::isfinite(v); };
+  auto non_negative = [](double v) { return v >= 0 && std::isfinite(v); };
+  require(finite_positive(p.precision), "precision must be > 0, got " + number(p.precision));
+  require(non_negative(p.collision_factor), "collision factor must be ≥ 0, got " + number(p.collision_factor));
+  require(non_negative(p.collision_exponent), "collision exponent must be ≥ 0, got " + number(p.collision_exponent));
+  require(non_negative(p.torque_factor), "torque factor must be ≥ 0, got " + number(p.torque_factor));
+  require(non_negative(p.torque_exponent), "torque exponent must be ≥ 0, got " + number(p.torque_exponent));
+  // Section 8.1: "The condition for value ε is that it is greater than 0" — it is what makes
+  // every accepted change a real improvement and the search finite.
+  require(finite_positive(p.epsilon), "epsilon must be > 0, got " + number(p.epsilon));
+  require(std::isfinite(p.zero), "zero (optimisation bound c_o) must be finite, got " + number(p.zero));
+  require(finite_positive(p.step_size_revolute), "revolute step size must be > 0, got " + number(p.step_size_revolute));
+  require(finite_positive(p.step_size_prismatic), "prismatic step size must be > 0, got " + number(p.step_size_prismatic));
+  require(finite_positive(p.step_size_time), "time step size must be > 0, got " + number(p.step_size_time));
+  require(finite_positive(p.time_distance), "time distance δ must be > 0, got " + number(p.time_distance));
+  require(p.max_random >= 0, "number random must be ≥ 0, got " + std::to_string(p.max_random));
+  require(p.random_set >= 1, "random set must be ≥ 1, got " + std::to_string(p.random_set));
+  require(positive(p.time_limit), "time limit must be > 0, got " + number(p.time_limit));
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Thrown inside the search when the time limit has elapsed; caught in Planner::run, never
+/// leaves plan().
+struct TimeLimitReached {};
+
+/// A base-point trajectory with its exact trajectory and cached section ratings.
+struct Rated {
+  BasePointTrajectory bp;
+  std::shared_ptr<const Trajectory> exact;
+  std::vector<SectionRating> ratings;   ///< per section, made with `mode`
+  std::vector<double> mandatory;        ///< f_c·r_c^e_c + f_t·r_t^e_t per section
+  std::vector<double> optimisation;     ///< Σ f_j r_j^e_j per section; empty without optimisation ratings
+  SafetyDistances mode = SafetyDistances::Approximate;
+  int num_sections() const { return bp.num_sections(); }
+};
+
+/// One element of the move list l of section 8.2.1: move dimension `dim` (num_dofs = time)
+/// of the section's previous base point by dp·λ and of its next base point by dn·λ.
+struct MoveTuple {
+  int dim = 0;
+  int dp = 0;
+  int dn = 0;
+};
+
+bool same_point(const BasePoint& a, const BasePoint& b) { return a.t == b.t && a.q == b.q; }
+
+class Planner {
+ public:
+  Planner(const Scene& scene, int task, SectionRater& rater, const PlannerParameters& parameters,
+          const PlanOptions& options)
+      : scene_(scene), rater_(rater), p_(parameters), options_(options), rng_(parameters.seed) {
+    if (task < 0 || task >= static_cast<int>(scene.tasks.size()))
+      throw InputError(scene.source_file, 0,
+                       "task " + std::to_string(task) + " does not exist (the scene has " +
+                           std::to_string(scene.tasks.size()) + ")");
+    task_ = &scene.tasks[task];
+    if (task_->robot < 0 || task_->robot >= static_cast<int>(scene.robots.size()))
+      throw InputError(scene.source_file, task_->source_line,
+                       "task '" + task_->name + "' names robot " + std::to_string(task_->robot) + ", which does not exist");
+    robot_ = &scene.robots[task_->robot];
+    n_ = robot_->num_dofs();
+    validate_parameters(p_);
+    for (const OptimisationTerm& term : options_.optimisation) {
+      require(term.rater != nullptr, "an optimisation term has no rater");
+      require(term.factor >= 0 && std::isfinite(term.factor), "optimisation factor must be ≥ 0");
+      require(term.exponent >= 0 && std::isfinite(term.exponent), "optimisation exponent must be ≥ 0");
+    }
+    require(options_.step_reduction_threshold >= 0 && std::isfinite(options_.step_reduction_threshold),
+            "step reduction threshold must be ≥ 0");
+    auto task_error = [&](const std::string& what) {
+      return InputError(scene.source_file, task_->source_line, "task '" + task_->name + "': " + what);
+    };
+    if (task_->q_start.size() != n_ || task_->q_goal.size() != n_)
+      throw task_error("start and goal need " + std::to_string(n_) + " values (one per configuration dimension)");
+    if (!(task_->t_goal > task_->t_start) || !std::isfinite(task_->t_start) || !std::isfinite(task_->t_goal))
+      throw task_error("goal time must be after start time");
+    if (!task_->q_start.allFinite() || !task_->q_goal.allFinite()) throw task_error("start and goal must be finite");
+
+    // Step sizes λ per configuration dimension, by the type of its primary joint (Table 8.1,
+    // Table 9.1: degrees for revolute, the scene's length unit for prismatic dimensions).
+    step_.resize(n_ + 1);
+    revolute_.resize(n_);
+    for (int j = 0; j < n_; ++j) {
+      const int pj = robot_->dofs[j].primary_joint;
+      const bool prismatic = pj >= 0 && pj < robot_->num_joints() && robot_->joints[pj].type == JointType::Prismatic;
+      revolute_[j] = !prismatic;
+      step_[j] = prismatic ? p_.step_size_prismatic : p_.step_size_revolute;
+    }
+    step_[n_] = p_.step_size_time;
+    first_ = p_.search != SearchStrategy::Best;
+  }
+
+  PlanResult run();
+
+ private:
+  // ---- trajectories and ratings -------------------------------------------------------------
+  std::shared_ptr<const Trajectory> generate(const BasePointTrajectory& bp) const {
+    return std::shared_ptr<const Trajectory>(make_trajectory(p_.trajectory_type, bp, robot_->dofs));
+  }
+
+  void check_clock() {
+    const double now = elapsed();
+    if (now > p_.time_limit) throw TimeLimitReached{};
+    if (current_ && options_.progress && *options_.progress && now - last_progress_ >= options_.progress_interval) {
+      last_progress_ = now;
+      report_progress(now);
+    }
+  }
+
+  void report_progress(double now) {
+    if (!options_.progress || !*options_.progress) return;
+    PlanProgress pr;
+    pr.elapsed = now;
+    pr.moves = stats_.moves;
+    pr.exact_safety = mode_ == SafetyDistances::Exact;
+    if (current_) {
+      pr.base_points = static_cast<int>(current_->bp.points.size());
+      pr.worst_rating = worst_value(*current_);
+    }
+    (*options_.progress)(pr);
+  }
+
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  /// Rates sections [first, last] of r (with the current safety-distance mode).
+  void rate(Rated& r, int first, int last) {
+    for (int s = first; s <= last; ++s) {
+      check_clock();
+      r.ratings[s] = rater_.rate_section(*r.exact, s, mode_);
+      ++stats_.sections_rated;
+      r.mandatory[s] = mandatory_rating(r.ratings[s], p_);
+      if (!options_.optimisation.empty()) {
+        double o = 0;
+        for (const OptimisationTerm& term : options_.optimisation)
+          o += weighted_rating(term.rater->rate_section(*r.exact, s), term.factor, term.exponent);
+        r.optimisation[s] = o;
+      }
+    }
+  }
+
+  Rated rate_all(BasePointTrajectory bp) {
+    Rated r;
+    r.bp = std::move(bp);
+    r.exact = generate(r.bp);
+    const int m = r.num_sections();
+    r.ratings.assign(m, SectionRating{});
+    r.mandatory.assign(m, 0.0);
+    if (!options_.optimisation.empty()) r.optimisation.assign(m, 0.0);
+    r.mode = mode_;
+    rate(r, 0, m - 1);
+    return r;
+  }
+
+  /// A trajectory equal to `base` except for base points `changed` (same number of points):
+  /// re-rates only the sections the changed points affect (section 8.1: "recalculation of a
+  /// rating is only necessary for parts of the trajectory which have changed").
+  Rated derive(const Rated& base, BasePointTrajectory bp, const std::vector<int>& changed) {
+    Rated r;
+    r.bp = std::move(bp);
+    r.exact = generate(r.bp);
+    r.ratings = base.ratings;
+    r.mandatory = base.mandatory;
+    r.optimisation = base.optimisation;
+    r.mode = mode_;
+    int a = r.num_sections(), b = -1;
+    for (int k : changed) {
+      const auto range = r.exact->affected_sections(k);
+      a = std::min(a, range.first);
+      b = std::max(b, range.second);
+    }
+    a = std::max(a, 0);
+    b = std::min(b, r.num_sections() - 1);
+    rate(r, a, b);
+    return r;
+  }
+
+  /// A trajectory made from `base` by inserting `delta` > 0 base points starting at index p, or
+  /// (delta = −1) by deleting base point p. Sections away from the change keep their ratings.
+  Rated derive_structural(const Rated& base, BasePointTrajectory bp, int p, int delta) {
+    Rated r;
+    r.bp = std::move(bp);
+    r.exact = generate(r.bp);
+    r.mode = mode_;
+    const int m = r.num_sections();
+    // The points whose neighbourhood changed: the new points and the old ones next to them
+    // (new indices). Treating them as "changed base points" gives a conservative set of
+    // sections to re-rate for every trajectory type (section 5.3.3 / 5.4.3 locality).
+    const int k_first = std::max(0, p - 1);
+    const int k_last = std::min(m, delta > 0 ? p + delta : p);
+    int a = m, b = -1;
+    for (int k = k_first; k <= k_last; ++k) {
+      const auto range = r.exact->affected_sections(k);
+      a = std::min(a, range.first);
+      b = std::max(b, range.second);
+    }
+    // The split (or merged) sections themselves.
+    a = std::min(a, std::max(0, p - 1));
+    b = std::max(b, std::min(m - 1, delta > 0 ? p + delta - 1 : p - 1));
+    a = std::max(a, 0);
+    b = std::min(b, m - 1);
+    r.ratings.assign(m, SectionRating{});
+    r.mandatory.assign(m, 0.0);
+    if (!options_.optimisation.empty()) r.optimisation.assign(m, 0.0);
+    for (int s = 0; s < m; ++s) {
+      if (s >= a && s <= b) continue;
+      const int old = s < a ? s : s - delta;
+      r.ratings[s] = base.ratings[old];
+      r.mandatory[s] = base.mandatory[old];
+      if (!r.optimisation.empty()) r.optimisation[s] = base.optimisation[old];
+    }
+    rate(r, a, b);
+    return r;
+  }
+
+  // ---- the global rating (section 8.1) ------------------------------------------------------
+  std::vector<double> extended(const Rated& r) const {
+    return extended_section_ratings(r.mandatory, r.optimisation, p_.zero);
+  }
+  /// The rating sequence restricted to sections [first, last] (the extended ratings themselves
+  /// depend on the whole trajectory: mandatory or optimisation phase).
+  std::vector<double> sequence(const Rated& r, int first, int last) const {
+    const std::vector<double> all = extended(r);
+    return rating_sequence(std::vector<double>(all.begin() + first, all.begin() + last + 1), p_.zero);
+  }
+  std::vector<double> sequence(const Rated& r) const { return rating_sequence(extended(r), p_.zero); }
+  /// Def. 8.5.
+  bool zero(const Rated& r) const {
+    const std::vector<double> all = extended(r);
+    return std::none_of(all.begin(), all.end(), [&](double v) { return v > p_.zero; });
+  }
+  /// maxRating(T) of section 8.2.1: the worst section, the smaller index on ties; −1 if zero.
+  int max_rating(const Rated& r) const {
+    const std::vector<double> all = extended(r);
+    int worst = -1;
+    for (int s = 0; s < static_cast<int>(all.size()); ++s)
+      if (all[s] > p_.zero && (worst < 0 || all[s] > all[worst])) worst = s;
+    return worst;
+  }
+  double worst_value(const Rated& r) const {
+    const std::vector<double> all = extended(r);
+    return all.empty() ? p_.zero : *std::max_element(all.begin(), all.end());
+  }
+
+  /// Step-size reduction near the optimum (section 8.3). The text gives
+  /// λ' = λ·log_{λ+1}(r_max − c_o + 1) below the threshold r_max − c_o < λ, and λ' = λ above it;
+  /// we use the threshold ρ of PlanOptions in place of the numerical value of λ.
+  double step_factor(const Rated& r) const {
+    const double rho = options_.step_reduction_threshold;
+    const double excess = worst_value(r) - p_.zero;
+    if (rho <= 0 || excess >= rho || excess <= 0) return 1;
+    return std::log1p(excess) / std::log1p(rho);
+  }
+
+  // ---- the search (section 8.2) -------------------------------------------------------------
+  /// generateList() of section 8.2.1: 8 tuples (dp, dn) ∈ {−1,0,1}² \ {(0,0)} per dimension, the
+  /// dimensions bottom-up or top-down through the robot's topology (time last, as dimension n of
+  /// the time configuration), optionally starting at a random dimension of that cyclic order.
+  std::vector<MoveTuple> generate_list() {
+    std::vector<int> order = robot_->topology.dof_order_bottom_up;
+    if (static_cast<int>(order.size()) != n_) {
+      order.resize(n_);
+      for (int j = 0; j < n_; ++j) order[j] = j;
+    }
+    if (p_.search == SearchStrategy::TopDown) std::reverse(order.begin(), order.end());
+    order.push_back(n_);
+    if (p_.random_start && first_) {
+      const int start = static_cast<int>(rng_() % static_cast<std::uint64_t>(order.size()));
+      std::rotate(order.begin(), order.begin() + start, order.end());
+    }
+    // The order of the 8 tuples within a dimension is not given; we try shifting the whole
+    // section first, then one end, then tilting it.
+    static const int kTuples[8][2] = {{1, 1}, {-1, -1}, {1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, -1}, {-1, 1}};
+    std::vector<MoveTuple> list;
+    for (int dim : order)
+      for (const auto& t : kTuples) list.push_back(MoveTuple{dim, t[0], t[1]});
+    return list;
+  }
+
+  /// listRemove + listInsert: the tuples of a successful dimension go to the front.
+  void move_to_front(int dim) {
+    std::stable_partition(list_.begin(), list_.end(), [dim](const MoveTuple& t) { return t.dim == dim; });
+  }
+
+  /// move() of section 8.2.1: section s moved in dimension mt.dim by (dp, dn)·λ·scale. Start and
+  /// goal never move; configurations are clipped to the dimension's limits (a move that the
+  /// clipping cancels completely is impossible); times keep δ to their neighbours.
+  bool move(const BasePointTrajectory& from, int s, const MoveTuple& mt, double scale, BasePointTrajectory& to,
+            std::vector<int>& changed) const {
+    const int m = from.num_sections();
+    if ((s == 0 && mt.dp != 0) || (s + 1 == m && mt.dn != 0)) return false;
+    const double dp = mt.dp * step_[mt.dim] * scale;
+    const double dn = mt.dn * step_[mt.dim] * scale;
+    to = from;
+    BasePoint& bp = to.points[s];
+    BasePoint& bn = to.points[s + 1];
+    if (mt.dim < n_) {
+      const Dof& dof = robot_->dofs[mt.dim];
+      if (mt.dp != 0) bp.q[mt.dim] = std::clamp(bp.q[mt.dim] + dp, dof.lower, dof.upper);
+      if (mt.dn != 0) bn.q[mt.dim] = std::clamp(bn.q[mt.dim] + dn, dof.lower, dof.upper);
+    } else {
+      const double delta = p_.time_distance;
+      bp.t += dp;
+      bn.t += dn;
+      if (mt.dp != 0 && bp.t < from.points[s - 1].t + delta) return false;
+      if (mt.dn != 0 && bn.t > from.points[s + 2].t - delta) return false;
+      if (bn.t - bp.t < delta) return false;
+    }
+    changed.clear();
+    if (!same_point(bp, from.points[s])) changed.push_back(s);
+    if (!same_point(bn, from.points[s + 1])) changed.push_back(s + 1);
+    return !changed.empty();
+  }
+
+  /// The sections the ε-smaller relation is restricted to when section s is moved: those
+  /// affected by its movable base points (section 8.1, end; 8.2.1).
+  std::pair<int, int> compare_range(const Rated& r, int s) const {
+    int a = r.num_sections(), b = -1;
+    for (int k : {s, s + 1}) {
+      if (k == 0 || k == r.num_sections()) continue;
+      const auto range = r.exact->affected_sections(k);
+      a = std::min(a, range.first);
+      b = std::max(b, range.second);
+    }
+    return {std::max(a, 0), std::min(b, r.num_sections() - 1)};
+  }
+
+  bool smaller_on(const Rated& t1, const Rated& t2, std::pair<int, int> range) const {
+    return smaller(sequence(t1, range.first, range.second), zero(t1), sequence(t2, range.first, range.second),
+                   zero(t2), p_.epsilon);
+  }
+  bool smaller_whole(const Rated& t1, const Rated& t2) const {
+    return smaller(sequence(t1), zero(t1), sequence(t2), zero(t2), p_.epsilon);
+  }
+
+  /// moveSection() of section 8.2.1. For each tuple of the list, the section is moved from the
+  /// anchor Ta by λ', 2λ', 4λ', … as long as every step gives an ε-smaller trajectory than the
+  /// best so far Ts. "First": the first improving tuple is taken, its dimension moves to the
+  /// front of the list and the scan restarts from the new trajectory. "Best": the whole list is
+  /// scanned from the same anchor and the best result is taken; then the scan repeats from it.
+  /// (The OCR's test "if (first ∧ moved)" must mean "this tuple improved": `moved` is always
+  /// false when its loop ends.)
+  bool move_section(Rated& tn, const Rated& to, int s) {
+    tn = to;
+    if (zero(to)) return false;
+    const std::pair<int, int> range = compare_range(to, s);
+    if (range.first > range.second) return false;  // a single section: nothing can move
+    const double scale0 = step_factor(to);
+    Rated ta = to;  // anchor of the moves
+    Rated ts = to;  // best trajectory found so far
+    bool moved_any = false;
+    bool moved_one = true;
+    BasePointTrajectory bp;
+    std::vector<int> changed;
+    while (moved_one && !zero(ts)) {
+      moved_one = false;
+      size_t e = 0;
+      while (e < list_.size() && !zero(ts)) {
+        const MoveTuple mt = list_[e];
+        bool improved = false;
+        double scale = scale0;
+        while (!zero(ts)) {
+          if (!move(ta.bp, s, mt, scale, bp, changed)) break;
+          // Clipping at a limit can make a doubled step land where the last one did.
+          if (improved && same_point(bp.points[s], ts.bp.points[s]) && same_point(bp.points[s + 1], ts.bp.points[s + 1]))
+            break;
+          Rated tt = derive(ta, bp, changed);
+          ++stats_.move_attempts;
+          if (!smaller_on(tt, ts, range)) break;
+          ts = std::move(tt);
+          ++stats_.moves;
+          improved = true;
+          scale *= 2;  // "if a step in one direction was successful, the step size is doubled"
+        }
+        if (improved) moved_one = moved_any = true;
+        if (first_ && improved) {
+          ta = ts;
+          move_to_front(mt.dim);
+          e = 0;
+          continue;
+        }
+        ++e;
+      }
+      if (!first_ && moved_one) ta = ts;
+    }
+    tn = std::move(ts);
+    return moved_any;
+  }
+
+  /// moveInterval() of section 8.2.1: move the worst section of [first, last], then its
+  /// neighbours outwards as long as they move, and repeat with the new worst section. (The
+  /// OCR's loops start at i − 1 and i + 1; the prose — "then those sections immediately to the
+  /// left and to the right of the worst section" — says s − 1 and s + 1.)
+  bool move_interval(Rated& tn, const Rated& to, int first, int last) {
+    list_ = generate_list();
+    Rated cur = to;
+    Rated next;
+    int s = max_rating(cur);
+    bool moved_any = false;
+    bool moved_one = true;
+    while (moved_one && s >= first && s <= last) {
+      moved_one = move_section(next, cur, s);
+      if (moved_one) cur = next;
+      bool moved = moved_one;
+      for (int q = s - 1; q >= first && moved; --q) {
+        moved = move_section(next, cur, q);
+        if (moved) cur = next;
+      }
+      moved = moved_one;
+      for (int q = s + 1; q <= last && moved; ++q) {
+        moved = move_section(next, cur, q);
+        if (moved) cur = next;
+      }
+      if (moved_one) {
+        moved_any = true;
+        s = max_rating(cur);
+      }
+    }
+    tn = std::move(cur);
+    return moved_any;
+  }
+
+  BasePoint on_trajectory(const Rated& r, double t) const {
+    TrajectoryState state;
+    r.exact->evaluate(t, state);
+    return BasePoint{state.q, t};
+  }
+
+  /// addSection() of section 8.2.2: a base point at the middle of section s taken from the exact
+  /// trajectory (two, at the thirds, if the trajectory has one section), then moveInterval over
+  /// the whole trajectory; accepted if ε-smaller than the old trajectory (compared as a whole,
+  /// as the text assumes) or zero.
+  bool add_section(Rated& tn, const Rated& to, int s) {
+    const double delta = p_.time_distance;
+    const double t0 = to.bp.points[s].t, t1 = to.bp.points[s + 1].t;
+    BasePointTrajectory bp = to.bp;
+    int count;
+    if (to.num_sections() > 1) {
+      const double t = t0 + (t1 - t0) / 2;
+      if (t - t0 < delta || t1 - t < delta) return false;
+      bp.points.insert(bp.points.begin() + s + 1, on_trajectory(to, t));
+      count = 1;
+    } else {
+      const double ta = t0 + (t1 - t0) / 3, tb = t0 + 2 * (t1 - t0) / 3;
+      if (ta - t0 < delta || tb - ta < delta || t1 - tb < delta) return false;
+      bp.points.insert(bp.points.begin() + s + 1, {on_trajectory(to, ta), on_trajectory(to, tb)});
+      count = 2;
+    }
+    Rated tt = derive_structural(to, std::move(bp), s + 1, count);
+    Rated ts;
+    if (zero(tt))
+      ts = std::move(tt);
+    else
+      move_interval(ts, tt, 0, tt.num_sections() - 1);
+    if (smaller_whole(ts, to)) {
+      tn = std::move(ts);
+      return true;
+    }
+    return false;
+  }
+
+  /// deleteSection() of section 8.2.3: drop the section's later base point (the earlier one if
+  /// the later is the goal), then moveInterval; accepted if ε-smaller or zero.
+  bool delete_section(Rated& tn, const Rated& to, int s) {
+    const int m = to.num_sections();
+    if (m < 2) return false;
+    const int d = (s + 1 == m) ? s : s + 1;
+    BasePointTrajectory bp = to.bp;
+    bp.points.erase(bp.points.begin() + d);
+    Rated tt = derive_structural(to, std::move(bp), d, -1);
+    Rated ts;
+    if (zero(tt))
+      ts = std::move(tt);
+    else
+      move_interval(ts, tt, 0, tt.num_sections() - 1);
+    if (smaller_whole(ts, to)) {
+      tn = std::move(ts);
+      return true;
+    }
+    return false;
+  }
+
+  /// A uniform number in [0, 1) from the top 53 bits (deterministic for a seed on any
+  /// standard library, unlike std::uniform_real_distribution).
+  double uniform() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
+
+  /// randomSection() of section 8.2.4: a random configuration ω_r for the middle time t_r of
+  /// section s, applied to every base point with the weight of its time distance from t_r,
+  /// relative to the distance of the start (before t_r) or the goal (after it):
+  ///   ω_j ← (Δt_j/Δt_0)·ω_j + (1 − Δt_j/Δt_0)·ω_r   (t_j < t_r),   Δt_m in place of Δt_0 after.
+  /// Times are not changed. Of random_set such trajectories the best is taken; then more are made
+  /// as long as each is better than the one taken (capped at another 10·random_set).
+  bool random_section(Rated& tn, const Rated& to, int s) {
+    BasePointTrajectory base = to.bp;
+    const double t0 = base.points[s].t, t1 = base.points[s + 1].t;
+    const double tr = (t0 + t1) / 2;
+    if (base.num_sections() == 1) {
+      // "If the trajectory consists of only one section … we have to add a base point before
+      // making the random movement."
+      if (tr - t0 < p_.time_distance || t1 - tr < p_.time_distance) return false;
+      base.points.insert(base.points.begin() + 1, on_trajectory(to, tr));
+    }
+    const double ts_ = base.points.front().t, tg = base.points.back().t;
+    const Eigen::VectorXd q_mid = on_trajectory(to, tr).q;
+    auto make = [&]() {
+      Eigen::VectorXd qr(n_);
+      for (int j = 0; j < n_; ++j) {
+        const Dof& dof = robot_->dofs[j];
+        double lo = dof.lower, hi = dof.upper;
+        if (!std::isfinite(lo) || !std::isfinite(hi)) {
+          // Unlimited dimension: half a turn either way for revolute ones, ten steps for others.
+          const double half = revolute_[j] ? 3.14159265358979323846 : 10 * step_[j];
+          lo = std::max(lo, q_mid[j] - half);
+          hi = std::min(hi, q_mid[j] + half);
+        }
+        qr[j] = lo + uniform() * (hi - lo);
+      }
+      BasePointTrajectory bp = base;
+      for (size_t k = 1; k + 1 < bp.points.size(); ++k) {
+        BasePoint& b = bp.points[k];
+        const double w = b.t < tr ? (tr - b.t) / (tr - ts_) : (b.t - tr) / (tg - tr);
+        b.q = w * b.q + (1 - w) * qr;
+        for (int j = 0; j < n_; ++j) b.q[j] = std::clamp(b.q[j], robot_->dofs[j].lower, robot_->dofs[j].upper);
+      }
+      return rate_all(std::move(bp));
+    };
+    std::optional<Rated> best;
+    std::vector<double> best_seq;
+    for (int i = 0; i < p_.random_set; ++i) {
+      Rated c = make();
+      std::vector<double> seq = sequence(c);
+      if (!best || lexicographically_better(seq, best_seq)) {
+        best = std::move(c);
+        best_seq = std::move(seq);
+      }
+    }
+    for (int i = 0; i < 10 * p_.random_set; ++i) {
+      Rated c = make();
+      std::vector<double> seq = sequence(c);
+      if (!lexicographically_better(seq, best_seq)) break;
+      best = std::move(c);
+      best_seq = std::move(seq);
+    }
+    tn = std::move(*best);
+    return true;
+  }
+
+  /// The best trajectory seen (for NotSolved and TimeLimit results): lexicographic on the
+  /// rating sequences; a change of safety-distance mode makes earlier ratings incomparable.
+  void note_best(const Rated& r) {
+    if (!best_ || best_->mode != r.mode || lexicographically_better(sequence(r), sequence(*best_))) best_ = r;
+  }
+
+  /// Whether q lies within every configuration dimension's limits; else `why` names the first
+  /// dimension that does not.
+  bool within_limits(const Eigen::VectorXd& q, std::string& why) const {
+    for (int j = 0; j < n_; ++j) {
+      const Dof& dof = robot_->dofs[j];
+      if (q[j] < dof.lower || q[j] > dof.upper) {
+        std::ostringstream s;
+        s << "value " << q[j] << " of dimension '" << dof.name << "' is outside [" << dof.lower << ", " << dof.upper
+          << "]";
+        why = s.str();
+        return false;
+      }
+    }
+    return true;
+  }
+
+  /// Resting at q over [t_a, t_b]: the robot must be able to stay at its start and goal.
+  bool rest_violates(const Eigen::VectorXd& q, double ta, double tb, std::string& why) {
+    BasePointTrajectory rest;
+    rest.points = {BasePoint{q, ta}, BasePoint{q, tb}};
+    Rated r = rate_all(rest);
+    if (r.mandatory[0] > 0) {
+      std::ostringstream s;
+      s << "resting there for " << (tb - ta) << " s is rated collision " << r.ratings[0].collision << ", torque "
+        << r.ratings[0].torque;
+      why = s.str();
+      return true;
+    }
+    return false;
+  }
+
+  PlanResult result(const Rated& r, PlanStatus status) const {
+    PlanResult res;
+    res.status = status;
+    res.base_points = r.bp;
+    res.trajectory = r.exact;
+    res.section_ratings = r.ratings;
+    res.section_values = extended(r);
+    res.rating = sequence(r);
+    res.worst_rating = res.rating.empty() ? p_.zero : res.rating.front();
+    res.safety_distances = r.mode;
+    return res;
+  }
+
+  const Scene& scene_;
+  SectionRater& rater_;
+  const PlannerParameters& p_;
+  const PlanOptions& options_;
+  const Task* task_ = nullptr;
+  const RobotModel* robot_ = nullptr;
+  int n_ = 0;                    ///< configuration dimensions; dimension n_ of a move is time
+  std::vector<double> step_;     ///< λ per dimension (time last)
+  std::vector<bool> revolute_;   ///< per configuration dimension: its primary joint is revolute
+  bool first_ = true;            ///< "first" (BottomUp/TopDown) or "best" (Best) in moveSection
+  std::mt19937_64 rng_;
+  std::vector<MoveTuple> list_;  ///< the move list l, regenerated by each moveInterval
+  SafetyDistances mode_ = SafetyDistances::Approximate;
+  PlanStatistics stats_;
+  bool exact_needed_ = false;
+  Clock::time_point start_;
+  double last_progress_ = 0;
+  const Rated* current_ = nullptr;
+  std::optional<Rated> best_;
+};
+
+PlanResult Planner::run() {
+  start_ = Clock::now();
+  BasePointTrajectory trivial;
+  trivial.points = {BasePoint{task_->q_start, task_->t_start}, BasePoint{task_->q_goal, task_->t_goal}};
+
+  auto finish = [&](PlanResult res) {
+    res.exact_safety_needed = exact_needed_;
+    stats_.wall_seconds = elapsed();
+    res.statistics = stats_;
+    if (options_.progress && *options_.progress) {
+      PlanProgress pr;
+      pr.elapsed = stats_.wall_seconds;
+      pr.base_points = static_cast<int>(res.base_points.points.size());
+      pr.worst_rating = res.worst_rating;
+      pr.moves = stats_.moves;
+      pr.exact_safety = mode_ == SafetyDistances::Exact;
+      (*options_.progress)(pr);
+    }
+    return res;
+  };
+  auto invalid = [&](PlanStatus status, const std::string& why) {
+    PlanResult res;
+    res.status = status;
+    res.message = why;
+    res.base_points = trivial;
+    res.trajectory = generate(trivial);
+    return finish(std::move(res));
+  };
+
+  std::string why;
+  if (!within_limits(task_->q_start, why)) return invalid(PlanStatus::InvalidStart, "start " + why);
+  if (!within_limits(task_->q_goal, why)) return invalid(PlanStatus::InvalidGoal, "goal " + why);
+
+  try {
+    // The robot rests at start and goal (section 4.5); if resting there already violates a
+    // mandatory constraint no trajectory can be free. We rate the rest over δ (at most half the
+    // task), the shortest interval the planner ever gives a section.
+    const double rest = std::min(p_.time_distance, (task_->t_goal - task_->t_start) / 2);
+    if (rest_violates(task_->q_start, task_->t_start, task_->t_start + rest, why))
+      return invalid(PlanStatus::InvalidStart, "start: " + why);
+    if (rest_violates(task_->q_goal, task_->t_goal - rest, task_->t_goal, why))
+      return invalid(PlanStatus::InvalidGoal, "goal: " + why);
+
+    // planTrajectory (section 8.3), with the validation of section 3.3 where the rating is zero.
+    Rated t = rate_all(trivial);
+    current_ = &t;
+    note_best(t);
+    int r = 0;  // randomised movements made so far
+    while (true) {
+      if (zero(t)) {
+        if (mode_ == SafetyDistances::Exact) return finish(result(t, PlanStatus::Solved));
+        // Searching used approximate safety distances; validate with exact ones on every section.
+        ++stats_.validations;
+        mode_ = SafetyDistances::Exact;
+        Rated v = rate_all(t.bp);
+        t = std::move(v);
+        if (zero(t)) return finish(result(t, PlanStatus::Solved));
+        exact_needed_ = true;  // from now on plan with exact safety distances
+        note_best(t);
+        continue;
+      }
+      // The OCR shows "while (r ? max …)"; "<" would never run with max = 0, which the
+      // experiments used (Table 9.1), so it is "≤": the search fails once a random move
+      // beyond max would be needed.
+      if (r > p_.max_random) break;
+      ++stats_.iterations;
+      Rated tt;
+      if (move_interval(tt, t, 0, t.num_sections() - 1)) {
+        t = std::move(tt);
+        note_best(t);
+      }
+      if (zero(t)) continue;
+      const int s = max_rating(t);
+      if (add_section(tt, t, s)) {
+        t = std::move(tt);
+        ++stats_.adds;
+        note_best(t);
+      } else if (delete_section(tt, t, s)) {
+        t = std::move(tt);
+        ++stats_.deletes;
+        note_best(t);
+      } else if (r++ < p_.max_random) {
+        if (random_section(tt, t, s)) {
+          t = std::move(tt);
+          ++stats_.random_moves;
+        }
+      }
+    }
+    return finish(result(*best_, PlanStatus::NotSolved));
+  } catch (const TimeLimitReached&) {
+    current_ = nullptr;  // pointed into the try block
+    if (best_) return finish(result(*best_, PlanStatus::TimeLimit));
+    PlanResult res;
+    res.status = PlanStatus::TimeLimit;
+    res.base_points = trivial;
+    res.trajectory = generate(trivial);
+    return finish(std::move(res));
+  }
+}
+
+}  // namespace
+
+PlanResult plan(const Scene& scene, int task, SectionRater& rater, const PlannerParameters& parameters,
+                const ProgressCallback* progress) {
+  PlanOptions options;
+  options.progress = progress;
+  return plan(scene, task, rater, parameters, options);
+}
+
+PlanResult plan(const Scene& scene, int task, SectionRater& rater, const PlannerParameters& parameters,
+                const PlanOptions& options) {
+  Planner planner(scene, task, rater, parameters, options);
+  return planner.run();
+}
+
+}  // namespace tvplan

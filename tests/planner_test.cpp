@@ -1,0 +1,613 @@
+// Tests of the planner (chapter 8) and of the global rating (section 8.1).
+//
+// The planner is tested against an analytic SectionRater: a point robot with two prismatic
+// configuration dimensions x, y ∈ [−2, 2] m, whose "collision rating" of a section is the mean
+// penetration depth of the trajectory into forbidden regions of configuration space (discs,
+// possibly moving with t, and annuli), sampled densely along the section, and whose
+// "torque rating" is the mean excess of the speed |q̇| over a limit. Exact safety distances are
+// modelled by growing every region by a margin.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "planner/global_rating.h"
+#include "planner/planner.h"
+
+namespace tvplan {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// The global rating (Def. 8.2–8.5)
+
+TEST(PlannerGlobalRating, MandatoryRatingCombinesFactorsAndExponents) {
+  PlannerParameters p;
+  p.collision_factor = 2;
+  p.collision_exponent = 2;
+  p.torque_factor = 3;
+  p.torque_exponent = 1;
+  EXPECT_DOUBLE_EQ(mandatory_rating(SectionRating{0.5, 0.25}, p), 2 * 0.25 + 3 * 0.25);
+  // A fulfilled constraint stays zero even with exponent 0 (0^0 would be 1).
+  p.collision_exponent = 0;
+  EXPECT_EQ(mandatory_rating(SectionRating{0, 0}, p), 0.0);
+}
+
+TEST(PlannerGlobalRating, ExtendedRatingSwitchesToOptimisationOnceMandatoryIsZero) {
+  // Mandatory phase: optimisation ignored.
+  std::vector<double> ext = extended_section_ratings({0, 0.3, 0}, {5, 5, 5}, -1.0);
+  EXPECT_EQ(ext, (std::vector<double>{0, 0.3, 0}));
+  // Optimisation phase: −optimisation, raised to the bound c_o = −1.
+  ext = extended_section_ratings({0, 0, 0}, {0.5, 2, 0}, -1.0);
+  EXPECT_EQ(ext, (std::vector<double>{-0.5, -1.0, 0}));
+  EXPECT_EQ(rating_sequence(ext, -1.0), (std::vector<double>{0, -0.5}));
+  // c_o = 0 and no optimisation ratings: a free trajectory is zero.
+  EXPECT_TRUE(rating_sequence(extended_section_ratings({0, 0}, {}, 0), 0).empty());
+}
+
+TEST(PlannerGlobalRating, RatingSequenceIsSortedWorstFirstWithoutZeros) {
+  EXPECT_EQ(rating_sequence({0.1, 0, 3, 0.5, 0}, 0), (std::vector<double>{3, 0.5, 0.1}));
+}
+
+TEST(PlannerGlobalRating, EpsilonSmallerNeedsTheWorstToDecreaseByMoreThanEpsilon) {
+  const double eps = 1e-3;
+  // (8.1) fails: the worst rating grows.
+  EXPECT_FALSE(epsilon_smaller({5.1, 0}, {5, 1}, eps));
+  // (8.1) fails: the worst stays, the others improve.
+  EXPECT_FALSE(epsilon_smaller({5, 0.1}, {5, 1}, eps));
+  // (8.2) fails: improvement 5e-4 < ε at j = 1 and < 2ε at j = 2.
+  EXPECT_FALSE(epsilon_smaller({4.9995, 1}, {5, 1}, eps));
+  // (8.2) holds at j = 1.
+  EXPECT_TRUE(epsilon_smaller({4.99, 1}, {5, 1}, eps));
+  // (8.2) holds at j = 2 only: 5e-4 + 2e-3 > 2ε.
+  EXPECT_TRUE(epsilon_smaller({4.9995, 0.998}, {5, 1}, eps));
+  // Ties of the worst: one of them decreasing is enough for (8.1).
+  EXPECT_TRUE(epsilon_smaller({5, 4}, {5, 5}, eps));
+  // A section vanished and none grew: accepted however small the change (n = l < m).
+  EXPECT_TRUE(epsilon_smaller({5 - 1e-9}, {5, 1e-6}, eps));
+  // Nothing is smaller than the empty (zero) rating; the empty rating is smaller than any other.
+  EXPECT_FALSE(epsilon_smaller({1}, {}, eps));
+  EXPECT_TRUE(epsilon_smaller({}, {1}, eps));
+  // Equal ratings are never ε-smaller.
+  EXPECT_FALSE(epsilon_smaller({2, 1}, {2, 1}, eps));
+}
+
+TEST(PlannerGlobalRating, SmallerFollowsSection81) {
+  EXPECT_FALSE(smaller({}, true, {}, true, 1e-3));      // T2 zero already
+  EXPECT_TRUE(smaller({}, true, {1}, false, 1e-3));     // T1 zero
+  EXPECT_TRUE(smaller({0.5}, false, {1}, false, 1e-3)); // ε-smaller
+  EXPECT_FALSE(smaller({1}, false, {1}, false, 1e-3));
+}
+
+TEST(PlannerGlobalRating, LexicographicOrderPutsTheWorstSectionFirst) {
+  EXPECT_TRUE(lexicographically_better({2, 2, 2}, {3}));
+  EXPECT_TRUE(lexicographically_better({3, 1}, {3, 2}));
+  EXPECT_TRUE(lexicographically_better({3}, {3, 1}));
+  EXPECT_FALSE(lexicographically_better({3, 1}, {3, 1}));
+}
+
+std::vector<double> sorted_descending(std::vector<double> v) {
+  std::sort(v.begin(), v.end(), std::greater<double>());
+  return v;
+}
+
+RC_GTEST_PROP(PlannerGlobalRating, EpsilonSmallerIsIrreflexiveAndAsymmetric, ()) {
+  const auto a = sorted_descending(*rc::gen::container<std::vector<double>>(rc::gen::map(
+      rc::gen::inRange(1, 1000), [](int i) { return i / 100.0; })));
+  const auto b = sorted_descending(*rc::gen::container<std::vector<double>>(rc::gen::map(
+      rc::gen::inRange(1, 1000), [](int i) { return i / 100.0; })));
+  const double eps = *rc::gen::element(0.0, 1e-3, 0.1);
+  RC_ASSERT(!epsilon_smaller(a, a, eps));
+  RC_ASSERT(!(epsilon_smaller(a, b, eps) && epsilon_smaller(b, a, eps)));
+}
+
+RC_GTEST_PROP(PlannerGlobalRating, ScalingEveryRatingDownIsEpsilonSmaller, ()) {
+  // R1 = (1 − α)·R2 decreases every element; the worst by α·R2,1, so R1 <ε R2 iff … at least
+  // when α·R2,1 > ε (j = 1 in (8.2)).
+  const auto r2 = sorted_descending(*rc::gen::nonEmpty(rc::gen::container<std::vector<double>>(
+      rc::gen::map(rc::gen::inRange(1, 1000), [](int i) { return i / 100.0; }))));
+  const double alpha = *rc::gen::inRange(1, 101) / 100.0;
+  const double eps = 1e-3;
+  std::vector<double> r1;
+  for (double v : r2)
+    if ((1 - alpha) * v > 0) r1.push_back((1 - alpha) * v);
+  RC_PRE(alpha * r2.front() > eps);
+  RC_ASSERT(epsilon_smaller(r1, r2, eps));
+  RC_ASSERT(!epsilon_smaller(r2, r1, eps));
+}
+
+// ---------------------------------------------------------------------------------------------
+// A point robot in a 2-D configuration space with an analytic rating.
+
+/// A forbidden region of configuration space: a disc (r_inner = 0) or an annulus, whose centre
+/// moves as c(t) = centre + velocity·t while t ∈ [t_from, t_to].
+struct Region {
+  Eigen::Vector2d centre{0, 0};
+  Eigen::Vector2d velocity{0, 0};
+  double r_inner = 0;
+  double r_outer = 0;
+  double t_from = -kInfinity;
+  double t_to = kInfinity;
+};
+
+/// Penetration depth of q into the region at time t, grown by `margin`.
+double depth(const Region& g, const Eigen::Vector2d& q, double t, double margin) {
+  if (t < g.t_from || t > g.t_to) return 0;
+  const double d = (q - (g.centre + g.velocity * t)).norm();
+  const double inner = std::max(0.0, g.r_inner - margin), outer = g.r_outer + margin;
+  if (d < inner || d > outer) return 0;
+  return g.r_inner > 0 ? std::min(d - inner, outer - d) : outer - d;
+}
+
+class AnalyticRater : public SectionRater {
+ public:
+  std::vector<Region> regions;
+  double exact_margin = 0;            ///< [m] how much larger the regions are with exact safety distances
+  double speed_limit = kInfinity;     ///< [m/s]
+  double spacing = 0.01;              ///< [m] sample spacing along the section
+  long long calls = 0;
+
+  SectionRating rate_section(const Trajectory& trajectory, int section, SafetyDistances mode) override {
+    ++calls;
+    const auto& pts = trajectory.base_points().points;
+    const double t0 = pts[section].t, t1 = pts[section + 1].t;
+    // Sample count from a coarse estimate of the section's path length, so that consecutive
+    // samples are at most ~`spacing` apart in configuration space.
+    TrajectoryState st;
+    double length = 0;
+    Eigen::Vector2d prev;
+    const int coarse = 32;
+    for (int k = 0; k <= coarse; ++k) {
+      trajectory.evaluate(t0 + (t1 - t0) * k / coarse, st);
+      const Eigen::Vector2d q = st.q.head<2>();
+      if (k > 0) length += (q - prev).norm();
+      prev = q;
+    }
+    const int n = std::clamp(static_cast<int>(std::ceil(length / spacing)), coarse, 4000);
+    const double margin = mode == SafetyDistances::Exact ? exact_margin : 0.0;
+    SectionRating r;
+    for (int k = 0; k <= n; ++k) {
+      const double t = t0 + (t1 - t0) * k / n;
+      trajectory.evaluate(t, st);
+      const Eigen::Vector2d q = st.q.head<2>();
+      for (const Region& g : regions) r.collision += depth(g, q, t, margin);
+      if (std::isfinite(speed_limit)) r.torque += std::max(0.0, st.qd.head<2>().norm() - speed_limit);
+    }
+    r.collision /= (n + 1);
+    r.torque /= (n + 1);
+    return r;
+  }
+  const RatingStatistics& statistics() const override { return stats_; }
+
+ private:
+  RatingStatistics stats_;
+};
+
+/// A scene with one point robot (two prismatic dimensions x, y ∈ [−2, 2] m) and one task.
+Scene point_robot_scene(Eigen::Vector2d q_start, double t_start, Eigen::Vector2d q_goal, double t_goal) {
+  Scene scene;
+  scene.name = "point";
+  RobotModel robot;
+  robot.name = "point";
+  robot.links.resize(3);
+  robot.links[0].name = "base";
+  robot.links[1].name = "carriage_x";
+  robot.links[2].name = "carriage_y";
+  for (int j = 0; j < 2; ++j) {
+    Joint joint;
+    joint.name = j == 0 ? "x" : "y";
+    joint.type = JointType::Prismatic;
+    joint.parent_link = j;
+    joint.child_link = j + 1;
+    joint.lower = -2;
+    joint.upper = 2;
+    joint.max_velocity = 10;
+    joint.max_acceleration = 50;
+    joint.dof = j;
+    robot.joints.push_back(joint);
+    robot.links[j].child_joints.push_back(j);
+    robot.links[j + 1].parent_joint = j;
+    Dof dof;
+    dof.name = joint.name;
+    dof.primary_joint = j;
+    dof.lower = -2;
+    dof.upper = 2;
+    dof.max_velocity = 10;
+    dof.max_acceleration = 50;
+    robot.dofs.push_back(dof);
+  }
+  robot.topology.joint_order = {0, 1};
+  robot.topology.dof_order_bottom_up = {0, 1};
+  robot.topology.previous = {{false, false}, {true, false}};
+  robot.topology.next = {{false, true}, {false, false}};
+  robot.topology.dof_previous = robot.topology.previous;
+  scene.robots.push_back(robot);
+  Task task;
+  task.name = "task";
+  task.q_start = q_start;
+  task.t_start = t_start;
+  task.q_goal = q_goal;
+  task.t_goal = t_goal;
+  scene.tasks.push_back(task);
+  return scene;
+}
+
+/// Parameters suited to the point robot: steps of 0.1 m, 0.2 s, δ = 0.1 s, 30 s at most (the
+/// tests finish far sooner; the limit only keeps a broken planner from hanging the suite).
+PlannerParameters point_parameters() {
+  PlannerParameters p;
+  p.step_size_prismatic = 0.1;
+  p.step_size_time = 0.2;
+  p.time_distance = 0.1;
+  p.epsilon = 1e-4;
+  p.max_random = 5;
+  p.random_set = 10;
+  p.time_limit = 30;
+  return p;
+}
+
+/// The largest penetration of the exact trajectory into any region (grown by margin), sampled
+/// every 1 ms — an independent check of what the planner claims.
+double max_penetration(const PlanResult& res, const std::vector<Region>& regions, double margin) {
+  const Trajectory& tr = *res.trajectory;
+  TrajectoryState st;
+  double worst = 0;
+  const int n = static_cast<int>((tr.end_time() - tr.start_time()) / 1e-3);
+  for (int k = 0; k <= n; ++k) {
+    const double t = tr.start_time() + (tr.end_time() - tr.start_time()) * k / n;
+    tr.evaluate(t, st);
+    for (const Region& g : regions) worst = std::max(worst, depth(g, st.q.head<2>(), t, margin));
+  }
+  return worst;
+}
+
+double max_speed(const PlanResult& res) {
+  const Trajectory& tr = *res.trajectory;
+  TrajectoryState st;
+  double worst = 0;
+  const int n = static_cast<int>((tr.end_time() - tr.start_time()) / 1e-3);
+  for (int k = 0; k <= n; ++k) {
+    tr.evaluate(tr.start_time() + (tr.end_time() - tr.start_time()) * k / n, st);
+    worst = std::max(worst, st.qd.head<2>().norm());
+  }
+  return worst;
+}
+
+// The ratings sample every ~1 cm, the check every 1 ms (≤ 1 cm at the speeds here): between two
+// rating samples a straight chord can dip into a disc of radius R by at most s²/(8R)
+// = (0.01 m)²/(8·0.4 m) ≈ 3e-5 m, so we allow 1e-4 m of penetration in the independent check.
+constexpr double kSamplingTolerance = 1e-4;
+
+/// A disc of radius 0.4 m in the middle of the straight line from (−1.5, 0) to (1.5, 0).
+Region static_disc() {
+  Region g;
+  g.centre = {0, 0.05};  // slightly off the line, so that neither side is a tie
+  g.r_outer = 0.4;
+  return g;
+}
+
+/// Collision rating of the straight (trivial) trajectory of the scene's task.
+double straight_line_collision(const Scene& scene, AnalyticRater& rater) {
+  BasePointTrajectory straight;
+  const Task& task = scene.tasks[0];
+  straight.points = {BasePoint{task.q_start, task.t_start}, BasePoint{task.q_goal, task.t_goal}};
+  const auto tr = make_trajectory(point_parameters().trajectory_type, straight, scene.robots[0].dofs);
+  return rater.rate_section(*tr, 0, SafetyDistances::Approximate).collision;
+}
+
+TEST(Planner, FreeStraightLineNeedsNoSearch) {
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater rater;
+  const PlanResult res = plan(scene, 0, rater, point_parameters());
+  EXPECT_EQ(res.status, PlanStatus::Solved);
+  EXPECT_EQ(res.base_points.points.size(), 2u);
+  EXPECT_TRUE(res.rating.empty());
+  EXPECT_EQ(res.statistics.iterations, 0);
+  EXPECT_EQ(res.safety_distances, SafetyDistances::Exact);  // validated
+}
+
+TEST(Planner, DetoursAroundStaticDisc) {
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater rater;
+  rater.regions = {static_disc()};
+  EXPECT_GT(straight_line_collision(scene, rater), 0);
+  const PlanResult res = plan(scene, 0, rater, point_parameters());
+  ASSERT_EQ(res.status, PlanStatus::Solved) << res.message;
+  EXPECT_GT(res.base_points.points.size(), 2u);
+  EXPECT_TRUE(res.rating.empty());
+  EXPECT_EQ(res.worst_rating, 0.0);
+  EXPECT_LE(max_penetration(res, rater.regions, 0), kSamplingTolerance);
+  // Start and goal are fixed.
+  EXPECT_EQ(res.base_points.points.front().q, scene.tasks[0].q_start);
+  EXPECT_EQ(res.base_points.points.back().t, scene.tasks[0].t_goal);
+  // Base points stay inside the limits and at least δ apart.
+  for (size_t k = 0; k < res.base_points.points.size(); ++k) {
+    const BasePoint& b = res.base_points.points[k];
+    EXPECT_TRUE((b.q.array() >= -2).all() && (b.q.array() <= 2).all());
+    if (k > 0) {
+      EXPECT_GE(b.t - res.base_points.points[k - 1].t, point_parameters().time_distance - 1e-12);
+    }
+  }
+  EXPECT_GT(res.statistics.moves, 0);
+}
+
+TEST(Planner, CachedSectionRatingsEqualFreshRatings) {
+  // The planner re-rates only the sections a change affects; the ratings it reports must equal
+  // those of a fresh rating of every section (bit for bit: the rater is deterministic).
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater rater;
+  rater.regions = {static_disc()};
+  PlannerParameters p = point_parameters();
+  for (TrajectoryType type :
+       {TrajectoryType::CubicPointToPoint, TrajectoryType::BangBangPointToPoint, TrajectoryType::BangBangPath}) {
+    p.trajectory_type = type;
+    // Short limits stop mid-search with an unsolved trajectory of several sections.
+    for (double limit : {0.02, 0.05, 30.0}) {
+      p.time_limit = limit;
+      const PlanResult res = plan(scene, 0, rater, p);
+      ASSERT_EQ(res.section_ratings.size(), static_cast<size_t>(res.base_points.num_sections()));
+      for (int s = 0; s < res.base_points.num_sections(); ++s) {
+        const SectionRating fresh = rater.rate_section(*res.trajectory, s, res.safety_distances);
+        EXPECT_EQ(fresh.collision, res.section_ratings[s].collision) << "section " << s;
+        EXPECT_EQ(fresh.torque, res.section_ratings[s].torque) << "section " << s;
+      }
+    }
+  }
+}
+
+TEST(Planner, DodgesMovingDisc) {
+  // A disc crossing the straight line at the time the straight trajectory passes: the planner
+  // must change where or when the robot goes (the rating depends on t).
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater rater;
+  Region g;
+  g.centre = {0.05, -3.0};
+  g.velocity = {0, 1.5};  // crosses y = 0 at t = 2 s, when the straight line is at x = 0
+  g.r_outer = 0.4;
+  rater.regions = {g};
+  const PlanResult res = plan(scene, 0, rater, point_parameters());
+  ASSERT_EQ(res.status, PlanStatus::Solved) << res.message;
+  EXPECT_LE(max_penetration(res, rater.regions, 0), kSamplingTolerance);
+  // The straight line itself collides (so the test cannot pass trivially).
+  EXPECT_GT(straight_line_collision(scene, rater), 0);
+  EXPECT_GT(res.statistics.iterations, 0);
+}
+
+TEST(Planner, RespectsTorqueLikeSpeedRating) {
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 3);
+  AnalyticRater rater;
+  rater.regions = {static_disc()};
+  rater.speed_limit = 1.9;  // the straight line's cubic peak is 1.5·3 m / 3 s = 1.5 m/s
+  const PlanResult res = plan(scene, 0, rater, point_parameters());
+  ASSERT_EQ(res.status, PlanStatus::Solved) << res.message;
+  EXPECT_LE(max_penetration(res, rater.regions, 0), kSamplingTolerance);
+  // Rated speeds sample every ~1 cm; the 1 ms check can see a peak between two of them, at most
+  // |q̈|·Δt/2 higher: 50 m/s²·(1 cm / 1.9 m/s)/2 ≈ 0.13 m/s for the accelerations allowed here.
+  EXPECT_LE(max_speed(res), rater.speed_limit + 0.13);
+  for (const SectionRating& r : res.section_ratings) EXPECT_EQ(r.torque, 0.0);
+}
+
+TEST(Planner, ContinuesWithExactSafetyDistancesWhenValidationFails) {
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater rater;
+  rater.regions = {static_disc()};
+  rater.exact_margin = 0.1;  // exact safety distances: the disc is 0.1 m larger
+  const PlanResult res = plan(scene, 0, rater, point_parameters());
+  ASSERT_EQ(res.status, PlanStatus::Solved) << res.message;
+  // The approximate search stops as soon as it clears the disc, which is inside the margin.
+  EXPECT_TRUE(res.exact_safety_needed);
+  EXPECT_GE(res.statistics.validations, 1);
+  EXPECT_EQ(res.safety_distances, SafetyDistances::Exact);
+  EXPECT_LE(max_penetration(res, rater.regions, rater.exact_margin), kSamplingTolerance);
+}
+
+TEST(Planner, EverySearchOptionSolvesTheDisc) {
+  struct Option {
+    SearchStrategy search;
+    bool random_start;
+  };
+  for (Option o : {Option{SearchStrategy::BottomUp, false}, Option{SearchStrategy::TopDown, false},
+                   Option{SearchStrategy::Best, false}, Option{SearchStrategy::BottomUp, true},
+                   Option{SearchStrategy::TopDown, true}}) {
+    for (TrajectoryType type :
+         {TrajectoryType::CubicPointToPoint, TrajectoryType::BangBangPointToPoint, TrajectoryType::BangBangPath}) {
+      Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+      AnalyticRater rater;
+      rater.regions = {static_disc()};
+      PlannerParameters p = point_parameters();
+      p.search = o.search;
+      p.random_start = o.random_start;
+      p.trajectory_type = type;
+      const PlanResult res = plan(scene, 0, rater, p);
+      const std::string what = "search " + std::to_string(static_cast<int>(o.search)) + " random " +
+                               std::to_string(o.random_start) + " type " + std::to_string(static_cast<int>(type));
+      ASSERT_EQ(res.status, PlanStatus::Solved) << what;
+      EXPECT_LE(max_penetration(res, rater.regions, 0), kSamplingTolerance) << what;
+    }
+  }
+}
+
+/// The goal (1.5, 0) enclosed by an annulus 0.3–0.6 m around it for the whole task: no
+/// trajectory can reach it without crossing the ring.
+Region ring_around_goal() {
+  Region g;
+  g.centre = {1.5, 0};
+  g.r_inner = 0.3;
+  g.r_outer = 0.6;
+  return g;
+}
+
+TEST(Planner, EnclosedGoalEndsNotSolved) {
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater rater;
+  rater.regions = {ring_around_goal()};
+  PlannerParameters p = point_parameters();
+  p.time_distance = 0.5;  // few base points, so that the search runs out quickly
+  p.max_random = 2;
+  p.random_set = 3;
+  const PlanResult res = plan(scene, 0, rater, p);
+  EXPECT_EQ(res.status, PlanStatus::NotSolved);
+  EXPECT_FALSE(res.rating.empty());
+  EXPECT_GT(res.worst_rating, 0);
+  EXPECT_EQ(res.statistics.random_moves, p.max_random);
+  ASSERT_TRUE(res.trajectory);
+  EXPECT_EQ(res.section_ratings.size(), static_cast<size_t>(res.base_points.num_sections()));
+}
+
+TEST(Planner, TimeLimitStopsWithTheBestTrajectory) {
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater rater;
+  rater.regions = {ring_around_goal()};
+  PlannerParameters p = point_parameters();
+  p.time_distance = 0.01;
+  p.max_random = 1000000;
+  p.time_limit = 0.3;
+  const PlanResult res = plan(scene, 0, rater, p);
+  EXPECT_EQ(res.status, PlanStatus::TimeLimit);
+  // The limit is checked before every section rating; one rating here takes well under 10 ms,
+  // so 0.3 s + 0.2 s leaves room for a loaded machine.
+  EXPECT_LT(res.statistics.wall_seconds, p.time_limit + 0.2);
+  EXPECT_GE(res.statistics.wall_seconds, p.time_limit);
+  ASSERT_TRUE(res.trajectory);
+  EXPECT_FALSE(res.rating.empty());
+}
+
+TEST(Planner, SameSeedGivesBitIdenticalBasePoints) {
+  // Random start and random moves both draw from the seeded generator.
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater rater;
+  Region wall;  // a long wall across the line forces local minima, hence random moves
+  wall.centre = {0, 0};
+  wall.r_outer = 0.8;
+  rater.regions = {wall, ring_around_goal()};
+  rater.regions[1].r_inner = 0.3;
+  rater.regions[1].r_outer = 0.35;
+  PlannerParameters p = point_parameters();
+  p.random_start = true;
+  p.max_random = 3;
+  p.random_set = 4;
+  p.time_distance = 0.3;
+  p.seed = 42;
+  const PlanResult a = plan(scene, 0, rater, p);
+  const PlanResult b = plan(scene, 0, rater, p);
+  EXPECT_EQ(a.status, b.status);
+  ASSERT_EQ(a.base_points.points.size(), b.base_points.points.size());
+  for (size_t k = 0; k < a.base_points.points.size(); ++k) {
+    EXPECT_EQ(a.base_points.points[k].t, b.base_points.points[k].t);
+    EXPECT_EQ(a.base_points.points[k].q, b.base_points.points[k].q);
+  }
+  EXPECT_EQ(a.statistics.moves, b.statistics.moves);
+  EXPECT_EQ(a.statistics.random_moves, b.statistics.random_moves);
+  EXPECT_GT(a.statistics.random_moves, 0);  // the generator was used
+}
+
+TEST(Planner, StartOrGoalInsideARegionIsInvalid) {
+  AnalyticRater rater;
+  Region g = static_disc();
+  g.centre = {-1.5, 0};
+  rater.regions = {g};
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  PlanResult res = plan(scene, 0, rater, point_parameters());
+  EXPECT_EQ(res.status, PlanStatus::InvalidStart);
+  EXPECT_FALSE(res.message.empty());
+  rater.regions[0].centre = {1.5, 0};
+  res = plan(scene, 0, rater, point_parameters());
+  EXPECT_EQ(res.status, PlanStatus::InvalidGoal);
+  // A region passing the goal only in the middle of the task does not make it invalid.
+  rater.regions[0].t_from = 1;
+  rater.regions[0].t_to = 2;
+  res = plan(scene, 0, rater, point_parameters());
+  EXPECT_EQ(res.status, PlanStatus::Solved);
+}
+
+TEST(Planner, StartOutsideTheLimitsIsInvalid) {
+  AnalyticRater rater;
+  Scene scene = point_robot_scene({-2.5, 0}, 0, {1.5, 0}, 4);
+  PlanResult res = plan(scene, 0, rater, point_parameters());
+  EXPECT_EQ(res.status, PlanStatus::InvalidStart);
+  EXPECT_NE(res.message.find("'x'"), std::string::npos) << res.message;
+  scene = point_robot_scene({-1.5, 0}, 0, {1.5, 3}, 4);
+  res = plan(scene, 0, rater, point_parameters());
+  EXPECT_EQ(res.status, PlanStatus::InvalidGoal);
+}
+
+TEST(Planner, BadInputRaisesInputError) {
+  AnalyticRater rater;
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  PlannerParameters p = point_parameters();
+  p.epsilon = 0;
+  EXPECT_THROW(plan(scene, 0, rater, p), InputError);
+  p = point_parameters();
+  p.time_distance = -1;
+  EXPECT_THROW(plan(scene, 0, rater, p), InputError);
+  EXPECT_THROW(plan(scene, 1, rater, point_parameters()), InputError);  // no such task
+  Scene bad = scene;
+  bad.tasks[0].q_goal = Eigen::VectorXd::Zero(3);
+  EXPECT_THROW(plan(bad, 0, rater, point_parameters()), InputError);
+  bad = scene;
+  bad.tasks[0].t_goal = bad.tasks[0].t_start;
+  EXPECT_THROW(plan(bad, 0, rater, point_parameters()), InputError);
+}
+
+TEST(Planner, ProgressIsReported) {
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater rater;
+  rater.regions = {static_disc()};
+  std::vector<PlanProgress> seen;
+  ProgressCallback callback = [&](const PlanProgress& p) { seen.push_back(p); };
+  PlanOptions options;
+  options.progress = &callback;
+  options.progress_interval = 0;  // every rating
+  const PlanResult res = plan(scene, 0, rater, point_parameters(), options);
+  ASSERT_EQ(res.status, PlanStatus::Solved);
+  ASSERT_GT(seen.size(), 2u);
+  for (size_t k = 1; k < seen.size(); ++k) {
+    EXPECT_GE(seen[k].elapsed, seen[k - 1].elapsed);
+    EXPECT_GE(seen[k].moves, seen[k - 1].moves);
+  }
+  EXPECT_GT(seen.front().worst_rating, 0);  // the straight line collides
+  EXPECT_EQ(seen.back().worst_rating, 0);
+  EXPECT_EQ(seen.back().base_points, static_cast<int>(res.base_points.points.size()));
+  EXPECT_EQ(seen.back().moves, res.statistics.moves);
+}
+
+/// Optimisation rating: min(1, distance of the section from a point P), sampled like the rater.
+class DistanceFromPoint : public OptimisationRater {
+ public:
+  Eigen::Vector2d point{0, 0};
+  double rate_section(const Trajectory& trajectory, int section) override {
+    const auto& pts = trajectory.base_points().points;
+    const double t0 = pts[section].t, t1 = pts[section + 1].t;
+    TrajectoryState st;
+    double d = 1;
+    for (int k = 0; k <= 400; ++k) {
+      trajectory.evaluate(t0 + (t1 - t0) * k / 400, st);
+      d = std::min(d, (st.q.head<2>() - point).norm());
+    }
+    return d;
+  }
+};
+
+TEST(Planner, OptimisationRatingCountsOnceMandatoryRatingsAreZero) {
+  // No obstacle: the straight line is free at once, but passes through P = (0, 0). With
+  // c_o = −0.3 the planner must keep optimising until every section stays 0.3 m from P.
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater rater;
+  DistanceFromPoint distance;
+  PlanOptions options;
+  options.optimisation = {OptimisationTerm{&distance, 1, 1}};
+  PlannerParameters p = point_parameters();
+  p.zero = -0.3;
+  const PlanResult res = plan(scene, 0, rater, p, options);
+  ASSERT_EQ(res.status, PlanStatus::Solved) << res.message;
+  EXPECT_GT(res.statistics.iterations, 0);
+  for (int s = 0; s < res.base_points.num_sections(); ++s)
+    EXPECT_GE(distance.rate_section(*res.trajectory, s), 0.3) << "section " << s;
+  for (const SectionRating& r : res.section_ratings) EXPECT_EQ(r.collision, 0.0);
+}
+
+}  // namespace
+}  // namespace tvplan
