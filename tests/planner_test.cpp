@@ -13,6 +13,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "planner/global_rating.h"
@@ -607,6 +608,74 @@ TEST(Planner, OptimisationRatingCountsOnceMandatoryRatingsAreZero) {
   for (int s = 0; s < res.base_points.num_sections(); ++s)
     EXPECT_GE(distance.rate_section(*res.trajectory, s), 0.3) << "section " << s;
   for (const SectionRating& r : res.section_ratings) EXPECT_EQ(r.collision, 0.0);
+}
+
+}  // namespace
+}  // namespace tvplan
+
+namespace tvplan {
+namespace {
+
+TEST(Planner, RandomDiscScenesAreSolvedOrReportedHonestly) {
+  // Random scenes of one to three discs (some moving) between start and goal. Whatever the
+  // outcome, a Solved trajectory must really be free (checked independently every 1 ms) and the
+  // reported ratings must be the rater's; start/goal verdicts must match the regions.
+  std::mt19937_64 rng(20240607);
+  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  int solved = 0, invalid = 0, total = 40;
+  for (int i = 0; i < total; ++i) {
+    Scene scene = point_robot_scene({-1.5, uniform(-1, 1)}, 0, {1.5, uniform(-1, 1)}, 4);
+    AnalyticRater rater;
+    const int count = 1 + static_cast<int>(rng() % 3);
+    for (int k = 0; k < count; ++k) {
+      Region g;
+      g.centre = {uniform(-1, 1), uniform(-1, 1)};
+      g.r_outer = uniform(0.2, 0.5);
+      if (rng() % 2) g.velocity = {uniform(-0.3, 0.3), uniform(-0.3, 0.3)};
+      rater.regions.push_back(g);
+    }
+    PlannerParameters p = point_parameters();
+    p.seed = static_cast<std::uint64_t>(i);
+    p.max_random = 2;
+    p.random_set = 5;
+    p.time_distance = 0.2;
+    const PlanResult res = plan(scene, 0, rater, p);
+    SCOPED_TRACE("scene " + std::to_string(i) + ": " + to_string(res.status));
+    ASSERT_NE(res.status, PlanStatus::TimeLimit);
+    const Task& task = scene.tasks[0];
+    double start_depth = 0, goal_depth = 0;
+    for (const Region& g : rater.regions) {
+      start_depth += depth(g, task.q_start.head<2>(), task.t_start, 0);
+      goal_depth += depth(g, task.q_goal.head<2>(), task.t_goal, 0);
+    }
+    if (res.status == PlanStatus::InvalidStart || res.status == PlanStatus::InvalidGoal) {
+      ++invalid;
+      // The planner rates a rest of δ at the start (goal): some region must reach it then.
+      const bool at_start = res.status == PlanStatus::InvalidStart;
+      const Eigen::Vector2d q = (at_start ? task.q_start : task.q_goal).head<2>();
+      double worst = 0;
+      for (int k = 0; k <= 100; ++k) {
+        const double t = at_start ? task.t_start + p.time_distance * k / 100 : task.t_goal - p.time_distance * k / 100;
+        for (const Region& g : rater.regions) worst = std::max(worst, depth(g, q, t, 0));
+      }
+      EXPECT_GT(worst, 0.0);
+      continue;
+    }
+    EXPECT_EQ(start_depth, 0.0);
+    EXPECT_EQ(goal_depth, 0.0);
+    if (res.status == PlanStatus::Solved) {
+      ++solved;
+      EXPECT_LE(max_penetration(res, rater.regions, 0), kSamplingTolerance);
+    } else {
+      EXPECT_FALSE(res.rating.empty());
+    }
+    for (int s = 0; s < res.base_points.num_sections(); ++s) {
+      const SectionRating fresh = rater.rate_section(*res.trajectory, s, res.safety_distances);
+      EXPECT_EQ(fresh.collision, res.section_ratings[s].collision);
+    }
+  }
+  std::printf("random disc scenes: %d solved, %d invalid start/goal, %d not solved of %d\n", solved, invalid,
+              total - solved - invalid, total);
 }
 
 }  // namespace
