@@ -189,6 +189,36 @@ TEST(TorqueRating, OverloadAtAnInteriorPeakIsFound) {
   }
 }
 
+TEST(TorqueRating, RealTrajectoriesOnThePuma) {
+  // The generated trajectory types (chapter 5) on the PUMA 560 with its effort limits: a slow
+  // three-point motion stays within them in every section (rating exactly 0); the same path
+  // squeezed into 0.3 s overloads at least one section, and every section's rating equals the
+  // sum of its per-joint overloads.
+  const RobotModel r = sample::puma560();
+  TorqueRatingData data = make_torque_rating_data(r);
+  Eigen::VectorXd a(6), b(6), c(6);
+  a << 0, -0.5, 0.5, 0, 0, 0;
+  b << 0.5, -0.2, 0.8, 0.3, 0.2, 0.1;
+  c << 1.0, 0.1, 1.0, 0.6, 0.4, 0.2;
+  for (TrajectoryType type : {TrajectoryType::CubicPointToPoint, TrajectoryType::BangBangPointToPoint, TrajectoryType::BangBangPath}) {
+    BasePointTrajectory slow;
+    slow.points = {{a, 0}, {b, 5}, {c, 10}};
+    const auto T = make_trajectory(type, slow, r.dofs);
+    for (int i = 0; i < T->num_sections(); ++i)
+      EXPECT_EQ(rate_torque(r, data, *T, i, 0.01, kGravity).rating, 0.0) << "type " << static_cast<int>(type) << " section " << i;
+    BasePointTrajectory fast;
+    fast.points = {{a, 0}, {b, 0.15}, {c, 0.3}};
+    const auto F = make_trajectory(type, fast, r.dofs);
+    double total = 0;
+    for (int i = 0; i < F->num_sections(); ++i) {
+      const TorqueRating rt = rate_torque(r, data, *F, i, 0.01, kGravity);
+      EXPECT_DOUBLE_EQ(rt.rating, rt.joint_overload.sum());
+      total += rt.rating;
+    }
+    EXPECT_GT(total, 0.0) << "type " << static_cast<int>(type);
+  }
+}
+
 TEST(TorqueRating, BadArgumentsAreInputErrors) {
   const RobotModel r = vertical_arm(10);
   TorqueRatingData data = make_torque_rating_data(r);
