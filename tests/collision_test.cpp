@@ -384,7 +384,7 @@ TEST(CollisionWorld, MalformedMeshIsAnInputError) {
 
 /// A link box spanning x ∈ [0, 1] of its frame (collision centre at the origin) pulled out of a
 /// big box obstacle whose face is at world x = 0.6; `shift` moves the link by −shift along x.
-TEST(CollisionRating, StaticRatingFallsMonotonicallyToZero) {
+TEST(CollisionStaticRating, StaticRatingFallsMonotonicallyToZero) {
   const Eigen::Vector3d size(1, 0.1, 0.1);
   RobotModel robot = chain_robot({{}, {box(size, translation(0.5, 0, 0))}});
   World w(std::move(robot), {obstacle("wall", {box({2, 2, 2})}, translation(1.6, 0, 0))});
@@ -412,13 +412,15 @@ TEST(CollisionRating, StaticRatingFallsMonotonicallyToZero) {
       if (zero_from < 0) zero_from = i;
     }
     EXPECT_LT(r, last + 1e-12) << "rating must not rise as the link leaves, shift " << shift;
-    if (r > 0) EXPECT_LT(r, last) << shift;  // strictly graded while in contact
+    if (r > 0) {
+      EXPECT_LT(r, last) << shift;  // strictly graded while in contact
+    }
     last = r;
   }
   EXPECT_GT(zero_from, 0);
 }
 
-TEST(CollisionRating, RatingFallsAsMovingObstacleLeaves) {
+TEST(CollisionStaticRating, RatingFallsAsMovingObstacleLeaves) {
   // The same link held still; the wall moves away along +x at 0.1 m/s.
   RobotModel robot = chain_robot({{}, {box({1, 0.1, 0.1}, translation(0.5, 0, 0))}});
   World w(std::move(robot), {obstacle("wall", {box({2, 2, 2})}, translation(1.6, 0, 0), Eigen::Vector3d(0.1, 0, 0))});
@@ -430,14 +432,16 @@ TEST(CollisionRating, RatingFallsAsMovingObstacleLeaves) {
     w.place({Pose::Identity(), Pose::Identity()}, t);
     const double r = rate_configuration(w.world, w.data, d);
     EXPECT_LE(r, last) << "t = " << t;
-    if (r > 0) EXPECT_LT(r, last) << t;
+    if (r > 0) {
+      EXPECT_LT(r, last) << t;
+    }
     if (r == 0) reached_zero = true;
     last = r;
   }
   EXPECT_TRUE(reached_zero);
 }
 
-TEST(CollisionRating, ParentCollisionPropagatesToChildren) {
+TEST(CollisionStaticRating, ParentCollisionPropagatesToChildren) {
   // Link 1 pierces the obstacle; link 2, hanging from it, is far from everything but counts as
   // colliding completely: Ĉ_2 = r_2 + d (section 7.2).
   RobotModel robot = chain_robot({{}, {box({0.2, 0.2, 0.2})}, {box({0.2, 0.2, 0.2}, translation(0.3, 0, 0))}});
