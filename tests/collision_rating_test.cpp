@@ -1,0 +1,369 @@
+// Tests of the collision rating of trajectory sections (src/rating/collision_rating.h):
+// the safety distances of section 7.3 against measured motion, rateCollision (7.4) on sweeps
+// into and past static and moving obstacles, grading, statistics, first-collision messages.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "kinematics/kinematics.h"
+#include "model/build.h"
+#include "rating/collision_rating.h"
+#include "sample_robots.h"
+
+namespace tvplan {
+namespace {
+
+using sample::translation;
+
+Shape box_at(const Eigen::Vector3d& size, const Pose& X_FS = Pose::Identity()) {
+  Shape s;
+  s.kind = Shape::Kind::Box;
+  s.box_size = size;
+  s.X_FS = X_FS;
+  s.mesh = tessellate_box(size);
+  return s;
+}
+
+Obstacle static_box(const std::string& name, const Eigen::Vector3d& size, const Pose& X_WO) {
+  Obstacle o;
+  o.name = name;
+  o.shapes = {box_at(size)};
+  o.motion = make_static_motion(X_WO);
+  return o;
+}
+
+/// A box moving through keyframes (piecewise linear pose coordinates), σ exact.
+Obstacle moving_box(const std::string& name, const Eigen::Vector3d& size, std::vector<Keyframe> keys) {
+  Obstacle o;
+  o.name = name;
+  o.shapes = {box_at(size)};
+  o.sigma = keyframe_max_speed(keys);
+  o.motion = make_keyframe_motion(std::move(keys), 0);
+  return o;
+}
+
+Keyframe key(double t, double x, double y, double z, double yaw = 0) {
+  Keyframe k;
+  k.t = t;
+  k.pose.x = x;
+  k.pose.y = y;
+  k.pose.z = z;
+  k.pose.yaw = yaw;
+  return k;
+}
+
+/// Scene with the planar 2-link arm (link 1: 0.7 m, link 2: 0.6 m along x, 5 cm square).
+struct ArmScene {
+  Scene scene;
+  std::unique_ptr<CollisionWorld> world;
+  std::unique_ptr<CollisionRatingData> data;
+  explicit ArmScene(std::vector<Obstacle> obstacles) {
+    scene.robots.push_back(sample::planar_two_link_arm());
+    scene.obstacles = std::move(obstacles);
+    world = std::make_unique<CollisionWorld>(make_collision_world(scene, 0));
+    data = std::make_unique<CollisionRatingData>(make_collision_rating_data(*world));
+  }
+  std::unique_ptr<Trajectory> straight(const Eigen::Vector2d& q0, double t0, const Eigen::Vector2d& q1, double t1,
+                                       TrajectoryType type = TrajectoryType::CubicPointToPoint) const {
+    BasePointTrajectory bp;
+    bp.points = {{q0, t0}, {q1, t1}};
+    return make_trajectory(type, bp, scene.robots[0].dofs);
+  }
+  /// Dense plain-FCL check of section 0: does any sample collide?
+  bool dense_collides(const Trajectory& tr, int samples) {
+    KinematicsData kin = make_kinematics_data(scene.robots[0]);
+    TrajectoryState st;
+    for (int i = 0; i <= samples; ++i) {
+      const double t = tr.start_time() + (tr.end_time() - tr.start_time()) * i / samples;
+      tr.evaluate(t, st);
+      forward_kinematics(scene.robots[0], st.q, kin);
+      place_bodies(*world, data->collision, kin.X_WL, t);
+      if (in_collision(*world, data->collision)) return true;
+    }
+    return false;
+  }
+};
+
+// ---- safety distances (section 7.3) ---------------------------------------------------------
+
+/// Largest displacement of any vertex of link l between the configurations of two FK results.
+double vertex_displacement(const CollisionWorld& w, int l, const KinematicsData& a, const KinematicsData& b) {
+  double m = 0;
+  for (const Shape& s : w.scene->robots[0].links[static_cast<size_t>(l)].shapes)
+    for (const Eigen::Vector3d& v : s.mesh.vertices) {
+      const Eigen::Vector3d p = s.X_FS * v;
+      m = std::max(m, (a.X_WL[static_cast<size_t>(l)] * p - b.X_WL[static_cast<size_t>(l)] * p).norm());
+    }
+  return m;
+}
+
+void check_link_chain_bound(const RobotModel& robot, uint64_t seed) {
+  Scene scene;
+  scene.robots.push_back(robot);
+  const CollisionWorld w = make_collision_world(scene, 0);
+  const CollisionRatingData data = make_collision_rating_data(w);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  const RobotModel& r = scene.robots[0];
+  const int n = r.num_dofs();
+  KinematicsData mid = make_kinematics_data(r), other = make_kinematics_data(r);
+  int binding = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    Eigen::VectorXd qm(n), lo(n), hi(n), q(n);
+    const double scale = trial % 3 == 0 ? 2.0 : 0.3;  // some boxes wider than π for revolute joints
+    for (int k = 0; k < n; ++k) {
+      const Dof& d = r.dofs[static_cast<size_t>(k)];
+      const double a = std::isfinite(d.lower) ? d.lower : -3, b = std::isfinite(d.upper) ? d.upper : 3;
+      qm[k] = a + (b - a) * u(rng);
+      lo[k] = std::max(a, qm[k] - scale * (b - a) * u(rng) / 2);
+      hi[k] = std::min(b, qm[k] + scale * (b - a) * u(rng) / 2);
+    }
+    std::vector<double> D;
+    link_chain_safety_distances(w, data, qm, lo, hi, D);
+    forward_kinematics(r, qm, mid);
+    for (int sample = 0; sample < 40; ++sample) {
+      for (int k = 0; k < n; ++k) {
+        // corners of the box half the time: the extremes are where the bound is tightest
+        const double x = u(rng);
+        q[k] = sample % 2 ? (x < 0.5 ? lo[k] : hi[k]) : lo[k] + (hi[k] - lo[k]) * x;
+      }
+      forward_kinematics(r, q, other);
+      for (int l = 0; l < r.num_links(); ++l) {
+        const double moved = vertex_displacement(w, l, mid, other);
+        EXPECT_LE(moved, D[static_cast<size_t>(l)] + 1e-12) << "link " << l << " trial " << trial;  // rounding
+        if (moved > 0.5 * D[static_cast<size_t>(l)]) ++binding;
+      }
+    }
+  }
+  // The bound is not vacuous: a fair share of samples move by more than half of it.
+  EXPECT_GT(binding, 50) << "seed " << seed;
+}
+
+TEST(CollisionSafetyDistance, LinkChainBoundCoversEveryMotionPuma) {
+  const uint64_t seed = 11;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  check_link_chain_bound(sample::puma560(), seed);
+}
+
+TEST(CollisionSafetyDistance, LinkChainBoundCoversPrismaticAndDependentJoints) {
+  const uint64_t seed = 12;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  check_link_chain_bound(sample::branched_gripper_robot(), seed);
+}
+
+TEST(CollisionSafetyDistance, LinkChainBoundOfThePlanarArmInClosedForm) {
+  // Section 7.3, Figure 7.10: D_1 = √(2(1 − cos Δυ_1))·e_1, D_2 = √(2(1 − cos Δυ_1))·(e_1 + e_2) +
+  // √(2(1 − cos Δυ_2))·e_2. Here e_1 is link 1's vertex radius for D_1, and the joint-2 offset
+  // 0.7 m plus link 2's vertex radius for D_2.
+  ArmScene s({});
+  const double d1 = 30 * M_PI / 180, d2 = 20 * M_PI / 180;
+  Eigen::VectorXd qm(2), lo(2), hi(2);
+  qm << 0.1, -0.2;
+  lo << qm[0] - d1, qm[1] - d2 / 2;
+  hi << qm[0] + d1 / 2, qm[1] + d2;
+  std::vector<double> D;
+  link_chain_safety_distances(*s.world, *s.data, qm, lo, hi, D);
+  const double e1 = std::sqrt(0.7 * 0.7 + 2 * 0.025 * 0.025), e2 = std::sqrt(0.6 * 0.6 + 2 * 0.025 * 0.025);
+  const double c1 = std::sqrt(2 * (1 - std::cos(d1))), c2 = std::sqrt(2 * (1 - std::cos(d2)));
+  EXPECT_EQ(D[0], 0);  // the base does not move
+  EXPECT_NEAR(D[1], c1 * e1, 1e-12);
+  EXPECT_NEAR(D[2], c1 * (0.7 + e2) + c2 * e2, 1e-12);
+}
+
+TEST(CollisionSafetyDistance, ObstacleBoundCoversKeyframeMotion) {
+  // A box turning (yaw) and translating between keyframes; its vertices may not move from
+  // their place at the middle of any interval by more than the σ bound of section 7.3.
+  std::vector<Keyframe> keys = {key(0, 0, 0, 0, 0), key(1, 0.3, -0.2, 0.1, 1.0), key(2, 0.1, 0.4, 0.0, -0.5),
+                                key(4, 0.0, 0.0, 0.5, 2.5)};
+  Obstacle ob = moving_box("spinner", {0.4, 0.2, 0.1}, keys);
+  ob.shapes[0].X_FS = translation(0.3, 0, 0);  // off the origin: rotation moves it most
+  Scene scene;
+  scene.robots.push_back(sample::planar_two_link_arm());
+  scene.obstacles = {ob};
+  const CollisionWorld w = make_collision_world(scene, 0);
+  const uint64_t seed = 13;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  int binding = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const double tm = 4 * u(rng), h = 0.5 * u(rng) * u(rng);
+    const double bound = obstacle_safety_distance(w.obstacles[0], h);
+    const Pose X_m = ob.motion->pose(tm);
+    for (int k = 0; k <= 10; ++k) {
+      const Pose X = ob.motion->pose(tm - h + 2 * h * k / 10);
+      double moved = 0;
+      for (const Eigen::Vector3d& v : ob.shapes[0].mesh.vertices) {
+        const Eigen::Vector3d p = ob.shapes[0].X_FS * v;
+        moved = std::max(moved, (X * p - X_m * p).norm());
+      }
+      EXPECT_LE(moved, bound + 1e-12) << "tm " << tm << " h " << h;  // rounding
+      if (moved > 0.5 * bound) ++binding;
+    }
+  }
+  EXPECT_GT(binding, 100);
+}
+
+// ---- rateCollision (section 7.4) ------------------------------------------------------------
+
+TEST(CollisionSectionRating, SweepThroughObstacleRatesAboveZeroAndPastItZero) {
+  // The straight arm (reach 1.3 m) turns about the base; a cube at radius 1.08 m, angle 0.59 rad.
+  ArmScene s({static_box("cube", {0.2, 0.2, 0.2}, translation(0.9, 0.6, 0))});
+  const double p = 0.01;
+  for (SafetyDistances mode : {SafetyDistances::Exact, SafetyDistances::Approximate}) {
+    auto through = s.straight({-0.5, 0}, 0, {1.2, 0}, 2);
+    const CollisionRatingResult hit = rate_collision(*s.world, *s.data, *through, 0, p, mode);
+    EXPECT_GT(hit.rating, 0);
+    EXPECT_GT(hit.statistics.rated_tests, 0);
+    EXPECT_GT(hit.statistics.max_depth, 3);  // found only after bisection
+    // Turning the other way never comes near the cube.
+    auto away = s.straight({-0.5, 0}, 0, {-2.0, 0.5}, 2);
+    const CollisionRatingResult miss = rate_collision(*s.world, *s.data, *away, 0, p, mode);
+    EXPECT_EQ(miss.rating, 0);
+    EXPECT_FALSE(s.dense_collides(*away, 400));
+    EXPECT_TRUE(s.dense_collides(*through, 400));
+  }
+}
+
+TEST(CollisionSectionRating, RatingGrowsWithPenetration) {
+  // The arm turns from −0.5 rad to θ_g; the cube's near face is reached at about 0.44 rad.
+  // A farther θ_g pushes the arm deeper into the cube: the rating must grow (graded), and a
+  // θ_g short of the cube by more than p rates 0. The rating is a maximum over instants at
+  // most p of movement apart, so it may lag the true maximum by about that: tolerance 2p.
+  ArmScene s({static_box("cube", {0.2, 0.2, 0.2}, translation(0.9, 0.6, 0))});
+  const double p = 0.005;
+  double last = -1;
+  std::vector<double> ratings;
+  for (double goal = 0.30; goal <= 0.80; goal += 0.05) {
+    auto tr = s.straight({-0.5, 0}, 0, {goal, 0}, 2);
+    const double r = rate_collision(*s.world, *s.data, *tr, 0, p, SafetyDistances::Exact).rating;
+    ratings.push_back(r);
+    EXPECT_GE(r, last - 2 * p) << "goal " << goal;
+    last = std::max(last, r);
+  }
+  EXPECT_EQ(ratings.front(), 0);          // 0.30 rad: well short of the cube
+  EXPECT_GT(ratings.back(), ratings[4]);  // deeper at 0.80 than at 0.50
+}
+
+TEST(CollisionSectionRating, MovingObstacleAcrossTheRestingArm) {
+  // The arm rests straight along x (start = goal). A cube slides along y through x = 1.0 at
+  // 0.5 m/s, from y = −1 at t = 0 to y = 1 at t = 4: it crosses the arm's link 2 around t = 2.
+  ArmScene s({moving_box("slider", {0.2, 0.2, 0.2}, {key(0, 1.0, -1, 0), key(4, 1.0, 1, 0)})});
+  const double p = 0.01;
+  auto crossing = s.straight({0, 0}, 0, {0, 0}, 4);
+  const CollisionRatingResult r = rate_collision(*s.world, *s.data, *crossing, 0, p, SafetyDistances::Exact);
+  EXPECT_GT(r.rating, 0);
+  // Rated at a time when the cube is elsewhere (the arm lifted out of its path: a straight arm
+  // at 1.2 rad points away), the section is free; the σ bound alone lets it be proven.
+  auto lifted = s.straight({1.2, 0}, 0, {1.2, 0}, 4);
+  EXPECT_EQ(rate_collision(*s.world, *s.data, *lifted, 0, p, SafetyDistances::Exact).rating, 0);
+  // Passing 3 cm in front of the arm's tip (the tip reaches x = 1.3): free, only provable after
+  // bisection (the first interval's σ bound is 1 m).
+  ArmScene near({moving_box("slider", {0.2, 0.2, 0.2}, {key(0, 1.43, -1, 0), key(4, 1.43, 1, 0)})});
+  auto rest = near.straight({0, 0}, 0, {0, 0}, 4);
+  const CollisionRatingResult n = rate_collision(*near.world, *near.data, *rest, 0, p, SafetyDistances::Exact);
+  EXPECT_EQ(n.rating, 0);
+  EXPECT_GT(n.statistics.max_depth, 2);
+  EXPECT_FALSE(near.dense_collides(*rest, 2000));
+}
+
+TEST(CollisionSectionRating, StatisticsCountTestsAndStopAtTheFirstFreeTest) {
+  // Far from the cube: one safety-distance test over the whole section proves it free.
+  ArmScene s({static_box("cube", {0.2, 0.2, 0.2}, translation(3, 3, 0))});
+  auto tr = s.straight({-0.5, 0}, 0, {1.2, 0.3}, 2);
+  const CollisionRatingResult r = rate_collision(*s.world, *s.data, *tr, 0, 0.01, SafetyDistances::Exact);
+  EXPECT_EQ(r.rating, 0);
+  EXPECT_EQ(r.statistics.tests, 1);
+  EXPECT_EQ(r.statistics.rated_tests, 0);
+  EXPECT_EQ(r.statistics.intervals, 1);
+  EXPECT_GE(r.statistics.test_seconds, 0);
+  // A coarse precision rates earlier than a fine one on a colliding sweep: fewer intervals.
+  ArmScene c({static_box("cube", {0.2, 0.2, 0.2}, translation(0.9, 0.6, 0))});
+  auto hit = c.straight({-0.5, 0}, 0, {1.2, 0}, 2);
+  const auto coarse = rate_collision(*c.world, *c.data, *hit, 0, 0.1, SafetyDistances::Exact);
+  const auto fine = rate_collision(*c.world, *c.data, *hit, 0, 0.002, SafetyDistances::Exact);
+  EXPECT_LT(coarse.statistics.intervals, fine.statistics.intervals);
+  EXPECT_GT(coarse.rating, 0);
+  EXPECT_GT(fine.rating, 0);
+}
+
+TEST(CollisionSectionRating, SectionRatingIsTheDeepestRatedInstant) {
+  // Link 1 never reaches the cube, so after the first test only link 2 is examined (links
+  // found free are dropped). The section rating is the largest static rating of its rated
+  // instants, so it must match the deepest static rating along the sweep.
+  ArmScene s({static_box("cube", {0.2, 0.2, 0.2}, translation(0.9, 0.6, 0))});
+  auto tr = s.straight({-0.5, 0}, 0, {1.2, 0}, 2);
+  const auto r = rate_collision(*s.world, *s.data, *tr, 0, 0.01, SafetyDistances::Exact);
+  // The deepest static configuration along the sweep bounds the section rating from above
+  // (every rated instant is one of them), and the rating comes within 2p of it.
+  double deepest = 0;
+  TrajectoryState st;
+  for (int i = 0; i <= 2000; ++i) {
+    tr->evaluate(2.0 * i / 2000, st);
+    deepest = std::max(deepest, rate_collision_at(*s.world, *s.data, st.q, 0, 0.01));
+  }
+  // 2000 samples of a 1.7 rad sweep (peak speed 1.5× the mean for the cubic) are ≤ 1.3 mrad,
+  // ≤ 1.7 mm of tip movement apart: the sampled maximum may miss a rated instant by about that.
+  EXPECT_LE(r.rating, deepest + 0.004);
+  // Around the deepest instant the rated instants are at most p of movement apart: 2p.
+  EXPECT_GE(r.rating, deepest - 0.02);
+}
+
+TEST(CollisionSectionRating, FirstCollisionNamesLinkObstacleAndTime) {
+  ArmScene s({static_box("cube", {0.2, 0.2, 0.2}, translation(0.9, 0.6, 0))});
+  auto tr = s.straight({-0.5, 0}, 0, {1.2, 0}, 2);
+  const SectionCollision c = first_collision(*s.world, *s.data, *tr, 0, 0.01);
+  ASSERT_EQ(c.status, SectionCollision::Status::Collision);
+  EXPECT_EQ(c.pair.other, BodyId::obstacle(0));
+  EXPECT_EQ(c.message.rfind("link 'arm2' collides with obstacle 'cube' at t = ", 0), 0u) << c.message;
+  // Dense scan for the first colliding time t*: the reported time collides and lies within one
+  // rated interval of t* (the interval halves until its movement is ≤ p; 0.05 s is far more).
+  KinematicsData kin = make_kinematics_data(s.scene.robots[0]);
+  TrajectoryState st;
+  double first = -1;
+  for (int i = 0; i <= 4000 && first < 0; ++i) {
+    const double t = 2.0 * i / 4000;
+    tr->evaluate(t, st);
+    forward_kinematics(s.scene.robots[0], st.q, kin);
+    place_bodies(*s.world, s.data->collision, kin.X_WL, t);
+    if (in_collision(*s.world, s.data->collision)) first = t;
+  }
+  ASSERT_GE(first, 0);
+  EXPECT_GE(c.t, first - 1e-3);
+  EXPECT_LE(c.t, first + 0.05);
+  // Passing 1 mm from the cube: no sample collides, but the section cannot be proven free.
+  ArmScene g({static_box("cube", {0.2, 0.2, 0.2}, translation(1.3 + 0.1 + 0.001, 0, 0))});
+  auto graze = g.straight({-0.3, 0}, 0, {0.3, 0}, 2);
+  const SectionCollision n = first_collision(*g.world, *g.data, *graze, 0, 0.01);
+  EXPECT_EQ(n.status, SectionCollision::Status::TooClose) << n.message;
+  EXPECT_NE(n.message.find("comes within 0.01 m of obstacle 'cube'"), std::string::npos) << n.message;
+  auto clear = g.straight({-0.3, 0}, 0, {-0.2, 0}, 2);
+  EXPECT_EQ(first_collision(*g.world, *g.data, *clear, 0, 0.01).status, SectionCollision::Status::Free);
+}
+
+TEST(CollisionSectionRating, BadArgumentsAreInputErrors) {
+  ArmScene s({});
+  auto tr = s.straight({0, 0}, 0, {1, 0}, 1);
+  EXPECT_THROW(rate_collision(*s.world, *s.data, *tr, 1, 0.01, SafetyDistances::Exact), InputError);
+  EXPECT_THROW(rate_collision(*s.world, *s.data, *tr, -1, 0.01, SafetyDistances::Exact), InputError);
+  EXPECT_THROW(rate_collision(*s.world, *s.data, *tr, 0, 0, SafetyDistances::Exact), InputError);
+  EXPECT_THROW(rate_collision_at(*s.world, *s.data, Eigen::VectorXd::Zero(3), 0, 0), InputError);
+}
+
+TEST(CollisionSectionRating, StaticConfigurationRatingMatchesTheWorld) {
+  ArmScene s({static_box("cube", {0.2, 0.2, 0.2}, translation(0.9, 0.6, 0))});
+  Eigen::VectorXd q(2);
+  q << 0.59, 0;
+  std::vector<double> per_link;
+  const double r = rate_collision_at(*s.world, *s.data, q, 0, 0.01, &per_link);
+  EXPECT_GT(r, 0);
+  EXPECT_EQ(per_link[1], 0);  // link 1 ends at 0.7 m, short of the cube (entered at 0.96 m)
+  EXPECT_GT(per_link[2], 0);
+  EXPECT_DOUBLE_EQ(r, per_link[2]);
+  q << -0.59, 0;
+  EXPECT_EQ(rate_collision_at(*s.world, *s.data, q, 0, 0.01), 0);
+}
+
+}  // namespace
+}  // namespace tvplan
