@@ -6,7 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>  // cross products
+#include <Eigen/Geometry>
 #include <array>
 
 namespace tvplan::detail {
