@@ -249,7 +249,9 @@ TEST(Render, RobotPixelsFillItsProjectedBoundingBox) {
   o.camera = cam;
   const RenderView v = strip_view(scene, robots, o, double(W) / H);
   auto renderer = make_osmesa_renderer(W, H);
-  const RgbaImage img = render_frame(*renderer, scene, robots, 0.5, v, false);
+  FrameContent no_floor;
+  no_floor.floor_grid = false;
+  const RgbaImage img = render_frame(*renderer, scene, robots, 0.5, v, no_floor);
   ASSERT_EQ(img.width, W);
   ASSERT_EQ(img.height, H);
   PixelBox drawn;
@@ -357,8 +359,8 @@ TEST(Render, FramesDifferOnlyWhereTheMovingObstacleIs) {
   StripOptions o;
   const RenderView v = strip_view(scene, robots, o, double(W) / H);
   auto renderer = make_osmesa_renderer(W, H);
-  const RgbaImage a = render_frame(*renderer, scene, robots, 0, v, true);
-  const RgbaImage b = render_frame(*renderer, scene, robots, 2, v, true);
+  const RgbaImage a = render_frame(*renderer, scene, robots, 0, v);
+  const RgbaImage b = render_frame(*renderer, scene, robots, 2, v);
   const PixelBox ba = projected_mesh_box(mover.shapes[0].mesh, mover.motion->pose(0) * mover.shapes[0].X_FS, v, W, H);
   const PixelBox bb = projected_mesh_box(mover.shapes[0].mesh, mover.motion->pose(2) * mover.shapes[0].X_FS, v, W, H);
   // 1 px: pixel centres vs projected vertices, as in the robot test.
@@ -375,6 +377,45 @@ TEST(Render, FramesDifferOnlyWhereTheMovingObstacleIs) {
   // The obstacle covers some 15×15 px: most of that area changes at both places.
   EXPECT_GT(in_a, 50);
   EXPECT_GT(in_b, 50);
+}
+
+TEST(Render, ObstaclesTurnTranslucentWhenTheyHideTheRobot) {
+  const RobotModel robot = two_link_arm();
+  const SampledTrajectory tr = line_trajectory(q2(0.3, 0.6), q2(-0.3, 0.9), 1, 10);
+  const std::vector<RobotMotionView> robots{{&robot, &tr}};
+  Scene scene;
+  // A closed box around the whole arm (like the dissertation's rotating cube, section 9.2.1).
+  Obstacle cage;
+  cage.shapes.push_back(box_shape({2.2, 2.2, 1.0}, {0, 0, 0.5}));
+  cage.motion = std::make_shared<FixedMotion>(Pose::Identity());
+  scene.obstacles.push_back(cage);
+  const int W = 160, H = 120;
+  const RenderView v = strip_view(scene, robots, StripOptions{}, double(W) / H);
+  auto renderer = make_osmesa_renderer(W, H);
+  EXPECT_EQ(robot_visibility(*renderer, scene, robots, 0.5, v), 0.0);
+  StripOptions o;
+  o.frames = 2;
+  o.frame_width = 96;
+  o.frame_height = 72;
+  const std::string path = temp_png("cage");
+  EXPECT_EQ(render_scene_strip(scene, robot, tr, o, path).obstacle_opacity, 0.2);
+  // Translucent, the robot shows through: the frame differs from one without the robot.
+  FrameContent c;
+  c.obstacle_opacity = 0.2;
+  const RgbaImage with = render_frame(*renderer, scene, robots, 0.5, v, c);
+  c.robots = false;
+  const RgbaImage without = render_frame(*renderer, scene, robots, 0.5, v, c);
+  EXPECT_NE(with.pixels, without.pixels);
+  // An obstacle beside the robot leaves it visible and opaque; an explicit opacity wins.
+  scene.obstacles[0].shapes[0] = box_shape({0.2, 0.2, 0.2}, {-0.8, 0.8, 0.1});
+  const RenderView v2 = strip_view(scene, robots, StripOptions{}, double(W) / H);
+  EXPECT_GT(robot_visibility(*renderer, scene, robots, 0.5, v2), 0.9);
+  EXPECT_EQ(render_scene_strip(scene, robot, tr, o, path).obstacle_opacity, 1.0);
+  o.obstacle_opacity = 0.5;
+  EXPECT_EQ(render_scene_strip(scene, robot, tr, o, path).obstacle_opacity, 0.5);
+  o.obstacle_opacity = 1.5;
+  EXPECT_THROW(render_scene_strip(scene, robot, tr, o, path), InputError);
+  std::remove(path.c_str());
 }
 
 TEST(Render, StripLayoutAndPng) {

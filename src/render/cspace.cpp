@@ -166,6 +166,8 @@ CspaceLayout render_cspace(const RobotModel& robot, const SampledTrajectory& tr,
     L.x_dof = o.x_dof >= 0 ? o.x_dof : pick(o.y_dof);
     L.y_dof = o.y_dof >= 0 ? o.y_dof : pick(L.x_dof);
     if (L.x_dof == L.y_dof) throw InputError("c-space: the two axes must show different dimensions");
+    // Two picked by default: the lower-numbered one on the horizontal axis, as in figure 7.7.
+    if (o.x_dof < 0 && o.y_dof < 0 && L.x_dof > L.y_dof) std::swap(L.x_dof, L.y_dof);
   } else {
     L.x_dof = -1;
     L.y_dof = o.y_dof >= 0 ? o.y_dof : by_motion.front();
@@ -286,6 +288,8 @@ CspaceLayout render_cspace(const RobotModel& robot, const SampledTrajectory& tr,
   set_colour(cr, kPath);
   cairo_set_line_width(cr, 2.5);
   cairo_stroke(cr);
+  cairo_restore(cr);
+  // Markers unclipped: start and goal often sit on the plot's edge (time axis ends).
   if (base_points)
     for (const BasePoint& b : base_points->points) marker_circle(cr, px(b.q, b.t), py(b.q), 4, kPath);
   const Eigen::VectorXd& qs = tr.states.front().q;
@@ -296,7 +300,6 @@ CspaceLayout render_cspace(const RobotModel& robot, const SampledTrajectory& tr,
   }
   marker_circle(cr, px(qs, t0), py(qs), 7, kStart);
   marker_square(cr, px(qg, t1), py(qg), 6, kGoal);
-  cairo_restore(cr);
 
   // Title.
   std::string title = o.title;
@@ -308,7 +311,11 @@ CspaceLayout render_cspace(const RobotModel& robot, const SampledTrajectory& tr,
   cairo_set_source_rgb(cr, 0, 0, 0);
   draw_text(cr, title, L.plot_x, 32, 19, HAlign::Left, VAlign::Baseline, true);
   cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-  draw_text(cr, "shaded by collision rating; other joints follow the planned trajectory", L.plot_x, 56, 13);
+  draw_text(cr,
+            joint_joint ? "collision rating at t = " + render_detail::format_fixed(L.time, 2) +
+                              " s, other joints as planned then; trajectory over its whole duration"
+                        : "collision rating over time; the other joints follow the planned trajectory",
+            L.plot_x, 56, 13);
 
   // Legend and colour bar.
   const double lx = L.plot_x + L.plot_w + 28;

@@ -174,20 +174,38 @@ class OsmesaRenderer final : public OffscreenRenderer {
     glLoadMatrixd(V.data());
   }
 
-  void draw_mesh(const TriangleMesh& mesh, const Pose& X_WS, const Rgb& c) override {
-    if (mesh.triangles.empty()) return;
+  void draw_mesh(const TriangleMesh& mesh, const Pose& X_WS, const Rgb& c, double opacity) override {
+    if (mesh.triangles.empty() || !(opacity > 0)) return;
     corner_arrays(mesh, pos_, nrm_);
     make_current();
     glEnable(GL_LIGHTING);
     glPushMatrix();
     const Eigen::Matrix4d M = X_WS.matrix();
     glMultMatrixd(M.data());
-    glColor3f(c.r, c.g, c.b);
+    const bool translucent = opacity < 1;
+    glColor4f(c.r, c.g, c.b, static_cast<GLfloat>(std::min(opacity, 1.0)));
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
     glVertexPointer(3, GL_FLOAT, 0, pos_.data());
     glNormalPointer(GL_FLOAT, 0, nrm_.data());
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.triangles.size() * 3));
+    const GLsizei n = static_cast<GLsizei>(mesh.triangles.size() * 3);
+    if (translucent) {
+      // Blend without writing depth, so it hides nothing; far (back) faces first, then near
+      // (front) ones, which composites a convex mesh in the right order.
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      glDepthMask(GL_FALSE);
+      glEnable(GL_CULL_FACE);
+      glCullFace(GL_FRONT);
+      glDrawArrays(GL_TRIANGLES, 0, n);
+      glCullFace(GL_BACK);
+      glDrawArrays(GL_TRIANGLES, 0, n);
+      glDisable(GL_CULL_FACE);
+      glDepthMask(GL_TRUE);
+      glDisable(GL_BLEND);
+    } else {
+      glDrawArrays(GL_TRIANGLES, 0, n);
+    }
     glDisableClientState(GL_NORMAL_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);
     glPopMatrix();

@@ -60,8 +60,10 @@ class OffscreenRenderer {
   virtual void begin_frame(const RenderView& view, const Rgb& background) = 0;
   /// Draws `mesh` (vertices in the shape frame S) at pose X_WS, shaded by two directional
   /// lights. Normals are smoothed across edges flatter than a crease angle, so tessellated
-  /// cylinders and spheres look round while boxes keep sharp edges.
-  virtual void draw_mesh(const TriangleMesh& mesh, const Pose& X_WS, const Rgb& colour) = 0;
+  /// cylinders and spheres look round while boxes keep sharp edges. With opacity < 1 the mesh
+  /// is blended over what is drawn so far and hides nothing drawn later: draw opaque meshes
+  /// first. (Back faces go before front faces, which is exact for convex meshes.)
+  virtual void draw_mesh(const TriangleMesh& mesh, const Pose& X_WS, const Rgb& colour, double opacity = 1) = 0;
   /// Draws unlit line segments (endpoints in pairs, world frame) `width_px` pixels wide.
   virtual void draw_lines(const std::vector<Eigen::Vector3d>& endpoints, const Rgb& colour, double width_px) = 0;
   /// The finished frame, top row first.
@@ -87,12 +89,16 @@ struct StripOptions {
   int columns = 0;           ///< frames per row; 0: all in one row up to 4, else rows of 4
   int frame_width = 400;     ///< [px] of one frame in the PNG
   int frame_height = 300;    ///< [px]
-  int supersample = 3;       ///< frames are rendered this many times larger and box-filtered down (anti-aliasing)
+  int supersample = 3;       ///< frames are rendered this many times larger and box-filtered down (anti-aliasing; lowered where the render buffer would exceed 16384 px a side or 36 Mpx)
   /// Camera override. Unset: scene.camera decides. If set (or scene.camera) with
   /// automatic = true, the scene is framed automatically looking along target − eye with that
   /// up vector and field of view; with automatic = false it is used as given.
   std::optional<CameraSettings> camera;
   bool floor_grid = true;
+  /// Opacity of the obstacles in [0, 1]. Unset: opaque, unless the obstacles would hide most
+  /// of the robot in some frame (a robot inside a cage, behind a wall): then 0.2 in every
+  /// frame, so the robot shows through.
+  std::optional<double> obstacle_opacity;
   std::string title;         ///< "" → "<scene name> — robot motion"
 };
 
@@ -102,6 +108,7 @@ struct StripLayout {
   std::vector<double> times;                 ///< [s] of each frame
   std::vector<std::array<int, 4>> frame_box; ///< x, y, w, h of each frame's 3-D image in the PNG [px]
   RenderView view;                           ///< the camera used for every frame
+  double obstacle_opacity = 1;               ///< the opacity used for the obstacles
 };
 
 /// Renders `options.frames` frames of the robots moving among the scene's obstacles and writes
@@ -118,10 +125,23 @@ StripLayout render_scene_strip(const Scene& scene, const std::vector<RobotMotion
 RenderView strip_view(const Scene& scene, const std::vector<RobotMotionView>& robots, const StripOptions& options,
                       double aspect);
 
-/// One frame, rendered with `renderer` at time t into its buffer (no labels). Used by
-/// render_scene_strip; exposed for tests and other outputs (e.g. video frames).
+/// What render_frame draws.
+struct FrameContent {
+  bool floor_grid = true;
+  bool robots = true;
+  bool obstacles = true;
+  double obstacle_opacity = 1;  ///< in [0, 1]
+};
+
+/// One frame, rendered with `renderer` at time t into its buffer (white background, no
+/// labels). Used by render_scene_strip; exposed for tests and other outputs (video frames).
 RgbaImage render_frame(OffscreenRenderer& renderer, const Scene& scene, const std::vector<RobotMotionView>& robots,
-                       double t, const RenderView& view, bool floor_grid);
+                       double t, const RenderView& view, const FrameContent& content = {});
+
+/// Fraction of the robots' pixels that the obstacles leave visible at time t (1 if the robots
+/// cover no pixel), measured on small opaque renders with `renderer`.
+double robot_visibility(OffscreenRenderer& renderer, const Scene& scene, const std::vector<RobotMotionView>& robots,
+                        double t, const RenderView& view);
 
 /// Configuration of a sampled trajectory at time t: cubic Hermite between samples when
 /// velocities are present, else linear; clamped to the first/last sample outside.

@@ -23,6 +23,7 @@ const unsigned kBaseColour = 0x5B6470;
 const unsigned kStaticColour = 0xA3A3A3;
 const unsigned kMovingPalette[] = {0xE8831A, 0xD64933, 0xE0B020};
 const Rgb kBackground{1, 1, 1};
+constexpr double kSeeThroughOpacity = 0.2;
 const Rgb kFloor{0.93f, 0.93f, 0.92f};
 const Rgb kGrid{0.74f, 0.74f, 0.74f};
 
@@ -282,12 +283,14 @@ RenderView strip_view(const Scene& scene, const std::vector<RobotMotionView>& ro
 }
 
 RgbaImage render_frame(OffscreenRenderer& renderer, const Scene& scene, const std::vector<RobotMotionView>& robots,
-                       double t, const RenderView& view, bool with_floor) {
+                       double t, const RenderView& view, const FrameContent& content) {
   check_robots(robots);
+  if (!(content.obstacle_opacity >= 0 && content.obstacle_opacity <= 1))
+    throw InputError("scene strip: obstacle opacity must lie in [0, 1]");
   renderer.begin_frame(view, kBackground);
   // Supersampled renders get proportionally wider lines, so the grid keeps its weight.
   const double line_scale = std::max(1.0, renderer.height() / 300.0);
-  if (with_floor) {
+  if (content.floor_grid) {
     const FloorGrid g = floor_grid(scene_box(scene, robots));
     // The floor sits a hair below the grid lines so they never z-fight with it.
     const double below = 1e-3 * (g.x1 - g.x0);
@@ -309,21 +312,48 @@ RgbaImage render_frame(OffscreenRenderer& renderer, const Scene& scene, const st
     }
     renderer.draw_lines(lines, kGrid, line_scale);
   }
-  int moving = 0;
-  for (const Obstacle& o : scene.obstacles) {
-    const Pose X_WO = o.motion->pose(t);
-    const Rgb c = o.is_static() ? hex_colour(kStaticColour) : moving_colour(moving++);
-    for (const Shape& s : o.shapes) renderer.draw_mesh(s.mesh, X_WO * s.X_FS, c);
-  }
-  for (size_t r = 0; r < robots.size(); ++r) {
-    const RobotModel& robot = *robots[r].robot;
-    KinematicsData data = make_kinematics_data(robot);
-    forward_kinematics(robot, configuration_at(*robots[r].trajectory, t), data);
-    for (int l = 0; l < robot.num_links(); ++l)
-      for (const Shape& s : robot.links[l].shapes)
-        renderer.draw_mesh(s.mesh, data.X_WL[l] * s.X_FS, link_colour(static_cast<int>(r), l));
+  // Robots before obstacles: translucent obstacles must be drawn over everything opaque.
+  if (content.robots)
+    for (size_t r = 0; r < robots.size(); ++r) {
+      const RobotModel& robot = *robots[r].robot;
+      KinematicsData data = make_kinematics_data(robot);
+      forward_kinematics(robot, configuration_at(*robots[r].trajectory, t), data);
+      for (int l = 0; l < robot.num_links(); ++l)
+        for (const Shape& s : robot.links[l].shapes)
+          renderer.draw_mesh(s.mesh, data.X_WL[l] * s.X_FS, link_colour(static_cast<int>(r), l));
+    }
+  if (content.obstacles) {
+    int moving = 0;
+    for (const Obstacle& o : scene.obstacles) {
+      const Pose X_WO = o.motion->pose(t);
+      const Rgb c = o.is_static() ? hex_colour(kStaticColour) : moving_colour(moving++);
+      for (const Shape& s : o.shapes) renderer.draw_mesh(s.mesh, X_WO * s.X_FS, c, content.obstacle_opacity);
+    }
   }
   return renderer.read_rgba();
+}
+
+double robot_visibility(OffscreenRenderer& renderer, const Scene& scene, const std::vector<RobotMotionView>& robots,
+                        double t, const RenderView& view) {
+  // The robots' pixels: those of a robots-only render that are not background. The visible
+  // ones: where the full render differs from an obstacles-only render (the robot is in front).
+  FrameContent c;
+  c.floor_grid = false;
+  const RgbaImage all = render_frame(renderer, scene, robots, t, view, c);
+  c.robots = false;
+  const RgbaImage without = render_frame(renderer, scene, robots, t, view, c);
+  c.robots = true;
+  c.obstacles = false;
+  const RgbaImage alone = render_frame(renderer, scene, robots, t, view, c);
+  long long robot_px = 0, visible_px = 0;
+  for (int y = 0; y < alone.height; ++y)
+    for (int x = 0; x < alone.width; ++x) {
+      const std::uint8_t* p = alone.at(x, y);
+      if (p[0] == 255 && p[1] == 255 && p[2] == 255) continue;
+      ++robot_px;
+      visible_px += !std::equal(all.at(x, y), all.at(x, y) + 3, without.at(x, y));
+    }
+  return robot_px == 0 ? 1.0 : static_cast<double>(visible_px) / robot_px;
 }
 
 StripLayout render_scene_strip(const Scene& scene, const RobotModel& robot, const SampledTrajectory& trajectory,
@@ -336,8 +366,8 @@ StripLayout render_scene_strip(const Scene& scene, const std::vector<RobotMotion
   check_robots(robots);
   if (options.frames < 1 || options.frames > 200) throw InputError("scene strip: frames must lie in 1…200");
   if (options.columns < 0) throw InputError("scene strip: columns must not be negative");
-  if (options.frame_width < 16 || options.frame_height < 16 || options.frame_width > 4096 || options.frame_height > 4096)
-    throw InputError("scene strip: frame size must lie in 16…4096 px a side");
+  if (options.frame_width < 16 || options.frame_height < 16 || options.frame_width > 8192 || options.frame_height > 8192)
+    throw InputError("scene strip: frame size must lie in 16…8192 px a side");
   if (options.supersample < 1 || options.supersample > 8) throw InputError("scene strip: supersample must lie in 1…8");
 
   const int n = options.frames;
@@ -353,6 +383,24 @@ StripLayout render_scene_strip(const Scene& scene, const std::vector<RobotMotion
   // Decimals that tell neighbouring frames apart (at least one, at most four).
   const double dt = n > 1 ? (t1 - t0) / (n - 1) : 1;
   const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(std::max(dt, 1e-9)) + 1e-9)) + 1, 1, 4);
+
+  // Obstacle opacity: as asked, else translucent if the obstacles would hide more than half
+  // of the robot in some frame (judged on small renders: a 160 px wide frame resolves any
+  // robot that matters in the picture).
+  if (options.obstacle_opacity) {
+    layout.obstacle_opacity = *options.obstacle_opacity;
+    if (!(layout.obstacle_opacity >= 0 && layout.obstacle_opacity <= 1))
+      throw InputError("scene strip: obstacle opacity must lie in [0, 1]");
+  } else if (!scene.obstacles.empty()) {
+    const int sw = 160, sh = std::max(16, static_cast<int>(std::lround(160 / aspect)));
+    auto small = make_osmesa_renderer(sw, sh);
+    double worst = 1;
+    for (double t : layout.times) worst = std::min(worst, robot_visibility(*small, scene, robots, t, layout.view));
+    // 0.2: a thin wall seen through is two faces, 36 % of its colour over the robot, which
+    // keeps the link colours recognisable.
+    layout.obstacle_opacity = worst < 0.5 ? kSeeThroughOpacity : 1.0;
+  }
+  const double see_through = layout.obstacle_opacity;
 
   // Legend items: swatches and text, laid out in as many lines as the width needs.
   struct LegendItem {
@@ -375,6 +423,7 @@ StripLayout render_scene_strip(const Scene& scene, const std::vector<RobotMotion
       for (int k = 0; k < std::min(n_moving, 3); ++k) mc.push_back(moving_colour(k));
       legend.push_back({mc, n_moving > 1 ? "moving obstacles" : "moving obstacle"});
     }
+    if (see_through < 1) legend.push_back({{}, "obstacles drawn see-through (they would hide the robot)"});
     if (options.floor_grid) {
       const FloorGrid g = floor_grid(scene_box(scene, robots));
       const int dec = std::max(0, static_cast<int>(std::ceil(-std::log10(g.step) - 1e-9)));
@@ -408,13 +457,23 @@ StripLayout render_scene_strip(const Scene& scene, const std::vector<RobotMotion
   Canvas canvas(layout.width, layout.height);
   cairo_t* cr = canvas.cr();
 
-  auto renderer = make_osmesa_renderer(fw * options.supersample, fh * options.supersample);
+  FrameContent content;
+  content.floor_grid = options.floor_grid;
+  content.obstacle_opacity = layout.obstacle_opacity;
+
+  // Supersampling, reduced if the render buffer would exceed OSMesa's 16384 px a side or
+  // 36 Mpx (144 MB): very large frames need less of it anyway.
+  int ss = options.supersample;
+  while (ss > 1 && (static_cast<long long>(fw) * ss > 16384 || static_cast<long long>(fh) * ss > 16384 ||
+                    static_cast<long long>(fw) * fh * ss * ss > 36000000LL))
+    --ss;
+  auto renderer = make_osmesa_renderer(fw * ss, fh * ss);
   for (int k = 0; k < n; ++k) {
     const int col = k % cols, row = k / cols;
     const int x = margin + col * (fw + gap);
     const int y = top + row * (caption + fh + gap) + caption;
-    const RgbaImage big = render_frame(*renderer, scene, robots, layout.times[k], layout.view, options.floor_grid);
-    render_detail::blit(canvas, downsample(big, options.supersample), x, y);
+    const RgbaImage big = render_frame(*renderer, scene, robots, layout.times[k], layout.view, content);
+    render_detail::blit(canvas, downsample(big, ss), x, y);
     layout.frame_box.push_back({x, y, fw, fh});
     cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
     cairo_set_line_width(cr, 1);
