@@ -257,6 +257,20 @@ class OsmesaRenderer final : public OffscreenRenderer {
 
 }  // namespace
 
+}  // namespace tvplan
+
+// LeakSanitizer hook (read only in sanitizer builds; harmless otherwise). Mesa keeps the
+// framebuffers OSMesaMakeCurrent creates in a library-wide list for reuse and never frees
+// them, and fontconfig (behind cairo's text) keeps its cache until exit: neither can be
+// released through their APIs, so they would fail every ASan run that draws a picture. Only
+// allocations made inside those two libraries are suppressed. This object is linked whenever
+// anything renders, so tests and the command line get it alike.
+extern "C" __attribute__((visibility("default"), used)) const char* __lsan_default_suppressions() {
+  return "leak:libOSMesa.so\nleak:libfontconfig.so\n";
+}
+
+namespace tvplan {
+
 std::unique_ptr<OffscreenRenderer> make_osmesa_renderer(int width, int height) {
   if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
     throw InputError("render size " + std::to_string(width) + "×" + std::to_string(height) +
