@@ -43,7 +43,7 @@ struct RenderOptions {
   std::optional<double> camera_fov_deg;
 };
 
-struct PlanOptions {
+struct PlanCommandOptions {
   std::string scene;
   std::string out_dir;          ///< "" = ./out/<scene>
   int task = 0;
@@ -52,7 +52,7 @@ struct PlanOptions {
   ParameterOverrides overrides;
   RenderOptions render;
 };
-int run_plan(const PlanOptions& o);
+int run_plan(const PlanCommandOptions& o);
 
 int run_check(const std::string& scene);
 

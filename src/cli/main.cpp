@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough(false);
 
-  PlanOptions plan;
+  PlanCommandOptions plan;
   auto* plan_cmd = app.add_subcommand("plan", "Plan the scene's task; write trajectory CSV, base points, summary and pictures");
   plan_cmd->add_option("scene", plan.scene, "scene file (XML)")->required()->check(CLI::ExistingFile);
   plan_cmd->add_option("-o,--out", plan.out_dir, "output folder (default: out/<scene>)");

@@ -79,6 +79,17 @@ std::unique_ptr<Trajectory> make_trajectory(TrajectoryType type, const BasePoint
 /// Efforts are left empty. Throws InputError if dt is not positive.
 SampledTrajectory sample_trajectory(const Trajectory& trajectory, double dt);
 
+/// An exact Trajectory through the samples of a SampledTrajectory (sections = sample
+/// intervals): cubic Hermite interpolation of q and q̇ between samples. Used by `verify` to
+/// re-check a trajectory file without the base points that made it.
+/// `acceleration_bound[d]` [per s²] must bound |q̈_d| of the motion the samples came from;
+/// section_bounds and section_max_speed are then widened so they also bound that motion, not
+/// only the interpolant: with g = motion − interpolant, g and g' vanish at both sample times
+/// and |g''| ≤ M = acceleration_bound + max|H''|, so |g| ≤ M·h²/8 and |g'| ≤ M·h/2 on an
+/// interval of length h. `type` is reported by type() (the type the samples were made with).
+std::unique_ptr<Trajectory> make_sampled_trajectory(const SampledTrajectory& samples,
+                                                    const Eigen::VectorXd& acceleration_bound, TrajectoryType type);
+
 /// Allowed area of base point k (section 5.2, eq. 5.3): the interval its time may move in,
 /// keeping δ to its neighbours, and per dimension the interval [q_lo, q_hi] within which the
 /// exact trajectory is guaranteed to stay on its adjacent sections.

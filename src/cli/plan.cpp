@@ -1,0 +1,324 @@
+// `tvplan plan` (and the bare `tvplan scene.xml`), `tvplan rate`, `tvplan verify`, `tvplan render`.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/commands.h"
+#include "collision/collision.h"
+#include "dynamics/dynamics.h"
+#include "io/io.h"
+#include "planner/planner.h"
+#include "rating/collision_rating.h"
+#include "rating/rating.h"
+#include "render/render.h"
+#include "verify/verify.h"
+
+namespace tvplan::cli {
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* type_name(TrajectoryType t) {
+  switch (t) {
+    case TrajectoryType::CubicPointToPoint: return "cubic-p2p";
+    case TrajectoryType::BangBangPointToPoint: return "bang-bang-p2p";
+    case TrajectoryType::BangBangPath: return "bang-bang-path";
+  }
+  return "?";
+}
+const char* search_name(SearchStrategy s) {
+  switch (s) {
+    case SearchStrategy::BottomUp: return "bottom-up";
+    case SearchStrategy::TopDown: return "top-down";
+    case SearchStrategy::Best: return "best";
+  }
+  return "?";
+}
+
+/// Loads the scene, applies the command line's parameter overrides (so the whole run, raters
+/// included, sees one set of parameters) and checks the task index.
+Scene load_for_task(const std::string& path, int task, const ParameterOverrides& overrides) {
+  Scene scene = load_scene(path);
+  apply_overrides(overrides, scene.parameters);
+  validate_parameters(scene.parameters);
+  if (task < 0 || task >= static_cast<int>(scene.tasks.size()))
+    throw InputError(path, 0, "--task " + std::to_string(task) + ": the scene has " + std::to_string(scene.tasks.size()) +
+                                  " task(s)");
+  return scene;
+}
+
+const RobotModel& task_robot(const Scene& scene, int task) {
+  return scene.robots[static_cast<size_t>(scene.tasks[static_cast<size_t>(task)].robot)];
+}
+
+/// Fills the effort of every sample by Newton–Euler (section 6.2).
+void add_efforts(const Scene& scene, const RobotModel& robot, SampledTrajectory& s) {
+  DynamicsData dyn = make_dynamics_data(robot);
+  s.effort.resize(s.t.size());
+  for (size_t i = 0; i < s.t.size(); ++i) {
+    inverse_dynamics(robot, dyn, s.states[i].q, s.states[i].qd, s.states[i].qdd, scene.gravity);
+    s.effort[i] = dyn.tau;
+  }
+}
+
+nlohmann::json parameters_json(const PlannerParameters& p) {
+  return {{"trajectory_type", type_name(p.trajectory_type)},
+          {"precision_m", p.precision},
+          {"collision_factor", p.collision_factor},
+          {"collision_exponent", p.collision_exponent},
+          {"torque_factor", p.torque_factor},
+          {"torque_exponent", p.torque_exponent},
+          {"epsilon", p.epsilon},
+          {"zero", p.zero},
+          {"step_size_revolute_rad", p.step_size_revolute},
+          {"step_size_prismatic_m", p.step_size_prismatic},
+          {"step_size_time_s", p.step_size_time},
+          {"time_distance_s", p.time_distance},
+          {"search", search_name(p.search)},
+          {"random_start", p.random_start},
+          {"max_random", p.max_random},
+          {"random_set", p.random_set},
+          {"time_limit_s", std::isfinite(p.time_limit) ? nlohmann::json(p.time_limit) : nlohmann::json(nullptr)},
+          {"seed", p.seed}};
+}
+
+nlohmann::json verify_json(const VerifyResult& v) {
+  nlohmann::json violations = nlohmann::json::array();
+  for (const auto& x : v.violations) violations.push_back({{"kind", to_string(x.kind)}, {"t", x.t}, {"message", x.message}});
+  return {{"ok", v.ok},
+          {"samples", v.samples},
+          {"intervals_checked", v.intervals_checked},
+          {"max_relative_effort", v.max_relative_effort},
+          {"max_effort_joint", v.max_effort_joint},
+          {"violations", violations}};
+}
+
+void print_violations(const VerifyResult& v) {
+  for (const auto& x : v.violations)
+    std::cout << "  VIOLATION (" << to_string(x.kind) << ") at t = " << x.t << " s: " << x.message << "\n";
+}
+
+/// The collision rating of a configuration at a time, for the c-space pictures (figure 7.7).
+ConfigurationRating configuration_rating(const Scene& scene, int task, std::shared_ptr<CollisionWorld>& world,
+                                         std::shared_ptr<CollisionRatingData>& data) {
+  world = std::make_shared<CollisionWorld>(make_collision_world(scene, scene.tasks[static_cast<size_t>(task)].robot));
+  data = std::make_shared<CollisionRatingData>(make_collision_rating_data(*world));
+  const double p = scene.parameters.precision;
+  return [w = world.get(), d = data.get(), p](const Eigen::VectorXd& q, double t) { return rate_collision_at(*w, *d, q, t, p); };
+}
+
+/// Writes <scene>-scene.png, <scene>-cspace.png (time × most moving joint), <scene>-cspace-joints.png
+/// (the two most moving joints at the middle time, for robots with ≥ 2 dimensions) and <scene>-torque.png.
+std::vector<std::string> write_pictures(const Scene& scene, int task, const SampledTrajectory& s,
+                                        const BasePointTrajectory* bp, const RenderOptions& r, const fs::path& dir) {
+  const RobotModel& robot = task_robot(scene, task);
+  std::vector<std::string> written;
+  StripOptions strip;
+  strip.frames = r.frames;
+  if (r.width > 0) strip.frame_width = r.width;
+  if (r.height > 0) strip.frame_height = r.height;
+  if (r.camera_eye || r.camera_target || r.camera_up || r.camera_fov_deg) {
+    CameraSettings c = scene.camera;
+    auto vec = [](const std::vector<double>& v) { return Eigen::Vector3d(v[0], v[1], v[2]); };
+    if (r.camera_eye) c.eye = vec(*r.camera_eye);
+    if (r.camera_target) c.target = vec(*r.camera_target);
+    if (r.camera_up) c.up = vec(*r.camera_up);
+    if (r.camera_fov_deg) c.fov_deg = *r.camera_fov_deg;
+    c.automatic = !(r.camera_eye && r.camera_target);
+    strip.camera = c;
+  }
+  const fs::path scene_png = dir / (scene.name + "-scene.png");
+  render_scene_strip(scene, robot, s, strip, scene_png.string());
+  written.push_back(scene_png.string());
+
+  std::shared_ptr<CollisionWorld> world;
+  std::shared_ptr<CollisionRatingData> data;
+  ConfigurationRating rating = configuration_rating(scene, task, world, data);
+  CspaceOptions time_slice;
+  time_slice.kind = CspaceOptions::Kind::TimeJoint;
+  const fs::path cspace_png = dir / (scene.name + "-cspace.png");
+  render_cspace(robot, s, bp, rating, time_slice, cspace_png.string());
+  written.push_back(cspace_png.string());
+  if (robot.num_dofs() >= 2) {
+    CspaceOptions joints;
+    joints.kind = CspaceOptions::Kind::JointJoint;
+    const fs::path joints_png = dir / (scene.name + "-cspace-joints.png");
+    render_cspace(robot, s, bp, rating, joints, joints_png.string());
+    written.push_back(joints_png.string());
+  }
+  const fs::path torque_png = dir / (scene.name + "-torque.png");
+  render_plots(robot, s, PlotOptions{}, torque_png.string());
+  written.push_back(torque_png.string());
+  return written;
+}
+
+/// Progress on stderr, rewritten in place, only when stderr is a terminal.
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)) {}
+  void operator()(const PlanProgress& p) {
+    if (!enabled_) return;
+    std::fprintf(stderr, "\r  %7.1f s  base points %3d  worst section rating %-11.4g moves %-8lld%s", p.elapsed,
+                 p.base_points, p.worst_rating, p.moves, p.exact_safety ? " (exact safety distances)" : "");
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  void finish() {
+    if (shown_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool enabled_;
+  bool shown_ = false;
+};
+
+}  // namespace
+
+int run_plan(const PlanCommandOptions& o) {
+  Scene scene = load_for_task(o.scene, o.task, o.overrides);
+  const Task& task = scene.tasks[static_cast<size_t>(o.task)];
+  const RobotModel& robot = task_robot(scene, o.task);
+  const fs::path dir = o.out_dir.empty() ? fs::path("out") / scene.name : fs::path(o.out_dir);
+
+  std::unique_ptr<SectionRater> rater = make_section_rater(scene, o.task);
+  ProgressLine progress(!o.quiet);
+  ProgressCallback callback = [&](const PlanProgress& p) { progress(p); };
+  PlanResult result = plan(scene, o.task, *rater, scene.parameters, &callback);
+  progress.finish();
+
+  if (result.status == PlanStatus::InvalidStart || result.status == PlanStatus::InvalidGoal)
+    throw InputError(scene.source_file, task.source_line, result.message);
+
+  SampledTrajectory samples = sample_trajectory(*result.trajectory, o.dt);
+  add_efforts(scene, robot, samples);
+  // The planner's own verdict is checked again from the samples alone (section 3.3's exact
+  // safety distances, dense torque samples); a disagreement makes the run unsolved.
+  VerifyResult check = verify_trajectory(scene, o.task, samples, scene.parameters.precision);
+  const bool solved = result.status == PlanStatus::Solved && check.ok;
+  std::string status = solved ? "solved" : result.status == PlanStatus::Solved ? "unsolved (verification failed)" : to_string(result.status);
+
+  fs::create_directories(dir);
+  const fs::path csv = dir / (scene.name + ".csv");
+  const fs::path bp_csv = dir / (scene.name + ".basepoints.csv");
+  const fs::path summary = dir / (scene.name + ".summary.json");
+  write_file_atomically(csv.string(), [&](std::ostream& out) { write_trajectory_csv(out, robot, samples); });
+  write_file_atomically(bp_csv.string(), [&](std::ostream& out) { write_basepoints_csv(out, robot, result.base_points); });
+
+  std::vector<std::string> pictures;
+  if (o.render.enabled) pictures = write_pictures(scene, o.task, samples, &result.base_points, o.render, dir);
+
+  const RatingStatistics& rs = rater->statistics();
+  const PlanStatistics& ps = result.statistics;
+  double worst_collision = 0, worst_torque = 0;
+  for (const auto& r : result.section_ratings) {
+    worst_collision = std::max(worst_collision, r.collision);
+    worst_torque = std::max(worst_torque, r.torque);
+  }
+  auto share = [&](double s) { return ps.wall_seconds > 0 ? s / ps.wall_seconds : 0.0; };
+  nlohmann::json j = {
+      {"tvplan_version", TVPLAN_VERSION},
+      {"scene", o.scene},
+      {"task", o.task},
+      {"robot", robot.name},
+      {"status", status},
+      {"planner_status", to_string(result.status)},
+      {"solved", solved},
+      {"wall_time_s", ps.wall_seconds},
+      {"iterations", ps.iterations},
+      {"moves", ps.moves},
+      {"move_attempts", ps.move_attempts},
+      {"adds", ps.adds},
+      {"deletes", ps.deletes},
+      {"random_moves", ps.random_moves},
+      {"sections_rated", ps.sections_rated},
+      {"validations", ps.validations},
+      {"exact_safety_needed", result.exact_safety_needed},
+      {"base_points", result.base_points.points.size()},
+      {"ratings", {{"collision", worst_collision}, {"torque", worst_torque}, {"worst_section", result.worst_rating}}},
+      {"time_shares",
+       {{"torque_rating", share(rs.torque_rating_seconds)},
+        {"collision_rating", share(rs.collision_rating_seconds)},
+        {"collision_tests", share(rs.collision_test_seconds)}}},
+      {"collision_tests", rs.collision_tests},
+      {"torque_evaluations", rs.torque_evaluations},
+      {"verification", verify_json(check)},
+      {"parameters", parameters_json(scene.parameters)},
+      {"seed", scene.parameters.seed},
+      {"outputs", {{"trajectory", csv.string()}, {"base_points", bp_csv.string()}, {"pictures", pictures}}},
+  };
+  write_file_atomically(summary.string(), [&](std::ostream& out) { out << j.dump(2) << "\n"; });
+
+  std::cout << scene.name << ": " << status << " in " << std::fixed << std::setprecision(2) << ps.wall_seconds
+            << std::defaultfloat << " s, " << result.base_points.points.size() << " base points, collision rating "
+            << worst_collision << ", torque rating " << worst_torque << "\n";
+  print_violations(check);
+  std::cout << "  wrote " << csv.string() << ", " << bp_csv.string() << ", " << summary.string();
+  for (const auto& p : pictures) std::cout << ", " << p;
+  std::cout << "\n";
+  return solved ? kExitOk : kExitNotSolved;
+}
+
+int run_rate(const RateOptions& o) {
+  Scene scene = load_for_task(o.scene, o.task, o.overrides);
+  const Task& task = scene.tasks[static_cast<size_t>(o.task)];
+  const RobotModel& robot = task_robot(scene, o.task);
+  BasePointTrajectory bp;
+  if (o.basepoints.empty()) {
+    bp.points = {{task.q_start, task.t_start}, {task.q_goal, task.t_goal}};
+  } else {
+    bp = read_basepoints_csv(o.basepoints, robot);
+  }
+  auto trajectory = make_trajectory(scene.parameters.trajectory_type, bp, robot.dofs);
+  auto rater = make_section_rater(scene, o.task);
+  std::cout << "section  t_start [s]  t_end [s]  collision (approx.)  collision (exact)  torque\n";
+  double total_c = 0, total_t = 0;
+  for (int i = 0; i < trajectory->num_sections(); ++i) {
+    SectionRating a = rater->rate_section(*trajectory, i, SafetyDistances::Approximate);
+    SectionRating e = rater->rate_section(*trajectory, i, SafetyDistances::Exact);
+    std::cout << std::setw(7) << i << "  " << std::setw(11) << bp.points[static_cast<size_t>(i)].t << "  " << std::setw(9)
+              << bp.points[static_cast<size_t>(i) + 1].t << "  " << std::setw(19) << a.collision << "  " << std::setw(17)
+              << e.collision << "  " << e.torque << "\n";
+    total_c += e.collision;
+    total_t += e.torque;
+  }
+  std::cout << "total: collision " << total_c << ", torque " << total_t << " ("
+            << (total_c == 0 && total_t == 0 ? "free" : "not free") << ")\n";
+  return total_c == 0 && total_t == 0 ? kExitOk : kExitNotSolved;
+}
+
+int run_verify(const VerifyOptions& o) {
+  Scene scene = load_for_task(o.scene, o.task, o.overrides);
+  const RobotModel& robot = task_robot(scene, o.task);
+  SampledTrajectory s = read_trajectory_csv(o.trajectory, robot);
+  VerifyResult v = verify_trajectory(scene, o.task, s, scene.parameters.precision);
+  std::cout << o.trajectory << ": " << v.samples << " samples, " << v.intervals_checked
+            << " intervals proven collision-free (exact safety distances, p = " << scene.parameters.precision
+            << " m), max |torque|/limit " << v.max_relative_effort
+            << (v.max_effort_joint.empty() ? "" : " (joint '" + v.max_effort_joint + "')") << "\n";
+  print_violations(v);
+  std::cout << (v.ok ? "valid\n" : "INVALID\n");
+  return v.ok ? kExitOk : kExitNotSolved;
+}
+
+int run_render(const RenderCommandOptions& o) {
+  Scene scene = load_for_task(o.scene, o.task, ParameterOverrides{});
+  const RobotModel& robot = task_robot(scene, o.task);
+  SampledTrajectory s = read_trajectory_csv(o.trajectory, robot);
+  if (s.effort.empty() || s.effort.front().size() == 0) add_efforts(scene, robot, s);
+  BasePointTrajectory bp;
+  if (!o.basepoints.empty()) bp = read_basepoints_csv(o.basepoints, robot);
+  const fs::path dir = o.out_dir.empty() ? fs::path("out") / scene.name : fs::path(o.out_dir);
+  fs::create_directories(dir);
+  auto written = write_pictures(scene, o.task, s, o.basepoints.empty() ? nullptr : &bp, o.render, dir);
+  std::cout << "wrote";
+  for (const auto& p : written) std::cout << " " << p;
+  std::cout << "\n";
+  return kExitOk;
+}
+
+}  // namespace tvplan::cli

@@ -1,0 +1,61 @@
+// The SectionRater the planner uses: the collision rating (ch. 7) and the torque and force
+// rating (ch. 6) of one robot in one scene, with the time shares of Table 9.2.
+#include <chrono>
+
+#include "collision/collision.h"
+#include "rating/collision_rating.h"
+#include "rating/rating.h"
+#include "rating/torque_rating.h"
+
+namespace tvplan {
+
+namespace {
+
+class SceneSectionRater final : public SectionRater {
+ public:
+  SceneSectionRater(const Scene& scene, const Task& task)
+      : scene_(scene),
+        robot_(scene.robots.at(static_cast<size_t>(task.robot))),
+        world_(make_collision_world(scene, task.robot)),
+        collision_(make_collision_rating_data(world_)),
+        torque_(make_torque_rating_data(robot_)) {}
+
+  SectionRating rate_section(const Trajectory& trajectory, int section, SafetyDistances mode) override {
+    using Clock = std::chrono::steady_clock;
+    const double p = scene_.parameters.precision;
+    SectionRating r;
+    auto t0 = Clock::now();
+    CollisionRatingResult c = rate_collision(world_, collision_, trajectory, section, p, mode);
+    auto t1 = Clock::now();
+    TorqueRating t = rate_torque(robot_, torque_, trajectory, section, p, scene_.gravity);
+    auto t2 = Clock::now();
+    r.collision = c.rating;
+    r.torque = t.rating;
+    stats_.collision_rating_seconds += std::chrono::duration<double>(t1 - t0).count();
+    stats_.torque_rating_seconds += std::chrono::duration<double>(t2 - t1).count();
+    stats_.collision_test_seconds += c.statistics.test_seconds;
+    stats_.collision_tests += c.statistics.tests;
+    stats_.torque_evaluations += t.evaluations;
+    return r;
+  }
+  const RatingStatistics& statistics() const override { return stats_; }
+
+ private:
+  const Scene& scene_;
+  const RobotModel& robot_;
+  CollisionWorld world_;
+  CollisionRatingData collision_;
+  TorqueRatingData torque_;
+  RatingStatistics stats_;
+};
+
+}  // namespace
+
+std::unique_ptr<SectionRater> make_section_rater(const Scene& scene, int task) {
+  if (task < 0 || task >= static_cast<int>(scene.tasks.size()))
+    throw InputError(scene.source_file, 0, "task index " + std::to_string(task) + " out of range (the scene has " +
+                                               std::to_string(scene.tasks.size()) + " tasks)");
+  return std::make_unique<SceneSectionRater>(scene, scene.tasks[static_cast<size_t>(task)]);
+}
+
+}  // namespace tvplan
