@@ -1,9 +1,11 @@
 #include "io/mesh_file.h"
 
 #include <assimp/Importer.hpp>
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <cctype>
 #include <filesystem>
 #include <system_error>
 
@@ -31,6 +33,12 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& X_pare
 
 }  // namespace
 
+bool states_its_unit(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".dae";
+}
+
 bool read_mesh_file(const std::string& path, double scale, TriangleMesh& mesh, std::string& why) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
@@ -47,6 +55,9 @@ bool read_mesh_file(const std::string& path, double scale, TriangleMesh& mesh, s
     return false;
   }
   Assimp::Importer importer;
+  // assimp turns COLLADA's up_axis into a rotation to its own Y-up convention. Robot models
+  // are Z-up like tvplan's world, so keep the file's axes as written (as ROS tools do).
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     why = std::string("cannot read it: ") + importer.GetErrorString();

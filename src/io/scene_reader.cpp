@@ -52,6 +52,9 @@ constexpr int kMany = std::numeric_limits<int>::max();
 std::string tag(const char* name) { return std::string("<") + name + ">"; }
 std::string tag(const XMLElement* e) { return tag(e->Name()); }
 
+/// "1 value", "2 values".
+std::string count(int n, const std::string& noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
+
 std::string join(const std::vector<std::string>& items, const std::string& separator) {
   std::string s;
   for (std::size_t i = 0; i < items.size(); ++i) s += (i ? separator : "") + items[i];
@@ -480,7 +483,9 @@ Shape SceneParser::parse_shape(const XMLElement* e) const {
     if (written.empty()) fail_attr(e, file, "names no file");
     const std::filesystem::path resolved = written.is_absolute() ? written : (dir_ / written).lexically_normal();
     s.mesh_file = resolved.string();
-    s.mesh_scale = scale * units_.length;
+    // A file that states its unit (COLLADA) arrives in metres; other formats are in the scene's
+    // length unit. `scale` multiplies either.
+    s.mesh_scale = io_detail::states_its_unit(s.mesh_file) ? scale : scale * units_.length;
     std::string why;
     if (!io_detail::read_mesh_file(s.mesh_file, s.mesh_scale, s.mesh, why)) fail_attr(e, file, "'" + s.mesh_file + "': " + why);
   }
@@ -801,7 +806,7 @@ std::shared_ptr<const ObstacleMotion> SceneParser::parse_keyframes(const XMLElem
       // 1e-12 relative: the same number written twice converts to the same double; this only
       // forgives rounding of equal values written differently (e.g. 0.1 and 1e-1).
       if (std::abs(da[i] - db[i]) > 1e-12 * (1 + std::abs(da[i])))
-        fail(last, "with a period the last keyframe must repeat the pose of the first (line " +
+        fail(last, std::string("<keyframes> period=\"") + e->Attribute("period") + "\": the last keyframe must repeat the pose of the first (line " +
                        std::to_string(e->FirstChildElement("keyframe")->GetLineNum()) + "), or the motion jumps where it repeats");
   }
   sigma = keyframe_max_speed(keyframes);  // exact for piecewise-linear motion
@@ -864,8 +869,8 @@ Eigen::VectorXd SceneParser::parse_configuration(const XMLElement* e, const Robo
   const XMLAttribute* a = required(e, "q");
   const std::vector<double> values = numbers(e, a, -1);
   if (static_cast<int>(values.size()) != robot.num_dofs())
-    fail_attr(e, a, "robot '" + robot.name + "' has " + std::to_string(robot.num_dofs()) + " configuration dimensions, found " +
-                        std::to_string(values.size()) + " values");
+    fail_attr(e, a, "robot '" + robot.name + "' has " + count(robot.num_dofs(), "configuration dimension") + ", found " +
+                        count(static_cast<int>(values.size()), "value"));
   // Each dimension is written in the unit of its primary joint (angle for revolute, length for prismatic).
   Eigen::VectorXd q(robot.num_dofs());
   for (int d = 0; d < robot.num_dofs(); ++d) q[d] = values[d] * unit_of(robot.joints[robot.dofs[d].primary_joint].type);
@@ -910,14 +915,19 @@ Task SceneParser::parse_task(const XMLElement* e, const Scene& scene) const {
 Scene SceneParser::parse(const std::string& text) {
   tinyxml2::XMLDocument doc;
   if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+    // tinyxml2's ErrorStr() reads "Error=NAME ErrorID=n (0x..) Line number=l: detail"; keep the detail.
     std::string detail = doc.ErrorStr();
     const std::size_t colon = detail.find(": ", detail.find("Line number="));
-    detail = colon == std::string::npos ? "" : " (" + detail.substr(colon + 2) + ")";
+    detail = colon == std::string::npos ? "" : detail.substr(colon + 2);
+    const std::string element_prefix = "XMLElement name=";
+    const std::string element =
+        detail.rfind(element_prefix, 0) == 0 ? "<" + detail.substr(element_prefix.size()) + ">" : std::string("an element");
+    detail = detail.empty() ? "" : " (" + detail + ")";
     std::string what;
     switch (doc.ErrorID()) {
       case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: what = "the document is empty"; break;
-      case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: what = "a closing tag does not match the open element"; break;
-      case tinyxml2::XML_ERROR_PARSING_ELEMENT: what = "an element is not closed or is malformed"; break;
+      case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: what = element + " is not closed by a matching end tag", detail = ""; break;
+      case tinyxml2::XML_ERROR_PARSING_ELEMENT: what = element + " is malformed or not closed", detail = ""; break;
       case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: what = "an attribute is malformed or repeated"; break;
       case tinyxml2::XML_ERROR_PARSING_COMMENT: what = "a comment is not closed"; break;
       default: what = doc.ErrorName(); break;

@@ -1,0 +1,18 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Bad scene: density and mass on the same link. -->
+<scene>
+  <robot name="arm">
+    <link name="base"/>
+    <link name="upper">
+      <box size="0.5 0.05 0.05" xyz="0.25 0 0"/>
+      <inertial mass="1" density="2700"/>
+    </link>
+    <joint name="shoulder" type="revolute" parent="base" child="upper">
+      <limit lower="-3" upper="3" effort="50"/>
+    </joint>
+  </robot>
+  <task name="move">
+    <start t="0" q="0"/>
+    <goal t="5" q="1"/>
+  </task>
+</scene>

@@ -1,0 +1,1 @@
+empty_file.xml: malformed XML: the document is empty

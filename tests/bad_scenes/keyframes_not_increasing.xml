@@ -1,0 +1,26 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Bad scene: keyframe times that go backwards. -->
+<scene>
+  <robot name="arm">
+    <link name="base"/>
+    <link name="upper">
+      <box size="0.5 0.05 0.05" xyz="0.25 0 0"/>
+      <inertial mass="1" com="0.25 0 0" inertia="0.0004 0 0 0.021 0 0.021"/>
+    </link>
+    <joint name="shoulder" type="revolute" parent="base" child="upper">
+      <limit lower="-3" upper="3" effort="50"/>
+    </joint>
+  </robot>
+  <obstacle name="block">
+    <box size="0.2 0.2 0.2"/>
+    <keyframes>
+      <keyframe t="0" x="2"/>
+      <keyframe t="3" x="1"/>
+      <keyframe t="2" x="2"/>
+    </keyframes>
+  </obstacle>
+  <task name="move">
+    <start t="0" q="0"/>
+    <goal t="5" q="1"/>
+  </task>
+</scene>

@@ -1,0 +1,1 @@
+missing_attribute.xml:7: <box> needs attribute 'size'
