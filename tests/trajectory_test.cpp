@@ -115,7 +115,8 @@ Case random_case() {
       p.q[j] = (i > 0 && *rc::gen::inRange(0, 5) == 0) ? c.bp.points.back().q[j] : uniform(-3, 3);
     c.bp.points.push_back(p);
   }
-  // The spacing rule holds up to the rounding of the sums above; the generator promises it.
+  // A gap of exactly δ may come out an ulp short after the rounding of t += δ: harmless for
+  // make_trajectory (it needs increasing times only); the editing test allows for it.
   c.dofs.resize(n);
   for (Dof& d : c.dofs) {
     d.max_velocity = *rc::gen::inRange(0, 3) == 0 ? kInfinity : uniform(0.2, 20);
@@ -331,16 +332,19 @@ void derivatives_consistent(TrajectoryType type) {
   TrajectoryState lo, mid, hi;
   for (int i = 0; i < 100; ++i) {
     const double t = uniform(t0 + e, t1 - e);
-    tr->evaluate(t - e, lo);
+    // t ± e rounds; the differences below are exact (Sterbenz), so divide by the true span.
+    const double t_lo = t - e, t_hi = t + e, span = t_hi - t_lo;
+    tr->evaluate(t_lo, lo);
     tr->evaluate(t, mid);
-    tr->evaluate(t + e, hi);
+    tr->evaluate(t_hi, hi);
     for (int j = 0; j < mid.q.size(); ++j) {
       const double A = std::max({std::abs(lo.qdd[j]), std::abs(mid.qdd[j]), std::abs(hi.qdd[j])}) + jerk * e;
-      const double v_fd = (hi.q[j] - lo.q[j]) / (2 * e);
-      REQUIRE(std::abs(v_fd - mid.qd[j]) <= A * e / 2 + kPositionRounding / e,
+      // With unequal half-steps e1, e2 ≤ 1.01·e the Taylor bound is A·max(e1, e2)/2.
+      const double v_fd = (hi.q[j] - lo.q[j]) / span;
+      REQUIRE(std::abs(v_fd - mid.qd[j]) <= A * 1.01 * e / 2 + kPositionRounding / e,
               "q̇ " << mid.qd[j] << " vs difference quotient " << v_fd << " at t " << t << " dim " << j << "; "
                    << describe(c));
-      const double a_fd = (hi.qd[j] - lo.qd[j]) / (2 * e);
+      const double a_fd = (hi.qd[j] - lo.qd[j]) / span;
       const double slack = jerk * 2 * e + rounding(vmax) / e + rounding(amax);
       const double a_lo = std::min({lo.qdd[j], mid.qdd[j], hi.qdd[j]}) - slack;
       const double a_hi = std::max({lo.qdd[j], mid.qdd[j], hi.qdd[j]}) + slack;
@@ -351,6 +355,32 @@ void derivatives_consistent(TrajectoryType type) {
   }
 }
 TRAJECTORY_PROPERTY(DerivativesConsistent, derivatives_consistent)
+
+/// Where q̇_j changes sign between grid samples, bisects to the extremum of q_j and adds the
+/// times within 32 ulps of it: there the rounding of evaluate() is most likely to step past a
+/// bound computed at the exact extremum.
+void add_extremum_samples(const Trajectory& tr, std::vector<double>& ts) {
+  const std::vector<double> grid = ts;
+  const std::vector<TrajectoryState> st = evaluate_all(tr, grid);
+  TrajectoryState m;
+  for (size_t i = 0; i + 1 < grid.size(); ++i) {
+    for (int j = 0; j < st[i].qd.size(); ++j) {
+      if (!(st[i].qd[j] * st[i + 1].qd[j] < 0)) continue;
+      double lo = grid[i], hi = grid[i + 1];
+      const bool rising = st[i].qd[j] > 0;
+      while (std::nextafter(lo, hi) < hi) {
+        const double mid = lo + (hi - lo) / 2;
+        if (mid <= lo || mid >= hi) break;
+        tr.evaluate(mid, m);
+        ((m.qd[j] > 0) == rising ? lo : hi) = mid;
+      }
+      double t = lo;
+      for (int k = 0; k < 32; ++k) t = std::nextafter(t, -kInfinity);
+      for (int k = 0; k < 64; ++k, t = std::nextafter(t, kInfinity))
+        if (t >= grid[i] && t <= grid[i + 1]) ts.push_back(t);
+    }
+  }
+}
 
 // section_bounds and section_max_speed truly bound the samples, with no tolerance (the
 // collision test relies on them), and are tight: the bounds lie inside the section's δ-area
@@ -366,6 +396,7 @@ void section_bounds_bound_samples(TrajectoryType type) {
     const Eigen::VectorXd vbound = tr->section_max_speed(s);
     std::vector<double> ts = section_samples(c.bp, s, h);
     for (int i = 0; i < 50; ++i) ts.push_back(uniform(c.bp.points[s].t, c.bp.points[s + 1].t));
+    add_extremum_samples(*tr, ts);
     const std::vector<TrajectoryState> st = evaluate_all(*tr, ts);
     const double amax = max_abs(st, &TrajectoryState::qdd) + jerk * h;
     const double vmax = max_abs(st, &TrajectoryState::qd);
