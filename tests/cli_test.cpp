@@ -1,0 +1,183 @@
+// End-to-end tests of the `tvplan` executable: exit statuses, outputs, determinism, batch.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Exec {
+  int status = -1;
+  std::string output;  ///< stdout and stderr together
+};
+
+Exec run(const std::string& args) {
+  const std::string cmd = std::string(TVPLAN_BINARY) + " " + args + " 2>&1";
+  Exec r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  return r;
+}
+
+std::string src(const std::string& rel) { return std::string(TVPLAN_SOURCE_DIR) + "/" + rel; }
+
+/// A fresh output folder per test (tests run in parallel under ctest).
+fs::path out_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  fs::path d = fs::temp_directory_path() / "tvplan-cli-test" / (std::string(info->test_suite_name()) + "." + info->name());
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST(Cli, HelpAndUsage) {
+  Exec h = run("--help");
+  EXPECT_EQ(h.status, 0);
+  for (const char* c : {"plan", "check", "rate", "verify", "render", "batch"}) EXPECT_NE(h.output.find(c), std::string::npos) << c;
+  EXPECT_EQ(run("").status, 2) << "no sub-command is a usage error";
+  EXPECT_EQ(run("plan --no-such-flag " + src("scenes/demo.xml")).status, 2);
+  Exec missing = run("/no/such/scene.xml");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.output.find("/no/such/scene.xml"), std::string::npos) << missing.output;
+}
+
+TEST(Cli, CheckDemoIsValid) {
+  Exec r = run("check " + src("scenes/demo.xml"));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("robot 'arm': 2 degrees of freedom"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 moving"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("valid"), std::string::npos);
+}
+
+TEST(Cli, BadSceneGivesOneMessageExit2AndNoOutput) {
+  fs::path d = out_dir();
+  Exec r = run(src("tests/scenes/broken.xml") + " -o " + d.string());
+  EXPECT_EQ(r.status, 2);
+  // One line: file:line: problem.
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_NE(r.output.find("tests/scenes/broken.xml:"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_empty(d)) << "no output file may appear for bad input";
+}
+
+TEST(Cli, PlansDemoAndVerifies) {
+  fs::path d = out_dir();
+  Exec r = run(src("scenes/demo.xml") + " -o " + d.string() + " --no-render");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"demo.csv", "demo.basepoints.csv", "demo.summary.json"}) EXPECT_TRUE(fs::exists(d / f)) << f;
+  auto j = nlohmann::json::parse(slurp(d / "demo.summary.json"));
+  EXPECT_EQ(j["status"], "solved");
+  EXPECT_TRUE(j["verification"]["ok"].get<bool>());
+  EXPECT_EQ(j["ratings"]["collision"].get<double>(), 0);
+  // The CSV: header, then samples every 0.01 s over [0, 10] s inclusive.
+  std::ifstream csv(d / "demo.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("t,shoulder.position,elbow.position,shoulder.velocity", 0), 0u) << header;
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_EQ(rows, 1001);
+  Exec v = run("verify " + src("scenes/demo.xml") + " " + (d / "demo.csv").string());
+  EXPECT_EQ(v.status, 0) << v.output;
+  EXPECT_NE(v.output.find("valid"), std::string::npos);
+}
+
+TEST(Cli, SameSeedGivesByteIdenticalOutputs) {
+  fs::path d = out_dir();
+  for (const char* sub : {"a", "b"}) {
+    Exec r = run(src("scenes/demo.xml") + " --seed 7 --no-render -q -o " + (d / sub).string());
+    ASSERT_EQ(r.status, 0) << r.output;
+  }
+  EXPECT_EQ(slurp(d / "a/demo.csv"), slurp(d / "b/demo.csv"));
+  EXPECT_EQ(slurp(d / "a/demo.basepoints.csv"), slurp(d / "b/demo.basepoints.csv"));
+  EXPECT_FALSE(slurp(d / "a/demo.csv").empty());
+}
+
+TEST(Cli, StraightDemoTrajectoryCollidesAndRateSaysSo) {
+  Exec r = run("rate " + src("scenes/demo.xml"));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("not free"), std::string::npos) << r.output;
+}
+
+TEST(Cli, TorqueOnlyCaseIsSolved) {
+  fs::path d = out_dir();
+  // The straight motion violates the torque limit only.
+  Exec rate = run("rate " + src("tests/scenes/torque_only.xml"));
+  EXPECT_EQ(rate.status, 1) << rate.output;
+  EXPECT_NE(rate.output.find("collision 0,"), std::string::npos) << rate.output;
+  Exec r = run(src("tests/scenes/torque_only.xml") + " --no-render -o " + d.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(run("verify " + src("tests/scenes/torque_only.xml") + " " + (d / "torque_only.csv").string()).status, 0);
+}
+
+TEST(Cli, BlockedGoalEndsNotSolvedWithExit1) {
+  fs::path d = out_dir();
+  Exec r = run(src("tests/scenes/blocked_goal.xml") + " --no-render -o " + d.string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  auto j = nlohmann::json::parse(slurp(d / "blocked_goal.summary.json"));
+  EXPECT_FALSE(j["solved"].get<bool>());
+  EXPECT_TRUE(fs::exists(d / "blocked_goal.csv")) << "the best trajectory is still written";
+  EXPECT_EQ(run("verify " + src("tests/scenes/blocked_goal.xml") + " " + (d / "blocked_goal.csv").string()).status, 1);
+}
+
+TEST(Cli, VerifyFindsTamperedTrajectory) {
+  fs::path d = out_dir();
+  ASSERT_EQ(run(src("scenes/demo.xml") + " --no-render -q -o " + d.string()).status, 0);
+  // Push the shoulder of one mid-trajectory row by 0.5 rad: a jump the verifier must report.
+  std::ifstream in(d / "demo.csv");
+  std::ofstream out(d / "tampered.csv");
+  int row = 0;
+  for (std::string line; std::getline(in, line); ++row) {
+    if (row == 500) {
+      auto c1 = line.find(','), c2 = line.find(',', c1 + 1);
+      double q = std::stod(line.substr(c1 + 1, c2 - c1 - 1)) + 0.5;
+      std::ostringstream s;
+      s.precision(17);
+      s << line.substr(0, c1 + 1) << q << line.substr(c2);
+      line = s.str();
+    }
+    out << line << "\n";
+  }
+  out.close();
+  Exec v = run("verify " + src("scenes/demo.xml") + " " + (d / "tampered.csv").string());
+  EXPECT_EQ(v.status, 1) << v.output;
+  EXPECT_NE(v.output.find("continuity"), std::string::npos) << v.output;
+}
+
+TEST(Cli, BatchFinishesOtherScenesAndReportsBrokenOne) {
+  fs::path d = out_dir();
+  fs::path scenes = d / "scenes";
+  fs::create_directories(scenes);
+  fs::copy_file(src("tests/scenes/torque_only.xml"), scenes / "torque_only.xml");
+  fs::copy_file(src("tests/scenes/broken.xml"), scenes / "broken.xml");
+  fs::copy_file(src("tests/scenes/blocked_goal.xml"), scenes / "blocked_goal.xml");
+  Exec r = run("batch " + scenes.string() + " -j 2 -o " + (d / "out").string() + " --plan-args --no-render");
+  EXPECT_EQ(r.status, 1) << r.output;  // not every scene solved
+  std::string table = slurp(d / "out/batch-summary.csv");
+  EXPECT_NE(table.find("torque_only,solved,0"), std::string::npos) << table;
+  EXPECT_NE(table.find("broken,bad input,2"), std::string::npos) << table;
+  EXPECT_NE(table.find("blocked_goal,not solved,1"), std::string::npos) << table;
+  EXPECT_TRUE(fs::exists(d / "out/batch-summary.md"));
+  EXPECT_TRUE(fs::exists(d / "out/torque_only/torque_only.csv"));
+}
