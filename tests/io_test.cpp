@@ -572,7 +572,9 @@ TEST(IoScene, SelfCollisionExclusions) {
   const Scene g = load_scene(source_path("scenes/examples/gripper.xml"));
   const RobotModel& r = g.robots[0];
   auto index = [&](const std::string& n) { return static_cast<int>(&link_named(r, n) - &r.links[0]); };
-  auto pair = [&](const std::string& a, const std::string& b) { return std::minmax(index(a), index(b)); };
+  auto pair = [&](const std::string& a, const std::string& b) {
+    return std::make_pair(std::min(index(a), index(b)), std::max(index(a), index(b)));
+  };
   const std::set<std::pair<int, int>> excluded(r.self_collision_excluded.begin(), r.self_collision_excluded.end());
   const std::set<std::pair<int, int>> expected = {pair("base", "palm"), pair("palm", "left_finger"), pair("palm", "right_finger"),
                                                   pair("left_finger", "right_finger")};

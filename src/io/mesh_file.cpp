@@ -5,7 +5,9 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <array>
 #include <cctype>
+#include <map>
 #include <filesystem>
 #include <system_error>
 
@@ -63,8 +65,24 @@ bool read_mesh_file(const std::string& path, double scale, TriangleMesh& mesh, s
     why = std::string("cannot read it: ") + importer.GetErrorString();
     return false;
   }
+  TriangleMesh raw;
+  collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, raw);
+  // aiProcess_JoinIdenticalVertices keeps vertices apart whose normals differ, and STL stores
+  // a normal per facet: weld vertices at exactly the same position so that a closed surface
+  // shares its corners (one vertex per corner of a box, not one per facet).
   TriangleMesh result;
-  collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, result);
+  std::map<std::array<double, 3>, int> index;
+  std::vector<int> remap(raw.vertices.size());
+  for (std::size_t v = 0; v < raw.vertices.size(); ++v) {
+    const Eigen::Vector3d& p = raw.vertices[v];
+    const auto [it, inserted] = index.emplace(std::array<double, 3>{p.x(), p.y(), p.z()}, static_cast<int>(result.vertices.size()));
+    if (inserted) result.vertices.push_back(p);
+    remap[v] = it->second;
+  }
+  for (const Eigen::Vector3i& t : raw.triangles) {
+    const Eigen::Vector3i w(remap[t[0]], remap[t[1]], remap[t[2]]);
+    if (w[0] != w[1] && w[1] != w[2] && w[0] != w[2]) result.triangles.push_back(w);  // drop triangles welded to a line
+  }
   if (result.triangles.empty()) {
     why = "it holds no triangles";
     return false;
