@@ -624,7 +624,8 @@ class Planner {
     if (r.mandatory[0] > 0) {
       std::ostringstream s;
       s << "resting there for " << (tb - ta) << " s is rated collision " << r.ratings[0].collision << ", torque "
-        << r.ratings[0].torque;
+        << r.ratings[0].torque << " (no trajectory starting or ending there can be rated zero; a robot closer than the "
+        << "precision p = " << p_.precision << " to an obstacle counts as colliding)";
       why = s.str();
       return true;
     }
