@@ -16,8 +16,11 @@
 #include <random>
 #include <vector>
 
+#include "collision/collision.h"
+#include "io/io.h"
 #include "planner/global_rating.h"
 #include "planner/planner.h"
+#include "rating/collision_rating.h"
 
 namespace tvplan {
 namespace {
@@ -676,6 +679,42 @@ TEST(Planner, RandomDiscScenesAreSolvedOrReportedHonestly) {
   }
   std::printf("random disc scenes: %d solved, %d invalid start/goal, %d not solved of %d\n", solved, invalid,
               total - solved - invalid, total);
+}
+
+}  // namespace
+}  // namespace tvplan
+
+// ---------------------------------------------------------------------------------------------
+// End to end with the real ratings (collision ch. 7, torque ch. 6) on the demo scene.
+
+namespace tvplan {
+namespace {
+
+TEST(Planner, SolvesTheDemoSceneWithTheRealRatings) {
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/demo.xml");
+  auto rater = make_section_rater(scene, 0);
+  const PlanResult a = plan(scene, 0, *rater, scene.parameters);
+  ASSERT_EQ(a.status, PlanStatus::Solved) << a.message;
+  EXPECT_EQ(a.safety_distances, SafetyDistances::Exact);
+  for (const SectionRating& r : a.section_ratings) {
+    EXPECT_EQ(r.collision, 0.0);
+    EXPECT_EQ(r.torque, 0.0);
+  }
+  // An independent check of every section: the exact dynamic collision test finds nothing.
+  const CollisionWorld world = make_collision_world(scene, scene.tasks[0].robot);
+  CollisionRatingData data = make_collision_rating_data(world);
+  for (int s = 0; s < a.base_points.num_sections(); ++s) {
+    const SectionCollision c = first_collision(world, data, *a.trajectory, s, scene.parameters.precision);
+    EXPECT_EQ(c.status, SectionCollision::Status::Free) << "section " << s << ": " << c.message;
+  }
+  // Deterministic with the real rater too.
+  auto rater2 = make_section_rater(scene, 0);
+  const PlanResult b = plan(scene, 0, *rater2, scene.parameters);
+  ASSERT_EQ(a.base_points.points.size(), b.base_points.points.size());
+  for (size_t k = 0; k < a.base_points.points.size(); ++k) {
+    EXPECT_EQ(a.base_points.points[k].t, b.base_points.points[k].t);
+    EXPECT_EQ(a.base_points.points[k].q, b.base_points.points[k].q);
+  }
 }
 
 }  // namespace
