@@ -1,9 +1,13 @@
 #include "io/mesh_file.h"
 
 #include <assimp/Importer.hpp>
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <array>
+#include <cctype>
+#include <map>
 #include <filesystem>
 #include <system_error>
 
@@ -31,6 +35,12 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& X_pare
 
 }  // namespace
 
+bool states_its_unit(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".dae";
+}
+
 bool read_mesh_file(const std::string& path, double scale, TriangleMesh& mesh, std::string& why) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
@@ -47,13 +57,32 @@ bool read_mesh_file(const std::string& path, double scale, TriangleMesh& mesh, s
     return false;
   }
   Assimp::Importer importer;
+  // assimp turns COLLADA's up_axis into a rotation to its own Y-up convention. Robot models
+  // are Z-up like tvplan's world, so keep the file's axes as written (as ROS tools do).
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     why = std::string("cannot read it: ") + importer.GetErrorString();
     return false;
   }
+  TriangleMesh raw;
+  collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, raw);
+  // aiProcess_JoinIdenticalVertices keeps vertices apart whose normals differ, and STL stores
+  // a normal per facet: weld vertices at exactly the same position so that a closed surface
+  // shares its corners (one vertex per corner of a box, not one per facet).
   TriangleMesh result;
-  collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, result);
+  std::map<std::array<double, 3>, int> index;
+  std::vector<int> remap(raw.vertices.size());
+  for (std::size_t v = 0; v < raw.vertices.size(); ++v) {
+    const Eigen::Vector3d& p = raw.vertices[v];
+    const auto [it, inserted] = index.emplace(std::array<double, 3>{p.x(), p.y(), p.z()}, static_cast<int>(result.vertices.size()));
+    if (inserted) result.vertices.push_back(p);
+    remap[v] = it->second;
+  }
+  for (const Eigen::Vector3i& t : raw.triangles) {
+    const Eigen::Vector3i w(remap[t[0]], remap[t[1]], remap[t[2]]);
+    if (w[0] != w[1] && w[1] != w[2] && w[0] != w[2]) result.triangles.push_back(w);  // drop triangles welded to a line
+  }
   if (result.triangles.empty()) {
     why = "it holds no triangles";
     return false;
