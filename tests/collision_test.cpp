@@ -441,6 +441,48 @@ TEST(CollisionStaticRating, RatingFallsAsMovingObstacleLeaves) {
   EXPECT_TRUE(reached_zero);
 }
 
+TEST(CollisionStaticRating, BestFirstSearchEqualsBruteForce) {
+  // C_l from every triangle pair within d (triangle_contacts: no pruning) against the pruned
+  // best-first search of rate_configuration, on random poses of a non-convex link among a
+  // sphere and a box. Both evaluate the same exact formulas: agreement to rounding, 1e-12.
+  const uint64_t seed = 7002;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 rng(seed);
+  RobotModel robot = chain_robot({{}, {box({0.6, 0.1, 0.1}, translation(0.3, 0, 0)), box({0.1, 0.5, 0.1}, translation(0.55, 0.25, 0))}});
+  robot.links[1].collision_centre = Eigen::Vector3d(0.1, 0.05, 0);
+  World w(std::move(robot), {obstacle("ball", {sphere(0.25, 16)}, translation(0.5, 0, 0)),
+                             obstacle("slab", {box({0.2, 0.7, 0.3})}, translation(-0.3, 0.2, 0.1))});
+  const double d = 0.05;
+  int intersecting = 0, near_only = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Pose X = random_pose(rng, 0.6);
+    w.place({Pose::Identity(), X});
+    std::vector<double> per_link;
+    rate_configuration(w.world, w.data, d, &per_link);
+    const auto& L = w.world.links[1];
+    const Vec3 o_W = X * L.collision_centre;
+    bool any_x = false;
+    double min_c = kInfinity, min_dr = kInfinity;
+    for (int ob = 0; ob < 2; ++ob)
+      for (const TriangleContact& c : triangle_contacts(w.world, w.data, 1, BodyId::obstacle(ob), d)) {
+        if (c.intersecting) {
+          any_x = true;
+          min_c = std::min(min_c, detail::distance_to_intersection(o_W, c.intersection));
+        } else {
+          const Triangle t = L.mesh->triangle(c.link_triangle);
+          const double far = std::max({(X * t.v0 - o_W).norm(), (X * t.v1 - o_W).norm(), (X * t.v2 - o_W).norm()});
+          min_c = std::min(min_c, far + c.distance);
+          min_dr = std::min(min_dr, c.distance);
+        }
+      }
+    const double expected = any_x ? L.extension + d - min_c : (min_dr < kInfinity ? d - min_dr : 0.0);
+    EXPECT_NEAR(per_link[1], expected, 1e-12) << "trial " << trial;
+    any_x ? ++intersecting : (min_dr < kInfinity ? ++near_only : 0);
+  }
+  EXPECT_GT(intersecting, 50);  // both cases of C_l occur in the sample
+  EXPECT_GT(near_only, 10);
+}
+
 TEST(CollisionStaticRating, ParentCollisionPropagatesToChildren) {
   // Link 1 pierces the obstacle; link 2, hanging from it, is far from everything but counts as
   // colliding completely: Ĉ_2 = r_2 + d (section 7.2).

@@ -367,38 +367,145 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
   const auto& L = world.links[static_cast<size_t>(l)];
   if (!L.mesh) return 0;
   const Vec3& o = L.collision_centre;
-  bool any_intersection = false, any_near = false;
-  double min_c = kInfinity, min_dr = kInfinity;
-  const Pose X_LW = data.X_WL[static_cast<size_t>(l)].inverse();
-  auto visit = [&](const MeshGeometry& B, const Pose& X_WB) {
-    if (spheres_apart(*L.mesh, data.X_WL[static_cast<size_t>(l)], B, X_WB, d)) return;
-    detail::for_each_near_pair(*L.mesh, B, X_LW * X_WB, d, data.stack,
-                               [&](int, int, const detail::Triangle& ta, const detail::Triangle& tb) {
-                                 ++data.triangle_tests;
-                                 if (detail::separated_by_planes(ta, tb, d)) return true;
-                                 const detail::TriangleIntersection x = detail::intersect_triangles(ta, tb);
-                                 if (x.num_points > 0) {
-                                   any_intersection = true;
-                                   min_c = std::min(min_c, detail::distance_to_intersection(o, x));
-                                   return true;
-                                 }
-                                 const double dr = detail::triangle_distance(ta, tb);
-                                 if (!(dr < d)) return true;
-                                 any_near = true;
-                                 min_dr = std::min(min_dr, dr);
-                                 const double far = std::max({(ta.v0 - o).norm(), (ta.v1 - o).norm(), (ta.v2 - o).norm()});
-                                 min_c = std::min(min_c, far + dr);
-                                 return true;
-                               });
+  const Pose& X_WL = data.X_WL[static_cast<size_t>(l)];
+  const Pose X_LW = X_WL.inverse();
+  // The bodies whose triangles count for C_l: every obstacle, and the rating partners.
+  struct Partner {
+    const MeshGeometry* mesh;
+    Pose X_LB;
+  };
+  std::vector<Partner> partners;
+  auto add = [&](const MeshGeometry* B, const Pose& X_WB) {
+    if (B && !spheres_apart(*L.mesh, X_WL, *B, X_WB, d)) partners.push_back({B, X_LW * X_WB});
   };
   for (int ob = 0; ob < world.num_obstacles(); ++ob)
-    if (world.obstacles[static_cast<size_t>(ob)].mesh)
-      visit(*world.obstacles[static_cast<size_t>(ob)].mesh, data.X_WO[static_cast<size_t>(ob)]);
+    add(world.obstacles[static_cast<size_t>(ob)].mesh.get(), data.X_WO[static_cast<size_t>(ob)]);
   for (int k : L.rating_partners)
-    if (is_active(active, k)) visit(*world.links[static_cast<size_t>(k)].mesh, data.X_WL[static_cast<size_t>(k)]);
-  if (any_intersection) return std::max(0.0, L.extension + d - min_c);
-  if (any_near) return d - min_dr;
-  return 0;
+    if (is_active(active, k)) add(world.links[static_cast<size_t>(k)].mesh.get(), data.X_WL[static_cast<size_t>(k)]);
+  if (partners.empty()) return 0;
+  auto no_order = [](const fcl::OBBd&, const fcl::OBBd&) { return false; };
+
+  // 1. Does any triangle of l intersect? (early exit) This decides which case of C_l applies;
+  // the first intersection found also bounds min c_o for step 2b.
+  bool any_intersection = false;
+  double min_c = kInfinity;
+  for (const Partner& P : partners) {
+    detail::descend(
+        *L.mesh, *P.mesh, P.X_LB, data.stack,
+        [](const fcl::OBBd& a, const fcl::OBBd& b, const Eigen::Matrix3d& R0, const Vec3& T0) {
+          return detail::nodes_separated(a, b, R0, T0, 0);
+        },
+        [&](int, int, const detail::Triangle& ta, const detail::Triangle& tb) {
+          ++data.triangle_tests;
+          if (detail::separated_by_planes(ta, tb, 0)) return true;
+          const detail::TriangleIntersection x = detail::intersect_triangles(ta, tb);
+          if (x.num_points == 0) return true;
+          any_intersection = true;
+          min_c = detail::distance_to_intersection(o, x);
+          return false;
+        },
+        no_order);
+    if (any_intersection) break;
+  }
+
+  if (!any_intersection) {
+    // 2a. Near misses only: C_l = d − min d_r, a distance search whose bound shrinks as closer
+    // pairs turn up (node pairs separated by the current minimum cannot improve it).
+    double min_dr = d;
+    bool any_near = false;
+    for (const Partner& P : partners)
+      detail::descend(
+          *L.mesh, *P.mesh, P.X_LB, data.stack,
+          [&](const fcl::OBBd& a, const fcl::OBBd& b, const Eigen::Matrix3d& R0, const Vec3& T0) {
+            return detail::nodes_separated(a, b, R0, T0, min_dr);
+          },
+          [&](int, int, const detail::Triangle& ta, const detail::Triangle& tb) {
+            ++data.triangle_tests;
+            if (detail::separated_by_planes(ta, tb, min_dr)) return true;
+            const double dr = detail::triangle_distance(ta, tb);
+            if (dr < min_dr) {
+              min_dr = dr;
+              any_near = true;
+            }
+            return true;
+          },
+          no_order);
+    return any_near ? d - min_dr : 0;
+  }
+
+  // 2b. Intersections: C_l = r_l + d − min c_o(a, b), by best-first search (section 7.2:
+  // "select the box with the worst possible collision value first … stop if the triangles in
+  // a box cannot worsen the rating"). Whatever a node pair can contribute, an intersection
+  // point or a near pair's far + d_r, lies no nearer o than both boxes: the larger of the two
+  // box distances from o is a lower bound on its c. Pairs are taken in increasing bound, and
+  // the search ends when the smallest bound is no better than the best c found.
+  std::vector<detail::QueuedPair>& queue = data.queue;
+  queue.clear();
+  auto later = [](const detail::QueuedPair& x, const detail::QueuedPair& y) { return x.bound > y.bound; };
+  std::vector<Vec3> o_B(partners.size());  // o in each partner's frame
+  auto bound = [&](int p, int i, int j) {
+    const auto& a = L.mesh->bvh->getBV(i).bv.obb;
+    const auto& b = partners[static_cast<size_t>(p)].mesh->bvh->getBV(j).bv.obb;
+    return std::max(detail::point_box_distance(o, a), detail::point_box_distance(o_B[static_cast<size_t>(p)], b));
+  };
+  // Node pairs are tested for separation (with d) when found, so only live pairs are queued.
+  auto push = [&](int p, int i, int j) {
+    const double lb = bound(p, i, j);
+    if (lb >= min_c) return;
+    const Partner& P = partners[static_cast<size_t>(p)];
+    if (detail::nodes_separated(L.mesh->bvh->getBV(i).bv.obb, P.mesh->bvh->getBV(j).bv.obb, P.X_LB.linear(),
+                                P.X_LB.translation(), d))
+      return;
+    queue.push_back({lb, p, i, j});
+    std::push_heap(queue.begin(), queue.end(), later);
+  };
+  for (size_t p = 0; p < partners.size(); ++p) {
+    o_B[p] = partners[p].X_LB.inverse() * o;
+    push(static_cast<int>(p), 0, 0);
+  }
+  const detail::Bvh& a = *L.mesh->bvh;
+  while (!queue.empty()) {
+    std::pop_heap(queue.begin(), queue.end(), later);
+    const detail::QueuedPair q = queue.back();
+    queue.pop_back();
+    if (q.bound >= min_c) break;  // every remaining pair has a bound at least this large
+    const Partner& P = partners[static_cast<size_t>(q.partner)];
+    const detail::Bvh& b = *P.mesh->bvh;
+    const auto& na = a.getBV(q.node_a);
+    const auto& nb = b.getBV(q.node_b);
+    const Eigen::Matrix3d R0 = P.X_LB.linear();
+    const Vec3 T0 = P.X_LB.translation();
+    const bool leaf_a = na.first_child < 0, leaf_b = nb.first_child < 0;
+    if (leaf_a && leaf_b) {
+      ++data.triangle_tests;
+      const detail::Triangle ta = L.mesh->triangle(-(na.first_child + 1));
+      detail::Triangle tb = P.mesh->triangle(-(nb.first_child + 1));
+      tb.v0 = R0 * tb.v0 + T0;
+      tb.v1 = R0 * tb.v1 + T0;
+      tb.v2 = R0 * tb.v2 + T0;
+      if (detail::separated_by_planes(ta, tb, d)) continue;
+      const detail::TriangleIntersection x = detail::intersect_triangles(ta, tb);
+      if (x.num_points > 0) {
+        min_c = std::min(min_c, detail::distance_to_intersection(o, x));
+        continue;
+      }
+      // A near pair rates c = far + d_r ≥ far: no better than the best so far if far ≥ min_c.
+      const double far = std::max({(ta.v0 - o).norm(), (ta.v1 - o).norm(), (ta.v2 - o).norm()});
+      if (far >= min_c) continue;
+      const double dr = detail::triangle_distance(ta, tb);
+      if (dr < d) min_c = std::min(min_c, far + dr);
+      continue;
+    }
+    const bool split_a = !leaf_a && (leaf_b || na.bv.obb.extent.squaredNorm() > nb.bv.obb.extent.squaredNorm());
+    if (split_a) {
+      push(q.partner, na.first_child, q.node_b);
+      push(q.partner, na.first_child + 1, q.node_b);
+    } else {
+      push(q.partner, q.node_a, nb.first_child);
+      push(q.partner, q.node_a, nb.first_child + 1);
+    }
+  }
+  return std::max(0.0, L.extension + d - min_c);
 }
 
 }  // namespace

@@ -36,7 +36,12 @@ namespace tvplan {
 
 namespace detail {
 struct MeshGeometry;
-}
+/// A node pair waiting in the best-first search of the rating, with its lower bound [m].
+struct QueuedPair {
+  double bound;
+  int partner, node_a, node_b;
+};
+}  // namespace detail
 
 /// A body of the collision world: a link of the robot or an obstacle of the scene.
 struct BodyId {
@@ -108,6 +113,7 @@ struct CollisionData {
   fcl::DistanceRequestd distance_request;
   fcl::DistanceResultd distance_result;
   std::vector<std::pair<int, int>> stack;  ///< tree-descent scratch
+  std::vector<detail::QueuedPair> queue;   ///< best-first scratch of the rating
   long long triangle_tests = 0;            ///< leaf pairs examined by the safety-distance and rating descents
 };
 CollisionData make_collision_data(const CollisionWorld& world);

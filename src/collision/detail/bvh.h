@@ -58,6 +58,20 @@ template <class F>
 void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
                         TraversalStack& stack, F&& f);
 
+/// The general descent: node pairs for which skip(obb_a, obb_b, R0, T0) is true are not
+/// entered (R0, T0 = X_AB); leaves go to leaf(ia, ib, ta, tb) (triangles in A's frame), which
+/// returns false to stop. When A's node is split, second_first(c0, c1) true visits child c1
+/// first (best-first search of section 7.2). `skip` may read state that `leaf` changes.
+template <class Skip, class Leaf, class SecondFirst>
+void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, TraversalStack& stack, Skip&& skip,
+             Leaf&& leaf, SecondFirst&& second_first);
+
+/// Distance from point p to box b (0 inside), both in the same frame [m].
+inline double point_box_distance(const Vec3& p, const fcl::OBBd& b) {
+  const Vec3 local = b.axis.transpose() * (p - b.To);
+  return (local.cwiseAbs() - b.extent).cwiseMax(0.0).norm();
+}
+
 /// The separating-axis test of two oriented boxes with safety distance d (section 7.2):
 /// true if some one of the fifteen axes shows a gap greater than d. R, T place box b in the
 /// frame of box a (rotation and centre offset); ea, eb are half-extents.
@@ -73,9 +87,9 @@ inline bool nodes_separated(const fcl::OBBd& a, const fcl::OBBd& b, const Eigen:
   return boxes_separated(a.axis.transpose() * Rb, a.axis.transpose() * t, a.extent, b.extent, d);
 }
 
-template <class F>
-void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
-                        TraversalStack& stack, F&& f) {
+template <class Skip, class Leaf, class SecondFirst>
+void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, TraversalStack& stack, Skip&& skip,
+             Leaf&& leaf, SecondFirst&& second_first) {
   const Eigen::Matrix3d R0 = X_AB.linear();
   const Vec3 T0 = X_AB.translation();
   const Bvh& a = *A.bvh;
@@ -87,7 +101,7 @@ void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose
     stack.pop_back();
     const auto& na = a.getBV(i);
     const auto& nb = b.getBV(j);
-    if (nodes_separated(na.bv.obb, nb.bv.obb, R0, T0, d)) continue;
+    if (skip(na.bv.obb, nb.bv.obb, R0, T0)) continue;
     // BVNodeBase: first_child < 0 marks a leaf holding primitive −(first_child + 1); inner
     // nodes have children first_child and first_child + 1 (isLeaf / primitiveId / leftChild).
     const bool leaf_a = na.first_child < 0, leaf_b = nb.first_child < 0;
@@ -98,20 +112,37 @@ void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose
       tb.v0 = R0 * tb.v0 + T0;
       tb.v1 = R0 * tb.v1 + T0;
       tb.v2 = R0 * tb.v2 + T0;
-      if (!f(ia, ib, ta, tb)) return;
+      if (!leaf(ia, ib, ta, tb)) return;
       continue;
     }
     // Split the larger box (section 7.2: "each child of the larger box is tested against the
-    // smaller box"); a leaf cannot be split.
+    // smaller box"); a leaf cannot be split. The stack is last-in first-out.
     const bool split_a = !leaf_a && (leaf_b || na.bv.obb.extent.squaredNorm() > nb.bv.obb.extent.squaredNorm());
     if (split_a) {
-      stack.emplace_back(na.first_child + 1, j);
-      stack.emplace_back(na.first_child, j);
+      const int c0 = na.first_child, c1 = na.first_child + 1;
+      if (second_first(a.getBV(c0).bv.obb, a.getBV(c1).bv.obb)) {
+        stack.emplace_back(c0, j);
+        stack.emplace_back(c1, j);
+      } else {
+        stack.emplace_back(c1, j);
+        stack.emplace_back(c0, j);
+      }
     } else {
       stack.emplace_back(i, nb.first_child + 1);
       stack.emplace_back(i, nb.first_child);
     }
   }
+}
+
+template <class F>
+void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
+                        TraversalStack& stack, F&& f) {
+  descend(
+      A, B, X_AB, stack,
+      [d](const fcl::OBBd& a, const fcl::OBBd& b, const Eigen::Matrix3d& R0, const Vec3& T0) {
+        return nodes_separated(a, b, R0, T0, d);
+      },
+      f, [](const fcl::OBBd&, const fcl::OBBd&) { return false; });
 }
 
 }  // namespace tvplan::detail
