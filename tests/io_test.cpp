@@ -597,6 +597,12 @@ TEST(IoScene, LoadReportsAMissingFile) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "/nonexistent/scene.xml: cannot open the scene file");
   }
+  try {
+    load_scene(source_path("scenes"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(), "is a folder, not a scene file");
+  }
 }
 
 TEST(IoScene, InlineErrorsNameTheProblem) {

@@ -987,6 +987,8 @@ Scene SceneParser::parse(const std::string& text) {
 Scene parse_scene(const std::string& xml_text, const std::string& path) { return SceneParser(path).parse(xml_text); }
 
 Scene load_scene(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a folder, not a scene file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open the scene file");
   std::ostringstream text;
