@@ -15,7 +15,7 @@ enum ExitStatus { kExitOk = 0, kExitNotSolved = 1, kExitBadInput = 2 };
 
 /// Planner parameters given on the command line; unset ones keep the scene's values.
 struct ParameterOverrides {
-  std::optional<std::string> trajectory_type; ///< cubic-p2p | bang-bang-p2p | bang-bang-path
+  std::optional<std::string> trajectory_type; ///< cubic_point_to_point | bang_bang_point_to_point | bang_bang_path
   std::optional<double> precision;            ///< [m]
   std::optional<double> epsilon;
   std::optional<double> zero;
@@ -23,7 +23,7 @@ struct ParameterOverrides {
   std::optional<double> step_prismatic;       ///< [m]
   std::optional<double> step_time;            ///< [s]
   std::optional<double> time_distance;        ///< [s]
-  std::optional<std::string> search;          ///< bottom-up | top-down | best
+  std::optional<std::string> search;          ///< bottom_up | top_down | best
   std::optional<bool> random_start;
   std::optional<int> max_random;
   std::optional<int> random_set;

@@ -1,6 +1,7 @@
 // tvplan — the command-line front end. It parses arguments (CLI11) and dispatches to the
 // sub-commands in commands.h; all work happens in the tvplan_core library.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstring>
 #include <iostream>
 
@@ -11,10 +12,20 @@ namespace {
 
 using namespace tvplan::cli;
 
+// Option values use the scene file's spelling (bang_bang_path); dashes are accepted too.
+const CLI::Validator dashes_to_underscores(
+    [](std::string& v) {
+      std::replace(v.begin(), v.end(), '-', '_');
+      return std::string();
+    },
+    "", "dashes_to_underscores");
+
 void add_parameter_options(CLI::App& app, ParameterOverrides& o) {
   const char* g = "Planner parameters (Table 8.1; override the scene's <parameters>)";
-  app.add_option("--trajectory-type", o.trajectory_type, "bang-bang-path (default) | bang-bang-p2p | cubic-p2p")
-      ->group(g)->check(CLI::IsMember({"bang-bang-path", "bang-bang-p2p", "cubic-p2p"}));
+  app.add_option("--trajectory-type", o.trajectory_type,
+                 "bang_bang_path (default) | bang_bang_point_to_point | cubic_point_to_point (as in the scene file)")
+      ->group(g)->transform(dashes_to_underscores)
+      ->check(CLI::IsMember({"bang_bang_path", "bang_bang_point_to_point", "cubic_point_to_point"}));
   app.add_option("--precision", o.precision, "rating precision p [m]: max movement of any point between rated instants")->group(g);
   app.add_option("--epsilon", o.epsilon, "epsilon of the epsilon-smaller relation (Def. 8.4)")->group(g);
   app.add_option("--zero", o.zero, "optimisation bound c_o of the zero relation (Def. 8.5)")->group(g);
@@ -22,8 +33,8 @@ void add_parameter_options(CLI::App& app, ParameterOverrides& o) {
   app.add_option("--step-prismatic", o.step_prismatic, "initial step size for prismatic dimensions [m]")->group(g);
   app.add_option("--step-time", o.step_time, "initial step size for base-point times [s]")->group(g);
   app.add_option("--time-distance", o.time_distance, "minimal time between base points delta [s]")->group(g);
-  app.add_option("--search", o.search, "bottom-up (default) | top-down | best")
-      ->group(g)->check(CLI::IsMember({"bottom-up", "top-down", "best"}));
+  app.add_option("--search", o.search, "bottom_up (default) | top_down | best")
+      ->group(g)->transform(dashes_to_underscores)->check(CLI::IsMember({"bottom_up", "top_down", "best"}));
   app.add_flag("--random-start{true},--fixed-start{false}", o.random_start, "start the move list at a random dimension")->group(g);
   app.add_option("--max-random", o.max_random, "random moves allowed before giving up")->group(g);
   app.add_option("--random-set", o.random_set, "random trajectories generated before the best is taken")->group(g);

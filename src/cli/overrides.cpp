@@ -17,8 +17,8 @@ double non_negative(const char* option, double v) {
 
 void apply_overrides(const ParameterOverrides& o, PlannerParameters& p) {
   if (o.trajectory_type) {
-    if (*o.trajectory_type == "bang-bang-path") p.trajectory_type = TrajectoryType::BangBangPath;
-    else if (*o.trajectory_type == "bang-bang-p2p") p.trajectory_type = TrajectoryType::BangBangPointToPoint;
+    if (*o.trajectory_type == "bang_bang_path") p.trajectory_type = TrajectoryType::BangBangPath;
+    else if (*o.trajectory_type == "bang_bang_point_to_point") p.trajectory_type = TrajectoryType::BangBangPointToPoint;
     else p.trajectory_type = TrajectoryType::CubicPointToPoint;
   }
   if (o.precision) p.precision = positive("precision", *o.precision);
@@ -29,8 +29,8 @@ void apply_overrides(const ParameterOverrides& o, PlannerParameters& p) {
   if (o.step_time) p.step_size_time = positive("step-time", *o.step_time);
   if (o.time_distance) p.time_distance = positive("time-distance", *o.time_distance);
   if (o.search) {
-    if (*o.search == "bottom-up") p.search = SearchStrategy::BottomUp;
-    else if (*o.search == "top-down") p.search = SearchStrategy::TopDown;
+    if (*o.search == "bottom_up") p.search = SearchStrategy::BottomUp;
+    else if (*o.search == "top_down") p.search = SearchStrategy::TopDown;
     else p.search = SearchStrategy::Best;
   }
   if (o.random_start) p.random_start = *o.random_start;

@@ -25,16 +25,16 @@ namespace {
 
 const char* type_name(TrajectoryType t) {
   switch (t) {
-    case TrajectoryType::CubicPointToPoint: return "cubic-p2p";
-    case TrajectoryType::BangBangPointToPoint: return "bang-bang-p2p";
-    case TrajectoryType::BangBangPath: return "bang-bang-path";
+    case TrajectoryType::CubicPointToPoint: return "cubic_point_to_point";
+    case TrajectoryType::BangBangPointToPoint: return "bang_bang_point_to_point";
+    case TrajectoryType::BangBangPath: return "bang_bang_path";
   }
   return "?";
 }
 const char* search_name(SearchStrategy s) {
   switch (s) {
-    case SearchStrategy::BottomUp: return "bottom-up";
-    case SearchStrategy::TopDown: return "top-down";
+    case SearchStrategy::BottomUp: return "bottom_up";
+    case SearchStrategy::TopDown: return "top_down";
     case SearchStrategy::Best: return "best";
   }
   return "?";
