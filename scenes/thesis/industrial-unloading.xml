@@ -22,7 +22,7 @@
   - Density: 4.5 g/cm3 (g/cm2 is an OCR or typing slip, as "g/mm2" in section 9.2.5, whose
     140 g are per volume) makes L2 alone 68 kg, which J2's 50 N m cannot lift. One tenth,
     450 kg/m3 (hollow links), is used: about 14 kg in all; holding start and goal then needs
-    at most 16 N m at J2 and 10 N m at J3.
+    at most 16 N m at J2 and about 10 N m at J3.
   - Joint limits (not given): J1 -170..170, J2 and J3 -135..135, J4 -170..170,
     J5 -120..120, J6 -180..180 deg. L4-L6 are not tested against each other: they are one
     wrist, joined by the 3 cm link L5.
