@@ -276,18 +276,23 @@ TEST(ThesisScenes, StraightTrajectoryIsNoSolution) {
     BasePointTrajectory straight;
     straight.points = {{task.q_start, task.t_start}, {task.q_goal, task.t_goal}};
     const auto trajectory = make_trajectory(scene.parameters.trajectory_type, straight, probe.robot.dofs);
-    // 2000 samples: the first collision of every scene here lasts far longer than one sample
-    // (1.25-30 ms); for the RX90 the collision-free claim is one of these samples, not a proof.
+    // 2000 samples, 12.5-30 ms apart. A colliding straight trajectory must collide at 20 or
+    // more of them (a quarter second or longer): an obstacle really in the way, not a graze
+    // that a planner's safety distance would pass anyway. For the RX90 "collision-free" holds
+    // at these samples.
     const SampledTrajectory samples = sample_trajectory(*trajectory, (task.t_goal - task.t_start) / 2000);
-    int first_collision = -1;
+    int first_collision = -1, colliding = 0;
     double worst_torque = 0;
     for (size_t i = 0; i < samples.t.size(); ++i) {
       const TrajectoryState& s = samples.states[i];
-      if (first_collision < 0 && probe.collides(s.q, samples.t[i])) first_collision = static_cast<int>(i);
+      if (probe.collides(s.q, samples.t[i])) {
+        ++colliding;
+        if (first_collision < 0) first_collision = static_cast<int>(i);
+      }
       worst_torque = std::max(worst_torque, torque_ratio(scene, probe.robot, dyn, s.q, s.qd, s.qdd));
     }
     if (ts.straight == Straight::Collides) {
-      EXPECT_GE(first_collision, 0) << "the straight trajectory is collision-free";
+      EXPECT_GE(colliding, 20) << "the straight trajectory collides at " << colliding << " of " << samples.t.size() << " samples";
     } else {
       EXPECT_LT(first_collision, 0) << "the straight trajectory collides at t = " << samples.t[static_cast<size_t>(first_collision)];
       // Section 9.2.4: only the torque limits make it unfree, and clearly so (the design
