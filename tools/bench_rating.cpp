@@ -8,6 +8,7 @@
 //   StaticSafetyDistance   the same pairs free with safety distance d (own tree descent, 7.2)
 //   StaticRating           the graded rating with safety distance d (7.2)
 //   SectionRating*         rateCollision of one trajectory section (7.4), exact / approximate
+//   InverseDynamics        one Newton–Euler call (6.2) on the same robot, random (q, q̇, q̈)
 // At the end the ratio safety-distance / plain is printed (target ≤ 3).
 #include <benchmark/benchmark.h>
 
@@ -16,6 +17,7 @@
 #include <random>
 
 #include "../tests/sample_robots.h"
+#include "dynamics/dynamics.h"
 #include "kinematics/kinematics.h"
 #include "model/build.h"
 #include "rating/collision_rating.h"
@@ -191,6 +193,25 @@ void BM_SectionRating(benchmark::State& state, BenchScene& s, SafetyDistances mo
   state.counters["free"] = free / static_cast<double>(state.iterations());
 }
 
+void BM_InverseDynamics(benchmark::State& state, BenchScene& s) {
+  const RobotModel& robot = s.scene.robots[0];
+  DynamicsData dyn = make_dynamics_data(robot);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Eigen::VectorXd> states;
+  for (int i = 0; i < 3 * 64; ++i) {
+    Eigen::VectorXd v(robot.num_dofs());
+    for (int d = 0; d < robot.num_dofs(); ++d) v[d] = u(rng);
+    states.push_back(v);
+  }
+  size_t i = 0;
+  for (auto _ : state) {
+    inverse_dynamics(robot, dyn, states[i], states[i + 1], states[i + 2], s.scene.gravity);
+    benchmark::DoNotOptimize(dyn.tau.data());
+    i = (i + 3) % states.size();
+  }
+}
+
 /// Console output plus the ratio of the safety-distance test to the plain test.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
@@ -231,6 +252,8 @@ int main(int argc, char** argv) {
       ->Unit(us);
   benchmark::RegisterBenchmark("BM_SectionRatingApproximate",
                                [&s](benchmark::State& st) { BM_SectionRating(st, s, SafetyDistances::Approximate); })
+      ->Unit(us);
+  benchmark::RegisterBenchmark("BM_InverseDynamics", [&s](benchmark::State& st) { BM_InverseDynamics(st, s); })
       ->Unit(us);
   std::printf("scene: PUMA 560, %d robot triangles, %d obstacle triangles in %zu obstacles; d = %g m\n",
               s.robot_triangles, s.obstacle_triangles, s.scene.obstacles.size(), kSafety);
