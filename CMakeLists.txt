@@ -18,6 +18,10 @@ if(TVPLAN_WERROR)
 endif()
 if(TVPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12 reports false "may be used uninitialized" inside libstdc++'s <regex> and
+  # std::function when ASan instruments them (GCC bug 105616 and relatives): keep the
+  # warning visible but do not fail the sanitizer build on it.
+  add_compile_options(-Wno-error=maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
