@@ -1,0 +1,680 @@
+// tvplan_bench — the planner benchmark of the dissertation's chapter 9 (not run by ctest).
+//
+// For every scene of scenes/thesis (one task each) it plans the task with --seeds seeds and
+// reports: solved k/N, the median planning wall time, base points and the time shares of the
+// torque rating, the collision rating and the collision tests (Table 9.2's split), next to the
+// time the dissertation reported for that task and the ratio between the two.
+//
+// Then two random-task series like the dissertation's:
+//  - 2-dof robot in the rotating cube, Table 9.5 (lines 6918–7078): start and goal
+//    configurations "free", start time in [0, 20] s, goal time in [40, 60] s, precision 10 mm
+//    and step 10 (the text's parameters for this series, not the scene's best cell).
+//  - sliding door, Table 9.14 (lines 7917–7962): start time in [0, 30] s, goal time in
+//    [50, 80] s, step 50 (the scene's parameters; the table also has step 20).
+// Each series reports solved %, solved % of the tasks whose straight trajectory was not
+// already free (the table's right-hand column), and mean and median planning time.
+//
+// A run counts as solved only if the planner says Solved AND verify_trajectory (the independent
+// re-check from samples) passes on the trajectory sampled every --dt seconds.
+//
+// Random tasks are generated deterministically from --task-seed: every configuration dimension
+// uniform within its limits, resampled until the configuration is collision-free at its time
+// and resting there over δ is rated zero (the admissibility check the planner itself makes:
+// a configuration within p of an obstacle, or one whose joints cannot hold it, is not "free").
+// The uniform numbers come straight from std::mt19937_64 (whose output the standard fixes),
+// not from std::uniform_real_distribution (whose algorithm it does not), so the tasks are the
+// same with every standard library.
+#include <time.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <numeric>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "collision/collision.h"
+#include "io/io.h"
+#include "kinematics/kinematics.h"
+#include "planner/planner.h"
+#include "rating/rating.h"
+#include "trajectory/trajectory.h"
+#include "verify/verify.h"
+
+namespace fs = std::filesystem;
+using namespace tvplan;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180;
+
+// ---------------------------------------------------------------------------------------------
+// What the dissertation reported (500 MHz Pentium III). For each scene the figure we compare
+// against and where it comes from. Where shared/GUIDE.md gives one figure for the task it is
+// used; where the dissertation gives a range over parameter cells, the cell with the scene's
+// own parameters (trajectory type, search, precision, step) is used.
+
+struct SceneReference {
+  const char* scene;
+  double seconds;  ///< [s]
+  const char* source;
+};
+
+const SceneReference kSceneReferences[] = {
+    {"industrial-loading", 1.75, "9.2.2 text: bang-bang, p 5, step 10, bottom-up (Table 9.6/9.8 cell 1.74-1.75)"},
+    {"industrial-unloading", 1.86, "9.2.2 text: unloading 'computation time was 1.86 seconds'"},
+    {"puma-simple", 1.80, "9.2.3: mean over all cells, bottom-up (Table 9.9; the p 10/step 10 bang-bang cell is 2.38)"},
+    {"puma-star", 5.70, "9.2.3: mean over all cells, bottom-up (Table 9.10; the p 10/step 10 bang-bang cell is 3.47)"},
+    {"puma-detour", 23.27, "Table 9.11: bang-bang, bottom-up, p 10, step 20 (range 2-115)"},
+    {"puma-bottleneck", 109.88, "Table 9.12: bang-bang, bottom-up, p 5, step 10 (range 25-482)"},
+    {"puma-trap", 38.57, "Table 9.13: bang-bang, bottom-up, p 10, step 20, 10 random moves (range 8.6-5150)"},
+    {"rotating-cube", 1.67, "Table 9.3: bang-bang path, bottom-up, p 20, step 20 (its best cell; range 1.67-151)"},
+    {"rx90-heavy-hand", 3.0, "9.2.4: mean over the 25 cells, bang-bang"},
+    {"sliding-door", 20.0, "9.2.5: 'about 20 s', p 10, step 50, epsilon 1e-8"},
+};
+
+const SceneReference* find_reference(const std::string& scene) {
+  for (const auto& r : kSceneReferences)
+    if (scene == r.scene) return &r;
+  return nullptr;
+}
+
+/// One random-task series and what the dissertation reported for it.
+struct SeriesSpec {
+  std::string name;        ///< e.g. "rotating-cube-random"
+  std::string scene_file;  ///< stem of the scene in --scenes
+  double t_start_lo, t_start_hi;  ///< [s]
+  double t_goal_lo, t_goal_hi;    ///< [s]
+  double precision;        ///< [m], ≤ 0: the scene's
+  double step_revolute;    ///< [rad], ≤ 0: the scene's
+  double thesis_solved;    ///< [%] of all tasks
+  double thesis_solved_nontrivial;  ///< [%] of the tasks whose straight trajectory was not free
+  double thesis_mean;      ///< [s] mean planning time over all tasks
+  std::string source;
+};
+
+std::vector<SeriesSpec> series_specs() {
+  // Table 9.5: six blocks = {bottom-up, top-down, best} × {polynomial p2p, bang-bang path}
+  // (read from the text after the table: bang-bang solves more, p2p is faster, bottom-up is
+  // best). Our scene is bang-bang path, bottom-up: the second block, 93 % of all / 90 % of
+  // the non-trivial tasks, mean 4.07 s over all tasks.
+  // Table 9.14, step 50: 1000 tasks, 89 % / 89 % solved, mean 31.71 s over all tasks.
+  return {
+      {"rotating-cube-random", "rotating-cube", 0, 20, 40, 60, 0.010, 10 * kDeg, 93, 90, 4.07,
+       "Table 9.5: bang-bang path, bottom-up, p 10, step 10, 100 tasks"},
+      {"sliding-door-random", "sliding-door", 0, 30, 50, 80, -1, -1, 89, 89, 31.71,
+       "Table 9.14: step 50, 1000 tasks"},
+  };
+}
+
+// ---------------------------------------------------------------------------------------------
+// Machine and clocks.
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      auto colon = line.find(':');
+      if (colon != std::string::npos) {
+        std::string s = line.substr(colon + 1);
+        s.erase(0, s.find_first_not_of(" \t"));
+        return s;
+      }
+    }
+  }
+  return "unknown CPU";
+}
+
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  double a = 0, b = 0, c = 0;
+  if (!(in >> a >> b >> c)) return "?";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(2) << a << " " << b << " " << c;
+  return s.str();
+}
+
+std::string utc_now() {
+  std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", &tm);
+  return buf;
+}
+
+/// CPU time of the calling thread [s]: the planner is single-threaded, so this is its own
+/// work, unaffected by other processes competing for the cores (unlike wall time).
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// ---------------------------------------------------------------------------------------------
+// One planning run.
+
+struct RunOutcome {
+  PlanStatus status = PlanStatus::NotSolved;
+  std::string message;        ///< planner message (invalid start/goal)
+  bool verify_ran = false;    ///< a trajectory was returned and re-checked
+  bool verified = false;      ///< verify_trajectory passed
+  std::string violations;     ///< kinds of violations found by verification
+  std::string violation_messages;  ///< their sentences (what, where, by how much)
+  bool solved = false;        ///< Solved and verified
+  bool trivial = false;       ///< the straight start→goal trajectory was already a solution
+  double wall = 0;            ///< [s] planning wall time (PlanStatistics::wall_seconds)
+  double cpu = 0;             ///< [s] planning thread CPU time
+  double verify_wall = 0;     ///< [s]
+  int base_points = 0;
+  double share_torque = 0, share_collision = 0, share_tests = 0;  ///< of the planning wall time
+  double worst_collision = 0, worst_torque = 0;  ///< largest section ratings of the result
+  int worst_section = -1;
+  double worst_t0 = 0, worst_t1 = 0;  ///< [s] time span of the worst section
+  long long moves = 0, adds = 0, iterations = 0;
+  bool exact_safety_needed = false;
+};
+
+RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& parameters, double dt) {
+  RunOutcome o;
+  std::unique_ptr<SectionRater> rater = make_section_rater(scene, task);
+  const double cpu0 = thread_cpu_seconds();
+  PlanResult r = plan(scene, task, *rater, parameters);
+  o.cpu = thread_cpu_seconds() - cpu0;
+  o.status = r.status;
+  o.message = r.message;
+  o.wall = r.statistics.wall_seconds;
+  o.base_points = static_cast<int>(r.base_points.points.size());
+  o.moves = r.statistics.moves;
+  o.adds = r.statistics.adds;
+  o.iterations = r.statistics.iterations;
+  o.exact_safety_needed = r.exact_safety_needed;
+  o.trivial = r.status == PlanStatus::Solved && r.statistics.moves == 0 && o.base_points == 2;
+  const RatingStatistics& rs = rater->statistics();
+  if (o.wall > 0) {
+    o.share_torque = rs.torque_rating_seconds / o.wall;
+    o.share_collision = rs.collision_rating_seconds / o.wall;
+    o.share_tests = rs.collision_test_seconds / o.wall;
+  }
+  double worst = -1;
+  for (size_t i = 0; i < r.section_ratings.size(); ++i) {
+    const SectionRating& s = r.section_ratings[i];
+    o.worst_collision = std::max(o.worst_collision, s.collision);
+    o.worst_torque = std::max(o.worst_torque, s.torque);
+    const double v = i < r.section_values.size() ? r.section_values[i] : s.collision + s.torque;
+    if (v > worst && (s.collision > 0 || s.torque > 0)) {
+      worst = v;
+      o.worst_section = static_cast<int>(i);
+      o.worst_t0 = r.base_points.points[i].t;
+      o.worst_t1 = r.base_points.points[i + 1].t;
+    }
+  }
+  if (r.status == PlanStatus::InvalidStart || r.status == PlanStatus::InvalidGoal || !r.trajectory) return o;
+
+  // The independent re-check, from samples alone, as `tvplan plan` does it.
+  auto v0 = std::chrono::steady_clock::now();
+  SampledTrajectory samples = sample_trajectory(*r.trajectory, dt);
+  VerifyResult check = verify_trajectory(scene, task, samples, parameters.precision);
+  o.verify_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - v0).count();
+  o.verify_ran = true;
+  o.verified = check.ok;
+  for (const auto& v : check.violations) {
+    if (!o.violations.empty()) o.violations += ", ";
+    std::ostringstream s;
+    s << to_string(v.kind) << " at t=" << std::setprecision(3) << v.t << " s";
+    o.violations += s.str();
+    if (!o.violation_messages.empty()) o.violation_messages += " ";
+    o.violation_messages += v.message;
+  }
+  o.solved = r.status == PlanStatus::Solved && check.ok;
+  return o;
+}
+
+std::string outcome_word(const RunOutcome& o) {
+  if (o.solved) return o.trivial ? "solved (straight trajectory)" : "solved";
+  if (o.status == PlanStatus::Solved) return "verification failed";
+  return to_string(o.status);
+}
+
+std::string fmt(double x, int digits = 2) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << x;
+  return s.str();
+}
+
+/// A rating in a short readable form (ratings span many orders of magnitude).
+std::string fmt_rating(double x) {
+  std::ostringstream s;
+  s << std::setprecision(3) << x;
+  return s.str();
+}
+
+std::string progress_line(const RunOutcome& o) {
+  std::ostringstream s;
+  s << outcome_word(o) << ", " << fmt(o.wall) << " s wall (" << fmt(o.cpu) << " s CPU), " << o.base_points
+    << " base points, " << o.moves << " moves";
+  if (!o.solved) {
+    s << "; worst ratings collision " << fmt_rating(o.worst_collision) << " torque " << fmt_rating(o.worst_torque);
+    if (o.worst_section >= 0)
+      s << " (worst section " << o.worst_section << ", t " << fmt(o.worst_t0) << "-" << fmt(o.worst_t1) << " s)";
+    if (!o.message.empty()) s << "; " << o.message;
+  }
+  if (o.verify_ran)
+    s << "; verify " << (o.verified ? "ok" : "FAILED: " + o.violations) << " (" << fmt(o.verify_wall) << " s)";
+  if (o.exact_safety_needed) s << "; exact safety distances needed";
+  return s.str();
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double mean(const std::vector<double>& v) {
+  if (v.empty()) return std::nan("");
+  return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+/// "×12.3 faster" (thesis/ours ≥ 1) or "×2.1 slower" (ours/thesis > 1).
+std::string ratio_text(double thesis, double ours) {
+  if (!(ours > 0) || !std::isfinite(ours)) return "-";
+  const double r = thesis / ours;
+  return r >= 1 ? "×" + fmt(r, r >= 100 ? 0 : 1) + " faster" : "×" + fmt(1 / r, 1) + " slower";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Scene rows.
+
+struct SceneRow {
+  std::string scene;
+  std::string error;  ///< the scene could not be loaded or planned (bad input)
+  std::vector<RunOutcome> runs;
+  const SceneReference* reference = nullptr;
+};
+
+struct SeriesRow {
+  SeriesSpec spec;
+  std::string error;
+  std::vector<Task> tasks;
+  std::vector<RunOutcome> runs;
+  long long rejected_samples = 0;  ///< configurations resampled because they were not free
+};
+
+// ---------------------------------------------------------------------------------------------
+// Random tasks.
+
+/// Uniform in [0, 1) with 53 random bits from the engine's fixed output sequence.
+double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double uniform(std::mt19937_64& rng, double lo, double hi) { return lo + (hi - lo) * uniform01(rng); }
+
+/// Generates admissible random time configurations for the robot of task 0 of `scene`.
+class TaskGenerator {
+ public:
+  TaskGenerator(const Scene& scene, std::uint64_t seed)
+      : scene_(scene),
+        robot_(scene.robots[static_cast<size_t>(scene.tasks.at(0).robot)]),
+        world_(make_collision_world(scene, scene.tasks[0].robot)),
+        data_(make_collision_data(world_)),
+        kin_(make_kinematics_data(robot_)),
+        rater_(make_section_rater(scene, 0)),
+        rng_(seed) {}
+
+  /// A configuration uniform within the limits that is free at time t: no collision at t, and
+  /// resting there over δ (towards the inside of the task: [t, t+δ] for a start, [t−δ, t] for a
+  /// goal) is rated zero, the planner's own admissibility test (planner.cpp, rest_violates).
+  Eigen::VectorXd free_configuration(double t, bool is_start) {
+    const int n = robot_.num_dofs();
+    for (;;) {
+      Eigen::VectorXd q(n);
+      for (int j = 0; j < n; ++j) {
+        const Dof& d = robot_.dofs[static_cast<size_t>(j)];
+        // Every scene the series use has finite limits; an unbounded dimension would have no
+        // uniform distribution, so it falls back to one turn.
+        const double lo = std::isfinite(d.lower) ? d.lower : -kPi, hi = std::isfinite(d.upper) ? d.upper : kPi;
+        q[j] = uniform(rng_, lo, hi);
+      }
+      if (admissible(q, t, is_start)) return q;
+      ++rejected_;
+    }
+  }
+
+  Task random_task(double ts_lo, double ts_hi, double tg_lo, double tg_hi, int index) {
+    Task task = scene_.tasks[0];
+    task.name = "random-" + std::to_string(index);
+    task.t_start = uniform(rng_, ts_lo, ts_hi);
+    task.t_goal = uniform(rng_, tg_lo, tg_hi);
+    task.q_start = free_configuration(task.t_start, true);
+    task.q_goal = free_configuration(task.t_goal, false);
+    return task;
+  }
+
+  long long rejected() const { return rejected_; }
+
+ private:
+  bool admissible(const Eigen::VectorXd& q, double t, bool is_start) {
+    if (!within_limits(robot_, q)) return false;
+    forward_kinematics(robot_, q, kin_);
+    place_bodies(world_, data_, kin_.X_WL, t);
+    if (in_collision(world_, data_)) return false;
+    const double delta = scene_.parameters.time_distance;
+    BasePointTrajectory rest;
+    rest.points = {BasePoint{q, is_start ? t : t - delta}, BasePoint{q, is_start ? t + delta : t}};
+    auto trajectory = make_trajectory(scene_.parameters.trajectory_type, rest, robot_.dofs);
+    SectionRating r = rater_->rate_section(*trajectory, 0, SafetyDistances::Approximate);
+    return r.collision == 0 && r.torque == 0;
+  }
+
+  const Scene& scene_;
+  const RobotModel& robot_;
+  CollisionWorld world_;
+  CollisionData data_;
+  KinematicsData kin_;
+  std::unique_ptr<SectionRater> rater_;
+  std::mt19937_64 rng_;
+  long long rejected_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Output.
+
+struct Options {
+  int seeds = 5;
+  int random = 100;
+  double time_limit = 120;
+  double dt = 0.01;
+  std::string scenes_dir;
+  std::vector<std::string> only;
+  std::string markdown;
+  std::uint64_t task_seed = 20021;
+  bool series_scene_parameters = false;
+};
+
+bool selected(const Options& o, const std::string& name) {
+  return o.only.empty() || std::find(o.only.begin(), o.only.end(), name) != o.only.end();
+}
+
+struct Report {
+  std::string machine;
+  std::string command;
+  std::vector<SceneRow> scenes;
+  std::vector<SeriesRow> series;
+  bool all_targets_met = true;
+};
+
+constexpr double kTargetSpeedup = 30;  ///< the issue's target: at most 1/30 of the thesis's time
+
+void write_report(std::ostream& out, Report& rep, const Options& opt) {
+  out << "Machine: " << rep.machine << "\n\n";
+  out << "Command: `" << rep.command << "`\n\n";
+  out << "Each scene's task planned with seeds 1.." << opt.seeds << " (PlannerParameters::seed), time limit "
+      << fmt(opt.time_limit, 0) << " s per run. A run is solved only if the planner returns Solved and "
+      << "verify_trajectory passes on the trajectory sampled every " << opt.dt << " s. Times are planning wall "
+      << "time (PlanStatistics::wall_seconds; CPU time of the planning thread in brackets), median over all runs "
+      << "of the scene, solved or not. Base points: of the median run. Shares: mean over the runs, of the "
+      << "planning wall time (collision tests are part of the collision rating). Ratio = thesis time / our "
+      << "median wall time; target ≥ ×" << fmt(kTargetSpeedup, 0) << " faster and every run solved.\n\n";
+
+  if (!rep.scenes.empty()) {
+    out << "| scene | solved | median wall [s] (CPU) | base points | shares torque / collision / tests | thesis [s] "
+           "| ratio thesis/ours (wall) | ratio thesis/ours (CPU) | target ×" << fmt(kTargetSpeedup, 0) << " (wall; CPU) |\n";
+    out << "|---|---|---|---|---|---|---|---|---|\n";
+    for (SceneRow& row : rep.scenes) {
+      if (!row.error.empty()) {
+        out << "| " << row.scene << " | bad input | - | - | - | - | - | - | missed |\n";
+        rep.all_targets_met = false;
+        continue;
+      }
+      int solved = 0;
+      std::vector<double> walls, cpus;
+      double st = 0, sc = 0, sx = 0;
+      for (const auto& r : row.runs) {
+        solved += r.solved ? 1 : 0;
+        walls.push_back(r.wall);
+        cpus.push_back(r.cpu);
+        st += r.share_torque;
+        sc += r.share_collision;
+        sx += r.share_tests;
+      }
+      const double n = static_cast<double>(row.runs.size());
+      const double med = median(walls);
+      // Base points of the run whose wall time is closest to the median.
+      size_t mi = 0;
+      for (size_t i = 0; i < row.runs.size(); ++i)
+        if (std::abs(row.runs[i].wall - med) < std::abs(row.runs[mi].wall - med)) mi = i;
+      const bool all_solved = solved == static_cast<int>(row.runs.size());
+      const double med_cpu = median(cpus);
+      std::string thesis = "-", ratio = "-", ratio_cpu = "-";
+      bool fast = false, fast_cpu = false;
+      if (row.reference) {
+        thesis = fmt(row.reference->seconds);
+        ratio = ratio_text(row.reference->seconds, med);
+        ratio_cpu = ratio_text(row.reference->seconds, med_cpu);
+        fast = med > 0 && row.reference->seconds / med >= kTargetSpeedup;
+        fast_cpu = med_cpu > 0 && row.reference->seconds / med_cpu >= kTargetSpeedup;
+      }
+      // The issue's target is on wall time; the CPU-time verdict is shown beside it because on a
+      // shared machine wall time also counts the time other processes held the cores.
+      const bool met = all_solved && fast;
+      rep.all_targets_met = rep.all_targets_met && met;
+      auto verdict = [&](bool quick) { return all_solved ? (quick ? "met" : "missed (speed)") : "missed (unsolved)"; };
+      out << "| " << row.scene << " | " << solved << "/" << row.runs.size() << " | " << fmt(med, 3) << " ("
+          << fmt(med_cpu, 3) << ") | " << row.runs[mi].base_points << " | " << fmt(100 * st / n, 0) << " / "
+          << fmt(100 * sc / n, 0) << " / " << fmt(100 * sx / n, 0) << " % | " << thesis << " | " << ratio << " | "
+          << ratio_cpu << " | " << verdict(fast) << "; " << verdict(fast_cpu) << " |\n";
+    }
+    out << "\nThesis figures (500 MHz Pentium III):\n\n";
+    for (const SceneRow& row : rep.scenes)
+      if (row.reference) out << "- " << row.scene << ": " << fmt(row.reference->seconds) << " s — " << row.reference->source << "\n";
+  }
+
+  if (!rep.series.empty()) {
+    out << "\n| random series | tasks | solved | solved (non-trivial) | straight already free | mean wall [s] | "
+           "median wall [s] | mean wall, solved [s] | thesis solved | thesis mean [s] | time ratio (thesis/ours, means) "
+           "| target |\n";
+    out << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (SeriesRow& row : rep.series) {
+      if (!row.error.empty()) {
+        out << "| " << row.spec.name << " | bad input | - | - | - | - | - | - | - | - | - | missed |\n";
+        rep.all_targets_met = false;
+        continue;
+      }
+      int solved = 0, trivial = 0, nontrivial_solved = 0;
+      std::vector<double> walls, solved_walls;
+      for (const auto& r : row.runs) {
+        solved += r.solved ? 1 : 0;
+        trivial += r.trivial && r.solved ? 1 : 0;
+        walls.push_back(r.wall);
+        if (r.solved) solved_walls.push_back(r.wall);
+      }
+      nontrivial_solved = solved - trivial;
+      const double n = static_cast<double>(row.runs.size());
+      const double pct = n > 0 ? 100.0 * solved / n : 0;
+      const double nt = n - trivial;
+      const double pct_nt = nt > 0 ? 100.0 * nontrivial_solved / nt : 0;
+      const bool met = n > 0 && pct >= row.spec.thesis_solved;
+      rep.all_targets_met = rep.all_targets_met && met;
+      out << "| " << row.spec.name << " | " << row.runs.size() << " | " << fmt(pct, 0) << " % | " << fmt(pct_nt, 0)
+          << " % | " << trivial << " | " << fmt(mean(walls), 3) << " | " << fmt(median(walls), 3) << " | "
+          << fmt(mean(solved_walls), 3) << " | " << fmt(row.spec.thesis_solved, 0) << " % ("
+          << fmt(row.spec.thesis_solved_nontrivial, 0) << " %) | " << fmt(row.spec.thesis_mean) << " | "
+          << ratio_text(row.spec.thesis_mean, mean(walls)) << " | " << (met ? "met" : "missed") << " |\n";
+    }
+    out << "\nSeries (thesis figures: solved % of all tasks, in brackets of the tasks whose straight trajectory was "
+           "not free; mean planning time over all tasks):\n\n";
+    for (const SeriesRow& row : rep.series) {
+      out << "- " << row.spec.name << ": " << row.spec.source << "; start t in [" << fmt(row.spec.t_start_lo, 0) << ", "
+          << fmt(row.spec.t_start_hi, 0) << "] s, goal t in [" << fmt(row.spec.t_goal_lo, 0) << ", "
+          << fmt(row.spec.t_goal_hi, 0) << "] s";
+      if (row.spec.precision > 0 && !opt.series_scene_parameters)
+        out << "; precision " << row.spec.precision * 1000 << " mm, step " << fmt(row.spec.step_revolute / kDeg, 0)
+            << "° (the thesis's parameters for the series)";
+      out << "; " << row.rejected_samples << " random configurations resampled because they were not free\n";
+    }
+  }
+
+  // Every run that was not solved, with what the planner was left with.
+  bool header = false;
+  auto failure = [&](const std::string& what, const RunOutcome& r) {
+    if (r.solved) return;
+    if (!header) {
+      out << "\nRuns not solved (status; worst section ratings of the trajectory returned; where):\n\n";
+      header = true;
+    }
+    out << "- " << what << ": " << progress_line(r) << "\n";
+    if (!r.violation_messages.empty()) out << "  - verification of the returned trajectory: " << r.violation_messages << "\n";
+  };
+  for (const SceneRow& row : rep.scenes)
+    for (size_t i = 0; i < row.runs.size(); ++i) failure(row.scene + " seed " + std::to_string(i + 1), row.runs[i]);
+  for (const SeriesRow& row : rep.series)
+    for (size_t i = 0; i < row.runs.size(); ++i) {
+      const Task& t = row.tasks[i];
+      std::ostringstream w;
+      w << row.spec.name << " #" << i << " (t " << fmt(t.t_start, 1) << " -> " << fmt(t.t_goal, 1) << " s)";
+      failure(w.str(), row.runs[i]);
+    }
+  out << "\nAll targets " << (rep.all_targets_met ? "met" : "NOT met") << ".\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  opt.scenes_dir = (fs::path(TVPLAN_SOURCE_DIR) / "scenes" / "thesis").string();
+  CLI::App app{"tvplan_bench: the chapter-9 scenes and random-task series of the dissertation, against its figures"};
+  // tools/bench passes defaults first and the user's arguments after them: the last one wins.
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app.add_option("--seeds", opt.seeds, "planner seeds per scene (1..N)")->check(CLI::Range(1, 1000));
+  app.add_option("--random", opt.random, "random tasks per series (0 skips the series)")->check(CLI::Range(0, 100000));
+  app.add_option("--time-limit", opt.time_limit, "wall-clock limit per planning run [s]")->check(CLI::PositiveNumber);
+  app.add_option("--dt", opt.dt, "sampling interval for verification [s]")->check(CLI::PositiveNumber);
+  app.add_option("--scenes", opt.scenes_dir, "folder of the chapter-9 scenes");
+  app.add_option("--only", opt.only,
+                 "run only these (scene stems, or rotating-cube-random / sliding-door-random); repeatable or comma-separated")
+      ->delimiter(',')
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--markdown", opt.markdown, "also write the report as Markdown to FILE");
+  app.add_option("--task-seed", opt.task_seed, "seed of the random-task generator");
+  app.add_flag("--series-scene-parameters", opt.series_scene_parameters,
+               "plan the random series with the scene's own precision and step instead of the thesis's for the series");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  Report rep;
+  {
+    std::ostringstream m;
+    m << cpu_model() << ", " << std::thread::hardware_concurrency() << " logical cores, load average " << load_average()
+      << " at start, " << utc_now();
+    rep.machine = m.str();
+    std::ostringstream c;
+    for (int i = 0; i < argc; ++i) c << (i ? " " : "") << (i == 0 ? fs::path(argv[0]).filename().string() : argv[i]);
+    rep.command = c.str();
+  }
+  std::cerr << "tvplan_bench: " << rep.machine << "\n";
+
+  // Scenes.
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(opt.scenes_dir, ec))
+    if (e.path().extension() == ".xml") files.push_back(e.path());
+  if (ec) {
+    std::cerr << "tvplan_bench: cannot read " << opt.scenes_dir << ": " << ec.message() << "\n";
+    return 2;
+  }
+  std::sort(files.begin(), files.end());
+  for (const fs::path& f : files) {
+    const std::string name = f.stem().string();
+    if (!selected(opt, name)) continue;
+    SceneRow row;
+    row.scene = name;
+    row.reference = find_reference(name);
+    try {
+      Scene scene = load_scene(f.string());
+      for (int s = 1; s <= opt.seeds; ++s) {
+        PlannerParameters p = scene.parameters;
+        p.seed = static_cast<std::uint64_t>(s);
+        p.time_limit = opt.time_limit;
+        RunOutcome o = run_once(scene, 0, p, opt.dt);
+        std::cerr << "[" << name << " seed " << s << "/" << opt.seeds << "] " << progress_line(o) << std::endl;
+        row.runs.push_back(std::move(o));
+      }
+    } catch (const InputError& e) {
+      row.error = e.what();
+      std::cerr << "[" << name << "] bad input: " << e.what() << std::endl;
+    }
+    rep.scenes.push_back(std::move(row));
+  }
+
+  // Random series.
+  if (opt.random > 0) {
+    int index = 0;
+    for (const SeriesSpec& spec : series_specs()) {
+      ++index;
+      if (!selected(opt, spec.name)) continue;
+      SeriesRow row;
+      row.spec = spec;
+      try {
+        Scene scene = load_scene((fs::path(opt.scenes_dir) / (spec.scene_file + ".xml")).string());
+        if (!opt.series_scene_parameters) {
+          if (spec.precision > 0) scene.parameters.precision = spec.precision;
+          if (spec.step_revolute > 0) scene.parameters.step_size_revolute = spec.step_revolute;
+        }
+        scene.parameters.time_limit = opt.time_limit;
+        validate_parameters(scene.parameters);
+        // One generator stream per series, so running one series alone gives the same tasks.
+        TaskGenerator gen(scene, opt.task_seed + 1000003ULL * static_cast<std::uint64_t>(index));
+        for (int i = 0; i < opt.random; ++i) row.tasks.push_back(gen.random_task(spec.t_start_lo, spec.t_start_hi, spec.t_goal_lo, spec.t_goal_hi, i));
+        row.rejected_samples = gen.rejected();
+        for (int i = 0; i < opt.random; ++i) {
+          Scene task_scene = scene;
+          task_scene.tasks = {row.tasks[static_cast<size_t>(i)]};
+          PlannerParameters p = task_scene.parameters;
+          p.seed = 1;
+          RunOutcome o = run_once(task_scene, 0, p, opt.dt);
+          std::cerr << "[" << spec.name << " " << (i + 1) << "/" << opt.random << " t " << fmt(task_scene.tasks[0].t_start, 1)
+                    << " -> " << fmt(task_scene.tasks[0].t_goal, 1) << " s] " << progress_line(o) << std::endl;
+          row.runs.push_back(std::move(o));
+        }
+      } catch (const InputError& e) {
+        row.error = e.what();
+        std::cerr << "[" << spec.name << "] bad input: " << e.what() << std::endl;
+      }
+      rep.series.push_back(std::move(row));
+    }
+  }
+
+  std::ostringstream report;
+  write_report(report, rep, opt);
+  std::cout << report.str();
+  if (!opt.markdown.empty()) {
+    try {
+      write_file_atomically(opt.markdown, [&](std::ostream& out) { out << report.str(); });
+    } catch (const InputError& e) {
+      std::cerr << "tvplan_bench: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  bool bad_input = false;
+  for (const auto& r : rep.scenes) bad_input = bad_input || !r.error.empty();
+  for (const auto& r : rep.series) bad_input = bad_input || !r.error.empty();
+  if (bad_input) return 2;
+  return rep.all_targets_met ? 0 : 1;
+}
