@@ -159,11 +159,13 @@ class AnalyticRater : public SectionRater {
     const auto& pts = trajectory.base_points().points;
     const double t0 = pts[section].t, t1 = pts[section + 1].t;
     // Sample count from a coarse estimate of the section's path length, so that consecutive
-    // samples are at most ~`spacing` apart in configuration space.
+    // samples are at most ~`spacing` apart in configuration space. The estimate needs many
+    // points: without speed limits the planner's large steps can make a short section swing
+    // metres out and back (a bang-bang path overshoots between close base points).
     TrajectoryState st;
     double length = 0;
     Eigen::Vector2d prev;
-    const int coarse = 32;
+    const int coarse = 256;
     for (int k = 0; k <= coarse; ++k) {
       trajectory.evaluate(t0 + (t1 - t0) * k / coarse, st);
       const Eigen::Vector2d q = st.q.head<2>();
@@ -254,12 +256,12 @@ PlannerParameters point_parameters() {
 }
 
 /// The largest penetration of the exact trajectory into any region (grown by margin), sampled
-/// every 1 ms — an independent check of what the planner claims.
+/// every 0.1 ms — an independent check of what the planner claims.
 double max_penetration(const PlanResult& res, const std::vector<Region>& regions, double margin) {
   const Trajectory& tr = *res.trajectory;
   TrajectoryState st;
   double worst = 0;
-  const int n = static_cast<int>((tr.end_time() - tr.start_time()) / 1e-3);
+  const int n = static_cast<int>((tr.end_time() - tr.start_time()) / 1e-4);
   for (int k = 0; k <= n; ++k) {
     const double t = tr.start_time() + (tr.end_time() - tr.start_time()) * k / n;
     tr.evaluate(t, st);
@@ -280,9 +282,10 @@ double max_speed(const PlanResult& res) {
   return worst;
 }
 
-// The ratings sample every ~1 cm, the check every 1 ms (≤ 1 cm at the speeds here): between two
+// The ratings sample every ~1 cm, the check every 0.1 ms (≤ 1 cm up to 100 m/s; unlimited
+// trajectories of the random scenes reach ~15 m/s): between two
 // rating samples a straight chord can dip into a disc of radius R by at most s²/(8R)
-// = (0.01 m)²/(8·0.4 m) ≈ 3e-5 m, so we allow 1e-4 m of penetration in the independent check.
+// = (0.01 m)²/(8·0.2 m) ≈ 6e-5 m (the smallest random disc), so we allow 1e-4 m of penetration in the independent check.
 constexpr double kSamplingTolerance = 1e-4;
 
 /// A disc of radius 0.4 m in the middle of the straight line from (−1.5, 0) to (1.5, 0).
@@ -621,7 +624,7 @@ namespace {
 
 TEST(Planner, RandomDiscScenesAreSolvedOrReportedHonestly) {
   // Random scenes of one to three discs (some moving) between start and goal. Whatever the
-  // outcome, a Solved trajectory must really be free (checked independently every 1 ms) and the
+  // outcome, a Solved trajectory must really be free (checked independently every 0.1 ms) and the
   // reported ratings must be the rater's; start/goal verdicts must match the regions.
   std::mt19937_64 rng(20240607);
   auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };

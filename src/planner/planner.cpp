@@ -12,6 +12,8 @@
 #include <optional>
 #include <random>
 #include <sstream>
+#include <string>
+#include <unordered_map>
 #include <utility>
 
 #include "planner/global_rating.h"
@@ -117,6 +119,7 @@ class Planner {
     }
     require(options_.step_reduction_threshold >= 0 && std::isfinite(options_.step_reduction_threshold),
             "step reduction threshold must be ≥ 0");
+    require(options_.step_escalations >= 0 && options_.step_escalations <= 30, "step escalations must be in [0, 30]");
     auto task_error = [&](const std::string& what) {
       return InputError(scene.source_file, task_->source_line, "task '" + task_->name + "': " + what);
     };
@@ -172,12 +175,58 @@ class Planner {
 
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
+  /// The key of the rating cache for section s of `exact`: the safety-distance mode, the base
+  /// points the section's exact motion depends on (those k whose affected_sections(k) contain
+  /// s), the section's place among them, and whether they include the start or the goal. Two
+  /// sections with equal keys are the same motion over the same times, hence rated alike.
+  std::string cache_key(const Trajectory& exact, int s) const {
+    const BasePointTrajectory& bp = exact.base_points();
+    const int last_point = static_cast<int>(bp.points.size()) - 1;
+    int lo = last_point, hi = 0;
+    for (int k = 0; k <= last_point; ++k) {
+      const auto range = exact.affected_sections(k);
+      if (range.first <= s && s <= range.second) {
+        lo = std::min(lo, k);
+        hi = std::max(hi, k);
+      }
+    }
+    // Whatever affected_sections says, a section depends on its own two base points.
+    lo = std::min(lo, s);
+    hi = std::max(hi, s + 1);
+    std::string key;
+    auto put = [&key](const void* data, size_t size) { key.append(static_cast<const char*>(data), size); };
+    const int header[4] = {static_cast<int>(mode_), s - lo, lo == 0, hi == last_point};
+    put(header, sizeof header);
+    for (int k = lo; k <= hi; ++k) {
+      put(&bp.points[k].t, sizeof(double));
+      put(bp.points[k].q.data(), sizeof(double) * static_cast<size_t>(bp.points[k].q.size()));
+    }
+    return key;
+  }
+
+  /// SectionRater::rate_section through a cache: the search rates the same local motion again
+  /// and again (moveInterval re-scans a section whose last scan found nothing, addSection and
+  /// deleteSection re-scan sections moveInterval just failed on), and a rating costs
+  /// milliseconds. The cache changes no result, only the number of ratings made.
+  SectionRating rate_section_cached(const Trajectory& exact, int s) {
+    std::string key = cache_key(exact, s);
+    const auto hit = cache_.find(key);
+    if (hit != cache_.end()) {
+      ++stats_.rating_cache_hits;
+      return hit->second;
+    }
+    const SectionRating rating = rater_.rate_section(exact, s, mode_);
+    ++stats_.sections_rated;
+    if (cache_.size() >= kCacheCapacity) cache_.clear();  // bounded memory; refills as needed
+    cache_.emplace(std::move(key), rating);
+    return rating;
+  }
+
   /// Rates sections [first, last] of r (with the current safety-distance mode).
   void rate(Rated& r, int first, int last) {
     for (int s = first; s <= last; ++s) {
       check_clock();
-      r.ratings[s] = rater_.rate_section(*r.exact, s, mode_);
-      ++stats_.sections_rated;
+      r.ratings[s] = rate_section_cached(*r.exact, s);
       r.mandatory[s] = mandatory_rating(r.ratings[s], p_);
       if (!options_.optimisation.empty()) {
         double o = 0;
@@ -374,12 +423,24 @@ class Planner {
     return {std::max(a, 0), std::min(b, r.num_sections() - 1)};
   }
 
+  /// ε' for comparisons against t2: ε reduced near the optimum by the factor λ'/λ of the step
+  /// reduction (section 8.3), but not below 10⁻³ε. Our extension: once the worst rating is
+  /// below ε itself, a move can only be accepted by reaching zero — the rating must then drop
+  /// by more than its own value — so the search stalls just short of a solution. Steps shrink
+  /// with λ' and rating changes shrink with them, so ε must shrink alike ("the epsilon value
+  /// should reflect the steepness of the rating function … ideal if we could adjust the
+  /// epsilon value on-the-fly during planning", 9.1.2). The floor keeps ε' > 0 bounded away
+  /// from zero, which is what makes the sequence of ε-smaller trajectories finite (8.1).
+  double epsilon_for(const Rated& t2) const {
+    if (!options_.reduce_epsilon) return p_.epsilon;
+    return p_.epsilon * std::max(step_factor(t2), 1e-3);
+  }
   bool smaller_on(const Rated& t1, const Rated& t2, std::pair<int, int> range) const {
     return smaller(sequence(t1, range.first, range.second), zero(t1), sequence(t2, range.first, range.second),
-                   zero(t2), p_.epsilon);
+                   zero(t2), epsilon_for(t2));
   }
   bool smaller_whole(const Rated& t1, const Rated& t2) const {
-    return smaller(sequence(t1), zero(t1), sequence(t2), zero(t2), p_.epsilon);
+    return smaller(sequence(t1), zero(t1), sequence(t2), zero(t2), epsilon_for(t2));
   }
 
   /// moveSection() of section 8.2.1. For each tuple of the list, the section is moved from the
@@ -389,12 +450,23 @@ class Planner {
   /// scanned from the same anchor and the best result is taken; then the scan repeats from it.
   /// (The OCR's test "if (first ∧ moved)" must mean "this tuple improved": `moved` is always
   /// false when its loop ends.)
+  ///
+  /// Step escalation (our extension, see PlanOptions::step_escalations): when no tuple of the
+  /// list gives an ε-smaller trajectory at λ', the whole list is tried again at 2λ', 4λ', …
   bool move_section(Rated& tn, const Rated& to, int s) {
     tn = to;
     if (zero(to)) return false;
     const std::pair<int, int> range = compare_range(to, s);
     if (range.first > range.second) return false;  // a single section: nothing can move
-    const double scale0 = step_factor(to);
+    const double reduced = step_factor(to);
+    for (int level = 0; level <= options_.step_escalations; ++level)
+      if (move_section_at(tn, to, s, range, std::ldexp(reduced, level))) return true;
+    tn = to;
+    return false;
+  }
+
+  /// One moveSection scan of the list with initial step scale0·λ (see move_section).
+  bool move_section_at(Rated& tn, const Rated& to, int s, std::pair<int, int> range, double scale0) {
     Rated ta = to;  // anchor of the moves
     Rated ts = to;  // best trajectory found so far
     bool moved_any = false;
@@ -664,6 +736,8 @@ class Planner {
   double last_progress_ = 0;
   const Rated* current_ = nullptr;
   std::optional<Rated> best_;
+  static constexpr size_t kCacheCapacity = 100000;  ///< entries of a few hundred bytes each (tens of MB at most)
+  std::unordered_map<std::string, SectionRating> cache_;  ///< see rate_section_cached
 };
 
 PlanResult Planner::run() {

@@ -73,6 +73,17 @@ struct PlanOptions {
   /// in SI would tie a rating to an angle; we keep the rule and make the threshold explicit.
   /// 0 disables the reduction.
   double step_reduction_threshold = 0.01;
+  /// Step escalation (our extension of moveSection, 8.2.1): when no move of a section at the
+  /// step size λ' gives an ε-smaller trajectory, the move list is tried again with 2λ', then
+  /// 4λ', … up to 2^step_escalations·λ'. The collision rating of 7.4 is the maximum over a
+  /// section's instants of a sum that is flat wherever a link's parent collides (Ĉ_l = r_l + d),
+  /// so a step of λ often only trades one colliding instant for another while 4λ–8λ clears the
+  /// obstacle; the text itself notes that too short a step "may not be significant enough,
+  /// since the new rating has to be epsilon better" (8.2.1). 0 gives the dissertation's rule.
+  int step_escalations = 3;
+  /// Reduce ε near the optimum with the same factor as λ (see step_reduction_threshold), not
+  /// below 10⁻³ε (our extension, see planner.cpp epsilon_for). false gives the fixed ε of 8.1.
+  bool reduce_epsilon = true;
 };
 
 /// Counters of one planning run.
@@ -84,6 +95,7 @@ struct PlanStatistics {
   long long deletes = 0;         ///< accepted deleteSection operations
   long long random_moves = 0;    ///< randomised section movements made
   long long sections_rated = 0;  ///< calls of SectionRater::rate_section
+  long long rating_cache_hits = 0; ///< section ratings taken from the cache instead (same motion rated before)
   long long validations = 0;     ///< re-ratings of a zero trajectory with exact safety distances
   double wall_seconds = 0;       ///< [s]
 };
