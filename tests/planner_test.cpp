@@ -720,5 +720,110 @@ TEST(Planner, SolvesTheDemoSceneWithTheRealRatings) {
   }
 }
 
+// ---------------------------------------------------------------------------------------------
+// Regression tests for the stalls found on the Puma scenes (step escalation, ε near zero).
+
+/// Wraps AnalyticRater and makes its collision rating flat: a section inside a region is rated
+/// `level` whatever the depth (like the Puma's Ĉ_l = r_l + d plateau once a parent link
+/// collides), so only a move that clears the region changes the rating.
+class FlatRater : public SectionRater {
+ public:
+  AnalyticRater inner;
+  double level = 0.25;
+  SectionRating rate_section(const Trajectory& trajectory, int section, SafetyDistances mode) override {
+    SectionRating r = inner.rate_section(trajectory, section, mode);
+    r.collision = r.collision > 0 ? level : 0;
+    return r;
+  }
+  const RatingStatistics& statistics() const override { return inner.statistics(); }
+};
+
+TEST(Planner, StepEscalationLeavesAFlatRating) {
+  // A disc of radius 0.5 m on the straight line from (−1.5, 0) to (1.5, 0); the rating is flat
+  // inside it, so no move by λ = 0.1 m helps: the base points must move ≥ 0.5 m at once. With
+  // max_random = 0 the dissertation's moveSection gives up; 2³λ = 0.8 m clears the disc.
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  FlatRater rater;
+  Region g;
+  g.r_outer = 0.5;
+  rater.inner.regions.push_back(g);
+  PlannerParameters p = point_parameters();
+  p.max_random = 0;
+  PlanOptions plain;
+  plain.step_escalations = 0;
+  const PlanResult stuck = plan(scene, 0, rater, p, plain);
+  EXPECT_EQ(stuck.status, PlanStatus::NotSolved);
+  const PlanResult res = plan(scene, 0, rater, p, PlanOptions{});
+  ASSERT_EQ(res.status, PlanStatus::Solved);
+  EXPECT_LE(max_penetration(res, rater.inner.regions, 0), kSamplingTolerance);
+  // Same seed, same base points (the cache and the escalation are deterministic).
+  const PlanResult again = plan(scene, 0, rater, p, PlanOptions{});
+  ASSERT_EQ(again.base_points.points.size(), res.base_points.points.size());
+  for (size_t k = 0; k < res.base_points.points.size(); ++k) {
+    EXPECT_EQ(again.base_points.points[k].t, res.base_points.points[k].t);
+    EXPECT_EQ(again.base_points.points[k].q, res.base_points.points[k].q);
+  }
+}
+
+/// AnalyticRater with its collision rating scaled by `scale` (ratings far below ε).
+class ScaledRater : public SectionRater {
+ public:
+  AnalyticRater inner;
+  double scale = 0.1;
+  SectionRating rate_section(const Trajectory& trajectory, int section, SafetyDistances mode) override {
+    SectionRating r = inner.rate_section(trajectory, section, mode);
+    r.collision *= scale;
+    return r;
+  }
+  const RatingStatistics& statistics() const override { return inner.statistics(); }
+};
+
+TEST(Planner, EpsilonShrinksNearZero) {
+  // A disc across the straight line: mean depths of a few cm scaled by 0.1 give ratings of a
+  // few 1e-3 that fall below ε = 1e-3 as the path leaves the disc (as the Puma's last
+  // millimetres of collision are below the scenes' ε = 1e-3 m). With a fixed ε a move is then
+  // accepted only if it zeroes the rating at once, and the search stops short; with ε reduced
+  // like λ (8.3) the graded improvements keep counting.
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  ScaledRater rater;
+  Region g;
+  g.centre = {0, -0.1};
+  g.r_outer = 0.3;
+  rater.inner.regions.push_back(g);
+  PlannerParameters p = point_parameters();
+  p.max_random = 0;
+  p.epsilon = 1e-3;
+  PlanOptions fixed;
+  fixed.reduce_epsilon = false;
+  fixed.step_escalations = 0;  // so that only large steps do not zero it by chance
+  PlanOptions reduced;
+  reduced.step_escalations = 0;
+  const PlanResult with_fixed = plan(scene, 0, rater, p, fixed);
+  const PlanResult with_reduced = plan(scene, 0, rater, p, reduced);
+  EXPECT_EQ(with_fixed.status, PlanStatus::NotSolved);
+  // It stops within about ε of zero (1.16e-3 here; 2ε allows other float orders): where a step
+  // of λ' improves the rating by less than ε.
+  EXPECT_LT(with_fixed.worst_rating, 2 * p.epsilon);
+  EXPECT_EQ(with_reduced.status, PlanStatus::Solved);
+  EXPECT_LE(max_penetration(with_reduced, rater.inner.regions, 0), kSamplingTolerance);
+}
+
+TEST(Planner, RatingCacheAvoidsRatingTheSameMotionTwice) {
+  // The planner's rating requests = real ratings + cache hits; the section ratings it reports
+  // equal fresh ratings of the same trajectory (no stale entry).
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater rater;
+  Region g;
+  g.r_outer = 0.4;
+  rater.regions.push_back(g);
+  PlannerParameters p = point_parameters();
+  const PlanResult res = plan(scene, 0, rater, p);
+  ASSERT_EQ(res.status, PlanStatus::Solved);
+  EXPECT_EQ(rater.calls, res.statistics.sections_rated);
+  EXPECT_GT(res.statistics.rating_cache_hits, 0);
+  for (int s = 0; s < res.base_points.num_sections(); ++s)
+    EXPECT_EQ(rater.rate_section(*res.trajectory, s, res.safety_distances).collision, res.section_ratings[s].collision);
+}
+
 }  // namespace
 }  // namespace tvplan

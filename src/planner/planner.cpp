@@ -453,13 +453,14 @@ class Planner {
   ///
   /// Step escalation (our extension, see PlanOptions::step_escalations): when no tuple of the
   /// list gives an ε-smaller trajectory at λ', the whole list is tried again at 2λ', 4λ', …
-  bool move_section(Rated& tn, const Rated& to, int s) {
+  bool move_section(Rated& tn, const Rated& to, int s, bool escalate) {
     tn = to;
     if (zero(to)) return false;
     const std::pair<int, int> range = compare_range(to, s);
     if (range.first > range.second) return false;  // a single section: nothing can move
     const double reduced = step_factor(to);
-    for (int level = 0; level <= options_.step_escalations; ++level)
+    const int levels = escalate ? options_.step_escalations : std::min(1, options_.step_escalations);
+    for (int level = 0; level <= levels; ++level)
       if (move_section_at(tn, to, s, range, std::ldexp(reduced, level))) return true;
     tn = to;
     return false;
@@ -509,7 +510,10 @@ class Planner {
   }
 
   /// moveInterval() of section 8.2.1: move the worst section of [first, last], then its
-  /// neighbours outwards as long as they move, and repeat with the new worst section. (The
+  /// neighbours outwards as long as they move, and repeat with the new worst section. Only the
+  /// worst section escalates its steps fully (move_section); the neighbours, which readjust,
+  /// escalate once (to 2λ'): a stuck neighbour would otherwise cost four scans of the list
+  /// (measured: puma-star 38 s → 2.6 s; without the one level sliding-door is not solved). (The
   /// OCR's loops start at i − 1 and i + 1; the prose — "then those sections immediately to the
   /// left and to the right of the worst section" — says s − 1 and s + 1.)
   bool move_interval(Rated& tn, const Rated& to, int first, int last) {
@@ -520,16 +524,16 @@ class Planner {
     bool moved_any = false;
     bool moved_one = true;
     while (moved_one && s >= first && s <= last) {
-      moved_one = move_section(next, cur, s);
+      moved_one = move_section(next, cur, s, true);
       if (moved_one) cur = next;
       bool moved = moved_one;
       for (int q = s - 1; q >= first && moved; --q) {
-        moved = move_section(next, cur, q);
+        moved = move_section(next, cur, q, false);
         if (moved) cur = next;
       }
       moved = moved_one;
       for (int q = s + 1; q <= last && moved; ++q) {
-        moved = move_section(next, cur, q);
+        moved = move_section(next, cur, q, false);
         if (moved) cur = next;
       }
       if (moved_one) {
