@@ -572,16 +572,21 @@ class Planner {
       count = 2;
     }
     Rated tt = derive_structural(to, std::move(bp), s + 1, count);
+    return readjust_and_accept(tn, to, std::move(tt));
+  }
+
+  /// The common end of addSection and deleteSection (8.2.2, 8.2.3): re-adjust the changed
+  /// trajectory by moveInterval over all sections (unless it is already zero), and accept it
+  /// into `tn` if it is then smaller than `to`.
+  bool readjust_and_accept(Rated& tn, const Rated& to, Rated tt) {
     Rated ts;
     if (zero(tt))
       ts = std::move(tt);
     else
       move_interval(ts, tt, 0, tt.num_sections() - 1);
-    if (smaller_whole(ts, to)) {
-      tn = std::move(ts);
-      return true;
-    }
-    return false;
+    if (!smaller_whole(ts, to)) return false;
+    tn = std::move(ts);
+    return true;
   }
 
   /// deleteSection() of section 8.2.3: drop the section's later base point (the earlier one if
@@ -593,16 +598,7 @@ class Planner {
     BasePointTrajectory bp = to.bp;
     bp.points.erase(bp.points.begin() + d);
     Rated tt = derive_structural(to, std::move(bp), d, -1);
-    Rated ts;
-    if (zero(tt))
-      ts = std::move(tt);
-    else
-      move_interval(ts, tt, 0, tt.num_sections() - 1);
-    if (smaller_whole(ts, to)) {
-      tn = std::move(ts);
-      return true;
-    }
-    return false;
+    return readjust_and_accept(tn, to, std::move(tt));
   }
 
   /// A uniform number in [0, 1) from the top 53 bits (deterministic for a seed on any
