@@ -17,12 +17,7 @@ namespace {
 using sample::translation;
 
 Shape box_at(const Eigen::Vector3d& size, const Pose& X_FS = Pose::Identity()) {
-  Shape s;
-  s.kind = Shape::Kind::Box;
-  s.box_size = size;
-  s.X_FS = X_FS;
-  s.mesh = tessellate_box(size);
-  return s;
+  return sample::box_shape_at(size, X_FS);
 }
 
 Obstacle static_box(const std::string& name, const Eigen::Vector3d& size, const Pose& X_WO) {

@@ -10,6 +10,7 @@
 #include "collision/detail/bvh.h"
 #include "collision/detail/triangle.h"
 #include "model/build.h"
+#include "sample_robots.h"
 
 namespace tvplan {
 namespace {
@@ -53,12 +54,7 @@ class TestMotion : public ObstacleMotion {
 };
 
 Shape box(const Eigen::Vector3d& size, const Pose& X_FS = Pose::Identity()) {
-  Shape s;
-  s.kind = Shape::Kind::Box;
-  s.box_size = size;
-  s.X_FS = X_FS;
-  s.mesh = tessellate_box(size);
-  return s;
+  return sample::box_shape_at(size, X_FS);
 }
 
 Shape sphere(double r, int segments, const Pose& X_FS = Pose::Identity()) {

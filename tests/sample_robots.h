@@ -35,15 +35,21 @@ inline MassProperties solid_box_mass(double mass, const Eigen::Vector3d& size, c
   return mp;
 }
 
-/// A box shape of full edge lengths `size` whose centre sits at `centre` in its link frame.
-inline Shape box_shape(const Eigen::Vector3d& size, const Eigen::Vector3d& centre) {
+/// A box shape of full edge lengths `size` placed at X_FS in its link or obstacle frame.
+inline Shape box_shape_at(const Eigen::Vector3d& size, const Pose& X_FS = Pose::Identity()) {
   Shape s;
   s.kind = Shape::Kind::Box;
   s.box_size = size;
-  s.X_FS = Pose::Identity();
-  s.X_FS.translation() = centre;
+  s.X_FS = X_FS;
   s.mesh = tessellate_box(size);
   return s;
+}
+
+/// A box shape of full edge lengths `size` whose centre sits at `centre` in its link frame.
+inline Shape box_shape(const Eigen::Vector3d& size, const Eigen::Vector3d& centre) {
+  Pose X_FS = Pose::Identity();
+  X_FS.translation() = centre;
+  return box_shape_at(size, X_FS);
 }
 
 /// A cylinder shape (axis along the shape frame's z) placed at X_FS.

@@ -21,14 +21,7 @@ namespace {
 using sample::kPi;
 using sample::translation;
 
-Shape box_shape_at(const Eigen::Vector3d& size, const Pose& X_FS) {
-  Shape s;
-  s.kind = Shape::Kind::Box;
-  s.box_size = size;
-  s.X_FS = X_FS;
-  s.mesh = tessellate_box(size);
-  return s;
-}
+using sample::box_shape_at;
 
 Obstacle static_obstacle(const std::string& name, const Eigen::Vector3d& size, const Pose& X_WO) {
   Obstacle o;
