@@ -181,3 +181,10 @@ TEST(Cli, BatchFinishesOtherScenesAndReportsBrokenOne) {
   EXPECT_TRUE(fs::exists(d / "out/batch-summary.md"));
   EXPECT_TRUE(fs::exists(d / "out/torque_only/torque_only.csv"));
 }
+
+TEST(Cli, UnwritableOutputFolderIsBadInput) {
+  // /proc does not allow new folders: one message naming the folder, exit 2, no crash.
+  Exec r = run(src("scenes/demo.xml") + " --no-render -q -o /proc/tvplan-cannot-be-here");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("/proc/tvplan-cannot-be-here: cannot create the output folder"), std::string::npos) << r.output;
+}

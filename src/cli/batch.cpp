@@ -60,7 +60,7 @@ std::vector<BatchEntry> find_scenes(const BatchOptions& o) {
 }
 
 void start(BatchEntry& b, const BatchOptions& o) {
-  fs::create_directories(b.out_dir);
+  make_output_folder(b.out_dir.string());
   std::vector<std::string> args = {o.self, "plan", b.scene.string(), "-o", b.out_dir.string(), "--quiet"};
   args.insert(args.end(), o.plan_args.begin(), o.plan_args.end());
   std::vector<char*> argv;
@@ -157,7 +157,7 @@ int run_batch(const BatchOptions& o) {
   std::error_code ec;
   fs::path self = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) opts.self = self.string();
-  fs::create_directories(opts.out_dir);
+  make_output_folder(opts.out_dir);
 
   size_t next = 0, done = 0;
   std::map<pid_t, size_t> running;

@@ -33,6 +33,9 @@ struct ParameterOverrides {
 /// Applies overrides to `p`; throws InputError naming the option for a bad value.
 void apply_overrides(const ParameterOverrides& o, PlannerParameters& p);
 
+/// Creates an output folder (and its parents); throws InputError naming it if that fails.
+void make_output_folder(const std::string& path);
+
 /// Options of the pictures.
 struct RenderOptions {
   bool enabled = true;

@@ -1,4 +1,6 @@
 #include <cmath>
+#include <filesystem>
+#include <system_error>
 
 #include "cli/commands.h"
 
@@ -38,6 +40,12 @@ void apply_overrides(const ParameterOverrides& o, PlannerParameters& p) {
   if (o.random_set) p.random_set = static_cast<int>(positive("random-set", *o.random_set));
   if (o.time_limit) p.time_limit = positive("time-limit", *o.time_limit);
   if (o.seed) p.seed = *o.seed;
+}
+
+void make_output_folder(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec) throw InputError(path, 0, "cannot create the output folder: " + ec.message());
 }
 
 }  // namespace tvplan::cli

@@ -202,7 +202,7 @@ int run_plan(const PlanCommandOptions& o) {
   const bool solved = result.status == PlanStatus::Solved && check.ok;
   std::string status = solved ? "solved" : result.status == PlanStatus::Solved ? "unsolved (verification failed)" : to_string(result.status);
 
-  fs::create_directories(dir);
+  make_output_folder(dir.string());
   const fs::path csv = dir / (scene.name + ".csv");
   const fs::path bp_csv = dir / (scene.name + ".basepoints.csv");
   const fs::path summary = dir / (scene.name + ".summary.json");
@@ -313,7 +313,7 @@ int run_render(const RenderCommandOptions& o) {
   BasePointTrajectory bp;
   if (!o.basepoints.empty()) bp = read_basepoints_csv(o.basepoints, robot);
   const fs::path dir = o.out_dir.empty() ? fs::path("out") / scene.name : fs::path(o.out_dir);
-  fs::create_directories(dir);
+  make_output_folder(dir.string());
   auto written = write_pictures(scene, o.task, s, o.basepoints.empty() ? nullptr : &bp, o.render, dir);
   std::cout << "wrote";
   for (const auto& p : written) std::cout << " " << p;
