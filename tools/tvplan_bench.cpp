@@ -475,9 +475,12 @@ void write_report(std::ostream& out, Report& rep, const Options& opt) {
       auto verdict = [&](bool quick) { return all_solved ? (quick ? "met" : "missed (speed)") : "missed (unsolved)"; };
       out << "| " << row.scene << " | " << solved << "/" << row.runs.size() << " | " << fmt(med, 3) << " ("
           << fmt(med_cpu, 3) << ") | " << row.runs[mi].base_points << " | " << fmt(100 * st / n, 0) << " / "
-          << fmt(100 * sc / n, 0) << " / " << fmt(100 * sx / n, 0) << " % | " << thesis << " | " << ratio << " | "
-          << ratio_cpu << " | " << verdict(fast) << "; " << verdict(fast_cpu) << " |\n";
+          << fmt(100 * sc / n, 0) << " / " << fmt(100 * sx / n, 0) << " % | " << thesis << " | " << ratio
+          << (all_solved ? "" : " *") << " | "
+          << ratio_cpu << (all_solved ? "" : " *") << " | " << verdict(fast) << "; " << verdict(fast_cpu) << " |\n";
     }
+    out << "\n\\* Not every run solved: the median includes the time the planner took to give up (or the time limit), "
+           "so the ratio is no speed figure.\n";
     out << "\nThesis figures (500 MHz Pentium III):\n\n";
     for (const SceneRow& row : rep.scenes)
       if (row.reference) out << "- " << row.scene << ": " << fmt(row.reference->seconds) << " s — " << row.reference->source << "\n";
@@ -545,7 +548,7 @@ void write_report(std::ostream& out, Report& rep, const Options& opt) {
     for (size_t i = 0; i < row.runs.size(); ++i) {
       const Task& t = row.tasks[i];
       std::ostringstream w;
-      w << row.spec.name << " #" << i << " (t " << fmt(t.t_start, 1) << " -> " << fmt(t.t_goal, 1) << " s)";
+      w << row.spec.name << " " << (i + 1) << "/" << row.runs.size() << " (t " << fmt(t.t_start, 1) << " -> " << fmt(t.t_goal, 1) << " s)";
       failure(w.str(), row.runs[i]);
     }
   out << "\nAll targets " << (rep.all_targets_met ? "met" : "NOT met") << ".\n";
@@ -600,6 +603,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::sort(files.begin(), files.end());
+  for (const std::string& name : opt.only) {
+    bool known = false;
+    for (const fs::path& f : files) known = known || f.stem().string() == name;
+    for (const SeriesSpec& spec : series_specs()) known = known || spec.name == name;
+    if (!known) {
+      std::cerr << "tvplan_bench: --only " << name << ": no such scene in " << opt.scenes_dir << " and no such series\n";
+      return 2;
+    }
+  }
   for (const fs::path& f : files) {
     const std::string name = f.stem().string();
     if (!selected(opt, name)) continue;
