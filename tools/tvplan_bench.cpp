@@ -186,6 +186,9 @@ struct RunOutcome {
   int worst_section = -1;
   double worst_t0 = 0, worst_t1 = 0;  ///< [s] time span of the worst section
   long long moves = 0, adds = 0, iterations = 0;
+  long long move_attempts = 0;   ///< moved trajectories generated and rated
+  long long sections_rated = 0;  ///< SectionRater::rate_section calls
+  long long collision_tests = 0; ///< RatingStatistics::collision_tests
   bool exact_safety_needed = false;
 };
 
@@ -202,9 +205,12 @@ RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& param
   o.moves = r.statistics.moves;
   o.adds = r.statistics.adds;
   o.iterations = r.statistics.iterations;
+  o.move_attempts = r.statistics.move_attempts;
+  o.sections_rated = r.statistics.sections_rated;
   o.exact_safety_needed = r.exact_safety_needed;
   o.trivial = r.status == PlanStatus::Solved && r.statistics.moves == 0 && o.base_points == 2;
   const RatingStatistics& rs = rater->statistics();
+  o.collision_tests = rs.collision_tests;
   if (o.wall > 0) {
     o.share_torque = rs.torque_rating_seconds / o.wall;
     o.share_collision = rs.collision_rating_seconds / o.wall;
@@ -267,6 +273,9 @@ std::string progress_line(const RunOutcome& o) {
   std::ostringstream s;
   s << outcome_word(o) << ", " << fmt(o.wall) << " s wall (" << fmt(o.cpu) << " s CPU), " << o.base_points
     << " base points, " << o.moves << " moves";
+  if (!o.solved)
+    s << " (" << o.move_attempts << " attempts, " << o.sections_rated << " sections rated, " << o.collision_tests
+      << " collision tests)";
   if (!o.solved) {
     s << "; worst ratings collision " << fmt_rating(o.worst_collision) << " torque " << fmt_rating(o.worst_torque);
     if (o.worst_section >= 0)
