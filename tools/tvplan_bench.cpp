@@ -186,6 +186,9 @@ struct RunOutcome {
   int worst_section = -1;
   double worst_t0 = 0, worst_t1 = 0;  ///< [s] time span of the worst section
   long long moves = 0, adds = 0, iterations = 0;
+  long long move_attempts = 0;   ///< moved trajectories generated and rated
+  long long sections_rated = 0;  ///< SectionRater::rate_section calls
+  long long collision_tests = 0; ///< RatingStatistics::collision_tests
   bool exact_safety_needed = false;
 };
 
@@ -202,9 +205,12 @@ RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& param
   o.moves = r.statistics.moves;
   o.adds = r.statistics.adds;
   o.iterations = r.statistics.iterations;
+  o.move_attempts = r.statistics.move_attempts;
+  o.sections_rated = r.statistics.sections_rated;
   o.exact_safety_needed = r.exact_safety_needed;
   o.trivial = r.status == PlanStatus::Solved && r.statistics.moves == 0 && o.base_points == 2;
   const RatingStatistics& rs = rater->statistics();
+  o.collision_tests = rs.collision_tests;
   if (o.wall > 0) {
     o.share_torque = rs.torque_rating_seconds / o.wall;
     o.share_collision = rs.collision_rating_seconds / o.wall;
@@ -267,6 +273,9 @@ std::string progress_line(const RunOutcome& o) {
   std::ostringstream s;
   s << outcome_word(o) << ", " << fmt(o.wall) << " s wall (" << fmt(o.cpu) << " s CPU), " << o.base_points
     << " base points, " << o.moves << " moves";
+  if (!o.solved)
+    s << " (" << o.move_attempts << " attempts, " << o.sections_rated << " sections rated, " << o.collision_tests
+      << " collision tests)";
   if (!o.solved) {
     s << "; worst ratings collision " << fmt_rating(o.worst_collision) << " torque " << fmt_rating(o.worst_torque);
     if (o.worst_section >= 0)
@@ -475,9 +484,12 @@ void write_report(std::ostream& out, Report& rep, const Options& opt) {
       auto verdict = [&](bool quick) { return all_solved ? (quick ? "met" : "missed (speed)") : "missed (unsolved)"; };
       out << "| " << row.scene << " | " << solved << "/" << row.runs.size() << " | " << fmt(med, 3) << " ("
           << fmt(med_cpu, 3) << ") | " << row.runs[mi].base_points << " | " << fmt(100 * st / n, 0) << " / "
-          << fmt(100 * sc / n, 0) << " / " << fmt(100 * sx / n, 0) << " % | " << thesis << " | " << ratio << " | "
-          << ratio_cpu << " | " << verdict(fast) << "; " << verdict(fast_cpu) << " |\n";
+          << fmt(100 * sc / n, 0) << " / " << fmt(100 * sx / n, 0) << " % | " << thesis << " | " << ratio
+          << (all_solved ? "" : " *") << " | "
+          << ratio_cpu << (all_solved ? "" : " *") << " | " << verdict(fast) << "; " << verdict(fast_cpu) << " |\n";
     }
+    out << "\n\\* Not every run solved: the median includes the time the planner took to give up (or the time limit), "
+           "so the ratio is no speed figure.\n";
     out << "\nThesis figures (500 MHz Pentium III):\n\n";
     for (const SceneRow& row : rep.scenes)
       if (row.reference) out << "- " << row.scene << ": " << fmt(row.reference->seconds) << " s — " << row.reference->source << "\n";
@@ -545,7 +557,7 @@ void write_report(std::ostream& out, Report& rep, const Options& opt) {
     for (size_t i = 0; i < row.runs.size(); ++i) {
       const Task& t = row.tasks[i];
       std::ostringstream w;
-      w << row.spec.name << " #" << i << " (t " << fmt(t.t_start, 1) << " -> " << fmt(t.t_goal, 1) << " s)";
+      w << row.spec.name << " " << (i + 1) << "/" << row.runs.size() << " (t " << fmt(t.t_start, 1) << " -> " << fmt(t.t_goal, 1) << " s)";
       failure(w.str(), row.runs[i]);
     }
   out << "\nAll targets " << (rep.all_targets_met ? "met" : "NOT met") << ".\n";
@@ -600,6 +612,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::sort(files.begin(), files.end());
+  for (const std::string& name : opt.only) {
+    bool known = false;
+    for (const fs::path& f : files) known = known || f.stem().string() == name;
+    for (const SeriesSpec& spec : series_specs()) known = known || spec.name == name;
+    if (!known) {
+      std::cerr << "tvplan_bench: --only " << name << ": no such scene in " << opt.scenes_dir << " and no such series\n";
+      return 2;
+    }
+  }
   for (const fs::path& f : files) {
     const std::string name = f.stem().string();
     if (!selected(opt, name)) continue;
