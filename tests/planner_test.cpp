@@ -720,6 +720,33 @@ TEST(Planner, SolvesTheDemoSceneWithTheRealRatings) {
   }
 }
 
+TEST(Planner, BoundedRatingsChangeNoDecision) {
+  // Branch and bound (PlanOptions::bounded_ratings) only stops ratings whose section would be
+  // rejected anyway, so the search must take exactly the same path with and without it: same
+  // base points, same accepted moves, adds and deletes; only the work differs. Puma-star
+  // rejects thousands of moves and runs in about a second.
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/puma-star.xml");
+  PlanOptions full;
+  full.bounded_ratings = false;
+  auto rater_a = make_section_rater(scene, 0);
+  const PlanResult a = plan(scene, 0, *rater_a, scene.parameters, full);
+  auto rater_b = make_section_rater(scene, 0);
+  const PlanResult b = plan(scene, 0, *rater_b, scene.parameters, PlanOptions{});
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.statistics.moves, b.statistics.moves);
+  EXPECT_EQ(a.statistics.move_attempts, b.statistics.move_attempts);
+  EXPECT_EQ(a.statistics.adds, b.statistics.adds);
+  EXPECT_EQ(a.statistics.deletes, b.statistics.deletes);
+  ASSERT_EQ(a.base_points.points.size(), b.base_points.points.size());
+  for (size_t k = 0; k < a.base_points.points.size(); ++k) {
+    EXPECT_EQ(a.base_points.points[k].t, b.base_points.points[k].t);
+    EXPECT_EQ(a.base_points.points[k].q, b.base_points.points[k].q);
+  }
+  EXPECT_EQ(a.statistics.ratings_cut, 0);
+  EXPECT_GT(b.statistics.ratings_cut, 0);  // the bound did stop ratings
+  EXPECT_LT(rater_b->statistics().collision_tests, rater_a->statistics().collision_tests);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Regression tests for the stalls found on the Puma scenes (step escalation, ε near zero).
 

@@ -236,6 +236,8 @@ int run_plan(const PlanCommandOptions& o) {
       {"deletes", ps.deletes},
       {"random_moves", ps.random_moves},
       {"sections_rated", ps.sections_rated},
+      {"sections_rated_bounded", ps.ratings_cut},
+      {"rating_cache_hits", ps.rating_cache_hits},
       {"validations", ps.validations},
       {"exact_safety_needed", result.exact_safety_needed},
       {"base_points", result.base_points.points.size()},

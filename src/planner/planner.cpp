@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -83,6 +84,9 @@ struct Rated {
   std::vector<double> mandatory;        ///< f_c·r_c^e_c + f_t·r_t^e_t per section
   std::vector<double> optimisation;     ///< Σ f_j r_j^e_j per section; empty without optimisation ratings
   SafetyDistances mode = SafetyDistances::Approximate;
+  /// Rated against a ceiling and found above it (rate_bounded): some ratings are lower bounds
+  /// or stale. Such a trajectory is only ever rejected, never kept.
+  bool partial = false;
   int num_sections() const { return bp.num_sections(); }
 };
 
@@ -207,32 +211,78 @@ class Planner {
   /// SectionRater::rate_section through a cache: the search rates the same local motion again
   /// and again (moveInterval re-scans a section whose last scan found nothing, addSection and
   /// deleteSection re-scan sections moveInterval just failed on), and a rating costs
-  /// milliseconds. The cache changes no result, only the number of ratings made.
-  SectionRating rate_section_cached(const Trajectory& exact, int s) {
+  /// milliseconds. The cache changes no result, only the number of ratings made. A rating that
+  /// stopped at its ceiling is kept as a lower bound: it answers later requests whose ceiling
+  /// it also exceeds, and is rated again for the others.
+  SectionRating rate_section_cached(const Trajectory& exact, int s, const RatingBound& bound = RatingBound{}) {
     std::string key = cache_key(exact, s);
     const auto hit = cache_.find(key);
-    if (hit != cache_.end()) {
+    if (hit != cache_.end() && (!hit->second.exceeded || hit->second.collision > bound.collision_ceiling)) {
       ++stats_.rating_cache_hits;
       return hit->second;
     }
-    const SectionRating rating = rater_.rate_section(exact, s, mode_);
+    const SectionRating rating = rater_.rate_section(exact, s, mode_, bound);
     ++stats_.sections_rated;
+    if (rating.exceeded) ++stats_.ratings_cut;
     if (cache_.size() >= kCacheCapacity) cache_.clear();  // bounded memory; refills as needed
-    cache_.emplace(std::move(key), rating);
+    cache_[std::move(key)] = rating;
     return rating;
+  }
+
+  void store(Rated& r, int s, const SectionRating& rating) {
+    r.ratings[s] = rating;
+    r.mandatory[s] = mandatory_rating(rating, p_);
   }
 
   /// Rates sections [first, last] of r (with the current safety-distance mode).
   void rate(Rated& r, int first, int last) {
     for (int s = first; s <= last; ++s) {
       check_clock();
-      r.ratings[s] = rate_section_cached(*r.exact, s);
-      r.mandatory[s] = mandatory_rating(r.ratings[s], p_);
+      store(r, s, rate_section_cached(*r.exact, s));
       if (!options_.optimisation.empty()) {
         double o = 0;
         for (const OptimisationTerm& term : options_.optimisation)
           o += weighted_rating(term.rater->rate_section(*r.exact, s), term.factor, term.exponent);
         r.optimisation[s] = o;
+      }
+    }
+  }
+
+  /// The collision rating above which a moved trajectory cannot be ε-smaller than `ts` on the
+  /// sections `range` (branch and bound). By (8.1) of Def. 8.4 a smaller trajectory has no
+  /// section rated above the largest rating R_{2,1} of ts on the range; the mandatory rating of
+  /// a section is at least f_c·r_c^e_c, so r_c > (R_{2,1}/f_c)^{1/e_c} rejects it. Infinite
+  /// (no bound) with optimisation ratings, whose phase change would need more care, or when
+  /// f_c or e_c is 0.
+  double ceiling(const Rated& ts, std::pair<int, int> range) const {
+    if (!options_.bounded_ratings || !options_.optimisation.empty()) return kNoCeiling;
+    if (!(p_.collision_factor > 0) || !(p_.collision_exponent > 0)) return kNoCeiling;
+    double worst = 0;
+    for (int s = range.first; s <= range.second; ++s) worst = std::max(worst, ts.mandatory[s]);
+    // A relative margin so that rounding in the inverse can never stop a rating that the full
+    // comparison would accept.
+    return std::pow(worst / p_.collision_factor, 1 / p_.collision_exponent) * (1 + 1e-9);
+  }
+
+  /// Rates sections [first, last] of r with a collision ceiling: the sections with the largest
+  /// ratings in `base` first (the likeliest to exceed it), each visiting first the instant where
+  /// it was worst. Stops at the first section above the ceiling and marks r partial; otherwise
+  /// r ends up rated exactly as rate() would rate it.
+  void rate_bounded(Rated& r, const Rated& base, int first, int last, double ceiling) {
+    std::vector<int> order;
+    for (int s = first; s <= last; ++s) order.push_back(s);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int x, int y) { return base.ratings[x].collision > base.ratings[y].collision; });
+    for (int s : order) {
+      check_clock();
+      RatingBound bound;
+      bound.collision_ceiling = ceiling;
+      bound.hint_time = base.ratings[s].worst_time;
+      const SectionRating rating = rate_section_cached(*r.exact, s, bound);
+      store(r, s, rating);
+      if (rating.exceeded || rating.collision > ceiling) {
+        r.partial = true;
+        return;
       }
     }
   }
@@ -253,7 +303,9 @@ class Planner {
   /// A trajectory equal to `base` except for base points `changed` (same number of points):
   /// re-rates only the sections the changed points affect (section 8.1: "recalculation of a
   /// rating is only necessary for parts of the trajectory which have changed").
-  Rated derive(const Rated& base, BasePointTrajectory bp, const std::vector<int>& changed) {
+  /// With a finite `ceiling` (see ceiling()) the rating may stop early and mark r partial.
+  Rated derive(const Rated& base, BasePointTrajectory bp, const std::vector<int>& changed,
+               double ceiling = kNoCeiling) {
     Rated r;
     r.bp = std::move(bp);
     r.exact = generate(r.bp);
@@ -269,7 +321,10 @@ class Planner {
     }
     a = std::max(a, 0);
     b = std::min(b, r.num_sections() - 1);
-    rate(r, a, b);
+    if (ceiling < kNoCeiling)
+      rate_bounded(r, base, a, b, ceiling);
+    else
+      rate(r, a, b);
     return r;
   }
 
@@ -486,9 +541,9 @@ class Planner {
           // Clipping at a limit can make a doubled step land where the last one did.
           if (improved && same_point(bp.points[s], ts.bp.points[s]) && same_point(bp.points[s + 1], ts.bp.points[s + 1]))
             break;
-          Rated tt = derive(ta, bp, changed);
+          Rated tt = derive(ta, bp, changed, ceiling(ts, range));
           ++stats_.move_attempts;
-          if (!smaller_on(tt, ts, range)) break;
+          if (tt.partial || !smaller_on(tt, ts, range)) break;
           ts = std::move(tt);
           ++stats_.moves;
           improved = true;
@@ -736,6 +791,7 @@ class Planner {
   double last_progress_ = 0;
   const Rated* current_ = nullptr;
   std::optional<Rated> best_;
+  static constexpr double kNoCeiling = std::numeric_limits<double>::infinity();
   static constexpr size_t kCacheCapacity = 100000;  ///< entries of a few hundred bytes each (tens of MB at most)
   std::unordered_map<std::string, SectionRating> cache_;  ///< see rate_section_cached
 };

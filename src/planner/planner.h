@@ -84,6 +84,11 @@ struct PlanOptions {
   /// Reduce ε near the optimum with the same factor as λ (see step_reduction_threshold), not
   /// below 10⁻³ε (our extension, see planner.cpp epsilon_for). false gives the fixed ε of 8.1.
   bool reduce_epsilon = true;
+  /// Branch and bound in moveSection (our extension): a moved section's collision rating stops
+  /// as soon as it exceeds the worst rating the move has to beat (Def. 8.4 rejects it whatever
+  /// the exact value), starting at the instant where the section was worst. Changes no
+  /// decision of the search, only its speed. false rates every moved section fully.
+  bool bounded_ratings = true;
 };
 
 /// Counters of one planning run.
@@ -96,6 +101,7 @@ struct PlanStatistics {
   long long random_moves = 0;    ///< randomised section movements made
   long long sections_rated = 0;  ///< calls of SectionRater::rate_section
   long long rating_cache_hits = 0; ///< section ratings taken from the cache instead (same motion rated before)
+  long long ratings_cut = 0;     ///< of sections_rated: stopped early above their ceiling (bounded_ratings)
   long long validations = 0;     ///< re-ratings of a zero trajectory with exact safety distances
   double wall_seconds = 0;       ///< [s]
 };

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace tvplan {
 
@@ -66,6 +67,10 @@ struct Section {
   TrajectoryState ref_state;
   KinematicsData ref_kinematics;
   CollisionRatingStatistics stats;
+  RatingBound bound;
+  double worst = 0;  ///< largest rated value so far
+  double worst_time = std::numeric_limits<double>::quiet_NaN();
+  bool exceeded = false;  ///< worst > bound.collision_ceiling: stop
 
   Section(const CollisionWorld& w, CollisionRatingData& d, const Trajectory& tr, int section, double precision,
           SafetyDistances m)
@@ -175,20 +180,30 @@ double place_interval(Section& s, double ta, double tb, const std::vector<char>&
   return largest_pair_distance(s, active);
 }
 
-/// rateCollision (section 7.4) on [ta, tb] for the active links.
-double rate_interval(Section& s, double ta, double tb, int depth, const std::vector<char>& active,
-                     const ReferenceSample* a, const ReferenceSample* b) {
+/// rateCollision (section 7.4) on [ta, tb] for the active links. The section's rating is the
+/// maximum over the rated instants, collected in s.worst (with its time); the recursion stops
+/// once it exceeds the ceiling of s.bound.
+void rate_interval(Section& s, double ta, double tb, int depth, const std::vector<char>& active,
+                   const ReferenceSample* a, const ReferenceSample* b) {
   s.stats.max_depth = std::max(s.stats.max_depth, depth);
   ReferenceSample m;
   const double largest = place_interval(s, ta, tb, active, a, b, &m);
   CollisionData& cd = s.data.collision;
+  const double tm = (ta + tb) / 2;
   if (largest <= s.p || depth >= kMaxDepth) {
     // Safety distances within the precision: rate the configuration with d = p, which covers
     // every pair's own distance (max(p, …) only matters at the depth guard).
     StopWatch w(s.stats.test_seconds);
     ++s.stats.tests;
     ++s.stats.rated_tests;
-    return rate_configuration(s.world, cd, std::max(s.p, largest), nullptr, &active);
+    const double value = rate_configuration(s.world, cd, std::max(s.p, largest), nullptr, &active);
+    // The earliest instant on ties, so that worst_time does not depend on the visiting order.
+    if (value > s.worst || (value > 0 && value == s.worst && tm < s.worst_time)) {
+      s.worst = value;
+      s.worst_time = tm;
+    }
+    if (s.worst > s.bound.collision_ceiling) s.exceeded = true;
+    return;
   }
   std::vector<char> link_free;
   bool free;
@@ -197,14 +212,18 @@ double rate_interval(Section& s, double ta, double tb, int depth, const std::vec
     ++s.stats.tests;
     free = free_with_safety_distances(s.world, cd, s.data.distances, &active, &link_free);
   }
-  if (free) return 0;
+  if (free) return;
   // Links found free here are free over the whole interval: not tested again below (7.4).
   std::vector<char> still(active.size());
   for (size_t l = 0; l < active.size(); ++l) still[l] = active[l] && !link_free[l];
-  const double tm = (ta + tb) / 2;
-  const double left = rate_interval(s, ta, tm, depth + 1, still, a, &m);
-  const double right = rate_interval(s, tm, tb, depth + 1, still, &m, b);
-  return std::max(left, right);
+  // The half with the hint first: the maximum is the same in either order.
+  if (s.bound.hint_time >= tm) {
+    rate_interval(s, tm, tb, depth + 1, still, &m, b);
+    if (!s.exceeded) rate_interval(s, ta, tm, depth + 1, still, a, &m);
+  } else {
+    rate_interval(s, ta, tm, depth + 1, still, a, &m);
+    if (!s.exceeded) rate_interval(s, tm, tb, depth + 1, still, &m, b);
+  }
 }
 
 }  // namespace
@@ -283,18 +302,22 @@ double obstacle_safety_distance(const ObstacleCollisionGeometry& obstacle, doubl
 }
 
 CollisionRatingResult rate_collision(const CollisionWorld& world, CollisionRatingData& data, const Trajectory& trajectory,
-                                     int section, double precision, SafetyDistances mode) {
+                                     int section, double precision, SafetyDistances mode, const RatingBound& bound) {
   Section s(world, data, trajectory, section, precision, mode);
+  s.bound = bound;
   const std::vector<char> active(world.links.size(), 1);
   CollisionRatingResult result;
   if (mode == SafetyDistances::Approximate) {
     ReferenceSample a, b;
     reference_sample_at(s, s.t0, a);
     reference_sample_at(s, s.t1, b);
-    result.rating = rate_interval(s, s.t0, s.t1, 0, active, &a, &b);
+    rate_interval(s, s.t0, s.t1, 0, active, &a, &b);
   } else {
-    result.rating = rate_interval(s, s.t0, s.t1, 0, active, nullptr, nullptr);
+    rate_interval(s, s.t0, s.t1, 0, active, nullptr, nullptr);
   }
+  result.rating = s.worst;
+  result.worst_time = s.worst_time;
+  result.exceeded = s.exceeded;
   result.statistics = s.stats;
   return result;
 }

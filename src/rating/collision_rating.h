@@ -15,6 +15,7 @@
 //                  (7.3, end; 6.3): smaller, usually right, not guaranteed.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "collision/collision.h"
@@ -46,6 +47,8 @@ struct CollisionRatingStatistics {
 
 struct CollisionRatingResult {
   double rating = 0;  ///< r_c ≥ 0 (max over rated instants of Σ_l Ĉ_l); 0 = free with the safety distances used
+  double worst_time = std::numeric_limits<double>::quiet_NaN(); ///< [s] instant of the max (earliest on ties); NaN if 0
+  bool exceeded = false; ///< stopped once rating > ceiling (rating is then a lower bound)
   CollisionRatingStatistics statistics;
 };
 
@@ -53,8 +56,11 @@ struct CollisionRatingResult {
 /// largest safety distance of a pair at a rated instant). Links found free in an interval are
 /// not tested again in its sub-intervals; configurations are rated only once all safety
 /// distances are ≤ p. Throws InputError for a bad section index or p ≤ 0.
+/// With `bound` (rating.h): returns as soon as one rated instant exceeds bound.collision_ceiling,
+/// visiting the half-interval that contains bound.hint_time first at every level.
 CollisionRatingResult rate_collision(const CollisionWorld& world, CollisionRatingData& data, const Trajectory& trajectory,
-                                     int section, double precision, SafetyDistances mode);
+                                     int section, double precision, SafetyDistances mode,
+                                     const RatingBound& bound = RatingBound{});
 
 /// Rating of one static configuration q at time t with safety distance d ≥ 0 [m] (for
 /// configuration-space pictures). `per_link` (optional) receives Ĉ_l.

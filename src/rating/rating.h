@@ -5,6 +5,8 @@
 // every sampled torque within its limit). Ratings are graded: small improvements show.
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <memory>
 
 #include "model/model.h"
@@ -22,6 +24,23 @@ enum class SafetyDistances {
 struct SectionRating {
   double collision = 0; ///< r_c ≥ 0 (sum over links of the per-link collision value Ĉ_l, ch. 7)
   double torque = 0;    ///< r_t ≥ 0 (sum over joints of max relative overload, eq. 6.9/6.10)
+  /// [s] the rated instant with the largest collision value (the earliest on ties); NaN when
+  /// r_c = 0. Where the section is worst: the planner adds base points there.
+  double worst_time = std::numeric_limits<double>::quiet_NaN();
+  /// The rating stopped early because r_c exceeded RatingBound::collision_ceiling: `collision`
+  /// is then only a lower bound (> the ceiling), `torque` was not rated.
+  bool exceeded = false;
+};
+
+/// Lets a rating stop as soon as the answer is known to be "too large" (branch and bound).
+/// The planner only needs to know that a moved section rates above the worst rating it has to
+/// beat (Def. 8.4 then rejects the move whatever the exact value), so the collision rating may
+/// return once one rated instant exceeds the ceiling. `hint_time` (the worst instant of the
+/// section before the move) is visited first; the order of the bisection does not change the
+/// maximum, so a bounded rating that does not exceed equals the full one.
+struct RatingBound {
+  double collision_ceiling = std::numeric_limits<double>::infinity();
+  double hint_time = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Time spent in each rating since construction (Table 9.2's shares) and call counts.
@@ -39,6 +58,12 @@ class SectionRater {
  public:
   virtual ~SectionRater() = default;
   virtual SectionRating rate_section(const Trajectory& trajectory, int section, SafetyDistances mode) = 0;
+  /// The same rating, allowed to stop early (see RatingBound). The default rates fully.
+  virtual SectionRating rate_section(const Trajectory& trajectory, int section, SafetyDistances mode,
+                                     const RatingBound& bound) {
+    (void)bound;
+    return rate_section(trajectory, section, mode);
+  }
   virtual const RatingStatistics& statistics() const = 0;
 };
 

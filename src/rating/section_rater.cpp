@@ -21,20 +21,27 @@ class SceneSectionRater final : public SectionRater {
         torque_(make_torque_rating_data(robot_)) {}
 
   SectionRating rate_section(const Trajectory& trajectory, int section, SafetyDistances mode) override {
+    return rate_section(trajectory, section, mode, RatingBound{});
+  }
+  SectionRating rate_section(const Trajectory& trajectory, int section, SafetyDistances mode,
+                             const RatingBound& bound) override {
     using Clock = std::chrono::steady_clock;
     const double p = scene_.parameters.precision;
     SectionRating r;
     auto t0 = Clock::now();
-    CollisionRatingResult c = rate_collision(world_, collision_, trajectory, section, p, mode);
+    CollisionRatingResult c = rate_collision(world_, collision_, trajectory, section, p, mode, bound);
     auto t1 = Clock::now();
-    TorqueRating t = rate_torque(robot_, torque_, trajectory, section, p, scene_.gravity);
-    auto t2 = Clock::now();
     r.collision = c.rating;
-    r.torque = t.rating;
+    r.worst_time = c.worst_time;
+    r.exceeded = c.exceeded;
     stats_.collision_rating_seconds += std::chrono::duration<double>(t1 - t0).count();
-    stats_.torque_rating_seconds += std::chrono::duration<double>(t2 - t1).count();
     stats_.collision_test_seconds += c.statistics.test_seconds;
     stats_.collision_tests += c.statistics.tests;
+    if (c.exceeded) return r;  // the caller rejects the section whatever its torque rating
+    TorqueRating t = rate_torque(robot_, torque_, trajectory, section, p, scene_.gravity);
+    auto t2 = Clock::now();
+    r.torque = t.rating;
+    stats_.torque_rating_seconds += std::chrono::duration<double>(t2 - t1).count();
     stats_.torque_evaluations += t.evaluations;
     return r;
   }
