@@ -192,11 +192,12 @@ struct RunOutcome {
   bool exact_safety_needed = false;
 };
 
-RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& parameters, double dt) {
+RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& parameters, const PlanOptions& options,
+                    double dt) {
   RunOutcome o;
   std::unique_ptr<SectionRater> rater = make_section_rater(scene, task);
   const double cpu0 = thread_cpu_seconds();
-  PlanResult r = plan(scene, task, *rater, parameters);
+  PlanResult r = plan(scene, task, *rater, parameters, options);
   o.cpu = thread_cpu_seconds() - cpu0;
   o.status = r.status;
   o.message = r.message;
@@ -412,7 +413,22 @@ struct Options {
   std::string markdown;
   std::uint64_t task_seed = 20021;
   bool series_scene_parameters = false;
+  std::vector<std::string> without;  ///< planner extensions switched off (ablation)
+  PlanOptions plan_options;
 };
+
+/// The planner's extensions beyond the dissertation (PlanOptions), by the names --without takes.
+const std::vector<std::string>& extension_names() {
+  static const std::vector<std::string> names = {"step-escalation", "reduce-epsilon", "bounded-ratings",
+                                                 "add-at-worst-instant"};
+  return names;
+}
+void switch_off(PlanOptions& o, const std::string& name) {
+  if (name == "step-escalation") o.step_escalations = 0;
+  if (name == "reduce-epsilon") o.reduce_epsilon = false;
+  if (name == "bounded-ratings") o.bounded_ratings = false;
+  if (name == "add-at-worst-instant") o.add_at_worst_instant = false;
+}
 
 bool selected(const Options& o, const std::string& name) {
   return o.only.empty() || std::find(o.only.begin(), o.only.end(), name) != o.only.end();
@@ -584,10 +600,25 @@ int main(int argc, char** argv) {
   app.add_option("--task-seed", opt.task_seed, "seed of the random-task generator");
   app.add_flag("--series-scene-parameters", opt.series_scene_parameters,
                "plan the random series with the scene's own precision and step instead of the thesis's for the series");
+  app.add_option("--without", opt.without,
+                 "switch off planner extensions beyond the dissertation (ablation): step-escalation, reduce-epsilon, "
+                 "bounded-ratings, add-at-worst-instant, or all")
+      ->delimiter(',');
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
+  }
+  for (const std::string& name : opt.without) {
+    const auto& names = extension_names();
+    if (name == "all") {
+      for (const std::string& n : names) switch_off(opt.plan_options, n);
+    } else if (std::find(names.begin(), names.end(), name) != names.end()) {
+      switch_off(opt.plan_options, name);
+    } else {
+      std::cerr << "tvplan_bench: --without: unknown extension '" << name << "'\n";
+      return 2;
+    }
   }
 
   Report rep;
@@ -633,7 +664,7 @@ int main(int argc, char** argv) {
         PlannerParameters p = scene.parameters;
         p.seed = static_cast<std::uint64_t>(s);
         p.time_limit = opt.time_limit;
-        RunOutcome o = run_once(scene, 0, p, opt.dt);
+        RunOutcome o = run_once(scene, 0, p, opt.plan_options, opt.dt);
         std::cerr << "[" << name << " seed " << s << "/" << opt.seeds << "] " << progress_line(o) << std::endl;
         row.runs.push_back(std::move(o));
       }
@@ -669,7 +700,7 @@ int main(int argc, char** argv) {
           task_scene.tasks = {row.tasks[static_cast<size_t>(i)]};
           PlannerParameters p = task_scene.parameters;
           p.seed = 1;
-          RunOutcome o = run_once(task_scene, 0, p, opt.dt);
+          RunOutcome o = run_once(task_scene, 0, p, opt.plan_options, opt.dt);
           std::cerr << "[" << spec.name << " " << (i + 1) << "/" << opt.random << " t " << fmt(task_scene.tasks[0].t_start, 1)
                     << " -> " << fmt(task_scene.tasks[0].t_goal, 1) << " s] " << progress_line(o) << std::endl;
           row.runs.push_back(std::move(o));

@@ -606,28 +606,38 @@ class Planner {
     return BasePoint{state.q, t};
   }
 
-  /// addSection() of section 8.2.2: a base point at the middle of section s taken from the exact
+  /// addSection() of section 8.2.2: a base point at the middle of section s (first at its worst
+  /// instant, PlanOptions::add_at_worst_instant) taken from the exact
   /// trajectory (two, at the thirds, if the trajectory has one section), then moveInterval over
   /// the whole trajectory; accepted if ε-smaller than the old trajectory (compared as a whole,
   /// as the text assumes) or zero.
   bool add_section(Rated& tn, const Rated& to, int s) {
     const double delta = p_.time_distance;
     const double t0 = to.bp.points[s].t, t1 = to.bp.points[s + 1].t;
-    BasePointTrajectory bp = to.bp;
-    int count;
-    if (to.num_sections() > 1) {
-      const double t = t0 + (t1 - t0) / 2;
-      if (t - t0 < delta || t1 - t < delta) return false;
-      bp.points.insert(bp.points.begin() + s + 1, on_trajectory(to, t));
-      count = 1;
-    } else {
+    if (to.num_sections() == 1) {
       const double ta = t0 + (t1 - t0) / 3, tb = t0 + 2 * (t1 - t0) / 3;
       if (ta - t0 < delta || tb - ta < delta || t1 - tb < delta) return false;
+      BasePointTrajectory bp = to.bp;
       bp.points.insert(bp.points.begin() + s + 1, {on_trajectory(to, ta), on_trajectory(to, tb)});
-      count = 2;
+      return readjust_and_accept(tn, to, derive_structural(to, std::move(bp), s + 1, 2));
     }
-    Rated tt = derive_structural(to, std::move(bp), s + 1, count);
-    return readjust_and_accept(tn, to, std::move(tt));
+    const double middle = t0 + (t1 - t0) / 2;
+    if (middle - t0 < delta || t1 - middle < delta) return false;
+    // Our extension (PlanOptions::add_at_worst_instant): first where the section is worst,
+    // kept δ away from its ends; if that is not accepted, the dissertation's middle.
+    std::vector<double> times;
+    const double worst = to.ratings[s].worst_time;
+    if (options_.add_at_worst_instant && std::isfinite(worst)) {
+      const double t = std::clamp(worst, t0 + delta, t1 - delta);
+      if (std::abs(t - middle) > delta) times.push_back(t);
+    }
+    times.push_back(middle);
+    for (double t : times) {
+      BasePointTrajectory bp = to.bp;
+      bp.points.insert(bp.points.begin() + s + 1, on_trajectory(to, t));
+      if (readjust_and_accept(tn, to, derive_structural(to, std::move(bp), s + 1, 1))) return true;
+    }
+    return false;
   }
 
   /// The common end of addSection and deleteSection (8.2.2, 8.2.3): re-adjust the changed

@@ -89,6 +89,11 @@ struct PlanOptions {
   /// the exact value), starting at the instant where the section was worst. Changes no
   /// decision of the search, only its speed. false rates every moved section fully.
   bool bounded_ratings = true;
+  /// addSection (8.2.2) first tries the new base point at the section's worst-rated instant
+  /// (SectionRating::worst_time), then, if that is not accepted, at its middle (our extension;
+  /// the one-section case keeps the two points at the thirds). false gives the dissertation's
+  /// rule (the middle only).
+  bool add_at_worst_instant = true;
 };
 
 /// Counters of one planning run.
