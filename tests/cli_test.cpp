@@ -105,12 +105,16 @@ TEST(Cli, PlansDemoAndVerifies) {
 
 TEST(Cli, SameSeedGivesByteIdenticalOutputs) {
   fs::path d = out_dir();
-  for (const char* sub : {"a", "b"}) {
-    Exec r = run(src("scenes/demo.xml") + " --seed 7 --no-render -q -o " + (d / sub).string());
+  // Twice, and once more on another number of threads: the trajectory must not depend on it.
+  const std::pair<const char*, const char*> runs[] = {{"a", "1"}, {"b", "1"}, {"c", "3"}};
+  for (const auto& [sub, threads] : runs) {
+    Exec r = run(src("scenes/demo.xml") + " --seed 7 --no-render -q --threads " + threads + " -o " + (d / sub).string());
     ASSERT_EQ(r.status, 0) << r.output;
   }
   EXPECT_EQ(slurp(d / "a/demo.csv"), slurp(d / "b/demo.csv"));
   EXPECT_EQ(slurp(d / "a/demo.basepoints.csv"), slurp(d / "b/demo.basepoints.csv"));
+  EXPECT_EQ(slurp(d / "a/demo.csv"), slurp(d / "c/demo.csv"));
+  EXPECT_EQ(slurp(d / "a/demo.basepoints.csv"), slurp(d / "c/demo.basepoints.csv"));
   EXPECT_FALSE(slurp(d / "a/demo.csv").empty());
 }
 

@@ -747,6 +747,65 @@ TEST(Planner, BoundedRatingsChangeNoDecision) {
   EXPECT_LT(rater_b->statistics().collision_tests, rater_a->statistics().collision_tests);
 }
 
+/// Plans with no helper threads and with `helpers`, and expects the same search path.
+void expect_same_search(const Scene& scene, const PlannerParameters& p, SectionRater& alone, SectionRater& together,
+                        const std::vector<SectionRater*>& helpers) {
+  const PlanResult a = plan(scene, 0, alone, p, PlanOptions{});
+  PlanOptions threaded;
+  threaded.helper_raters = helpers;
+  const PlanResult b = plan(scene, 0, together, p, threaded);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.statistics.moves, b.statistics.moves);
+  EXPECT_EQ(a.statistics.move_attempts, b.statistics.move_attempts);
+  EXPECT_EQ(a.statistics.adds, b.statistics.adds);
+  EXPECT_EQ(a.statistics.deletes, b.statistics.deletes);
+  EXPECT_EQ(a.statistics.random_moves, b.statistics.random_moves);
+  ASSERT_EQ(a.base_points.points.size(), b.base_points.points.size());
+  for (size_t k = 0; k < a.base_points.points.size(); ++k) {
+    EXPECT_EQ(a.base_points.points[k].t, b.base_points.points[k].t);
+    EXPECT_EQ(a.base_points.points[k].q, b.base_points.points[k].q);
+  }
+  EXPECT_EQ(a.statistics.speculative_ratings, 0);
+  EXPECT_GT(b.statistics.speculative_ratings, 0);
+}
+
+TEST(Planner, HelperThreadsChangeNoDecision) {
+  // Speculative evaluation (PlanOptions::helper_raters) rates moves ahead on other threads and
+  // the random set in parallel; the search must take exactly the sequential path.
+  // The real ratings on puma-star (moveSection, addSection):
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/puma-star.xml");
+  auto alone = make_section_rater(scene, 0);
+  auto together = make_section_rater(scene, 0);
+  auto helper = make_section_rater(scene, 0);
+  expect_same_search(scene, scene.parameters, *alone, *together, {helper.get()});
+  EXPECT_GT(helper->statistics().collision_tests, 0);  // the helper did rate
+  // The planner's own rater cannot double as a helper.
+  PlanOptions self;
+  self.helper_raters = {together.get()};
+  EXPECT_THROW(plan(scene, 0, *together, scene.parameters, self), InputError);
+}
+
+TEST(Planner, HelperThreadsChangeNoDecisionWithRandomMoves) {
+  // The analytic wall that forces random moves (randomSection rates its set in parallel), with
+  // a random start of the move list, on two helper threads.
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater alone;
+  Region wall;
+  wall.r_outer = 0.8;
+  alone.regions = {wall, ring_around_goal()};
+  alone.regions[1].r_inner = 0.3;
+  alone.regions[1].r_outer = 0.35;
+  AnalyticRater together = alone, helper_1 = alone, helper_2 = alone;
+  PlannerParameters p = point_parameters();
+  p.random_start = true;
+  p.max_random = 3;
+  p.random_set = 4;
+  p.time_distance = 0.3;
+  p.seed = 42;
+  expect_same_search(scene, p, alone, together, {&helper_1, &helper_2});
+  EXPECT_GT(plan(scene, 0, alone, p).statistics.random_moves, 0);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Regression tests for the stalls found on the Puma scenes (step escalation, ε near zero).
 

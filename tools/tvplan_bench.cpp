@@ -84,6 +84,7 @@ const SceneReference kSceneReferences[] = {
     {"rotating-cube", 1.67, "Table 9.3: bang-bang path, bottom-up, p 20, step 20 (its best cell; range 1.67-151)"},
     {"rx90-heavy-hand", 3.0, "9.2.4: mean over the 25 cells, bang-bang"},
     {"sliding-door", 20.0, "9.2.5: 'about 20 s', p 10, step 50, epsilon 1e-8"},
+    {"dlr-asteroids", 1800.0, "9.2.6: the one task took '30 min'"},
 };
 
 const SceneReference* find_reference(const std::string& scene) {

@@ -62,6 +62,11 @@ std::vector<BatchEntry> find_scenes(const BatchOptions& o) {
 void start(BatchEntry& b, const BatchOptions& o) {
   make_output_folder(b.out_dir.string());
   std::vector<std::string> args = {o.self, "plan", b.scene.string(), "-o", b.out_dir.string(), "--quiet"};
+  // Share the machine's threads among the scenes planned at once, unless the user chose.
+  if (std::find(o.plan_args.begin(), o.plan_args.end(), "--threads") == o.plan_args.end()) {
+    args.push_back("--threads");
+    args.push_back(std::to_string(std::max(1, default_threads() / std::max(1, o.jobs))));
+  }
   args.insert(args.end(), o.plan_args.begin(), o.plan_args.end());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());

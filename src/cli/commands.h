@@ -52,10 +52,15 @@ struct PlanCommandOptions {
   int task = 0;
   double dt = 0.01;             ///< CSV sample spacing [s]
   bool quiet = false;
+  int threads = 0;              ///< threads rating moves at once; 0 = default_threads()
   ParameterOverrides overrides;
   RenderOptions render;
 };
 int run_plan(const PlanCommandOptions& o);
+
+/// The machine's hardware threads, at least 1 and at most 8 (speculation beyond a few tuples
+/// of the move list is mostly wasted work).
+int default_threads();
 
 int run_check(const std::string& scene);
 

@@ -84,6 +84,9 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--task", plan.task, "index of the task to plan (default 0)")->check(CLI::NonNegativeNumber);
   plan_cmd->add_option("--dt", plan.dt, "sample spacing of the trajectory CSV [s] (default 0.01)")->check(CLI::PositiveNumber);
   plan_cmd->add_flag("-q,--quiet", plan.quiet, "no progress on stderr");
+  plan_cmd->add_option("--threads", plan.threads,
+                       "threads rating moves at once (default: the machine's, at most 8); results do not depend on it")
+      ->check(CLI::Range(1, 256));
   plan_cmd->add_flag("!--no-render", plan.render.enabled, "skip the PNG pictures");
   add_parameter_options(*plan_cmd, plan.overrides);
   add_render_options(*plan_cmd, plan.render);

@@ -1,12 +1,14 @@
 // `tvplan plan` (and the bare `tvplan scene.xml`), `tvplan rate`, `tvplan verify`, `tvplan render`.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
 
 #include "cli/commands.h"
 #include "collision/collision.h"
@@ -179,6 +181,11 @@ class ProgressLine {
 
 }  // namespace
 
+int default_threads() {
+  const unsigned n = std::thread::hardware_concurrency();
+  return static_cast<int>(std::clamp(n, 1u, 8u));
+}
+
 int run_plan(const PlanCommandOptions& o) {
   Scene scene = load_for_task(o.scene, o.task, o.overrides);
   const Task& task = scene.tasks[static_cast<size_t>(o.task)];
@@ -186,9 +193,19 @@ int run_plan(const PlanCommandOptions& o) {
   const fs::path dir = o.out_dir.empty() ? fs::path("out") / scene.name : fs::path(o.out_dir);
 
   std::unique_ptr<SectionRater> rater = make_section_rater(scene, o.task);
+  // One rater per helper thread (PlanOptions::helper_raters); the trajectory does not depend
+  // on how many there are.
+  const int threads = o.threads > 0 ? o.threads : default_threads();
+  std::vector<std::unique_ptr<SectionRater>> helpers;
+  PlanOptions options;
+  for (int i = 1; i < threads; ++i) {
+    helpers.push_back(make_section_rater(scene, o.task));
+    options.helper_raters.push_back(helpers.back().get());
+  }
   ProgressLine progress(!o.quiet);
   ProgressCallback callback = [&](const PlanProgress& p) { progress(p); };
-  PlanResult result = plan(scene, o.task, *rater, scene.parameters, &callback);
+  options.progress = &callback;
+  PlanResult result = plan(scene, o.task, *rater, scene.parameters, options);
   progress.finish();
 
   if (result.status == PlanStatus::InvalidStart || result.status == PlanStatus::InvalidGoal)
@@ -212,14 +229,16 @@ int run_plan(const PlanCommandOptions& o) {
   std::vector<std::string> pictures;
   if (o.render.enabled) pictures = write_pictures(scene, o.task, samples, &result.base_points, o.render, dir);
 
-  const RatingStatistics& rs = rater->statistics();
+  RatingStatistics rs = rater->statistics();
+  for (const auto& h : helpers) rs.add(h->statistics());
   const PlanStatistics& ps = result.statistics;
   double worst_collision = 0, worst_torque = 0;
   for (const auto& r : result.section_ratings) {
     worst_collision = std::max(worst_collision, r.collision);
     worst_torque = std::max(worst_torque, r.torque);
   }
-  auto share = [&](double s) { return ps.wall_seconds > 0 ? s / ps.wall_seconds : 0.0; };
+  // Table 9.2's shares, of the time of all planning threads together (wall time × threads).
+  auto share = [&](double s) { return ps.wall_seconds > 0 ? s / (ps.wall_seconds * threads) : 0.0; };
   nlohmann::json j = {
       {"tvplan_version", TVPLAN_VERSION},
       {"scene", o.scene},
@@ -238,6 +257,8 @@ int run_plan(const PlanCommandOptions& o) {
       {"sections_rated", ps.sections_rated},
       {"sections_rated_bounded", ps.ratings_cut},
       {"rating_cache_hits", ps.rating_cache_hits},
+      {"threads", threads},
+      {"speculative_ratings", ps.speculative_ratings},
       {"validations", ps.validations},
       {"exact_safety_needed", result.exact_safety_needed},
       {"base_points", result.base_points.points.size()},

@@ -7,9 +7,12 @@
 #include "planner/planner.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -18,6 +21,7 @@
 #include <utility>
 
 #include "planner/global_rating.h"
+#include "planner/worker_pool.h"
 
 namespace tvplan {
 
@@ -90,6 +94,14 @@ struct Rated {
   int num_sections() const { return bp.num_sections(); }
 };
 
+/// Which thread rates: the planning thread (with the planner's own rater, reporting progress)
+/// or helper `helper` of PlanOptions::helper_raters.
+struct Worker {
+  bool main = true;
+  int helper = -1;
+};
+constexpr Worker kMainThread{};
+
 /// One element of the move list l of section 8.2.1: move dimension `dim` (num_dofs = time)
 /// of the section's previous base point by dp·λ and of its next base point by dn·λ.
 struct MoveTuple {
@@ -116,6 +128,10 @@ class Planner {
     robot_ = &scene.robots[task_->robot];
     n_ = robot_->num_dofs();
     validate_parameters(p_);
+    for (const SectionRater* helper : options_.helper_raters)
+      require(helper != nullptr && helper != &rater_, "a helper rater is missing or is the planner's own rater");
+    if (!options_.helper_raters.empty())
+      pool_ = std::make_unique<WorkerPool>(static_cast<int>(options_.helper_raters.size()));
     for (const OptimisationTerm& term : options_.optimisation) {
       require(term.rater != nullptr, "an optimisation term has no rater");
       require(term.factor >= 0 && std::isfinite(term.factor), "optimisation factor must be ≥ 0");
@@ -155,9 +171,10 @@ class Planner {
     return std::shared_ptr<const Trajectory>(make_trajectory(p_.trajectory_type, bp, robot_->dofs));
   }
 
-  void check_clock() {
+  void check_clock(const Worker& worker = kMainThread) {
     const double now = elapsed();
     if (now > p_.time_limit) throw TimeLimitReached{};
+    if (!worker.main) return;  // progress is reported by the planning thread only
     if (current_ && options_.progress && *options_.progress && now - last_progress_ >= options_.progress_interval) {
       last_progress_ = now;
       report_progress(now);
@@ -214,14 +231,22 @@ class Planner {
   /// milliseconds. The cache changes no result, only the number of ratings made. A rating that
   /// stopped at its ceiling is kept as a lower bound: it answers later requests whose ceiling
   /// it also exceeds, and is rated again for the others.
-  SectionRating rate_section_cached(const Trajectory& exact, int s, const RatingBound& bound = RatingBound{}) {
+  /// Safe to call from the helper threads of speculative evaluation: the cache and the counters
+  /// are shared under a lock, the rating itself runs outside it with the thread's own rater.
+  SectionRating rate_section_cached(const Trajectory& exact, int s, const RatingBound& bound = RatingBound{},
+                                    const Worker& worker = kMainThread) {
     std::string key = cache_key(exact, s);
-    const auto hit = cache_.find(key);
-    if (hit != cache_.end() && (!hit->second.exceeded || hit->second.collision > bound.collision_ceiling)) {
-      ++stats_.rating_cache_hits;
-      return hit->second;
+    {
+      std::lock_guard<std::mutex> lock(cache_mutex_);
+      const auto hit = cache_.find(key);
+      if (hit != cache_.end() && (!hit->second.exceeded || hit->second.collision > bound.collision_ceiling)) {
+        ++stats_.rating_cache_hits;
+        return hit->second;
+      }
     }
-    const SectionRating rating = rater_.rate_section(exact, s, mode_, bound);
+    SectionRater& rater = worker.main ? rater_ : *options_.helper_raters[static_cast<size_t>(worker.helper)];
+    const SectionRating rating = rater.rate_section(exact, s, mode_, bound);
+    std::lock_guard<std::mutex> lock(cache_mutex_);
     ++stats_.sections_rated;
     if (rating.exceeded) ++stats_.ratings_cut;
     if (cache_.size() >= kCacheCapacity) cache_.clear();  // bounded memory; refills as needed
@@ -235,10 +260,11 @@ class Planner {
   }
 
   /// Rates sections [first, last] of r (with the current safety-distance mode).
-  void rate(Rated& r, int first, int last) {
+  /// Helper threads may call it only without optimisation ratings (their raters are shared).
+  void rate(Rated& r, int first, int last, const Worker& worker = kMainThread) {
     for (int s = first; s <= last; ++s) {
-      check_clock();
-      store(r, s, rate_section_cached(*r.exact, s));
+      check_clock(worker);
+      store(r, s, rate_section_cached(*r.exact, s, RatingBound{}, worker));
       if (!options_.optimisation.empty()) {
         double o = 0;
         for (const OptimisationTerm& term : options_.optimisation)
@@ -268,17 +294,17 @@ class Planner {
   /// ratings in `base` first (the likeliest to exceed it), each visiting first the instant where
   /// it was worst. Stops at the first section above the ceiling and marks r partial; otherwise
   /// r ends up rated exactly as rate() would rate it.
-  void rate_bounded(Rated& r, const Rated& base, int first, int last, double ceiling) {
+  void rate_bounded(Rated& r, const Rated& base, int first, int last, double ceiling, const Worker& worker) {
     std::vector<int> order;
     for (int s = first; s <= last; ++s) order.push_back(s);
     std::stable_sort(order.begin(), order.end(),
                      [&](int x, int y) { return base.ratings[x].collision > base.ratings[y].collision; });
     for (int s : order) {
-      check_clock();
+      check_clock(worker);
       RatingBound bound;
       bound.collision_ceiling = ceiling;
       bound.hint_time = base.ratings[s].worst_time;
-      const SectionRating rating = rate_section_cached(*r.exact, s, bound);
+      const SectionRating rating = rate_section_cached(*r.exact, s, bound, worker);
       store(r, s, rating);
       if (rating.exceeded || rating.collision > ceiling) {
         r.partial = true;
@@ -287,7 +313,7 @@ class Planner {
     }
   }
 
-  Rated rate_all(BasePointTrajectory bp) {
+  Rated rate_all(BasePointTrajectory bp, const Worker& worker = kMainThread) {
     Rated r;
     r.bp = std::move(bp);
     r.exact = generate(r.bp);
@@ -296,16 +322,41 @@ class Planner {
     r.mandatory.assign(m, 0.0);
     if (!options_.optimisation.empty()) r.optimisation.assign(m, 0.0);
     r.mode = mode_;
-    rate(r, 0, m - 1);
+    rate(r, 0, m - 1, worker);
     return r;
+  }
+
+  /// rate_all of each trajectory, on the helper threads too when there are any (and no
+  /// optimisation ratings); the results are in input order whatever thread rated them.
+  std::vector<Rated> rate_all(std::vector<BasePointTrajectory> bps) {
+    std::vector<std::optional<Rated>> out(bps.size());
+    if (!pool_ || !options_.optimisation.empty()) {
+      for (size_t i = 0; i < bps.size(); ++i) out[i] = rate_all(std::move(bps[i]));
+    } else {
+      std::atomic<size_t> next{0};
+      auto job = [&](Worker worker) {
+        return [&, worker] {
+          for (size_t i = next++; i < bps.size(); i = next++) out[i] = rate_all(std::move(bps[i]), worker);
+        };
+      };
+      std::vector<std::function<void()>> jobs;
+      for (int h = 0; h < pool_->size(); ++h) jobs.push_back(job(Worker{false, h}));
+      pool_->run(job(kMainThread), jobs);
+    }
+    std::vector<Rated> rated;
+    rated.reserve(out.size());
+    for (auto& r : out) rated.push_back(std::move(*r));
+    return rated;
   }
 
   /// A trajectory equal to `base` except for base points `changed` (same number of points):
   /// re-rates only the sections the changed points affect (section 8.1: "recalculation of a
   /// rating is only necessary for parts of the trajectory which have changed").
   /// With a finite `ceiling` (see ceiling()) the rating may stop early and mark r partial.
+  /// Helper threads (worker.main false) may call it only with a finite ceiling and without
+  /// optimisation ratings (rate_bounded is thread-safe, rate() is not).
   Rated derive(const Rated& base, BasePointTrajectory bp, const std::vector<int>& changed,
-               double ceiling = kNoCeiling) {
+               double ceiling = kNoCeiling, const Worker& worker = kMainThread) {
     Rated r;
     r.bp = std::move(bp);
     r.exact = generate(r.bp);
@@ -322,7 +373,7 @@ class Planner {
     a = std::max(a, 0);
     b = std::min(b, r.num_sections() - 1);
     if (ceiling < kNoCeiling)
-      rate_bounded(r, base, a, b, ceiling);
+      rate_bounded(r, base, a, b, ceiling, worker);
     else
       rate(r, a, b);
     return r;
@@ -529,22 +580,29 @@ class Planner {
     bool moved_one = true;
     BasePointTrajectory bp;
     std::vector<int> changed;
+    Prefetch prefetch;  // first steps of later tuples, rated ahead from the anchor ta
     while (moved_one && !zero(ts)) {
       moved_one = false;
       size_t e = 0;
+      prefetch.clear();
       while (e < list_.size() && !zero(ts)) {
         const MoveTuple mt = list_[e];
         bool improved = false;
         double scale = scale0;
         while (!zero(ts)) {
-          if (!move(ta.bp, s, mt, scale, bp, changed)) break;
-          // Clipping at a limit can make a doubled step land where the last one did.
-          if (improved && same_point(bp.points[s], ts.bp.points[s]) && same_point(bp.points[s + 1], ts.bp.points[s + 1]))
-            break;
-          Rated tt = derive(ta, bp, changed, ceiling(ts, range));
+          std::optional<Rated> tt;
+          if (!improved) {
+            tt = first_step(prefetch, ta, ts, s, range, scale0, e);
+            if (!tt) break;
+          } else {
+            if (!move(ta.bp, s, mt, scale, bp, changed)) break;
+            // Clipping at a limit can make a doubled step land where the last one did.
+            if (same_point(bp.points[s], ts.bp.points[s]) && same_point(bp.points[s + 1], ts.bp.points[s + 1])) break;
+            tt = derive(ta, bp, changed, ceiling(ts, range));
+          }
           ++stats_.move_attempts;
-          if (tt.partial || !smaller_on(tt, ts, range)) break;
-          ts = std::move(tt);
+          if (tt->partial || !smaller_on(*tt, ts, range)) break;
+          ts = std::move(*tt);
           ++stats_.moves;
           improved = true;
           scale *= 2;  // "if a step in one direction was successful, the step size is doubled"
@@ -554,6 +612,7 @@ class Planner {
           ta = ts;
           move_to_front(mt.dim);
           e = 0;
+          prefetch.clear();  // rated from the old anchor
           continue;
         }
         ++e;
@@ -562,6 +621,60 @@ class Planner {
     }
     tn = std::move(ts);
     return moved_any;
+  }
+
+  /// Moved trajectories rated ahead of the scan, by index into the move list (speculation).
+  using Prefetch = std::unordered_map<size_t, Rated>;
+
+  /// The first step (scale0·λ) of tuple e of the list from anchor ta, rated against ts; nullopt
+  /// if the move is impossible. With helper threads (PlanOptions::helper_raters) the first
+  /// steps of the next possible tuples are rated at the same time and kept in `prefetch` for
+  /// when the scan reaches them. Speculation changes no decision: a prefetched
+  /// trajectory is the one the scan would generate (same anchor — the prefetch is cleared when
+  /// the anchor moves), and its rating is the full one unless it exceeded a ceiling, which only
+  /// falls as ts improves (Def. 8.4 (8.1)), so such a trajectory would be rejected later too.
+  std::optional<Rated> first_step(Prefetch& prefetch, const Rated& ta, const Rated& ts, int s,
+                                  std::pair<int, int> range, double scale0, size_t e) {
+    const auto hit = prefetch.find(e);
+    if (hit != prefetch.end()) {
+      std::optional<Rated> r = std::move(hit->second);
+      prefetch.erase(hit);
+      return r;
+    }
+    BasePointTrajectory bp;
+    std::vector<int> changed;
+    if (!move(ta.bp, s, list_[e], scale0, bp, changed)) return std::nullopt;
+    const double c = ceiling(ts, range);
+    const int helpers = pool_ ? pool_->size() : 0;
+    if (helpers == 0 || !(c < kNoCeiling)) return derive(ta, std::move(bp), changed, c);
+    // The batch: tuple e and the next tuples whose move is possible, kSpeculation per thread.
+    // Moves are rarely accepted (each acceptance discards the rest of the batch), so a batch
+    // several times the number of threads costs little extra work and keeps the threads busy
+    // although single ratings differ widely in cost (bounded ones stop early). Threads take
+    // the next unrated entry until none is left.
+    const size_t batch = static_cast<size_t>(kSpeculation * (helpers + 1));
+    std::vector<size_t> index{e};
+    std::vector<BasePointTrajectory> moved{std::move(bp)};
+    std::vector<std::vector<int>> moved_points{changed};
+    for (size_t f = e + 1; f < list_.size() && index.size() < batch; ++f) {
+      if (prefetch.count(f) || !move(ta.bp, s, list_[f], scale0, bp, changed)) continue;
+      index.push_back(f);
+      moved.push_back(bp);
+      moved_points.push_back(changed);
+    }
+    std::vector<std::optional<Rated>> out(index.size());
+    std::atomic<size_t> next{0};
+    auto job = [&](Worker worker) {
+      return [&, worker] {
+        for (size_t i = next++; i < index.size(); i = next++) out[i] = derive(ta, moved[i], moved_points[i], c, worker);
+      };
+    };
+    std::vector<std::function<void()>> jobs;
+    for (int h = 0; h < helpers; ++h) jobs.push_back(job(Worker{false, h}));
+    pool_->run(job(kMainThread), jobs);
+    stats_.speculative_ratings += static_cast<long long>(index.size() - 1);
+    for (size_t i = 1; i < index.size(); ++i) prefetch.emplace(index[i], std::move(*out[i]));
+    return std::move(out[0]);
   }
 
   /// moveInterval() of section 8.2.1: move the worst section of [first, last], then its
@@ -708,12 +821,15 @@ class Planner {
         b.q = w * b.q + (1 - w) * qr;
         for (int j = 0; j < n_; ++j) b.q[j] = std::clamp(b.q[j], robot_->dofs[j].lower, robot_->dofs[j].upper);
       }
-      return rate_all(std::move(bp));
+      return bp;
     };
     std::optional<Rated> best;
     std::vector<double> best_seq;
-    for (int i = 0; i < p_.random_set; ++i) {
-      Rated c = make();
+    // The random set is drawn first (the random numbers in the same order as one by one), then
+    // rated on all threads.
+    std::vector<BasePointTrajectory> drawn;
+    for (int i = 0; i < p_.random_set; ++i) drawn.push_back(make());
+    for (Rated& c : rate_all(std::move(drawn))) {
       std::vector<double> seq = sequence(c);
       if (!best || lexicographically_better(seq, best_seq)) {
         best = std::move(c);
@@ -721,7 +837,7 @@ class Planner {
       }
     }
     for (int i = 0; i < 10 * p_.random_set; ++i) {
-      Rated c = make();
+      Rated c = rate_all(make());
       std::vector<double> seq = sequence(c);
       if (!lexicographically_better(seq, best_seq)) break;
       best = std::move(c);
@@ -801,6 +917,9 @@ class Planner {
   double last_progress_ = 0;
   const Rated* current_ = nullptr;
   std::optional<Rated> best_;
+  std::mutex cache_mutex_;  ///< guards cache_ and the rating counters of stats_ (speculation)
+  std::unique_ptr<WorkerPool> pool_;  ///< helper threads, one per PlanOptions::helper_raters
+  static constexpr int kSpeculation = 4;  ///< moved trajectories per thread in a speculative batch
   static constexpr double kNoCeiling = std::numeric_limits<double>::infinity();
   static constexpr size_t kCacheCapacity = 100000;  ///< entries of a few hundred bytes each (tens of MB at most)
   std::unordered_map<std::string, SectionRating> cache_;  ///< see rate_section_cached

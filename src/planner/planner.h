@@ -94,6 +94,13 @@ struct PlanOptions {
   /// the one-section case keeps the two points at the thirds). false gives the dissertation's
   /// rule (the middle only).
   bool add_at_worst_instant = true;
+  /// Raters for helper threads (not owned; each for the same scene and task as the planner's
+  /// own, e.g. make_section_rater(scene, task), and used by one thread only). With k of them,
+  /// moveSection rates the first steps of the next k tuples of the move list while it rates the
+  /// current one, and then takes them in list order as the sequential scan does: the same
+  /// decisions, the same trajectory, in less wall time. Needs bounded_ratings and no
+  /// optimisation ratings; otherwise the scan stays sequential.
+  std::vector<SectionRater*> helper_raters;
 };
 
 /// Counters of one planning run.
@@ -107,6 +114,7 @@ struct PlanStatistics {
   long long sections_rated = 0;  ///< calls of SectionRater::rate_section
   long long rating_cache_hits = 0; ///< section ratings taken from the cache instead (same motion rated before)
   long long ratings_cut = 0;     ///< of sections_rated: stopped early above their ceiling (bounded_ratings)
+  long long speculative_ratings = 0; ///< moved trajectories rated ahead by helper threads (helper_raters)
   long long validations = 0;     ///< re-ratings of a zero trajectory with exact safety distances
   double wall_seconds = 0;       ///< [s]
 };

@@ -50,6 +50,13 @@ struct RatingStatistics {
   double collision_test_seconds = 0;    ///< of which yes/no/safety-distance tests
   long long collision_tests = 0;
   long long torque_evaluations = 0;
+  void add(const RatingStatistics& o) {
+    torque_rating_seconds += o.torque_rating_seconds;
+    collision_rating_seconds += o.collision_rating_seconds;
+    collision_test_seconds += o.collision_test_seconds;
+    collision_tests += o.collision_tests;
+    torque_evaluations += o.torque_evaluations;
+  }
 };
 
 /// Rates sections of trajectories of one robot in one scene. Holds per-query scratch (link
