@@ -747,6 +747,36 @@ TEST(Planner, BoundedRatingsChangeNoDecision) {
   EXPECT_LT(rater_b->statistics().collision_tests, rater_a->statistics().collision_tests);
 }
 
+/// Approximate ratings that never reach zero although the exact ones are zero everywhere (the
+/// approximate test instants see a near miss that the exact bisection does not rate).
+class ApproximateOnlyRater : public SectionRater {
+ public:
+  SectionRating rate_section(const Trajectory& trajectory, int section, SafetyDistances mode) override {
+    // Resting is free either way (so the task is valid); moving rates 0.1 approximately.
+    const auto& points = trajectory.base_points().points;
+    const bool rests = points[section].q == points[section + 1].q;
+    SectionRating r;
+    r.collision = mode == SafetyDistances::Approximate && !rests ? 0.1 : 0.0;
+    return r;
+  }
+  const RatingStatistics& statistics() const override { return stats; }
+  RatingStatistics stats;
+};
+
+TEST(Planner, GivingUpChecksTheBestTrajectoryWithExactSafetyDistances) {
+  // No move, add or delete can improve a constant rating and no random move is allowed, so
+  // the search gives up; the exact ratings of its best trajectory are zero, which is Solved.
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  ApproximateOnlyRater rater;
+  PlannerParameters p = point_parameters();
+  p.max_random = 0;
+  const PlanResult res = plan(scene, 0, rater, p);
+  EXPECT_EQ(res.status, PlanStatus::Solved);
+  EXPECT_EQ(res.safety_distances, SafetyDistances::Exact);
+  EXPECT_GE(res.statistics.validations, 1);
+  for (const SectionRating& r : res.section_ratings) EXPECT_EQ(r.collision, 0.0);
+}
+
 /// Plans with no helper threads and with `helpers`, and expects the same search path.
 void expect_same_search(const Scene& scene, const PlannerParameters& p, SectionRater& alone, SectionRater& together,
                         const std::vector<SectionRater*>& helpers) {

@@ -1013,6 +1013,17 @@ PlanResult Planner::run() {
         }
       }
     }
+    // The search gave up on the approximate ratings, which are only the search's estimate:
+    // the best trajectory may still be free with the exact safety distances (a near miss
+    // within p at an approximate test instant that the exact bisection does not rate). Exact
+    // zero is what Solved means (3.3), so check it once before giving up.
+    if (best_->mode == SafetyDistances::Approximate) {
+      ++stats_.validations;
+      mode_ = SafetyDistances::Exact;
+      Rated v = rate_all(best_->bp);
+      if (zero(v)) return finish(result(v, PlanStatus::Solved));
+      mode_ = SafetyDistances::Approximate;
+    }
     return finish(result(*best_, PlanStatus::NotSolved));
   } catch (const TimeLimitReached&) {
     current_ = nullptr;  // pointed into the try block
