@@ -158,11 +158,11 @@ std::string utc_now() {
   return buf;
 }
 
-/// CPU time of the calling thread [s]: the planner is single-threaded, so this is its own
-/// work, unaffected by other processes competing for the cores (unlike wall time).
-double thread_cpu_seconds() {
+/// CPU time of this process [s], all threads: the planning work itself, unaffected by other
+/// processes competing for the cores (unlike wall time). The bench plans one task at a time.
+double process_cpu_seconds() {
   timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
@@ -193,13 +193,18 @@ struct RunOutcome {
   bool exact_safety_needed = false;
 };
 
-RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& parameters, const PlanOptions& options,
-                    double dt) {
+RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& parameters, PlanOptions options,
+                    int threads, double dt) {
   RunOutcome o;
   std::unique_ptr<SectionRater> rater = make_section_rater(scene, task);
-  const double cpu0 = thread_cpu_seconds();
+  std::vector<std::unique_ptr<SectionRater>> helpers;
+  for (int i = 1; i < threads; ++i) {
+    helpers.push_back(make_section_rater(scene, task));
+    options.helper_raters.push_back(helpers.back().get());
+  }
+  const double cpu0 = process_cpu_seconds();
   PlanResult r = plan(scene, task, *rater, parameters, options);
-  o.cpu = thread_cpu_seconds() - cpu0;
+  o.cpu = process_cpu_seconds() - cpu0;
   o.status = r.status;
   o.message = r.message;
   o.wall = r.statistics.wall_seconds;
@@ -211,12 +216,14 @@ RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& param
   o.sections_rated = r.statistics.sections_rated;
   o.exact_safety_needed = r.exact_safety_needed;
   o.trivial = r.status == PlanStatus::Solved && r.statistics.moves == 0 && o.base_points == 2;
-  const RatingStatistics& rs = rater->statistics();
+  RatingStatistics rs = rater->statistics();
+  for (const auto& h : helpers) rs.add(h->statistics());
   o.collision_tests = rs.collision_tests;
-  if (o.wall > 0) {
-    o.share_torque = rs.torque_rating_seconds / o.wall;
-    o.share_collision = rs.collision_rating_seconds / o.wall;
-    o.share_tests = rs.collision_test_seconds / o.wall;
+  if (o.wall > 0) {  // of the time of all planning threads together
+    const double thread_seconds = o.wall * threads;
+    o.share_torque = rs.torque_rating_seconds / thread_seconds;
+    o.share_collision = rs.collision_rating_seconds / thread_seconds;
+    o.share_tests = rs.collision_test_seconds / thread_seconds;
   }
   double worst = -1;
   for (size_t i = 0; i < r.section_ratings.size(); ++i) {
@@ -415,6 +422,7 @@ struct Options {
   std::uint64_t task_seed = 20021;
   bool series_scene_parameters = false;
   std::vector<std::string> without;  ///< planner extensions switched off (ablation)
+  int threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
   PlanOptions plan_options;
 };
 
@@ -451,9 +459,9 @@ void write_report(std::ostream& out, Report& rep, const Options& opt) {
   out << "Each scene's task planned with seeds 1.." << opt.seeds << " (PlannerParameters::seed), time limit "
       << fmt(opt.time_limit, 0) << " s per run. A run is solved only if the planner returns Solved and "
       << "verify_trajectory passes on the trajectory sampled every " << opt.dt << " s. Times are planning wall "
-      << "time (PlanStatistics::wall_seconds; CPU time of the planning thread in brackets), median over all runs "
+      << "time (PlanStatistics::wall_seconds; CPU time of all " << opt.threads << " planning threads in brackets), median over all runs "
       << "of the scene, solved or not. Base points: of the median run. Shares: mean over the runs, of the "
-      << "planning wall time (collision tests are part of the collision rating). Ratio = thesis time / our "
+      << "planning threads' time (wall × threads; collision tests are part of the collision rating). Ratio = thesis time / our "
       << "median wall time; target ≥ ×" << fmt(kTargetSpeedup, 0) << " faster and every run solved.\n\n";
 
   if (!rep.scenes.empty()) {
@@ -601,6 +609,8 @@ int main(int argc, char** argv) {
   app.add_option("--task-seed", opt.task_seed, "seed of the random-task generator");
   app.add_flag("--series-scene-parameters", opt.series_scene_parameters,
                "plan the random series with the scene's own precision and step instead of the thesis's for the series");
+  app.add_option("--threads", opt.threads, "threads per planning run (PlanOptions::helper_raters; default the machine's, at most 8)")
+      ->check(CLI::Range(1, 256));
   app.add_option("--without", opt.without,
                  "switch off planner extensions beyond the dissertation (ablation): step-escalation, reduce-epsilon, "
                  "bounded-ratings, add-at-worst-instant, or all")
@@ -665,7 +675,7 @@ int main(int argc, char** argv) {
         PlannerParameters p = scene.parameters;
         p.seed = static_cast<std::uint64_t>(s);
         p.time_limit = opt.time_limit;
-        RunOutcome o = run_once(scene, 0, p, opt.plan_options, opt.dt);
+        RunOutcome o = run_once(scene, 0, p, opt.plan_options, opt.threads, opt.dt);
         std::cerr << "[" << name << " seed " << s << "/" << opt.seeds << "] " << progress_line(o) << std::endl;
         row.runs.push_back(std::move(o));
       }
@@ -701,7 +711,7 @@ int main(int argc, char** argv) {
           task_scene.tasks = {row.tasks[static_cast<size_t>(i)]};
           PlannerParameters p = task_scene.parameters;
           p.seed = 1;
-          RunOutcome o = run_once(task_scene, 0, p, opt.plan_options, opt.dt);
+          RunOutcome o = run_once(task_scene, 0, p, opt.plan_options, opt.threads, opt.dt);
           std::cerr << "[" << spec.name << " " << (i + 1) << "/" << opt.random << " t " << fmt(task_scene.tasks[0].t_start, 1)
                     << " -> " << fmt(task_scene.tasks[0].t_goal, 1) << " s] " << progress_line(o) << std::endl;
           row.runs.push_back(std::move(o));
