@@ -63,7 +63,8 @@ void start(BatchEntry& b, const BatchOptions& o) {
   make_output_folder(b.out_dir.string());
   std::vector<std::string> args = {o.self, "plan", b.scene.string(), "-o", b.out_dir.string(), "--quiet"};
   // Share the machine's threads among the scenes planned at once, unless the user chose.
-  if (std::find(o.plan_args.begin(), o.plan_args.end(), "--threads") == o.plan_args.end()) {
+  if (std::none_of(o.plan_args.begin(), o.plan_args.end(),
+                   [](const std::string& a) { return a.rfind("--threads", 0) == 0; })) {
     args.push_back("--threads");
     args.push_back(std::to_string(std::max(1, default_threads() / std::max(1, o.jobs))));
   }

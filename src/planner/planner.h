@@ -12,6 +12,9 @@
 // approximate safety distances; once the rating is zero it re-rates every section with exact
 // ones, and if that fails continues with exact ones from then on (section 3.3).
 //
+// Extensions beyond the dissertation are listed in PlanOptions; those that make it faster
+// (bounded ratings, helper threads) change no decision of the search.
+//
 // "No path found" is a status, never an exception. Bad input (an inconsistent task or
 // out-of-range parameters) raises InputError.
 #pragma once
