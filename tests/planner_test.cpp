@@ -482,22 +482,33 @@ TEST(Planner, TimeLimitStopsWithTheBestTrajectory) {
   EXPECT_FALSE(res.rating.empty());
 }
 
-TEST(Planner, SameSeedGivesBitIdenticalBasePoints) {
-  // Random start and random moves both draw from the seeded generator.
-  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+/// A long wall across the straight line and a ring around the goal: local minima, hence random
+/// moves (with the parameters of random_wall_parameters()).
+AnalyticRater wall_rater() {
   AnalyticRater rater;
-  Region wall;  // a long wall across the line forces local minima, hence random moves
+  Region wall;
   wall.centre = {0, 0};
   wall.r_outer = 0.8;
   rater.regions = {wall, ring_around_goal()};
   rater.regions[1].r_inner = 0.3;
   rater.regions[1].r_outer = 0.35;
+  return rater;
+}
+PlannerParameters random_wall_parameters() {
   PlannerParameters p = point_parameters();
   p.random_start = true;
   p.max_random = 3;
   p.random_set = 4;
   p.time_distance = 0.3;
   p.seed = 42;
+  return p;
+}
+
+TEST(Planner, SameSeedGivesBitIdenticalBasePoints) {
+  // Random start and random moves both draw from the seeded generator.
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater rater = wall_rater();
+  const PlannerParameters p = random_wall_parameters();
   const PlanResult a = plan(scene, 0, rater, p);
   const PlanResult b = plan(scene, 0, rater, p);
   EXPECT_EQ(a.status, b.status);
@@ -720,6 +731,21 @@ TEST(Planner, SolvesTheDemoSceneWithTheRealRatings) {
   }
 }
 
+/// Two runs took the same search path: the same status, accepted operations and base points.
+void expect_same_search_path(const PlanResult& a, const PlanResult& b) {
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.statistics.moves, b.statistics.moves);
+  EXPECT_EQ(a.statistics.move_attempts, b.statistics.move_attempts);
+  EXPECT_EQ(a.statistics.adds, b.statistics.adds);
+  EXPECT_EQ(a.statistics.deletes, b.statistics.deletes);
+  EXPECT_EQ(a.statistics.random_moves, b.statistics.random_moves);
+  ASSERT_EQ(a.base_points.points.size(), b.base_points.points.size());
+  for (size_t k = 0; k < a.base_points.points.size(); ++k) {
+    EXPECT_EQ(a.base_points.points[k].t, b.base_points.points[k].t);
+    EXPECT_EQ(a.base_points.points[k].q, b.base_points.points[k].q);
+  }
+}
+
 TEST(Planner, BoundedRatingsChangeNoDecision) {
   // Branch and bound (PlanOptions::bounded_ratings) only stops ratings whose section would be
   // rejected anyway, so the search must take exactly the same path with and without it: same
@@ -732,16 +758,7 @@ TEST(Planner, BoundedRatingsChangeNoDecision) {
   const PlanResult a = plan(scene, 0, *rater_a, scene.parameters, full);
   auto rater_b = make_section_rater(scene, 0);
   const PlanResult b = plan(scene, 0, *rater_b, scene.parameters, PlanOptions{});
-  EXPECT_EQ(a.status, b.status);
-  EXPECT_EQ(a.statistics.moves, b.statistics.moves);
-  EXPECT_EQ(a.statistics.move_attempts, b.statistics.move_attempts);
-  EXPECT_EQ(a.statistics.adds, b.statistics.adds);
-  EXPECT_EQ(a.statistics.deletes, b.statistics.deletes);
-  ASSERT_EQ(a.base_points.points.size(), b.base_points.points.size());
-  for (size_t k = 0; k < a.base_points.points.size(); ++k) {
-    EXPECT_EQ(a.base_points.points[k].t, b.base_points.points[k].t);
-    EXPECT_EQ(a.base_points.points[k].q, b.base_points.points[k].q);
-  }
+  expect_same_search_path(a, b);
   EXPECT_EQ(a.statistics.ratings_cut, 0);
   EXPECT_GT(b.statistics.ratings_cut, 0);  // the bound did stop ratings
   EXPECT_LT(rater_b->statistics().collision_tests, rater_a->statistics().collision_tests);
@@ -784,17 +801,7 @@ void expect_same_search(const Scene& scene, const PlannerParameters& p, SectionR
   PlanOptions threaded;
   threaded.helper_raters = helpers;
   const PlanResult b = plan(scene, 0, together, p, threaded);
-  EXPECT_EQ(a.status, b.status);
-  EXPECT_EQ(a.statistics.moves, b.statistics.moves);
-  EXPECT_EQ(a.statistics.move_attempts, b.statistics.move_attempts);
-  EXPECT_EQ(a.statistics.adds, b.statistics.adds);
-  EXPECT_EQ(a.statistics.deletes, b.statistics.deletes);
-  EXPECT_EQ(a.statistics.random_moves, b.statistics.random_moves);
-  ASSERT_EQ(a.base_points.points.size(), b.base_points.points.size());
-  for (size_t k = 0; k < a.base_points.points.size(); ++k) {
-    EXPECT_EQ(a.base_points.points[k].t, b.base_points.points[k].t);
-    EXPECT_EQ(a.base_points.points[k].q, b.base_points.points[k].q);
-  }
+  expect_same_search_path(a, b);
   EXPECT_EQ(a.statistics.speculative_ratings, 0);
   EXPECT_GT(b.statistics.speculative_ratings, 0);
 }
@@ -819,19 +826,8 @@ TEST(Planner, HelperThreadsChangeNoDecisionWithRandomMoves) {
   // The analytic wall that forces random moves (randomSection rates its set in parallel), with
   // a random start of the move list, on two helper threads.
   Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
-  AnalyticRater alone;
-  Region wall;
-  wall.r_outer = 0.8;
-  alone.regions = {wall, ring_around_goal()};
-  alone.regions[1].r_inner = 0.3;
-  alone.regions[1].r_outer = 0.35;
-  AnalyticRater together = alone, helper_1 = alone, helper_2 = alone;
-  PlannerParameters p = point_parameters();
-  p.random_start = true;
-  p.max_random = 3;
-  p.random_set = 4;
-  p.time_distance = 0.3;
-  p.seed = 42;
+  AnalyticRater alone = wall_rater(), together = wall_rater(), helper_1 = wall_rater(), helper_2 = wall_rater();
+  const PlannerParameters p = random_wall_parameters();
   expect_same_search(scene, p, alone, together, {&helper_1, &helper_2});
   EXPECT_GT(plan(scene, 0, alone, p).statistics.random_moves, 0);
 }
