@@ -304,9 +304,23 @@ bool separated_by_planes(const Triangle& a, const Triangle& b, double d) {
   return false;
 }
 
+namespace {
+/// True if the axis-aligned extents of a and b are more than d apart along some axis; the
+/// distance of the triangles is at least that gap (projection onto a unit axis shortens it).
+bool separated_by_box_gap(const Triangle& a, const Triangle& b, double d) {
+  for (int k = 0; k < 3; ++k) {
+    const double a_lo = std::min({a.v0[k], a.v1[k], a.v2[k]}), a_hi = std::max({a.v0[k], a.v1[k], a.v2[k]});
+    const double b_lo = std::min({b.v0[k], b.v1[k], b.v2[k]}), b_hi = std::max({b.v0[k], b.v1[k], b.v2[k]});
+    if (b_lo - a_hi > d || a_lo - b_hi > d) return true;
+  }
+  return false;
+}
+}  // namespace
+
 bool triangles_farther_than(const Triangle& a, const Triangle& b, double d) {
-  // The plane projections decide most leaf pairs of a tree descent; the exact distance the rest.
-  return separated_by_planes(a, b, d) || triangle_distance(a, b) > d;
+  // Cheap sound bounds first (box gap, plane projections), which decide most leaf pairs of a
+  // tree descent; the exact distance the rest.
+  return separated_by_box_gap(a, b, d) || separated_by_planes(a, b, d) || triangle_distance(a, b) > d;
 }
 
 double distance_to_intersection(const Vec3& p, const TriangleIntersection& x) {
