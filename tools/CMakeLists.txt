@@ -15,3 +15,14 @@ find_package(CLI11 REQUIRED)
 add_executable(tvplan_bench ${CMAKE_CURRENT_SOURCE_DIR}/tvplan_bench.cpp)
 target_link_libraries(tvplan_bench PRIVATE tvplan_core CLI11::CLI11)
 target_compile_definitions(tvplan_bench PRIVATE TVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# tvplan against a peer planner (tools/bench-peer): OMPL's RRTConnect on the static Puma
+# benchmarks. Optional, because OMPL (and Boost with it) is needed for nothing else.
+option(TVPLAN_OMPL_PEER "build tools/ompl_peer (needs libompl-dev)" OFF)
+if(TVPLAN_OMPL_PEER)
+  find_package(ompl REQUIRED)
+  add_executable(ompl_peer ${CMAKE_CURRENT_SOURCE_DIR}/ompl_peer.cpp)
+  target_include_directories(ompl_peer PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(ompl_peer PRIVATE tvplan_core CLI11::CLI11 ${OMPL_LIBRARIES})
+  target_compile_definitions(ompl_peer PRIVATE TVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
