@@ -121,6 +121,19 @@ KDL::Tree kdl_tree(const RobotModel& r, std::vector<int>& kdl_index) {
 
 /// Compares with KDL's TreeIdSolver_RNE. KDL has no dependent joints: every joint gets its own
 /// value υ_j = a_j·q + b_j and rates a_j·q̇, a_j·q̈, and the efforts are compared joint by joint.
+/// KDL's joint positions, velocities and accelerations (in KDL's order `index`) for the
+/// configuration q, q̇, q̈, through each joint's dependency θ = a·q + b.
+void to_kdl_joints(const RobotModel& r, const std::vector<int>& index, const Eigen::VectorXd& q,
+                   const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, KDL::JntArray& kq, KDL::JntArray& kqd,
+                   KDL::JntArray& kqdd) {
+  for (int j = 0; j < r.num_joints(); ++j) {
+    const Joint& jt = r.joints[j];
+    kq(index[j]) = jt.dep_a * q[jt.dof] + jt.dep_b;
+    kqd(index[j]) = jt.dep_a * qd[jt.dof];
+    kqdd(index[j]) = jt.dep_a * qdd[jt.dof];
+  }
+}
+
 void compare_with_kdl_tree(const RobotModel& r, unsigned seed, int trials) {
   std::vector<int> index;
   const KDL::Tree tree = kdl_tree(r, index);
@@ -140,12 +153,7 @@ void compare_with_kdl_tree(const RobotModel& r, unsigned seed, int trials) {
       qdd[i] = 5 * u(rng);
     }
     KDL::JntArray kq(nj), kqd(nj), kqdd(nj), ktau(nj);
-    for (int j = 0; j < nj; ++j) {
-      const Joint& jt = r.joints[j];
-      kq(index[j]) = jt.dep_a * q[jt.dof] + jt.dep_b;
-      kqd(index[j]) = jt.dep_a * qd[jt.dof];
-      kqdd(index[j]) = jt.dep_a * qdd[jt.dof];
-    }
+    to_kdl_joints(r, index, q, qd, qdd, kq, kqd, kqdd);
     ASSERT_GE(solver.CartToJnt(kq, kqd, kqdd, KDL::WrenchMap(), ktau), 0);
     inverse_dynamics(r, d, q, qd, qdd, Eigen::Vector3d(0, 0, -9.81));
     expect_close(d.tau, ktau, index, r.name + " seed " + std::to_string(seed) + " trial " + std::to_string(trial));
@@ -182,12 +190,7 @@ TEST(Dynamics, BranchedRobotWithTiltedBaseAndProductsOfInertia) {
       qdd[i] = 5 * u(rng);
     }
     KDL::JntArray kq(5), kqd(5), kqdd(5), ktau(5);
-    for (int j = 0; j < 5; ++j) {
-      const Joint& jt = r.joints[j];
-      kq(index[j]) = jt.dep_a * q[jt.dof] + jt.dep_b;
-      kqd(index[j]) = jt.dep_a * qd[jt.dof];
-      kqdd(index[j]) = jt.dep_a * qdd[jt.dof];
-    }
+    to_kdl_joints(r, index, q, qd, qdd, kq, kqd, kqdd);
     ASSERT_GE(solver.CartToJnt(kq, kqd, kqdd, KDL::WrenchMap(), ktau), 0);
     inverse_dynamics(r, d, q, qd, qdd, Eigen::Vector3d(0, 0, -9.81));
     expect_close(d.tau, ktau, index, "tilted seed 99 trial " + std::to_string(trial));

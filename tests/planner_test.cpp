@@ -257,6 +257,15 @@ PlannerParameters point_parameters() {
 
 /// The largest penetration of the exact trajectory into any region (grown by margin), sampled
 /// every 0.1 ms — an independent check of what the planner claims.
+/// Bit-identical base points (times and configurations) of two plans.
+void expect_same_base_points(const PlanResult& a, const PlanResult& b) {
+  ASSERT_EQ(a.base_points.points.size(), b.base_points.points.size());
+  for (size_t k = 0; k < a.base_points.points.size(); ++k) {
+    EXPECT_EQ(a.base_points.points[k].t, b.base_points.points[k].t);
+    EXPECT_EQ(a.base_points.points[k].q, b.base_points.points[k].q);
+  }
+}
+
 double max_penetration(const PlanResult& res, const std::vector<Region>& regions, double margin) {
   const Trajectory& tr = *res.trajectory;
   TrajectoryState st;
@@ -512,11 +521,7 @@ TEST(Planner, SameSeedGivesBitIdenticalBasePoints) {
   const PlanResult a = plan(scene, 0, rater, p);
   const PlanResult b = plan(scene, 0, rater, p);
   EXPECT_EQ(a.status, b.status);
-  ASSERT_EQ(a.base_points.points.size(), b.base_points.points.size());
-  for (size_t k = 0; k < a.base_points.points.size(); ++k) {
-    EXPECT_EQ(a.base_points.points[k].t, b.base_points.points[k].t);
-    EXPECT_EQ(a.base_points.points[k].q, b.base_points.points[k].q);
-  }
+  expect_same_base_points(a, b);
   EXPECT_EQ(a.statistics.moves, b.statistics.moves);
   EXPECT_EQ(a.statistics.random_moves, b.statistics.random_moves);
   EXPECT_GT(a.statistics.random_moves, 0);  // the generator was used
@@ -724,11 +729,7 @@ TEST(Planner, SolvesTheDemoSceneWithTheRealRatings) {
   // Deterministic with the real rater too.
   auto rater2 = make_section_rater(scene, 0);
   const PlanResult b = plan(scene, 0, *rater2, scene.parameters);
-  ASSERT_EQ(a.base_points.points.size(), b.base_points.points.size());
-  for (size_t k = 0; k < a.base_points.points.size(); ++k) {
-    EXPECT_EQ(a.base_points.points[k].t, b.base_points.points[k].t);
-    EXPECT_EQ(a.base_points.points[k].q, b.base_points.points[k].q);
-  }
+  expect_same_base_points(a, b);
 }
 
 /// Two runs took the same search path: the same status, accepted operations and base points.
@@ -739,11 +740,7 @@ void expect_same_search_path(const PlanResult& a, const PlanResult& b) {
   EXPECT_EQ(a.statistics.adds, b.statistics.adds);
   EXPECT_EQ(a.statistics.deletes, b.statistics.deletes);
   EXPECT_EQ(a.statistics.random_moves, b.statistics.random_moves);
-  ASSERT_EQ(a.base_points.points.size(), b.base_points.points.size());
-  for (size_t k = 0; k < a.base_points.points.size(); ++k) {
-    EXPECT_EQ(a.base_points.points[k].t, b.base_points.points[k].t);
-    EXPECT_EQ(a.base_points.points[k].q, b.base_points.points[k].q);
-  }
+  expect_same_base_points(a, b);
 }
 
 TEST(Planner, BoundedRatingsChangeNoDecision) {
@@ -870,11 +867,7 @@ TEST(Planner, StepEscalationLeavesAFlatRating) {
   EXPECT_LE(max_penetration(res, rater.inner.regions, 0), kSamplingTolerance);
   // Same seed, same base points (the cache and the escalation are deterministic).
   const PlanResult again = plan(scene, 0, rater, p, PlanOptions{});
-  ASSERT_EQ(again.base_points.points.size(), res.base_points.points.size());
-  for (size_t k = 0; k < res.base_points.points.size(); ++k) {
-    EXPECT_EQ(again.base_points.points[k].t, res.base_points.points[k].t);
-    EXPECT_EQ(again.base_points.points[k].q, res.base_points.points[k].q);
-  }
+  expect_same_base_points(again, res);
 }
 
 /// AnalyticRater with its collision rating scaled by `scale` (ratings far below ε).
