@@ -74,9 +74,8 @@ std::string dof_name(const RobotModel& robot, int d) {
   return robot.dofs[d].name.empty() ? "q" + std::to_string(d + 1) : robot.dofs[d].name;
 }
 
-void marker_circle(cairo_t* cr, double x, double y, double r, const Rgb& fill) {
-  cairo_new_path(cr);
-  cairo_arc(cr, x, y, r, 0, 2 * M_PI);
+/// Fills the current path with `fill` and outlines it in white (markers stay visible on any shade).
+void fill_with_white_outline(cairo_t* cr, const Rgb& fill) {
   set_colour(cr, fill);
   cairo_fill_preserve(cr);
   cairo_set_source_rgb(cr, 1, 1, 1);
@@ -84,14 +83,16 @@ void marker_circle(cairo_t* cr, double x, double y, double r, const Rgb& fill) {
   cairo_stroke(cr);
 }
 
+void marker_circle(cairo_t* cr, double x, double y, double r, const Rgb& fill) {
+  cairo_new_path(cr);
+  cairo_arc(cr, x, y, r, 0, 2 * M_PI);
+  fill_with_white_outline(cr, fill);
+}
+
 void marker_square(cairo_t* cr, double x, double y, double r, const Rgb& fill) {
   cairo_new_path(cr);
   cairo_rectangle(cr, x - r, y - r, 2 * r, 2 * r);
-  set_colour(cr, fill);
-  cairo_fill_preserve(cr);
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_set_line_width(cr, 1.5);
-  cairo_stroke(cr);
+  fill_with_white_outline(cr, fill);
 }
 
 void marker_ring(cairo_t* cr, double x, double y, double r, const Rgb& c) {
