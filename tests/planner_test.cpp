@@ -832,27 +832,33 @@ TEST(Planner, HelperThreadsChangeNoDecisionWithRandomMoves) {
 // ---------------------------------------------------------------------------------------------
 // Regression tests for the stalls found on the Puma scenes (step escalation, ε near zero).
 
-/// Wraps AnalyticRater and makes its collision rating flat: a section inside a region is rated
-/// `level` whatever the depth (like the Puma's Ĉ_l = r_l + d plateau once a parent link
-/// collides), so only a move that clears the region changes the rating.
-class FlatRater : public SectionRater {
+/// AnalyticRater with its collision rating passed through `map`.
+class MappedRater : public SectionRater {
  public:
+  explicit MappedRater(std::function<double(double)> f) : map(std::move(f)) {}
   AnalyticRater inner;
-  double level = 0.25;
+  std::function<double(double)> map;
   SectionRating rate_section(const Trajectory& trajectory, int section, SafetyDistances mode) override {
     SectionRating r = inner.rate_section(trajectory, section, mode);
-    r.collision = r.collision > 0 ? level : 0;
+    r.collision = map(r.collision);
     return r;
   }
   const RatingStatistics& statistics() const override { return inner.statistics(); }
 };
+
+/// A flat collision rating: a section inside a region is rated 0.25 whatever the depth (like
+/// the Puma's Ĉ_l = r_l + d plateau once a parent link collides), so only a move that clears
+/// the region changes the rating.
+MappedRater flat_rater() {
+  return MappedRater([](double c) { return c > 0 ? 0.25 : 0.0; });
+}
 
 TEST(Planner, StepEscalationLeavesAFlatRating) {
   // A disc of radius 0.5 m on the straight line from (−1.5, 0) to (1.5, 0); the rating is flat
   // inside it, so no move by λ = 0.1 m helps: the base points must move ≥ 0.5 m at once. With
   // max_random = 0 the dissertation's moveSection gives up; 2³λ = 0.8 m clears the disc.
   Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
-  FlatRater rater;
+  MappedRater rater = flat_rater();
   Region g;
   g.r_outer = 0.5;
   rater.inner.regions.push_back(g);
@@ -870,18 +876,10 @@ TEST(Planner, StepEscalationLeavesAFlatRating) {
   expect_same_base_points(again, res);
 }
 
-/// AnalyticRater with its collision rating scaled by `scale` (ratings far below ε).
-class ScaledRater : public SectionRater {
- public:
-  AnalyticRater inner;
-  double scale = 0.1;
-  SectionRating rate_section(const Trajectory& trajectory, int section, SafetyDistances mode) override {
-    SectionRating r = inner.rate_section(trajectory, section, mode);
-    r.collision *= scale;
-    return r;
-  }
-  const RatingStatistics& statistics() const override { return inner.statistics(); }
-};
+/// The collision rating scaled by 0.1 (ratings far below ε).
+MappedRater scaled_rater() {
+  return MappedRater([](double c) { return 0.1 * c; });
+}
 
 TEST(Planner, EpsilonShrinksNearZero) {
   // A disc across the straight line: mean depths of a few cm scaled by 0.1 give ratings of a
@@ -890,7 +888,7 @@ TEST(Planner, EpsilonShrinksNearZero) {
   // accepted only if it zeroes the rating at once, and the search stops short; with ε reduced
   // like λ (8.3) the graded improvements keep counting.
   Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
-  ScaledRater rater;
+  MappedRater rater = scaled_rater();
   Region g;
   g.centre = {0, -0.1};
   g.r_outer = 0.3;
