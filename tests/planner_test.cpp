@@ -21,6 +21,7 @@
 #include "planner/global_rating.h"
 #include "planner/planner.h"
 #include "rating/collision_rating.h"
+#include "verify/verify.h"
 
 namespace tvplan {
 namespace {
@@ -468,7 +469,9 @@ TEST(Planner, EnclosedGoalEndsNotSolved) {
   EXPECT_EQ(res.status, PlanStatus::NotSolved);
   EXPECT_FALSE(res.rating.empty());
   EXPECT_GT(res.worst_rating, 0);
-  EXPECT_EQ(res.statistics.random_moves, p.max_random);
+  // Both searches, the first and the restart in the other order, used their random moves.
+  EXPECT_EQ(res.statistics.restarts, 1);
+  EXPECT_EQ(res.statistics.random_moves, 2 * p.max_random);
   ASSERT_TRUE(res.trajectory);
   EXPECT_EQ(res.section_ratings.size(), static_cast<size_t>(res.base_points.num_sections()));
 }
@@ -759,6 +762,30 @@ TEST(Planner, BoundedRatingsChangeNoDecision) {
   EXPECT_EQ(a.statistics.ratings_cut, 0);
   EXPECT_GT(b.statistics.ratings_cut, 0);  // the bound did stop ratings
   EXPECT_LT(rater_b->statistics().collision_tests, rater_a->statistics().collision_tests);
+}
+
+TEST(Planner, RestartInTheOtherOrderSolvesPumaBottleneck) {
+  // puma-bottleneck (bottom-up, no random moves) stalls in the basin bottom-up first
+  // improvement descends into (the base joint swings round); the dissertation's search gives
+  // up there. The restart from the trivial trajectory in top-down order
+  // (PlanOptions::restart_other_order) is solved, and the solution passes the independent
+  // re-check of `tvplan verify` (dense samples, exact interval collision test, torques).
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/puma-bottleneck.xml");
+  ASSERT_EQ(scene.parameters.search, SearchStrategy::BottomUp);
+  ASSERT_EQ(scene.parameters.max_random, 0);
+  PlanOptions single;
+  single.restart_other_order = false;
+  auto rater_a = make_section_rater(scene, 0);
+  const PlanResult a = plan(scene, 0, *rater_a, scene.parameters, single);
+  EXPECT_EQ(a.status, PlanStatus::NotSolved);
+  EXPECT_EQ(a.statistics.restarts, 0);
+  EXPECT_GE(a.statistics.order_switches, 1);  // it stalled, and the switch alone did not help
+  auto rater_b = make_section_rater(scene, 0);
+  const PlanResult b = plan(scene, 0, *rater_b, scene.parameters, PlanOptions{});
+  ASSERT_EQ(b.status, PlanStatus::Solved);
+  EXPECT_EQ(b.statistics.restarts, 1);
+  const VerifyResult v = verify_trajectory(scene, 0, sample_trajectory(*b.trajectory, 0.01), scene.parameters.precision);
+  EXPECT_TRUE(v.ok) << (v.violations.empty() ? "" : v.violations.front().message);
 }
 
 /// Approximate ratings that never reach zero although the exact ones are zero everywhere (the

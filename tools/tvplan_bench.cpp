@@ -429,7 +429,8 @@ struct Options {
 /// The planner's extensions beyond the dissertation (PlanOptions), by the names --without takes.
 const std::vector<std::string>& extension_names() {
   static const std::vector<std::string> names = {"step-escalation", "reduce-epsilon", "bounded-ratings",
-                                                 "add-at-worst-instant"};
+                                                 "add-at-worst-instant", "switch-order",
+                                                 "restart"};
   return names;
 }
 void switch_off(PlanOptions& o, const std::string& name) {
@@ -437,6 +438,8 @@ void switch_off(PlanOptions& o, const std::string& name) {
   if (name == "reduce-epsilon") o.reduce_epsilon = false;
   if (name == "bounded-ratings") o.bounded_ratings = false;
   if (name == "add-at-worst-instant") o.add_at_worst_instant = false;
+  if (name == "switch-order") o.switch_order_on_stall = false;
+  if (name == "restart") o.restart_other_order = false;
 }
 
 bool selected(const Options& o, const std::string& name) {
@@ -613,7 +616,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256));
   app.add_option("--without", opt.without,
                  "switch off planner extensions beyond the dissertation (ablation): step-escalation, reduce-epsilon, "
-                 "bounded-ratings, add-at-worst-instant, or all")
+                 "bounded-ratings, add-at-worst-instant, switch-order, restart, or all")
       ->delimiter(',');
   try {
     app.parse(argc, argv);

@@ -254,6 +254,8 @@ int run_plan(const PlanCommandOptions& o) {
       {"adds", ps.adds},
       {"deletes", ps.deletes},
       {"random_moves", ps.random_moves},
+      {"order_switches", ps.order_switches},
+      {"restarts", ps.restarts},
       {"sections_rated", ps.sections_rated},
       {"sections_rated_bounded", ps.ratings_cut},
       {"rating_cache_hits", ps.rating_cache_hits},

@@ -97,6 +97,18 @@ struct PlanOptions {
   /// the one-section case keeps the two points at the thirds). false gives the dissertation's
   /// rule (the middle only).
   bool add_at_worst_instant = true;
+  /// When moves, addSection and deleteSection all fail (8.3), go on once with the move list in
+  /// the other order (bottom-up ⇄ top-down) before a random move or giving up (our extension;
+  /// best search is not affected). First improvement takes the first ε-smaller move of the
+  /// list, so where the re-adjustment after an add leads depends on the order; a stall in
+  /// both orders in a row is treated as the dissertation treats a stall. false gives its rule.
+  bool switch_order_on_stall = true;
+  /// When the search gives up (8.3: a random move beyond max_random would be needed), run it
+  /// once more from the trivial trajectory with the move list in the other order (bottom-up ⇄
+  /// top-down; our extension, a deterministic restart; not for best search). The time limit
+  /// covers both runs; the result is the first solution or the best trajectory of either.
+  /// false gives the dissertation's single search.
+  bool restart_other_order = true;
   /// Raters for helper threads (not owned; each for the same scene and task as the planner's
   /// own, e.g. make_section_rater(scene, task), and used by one thread only). With k of them,
   /// moveSection rates the first steps of the next k tuples of the move list while it rates the
@@ -118,6 +130,8 @@ struct PlanStatistics {
   long long rating_cache_hits = 0; ///< section ratings taken from the cache instead (same motion rated before)
   long long ratings_cut = 0;     ///< of sections_rated: stopped early above their ceiling (bounded_ratings)
   long long speculative_ratings = 0; ///< moved trajectories rated ahead by helper threads (helper_raters)
+  long long restarts = 0;        ///< searches started again in the other order (restart_other_order)
+  long long order_switches = 0;  ///< stalls met by switching the move list's order (switch_order_on_stall)
   long long validations = 0;     ///< re-ratings of a zero trajectory with exact safety distances
   double wall_seconds = 0;       ///< [s]
 };
