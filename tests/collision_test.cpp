@@ -3,6 +3,7 @@
 // self-collision, moving obstacles, and the graded static rating of section 7.2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -279,6 +280,54 @@ TEST(CollisionWorld, SafetyDistanceAgreesWithFclDistance) {
   EXPECT_GT(free_count, 50);  // the sample covers both outcomes
   EXPECT_GT(near_count, 50);
   EXPECT_GT(colliding, 20);
+}
+
+TEST(CollisionWorld, WitnessPairsChangeNoAnswer) {
+  // free_with_safety_distances tries first the triangle pair that last proved a pair too close
+  // (CollisionData::witness). Along a random walk of small steps (as a bisection or a move
+  // sees them) the answers, per link and overall, must equal those of a fresh scratch without
+  // any history, while fewer leaf pairs are examined.
+  const uint64_t seed = 7002;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> step(0, 0.02);
+  World w(chain_robot({{box({0.6, 0.1, 0.1}, translation(0.3, 0, 0)), box({0.1, 0.5, 0.1}, translation(0.55, 0.25, 0))},
+                       {box({0.4, 0.1, 0.1})},
+                       {sphere(0.12, 12)}}),
+          {obstacle("ball", {sphere(0.25, 16)}, translation(0.5, 0, 0)),
+           obstacle("slab", {box({0.2, 0.7, 0.3})}, translation(-0.2, 0.2, 0.1))});
+  std::vector<Pose> X = {random_pose(rng, 0.6), random_pose(rng, 0.6), random_pose(rng, 0.6)};
+  std::vector<double> margin = {0.05, 0.05, 0.05};
+  long long with_history = 0, fresh_tests = 0;
+  int too_close = 0, free_count = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    for (Pose& x : X) {
+      x.translation() += Eigen::Vector3d(step(rng), step(rng), step(rng));
+      x.translation() = x.translation().cwiseMax(-0.9).cwiseMin(0.9);
+      x.linear() = (Eigen::AngleAxisd(step(rng), Eigen::Vector3d::UnitZ()) * x.linear()).eval();
+    }
+    for (double& m : margin) m = std::clamp(m + 0.2 * step(rng), 0.0, 0.15);
+    SafetyDistanceSet d;
+    d.link = margin;
+    d.obstacle = {0, 0};
+    w.place(X);
+    std::vector<char> free_a, free_b;
+    const long long before = w.data.triangle_tests;
+    const bool a = free_with_safety_distances(w.world, w.data, d, nullptr, &free_a);
+    with_history += w.data.triangle_tests - before;
+    CollisionData fresh = make_collision_data(w.world);
+    place_bodies(w.world, fresh, X, 0);
+    const bool b = free_with_safety_distances(w.world, fresh, d, nullptr, &free_b);
+    fresh_tests += fresh.triangle_tests;
+    ASSERT_EQ(a, b) << "trial " << trial;
+    ASSERT_EQ(free_a, free_b) << "trial " << trial;
+    a ? ++free_count : ++too_close;
+  }
+  std::printf("free %d, too close %d; leaf pairs %lld with witnesses, %lld without\n", free_count, too_close,
+              with_history, fresh_tests);
+  EXPECT_GT(free_count, 50);  // the walk sees both outcomes
+  EXPECT_GT(too_close, 50);
+  EXPECT_LT(with_history, fresh_tests);
 }
 
 TEST(CollisionWorld, TriangleContactsGiveSegmentsOnBothSurfaces) {

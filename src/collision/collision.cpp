@@ -132,6 +132,7 @@ CollisionData make_collision_data(const CollisionWorld& world) {
   for (const ObstacleCollisionGeometry& g : world.obstacles)
     d.obstacle_objects.push_back(g.mesh ? std::make_unique<fcl::CollisionObjectd>(g.mesh->bvh) : nullptr);
   d.collision_request = fcl::CollisionRequestd(1, false);
+  d.witness.assign(world.links.size() * world.obstacles.size() + world.self_pairs.size(), {-1, -1});
   return d;
 }
 
@@ -229,6 +230,9 @@ bool free_with_safety_distances(const CollisionWorld& world, CollisionData& data
   if (s.link.size() != world.links.size() || s.obstacle.size() != world.obstacles.size())
     throw InputError("free_with_safety_distances: safety distances sized for another world");
   if (link_free) link_free->assign(world.links.size(), 1);
+  const size_t num_obstacle_pairs = world.links.size() * world.obstacles.size();
+  if (data.witness.size() != num_obstacle_pairs + world.self_pairs.size())
+    data.witness.assign(num_obstacle_pairs + world.self_pairs.size(), {-1, -1});
   bool all_free = true;
   detail::TraversalCounters counters;
   auto fail = [&](const CollisionPair& p) {
@@ -244,7 +248,8 @@ bool free_with_safety_distances(const CollisionWorld& world, CollisionData& data
       if (!O.mesh) continue;
       const double d = s.link[static_cast<size_t>(l)] + s.obstacle[static_cast<size_t>(o)];
       if (detail::free_with_distance(*L.mesh, *O.mesh, X_LW * data.X_WO[static_cast<size_t>(o)], d, data.stack,
-                                     &counters))
+                                     &counters,
+                                     &data.witness[static_cast<size_t>(l) * world.obstacles.size() + static_cast<size_t>(o)]))
         continue;
       fail({l, BodyId::obstacle(o)});
       if (!link_free) {
@@ -255,13 +260,14 @@ bool free_with_safety_distances(const CollisionWorld& world, CollisionData& data
       break;
     }
   }
-  for (auto [a, b] : world.self_pairs) {
+  for (size_t k = 0; k < world.self_pairs.size(); ++k) {
+    const auto [a, b] = world.self_pairs[k];
     if (!is_active(active, a) || !is_active(active, b)) continue;
     if (link_free && !(*link_free)[static_cast<size_t>(a)] && !(*link_free)[static_cast<size_t>(b)]) continue;
     const double d = s.link[static_cast<size_t>(a)] + s.link[static_cast<size_t>(b)];
     const Pose X_AB = data.X_WL[static_cast<size_t>(a)].inverse() * data.X_WL[static_cast<size_t>(b)];
     if (detail::free_with_distance(*world.links[static_cast<size_t>(a)].mesh, *world.links[static_cast<size_t>(b)].mesh,
-                                   X_AB, d, data.stack, &counters))
+                                   X_AB, d, data.stack, &counters, &data.witness[num_obstacle_pairs + k]))
       continue;
     fail({b, BodyId::link(a)});
     if (!link_free) break;

@@ -114,6 +114,12 @@ struct CollisionData {
   fcl::DistanceResultd distance_result;
   std::vector<std::pair<int, int>> stack;  ///< tree-descent scratch
   std::vector<detail::QueuedPair> queue;   ///< best-first scratch of the rating
+  /// Temporal coherence of free_with_safety_distances: per tested pair (link × obstacle, then
+  /// the self pairs) the triangle pair that last proved it too close, tried first next time.
+  /// Successive tests are of nearby placements (the halves of a bisection, the next move), so
+  /// a close pair usually stays close; a hit decides "too close" without a descent. Only the
+  /// order of the search changes, never its answer.
+  std::vector<std::pair<int, int>> witness;
   long long triangle_tests = 0;            ///< leaf pairs examined by the safety-distance and rating descents
 };
 CollisionData make_collision_data(const CollisionWorld& world);

@@ -81,16 +81,29 @@ bool boxes_separated(const Eigen::Matrix3d& R, const Vec3& T, const Vec3& a, con
 }
 
 bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
-                        TraversalStack& stack, TraversalCounters* counters) {
+                        TraversalStack& stack, TraversalCounters* counters, std::pair<int, int>* witness) {
   // Whole-body bound first: bounding spheres farther apart than d.
   const Vec3 cB = X_AB * B.sphere_centre;
   if ((cB - A.sphere_centre).norm() - A.sphere_radius - B.sphere_radius > d) return true;
-  bool free = true;
   long long leaves = 0;
-  for_each_near_pair(A, B, X_AB, d, stack, [&](int, int, const Triangle& ta, const Triangle& tb) {
+  if (witness && witness->first >= 0 && witness->first < static_cast<int>(A.triangles.size()) &&
+      witness->second >= 0 && witness->second < static_cast<int>(B.triangles.size())) {
+    Triangle tb = B.triangle(witness->second);
+    tb.v0 = X_AB * tb.v0;
+    tb.v1 = X_AB * tb.v1;
+    tb.v2 = X_AB * tb.v2;
+    ++leaves;
+    if (!triangles_farther_than(A.triangle(witness->first), tb, d)) {
+      if (counters) counters->triangle_tests += leaves;
+      return false;
+    }
+  }
+  bool free = true;
+  for_each_near_pair(A, B, X_AB, d, stack, [&](int ia, int ib, const Triangle& ta, const Triangle& tb) {
     ++leaves;
     if (triangles_farther_than(ta, tb, d)) return true;
     free = false;
+    if (witness) *witness = {ia, ib};
     return false;
   });
   if (counters) counters->triangle_tests += leaves;

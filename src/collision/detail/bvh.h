@@ -49,8 +49,12 @@ using TraversalStack = std::vector<std::pair<int, int>>;
 
 /// True if the distance between A and B is greater than d ≥ 0 [m], B placed in A's frame by
 /// X_AB. Sound: "true" is only returned when every triangle pair is farther apart than d.
+/// `witness` (optional): a triangle pair (index in A, index in B) tried before the descent;
+/// if it is within d the answer is false at once. It receives the pair that decided "false"
+/// and is left as it was when the answer is true; (−1, −1) for none.
 bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
-                        TraversalStack& stack, TraversalCounters* counters = nullptr);
+                        TraversalStack& stack, TraversalCounters* counters = nullptr,
+                        std::pair<int, int>* witness = nullptr);
 
 /// Calls f(ia, ib, ta, tb) for every triangle pair whose boxes are not separated by d, with
 /// both triangles expressed in A's frame. f returns false to stop the descent early.
