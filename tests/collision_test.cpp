@@ -528,6 +528,47 @@ TEST(CollisionStaticRating, BestFirstSearchEqualsBruteForce) {
   EXPECT_GT(near_only, 10);
 }
 
+TEST(CollisionStaticRating, WitnessPairsChangeNoRating) {
+  // rate_configuration starts its searches from the pairs last found intersecting or nearest
+  // (CollisionData::rating_witness). Along a random walk of small steps the ratings must be
+  // bit for bit those of a fresh scratch without history, in both cases of C_l, while fewer
+  // leaf pairs are examined.
+  const uint64_t seed = 7003;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> step(0, 0.01);
+  RobotModel robot = chain_robot({{}, {box({0.6, 0.1, 0.1}, translation(0.3, 0, 0)), box({0.1, 0.5, 0.1}, translation(0.55, 0.25, 0))}});
+  robot.links[1].collision_centre = Eigen::Vector3d(0.1, 0.05, 0);
+  World w(std::move(robot), {obstacle("ball", {sphere(0.25, 16)}, translation(0.5, 0, 0)),
+                             obstacle("slab", {box({0.2, 0.7, 0.3})}, translation(-0.3, 0.2, 0.1))});
+  const double d = 0.05;
+  Pose X = random_pose(rng, 0.5);
+  int intersecting = 0, near_only = 0;
+  long long with_history = 0, fresh_tests = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    X.translation() = (X.translation() + Eigen::Vector3d(step(rng), step(rng), step(rng))).cwiseMax(-0.7).cwiseMin(0.7);
+    X.linear() = (Eigen::AngleAxisd(step(rng), Eigen::Vector3d(1, 2, 3).normalized()) * X.linear()).eval();
+    w.place({Pose::Identity(), X});
+    std::vector<double> a, b;
+    const long long before = w.data.triangle_tests;
+    const double ra = rate_configuration(w.world, w.data, d, &a);
+    with_history += w.data.triangle_tests - before;
+    CollisionData fresh = make_collision_data(w.world);
+    place_bodies(w.world, fresh, {Pose::Identity(), X}, 0);
+    const double rb = rate_configuration(w.world, fresh, d, &b);
+    fresh_tests += fresh.triangle_tests;
+    ASSERT_EQ(ra, rb) << "trial " << trial;
+    ASSERT_EQ(a, b) << "trial " << trial;
+    if (a[1] >= d) ++intersecting;
+    else if (a[1] > 0) ++near_only;
+  }
+  std::printf("intersecting %d, near only %d; leaf pairs %lld with witnesses, %lld without\n", intersecting,
+              near_only, with_history, fresh_tests);
+  EXPECT_GT(intersecting, 50);  // both cases of C_l occur along the walk
+  EXPECT_GT(near_only, 10);
+  EXPECT_LT(with_history, fresh_tests);
+}
+
 TEST(CollisionStaticRating, ParentCollisionPropagatesToChildren) {
   // Link 1 pierces the obstacle; link 2, hanging from it, is far from everything but counts as
   // colliding completely: Ĉ_2 = r_2 + d (section 7.2).

@@ -133,6 +133,7 @@ CollisionData make_collision_data(const CollisionWorld& world) {
     d.obstacle_objects.push_back(g.mesh ? std::make_unique<fcl::CollisionObjectd>(g.mesh->bvh) : nullptr);
   d.collision_request = fcl::CollisionRequestd(1, false);
   d.witness.assign(world.links.size() * world.obstacles.size() + world.self_pairs.size(), {-1, -1});
+  d.rating_witness.assign(world.links.size() * (world.obstacles.size() + world.links.size()), {-1, -1});
   return d;
 }
 
@@ -379,39 +380,73 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
   struct Partner {
     const MeshGeometry* mesh;
     Pose X_LB;
+    std::pair<int, int>* witness;  ///< in data.rating_witness
   };
+  const size_t num_bodies = world.obstacles.size() + world.links.size();
+  if (data.rating_witness.size() != world.links.size() * num_bodies)
+    data.rating_witness.assign(world.links.size() * num_bodies, {-1, -1});
+  std::pair<int, int>* witness_of_l = &data.rating_witness[static_cast<size_t>(l) * num_bodies];
   std::vector<Partner> partners;
-  auto add = [&](const MeshGeometry* B, const Pose& X_WB) {
-    if (B && !spheres_apart(*L.mesh, X_WL, *B, X_WB, d)) partners.push_back({B, X_LW * X_WB});
+  auto add = [&](const MeshGeometry* B, const Pose& X_WB, size_t body) {
+    if (B && !spheres_apart(*L.mesh, X_WL, *B, X_WB, d)) partners.push_back({B, X_LW * X_WB, witness_of_l + body});
   };
   for (int ob = 0; ob < world.num_obstacles(); ++ob)
-    add(world.obstacles[static_cast<size_t>(ob)].mesh.get(), data.X_WO[static_cast<size_t>(ob)]);
+    add(world.obstacles[static_cast<size_t>(ob)].mesh.get(), data.X_WO[static_cast<size_t>(ob)], static_cast<size_t>(ob));
   for (int k : L.rating_partners)
-    if (is_active(active, k)) add(world.links[static_cast<size_t>(k)].mesh.get(), data.X_WL[static_cast<size_t>(k)]);
+    if (is_active(active, k))
+      add(world.links[static_cast<size_t>(k)].mesh.get(), data.X_WL[static_cast<size_t>(k)],
+          world.obstacles.size() + static_cast<size_t>(k));
   if (partners.empty()) return 0;
   auto no_order = [](const fcl::OBBd&, const fcl::OBBd&) { return false; };
+  // The witness pair of partner P in L's frame (as the descents place it), if it is valid.
+  auto witness_pair = [&](const Partner& P, detail::Triangle& ta, detail::Triangle& tb) {
+    const auto [ia, ib] = *P.witness;
+    if (ia < 0 || ib < 0 || ia >= static_cast<int>(L.mesh->triangles.size()) ||
+        ib >= static_cast<int>(P.mesh->triangles.size()))
+      return false;
+    const Eigen::Matrix3d R0 = P.X_LB.linear();
+    const Vec3 T0 = P.X_LB.translation();
+    ta = L.mesh->triangle(ia);
+    tb = P.mesh->triangle(ib);
+    tb.v0 = R0 * tb.v0 + T0;
+    tb.v1 = R0 * tb.v1 + T0;
+    tb.v2 = R0 * tb.v2 + T0;
+    return true;
+  };
 
   // 1. Does any triangle of l intersect? (early exit) This decides which case of C_l applies;
   // the first intersection found also bounds min c_o for step 2b.
   bool any_intersection = false;
   double min_c = kInfinity;
   for (const Partner& P : partners) {
+    detail::Triangle ta, tb;
+    if (!witness_pair(P, ta, tb)) continue;
+    ++data.triangle_tests;
+    if (detail::separated_by_planes(ta, tb, 0)) continue;
+    const detail::TriangleIntersection x = detail::intersect_triangles(ta, tb);
+    if (x.num_points == 0) continue;
+    any_intersection = true;
+    min_c = detail::distance_to_intersection(o, x);
+    break;
+  }
+  for (const Partner& P : partners) {
+    if (any_intersection) break;
     detail::descend(
         *L.mesh, *P.mesh, P.X_LB, data.stack,
         [](const fcl::OBBd& a, const fcl::OBBd& b, const Eigen::Matrix3d& R0, const Vec3& T0) {
           return detail::nodes_separated(a, b, R0, T0, 0);
         },
-        [&](int, int, const detail::Triangle& ta, const detail::Triangle& tb) {
+        [&](int ia, int ib, const detail::Triangle& ta, const detail::Triangle& tb) {
           ++data.triangle_tests;
           if (detail::separated_by_planes(ta, tb, 0)) return true;
           const detail::TriangleIntersection x = detail::intersect_triangles(ta, tb);
           if (x.num_points == 0) return true;
           any_intersection = true;
           min_c = detail::distance_to_intersection(o, x);
+          *P.witness = {ia, ib};
           return false;
         },
         no_order);
-    if (any_intersection) break;
   }
 
   if (!any_intersection) {
@@ -419,19 +454,32 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
     // pairs turn up (node pairs separated by the current minimum cannot improve it).
     double min_dr = d;
     bool any_near = false;
+    // The witnesses' distances first: the smaller the bound, the less the descents visit.
+    for (const Partner& P : partners) {
+      detail::Triangle ta, tb;
+      if (!witness_pair(P, ta, tb)) continue;
+      ++data.triangle_tests;
+      if (detail::separated_by_planes(ta, tb, min_dr)) continue;
+      const double dr = detail::triangle_distance(ta, tb);
+      if (dr < min_dr) {
+        min_dr = dr;
+        any_near = true;
+      }
+    }
     for (const Partner& P : partners)
       detail::descend(
           *L.mesh, *P.mesh, P.X_LB, data.stack,
           [&](const fcl::OBBd& a, const fcl::OBBd& b, const Eigen::Matrix3d& R0, const Vec3& T0) {
             return detail::nodes_separated(a, b, R0, T0, min_dr);
           },
-          [&](int, int, const detail::Triangle& ta, const detail::Triangle& tb) {
+          [&](int ia, int ib, const detail::Triangle& ta, const detail::Triangle& tb) {
             ++data.triangle_tests;
             if (detail::separated_by_planes(ta, tb, min_dr)) return true;
             const double dr = detail::triangle_distance(ta, tb);
             if (dr < min_dr) {
               min_dr = dr;
               any_near = true;
+              *P.witness = {ia, ib};
             }
             return true;
           },

@@ -120,6 +120,10 @@ struct CollisionData {
   /// a close pair usually stays close; a hit decides "too close" without a descent. Only the
   /// order of the search changes, never its answer.
   std::vector<std::pair<int, int>> witness;
+  /// The same for the link rating C_l (rate_configuration): per link × (obstacles, then links)
+  /// the triangle pair last found intersecting or nearest. Tried first, it bounds the searches
+  /// from the start; their results (the minima of 7.2) are the same.
+  std::vector<std::pair<int, int>> rating_witness;
   long long triangle_tests = 0;            ///< leaf pairs examined by the safety-distance and rating descents
 };
 CollisionData make_collision_data(const CollisionWorld& world);
