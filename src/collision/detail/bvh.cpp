@@ -88,10 +88,13 @@ bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose
   long long leaves = 0;
   if (witness && witness->first >= 0 && witness->first < static_cast<int>(A.triangles.size()) &&
       witness->second >= 0 && witness->second < static_cast<int>(B.triangles.size())) {
+    // Placed exactly as the descent places its leaves, so that the pair's answer is the same.
+    const Eigen::Matrix3d R0 = X_AB.linear();
+    const Vec3 T0 = X_AB.translation();
     Triangle tb = B.triangle(witness->second);
-    tb.v0 = X_AB * tb.v0;
-    tb.v1 = X_AB * tb.v1;
-    tb.v2 = X_AB * tb.v2;
+    tb.v0 = R0 * tb.v0 + T0;
+    tb.v1 = R0 * tb.v1 + T0;
+    tb.v2 = R0 * tb.v2 + T0;
     ++leaves;
     if (!triangles_farther_than(A.triangle(witness->first), tb, d)) {
       if (counters) counters->triangle_tests += leaves;
