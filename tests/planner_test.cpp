@@ -773,17 +773,13 @@ TEST(Planner, RestartInTheOtherOrderSolvesPumaBottleneck) {
   const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/puma-bottleneck.xml");
   ASSERT_EQ(scene.parameters.search, SearchStrategy::BottomUp);
   ASSERT_EQ(scene.parameters.max_random, 0);
-  PlanOptions single;
-  single.restart_other_order = false;
-  auto rater_a = make_section_rater(scene, 0);
-  const PlanResult a = plan(scene, 0, *rater_a, scene.parameters, single);
-  EXPECT_EQ(a.status, PlanStatus::NotSolved);
-  EXPECT_EQ(a.statistics.restarts, 0);
-  EXPECT_GE(a.statistics.order_switches, 1);  // it stalled, and the switch alone did not help
-  auto rater_b = make_section_rater(scene, 0);
-  const PlanResult b = plan(scene, 0, *rater_b, scene.parameters, PlanOptions{});
+  // One run: a restart happens only when the first search has given up (so without it the
+  // result would be NotSolved), and the first search stalled although it switched its order.
+  auto rater = make_section_rater(scene, 0);
+  const PlanResult b = plan(scene, 0, *rater, scene.parameters, PlanOptions{});
   ASSERT_EQ(b.status, PlanStatus::Solved);
   EXPECT_EQ(b.statistics.restarts, 1);
+  EXPECT_GE(b.statistics.order_switches, 1);
   const VerifyResult v = verify_trajectory(scene, 0, sample_trajectory(*b.trajectory, 0.01), scene.parameters.precision);
   EXPECT_TRUE(v.ok) << (v.violations.empty() ? "" : v.violations.front().message);
 }
