@@ -165,8 +165,9 @@ class ProgressLine {
   explicit ProgressLine(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)) {}
   void operator()(const PlanProgress& p) {
     if (!enabled_) return;
-    std::fprintf(stderr, "\r  %7.1f s  base points %3d  worst section rating %-11.4g moves %-8lld%s", p.elapsed,
-                 p.base_points, p.worst_rating, p.moves, p.exact_safety ? " (exact safety distances)" : "");
+    std::fprintf(stderr, "\r  %7.1f s  base points %3d  worst section rating %-11.4g moves %-8lld%s%s", p.elapsed,
+                 p.base_points, p.worst_rating, p.moves, p.restarts > 0 ? " (restarted in the other order)" : "",
+                 p.exact_safety ? " (exact safety distances)" : "");
     std::fflush(stderr);
     shown_ = true;
   }
@@ -281,6 +282,9 @@ int run_plan(const PlanCommandOptions& o) {
   std::cout << scene.name << ": " << status << " in " << std::fixed << std::setprecision(2) << ps.wall_seconds
             << std::defaultfloat << " s, " << result.base_points.points.size() << " base points, collision rating "
             << worst_collision << ", torque rating " << worst_torque << "\n";
+  if (ps.restarts > 0)
+    std::cout << "  the first search gave up; it was run again from the straight trajectory with the move list in "
+                 "the other order (bottom-up / top-down)\n";
   print_violations(check);
   std::cout << "  wrote " << csv.string() << ", " << bp_csv.string() << ", " << summary.string();
   for (const auto& p : pictures) std::cout << ", " << p;

@@ -188,6 +188,7 @@ class Planner {
     pr.elapsed = now;
     pr.moves = stats_.moves;
     pr.exact_safety = mode_ == SafetyDistances::Exact;
+    pr.restarts = stats_.restarts;
     if (current_) {
       pr.base_points = static_cast<int>(current_->bp.points.size());
       pr.worst_rating = worst_value(*current_);
@@ -971,6 +972,7 @@ PlanResult Planner::run() {
       pr.worst_rating = res.worst_rating;
       pr.moves = stats_.moves;
       pr.exact_safety = mode_ == SafetyDistances::Exact;
+      pr.restarts = stats_.restarts;
       (*options_.progress)(pr);
     }
     return res;

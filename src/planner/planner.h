@@ -47,6 +47,7 @@ struct PlanProgress {
   double worst_rating = 0;    ///< largest extended section rating of the current trajectory
   long long moves = 0;        ///< accepted base-point moves so far
   bool exact_safety = false;  ///< whether the search has switched to exact safety distances
+  long long restarts = 0;     ///< searches started again in the other order (PlanOptions::restart_other_order)
 };
 using ProgressCallback = std::function<void(const PlanProgress&)>;
 
