@@ -429,8 +429,7 @@ struct Options {
 /// The planner's extensions beyond the dissertation (PlanOptions), by the names --without takes.
 const std::vector<std::string>& extension_names() {
   static const std::vector<std::string> names = {"step-escalation", "reduce-epsilon", "bounded-ratings",
-                                                 "add-at-worst-instant", "switch-order",
-                                                 "restart"};
+                                                 "add-at-worst-instant", "switch-order", "restart"};
   return names;
 }
 void switch_off(PlanOptions& o, const std::string& name) {
