@@ -398,20 +398,9 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
           world.obstacles.size() + static_cast<size_t>(k));
   if (partners.empty()) return 0;
   auto no_order = [](const fcl::OBBd&, const fcl::OBBd&) { return false; };
-  // The witness pair of partner P in L's frame (as the descents place it), if it is valid.
+  // The witness pair of partner P in L's frame, if one is recorded.
   auto witness_pair = [&](const Partner& P, detail::Triangle& ta, detail::Triangle& tb) {
-    const auto [ia, ib] = *P.witness;
-    if (ia < 0 || ib < 0 || ia >= static_cast<int>(L.mesh->triangles.size()) ||
-        ib >= static_cast<int>(P.mesh->triangles.size()))
-      return false;
-    const Eigen::Matrix3d R0 = P.X_LB.linear();
-    const Vec3 T0 = P.X_LB.translation();
-    ta = L.mesh->triangle(ia);
-    tb = P.mesh->triangle(ib);
-    tb.v0 = R0 * tb.v0 + T0;
-    tb.v1 = R0 * tb.v1 + T0;
-    tb.v2 = R0 * tb.v2 + T0;
-    return true;
+    return detail::witness_triangles(*L.mesh, *P.mesh, *P.witness, P.X_LB.linear(), P.X_LB.translation(), ta, tb);
   };
 
   // 1. Does any triangle of l intersect? (early exit) This decides which case of C_l applies;
@@ -533,10 +522,7 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
     if (leaf_a && leaf_b) {
       ++data.triangle_tests;
       const detail::Triangle ta = L.mesh->triangle(-(na.first_child + 1));
-      detail::Triangle tb = P.mesh->triangle(-(nb.first_child + 1));
-      tb.v0 = R0 * tb.v0 + T0;
-      tb.v1 = R0 * tb.v1 + T0;
-      tb.v2 = R0 * tb.v2 + T0;
+      const detail::Triangle tb = detail::placed_triangle(*P.mesh, -(nb.first_child + 1), R0, T0);
       if (detail::separated_by_planes(ta, tb, d)) continue;
       const detail::TriangleIntersection x = detail::intersect_triangles(ta, tb);
       if (x.num_points > 0) {

@@ -781,6 +781,11 @@ class Planner {
     return readjust_and_accept(tn, to, std::move(tt));
   }
 
+  /// Bottom-up ⇄ top-down (best search has no order).
+  static SearchStrategy other_order(SearchStrategy s) {
+    return s == SearchStrategy::BottomUp ? SearchStrategy::TopDown : SearchStrategy::BottomUp;
+  }
+
   /// At a stall (moves, add and delete all failed): whether to go on in the other order of the
   /// move list (bottom-up ⇄ top-down) before a random move or giving up. Once per stall: the
   /// flag is cleared by every accepted change, so a stall in both orders in a row is a real
@@ -788,7 +793,7 @@ class Planner {
   /// scans the whole list and takes the best move, so its order does not matter.
   bool switch_order() {
     if (!options_.switch_order_on_stall || order_switched_ || search_ == SearchStrategy::Best) return false;
-    search_ = search_ == SearchStrategy::BottomUp ? SearchStrategy::TopDown : SearchStrategy::BottomUp;
+    search_ = other_order(search_);
     order_switched_ = true;
     return true;
   }
@@ -801,7 +806,7 @@ class Planner {
   bool restart() {
     if (!options_.restart_other_order || restarted_ || p_.search == SearchStrategy::Best) return false;
     restarted_ = true;
-    search_ = p_.search == SearchStrategy::BottomUp ? SearchStrategy::TopDown : SearchStrategy::BottomUp;
+    search_ = other_order(p_.search);
     order_switched_ = false;
     ++stats_.restarts;
     return true;

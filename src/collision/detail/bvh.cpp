@@ -86,17 +86,10 @@ bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose
   const Vec3 cB = X_AB * B.sphere_centre;
   if ((cB - A.sphere_centre).norm() - A.sphere_radius - B.sphere_radius > d) return true;
   long long leaves = 0;
-  if (witness && witness->first >= 0 && witness->first < static_cast<int>(A.triangles.size()) &&
-      witness->second >= 0 && witness->second < static_cast<int>(B.triangles.size())) {
-    // Placed exactly as the descent places its leaves, so that the pair's answer is the same.
-    const Eigen::Matrix3d R0 = X_AB.linear();
-    const Vec3 T0 = X_AB.translation();
-    Triangle tb = B.triangle(witness->second);
-    tb.v0 = R0 * tb.v0 + T0;
-    tb.v1 = R0 * tb.v1 + T0;
-    tb.v2 = R0 * tb.v2 + T0;
+  Triangle ta, tb;
+  if (witness && witness_triangles(A, B, *witness, X_AB.linear(), X_AB.translation(), ta, tb)) {
     ++leaves;
-    if (!triangles_farther_than(A.triangle(witness->first), tb, d)) {
+    if (!triangles_farther_than(ta, tb, d)) {
       if (counters) counters->triangle_tests += leaves;
       return false;
     }

@@ -39,6 +39,28 @@ struct MeshGeometry {
 /// Returns null if the shapes hold no triangle. Throws InputError on malformed meshes.
 std::shared_ptr<const MeshGeometry> build_geometry(const std::vector<Shape>& shapes, const std::string& owner);
 
+/// Triangle i of B placed in A's frame by X_AB = (R0, T0), as every descent places its leaves
+/// (the same operations, so the same rounding wherever a pair is looked at).
+inline Triangle placed_triangle(const MeshGeometry& B, int i, const Eigen::Matrix3d& R0, const Vec3& T0) {
+  Triangle t = B.triangle(i);
+  t.v0 = R0 * t.v0 + T0;
+  t.v1 = R0 * t.v1 + T0;
+  t.v2 = R0 * t.v2 + T0;
+  return t;
+}
+
+/// The triangles of a witness pair w = (index in A, index in B), both in A's frame; false if w
+/// names no pair of these meshes (none recorded yet: (−1, −1)).
+inline bool witness_triangles(const MeshGeometry& A, const MeshGeometry& B, std::pair<int, int> w,
+                              const Eigen::Matrix3d& R0, const Vec3& T0, Triangle& ta, Triangle& tb) {
+  if (w.first < 0 || w.second < 0 || w.first >= static_cast<int>(A.triangles.size()) ||
+      w.second >= static_cast<int>(B.triangles.size()))
+    return false;
+  ta = A.triangle(w.first);
+  tb = placed_triangle(B, w.second, R0, T0);
+  return true;
+}
+
 /// Counters of one descent (for benchmarks and tests).
 struct TraversalCounters {
   long long triangle_tests = 0; ///< leaf pairs whose boxes were not separated
@@ -111,12 +133,7 @@ void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, Tra
     const bool leaf_a = na.first_child < 0, leaf_b = nb.first_child < 0;
     if (leaf_a && leaf_b) {
       const int ia = -(na.first_child + 1), ib = -(nb.first_child + 1);
-      const Triangle ta = A.triangle(ia);
-      Triangle tb = B.triangle(ib);
-      tb.v0 = R0 * tb.v0 + T0;
-      tb.v1 = R0 * tb.v1 + T0;
-      tb.v2 = R0 * tb.v2 + T0;
-      if (!leaf(ia, ib, ta, tb)) return;
+      if (!leaf(ia, ib, A.triangle(ia), placed_triangle(B, ib, R0, T0))) return;
       continue;
     }
     // Split the larger box (section 7.2: "each child of the larger box is tested against the
