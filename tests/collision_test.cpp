@@ -77,6 +77,11 @@ Obstacle obstacle(const std::string& name, std::vector<Shape> shapes, const Pose
   return o;
 }
 
+/// A non-convex link: two boxes in an L (the shapes of several tests below).
+std::vector<Shape> l_link() {
+  return {box({0.6, 0.1, 0.1}, translation(0.3, 0, 0)), box({0.1, 0.5, 0.1}, translation(0.55, 0.25, 0))};
+}
+
 /// A robot of `links.size()` links in a chain (link i+1 hangs from link i by a revolute joint
 /// at the link frame origin); poses are given to the collision world directly, so the joints
 /// only define the tree. Adjacent links are excluded from self-collision, as finalize_robot does.
@@ -116,6 +121,18 @@ struct World {
   World(const World&) = delete;
   void place(const std::vector<Pose>& X_WL, double t = 0) { place_bodies(world, data, X_WL, t); }
 };
+
+/// The rating tests' world: a base and the L-shaped link with its collision centre, among a
+/// tessellated ball and a box.
+RobotModel rated_l_link() {
+  RobotModel robot = chain_robot({{}, l_link()});
+  robot.links[1].collision_centre = Eigen::Vector3d(0.1, 0.05, 0);
+  return robot;
+}
+std::vector<Obstacle> ball_and_slab() {
+  return {obstacle("ball", {sphere(0.25, 16)}, translation(0.5, 0, 0)),
+          obstacle("slab", {box({0.2, 0.7, 0.3})}, translation(-0.3, 0.2, 0.1))};
+}
 
 // ---- triangle geometry ----------------------------------------------------------------------
 
@@ -256,7 +273,7 @@ TEST(CollisionWorld, SafetyDistanceAgreesWithFclDistance) {
   std::uniform_real_distribution<double> ud(0, 0.4);
   Pose X_S = Pose::Identity();
   X_S.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  World w(chain_robot({{box({0.6, 0.1, 0.1}, translation(0.3, 0, 0)), box({0.1, 0.5, 0.1}, translation(0.55, 0.25, 0))}}),
+  World w(chain_robot({l_link()}),
           {obstacle("ball", {sphere(0.25, 16)}, translation(0.5, 0, 0)),
            obstacle("slab", {box({0.2, 0.7, 0.3}, X_S)}, translation(-0.4, 0.2, 0.1))});
   int free_count = 0, near_count = 0, colliding = 0;
@@ -291,7 +308,7 @@ TEST(CollisionWorld, WitnessPairsChangeNoAnswer) {
   std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> step(0, 0.02);
-  World w(chain_robot({{box({0.6, 0.1, 0.1}, translation(0.3, 0, 0)), box({0.1, 0.5, 0.1}, translation(0.55, 0.25, 0))},
+  World w(chain_robot({l_link(),
                        {box({0.4, 0.1, 0.1})},
                        {sphere(0.12, 12)}}),
           {obstacle("ball", {sphere(0.25, 16)}, translation(0.5, 0, 0)),
@@ -493,10 +510,7 @@ TEST(CollisionStaticRating, BestFirstSearchEqualsBruteForce) {
   const uint64_t seed = 7002;
   std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
   std::mt19937_64 rng(seed);
-  RobotModel robot = chain_robot({{}, {box({0.6, 0.1, 0.1}, translation(0.3, 0, 0)), box({0.1, 0.5, 0.1}, translation(0.55, 0.25, 0))}});
-  robot.links[1].collision_centre = Eigen::Vector3d(0.1, 0.05, 0);
-  World w(std::move(robot), {obstacle("ball", {sphere(0.25, 16)}, translation(0.5, 0, 0)),
-                             obstacle("slab", {box({0.2, 0.7, 0.3})}, translation(-0.3, 0.2, 0.1))});
+  World w(rated_l_link(), ball_and_slab());
   const double d = 0.05;
   int intersecting = 0, near_only = 0;
   for (int trial = 0; trial < 300; ++trial) {
@@ -537,10 +551,7 @@ TEST(CollisionStaticRating, WitnessPairsChangeNoRating) {
   std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> step(0, 0.01);
-  RobotModel robot = chain_robot({{}, {box({0.6, 0.1, 0.1}, translation(0.3, 0, 0)), box({0.1, 0.5, 0.1}, translation(0.55, 0.25, 0))}});
-  robot.links[1].collision_centre = Eigen::Vector3d(0.1, 0.05, 0);
-  World w(std::move(robot), {obstacle("ball", {sphere(0.25, 16)}, translation(0.5, 0, 0)),
-                             obstacle("slab", {box({0.2, 0.7, 0.3})}, translation(-0.3, 0.2, 0.1))});
+  World w(rated_l_link(), ball_and_slab());
   const double d = 0.05;
   Pose X = random_pose(rng, 0.5);
   int intersecting = 0, near_only = 0;
