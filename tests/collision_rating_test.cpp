@@ -283,6 +283,36 @@ TEST(CollisionSectionRating, StatisticsCountTestsAndStopAtTheFirstFreeTest) {
   EXPECT_GT(fine.rating, 0);
 }
 
+TEST(CollisionSectionRating, CeilingStopsAboveItOrAtItWhenInclusive) {
+  // RatingBound: the bisection stops once a rated instant is above the ceiling, or (inclusive)
+  // at least at it; otherwise the bounded rating is the full one. A ceiling equal to the full
+  // rating is the case of a move that leaves the worst instant as it was.
+  ArmScene s({static_box("cube", {0.2, 0.2, 0.2}, translation(0.9, 0.6, 0))});
+  auto tr = s.straight({-0.5, 0}, 0, {1.2, 0}, 2);
+  for (SafetyDistances mode : {SafetyDistances::Exact, SafetyDistances::Approximate}) {
+    const CollisionRatingResult full = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode);
+    ASSERT_GT(full.rating, 0);
+    RatingBound at;
+    at.collision_ceiling = full.rating;
+    at.hint_time = full.worst_time;
+    const CollisionRatingResult strict = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode, at);
+    EXPECT_FALSE(strict.exceeded);
+    EXPECT_EQ(strict.rating, full.rating);
+    EXPECT_EQ(strict.worst_time, full.worst_time);
+    at.inclusive = true;
+    const CollisionRatingResult inclusive = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode, at);
+    EXPECT_TRUE(inclusive.exceeded);
+    EXPECT_GE(inclusive.rating, full.rating);
+    // Visiting the worst instant first, the inclusive bound stops after a fraction of the work.
+    EXPECT_LT(inclusive.statistics.tests, full.statistics.tests);
+    // Just above the full rating neither bound stops.
+    at.collision_ceiling = std::nextafter(full.rating, 1.0);
+    const CollisionRatingResult above = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode, at);
+    EXPECT_FALSE(above.exceeded);
+    EXPECT_EQ(above.rating, full.rating);
+  }
+}
+
 TEST(CollisionSectionRating, SectionRatingIsTheDeepestRatedInstant) {
   // Link 1 never reaches the cube, so after the first test only link 2 is examined (links
   // found free are dropped). The section rating is the largest static rating of its rated

@@ -241,7 +241,7 @@ class Planner {
     {
       std::lock_guard<std::mutex> lock(cache_mutex_);
       const auto hit = cache_.find(key);
-      if (hit != cache_.end() && (!hit->second.exceeded || hit->second.collision > bound.collision_ceiling)) {
+      if (hit != cache_.end() && (!hit->second.exceeded || bound.rejects(hit->second.collision))) {
         ++stats_.rating_cache_hits;
         return hit->second;
       }
@@ -276,39 +276,68 @@ class Planner {
     }
   }
 
-  /// The collision rating above which a moved trajectory cannot be ε-smaller than `ts` on the
-  /// sections `range` (branch and bound). By (8.1) of Def. 8.4 a smaller trajectory has no
-  /// section rated above the largest rating R_{2,1} of ts on the range; the mandatory rating of
-  /// a section is at least f_c·r_c^e_c, so r_c > (R_{2,1}/f_c)^{1/e_c} rejects it. Infinite
-  /// (no bound) with optimisation ratings, whose phase change would need more care, or when
-  /// f_c or e_c is 0.
-  double ceiling(const Rated& ts, std::pair<int, int> range) const {
-    if (!options_.bounded_ratings || !options_.optimisation.empty()) return kNoCeiling;
-    if (!(p_.collision_factor > 0) || !(p_.collision_exponent > 0)) return kNoCeiling;
+  /// What rejects a moved trajectory against ts on the sections of a range (branch and bound).
+  struct Ceiling {
+    RatingBound collision;  ///< on r_c of each section (hint_time is set per section)
+    double mandatory;               ///< R_{2,1}: the largest mandatory rating of ts on the range
+    bool finite() const { return collision.collision_ceiling < kNoCeiling; }
+    bool rejects_mandatory(double m) const { return collision.inclusive ? m >= mandatory : m > mandatory; }
+  };
+
+  static Ceiling no_ceiling() { return Ceiling{RatingBound{}, kNoCeiling}; }
+
+  /// By (8.1) of Def. 8.4 a trajectory ε-smaller than `ts` on `range` has no section rated
+  /// above the largest rating R_{2,1} of ts there, and none rated as high as it if that
+  /// rating is one section's alone (k = 1: the largest must get smaller). The mandatory rating
+  /// of a section is at least f_c·r_c^e_c, so r_c above (R_{2,1}/f_c)^{1/e_c} — or at least
+  /// it, for k = 1 — rejects. Infinite (no bound) with optimisation ratings, whose phase change
+  /// would need more care, or when f_c or e_c is 0.
+  Ceiling ceiling(const Rated& ts, std::pair<int, int> range) const {
+    Ceiling c = no_ceiling();
+    if (!options_.bounded_ratings || !options_.optimisation.empty()) return c;
+    if (!(p_.collision_factor > 0) || !(p_.collision_exponent > 0)) return c;
     double worst = 0;
-    for (int s = range.first; s <= range.second; ++s) worst = std::max(worst, ts.mandatory[s]);
-    // A relative margin so that rounding in the inverse can never stop a rating that the full
-    // comparison would accept.
-    return std::pow(worst / p_.collision_factor, 1 / p_.collision_exponent) * (1 + 1e-9);
+    int tied = 0;
+    for (int s = range.first; s <= range.second; ++s) {
+      if (ts.mandatory[s] > worst) {
+        worst = ts.mandatory[s];
+        tied = 0;
+      }
+      if (ts.mandatory[s] == worst) ++tied;
+    }
+    c.mandatory = worst;
+    c.collision.inclusive = tied == 1 && worst > p_.zero;
+    double r = std::pow(worst / p_.collision_factor, 1 / p_.collision_exponent);
+    if (c.collision.inclusive) {
+      // The least r_c whose weighted rating reaches R_{2,1}: a rating at or above it rejects
+      // whatever rounding the inverse had (f·r^e is monotone in r).
+      while (weighted_rating(r, p_.collision_factor, p_.collision_exponent) < worst) r = std::nextafter(r, kNoCeiling);
+    } else {
+      // A relative margin so that rounding in the inverse can never stop a rating that the
+      // full comparison would accept.
+      r *= 1 + 1e-9;
+    }
+    c.collision.collision_ceiling = r;
+    return c;
   }
 
-  /// Rates sections [first, last] of r with a collision ceiling: the sections with the largest
-  /// ratings in `base` first (the likeliest to exceed it), each visiting first the instant where
-  /// it was worst. Stops at the first section above the ceiling and marks r partial; otherwise
-  /// r ends up rated exactly as rate() would rate it.
-  void rate_bounded(Rated& r, const Rated& base, int first, int last, double ceiling, const Worker& worker) {
+  /// Rates sections [first, last] of r with a ceiling: the sections with the largest ratings in
+  /// `base` first (the likeliest to exceed it), each visiting first the instant where it was
+  /// worst. Stops at the first section the ceiling rejects (by its collision rating, or by its
+  /// whole mandatory rating) and marks r partial; otherwise r ends up rated exactly as rate()
+  /// would rate it.
+  void rate_bounded(Rated& r, const Rated& base, int first, int last, const Ceiling& ceiling, const Worker& worker) {
     std::vector<int> order;
     for (int s = first; s <= last; ++s) order.push_back(s);
     std::stable_sort(order.begin(), order.end(),
                      [&](int x, int y) { return base.ratings[x].collision > base.ratings[y].collision; });
     for (int s : order) {
       check_clock(worker);
-      RatingBound bound;
-      bound.collision_ceiling = ceiling;
+      RatingBound bound = ceiling.collision;
       bound.hint_time = base.ratings[s].worst_time;
       const SectionRating rating = rate_section_cached(*r.exact, s, bound, worker);
       store(r, s, rating);
-      if (rating.exceeded || rating.collision > ceiling) {
+      if (rating.exceeded || bound.rejects(rating.collision) || ceiling.rejects_mandatory(r.mandatory[s])) {
         r.partial = true;
         return;
       }
@@ -358,7 +387,7 @@ class Planner {
   /// Helper threads (worker.main false) may call it only with a finite ceiling and without
   /// optimisation ratings (rate_bounded is thread-safe, rate() is not).
   Rated derive(const Rated& base, BasePointTrajectory bp, const std::vector<int>& changed,
-               double ceiling = kNoCeiling, const Worker& worker = kMainThread) {
+               const Ceiling& ceiling = no_ceiling(), const Worker& worker = kMainThread) {
     Rated r;
     r.bp = std::move(bp);
     r.exact = generate(r.bp);
@@ -374,7 +403,7 @@ class Planner {
     }
     a = std::max(a, 0);
     b = std::min(b, r.num_sections() - 1);
-    if (ceiling < kNoCeiling)
+    if (ceiling.finite())
       rate_bounded(r, base, a, b, ceiling, worker);
     else
       rate(r, a, b);
@@ -566,6 +595,10 @@ class Planner {
     if (zero(to)) return false;
     const std::pair<int, int> range = compare_range(to, s);
     if (range.first > range.second) return false;  // a single section: nothing can move
+    // Zero on the range but not as a whole: a move changes only the range, so the moved
+    // trajectory is not zero either, and nothing is ε-smaller than an empty rating sequence
+    // (Def. 8.4). No move can be accepted; rating them would only cost time.
+    if (sequence(to, range.first, range.second).empty()) return false;
     const double reduced = step_factor(to);
     const int levels = escalate ? options_.step_escalations : std::min(1, options_.step_escalations);
     for (int level = 0; level <= levels; ++level)
@@ -646,9 +679,9 @@ class Planner {
     BasePointTrajectory bp;
     std::vector<int> changed;
     if (!move(ta.bp, s, list_[e], scale0, bp, changed)) return std::nullopt;
-    const double c = ceiling(ts, range);
+    const Ceiling c = ceiling(ts, range);
     const int helpers = pool_ ? pool_->size() : 0;
-    if (helpers == 0 || !(c < kNoCeiling)) return derive(ta, std::move(bp), changed, c);
+    if (helpers == 0 || !c.finite()) return derive(ta, std::move(bp), changed, c);
     // The batch: tuple e and the next tuples whose move is possible, kSpeculation per thread.
     // Moves are rarely accepted (each acceptance discards the rest of the batch), so a batch
     // several times the number of threads costs little extra work and keeps the threads busy

@@ -70,7 +70,7 @@ struct Section {
   RatingBound bound;
   double worst = 0;  ///< largest rated value so far
   double worst_time = std::numeric_limits<double>::quiet_NaN();
-  bool exceeded = false;  ///< worst > bound.collision_ceiling: stop
+  bool exceeded = false;  ///< bound.rejects(worst): stop
 
   Section(const CollisionWorld& w, CollisionRatingData& d, const Trajectory& tr, int section, double precision,
           SafetyDistances m)
@@ -202,7 +202,7 @@ void rate_interval(Section& s, double ta, double tb, int depth, const std::vecto
       s.worst = value;
       s.worst_time = tm;
     }
-    if (s.worst > s.bound.collision_ceiling) s.exceeded = true;
+    if (s.bound.rejects(s.worst)) s.exceeded = true;
     return;
   }
   std::vector<char> link_free;

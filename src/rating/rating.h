@@ -27,8 +27,9 @@ struct SectionRating {
   /// [s] the rated instant with the largest collision value (the earliest on ties); NaN when
   /// r_c = 0. Where the section is worst: the planner adds base points there.
   double worst_time = std::numeric_limits<double>::quiet_NaN();
-  /// The rating stopped early because r_c exceeded RatingBound::collision_ceiling: `collision`
-  /// is then only a lower bound (> the ceiling), `torque` was not rated.
+  /// The rating stopped early because r_c reached what RatingBound::rejects: `collision` is
+  /// then only a lower bound (above, or with `inclusive` at least, the ceiling), `torque` was
+  /// not rated.
   bool exceeded = false;
 };
 
@@ -38,9 +39,15 @@ struct SectionRating {
 /// return once one rated instant exceeds the ceiling. `hint_time` (the worst instant of the
 /// section before the move) is visited first; the order of the bisection does not change the
 /// maximum, so a bounded rating that does not exceed equals the full one.
+/// `inclusive`: a rating equal to the ceiling rejects too. That is the case when the worst
+/// rating to beat belongs to one section alone: (8.1) then asks every section to rate strictly
+/// below it, and a move that leaves the worst instant as it was (a wrist joint moved while the
+/// upper arm collides) is rejected at that instant instead of after rating its sections fully.
 struct RatingBound {
   double collision_ceiling = std::numeric_limits<double>::infinity();
+  bool inclusive = false;
   double hint_time = std::numeric_limits<double>::quiet_NaN();
+  bool rejects(double collision) const { return inclusive ? collision >= collision_ceiling : collision > collision_ceiling; }
 };
 
 /// Time spent in each rating since construction (Table 9.2's shares) and call counts.
