@@ -261,19 +261,47 @@ class Planner {
     r.mandatory[s] = mandatory_rating(rating, p_);
   }
 
-  /// Rates sections [first, last] of r (with the current safety-distance mode).
-  /// Helper threads may call it only without optimisation ratings (their raters are shared).
+  /// Runs body(i, worker) for i = 0 … n−1 until `stop` is set. Called on the planning thread
+  /// while the helper threads are idle, the indices are shared among all threads (each takes the
+  /// next one); otherwise they run in order on `worker`. Without optimisation ratings only:
+  /// their raters are shared.
+  template <class Body>
+  void for_each_index(size_t n, const Worker& worker, const std::atomic<bool>& stop, Body body) {
+    if (!pool_ || !worker.main || pool_busy_ || n < 2 || !options_.optimisation.empty()) {
+      for (size_t i = 0; i < n && !stop; ++i) body(i, worker);
+      return;
+    }
+    std::atomic<size_t> next{0};
+    auto job = [&](Worker w) {
+      return [&, w] {
+        for (size_t i = next++; i < n && !stop; i = next++) body(i, w);
+      };
+    };
+    std::vector<std::function<void()>> jobs;
+    for (int h = 0; h < pool_->size(); ++h) jobs.push_back(job(Worker{false, h}));
+    struct Busy {  // the planning thread's own job must not start another run
+      bool& flag;
+      explicit Busy(bool& f) : flag(f) { flag = true; }
+      ~Busy() { flag = false; }
+    } busy(pool_busy_);
+    pool_->run(job(worker), jobs);
+  }
+
+  /// Rates sections [first, last] of r (with the current safety-distance mode), on every
+  /// thread when for_each_index can share them; the ratings are the same either way.
   void rate(Rated& r, int first, int last, const Worker& worker = kMainThread) {
-    for (int s = first; s <= last; ++s) {
-      check_clock(worker);
-      store(r, s, rate_section_cached(*r.exact, s, RatingBound{}, worker));
+    const std::atomic<bool> never{false};
+    for_each_index(static_cast<size_t>(last - first + 1), worker, never, [&](size_t i, const Worker& w) {
+      const int s = first + static_cast<int>(i);
+      check_clock(w);
+      store(r, s, rate_section_cached(*r.exact, s, RatingBound{}, w));
       if (!options_.optimisation.empty()) {
         double o = 0;
         for (const OptimisationTerm& term : options_.optimisation)
           o += weighted_rating(term.rater->rate_section(*r.exact, s), term.factor, term.exponent);
         r.optimisation[s] = o;
       }
-    }
+    });
   }
 
   /// What rejects a moved trajectory against ts on the sections of a range (branch and bound).
@@ -323,25 +351,26 @@ class Planner {
 
   /// Rates sections [first, last] of r with a ceiling: the sections with the largest ratings in
   /// `base` first (the likeliest to exceed it), each visiting first the instant where it was
-  /// worst. Stops at the first section the ceiling rejects (by its collision rating, or by its
+  /// worst. Stops once a section is rejected by the ceiling (by its collision rating, or by its
   /// whole mandatory rating) and marks r partial; otherwise r ends up rated exactly as rate()
-  /// would rate it.
+  /// would rate it. Whether r is partial does not depend on how many threads share the sections
+  /// (for_each_index), only which other sections were rated before the stop.
   void rate_bounded(Rated& r, const Rated& base, int first, int last, const Ceiling& ceiling, const Worker& worker) {
     std::vector<int> order;
     for (int s = first; s <= last; ++s) order.push_back(s);
     std::stable_sort(order.begin(), order.end(),
                      [&](int x, int y) { return base.ratings[x].collision > base.ratings[y].collision; });
-    for (int s : order) {
-      check_clock(worker);
+    std::atomic<bool> rejected{false};
+    for_each_index(order.size(), worker, rejected, [&](size_t i, const Worker& w) {
+      const int s = order[i];
+      check_clock(w);
       RatingBound bound = ceiling.collision;
       bound.hint_time = base.ratings[s].worst_time;
-      const SectionRating rating = rate_section_cached(*r.exact, s, bound, worker);
+      const SectionRating rating = rate_section_cached(*r.exact, s, bound, w);
       store(r, s, rating);
-      if (rating.exceeded || bound.rejects(rating.collision) || ceiling.rejects_mandatory(r.mandatory[s])) {
-        r.partial = true;
-        return;
-      }
-    }
+      if (rating.exceeded || bound.rejects(rating.collision) || ceiling.rejects_mandatory(r.mandatory[s])) rejected = true;
+    });
+    r.partial = rejected;
   }
 
   Rated rate_all(BasePointTrajectory bp, const Worker& worker = kMainThread) {
@@ -361,19 +390,9 @@ class Planner {
   /// optimisation ratings); the results are in input order whatever thread rated them.
   std::vector<Rated> rate_all(std::vector<BasePointTrajectory> bps) {
     std::vector<std::optional<Rated>> out(bps.size());
-    if (!pool_ || !options_.optimisation.empty()) {
-      for (size_t i = 0; i < bps.size(); ++i) out[i] = rate_all(std::move(bps[i]));
-    } else {
-      std::atomic<size_t> next{0};
-      auto job = [&](Worker worker) {
-        return [&, worker] {
-          for (size_t i = next++; i < bps.size(); i = next++) out[i] = rate_all(std::move(bps[i]), worker);
-        };
-      };
-      std::vector<std::function<void()>> jobs;
-      for (int h = 0; h < pool_->size(); ++h) jobs.push_back(job(Worker{false, h}));
-      pool_->run(job(kMainThread), jobs);
-    }
+    const std::atomic<bool> never{false};
+    for_each_index(bps.size(), kMainThread, never,
+                   [&](size_t i, const Worker& w) { out[i] = rate_all(std::move(bps[i]), w); });
     std::vector<Rated> rated;
     rated.reserve(out.size());
     for (auto& r : out) rated.push_back(std::move(*r));
@@ -698,15 +717,9 @@ class Planner {
       moved_points.push_back(changed);
     }
     std::vector<std::optional<Rated>> out(index.size());
-    std::atomic<size_t> next{0};
-    auto job = [&](Worker worker) {
-      return [&, worker] {
-        for (size_t i = next++; i < index.size(); i = next++) out[i] = derive(ta, moved[i], moved_points[i], c, worker);
-      };
-    };
-    std::vector<std::function<void()>> jobs;
-    for (int h = 0; h < helpers; ++h) jobs.push_back(job(Worker{false, h}));
-    pool_->run(job(kMainThread), jobs);
+    const std::atomic<bool> never{false};
+    for_each_index(index.size(), kMainThread, never,
+                   [&](size_t i, const Worker& w) { out[i] = derive(ta, moved[i], moved_points[i], c, w); });
     stats_.speculative_ratings += static_cast<long long>(index.size() - 1);
     for (size_t i = 1; i < index.size(); ++i) prefetch.emplace(index[i], std::move(*out[i]));
     return std::move(out[0]);
@@ -988,6 +1001,7 @@ class Planner {
   std::optional<Rated> best_;
   std::mutex cache_mutex_;  ///< guards cache_ and the rating counters of stats_ (speculation)
   std::unique_ptr<WorkerPool> pool_;  ///< helper threads, one per PlanOptions::helper_raters
+  bool pool_busy_ = false;            ///< the planning thread is running jobs on pool_ (for_each_index)
   static constexpr int kSpeculation = 4;  ///< moved trajectories per thread in a speculative batch
   static constexpr double kNoCeiling = std::numeric_limits<double>::infinity();
   static constexpr size_t kCacheCapacity = 100000;  ///< entries of a few hundred bytes each (tens of MB at most)
