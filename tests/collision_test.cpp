@@ -246,14 +246,19 @@ TEST(CollisionWorld, BoxAgainstBoxMatchesClosedForm) {
 }
 
 TEST(CollisionWorld, SphereAgainstSphereMatchesClosedForm) {
-  // Tessellated spheres are inscribed (vertices on the sphere). With an even number of
-  // meridians both have a vertex on the x axis at the equator, the extreme points along x, so
-  // the mesh distance of two spheres side by side along x equals the gap of the true spheres.
+  // Tessellated spheres circumscribe the sphere, with their vertices at one radius R > r from
+  // the centre. With an even number of meridians both have a vertex on the x axis at the
+  // equator, the extreme points along x, so the mesh distance of two spheres side by side along
+  // x is the gap of spheres of radius R: at most, and less than 2(R − r) below, the true gap.
   const double r = 0.3;
-  World w(chain_robot({{sphere(r, 32)}}), {obstacle("ball", {sphere(r, 32)}, translation(1, 0, 0))});
+  const Shape ball = sphere(r, 32);
+  const double R = ball.mesh.vertices.front().norm();
+  ASSERT_GT(R, r);
+  ASSERT_LT(R, 1.02 * r);
+  World w(chain_robot({{ball}}), {obstacle("ball", {ball}, translation(1, 0, 0))});
   for (double x : {0.0, 0.2, 0.39, 0.41, 0.6}) {
     w.place({translation(x, 0, 0)});
-    const double gap = 1 - x - 2 * r;
+    const double gap = 1 - x - 2 * R;
     EXPECT_NEAR(minimum_distance(w.world, w.data), std::max(0.0, gap), 1e-9) << x;  // rounding
     EXPECT_EQ(in_collision(w.world, w.data), gap < 0) << x;
     if (gap > 0) {

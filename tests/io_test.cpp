@@ -436,15 +436,14 @@ TEST(IoScene, MassFromDensityMatchesGivenMassProperties) {
   EXPECT_NEAR(d.mass, g.mass, 1e-12);
   EXPECT_NEAR((d.centre_of_mass - g.centre_of_mass).norm(), 0, 1e-12);
   EXPECT_NEAR((d.inertia - g.inertia).norm(), 0, 1e-12);
-  // The 12-segment cylinder is a prism over a regular 12-gon inscribed in the circle:
-  // area 6·r²·sin 30°, polar moment per area r²·(1 + 2·cos² 15°)/6.
+  // A primitive's mass properties are those of the solid the scene declares, whatever its
+  // tessellation (12 segments here): the cylinder's closed form.
   const MassProperties& p = link_named(r, "prism").mass;
-  const double R = 0.05, L = 0.3, rho = 2000, N = 12;
-  const double m = rho * N / 2 * R * R * std::sin(2 * kPi / N) * L;
-  const double polar = R * R * (1 + 2 * std::pow(std::cos(kPi / N), 2)) / 6;
+  const double R = 0.05, L = 0.3, rho = 2000;
+  const double m = rho * kPi * R * R * L;
   EXPECT_NEAR(p.mass, m, 1e-12);
-  EXPECT_NEAR(p.inertia(2, 2), m * polar, 1e-12);
-  EXPECT_NEAR(p.inertia(0, 0), m * (L * L / 12 + polar / 2), 1e-12);
+  EXPECT_NEAR(p.inertia(2, 2), m * R * R / 2, 1e-12);
+  EXPECT_NEAR(p.inertia(0, 0), m * (3 * R * R + L * L) / 12, 1e-12);
   EXPECT_NEAR(p.centre_of_mass.norm(), 0, 1e-12);
 }
 

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <thread>
 
@@ -262,25 +263,51 @@ TEST(ModelTessellate, BoxIsClosedOutwardAndExact) {
   EXPECT_NEAR(check_closed_and_volume(m), 6.0, 1e-12);
 }
 
-TEST(ModelTessellate, CylinderIsClosedOutwardAndInscribed) {
-  const int n = 24;
-  const TriangleMesh m = tessellate_cylinder(0.5, 2, n);
-  // Inscribed prism over a regular n-gon: V = n/2·r²·sin(2π/n)·h exactly.
-  EXPECT_NEAR(check_closed_and_volume(m), n / 2.0 * 0.25 * std::sin(2 * M_PI / n) * 2, 1e-12);
-  for (const auto& v : m.vertices) EXPECT_LE(std::hypot(v.x(), v.y()), 0.5 + 1e-12);
+/// The least distance of a face plane of a closed outward mesh from the origin, and whether
+/// every vertex is on the inner side of every face plane (a convex mesh).
+std::pair<double, bool> nearest_face_plane(const TriangleMesh& m) {
+  double nearest = std::numeric_limits<double>::infinity();
+  bool convex = true;
+  for (const Eigen::Vector3i& t : m.triangles) {
+    const Eigen::Vector3d& a = m.vertices[static_cast<size_t>(t[0])];
+    const Eigen::Vector3d n = (m.vertices[static_cast<size_t>(t[1])] - a).cross(m.vertices[static_cast<size_t>(t[2])] - a).normalized();
+    nearest = std::min(nearest, n.dot(a));
+    for (const Eigen::Vector3d& v : m.vertices) convex = convex && n.dot(v - a) <= 1e-12;
+  }
+  return {nearest, convex};
 }
 
-TEST(ModelTessellate, SphereIsClosedOutwardAndInscribed) {
-  const double ball = 4.0 / 3.0 * M_PI * 0.027;
+TEST(ModelTessellate, CylinderIsClosedOutwardAndCircumscribed) {
+  const int n = 24;
+  const double r = 0.5;
+  const TriangleMesh m = tessellate_cylinder(r, 2, n);
+  // Circumscribed prism over a regular n-gon whose sides touch the circle: V = n·r²·tan(π/n)·h.
+  EXPECT_NEAR(check_closed_and_volume(m), n * r * r * std::tan(M_PI / n) * 2, 1e-12);
+  const auto [nearest, convex] = nearest_face_plane(m);
+  EXPECT_TRUE(convex);
+  EXPECT_NEAR(nearest, r, 1e-12);  // the side faces touch the cylinder; the caps are 1 away
+  for (const auto& v : m.vertices) {
+    const double rho = std::hypot(v.x(), v.y());
+    if (rho > 0) {
+      EXPECT_NEAR(rho, r / std::cos(M_PI / n), 1e-12);
+    }
+  }
+}
+
+TEST(ModelTessellate, SphereIsClosedOutwardAndCircumscribed) {
+  const double r = 0.3, ball = 4.0 / 3.0 * M_PI * r * r * r;
   for (int n : {16, 64}) {
-    const TriangleMesh m = tessellate_sphere(0.3, n);
+    const TriangleMesh m = tessellate_sphere(r, n);
     const double v = check_closed_and_volume(m);
-    // An inscribed polyhedron is smaller than the ball. The volume lost by the chords of a
-    // latitude–longitude grid shrinks like 1/n²: about 6.3% at 16 segments, 0.4% at 64
-    // (measured 6.26% and 0.40%); the bounds leave a margin above those.
-    EXPECT_LT(v, ball);
-    EXPECT_GT(v, (n == 16 ? 0.93 : 0.995) * ball) << n << " segments";
-    for (const auto& p : m.vertices) EXPECT_NEAR(p.norm(), 0.3, 1e-12);
+    // A convex polyhedron whose nearest face plane is r from the centre contains the ball.
+    const auto [nearest, convex] = nearest_face_plane(m);
+    EXPECT_TRUE(convex) << n;
+    EXPECT_NEAR(nearest, r, 1e-12) << n;
+    EXPECT_GT(v, ball);
+    // It reaches out by (π/n)²-small amounts: measured 5.08 % more volume and vertices 3.88 %
+    // out at 16 segments, 0.32 % and 0.24 % at 64; the bounds leave a margin above those.
+    EXPECT_LT(v, (n == 16 ? 1.06 : 1.004) * ball) << n << " segments";
+    for (const auto& p : m.vertices) EXPECT_LT(p.norm(), (n == 16 ? 1.045 : 1.003) * r) << n;
   }
 }
 

@@ -455,7 +455,7 @@ Shape SceneParser::parse_shape(const XMLElement* e) const {
   s.X_FS = xyz_rpy(e);
   const std::string kind = e->Name();
   auto segments = [&]() {
-    const std::uint64_t n = unsigned_integer(e, "segments", 32);
+    const std::uint64_t n = unsigned_integer(e, "segments", kDefaultSegments);
     if (n < 3 || n > 1024) fail_attr(e, "segments", "must be between 3 and 1024");
     return static_cast<int>(n);
   };
@@ -500,13 +500,14 @@ void SceneParser::parse_inertial(const XMLElement* e, Link& link) const {
     const double rho = number(e, density);
     if (!(rho > 0)) fail_attr(e, density, "must be positive");
     if (link.shapes.empty()) fail_attr(e, density, "link '" + link.name + "' has no shape to fill");
-    // Uniform density over all shapes of the link: Mirtich's polyhedral mass properties per
-    // shape, combined in the link frame by the parallel-axis theorem (section 4.1.2: m_i, g_i, I_i).
+    // Uniform density over all shapes of the link: closed forms for primitives, Mirtich's
+    // polyhedral mass properties for meshes, combined in the link frame by the parallel-axis
+    // theorem (section 4.1.2: m_i, g_i, I_i).
     std::vector<MassProperties> bodies;
     std::vector<Pose> poses;
     for (const Shape& s : link.shapes) {
       try {
-        bodies.push_back(mesh_mass_properties(s.mesh, rho));
+        bodies.push_back(shape_mass_properties(s, rho));
       } catch (const InputError& error) {
         fail(s.source_line, "cannot compute the mass properties of this shape of link '" + link.name + "': " + error.message());
       }

@@ -24,10 +24,19 @@ void finalize_robot(RobotModel& robot, const std::string& file = "");
 Pose dh_origin(double a, double alpha, double d, double theta_offset);
 
 /// Tessellated primitives, centred at the shape frame origin (cylinder axis = z).
-/// `segments` is the number of facets around a circle; the mesh is inscribed in the primitive.
+/// `segments` is the number of facets around a circle. The mesh circumscribes the primitive
+/// (every face plane is at least the radius from the axis or centre), so a mesh proven free
+/// proves the primitive free; it reaches out by at most radius·(1/cos(π/segments) − 1) for a
+/// cylinder and about twice that for a sphere (1.96 % and 3.88 % of the radius at 16 segments).
+constexpr int kDefaultSegments = 16;
 TriangleMesh tessellate_box(const Eigen::Vector3d& size);
-TriangleMesh tessellate_cylinder(double radius, double length, int segments = 32);
-TriangleMesh tessellate_sphere(double radius, int segments = 32);
+TriangleMesh tessellate_cylinder(double radius, double length, int segments = kDefaultSegments);
+TriangleMesh tessellate_sphere(double radius, int segments = kDefaultSegments);
+
+/// Mass properties of a shape of uniform density [kg/m³], in the shape's own frame: in closed
+/// form for the primitives (the solid the scene declares, not its tessellation), by
+/// mesh_mass_properties for meshes.
+MassProperties shape_mass_properties(const Shape& shape, double density);
 
 /// Mass properties of a closed, consistently oriented triangle mesh of uniform density
 /// [kg/m³] by the polyhedral mass-properties algorithm of Mirtich (1996). Inertia about the

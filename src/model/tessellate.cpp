@@ -38,11 +38,13 @@ TriangleMesh tessellate_cylinder(double radius, double length, int segments) {
   TriangleMesh m;
   const double hz = length / 2;
   const int n = segments;
+  // Circumscribed: the side faces touch the cylinder, their corners are at r / cos(π/n).
+  const double corner = radius / std::cos(M_PI / n);
   // 0..n-1 bottom ring, n..2n-1 top ring, 2n bottom centre, 2n+1 top centre.
   for (int ring = 0; ring < 2; ++ring)
     for (int i = 0; i < n; ++i) {
       const double phi = 2 * M_PI * i / n;
-      m.vertices.emplace_back(radius * std::cos(phi), radius * std::sin(phi), ring ? hz : -hz);
+      m.vertices.emplace_back(corner * std::cos(phi), corner * std::sin(phi), ring ? hz : -hz);
     }
   m.vertices.emplace_back(0, 0, -hz);
   m.vertices.emplace_back(0, 0, hz);
@@ -84,7 +86,44 @@ TriangleMesh tessellate_sphere(double radius, int segments) {
     }
     m.triangles.emplace_back(north, ring(bands - 1, i), ring(bands - 1, i + 1));
   }
+  // The grid above has its vertices on the sphere (inscribed). Its faces are planar (each quad
+  // of the grid is an isosceles trapezoid) and it is convex, so scaling it until the nearest
+  // face plane is `radius` from the centre makes it contain the ball (circumscribed).
+  double nearest = radius;
+  for (const Eigen::Vector3i& t : m.triangles) {
+    const Eigen::Vector3d& a = m.vertices[static_cast<size_t>(t[0])];
+    const Eigen::Vector3d normal = (m.vertices[static_cast<size_t>(t[1])] - a).cross(m.vertices[static_cast<size_t>(t[2])] - a);
+    nearest = std::min(nearest, std::abs(normal.normalized().dot(a)));
+  }
+  for (Eigen::Vector3d& v : m.vertices) v *= radius / nearest;
   return m;
+}
+
+MassProperties shape_mass_properties(const Shape& shape, double density) {
+  if (!(density >= 0) || !std::isfinite(density)) throw InputError("mass properties: density must be finite and non-negative");
+  MassProperties mp;
+  switch (shape.kind) {
+    case Shape::Kind::Box: {
+      const Eigen::Vector3d s2 = shape.box_size.cwiseProduct(shape.box_size);
+      mp.mass = density * shape.box_size.prod();
+      mp.inertia = (mp.mass / 12 * Eigen::Vector3d(s2.y() + s2.z(), s2.z() + s2.x(), s2.x() + s2.y())).asDiagonal();
+      return mp;
+    }
+    case Shape::Kind::Cylinder: {
+      const double r2 = shape.radius * shape.radius, l2 = shape.length * shape.length;
+      mp.mass = density * M_PI * r2 * shape.length;
+      const double across = mp.mass * (3 * r2 + l2) / 12;
+      mp.inertia = Eigen::Vector3d(across, across, mp.mass * r2 / 2).asDiagonal();
+      return mp;
+    }
+    case Shape::Kind::Sphere:
+      mp.mass = density * 4 * M_PI / 3 * shape.radius * shape.radius * shape.radius;
+      mp.inertia = (2 * mp.mass * shape.radius * shape.radius / 5) * Eigen::Matrix3d::Identity();
+      return mp;
+    case Shape::Kind::Mesh:
+      break;
+  }
+  return mesh_mass_properties(shape.mesh, density);
 }
 
 }  // namespace tvplan
