@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -191,4 +192,12 @@ TEST(Cli, UnwritableOutputFolderIsBadInput) {
   Exec r = run(src("scenes/demo.xml") + " --no-render -q -o /proc/tvplan-cannot-be-here");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("/proc/tvplan-cannot-be-here: cannot create the output folder"), std::string::npos) << r.output;
+  // A file where the folder should be: refused before planning (one line, no result line).
+  const fs::path d = out_dir();
+  std::ofstream(d / "a-file") << "not a folder\n";
+  Exec f = run(src("scenes/demo.xml") + " --no-render -q -o " + (d / "a-file").string());
+  EXPECT_EQ(f.status, 2) << f.output;
+  EXPECT_NE(f.output.find("a-file: cannot create the output folder"), std::string::npos) << f.output;
+  EXPECT_EQ(std::count(f.output.begin(), f.output.end(), '\n'), 1) << f.output;
+  EXPECT_EQ(f.output.find("solved"), std::string::npos) << f.output;
 }

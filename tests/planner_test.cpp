@@ -469,11 +469,20 @@ TEST(Planner, EnclosedGoalEndsNotSolved) {
   EXPECT_EQ(res.status, PlanStatus::NotSolved);
   EXPECT_FALSE(res.rating.empty());
   EXPECT_GT(res.worst_rating, 0);
-  // Both searches, the first and the restart in the other order, used their random moves.
-  EXPECT_EQ(res.statistics.restarts, 1);
-  EXPECT_EQ(res.statistics.random_moves, 2 * p.max_random);
+  // Every search, the first and each restart (PlanOptions::max_restarts, alternating the
+  // order), used its random moves.
+  const PlanOptions defaults;
+  EXPECT_EQ(res.statistics.restarts, defaults.max_restarts);
+  EXPECT_EQ(res.statistics.random_moves, (defaults.max_restarts + 1) * p.max_random);
   ASSERT_TRUE(res.trajectory);
   EXPECT_EQ(res.section_ratings.size(), static_cast<size_t>(res.base_points.num_sections()));
+  // Without random moves a further restart would repeat a search already made: one restart,
+  // in the other order, and no random move.
+  p.max_random = 0;
+  const PlanResult fixed = plan(scene, 0, rater, p);
+  EXPECT_EQ(fixed.status, PlanStatus::NotSolved);
+  EXPECT_EQ(fixed.statistics.restarts, 1);
+  EXPECT_EQ(fixed.statistics.random_moves, 0);
 }
 
 TEST(Planner, TimeLimitStopsWithTheBestTrajectory) {

@@ -429,7 +429,8 @@ struct Options {
 /// The planner's extensions beyond the dissertation (PlanOptions), by the names --without takes.
 const std::vector<std::string>& extension_names() {
   static const std::vector<std::string> names = {"step-escalation", "reduce-epsilon", "bounded-ratings",
-                                                 "add-at-worst-instant", "switch-order", "restart"};
+                                                 "add-at-worst-instant", "switch-order", "restart",
+                                                 "more-restarts"};
   return names;
 }
 void switch_off(PlanOptions& o, const std::string& name) {
@@ -439,6 +440,7 @@ void switch_off(PlanOptions& o, const std::string& name) {
   if (name == "add-at-worst-instant") o.add_at_worst_instant = false;
   if (name == "switch-order") o.switch_order_on_stall = false;
   if (name == "restart") o.restart_other_order = false;
+  if (name == "more-restarts") o.max_restarts = 1;  // the one restart in the other order only
 }
 
 bool selected(const Options& o, const std::string& name) {
@@ -615,7 +617,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256));
   app.add_option("--without", opt.without,
                  "switch off planner extensions beyond the dissertation (ablation): step-escalation, reduce-epsilon, "
-                 "bounded-ratings, add-at-worst-instant, switch-order, restart, or all")
+                 "bounded-ratings, add-at-worst-instant, switch-order, restart, more-restarts, or all")
       ->delimiter(',');
   try {
     app.parse(argc, argv);

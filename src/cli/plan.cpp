@@ -166,7 +166,7 @@ class ProgressLine {
   void operator()(const PlanProgress& p) {
     if (!enabled_) return;
     std::fprintf(stderr, "\r  %7.1f s  base points %3d  worst section rating %-11.4g moves %-8lld%s%s", p.elapsed,
-                 p.base_points, p.worst_rating, p.moves, p.restarts > 0 ? " (restarted in the other order)" : "",
+                 p.base_points, p.worst_rating, p.moves, p.restarts > 0 ? (" (restart " + std::to_string(p.restarts) + ")").c_str() : "",
                  p.exact_safety ? " (exact safety distances)" : "");
     std::fflush(stderr);
     shown_ = true;
@@ -192,6 +192,8 @@ int run_plan(const PlanCommandOptions& o) {
   const Task& task = scene.tasks[static_cast<size_t>(o.task)];
   const RobotModel& robot = task_robot(scene, o.task);
   const fs::path dir = o.out_dir.empty() ? fs::path("out") / scene.name : fs::path(o.out_dir);
+  // Before planning: a folder that cannot be made must not cost a whole run first.
+  make_output_folder(dir.string());
 
   std::unique_ptr<SectionRater> rater = make_section_rater(scene, o.task);
   // One rater per helper thread (PlanOptions::helper_raters); the trajectory does not depend
@@ -220,7 +222,6 @@ int run_plan(const PlanCommandOptions& o) {
   const bool solved = result.status == PlanStatus::Solved && check.ok;
   std::string status = solved ? "solved" : result.status == PlanStatus::Solved ? "unsolved (verification failed)" : to_string(result.status);
 
-  make_output_folder(dir.string());
   const fs::path csv = dir / (scene.name + ".csv");
   const fs::path bp_csv = dir / (scene.name + ".basepoints.csv");
   const fs::path summary = dir / (scene.name + ".summary.json");
@@ -283,8 +284,8 @@ int run_plan(const PlanCommandOptions& o) {
             << std::defaultfloat << " s, " << result.base_points.points.size() << " base points, collision rating "
             << worst_collision << ", torque rating " << worst_torque << "\n";
   if (ps.restarts > 0)
-    std::cout << "  the first search gave up; it was run again from the straight trajectory with the move list in "
-                 "the other order (bottom-up / top-down)\n";
+    std::cout << "  the first search gave up; it was run again from the straight trajectory " << ps.restarts
+              << (ps.restarts == 1 ? " time" : " times") << ", first with the move list in the other order (bottom-up / top-down)\n";
   print_violations(check);
   std::cout << "  wrote " << csv.string() << ", " << bp_csv.string() << ", " << summary.string();
   for (const auto& p : pictures) std::cout << ", " << p;

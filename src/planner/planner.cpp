@@ -304,22 +304,32 @@ class Planner {
     });
   }
 
-  /// What rejects a moved trajectory against ts on the sections of a range (branch and bound).
+  /// What rejects a moved trajectory against ts on the sections of a range (branch and bound),
+  /// from (8.1) of Def. 8.4. With W = R_{2,1}, the largest mandatory rating of ts on the range,
+  /// and k the number of its sections rated W, a trajectory is ε-smaller only if no section of
+  /// the range is rated above W and fewer than k are rated W (one of the largest must get
+  /// smaller). The mandatory rating of a section is at least f_c·r_c^e_c, so a collision rating
+  /// at or above `reach` makes the section reach W; above `exceed` it is above W.
   struct Ceiling {
-    RatingBound collision;  ///< on r_c of each section (hint_time is set per section)
-    double mandatory;               ///< R_{2,1}: the largest mandatory rating of ts on the range
-    bool finite() const { return collision.collision_ceiling < kNoCeiling; }
-    bool rejects_mandatory(double m) const { return collision.inclusive ? m >= mandatory : m > mandatory; }
+    double worst;                   ///< W
+    int tied;                       ///< k; 0 if W is not above c_o (then only "above W" rejects)
+    std::pair<int, int> range;      ///< the sections compared
+    double reach;                   ///< least r_c whose weighted rating is at least W
+    double exceed;                  ///< r_c above which the weighted rating is surely above W
+    bool finite() const { return exceed < kNoCeiling; }
+    /// The bound each section is rated with: stop where it reaches W (or exceeds it, if k = 0).
+    RatingBound bound() const {
+      RatingBound b;
+      b.collision_ceiling = tied > 0 ? reach : exceed;
+      b.inclusive = tied > 0;
+      return b;
+    }
   };
 
-  static Ceiling no_ceiling() { return Ceiling{RatingBound{}, kNoCeiling}; }
+  static Ceiling no_ceiling() { return Ceiling{kNoCeiling, 0, {0, -1}, kNoCeiling, kNoCeiling}; }
 
-  /// By (8.1) of Def. 8.4 a trajectory ε-smaller than `ts` on `range` has no section rated
-  /// above the largest rating R_{2,1} of ts there, and none rated as high as it if that
-  /// rating is one section's alone (k = 1: the largest must get smaller). The mandatory rating
-  /// of a section is at least f_c·r_c^e_c, so r_c above (R_{2,1}/f_c)^{1/e_c} — or at least
-  /// it, for k = 1 — rejects. Infinite (no bound) with optimisation ratings, whose phase change
-  /// would need more care, or when f_c or e_c is 0.
+  /// The ceiling against ts on `range`. Infinite (no bound) with optimisation ratings, whose
+  /// phase change would need more care, or when f_c or e_c is 0.
   Ceiling ceiling(const Rated& ts, std::pair<int, int> range) const {
     Ceiling c = no_ceiling();
     if (!options_.bounded_ratings || !options_.optimisation.empty()) return c;
@@ -333,43 +343,70 @@ class Planner {
       }
       if (ts.mandatory[s] == worst) ++tied;
     }
-    c.mandatory = worst;
-    c.collision.inclusive = tied == 1 && worst > p_.zero;
-    double r = std::pow(worst / p_.collision_factor, 1 / p_.collision_exponent);
-    if (c.collision.inclusive) {
-      // The least r_c whose weighted rating reaches R_{2,1}: a rating at or above it rejects
-      // whatever rounding the inverse had (f·r^e is monotone in r).
-      while (weighted_rating(r, p_.collision_factor, p_.collision_exponent) < worst) r = std::nextafter(r, kNoCeiling);
-    } else {
-      // A relative margin so that rounding in the inverse can never stop a rating that the
-      // full comparison would accept.
-      r *= 1 + 1e-9;
-    }
-    c.collision.collision_ceiling = r;
+    c.worst = worst;
+    // Sections at or below c_o are not in the rating sequence: reaching W counts only above it.
+    c.tied = worst > p_.zero ? tied : 0;
+    c.range = range;
+    const double r = std::pow(worst / p_.collision_factor, 1 / p_.collision_exponent);
+    // f·r^e is monotone in r: from the inverse, step up to the least r that reaches W whatever
+    // rounding the inverse had; a relative margin above it is surely above W.
+    c.reach = r;
+    while (weighted_rating(c.reach, p_.collision_factor, p_.collision_exponent) < worst)
+      c.reach = std::nextafter(c.reach, kNoCeiling);
+    c.exceed = r * (1 + 1e-9);
     return c;
   }
 
   /// Rates sections [first, last] of r with a ceiling: the sections with the largest ratings in
   /// `base` first (the likeliest to exceed it), each visiting first the instant where it was
-  /// worst. Stops once a section is rejected by the ceiling (by its collision rating, or by its
-  /// whole mandatory rating) and marks r partial; otherwise r ends up rated exactly as rate()
-  /// would rate it. Whether r is partial does not depend on how many threads share the sections
-  /// (for_each_index), only which other sections were rated before the stop.
+  /// worst and stopping where it reaches W. Stops once the ceiling rejects r — a section above
+  /// W, or k sections of the range at W — and marks r partial; otherwise r ends up rated exactly
+  /// as rate() would rate it (a section stopped at W is rated again up to "above W"). Whether r
+  /// is partial does not depend on how many threads share the sections (for_each_index), only
+  /// which other sections were rated before the stop.
   void rate_bounded(Rated& r, const Rated& base, int first, int last, const Ceiling& ceiling, const Worker& worker) {
     std::vector<int> order;
     for (int s = first; s <= last; ++s) order.push_back(s);
     std::stable_sort(order.begin(), order.end(),
                      [&](int x, int y) { return base.ratings[x].collision > base.ratings[y].collision; });
-    std::atomic<bool> rejected{false};
-    for_each_index(order.size(), worker, rejected, [&](size_t i, const Worker& w) {
+    // The sections of the range that are not rated again keep their ratings (from base).
+    int at_worst = 0;
+    bool above = false;
+    for (int s = ceiling.range.first; s <= ceiling.range.second; ++s) {
+      if (s >= first && s <= last) continue;
+      above = above || r.mandatory[s] > ceiling.worst;
+      if (r.mandatory[s] >= ceiling.worst) ++at_worst;
+    }
+    std::atomic<bool> rejected{above || (ceiling.tied > 0 && at_worst >= ceiling.tied)};
+    std::atomic<int> reached{at_worst};
+    std::vector<char> stopped_at_worst(order.size(), 0);  // rated only up to W
+    auto rate_one = [&](size_t i, const RatingBound& b, const Worker& w) {
       const int s = order[i];
       check_clock(w);
-      RatingBound bound = ceiling.collision;
+      RatingBound bound = b;
       bound.hint_time = base.ratings[s].worst_time;
       const SectionRating rating = rate_section_cached(*r.exact, s, bound, w);
       store(r, s, rating);
-      if (rating.exceeded || bound.rejects(rating.collision) || ceiling.rejects_mandatory(r.mandatory[s])) rejected = true;
-    });
+      stopped_at_worst[i] = 0;
+      if (rating.exceeded ? rating.collision > ceiling.exceed : r.mandatory[s] > ceiling.worst) {
+        rejected = true;
+      } else if (ceiling.tied > 0 && (rating.exceeded || r.mandatory[s] >= ceiling.worst)) {
+        stopped_at_worst[i] = rating.exceeded;
+        if (++reached >= ceiling.tied) rejected = true;
+      }
+    };
+    for_each_index(order.size(), worker, rejected, [&](size_t i, const Worker& w) { rate_one(i, ceiling.bound(), w); });
+    if (!rejected) {
+      // Fewer than k sections reached W: those stopped there need their whole rating, up to
+      // "above W" (they are at W or above, and stay counted).
+      RatingBound whole;
+      whole.collision_ceiling = ceiling.exceed;
+      for (size_t i = 0; i < order.size() && !rejected; ++i)
+        if (stopped_at_worst[i]) {
+          --reached;
+          rate_one(i, whole, worker);
+        }
+    }
     r.partial = rejected;
   }
 
@@ -844,17 +881,21 @@ class Planner {
     return true;
   }
 
-  /// When the search gives up (8.3): whether to run it once more from the trivial trajectory
-  /// with the move list in the other order than the parameters' (PlanOptions::restart_other_order).
-  /// Which basin first improvement descends into is decided by the first dimensions of the list
-  /// (puma-bottleneck: bottom-up swings the base joint round and stalls there; top-down bends
-  /// the wrist first and is solved), and a stall in both orders in a row does not leave it.
+  /// When the search gives up (8.3): whether to run it again from the trivial trajectory
+  /// (PlanOptions::restart_other_order, max_restarts), first with the move list in the other
+  /// order than the parameters', then alternating. Which basin first improvement descends into
+  /// is decided by the first dimensions of the list (puma-bottleneck: bottom-up swings the base
+  /// joint round and stalls there; top-down bends the wrist first and is solved), and a stall
+  /// in both orders in a row does not leave it. Further restarts only help a randomised search:
+  /// its random moves then come from further on in the stream.
   bool restart() {
-    if (!options_.restart_other_order || restarted_ || p_.search == SearchStrategy::Best) return false;
-    restarted_ = true;
-    search_ = other_order(p_.search);
-    order_switched_ = false;
+    if (!options_.restart_other_order) return false;
+    const bool randomised = p_.max_random > 0 || p_.random_start;
+    const long long allowed = randomised ? options_.max_restarts : (p_.search == SearchStrategy::Best ? 0 : 1);
+    if (stats_.restarts >= std::min<long long>(allowed, options_.max_restarts)) return false;
     ++stats_.restarts;
+    search_ = stats_.restarts % 2 == 1 && p_.search != SearchStrategy::Best ? other_order(p_.search) : p_.search;
+    order_switched_ = false;
     return true;
   }
 
@@ -989,7 +1030,6 @@ class Planner {
   bool first_ = true;            ///< "first" (BottomUp/TopDown) or "best" (Best) in moveSection
   SearchStrategy search_ = SearchStrategy::BottomUp;  ///< the order of the move list now (see switch_order_on_stall)
   bool order_switched_ = false;  ///< switched since the last accepted change
-  bool restarted_ = false;       ///< the restart in the other order has been made
   std::mt19937_64 rng_;
   std::vector<MoveTuple> list_;  ///< the move list l, regenerated by each moveInterval
   SafetyDistances mode_ = SafetyDistances::Approximate;

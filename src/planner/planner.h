@@ -110,6 +110,13 @@ struct PlanOptions {
   /// covers both runs; the result is the first solution or the best trajectory of either.
   /// false gives the dissertation's single search.
   bool restart_other_order = true;
+  /// With restart_other_order, how often a randomised search (max_random > 0 or a random
+  /// start) is started again at most when it gives up: each restart goes on with the random
+  /// stream where the last search left it and alternates the order of the move list (best
+  /// search keeps its own). A search without randomness is restarted once only, in the other
+  /// order: a further restart would repeat a search already made. puma-trap with seed 5 gives
+  /// up in both orders and is solved by the fifth restart.
+  int max_restarts = 7;
   /// Raters for helper threads (not owned; each for the same scene and task as the planner's
   /// own, e.g. make_section_rater(scene, task), and used by one thread only). With k of them,
   /// moveSection rates the first steps of the next k tuples of the move list while it rates the
@@ -131,7 +138,7 @@ struct PlanStatistics {
   long long rating_cache_hits = 0; ///< section ratings taken from the cache instead (same motion rated before)
   long long ratings_cut = 0;     ///< of sections_rated: stopped early above their ceiling (bounded_ratings)
   long long speculative_ratings = 0; ///< moved trajectories rated ahead by helper threads (helper_raters)
-  long long restarts = 0;        ///< searches started again in the other order (restart_other_order)
+  long long restarts = 0;        ///< searches started again from the trivial trajectory (restart_other_order, max_restarts)
   long long order_switches = 0;  ///< stalls met by switching the move list's order (switch_order_on_stall)
   long long validations = 0;     ///< re-ratings of a zero trajectory with exact safety distances
   double wall_seconds = 0;       ///< [s]
