@@ -261,7 +261,8 @@ class Planner {
     r.mandatory[s] = mandatory_rating(rating, p_);
   }
 
-  /// Runs body(i, worker) for i = 0 … n−1 until `stop` is set. Called on the planning thread
+  /// Runs body(i, worker) for i = 0 … n−1 until `stop` is set (an index taken before is still
+  /// run; indices are taken in increasing order). Called on the planning thread
   /// while the helper threads are idle, the indices are shared among all threads (each takes the
   /// next one); otherwise they run in order on `worker`. Without optimisation ratings only:
   /// their raters are shared.
@@ -274,7 +275,12 @@ class Planner {
     std::atomic<size_t> next{0};
     auto job = [&](Worker w) {
       return [&, w] {
-        for (size_t i = next++; i < n && !stop; i = next++) body(i, w);
+        // `stop` is checked before an index is taken: every index taken is run.
+        while (!stop) {
+          const size_t i = next++;
+          if (i >= n) break;
+          body(i, w);
+        }
       };
     };
     std::vector<std::function<void()>> jobs;
@@ -738,27 +744,36 @@ class Planner {
     const Ceiling c = ceiling(ts, range);
     const int helpers = pool_ ? pool_->size() : 0;
     if (helpers == 0 || !c.finite()) return derive(ta, std::move(bp), changed, c);
-    // The batch: tuple e and the next tuples whose move is possible, kSpeculation per thread.
-    // Moves are rarely accepted (each acceptance discards the rest of the batch), so a batch
-    // several times the number of threads costs little extra work and keeps the threads busy
-    // although single ratings differ widely in cost (bounded ones stop early). Threads take
-    // the next unrated entry until none is left.
-    const size_t batch = static_cast<size_t>(kSpeculation * (helpers + 1));
+    // Every thread takes the next tuple of the list (in list order) whose move is possible and
+    // rates its first step, until the earliest tuple whose step is accepted is known: the
+    // sequential scan stops there too, and every tuple before it has been taken (indices are
+    // handed out in increasing order). Only the tuples in flight at that moment are wasted;
+    // the threads idle once per accepted move, not once per batch of tuples.
     std::vector<size_t> index{e};
     std::vector<BasePointTrajectory> moved{std::move(bp)};
     std::vector<std::vector<int>> moved_points{changed};
-    for (size_t f = e + 1; f < list_.size() && index.size() < batch; ++f) {
+    for (size_t f = e + 1; f < list_.size(); ++f) {
       if (prefetch.count(f) || !move(ta.bp, s, list_[f], scale0, bp, changed)) continue;
       index.push_back(f);
       moved.push_back(bp);
       moved_points.push_back(changed);
     }
     std::vector<std::optional<Rated>> out(index.size());
-    const std::atomic<bool> never{false};
-    for_each_index(index.size(), kMainThread, never,
-                   [&](size_t i, const Worker& w) { out[i] = derive(ta, moved[i], moved_points[i], c, w); });
-    stats_.speculative_ratings += static_cast<long long>(index.size() - 1);
-    for (size_t i = 1; i < index.size(); ++i) prefetch.emplace(index[i], std::move(*out[i]));
+    std::atomic<bool> decided{false};
+    std::atomic<size_t> earliest{index.size()};  // the earliest accepted entry found so far
+    for_each_index(index.size(), kMainThread, decided, [&](size_t i, const Worker& w) {
+      if (i > earliest) return;
+      out[i] = derive(ta, moved[i], moved_points[i], c, w);
+      if (out[i]->partial || !smaller_on(*out[i], ts, range)) return;
+      for (size_t k = earliest; i < k && !earliest.compare_exchange_weak(k, i);) {
+      }
+      decided = true;
+    });
+    for (size_t i = 1; i < index.size(); ++i)
+      if (out[i]) {
+        prefetch.emplace(index[i], std::move(*out[i]));
+        ++stats_.speculative_ratings;
+      }
     return std::move(out[0]);
   }
 
@@ -1042,7 +1057,6 @@ class Planner {
   std::mutex cache_mutex_;  ///< guards cache_ and the rating counters of stats_ (speculation)
   std::unique_ptr<WorkerPool> pool_;  ///< helper threads, one per PlanOptions::helper_raters
   bool pool_busy_ = false;            ///< the planning thread is running jobs on pool_ (for_each_index)
-  static constexpr int kSpeculation = 4;  ///< moved trajectories per thread in a speculative batch
   static constexpr double kNoCeiling = std::numeric_limits<double>::infinity();
   static constexpr size_t kCacheCapacity = 100000;  ///< entries of a few hundred bytes each (tens of MB at most)
   std::unordered_map<std::string, SectionRating> cache_;  ///< see rate_section_cached
