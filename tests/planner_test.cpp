@@ -773,6 +773,64 @@ TEST(Planner, BoundedRatingsChangeNoDecision) {
   EXPECT_LT(rater_b->statistics().collision_tests, rater_a->statistics().collision_tests);
 }
 
+/// The analytic rater with its collision ratings rounded up to steps of 0.1, so that several
+/// sections often rate alike: the ceilings of Def. 8.4 (8.1) are then shared by k ≥ 2 sections.
+/// It honours RatingBound as the real rater does (a rating the bound rejects comes back exceeded).
+class TiedRater : public SectionRater {
+ public:
+  AnalyticRater inner;
+  long long cut = 0;
+  SectionRating rate_section(const Trajectory& trajectory, int section, SafetyDistances mode) override {
+    SectionRating r = inner.rate_section(trajectory, section, mode);
+    r.collision = std::ceil(r.collision / 0.1) * 0.1;
+    return r;
+  }
+  SectionRating rate_section(const Trajectory& trajectory, int section, SafetyDistances mode,
+                             const RatingBound& bound) override {
+    SectionRating r = rate_section(trajectory, section, mode);
+    if (bound.rejects(r.collision)) {
+      r.exceeded = true;
+      r.torque = 0;
+      ++cut;
+    }
+    return r;
+  }
+  const RatingStatistics& statistics() const override { return inner.statistics(); }
+};
+
+TEST(Planner, BoundedRatingsChangeNoDecisionWhenSectionsTie) {
+  // With ratings in steps, the worst rating a move must beat is often shared by several
+  // sections; the bounded rating then rejects once as many sections of the moved trajectory
+  // reach it, and rates a section stopped there fully when fewer do. On random scenes of one
+  // to three discs the search must take the same path as with full ratings.
+  std::mt19937_64 rng(20261213);
+  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  PlanOptions full;
+  full.bounded_ratings = false;
+  long long cut = 0;
+  for (int i = 0; i < 12; ++i) {
+    Scene scene = point_robot_scene({-1.5, uniform(-0.5, 0.5)}, 0, {1.5, uniform(-0.5, 0.5)}, 4);
+    TiedRater a_rater, b_rater;
+    const int count = 1 + static_cast<int>(rng() % 3);
+    for (int k = 0; k < count; ++k) {
+      Region g;
+      g.centre = {uniform(-0.8, 0.8), uniform(-0.6, 0.6)};
+      g.r_outer = uniform(0.2, 0.4);
+      a_rater.inner.regions.push_back(g);
+    }
+    b_rater.inner.regions = a_rater.inner.regions;
+    PlannerParameters p = point_parameters();
+    p.time_distance = 0.2;
+    const PlanResult a = plan(scene, 0, a_rater, p, full);
+    const PlanResult b = plan(scene, 0, b_rater, p, PlanOptions{});
+    SCOPED_TRACE("scene " + std::to_string(i) + ": " + to_string(a.status));
+    expect_same_search_path(a, b);
+    EXPECT_EQ(a_rater.cut, 0);
+    cut += b_rater.cut;
+  }
+  EXPECT_GT(cut, 0);  // the bound did stop ratings
+}
+
 TEST(Planner, RestartInTheOtherOrderSolvesPumaBottleneck) {
   // puma-bottleneck (bottom-up, no random moves) stalls in the basin bottom-up first
   // improvement descends into (the base joint swings round); the dissertation's search gives
