@@ -322,12 +322,14 @@ class Planner {
     std::pair<int, int> range;      ///< the sections compared
     double reach;                   ///< least r_c whose weighted rating is at least W
     double exceed;                  ///< r_c above which the weighted rating is surely above W
+    const std::atomic<bool>* cancel = nullptr;  ///< RatingBound::cancel of every section
     bool finite() const { return exceed < kNoCeiling; }
     /// The bound each section is rated with: stop where it reaches W (or exceeds it, if k = 0).
     RatingBound bound() const {
       RatingBound b;
       b.collision_ceiling = tied > 0 ? reach : exceed;
       b.inclusive = tied > 0;
+      b.cancel = cancel;
       return b;
     }
   };
@@ -407,6 +409,7 @@ class Planner {
       // "above W" (they are at W or above, and stay counted).
       RatingBound whole;
       whole.collision_ceiling = ceiling.exceed;
+      whole.cancel = ceiling.cancel;
       for (size_t i = 0; i < order.size() && !rejected; ++i)
         if (stopped_at_worst[i]) {
           --reached;
@@ -758,15 +761,27 @@ class Planner {
       moved.push_back(bp);
       moved_points.push_back(changed);
     }
-    std::vector<std::optional<Rated>> out(index.size());
+    const size_t n = index.size();
+    std::vector<std::optional<Rated>> out(n);
     std::atomic<bool> decided{false};
-    std::atomic<size_t> earliest{index.size()};  // the earliest accepted entry found so far
-    for_each_index(index.size(), kMainThread, decided, [&](size_t i, const Worker& w) {
+    std::atomic<size_t> earliest{n};  // the earliest accepted entry found so far
+    // Entries after an accepted one are not needed: their ratings in flight stop at once
+    // (RatingBound::cancel) and are dropped.
+    std::unique_ptr<std::atomic<bool>[]> unneeded(new std::atomic<bool>[n]);
+    for (size_t i = 0; i < n; ++i) unneeded[i] = false;
+    for_each_index(n, kMainThread, decided, [&](size_t i, const Worker& w) {
       if (i > earliest) return;
-      out[i] = derive(ta, moved[i], moved_points[i], c, w);
+      Ceiling ci = c;
+      ci.cancel = &unneeded[i];
+      out[i] = derive(ta, moved[i], moved_points[i], ci, w);
+      if (unneeded[i]) {
+        out[i].reset();
+        return;
+      }
       if (out[i]->partial || !smaller_on(*out[i], ts, range)) return;
       for (size_t k = earliest; i < k && !earliest.compare_exchange_weak(k, i);) {
       }
+      for (size_t k = i + 1; k < n; ++k) unneeded[k] = true;
       decided = true;
     });
     for (size_t i = 1; i < index.size(); ++i)

@@ -186,6 +186,10 @@ double place_interval(Section& s, double ta, double tb, const std::vector<char>&
 void rate_interval(Section& s, double ta, double tb, int depth, const std::vector<char>& active,
                    const ReferenceSample* a, const ReferenceSample* b) {
   s.stats.max_depth = std::max(s.stats.max_depth, depth);
+  if (s.bound.cancelled()) {
+    s.exceeded = true;  // s.worst is still a lower bound
+    return;
+  }
   ReferenceSample m;
   const double largest = place_interval(s, ta, tb, active, a, b, &m);
   CollisionData& cd = s.data.collision;

@@ -5,6 +5,7 @@
 // every sampled torque within its limit). Ratings are graded: small improvements show.
 #pragma once
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -43,10 +44,15 @@ struct SectionRating {
 /// rating to beat belongs to one section alone: (8.1) then asks every section to rate strictly
 /// below it, and a move that leaves the worst instant as it was (a wrist joint moved while the
 /// upper arm collides) is rejected at that instant instead of after rating its sections fully.
+/// `cancel` (optional): set by another thread when the rating is no longer needed (a move
+/// rated ahead of the scan turned out to come after an accepted one); the rating then stops at
+/// once and comes back exceeded with a lower bound, which the caller discards.
 struct RatingBound {
   double collision_ceiling = std::numeric_limits<double>::infinity();
   bool inclusive = false;
   double hint_time = std::numeric_limits<double>::quiet_NaN();
+  const std::atomic<bool>* cancel = nullptr;
+  bool cancelled() const { return cancel && cancel->load(std::memory_order_relaxed); }
   bool rejects(double collision) const { return inclusive ? collision >= collision_ceiling : collision > collision_ceiling; }
 };
 
