@@ -119,10 +119,11 @@ struct PlanOptions {
   int max_restarts = 7;
   /// Raters for helper threads (not owned; each for the same scene and task as the planner's
   /// own, e.g. make_section_rater(scene, task), and used by one thread only). With k of them,
-  /// moveSection rates the first steps of the next k tuples of the move list while it rates the
-  /// current one, and then takes them in list order as the sequential scan does: the same
-  /// decisions, the same trajectory, in less wall time. Needs bounded_ratings and no
-  /// optimisation ratings; otherwise the scan stays sequential.
+  /// moveSection's k + 1 threads rate the first steps of the move list's tuples in list order
+  /// until the earliest accepted one is known, and the scan then takes them as the sequential
+  /// scan does; the sections of one trajectory and the random set are shared too. The same
+  /// decisions, the same trajectory, in less wall time. The scan needs bounded_ratings and no
+  /// optimisation ratings; otherwise it stays sequential.
   std::vector<SectionRater*> helper_raters;
 };
 

@@ -28,9 +28,8 @@ struct SectionRating {
   /// [s] the rated instant with the largest collision value (the earliest on ties); NaN when
   /// r_c = 0. Where the section is worst: the planner adds base points there.
   double worst_time = std::numeric_limits<double>::quiet_NaN();
-  /// The rating stopped early because r_c reached what RatingBound::rejects: `collision` is
-  /// then only a lower bound (above, or with `inclusive` at least, the ceiling), `torque` was
-  /// not rated.
+  /// The rating stopped early because r_c reached what RatingBound::rejects (or it was
+  /// cancelled): `collision` is then only a lower bound, `torque` was not rated.
   bool exceeded = false;
 };
 
@@ -40,10 +39,10 @@ struct SectionRating {
 /// return once one rated instant exceeds the ceiling. `hint_time` (the worst instant of the
 /// section before the move) is visited first; the order of the bisection does not change the
 /// maximum, so a bounded rating that does not exceed equals the full one.
-/// `inclusive`: a rating equal to the ceiling rejects too. That is the case when the worst
-/// rating to beat belongs to one section alone: (8.1) then asks every section to rate strictly
-/// below it, and a move that leaves the worst instant as it was (a wrist joint moved while the
-/// upper arm collides) is rejected at that instant instead of after rating its sections fully.
+/// `inclusive`: a rating equal to the ceiling stops it too. The planner asks for that because
+/// (8.1) lets at most k − 1 of the k sections tied at the worst rating stay there: a section
+/// that reaches it counts against the move (with k = 1 it rejects it, e.g. a wrist joint moved
+/// while the upper arm collides), and is rated fully only if the move survives the count.
 /// `cancel` (optional): set by another thread when the rating is no longer needed (a move
 /// rated ahead of the scan turned out to come after an accepted one); the rating then stops at
 /// once and comes back exceeded with a lower bound, which the caller discards.
