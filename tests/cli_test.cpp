@@ -144,6 +144,12 @@ TEST(Cli, BlockedGoalEndsNotSolvedWithExit1) {
   EXPECT_FALSE(j["solved"].get<bool>());
   EXPECT_TRUE(fs::exists(d / "blocked_goal.csv")) << "the best trajectory is still written";
   EXPECT_EQ(run("verify " + src("tests/scenes/blocked_goal.xml") + " " + (d / "blocked_goal.csv").string()).status, 1);
+  // --restarts 0: the dissertation's single search gives up without starting again.
+  fs::path single = d / "single";
+  Exec s = run(src("tests/scenes/blocked_goal.xml") + " --no-render -q --restarts 0 -o " + single.string());
+  EXPECT_EQ(s.status, 1) << s.output;
+  EXPECT_EQ(nlohmann::json::parse(slurp(single / "blocked_goal.summary.json"))["restarts"].get<int>(), 0);
+  EXPECT_GT(j["restarts"].get<int>(), 0);  // the default did start again
 }
 
 TEST(Cli, VerifyFindsTamperedTrajectory) {

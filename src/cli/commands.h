@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "model/model.h"
+#include "planner/planner.h"
 
 namespace tvplan::cli {
 
@@ -53,6 +54,7 @@ struct PlanCommandOptions {
   double dt = 0.01;             ///< CSV sample spacing [s]
   bool quiet = false;
   int threads = 0;              ///< threads rating moves at once; 0 = default_threads()
+  int restarts = PlanOptions{}.max_restarts;  ///< PlanOptions::max_restarts; 0: the dissertation's single search
   ParameterOverrides overrides;
   RenderOptions render;
 };

@@ -87,6 +87,10 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--threads", plan.threads,
                        "threads rating moves at once (default: the machine's, at most 8); results do not depend on it")
       ->check(CLI::Range(1, 256));
+  plan_cmd->add_option("--restarts", plan.restarts,
+                       "searches started again from the straight trajectory when one gives up, first in the other "
+                       "order of the move list (default 7 with random moves, 1 without; 0: the dissertation's single search)")
+      ->check(CLI::Range(0, 1000));
   plan_cmd->add_flag("!--no-render", plan.render.enabled, "skip the PNG pictures");
   add_parameter_options(*plan_cmd, plan.overrides);
   add_render_options(*plan_cmd, plan.render);

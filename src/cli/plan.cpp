@@ -201,6 +201,8 @@ int run_plan(const PlanCommandOptions& o) {
   const int threads = o.threads > 0 ? o.threads : default_threads();
   std::vector<std::unique_ptr<SectionRater>> helpers;
   PlanOptions options;
+  options.max_restarts = o.restarts;
+  options.restart_other_order = o.restarts > 0;
   for (int i = 1; i < threads; ++i) {
     helpers.push_back(make_section_rater(scene, o.task));
     options.helper_raters.push_back(helpers.back().get());
