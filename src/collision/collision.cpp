@@ -551,7 +551,7 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
 }  // namespace
 
 double rate_configuration(const CollisionWorld& world, CollisionData& data, double d, std::vector<double>* per_link,
-                          const std::vector<char>* active, double ceiling, bool inclusive) {
+                          const std::vector<char>* active) {
   // Ĉ_l (section 7.2): 0 for the base in the thesis, which assumes a base that is never hit;
   // tvplan rates the base against moving obstacles too (a rating of 0 must mean free), but does
   // not propagate it: the base's collision is no fault of its children. Otherwise
@@ -572,8 +572,6 @@ double rate_configuration(const CollisionWorld& world, CollisionData& data, doub
       value = link_collision_value(world, data, l, d, active);
     hat[static_cast<size_t>(l)] = value;
     total += value;
-    // Every Ĉ_l ≥ 0: the sum only grows.
-    if (total > ceiling || (inclusive && total >= ceiling)) return total;
   }
   return total;
 }

@@ -24,7 +24,6 @@
 #include <fcl/narrowphase/distance_result.h>
 
 #include <array>
-#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -190,12 +189,9 @@ std::vector<TriangleContact> triangle_contacts(const CollisionWorld& world, Coll
 /// Σ_l Ĉ_l with the per-link value C_l measured from the collision centre o_l and parent
 /// propagation. 0 exactly when every link is free with d. `per_link` (optional) receives Ĉ_l.
 /// `active` (optional) rates only those links and pairs with other active links; the others
-/// count as free (the caller proved them so). The rating may stop as soon as the sum so far is
-/// above `ceiling` (or, `inclusive`, at least `ceiling`): it is then a lower bound that
-/// already says so, and per_link has 0 for the links not rated.
+/// count as free (the caller proved them so).
 double rate_configuration(const CollisionWorld& world, CollisionData& data, double d,
-                          std::vector<double>* per_link = nullptr, const std::vector<char>* active = nullptr,
-                          double ceiling = std::numeric_limits<double>::infinity(), bool inclusive = false);
+                          std::vector<double>* per_link = nullptr, const std::vector<char>* active = nullptr);
 
 /// "link 'forearm'", "obstacle 'cube'".
 std::string body_name(const CollisionWorld& world, BodyId body);

@@ -200,8 +200,7 @@ void rate_interval(Section& s, double ta, double tb, int depth, const std::vecto
     StopWatch w(s.stats.test_seconds);
     ++s.stats.tests;
     ++s.stats.rated_tests;
-    const double value = rate_configuration(s.world, cd, std::max(s.p, largest), nullptr, &active,
-                                            s.bound.collision_ceiling, s.bound.inclusive);
+    const double value = rate_configuration(s.world, cd, std::max(s.p, largest), nullptr, &active);
     // The earliest instant on ties, so that worst_time does not depend on the visiting order.
     if (value > s.worst || (value > 0 && value == s.worst && tm < s.worst_time)) {
       s.worst = value;
