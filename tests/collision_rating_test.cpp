@@ -292,24 +292,27 @@ TEST(CollisionSectionRating, CeilingStopsAboveItOrAtItWhenInclusive) {
   for (SafetyDistances mode : {SafetyDistances::Exact, SafetyDistances::Approximate}) {
     const CollisionRatingResult full = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode);
     ASSERT_GT(full.rating, 0);
-    RatingBound at;
-    at.collision_ceiling = full.rating;
+    RatingBound at = RatingBound::ceiling(full.rating);
     at.hint_time = full.worst_time;
     const CollisionRatingResult strict = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode, at);
     EXPECT_FALSE(strict.exceeded);
     EXPECT_EQ(strict.rating, full.rating);
     EXPECT_EQ(strict.worst_time, full.worst_time);
-    at.inclusive = true;
-    const CollisionRatingResult inclusive = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode, at);
+    RatingBound inclusive_at = RatingBound::ceiling(full.rating, true);
+    inclusive_at.hint_time = full.worst_time;
+    const CollisionRatingResult inclusive = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode, inclusive_at);
     EXPECT_TRUE(inclusive.exceeded);
     EXPECT_GE(inclusive.rating, full.rating);
     // Visiting the worst instant first, the inclusive bound stops after a fraction of the work.
     EXPECT_LT(inclusive.statistics.tests, full.statistics.tests);
     // Just above the full rating neither bound stops.
-    at.collision_ceiling = std::nextafter(full.rating, 1.0);
-    const CollisionRatingResult above = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode, at);
-    EXPECT_FALSE(above.exceeded);
-    EXPECT_EQ(above.rating, full.rating);
+    for (bool incl : {false, true}) {
+      RatingBound above_at = RatingBound::ceiling(std::nextafter(full.rating, 1.0), incl);
+      above_at.hint_time = full.worst_time;
+      const CollisionRatingResult above = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode, above_at);
+      EXPECT_FALSE(above.exceeded);
+      EXPECT_EQ(above.rating, full.rating);
+    }
   }
 }
 

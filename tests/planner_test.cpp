@@ -773,16 +773,18 @@ TEST(Planner, BoundedRatingsChangeNoDecision) {
   EXPECT_LT(rater_b->statistics().collision_tests, rater_a->statistics().collision_tests);
 }
 
-/// The analytic rater with its collision ratings rounded up to steps of 0.1, so that several
-/// sections often rate alike: the ceilings of Def. 8.4 (8.1) are then shared by k ≥ 2 sections.
-/// It honours RatingBound as the real rater does (a rating the bound rejects comes back exceeded).
+/// The analytic rater with its collision ratings rounded up to steps of `step` (none if 0); in
+/// steps of 0.1 several sections often rate alike, and the worst rating of Def. 8.4 (8.1) is
+/// then shared by k ≥ 2 sections. It honours RatingBound as the real rater does (a rating the
+/// bound rejects comes back exceeded).
 class TiedRater : public SectionRater {
  public:
   AnalyticRater inner;
+  double step = 0.1;
   long long cut = 0;
   SectionRating rate_section(const Trajectory& trajectory, int section, SafetyDistances mode) override {
     SectionRating r = inner.rate_section(trajectory, section, mode);
-    r.collision = std::ceil(r.collision / 0.1) * 0.1;
+    if (step > 0) r.collision = std::ceil(r.collision / step) * step;
     return r;
   }
   SectionRating rate_section(const Trajectory& trajectory, int section, SafetyDistances mode,
@@ -798,12 +800,10 @@ class TiedRater : public SectionRater {
   const RatingStatistics& statistics() const override { return inner.statistics(); }
 };
 
-TEST(Planner, BoundedRatingsChangeNoDecisionWhenSectionsTie) {
-  // With ratings in steps, the worst rating a move must beat is often shared by several
-  // sections; the bounded rating then rejects once as many sections of the moved trajectory
-  // reach it, and rates a section stopped there fully when fewer do. On random scenes of one
-  // to three discs the search must take the same path as with full ratings.
-  std::mt19937_64 rng(20261213);
+/// Plans 12 random scenes of one to three discs with and without bounded ratings, with the
+/// ratings in steps of `step` and the given ε: the search must take the same path.
+void expect_bounds_change_no_decision(double step, double epsilon, unsigned seed) {
+  std::mt19937_64 rng(seed);
   auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53; };
   PlanOptions full;
   full.bounded_ratings = false;
@@ -811,6 +811,7 @@ TEST(Planner, BoundedRatingsChangeNoDecisionWhenSectionsTie) {
   for (int i = 0; i < 12; ++i) {
     Scene scene = point_robot_scene({-1.5, uniform(-0.5, 0.5)}, 0, {1.5, uniform(-0.5, 0.5)}, 4);
     TiedRater a_rater, b_rater;
+    a_rater.step = b_rater.step = step;
     const int count = 1 + static_cast<int>(rng() % 3);
     for (int k = 0; k < count; ++k) {
       Region g;
@@ -821,6 +822,7 @@ TEST(Planner, BoundedRatingsChangeNoDecisionWhenSectionsTie) {
     b_rater.inner.regions = a_rater.inner.regions;
     PlannerParameters p = point_parameters();
     p.time_distance = 0.2;
+    p.epsilon = epsilon;
     const PlanResult a = plan(scene, 0, a_rater, p, full);
     const PlanResult b = plan(scene, 0, b_rater, p, PlanOptions{});
     SCOPED_TRACE("scene " + std::to_string(i) + ": " + to_string(a.status));
@@ -829,6 +831,21 @@ TEST(Planner, BoundedRatingsChangeNoDecisionWhenSectionsTie) {
     cut += b_rater.cut;
   }
   EXPECT_GT(cut, 0);  // the bound did stop ratings
+}
+
+TEST(Planner, BoundedRatingsChangeNoDecisionWhenSectionsTie) {
+  // With ratings in steps, the worst rating a move must beat is often shared by several
+  // sections; the bounded rating then rejects once as many sections of the moved trajectory
+  // reach it, and not before.
+  expect_bounds_change_no_decision(0.1, 1e-4, 20261213);
+}
+
+TEST(Planner, BoundedRatingsChangeNoDecisionWithLargeEpsilon) {
+  // With a large ε most rejected moves lower the worst section, but by too little for (8.2) of
+  // Def. 8.4; the bounded rating rejects them from lower bounds of the ratings, before any
+  // section reaches the worst rating. That must reject exactly what the full ratings reject.
+  expect_bounds_change_no_decision(0, 0.05, 20261214);
+  expect_bounds_change_no_decision(0.1, 0.2, 20261215);
 }
 
 TEST(Planner, RestartInTheOtherOrderSolvesPumaBottleneck) {

@@ -88,10 +88,21 @@ struct Rated {
   std::vector<double> mandatory;        ///< f_c·r_c^e_c + f_t·r_t^e_t per section
   std::vector<double> optimisation;     ///< Σ f_j r_j^e_j per section; empty without optimisation ratings
   SafetyDistances mode = SafetyDistances::Approximate;
-  /// Rated against a ceiling and found above it (rate_bounded): some ratings are lower bounds
-  /// or stale. Such a trajectory is only ever rejected, never kept.
+  /// Rejected from lower bounds of its ratings (rate_bounded): some ratings are lower bounds or
+  /// stale. Such a trajectory is only ever rejected, never kept.
   bool partial = false;
   int num_sections() const { return bp.num_sections(); }
+};
+
+/// What a moved trajectory must beat: ts on the sections of the compared range (Def. 8.4),
+/// for rating it with a bound (branch and bound). `target` and `epsilon` are those smaller_on
+/// compares with; without a bound (`bounded` false) every section is rated fully.
+struct Ceiling {
+  bool bounded = false;
+  std::pair<int, int> range{0, -1};  ///< the sections compared
+  std::vector<double> target;        ///< sequence(ts, range)
+  double epsilon = 0;                ///< epsilon_for(ts)
+  const std::atomic<bool>* cancel = nullptr;  ///< RatingBound::cancel of every section
 };
 
 /// Which thread rates: the planning thread (with the planner's own rater, reporting progress)
@@ -231,8 +242,8 @@ class Planner {
   /// and again (moveInterval re-scans a section whose last scan found nothing, addSection and
   /// deleteSection re-scan sections moveInterval just failed on), and a rating costs
   /// milliseconds. The cache changes no result, only the number of ratings made. A rating that
-  /// stopped at its ceiling is kept as a lower bound: it answers later requests whose ceiling
-  /// it also exceeds, and is rated again for the others.
+  /// stopped at its bound is kept as a lower bound: it answers later requests whose bound
+  /// rejects it too, and is rated again for the others.
   /// Safe to call from the helper threads of speculative evaluation: the cache and the counters
   /// are shared under a lock, the rating itself runs outside it with the thread's own rater.
   SectionRating rate_section_cached(const Trajectory& exact, int s, const RatingBound& bound = RatingBound{},
@@ -310,112 +321,80 @@ class Planner {
     });
   }
 
-  /// What rejects a moved trajectory against ts on the sections of a range (branch and bound),
-  /// from (8.1) of Def. 8.4. With W = R_{2,1}, the largest mandatory rating of ts on the range,
-  /// and k the number of its sections rated W, a trajectory is ε-smaller only if no section of
-  /// the range is rated above W and fewer than k are rated W (one of the largest must get
-  /// smaller). The mandatory rating of a section is at least f_c·r_c^e_c, so a collision rating
-  /// at or above `reach` makes the section reach W; above `exceed` it is above W.
-  struct Ceiling {
-    double worst;                   ///< W
-    int tied;                       ///< k; 0 if W is not above c_o (then only "above W" rejects)
-    std::pair<int, int> range;      ///< the sections compared
-    double reach;                   ///< least r_c whose weighted rating is at least W
-    double exceed;                  ///< r_c above which the weighted rating is surely above W
-    const std::atomic<bool>* cancel = nullptr;  ///< RatingBound::cancel of every section
-    bool finite() const { return exceed < kNoCeiling; }
-    /// The bound each section is rated with: stop where it reaches W (or exceeds it, if k = 0).
-    RatingBound bound() const {
-      RatingBound b;
-      b.collision_ceiling = tied > 0 ? reach : exceed;
-      b.inclusive = tied > 0;
-      b.cancel = cancel;
-      return b;
-    }
-  };
-
-  static Ceiling no_ceiling() { return Ceiling{kNoCeiling, 0, {0, -1}, kNoCeiling, kNoCeiling}; }
-
-  /// The ceiling against ts on `range`. Infinite (no bound) with optimisation ratings, whose
-  /// phase change would need more care, or when f_c or e_c is 0.
+  /// The ceiling against ts on `range`. None with optimisation ratings, whose phase change
+  /// would need more care, or when ts is zero (nothing is smaller: move_section stops first).
   Ceiling ceiling(const Rated& ts, std::pair<int, int> range) const {
-    Ceiling c = no_ceiling();
-    if (!options_.bounded_ratings || !options_.optimisation.empty()) return c;
-    if (!(p_.collision_factor > 0) || !(p_.collision_exponent > 0)) return c;
-    double worst = 0;
-    int tied = 0;
-    for (int s = range.first; s <= range.second; ++s) {
-      if (ts.mandatory[s] > worst) {
-        worst = ts.mandatory[s];
-        tied = 0;
-      }
-      if (ts.mandatory[s] == worst) ++tied;
-    }
-    c.worst = worst;
-    // Sections at or below c_o are not in the rating sequence: reaching W counts only above it.
-    c.tied = worst > p_.zero ? tied : 0;
+    Ceiling c;
+    if (!options_.bounded_ratings || !options_.optimisation.empty() || zero(ts)) return c;
+    c.bounded = true;
     c.range = range;
-    const double r = std::pow(worst / p_.collision_factor, 1 / p_.collision_exponent);
-    // f·r^e is monotone in r: from the inverse, step up to the least r that reaches W whatever
-    // rounding the inverse had; a relative margin above it is surely above W.
-    c.reach = r;
-    while (weighted_rating(c.reach, p_.collision_factor, p_.collision_exponent) < worst)
-      c.reach = std::nextafter(c.reach, kNoCeiling);
-    c.exceed = r * (1 + 1e-9);
+    c.target = sequence(ts, range.first, range.second);
+    c.epsilon = epsilon_for(ts);
     return c;
   }
 
-  /// Rates sections [first, last] of r with a ceiling: the sections with the largest ratings in
-  /// `base` first (the likeliest to exceed it), each visiting first the instant where it was
-  /// worst and stopping where it reaches W. Stops once the ceiling rejects r — a section above
-  /// W, or k sections of the range at W — and marks r partial; otherwise r ends up rated exactly
-  /// as rate() would rate it (a section stopped at W is rated again up to "above W"). Whether r
-  /// is partial does not depend on how many threads share the sections (for_each_index), only
-  /// which other sections were rated before the stop.
+  /// smaller_on(t1, ts, range) for t1 given by its mandatory and optimisation ratings, against
+  /// the target and ε of c: the one test of acceptance, for rated trajectories and for the
+  /// lower bounds of rate_bounded alike.
+  bool smaller_than(const std::vector<double>& mandatory, const std::vector<double>& optimisation,
+                    const Ceiling& c) const {
+    const std::vector<double> all = extended_section_ratings(mandatory, optimisation, p_.zero);
+    const bool zero1 = std::none_of(all.begin(), all.end(), [&](double v) { return v > p_.zero; });
+    const std::vector<double> seq =
+        rating_sequence(std::vector<double>(all.begin() + c.range.first, all.begin() + c.range.second + 1), p_.zero);
+    return smaller(seq, zero1, c.target, false, c.epsilon);
+  }
+
+  /// Rates sections [first, last] of r against the ceiling: the sections with the largest
+  /// ratings in `base` first (the likeliest to reject r), each visiting first the instant where
+  /// it was worst. Every section's rating so far, and 0 for those not yet rated, is a lower
+  /// bound on its mandatory rating; once r with its sections at these bounds is not smaller
+  /// than ts, r is rejected and marked partial. That is sound because acceptance is monotone:
+  /// raising ratings never turns "not smaller" into "smaller". Raising a section's rating makes
+  /// its sorted sequence R1 larger element by element; then (8.1) can only fail more, the
+  /// prefix l of (8.2) can only shrink and its sums only fall, and "R1 is R2 with sections
+  /// vanished" (n = l < m) for the raised ratings holds for the lower ones too; zero as a whole
+  /// likewise. So this rejects exactly the trajectories the full ratings would reject, only
+  /// earlier: at the worst rating W of ts where a section reaches it (k = 1 of (8.1)), at the
+  /// k-th section reaching W when k sections tie, and where the largest ratings fall by too
+  /// little for ε in (8.2). Otherwise r ends up rated exactly as rate() would rate it. Whether
+  /// r is partial does not depend on how many threads share the sections (for_each_index).
   void rate_bounded(Rated& r, const Rated& base, int first, int last, const Ceiling& ceiling, const Worker& worker) {
     std::vector<int> order;
     for (int s = first; s <= last; ++s) order.push_back(s);
     std::stable_sort(order.begin(), order.end(),
                      [&](int x, int y) { return base.ratings[x].collision > base.ratings[y].collision; });
-    // The sections of the range that are not rated again keep their ratings (from base).
-    int at_worst = 0;
-    bool above = false;
-    for (int s = ceiling.range.first; s <= ceiling.range.second; ++s) {
-      if (s >= first && s <= last) continue;
-      above = above || r.mandatory[s] > ceiling.worst;
-      if (r.mandatory[s] >= ceiling.worst) ++at_worst;
-    }
-    std::atomic<bool> rejected{above || (ceiling.tied > 0 && at_worst >= ceiling.tied)};
-    std::atomic<int> reached{at_worst};
-    std::vector<char> stopped_at_worst(order.size(), 0);  // rated only up to W
-    auto rate_one = [&](size_t i, const RatingBound& b, const Worker& w) {
+    const size_t n = order.size();
+    // Lower bounds of the mandatory ratings of [first, last], shared with the other threads.
+    std::unique_ptr<std::atomic<double>[]> lower(new std::atomic<double>[n]);
+    for (size_t i = 0; i < n; ++i) lower[i] = 0.0;
+    // Whether r can still be smaller with section s at mandatory rating m (s < 0: none).
+    // (The other threads write r.mandatory[first … last]: only the sections outside are read.)
+    auto possible = [&](int s, double m) {
+      std::vector<double> mandatory(r.mandatory.size());
+      for (int k = 0; k < static_cast<int>(mandatory.size()); ++k)
+        mandatory[k] = k < first || k > last ? r.mandatory[k] : k == s ? m : lower[k - first].load(std::memory_order_relaxed);
+      return smaller_than(mandatory, {}, ceiling);
+    };
+    std::atomic<bool> rejected{!possible(-1, 0)};
+    for_each_index(n, worker, rejected, [&](size_t i, const Worker& w) {
       const int s = order[i];
       check_clock(w);
-      RatingBound bound = b;
+      RatingBound bound;
       bound.hint_time = base.ratings[s].worst_time;
+      bound.cancel = ceiling.cancel;
+      bound.rejects_collision = [&possible, s, this](double rc) {
+        return !possible(s, weighted_rating(rc, p_.collision_factor, p_.collision_exponent));
+      };
       const SectionRating rating = rate_section_cached(*r.exact, s, bound, w);
       store(r, s, rating);
-      stopped_at_worst[i] = 0;
-      if (rating.exceeded ? rating.collision > ceiling.exceed : r.mandatory[s] > ceiling.worst) {
+      if (rating.exceeded) {
         rejected = true;
-      } else if (ceiling.tied > 0 && (rating.exceeded || r.mandatory[s] >= ceiling.worst)) {
-        stopped_at_worst[i] = rating.exceeded;
-        if (++reached >= ceiling.tied) rejected = true;
+        return;
       }
-    };
-    for_each_index(order.size(), worker, rejected, [&](size_t i, const Worker& w) { rate_one(i, ceiling.bound(), w); });
-    if (!rejected) {
-      // Fewer than k sections reached W: those stopped there need their whole rating, up to
-      // "above W" (they are at W or above, and stay counted).
-      RatingBound whole;
-      whole.collision_ceiling = ceiling.exceed;
-      whole.cancel = ceiling.cancel;
-      for (size_t i = 0; i < order.size() && !rejected; ++i)
-        if (stopped_at_worst[i]) {
-          --reached;
-          rate_one(i, whole, worker);
-        }
-    }
+      lower[static_cast<size_t>(s - first)] = r.mandatory[s];
+      if (!possible(-1, 0)) rejected = true;
+    });
     r.partial = rejected;
   }
 
@@ -448,11 +427,11 @@ class Planner {
   /// A trajectory equal to `base` except for base points `changed` (same number of points):
   /// re-rates only the sections the changed points affect (section 8.1: "recalculation of a
   /// rating is only necessary for parts of the trajectory which have changed").
-  /// With a finite `ceiling` (see ceiling()) the rating may stop early and mark r partial.
-  /// Helper threads (worker.main false) may call it only with a finite ceiling and without
+  /// With a bounded `ceiling` (see ceiling()) the rating may stop early and mark r partial.
+  /// Helper threads (worker.main false) may call it only with a bounded ceiling and without
   /// optimisation ratings (rate_bounded is thread-safe, rate() is not).
   Rated derive(const Rated& base, BasePointTrajectory bp, const std::vector<int>& changed,
-               const Ceiling& ceiling = no_ceiling(), const Worker& worker = kMainThread) {
+               const Ceiling& ceiling = Ceiling{}, const Worker& worker = kMainThread) {
     Rated r;
     r.bp = std::move(bp);
     r.exact = generate(r.bp);
@@ -468,7 +447,7 @@ class Planner {
     }
     a = std::max(a, 0);
     b = std::min(b, r.num_sections() - 1);
-    if (ceiling.finite())
+    if (ceiling.bounded)
       rate_bounded(r, base, a, b, ceiling, worker);
     else
       rate(r, a, b);
@@ -638,8 +617,12 @@ class Planner {
     return p_.epsilon * std::max(step_factor(t2), 1e-3);
   }
   bool smaller_on(const Rated& t1, const Rated& t2, std::pair<int, int> range) const {
-    return smaller(sequence(t1, range.first, range.second), zero(t1), sequence(t2, range.first, range.second),
-                   zero(t2), epsilon_for(t2));
+    if (zero(t2)) return false;
+    Ceiling c;
+    c.range = range;
+    c.target = sequence(t2, range.first, range.second);
+    c.epsilon = epsilon_for(t2);
+    return smaller_than(t1.mandatory, t1.optimisation, c);
   }
   bool smaller_whole(const Rated& t1, const Rated& t2) const {
     return smaller(sequence(t1), zero(t1), sequence(t2), zero(t2), epsilon_for(t2));
@@ -723,30 +706,39 @@ class Planner {
     return moved_any;
   }
 
+  /// A moved trajectory rated ahead of the scan, with stats_.moves when it was rated (which
+  /// tells whether ts has changed since).
+  struct Prefetched {
+    Rated rated;
+    long long moves;
+  };
   /// Moved trajectories rated ahead of the scan, by index into the move list (speculation).
-  using Prefetch = std::unordered_map<size_t, Rated>;
+  using Prefetch = std::unordered_map<size_t, Prefetched>;
 
   /// The first step (scale0·λ) of tuple e of the list from anchor ta, rated against ts; nullopt
   /// if the move is impossible. With helper threads (PlanOptions::helper_raters) the first
   /// steps of the next possible tuples are rated at the same time and kept in `prefetch` for
   /// when the scan reaches them. Speculation changes no decision: a prefetched
   /// trajectory is the one the scan would generate (same anchor — the prefetch is cleared when
-  /// the anchor moves), and its rating is the full one unless it exceeded a ceiling, which only
-  /// falls as ts improves (Def. 8.4 (8.1)), so such a trajectory would be rejected later too.
+  /// the anchor moves), and its rating is the full one unless it was rejected against ts
+  /// (partial). A partial one is used only if ts is still the one it was rejected against
+  /// (with best search ts improves while the anchor stays, and "not smaller than the old ts"
+  /// need not mean "not smaller than the new one"); otherwise it is rated again.
   std::optional<Rated> first_step(Prefetch& prefetch, const Rated& ta, const Rated& ts, int s,
                                   std::pair<int, int> range, double scale0, size_t e) {
     const auto hit = prefetch.find(e);
     if (hit != prefetch.end()) {
-      std::optional<Rated> r = std::move(hit->second);
+      const bool valid = !hit->second.rated.partial || hit->second.moves == stats_.moves;
+      std::optional<Rated> r = std::move(hit->second.rated);
       prefetch.erase(hit);
-      return r;
+      if (valid) return r;
     }
     BasePointTrajectory bp;
     std::vector<int> changed;
     if (!move(ta.bp, s, list_[e], scale0, bp, changed)) return std::nullopt;
     const Ceiling c = ceiling(ts, range);
     const int helpers = pool_ ? pool_->size() : 0;
-    if (helpers == 0 || !c.finite()) return derive(ta, std::move(bp), changed, c);
+    if (helpers == 0 || !c.bounded) return derive(ta, std::move(bp), changed, c);
     // Every thread takes the next tuple of the list (in list order) whose move is possible and
     // rates its first step, until the earliest tuple whose step is accepted is known: the
     // sequential scan stops there too, and every tuple before it has been taken (indices are
@@ -786,7 +778,7 @@ class Planner {
     });
     for (size_t i = 1; i < index.size(); ++i)
       if (out[i]) {
-        prefetch.emplace(index[i], std::move(*out[i]));
+        prefetch.emplace(index[i], Prefetched{std::move(*out[i]), stats_.moves});
         ++stats_.speculative_ratings;
       }
     return std::move(out[0]);
@@ -1072,7 +1064,6 @@ class Planner {
   std::mutex cache_mutex_;  ///< guards cache_ and the rating counters of stats_ (speculation)
   std::unique_ptr<WorkerPool> pool_;  ///< helper threads, one per PlanOptions::helper_raters
   bool pool_busy_ = false;            ///< the planning thread is running jobs on pool_ (for_each_index)
-  static constexpr double kNoCeiling = std::numeric_limits<double>::infinity();
   static constexpr size_t kCacheCapacity = 100000;  ///< entries of a few hundred bytes each (tens of MB at most)
   std::unordered_map<std::string, SectionRating> cache_;  ///< see rate_section_cached
 };

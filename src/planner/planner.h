@@ -89,9 +89,11 @@ struct PlanOptions {
   /// below 10⁻³ε (our extension, see planner.cpp epsilon_for). false gives the fixed ε of 8.1.
   bool reduce_epsilon = true;
   /// Branch and bound in moveSection (our extension): a moved section's collision rating stops
-  /// as soon as it exceeds the worst rating the move has to beat (Def. 8.4 rejects it whatever
-  /// the exact value), starting at the instant where the section was worst. Changes no
-  /// decision of the search, only its speed. false rates every moved section fully.
+  /// as soon as its maximum so far shows that the move cannot be ε-smaller (Def. 8.4 rejects it
+  /// whatever the exact values: a section reaching the worst rating it has to beat, or the
+  /// largest ratings falling by too little for ε), starting at the instant where the section
+  /// was worst. Changes no decision of the search, only its speed. false rates every moved
+  /// section fully.
   bool bounded_ratings = true;
   /// addSection (8.2.2) first tries the new base point at the section's worst-rated instant
   /// (SectionRating::worst_time), then, if that is not accepted, at its middle (our extension;
@@ -137,7 +139,7 @@ struct PlanStatistics {
   long long random_moves = 0;    ///< randomised section movements made
   long long sections_rated = 0;  ///< calls of SectionRater::rate_section
   long long rating_cache_hits = 0; ///< section ratings taken from the cache instead (same motion rated before)
-  long long ratings_cut = 0;     ///< of sections_rated: stopped early above their ceiling (bounded_ratings)
+  long long ratings_cut = 0;     ///< of sections_rated: stopped early by their bound (bounded_ratings)
   long long speculative_ratings = 0; ///< moved trajectories rated ahead by helper threads (helper_raters)
   long long restarts = 0;        ///< searches started again from the trivial trajectory (restart_other_order, max_restarts)
   long long order_switches = 0;  ///< stalls met by switching the move list's order (switch_order_on_stall)

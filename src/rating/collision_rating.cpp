@@ -182,7 +182,7 @@ double place_interval(Section& s, double ta, double tb, const std::vector<char>&
 
 /// rateCollision (section 7.4) on [ta, tb] for the active links. The section's rating is the
 /// maximum over the rated instants, collected in s.worst (with its time); the recursion stops
-/// once it exceeds the ceiling of s.bound.
+/// once s.bound rejects it.
 void rate_interval(Section& s, double ta, double tb, int depth, const std::vector<char>& active,
                    const ReferenceSample* a, const ReferenceSample* b) {
   s.stats.max_depth = std::max(s.stats.max_depth, depth);
@@ -203,10 +203,12 @@ void rate_interval(Section& s, double ta, double tb, int depth, const std::vecto
     const double value = rate_configuration(s.world, cd, std::max(s.p, largest), nullptr, &active);
     // The earliest instant on ties, so that worst_time does not depend on the visiting order.
     if (value > s.worst || (value > 0 && value == s.worst && tm < s.worst_time)) {
+      // The bound is asked only when the maximum grows (it is monotone, and may cost more
+      // than a comparison: the planner's looks at the other sections of the move).
+      if (value > s.worst && s.bound.rejects(value)) s.exceeded = true;
       s.worst = value;
       s.worst_time = tm;
     }
-    if (s.bound.rejects(s.worst)) s.exceeded = true;
     return;
   }
   std::vector<char> link_free;

@@ -56,8 +56,8 @@ struct CollisionRatingResult {
 /// largest safety distance of a pair at a rated instant). Links found free in an interval are
 /// not tested again in its sub-intervals; configurations are rated only once all safety
 /// distances are ≤ p. Throws InputError for a bad section index or p ≤ 0.
-/// With `bound` (rating.h): returns as soon as one rated instant exceeds bound.collision_ceiling,
-/// visiting the half-interval that contains bound.hint_time first at every level.
+/// With `bound` (rating.h): returns as soon as the largest rated instant so far is one
+/// bound.rejects, visiting the half-interval that contains bound.hint_time first at every level.
 CollisionRatingResult rate_collision(const CollisionWorld& world, CollisionRatingData& data, const Trajectory& trajectory,
                                      int section, double precision, SafetyDistances mode,
                                      const RatingBound& bound = RatingBound{});

@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 
@@ -28,31 +29,35 @@ struct SectionRating {
   /// [s] the rated instant with the largest collision value (the earliest on ties); NaN when
   /// r_c = 0. Where the section is worst: the planner adds base points there.
   double worst_time = std::numeric_limits<double>::quiet_NaN();
-  /// The rating stopped early because r_c reached what RatingBound::rejects (or it was
-  /// cancelled): `collision` is then only a lower bound, `torque` was not rated.
+  /// The rating stopped early because its lower bound on r_c is one RatingBound::rejects (or it
+  /// was cancelled): `collision` is then only a lower bound, `torque` was not rated.
   bool exceeded = false;
 };
 
-/// Lets a rating stop as soon as the answer is known to be "too large" (branch and bound).
-/// The planner only needs to know that a moved section rates above the worst rating it has to
-/// beat (Def. 8.4 then rejects the move whatever the exact value), so the collision rating may
-/// return once one rated instant exceeds the ceiling. `hint_time` (the worst instant of the
-/// section before the move) is visited first; the order of the bisection does not change the
-/// maximum, so a bounded rating that does not exceed equals the full one.
-/// `inclusive`: a rating equal to the ceiling stops it too. The planner asks for that because
-/// (8.1) lets at most k − 1 of the k sections tied at the worst rating stay there: a section
-/// that reaches it counts against the move (with k = 1 it rejects it, e.g. a wrist joint moved
-/// while the upper arm collides), and is rated fully only if the move survives the count.
+/// Lets a rating stop as soon as the answer is known to be "not needed" (branch and bound).
+/// The planner only needs to know that a moved trajectory cannot be ε-smaller than the best
+/// so far (Def. 8.4 then rejects the move whatever the exact values), so the collision rating
+/// may return once its maximum so far, a lower bound on r_c, is one that `rejects_collision`
+/// rejects. The predicate must be monotone (true for a value, true for every larger one): the
+/// rating only grows as more instants are rated, and a cached lower bound answers a later
+/// request that rejects it. `hint_time` (the worst instant of the section before the move) is
+/// visited first; the order of the bisection does not change the maximum, so a bounded rating
+/// that is not rejected equals the full one.
 /// `cancel` (optional): set by another thread when the rating is no longer needed (a move
 /// rated ahead of the scan turned out to come after an accepted one); the rating then stops at
 /// once and comes back exceeded with a lower bound, which the caller discards.
 struct RatingBound {
-  double collision_ceiling = std::numeric_limits<double>::infinity();
-  bool inclusive = false;
+  std::function<bool(double)> rejects_collision;  ///< empty: never rejects
   double hint_time = std::numeric_limits<double>::quiet_NaN();
   const std::atomic<bool>* cancel = nullptr;
   bool cancelled() const { return cancel && cancel->load(std::memory_order_relaxed); }
-  bool rejects(double collision) const { return inclusive ? collision >= collision_ceiling : collision > collision_ceiling; }
+  bool rejects(double collision) const { return rejects_collision && rejects_collision(collision); }
+  /// The plain ceiling: rejects a rating above `c`, or (inclusive) at least `c`.
+  static RatingBound ceiling(double c, bool inclusive = false) {
+    RatingBound b;
+    b.rejects_collision = [c, inclusive](double r) { return inclusive ? r >= c : r > c; };
+    return b;
+  }
 };
 
 /// Time spent in each rating since construction (Table 9.2's shares) and call counts.
