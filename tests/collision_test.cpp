@@ -512,10 +512,13 @@ TEST(CollisionStaticRating, BestFirstSearchEqualsBruteForce) {
   // C_l from every triangle pair within d (triangle_contacts: no pruning) against the pruned
   // best-first search of rate_configuration, on random poses of a non-convex link among a
   // sphere and a box. Both evaluate the same exact formulas: agreement to rounding, 1e-12.
+  // The link and the box are searched pair by pair, the link and the sphere through the trees.
   const uint64_t seed = 7002;
   std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
   std::mt19937_64 rng(seed);
   World w(rated_l_link(), ball_and_slab());
+  ASSERT_FALSE(detail::pairwise(*w.world.links[1].mesh, *w.world.obstacles[0].mesh));
+  ASSERT_TRUE(detail::pairwise(*w.world.links[1].mesh, *w.world.obstacles[1].mesh));
   const double d = 0.05;
   int intersecting = 0, near_only = 0;
   for (int trial = 0; trial < 300; ++trial) {

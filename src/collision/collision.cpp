@@ -404,7 +404,9 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
   };
 
   // 1. Does any triangle of l intersect? (early exit) This decides which case of C_l applies;
-  // the first intersection found also bounds min c_o for step 2b.
+  // the intersections found also bound min c_o for step 2b. Every partner's witness is tried:
+  // step 2b leaves there the pair nearest o, so the smallest of them is usually min c_o
+  // itself, and the best-first search then only has to confirm it.
   bool any_intersection = false;
   double min_c = kInfinity;
   for (const Partner& P : partners) {
@@ -415,8 +417,7 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
     const detail::TriangleIntersection x = detail::intersect_triangles(ta, tb);
     if (x.num_points == 0) continue;
     any_intersection = true;
-    min_c = detail::distance_to_intersection(o, x);
-    break;
+    min_c = std::min(min_c, detail::distance_to_intersection(o, x));
   }
   for (const Partner& P : partners) {
     if (any_intersection) break;
@@ -502,9 +503,42 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
     queue.push_back({lb, p, i, j});
     std::push_heap(queue.begin(), queue.end(), later);
   };
+  // A triangle pair's contribution (the leaves of the search): an intersection's nearest
+  // point, or a near pair's far + d_r (no better than the best so far if far ≥ min_c).
+  auto leaf = [&](const Partner& P, int ia, int ib, const detail::Triangle& ta, const detail::Triangle& tb) {
+    ++data.triangle_tests;
+    if (detail::separated_by_planes(ta, tb, d)) return;
+    const detail::TriangleIntersection x = detail::intersect_triangles(ta, tb);
+    if (x.num_points > 0) {
+      const double c = detail::distance_to_intersection(o, x);
+      if (c < min_c) {
+        min_c = c;
+        *P.witness = {ia, ib};  // the intersecting pair nearest o so far: tried first next time
+      }
+      return;
+    }
+    const double far = std::max({(ta.v0 - o).norm(), (ta.v1 - o).norm(), (ta.v2 - o).norm()});
+    if (far >= min_c) return;
+    const double dr = detail::triangle_distance(ta, tb);
+    if (dr < d) min_c = std::min(min_c, far + dr);
+  };
+  // Small pairs of meshes (detail::pairwise) are searched pair by pair, skipping the triangles
+  // of l that lie no nearer o than the best c so far: each of their contributions is at least
+  // as far from o as their box. The minimum is the same either way.
   for (size_t p = 0; p < partners.size(); ++p) {
-    o_B[p] = partners[p].X_LB.inverse() * o;
-    push(static_cast<int>(p), 0, 0);
+    const Partner& P = partners[p];
+    o_B[p] = P.X_LB.inverse() * o;
+    if (!detail::pairwise(*L.mesh, *P.mesh)) {
+      push(static_cast<int>(p), 0, 0);
+      continue;
+    }
+    detail::for_each_pair_within(
+        *L.mesh, *P.mesh, P.X_LB, d, data.stack,
+        [&](const Eigen::AlignedBox3d& box) { return box.exteriorDistance(o) >= min_c; },
+        [&](int ia, int ib, const detail::Triangle& ta, const detail::Triangle& tb) {
+          leaf(P, ia, ib, ta, tb);
+          return true;
+        });
   }
   const detail::Bvh& a = *L.mesh->bvh;
   while (!queue.empty()) {
@@ -516,24 +550,10 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
     const detail::Bvh& b = *P.mesh->bvh;
     const auto& na = a.getBV(q.node_a);
     const auto& nb = b.getBV(q.node_b);
-    const Eigen::Matrix3d R0 = P.X_LB.linear();
-    const Vec3 T0 = P.X_LB.translation();
     const bool leaf_a = na.first_child < 0, leaf_b = nb.first_child < 0;
     if (leaf_a && leaf_b) {
-      ++data.triangle_tests;
-      const detail::Triangle ta = L.mesh->triangle(-(na.first_child + 1));
-      const detail::Triangle tb = detail::placed_triangle(*P.mesh, -(nb.first_child + 1), R0, T0);
-      if (detail::separated_by_planes(ta, tb, d)) continue;
-      const detail::TriangleIntersection x = detail::intersect_triangles(ta, tb);
-      if (x.num_points > 0) {
-        min_c = std::min(min_c, detail::distance_to_intersection(o, x));
-        continue;
-      }
-      // A near pair rates c = far + d_r ≥ far: no better than the best so far if far ≥ min_c.
-      const double far = std::max({(ta.v0 - o).norm(), (ta.v1 - o).norm(), (ta.v2 - o).norm()});
-      if (far >= min_c) continue;
-      const double dr = detail::triangle_distance(ta, tb);
-      if (dr < d) min_c = std::min(min_c, far + dr);
+      const int ia = -(na.first_child + 1), ib = -(nb.first_child + 1);
+      leaf(P, ia, ib, L.mesh->triangle(ia), detail::placed_triangle(*P.mesh, ib, P.X_LB.linear(), P.X_LB.translation()));
       continue;
     }
     const bool split_a = !leaf_a && (leaf_b || na.bv.obb.extent.squaredNorm() > nb.bv.obb.extent.squaredNorm());

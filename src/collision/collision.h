@@ -41,6 +41,13 @@ struct QueuedPair {
   double bound;
   int partner, node_a, node_b;
 };
+/// Scratch of the descents (one per thread): the stack of node pairs, and B's triangles placed
+/// in A's frame with their boxes for the pair-by-pair search of small meshes.
+struct TraversalScratch {
+  std::vector<std::pair<int, int>> stack;
+  std::vector<Triangle> placed;
+  std::vector<Eigen::AlignedBox3d> placed_boxes;
+};
 }  // namespace detail
 
 /// A body of the collision world: a link of the robot or an obstacle of the scene.
@@ -112,7 +119,7 @@ struct CollisionData {
   fcl::CollisionResultd collision_result;
   fcl::DistanceRequestd distance_request;
   fcl::DistanceResultd distance_result;
-  std::vector<std::pair<int, int>> stack;  ///< tree-descent scratch
+  detail::TraversalScratch stack;          ///< tree-descent scratch
   std::vector<detail::QueuedPair> queue;   ///< best-first scratch of the rating
   /// Temporal coherence of free_with_safety_distances: per tested pair (link × obstacle, then
   /// the self pairs) the triangle pair that last proved it too close, tried first next time.

@@ -36,6 +36,7 @@ std::shared_ptr<const MeshGeometry> build_geometry(const std::vector<Shape>& sha
     hi = hi.cwiseMax(v);
   }
   g->sphere_centre = (lo + hi) / 2;
+  for (size_t i = 0; i < g->triangles.size(); ++i) g->triangle_boxes.push_back(triangle_box(g->triangle(static_cast<int>(i))));
   for (const Vec3& v : g->vertices) g->sphere_radius = std::max(g->sphere_radius, (v - g->sphere_centre).norm());
 
   std::vector<fcl::Vector3d> ps(g->vertices.begin(), g->vertices.end());
@@ -49,6 +50,13 @@ std::shared_ptr<const MeshGeometry> build_geometry(const std::vector<Shape>& sha
     throw InputError(owner + ": FCL could not build the bounding-volume tree");
   g->bvh->computeLocalAABB();
   return g;
+}
+
+Eigen::AlignedBox3d triangle_box(const Triangle& t) {
+  Eigen::AlignedBox3d b(t.v0);
+  b.extend(t.v1);
+  b.extend(t.v2);
+  return b;
 }
 
 bool boxes_separated(const Eigen::Matrix3d& R, const Vec3& T, const Vec3& a, const Vec3& b, double d) {
@@ -81,7 +89,7 @@ bool boxes_separated(const Eigen::Matrix3d& R, const Vec3& T, const Vec3& a, con
 }
 
 bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
-                        TraversalStack& stack, TraversalCounters* counters, std::pair<int, int>* witness) {
+                        TraversalScratch& scratch, TraversalCounters* counters, std::pair<int, int>* witness) {
   // Whole-body bound first: bounding spheres farther apart than d.
   const Vec3 cB = X_AB * B.sphere_centre;
   if ((cB - A.sphere_centre).norm() - A.sphere_radius - B.sphere_radius > d) return true;
@@ -95,13 +103,14 @@ bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose
     }
   }
   bool free = true;
-  for_each_near_pair(A, B, X_AB, d, stack, [&](int ia, int ib, const Triangle& ta, const Triangle& tb) {
+  auto leaf = [&](int ia, int ib, const Triangle& ta, const Triangle& tb) {
     ++leaves;
     if (triangles_farther_than(ta, tb, d)) return true;
     free = false;
     if (witness) *witness = {ia, ib};
     return false;
-  });
+  };
+  for_each_near_pair(A, B, X_AB, d, scratch, leaf);
   if (counters) counters->triangle_tests += leaves;
   return free;
 }

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "collision/collision.h"
 #include "collision/detail/triangle.h"
 #include "model/model.h"
 
@@ -26,6 +27,7 @@ struct MeshGeometry {
   std::vector<Vec3> vertices;                        ///< [m], body frame (same order as the tree's)
   std::vector<Eigen::Vector3i> triangles;            ///< same order as the tree's primitives
   std::vector<int> triangle_shape;                   ///< shape index of each triangle (for messages)
+  std::vector<Eigen::AlignedBox3d> triangle_boxes;   ///< box of each triangle, body frame
   Vec3 sphere_centre = Vec3::Zero();                 ///< bounding sphere of all vertices, body frame [m]
   double sphere_radius = 0;                          ///< [m]
   Triangle triangle(int i) const {
@@ -66,8 +68,29 @@ struct TraversalCounters {
   long long triangle_tests = 0; ///< leaf pairs whose boxes were not separated
 };
 
-/// Reusable stack of node pairs (scratch, one per thread).
-using TraversalStack = std::vector<std::pair<int, int>>;
+/// Pairs of meshes with at most this many triangle pairs are searched pair by pair (with box
+/// tests per triangle) rather than by descending their trees: for a box against a box (144
+/// pairs) the node tests cost more than the triangle tests they spare.
+constexpr size_t kPairwiseLimit = 4096;
+inline bool pairwise(const MeshGeometry& A, const MeshGeometry& B) {
+  return A.triangles.size() * B.triangles.size() <= kPairwiseLimit;
+}
+
+/// The axis-aligned box of a triangle.
+Eigen::AlignedBox3d triangle_box(const Triangle& t);
+
+/// The largest gap between two boxes along an axis: a lower bound on the distance of anything
+/// inside them (0 if they overlap).
+inline double box_gap(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  return std::max(0.0, ((a.min() - b.max()).cwiseMax(b.min() - a.max())).maxCoeff());
+}
+
+/// Pair-by-pair search: f(ia, ib, ta, tb) (triangles in A's frame) for every triangle pair of A
+/// and B whose boxes are at most `d` apart, skipping the triangles of A whose box (in A's frame)
+/// skip_a rejects; f returns false to stop. `d` is read for every pair, so f may lower it.
+template <class SkipA, class F>
+void for_each_pair_within(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, const double& d,
+                          TraversalScratch& scratch, SkipA&& skip_a, F&& f);
 
 /// True if the distance between A and B is greater than d ≥ 0 [m], B placed in A's frame by
 /// X_AB. Sound: "true" is only returned when every triangle pair is farther apart than d.
@@ -75,21 +98,21 @@ using TraversalStack = std::vector<std::pair<int, int>>;
 /// if it is within d the answer is false at once. It receives the pair that decided "false"
 /// and is left as it was when the answer is true; (−1, −1) for none.
 bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
-                        TraversalStack& stack, TraversalCounters* counters = nullptr,
+                        TraversalScratch& scratch, TraversalCounters* counters = nullptr,
                         std::pair<int, int>* witness = nullptr);
 
 /// Calls f(ia, ib, ta, tb) for every triangle pair whose boxes are not separated by d, with
 /// both triangles expressed in A's frame. f returns false to stop the descent early.
 template <class F>
 void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
-                        TraversalStack& stack, F&& f);
+                        TraversalScratch& scratch, F&& f);
 
 /// The general descent: node pairs for which skip(obb_a, obb_b, R0, T0) is true are not
 /// entered (R0, T0 = X_AB); leaves go to leaf(ia, ib, ta, tb) (triangles in A's frame), which
 /// returns false to stop. When A's node is split, second_first(c0, c1) true visits child c1
 /// first (best-first search of section 7.2). `skip` may read state that `leaf` changes.
 template <class Skip, class Leaf, class SecondFirst>
-void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, TraversalStack& stack, Skip&& skip,
+void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, TraversalScratch& scratch, Skip&& skip,
              Leaf&& leaf, SecondFirst&& second_first);
 
 /// Distance from point p to box b (0 inside), both in the same frame [m].
@@ -114,12 +137,13 @@ inline bool nodes_separated(const fcl::OBBd& a, const fcl::OBBd& b, const Eigen:
 }
 
 template <class Skip, class Leaf, class SecondFirst>
-void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, TraversalStack& stack, Skip&& skip,
+void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, TraversalScratch& scratch, Skip&& skip,
              Leaf&& leaf, SecondFirst&& second_first) {
   const Eigen::Matrix3d R0 = X_AB.linear();
   const Vec3 T0 = X_AB.translation();
   const Bvh& a = *A.bvh;
   const Bvh& b = *B.bvh;
+  std::vector<std::pair<int, int>>& stack = scratch.stack;
   stack.clear();
   stack.emplace_back(0, 0);
   while (!stack.empty()) {
@@ -157,13 +181,38 @@ void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, Tra
 
 template <class F>
 void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
-                        TraversalStack& stack, F&& f) {
+                        TraversalScratch& scratch, F&& f) {
   descend(
-      A, B, X_AB, stack,
+      A, B, X_AB, scratch,
       [d](const fcl::OBBd& a, const fcl::OBBd& b, const Eigen::Matrix3d& R0, const Vec3& T0) {
         return nodes_separated(a, b, R0, T0, d);
       },
       f, [](const fcl::OBBd&, const fcl::OBBd&) { return false; });
+}
+
+template <class SkipA, class F>
+void for_each_pair_within(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, const double& d,
+                          TraversalScratch& scratch, SkipA&& skip_a, F&& f) {
+  const Eigen::Matrix3d R0 = X_AB.linear();
+  const Vec3 T0 = X_AB.translation();
+  const int nb = static_cast<int>(B.triangles.size());
+  scratch.placed.resize(static_cast<size_t>(nb));
+  scratch.placed_boxes.resize(static_cast<size_t>(nb));
+  Eigen::AlignedBox3d all;  // of B's placed triangles
+  for (int ib = 0; ib < nb; ++ib) {
+    scratch.placed[static_cast<size_t>(ib)] = placed_triangle(B, ib, R0, T0);
+    scratch.placed_boxes[static_cast<size_t>(ib)] = triangle_box(scratch.placed[static_cast<size_t>(ib)]);
+    all.extend(scratch.placed_boxes[static_cast<size_t>(ib)]);
+  }
+  for (int ia = 0; ia < static_cast<int>(A.triangles.size()); ++ia) {
+    const Eigen::AlignedBox3d& box = A.triangle_boxes[static_cast<size_t>(ia)];
+    if (box_gap(box, all) > d || skip_a(box)) continue;
+    const Triangle ta = A.triangle(ia);
+    for (int ib = 0; ib < nb; ++ib)
+      if (box_gap(box, scratch.placed_boxes[static_cast<size_t>(ib)]) <= d &&
+          !f(ia, ib, ta, scratch.placed[static_cast<size_t>(ib)]))
+        return;
+  }
 }
 
 }  // namespace tvplan::detail
