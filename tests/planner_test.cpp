@@ -848,6 +848,26 @@ TEST(Planner, BoundedRatingsChangeNoDecisionWithLargeEpsilon) {
   expect_bounds_change_no_decision(0.1, 0.2, 20261215);
 }
 
+TEST(Planner, BoundedRatingsChangeNoDecisionWithRandomMoves) {
+  // randomSection's set is rated with bounds too: a random trajectory stops being rated once
+  // it cannot be the one taken (not better than an earlier one, or a later one is better). The
+  // analytic wall forces random moves; the search must take the same path as with full ratings.
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  TiedRater a_rater, b_rater;
+  a_rater.inner = wall_rater();
+  b_rater.inner = wall_rater();
+  a_rater.step = b_rater.step = 0;
+  const PlannerParameters p = random_wall_parameters();
+  PlanOptions full;
+  full.bounded_ratings = false;
+  const PlanResult a = plan(scene, 0, a_rater, p, full);
+  const PlanResult b = plan(scene, 0, b_rater, p, PlanOptions{});
+  expect_same_search_path(a, b);
+  EXPECT_GT(b.statistics.random_moves, 0);
+  EXPECT_EQ(a_rater.cut, 0);
+  EXPECT_GT(b_rater.cut, 0);
+}
+
 TEST(Planner, RestartInTheOtherOrderSolvesPumaBottleneck) {
   // puma-bottleneck (bottom-up, no random moves) stalls in the basin bottom-up first
   // improvement descends into (the base joint swings round); the dissertation's search gives

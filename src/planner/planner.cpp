@@ -94,15 +94,23 @@ struct Rated {
   int num_sections() const { return bp.num_sections(); }
 };
 
-/// What a moved trajectory must beat: ts on the sections of the compared range (Def. 8.4),
-/// for rating it with a bound (branch and bound). `target` and `epsilon` are those smaller_on
-/// compares with; without a bound (`bounded` false) every section is rated fully.
-struct Ceiling {
-  bool bounded = false;
+/// What a moved trajectory must be ε-smaller than (Def. 8.4): ts's rating sequence on the
+/// compared range, with the ε of the comparison (Planner::smaller_than).
+struct Target {
   std::pair<int, int> range{0, -1};  ///< the sections compared
-  std::vector<double> target;        ///< sequence(ts, range)
+  std::vector<double> sequence;      ///< sequence(ts, range)
   double epsilon = 0;                ///< epsilon_for(ts)
+};
+
+/// Rating with a bound (branch and bound, rate_bounded): `possible(m)` says whether a
+/// trajectory whose mandatory section ratings are at least m — its ratings so far while it is
+/// rated, 0 where not yet — may still be kept. It must be monotone: raising ratings never turns
+/// false into true, so a trajectory is dropped exactly when its full ratings would drop it.
+/// Without `possible` every section is rated fully.
+struct Ceiling {
+  std::function<bool(const std::vector<double>& mandatory)> possible;
   const std::atomic<bool>* cancel = nullptr;  ///< RatingBound::cancel of every section
+  bool bounded() const { return static_cast<bool>(possible); }
 };
 
 /// Which thread rates: the planning thread (with the planner's own rater, reporting progress)
@@ -321,67 +329,69 @@ class Planner {
     });
   }
 
-  /// The ceiling against ts on `range`. None with optimisation ratings, whose phase change
-  /// would need more care, or when ts is zero (nothing is smaller: move_section stops first).
+  /// Whether bounded ratings may be used: not with optimisation ratings, whose phase change
+  /// would need more care.
+  bool bounds_allowed() const { return options_.bounded_ratings && options_.optimisation.empty(); }
+
+  /// The ceiling of a move against ts on `range`: possible while smaller_on could still hold.
+  /// None when ts is zero (nothing is smaller: move_section stops first). Monotone: raising a
+  /// section's rating makes the sorted sequence R1 larger element by element; then (8.1) of
+  /// Def. 8.4 can only fail more, the prefix l of (8.2) can only shrink and its sums only fall,
+  /// and "R1 is R2 with sections vanished" (n = l < m) for the raised ratings holds for the
+  /// lower ones too; zero as a whole likewise. So a move is dropped at the worst rating W of ts
+  /// where a section reaches it (k = 1 of (8.1)), at the k-th section reaching W when k
+  /// sections tie, and where the largest ratings fall by too little for ε in (8.2).
   Ceiling ceiling(const Rated& ts, std::pair<int, int> range) const {
     Ceiling c;
-    if (!options_.bounded_ratings || !options_.optimisation.empty() || zero(ts)) return c;
-    c.bounded = true;
-    c.range = range;
-    c.target = sequence(ts, range.first, range.second);
-    c.epsilon = epsilon_for(ts);
+    if (!bounds_allowed() || zero(ts)) return c;
+    auto target = std::make_shared<const Target>(Target{range, sequence(ts, range.first, range.second), epsilon_for(ts)});
+    c.possible = [this, target](const std::vector<double>& mandatory) { return smaller_than(mandatory, {}, *target); };
     return c;
   }
 
   /// smaller_on(t1, ts, range) for t1 given by its mandatory and optimisation ratings, against
-  /// the target and ε of c: the one test of acceptance, for rated trajectories and for the
-  /// lower bounds of rate_bounded alike.
+  /// a target made from ts: the one test of acceptance, for rated trajectories and for the
+  /// lower bounds of rate_bounded alike. Monotone in the ratings (see rate_bounded).
   bool smaller_than(const std::vector<double>& mandatory, const std::vector<double>& optimisation,
-                    const Ceiling& c) const {
+                    const Target& t) const {
     const std::vector<double> all = extended_section_ratings(mandatory, optimisation, p_.zero);
     const bool zero1 = std::none_of(all.begin(), all.end(), [&](double v) { return v > p_.zero; });
     const std::vector<double> seq =
-        rating_sequence(std::vector<double>(all.begin() + c.range.first, all.begin() + c.range.second + 1), p_.zero);
-    return smaller(seq, zero1, c.target, false, c.epsilon);
+        rating_sequence(std::vector<double>(all.begin() + t.range.first, all.begin() + t.range.second + 1), p_.zero);
+    return smaller(seq, zero1, t.sequence, false, t.epsilon);
   }
 
   /// Rates sections [first, last] of r against the ceiling: the sections with the largest
-  /// ratings in `base` first (the likeliest to reject r), each visiting first the instant where
-  /// it was worst. Every section's rating so far, and 0 for those not yet rated, is a lower
-  /// bound on its mandatory rating; once r with its sections at these bounds is not smaller
-  /// than ts, r is rejected and marked partial. That is sound because acceptance is monotone:
-  /// raising ratings never turns "not smaller" into "smaller". Raising a section's rating makes
-  /// its sorted sequence R1 larger element by element; then (8.1) can only fail more, the
-  /// prefix l of (8.2) can only shrink and its sums only fall, and "R1 is R2 with sections
-  /// vanished" (n = l < m) for the raised ratings holds for the lower ones too; zero as a whole
-  /// likewise. So this rejects exactly the trajectories the full ratings would reject, only
-  /// earlier: at the worst rating W of ts where a section reaches it (k = 1 of (8.1)), at the
-  /// k-th section reaching W when k sections tie, and where the largest ratings fall by too
-  /// little for ε in (8.2). Otherwise r ends up rated exactly as rate() would rate it. Whether
-  /// r is partial does not depend on how many threads share the sections (for_each_index).
-  void rate_bounded(Rated& r, const Rated& base, int first, int last, const Ceiling& ceiling, const Worker& worker) {
+  /// ratings in `base` first (the likeliest to drop r), each visiting first the instant where
+  /// it was worst there (without `base`: in order). Every section's rating so far, and 0 for
+  /// those not yet rated, is a lower bound on its mandatory rating; once ceiling.possible says
+  /// no to these bounds, r is dropped and marked partial, which the full ratings would do too
+  /// (Ceiling: monotone). Otherwise r ends up rated exactly as rate() would rate it. Whether r
+  /// is partial does not depend on how many threads share the sections (for_each_index).
+  void rate_bounded(Rated& r, const Rated* base, int first, int last, const Ceiling& ceiling, const Worker& worker) {
     std::vector<int> order;
     for (int s = first; s <= last; ++s) order.push_back(s);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](int x, int y) { return base.ratings[x].collision > base.ratings[y].collision; });
+    if (base)
+      std::stable_sort(order.begin(), order.end(),
+                       [&](int x, int y) { return base->ratings[x].collision > base->ratings[y].collision; });
     const size_t n = order.size();
     // Lower bounds of the mandatory ratings of [first, last], shared with the other threads.
     std::unique_ptr<std::atomic<double>[]> lower(new std::atomic<double>[n]);
     for (size_t i = 0; i < n; ++i) lower[i] = 0.0;
-    // Whether r can still be smaller with section s at mandatory rating m (s < 0: none).
+    // Whether r can still be kept with section s at mandatory rating m (s < 0: none).
     // (The other threads write r.mandatory[first … last]: only the sections outside are read.)
     auto possible = [&](int s, double m) {
       std::vector<double> mandatory(r.mandatory.size());
       for (int k = 0; k < static_cast<int>(mandatory.size()); ++k)
         mandatory[k] = k < first || k > last ? r.mandatory[k] : k == s ? m : lower[k - first].load(std::memory_order_relaxed);
-      return smaller_than(mandatory, {}, ceiling);
+      return ceiling.possible(mandatory);
     };
     std::atomic<bool> rejected{!possible(-1, 0)};
     for_each_index(n, worker, rejected, [&](size_t i, const Worker& w) {
       const int s = order[i];
       check_clock(w);
       RatingBound bound;
-      bound.hint_time = base.ratings[s].worst_time;
+      if (base) bound.hint_time = base->ratings[s].worst_time;
       bound.cancel = ceiling.cancel;
       bound.rejects_collision = [&possible, s, this](double rc) {
         return !possible(s, weighted_rating(rc, p_.collision_factor, p_.collision_exponent));
@@ -398,7 +408,9 @@ class Planner {
     r.partial = rejected;
   }
 
-  Rated rate_all(BasePointTrajectory bp, const Worker& worker = kMainThread) {
+  /// Every section of bp rated; with a bounded ceiling the rating may stop early and mark the
+  /// result partial (rate_bounded).
+  Rated rate_all(BasePointTrajectory bp, const Worker& worker = kMainThread, const Ceiling& ceiling = Ceiling{}) {
     Rated r;
     r.bp = std::move(bp);
     r.exact = generate(r.bp);
@@ -407,17 +419,26 @@ class Planner {
     r.mandatory.assign(m, 0.0);
     if (!options_.optimisation.empty()) r.optimisation.assign(m, 0.0);
     r.mode = mode_;
-    rate(r, 0, m - 1, worker);
+    if (ceiling.bounded())
+      rate_bounded(r, nullptr, 0, m - 1, ceiling, worker);
+    else
+      rate(r, 0, m - 1, worker);
     return r;
   }
 
   /// rate_all of each trajectory, on the helper threads too when there are any (and no
   /// optimisation ratings); the results are in input order whatever thread rated them.
-  std::vector<Rated> rate_all(std::vector<BasePointTrajectory> bps) {
+  /// ceiling_of(i) (optional) gives trajectory i's ceiling when its rating starts; on_rated(i, r)
+  /// is called as soon as trajectory i is rated.
+  std::vector<Rated> rate_all(std::vector<BasePointTrajectory> bps,
+                              const std::function<Ceiling(size_t)>& ceiling_of = nullptr,
+                              const std::function<void(size_t, const Rated&)>& on_rated = nullptr) {
     std::vector<std::optional<Rated>> out(bps.size());
     const std::atomic<bool> never{false};
-    for_each_index(bps.size(), kMainThread, never,
-                   [&](size_t i, const Worker& w) { out[i] = rate_all(std::move(bps[i]), w); });
+    for_each_index(bps.size(), kMainThread, never, [&](size_t i, const Worker& w) {
+      out[i] = rate_all(std::move(bps[i]), w, ceiling_of ? ceiling_of(i) : Ceiling{});
+      if (on_rated) on_rated(i, *out[i]);
+    });
     std::vector<Rated> rated;
     rated.reserve(out.size());
     for (auto& r : out) rated.push_back(std::move(*r));
@@ -447,8 +468,8 @@ class Planner {
     }
     a = std::max(a, 0);
     b = std::min(b, r.num_sections() - 1);
-    if (ceiling.bounded)
-      rate_bounded(r, base, a, b, ceiling, worker);
+    if (ceiling.bounded())
+      rate_bounded(r, &base, a, b, ceiling, worker);
     else
       rate(r, a, b);
     return r;
@@ -618,11 +639,7 @@ class Planner {
   }
   bool smaller_on(const Rated& t1, const Rated& t2, std::pair<int, int> range) const {
     if (zero(t2)) return false;
-    Ceiling c;
-    c.range = range;
-    c.target = sequence(t2, range.first, range.second);
-    c.epsilon = epsilon_for(t2);
-    return smaller_than(t1.mandatory, t1.optimisation, c);
+    return smaller_than(t1.mandatory, t1.optimisation, Target{range, sequence(t2, range.first, range.second), epsilon_for(t2)});
   }
   bool smaller_whole(const Rated& t1, const Rated& t2) const {
     return smaller(sequence(t1), zero(t1), sequence(t2), zero(t2), epsilon_for(t2));
@@ -738,7 +755,7 @@ class Planner {
     if (!move(ta.bp, s, list_[e], scale0, bp, changed)) return std::nullopt;
     const Ceiling c = ceiling(ts, range);
     const int helpers = pool_ ? pool_->size() : 0;
-    if (helpers == 0 || !c.bounded) return derive(ta, std::move(bp), changed, c);
+    if (helpers == 0 || !c.bounded()) return derive(ta, std::move(bp), changed, c);
     // Every thread takes the next tuple of the list (in list order) whose move is possible and
     // rates its first step, until the earliest tuple whose step is accepted is known: the
     // sequential scan stops there too, and every tuple before it has been taken (indices are
@@ -968,21 +985,54 @@ class Planner {
     std::optional<Rated> best;
     std::vector<double> best_seq;
     // The random set is drawn first (the random numbers in the same order as one by one), then
-    // rated on all threads.
+    // rated on all threads. Of the set, trajectory i is taken iff it is lexicographically
+    // better than every earlier one and no later one is better than it; so its rating stops
+    // (branch and bound) once its ratings so far show it is not better than an earlier one
+    // rated fully, or that a later one rated fully is better. Lexicographic order is monotone
+    // as Def. 8.4 is (see ceiling()): raising ratings only makes a sequence larger. The
+    // trajectories dropped are those the full ratings would not take; the rest are rated fully.
     std::vector<BasePointTrajectory> drawn;
     for (int i = 0; i < p_.random_set; ++i) drawn.push_back(make());
-    for (Rated& c : rate_all(std::move(drawn))) {
+    std::mutex done_mutex;
+    std::vector<std::pair<size_t, std::vector<double>>> done;  // fully rated: index, sequence
+    auto ceiling_of = [&](size_t i) {
+      Ceiling c;
+      if (!bounds_allowed()) return c;
+      c.possible = [&, i](const std::vector<double>& mandatory) {
+        const std::vector<double> seq = rating_sequence(extended_section_ratings(mandatory, {}, p_.zero), p_.zero);
+        std::lock_guard<std::mutex> lock(done_mutex);
+        for (const auto& [j, other] : done)
+          if (j < i ? !lexicographically_better(seq, other) : lexicographically_better(other, seq)) return false;
+        return true;
+      };
+      return c;
+    };
+    auto rated = [&](size_t i, const Rated& c) {
+      if (c.partial) return;
+      std::lock_guard<std::mutex> lock(done_mutex);
+      done.emplace_back(i, sequence(c));
+    };
+    for (Rated& c : rate_all(std::move(drawn), ceiling_of, rated)) {
+      if (c.partial) continue;
       std::vector<double> seq = sequence(c);
       if (!best || lexicographically_better(seq, best_seq)) {
         best = std::move(c);
         best_seq = std::move(seq);
       }
     }
+    // Then more, one by one, as long as each is better than the one taken.
     for (int i = 0; i < 10 * p_.random_set; ++i) {
-      Rated c = rate_all(make());
-      std::vector<double> seq = sequence(c);
+      Ceiling c;
+      if (bounds_allowed())
+        c.possible = [&](const std::vector<double>& mandatory) {
+          return lexicographically_better(rating_sequence(extended_section_ratings(mandatory, {}, p_.zero), p_.zero),
+                                          best_seq);
+        };
+      Rated next = rate_all(make(), kMainThread, c);
+      if (next.partial) break;
+      std::vector<double> seq = sequence(next);
       if (!lexicographically_better(seq, best_seq)) break;
-      best = std::move(c);
+      best = std::move(next);
       best_seq = std::move(seq);
     }
     tn = std::move(*best);
