@@ -202,8 +202,12 @@ TEST(CollisionTriangles, DistanceMatchesDenseSampling) {
     EXPECT_LE(d, sampled + 1e-12);  // rounding only
     // A grid of spacing h on a (edges ≤ 2√3) leaves every point of a within h·2√3 of a sample.
     EXPECT_GE(d, sampled - 2 * std::sqrt(3.0) * 2 / n * 1.01);
-    EXPECT_EQ(detail::triangles_farther_than(a, b, d * 0.99), d > 0);
-    EXPECT_FALSE(detail::triangles_farther_than(a, b, d * 1.01 + 1e-12));
+    // triangles_farther_than (box gap, planes, edge-pair axes, then the exact distance) agrees
+    // with the exact distance away from it.
+    for (double f : {0.0, 0.5, 0.9, 0.99})
+      EXPECT_EQ(detail::triangles_farther_than(a, b, d * f), d > 0) << "trial " << trial << ", " << f << " d";
+    for (double f : {1.01, 1.1, 2.0})
+      EXPECT_FALSE(detail::triangles_farther_than(a, b, d * f + 1e-12)) << "trial " << trial << ", " << f << " d";
   }
 }
 

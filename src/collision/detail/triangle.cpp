@@ -315,12 +315,33 @@ bool separated_by_box_gap(const Triangle& a, const Triangle& b, double d) {
   }
   return false;
 }
+/// True if the projections of a and b on one of the nine axes e_a × e_b (an edge of each) are
+/// more than d apart: the edge–edge directions of the separating-axis test (7.2's seventeen
+/// projections include them). The gap is measured on the unnormalised axis L and compared
+/// with d·|L|, so no square root is taken; a (nearly) parallel pair of edges is skipped.
+bool separated_by_edge_axes(const Triangle& a, const Triangle& b, double d) {
+  const Vec3 ea[3] = {a.v1 - a.v0, a.v2 - a.v1, a.v0 - a.v2};
+  const Vec3 eb[3] = {b.v1 - b.v0, b.v2 - b.v1, b.v0 - b.v2};
+  for (const Vec3& u : ea)
+    for (const Vec3& v : eb) {
+      const Vec3 L = u.cross(v);
+      const double l2 = L.squaredNorm();
+      if (!(l2 > 1e-24 * u.squaredNorm() * v.squaredNorm())) continue;
+      const double a0 = L.dot(a.v0), a1 = L.dot(a.v1), a2 = L.dot(a.v2);
+      const double b0 = L.dot(b.v0), b1 = L.dot(b.v1), b2 = L.dot(b.v2);
+      const double gap = std::max(std::min({b0, b1, b2}) - std::max({a0, a1, a2}),
+                                  std::min({a0, a1, a2}) - std::max({b0, b1, b2}));
+      if (gap > 0 && gap * gap > d * d * l2) return true;
+    }
+  return false;
+}
 }  // namespace
 
 bool triangles_farther_than(const Triangle& a, const Triangle& b, double d) {
-  // Cheap sound bounds first (box gap, plane projections), which decide most leaf pairs of a
-  // tree descent; the exact distance the rest.
-  return separated_by_box_gap(a, b, d) || separated_by_planes(a, b, d) || triangle_distance(a, b) > d;
+  // Cheap sound bounds first (box gap, plane projections, edge-pair axes), which decide most
+  // leaf pairs of a tree descent; the exact distance the rest.
+  return separated_by_box_gap(a, b, d) || separated_by_planes(a, b, d) || separated_by_edge_axes(a, b, d) ||
+         triangle_distance(a, b) > d;
 }
 
 double distance_to_intersection(const Vec3& p, const TriangleIntersection& x) {
