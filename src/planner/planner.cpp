@@ -351,7 +351,7 @@ class Planner {
 
   /// smaller_on(t1, ts, range) for t1 given by its mandatory and optimisation ratings, against
   /// a target made from ts: the one test of acceptance, for rated trajectories and for the
-  /// lower bounds of rate_bounded alike. Monotone in the ratings (see rate_bounded).
+  /// lower bounds of rate_bounded alike. Monotone in the ratings (see ceiling()).
   bool smaller_than(const std::vector<double>& mandatory, const std::vector<double>& optimisation,
                     const Target& t) const {
     const std::vector<double> all = extended_section_ratings(mandatory, optimisation, p_.zero);
@@ -523,7 +523,11 @@ class Planner {
     const std::vector<double> all = extended(r);
     return rating_sequence(std::vector<double>(all.begin() + first, all.begin() + last + 1), p_.zero);
   }
-  std::vector<double> sequence(const Rated& r) const { return rating_sequence(extended(r), p_.zero); }
+  std::vector<double> sequence(const Rated& r) const { return sequence(r.mandatory, r.optimisation); }
+  /// The rating sequence of a trajectory given by its section ratings (Def. 8.3).
+  std::vector<double> sequence(const std::vector<double>& mandatory, const std::vector<double>& optimisation) const {
+    return rating_sequence(extended_section_ratings(mandatory, optimisation, p_.zero), p_.zero);
+  }
   /// Def. 8.5.
   bool zero(const Rated& r) const {
     const std::vector<double> all = extended(r);
@@ -999,7 +1003,7 @@ class Planner {
       Ceiling c;
       if (!bounds_allowed()) return c;
       c.possible = [&, i](const std::vector<double>& mandatory) {
-        const std::vector<double> seq = rating_sequence(extended_section_ratings(mandatory, {}, p_.zero), p_.zero);
+        const std::vector<double> seq = sequence(mandatory, {});
         std::lock_guard<std::mutex> lock(done_mutex);
         for (const auto& [j, other] : done)
           if (j < i ? !lexicographically_better(seq, other) : lexicographically_better(other, seq)) return false;
@@ -1025,8 +1029,7 @@ class Planner {
       Ceiling c;
       if (bounds_allowed())
         c.possible = [&](const std::vector<double>& mandatory) {
-          return lexicographically_better(rating_sequence(extended_section_ratings(mandatory, {}, p_.zero), p_.zero),
-                                          best_seq);
+          return lexicographically_better(sequence(mandatory, {}), best_seq);
         };
       Rated next = rate_all(make(), kMainThread, c);
       if (next.partial) break;
