@@ -316,6 +316,32 @@ TEST(CollisionSectionRating, CeilingStopsAboveItOrAtItWhenInclusive) {
   }
 }
 
+TEST(CollisionSectionRating, HintPathAloneIsALowerBound) {
+  // RatingBound::hint_path_only rates only the intervals that contain hint_time: at the worst
+  // instant it finds the full rating in a fraction of the tests; elsewhere it gives at most the
+  // full rating. Either way the result is marked a lower bound (exceeded).
+  ArmScene s({static_box("cube", {0.2, 0.2, 0.2}, translation(0.9, 0.6, 0))});
+  auto tr = s.straight({-0.5, 0}, 0, {1.2, 0}, 2);
+  for (SafetyDistances mode : {SafetyDistances::Exact, SafetyDistances::Approximate}) {
+    const CollisionRatingResult full = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode);
+    ASSERT_GT(full.rating, 0);
+    RatingBound probe;
+    probe.hint_path_only = true;
+    probe.hint_time = full.worst_time;
+    const CollisionRatingResult at_worst = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode, probe);
+    EXPECT_TRUE(at_worst.exceeded);
+    EXPECT_EQ(at_worst.rating, full.rating);
+    EXPECT_LT(at_worst.statistics.tests * 4, full.statistics.tests);
+    for (double t : {0.05, 0.5, 1.0, 1.5, 1.95}) {
+      probe.hint_time = t;
+      const CollisionRatingResult elsewhere = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode, probe);
+      EXPECT_TRUE(elsewhere.exceeded);
+      EXPECT_LE(elsewhere.rating, full.rating) << "hint " << t;
+      EXPECT_LT(elsewhere.statistics.tests, full.statistics.tests) << "hint " << t;
+    }
+  }
+}
+
 TEST(CollisionSectionRating, SectionRatingIsTheDeepestRatedInstant) {
   // Link 1 never reaches the cube, so after the first test only link 2 is examined (links
   // found free are dropped). The section rating is the largest static rating of its rated

@@ -223,7 +223,12 @@ void rate_interval(Section& s, double ta, double tb, int depth, const std::vecto
   std::vector<char> still(active.size());
   for (size_t l = 0; l < active.size(); ++l) still[l] = active[l] && !link_free[l];
   // The half with the hint first: the maximum is the same in either order.
-  if (s.bound.hint_time >= tm) {
+  if (s.bound.hint_path_only) {
+    if (s.bound.hint_time >= tm)
+      rate_interval(s, tm, tb, depth + 1, still, &m, b);
+    else
+      rate_interval(s, ta, tm, depth + 1, still, a, &m);
+  } else if (s.bound.hint_time >= tm) {
     rate_interval(s, tm, tb, depth + 1, still, &m, b);
     if (!s.exceeded) rate_interval(s, ta, tm, depth + 1, still, a, &m);
   } else {
@@ -323,7 +328,7 @@ CollisionRatingResult rate_collision(const CollisionWorld& world, CollisionRatin
   }
   result.rating = s.worst;
   result.worst_time = s.worst_time;
-  result.exceeded = s.exceeded;
+  result.exceeded = s.exceeded || bound.hint_path_only;  // the path's maximum is a lower bound
   result.statistics = s.stats;
   return result;
 }

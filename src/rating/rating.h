@@ -46,9 +46,13 @@ struct SectionRating {
 /// `cancel` (optional): set by another thread when the rating is no longer needed (a move
 /// rated ahead of the scan turned out to come after an accepted one); the rating then stops at
 /// once and comes back exceeded with a lower bound, which the caller discards.
+/// `hint_path_only`: rate only the intervals of the bisection that contain hint_time (down to
+/// one rated instant, or until the path is found free) — a quick lower bound, which comes back
+/// exceeded (a rater that ignores bounds may return the full rating instead).
 struct RatingBound {
   std::function<bool(double)> rejects_collision;  ///< empty: never rejects
   double hint_time = std::numeric_limits<double>::quiet_NaN();
+  bool hint_path_only = false;
   const std::atomic<bool>* cancel = nullptr;
   bool cancelled() const { return cancel && cancel->load(std::memory_order_relaxed); }
   bool rejects(double collision) const { return rejects_collision && rejects_collision(collision); }
