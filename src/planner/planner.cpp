@@ -480,8 +480,10 @@ class Planner {
   /// With a bounded `ceiling` (see ceiling()) the rating may stop early and mark r partial.
   /// Helper threads (worker.main false) may call it only with a bounded ceiling and without
   /// optimisation ratings (rate_bounded is thread-safe, rate() is not).
+  /// `near` (optional, for the bounded rating): a trajectory closer to bp than base, whose
+  /// sections' worst instants are visited first and whose worst sections are rated first.
   Rated derive(const Rated& base, BasePointTrajectory bp, const std::vector<int>& changed,
-               const Ceiling& ceiling = Ceiling{}, const Worker& worker = kMainThread) {
+               const Ceiling& ceiling = Ceiling{}, const Worker& worker = kMainThread, const Rated* near = nullptr) {
     Rated r;
     r.bp = std::move(bp);
     r.exact = generate(r.bp);
@@ -498,7 +500,7 @@ class Planner {
     a = std::max(a, 0);
     b = std::min(b, r.num_sections() - 1);
     if (ceiling.bounded())
-      rate_bounded(r, &base, a, b, ceiling, worker);
+      rate_bounded(r, near ? near : &base, a, b, ceiling, worker);
     else
       rate(r, a, b);
     return r;
@@ -731,7 +733,8 @@ class Planner {
             if (!move(ta.bp, s, mt, scale, bp, changed)) break;
             // Clipping at a limit can make a doubled step land where the last one did.
             if (same_point(bp.points[s], ts.bp.points[s]) && same_point(bp.points[s + 1], ts.bp.points[s + 1])) break;
-            tt = derive(ta, bp, changed, ceiling(ts, range));
+            // ts, the step before, is nearer the doubled step than the anchor.
+            tt = derive(ta, bp, changed, ceiling(ts, range), kMainThread, &ts);
           }
           ++stats_.move_attempts;
           if (tt->partial || !smaller_on(*tt, ts, range)) break;
