@@ -283,63 +283,69 @@ TEST(CollisionSectionRating, StatisticsCountTestsAndStopAtTheFirstFreeTest) {
   EXPECT_GT(fine.rating, 0);
 }
 
-TEST(CollisionSectionRating, CeilingStopsAboveItOrAtItWhenInclusive) {
-  // RatingBound: the bisection stops once a rated instant is above the ceiling, or (inclusive)
-  // at least at it; otherwise the bounded rating is the full one. A ceiling equal to the full
-  // rating is the case of a move that leaves the worst instant as it was.
+/// The arm's straight sweep through a cube (its one section collides), rated fully in both
+/// safety-distance modes; f(scene, trajectory, mode, full rating) checks bounded ratings of it.
+template <class F>
+void sweep_through_cube(F&& f) {
   ArmScene s({static_box("cube", {0.2, 0.2, 0.2}, translation(0.9, 0.6, 0))});
   auto tr = s.straight({-0.5, 0}, 0, {1.2, 0}, 2);
   for (SafetyDistances mode : {SafetyDistances::Exact, SafetyDistances::Approximate}) {
     const CollisionRatingResult full = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode);
     ASSERT_GT(full.rating, 0);
-    RatingBound at = RatingBound::ceiling(full.rating);
-    at.hint_time = full.worst_time;
-    const CollisionRatingResult strict = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode, at);
+    f(s, *tr, mode, full);
+  }
+}
+
+TEST(CollisionSectionRating, CeilingStopsAboveItOrAtItWhenInclusive) {
+  // RatingBound: the bisection stops once a rated instant is above the ceiling, or (inclusive)
+  // at least at it; otherwise the bounded rating is the full one. A ceiling equal to the full
+  // rating is the case of a move that leaves the worst instant as it was.
+  sweep_through_cube([](ArmScene& s, const Trajectory& tr, SafetyDistances mode, const CollisionRatingResult& full) {
+    auto bounded = [&](double ceiling, bool inclusive) {
+      RatingBound b = RatingBound::ceiling(ceiling, inclusive);
+      b.hint_time = full.worst_time;
+      return rate_collision(*s.world, *s.data, tr, 0, 0.01, mode, b);
+    };
+    const CollisionRatingResult strict = bounded(full.rating, false);
     EXPECT_FALSE(strict.exceeded);
     EXPECT_EQ(strict.rating, full.rating);
     EXPECT_EQ(strict.worst_time, full.worst_time);
-    RatingBound inclusive_at = RatingBound::ceiling(full.rating, true);
-    inclusive_at.hint_time = full.worst_time;
-    const CollisionRatingResult inclusive = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode, inclusive_at);
+    const CollisionRatingResult inclusive = bounded(full.rating, true);
     EXPECT_TRUE(inclusive.exceeded);
     EXPECT_GE(inclusive.rating, full.rating);
     // Visiting the worst instant first, the inclusive bound stops after a fraction of the work.
     EXPECT_LT(inclusive.statistics.tests, full.statistics.tests);
     // Just above the full rating neither bound stops.
     for (bool incl : {false, true}) {
-      RatingBound above_at = RatingBound::ceiling(std::nextafter(full.rating, 1.0), incl);
-      above_at.hint_time = full.worst_time;
-      const CollisionRatingResult above = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode, above_at);
+      const CollisionRatingResult above = bounded(std::nextafter(full.rating, 1.0), incl);
       EXPECT_FALSE(above.exceeded);
       EXPECT_EQ(above.rating, full.rating);
     }
-  }
+  });
 }
 
 TEST(CollisionSectionRating, HintPathAloneIsALowerBound) {
   // RatingBound::hint_path_only rates only the intervals that contain hint_time: at the worst
   // instant it finds the full rating in a fraction of the tests; elsewhere it gives at most the
   // full rating. Either way the result is marked a lower bound (exceeded).
-  ArmScene s({static_box("cube", {0.2, 0.2, 0.2}, translation(0.9, 0.6, 0))});
-  auto tr = s.straight({-0.5, 0}, 0, {1.2, 0}, 2);
-  for (SafetyDistances mode : {SafetyDistances::Exact, SafetyDistances::Approximate}) {
-    const CollisionRatingResult full = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode);
-    ASSERT_GT(full.rating, 0);
-    RatingBound probe;
-    probe.hint_path_only = true;
-    probe.hint_time = full.worst_time;
-    const CollisionRatingResult at_worst = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode, probe);
+  sweep_through_cube([](ArmScene& s, const Trajectory& tr, SafetyDistances mode, const CollisionRatingResult& full) {
+    auto probe = [&](double hint) {
+      RatingBound b;
+      b.hint_path_only = true;
+      b.hint_time = hint;
+      return rate_collision(*s.world, *s.data, tr, 0, 0.01, mode, b);
+    };
+    const CollisionRatingResult at_worst = probe(full.worst_time);
     EXPECT_TRUE(at_worst.exceeded);
     EXPECT_EQ(at_worst.rating, full.rating);
     EXPECT_LT(at_worst.statistics.tests * 4, full.statistics.tests);
     for (double t : {0.05, 0.5, 1.0, 1.5, 1.95}) {
-      probe.hint_time = t;
-      const CollisionRatingResult elsewhere = rate_collision(*s.world, *s.data, *tr, 0, 0.01, mode, probe);
+      const CollisionRatingResult elsewhere = probe(t);
       EXPECT_TRUE(elsewhere.exceeded);
       EXPECT_LE(elsewhere.rating, full.rating) << "hint " << t;
       EXPECT_LT(elsewhere.statistics.tests, full.statistics.tests) << "hint " << t;
     }
-  }
+  });
 }
 
 TEST(CollisionSectionRating, SectionRatingIsTheDeepestRatedInstant) {
