@@ -355,10 +355,7 @@ class Planner {
   bool smaller_than(const std::vector<double>& mandatory, const std::vector<double>& optimisation,
                     const Target& t) const {
     const std::vector<double> all = extended_section_ratings(mandatory, optimisation, p_.zero);
-    const bool zero1 = std::none_of(all.begin(), all.end(), [&](double v) { return v > p_.zero; });
-    const std::vector<double> seq =
-        rating_sequence(std::vector<double>(all.begin() + t.range.first, all.begin() + t.range.second + 1), p_.zero);
-    return smaller(seq, zero1, t.sequence, false, t.epsilon);
+    return smaller(range_sequence(all, t.range.first, t.range.second), zero_values(all), t.sequence, false, t.epsilon);
   }
 
   /// Rates sections [first, last] of r against the ceiling: the sections with the largest
@@ -396,13 +393,12 @@ class Planner {
       };
       return bound;
     };
-    std::unique_ptr<std::atomic<bool>[]> rated(new std::atomic<bool>[n]);
-    for (size_t i = 0; i < n; ++i) rated[i] = false;
+    std::vector<char> rated(n, 0);  // each entry written by one thread; read after the join
     // A section's rating is final: its lower bound becomes its rating.
     auto done = [&](size_t i, const SectionRating& rating) {
       const int s = order[i];
       store(r, s, rating);
-      rated[i] = true;
+      rated[i] = 1;
       lower[static_cast<size_t>(s - first)] = r.mandatory[s];
       if (!possible(-1, 0)) rejected = true;
     };
@@ -548,11 +544,18 @@ class Planner {
   std::vector<double> extended(const Rated& r) const {
     return extended_section_ratings(r.mandatory, r.optimisation, p_.zero);
   }
-  /// The rating sequence restricted to sections [first, last] (the extended ratings themselves
-  /// depend on the whole trajectory: mandatory or optimisation phase).
-  std::vector<double> sequence(const Rated& r, int first, int last) const {
-    const std::vector<double> all = extended(r);
+  /// The rating sequence of the extended ratings `all` restricted to sections [first, last]
+  /// (the extended ratings themselves depend on the whole trajectory: mandatory or
+  /// optimisation phase).
+  std::vector<double> range_sequence(const std::vector<double>& all, int first, int last) const {
     return rating_sequence(std::vector<double>(all.begin() + first, all.begin() + last + 1), p_.zero);
+  }
+  /// Def. 8.5 on extended ratings: none above c_o.
+  bool zero_values(const std::vector<double>& all) const {
+    return std::none_of(all.begin(), all.end(), [&](double v) { return v > p_.zero; });
+  }
+  std::vector<double> sequence(const Rated& r, int first, int last) const {
+    return range_sequence(extended(r), first, last);
   }
   std::vector<double> sequence(const Rated& r) const { return sequence(r.mandatory, r.optimisation); }
   /// The rating sequence of a trajectory given by its section ratings (Def. 8.3).
@@ -560,10 +563,7 @@ class Planner {
     return rating_sequence(extended_section_ratings(mandatory, optimisation, p_.zero), p_.zero);
   }
   /// Def. 8.5.
-  bool zero(const Rated& r) const {
-    const std::vector<double> all = extended(r);
-    return std::none_of(all.begin(), all.end(), [&](double v) { return v > p_.zero; });
-  }
+  bool zero(const Rated& r) const { return zero_values(extended(r)); }
   /// maxRating(T) of section 8.2.1: the worst section, the smaller index on ties; −1 if zero.
   int max_rating(const Rated& r) const {
     const std::vector<double> all = extended(r);
