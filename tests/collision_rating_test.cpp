@@ -348,6 +348,41 @@ TEST(CollisionSectionRating, HintPathAloneIsALowerBound) {
   });
 }
 
+TEST(CollisionSectionRating, PrecedentGivesTheSameRatingWithFewerTests) {
+  // RatingBound::precedent: a section rated after a move in link 2's joint takes link 1's
+  // outcomes from the rating before the move; its rating, worst instant and record must be
+  // the ones it gets alone. The moves change link 2's collisions (the ratings differ), so
+  // taking link 2's outcomes too would change the result.
+  ArmScene s({static_box("cube", {0.2, 0.2, 0.2}, translation(0.9, 0.6, 0))});
+  auto before = s.straight({-0.5, 0}, 0, {1.2, 0}, 2, TrajectoryType::BangBangPath);
+  for (SafetyDistances mode : {SafetyDistances::Exact, SafetyDistances::Approximate}) {
+    const CollisionRatingResult anchor = rate_collision(*s.world, *s.data, *before, 0, 0.01, mode);
+    ASSERT_GT(anchor.rating, 0);
+    ASSERT_TRUE(anchor.record);
+    for (double bend : {-1.5, -0.4, 0.3}) {
+      auto after = s.straight({-0.5, 0}, 0, {1.2, bend}, 2, TrajectoryType::BangBangPath);
+      const CollisionRatingResult alone = rate_collision(*s.world, *s.data, *after, 0, 0.01, mode);
+      RatingBound b;
+      b.precedent = before.get();
+      b.precedent_record = anchor.record;
+      const CollisionRatingResult taken = rate_collision(*s.world, *s.data, *after, 0, 0.01, mode, b);
+      EXPECT_NE(alone.rating, anchor.rating) << "bend " << bend;
+      EXPECT_EQ(taken.rating, alone.rating) << "bend " << bend;
+      EXPECT_EQ(taken.worst_time, alone.worst_time) << "bend " << bend;
+      EXPECT_EQ(taken.record->intervals, alone.record->intervals) << "bend " << bend;
+      EXPECT_EQ(taken.record->outcomes, alone.record->outcomes) << "bend " << bend;
+      EXPECT_EQ(alone.statistics.reused_outcomes, 0);
+      EXPECT_GT(taken.statistics.reused_outcomes, 0) << "bend " << bend;
+    }
+    // A move of both joints leaves no link alike (the fixed base has no triangles): nothing is taken.
+    auto both = s.straight({-0.5, 0}, 0, {1.0, 0.2}, 2, TrajectoryType::BangBangPath);
+    RatingBound b;
+    b.precedent = before.get();
+    b.precedent_record = anchor.record;
+    EXPECT_EQ(rate_collision(*s.world, *s.data, *both, 0, 0.01, mode, b).statistics.reused_outcomes, 0);
+  }
+}
+
 TEST(CollisionSectionRating, SectionRatingIsTheDeepestRatedInstant) {
   // Link 1 never reaches the cube, so after the first test only link 2 is examined (links
   // found free are dropped). The section rating is the largest static rating of its rated

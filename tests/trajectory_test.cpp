@@ -478,6 +478,57 @@ void changes_stay_local(TrajectoryType type) {
 }
 TRAJECTORY_PROPERTY(ChangesStayLocal, changes_stay_local)
 
+// Trajectory::dimensions_alike, which lets the collision rating reuse what it found for links
+// a move does not move: a dimension called alike must evaluate bit for bit the same over the
+// whole section, ends included, with the same bounds and speeds; and a move of one value of
+// one dimension must leave the others alike where the construction is per dimension.
+void alike_dimensions_move_alike(TrajectoryType type) {
+  const Case c = random_case();
+  const int N = static_cast<int>(c.bp.points.size());
+  const int n = static_cast<int>(c.bp.points.front().q.size());
+  const int k = *rc::gen::inRange(0, N);
+  const int j = *rc::gen::inRange(0, n);
+  BasePointTrajectory changed = c.bp;
+  BasePoint& p = changed.points[k];
+  p.q[j] += (*rc::gen::inRange(0, 2) ? 1 : -1) * uniform(0.1, 2);
+  const bool move_time = *rc::gen::inRange(0, 3) == 0;
+  if (move_time) {
+    const double lo = k == 0 ? p.t - 1 : c.bp.points[k - 1].t + c.delta;
+    const double hi = k == N - 1 ? p.t + 1 : c.bp.points[k + 1].t - c.delta;
+    p.t = uniform(lo, hi);
+  }
+  const auto old_tr = make_trajectory(type, c.bp, c.dofs);
+  const auto new_tr = make_trajectory(type, changed, c.dofs);
+  const auto [first, last] = old_tr->affected_sections(k);
+  TrajectoryState a, b;
+  for (int s = 0; s < old_tr->num_sections(); ++s) {
+    REQUIRE(old_tr->dimensions_alike(s, *old_tr) == std::vector<char>(static_cast<size_t>(n), 1),
+            "section " << s << " not alike itself");
+    const std::vector<char> alike = new_tr->dimensions_alike(s, *old_tr);
+    REQUIRE(alike == old_tr->dimensions_alike(s, *new_tr), "not symmetric in section " << s);
+    const bool affected = s >= first && s <= last;
+    for (int d = 0; d < n; ++d) {
+      const bool expected = !affected || (!move_time && d != j && type != TrajectoryType::BangBangPointToPoint);
+      // Bang-bang point-to-point shapes its phases by every dimension's velocity limit.
+      if (expected) REQUIRE(alike[static_cast<size_t>(d)], "dimension " << d << " of section " << s << " not alike; " << describe(c));
+      if (!alike[static_cast<size_t>(d)]) continue;
+      REQUIRE(old_tr->section_bounds(s).q_min[d] == new_tr->section_bounds(s).q_min[d] &&
+                  old_tr->section_bounds(s).q_max[d] == new_tr->section_bounds(s).q_max[d] &&
+                  old_tr->section_max_speed(s)[d] == new_tr->section_max_speed(s)[d],
+              "bounds of alike dimension " << d << " differ in section " << s);
+      for (double t : section_samples(changed, s, grid_step(c))) {
+        old_tr->evaluate(t, a);
+        new_tr->evaluate(t, b);
+        REQUIRE(a.q[d] == b.q[d] && a.qd[d] == b.qd[d],
+                "alike dimension " << d << " of section " << s << " differs at t " << t << "; " << describe(c));
+      }
+    }
+    // The changed value itself moves its dimension (by 0.1 or more) wherever it has effect.
+    if (affected && !move_time && type == TrajectoryType::BangBangPath) REQUIRE(!alike[static_cast<size_t>(j)], "moved dimension alike");
+  }
+}
+TRAJECTORY_PROPERTY(AlikeDimensionsMoveAlike, alike_dimensions_move_alike)
+
 // ---------------------------------------------------------------------------------------
 // Editing operations (section 5.1, 5.2) on random base-point trajectories.
 

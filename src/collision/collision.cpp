@@ -227,9 +227,12 @@ std::vector<CollisionPair> colliding_pairs(const CollisionWorld& world, Collisio
 }
 
 bool free_with_safety_distances(const CollisionWorld& world, CollisionData& data, const SafetyDistanceSet& s,
-                                const std::vector<char>* active, std::vector<char>* link_free, CollisionPair* blocking) {
+                                const std::vector<char>* active, std::vector<char>* link_free, CollisionPair* blocking,
+                                std::vector<TestOutcome>* outcomes) {
   if (s.link.size() != world.links.size() || s.obstacle.size() != world.obstacles.size())
     throw InputError("free_with_safety_distances: safety distances sized for another world");
+  if (outcomes && (!link_free || outcomes->size() != num_test_outcomes(world)))
+    throw InputError("free_with_safety_distances: outcomes need link_free and one entry per test");
   if (link_free) link_free->assign(world.links.size(), 1);
   const size_t num_obstacle_pairs = world.links.size() * world.obstacles.size();
   if (data.witness.size() != num_obstacle_pairs + world.self_pairs.size())
@@ -240,36 +243,56 @@ bool free_with_safety_distances(const CollisionWorld& world, CollisionData& data
     if (all_free && blocking) *blocking = p;
     all_free = false;
   };
-  for (int l : world.link_order) {
+  // The first obstacle link l is too close to, or −1.
+  auto first_blocking_obstacle = [&](int l, const Pose& X_LW) {
     const auto& L = world.links[static_cast<size_t>(l)];
-    if (!L.mesh || !is_active(active, l)) continue;
-    const Pose X_LW = data.X_WL[static_cast<size_t>(l)].inverse();
     for (int o = 0; o < world.num_obstacles(); ++o) {
       const auto& O = world.obstacles[static_cast<size_t>(o)];
       if (!O.mesh) continue;
       const double d = s.link[static_cast<size_t>(l)] + s.obstacle[static_cast<size_t>(o)];
-      if (detail::free_with_distance(*L.mesh, *O.mesh, X_LW * data.X_WO[static_cast<size_t>(o)], d, data.stack,
-                                     &counters,
-                                     &data.witness[static_cast<size_t>(l) * world.obstacles.size() + static_cast<size_t>(o)]))
-        continue;
-      fail({l, BodyId::obstacle(o)});
-      if (!link_free) {
-        data.triangle_tests += counters.triangle_tests;
-        return false;
-      }
-      (*link_free)[static_cast<size_t>(l)] = 0;
-      break;
+      if (!detail::free_with_distance(*L.mesh, *O.mesh, X_LW * data.X_WO[static_cast<size_t>(o)], d, data.stack,
+                                      &counters,
+                                      &data.witness[static_cast<size_t>(l) * world.obstacles.size() + static_cast<size_t>(o)]))
+        return o;
     }
+    return -1;
+  };
+  for (int l : world.link_order) {
+    const auto& L = world.links[static_cast<size_t>(l)];
+    if (!L.mesh || !is_active(active, l)) continue;
+    TestOutcome* known = outcomes ? &(*outcomes)[static_cast<size_t>(l)] : nullptr;
+    int o;
+    if (known && *known != kUnknownOutcome) {
+      o = *known == kFreeOutcome ? -1 : *known;
+    } else {
+      o = first_blocking_obstacle(l, data.X_WL[static_cast<size_t>(l)].inverse());
+      if (known && o <= std::numeric_limits<TestOutcome>::max()) *known = o < 0 ? kFreeOutcome : static_cast<TestOutcome>(o);
+    }
+    if (o < 0) continue;
+    fail({l, BodyId::obstacle(o)});
+    if (!link_free) {
+      data.triangle_tests += counters.triangle_tests;
+      return false;
+    }
+    (*link_free)[static_cast<size_t>(l)] = 0;
   }
   for (size_t k = 0; k < world.self_pairs.size(); ++k) {
     const auto [a, b] = world.self_pairs[k];
     if (!is_active(active, a) || !is_active(active, b)) continue;
     if (link_free && !(*link_free)[static_cast<size_t>(a)] && !(*link_free)[static_cast<size_t>(b)]) continue;
-    const double d = s.link[static_cast<size_t>(a)] + s.link[static_cast<size_t>(b)];
-    const Pose X_AB = data.X_WL[static_cast<size_t>(a)].inverse() * data.X_WL[static_cast<size_t>(b)];
-    if (detail::free_with_distance(*world.links[static_cast<size_t>(a)].mesh, *world.links[static_cast<size_t>(b)].mesh,
-                                   X_AB, d, data.stack, &counters, &data.witness[num_obstacle_pairs + k]))
-      continue;
+    TestOutcome* known = outcomes ? &(*outcomes)[world.links.size() + k] : nullptr;
+    bool free;
+    if (known && *known != kUnknownOutcome) {
+      free = *known == kFreeOutcome;
+    } else {
+      const double d = s.link[static_cast<size_t>(a)] + s.link[static_cast<size_t>(b)];
+      const Pose X_AB = data.X_WL[static_cast<size_t>(a)].inverse() * data.X_WL[static_cast<size_t>(b)];
+      free = detail::free_with_distance(*world.links[static_cast<size_t>(a)].mesh,
+                                        *world.links[static_cast<size_t>(b)].mesh, X_AB, d, data.stack, &counters,
+                                        &data.witness[num_obstacle_pairs + k]);
+      if (known) *known = free ? kFreeOutcome : 0;
+    }
+    if (free) continue;
     fail({b, BodyId::link(a)});
     if (!link_free) break;
     (*link_free)[static_cast<size_t>(a)] = 0;

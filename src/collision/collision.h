@@ -24,6 +24,7 @@
 #include <fcl/narrowphase/distance_result.h>
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
@@ -154,15 +155,29 @@ struct SafetyDistanceSet {
   std::vector<double> obstacle; ///< [m], one per obstacle
 };
 
+/// The outcomes of the tests one free_with_safety_distances call makes: entry l (< num_links)
+/// for link l against the obstacles — the first obstacle (in index order) it is too close to,
+/// or kFreeOutcome; entry num_links + k for self pair k — 0 too close, or kFreeOutcome. Entries
+/// of tests not made hold kUnknownOutcome.
+using TestOutcome = std::int16_t;
+constexpr TestOutcome kUnknownOutcome = -2;
+constexpr TestOutcome kFreeOutcome = -1;
+inline size_t num_test_outcomes(const CollisionWorld& world) { return world.links.size() + world.self_pairs.size(); }
+
 /// "Free with safety distances" (section 7.2) by descending the bounding-volume trees; never
 /// calls fcl::distance. `active` (size num_links, optional) restricts the test to those links;
 /// pairs of an active with an inactive link are skipped (the caller proved them free).
 /// If `link_free` is given, every active link is decided and link_free[l] says whether it is
 /// free (inactive links: true); otherwise the test stops at the first pair too close.
 /// `blocking` receives the first pair found too close. Returns true if all tested links are free.
+/// `outcomes` (optional, with `link_free`; size num_test_outcomes): entries that are not
+/// kUnknownOutcome on entry are taken as the results of those tests, which are then not made
+/// (the caller knows them: the same bodies at the same poses with the same distances); on
+/// return every test made or taken has its result there. Obstacles beyond the range of
+/// TestOutcome are not recorded (kUnknownOutcome).
 bool free_with_safety_distances(const CollisionWorld& world, CollisionData& data, const SafetyDistanceSet& distances,
                                 const std::vector<char>* active = nullptr, std::vector<char>* link_free = nullptr,
-                                CollisionPair* blocking = nullptr);
+                                CollisionPair* blocking = nullptr, std::vector<TestOutcome>* outcomes = nullptr);
 
 /// Same, with one safety distance d for every pair (robot against everything).
 bool free_with_safety_distance(const CollisionWorld& world, CollisionData& data, double d);

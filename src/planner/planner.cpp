@@ -270,8 +270,17 @@ class Planner {
     std::lock_guard<std::mutex> lock(cache_mutex_);
     ++stats_.sections_rated;
     if (rating.exceeded) ++stats_.ratings_cut;
-    if (cache_.size() >= kCacheCapacity) cache_.clear();  // bounded memory; refills as needed
-    cache_[std::move(key)] = rating;
+    if (cache_.size() >= kCacheCapacity) {  // bounded memory; refills as needed
+      cache_.clear();
+      cache_record_bytes_ = 0;
+    }
+    // Records beyond their budget are not kept (a later move made from this rating then tests
+    // its links again).
+    SectionRating& kept = cache_[std::move(key)] = rating;
+    if (cache_record_bytes_ + record_bytes(kept) > kCacheRecordBytes)
+      kept.record.reset();
+    else
+      cache_record_bytes_ += record_bytes(kept);
     return rating;
   }
 
@@ -386,7 +395,11 @@ class Planner {
     std::atomic<bool> rejected{!possible(-1, 0)};
     auto bound_of = [&](int s) {
       RatingBound bound;
-      if (base) bound.hint_time = base->ratings[s].worst_time;
+      if (base) {
+        bound.hint_time = base->ratings[s].worst_time;
+        bound.precedent = base->exact.get();
+        bound.precedent_record = base->ratings[s].record;
+      }
       bound.cancel = ceiling.cancel;
       bound.rejects_collision = [&possible, s, this](double rc) {
         return !possible(s, weighted_rating(rc, p_.collision_factor, p_.collision_exponent));
@@ -1150,6 +1163,8 @@ class Planner {
   std::unique_ptr<WorkerPool> pool_;  ///< helper threads, one per PlanOptions::helper_raters
   bool pool_busy_ = false;            ///< the planning thread is running jobs on pool_ (for_each_index)
   static constexpr size_t kCacheCapacity = 100000;  ///< entries of a few hundred bytes each (tens of MB at most)
+  static constexpr size_t kCacheRecordBytes = size_t{64} << 20;  ///< the records the cache keeps
+  size_t cache_record_bytes_ = 0;
   std::unordered_map<std::string, SectionRating> cache_;  ///< see rate_section_cached
 };
 

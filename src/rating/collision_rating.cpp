@@ -68,6 +68,12 @@ struct Section {
   KinematicsData ref_kinematics;
   CollisionRatingStatistics stats;
   RatingBound bound;
+  /// The record being made, and the precedent's with which test outcomes it may take (per
+  /// outcome entry: the link, or both links of the self pair, move alike).
+  std::shared_ptr<CollisionRecord> record;
+  const CollisionRecord* precedent = nullptr;
+  std::vector<char> alike;
+  std::vector<TestOutcome> outcomes;  ///< scratch of one test
   double worst = 0;  ///< largest rated value so far
   double worst_time = std::numeric_limits<double>::quiet_NaN();
   bool exceeded = false;  ///< bound.rejects(worst): stop
@@ -91,6 +97,34 @@ struct Section {
     }
     d.distances.link.assign(w.links.size(), 0.0);
     d.distances.obstacle.assign(w.obstacles.size(), 0.0);
+    record = std::make_shared<CollisionRecord>();
+    record->mode = m;
+    record->precision = precision;
+    record->entries = num_test_outcomes(w);
+  }
+
+  /// Takes the precedent's record if it was made in the same mode with the same precision for
+  /// a section the dimensions of a link's chain move alike in (and else none).
+  void take_precedent(const RatingBound& bound, int section) {
+    const CollisionRecord* r = bound.precedent_record.get();
+    if (!bound.precedent || !r || r->mode != mode || r->precision != p || r->entries != record->entries) return;
+    const std::vector<char> dims = trajectory.dimensions_alike(section, *bound.precedent);
+    const RobotModel& robot = world.robot_model();
+    alike.assign(record->entries, 0);
+    bool any = false;
+    for (size_t l = 0; l < world.links.size(); ++l) {
+      bool same = true;
+      for (int j : data.chains[l]) {
+        const int dof = robot.joints[static_cast<size_t>(j)].dof;
+        same = same && dof >= 0 && dof < static_cast<int>(dims.size()) && dims[static_cast<size_t>(dof)];
+      }
+      alike[l] = same;
+      any = any || same;
+    }
+    for (size_t k = 0; k < world.self_pairs.size(); ++k)
+      alike[world.links.size() + k] = alike[static_cast<size_t>(world.self_pairs[k].first)] &&
+                                      alike[static_cast<size_t>(world.self_pairs[k].second)];
+    if (any) precedent = r;
   }
 };
 
@@ -183,7 +217,7 @@ double place_interval(Section& s, double ta, double tb, const std::vector<char>&
 /// rateCollision (section 7.4) on [ta, tb] for the active links. The section's rating is the
 /// maximum over the rated instants, collected in s.worst (with its time); the recursion stops
 /// once s.bound rejects it.
-void rate_interval(Section& s, double ta, double tb, int depth, const std::vector<char>& active,
+void rate_interval(Section& s, double ta, double tb, int depth, std::uint64_t name, const std::vector<char>& active,
                    const ReferenceSample* a, const ReferenceSample* b) {
   s.stats.max_depth = std::max(s.stats.max_depth, depth);
   if (s.bound.cancelled()) {
@@ -216,24 +250,37 @@ void rate_interval(Section& s, double ta, double tb, int depth, const std::vecto
   {
     StopWatch w(s.stats.test_seconds);
     ++s.stats.tests;
-    free = free_with_safety_distances(s.world, cd, s.data.distances, &active, &link_free);
+    std::vector<TestOutcome>& out = s.outcomes;
+    out.assign(s.record->entries, kUnknownOutcome);
+    if (s.precedent)
+      if (const TestOutcome* known = s.precedent->find(name))
+        for (size_t e = 0; e < out.size(); ++e)
+          if (s.alike[e] && known[e] != kUnknownOutcome) {
+            out[e] = known[e];
+            ++s.stats.reused_outcomes;
+          }
+    free = free_with_safety_distances(s.world, cd, s.data.distances, &active, &link_free, nullptr, &out);
+    CollisionRecord& r = *s.record;
+    r.intervals.emplace_back(name, static_cast<std::uint32_t>(r.outcomes.size()));
+    r.outcomes.insert(r.outcomes.end(), out.begin(), out.end());
   }
   if (free) return;
   // Links found free here are free over the whole interval: not tested again below (7.4).
   std::vector<char> still(active.size());
   for (size_t l = 0; l < active.size(); ++l) still[l] = active[l] && !link_free[l];
   // The half with the hint first: the maximum is the same in either order.
+  const std::uint64_t left = 2 * name, right = 2 * name + 1;
   if (s.bound.hint_path_only) {
     if (s.bound.hint_time >= tm)
-      rate_interval(s, tm, tb, depth + 1, still, &m, b);
+      rate_interval(s, tm, tb, depth + 1, right, still, &m, b);
     else
-      rate_interval(s, ta, tm, depth + 1, still, a, &m);
+      rate_interval(s, ta, tm, depth + 1, left, still, a, &m);
   } else if (s.bound.hint_time >= tm) {
-    rate_interval(s, tm, tb, depth + 1, still, &m, b);
-    if (!s.exceeded) rate_interval(s, ta, tm, depth + 1, still, a, &m);
+    rate_interval(s, tm, tb, depth + 1, right, still, &m, b);
+    if (!s.exceeded) rate_interval(s, ta, tm, depth + 1, left, still, a, &m);
   } else {
-    rate_interval(s, ta, tm, depth + 1, still, a, &m);
-    if (!s.exceeded) rate_interval(s, tm, tb, depth + 1, still, &m, b);
+    rate_interval(s, ta, tm, depth + 1, left, still, a, &m);
+    if (!s.exceeded) rate_interval(s, tm, tb, depth + 1, right, still, &m, b);
   }
 }
 
@@ -245,6 +292,14 @@ void CollisionRatingStatistics::add(const CollisionRatingStatistics& o) {
   intervals += o.intervals;
   max_depth = std::max(max_depth, o.max_depth);
   test_seconds += o.test_seconds;
+  reused_outcomes += o.reused_outcomes;
+}
+
+size_t record_bytes(const SectionRating& rating) { return rating.record ? rating.record->bytes() : 0; }
+
+const TestOutcome* CollisionRecord::find(std::uint64_t name) const {
+  const auto it = std::lower_bound(intervals.begin(), intervals.end(), std::make_pair(name, std::uint32_t{0}));
+  return it != intervals.end() && it->first == name ? &outcomes[it->second] : nullptr;
 }
 
 CollisionRatingData make_collision_rating_data(const CollisionWorld& world) {
@@ -316,16 +371,19 @@ CollisionRatingResult rate_collision(const CollisionWorld& world, CollisionRatin
                                      int section, double precision, SafetyDistances mode, const RatingBound& bound) {
   Section s(world, data, trajectory, section, precision, mode);
   s.bound = bound;
+  s.take_precedent(bound, section);
   const std::vector<char> active(world.links.size(), 1);
   CollisionRatingResult result;
   if (mode == SafetyDistances::Approximate) {
     ReferenceSample a, b;
     reference_sample_at(s, s.t0, a);
     reference_sample_at(s, s.t1, b);
-    rate_interval(s, s.t0, s.t1, 0, active, &a, &b);
+    rate_interval(s, s.t0, s.t1, 0, 1, active, &a, &b);
   } else {
-    rate_interval(s, s.t0, s.t1, 0, active, nullptr, nullptr);
+    rate_interval(s, s.t0, s.t1, 0, 1, active, nullptr, nullptr);
   }
+  std::sort(s.record->intervals.begin(), s.record->intervals.end());
+  result.record = std::move(s.record);
   result.rating = s.worst;
   result.worst_time = s.worst_time;
   result.exceeded = s.exceeded || bound.hint_path_only;  // the path's maximum is a lower bound

@@ -15,7 +15,9 @@
 //                  (7.3, end; 6.3): smaller, usually right, not guaranteed.
 #pragma once
 
+#include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "collision/collision.h"
@@ -35,12 +37,31 @@ struct CollisionRatingData {
 };
 CollisionRatingData make_collision_rating_data(const CollisionWorld& world);
 
+/// What the free tests of one section's rating found (section 7.4's bisection), kept with the
+/// rating (SectionRating::record): per bisection interval visited, the outcomes of its
+/// safety-distance test (free_with_safety_distances). A move in one dimension leaves the links
+/// that dimension does not move where they were, so the rating of the moved section takes
+/// their outcomes from here (RatingBound::precedent) where it visits the same interval.
+/// Intervals are named by their place in the bisection: the section is 1, the halves of
+/// interval k are 2k and 2k + 1 (the depth guard keeps the names within 64 bits).
+struct CollisionRecord {
+  SafetyDistances mode = SafetyDistances::Approximate;
+  double precision = 0;  ///< p of the rating [m]
+  size_t entries = 0;    ///< outcomes per interval (num_test_outcomes of the world)
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> intervals;  ///< (name, offset into outcomes), sorted by name
+  std::vector<TestOutcome> outcomes;
+  /// The outcomes of interval `name`, or null if it was not tested.
+  const TestOutcome* find(std::uint64_t name) const;
+  size_t bytes() const { return intervals.size() * sizeof intervals[0] + outcomes.size() * sizeof(TestOutcome); }
+};
+
 /// Counters of one or more section ratings.
 struct CollisionRatingStatistics {
   long long tests = 0;        ///< static tests (safety-distance tests and rated tests)
   long long rated_tests = 0;  ///< of which rated (safety distances ≤ p)
   long long intervals = 0;    ///< time intervals examined
   int max_depth = 0;          ///< deepest bisection level
+  long long reused_outcomes = 0;  ///< link and self-pair tests whose outcome came from a precedent
   double test_seconds = 0;    ///< wall time inside the static tests [s]
   void add(const CollisionRatingStatistics& o);
 };
@@ -50,6 +71,7 @@ struct CollisionRatingResult {
   double worst_time = std::numeric_limits<double>::quiet_NaN(); ///< [s] instant of the max (earliest on ties); NaN if 0
   bool exceeded = false; ///< stopped once rating > ceiling (rating is then a lower bound)
   CollisionRatingStatistics statistics;
+  std::shared_ptr<const CollisionRecord> record;  ///< the outcomes of the free tests made
 };
 
 /// rateCollision (section 7.4) of section `section` of `trajectory` with precision p [m] (the
@@ -58,6 +80,7 @@ struct CollisionRatingResult {
 /// distances are ≤ p. Throws InputError for a bad section index or p ≤ 0.
 /// With `bound` (rating.h): returns as soon as the largest rated instant so far is one
 /// bound.rejects, visiting the half-interval that contains bound.hint_time first at every level.
+/// With bound.precedent, tests of links that move alike are taken from its record.
 CollisionRatingResult rate_collision(const CollisionWorld& world, CollisionRatingData& data, const Trajectory& trajectory,
                                      int section, double precision, SafetyDistances mode,
                                      const RatingBound& bound = RatingBound{});

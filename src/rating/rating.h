@@ -22,6 +22,8 @@ enum class SafetyDistances {
   Exact,       ///< link-chain bound and σ bound: sound; final validation, and from then on if it fails
 };
 
+struct CollisionRecord;  // rating/collision_rating.h: what a collision rating's tests found
+
 /// The mandatory ratings of one section (section 8.1).
 struct SectionRating {
   double collision = 0; ///< r_c ≥ 0 (sum over links of the per-link collision value Ĉ_l, ch. 7)
@@ -32,7 +34,12 @@ struct SectionRating {
   /// The rating stopped early because its lower bound on r_c is one RatingBound::rejects (or it
   /// was cancelled): `collision` is then only a lower bound, `torque` was not rated.
   bool exceeded = false;
+  /// The outcomes of the collision rating's tests, for rating a moved copy of the section
+  /// (RatingBound::precedent); null if the rater keeps none.
+  std::shared_ptr<const CollisionRecord> record = nullptr;
 };
+/// The memory a rating's record holds [bytes] (0 without one).
+size_t record_bytes(const SectionRating& rating);
 
 /// Lets a rating stop as soon as the answer is known to be "not needed" (branch and bound).
 /// The planner only needs to know that a moved trajectory cannot be ε-smaller than the best
@@ -49,11 +56,18 @@ struct SectionRating {
 /// `hint_path_only`: rate only the intervals of the bisection that contain hint_time (down to
 /// one rated instant, or until the path is found free) — a quick lower bound, which comes back
 /// exceeded (a rater that ignores bounds may return the full rating instead).
+/// `precedent` (optional): the same section of another trajectory — the one the rated one was
+/// made from by a move — with its rating's record. The rating takes from it the outcomes of
+/// the tests of links whose motion the two share (Trajectory::dimensions_alike) instead of
+/// making them again: same poses and safety distances give the same answers, so the rating
+/// is the one it would be without (only faster).
 struct RatingBound {
   std::function<bool(double)> rejects_collision;  ///< empty: never rejects
   double hint_time = std::numeric_limits<double>::quiet_NaN();
   bool hint_path_only = false;
   const std::atomic<bool>* cancel = nullptr;
+  const Trajectory* precedent = nullptr;
+  std::shared_ptr<const CollisionRecord> precedent_record = nullptr;
   bool cancelled() const { return cancel && cancel->load(std::memory_order_relaxed); }
   bool rejects(double collision) const { return rejects_collision && rejects_collision(collision); }
   /// The plain ceiling: rejects a rating above `c`, or (inclusive) at least `c`.

@@ -34,6 +34,7 @@ class SceneSectionRater final : public SectionRater {
     r.collision = c.rating;
     r.worst_time = c.worst_time;
     r.exceeded = c.exceeded;
+    r.record = std::move(c.record);
     stats_.collision_rating_seconds += std::chrono::duration<double>(t1 - t0).count();
     stats_.collision_test_seconds += c.statistics.test_seconds;
     stats_.collision_tests += c.statistics.tests;

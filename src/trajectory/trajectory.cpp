@@ -289,6 +289,45 @@ class PiecewiseTrajectory final : public Trajectory {
     return {std::max(0, base_point - reach_before), std::min(num_sections() - 1, base_point + reach_after)};
   }
 
+  std::vector<char> dimensions_alike(int section, const Trajectory& other) const override {
+    check_section(section, "dimensions_alike");
+    std::vector<char> alike(static_cast<size_t>(n_), 0);
+    const auto* o = dynamic_cast<const PiecewiseTrajectory*>(&other);
+    if (!o || o->n_ != n_ || section >= o->num_sections()) return alike;
+    // evaluate(t) reads the piece whose start is the last ≤ t: over [t_i, t_{i+1}) the pieces
+    // of the section, and at t_{i+1} the next section's first piece (the last section's own
+    // last piece at the goal). Alike = the section's pieces start, refer and end at the same
+    // times with the same coefficients, and the next piece gives the same q and q̇ at t_{i+1}.
+    const int first = section_first_[section], last = section_first_[section + 1];
+    const int o_first = o->section_first_[section], o_last = o->section_first_[section + 1];
+    if (last - first != o_last - o_first || times_[section] != o->times_[section] ||
+        times_[section + 1] != o->times_[section + 1])
+      return alike;
+    for (int k = 0; k < last - first; ++k) {
+      const int p = first + k, q = o_first + k;
+      if (begin_[p] != o->begin_[q] || ref_[p] != o->ref_[q] || piece_end(p) != o->piece_end(q)) return alike;
+    }
+    const bool has_next = last < static_cast<int>(begin_.size());
+    if (has_next != (o_last < static_cast<int>(o->begin_.size()))) return alike;
+    // At τ = 0 q = c0 and q̇ = c1 exactly, whatever the other coefficients.
+    const bool next_at_ref = has_next && ref_[last] == times_[section + 1] && o->ref_[o_last] == times_[section + 1];
+    if (has_next && !next_at_ref && (begin_[last] != o->begin_[o_last] || ref_[last] != o->ref_[o_last])) return alike;
+    auto coefficients = [](const PiecewiseTrajectory& t, int piece, int j) {
+      return &t.coeff_[(static_cast<size_t>(piece) * t.n_ + j) * kCoefficients];
+    };
+    for (int j = 0; j < n_; ++j) {
+      bool same = true;
+      for (int k = 0; k < last - first && same; ++k)
+        same = std::equal(coefficients(*this, first + k, j), coefficients(*this, first + k, j) + kCoefficients,
+                          coefficients(*o, o_first + k, j));
+      if (same && has_next)
+        same = std::equal(coefficients(*this, last, j), coefficients(*this, last, j) + (next_at_ref ? 2 : kCoefficients),
+                          coefficients(*o, o_last, j));
+      alike[static_cast<size_t>(j)] = same;
+    }
+    return alike;
+  }
+
  private:
   int piece_of(double t) const {
     const int p = static_cast<int>(std::upper_bound(begin_.begin(), begin_.end(), t) - begin_.begin()) - 1;

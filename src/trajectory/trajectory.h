@@ -66,6 +66,16 @@ class Trajectory {
   /// Sections whose exact motion changes when base point k changes: [first, last] inclusive
   /// (cubic and bang-bang point-to-point: k-1..k; bang-bang path: k-2..k+1, clipped).
   virtual std::pair<int, int> affected_sections(int base_point) const = 0;
+  /// Per configuration dimension: 1 if `other` moves it over `section` exactly as this
+  /// trajectory does — the same values bit for bit at every t in [t_i, t_{i+1}] (ends included),
+  /// so also the same bounds and speeds. A move in one dimension leaves the others alike; the
+  /// collision rating then reuses what it found for the links those move (CollisionRecord).
+  /// The default claims nothing alike.
+  virtual std::vector<char> dimensions_alike(int section, const Trajectory& other) const {
+    (void)section;
+    (void)other;
+    return std::vector<char>(static_cast<size_t>(base_points().points.front().q.size()), 0);
+  }
 };
 
 /// Generates the exact trajectory of `type` through the base points. `dofs` gives the
