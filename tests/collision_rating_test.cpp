@@ -350,37 +350,65 @@ TEST(CollisionSectionRating, HintPathAloneIsALowerBound) {
 
 TEST(CollisionSectionRating, PrecedentGivesTheSameRatingWithFewerTests) {
   // RatingBound::precedent: a section rated after a move in link 2's joint takes link 1's
-  // outcomes from the rating before the move; its rating, worst instant and record must be
-  // the ones it gets alone. The moves change link 2's collisions (the ratings differ), so
-  // taking link 2's outcomes too would change the result.
-  ArmScene s({static_box("cube", {0.2, 0.2, 0.2}, translation(0.9, 0.6, 0))});
-  auto before = s.straight({-0.5, 0}, 0, {1.2, 0}, 2, TrajectoryType::BangBangPath);
-  for (SafetyDistances mode : {SafetyDistances::Exact, SafetyDistances::Approximate}) {
-    const CollisionRatingResult anchor = rate_collision(*s.world, *s.data, *before, 0, 0.01, mode);
-    ASSERT_GT(anchor.rating, 0);
-    ASSERT_TRUE(anchor.record);
-    for (double bend : {-1.5, -0.4, 0.3}) {
-      auto after = s.straight({-0.5, 0}, 0, {1.2, bend}, 2, TrajectoryType::BangBangPath);
-      const CollisionRatingResult alone = rate_collision(*s.world, *s.data, *after, 0, 0.01, mode);
+  // test outcomes and values C_l from the rating before the move; its rating, worst instant
+  // and record must be the ones it gets alone. The moves change what link 2 meets (the
+  // records differ, and with the cube alone the ratings too), so taking link 2's outcomes or
+  // values as well would change the result. With the small cube, link 1 is rated too.
+  const Obstacle cube = static_box("cube", {0.2, 0.2, 0.2}, translation(0.9, 0.6, 0));
+  const Obstacle small = static_box("small", {0.1, 0.1, 0.1}, translation(0.35, 0.2, 0));
+  auto same_values = [](const std::vector<double>& a, const std::vector<double>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+      if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) return false;
+    return true;
+  };
+  long long values_taken = 0;
+  for (bool with_small : {false, true}) {
+    ArmScene s(with_small ? std::vector<Obstacle>{cube, small} : std::vector<Obstacle>{cube});
+    auto before = s.straight({-0.5, 0}, 0, {1.2, 0}, 2, TrajectoryType::BangBangPath);
+    for (SafetyDistances mode : {SafetyDistances::Exact, SafetyDistances::Approximate}) {
+      const CollisionRatingResult anchor = rate_collision(*s.world, *s.data, *before, 0, 0.01, mode);
+      ASSERT_GT(anchor.rating, 0);
+      ASSERT_TRUE(anchor.record);
+      for (double bend : {-1.5, -0.4, 0.3}) {
+        SCOPED_TRACE(testing::Message() << "small cube " << with_small << ", bend " << bend);
+        auto after = s.straight({-0.5, 0}, 0, {1.2, bend}, 2, TrajectoryType::BangBangPath);
+        const CollisionRatingResult alone = rate_collision(*s.world, *s.data, *after, 0, 0.01, mode);
+        RatingBound b;
+        b.precedent = before.get();
+        b.precedent_record = anchor.record;
+        const CollisionRatingResult taken = rate_collision(*s.world, *s.data, *after, 0, 0.01, mode, b);
+        if (!with_small) {
+          EXPECT_NE(alone.rating, anchor.rating);
+        }
+        EXPECT_FALSE(alone.record->outcomes == anchor.record->outcomes &&
+                     same_values(alone.record->values, anchor.record->values));
+        EXPECT_EQ(taken.rating, alone.rating);
+        EXPECT_EQ(taken.worst_time, alone.worst_time);
+        EXPECT_EQ(taken.record->intervals, alone.record->intervals);
+        EXPECT_EQ(taken.record->outcomes, alone.record->outcomes);
+        ASSERT_EQ(taken.record->rated.size(), alone.record->rated.size());
+        ASSERT_FALSE(alone.record->rated.empty());
+        for (size_t i = 0; i < alone.record->rated.size(); ++i) {
+          EXPECT_EQ(taken.record->rated[i].name, alone.record->rated[i].name);
+          EXPECT_EQ(taken.record->rated[i].d, alone.record->rated[i].d);
+        }
+        EXPECT_EQ(taken.record->active, alone.record->active);
+        EXPECT_TRUE(same_values(taken.record->values, alone.record->values));
+        EXPECT_EQ(alone.statistics.reused_outcomes + alone.statistics.reused_values, 0);
+        EXPECT_GT(taken.statistics.reused_outcomes, 0);
+        values_taken += taken.statistics.reused_values;
+      }
+      // A move of both joints leaves no link alike (the fixed base has no triangles): nothing is taken.
+      auto both = s.straight({-0.5, 0}, 0, {1.0, 0.2}, 2, TrajectoryType::BangBangPath);
       RatingBound b;
       b.precedent = before.get();
       b.precedent_record = anchor.record;
-      const CollisionRatingResult taken = rate_collision(*s.world, *s.data, *after, 0, 0.01, mode, b);
-      EXPECT_NE(alone.rating, anchor.rating) << "bend " << bend;
-      EXPECT_EQ(taken.rating, alone.rating) << "bend " << bend;
-      EXPECT_EQ(taken.worst_time, alone.worst_time) << "bend " << bend;
-      EXPECT_EQ(taken.record->intervals, alone.record->intervals) << "bend " << bend;
-      EXPECT_EQ(taken.record->outcomes, alone.record->outcomes) << "bend " << bend;
-      EXPECT_EQ(alone.statistics.reused_outcomes, 0);
-      EXPECT_GT(taken.statistics.reused_outcomes, 0) << "bend " << bend;
+      const CollisionRatingStatistics none = rate_collision(*s.world, *s.data, *both, 0, 0.01, mode, b).statistics;
+      EXPECT_EQ(none.reused_outcomes + none.reused_values, 0);
     }
-    // A move of both joints leaves no link alike (the fixed base has no triangles): nothing is taken.
-    auto both = s.straight({-0.5, 0}, 0, {1.0, 0.2}, 2, TrajectoryType::BangBangPath);
-    RatingBound b;
-    b.precedent = before.get();
-    b.precedent_record = anchor.record;
-    EXPECT_EQ(rate_collision(*s.world, *s.data, *both, 0, 0.01, mode, b).statistics.reused_outcomes, 0);
   }
+  EXPECT_GT(values_taken, 0);
 }
 
 TEST(CollisionSectionRating, SectionRatingIsTheDeepestRatedInstant) {

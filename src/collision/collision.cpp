@@ -594,7 +594,10 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
 }  // namespace
 
 double rate_configuration(const CollisionWorld& world, CollisionData& data, double d, std::vector<double>* per_link,
-                          const std::vector<char>* active) {
+                          const std::vector<char>* active, std::vector<double>* link_values) {
+  if (link_values && link_values->size() != world.links.size())
+    throw InputError("rate_configuration: link values sized for another world");
+  const double not_rated = std::numeric_limits<double>::quiet_NaN();
   // Ĉ_l (section 7.2): 0 for the base in the thesis, which assumes a base that is never hit;
   // tvplan rates the base against moving obstacles too (a rating of 0 must mean free), but does
   // not propagate it: the base's collision is no fault of its children. Otherwise
@@ -609,10 +612,16 @@ double rate_configuration(const CollisionWorld& world, CollisionData& data, doub
     const auto& L = world.links[static_cast<size_t>(l)];
     double value = 0;
     const int p = L.parent;
-    if (p > 0 && hat[static_cast<size_t>(p)] != 0)
+    double* known = link_values ? &(*link_values)[static_cast<size_t>(l)] : nullptr;
+    if (p > 0 && hat[static_cast<size_t>(p)] != 0) {
       value = L.extension + d;
-    else if (is_active(active, l))
-      value = link_collision_value(world, data, l, d, active);
+      if (known) *known = not_rated;
+    } else if (is_active(active, l)) {
+      value = known && !std::isnan(*known) ? *known : link_collision_value(world, data, l, d, active);
+      if (known) *known = value;
+    } else if (known) {
+      *known = not_rated;
+    }
     hat[static_cast<size_t>(l)] = value;
     total += value;
   }

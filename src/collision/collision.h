@@ -212,8 +212,14 @@ std::vector<TriangleContact> triangle_contacts(const CollisionWorld& world, Coll
 /// propagation. 0 exactly when every link is free with d. `per_link` (optional) receives Ĉ_l.
 /// `active` (optional) rates only those links and pairs with other active links; the others
 /// count as free (the caller proved them so).
+/// `link_values` (optional, size num_links): the per-link values C_l before the parent
+/// propagation of Ĉ_l. Entries that are not NaN on entry are taken as known (the caller knows
+/// them: the link and every body it is rated against placed as before, with the same d and the
+/// same active partners) and not computed; on return every value computed or taken is there
+/// (NaN for links not rated: inactive, or rated r_l + d through their parent).
 double rate_configuration(const CollisionWorld& world, CollisionData& data, double d,
-                          std::vector<double>* per_link = nullptr, const std::vector<char>* active = nullptr);
+                          std::vector<double>* per_link = nullptr, const std::vector<char>* active = nullptr,
+                          std::vector<double>* link_values = nullptr);
 
 /// "link 'forearm'", "obstacle 'cube'".
 std::string body_name(const CollisionWorld& world, BodyId body);

@@ -73,7 +73,10 @@ struct Section {
   std::shared_ptr<CollisionRecord> record;
   const CollisionRecord* precedent = nullptr;
   std::vector<char> alike;
+  /// Per link: it and every body it is rated against (its rating partners) move alike.
+  std::vector<char> value_alike;
   std::vector<TestOutcome> outcomes;  ///< scratch of one test
+  std::vector<double> values;         ///< scratch of one rated instant
   double worst = 0;  ///< largest rated value so far
   double worst_time = std::numeric_limits<double>::quiet_NaN();
   bool exceeded = false;  ///< bound.rejects(worst): stop
@@ -124,7 +127,39 @@ struct Section {
     for (size_t k = 0; k < world.self_pairs.size(); ++k)
       alike[world.links.size() + k] = alike[static_cast<size_t>(world.self_pairs[k].first)] &&
                                       alike[static_cast<size_t>(world.self_pairs[k].second)];
+    value_alike.assign(world.links.size(), 0);
+    for (size_t l = 0; l < world.links.size(); ++l) {
+      bool same = alike[l];
+      for (int k : world.links[l].rating_partners) same = same && alike[static_cast<size_t>(k)];
+      value_alike[l] = same;
+    }
     if (any) precedent = r;
+  }
+
+  /// Rates the placed configuration of interval `name` with safety distance d (rate_configuration),
+  /// taking from the precedent the values of links that move alike with their partners where d
+  /// and the activity of the link and its partners are as there; records the values.
+  double rate_instant(std::uint64_t name, double d, const std::vector<char>& active) {
+    const size_t n = world.links.size();
+    values.assign(n, std::numeric_limits<double>::quiet_NaN());
+    if (precedent)
+      if (const CollisionRecord::RatedInstant* known = precedent->find_rated(name); known && known->d == d) {
+        const char* was_active = &precedent->active[known->offset];
+        const double* was = &precedent->values[known->offset];
+        for (size_t l = 0; l < n; ++l) {
+          if (!value_alike[l] || std::isnan(was[l]) || was_active[l] != active[l]) continue;
+          bool same = true;
+          for (int k : world.links[l].rating_partners) same = same && was_active[k] == active[static_cast<size_t>(k)];
+          if (!same) continue;
+          values[l] = was[l];
+          ++stats.reused_values;
+        }
+      }
+    const double value = rate_configuration(world, data.collision, d, nullptr, &active, &values);
+    record->rated.push_back({name, d, static_cast<std::uint32_t>(record->values.size())});
+    record->active.insert(record->active.end(), active.begin(), active.end());
+    record->values.insert(record->values.end(), values.begin(), values.end());
+    return value;
   }
 };
 
@@ -234,7 +269,7 @@ void rate_interval(Section& s, double ta, double tb, int depth, std::uint64_t na
     StopWatch w(s.stats.test_seconds);
     ++s.stats.tests;
     ++s.stats.rated_tests;
-    const double value = rate_configuration(s.world, cd, std::max(s.p, largest), nullptr, &active);
+    const double value = s.rate_instant(name, std::max(s.p, largest), active);
     // The earliest instant on ties, so that worst_time does not depend on the visiting order.
     if (value > s.worst || (value > 0 && value == s.worst && tm < s.worst_time)) {
       // The bound is asked only when the maximum grows (it is monotone, and may cost more
@@ -293,9 +328,15 @@ void CollisionRatingStatistics::add(const CollisionRatingStatistics& o) {
   max_depth = std::max(max_depth, o.max_depth);
   test_seconds += o.test_seconds;
   reused_outcomes += o.reused_outcomes;
+  reused_values += o.reused_values;
 }
 
 size_t record_bytes(const SectionRating& rating) { return rating.record ? rating.record->bytes() : 0; }
+
+const CollisionRecord::RatedInstant* CollisionRecord::find_rated(std::uint64_t name) const {
+  const auto it = std::lower_bound(rated.begin(), rated.end(), RatedInstant{name, 0, 0});
+  return it != rated.end() && it->name == name ? &*it : nullptr;
+}
 
 const TestOutcome* CollisionRecord::find(std::uint64_t name) const {
   const auto it = std::lower_bound(intervals.begin(), intervals.end(), std::make_pair(name, std::uint32_t{0}));
@@ -383,6 +424,7 @@ CollisionRatingResult rate_collision(const CollisionWorld& world, CollisionRatin
     rate_interval(s, s.t0, s.t1, 0, 1, active, nullptr, nullptr);
   }
   std::sort(s.record->intervals.begin(), s.record->intervals.end());
+  std::sort(s.record->rated.begin(), s.record->rated.end());
   result.record = std::move(s.record);
   result.rating = s.worst;
   result.worst_time = s.worst_time;

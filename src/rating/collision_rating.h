@@ -44,15 +44,33 @@ CollisionRatingData make_collision_rating_data(const CollisionWorld& world);
 /// their outcomes from here (RatingBound::precedent) where it visits the same interval.
 /// Intervals are named by their place in the bisection: the section is 1, the halves of
 /// interval k are 2k and 2k + 1 (the depth guard keeps the names within 64 bits).
+/// Likewise for the rated instants (the intervals whose safety distances are within p): the
+/// safety distance d of the rating, the active links and the per-link values C_l
+/// (rate_configuration's link_values), taken for a link that moves alike with every body it
+/// is rated against, where d and the active links it depends on are the same.
 struct CollisionRecord {
   SafetyDistances mode = SafetyDistances::Approximate;
   double precision = 0;  ///< p of the rating [m]
   size_t entries = 0;    ///< outcomes per interval (num_test_outcomes of the world)
   std::vector<std::pair<std::uint64_t, std::uint32_t>> intervals;  ///< (name, offset into outcomes), sorted by name
   std::vector<TestOutcome> outcomes;
+  struct RatedInstant {
+    std::uint64_t name;
+    double d;              ///< [m]
+    std::uint32_t offset;  ///< into active and values (num_links each)
+    bool operator<(const RatedInstant& o) const { return name < o.name; }
+  };
+  std::vector<RatedInstant> rated;  ///< sorted by name
+  std::vector<char> active;
+  std::vector<double> values;       ///< [m], NaN where not rated
   /// The outcomes of interval `name`, or null if it was not tested.
   const TestOutcome* find(std::uint64_t name) const;
-  size_t bytes() const { return intervals.size() * sizeof intervals[0] + outcomes.size() * sizeof(TestOutcome); }
+  /// The rated instant of interval `name`, or null.
+  const RatedInstant* find_rated(std::uint64_t name) const;
+  size_t bytes() const {
+    return intervals.size() * sizeof intervals[0] + outcomes.size() * sizeof(TestOutcome) +
+           rated.size() * sizeof(RatedInstant) + active.size() + values.size() * sizeof(double);
+  }
 };
 
 /// Counters of one or more section ratings.
@@ -61,7 +79,8 @@ struct CollisionRatingStatistics {
   long long rated_tests = 0;  ///< of which rated (safety distances ≤ p)
   long long intervals = 0;    ///< time intervals examined
   int max_depth = 0;          ///< deepest bisection level
-  long long reused_outcomes = 0;  ///< link and self-pair tests whose outcome came from a precedent
+  long long reused_outcomes = 0;  ///< link and self-pair test outcomes taken from a precedent
+  long long reused_values = 0;    ///< link values C_l taken from a precedent
   double test_seconds = 0;    ///< wall time inside the static tests [s]
   void add(const CollisionRatingStatistics& o);
 };
