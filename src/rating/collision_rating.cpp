@@ -423,8 +423,15 @@ CollisionRatingResult rate_collision(const CollisionWorld& world, CollisionRatin
   } else {
     rate_interval(s, s.t0, s.t1, 0, 1, active, nullptr, nullptr);
   }
-  std::sort(s.record->intervals.begin(), s.record->intervals.end());
-  std::sort(s.record->rated.begin(), s.record->rated.end());
+  // Kept with the rating (and in the planner's cache): no more memory than it needs.
+  CollisionRecord& record = *s.record;
+  std::sort(record.intervals.begin(), record.intervals.end());
+  std::sort(record.rated.begin(), record.rated.end());
+  record.intervals.shrink_to_fit();
+  record.outcomes.shrink_to_fit();
+  record.rated.shrink_to_fit();
+  record.active.shrink_to_fit();
+  record.values.shrink_to_fit();
   result.record = std::move(s.record);
   result.rating = s.worst;
   result.worst_time = s.worst_time;

@@ -68,8 +68,8 @@ struct CollisionRecord {
   /// The rated instant of interval `name`, or null.
   const RatedInstant* find_rated(std::uint64_t name) const;
   size_t bytes() const {
-    return intervals.size() * sizeof intervals[0] + outcomes.size() * sizeof(TestOutcome) +
-           rated.size() * sizeof(RatedInstant) + active.size() + values.size() * sizeof(double);
+    return sizeof *this + intervals.capacity() * sizeof intervals[0] + outcomes.capacity() * sizeof(TestOutcome) +
+           rated.capacity() * sizeof(RatedInstant) + active.capacity() + values.capacity() * sizeof(double);
   }
 };
 
