@@ -773,6 +773,21 @@ TEST(Planner, BoundedRatingsChangeNoDecision) {
   EXPECT_LT(rater_b->statistics().collision_tests, rater_a->statistics().collision_tests);
 }
 
+TEST(Planner, TakingFromPrecedentsChangesNoDecision) {
+  // PlanOptions::take_from_precedent: a moved section takes the outcomes of links the move
+  // leaves where they were from the rating before the move. Same answers, so the same search.
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/puma-star.xml");
+  PlanOptions own;
+  own.take_from_precedent = false;
+  auto rater_a = make_section_rater(scene, 0);
+  const PlanResult a = plan(scene, 0, *rater_a, scene.parameters, own);
+  auto rater_b = make_section_rater(scene, 0);
+  const PlanResult b = plan(scene, 0, *rater_b, scene.parameters, PlanOptions{});
+  expect_same_search_path(a, b);
+  EXPECT_EQ(rater_a->statistics().outcomes_taken, 0);
+  EXPECT_GT(rater_b->statistics().outcomes_taken, 0);
+}
+
 /// The analytic rater with its collision ratings rounded up to steps of `step` (none if 0); in
 /// steps of 0.1 several sections often rate alike, and the worst rating of Def. 8.4 (8.1) is
 /// then shared by k ≥ 2 sections. It honours RatingBound as the real rater does (a rating the

@@ -429,14 +429,15 @@ struct Options {
 /// The planner's extensions beyond the dissertation (PlanOptions), by the names --without takes.
 const std::vector<std::string>& extension_names() {
   static const std::vector<std::string> names = {"step-escalation", "reduce-epsilon", "bounded-ratings",
-                                                 "add-at-worst-instant", "switch-order", "restart",
-                                                 "more-restarts"};
+                                                 "precedent", "add-at-worst-instant", "switch-order",
+                                                 "restart", "more-restarts"};
   return names;
 }
 void switch_off(PlanOptions& o, const std::string& name) {
   if (name == "step-escalation") o.step_escalations = 0;
   if (name == "reduce-epsilon") o.reduce_epsilon = false;
   if (name == "bounded-ratings") o.bounded_ratings = false;
+  if (name == "precedent") o.take_from_precedent = false;
   if (name == "add-at-worst-instant") o.add_at_worst_instant = false;
   if (name == "switch-order") o.switch_order_on_stall = false;
   if (name == "restart") o.restart_other_order = false;
@@ -617,7 +618,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256));
   app.add_option("--without", opt.without,
                  "switch off planner extensions beyond the dissertation (ablation): step-escalation, reduce-epsilon, "
-                 "bounded-ratings, add-at-worst-instant, switch-order, restart, more-restarts, or all")
+                 "bounded-ratings, precedent, add-at-worst-instant, switch-order, restart, more-restarts, or all")
       ->delimiter(',');
   try {
     app.parse(argc, argv);

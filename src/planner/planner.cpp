@@ -395,8 +395,8 @@ class Planner {
     std::atomic<bool> rejected{!possible(-1, 0)};
     auto bound_of = [&](int s) {
       RatingBound bound;
-      if (base) {
-        bound.hint_time = base->ratings[s].worst_time;
+      if (base) bound.hint_time = base->ratings[s].worst_time;
+      if (base && options_.take_from_precedent) {
         bound.precedent = base->exact.get();
         bound.precedent_record = base->ratings[s].record;
       }

@@ -95,6 +95,11 @@ struct PlanOptions {
   /// was worst. Changes no decision of the search, only its speed. false rates every moved
   /// section fully.
   bool bounded_ratings = true;
+  /// A moved section's collision rating takes the outcomes of the tests of links the move
+  /// leaves where they were (and their values C_l at rated instants) from the rating of the
+  /// same section before the move (RatingBound::precedent; our extension). Changes no
+  /// decision, only the number of tests made. false tests every link again.
+  bool take_from_precedent = true;
   /// addSection (8.2.2) first tries the new base point at the section's worst-rated instant
   /// (SectionRating::worst_time), then, if that is not accepted, at its middle (our extension;
   /// the one-section case keeps the two points at the thirds). false gives the dissertation's

@@ -84,8 +84,10 @@ struct RatingStatistics {
   double collision_rating_seconds = 0;  ///< whole collision rating, tests included
   double collision_test_seconds = 0;    ///< of which yes/no/safety-distance tests
   long long collision_tests = 0;
+  long long outcomes_taken = 0;  ///< test outcomes and link values taken from precedents (RatingBound::precedent)
   long long torque_evaluations = 0;
   void add(const RatingStatistics& o) {
+    outcomes_taken += o.outcomes_taken;
     torque_rating_seconds += o.torque_rating_seconds;
     collision_rating_seconds += o.collision_rating_seconds;
     collision_test_seconds += o.collision_test_seconds;

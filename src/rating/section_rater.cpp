@@ -38,6 +38,7 @@ class SceneSectionRater final : public SectionRater {
     stats_.collision_rating_seconds += std::chrono::duration<double>(t1 - t0).count();
     stats_.collision_test_seconds += c.statistics.test_seconds;
     stats_.collision_tests += c.statistics.tests;
+    stats_.outcomes_taken += c.statistics.reused_outcomes + c.statistics.reused_values;
     if (c.exceeded) return r;  // the caller rejects the section whatever its torque rating
     TorqueRating t = rate_torque(robot_, torque_, trajectory, section, p, scene_.gravity);
     auto t2 = Clock::now();
