@@ -53,8 +53,10 @@ struct ArmScene {
   Scene scene;
   std::unique_ptr<CollisionWorld> world;
   std::unique_ptr<CollisionRatingData> data;
-  explicit ArmScene(std::vector<Obstacle> obstacles) {
+  /// `base_box`: the base link gets a 10 cm cube at its origin (it has no shape otherwise).
+  explicit ArmScene(std::vector<Obstacle> obstacles, bool base_box = false) {
     scene.robots.push_back(sample::planar_two_link_arm());
+    if (base_box) scene.robots[0].links[0].shapes.push_back(sample::box_shape({0.1, 0.1, 0.1}, {0, 0, 0}));
     scene.obstacles = std::move(obstacles);
     world = std::make_unique<CollisionWorld>(make_collision_world(scene, 0));
     data = std::make_unique<CollisionRatingData>(make_collision_rating_data(*world));
@@ -409,6 +411,31 @@ TEST(CollisionSectionRating, PrecedentGivesTheSameRatingWithFewerTests) {
     }
   }
   EXPECT_GT(values_taken, 0);
+}
+
+TEST(CollisionSectionRating, PrecedentOfAnotherTimeSpanGivesNothing) {
+  // An interval's name means the same times only for the same section span. The base moves
+  // alike in any two trajectories; a cube slides through it along y (y = −1 at t = 0 to 1 at
+  // t = 4), so what the base met depends on the span: a section of another span takes nothing.
+  ArmScene s({moving_box("slider", {0.2, 0.2, 0.2}, {key(0, 0, -1, 0), key(4, 0, 1, 0)})}, true);
+  auto before = s.straight({1.2, 0}, 0, {1.2, 0}, 4, TrajectoryType::BangBangPath);
+  auto after = s.straight({1.2, 0}, 0, {1.2, 0}, 2.5, TrajectoryType::BangBangPath);
+  for (SafetyDistances mode : {SafetyDistances::Exact, SafetyDistances::Approximate}) {
+    const CollisionRatingResult anchor = rate_collision(*s.world, *s.data, *before, 0, 0.01, mode);
+    const CollisionRatingResult alone = rate_collision(*s.world, *s.data, *after, 0, 0.01, mode);
+    ASSERT_GT(anchor.rating, 0);
+    RatingBound b;
+    b.precedent = before.get();
+    b.precedent_record = anchor.record;
+    const CollisionRatingResult taken = rate_collision(*s.world, *s.data, *after, 0, 0.01, mode, b);
+    EXPECT_EQ(taken.statistics.reused_outcomes + taken.statistics.reused_values, 0);
+    EXPECT_EQ(taken.rating, alone.rating);
+    EXPECT_EQ(taken.record->outcomes, alone.record->outcomes);
+    // The same span takes the base's outcomes.
+    const CollisionRatingResult again = rate_collision(*s.world, *s.data, *before, 0, 0.01, mode, b);
+    EXPECT_GT(again.statistics.reused_outcomes, 0);
+    EXPECT_EQ(again.rating, anchor.rating);
+  }
 }
 
 TEST(CollisionSectionRating, SectionRatingIsTheDeepestRatedInstant) {

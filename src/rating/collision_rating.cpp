@@ -107,10 +107,16 @@ struct Section {
   }
 
   /// Takes the precedent's record if it was made in the same mode with the same precision for
-  /// a section the dimensions of a link's chain move alike in (and else none).
+  /// the same time span (an interval's name then means the same times, so the obstacles and
+  /// their safety distances are as there) and the dimensions of some link's chain move alike
+  /// (and else none). The base moves alike with any trajectory of the same span.
   void take_precedent(const RatingBound& bound, int section) {
     const CollisionRecord* r = bound.precedent_record.get();
     if (!bound.precedent || !r || r->mode != mode || r->precision != p || r->entries != record->entries) return;
+    const auto& other = bound.precedent->base_points().points;
+    if (section + 1 >= static_cast<int>(other.size()) || other[static_cast<size_t>(section)].t != t0 ||
+        other[static_cast<size_t>(section) + 1].t != t1)
+      return;
     const std::vector<char> dims = trajectory.dimensions_alike(section, *bound.precedent);
     const RobotModel& robot = world.robot_model();
     alike.assign(record->entries, 0);
