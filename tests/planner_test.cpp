@@ -755,37 +755,47 @@ void expect_same_search_path(const PlanResult& a, const PlanResult& b) {
   expect_same_base_points(a, b);
 }
 
+/// Puma-star planned with `without` (an extension switched off) and with the default options:
+/// the two results and their raters' statistics.
+struct PumaStarRuns {
+  PlanResult without, with;
+  RatingStatistics rated_without, rated_with;
+};
+PumaStarRuns plan_puma_star_with_and_without(const PlanOptions& without) {
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/puma-star.xml");
+  PumaStarRuns runs;
+  auto rater_a = make_section_rater(scene, 0);
+  runs.without = plan(scene, 0, *rater_a, scene.parameters, without);
+  runs.rated_without = rater_a->statistics();
+  auto rater_b = make_section_rater(scene, 0);
+  runs.with = plan(scene, 0, *rater_b, scene.parameters, PlanOptions{});
+  runs.rated_with = rater_b->statistics();
+  return runs;
+}
+
 TEST(Planner, BoundedRatingsChangeNoDecision) {
   // Branch and bound (PlanOptions::bounded_ratings) only stops ratings whose section would be
   // rejected anyway, so the search must take exactly the same path with and without it: same
   // base points, same accepted moves, adds and deletes; only the work differs. Puma-star
   // rejects thousands of moves and runs in about a second.
-  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/puma-star.xml");
   PlanOptions full;
   full.bounded_ratings = false;
-  auto rater_a = make_section_rater(scene, 0);
-  const PlanResult a = plan(scene, 0, *rater_a, scene.parameters, full);
-  auto rater_b = make_section_rater(scene, 0);
-  const PlanResult b = plan(scene, 0, *rater_b, scene.parameters, PlanOptions{});
-  expect_same_search_path(a, b);
-  EXPECT_EQ(a.statistics.ratings_cut, 0);
-  EXPECT_GT(b.statistics.ratings_cut, 0);  // the bound did stop ratings
-  EXPECT_LT(rater_b->statistics().collision_tests, rater_a->statistics().collision_tests);
+  const PumaStarRuns r = plan_puma_star_with_and_without(full);
+  expect_same_search_path(r.without, r.with);
+  EXPECT_EQ(r.without.statistics.ratings_cut, 0);
+  EXPECT_GT(r.with.statistics.ratings_cut, 0);  // the bound did stop ratings
+  EXPECT_LT(r.rated_with.collision_tests, r.rated_without.collision_tests);
 }
 
 TEST(Planner, TakingFromPrecedentsChangesNoDecision) {
   // PlanOptions::take_from_precedent: a moved section takes the outcomes of links the move
   // leaves where they were from the rating before the move. Same answers, so the same search.
-  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/puma-star.xml");
   PlanOptions own;
   own.take_from_precedent = false;
-  auto rater_a = make_section_rater(scene, 0);
-  const PlanResult a = plan(scene, 0, *rater_a, scene.parameters, own);
-  auto rater_b = make_section_rater(scene, 0);
-  const PlanResult b = plan(scene, 0, *rater_b, scene.parameters, PlanOptions{});
-  expect_same_search_path(a, b);
-  EXPECT_EQ(rater_a->statistics().outcomes_taken, 0);
-  EXPECT_GT(rater_b->statistics().outcomes_taken, 0);
+  const PumaStarRuns r = plan_puma_star_with_and_without(own);
+  expect_same_search_path(r.without, r.with);
+  EXPECT_EQ(r.rated_without.outcomes_taken, 0);
+  EXPECT_GT(r.rated_with.outcomes_taken, 0);
 }
 
 /// The analytic rater with its collision ratings rounded up to steps of `step` (none if 0); in

@@ -435,6 +435,16 @@ TRAJECTORY_PROPERTY(SectionBoundsBoundSamples, section_bounds_bound_samples)
 // with room also time) changes only the sections affected_sections declares; every other
 // section is bit-for-bit the same at dense samples. And the declaration is not wider than
 // needed: moving every dimension of the base point by ≥ 0.1 changes each declared section.
+/// A random time for base point k of c that keeps δ to its neighbours (start and goal may move
+/// by up to 1 s).
+double random_time_for(const Case& c, int k) {
+  const int N = static_cast<int>(c.bp.points.size());
+  const double t = c.bp.points[static_cast<size_t>(k)].t;
+  const double lo = k == 0 ? t - 1 : c.bp.points[static_cast<size_t>(k) - 1].t + c.delta;
+  const double hi = k == N - 1 ? t + 1 : c.bp.points[static_cast<size_t>(k) + 1].t - c.delta;
+  return uniform(lo, hi);
+}
+
 void changes_stay_local(TrajectoryType type) {
   const Case c = random_case();
   const int N = static_cast<int>(c.bp.points.size());
@@ -443,11 +453,7 @@ void changes_stay_local(TrajectoryType type) {
   BasePoint& p = changed.points[k];
   for (int j = 0; j < p.q.size(); ++j) p.q[j] += (*rc::gen::inRange(0, 2) ? 1 : -1) * uniform(0.1, 2);
   const bool move_time = *rc::gen::inRange(0, 2) == 1;
-  if (move_time) {
-    const double lo = k == 0 ? p.t - 1 : c.bp.points[k - 1].t + c.delta;
-    const double hi = k == N - 1 ? p.t + 1 : c.bp.points[k + 1].t - c.delta;
-    p.t = uniform(lo, hi);
-  }
+  if (move_time) p.t = random_time_for(c, k);
   const auto old_tr = make_trajectory(type, c.bp, c.dofs);
   const auto new_tr = make_trajectory(type, changed, c.dofs);
   const auto [first, last] = old_tr->affected_sections(k);
@@ -492,11 +498,7 @@ void alike_dimensions_move_alike(TrajectoryType type) {
   BasePoint& p = changed.points[k];
   p.q[j] += (*rc::gen::inRange(0, 2) ? 1 : -1) * uniform(0.1, 2);
   const bool move_time = *rc::gen::inRange(0, 3) == 0;
-  if (move_time) {
-    const double lo = k == 0 ? p.t - 1 : c.bp.points[k - 1].t + c.delta;
-    const double hi = k == N - 1 ? p.t + 1 : c.bp.points[k + 1].t - c.delta;
-    p.t = uniform(lo, hi);
-  }
+  if (move_time) p.t = random_time_for(c, k);
   const auto old_tr = make_trajectory(type, c.bp, c.dofs);
   const auto new_tr = make_trajectory(type, changed, c.dofs);
   const auto [first, last] = old_tr->affected_sections(k);
