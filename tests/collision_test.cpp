@@ -273,9 +273,10 @@ TEST(CollisionWorld, SphereAgainstSphereMatchesClosedForm) {
 }
 
 TEST(CollisionWorld, SafetyDistanceAgreesWithFclDistance) {
-  // Random poses of a non-convex link (two boxes in an L) against a tessellated sphere and a
-  // rotated box. free-with-d must hold exactly when the FCL distance exceeds d; both compute
-  // exact triangle distances, so they may disagree only within rounding: 1e-9 [m].
+  // Random poses of a non-convex link (two boxes in an L) against a tessellated sphere, a
+  // rotated box and a U of three boxes (bodies of several shapes are tested shape by shape,
+  // MeshGeometry::parts). free-with-d must hold exactly when the FCL distance exceeds d; both
+  // compute exact triangle distances, so they may disagree only within rounding: 1e-9 [m].
   const uint64_t seed = 7001;
   std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
   std::mt19937_64 rng(seed);
@@ -284,13 +285,17 @@ TEST(CollisionWorld, SafetyDistanceAgreesWithFclDistance) {
   X_S.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   World w(chain_robot({l_link()}),
           {obstacle("ball", {sphere(0.25, 16)}, translation(0.5, 0, 0)),
-           obstacle("slab", {box({0.2, 0.7, 0.3}, X_S)}, translation(-0.4, 0.2, 0.1))});
+           obstacle("slab", {box({0.2, 0.7, 0.3}, X_S)}, translation(-0.4, 0.2, 0.1)),
+           obstacle("u",
+                    {box({0.1, 0.5, 0.3}, translation(-0.2, 0, 0)), box({0.1, 0.5, 0.3}, translation(0.2, 0, 0)),
+                     box({0.5, 0.1, 0.3}, translation(0, -0.25, 0))},
+                    translation(0, -0.5, -0.2))});
   int free_count = 0, near_count = 0, colliding = 0;
   const double tol = 1e-9;
   for (int trial = 0; trial < 400; ++trial) {
     w.place({random_pose(rng, 0.7)});
     const double d = ud(rng);
-    for (int o = 0; o < 2; ++o) {
+    for (int o = 0; o < 3; ++o) {
       const double dist = pair_distance(w.world, w.data, {0, BodyId::obstacle(o)});
       const bool free = pair_free_with_distance(w.world, w.data, {0, BodyId::obstacle(o)}, d);
       if (dist > d + tol) {

@@ -49,6 +49,16 @@ std::shared_ptr<const MeshGeometry> build_geometry(const std::vector<Shape>& sha
       g->bvh->addSubModel(ps, ts) != fcl::BVH_OK || g->bvh->endModel() != fcl::BVH_OK)
     throw InputError(owner + ": FCL could not build the bounding-volume tree");
   g->bvh->computeLocalAABB();
+  if (shapes.size() > 1) {
+    int first = 0;
+    for (const Shape& shape : shapes) {
+      auto part = build_geometry({shape}, owner);
+      if (!part) continue;
+      const int n = static_cast<int>(part->triangles.size());
+      g->parts.push_back({std::move(part), first});
+      first += n;
+    }
+  }
   return g;
 }
 
@@ -88,8 +98,59 @@ bool boxes_separated(const Eigen::Matrix3d& R, const Vec3& T, const Vec3& a, con
   return false;
 }
 
+namespace {
+
+/// free_with_distance of two bodies of one shape each (or of merged trees).
+bool free_with_distance_of_parts(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
+                                 TraversalScratch& scratch, long long& leaves, std::pair<int, int>* found) {
+  const Vec3 cB = X_AB * B.sphere_centre;
+  if ((cB - A.sphere_centre).norm() - A.sphere_radius - B.sphere_radius > d) return true;
+  bool free = true;
+  auto leaf = [&](int ia, int ib, const Triangle& ta, const Triangle& tb) {
+    ++leaves;
+    if (triangles_farther_than(ta, tb, d)) return true;
+    free = false;
+    if (found) *found = {ia, ib};
+    return false;
+  };
+  for_each_near_pair(A, B, X_AB, d, scratch, leaf);
+  return free;
+}
+
+}  // namespace
+
 bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
                         TraversalScratch& scratch, TraversalCounters* counters, std::pair<int, int>* witness) {
+  if (!A.parts.empty() || !B.parts.empty()) {
+    const Vec3 cB = X_AB * B.sphere_centre;
+    if ((cB - A.sphere_centre).norm() - A.sphere_radius - B.sphere_radius > d) return true;
+    long long leaves = 0;
+    Triangle ta, tb;
+    if (witness && witness_triangles(A, B, *witness, X_AB.linear(), X_AB.translation(), ta, tb)) {
+      ++leaves;
+      if (!triangles_farther_than(ta, tb, d)) {
+        if (counters) counters->triangle_tests += leaves;
+        return false;
+      }
+    }
+    const MeshGeometry::Part whole_a{nullptr, 0}, whole_b{nullptr, 0};
+    const size_t na = std::max<size_t>(1, A.parts.size()), nb = std::max<size_t>(1, B.parts.size());
+    bool free = true;
+    for (size_t i = 0; i < na && free; ++i) {
+      const MeshGeometry::Part& pa = A.parts.empty() ? whole_a : A.parts[i];
+      const MeshGeometry& a = pa.geometry ? *pa.geometry : A;
+      for (size_t j = 0; j < nb && free; ++j) {
+        const MeshGeometry::Part& pb = B.parts.empty() ? whole_b : B.parts[j];
+        const MeshGeometry& b = pb.geometry ? *pb.geometry : B;
+        std::pair<int, int> found{-1, -1};
+        if (free_with_distance_of_parts(a, b, X_AB, d, scratch, leaves, &found)) continue;
+        free = false;
+        if (witness) *witness = {found.first + pa.first, found.second + pb.first};
+      }
+    }
+    if (counters) counters->triangle_tests += leaves;
+    return free;
+  }
   // Whole-body bound first: bounding spheres farther apart than d.
   const Vec3 cB = X_AB * B.sphere_centre;
   if ((cB - A.sphere_centre).norm() - A.sphere_radius - B.sphere_radius > d) return true;

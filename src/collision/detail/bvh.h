@@ -30,6 +30,16 @@ struct MeshGeometry {
   std::vector<Eigen::AlignedBox3d> triangle_boxes;   ///< box of each triangle, body frame
   Vec3 sphere_centre = Vec3::Zero();                 ///< bounding sphere of all vertices, body frame [m]
   double sphere_radius = 0;                          ///< [m]
+  /// A body of several shapes also has one geometry per shape (its triangles are those from
+  /// `first` on, in the body frame): the safety-distance test descends their trees one by one.
+  /// A merged tree's upper boxes enclose several shapes (the walls of a room, the five boxes of
+  /// puma-trap's horseshoe) and rarely separate from a link between them; each shape's own
+  /// box does. Empty for a body of one shape.
+  struct Part {
+    std::shared_ptr<const MeshGeometry> geometry;
+    int first = 0;
+  };
+  std::vector<Part> parts;
   Triangle triangle(int i) const {
     const Eigen::Vector3i& t = triangles[static_cast<size_t>(i)];
     return {vertices[static_cast<size_t>(t[0])], vertices[static_cast<size_t>(t[1])],
