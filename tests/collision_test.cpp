@@ -520,14 +520,21 @@ TEST(CollisionStaticRating, RatingFallsAsMovingObstacleLeaves) {
 TEST(CollisionStaticRating, BestFirstSearchEqualsBruteForce) {
   // C_l from every triangle pair within d (triangle_contacts: no pruning) against the pruned
   // best-first search of rate_configuration, on random poses of a non-convex link among a
-  // sphere and a box. Both evaluate the same exact formulas: agreement to rounding, 1e-12.
-  // The link and the box are searched pair by pair, the link and the sphere through the trees.
+  // sphere, a box and a U of three boxes. Both evaluate the same exact formulas: agreement to
+  // rounding, 1e-12. The link and the box are searched pair by pair, the link and the sphere
+  // through the trees, the U shape by shape (MeshGeometry::parts).
   const uint64_t seed = 7002;
   std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
   std::mt19937_64 rng(seed);
-  World w(rated_l_link(), ball_and_slab());
+  std::vector<Obstacle> obstacles = ball_and_slab();
+  obstacles.push_back(obstacle("u",
+                               {box({0.1, 0.5, 0.3}, translation(-0.2, 0, 0)), box({0.1, 0.5, 0.3}, translation(0.2, 0, 0)),
+                                box({0.5, 0.1, 0.3}, translation(0, -0.25, 0))},
+                               translation(0, -0.45, -0.1)));
+  World w(rated_l_link(), obstacles);
   ASSERT_FALSE(detail::pairwise(*w.world.links[1].mesh, *w.world.obstacles[0].mesh));
   ASSERT_TRUE(detail::pairwise(*w.world.links[1].mesh, *w.world.obstacles[1].mesh));
+  ASSERT_EQ(w.world.obstacles[2].mesh->parts.size(), 3u);
   const double d = 0.05;
   int intersecting = 0, near_only = 0;
   for (int trial = 0; trial < 300; ++trial) {
@@ -539,7 +546,7 @@ TEST(CollisionStaticRating, BestFirstSearchEqualsBruteForce) {
     const Vec3 o_W = X * L.collision_centre;
     bool any_x = false;
     double min_c = kInfinity, min_dr = kInfinity;
-    for (int ob = 0; ob < 2; ++ob)
+    for (int ob = 0; ob < 3; ++ob)
       for (const TriangleContact& c : triangle_contacts(w.world, w.data, 1, BodyId::obstacle(ob), d)) {
         if (c.intersecting) {
           any_x = true;

@@ -400,10 +400,15 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
   const Pose& X_WL = data.X_WL[static_cast<size_t>(l)];
   const Pose X_LW = X_WL.inverse();
   // The bodies whose triangles count for C_l: every obstacle, and the rating partners.
+  // A body of several shapes is a partner per shape (MeshGeometry::parts, as in the
+  // safety-distance test): each shape's own spheres and boxes. The minima are the same.
   struct Partner {
-    const MeshGeometry* mesh;
+    const MeshGeometry* mesh;      ///< the body, or one of its shapes
+    const MeshGeometry* body;      ///< the whole body: the witness's triangle indices are its
+    int first;                     ///< index in `body` of mesh's first triangle
     Pose X_LB;
     std::pair<int, int>* witness;  ///< in data.rating_witness
+    bool tries_witness;            ///< the first partner of its body (the witness is tried once)
   };
   const size_t num_bodies = world.obstacles.size() + world.links.size();
   if (data.rating_witness.size() != world.links.size() * num_bodies)
@@ -411,7 +416,17 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
   std::pair<int, int>* witness_of_l = &data.rating_witness[static_cast<size_t>(l) * num_bodies];
   std::vector<Partner> partners;
   auto add = [&](const MeshGeometry* B, const Pose& X_WB, size_t body) {
-    if (B && !spheres_apart(*L.mesh, X_WL, *B, X_WB, d)) partners.push_back({B, X_LW * X_WB, witness_of_l + body});
+    if (!B || spheres_apart(*L.mesh, X_WL, *B, X_WB, d)) return;
+    if (B->parts.empty()) {
+      partners.push_back({B, B, 0, X_LW * X_WB, witness_of_l + body, true});
+      return;
+    }
+    bool first_of_body = true;
+    for (const MeshGeometry::Part& part : B->parts) {
+      if (spheres_apart(*L.mesh, X_WL, *part.geometry, X_WB, d)) continue;
+      partners.push_back({part.geometry.get(), B, part.first, X_LW * X_WB, witness_of_l + body, first_of_body});
+      first_of_body = false;
+    }
   };
   for (int ob = 0; ob < world.num_obstacles(); ++ob)
     add(world.obstacles[static_cast<size_t>(ob)].mesh.get(), data.X_WO[static_cast<size_t>(ob)], static_cast<size_t>(ob));
@@ -423,7 +438,8 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
   auto no_order = [](const fcl::OBBd&, const fcl::OBBd&) { return false; };
   // The witness pair of partner P in L's frame, if one is recorded.
   auto witness_pair = [&](const Partner& P, detail::Triangle& ta, detail::Triangle& tb) {
-    return detail::witness_triangles(*L.mesh, *P.mesh, *P.witness, P.X_LB.linear(), P.X_LB.translation(), ta, tb);
+    return P.tries_witness &&
+           detail::witness_triangles(*L.mesh, *P.body, *P.witness, P.X_LB.linear(), P.X_LB.translation(), ta, tb);
   };
 
   // 1. Does any triangle of l intersect? (early exit) This decides which case of C_l applies;
@@ -456,7 +472,7 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
           if (x.num_points == 0) return true;
           any_intersection = true;
           min_c = detail::distance_to_intersection(o, x);
-          *P.witness = {ia, ib};
+          *P.witness = {ia, ib + P.first};
           return false;
         },
         no_order);
@@ -492,7 +508,7 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
             if (dr < min_dr) {
               min_dr = dr;
               any_near = true;
-              *P.witness = {ia, ib};
+              *P.witness = {ia, ib + P.first};
             }
             return true;
           },
@@ -536,7 +552,7 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
       const double c = detail::distance_to_intersection(o, x);
       if (c < min_c) {
         min_c = c;
-        *P.witness = {ia, ib};  // the intersecting pair nearest o so far: tried first next time
+        *P.witness = {ia, ib + P.first};  // the intersecting pair nearest o so far: tried first next time
       }
       return;
     }
