@@ -100,9 +100,10 @@ bool boxes_separated(const Eigen::Matrix3d& R, const Vec3& T, const Vec3& a, con
 
 namespace {
 
-/// free_with_distance of two bodies of one shape each (or of merged trees).
-bool free_with_distance_of_parts(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
-                                 TraversalScratch& scratch, long long& leaves, std::pair<int, int>* found) {
+/// free_with_distance of two bodies of one shape each, or of a shape and a whole body: their
+/// bounding spheres, then the descent of their trees. `found` receives the pair too close.
+bool shapes_free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
+                               TraversalScratch& scratch, long long& leaves, std::pair<int, int>& found) {
   const Vec3 cB = X_AB * B.sphere_centre;
   if ((cB - A.sphere_centre).norm() - A.sphere_radius - B.sphere_radius > d) return true;
   bool free = true;
@@ -110,7 +111,7 @@ bool free_with_distance_of_parts(const MeshGeometry& A, const MeshGeometry& B, c
     ++leaves;
     if (triangles_farther_than(ta, tb, d)) return true;
     free = false;
-    if (found) *found = {ia, ib};
+    found = {ia, ib};
     return false;
   };
   for_each_near_pair(A, B, X_AB, d, scratch, leaf);
@@ -121,36 +122,6 @@ bool free_with_distance_of_parts(const MeshGeometry& A, const MeshGeometry& B, c
 
 bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
                         TraversalScratch& scratch, TraversalCounters* counters, std::pair<int, int>* witness) {
-  if (!A.parts.empty() || !B.parts.empty()) {
-    const Vec3 cB = X_AB * B.sphere_centre;
-    if ((cB - A.sphere_centre).norm() - A.sphere_radius - B.sphere_radius > d) return true;
-    long long leaves = 0;
-    Triangle ta, tb;
-    if (witness && witness_triangles(A, B, *witness, X_AB.linear(), X_AB.translation(), ta, tb)) {
-      ++leaves;
-      if (!triangles_farther_than(ta, tb, d)) {
-        if (counters) counters->triangle_tests += leaves;
-        return false;
-      }
-    }
-    const MeshGeometry::Part whole_a{nullptr, 0}, whole_b{nullptr, 0};
-    const size_t na = std::max<size_t>(1, A.parts.size()), nb = std::max<size_t>(1, B.parts.size());
-    bool free = true;
-    for (size_t i = 0; i < na && free; ++i) {
-      const MeshGeometry::Part& pa = A.parts.empty() ? whole_a : A.parts[i];
-      const MeshGeometry& a = pa.geometry ? *pa.geometry : A;
-      for (size_t j = 0; j < nb && free; ++j) {
-        const MeshGeometry::Part& pb = B.parts.empty() ? whole_b : B.parts[j];
-        const MeshGeometry& b = pb.geometry ? *pb.geometry : B;
-        std::pair<int, int> found{-1, -1};
-        if (free_with_distance_of_parts(a, b, X_AB, d, scratch, leaves, &found)) continue;
-        free = false;
-        if (witness) *witness = {found.first + pa.first, found.second + pb.first};
-      }
-    }
-    if (counters) counters->triangle_tests += leaves;
-    return free;
-  }
   // Whole-body bound first: bounding spheres farther apart than d.
   const Vec3 cB = X_AB * B.sphere_centre;
   if ((cB - A.sphere_centre).norm() - A.sphere_radius - B.sphere_radius > d) return true;
@@ -163,15 +134,22 @@ bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose
       return false;
     }
   }
+  // Shape by shape (MeshGeometry::parts); a body of one shape is its own only part.
+  const MeshGeometry::Part whole{nullptr, 0};
+  const size_t na = std::max<size_t>(1, A.parts.size()), nb = std::max<size_t>(1, B.parts.size());
   bool free = true;
-  auto leaf = [&](int ia, int ib, const Triangle& ta, const Triangle& tb) {
-    ++leaves;
-    if (triangles_farther_than(ta, tb, d)) return true;
-    free = false;
-    if (witness) *witness = {ia, ib};
-    return false;
-  };
-  for_each_near_pair(A, B, X_AB, d, scratch, leaf);
+  for (size_t i = 0; i < na && free; ++i) {
+    const MeshGeometry::Part& pa = A.parts.empty() ? whole : A.parts[i];
+    for (size_t j = 0; j < nb && free; ++j) {
+      const MeshGeometry::Part& pb = B.parts.empty() ? whole : B.parts[j];
+      std::pair<int, int> found{-1, -1};
+      if (shapes_free_with_distance(pa.geometry ? *pa.geometry : A, pb.geometry ? *pb.geometry : B, X_AB, d, scratch,
+                                    leaves, found))
+        continue;
+      free = false;
+      if (witness) *witness = {found.first + pa.first, found.second + pb.first};
+    }
+  }
   if (counters) counters->triangle_tests += leaves;
   return free;
 }
