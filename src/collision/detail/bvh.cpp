@@ -101,11 +101,15 @@ bool boxes_separated(const Eigen::Matrix3d& R, const Vec3& T, const Vec3& a, con
 namespace {
 
 /// free_with_distance of two bodies of one shape each, or of a shape and a whole body: their
-/// bounding spheres, then the descent of their trees. `found` receives the pair too close.
+/// bounding spheres (unless the caller has just tested them: `spheres_tested`), then the
+/// descent of their trees. `found` receives the pair too close.
 bool shapes_free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
-                               TraversalScratch& scratch, long long& leaves, std::pair<int, int>& found) {
-  const Vec3 cB = X_AB * B.sphere_centre;
-  if ((cB - A.sphere_centre).norm() - A.sphere_radius - B.sphere_radius > d) return true;
+                               bool spheres_tested, TraversalScratch& scratch, long long& leaves,
+                               std::pair<int, int>& found) {
+  if (!spheres_tested) {
+    const Vec3 cB = X_AB * B.sphere_centre;
+    if ((cB - A.sphere_centre).norm() - A.sphere_radius - B.sphere_radius > d) return true;
+  }
   bool free = true;
   auto leaf = [&](int ia, int ib, const Triangle& ta, const Triangle& tb) {
     ++leaves;
@@ -143,8 +147,9 @@ bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose
     for (size_t j = 0; j < nb && free; ++j) {
       const MeshGeometry::Part& pb = B.parts.empty() ? whole : B.parts[j];
       std::pair<int, int> found{-1, -1};
-      if (shapes_free_with_distance(pa.geometry ? *pa.geometry : A, pb.geometry ? *pb.geometry : B, X_AB, d, scratch,
-                                    leaves, found))
+      // Two whole bodies: their spheres were tested above.
+      if (shapes_free_with_distance(pa.geometry ? *pa.geometry : A, pb.geometry ? *pb.geometry : B, X_AB, d,
+                                    !pa.geometry && !pb.geometry, scratch, leaves, found))
         continue;
       free = false;
       if (witness) *witness = {found.first + pa.first, found.second + pb.first};
