@@ -64,6 +64,17 @@ CollisionWorld make_collision_world(const Scene& scene, int robot) {
         g.vertex_radius = std::max(g.vertex_radius, v.norm());
       }
     g.reference_points = reference_points(g.mesh.get());
+    if (g.mesh) {
+      const auto& boxes = g.mesh->triangle_boxes;
+      g.triangles_near_centre.resize(boxes.size());
+      for (size_t i = 0; i < boxes.size(); ++i) g.triangles_near_centre[i] = static_cast<int>(i);
+      std::stable_sort(g.triangles_near_centre.begin(), g.triangles_near_centre.end(), [&](int x, int y) {
+        return boxes[static_cast<size_t>(x)].exteriorDistance(g.collision_centre) <
+               boxes[static_cast<size_t>(y)].exteriorDistance(g.collision_centre);
+      });
+      for (int i : g.triangles_near_centre)
+        g.centre_distances.push_back(boxes[static_cast<size_t>(i)].exteriorDistance(g.collision_centre));
+    }
   }
   for (const Joint& j : r.joints) {
     if (j.child_link < 0 || j.child_link >= n || j.parent_link < 0 || j.parent_link >= n)
@@ -561,9 +572,10 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
     const double dr = detail::triangle_distance(ta, tb);
     if (dr < d) min_c = std::min(min_c, far + dr);
   };
-  // Small pairs of meshes (detail::pairwise) are searched pair by pair, skipping the triangles
-  // of l that lie no nearer o than the best c so far: each of their contributions is at least
-  // as far from o as their box. The minimum is the same either way.
+  // Small pairs of meshes (detail::pairwise) are searched pair by pair, l's triangles nearest
+  // o first, skipping the triangles of either body that lie no nearer o than the best c so
+  // far: an intersection point lies in both triangles, and a near pair's far + d_r is at least
+  // the distance from o of the other triangle's nearest point. The minimum is the same either way.
   for (size_t p = 0; p < partners.size(); ++p) {
     const Partner& P = partners[p];
     o_B[p] = P.X_LB.inverse() * o;
@@ -571,9 +583,8 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
       push(static_cast<int>(p), 0, 0);
       continue;
     }
-    detail::for_each_pair_within(
-        *L.mesh, *P.mesh, P.X_LB, d, data.stack,
-        [&](const Eigen::AlignedBox3d& box) { return box.exteriorDistance(o) >= min_c; },
+    detail::for_each_pair_nearest(
+        *L.mesh, *P.mesh, P.X_LB, d, L.triangles_near_centre, L.centre_distances, o, min_c, data.stack,
         [&](int ia, int ib, const detail::Triangle& ta, const detail::Triangle& tb) {
           leaf(P, ia, ib, ta, tb);
           return true;

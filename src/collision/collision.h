@@ -48,6 +48,7 @@ struct TraversalScratch {
   std::vector<std::pair<int, int>> stack;
   std::vector<Triangle> placed;
   std::vector<Eigen::AlignedBox3d> placed_boxes;
+  std::vector<double> placed_bounds;
 };
 }  // namespace detail
 
@@ -78,6 +79,11 @@ struct LinkCollisionGeometry {
   /// Reference points x_l, y_l, z_l in the link frame (section 6.3 / 7.3): the origin, the
   /// per-axis extension (max |v_x|, max |v_y|, max |v_z|) and its mirror (−, −, +).
   std::array<Eigen::Vector3d, 3> reference_points;
+  /// The link's triangles by increasing distance of their boxes from o_l (ties by index), and
+  /// those distances: the pair-by-pair search of C_l visits them nearest o_l first and stops
+  /// where they cannot improve on the best value (section 7.2's best-first search).
+  std::vector<int> triangles_near_centre;
+  std::vector<double> centre_distances;
   int parent = -1;                   ///< parent link, −1 for the base
   std::vector<int> rating_partners;  ///< links whose triangles count for C_l (not l, not its descendants, not excluded)
 };

@@ -1,5 +1,7 @@
 #include "collision/detail/bvh.h"
 
+#include <fcl/narrowphase/detail/gjk_solver_indep.h>
+
 #include <cmath>
 
 #include "model/error.h"
@@ -49,6 +51,10 @@ std::shared_ptr<const MeshGeometry> build_geometry(const std::vector<Shape>& sha
       g->bvh->addSubModel(ps, ts) != fcl::BVH_OK || g->bvh->endModel() != fcl::BVH_OK)
     throw InputError(owner + ": FCL could not build the bounding-volume tree");
   g->bvh->computeLocalAABB();
+  if (shapes.size() == 1 && shapes.front().kind == Shape::Kind::Box) {
+    const Shape& box = shapes.front();
+    g->box = MeshGeometry::BoxShape{box.X_FS, box.box_size / 2, std::make_shared<const fcl::Boxd>(box.box_size)};
+  }
   if (shapes.size() > 1) {
     int first = 0;
     for (const Shape& shape : shapes) {
@@ -98,6 +104,34 @@ bool boxes_separated(const Eigen::Matrix3d& R, const Vec3& T, const Vec3& a, con
   return false;
 }
 
+BoxPairAnswer box_pair_answer(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d) {
+  constexpr double kMargin = 1e-12;  // [m], far above the rounding of either test
+  const MeshGeometry::BoxShape& a = *A.box;
+  const MeshGeometry::BoxShape& b = *B.box;
+  const Pose X_Bb = X_AB * b.X_BS;  // B's box in A's frame
+  const Pose X_ab = a.X_BS.inverse() * X_Bb;
+  if (boxes_separated(X_ab.linear(), X_ab.translation(), a.half, b.half, d + kMargin)) return BoxPairAnswer::Free;
+  fcl::detail::GJKSolver_indep<double> gjk;
+  // The first direction GJK looks along: between the boxes' centres.
+  gjk.enableCachedGuess(true);
+  gjk.setCachedGuess(X_Bb.translation() - a.X_BS.translation());
+  double distance = 0;
+  Vec3 on_a, on_b;
+  if (!gjk.shapeDistance(*a.fcl_box, a.X_BS, *b.fcl_box, X_Bb, &distance, &on_a, &on_b))
+    return BoxPairAnswer::Unknown;  // overlapping (or GJK failed)
+  const Vec3 u = on_b - on_a;
+  const double n = u.norm();
+  if (!(n > 0) || !std::isfinite(n)) return BoxPairAnswer::Unknown;
+  // The projections' gap along e = u/|u|: min over B's box of e·x − max over A's box of e·x.
+  const Vec3 e = u / n;
+  const double max_a = e.dot(a.X_BS.translation()) + (a.X_BS.linear().transpose() * e).cwiseAbs().dot(a.half);
+  const double min_b = e.dot(X_Bb.translation()) - (X_Bb.linear().transpose() * e).cwiseAbs().dot(b.half);
+  const double gap = min_b - max_a;
+  if (gap > d + kMargin) return BoxPairAnswer::Free;
+  if (gap > kMargin && n < d - kMargin) return BoxPairAnswer::TooClose;
+  return BoxPairAnswer::Unknown;
+}
+
 namespace {
 
 /// free_with_distance of two bodies of one shape each, or of a shape and a whole body: their
@@ -109,6 +143,11 @@ bool shapes_free_with_distance(const MeshGeometry& A, const MeshGeometry& B, con
   if (!spheres_tested) {
     const Vec3 cB = X_AB * B.sphere_centre;
     if ((cB - A.sphere_centre).norm() - A.sphere_radius - B.sphere_radius > d) return true;
+  }
+  if (A.box && B.box) {
+    const BoxPairAnswer answer = box_pair_answer(A, B, X_AB, d);
+    if (answer == BoxPairAnswer::Free) return true;
+    if (answer == BoxPairAnswer::TooClose) return false;  // no triangle pair to name
   }
   bool free = true;
   auto leaf = [&](int ia, int ib, const Triangle& ta, const Triangle& tb) {
@@ -152,7 +191,7 @@ bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose
                                     !pa.geometry && !pb.geometry, scratch, leaves, found))
         continue;
       free = false;
-      if (witness) *witness = {found.first + pa.first, found.second + pb.first};
+      if (witness && found.first >= 0) *witness = {found.first + pa.first, found.second + pb.first};
     }
   }
   if (counters) counters->triangle_tests += leaves;

@@ -7,9 +7,11 @@
 #pragma once
 
 #include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
 #include <fcl/math/bv/OBBRSS.h>
 
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -40,6 +42,16 @@ struct MeshGeometry {
     int first = 0;
   };
   std::vector<Part> parts;
+  /// A body (or part) of one box shape: its pose in the body frame and half-extents [m], and
+  /// FCL's box for GJK. Two boxes are decided by their exact distance (box_pair_answer), not
+  /// triangle by triangle. (Cylinders and spheres are convex too, but GJK on their many
+  /// vertices measured slower than their triangles: puma-trap +14 %.)
+  struct BoxShape {
+    Pose X_BS;
+    Vec3 half;
+    std::shared_ptr<const fcl::Boxd> fcl_box;
+  };
+  std::optional<BoxShape> box;
   Triangle triangle(int i) const {
     const Eigen::Vector3i& t = triangles[static_cast<size_t>(i)];
     return {vertices[static_cast<size_t>(t[0])], vertices[static_cast<size_t>(t[1])],
@@ -95,12 +107,30 @@ inline double box_gap(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b
   return std::max(0.0, ((a.min() - b.max()).cwiseMax(b.min() - a.max())).maxCoeff());
 }
 
-/// Pair-by-pair search: f(ia, ib, ta, tb) (triangles in A's frame) for every triangle pair of A
-/// and B whose boxes are at most `d` apart, skipping the triangles of A whose box (in A's frame)
-/// skip_a rejects; f returns false to stop. `d` is read for every pair, so f may lower it.
-template <class SkipA, class F>
-void for_each_pair_within(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, const double& d,
-                          TraversalScratch& scratch, SkipA&& skip_a, F&& f);
+/// Pair-by-pair search nearest a point first: f(ia, ib, ta, tb) (triangles in A's frame) for
+/// the triangle pairs of A and B whose boxes are at most `d` apart, A's triangles taken in
+/// `order_a` (increasing `bound_a`, a lower bound of what a pair with that triangle can give)
+/// until the bound reaches `limit`, and B's skipped where their placed box lies at least
+/// `limit` from the point p (in A's frame); f returns false to stop. `limit` is read for every
+/// pair, so f may lower it.
+template <class F>
+void for_each_pair_nearest(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
+                           const std::vector<int>& order_a, const std::vector<double>& bound_a, const Vec3& p,
+                           const double& limit, TraversalScratch& scratch, F&& f);
+
+/// What the exact distance of two boxes decides about "farther apart than d".
+enum class BoxPairAnswer { Free, TooClose, Unknown };
+
+/// Two boxes (A.box and B.box set), B placed in A's frame by X_AB: Free if they are certainly
+/// farther apart than d ≥ 0, TooClose if certainly not, Unknown near the threshold, when they
+/// overlap, or when GJK fails (the caller then descends their trees). Certificates, not GJK's
+/// word: Free needs an axis along which the boxes' projections are more than d apart (the
+/// fifteen of the separating-axis test, then the direction between GJK's nearest points) — a
+/// lower bound on the distance; TooClose needs GJK's two points (in the boxes) closer than d
+/// and such an axis proving the solids disjoint. The distance of disjoint solids is that of
+/// their surfaces, which the triangle test measures; a margin of 10⁻¹² m either side of d
+/// leaves the rounding to the triangle test, so the answer is the triangle test's.
+BoxPairAnswer box_pair_answer(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d);
 
 /// True if the distance between A and B is greater than d ≥ 0 [m], B placed in A's frame by
 /// X_AB. Sound: "true" is only returned when every triangle pair is farther apart than d.
@@ -200,28 +230,36 @@ void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose
       f, [](const fcl::OBBd&, const fcl::OBBd&) { return false; });
 }
 
-template <class SkipA, class F>
-void for_each_pair_within(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, const double& d,
-                          TraversalScratch& scratch, SkipA&& skip_a, F&& f) {
+template <class F>
+void for_each_pair_nearest(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
+                           const std::vector<int>& order_a, const std::vector<double>& bound_a, const Vec3& p,
+                           const double& limit, TraversalScratch& scratch, F&& f) {
   const Eigen::Matrix3d R0 = X_AB.linear();
   const Vec3 T0 = X_AB.translation();
   const int nb = static_cast<int>(B.triangles.size());
   scratch.placed.resize(static_cast<size_t>(nb));
   scratch.placed_boxes.resize(static_cast<size_t>(nb));
+  scratch.placed_bounds.resize(static_cast<size_t>(nb));
   Eigen::AlignedBox3d all;  // of B's placed triangles
   for (int ib = 0; ib < nb; ++ib) {
-    scratch.placed[static_cast<size_t>(ib)] = placed_triangle(B, ib, R0, T0);
-    scratch.placed_boxes[static_cast<size_t>(ib)] = triangle_box(scratch.placed[static_cast<size_t>(ib)]);
-    all.extend(scratch.placed_boxes[static_cast<size_t>(ib)]);
+    const size_t k = static_cast<size_t>(ib);
+    scratch.placed[k] = placed_triangle(B, ib, R0, T0);
+    scratch.placed_boxes[k] = triangle_box(scratch.placed[k]);
+    scratch.placed_bounds[k] = scratch.placed_boxes[k].exteriorDistance(p);
+    all.extend(scratch.placed_boxes[k]);
   }
-  for (int ia = 0; ia < static_cast<int>(A.triangles.size()); ++ia) {
+  for (size_t n = 0; n < order_a.size(); ++n) {
+    const int ia = order_a[n];
+    if (bound_a[n] >= limit) return;  // and every later triangle of A
     const Eigen::AlignedBox3d& box = A.triangle_boxes[static_cast<size_t>(ia)];
-    if (box_gap(box, all) > d || skip_a(box)) continue;
+    if (box_gap(box, all) > d) continue;
     const Triangle ta = A.triangle(ia);
-    for (int ib = 0; ib < nb; ++ib)
-      if (box_gap(box, scratch.placed_boxes[static_cast<size_t>(ib)]) <= d &&
-          !f(ia, ib, ta, scratch.placed[static_cast<size_t>(ib)]))
+    for (int ib = 0; ib < nb; ++ib) {
+      const size_t k = static_cast<size_t>(ib);
+      if (scratch.placed_bounds[k] < limit && box_gap(box, scratch.placed_boxes[k]) <= d &&
+          !f(ia, ib, ta, scratch.placed[k]))
         return;
+    }
   }
 }
 
