@@ -1,6 +1,7 @@
 // Tests of the collision world (src/collision/): FCL yes/no and distance against closed forms,
 // the safety-distance descent against FCL distance, triangle geometry, intersection segments,
 // self-collision, moving obstacles, and the graded static rating of section 7.2.
+#include <fcl/narrowphase/distance.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -311,6 +312,68 @@ TEST(CollisionWorld, SafetyDistanceAgreesWithFclDistance) {
   EXPECT_GT(free_count, 50);  // the sample covers both outcomes
   EXPECT_GT(near_count, 50);
   EXPECT_GT(colliding, 20);
+}
+
+TEST(CollisionWorld, BoxPairsAnswerAsTheirTriangles) {
+  // Two boxes are decided by their exact distance (detail::box_pair_answer: separating axes,
+  // then GJK with certificates). Against the triangle descent of the same boxes without that
+  // path, on random boxes, poses and distances d — a third of them within 1e-6 m or 1e-9 m of
+  // the boxes' FCL distance, where only the certificates' margins keep the answers equal — every
+  // answer box_pair_answer gives must be the triangles' answer, and the undecided ones are
+  // left to the triangles. Each kind of answer occurs.
+  const uint64_t seed = 7003;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> size(0.02, 0.6), ud(0, 0.3), near(-1e-6, 1e-6);
+  detail::TraversalScratch scratch;
+  int by_axes = 0, by_gjk = 0, too_close = 0, unknown = 0, inside_free = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    // Every tenth pair: B a small cube inside A, its surface apart from A's (meshes are
+    // surfaces: the triangles find such a pair free beyond d, which the solids' overlap must
+    // not contradict).
+    const bool inside = trial % 10 == 5;
+    const auto A = detail::build_geometry({box({size(rng), size(rng), size(rng)}, random_pose(rng, 0.2))}, "a");
+    const auto B = inside ? detail::build_geometry({box({0.01, 0.01, 0.01})}, "b")
+                          : detail::build_geometry({box({size(rng), size(rng), size(rng)}, random_pose(rng, 0.2))}, "b");
+    ASSERT_TRUE(A->box && B->box);
+    auto plain_a = std::make_shared<detail::MeshGeometry>(*A), plain_b = std::make_shared<detail::MeshGeometry>(*B);
+    plain_a->box.reset();
+    plain_b->box.reset();
+    Pose X_AB = random_pose(rng, 0.7);
+    if (inside) X_AB.translation() = A->box->X_BS.translation();
+    double d = inside ? 0.001 : ud(rng);
+    if (trial % 3 == 0) {
+      fcl::CollisionObjectd oa(A->bvh), ob(B->bvh, X_AB);
+      fcl::DistanceRequestd request;
+      request.enable_nearest_points = false;
+      fcl::DistanceResultd result;
+      fcl::distance(&oa, &ob, request, result);
+      d = std::max(0.0, result.min_distance + near(rng) * (trial % 2 ? 1 : 1e-3));
+    }
+    const bool triangles = detail::free_with_distance(*plain_a, *plain_b, X_AB, d, scratch);
+    const detail::BoxPairAnswer answer = detail::box_pair_answer(*A, *B, X_AB, d);
+    EXPECT_EQ(triangles, detail::free_with_distance(*A, *B, X_AB, d, scratch)) << "trial " << trial;
+    if (inside && triangles) ++inside_free;
+    if (answer == detail::BoxPairAnswer::Unknown) {
+      ++unknown;
+      continue;
+    }
+    EXPECT_EQ(answer == detail::BoxPairAnswer::Free, triangles) << "trial " << trial << " d " << d;
+    if (answer == detail::BoxPairAnswer::TooClose) {
+      ++too_close;
+    } else {
+      const Pose X_ab = A->box->X_BS.inverse() * X_AB * B->box->X_BS;
+      detail::boxes_separated(X_ab.linear(), X_ab.translation(), A->box->half, B->box->half, d + 1e-12) ? ++by_axes
+                                                                                                      : ++by_gjk;
+    }
+  }
+  std::printf("free by the axes %d, free by GJK %d, too close %d, left to the triangles %d; inside and free %d\n",
+              by_axes, by_gjk, too_close, unknown, inside_free);
+  EXPECT_GT(by_axes, 100);
+  EXPECT_GT(by_gjk, 20);
+  EXPECT_GT(too_close, 100);
+  EXPECT_GT(unknown, 100);
+  EXPECT_GT(inside_free, 100);
 }
 
 TEST(CollisionWorld, WitnessPairsChangeNoAnswer) {
