@@ -153,21 +153,40 @@ void place_bodies(const CollisionWorld& world, CollisionData& data, const std::v
     throw InputError("place_bodies: " + std::to_string(X_WL.size()) + " link poses for " +
                      std::to_string(world.links.size()) + " links");
   data.t = t;
-  for (size_t l = 0; l < X_WL.size(); ++l) {
-    data.X_WL[l] = X_WL[l];
+  data.X_WL = X_WL;
+  // The obstacles' poses at t: from the cache when t was placed before (a section's bisection
+  // visits the same times whenever a move leaves its span as it was), else from their motions
+  // (a formula costs about a microsecond).
+  const auto known = data.obstacle_poses.find(t);
+  if (known != data.obstacle_poses.end()) {
+    data.X_WO = known->second;
+  } else {
+    for (size_t o = 0; o < world.obstacles.size(); ++o) data.X_WO[o] = world.scene->obstacles[o].motion->pose(t);
+    if (data.obstacle_poses.size() >= CollisionData::kObstaclePoseCache) data.obstacle_poses.clear();
+    data.obstacle_poses.emplace(t, data.X_WO);
+  }
+  data.fcl_objects_placed = false;  // FCL's objects are placed when an FCL query needs them
+}
+
+namespace {
+
+/// Puts FCL's collision objects at the current poses (for the queries that use FCL itself).
+void place_fcl_objects(CollisionData& data) {
+  if (data.fcl_objects_placed) return;
+  for (size_t l = 0; l < data.X_WL.size(); ++l)
     if (data.link_objects[l]) {
-      data.link_objects[l]->setTransform(X_WL[l]);
+      data.link_objects[l]->setTransform(data.X_WL[l]);
       data.link_objects[l]->computeAABB();
     }
-  }
-  for (size_t o = 0; o < world.obstacles.size(); ++o) {
-    data.X_WO[o] = world.scene->obstacles[o].motion->pose(t);
+  for (size_t o = 0; o < data.X_WO.size(); ++o)
     if (data.obstacle_objects[o]) {
       data.obstacle_objects[o]->setTransform(data.X_WO[o]);
       data.obstacle_objects[o]->computeAABB();
     }
-  }
+  data.fcl_objects_placed = true;
 }
+
+}  // namespace
 
 namespace {
 
@@ -215,6 +234,7 @@ bool pair_collides(const CollisionWorld& world, CollisionData& data, const Colli
   const MeshGeometry& A = *world.links[static_cast<size_t>(p.link)].mesh;
   if (spheres_apart(A, data.X_WL[static_cast<size_t>(p.link)], other_mesh(world, p.other), other_pose(data, p.other), 0))
     return false;
+  place_fcl_objects(data);
   return fcl_pair_collides(data, *data.link_objects[static_cast<size_t>(p.link)], other_object(data, p.other));
 }
 
@@ -346,6 +366,7 @@ bool pair_free_with_distance(const CollisionWorld& world, CollisionData& data, c
 double pair_distance(const CollisionWorld& world, CollisionData& data, const CollisionPair& p) {
   if (!world.links[static_cast<size_t>(p.link)].mesh || !has_mesh(world, p.other)) return kInfinity;
   data.distance_result.clear();
+  place_fcl_objects(data);
   fcl::distance(data.link_objects[static_cast<size_t>(p.link)].get(), &other_object(data, p.other),
                 data.distance_request, data.distance_result);
   return std::max(0.0, data.distance_result.min_distance);
@@ -426,16 +447,20 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
     data.rating_witness.assign(world.links.size() * num_bodies, {-1, -1});
   std::pair<int, int>* witness_of_l = &data.rating_witness[static_cast<size_t>(l) * num_bodies];
   std::vector<Partner> partners;
+  // A shape farther than d from l (its bounding sphere; or, two boxes, their separating axes)
+  // gives no triangle pair within d: not a partner.
   auto add = [&](const MeshGeometry* B, const Pose& X_WB, size_t body) {
     if (!B || spheres_apart(*L.mesh, X_WL, *B, X_WB, d)) return;
+    const Pose X_LB = X_LW * X_WB;
     if (B->parts.empty()) {
-      partners.push_back({B, B, 0, X_LW * X_WB, witness_of_l + body, true});
+      if (!detail::boxes_apart(*L.mesh, *B, X_LB, d)) partners.push_back({B, B, 0, X_LB, witness_of_l + body, true});
       return;
     }
     bool first_of_body = true;
     for (const MeshGeometry::Part& part : B->parts) {
-      if (spheres_apart(*L.mesh, X_WL, *part.geometry, X_WB, d)) continue;
-      partners.push_back({part.geometry.get(), B, part.first, X_LW * X_WB, witness_of_l + body, first_of_body});
+      if (spheres_apart(*L.mesh, X_WL, *part.geometry, X_WB, d) || detail::boxes_apart(*L.mesh, *part.geometry, X_LB, d))
+        continue;
+      partners.push_back({part.geometry.get(), B, part.first, X_LB, witness_of_l + body, first_of_body});
       first_of_body = false;
     }
   };
@@ -471,6 +496,7 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
   }
   for (const Partner& P : partners) {
     if (any_intersection) break;
+    if (detail::boxes_apart(*L.mesh, *P.mesh, P.X_LB, 0)) continue;  // apart: no intersection
     detail::descend(
         *L.mesh, *P.mesh, P.X_LB, data.stack,
         [](const fcl::OBBd& a, const fcl::OBBd& b, const Eigen::Matrix3d& R0, const Vec3& T0) {
@@ -506,7 +532,8 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
         any_near = true;
       }
     }
-    for (const Partner& P : partners)
+    for (const Partner& P : partners) {
+      if (detail::boxes_apart(*L.mesh, *P.mesh, P.X_LB, min_dr)) continue;  // nothing nearer than min_dr
       detail::descend(
           *L.mesh, *P.mesh, P.X_LB, data.stack,
           [&](const fcl::OBBd& a, const fcl::OBBd& b, const Eigen::Matrix3d& R0, const Vec3& T0) {
@@ -524,6 +551,7 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
             return true;
           },
           no_order);
+    }
     return any_near ? d - min_dr : 0;
   }
 

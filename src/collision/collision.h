@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -139,6 +140,13 @@ struct CollisionData {
   /// from the start; their results (the minima of 7.2) are the same.
   std::vector<std::pair<int, int>> rating_witness;
   long long triangle_tests = 0;            ///< leaf pairs examined by the safety-distance and rating descents
+  /// Whether link_objects and obstacle_objects stand at X_WL and X_WO (place_bodies leaves that
+  /// to the queries that use FCL: the safety-distance tests and the rating read the poses).
+  bool fcl_objects_placed = false;
+  /// The obstacles' poses by time, as place_bodies evaluated them (at most kObstaclePoseCache
+  /// times, then cleared).
+  std::unordered_map<double, std::vector<Pose>> obstacle_poses;
+  static constexpr size_t kObstaclePoseCache = size_t{1} << 16;
 };
 CollisionData make_collision_data(const CollisionWorld& world);
 

@@ -169,8 +169,10 @@ struct Section {
   }
 };
 
-/// Reference points of links (from link poses X_WL) and moving obstacles at time t.
-void reference_sample(const Section& s, double t, const std::vector<Pose>& X_WL, ReferenceSample& r) {
+/// Reference points of links and moving obstacles at time t, from their poses X_WL and X_WO
+/// (X_WO: the obstacles' poses at t; null to evaluate them here).
+void reference_sample(const Section& s, double t, const std::vector<Pose>& X_WL, const std::vector<Pose>* X_WO,
+                      ReferenceSample& r) {
   r.t = t;
   r.links.resize(s.world.links.size());
   for (size_t l = 0; l < s.world.links.size(); ++l)
@@ -178,8 +180,8 @@ void reference_sample(const Section& s, double t, const std::vector<Pose>& X_WL,
   r.obstacles.resize(s.world.obstacles.size());
   for (size_t o = 0; o < s.world.obstacles.size(); ++o) {
     if (s.world.obstacles[o].is_static) continue;
-    const Pose X_WO = s.world.scene->obstacles[o].motion->pose(t);
-    for (size_t k = 0; k < 3; ++k) r.obstacles[o][k] = X_WO * s.world.obstacles[o].reference_points[k];
+    const Pose X = X_WO ? (*X_WO)[o] : s.world.scene->obstacles[o].motion->pose(t);
+    for (size_t k = 0; k < 3; ++k) r.obstacles[o][k] = X * s.world.obstacles[o].reference_points[k];
   }
 }
 
@@ -187,7 +189,7 @@ void reference_sample(const Section& s, double t, const std::vector<Pose>& X_WL,
 void reference_sample_at(Section& s, double t, ReferenceSample& r) {
   s.trajectory.evaluate(t, s.ref_state);
   forward_kinematics(s.world.robot_model(), s.ref_state.q, s.ref_kinematics);
-  reference_sample(s, t, s.ref_kinematics.X_WL, r);
+  reference_sample(s, t, s.ref_kinematics.X_WL, nullptr, r);
 }
 
 double movement(const std::array<Eigen::Vector3d, 3>& x, const std::array<Eigen::Vector3d, 3>& y) {
@@ -242,7 +244,7 @@ double place_interval(Section& s, double ta, double tb, const std::vector<char>&
   } else {
     // getSafetyDist = getMaxMovement / 2 (section 7.4). tvplan tests at q(t_m) rather than at
     // the mean of the end configurations, so it measures from the middle to either end.
-    reference_sample(s, tm, data.kinematics.X_WL, *m);
+    reference_sample(s, tm, data.kinematics.X_WL, &data.collision.X_WO, *m);  // the obstacles as just placed at tm
     for (size_t l = 0; l < s.world.links.size(); ++l)
       data.distances.link[l] = std::max(movement(a->links[l], m->links[l]), movement(b->links[l], m->links[l]));
     for (size_t o = 0; o < s.world.obstacles.size(); ++o)

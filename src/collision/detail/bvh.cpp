@@ -53,7 +53,8 @@ std::shared_ptr<const MeshGeometry> build_geometry(const std::vector<Shape>& sha
   g->bvh->computeLocalAABB();
   if (shapes.size() == 1 && shapes.front().kind == Shape::Kind::Box) {
     const Shape& box = shapes.front();
-    g->box = MeshGeometry::BoxShape{box.X_FS, box.box_size / 2, std::make_shared<const fcl::Boxd>(box.box_size)};
+    g->box = MeshGeometry::BoxShape{box.X_FS, box.X_FS.inverse(), box.box_size / 2,
+                                    std::make_shared<const fcl::Boxd>(box.box_size)};
   }
   if (shapes.size() > 1) {
     int first = 0;
@@ -104,13 +105,22 @@ bool boxes_separated(const Eigen::Matrix3d& R, const Vec3& T, const Vec3& a, con
   return false;
 }
 
+namespace {
+constexpr double kBoxMargin = 1e-12;  // [m], far above the rounding of the triangle tests
+}  // namespace
+
+bool boxes_apart(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d) {
+  if (!A.box || !B.box) return false;
+  const Pose X_ab = A.box->X_SB * X_AB * B.box->X_BS;  // B's box in A's box
+  return boxes_separated(X_ab.linear(), X_ab.translation(), A.box->half, B.box->half, d + kBoxMargin);
+}
+
 BoxPairAnswer box_pair_answer(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d) {
-  constexpr double kMargin = 1e-12;  // [m], far above the rounding of either test
+  constexpr double kMargin = kBoxMargin;
+  if (boxes_apart(A, B, X_AB, d)) return BoxPairAnswer::Free;
   const MeshGeometry::BoxShape& a = *A.box;
   const MeshGeometry::BoxShape& b = *B.box;
   const Pose X_Bb = X_AB * b.X_BS;  // B's box in A's frame
-  const Pose X_ab = a.X_BS.inverse() * X_Bb;
-  if (boxes_separated(X_ab.linear(), X_ab.translation(), a.half, b.half, d + kMargin)) return BoxPairAnswer::Free;
   fcl::detail::GJKSolver_indep<double> gjk;
   // The first direction GJK looks along: between the boxes' centres.
   gjk.enableCachedGuess(true);

@@ -48,6 +48,7 @@ struct MeshGeometry {
   /// vertices measured slower than their triangles: puma-trap +14 %.)
   struct BoxShape {
     Pose X_BS;
+    Pose X_SB;  ///< X_BS⁻¹
     Vec3 half;
     std::shared_ptr<const fcl::Boxd> fcl_box;
   };
@@ -117,6 +118,11 @@ template <class F>
 void for_each_pair_nearest(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
                            const std::vector<int>& order_a, const std::vector<double>& bound_a, const Vec3& p,
                            const double& limit, TraversalScratch& scratch, F&& f);
+
+/// True if A and B are both boxes (MeshGeometry::box) and the separating-axis test of the true
+/// boxes shows them farther apart than d + 10⁻¹² m (B placed in A's frame by X_AB): then no
+/// triangle pair of theirs is within d, whatever the rounding of the triangle tests.
+bool boxes_apart(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d);
 
 /// What the exact distance of two boxes decides about "farther apart than d".
 enum class BoxPairAnswer { Free, TooClose, Unknown };
