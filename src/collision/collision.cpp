@@ -484,13 +484,24 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
   // itself, and the best-first search then only has to confirm it.
   bool any_intersection = false;
   double min_c = kInfinity;
+  // A leaf pair (l's triangle ia, the partner's tb placed in l's frame), prepared once for the
+  // tests it meets.
+  auto prepared = [&](int ia, const detail::Triangle& tb) {
+    return std::make_pair(&L.mesh->prepared[static_cast<size_t>(ia)], detail::prepare(tb));
+  };
+  auto intersection = [](const detail::PreparedTriangle& a, const detail::PreparedTriangle& b,
+                         detail::TriangleIntersection& x) {
+    if (detail::separated_by_planes(a, b, 0)) return false;
+    x = detail::intersect_triangles(a, b);
+    return x.num_points > 0;
+  };
   for (const Partner& P : partners) {
     detail::Triangle ta, tb;
     if (!witness_pair(P, ta, tb)) continue;
     ++data.triangle_tests;
-    if (detail::separated_by_planes(ta, tb, 0)) continue;
-    const detail::TriangleIntersection x = detail::intersect_triangles(ta, tb);
-    if (x.num_points == 0) continue;
+    const auto [pa, pb] = prepared(P.witness->first, tb);
+    detail::TriangleIntersection x;
+    if (!intersection(*pa, pb, x)) continue;
     any_intersection = true;
     min_c = std::min(min_c, detail::distance_to_intersection(o, x));
   }
@@ -502,11 +513,11 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
         [](const fcl::OBBd& a, const fcl::OBBd& b, const Eigen::Matrix3d& R0, const Vec3& T0) {
           return detail::nodes_separated(a, b, R0, T0, 0);
         },
-        [&](int ia, int ib, const detail::Triangle& ta, const detail::Triangle& tb) {
+        [&](int ia, int ib, const detail::Triangle&, const detail::Triangle& tb) {
           ++data.triangle_tests;
-          if (detail::separated_by_planes(ta, tb, 0)) return true;
-          const detail::TriangleIntersection x = detail::intersect_triangles(ta, tb);
-          if (x.num_points == 0) return true;
+          const auto [pa, pb] = prepared(ia, tb);
+          detail::TriangleIntersection x;
+          if (!intersection(*pa, pb, x)) return true;
           any_intersection = true;
           min_c = detail::distance_to_intersection(o, x);
           *P.witness = {ia, ib + P.first};
@@ -525,8 +536,9 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
       detail::Triangle ta, tb;
       if (!witness_pair(P, ta, tb)) continue;
       ++data.triangle_tests;
-      if (detail::separated_by_planes(ta, tb, min_dr)) continue;
-      const double dr = detail::triangle_distance(ta, tb);
+      const auto [pa, pb] = prepared(P.witness->first, tb);
+      if (detail::separated_by_planes(*pa, pb, min_dr)) continue;
+      const double dr = detail::triangle_distance(*pa, pb);
       if (dr < min_dr) {
         min_dr = dr;
         any_near = true;
@@ -539,10 +551,11 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
           [&](const fcl::OBBd& a, const fcl::OBBd& b, const Eigen::Matrix3d& R0, const Vec3& T0) {
             return detail::nodes_separated(a, b, R0, T0, min_dr);
           },
-          [&](int ia, int ib, const detail::Triangle& ta, const detail::Triangle& tb) {
+          [&](int ia, int ib, const detail::Triangle&, const detail::Triangle& tb) {
             ++data.triangle_tests;
-            if (detail::separated_by_planes(ta, tb, min_dr)) return true;
-            const double dr = detail::triangle_distance(ta, tb);
+            const auto [pa, pb] = prepared(ia, tb);
+            if (detail::separated_by_planes(*pa, pb, min_dr)) return true;
+            const double dr = detail::triangle_distance(*pa, pb);
             if (dr < min_dr) {
               min_dr = dr;
               any_near = true;
@@ -583,10 +596,11 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
   };
   // A triangle pair's contribution (the leaves of the search): an intersection's nearest
   // point, or a near pair's far + d_r (no better than the best so far if far ≥ min_c).
-  auto leaf = [&](const Partner& P, int ia, int ib, const detail::Triangle& ta, const detail::Triangle& tb) {
+  auto leaf = [&](const Partner& P, int ia, int ib, const detail::PreparedTriangle& pa,
+                  const detail::PreparedTriangle& pb) {
     ++data.triangle_tests;
-    if (detail::separated_by_planes(ta, tb, d)) return;
-    const detail::TriangleIntersection x = detail::intersect_triangles(ta, tb);
+    if (detail::separated_by_planes(pa, pb, d)) return;
+    const detail::TriangleIntersection x = detail::intersect_triangles(pa, pb);
     if (x.num_points > 0) {
       const double c = detail::distance_to_intersection(o, x);
       if (c < min_c) {
@@ -595,9 +609,10 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
       }
       return;
     }
+    const detail::Triangle& ta = pa.t;
     const double far = std::max({(ta.v0 - o).norm(), (ta.v1 - o).norm(), (ta.v2 - o).norm()});
     if (far >= min_c) return;
-    const double dr = detail::triangle_distance(ta, tb);
+    const double dr = detail::triangle_distance(pa, pb);
     if (dr < d) min_c = std::min(min_c, far + dr);
   };
   // Small pairs of meshes (detail::pairwise) are searched pair by pair, l's triangles nearest
@@ -613,7 +628,7 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
     }
     detail::for_each_pair_nearest(
         *L.mesh, *P.mesh, P.X_LB, d, L.triangles_near_centre, L.centre_distances, o, min_c, data.stack,
-        [&](int ia, int ib, const detail::Triangle& ta, const detail::Triangle& tb) {
+        [&](int ia, int ib, const detail::PreparedTriangle& ta, const detail::PreparedTriangle& tb) {
           leaf(P, ia, ib, ta, tb);
           return true;
         });
@@ -631,7 +646,8 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
     const bool leaf_a = na.first_child < 0, leaf_b = nb.first_child < 0;
     if (leaf_a && leaf_b) {
       const int ia = -(na.first_child + 1), ib = -(nb.first_child + 1);
-      leaf(P, ia, ib, L.mesh->triangle(ia), detail::placed_triangle(*P.mesh, ib, P.X_LB.linear(), P.X_LB.translation()));
+      leaf(P, ia, ib, L.mesh->prepared[static_cast<size_t>(ia)],
+           detail::prepare(detail::placed_triangle(*P.mesh, ib, P.X_LB.linear(), P.X_LB.translation())));
       continue;
     }
     const bool split_a = !leaf_a && (leaf_b || na.bv.obb.extent.squaredNorm() > nb.bv.obb.extent.squaredNorm());

@@ -47,7 +47,7 @@ struct QueuedPair {
 /// in A's frame with their boxes for the pair-by-pair search of small meshes.
 struct TraversalScratch {
   std::vector<std::pair<int, int>> stack;
-  std::vector<Triangle> placed;
+  std::vector<PreparedTriangle> placed;
   std::vector<Eigen::AlignedBox3d> placed_boxes;
   std::vector<double> placed_bounds;
 };

@@ -38,6 +38,22 @@ void joint_values(const RobotModel& robot, const Eigen::VectorXd& q, Eigen::Vect
   }
 }
 
+namespace {
+
+/// Eigen::AngleAxisd(v, UnitZ()).toRotationMatrix() without the general axis: the same
+/// expressions evaluated for the axis (0, 0, 1), zeros and their signs included (so the same
+/// bits; the entry (2, 2) is Eigen's (1 − c)·1 + c, which need not round to 1).
+Eigen::Matrix3d rotation_about_z(double v) {
+  const double s = std::sin(v), c = std::cos(v);
+  Eigen::Matrix3d R;
+  R << c, 0.0 - s, 0.0,  //
+      0.0 + s, c, 0.0,   //
+      0.0, 0.0, (1 - c) + c;
+  return R;
+}
+
+}  // namespace
+
 void forward_kinematics(const RobotModel& robot, const Eigen::VectorXd& q, KinematicsData& data) {
   joint_values(robot, q, data.joint_values);
   if (static_cast<int>(data.X_WL.size()) != robot.num_links()) data.X_WL.resize(robot.num_links());
@@ -50,7 +66,7 @@ void forward_kinematics(const RobotModel& robot, const Eigen::VectorXd& q, Kinem
     const double v = data.joint_values[j];
     Pose X_JL = Pose::Identity();
     if (jt.type == JointType::Revolute)
-      X_JL.linear() = Eigen::AngleAxisd(v, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      X_JL.linear() = rotation_about_z(v);
     else
       X_JL.translation().z() = v;
     data.X_WL[jt.child_link] = X_WJ * X_JL;

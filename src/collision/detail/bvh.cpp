@@ -38,7 +38,10 @@ std::shared_ptr<const MeshGeometry> build_geometry(const std::vector<Shape>& sha
     hi = hi.cwiseMax(v);
   }
   g->sphere_centre = (lo + hi) / 2;
-  for (size_t i = 0; i < g->triangles.size(); ++i) g->triangle_boxes.push_back(triangle_box(g->triangle(static_cast<int>(i))));
+  for (size_t i = 0; i < g->triangles.size(); ++i) {
+    g->triangle_boxes.push_back(triangle_box(g->triangle(static_cast<int>(i))));
+    g->prepared.push_back(prepare(g->triangle(static_cast<int>(i))));
+  }
   for (const Vec3& v : g->vertices) g->sphere_radius = std::max(g->sphere_radius, (v - g->sphere_centre).norm());
 
   std::vector<fcl::Vector3d> ps(g->vertices.begin(), g->vertices.end());

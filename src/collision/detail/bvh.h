@@ -30,6 +30,7 @@ struct MeshGeometry {
   std::vector<Eigen::Vector3i> triangles;            ///< same order as the tree's primitives
   std::vector<int> triangle_shape;                   ///< shape index of each triangle (for messages)
   std::vector<Eigen::AlignedBox3d> triangle_boxes;   ///< box of each triangle, body frame
+  std::vector<PreparedTriangle> prepared;            ///< each triangle with its normal etc., body frame
   Vec3 sphere_centre = Vec3::Zero();                 ///< bounding sphere of all vertices, body frame [m]
   double sphere_radius = 0;                          ///< [m]
   /// A body of several shapes also has one geometry per shape (its triangles are those from
@@ -108,7 +109,7 @@ inline double box_gap(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b
   return std::max(0.0, ((a.min() - b.max()).cwiseMax(b.min() - a.max())).maxCoeff());
 }
 
-/// Pair-by-pair search nearest a point first: f(ia, ib, ta, tb) (triangles in A's frame) for
+/// Pair-by-pair search nearest a point first: f(ia, ib, ta, tb) (prepared triangles in A's frame) for
 /// the triangle pairs of A and B whose boxes are at most `d` apart, A's triangles taken in
 /// `order_a` (increasing `bound_a`, a lower bound of what a pair with that triangle can give)
 /// until the bound reaches `limit`, and B's skipped where their placed box lies at least
@@ -249,8 +250,8 @@ void for_each_pair_nearest(const MeshGeometry& A, const MeshGeometry& B, const P
   Eigen::AlignedBox3d all;  // of B's placed triangles
   for (int ib = 0; ib < nb; ++ib) {
     const size_t k = static_cast<size_t>(ib);
-    scratch.placed[k] = placed_triangle(B, ib, R0, T0);
-    scratch.placed_boxes[k] = triangle_box(scratch.placed[k]);
+    scratch.placed[k] = prepare(placed_triangle(B, ib, R0, T0));
+    scratch.placed_boxes[k] = triangle_box(scratch.placed[k].t);
     scratch.placed_bounds[k] = scratch.placed_boxes[k].exteriorDistance(p);
     all.extend(scratch.placed_boxes[k]);
   }
@@ -259,7 +260,7 @@ void for_each_pair_nearest(const MeshGeometry& A, const MeshGeometry& B, const P
     if (bound_a[n] >= limit) return;  // and every later triangle of A
     const Eigen::AlignedBox3d& box = A.triangle_boxes[static_cast<size_t>(ia)];
     if (box_gap(box, all) > d) continue;
-    const Triangle ta = A.triangle(ia);
+    const PreparedTriangle& ta = A.prepared[static_cast<size_t>(ia)];
     for (int ib = 0; ib < nb; ++ib) {
       const size_t k = static_cast<size_t>(ib);
       if (scratch.placed_bounds[k] < limit && box_gap(box, scratch.placed_boxes[k]) <= d &&

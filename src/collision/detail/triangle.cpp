@@ -84,8 +84,8 @@ void plane_cut(const Triangle& t, const double d[3], const Vec3& D, Vec3& lo, Ve
 
 // Signed distances (scaled by |n|) of t's vertices to the plane (n, o), snapped to zero
 // within the rounding tolerance. Returns +1 / −1 if all are strictly on one side, else 0.
-int plane_side(const Triangle& t, const Vec3& n, const Vec3& o, double scale, double d[3]) {
-  const double eps = kPlaneEps * n.norm() * scale;
+int plane_side(const Triangle& t, const Vec3& n, double n_norm, const Vec3& o, double scale, double d[3]) {
+  const double eps = kPlaneEps * n_norm * scale;
   int pos = 0, neg = 0;
   for (int i = 0; i < 3; ++i) {
     d[i] = n.dot(vertex(t, i) - o);
@@ -156,11 +156,30 @@ Vec3 point_segment_closest(const Vec3& p, const Vec3& s0, const Vec3& s1) {
   return s0 + d * clamp01(d.dot(p - s0) / l2);
 }
 
+namespace {
+double point_triangle_closest(const Vec3& p, const Triangle& t, bool is_degenerate, Vec3& on_t);
+}  // namespace
+
 double point_triangle_closest(const Vec3& p, const Triangle& t, Vec3& on_t) {
+  return point_triangle_closest(p, t, degenerate(t, normal(t)), on_t);
+}
+
+PreparedTriangle prepare(const Triangle& t) {
+  PreparedTriangle r;
+  r.t = t;
+  r.n = normal(t);
+  r.n_norm = r.n.norm();
+  r.max_e2 = max_edge_squared(t);
+  r.degenerate = r.n.squaredNorm() <= 1e-24 * r.max_e2 * r.max_e2 || r.max_e2 == 0;  // as degenerate()
+  return r;
+}
+
+namespace {
+double point_triangle_closest(const Vec3& p, const Triangle& t, bool is_degenerate, Vec3& on_t) {
   const Vec3& a = t.v0;
   const Vec3& b = t.v1;
   const Vec3& c = t.v2;
-  if (degenerate(t, normal(t))) {
+  if (is_degenerate) {
     double best = std::numeric_limits<double>::infinity();
     for (int i = 0; i < 3; ++i) {
       const Vec3 q = point_segment_closest(p, vertex(t, i), vertex(t, (i + 1) % 3));
@@ -198,25 +217,32 @@ double point_triangle_closest(const Vec3& p, const Triangle& t, Vec3& on_t) {
   on_t = a + ab * (vb * denom) + ac * (vc * denom);
   return (p - on_t).squaredNorm();
 }
+}  // namespace
 
 TriangleIntersection intersect_triangles(const Triangle& a, const Triangle& b) {
+  return intersect_triangles(prepare(a), prepare(b));
+}
+
+TriangleIntersection intersect_triangles(const PreparedTriangle& pa_, const PreparedTriangle& pb_) {
+  const Triangle& a = pa_.t;
+  const Triangle& b = pb_.t;
   TriangleIntersection x;
-  const Vec3 na = normal(a), nb = normal(b);
-  if (degenerate(a, na) || degenerate(b, nb)) {
+  const Vec3& na = pa_.n;
+  const Vec3& nb = pb_.n;
+  const double scale = std::sqrt(std::max(pa_.max_e2, pb_.max_e2));
+  if (pa_.degenerate || pb_.degenerate) {
     // A sliver is a segment: it meets the other triangle where their distance vanishes.
     Vec3 pa, pb;
-    const double scale = std::sqrt(std::max(max_edge_squared(a), max_edge_squared(b)));
-    const double dist = triangle_distance(a, b, &pa, &pb);
+    const double dist = triangle_distance(pa_, pb_, &pa, &pb);
     if (dist <= kPlaneEps * scale) {
       x.num_points = 2;
       x.p[0] = x.p[1] = pa;
     }
     return x;
   }
-  const double scale = std::sqrt(std::max(max_edge_squared(a), max_edge_squared(b)));
   double da[3], db[3];
-  if (plane_side(b, na, a.v0, scale, db) != 0) return x;
-  if (plane_side(a, nb, b.v0, scale, da) != 0) return x;
+  if (plane_side(b, na, pa_.n_norm, a.v0, scale, db) != 0) return x;
+  if (plane_side(a, nb, pb_.n_norm, b.v0, scale, da) != 0) return x;
   if (da[0] == 0 && da[1] == 0 && da[2] == 0) return coplanar_intersection(a, b, nb);
   if (db[0] == 0 && db[1] == 0 && db[2] == 0) return coplanar_intersection(b, a, na);
   const Vec3 D = na.cross(nb);  // direction of the line where the two planes meet
@@ -235,15 +261,20 @@ TriangleIntersection intersect_triangles(const Triangle& a, const Triangle& b) {
 }
 
 double triangle_distance(const Triangle& a, const Triangle& b, Vec3* on_a, Vec3* on_b) {
-  const Vec3 na = normal(a), nb = normal(b);
-  const bool deg = degenerate(a, na) || degenerate(b, nb);
+  return triangle_distance(prepare(a), prepare(b), on_a, on_b);
+}
+
+double triangle_distance(const PreparedTriangle& pa_, const PreparedTriangle& pb_, Vec3* on_a, Vec3* on_b) {
+  const Triangle& a = pa_.t;
+  const Triangle& b = pb_.t;
+  const bool deg = pa_.degenerate || pb_.degenerate;
   if (!deg) {
     // Intersecting triangles are at distance 0; an edge–edge / vertex–face minimum would
     // miss an edge piercing a face. Only triangles that straddle each other's planes can meet.
-    const double scale = std::sqrt(std::max(max_edge_squared(a), max_edge_squared(b)));
+    const double scale = std::sqrt(std::max(pa_.max_e2, pb_.max_e2));
     double da[3], db[3];
-    if (plane_side(b, na, a.v0, scale, db) == 0 && plane_side(a, nb, b.v0, scale, da) == 0) {
-      const TriangleIntersection x = intersect_triangles(a, b);
+    if (plane_side(b, pa_.n, pa_.n_norm, a.v0, scale, db) == 0 && plane_side(a, pb_.n, pb_.n_norm, b.v0, scale, da) == 0) {
+      const TriangleIntersection x = intersect_triangles(pa_, pb_);
       if (x.num_points > 0) {
         if (on_a) *on_a = x.p[0];
         if (on_b) *on_b = x.p[0];
@@ -256,10 +287,11 @@ double triangle_distance(const Triangle& a, const Triangle& b, Vec3* on_a, Vec3*
   if (deg) {
     // For a sliver, an edge of the other triangle piercing it is an edge–edge contact; its
     // own edges piercing the other (full) triangle are found where they cross its plane.
-    const Triangle* full = degenerate(a, na) ? &b : &a;
+    const PreparedTriangle& pfull = pa_.degenerate ? pb_ : pa_;
+    const Triangle* full = &pfull.t;
     const Triangle* sliver = full == &a ? &b : &a;
-    const Vec3 nf = normal(*full);
-    if (!degenerate(*full, nf)) {
+    const Vec3& nf = pfull.n;
+    if (!pfull.degenerate) {
       for (int i = 0; i < 3; ++i) {
         const Vec3& p = vertex(*sliver, i);
         const Vec3& q = vertex(*sliver, (i + 1) % 3);
@@ -267,7 +299,7 @@ double triangle_distance(const Triangle& a, const Triangle& b, Vec3* on_a, Vec3*
         if ((dp > 0 && dq > 0) || (dp < 0 && dq < 0) || dp == dq) continue;
         const Vec3 hit = p + (q - p) * (dp / (dp - dq));
         Vec3 c;
-        const double s = point_triangle_closest(hit, *full, c);
+        const double s = point_triangle_closest(hit, *full, false, c);
         if (s < best) {
           best = s;
           pa = full == &a ? c : hit;
@@ -278,9 +310,9 @@ double triangle_distance(const Triangle& a, const Triangle& b, Vec3* on_a, Vec3*
   }
   Vec3 c;
   for (int i = 0; i < 3; ++i) {
-    const double s = point_triangle_closest(vertex(a, i), b, c);
+    const double s = point_triangle_closest(vertex(a, i), b, pb_.degenerate, c);
     if (s < best) { best = s; pa = vertex(a, i); pb = c; }
-    const double r = point_triangle_closest(vertex(b, i), a, c);
+    const double r = point_triangle_closest(vertex(b, i), a, pa_.degenerate, c);
     if (r < best) { best = r; pa = c; pb = vertex(b, i); }
   }
   if (on_a) *on_a = pa;
@@ -291,6 +323,22 @@ double triangle_distance(const Triangle& a, const Triangle& b, Vec3* on_a, Vec3*
 bool separated_by_planes(const Triangle& a, const Triangle& b, double d) {
   const Vec3 na = normal(a), nb = normal(b);
   const double la = na.norm(), lb = nb.norm();
+  PreparedTriangle pa, pb;  // only what the plane test reads
+  pa.t = a;
+  pa.n = na;
+  pa.n_norm = la;
+  pb.t = b;
+  pb.n = nb;
+  pb.n_norm = lb;
+  return separated_by_planes(pa, pb, d);
+}
+
+bool separated_by_planes(const PreparedTriangle& pa, const PreparedTriangle& pb, double d) {
+  const Triangle& a = pa.t;
+  const Triangle& b = pb.t;
+  const Vec3& na = pa.n;
+  const Vec3& nb = pb.n;
+  const double la = pa.n_norm, lb = pb.n_norm;
   if (la > 0) {
     const double s0 = na.dot(b.v0 - a.v0), s1 = na.dot(b.v1 - a.v0), s2 = na.dot(b.v2 - a.v0);
     const double lim = d * la;
@@ -340,8 +388,9 @@ bool separated_by_edge_axes(const Triangle& a, const Triangle& b, double d) {
 bool triangles_farther_than(const Triangle& a, const Triangle& b, double d) {
   // Cheap sound bounds first (box gap, plane projections, edge-pair axes), which decide most
   // leaf pairs of a tree descent; the exact distance the rest.
-  return separated_by_box_gap(a, b, d) || separated_by_planes(a, b, d) || separated_by_edge_axes(a, b, d) ||
-         triangle_distance(a, b) > d;
+  if (separated_by_box_gap(a, b, d)) return true;
+  const PreparedTriangle pa = prepare(a), pb = prepare(b);
+  return separated_by_planes(pa, pb, d) || separated_by_edge_axes(a, b, d) || triangle_distance(pa, pb) > d;
 }
 
 double distance_to_intersection(const Vec3& p, const TriangleIntersection& x) {

@@ -18,6 +18,18 @@ struct Triangle {
   Vec3 v0, v1, v2;
 };
 
+/// A triangle with what the plane and intersection tests derive from it alone, computed once
+/// where it meets many triangles (a leaf pair's tests, a link's triangles against every pair
+/// of a search). The same expressions as the tests would evaluate, so the same answers.
+struct PreparedTriangle {
+  Triangle t;
+  Vec3 n;                   ///< (v1 − v0) × (v2 − v0), unnormalised
+  double n_norm = 0;        ///< |n|
+  double max_e2 = 0;        ///< the longest edge squared
+  bool degenerate = false;  ///< area below 1e-12 of the longest edge squared (a sliver)
+};
+PreparedTriangle prepare(const Triangle& t);
+
 /// Closest points of segments [p0, p1] and [q0, q1]; returns the squared distance [m²].
 double segment_segment_closest(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1, Vec3& on_p, Vec3& on_q);
 
@@ -38,15 +50,19 @@ struct TriangleIntersection {
 
 /// Computes the intersection of a and b (the segment of section 7.2, fig. 7.5).
 TriangleIntersection intersect_triangles(const Triangle& a, const Triangle& b);
+TriangleIntersection intersect_triangles(const PreparedTriangle& a, const PreparedTriangle& b);
 
 /// Exact Euclidean distance between two triangles (0 if they intersect) [m].
 /// Optional outputs: a closest pair of points (on a, on b).
 double triangle_distance(const Triangle& a, const Triangle& b, Vec3* on_a = nullptr, Vec3* on_b = nullptr);
+double triangle_distance(const PreparedTriangle& a, const PreparedTriangle& b, Vec3* on_a = nullptr,
+                         Vec3* on_b = nullptr);
 
 /// True if one triangle lies wholly more than d ≥ 0 beyond the plane of the other (the
 /// projections on the two normals, the first two of the seventeen of section 7.2). Cheap;
 /// "false" decides nothing.
 bool separated_by_planes(const Triangle& a, const Triangle& b, double d);
+bool separated_by_planes(const PreparedTriangle& a, const PreparedTriangle& b, double d);
 
 /// True if the distance of a and b is greater than d ≥ 0 [m]: cheap plane tests first (the
 /// first two of the seventeen projections of section 7.2), the exact distance only if needed.
