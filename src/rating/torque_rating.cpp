@@ -37,14 +37,14 @@ struct Rater {
   const Eigen::Vector3d& g;
   TorqueRating result;
 
-  /// State and world link poses at time t.
-  void sample(double t, TrajectoryState& s, std::vector<Pose>& poses) {
+  /// State and placed reference points at time t.
+  void sample(double t, TrajectoryState& s, std::vector<LinkReferencePoints>& points) {
     T.evaluate(t, s);
     if (s.q.size() != robot.num_dofs() || s.qd.size() != robot.num_dofs() || s.qdd.size() != robot.num_dofs())
       throw InputError("rate_torque: trajectory has " + std::to_string(s.q.size()) + " dimensions, robot '" + robot.name + "' has " +
                        std::to_string(robot.num_dofs()));
     forward_kinematics(robot, s.q, d.kinematics);
-    poses = d.kinematics.X_WL;
+    place_reference_points(d.reference_points, d.kinematics.X_WL, points);
   }
 
   /// Newton–Euler at one sample and the per-joint maxima of eq. 6.9.
@@ -55,11 +55,12 @@ struct Rater {
       result.joint_overload[j] = std::max(result.joint_overload[j], relative_overload(d.dynamics.tau[j], robot.joints[j].max_effort));
   }
 
-  void embedded(int depth, double ts, double tg, const std::vector<Pose>& Ps, const std::vector<Pose>& Pg, const TrajectoryState& Sg) {
-    if (depth < kMaxDepth && max_reference_movement(d.reference_points, Ps, Pg) > p) {
+  void embedded(int depth, double ts, double tg, const std::vector<LinkReferencePoints>& Ps,
+                const std::vector<LinkReferencePoints>& Pg, const TrajectoryState& Sg) {
+    if (depth < kMaxDepth && max_reference_movement(Ps, Pg) > p) {
       const double tm = 0.5 * (ts + tg);
       TrajectoryState& Sm = d.level_state[depth];
-      std::vector<Pose>& Pm = d.level_poses[depth];
+      std::vector<LinkReferencePoints>& Pm = d.level_points[depth];
       sample(tm, Sm, Pm);
       embedded(depth + 1, ts, tm, Ps, Pm, Sm);
       embedded(depth + 1, tm, tg, Pm, Pg, Sg);
@@ -84,10 +85,25 @@ std::vector<LinkReferencePoints> link_reference_points(const RobotModel& robot) 
 
 double max_reference_movement(const std::vector<LinkReferencePoints>& points, const std::vector<Pose>& X_WL_a,
                               const std::vector<Pose>& X_WL_b) {
+  std::vector<LinkReferencePoints> a, b;
+  place_reference_points(points, X_WL_a, a);
+  place_reference_points(points, X_WL_b, b);
+  return max_reference_movement(a, b);
+}
+
+void place_reference_points(const std::vector<LinkReferencePoints>& points, const std::vector<Pose>& X_WL,
+                            std::vector<LinkReferencePoints>& out) {
+  out.resize(points.size());
+  for (size_t l = 0; l < points.size(); ++l)
+    for (size_t k = 0; k < 3; ++k) out[l][k] = X_WL[l] * points[l][k];
+}
+
+double max_reference_movement(const std::vector<LinkReferencePoints>& placed_a,
+                              const std::vector<LinkReferencePoints>& placed_b) {
   double m = 0;
   // Link 0 is the fixed base: it never moves.
-  for (size_t l = 1; l < points.size(); ++l)
-    for (const Eigen::Vector3d& r : points[l]) m = std::max(m, (X_WL_b[l] * r - X_WL_a[l] * r).norm());
+  for (size_t l = 1; l < placed_a.size(); ++l)
+    for (size_t k = 0; k < 3; ++k) m = std::max(m, (placed_b[l][k] - placed_a[l][k]).norm());
   return m;
 }
 
@@ -97,7 +113,7 @@ TorqueRatingData make_torque_rating_data(const RobotModel& robot) {
   d.dynamics = make_dynamics_data(robot);
   d.kinematics = make_kinematics_data(robot);
   d.level_state.resize(kMaxDepth);
-  d.level_poses.resize(kMaxDepth);
+  d.level_points.resize(kMaxDepth);
   return d;
 }
 
@@ -108,10 +124,10 @@ TorqueRating rate_torque_interval(const RobotModel& robot, TorqueRatingData& dat
   if (static_cast<int>(data.reference_points.size()) != robot.num_links()) data = make_torque_rating_data(robot);
   Rater r{robot, data, trajectory, precision, gravity_W, {}};
   r.result.joint_overload = Eigen::VectorXd::Zero(robot.num_joints());
-  r.sample(t_s, data.end_state[0], data.end_poses[0]);
+  r.sample(t_s, data.end_state[0], data.end_points[0]);
   r.rate(data.end_state[0]);
-  r.sample(t_g, data.end_state[1], data.end_poses[1]);
-  r.embedded(0, t_s, t_g, data.end_poses[0], data.end_poses[1], data.end_state[1]);
+  r.sample(t_g, data.end_state[1], data.end_points[1]);
+  r.embedded(0, t_s, t_g, data.end_points[0], data.end_points[1], data.end_state[1]);
   r.result.rating = r.result.joint_overload.sum();
   return r.result;
 }

@@ -32,6 +32,13 @@ std::vector<LinkReferencePoints> link_reference_points(const RobotModel& robot);
 /// between the link poses X_WL_a and X_WL_b (per link, as forward_kinematics leaves them).
 double max_reference_movement(const std::vector<LinkReferencePoints>& points, const std::vector<Pose>& X_WL_a,
                               const std::vector<Pose>& X_WL_b);
+/// The reference points placed at the link poses X_WL (world frame), into `out`.
+void place_reference_points(const std::vector<LinkReferencePoints>& points, const std::vector<Pose>& X_WL,
+                            std::vector<LinkReferencePoints>& out);
+/// getMaxMovement between two placements of the reference points (place_reference_points):
+/// the same value as max_reference_movement of the poses they were placed at.
+double max_reference_movement(const std::vector<LinkReferencePoints>& placed_a,
+                              const std::vector<LinkReferencePoints>& placed_b);
 
 /// Outcome of rating one section (or interval).
 struct TorqueRating {
@@ -45,12 +52,13 @@ struct TorqueRatingData {
   std::vector<LinkReferencePoints> reference_points; ///< of the robot, fixed
   DynamicsData dynamics;
   KinematicsData kinematics;
-  /// One bisection level each: the state and link poses at that level's midpoint; end_state and
-  /// end_poses hold the interval's start [0] and end [1]. Every time is evaluated once.
+  /// One bisection level each: the state and the placed reference points at that level's
+  /// midpoint; end_state and end_points hold the interval's start [0] and end [1]. Every time
+  /// is evaluated once, and its points placed once.
   std::vector<TrajectoryState> level_state;
-  std::vector<std::vector<Pose>> level_poses;
+  std::vector<std::vector<LinkReferencePoints>> level_points;
   std::array<TrajectoryState, 2> end_state;
-  std::array<std::vector<Pose>, 2> end_poses;
+  std::array<std::vector<LinkReferencePoints>, 2> end_points;
 };
 TorqueRatingData make_torque_rating_data(const RobotModel& robot);
 

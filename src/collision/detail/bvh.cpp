@@ -56,8 +56,8 @@ std::shared_ptr<const MeshGeometry> build_geometry(const std::vector<Shape>& sha
   g->bvh->computeLocalAABB();
   if (shapes.size() == 1 && shapes.front().kind == Shape::Kind::Box) {
     const Shape& box = shapes.front();
-    g->box = MeshGeometry::BoxShape{box.X_FS, box.X_FS.inverse(), box.box_size / 2,
-                                    std::make_shared<const fcl::Boxd>(box.box_size)};
+    g->box = MeshGeometry::BoxShape{box.X_FS, box.X_FS.inverse(), box.X_FS.linear() == Eigen::Matrix3d::Identity(),
+                                    box.box_size / 2, std::make_shared<const fcl::Boxd>(box.box_size)};
   }
   if (shapes.size() > 1) {
     int first = 0;
@@ -114,8 +114,15 @@ constexpr double kBoxMargin = 1e-12;  // [m], far above the rounding of the tria
 
 bool boxes_apart(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d) {
   if (!A.box || !B.box) return false;
-  const Pose X_ab = A.box->X_SB * X_AB * B.box->X_BS;  // B's box in A's box
-  return boxes_separated(X_ab.linear(), X_ab.translation(), A.box->half, B.box->half, d + kBoxMargin);
+  const MeshGeometry::BoxShape& a = *A.box;
+  const MeshGeometry::BoxShape& b = *B.box;
+  if (a.aligned && b.aligned) {
+    // Boxes along their bodies' axes (the usual case): B's box in A's box is X_AB shifted.
+    const Vec3 T = X_AB.linear() * b.X_BS.translation() + X_AB.translation() - a.X_BS.translation();
+    return boxes_separated(X_AB.linear(), T, a.half, b.half, d + kBoxMargin);
+  }
+  const Pose X_ab = a.X_SB * X_AB * b.X_BS;  // B's box in A's box
+  return boxes_separated(X_ab.linear(), X_ab.translation(), a.half, b.half, d + kBoxMargin);
 }
 
 BoxPairAnswer box_pair_answer(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d) {

@@ -49,7 +49,8 @@ struct MeshGeometry {
   /// vertices measured slower than their triangles: puma-trap +14 %.)
   struct BoxShape {
     Pose X_BS;
-    Pose X_SB;  ///< X_BS⁻¹
+    Pose X_SB;     ///< X_BS⁻¹
+    bool aligned;  ///< X_BS does not rotate: the box's axes are the body's
     Vec3 half;
     std::shared_ptr<const fcl::Boxd> fcl_box;
   };
