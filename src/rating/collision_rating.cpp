@@ -33,12 +33,6 @@ class StopWatch {
   std::chrono::steady_clock::time_point start_;
 };
 
-/// World positions of the reference points of every link and moving obstacle at one time
-/// (section 6.3), for the approximate safety distances.
-struct ReferenceSample {
-  double t = 0;
-  std::vector<std::array<Eigen::Vector3d, 3>> links, obstacles;
-};
 
 void check_section(const Trajectory& trajectory, int section, double precision) {
   if (section < 0 || section >= trajectory.num_sections())
@@ -267,7 +261,8 @@ void rate_interval(Section& s, double ta, double tb, int depth, std::uint64_t na
     s.exceeded = true;  // s.worst is still a lower bound
     return;
   }
-  ReferenceSample m;
+  BisectionLevel& level = s.data.levels[static_cast<size_t>(depth)];  // this frame's until it returns
+  ReferenceSample& m = level.sample;
   const double largest = place_interval(s, ta, tb, active, a, b, &m);
   CollisionData& cd = s.data.collision;
   const double tm = (ta + tb) / 2;
@@ -288,7 +283,7 @@ void rate_interval(Section& s, double ta, double tb, int depth, std::uint64_t na
     }
     return;
   }
-  std::vector<char> link_free;
+  std::vector<char>& link_free = level.link_free;
   bool free;
   {
     StopWatch w(s.stats.test_seconds);
@@ -309,7 +304,8 @@ void rate_interval(Section& s, double ta, double tb, int depth, std::uint64_t na
   }
   if (free) return;
   // Links found free here are free over the whole interval: not tested again below (7.4).
-  std::vector<char> still(active.size());
+  std::vector<char>& still = level.still;
+  still.resize(active.size());
   for (size_t l = 0; l < active.size(); ++l) still[l] = active[l] && !link_free[l];
   // The half with the hint first: the maximum is the same in either order.
   const std::uint64_t left = 2 * name, right = 2 * name + 1;
@@ -358,6 +354,7 @@ CollisionRatingData make_collision_rating_data(const CollisionWorld& world) {
   d.collision = make_collision_data(world);
   d.distances.link.assign(world.links.size(), 0.0);
   d.distances.obstacle.assign(world.obstacles.size(), 0.0);
+  d.levels.resize(kMaxDepth + 1);
   // The joint whose child each link is, then each link's chain of joints from the base.
   std::vector<int> joint_of(world.links.size(), -1);
   for (int j = 0; j < robot.num_joints(); ++j) joint_of[static_cast<size_t>(robot.joints[static_cast<size_t>(j)].child_link)] = j;

@@ -15,6 +15,7 @@
 //                  (7.3, end; 6.3): smaller, usually right, not guaranteed.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -27,6 +28,20 @@
 
 namespace tvplan {
 
+/// World positions of the reference points of every link and moving obstacle at one time
+/// (section 6.3), for the approximate safety distances.
+struct ReferenceSample {
+  double t = 0;
+  std::vector<std::array<Eigen::Vector3d, 3>> links, obstacles;
+};
+
+/// The scratch of one level of the bisection (rate_collision): the reference sample at the
+/// interval's middle, which links the interval's test found free, and which stay to be tested.
+struct BisectionLevel {
+  ReferenceSample sample;
+  std::vector<char> link_free, still;
+};
+
 /// Per-query scratch of the collision rating (one per thread).
 struct CollisionRatingData {
   KinematicsData kinematics;
@@ -34,6 +49,7 @@ struct CollisionRatingData {
   TrajectoryState state;
   SafetyDistanceSet distances;
   std::vector<std::vector<int>> chains;  ///< per link: the joints from the base to it, base first
+  std::vector<BisectionLevel> levels;    ///< one per depth of the bisection (never resized: frames hold them)
 };
 CollisionRatingData make_collision_rating_data(const CollisionWorld& world);
 
