@@ -580,24 +580,12 @@ TEST(CollisionStaticRating, RatingFallsAsMovingObstacleLeaves) {
   EXPECT_TRUE(reached_zero);
 }
 
-TEST(CollisionStaticRating, BestFirstSearchEqualsBruteForce) {
-  // C_l from every triangle pair within d (triangle_contacts: no pruning) against the pruned
-  // best-first search of rate_configuration, on random poses of a non-convex link among a
-  // sphere, a box and a U of three boxes. Both evaluate the same exact formulas: agreement to
-  // rounding, 1e-12. The link and the box are searched pair by pair, the link and the sphere
-  // through the trees, the U shape by shape (MeshGeometry::parts).
-  const uint64_t seed = 7002;
+/// C_l of link 1 of `robot` at random poses among `obstacles` (rate_configuration) against every
+/// triangle pair within d (triangle_contacts: no pruning); returns (intersecting, near only).
+std::pair<int, int> check_best_first_search(RobotModel robot, std::vector<Obstacle> obstacles, uint64_t seed) {
   std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
   std::mt19937_64 rng(seed);
-  std::vector<Obstacle> obstacles = ball_and_slab();
-  obstacles.push_back(obstacle("u",
-                               {box({0.1, 0.5, 0.3}, translation(-0.2, 0, 0)), box({0.1, 0.5, 0.3}, translation(0.2, 0, 0)),
-                                box({0.5, 0.1, 0.3}, translation(0, -0.25, 0))},
-                               translation(0, -0.45, -0.1)));
-  World w(rated_l_link(), obstacles);
-  ASSERT_FALSE(detail::pairwise(*w.world.links[1].mesh, *w.world.obstacles[0].mesh));
-  ASSERT_TRUE(detail::pairwise(*w.world.links[1].mesh, *w.world.obstacles[1].mesh));
-  ASSERT_EQ(w.world.obstacles[2].mesh->parts.size(), 3u);
+  World w(std::move(robot), std::move(obstacles));
   const double d = 0.05;
   int intersecting = 0, near_only = 0;
   for (int trial = 0; trial < 300; ++trial) {
@@ -609,7 +597,7 @@ TEST(CollisionStaticRating, BestFirstSearchEqualsBruteForce) {
     const Vec3 o_W = X * L.collision_centre;
     bool any_x = false;
     double min_c = kInfinity, min_dr = kInfinity;
-    for (int ob = 0; ob < 3; ++ob)
+    for (int ob = 0; ob < w.world.num_obstacles(); ++ob)
       for (const TriangleContact& c : triangle_contacts(w.world, w.data, 1, BodyId::obstacle(ob), d)) {
         if (c.intersecting) {
           any_x = true;
@@ -625,7 +613,45 @@ TEST(CollisionStaticRating, BestFirstSearchEqualsBruteForce) {
     EXPECT_NEAR(per_link[1], expected, 1e-12) << "trial " << trial;
     any_x ? ++intersecting : (min_dr < kInfinity ? ++near_only : 0);
   }
+  return {intersecting, near_only};
+}
+
+std::vector<Obstacle> ball_slab_and_u() {
+  std::vector<Obstacle> obstacles = ball_and_slab();
+  obstacles.push_back(obstacle("u",
+                               {box({0.1, 0.5, 0.3}, translation(-0.2, 0, 0)), box({0.1, 0.5, 0.3}, translation(0.2, 0, 0)),
+                                box({0.5, 0.1, 0.3}, translation(0, -0.25, 0))},
+                               translation(0, -0.45, -0.1)));
+  return obstacles;
+}
+
+TEST(CollisionStaticRating, BestFirstSearchEqualsBruteForce) {
+  // C_l from every triangle pair within d against the pruned best-first search of
+  // rate_configuration, on random poses of a non-convex link among a sphere, a box and a U of
+  // three boxes. Both evaluate the same exact formulas: agreement to rounding, 1e-12. The link
+  // and the box are searched pair by pair, the link and the sphere through the trees, the U
+  // shape by shape (MeshGeometry::parts).
+  World w(rated_l_link(), ball_slab_and_u());
+  ASSERT_FALSE(detail::pairwise(*w.world.links[1].mesh, *w.world.obstacles[0].mesh));
+  ASSERT_TRUE(detail::pairwise(*w.world.links[1].mesh, *w.world.obstacles[1].mesh));
+  ASSERT_FALSE(detail::small_pair(*w.world.links[1].mesh, *w.world.obstacles[1].mesh));
+  ASSERT_EQ(w.world.obstacles[2].mesh->parts.size(), 3u);
+  const auto [intersecting, near_only] = check_best_first_search(rated_l_link(), ball_slab_and_u(), 7002);
   EXPECT_GT(intersecting, 50);  // both cases of C_l occur in the sample
+  EXPECT_GT(near_only, 10);
+}
+
+TEST(CollisionStaticRating, BestFirstSearchOfABoxEqualsBruteForce) {
+  // The same for a link of one box (the sliding door's): against the slab and the U's boxes it
+  // is searched pair by pair in every step (detail::small_pair), nearest its collision centre
+  // first, and shapes its boxes' separating axes put farther than d away are not partners.
+  RobotModel robot = chain_robot({{}, {box({0.4, 0.08, 0.06}, translation(0.15, 0, 0))}});
+  robot.links[1].collision_centre = Eigen::Vector3d(0.02, 0, 0);
+  World w(robot, ball_slab_and_u());
+  ASSERT_TRUE(w.world.links[1].mesh->box && w.world.obstacles[1].mesh->box);
+  ASSERT_TRUE(detail::small_pair(*w.world.links[1].mesh, *w.world.obstacles[1].mesh));
+  const auto [intersecting, near_only] = check_best_first_search(robot, ball_slab_and_u(), 7004);
+  EXPECT_GT(intersecting, 30);
   EXPECT_GT(near_only, 10);
 }
 

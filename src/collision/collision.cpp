@@ -505,9 +505,26 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
     any_intersection = true;
     min_c = std::min(min_c, detail::distance_to_intersection(o, x));
   }
+  // Small pairs of meshes pair by pair (detail::small_pair), l's triangles nearest o first: the
+  // first intersection found then also bounds step 2b's search well.
+  const double unbounded = kInfinity;
   for (const Partner& P : partners) {
     if (any_intersection) break;
     if (detail::boxes_apart(*L.mesh, *P.mesh, P.X_LB, 0)) continue;  // apart: no intersection
+    if (detail::small_pair(*L.mesh, *P.mesh)) {
+      detail::for_each_pair_nearest(
+          *L.mesh, *P.mesh, P.X_LB, 0, L.triangles_near_centre, L.centre_distances, o, unbounded, data.stack,
+          [&](int ia, int ib, const detail::PreparedTriangle& pa, const detail::PreparedTriangle& pb) {
+            ++data.triangle_tests;
+            detail::TriangleIntersection x;
+            if (!intersection(pa, pb, x)) return true;
+            any_intersection = true;
+            min_c = detail::distance_to_intersection(o, x);
+            *P.witness = {ia, ib + P.first};
+            return false;
+          });
+      continue;
+    }
     detail::descend(
         *L.mesh, *P.mesh, P.X_LB, data.stack,
         [](const fcl::OBBd& a, const fcl::OBBd& b, const Eigen::Matrix3d& R0, const Vec3& T0) {
@@ -546,6 +563,22 @@ double link_collision_value(const CollisionWorld& world, CollisionData& data, in
     }
     for (const Partner& P : partners) {
       if (detail::boxes_apart(*L.mesh, *P.mesh, P.X_LB, min_dr)) continue;  // nothing nearer than min_dr
+      if (detail::small_pair(*L.mesh, *P.mesh)) {
+        detail::for_each_pair_nearest(
+            *L.mesh, *P.mesh, P.X_LB, min_dr, L.triangles_near_centre, L.centre_distances, o, unbounded, data.stack,
+            [&](int ia, int ib, const detail::PreparedTriangle& pa, const detail::PreparedTriangle& pb) {
+              ++data.triangle_tests;
+              if (detail::separated_by_planes(pa, pb, min_dr)) return true;
+              const double dr = detail::triangle_distance(pa, pb);
+              if (dr < min_dr) {
+                min_dr = dr;
+                any_near = true;
+                *P.witness = {ia, ib + P.first};
+              }
+              return true;
+            });
+        continue;
+      }
       detail::descend(
           *L.mesh, *P.mesh, P.X_LB, data.stack,
           [&](const fcl::OBBd& a, const fcl::OBBd& b, const Eigen::Matrix3d& R0, const Vec3& T0) {

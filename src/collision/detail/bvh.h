@@ -101,6 +101,14 @@ inline bool pairwise(const MeshGeometry& A, const MeshGeometry& B) {
   return A.triangles.size() * B.triangles.size() <= kPairwiseLimit;
 }
 
+/// Pairs of meshes searched pair by pair also for the first intersection and the nearest pair
+/// (C_l's steps 1 and 2a): at most a box against a box. Larger pairs, such as a sphere against
+/// a box, are cheaper by their trees there (puma-trap: +26 % instructions pair by pair).
+constexpr size_t kSmallPairLimit = 144;
+inline bool small_pair(const MeshGeometry& A, const MeshGeometry& B) {
+  return A.triangles.size() * B.triangles.size() <= kSmallPairLimit;
+}
+
 /// The axis-aligned box of a triangle.
 Eigen::AlignedBox3d triangle_box(const Triangle& t);
 

@@ -170,6 +170,7 @@ PreparedTriangle prepare(const Triangle& t) {
   r.n = normal(t);
   r.n_norm = r.n.norm();
   r.max_e2 = max_edge_squared(t);
+  r.max_edge = std::sqrt(r.max_e2);
   r.degenerate = r.n.squaredNorm() <= 1e-24 * r.max_e2 * r.max_e2 || r.max_e2 == 0;  // as degenerate()
   return r;
 }
@@ -229,7 +230,7 @@ TriangleIntersection intersect_triangles(const PreparedTriangle& pa_, const Prep
   TriangleIntersection x;
   const Vec3& na = pa_.n;
   const Vec3& nb = pb_.n;
-  const double scale = std::sqrt(std::max(pa_.max_e2, pb_.max_e2));
+  const double scale = std::max(pa_.max_edge, pb_.max_edge);  // = √max(e²): √ is monotone and correctly rounded
   if (pa_.degenerate || pb_.degenerate) {
     // A sliver is a segment: it meets the other triangle where their distance vanishes.
     Vec3 pa, pb;
@@ -271,7 +272,7 @@ double triangle_distance(const PreparedTriangle& pa_, const PreparedTriangle& pb
   if (!deg) {
     // Intersecting triangles are at distance 0; an edge–edge / vertex–face minimum would
     // miss an edge piercing a face. Only triangles that straddle each other's planes can meet.
-    const double scale = std::sqrt(std::max(pa_.max_e2, pb_.max_e2));
+    const double scale = std::max(pa_.max_edge, pb_.max_edge);  // = √max(e²): √ is monotone and correctly rounded
     double da[3], db[3];
     if (plane_side(b, pa_.n, pa_.n_norm, a.v0, scale, db) == 0 && plane_side(a, pb_.n, pb_.n_norm, b.v0, scale, da) == 0) {
       const TriangleIntersection x = intersect_triangles(pa_, pb_);

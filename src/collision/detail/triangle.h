@@ -26,6 +26,7 @@ struct PreparedTriangle {
   Vec3 n;                   ///< (v1 − v0) × (v2 − v0), unnormalised
   double n_norm = 0;        ///< |n|
   double max_e2 = 0;        ///< the longest edge squared
+  double max_edge = 0;      ///< its square root (the scale of the plane tolerance)
   bool degenerate = false;  ///< area below 1e-12 of the longest edge squared (a sliver)
 };
 PreparedTriangle prepare(const Triangle& t);
