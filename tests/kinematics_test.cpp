@@ -3,6 +3,7 @@
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/frames.hpp>
+#include <algorithm>
 #include <random>
 
 #include "kinematics/kinematics.h"
@@ -111,6 +112,44 @@ TEST(Kinematics, PumaMatchesKdlForRandomConfigurations) {
     for (int a = 0; a < 3; ++a) {
       EXPECT_NEAR(X.translation()[a], f.p(a), kTol) << "seed " << seed << " trial " << trial;
       for (int b = 0; b < 3; ++b) EXPECT_NEAR(X.linear()(a, b), f.M(a, b), kTol) << "seed " << seed << " trial " << trial;
+    }
+  }
+}
+
+TEST(Kinematics, JointMotionEqualsTheGeneralProduct) {
+  // forward_kinematics multiplies by a joint's motion column by column; the values must be
+  // those of Eigen's general product X_WJ · jE(υ) (a rotation built by AngleAxisd, a
+  // translation along z), so that planning decides exactly as with the general product. Exact
+  // zeros compare equal whatever their sign.
+  const unsigned seed = 20261218;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-M_PI, M_PI);
+  const double special[] = {0.0, -0.0, M_PI / 2, -M_PI / 2, M_PI, 1e-300};
+  for (const RobotModel& r : {sample::puma560(), sample::branched_gripper_robot()}) {
+    KinematicsData data = make_kinematics_data(r);
+    for (int trial = 0; trial < 200; ++trial) {
+      Eigen::VectorXd q(r.num_dofs());
+      for (int i = 0; i < q.size(); ++i) {
+        const Dof& d = r.dofs[static_cast<size_t>(i)];
+        const double x = trial % 4 == 0 ? special[static_cast<size_t>(trial / 4 + i) % 6] : u(rng);
+        q[i] = std::clamp(x, d.lower, d.upper);
+      }
+      forward_kinematics(r, q, data);
+      for (int j = 0; j < r.num_joints(); ++j) {
+        const Joint& jt = r.joints[static_cast<size_t>(j)];
+        const double v = data.joint_values[j];
+        Pose X_JL = Pose::Identity();
+        if (jt.type == JointType::Revolute)
+          X_JL = Pose(Eigen::AngleAxisd(v, Eigen::Vector3d::UnitZ()));
+        else
+          X_JL.translation().z() = v;
+        const Pose expected = data.X_WJ[static_cast<size_t>(j)] * X_JL;
+        const Pose& X = data.X_WL[static_cast<size_t>(jt.child_link)];
+        for (int a = 0; a < 4; ++a)
+          for (int b = 0; b < 4; ++b)
+            ASSERT_EQ(X.matrix()(a, b), expected.matrix()(a, b))
+                << r.name << " joint " << jt.name << " entry (" << a << ", " << b << ") seed " << seed << " trial " << trial;
+      }
     }
   }
 }
