@@ -23,6 +23,8 @@
 
 #include <cmath>
 
+#include "kinematics/kinematics.h"
+
 namespace tvplan {
 
 DynamicsData make_dynamics_data(const RobotModel& robot) {
@@ -67,16 +69,7 @@ void inverse_dynamics(const RobotModel& robot, DynamicsData& data, const Eigen::
     data.theta_dd[j] = thdd;
 
     Pose& X = data.X_PL[c];  // child link frame in the parent link frame: X_PJ · jE(υ)
-    X = jt.X_PJ;
-    if (jt.type == JointType::Revolute) {
-      // X_PJ·Rot_z(υ) by columns: cheaper than building and multiplying a rotation matrix.
-      const double c = std::cos(th), s = std::sin(th);
-      const Eigen::Vector3d x0 = jt.X_PJ.linear().col(0), y0 = jt.X_PJ.linear().col(1);
-      X.linear().col(0) = c * x0 + s * y0;
-      X.linear().col(1) = c * y0 - s * x0;
-    } else {
-      X.translation() += th * jt.X_PJ.linear().col(2);
-    }
+    apply_joint_motion(jt.type, jt.X_PJ, th, X);
     const Eigen::Matrix3d Rt = X.linear().transpose();
     const Eigen::Vector3d& pv = X.translation();
 

@@ -38,35 +38,6 @@ void joint_values(const RobotModel& robot, const Eigen::VectorXd& q, Eigen::Vect
   }
 }
 
-namespace {
-
-/// X_WJ · jE(υ) for a revolute joint: X_WJ times the rotation about z by υ, by columns. Eigen's
-/// general product with Rot_z (as AngleAxisd(υ, UnitZ()) builds it: c, 0 − s, 0; 0 + s, c, 0;
-/// 0, 0, (1 − c) + c) forms each entry as the same two or one rounded products summed, plus
-/// products with exact zeros, and the translation plus R·0: so the same values, only the sign of
-/// an exact zero may differ (test `Kinematics.JointMotionEqualsTheGeneralProduct`). On
-/// sliding-door this takes forward kinematics from 999 M to 727 M instructions.
-void rotate_about_z(const Pose& X_WJ, double v, Pose& X_WL) {
-  const double s = std::sin(v), c = std::cos(v);
-  const auto R = X_WJ.linear();
-  auto L = X_WL.linear();
-  for (int i = 0; i < 3; ++i) {
-    const double x = R(i, 0), y = R(i, 1);
-    L(i, 0) = c * x + s * y;
-    L(i, 1) = c * y - s * x;
-    L(i, 2) = R(i, 2) * ((1 - c) + c);
-  }
-  X_WL.translation() = X_WJ.translation();
-}
-
-/// X_WJ · jE(υ) for a prismatic joint: X_WJ times the translation υ along z.
-void translate_along_z(const Pose& X_WJ, double v, Pose& X_WL) {
-  X_WL.linear() = X_WJ.linear();
-  X_WL.translation() = X_WJ.linear().col(2) * v + X_WJ.translation();
-}
-
-}  // namespace
-
 void forward_kinematics(const RobotModel& robot, const Eigen::VectorXd& q, KinematicsData& data) {
   joint_values(robot, q, data.joint_values);
   if (static_cast<int>(data.X_WL.size()) != robot.num_links()) data.X_WL.resize(robot.num_links());
@@ -76,11 +47,7 @@ void forward_kinematics(const RobotModel& robot, const Eigen::VectorXd& q, Kinem
     const Joint& jt = robot.joints[j];
     const Pose X_WJ = data.X_WL[jt.parent_link] * jt.X_PJ;
     data.X_WJ[j] = X_WJ;
-    const double v = data.joint_values[j];
-    if (jt.type == JointType::Revolute)
-      rotate_about_z(X_WJ, v, data.X_WL[jt.child_link]);
-    else
-      translate_along_z(X_WJ, v, data.X_WL[jt.child_link]);
+    apply_joint_motion(jt.type, X_WJ, data.joint_values[j], data.X_WL[jt.child_link]);
   }
 }
 
