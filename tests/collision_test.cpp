@@ -401,20 +401,21 @@ TEST(CollisionWorld, WitnessPairsChangeNoAnswer) {
       x.linear() = (Eigen::AngleAxisd(step(rng), Eigen::Vector3d::UnitZ()) * x.linear()).eval();
     }
     for (double& m : margin) m = std::clamp(m + 0.2 * step(rng), 0.0, 0.15);
-    SafetyDistanceSet d;
-    d.link = margin;
-    d.obstacle = {0, 0};
+    SafetyDistanceRequest request;
+    request.distances.link = margin;
+    request.distances.obstacle = {0, 0};
+    request.decide_every_link = true;
     w.place(X);
-    std::vector<char> free_a, free_b;
+    SafetyDistanceResult result_a, result_b;
     const long long before = w.data.triangle_tests;
-    const bool a = free_with_safety_distances(w.world, w.data, d, nullptr, &free_a);
+    const bool a = free_with_safety_distances(w.world, w.data, request, result_a);
     with_history += w.data.triangle_tests - before;
     CollisionData fresh = make_collision_data(w.world);
     place_bodies(w.world, fresh, X, 0);
-    const bool b = free_with_safety_distances(w.world, fresh, d, nullptr, &free_b);
+    const bool b = free_with_safety_distances(w.world, fresh, request, result_b);
     fresh_tests += fresh.triangle_tests;
     ASSERT_EQ(a, b) << "trial " << trial;
-    ASSERT_EQ(free_a, free_b) << "trial " << trial;
+    ASSERT_EQ(result_a.link_free, result_b.link_free) << "trial " << trial;
     a ? ++free_count : ++too_close;
   }
   std::printf("free %d, too close %d; leaf pairs %lld with witnesses, %lld without\n", free_count, too_close,

@@ -7,7 +7,13 @@
 //
 // A query starts with place_bodies(world, data, X_WL, t), which puts the links at the poses
 // X_WL (KinematicsData::X_WL) and every obstacle at its pose X_WO(t); the queries then read
-// `data`. Frames: X_AB is the pose of B in A (FCL's monogram notation); W is the world.
+// `data`.
+//
+// The obstacles of the world are the scene's obstacles followed by the moving bodies given to
+// make_collision_world(): bodies whose pose comes from code (an ObstacleMotion with its speed
+// bound σ), such as the links of another robot following its planned trajectory
+// (moving_bodies/moving_bodies.h). Every query treats them exactly like obstacles moving by
+// formula. Frames: X_AB is the pose of B in A (FCL's monogram notation); W is the world.
 //
 // Only mesh–mesh pairs exist here (every shape is a TriangleMesh), and FCL supports mesh–mesh
 // OBBRSS collision and distance; make_collision_world() refuses any other geometry type, so
@@ -57,7 +63,7 @@ struct TraversalScratch {
 struct BodyId {
   enum class Kind { Link, Obstacle };
   Kind kind = Kind::Link;
-  int index = -1;  ///< into RobotModel::links or Scene::obstacles
+  int index = -1;  ///< into RobotModel::links or CollisionWorld::obstacles
   static BodyId link(int i) { return {Kind::Link, i}; }
   static BodyId obstacle(int i) { return {Kind::Obstacle, i}; }
   bool operator==(const BodyId& o) const { return kind == o.kind && index == o.index; }
@@ -89,9 +95,10 @@ struct LinkCollisionGeometry {
   std::vector<int> rating_partners;  ///< links whose triangles count for C_l (not l, not its descendants, not excluded)
 };
 
-/// Collision data of one obstacle, fixed at construction.
+/// Collision data of one obstacle (of the scene, or a moving body), fixed at construction.
 struct ObstacleCollisionGeometry {
   std::string name;
+  std::shared_ptr<const ObstacleMotion> motion; ///< X_WO(t), never null
   std::shared_ptr<const detail::MeshGeometry> mesh; ///< null if the obstacle has no triangles
   double radius = 0;          ///< e_O: max distance of a vertex from the obstacle frame origin [m] (section 7.3)
   std::array<Eigen::Vector3d, 3> reference_points; ///< as for links, obstacle frame [m]
@@ -104,7 +111,10 @@ struct CollisionWorld {
   const Scene* scene = nullptr;
   int robot = 0;
   std::vector<LinkCollisionGeometry> links;
+  /// The scene's obstacles (index o < num_scene_obstacles is Scene::obstacles[o]), then the
+  /// moving bodies given to make_collision_world, in their order.
   std::vector<ObstacleCollisionGeometry> obstacles;
+  int num_scene_obstacles = 0;
   std::vector<std::pair<int, int>> self_pairs; ///< link pairs (a < b) tested for self-collision, both with triangles
   std::vector<int> link_order;                 ///< links base → tips (parents before children)
   const RobotModel& robot_model() const { return scene->robots[static_cast<size_t>(robot)]; }
@@ -112,9 +122,11 @@ struct CollisionWorld {
   int num_obstacles() const { return static_cast<int>(obstacles.size()); }
 };
 
-/// Builds the world. Throws InputError (naming the shape's source line) for malformed meshes
-/// or a bad robot index.
-CollisionWorld make_collision_world(const Scene& scene, int robot);
+/// Builds the world of robot `robot` among the scene's obstacles and `moving_bodies` (each with
+/// a motion and a σ that bounds it, as for the scene's obstacles; see moving_bodies.h for the
+/// links of other robots). Throws InputError (naming the shape's source line) for malformed
+/// meshes, a body without motion, or a bad robot index.
+CollisionWorld make_collision_world(const Scene& scene, int robot, std::vector<Obstacle> moving_bodies = {});
 
 /// Per-query scratch: FCL objects, requests and results, placements of all bodies.
 struct CollisionData {
@@ -178,20 +190,44 @@ constexpr TestOutcome kUnknownOutcome = -2;
 constexpr TestOutcome kFreeOutcome = -1;
 inline size_t num_test_outcomes(const CollisionWorld& world) { return world.links.size() + world.self_pairs.size(); }
 
+/// What free_with_safety_distances tests (in the manner of FCL's CollisionRequest). The
+/// defaults test every link and stop at the first pair too close.
+struct SafetyDistanceRequest {
+  SafetyDistanceSet distances;  ///< required, sized for the world
+  /// Per link (size num_links): 1 tests the link. Pairs of an active with an inactive link are
+  /// skipped (the caller proved them free). Empty (default): every link is active.
+  std::vector<char> active;
+  /// false (default): stop at the first pair too close. true: decide every active link
+  /// (SafetyDistanceResult::link_free).
+  bool decide_every_link = false;
+  /// Return the outcome of every test made or taken (SafetyDistanceResult::outcomes); needs
+  /// decide_every_link. Default false.
+  bool record_outcomes = false;
+  /// Outcomes the caller knows (the same bodies at the same poses with the same distances):
+  /// entries that are not kUnknownOutcome are taken as the results of those tests, which are
+  /// then not made. Empty (default): none known; else needs record_outcomes and one entry per
+  /// test (num_test_outcomes).
+  std::vector<TestOutcome> known_outcomes;
+};
+
+/// What free_with_safety_distances found (in the manner of FCL's CollisionResult). Its
+/// buffers keep their capacity from call to call: a result reused in a loop allocates once.
+struct SafetyDistanceResult {
+  bool free = true;  ///< every tested pair is farther apart than its safety distance
+  /// With decide_every_link: per link, whether it is free (inactive links: 1); else empty.
+  std::vector<char> link_free;
+  /// The first pair found too close (link −1 when free).
+  CollisionPair blocking;
+  /// With record_outcomes: the outcome of every test made or taken (kUnknownOutcome for
+  /// tests not made); obstacles beyond the range of TestOutcome are not recorded. Else empty.
+  std::vector<TestOutcome> outcomes;
+};
+
 /// "Free with safety distances" (section 7.2) by descending the bounding-volume trees; never
-/// calls fcl::distance. `active` (size num_links, optional) restricts the test to those links;
-/// pairs of an active with an inactive link are skipped (the caller proved them free).
-/// If `link_free` is given, every active link is decided and link_free[l] says whether it is
-/// free (inactive links: true); otherwise the test stops at the first pair too close.
-/// `blocking` receives the first pair found too close. Returns true if all tested links are free.
-/// `outcomes` (optional, with `link_free`; size num_test_outcomes): entries that are not
-/// kUnknownOutcome on entry are taken as the results of those tests, which are then not made
-/// (the caller knows them: the same bodies at the same poses with the same distances); on
-/// return every test made or taken has its result there. Obstacles beyond the range of
-/// TestOutcome are not recorded (kUnknownOutcome).
-bool free_with_safety_distances(const CollisionWorld& world, CollisionData& data, const SafetyDistanceSet& distances,
-                                const std::vector<char>* active = nullptr, std::vector<char>* link_free = nullptr,
-                                CollisionPair* blocking = nullptr, std::vector<TestOutcome>* outcomes = nullptr);
+/// calls fcl::distance. Fills `result` and returns result.free. Throws InputError for a
+/// request sized for another world or asking for outcomes without decide_every_link.
+bool free_with_safety_distances(const CollisionWorld& world, CollisionData& data, const SafetyDistanceRequest& request,
+                                SafetyDistanceResult& result);
 
 /// Same, with one safety distance d for every pair (robot against everything).
 bool free_with_safety_distance(const CollisionWorld& world, CollisionData& data, double d);

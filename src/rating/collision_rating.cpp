@@ -69,7 +69,6 @@ struct Section {
   std::vector<char> alike;
   /// Per link: it and every body it is rated against (its rating partners) move alike.
   std::vector<char> value_alike;
-  std::vector<TestOutcome> outcomes;  ///< scratch of one test
   std::vector<double> values;         ///< scratch of one rated instant
   double worst = 0;  ///< largest rated value so far
   double worst_time = std::numeric_limits<double>::quiet_NaN();
@@ -92,8 +91,8 @@ struct Section {
     } else {
       ref_kinematics = make_kinematics_data(robot);
     }
-    d.distances.link.assign(w.links.size(), 0.0);
-    d.distances.obstacle.assign(w.obstacles.size(), 0.0);
+    d.test.distances.link.assign(w.links.size(), 0.0);
+    d.test.distances.obstacle.assign(w.obstacles.size(), 0.0);
     record = std::make_shared<CollisionRecord>();
     record->mode = m;
     record->precision = precision;
@@ -161,6 +160,31 @@ struct Section {
     record->values.insert(record->values.end(), values.begin(), values.end());
     return value;
   }
+
+  /// The safety-distance test of interval `name` for the active links (its distances placed
+  /// in data.test), deciding every link and taking the outcomes the precedent knows; records
+  /// the outcomes. True if free.
+  bool test_interval(std::uint64_t name, const std::vector<char>& active, SafetyDistanceResult& result) {
+    StopWatch w(stats.test_seconds);
+    ++stats.tests;
+    SafetyDistanceRequest& request = data.test;
+    request.active = active;
+    request.decide_every_link = true;
+    request.record_outcomes = true;
+    std::vector<TestOutcome>& known = request.known_outcomes;
+    known.assign(record->entries, kUnknownOutcome);
+    if (precedent)
+      if (const TestOutcome* was = precedent->find(name))
+        for (size_t e = 0; e < known.size(); ++e)
+          if (alike[e] && was[e] != kUnknownOutcome) {
+            known[e] = was[e];
+            ++stats.reused_outcomes;
+          }
+    const bool free = free_with_safety_distances(world, data.collision, request, result);
+    record->intervals.emplace_back(name, static_cast<std::uint32_t>(record->outcomes.size()));
+    record->outcomes.insert(record->outcomes.end(), result.outcomes.begin(), result.outcomes.end());
+    return free;
+  }
 };
 
 /// Reference points of links and moving obstacles at time t, from their poses X_WL and X_WO
@@ -174,7 +198,7 @@ void reference_sample(const Section& s, double t, const std::vector<Pose>& X_WL,
   r.obstacles.resize(s.world.obstacles.size());
   for (size_t o = 0; o < s.world.obstacles.size(); ++o) {
     if (s.world.obstacles[o].is_static) continue;
-    const Pose X = X_WO ? (*X_WO)[o] : s.world.scene->obstacles[o].motion->pose(t);
+    const Pose X = X_WO ? (*X_WO)[o] : s.world.obstacles[o].motion->pose(t);
     for (size_t k = 0; k < 3; ++k) r.obstacles[o][k] = X * s.world.obstacles[o].reference_points[k];
   }
 }
@@ -194,7 +218,7 @@ double movement(const std::array<Eigen::Vector3d, 3>& x, const std::array<Eigen:
 
 /// The largest safety distance of a pair among the active links (robot–obstacle, self).
 double largest_pair_distance(const Section& s, const std::vector<char>& active) {
-  const SafetyDistanceSet& d = s.data.distances;
+  const SafetyDistanceSet& d = s.data.test.distances;
   double obstacle_max = -1;  // stays −1 when no obstacle has triangles
   for (size_t o = 0; o < s.world.obstacles.size(); ++o)
     if (s.world.obstacles[o].mesh) obstacle_max = std::max(obstacle_max, d.obstacle[o]);
@@ -230,19 +254,19 @@ double place_interval(Section& s, double ta, double tb, const std::vector<char>&
       s.q_lo[k] = std::min(qm[k], std::max(s.bounds.q_min[k], qm[k] - reach));
       s.q_hi[k] = std::max(qm[k], std::min(s.bounds.q_max[k], qm[k] + reach));
     }
-    link_chain_safety_distances(s.world, data, qm, s.q_lo, s.q_hi, data.distances.link);
+    link_chain_safety_distances(s.world, data, qm, s.q_lo, s.q_hi, data.test.distances.link);
     for (size_t o = 0; o < s.world.obstacles.size(); ++o) {
       const auto& O = s.world.obstacles[o];
-      data.distances.obstacle[o] = O.is_static ? 0.0 : obstacle_safety_distance(O, h);
+      data.test.distances.obstacle[o] = O.is_static ? 0.0 : obstacle_safety_distance(O, h);
     }
   } else {
     // getSafetyDist = getMaxMovement / 2 (section 7.4). tvplan tests at q(t_m) rather than at
     // the mean of the end configurations, so it measures from the middle to either end.
     reference_sample(s, tm, data.kinematics.X_WL, &data.collision.X_WO, *m);  // the obstacles as just placed at tm
     for (size_t l = 0; l < s.world.links.size(); ++l)
-      data.distances.link[l] = std::max(movement(a->links[l], m->links[l]), movement(b->links[l], m->links[l]));
+      data.test.distances.link[l] = std::max(movement(a->links[l], m->links[l]), movement(b->links[l], m->links[l]));
     for (size_t o = 0; o < s.world.obstacles.size(); ++o)
-      data.distances.obstacle[o] =
+      data.test.distances.obstacle[o] =
           s.world.obstacles[o].is_static
               ? 0.0
               : std::max(movement(a->obstacles[o], m->obstacles[o]), movement(b->obstacles[o], m->obstacles[o]));
@@ -264,7 +288,6 @@ void rate_interval(Section& s, double ta, double tb, int depth, std::uint64_t na
   BisectionLevel& level = s.data.levels[static_cast<size_t>(depth)];  // this frame's until it returns
   ReferenceSample& m = level.sample;
   const double largest = place_interval(s, ta, tb, active, a, b, &m);
-  CollisionData& cd = s.data.collision;
   const double tm = (ta + tb) / 2;
   if (largest <= s.p || depth >= kMaxDepth) {
     // Safety distances within the precision: rate the configuration with d = p, which covers
@@ -283,26 +306,8 @@ void rate_interval(Section& s, double ta, double tb, int depth, std::uint64_t na
     }
     return;
   }
-  std::vector<char>& link_free = level.link_free;
-  bool free;
-  {
-    StopWatch w(s.stats.test_seconds);
-    ++s.stats.tests;
-    std::vector<TestOutcome>& out = s.outcomes;
-    out.assign(s.record->entries, kUnknownOutcome);
-    if (s.precedent)
-      if (const TestOutcome* known = s.precedent->find(name))
-        for (size_t e = 0; e < out.size(); ++e)
-          if (s.alike[e] && known[e] != kUnknownOutcome) {
-            out[e] = known[e];
-            ++s.stats.reused_outcomes;
-          }
-    free = free_with_safety_distances(s.world, cd, s.data.distances, &active, &link_free, nullptr, &out);
-    CollisionRecord& r = *s.record;
-    r.intervals.emplace_back(name, static_cast<std::uint32_t>(r.outcomes.size()));
-    r.outcomes.insert(r.outcomes.end(), out.begin(), out.end());
-  }
-  if (free) return;
+  const std::vector<char>& link_free = level.result.link_free;
+  if (s.test_interval(name, active, level.result)) return;
   // Links found free here are free over the whole interval: not tested again below (7.4).
   std::vector<char>& still = level.still;
   still.resize(active.size());
@@ -352,8 +357,8 @@ CollisionRatingData make_collision_rating_data(const CollisionWorld& world) {
   CollisionRatingData d;
   d.kinematics = make_kinematics_data(robot);
   d.collision = make_collision_data(world);
-  d.distances.link.assign(world.links.size(), 0.0);
-  d.distances.obstacle.assign(world.obstacles.size(), 0.0);
+  d.test.distances.link.assign(world.links.size(), 0.0);
+  d.test.distances.obstacle.assign(world.obstacles.size(), 0.0);
   d.levels.resize(kMaxDepth + 1);
   // The joint whose child each link is, then each link's chain of joints from the base.
   std::vector<int> joint_of(world.links.size(), -1);
@@ -393,13 +398,17 @@ void link_chain_safety_distances(const CollisionWorld& world, const CollisionRat
       const auto k = static_cast<Eigen::Index>(j.dof);
       const double a = std::abs(j.dep_a);
       const double delta = a * std::max(q_mid[k] - q_lo[k], q_hi[k] - q_mid[k]);  // max |θ − θ(q_mid)|
-      if (j.type == JointType::Revolute) {
-        total += chord(delta) * R;
-        R += j.X_PJ.translation().norm();
-      } else {
-        total += delta;
-        const double travel = std::max(std::abs(j.dep_a * q_lo[k] + j.dep_b), std::abs(j.dep_a * q_hi[k] + j.dep_b));
-        R += j.X_PJ.translation().norm() + travel;
+      switch (j.type) {
+        case JointType::Revolute:
+          total += chord(delta) * R;
+          R += j.X_PJ.translation().norm();
+          break;
+        case JointType::Prismatic: {
+          total += delta;
+          const double travel = std::max(std::abs(j.dep_a * q_lo[k] + j.dep_b), std::abs(j.dep_a * q_hi[k] + j.dep_b));
+          R += j.X_PJ.translation().norm() + travel;
+          break;
+        }
       }
     }
     D[l] = total;
@@ -463,7 +472,11 @@ bool search_collision(Section& s, double ta, double tb, int depth, const std::ve
   const double largest = place_interval(s, ta, tb, active, nullptr, nullptr, nullptr);
   const double tm = (ta + tb) / 2;
   CollisionData& cd = s.data.collision;
-  std::vector<char> link_free;
+  SafetyDistanceRequest& request = s.data.test;
+  request.active = active;
+  request.record_outcomes = false;
+  request.known_outcomes.clear();
+  SafetyDistanceResult result;
   if (largest <= s.p || depth >= kMaxDepth) {
     CollisionPair pair;
     if (in_collision(s.world, cd, &pair)) {
@@ -472,16 +485,19 @@ bool search_collision(Section& s, double ta, double tb, int depth, const std::ve
       out.pair = pair;
       return true;
     }
-    CollisionPair blocking;
-    if (out.status == SectionCollision::Status::Free &&
-        !free_with_safety_distances(s.world, cd, s.data.distances, &active, nullptr, &blocking)) {
-      out.status = SectionCollision::Status::TooClose;
-      out.t = tm;
-      out.pair = blocking;
+    if (out.status == SectionCollision::Status::Free) {
+      request.decide_every_link = false;
+      if (!free_with_safety_distances(s.world, cd, request, result)) {
+        out.status = SectionCollision::Status::TooClose;
+        out.t = tm;
+        out.pair = result.blocking;
+      }
     }
     return false;
   }
-  if (free_with_safety_distances(s.world, cd, s.data.distances, &active, &link_free)) return false;
+  request.decide_every_link = true;
+  if (free_with_safety_distances(s.world, cd, request, result)) return false;
+  const std::vector<char>& link_free = result.link_free;
   std::vector<char> still(active.size());
   for (size_t l = 0; l < active.size(); ++l) still[l] = active[l] && !link_free[l];
   return search_collision(s, ta, tm, depth + 1, still, out) || search_collision(s, tm, tb, depth + 1, still, out);

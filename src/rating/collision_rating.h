@@ -36,10 +36,12 @@ struct ReferenceSample {
 };
 
 /// The scratch of one level of the bisection (rate_collision): the reference sample at the
-/// interval's middle, which links the interval's test found free, and which stay to be tested.
+/// interval's middle, what the interval's test found (which links are free), and which links
+/// stay to be tested.
 struct BisectionLevel {
   ReferenceSample sample;
-  std::vector<char> link_free, still;
+  SafetyDistanceResult result;
+  std::vector<char> still;
 };
 
 /// Per-query scratch of the collision rating (one per thread).
@@ -47,7 +49,7 @@ struct CollisionRatingData {
   KinematicsData kinematics;
   CollisionData collision;
   TrajectoryState state;
-  SafetyDistanceSet distances;
+  SafetyDistanceRequest test;  ///< the current interval's safety-distance test (its distances: place_interval)
   std::vector<std::vector<int>> chains;  ///< per link: the joints from the base to it, base first
   std::vector<BisectionLevel> levels;    ///< one per depth of the bisection (never resized: frames hold them)
 };

@@ -46,7 +46,7 @@ struct MeshGeometry {
   /// A body (or part) of one box shape: its pose in the body frame and half-extents [m], and
   /// FCL's box for GJK. Two boxes are decided by their exact distance (box_pair_answer), not
   /// triangle by triangle. (Cylinders and spheres are convex too, but GJK on their many
-  /// vertices measured slower than their triangles: puma-trap +14 %.)
+  /// vertices costs more than their triangles.)
   struct BoxShape {
     Pose X_BS;
     Pose X_SB;     ///< X_BS⁻¹
@@ -61,6 +61,11 @@ struct MeshGeometry {
             vertices[static_cast<size_t>(t[2])]};
   }
 };
+
+/// True if the bounding spheres of a (at X_WA) and b (at X_WB) are farther apart than d [m].
+inline bool spheres_apart(const MeshGeometry& a, const Pose& X_WA, const MeshGeometry& b, const Pose& X_WB, double d) {
+  return ((X_WA * a.sphere_centre) - (X_WB * b.sphere_centre)).norm() - a.sphere_radius - b.sphere_radius > d;
+}
 
 /// Builds the tree of the merged shapes (vertices transformed by each shape's X_FS).
 /// Returns null if the shapes hold no triangle. Throws InputError on malformed meshes.
@@ -103,7 +108,7 @@ inline bool pairwise(const MeshGeometry& A, const MeshGeometry& B) {
 
 /// Pairs of meshes searched pair by pair also for the first intersection and the nearest pair
 /// (C_l's steps 1 and 2a): at most a box against a box. Larger pairs, such as a sphere against
-/// a box, are cheaper by their trees there (puma-trap: +26 % instructions pair by pair).
+/// a box, are cheaper by their trees there.
 constexpr size_t kSmallPairLimit = 144;
 inline bool small_pair(const MeshGeometry& A, const MeshGeometry& B) {
   return A.triangles.size() * B.triangles.size() <= kSmallPairLimit;
