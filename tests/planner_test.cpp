@@ -723,7 +723,7 @@ namespace {
 
 TEST(Planner, SolvesTheDemoSceneWithTheRealRatings) {
   const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/demo.xml");
-  auto rater = make_section_rater(scene, 0);
+  auto rater = make_section_rater(scene, 0, scene.parameters);
   const PlanResult a = plan(scene, 0, *rater, scene.parameters);
   ASSERT_EQ(a.status, PlanStatus::Solved) << a.message;
   EXPECT_EQ(a.safety_distances, SafetyDistances::Exact);
@@ -739,7 +739,7 @@ TEST(Planner, SolvesTheDemoSceneWithTheRealRatings) {
     EXPECT_EQ(c.status, SectionCollision::Status::Free) << "section " << s << ": " << c.message;
   }
   // Deterministic with the real rater too.
-  auto rater2 = make_section_rater(scene, 0);
+  auto rater2 = make_section_rater(scene, 0, scene.parameters);
   const PlanResult b = plan(scene, 0, *rater2, scene.parameters);
   expect_same_base_points(a, b);
 }
@@ -764,10 +764,10 @@ struct PumaStarRuns {
 PumaStarRuns plan_puma_star_with_and_without(const PlanOptions& without) {
   const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/puma-star.xml");
   PumaStarRuns runs;
-  auto rater_a = make_section_rater(scene, 0);
+  auto rater_a = make_section_rater(scene, 0, scene.parameters);
   runs.without = plan(scene, 0, *rater_a, scene.parameters, without);
   runs.rated_without = rater_a->statistics();
-  auto rater_b = make_section_rater(scene, 0);
+  auto rater_b = make_section_rater(scene, 0, scene.parameters);
   runs.with = plan(scene, 0, *rater_b, scene.parameters, PlanOptions{});
   runs.rated_with = rater_b->statistics();
   return runs;
@@ -904,7 +904,7 @@ TEST(Planner, RestartInTheOtherOrderSolvesPumaBottleneck) {
   ASSERT_EQ(scene.parameters.max_random, 0);
   // One run: a restart happens only when the first search has given up (so without it the
   // result would be NotSolved), and the first search stalled although it switched its order.
-  auto rater = make_section_rater(scene, 0);
+  auto rater = make_section_rater(scene, 0, scene.parameters);
   const PlanResult b = plan(scene, 0, *rater, scene.parameters, PlanOptions{});
   ASSERT_EQ(b.status, PlanStatus::Solved);
   EXPECT_EQ(b.statistics.restarts, 1);
@@ -960,9 +960,9 @@ TEST(Planner, HelperThreadsChangeNoDecision) {
   // the random set in parallel; the search must take exactly the sequential path.
   // The real ratings on puma-star (moveSection, addSection):
   const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/puma-star.xml");
-  auto alone = make_section_rater(scene, 0);
-  auto together = make_section_rater(scene, 0);
-  auto helper = make_section_rater(scene, 0);
+  auto alone = make_section_rater(scene, 0, scene.parameters);
+  auto together = make_section_rater(scene, 0, scene.parameters);
+  auto helper = make_section_rater(scene, 0, scene.parameters);
   expect_same_search(scene, scene.parameters, *alone, *together, {helper.get()});
   EXPECT_GT(helper->statistics().collision_tests, 0);  // the helper did rate
   // The planner's own rater cannot double as a helper.

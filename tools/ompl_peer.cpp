@@ -61,7 +61,7 @@ Runs run_tvplan(const Scene& scene, int runs, double time_limit) {
     PlannerParameters p = scene.parameters;
     p.seed = static_cast<std::uint64_t>(seed);
     p.time_limit = time_limit;
-    auto rater = make_section_rater(scene, 0);
+    auto rater = make_section_rater(scene, 0, scene.parameters);
     const PlanResult res = plan(scene, 0, *rater, p);
     r.solved += res.status == PlanStatus::Solved ? 1 : 0;
     r.seconds.push_back(res.statistics.wall_seconds);

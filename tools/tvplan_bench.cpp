@@ -196,10 +196,10 @@ struct RunOutcome {
 RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& parameters, PlanOptions options,
                     int threads, double dt) {
   RunOutcome o;
-  std::unique_ptr<SectionRater> rater = make_section_rater(scene, task);
+  std::unique_ptr<SectionRater> rater = make_section_rater(scene, task, scene.parameters);
   std::vector<std::unique_ptr<SectionRater>> helpers;
   for (int i = 1; i < threads; ++i) {
-    helpers.push_back(make_section_rater(scene, task));
+    helpers.push_back(make_section_rater(scene, task, scene.parameters));
     options.helper_raters.push_back(helpers.back().get());
   }
   const double cpu0 = process_cpu_seconds();
@@ -350,7 +350,7 @@ class TaskGenerator {
         world_(make_collision_world(scene, scene.tasks[0].robot)),
         data_(make_collision_data(world_)),
         kin_(make_kinematics_data(robot_)),
-        rater_(make_section_rater(scene, 0)),
+        rater_(make_section_rater(scene, 0, scene.parameters)),
         rng_(seed) {}
 
   /// A configuration uniform within the limits that is free at time t: no collision at t, and

@@ -195,7 +195,7 @@ int run_plan(const PlanCommandOptions& o) {
   // Before planning: a folder that cannot be made must not cost a whole run first.
   make_output_folder(dir.string());
 
-  std::unique_ptr<SectionRater> rater = make_section_rater(scene, o.task);
+  std::unique_ptr<SectionRater> rater = make_section_rater(scene, o.task, scene.parameters);
   // One rater per helper thread (PlanOptions::helper_raters); the trajectory does not depend
   // on how many there are.
   const int threads = o.threads > 0 ? o.threads : default_threads();
@@ -204,7 +204,7 @@ int run_plan(const PlanCommandOptions& o) {
   options.max_restarts = o.restarts;
   options.restart_other_order = o.restarts > 0;
   for (int i = 1; i < threads; ++i) {
-    helpers.push_back(make_section_rater(scene, o.task));
+    helpers.push_back(make_section_rater(scene, o.task, scene.parameters));
     options.helper_raters.push_back(helpers.back().get());
   }
   ProgressLine progress(!o.quiet);
@@ -306,7 +306,7 @@ int run_rate(const RateOptions& o) {
     bp = read_basepoints_csv(o.basepoints, robot);
   }
   auto trajectory = make_trajectory(scene.parameters.trajectory_type, bp, robot.dofs);
-  auto rater = make_section_rater(scene, o.task);
+  auto rater = make_section_rater(scene, o.task, scene.parameters);
   std::cout << "section  t_start [s]  t_end [s]  collision (approx.)  collision (exact)  torque\n";
   double total_c = 0, total_t = 0;
   for (int i = 0; i < trajectory->num_sections(); ++i) {

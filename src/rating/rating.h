@@ -111,7 +111,10 @@ class SectionRater {
   virtual const RatingStatistics& statistics() const = 0;
 };
 
-/// The rater for task `task` of `scene` with the scene's precision p. `scene` must outlive it.
-std::unique_ptr<SectionRater> make_section_rater(const Scene& scene, int task);
+/// The rater for task `task` of `scene` with the precision p of `parameters` (usually
+/// scene.parameters), the robot among the scene's obstacles and `moving_bodies` (see
+/// make_collision_world). `scene` must outlive it.
+std::unique_ptr<SectionRater> make_section_rater(const Scene& scene, int task, const PlannerParameters& parameters,
+                                                 std::vector<Obstacle> moving_bodies = {});
 
 }  // namespace tvplan

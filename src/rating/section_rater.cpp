@@ -1,6 +1,8 @@
 // The SectionRater the planner uses: the collision rating (ch. 7) and the torque and force
 // rating (ch. 6) of one robot in one scene, with the time shares of Table 9.2.
 #include <chrono>
+#include <utility>
+#include <vector>
 
 #include "collision/collision.h"
 #include "rating/collision_rating.h"
@@ -13,10 +15,11 @@ namespace {
 
 class SceneSectionRater final : public SectionRater {
  public:
-  SceneSectionRater(const Scene& scene, const Task& task)
+  SceneSectionRater(const Scene& scene, const Task& task, double precision, std::vector<Obstacle> moving_bodies)
       : scene_(scene),
+        precision_(precision),
         robot_(scene.robots.at(static_cast<size_t>(task.robot))),
-        world_(make_collision_world(scene, task.robot)),
+        world_(make_collision_world(scene, task.robot, std::move(moving_bodies))),
         collision_(make_collision_rating_data(world_)),
         torque_(make_torque_rating_data(robot_)) {}
 
@@ -26,7 +29,7 @@ class SceneSectionRater final : public SectionRater {
   SectionRating rate_section(const Trajectory& trajectory, int section, SafetyDistances mode,
                              const RatingBound& bound) override {
     using Clock = std::chrono::steady_clock;
-    const double p = scene_.parameters.precision;
+    const double p = precision_;
     SectionRating r;
     auto t0 = Clock::now();
     CollisionRatingResult c = rate_collision(world_, collision_, trajectory, section, p, mode, bound);
@@ -51,6 +54,7 @@ class SceneSectionRater final : public SectionRater {
 
  private:
   const Scene& scene_;
+  double precision_;  ///< p [m]
   const RobotModel& robot_;
   CollisionWorld world_;
   CollisionRatingData collision_;
@@ -60,11 +64,13 @@ class SceneSectionRater final : public SectionRater {
 
 }  // namespace
 
-std::unique_ptr<SectionRater> make_section_rater(const Scene& scene, int task) {
+std::unique_ptr<SectionRater> make_section_rater(const Scene& scene, int task, const PlannerParameters& parameters,
+                                                 std::vector<Obstacle> moving_bodies) {
   if (task < 0 || task >= static_cast<int>(scene.tasks.size()))
     throw InputError(scene.source_file, 0, "task index " + std::to_string(task) + " out of range (the scene has " +
                                                std::to_string(scene.tasks.size()) + " tasks)");
-  return std::make_unique<SceneSectionRater>(scene, scene.tasks[static_cast<size_t>(task)]);
+  return std::make_unique<SceneSectionRater>(scene, scene.tasks[static_cast<size_t>(task)], parameters.precision,
+                                             std::move(moving_bodies));
 }
 
 }  // namespace tvplan

@@ -44,7 +44,8 @@ struct Recorder {
 
 }  // namespace
 
-VerifyResult verify_trajectory(const Scene& scene, int task_index, const SampledTrajectory& s, double precision) {
+VerifyResult verify_trajectory(const Scene& scene, int task_index, const SampledTrajectory& s, double precision,
+                               const std::vector<Obstacle>& moving_bodies) {
   if (task_index < 0 || task_index >= static_cast<int>(scene.tasks.size()))
     throw InputError(scene.source_file, 0, "task index " + std::to_string(task_index) + " out of range");
   const Task& task = scene.tasks[static_cast<size_t>(task_index)];
@@ -129,7 +130,7 @@ VerifyResult verify_trajectory(const Scene& scene, int task_index, const Sampled
   }
 
   // Collision over every sample interval with the exact safety distances (7.3).
-  CollisionWorld world = make_collision_world(scene, task.robot);
+  CollisionWorld world = make_collision_world(scene, task.robot, moving_bodies);
   CollisionRatingData data = make_collision_rating_data(world);
   auto hermite = make_sampled_trajectory(s, acc, scene.parameters.trajectory_type);
   for (int i = 0; i < hermite->num_sections(); ++i) {

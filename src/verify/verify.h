@@ -37,6 +37,9 @@ struct VerifyResult {
 /// assumed bounded by each dimension's max_acceleration when the scene gives one, else by
 /// 1.5× the largest |q̈| among the samples (tvplan's trajectory types have piecewise
 /// constant or linear accelerations, whose extremes the samples approach within one dt).
-VerifyResult verify_trajectory(const Scene& scene, int task, const SampledTrajectory& trajectory, double precision);
+/// The collision check is among the scene's obstacles and `moving_bodies` (for instance the
+/// links of a robot planned before: moving_bodies/moving_bodies.h).
+VerifyResult verify_trajectory(const Scene& scene, int task, const SampledTrajectory& trajectory, double precision,
+                               const std::vector<Obstacle>& moving_bodies = {});
 
 }  // namespace tvplan
