@@ -85,11 +85,14 @@ struct Section {
                        " configuration dimensions, the robot " + std::to_string(robot.num_dofs()));
     t0 = points[static_cast<size_t>(section)].t;
     t1 = points[static_cast<size_t>(section) + 1].t;
-    if (m == SafetyDistances::Exact) {
-      bounds = tr.section_bounds(section);
-      speed = tr.section_max_speed(section);
-    } else {
-      ref_kinematics = make_kinematics_data(robot);
+    switch (m) {
+      case SafetyDistances::Exact:
+        bounds = tr.section_bounds(section);
+        speed = tr.section_max_speed(section);
+        break;
+      case SafetyDistances::Approximate:
+        ref_kinematics = make_kinematics_data(robot);
+        break;
     }
     d.test.distances.link.assign(w.links.size(), 0.0);
     d.test.distances.obstacle.assign(w.obstacles.size(), 0.0);
@@ -232,10 +235,47 @@ double largest_pair_distance(const Section& s, const std::vector<char>& active) 
   return m;
 }
 
+/// The exact safety distances (section 7.3) of the interval [t_m − h, t_m + h], the robot placed
+/// at q(t_m) (data.state.q): over it every dimension stays within the section's bounds and
+/// within (max speed)·h of q(t_m).
+void exact_distances(Section& s, double h) {
+  CollisionRatingData& data = s.data;
+  const Eigen::VectorXd& qm = data.state.q;
+  s.q_lo.resize(qm.size());
+  s.q_hi.resize(qm.size());
+  for (Eigen::Index k = 0; k < qm.size(); ++k) {
+    const double reach = s.speed[k] * h;
+    s.q_lo[k] = std::min(qm[k], std::max(s.bounds.q_min[k], qm[k] - reach));
+    s.q_hi[k] = std::max(qm[k], std::min(s.bounds.q_max[k], qm[k] + reach));
+  }
+  link_chain_safety_distances(s.world, data, qm, s.q_lo, s.q_hi, data.test.distances.link);
+  for (size_t o = 0; o < s.world.obstacles.size(); ++o) {
+    const auto& O = s.world.obstacles[o];
+    data.test.distances.obstacle[o] = O.is_static ? 0.0 : obstacle_safety_distance(O, h);
+  }
+}
+
+/// The approximate safety distances: getSafetyDist = getMaxMovement / 2 (section 7.4). tvplan
+/// tests at q(t_m) rather than at the mean of the end configurations, so it measures from the
+/// middle to either end: `a` and `b` are the reference samples at the interval's ends, `m`
+/// receives the one at t_m (the bodies as placed there).
+void approximate_distances(Section& s, double tm, const ReferenceSample& a, const ReferenceSample& b,
+                           ReferenceSample& m) {
+  CollisionRatingData& data = s.data;
+  reference_sample(s, tm, data.kinematics.X_WL, &data.collision.X_WO, m);  // the obstacles as just placed at tm
+  for (size_t l = 0; l < s.world.links.size(); ++l)
+    data.test.distances.link[l] = std::max(movement(a.links[l], m.links[l]), movement(b.links[l], m.links[l]));
+  for (size_t o = 0; o < s.world.obstacles.size(); ++o)
+    data.test.distances.obstacle[o] =
+        s.world.obstacles[o].is_static
+            ? 0.0
+            : std::max(movement(a.obstacles[o], m.obstacles[o]), movement(b.obstacles[o], m.obstacles[o]));
+}
+
 /// Places robot and obstacles at the middle t_m of [ta, tb] (the test configuration q(t_m) of
-/// the exact trajectory), fills data.distances for the interval and returns the largest pair
-/// safety distance. In approximate mode, `a` and `b` are the reference samples at ta and tb and
-/// `m` receives the one at t_m.
+/// the exact trajectory), fills data.test.distances for the interval and returns the largest
+/// pair safety distance. In approximate mode, `a` and `b` are the reference samples at ta and
+/// tb and `m` receives the one at t_m.
 double place_interval(Section& s, double ta, double tb, const std::vector<char>& active, const ReferenceSample* a,
                       const ReferenceSample* b, ReferenceSample* m) {
   const double tm = (ta + tb) / 2, h = (tb - ta) / 2;
@@ -243,33 +283,9 @@ double place_interval(Section& s, double ta, double tb, const std::vector<char>&
   s.trajectory.evaluate(tm, data.state);
   forward_kinematics(s.world.robot_model(), data.state.q, data.kinematics);
   place_bodies(s.world, data.collision, data.kinematics.X_WL, tm);
-  if (s.mode == SafetyDistances::Exact) {
-    // Section 7.3: over [t_m − h, t_m + h] every dimension stays within the section's bounds
-    // and within (max speed)·h of q(t_m).
-    const Eigen::VectorXd& qm = data.state.q;
-    s.q_lo.resize(qm.size());
-    s.q_hi.resize(qm.size());
-    for (Eigen::Index k = 0; k < qm.size(); ++k) {
-      const double reach = s.speed[k] * h;
-      s.q_lo[k] = std::min(qm[k], std::max(s.bounds.q_min[k], qm[k] - reach));
-      s.q_hi[k] = std::max(qm[k], std::min(s.bounds.q_max[k], qm[k] + reach));
-    }
-    link_chain_safety_distances(s.world, data, qm, s.q_lo, s.q_hi, data.test.distances.link);
-    for (size_t o = 0; o < s.world.obstacles.size(); ++o) {
-      const auto& O = s.world.obstacles[o];
-      data.test.distances.obstacle[o] = O.is_static ? 0.0 : obstacle_safety_distance(O, h);
-    }
-  } else {
-    // getSafetyDist = getMaxMovement / 2 (section 7.4). tvplan tests at q(t_m) rather than at
-    // the mean of the end configurations, so it measures from the middle to either end.
-    reference_sample(s, tm, data.kinematics.X_WL, &data.collision.X_WO, *m);  // the obstacles as just placed at tm
-    for (size_t l = 0; l < s.world.links.size(); ++l)
-      data.test.distances.link[l] = std::max(movement(a->links[l], m->links[l]), movement(b->links[l], m->links[l]));
-    for (size_t o = 0; o < s.world.obstacles.size(); ++o)
-      data.test.distances.obstacle[o] =
-          s.world.obstacles[o].is_static
-              ? 0.0
-              : std::max(movement(a->obstacles[o], m->obstacles[o]), movement(b->obstacles[o], m->obstacles[o]));
+  switch (s.mode) {
+    case SafetyDistances::Exact: exact_distances(s, h); break;
+    case SafetyDistances::Approximate: approximate_distances(s, tm, *a, *b, *m); break;
   }
   ++s.stats.intervals;
   return largest_pair_distance(s, active);
@@ -429,13 +445,17 @@ CollisionRatingResult rate_collision(const CollisionWorld& world, CollisionRatin
   s.take_precedent(bound, section);
   const std::vector<char> active(world.links.size(), 1);
   CollisionRatingResult result;
-  if (mode == SafetyDistances::Approximate) {
-    ReferenceSample a, b;
-    reference_sample_at(s, s.t0, a);
-    reference_sample_at(s, s.t1, b);
-    rate_interval(s, s.t0, s.t1, 0, 1, active, &a, &b);
-  } else {
-    rate_interval(s, s.t0, s.t1, 0, 1, active, nullptr, nullptr);
+  switch (mode) {
+    case SafetyDistances::Approximate: {
+      ReferenceSample a, b;
+      reference_sample_at(s, s.t0, a);
+      reference_sample_at(s, s.t1, b);
+      rate_interval(s, s.t0, s.t1, 0, 1, active, &a, &b);
+      break;
+    }
+    case SafetyDistances::Exact:
+      rate_interval(s, s.t0, s.t1, 0, 1, active, nullptr, nullptr);
+      break;
   }
   // Kept with the rating (and in the planner's cache): no more memory than it needs.
   CollisionRecord& record = *s.record;
