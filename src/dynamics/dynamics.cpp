@@ -114,4 +114,14 @@ void inverse_dynamics(const RobotModel& robot, DynamicsData& data, const Eigen::
   }
 }
 
+void add_efforts(const RobotModel& robot, const Eigen::Vector3d& gravity_W, SampledTrajectory& samples) {
+  DynamicsData data = make_dynamics_data(robot);
+  samples.effort.resize(samples.t.size());
+  for (size_t i = 0; i < samples.t.size(); ++i) {
+    const TrajectoryState& s = samples.states[i];
+    inverse_dynamics(robot, data, s.q, s.qd, s.qdd, gravity_W);
+    samples.effort[i] = data.tau;
+  }
+}
+
 }  // namespace tvplan

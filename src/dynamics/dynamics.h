@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "model/model.h"
+#include "trajectory/trajectory.h"
 
 namespace tvplan {
 
@@ -34,5 +35,9 @@ DynamicsData make_dynamics_data(const RobotModel& robot);
 /// each joint must exert about/along its z axis. Throws InputError on wrong sizes.
 void inverse_dynamics(const RobotModel& robot, DynamicsData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                       const Eigen::VectorXd& qdd, const Eigen::Vector3d& gravity_W);
+
+/// The effort of every joint at every sample (eq. 6.8 at each (q, q̇, q̈)): fills
+/// samples.effort, one vector of num_joints() values [N·m | N] per sample.
+void add_efforts(const RobotModel& robot, const Eigen::Vector3d& gravity_W, SampledTrajectory& samples);
 
 }  // namespace tvplan

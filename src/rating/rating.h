@@ -113,5 +113,7 @@ class SectionRater {
 
 /// The rater for task `task` of `scene` with the scene's precision p. `scene` must outlive it.
 std::unique_ptr<SectionRater> make_section_rater(const Scene& scene, int task);
+/// TEMPORARY (replaced by the collision-bodies branch): the rater with precision parameters.precision.
+std::unique_ptr<SectionRater> make_section_rater(const Scene& scene, int task, const PlannerParameters& parameters);
 
 }  // namespace tvplan

@@ -13,8 +13,8 @@ namespace {
 
 class SceneSectionRater final : public SectionRater {
  public:
-  SceneSectionRater(const Scene& scene, const Task& task)
-      : scene_(scene),
+  SceneSectionRater(const Scene& scene, const Task& task, double precision)
+      : scene_(scene), precision_(precision),
         robot_(scene.robots.at(static_cast<size_t>(task.robot))),
         world_(make_collision_world(scene, task.robot)),
         collision_(make_collision_rating_data(world_)),
@@ -26,7 +26,7 @@ class SceneSectionRater final : public SectionRater {
   SectionRating rate_section(const Trajectory& trajectory, int section, SafetyDistances mode,
                              const RatingBound& bound) override {
     using Clock = std::chrono::steady_clock;
-    const double p = scene_.parameters.precision;
+    const double p = precision_;
     SectionRating r;
     auto t0 = Clock::now();
     CollisionRatingResult c = rate_collision(world_, collision_, trajectory, section, p, mode, bound);
@@ -51,6 +51,7 @@ class SceneSectionRater final : public SectionRater {
 
  private:
   const Scene& scene_;
+  double precision_;
   const RobotModel& robot_;
   CollisionWorld world_;
   CollisionRatingData collision_;
@@ -64,7 +65,12 @@ std::unique_ptr<SectionRater> make_section_rater(const Scene& scene, int task) {
   if (task < 0 || task >= static_cast<int>(scene.tasks.size()))
     throw InputError(scene.source_file, 0, "task index " + std::to_string(task) + " out of range (the scene has " +
                                                std::to_string(scene.tasks.size()) + " tasks)");
-  return std::make_unique<SceneSectionRater>(scene, scene.tasks[static_cast<size_t>(task)]);
+  return std::make_unique<SceneSectionRater>(scene, scene.tasks[static_cast<size_t>(task)], scene.parameters.precision);
+}
+std::unique_ptr<SectionRater> make_section_rater(const Scene& scene, int task, const PlannerParameters& parameters) {
+  if (task < 0 || task >= static_cast<int>(scene.tasks.size()))
+    throw InputError(scene.source_file, 0, "task index out of range");
+  return std::make_unique<SceneSectionRater>(scene, scene.tasks[static_cast<size_t>(task)], parameters.precision);
 }
 
 }  // namespace tvplan

@@ -1,0 +1,72 @@
+// tvplan — one call from a planning problem to a verified trajectory.
+//
+// solve() builds the raters (one per planning thread) from the problem and the one set of
+// parameters it is given, runs the search of chapter 8 (plan(), planner.h), samples the exact
+// trajectory, computes the efforts by Newton–Euler (section 6.2) and re-checks the samples
+// independently (verify_trajectory, verify.h). A Solution is "solved" only when the search
+// says so and the re-check agrees.
+//
+//   Scene scene = load_scene("scenes/demo.xml");
+//   PlanningProblem problem{&scene, /*task=*/0};
+//   SolveOptions options;
+//   options.parameters = scene.parameters;              // Table 8.1, used by every part
+//   options.threads = 2;                                // the result does not depend on it
+//   options.search.termination = TerminationCondition::after(10.0);
+//   Solution s = solve(problem, options);
+//   if (s.solved()) write_trajectory_csv(std::cout, scene.robots[0], s.samples);
+//   else std::cerr << to_string(s.plan.status) << ": " << s.plan.message << "\n";
+//
+// "No trajectory found" is a status (PlanResult::status), never an exception; an inconsistent
+// problem (task index, parameters out of range) raises InputError.
+#pragma once
+
+#include <vector>
+
+#include "model/model.h"
+#include "planner/planner.h"
+#include "rating/rating.h"
+#include "trajectory/trajectory.h"
+#include "verify/verify.h"
+
+namespace tvplan {
+
+/// What to plan: one task of a scene.
+struct PlanningProblem {
+  const Scene* scene = nullptr;  ///< not owned; must outlive solve()
+  int task = 0;                  ///< index into Scene::tasks
+};
+
+/// How to plan it.
+struct SolveOptions {
+  /// Table 8.1. The search, every rater (precision p) and the verification read these and
+  /// nothing else: Scene::parameters is only where a scene file's values come from.
+  PlannerParameters parameters;
+  /// The search's extensions, progress callback and termination condition. helper_raters is
+  /// filled by solve() (one per thread beyond the first) and must be left empty.
+  PlanOptions search;
+  int threads = 1;          ///< planning threads; the result does not depend on it
+  double sample_dt = 0.01;  ///< [s] spacing of Solution::samples, which the verification checks
+};
+
+/// The outcome: the search's result, the samples that are its output, and their re-check.
+struct Solution {
+  PlanResult plan;                ///< status, base points, exact trajectory, ratings, statistics
+  SampledTrajectory samples;      ///< every sample_dt with efforts; empty when start or goal is invalid
+  VerifyResult verification;      ///< independent re-check of `samples` (verified = false when empty)
+  bool verified = false;          ///< the re-check ran (a trajectory was returned)
+  RatingStatistics rating;        ///< the raters' counters, all threads together
+  int threads = 1;                ///< planning threads used
+  double verify_seconds = 0;      ///< [s] wall time of sampling, efforts and the re-check
+  /// The search found a solution (Def. 8.5) and the independent re-check confirms it.
+  bool solved() const { return plan.status == PlanStatus::Solved && verified && verification.ok; }
+};
+
+/// Plans problem.task (chapter 8) and verifies the result. Deterministic for a given
+/// options.parameters.seed, except where the termination condition cuts the search.
+/// Throws InputError for a task index or parameters out of range.
+Solution solve(const PlanningProblem& problem, const SolveOptions& options);
+
+/// One word for a solution: "solved", "unsolved (verification failed)", or the search's status.
+std::string status_text(const Solution& solution);
+
+}  // namespace tvplan
