@@ -49,6 +49,7 @@
 #include "io/io.h"
 #include "kinematics/kinematics.h"
 #include "planner/planner.h"
+#include "planner/solve.h"
 #include "rating/rating.h"
 #include "trajectory/trajectory.h"
 #include "verify/verify.h"
@@ -158,13 +159,6 @@ std::string utc_now() {
   return buf;
 }
 
-/// CPU time of this process [s], all threads: the planning work itself, unaffected by other
-/// processes competing for the cores (unlike wall time). The bench plans one task at a time.
-double process_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 // ---------------------------------------------------------------------------------------------
 // One planning run.
@@ -196,15 +190,14 @@ struct RunOutcome {
 RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& parameters, PlanOptions options,
                     int threads, double dt) {
   RunOutcome o;
-  std::unique_ptr<SectionRater> rater = make_section_rater(scene, task);
-  std::vector<std::unique_ptr<SectionRater>> helpers;
-  for (int i = 1; i < threads; ++i) {
-    helpers.push_back(make_section_rater(scene, task));
-    options.helper_raters.push_back(helpers.back().get());
-  }
-  const double cpu0 = process_cpu_seconds();
-  PlanResult r = plan(scene, task, *rater, parameters, options);
-  o.cpu = process_cpu_seconds() - cpu0;
+  SolveOptions solve_options;
+  solve_options.parameters = parameters;
+  solve_options.search = std::move(options);
+  solve_options.threads = threads;
+  solve_options.sample_dt = dt;
+  const Solution solution = solve(PlanningProblem{&scene, task}, solve_options);
+  const PlanResult& r = solution.plan;
+  o.cpu = solution.plan_cpu_seconds;
   o.status = r.status;
   o.message = r.message;
   o.wall = r.statistics.wall_seconds;
@@ -216,8 +209,7 @@ RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& param
   o.sections_rated = r.statistics.sections_rated;
   o.exact_safety_needed = r.exact_safety_needed;
   o.trivial = r.status == PlanStatus::Solved && r.statistics.moves == 0 && o.base_points == 2;
-  RatingStatistics rs = rater->statistics();
-  for (const auto& h : helpers) rs.add(h->statistics());
+  const RatingStatistics& rs = solution.rating;
   o.collision_tests = rs.collision_tests;
   if (o.wall > 0) {  // of the time of all planning threads together
     const double thread_seconds = o.wall * threads;
@@ -238,13 +230,11 @@ RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& param
       o.worst_t1 = r.base_points.points[i + 1].t;
     }
   }
-  if (r.status == PlanStatus::InvalidStart || r.status == PlanStatus::InvalidGoal || !r.trajectory) return o;
+  if (!solution.verified) return o;
 
-  // The independent re-check, from samples alone, as `tvplan plan` does it.
-  auto v0 = std::chrono::steady_clock::now();
-  SampledTrajectory samples = sample_trajectory(*r.trajectory, dt);
-  VerifyResult check = verify_trajectory(scene, task, samples, parameters.precision);
-  o.verify_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - v0).count();
+  // The independent re-check, from samples alone, as `tvplan plan` does it (solve()).
+  const VerifyResult& check = solution.verification;
+  o.verify_wall = solution.verify_seconds;
   o.verify_ran = true;
   o.verified = check.ok;
   for (const auto& v : check.violations) {
@@ -255,7 +245,7 @@ RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& param
     if (!o.violation_messages.empty()) o.violation_messages += " ";
     o.violation_messages += v.message;
   }
-  o.solved = r.status == PlanStatus::Solved && check.ok;
+  o.solved = solution.solved();
   return o;
 }
 
@@ -350,7 +340,7 @@ class TaskGenerator {
         world_(make_collision_world(scene, scene.tasks[0].robot)),
         data_(make_collision_data(world_)),
         kin_(make_kinematics_data(robot_)),
-        rater_(make_section_rater(scene, 0)),
+        rater_(make_section_rater(scene, 0, scene.parameters)),
         rng_(seed) {}
 
   /// A configuration uniform within the limits that is free at time t: no collision at t, and

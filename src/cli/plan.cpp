@@ -15,6 +15,7 @@
 #include "dynamics/dynamics.h"
 #include "io/io.h"
 #include "planner/planner.h"
+#include "planner/solve.h"
 #include "rating/collision_rating.h"
 #include "rating/rating.h"
 #include "render/render.h"
@@ -56,16 +57,6 @@ Scene load_for_task(const std::string& path, int task, const ParameterOverrides&
 
 const RobotModel& task_robot(const Scene& scene, int task) {
   return scene.robots[static_cast<size_t>(scene.tasks[static_cast<size_t>(task)].robot)];
-}
-
-/// Fills the effort of every sample by Newton–Euler (section 6.2).
-void add_efforts(const Scene& scene, const RobotModel& robot, SampledTrajectory& s) {
-  DynamicsData dyn = make_dynamics_data(robot);
-  s.effort.resize(s.t.size());
-  for (size_t i = 0; i < s.t.size(); ++i) {
-    inverse_dynamics(robot, dyn, s.states[i].q, s.states[i].qd, s.states[i].qdd, scene.gravity);
-    s.effort[i] = dyn.tau;
-  }
 }
 
 nlohmann::json parameters_json(const PlannerParameters& p) {
@@ -195,34 +186,26 @@ int run_plan(const PlanCommandOptions& o) {
   // Before planning: a folder that cannot be made must not cost a whole run first.
   make_output_folder(dir.string());
 
-  std::unique_ptr<SectionRater> rater = make_section_rater(scene, o.task);
-  // One rater per helper thread (PlanOptions::helper_raters); the trajectory does not depend
-  // on how many there are.
-  const int threads = o.threads > 0 ? o.threads : default_threads();
-  std::vector<std::unique_ptr<SectionRater>> helpers;
-  PlanOptions options;
-  options.max_restarts = o.restarts;
-  options.restart_other_order = o.restarts > 0;
-  for (int i = 1; i < threads; ++i) {
-    helpers.push_back(make_section_rater(scene, o.task));
-    options.helper_raters.push_back(helpers.back().get());
-  }
+  SolveOptions options;
+  options.parameters = scene.parameters;  // the file's values with the command line's overrides
+  options.threads = o.threads > 0 ? o.threads : default_threads();
+  options.sample_dt = o.dt;
+  options.search.max_restarts = o.restarts;
+  options.search.restart_other_order = o.restarts > 0;
   ProgressLine progress(!o.quiet);
   ProgressCallback callback = [&](const PlanProgress& p) { progress(p); };
-  options.progress = &callback;
-  PlanResult result = plan(scene, o.task, *rater, scene.parameters, options);
+  options.search.progress = &callback;
+  const Solution solution = solve(PlanningProblem{&scene, o.task}, options);
   progress.finish();
+  const PlanResult& result = solution.plan;
+  const SampledTrajectory& samples = solution.samples;
+  const VerifyResult& check = solution.verification;
+  const int threads = solution.threads;
 
   if (result.status == PlanStatus::InvalidStart || result.status == PlanStatus::InvalidGoal)
     throw InputError(scene.source_file, task.source_line, result.message);
-
-  SampledTrajectory samples = sample_trajectory(*result.trajectory, o.dt);
-  add_efforts(scene, robot, samples);
-  // The planner's own verdict is checked again from the samples alone (section 3.3's exact
-  // safety distances, dense torque samples); a disagreement makes the run unsolved.
-  VerifyResult check = verify_trajectory(scene, o.task, samples, scene.parameters.precision);
-  const bool solved = result.status == PlanStatus::Solved && check.ok;
-  std::string status = solved ? "solved" : result.status == PlanStatus::Solved ? "unsolved (verification failed)" : to_string(result.status);
+  const bool solved = solution.solved();
+  const std::string status = status_text(solution);
 
   const fs::path csv = dir / (scene.name + ".csv");
   const fs::path bp_csv = dir / (scene.name + ".basepoints.csv");
@@ -233,8 +216,7 @@ int run_plan(const PlanCommandOptions& o) {
   std::vector<std::string> pictures;
   if (o.render.enabled) pictures = write_pictures(scene, o.task, samples, &result.base_points, o.render, dir);
 
-  RatingStatistics rs = rater->statistics();
-  for (const auto& h : helpers) rs.add(h->statistics());
+  const RatingStatistics& rs = solution.rating;
   const PlanStatistics& ps = result.statistics;
   double worst_collision = 0, worst_torque = 0;
   for (const auto& r : result.section_ratings) {
@@ -306,7 +288,7 @@ int run_rate(const RateOptions& o) {
     bp = read_basepoints_csv(o.basepoints, robot);
   }
   auto trajectory = make_trajectory(scene.parameters.trajectory_type, bp, robot.dofs);
-  auto rater = make_section_rater(scene, o.task);
+  auto rater = make_section_rater(scene, o.task, scene.parameters);
   std::cout << "section  t_start [s]  t_end [s]  collision (approx.)  collision (exact)  torque\n";
   double total_c = 0, total_t = 0;
   for (int i = 0; i < trajectory->num_sections(); ++i) {
@@ -341,7 +323,7 @@ int run_render(const RenderCommandOptions& o) {
   Scene scene = load_for_task(o.scene, o.task, ParameterOverrides{});
   const RobotModel& robot = task_robot(scene, o.task);
   SampledTrajectory s = read_trajectory_csv(o.trajectory, robot);
-  if (s.effort.empty() || s.effort.front().size() == 0) add_efforts(scene, robot, s);
+  if (s.effort.empty() || s.effort.front().size() == 0) add_efforts(robot, scene.gravity, s);
   BasePointTrajectory bp;
   if (!o.basepoints.empty()) bp = read_basepoints_csv(o.basepoints, robot);
   const fs::path dir = o.out_dir.empty() ? fs::path("out") / scene.name : fs::path(o.out_dir);

@@ -1,6 +1,8 @@
 #include "planner/solve.h"
 
+#include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <memory>
 #include <string>
 
@@ -38,7 +40,9 @@ Solution solve(const PlanningProblem& problem, const SolveOptions& options) {
     raters.push_back(make_section_rater(scene, problem.task, options.parameters));
     if (i > 0) search.helper_raters.push_back(raters.back().get());
   }
+  const std::clock_t cpu0 = std::clock();
   solution.plan = plan(scene, problem.task, *raters.front(), options.parameters, search);
+  solution.plan_cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   for (const auto& r : raters) solution.rating.add(r->statistics());
   if (!solution.plan.trajectory || solution.plan.status == PlanStatus::InvalidStart ||
       solution.plan.status == PlanStatus::InvalidGoal)

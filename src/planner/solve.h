@@ -56,6 +56,7 @@ struct Solution {
   bool verified = false;          ///< the re-check ran (a trajectory was returned)
   RatingStatistics rating;        ///< the raters' counters, all threads together
   int threads = 1;                ///< planning threads used
+  double plan_cpu_seconds = 0;    ///< [s] processor time of the search, all threads (std::clock)
   double verify_seconds = 0;      ///< [s] wall time of sampling, efforts and the re-check
   /// The search found a solution (Def. 8.5) and the independent re-check confirms it.
   bool solved() const { return plan.status == PlanStatus::Solved && verified && verification.ok; }
