@@ -10,6 +10,7 @@
 #include "collision/collision.h"
 #include "kinematics/kinematics.h"
 #include "moving_bodies/moving_bodies.h"
+#include "planner/solve.h"
 #include "rating/collision_rating.h"
 #include "rating/rating.h"
 #include "sample_robots.h"
@@ -111,6 +112,31 @@ TEST(MovingBodies, AnotherRobotsTrajectoryIsAnObstacleInTime) {
   // Without A, B in the way is free: the collision above is A's doing.
   const CollisionWorld alone = make_collision_world(s.scene, 1);
   EXPECT_EQ(worst_rating(alone, *in_the_way, p), 0);
+}
+
+TEST(MovingBodies, SolveAvoidsAnotherRobotsPlannedMotion) {
+  // The planner through the library's one call. B is to stand with its arm down in A's plane
+  // from 0 to 6 s; A's arm sweeps through it at about 2 s, so resting there collides and B has
+  // to lift its arm out of the way in time. With A's motion among the problem's moving bodies
+  // the solution must dodge, and its independent re-check (verify, against the same bodies)
+  // must agree. Fails if solve() drops the moving bodies in the search or in the verification.
+  TwoArms s;
+  s.scene.tasks[0].q_start = Eigen::Vector2d(deg(-90), 0);
+  s.scene.tasks[0].q_goal = Eigen::Vector2d(deg(-90), 0);
+  const double p = s.scene.parameters.precision;
+  const CollisionWorld world = make_collision_world(s.scene, 1, s.bodies);
+  const auto resting = s.b_motion({{Eigen::Vector2d(deg(-90), 0), 0}, {Eigen::Vector2d(deg(-90), 0), 6}});
+  ASSERT_GT(worst_rating(world, *resting, p), 0) << "resting in A's plane must meet A";
+
+  PlanningProblem problem{&s.scene, 0, s.bodies};
+  SolveOptions options;
+  options.parameters = s.scene.parameters;
+  const Solution solution = solve(problem, options);
+  ASSERT_TRUE(solution.solved()) << status_text(solution);
+  EXPECT_EQ(worst_rating(world, *solution.plan.trajectory, p), 0);
+  // A denser re-check than the solution's own (1 ms instead of 10 ms) against A's motion.
+  const VerifyResult dense = verify_trajectory(s.scene, 0, sample_trajectory(*solution.plan.trajectory, 0.001), p, s.bodies);
+  EXPECT_TRUE(dense.ok) << (dense.violations.empty() ? "" : dense.violations[0].message);
 }
 
 TEST(MovingBodies, RobotAtRestIsStaticAtItsConfiguration) {

@@ -22,7 +22,7 @@ SolveOptions options_of(const Scene& scene) {
 // Fails if solve() skips the samples, the efforts or the independent re-check.
 TEST(Solve, DemoIsSolvedSampledAndVerified) {
   const Scene scene = demo_scene();
-  const Solution s = solve(PlanningProblem{&scene, 0}, options_of(scene));
+  const Solution s = solve(PlanningProblem{&scene, 0, {}}, options_of(scene));
   ASSERT_EQ(s.plan.status, PlanStatus::Solved);
   EXPECT_TRUE(s.verified);
   EXPECT_TRUE(s.verification.ok);
@@ -42,17 +42,17 @@ TEST(Solve, DemoIsSolvedSampledAndVerified) {
 TEST(Solve, RatersTakeThePrecisionFromTheOptionsOnly) {
   Scene scene = demo_scene();
   const SolveOptions options = options_of(scene);
-  const Solution reference = solve(PlanningProblem{&scene, 0}, options);
+  const Solution reference = solve(PlanningProblem{&scene, 0, {}}, options);
 
   scene.parameters.precision *= 4;
-  const Solution scene_changed = solve(PlanningProblem{&scene, 0}, options);
+  const Solution scene_changed = solve(PlanningProblem{&scene, 0, {}}, options);
   EXPECT_EQ(scene_changed.rating.collision_tests, reference.rating.collision_tests);
   EXPECT_EQ(scene_changed.verification.intervals_checked, reference.verification.intervals_checked);
   EXPECT_EQ(scene_changed.plan.base_points.points.size(), reference.plan.base_points.points.size());
 
   SolveOptions finer = options;
   finer.parameters.precision /= 4;
-  const Solution options_changed = solve(PlanningProblem{&scene, 0}, finer);
+  const Solution options_changed = solve(PlanningProblem{&scene, 0, {}}, finer);
   EXPECT_NE(options_changed.rating.collision_tests, reference.rating.collision_tests);
 }
 
@@ -61,8 +61,8 @@ TEST(Solve, ThreadsGiveTheSameSolution) {
   const Scene scene = demo_scene();
   SolveOptions one = options_of(scene), two = options_of(scene);
   two.threads = 2;
-  const Solution a = solve(PlanningProblem{&scene, 0}, one);
-  const Solution b = solve(PlanningProblem{&scene, 0}, two);
+  const Solution a = solve(PlanningProblem{&scene, 0, {}}, one);
+  const Solution b = solve(PlanningProblem{&scene, 0, {}}, two);
   EXPECT_EQ(b.threads, 2);
   ASSERT_EQ(a.plan.base_points.points.size(), b.plan.base_points.points.size());
   for (size_t i = 0; i < a.plan.base_points.points.size(); ++i) {
@@ -74,11 +74,11 @@ TEST(Solve, ThreadsGiveTheSameSolution) {
 // Misuse is an InputError, not a crash: a task index out of range, a missing scene.
 TEST(Solve, BadProblemsRaiseInputError) {
   const Scene scene = demo_scene();
-  EXPECT_THROW(solve(PlanningProblem{&scene, 7}, options_of(scene)), InputError);
-  EXPECT_THROW(solve(PlanningProblem{nullptr, 0}, options_of(scene)), InputError);
+  EXPECT_THROW(solve(PlanningProblem{&scene, 7, {}}, options_of(scene)), InputError);
+  EXPECT_THROW(solve(PlanningProblem{nullptr, 0, {}}, options_of(scene)), InputError);
   SolveOptions bad = options_of(scene);
   bad.parameters.epsilon = -1;
-  EXPECT_THROW(solve(PlanningProblem{&scene, 0}, bad), InputError);
+  EXPECT_THROW(solve(PlanningProblem{&scene, 0, {}}, bad), InputError);
 }
 
 }  // namespace

@@ -195,7 +195,7 @@ RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& param
   solve_options.search = std::move(options);
   solve_options.threads = threads;
   solve_options.sample_dt = dt;
-  const Solution solution = solve(PlanningProblem{&scene, task}, solve_options);
+  const Solution solution = solve(PlanningProblem{&scene, task, {}}, solve_options);
   const PlanResult& r = solution.plan;
   o.cpu = solution.plan_cpu_seconds;
   o.status = r.status;

@@ -195,7 +195,7 @@ int run_plan(const PlanCommandOptions& o) {
   ProgressLine progress(!o.quiet);
   ProgressCallback callback = [&](const PlanProgress& p) { progress(p); };
   options.search.progress = &callback;
-  const Solution solution = solve(PlanningProblem{&scene, o.task}, options);
+  const Solution solution = solve(PlanningProblem{&scene, o.task, {}}, options);
   progress.finish();
   const PlanResult& result = solution.plan;
   const SampledTrajectory& samples = solution.samples;

@@ -37,7 +37,7 @@ Solution solve(const PlanningProblem& problem, const SolveOptions& options) {
   std::vector<std::unique_ptr<SectionRater>> raters;
   PlanOptions search = options.search;
   for (int i = 0; i < solution.threads; ++i) {
-    raters.push_back(make_section_rater(scene, problem.task, options.parameters));
+    raters.push_back(make_section_rater(scene, problem.task, options.parameters, problem.moving_bodies));
     if (i > 0) search.helper_raters.push_back(raters.back().get());
   }
   const std::clock_t cpu0 = std::clock();
@@ -53,7 +53,8 @@ Solution solve(const PlanningProblem& problem, const SolveOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   solution.samples = sample_trajectory(*solution.plan.trajectory, options.sample_dt);
   add_efforts(robot, scene.gravity, solution.samples);
-  solution.verification = verify_trajectory(scene, problem.task, solution.samples, options.parameters.precision);
+  solution.verification = verify_trajectory(scene, problem.task, solution.samples, options.parameters.precision,
+                                              problem.moving_bodies);
   solution.verified = true;
   solution.verify_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return solution;

@@ -7,7 +7,7 @@
 // says so and the re-check agrees.
 //
 //   Scene scene = load_scene("scenes/demo.xml");
-//   PlanningProblem problem{&scene, /*task=*/0};
+//   PlanningProblem problem{&scene, /*task=*/0, /*moving_bodies=*/{}};
 //   SolveOptions options;
 //   options.parameters = scene.parameters;              // Table 8.1, used by every part
 //   options.threads = 2;                                // the result does not depend on it
@@ -30,10 +30,15 @@
 
 namespace tvplan {
 
-/// What to plan: one task of a scene.
+/// What to plan: one task of a scene, among the scene's obstacles and further moving bodies.
 struct PlanningProblem {
   const Scene* scene = nullptr;  ///< not owned; must outlive solve()
   int task = 0;                  ///< index into Scene::tasks
+  /// Bodies to avoid besides the scene's obstacles, with poses from code and a speed bound σ:
+  /// e.g. another robot following its planned trajectory (robot_as_moving_bodies,
+  /// moving_bodies/moving_bodies.h) or standing still (robot_at_rest_bodies). The search and
+  /// the verification treat them exactly like obstacles moving by formula.
+  std::vector<Obstacle> moving_bodies;
 };
 
 /// How to plan it.
