@@ -10,16 +10,27 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
+#include <thread>
 #include <random>
 #include <vector>
 
 #include "collision/collision.h"
 #include "io/io.h"
 #include "planner/global_rating.h"
+#include "planner/add_section.h"
+#include "planner/move.h"
+#include "planner/move_section.h"
 #include "planner/planner.h"
+#include "planner/random_section.h"
+#include "planner/search_context.h"
+#include "planner/termination.h"
 #include "rating/collision_rating.h"
 #include "verify/verify.h"
 
@@ -1078,6 +1089,187 @@ TEST(Planner, RatingCacheAvoidsRatingTheSameMotionTwice) {
   EXPECT_GT(res.statistics.rating_cache_hits, 0);
   for (int s = 0; s < res.base_points.num_sections(); ++s)
     EXPECT_EQ(rater.rate_section(*res.trajectory, s, res.safety_distances).collision, res.section_ratings[s].collision);
+}
+
+
+// ---------------------------------------------------------------------------------------------
+// The operations of 8.2 driven alone on a SearchContext, and the termination condition
+
+/// A trajectory of the point robot through the given base points (x, y, t), rated fully.
+RatedTrajectory rated(SearchContext& ctx, const std::vector<std::array<double, 3>>& points) {
+  BasePointTrajectory bp;
+  for (const auto& p : points) bp.points.push_back(BasePoint{Eigen::Vector2d(p[0], p[1]), p[2]});
+  return ctx.evaluator.rate_all(bp);
+}
+
+TEST(Search, MoveSectionLowersThatSectionAndKeepsTheOthers) {
+  // Fails if move_section does not move the worst section out of the disc, or touches base
+  // points that do not bound it.
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater rater;
+  rater.regions = {static_disc()};
+  const PlannerParameters p = point_parameters();
+  const PlanOptions options;
+  SearchContext ctx(scene.robots[0], rater, p, options, TerminationCondition::never());
+  const RatedTrajectory to = rated(ctx, {{-1.5, 0, 0}, {-1, 0, 1}, {0, 0, 2}, {1, 0, 3}, {1.5, 0, 4}});
+  const int s = ctx.order.max_rating(to);
+  ASSERT_TRUE(s == 1 || s == 2);
+  ctx.list = generate_list(ctx);
+  RatedTrajectory tn;
+  ASSERT_TRUE(move_section(ctx, tn, to, s, true));
+  EXPECT_LT(tn.mandatory[s], to.mandatory[s]);
+  EXPECT_TRUE(ctx.order.smaller_whole(tn, to));
+  for (int k = 0; k < 5; ++k)
+    if (k != s && k != s + 1) {
+      EXPECT_TRUE(same_point(tn.bp.points[k], to.bp.points[k])) << "base point " << k;
+    }
+  EXPECT_GT(ctx.statistics.moves, 0);
+}
+
+TEST(Search, MoveKeepsTheTimeDistance) {
+  // Fails if a time move may bring a base point closer than δ to a neighbour (the planner's
+  // move() and trajectory/'s shift_section_times disagree) or if a move changes the start.
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater rater;
+  const PlannerParameters p = point_parameters();  // λ_t = 0.2 s, δ = 0.1 s
+  const PlanOptions options;
+  SearchContext ctx(scene.robots[0], rater, p, options, TerminationCondition::never());
+  const RatedTrajectory to = rated(ctx, {{-1.5, 0, 0}, {0, 0, 2}, {0.5, 0, 2.25}, {1.5, 0, 4}});
+  BasePointTrajectory bp;
+  std::vector<int> changed;
+  EXPECT_FALSE(move(ctx, to.bp, 1, MoveTuple{2, 1, 0}, 1, bp, changed));   // 2.2 > 2.25 − δ
+  EXPECT_TRUE(move(ctx, to.bp, 1, MoveTuple{2, -1, 0}, 1, bp, changed));   // 1.8
+  EXPECT_EQ(changed, std::vector<int>{1});
+  EXPECT_FALSE(move(ctx, to.bp, 0, MoveTuple{0, 1, 0}, 1, bp, changed));   // the start is fixed
+  EXPECT_TRUE(move(ctx, to.bp, 1, MoveTuple{2, 1, 1}, 1, bp, changed));    // both: 2.2, 2.45
+  EXPECT_DOUBLE_EQ(bp.points[2].t, 2.45);
+}
+
+TEST(Search, AddSectionInsertsABasePointAtTheWorstInstant) {
+  // Fails if addSection does not add a base point, or adds it elsewhere than near the worst
+  // instant of the section (the disc is crossed around t = 2 s, the middle would be 2 s too, so
+  // the disc is put off the middle: at x = 0.6 the straight line passes it at t ≈ 2.8 s).
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater rater;
+  Region disc = static_disc();
+  disc.centre = {0.6, 0.05};
+  disc.r_outer = 0.3;
+  rater.regions = {disc};
+  PlannerParameters p = point_parameters();
+  const PlanOptions options;
+  SearchContext ctx(scene.robots[0], rater, p, options, TerminationCondition::never());
+  RatedTrajectory to = rated(ctx, {{-1.5, 0, 0}, {-1.4, 0, 0.5}, {1.5, 0, 4}});
+  to.ratings[1].worst_time = 2.8;  // the analytic rater reports no worst instant; set it
+  RatedTrajectory tn;
+  ASSERT_TRUE(add_section(ctx, tn, to, 1));
+  EXPECT_GT(tn.bp.num_sections(), to.bp.num_sections());
+  EXPECT_TRUE(ctx.order.smaller_whole(tn, to));
+  bool near_worst = false;
+  for (const BasePoint& b : tn.bp.points) near_worst |= std::abs(b.t - 2.8) < 0.45;
+  EXPECT_TRUE(near_worst);
+}
+
+TEST(Search, DeleteSectionRemovesABasePointWhenTheRatingAllows) {
+  // A detour point that is not needed (no obstacle) but makes the section too fast for the
+  // speed limit: deleting it lowers the rating. Fails if deleteSection keeps it.
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater rater;
+  rater.speed_limit = 1.2;
+  const PlannerParameters p = point_parameters();
+  const PlanOptions options;
+  SearchContext ctx(scene.robots[0], rater, p, options, TerminationCondition::never());
+  const RatedTrajectory to = rated(ctx, {{-1.5, 0, 0}, {0, 1.8, 2}, {1.5, 0, 4}});
+  ASSERT_FALSE(ctx.order.zero(to));
+  RatedTrajectory tn;
+  ASSERT_TRUE(delete_section(ctx, tn, to, ctx.order.max_rating(to)));
+  EXPECT_LT(tn.bp.num_sections(), to.bp.num_sections());
+  EXPECT_TRUE(ctx.order.smaller_whole(tn, to));
+}
+
+TEST(Search, RandomSectionIsDeterministicForASeed) {
+  // Fails if randomSection draws from anything but the seeded stream, or changes times.
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  auto run = [&](std::uint64_t seed) {
+    AnalyticRater rater;
+    rater.regions = {static_disc()};
+    PlannerParameters p = point_parameters();
+    p.seed = seed;
+    const PlanOptions options;
+    SearchContext ctx(scene.robots[0], rater, p, options, TerminationCondition::never());
+    const RatedTrajectory to = rated(ctx, {{-1.5, 0, 0}, {0, 0, 2}, {1.5, 0, 4}});
+    RatedTrajectory tn;
+    EXPECT_TRUE(random_section(ctx, tn, to, 0));
+    for (size_t k = 0; k < to.bp.points.size(); ++k) EXPECT_EQ(tn.bp.points[k].t, to.bp.points[k].t);
+    return tn.bp;
+  };
+  const BasePointTrajectory a = run(7), b = run(7), c = run(8);
+  EXPECT_EQ(a.points[1].q, b.points[1].q);
+  EXPECT_NE(a.points[1].q, c.points[1].q);
+}
+
+TEST(Termination, FactoriesAndSharedFlags) {
+  // Fails if a copy does not share the flag, or a combined condition ignores either part.
+  EXPECT_FALSE(TerminationCondition::never()());
+  EXPECT_TRUE(TerminationCondition::after(0)());
+  EXPECT_FALSE(TerminationCondition::after(std::numeric_limits<double>::infinity())());
+  EXPECT_TRUE(TerminationCondition::at(TerminationCondition::Clock::now())());
+  auto flag = std::make_shared<std::atomic<bool>>(false);
+  const TerminationCondition by_flag = TerminationCondition::flag(flag);
+  const TerminationCondition copy = by_flag;
+  const TerminationCondition both = TerminationCondition::either(TerminationCondition::after(3600), by_flag);
+  EXPECT_FALSE(both());
+  copy.terminate();
+  EXPECT_TRUE(flag->load());
+  EXPECT_TRUE(by_flag());
+  EXPECT_TRUE(both());
+  EXPECT_TRUE(TerminationCondition::either(TerminationCondition::never(), TerminationCondition::after(0))());
+}
+
+/// The long plan of TimeLimitStopsWithTheBestTrajectory, without a time limit of its own.
+PlanResult long_plan(const PlanOptions& options) {
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater rater;
+  rater.regions = {ring_around_goal()};
+  PlannerParameters p = point_parameters();
+  p.time_distance = 0.01;
+  p.max_random = 1000000;
+  p.time_limit = 60;
+  return plan(scene, 0, rater, p, options);
+}
+
+TEST(Termination, AnExpiredConditionReturnsTimeLimitAtOnce) {
+  // Fails if the condition is not asked, or the result has no valid trajectory.
+  PlanOptions options;
+  options.termination = TerminationCondition::at(TerminationCondition::Clock::now());
+  const PlanResult res = long_plan(options);
+  EXPECT_EQ(res.status, PlanStatus::TimeLimit);
+  EXPECT_LT(res.statistics.wall_seconds, 1.0);
+  ASSERT_TRUE(res.trajectory);
+  EXPECT_EQ(res.base_points.points.size(), 2u);
+}
+
+TEST(Termination, AFlagSetFromAnotherThreadStopsTwoPlans) {
+  // Two plans sharing one condition, stopped by one terminate() from a third thread after
+  // 0.3 s. Fails if either plan does not stop within a second (their own limit is 60 s), or
+  // returns without its best trajectory.
+  PlanOptions options;
+  options.termination = TerminationCondition::flag(std::make_shared<std::atomic<bool>>(false));
+  PlanResult a, b;
+  std::thread ta([&] { a = long_plan(options); });
+  std::thread tb([&] { b = long_plan(options); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto stop = std::chrono::steady_clock::now();
+  options.termination.terminate();
+  ta.join();
+  tb.join();
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - stop).count();
+  EXPECT_LT(waited, 1.0);
+  for (const PlanResult* res : {&a, &b}) {
+    EXPECT_EQ(res->status, PlanStatus::TimeLimit);
+    ASSERT_TRUE(res->trajectory);
+    EXPECT_FALSE(res->rating.empty());
+    EXPECT_EQ(res->section_ratings.size(), static_cast<size_t>(res->base_points.num_sections()));
+  }
 }
 
 }  // namespace

@@ -803,5 +803,23 @@ TEST(TrajectoryUnit, BadInputRaisesInputError) {
   EXPECT_EQ(bp.points.size(), 2u);
 }
 
+
+TEST(BasePoints, ShiftSectionTimesKeepsDelta) {
+  // The planner's time move: fails if a shift may bring a point within δ of a neighbour or of
+  // the other end of its section, moves the start, or changes bp when it refuses.
+  BasePointTrajectory bp;
+  for (double t : {0.0, 1.0, 2.0, 3.0}) bp.points.push_back(BasePoint{Eigen::VectorXd::Zero(1), t});
+  const BasePointTrajectory before = bp;
+  EXPECT_FALSE(shift_section_times(bp, 0, 0.1, 0, 0.1));    // the start
+  EXPECT_FALSE(shift_section_times(bp, 1, -0.95, 0, 0.1));  // 0.05 < 0 + δ
+  EXPECT_FALSE(shift_section_times(bp, 1, 0, 0.95, 0.1));   // 2.95 > 3 − δ
+  EXPECT_FALSE(shift_section_times(bp, 1, 0.5, -0.45, 0.1)); // 1.55 − 1.5 < δ
+  for (size_t k = 0; k < bp.points.size(); ++k) EXPECT_EQ(bp.points[k].t, before.points[k].t);
+  EXPECT_TRUE(shift_section_times(bp, 1, -0.85, 0.85, 0.1));
+  EXPECT_DOUBLE_EQ(bp.points[1].t, 0.15);
+  EXPECT_DOUBLE_EQ(bp.points[2].t, 2.85);
+  EXPECT_TRUE(shift_section_times(bp, 0, 0, 0.1, 0.1));     // only the first section's end
+}
+
 }  // namespace
 }  // namespace tvplan

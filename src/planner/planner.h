@@ -1,22 +1,15 @@
 // tvplan — the planner of chapter 8: a local search on base-point trajectories.
 //
-// Starting from the trivial trajectory (start and goal time configurations), the planner
-// repeatedly picks the section with the worst rating and modifies it: moving its base points
-// (8.2.1), adding base points (8.2.2), deleting base points (8.2.3) — each accepted only if
-// the new trajectory is ε-smaller (Def. 8.4) — and, when stuck in a local minimum, a
-// randomised section movement (8.2.4), until the rating is zero (Def. 8.5) or the allowed
-// number of random moves is used up (8.3, planTrajectory).
+// From the trivial trajectory (start and goal), the planner repeatedly takes the worst-rated
+// section and moves its base points (8.2.1), adds (8.2.2) or deletes (8.2.3) base points —
+// each accepted only if the trajectory becomes ε-smaller (Def. 8.4) — and, in a local minimum,
+// moves a section at random (8.2.4), until the rating is zero (Def. 8.5) or max_random random
+// moves are used up (8.3). It searches with approximate safety distances and validates a zero
+// rating with exact ones (3.3). The operations are in move_section.h, add_section.h and
+// random_section.h; SearchContext (search_context.h) is what they share.
 //
-// Ratings come from a SectionRater (rating/rating.h); the planner caches them per section and
-// re-rates only the sections a change affects (Trajectory::affected_sections). It searches with
-// approximate safety distances; once the rating is zero it re-rates every section with exact
-// ones, and if that fails continues with exact ones from then on (section 3.3).
-//
-// Extensions beyond the dissertation are listed in PlanOptions; those that make it faster
-// (bounded ratings, helper threads) change no decision of the search.
-//
-// "No path found" is a status, never an exception. Bad input (an inconsistent task or
-// out-of-range parameters) raises InputError.
+// "No path found" and "time is up" are statuses, never exceptions. Bad input (an inconsistent
+// task or out-of-range parameters) raises InputError.
 #pragma once
 
 #include <cstdint>
@@ -26,6 +19,7 @@
 #include <vector>
 
 #include "model/model.h"
+#include "planner/termination.h"
 #include "rating/rating.h"
 #include "trajectory/trajectory.h"
 
@@ -34,7 +28,7 @@ namespace tvplan {
 enum class PlanStatus {
   Solved,       ///< the rating is zero (Def. 8.5), validated with exact safety distances
   NotSolved,    ///< more random moves would be needed than max_random allows (8.3); best trajectory returned
-  TimeLimit,    ///< parameters.time_limit elapsed; best trajectory found so far returned
+  TimeLimit,    ///< parameters.time_limit elapsed or PlanOptions::termination said stop; best trajectory so far returned
   InvalidStart, ///< the start is outside the limits, or resting there violates a mandatory constraint
   InvalidGoal,  ///< the same for the goal
 };
@@ -66,71 +60,49 @@ struct OptimisationTerm {
   double exponent = 1;                ///< e_j ≥ 0
 };
 
-/// Options beyond Table 8.1 (all optional).
+/// Options beyond Table 8.1 (all optional). Each extension of the dissertation's search says
+/// which setting gives the dissertation's rule; those marked "no decision" change only speed.
 struct PlanOptions {
   const ProgressCallback* progress = nullptr; ///< called every progress_interval and once at the end
   double progress_interval = 1.0;             ///< [s] wall clock
+  /// Stops the search (status TimeLimit, best trajectory so far), in addition to
+  /// PlannerParameters::time_limit. May be shared with other plans and threads.
+  TerminationCondition termination;
   std::vector<OptimisationTerm> optimisation; ///< optimisation ratings (none by default)
-  /// ρ of the step-size reduction near the optimum (section 8.3) [rating units]: while the worst
-  /// section rating r (minus c_o) is below ρ, every step size λ is used as
-  /// λ' = λ·log_{1+ρ}(1 + r). The dissertation used ρ = λ in its own units (degrees, mm), which
-  /// in SI would tie a rating to an angle; we keep the rule and make the threshold explicit.
-  /// 0 disables the reduction.
+  /// ρ of the step-size reduction near the optimum (8.3) [rating units]: while the worst rating
+  /// r (minus c_o) is below ρ, each step λ becomes λ·log_{1+ρ}(1 + r). The dissertation used the
+  /// numerical value of λ as ρ; 0 disables the reduction.
   double step_reduction_threshold = 0.01;
-  /// Step escalation (our extension of moveSection, 8.2.1): when no move of a section at the
-  /// step size λ' gives an ε-smaller trajectory, the move list is tried again with 2λ', then
-  /// 4λ', … up to 2^step_escalations·λ'. The collision rating of 7.4 is the maximum over a
-  /// section's instants of a sum that is flat wherever a link's parent collides (Ĉ_l = r_l + d),
-  /// so a step of λ often only trades one colliding instant for another while 4λ–8λ clears the
-  /// obstacle; the text itself notes that too short a step "may not be significant enough,
-  /// since the new rating has to be epsilon better" (8.2.1). 0 gives the dissertation's rule.
+  /// moveSection (8.2.1): when no move at λ' is ε-smaller, try the list again at 2λ', 4λ', …
+  /// up to 2^step_escalations·λ'. A collision rating flat where a link's parent collides (7.4)
+  /// often needs more than one step to clear an obstacle. 0: the dissertation's rule.
   int step_escalations = 3;
-  /// Reduce ε near the optimum with the same factor as λ (see step_reduction_threshold), not
-  /// below 10⁻³ε (our extension, see planner.cpp epsilon_for). false gives the fixed ε of 8.1.
+  /// Reduce ε near the optimum with the factor of λ (not below 10⁻³ε). false: the fixed ε of 8.1.
   bool reduce_epsilon = true;
-  /// Branch and bound in moveSection (our extension): a moved section's collision rating stops
-  /// as soon as its maximum so far shows that the move cannot be ε-smaller (Def. 8.4 rejects it
-  /// whatever the exact values: a section reaching the worst rating it has to beat, or the
-  /// largest ratings falling by too little for ε), starting at the instant where the section
-  /// was worst. Changes no decision of the search, only its speed. false rates every moved
-  /// section fully.
+  /// Branch and bound: a moved section's collision rating stops once it shows the move cannot
+  /// be ε-smaller (Def. 8.4). No decision. false rates every moved section fully.
   bool bounded_ratings = true;
-  /// A moved section's collision rating takes the outcomes of the tests of links the move
-  /// leaves where they were (and their values C_l at rated instants) from the rating of the
-  /// same section before the move (RatingBound::precedent; our extension). Changes no
-  /// decision, only the number of tests made. false tests every link again.
+  /// A moved section's collision rating takes the test outcomes of links the move leaves alone
+  /// from the rating before the move (RatingBound::precedent). No decision.
   bool take_from_precedent = true;
-  /// addSection (8.2.2) first tries the new base point at the section's worst-rated instant
-  /// (SectionRating::worst_time), then, if that is not accepted, at its middle (our extension;
-  /// the one-section case keeps the two points at the thirds). false gives the dissertation's
-  /// rule (the middle only).
+  /// addSection (8.2.2) tries the section's worst-rated instant before its middle. false: the
+  /// middle only.
   bool add_at_worst_instant = true;
-  /// When moves, addSection and deleteSection all fail (8.3), go on once with the move list in
-  /// the other order (bottom-up ⇄ top-down) before a random move or giving up (our extension;
-  /// best search is not affected). First improvement takes the first ε-smaller move of the
-  /// list, so where the re-adjustment after an add leads depends on the order; a stall in
-  /// both orders in a row is treated as the dissertation treats a stall. false gives its rule.
+  /// When move, add and delete all fail (8.3), go on once with the move list in the other order
+  /// (bottom-up ⇄ top-down) before a random move or giving up. false: the dissertation's rule.
   bool switch_order_on_stall = true;
-  /// When the search gives up (8.3: a random move beyond max_random would be needed), run it
-  /// once more from the trivial trajectory with the move list in the other order (bottom-up ⇄
-  /// top-down; our extension, a deterministic restart; not for best search). The time limit
-  /// covers both runs; the result is the first solution or the best trajectory of either.
-  /// false gives the dissertation's single search.
+  /// When the search gives up (8.3), run it again from the trivial trajectory with the move list
+  /// in the other order (not for best search). The time limit covers all runs; the result is
+  /// the first solution or the best trajectory of any. false: the dissertation's single search.
   bool restart_other_order = true;
-  /// With restart_other_order, how often a randomised search (max_random > 0 or a random
-  /// start) is started again at most when it gives up: each restart goes on with the random
-  /// stream where the last search left it and alternates the order of the move list (best
-  /// search keeps its own). A search without randomness is restarted once only, in the other
-  /// order: a further restart would repeat a search already made. puma-trap with seed 5 gives
-  /// up in both orders and is solved by the fifth restart.
+  /// With restart_other_order, the most restarts of a randomised search (max_random > 0 or a
+  /// random start), alternating the order and going on with the random stream. A search without
+  /// randomness restarts once only: another restart would repeat a search already made.
   int max_restarts = 7;
-  /// Raters for helper threads (not owned; each for the same scene and task as the planner's
-  /// own, e.g. make_section_rater(scene, task), and used by one thread only). With k of them,
-  /// moveSection's k + 1 threads rate the first steps of the move list's tuples in list order
-  /// until the earliest accepted one is known, and the scan then takes them as the sequential
-  /// scan does; the sections of one trajectory and the random set are shared too. The same
-  /// decisions, the same trajectory, in less wall time. The scan needs bounded_ratings and no
-  /// optimisation ratings; otherwise it stays sequential.
+  /// Raters for helper threads (not owned; each for the same scene and task as the planner's own
+  /// and used by one thread only). moveSection rates the first steps of later tuples ahead on
+  /// them, and the sections of one trajectory and the random set are shared. No decision.
+  /// Needs bounded_ratings and no optimisation ratings; otherwise the search stays sequential.
   std::vector<SectionRater*> helper_raters;
 };
 
@@ -168,7 +140,8 @@ struct PlanResult {
 
 /// Plans task `task` of `scene` (chapter 8). `rater` rates sections of trajectories of the task's
 /// robot (normally make_section_rater(scene, task)); `parameters` are usually scene.parameters.
-/// Deterministic for a given seed, except where the time limit cuts the search.
+/// Deterministic for a given seed, except where the time limit or PlanOptions::termination cuts
+/// the search.
 /// Throws InputError if the task or the parameters are inconsistent (sizes, times, ε ≤ 0, …).
 PlanResult plan(const Scene& scene, int task, SectionRater& rater, const PlannerParameters& parameters,
                 const ProgressCallback* progress = nullptr);

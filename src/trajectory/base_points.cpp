@@ -121,6 +121,14 @@ bool delete_base_point(BasePointTrajectory& bp, int index) {
 
 // Moving = deleting and inserting with a new time and configuration (section 5.1); the new
 // time must keep δ to both neighbours, so the order of the base points is unchanged.
+namespace {
+
+// The δ rule against a neighbour as the editing operations and the time move check it.
+bool after_by(double t, double t_prev, double delta) { return t >= t_prev + delta; }
+bool before_by(double t, double t_next, double delta) { return t <= t_next - delta; }
+
+}  // namespace
+
 bool move_base_point(BasePointTrajectory& bp, int index, const BasePoint& p, double delta) {
   check_delta(delta);
   check_index(bp, index, "move_base_point");
@@ -131,8 +139,23 @@ bool move_base_point(BasePointTrajectory& bp, int index, const BasePoint& p, dou
     return p.t == b.t && p.q == b.q;
   }
   const double t_prev = bp.points[index - 1].t, t_next = bp.points[index + 1].t;
-  if (!(p.t >= t_prev + delta && p.t <= t_next - delta && p.t > t_prev && p.t < t_next)) return false;
+  if (!(after_by(p.t, t_prev, delta) && before_by(p.t, t_next, delta) && p.t > t_prev && p.t < t_next)) return false;
   b = p;
+  return true;
+}
+
+bool shift_section_times(BasePointTrajectory& bp, int section, double dt_first, double dt_second, double delta) {
+  check_delta(delta);
+  check_index(bp, section, "shift_section_times");
+  check_index(bp, section + 1, "shift_section_times");
+  const bool first = dt_first != 0, second = dt_second != 0;
+  if ((first && section == 0) || (second && section + 2 == num_points(bp))) return false;
+  const double t_first = bp.points[section].t + dt_first, t_second = bp.points[section + 1].t + dt_second;
+  if (first && !after_by(t_first, bp.points[section - 1].t, delta)) return false;
+  if (second && !before_by(t_second, bp.points[section + 2].t, delta)) return false;
+  if (!spaced(t_first, t_second, delta)) return false;
+  bp.points[section].t = t_first;
+  bp.points[section + 1].t = t_second;
   return true;
 }
 

@@ -116,4 +116,15 @@ bool insert_base_point(BasePointTrajectory& bp, int before_index, const BasePoin
 bool delete_base_point(BasePointTrajectory& bp, int index);
 bool move_base_point(BasePointTrajectory& bp, int index, const BasePoint& p, double delta);
 
+/// The δ rule between two times t_a < t_b (section 5.2) as the planner checks a new base point
+/// against its neighbours: t_b − t_a ≥ δ.
+inline bool spaced(double t_a, double t_b, double delta) { return t_b - t_a >= delta; }
+
+/// The planner's time move (section 8.2.1): shifts the times of the two base points of section
+/// `section` by dt_first and dt_second [s]; a zero shift leaves that point unmoved and unchecked.
+/// Keeps δ: a shifted first point no earlier than its predecessor + δ, a shifted second point no
+/// later than its successor − δ, and the two spaced() by δ. Returns false, leaving bp unchanged,
+/// if a rule breaks or the start or goal would shift.
+bool shift_section_times(BasePointTrajectory& bp, int section, double dt_first, double dt_second, double delta);
+
 }  // namespace tvplan

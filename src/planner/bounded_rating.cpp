@@ -1,0 +1,124 @@
+// tvplan — rate_bounded (see evaluator.h): rating a moved trajectory against a ceiling, so that
+// a move which cannot be accepted costs only the tests that show it.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "planner/evaluator.h"
+
+namespace tvplan {
+
+namespace {
+
+/// One bounded rating of sections [first, last] of r. lower[i] is a lower bound of the
+/// mandatory rating of section first + i, shared with the other threads; the other threads
+/// write r.mandatory[first … last], so only the sections outside are read from r.
+class BoundedRating {
+ public:
+  BoundedRating(Evaluator& evaluator, RatedTrajectory& r, const RatedTrajectory* base, int first, int last,
+                const Ceiling& ceiling)
+      : ev_(evaluator), r_(r), base_(base), first_(first), last_(last), ceiling_(ceiling) {
+    for (int s = first; s <= last; ++s) order_.push_back(s);
+    if (base)
+      std::stable_sort(order_.begin(), order_.end(),
+                       [&](int x, int y) { return base->ratings[x].collision > base->ratings[y].collision; });
+    lower_.reset(new std::atomic<double>[order_.size()]);
+    for (size_t i = 0; i < order_.size(); ++i) lower_[i] = 0.0;
+    rated_.assign(order_.size(), 0);
+    rejected_ = !possible(-1, 0);
+  }
+
+  void run(const Worker& worker) {
+    const size_t n = order_.size();
+    // First each section's hint path alone — its rating where it was worst, a lower bound in a
+    // few tests. A move is dropped at once if these bounds show it, and otherwise they let each
+    // full rating below stop earlier: one section's bisection is cut by what the others are
+    // known to reach.
+    if (base_ && n >= 2) ev_.for_each_index(n, worker, rejected_, [&](size_t i, const Worker& w) { probe(i, w); });
+    ev_.for_each_index(n, worker, rejected_, [&](size_t i, const Worker& w) { full(i, w); });
+    r_.partial = rejected_;
+  }
+
+ private:
+  /// Whether r can still be kept with section s at mandatory rating m (s < 0: none).
+  bool possible(int s, double m) const {
+    std::vector<double> mandatory(r_.mandatory.size());
+    for (int k = 0; k < static_cast<int>(mandatory.size()); ++k)
+      mandatory[k] = k < first_ || k > last_ ? r_.mandatory[k]
+                     : k == s                ? m
+                                             : lower_[k - first_].load(std::memory_order_relaxed);
+    return ceiling_.possible(mandatory);
+  }
+
+  RatingBound bound_of(int s) const {
+    RatingBound bound;
+    if (base_) bound.hint_time = base_->ratings[s].worst_time;
+    if (base_ && ev_.take_from_precedent()) {
+      bound.precedent = base_->exact.get();
+      bound.precedent_record = base_->ratings[s].record;
+    }
+    bound.cancel = ceiling_.cancel;
+    bound.rejects_collision = [this, s](double rc) { return !possible(s, ev_.weighted_collision(rc)); };
+    return bound;
+  }
+
+  /// A section's rating is final: its lower bound becomes its rating.
+  void done(size_t i, const SectionRating& rating) {
+    const int s = order_[i];
+    ev_.store(r_, s, rating);
+    rated_[i] = 1;
+    lower_[static_cast<size_t>(s - first_)] = r_.mandatory[s];
+    if (!possible(-1, 0)) rejected_ = true;
+  }
+
+  void probe(size_t i, const Worker& w) {
+    const int s = order_[i];
+    if (!std::isfinite(base_->ratings[s].worst_time)) return;
+    if (ev_.stop(w)) {
+      rejected_ = true;
+      return;
+    }
+    RatingBound probe = bound_of(s);
+    probe.hint_path_only = true;
+    const SectionRating rating = ev_.rate_section(*r_.exact, s, probe, w);
+    if (!rating.exceeded) return done(i, rating);
+    lower_[static_cast<size_t>(s - first_)] = ev_.weighted_collision(rating.collision);
+    if (!possible(-1, 0)) rejected_ = true;
+  }
+
+  void full(size_t i, const Worker& w) {
+    if (rated_[i]) return;
+    const int s = order_[i];
+    if (ev_.stop(w)) {
+      rejected_ = true;
+      return;
+    }
+    const SectionRating rating = ev_.rate_section(*r_.exact, s, bound_of(s), w);
+    if (rating.exceeded) {
+      ev_.store(r_, s, rating);
+      rejected_ = true;
+      return;
+    }
+    done(i, rating);
+  }
+
+  Evaluator& ev_;
+  RatedTrajectory& r_;
+  const RatedTrajectory* base_;
+  const int first_, last_;
+  const Ceiling& ceiling_;
+  std::vector<int> order_;
+  std::unique_ptr<std::atomic<double>[]> lower_;
+  std::vector<char> rated_;  ///< each entry written by one thread; read after the join
+  std::atomic<bool> rejected_{false};
+};
+
+}  // namespace
+
+void rate_bounded(Evaluator& evaluator, RatedTrajectory& r, const RatedTrajectory* base, int first, int last,
+                  const Ceiling& ceiling, const Worker& worker) {
+  BoundedRating(evaluator, r, base, first, last, ceiling).run(worker);
+}
+
+}  // namespace tvplan
