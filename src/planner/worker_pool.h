@@ -1,4 +1,4 @@
-// tvplan — a fork–join pool for the planner's speculative move evaluation (planner.cpp).
+// tvplan — a fork–join pool for the planner's speculative move evaluation (move_section.cpp, evaluator.cpp).
 //
 // The planner rates the next few moved trajectories of the move list at once, one per thread,
 // then consumes them in list order as the sequential search would (PlanOptions::helper_raters).
