@@ -21,7 +21,8 @@ TerminationCondition TerminationCondition::never() { return TerminationCondition
 TerminationCondition TerminationCondition::after(double seconds, Clock::time_point from) {
   TerminationCondition c;
   if (std::isnan(seconds) || seconds >= kMaxSeconds) return c;
-  const auto span = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(seconds, 0.0)));
+  // Rounded up, so that the time elapsed when it stops is never below `seconds`.
+  const auto span = std::chrono::ceil<Clock::duration>(std::chrono::duration<double>(std::max(seconds, 0.0)));
   c.deadline_ = from + span;
   return c;
 }
