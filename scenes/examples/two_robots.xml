@@ -9,7 +9,7 @@
   no mass: a link without spatial distribution (section 4.1.2).
 
   "slider" is a one-joint linear axis beside it. Each task is planned on its own
-  (`tvplan plan --task N`); the collision world of a task holds its own robot and the
+  (tvplan plan, option task N); the collision world of a task holds its own robot and the
   obstacles, so the two robots must not be able to meet (they stand apart). Planning them as
   a team, the robot planned first a moving obstacle for the other (seed 001), is the team
   planner's work (PlanningProblem's moving bodies are its building block).
