@@ -1,6 +1,7 @@
 // solve(): one call from a task to a verified trajectory (planner/solve.h).
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <string>
 
 #include "io/io.h"
@@ -69,6 +70,23 @@ TEST(Solve, ThreadsGiveTheSameSolution) {
     EXPECT_EQ(a.plan.base_points.points[i].t, b.plan.base_points.points[i].t);
     EXPECT_EQ(a.plan.base_points.points[i].q, b.plan.base_points.points[i].q);
   }
+}
+
+// The example of planner.h's header, as written there (output to a string instead of stdout).
+// Fails to compile or fails if the documented call stops working.
+TEST(Solve, TheHeaderExampleWorks) {
+  std::ostringstream out, err;
+  Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/demo.xml");
+  PlanningProblem problem{&scene, /*task=*/0, /*moving_bodies=*/{}};
+  SolveOptions options;
+  options.parameters = scene.parameters;
+  options.threads = 2;
+  options.search.termination = TerminationCondition::after(10.0);
+  Solution s = solve(problem, options);
+  if (s.solved()) write_trajectory_csv(out, scene.robots[0], s.samples);
+  else err << status_text(s) << " " << s.plan.message << "\n";
+  EXPECT_EQ(err.str(), "");
+  EXPECT_EQ(out.str().rfind("t,", 0), 0u) << out.str().substr(0, 80);
 }
 
 // Misuse is an InputError, not a crash: a task index out of range, a missing scene.

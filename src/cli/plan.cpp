@@ -178,6 +178,98 @@ int default_threads() {
   return static_cast<int>(std::clamp(n, 1u, 8u));
 }
 
+namespace {
+
+/// The largest collision and torque section ratings of a result.
+struct WorstRatings {
+  double collision = 0, torque = 0;
+};
+WorstRatings worst_ratings(const PlanResult& result) {
+  WorstRatings w;
+  for (const auto& r : result.section_ratings) {
+    w.collision = std::max(w.collision, r.collision);
+    w.torque = std::max(w.torque, r.torque);
+  }
+  return w;
+}
+
+/// The files one planning run writes.
+struct PlanOutputs {
+  fs::path csv, base_points, summary;
+  std::vector<std::string> pictures;
+};
+
+nlohmann::json statistics_json(const Solution& solution) {
+  const PlanStatistics& ps = solution.plan.statistics;
+  const RatingStatistics& rs = solution.rating;
+  // Table 9.2's shares, of the time of all planning threads together (wall time × threads).
+  auto share = [&](double s) { return ps.wall_seconds > 0 ? s / (ps.wall_seconds * solution.threads) : 0.0; };
+  return {{"wall_time_s", ps.wall_seconds},
+          {"iterations", ps.iterations},
+          {"moves", ps.moves},
+          {"move_attempts", ps.move_attempts},
+          {"adds", ps.adds},
+          {"deletes", ps.deletes},
+          {"random_moves", ps.random_moves},
+          {"order_switches", ps.order_switches},
+          {"restarts", ps.restarts},
+          {"sections_rated", ps.sections_rated},
+          {"sections_rated_bounded", ps.ratings_cut},
+          {"rating_cache_hits", ps.rating_cache_hits},
+          {"threads", solution.threads},
+          {"speculative_ratings", ps.speculative_ratings},
+          {"validations", ps.validations},
+          {"time_shares",
+           {{"torque_rating", share(rs.torque_rating_seconds)},
+            {"collision_rating", share(rs.collision_rating_seconds)},
+            {"collision_tests", share(rs.collision_test_seconds)}}},
+          {"collision_tests", rs.collision_tests},
+          {"torque_evaluations", rs.torque_evaluations}};
+}
+
+nlohmann::json summary_json(const PlanCommandOptions& o, const Scene& scene, const Solution& solution,
+                            const PlanOutputs& files) {
+  const PlanResult& result = solution.plan;
+  const WorstRatings worst = worst_ratings(result);
+  nlohmann::json j = {
+      {"tvplan_version", TVPLAN_VERSION},
+      {"scene", o.scene},
+      {"task", o.task},
+      {"robot", task_robot(scene, o.task).name},
+      {"status", status_text(solution)},
+      {"planner_status", to_string(result.status)},
+      {"solved", solution.solved()},
+      {"exact_safety_needed", result.exact_safety_needed},
+      {"base_points", result.base_points.points.size()},
+      {"ratings", {{"collision", worst.collision}, {"torque", worst.torque}, {"worst_section", result.worst_rating}}},
+      {"verification", verify_json(solution.verification)},
+      {"parameters", parameters_json(scene.parameters)},
+      {"seed", scene.parameters.seed},
+      {"outputs",
+       {{"trajectory", files.csv.string()}, {"base_points", files.base_points.string()}, {"pictures", files.pictures}}},
+  };
+  j.update(statistics_json(solution));
+  return j;
+}
+
+/// The run's outcome on stdout: one line, restarts, violations, the files written.
+void print_outcome(const Scene& scene, const Solution& solution, const PlanOutputs& files) {
+  const PlanStatistics& ps = solution.plan.statistics;
+  const WorstRatings worst = worst_ratings(solution.plan);
+  std::cout << scene.name << ": " << status_text(solution) << " in " << std::fixed << std::setprecision(2)
+            << ps.wall_seconds << std::defaultfloat << " s, " << solution.plan.base_points.points.size()
+            << " base points, collision rating " << worst.collision << ", torque rating " << worst.torque << "\n";
+  if (ps.restarts > 0)
+    std::cout << "  the first search gave up; it was run again from the straight trajectory " << ps.restarts
+              << (ps.restarts == 1 ? " time" : " times") << ", first with the move list in the other order (bottom-up / top-down)\n";
+  print_violations(solution.verification);
+  std::cout << "  wrote " << files.csv.string() << ", " << files.base_points.string() << ", " << files.summary.string();
+  for (const auto& p : files.pictures) std::cout << ", " << p;
+  std::cout << "\n";
+}
+
+}  // namespace
+
 int run_plan(const PlanCommandOptions& o) {
   Scene scene = load_for_task(o.scene, o.task, o.overrides);
   const Task& task = scene.tasks[static_cast<size_t>(o.task)];
@@ -198,83 +290,20 @@ int run_plan(const PlanCommandOptions& o) {
   const Solution solution = solve(PlanningProblem{&scene, o.task, {}}, options);
   progress.finish();
   const PlanResult& result = solution.plan;
-  const SampledTrajectory& samples = solution.samples;
-  const VerifyResult& check = solution.verification;
-  const int threads = solution.threads;
-
   if (result.status == PlanStatus::InvalidStart || result.status == PlanStatus::InvalidGoal)
     throw InputError(scene.source_file, task.source_line, result.message);
-  const bool solved = solution.solved();
-  const std::string status = status_text(solution);
 
-  const fs::path csv = dir / (scene.name + ".csv");
-  const fs::path bp_csv = dir / (scene.name + ".basepoints.csv");
-  const fs::path summary = dir / (scene.name + ".summary.json");
-  write_file_atomically(csv.string(), [&](std::ostream& out) { write_trajectory_csv(out, robot, samples); });
-  write_file_atomically(bp_csv.string(), [&](std::ostream& out) { write_basepoints_csv(out, robot, result.base_points); });
-
-  std::vector<std::string> pictures;
-  if (o.render.enabled) pictures = write_pictures(scene, o.task, samples, &result.base_points, o.render, dir);
-
-  const RatingStatistics& rs = solution.rating;
-  const PlanStatistics& ps = result.statistics;
-  double worst_collision = 0, worst_torque = 0;
-  for (const auto& r : result.section_ratings) {
-    worst_collision = std::max(worst_collision, r.collision);
-    worst_torque = std::max(worst_torque, r.torque);
-  }
-  // Table 9.2's shares, of the time of all planning threads together (wall time × threads).
-  auto share = [&](double s) { return ps.wall_seconds > 0 ? s / (ps.wall_seconds * threads) : 0.0; };
-  nlohmann::json j = {
-      {"tvplan_version", TVPLAN_VERSION},
-      {"scene", o.scene},
-      {"task", o.task},
-      {"robot", robot.name},
-      {"status", status},
-      {"planner_status", to_string(result.status)},
-      {"solved", solved},
-      {"wall_time_s", ps.wall_seconds},
-      {"iterations", ps.iterations},
-      {"moves", ps.moves},
-      {"move_attempts", ps.move_attempts},
-      {"adds", ps.adds},
-      {"deletes", ps.deletes},
-      {"random_moves", ps.random_moves},
-      {"order_switches", ps.order_switches},
-      {"restarts", ps.restarts},
-      {"sections_rated", ps.sections_rated},
-      {"sections_rated_bounded", ps.ratings_cut},
-      {"rating_cache_hits", ps.rating_cache_hits},
-      {"threads", threads},
-      {"speculative_ratings", ps.speculative_ratings},
-      {"validations", ps.validations},
-      {"exact_safety_needed", result.exact_safety_needed},
-      {"base_points", result.base_points.points.size()},
-      {"ratings", {{"collision", worst_collision}, {"torque", worst_torque}, {"worst_section", result.worst_rating}}},
-      {"time_shares",
-       {{"torque_rating", share(rs.torque_rating_seconds)},
-        {"collision_rating", share(rs.collision_rating_seconds)},
-        {"collision_tests", share(rs.collision_test_seconds)}}},
-      {"collision_tests", rs.collision_tests},
-      {"torque_evaluations", rs.torque_evaluations},
-      {"verification", verify_json(check)},
-      {"parameters", parameters_json(scene.parameters)},
-      {"seed", scene.parameters.seed},
-      {"outputs", {{"trajectory", csv.string()}, {"base_points", bp_csv.string()}, {"pictures", pictures}}},
-  };
-  write_file_atomically(summary.string(), [&](std::ostream& out) { out << j.dump(2) << "\n"; });
-
-  std::cout << scene.name << ": " << status << " in " << std::fixed << std::setprecision(2) << ps.wall_seconds
-            << std::defaultfloat << " s, " << result.base_points.points.size() << " base points, collision rating "
-            << worst_collision << ", torque rating " << worst_torque << "\n";
-  if (ps.restarts > 0)
-    std::cout << "  the first search gave up; it was run again from the straight trajectory " << ps.restarts
-              << (ps.restarts == 1 ? " time" : " times") << ", first with the move list in the other order (bottom-up / top-down)\n";
-  print_violations(check);
-  std::cout << "  wrote " << csv.string() << ", " << bp_csv.string() << ", " << summary.string();
-  for (const auto& p : pictures) std::cout << ", " << p;
-  std::cout << "\n";
-  return solved ? kExitOk : kExitNotSolved;
+  PlanOutputs files{dir / (scene.name + ".csv"), dir / (scene.name + ".basepoints.csv"),
+                    dir / (scene.name + ".summary.json"), {}};
+  write_file_atomically(files.csv.string(), [&](std::ostream& out) { write_trajectory_csv(out, robot, solution.samples); });
+  write_file_atomically(files.base_points.string(),
+                        [&](std::ostream& out) { write_basepoints_csv(out, robot, result.base_points); });
+  if (o.render.enabled)
+    files.pictures = write_pictures(scene, o.task, solution.samples, &result.base_points, o.render, dir);
+  const nlohmann::json summary = summary_json(o, scene, solution, files);
+  write_file_atomically(files.summary.string(), [&](std::ostream& out) { out << summary.dump(2) << "\n"; });
+  print_outcome(scene, solution, files);
+  return solution.solved() ? kExitOk : kExitNotSolved;
 }
 
 int run_rate(const RateOptions& o) {

@@ -10,6 +10,24 @@
 //
 // "No path found" and "time is up" are statuses, never exceptions. Bad input (an inconsistent
 // task or out-of-range parameters) raises InputError.
+//
+// Most callers want one call from a problem to a verified trajectory, solve() in solve.h: it
+// builds the raters for every thread from one set of parameters, runs plan() below, samples
+// the trajectory with efforts and re-checks it independently.
+//
+//   #include "planner/solve.h"
+//   Scene scene = load_scene("scenes/demo.xml");                 // io/io.h
+//   PlanningProblem problem{&scene, /*task=*/0, /*moving_bodies=*/{}};
+//   SolveOptions options;
+//   options.parameters = scene.parameters;                       // Table 8.1, read by every part
+//   options.threads = 2;                                         // changes the wall time only
+//   options.search.termination = TerminationCondition::after(10.0);  // and/or ::flag(...)
+//   Solution s = solve(problem, options);
+//   if (s.solved()) write_trajectory_csv(std::cout, scene.robots[0], s.samples);
+//   else std::cerr << status_text(s) << " " << s.plan.message << "\n";
+//
+// plan() itself is the search alone, for callers that bring their own SectionRater (tests
+// with an analytic rater, benchmarks).
 #pragma once
 
 #include <cstdint>

@@ -6,15 +6,7 @@
 // independently (verify_trajectory, verify.h). A Solution is "solved" only when the search
 // says so and the re-check agrees.
 //
-//   Scene scene = load_scene("scenes/demo.xml");
-//   PlanningProblem problem{&scene, /*task=*/0, /*moving_bodies=*/{}};
-//   SolveOptions options;
-//   options.parameters = scene.parameters;              // Table 8.1, used by every part
-//   options.threads = 2;                                // the result does not depend on it
-//   options.search.termination = TerminationCondition::after(10.0);
-//   Solution s = solve(problem, options);
-//   if (s.solved()) write_trajectory_csv(std::cout, scene.robots[0], s.samples);
-//   else std::cerr << to_string(s.plan.status) << ": " << s.plan.message << "\n";
+// The example in planner.h shows a whole call.
 //
 // "No trajectory found" is a status (PlanResult::status), never an exception; an inconsistent
 // problem (task index, parameters out of range) raises InputError.
