@@ -496,15 +496,23 @@ TEST(Planner, EnclosedGoalEndsNotSolved) {
   EXPECT_EQ(fixed.statistics.random_moves, 0);
 }
 
-TEST(Planner, TimeLimitStopsWithTheBestTrajectory) {
+/// A plan of the point robot that runs until `time_limit` [s] (a ring around the goal and
+/// practically unlimited random moves) or until `options.termination` stops it.
+PlanResult long_plan(const PlanOptions& options, double time_limit = 60) {
   Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
   AnalyticRater rater;
   rater.regions = {ring_around_goal()};
   PlannerParameters p = point_parameters();
   p.time_distance = 0.01;
   p.max_random = 1000000;
+  p.time_limit = time_limit;
+  return plan(scene, 0, rater, p, options);
+}
+
+TEST(Planner, TimeLimitStopsWithTheBestTrajectory) {
+  PlannerParameters p;
   p.time_limit = 0.3;
-  const PlanResult res = plan(scene, 0, rater, p);
+  const PlanResult res = long_plan(PlanOptions{}, p.time_limit);
   EXPECT_EQ(res.status, PlanStatus::TimeLimit);
   // The limit is checked before every section rating; one rating here takes well under 10 ms,
   // so 0.3 s + 0.2 s leaves room for a loaded machine.
@@ -1223,18 +1231,6 @@ TEST(Termination, FactoriesAndSharedFlags) {
   EXPECT_TRUE(by_flag());
   EXPECT_TRUE(both());
   EXPECT_TRUE(TerminationCondition::either(TerminationCondition::never(), TerminationCondition::after(0))());
-}
-
-/// The long plan of TimeLimitStopsWithTheBestTrajectory, without a time limit of its own.
-PlanResult long_plan(const PlanOptions& options) {
-  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
-  AnalyticRater rater;
-  rater.regions = {ring_around_goal()};
-  PlannerParameters p = point_parameters();
-  p.time_distance = 0.01;
-  p.max_random = 1000000;
-  p.time_limit = 60;
-  return plan(scene, 0, rater, p, options);
 }
 
 TEST(Termination, AnExpiredConditionReturnsTimeLimitAtOnce) {
