@@ -112,7 +112,12 @@ KDL::Tree kdl_tree(const RobotModel& r, std::vector<int>& kdl_index) {
     const Eigen::Vector3d& g = child.mass.centre_of_mass;
     const KDL::RigidBodyInertia inertia(child.mass.mass, KDL::Vector(g.x(), g.y(), g.z()),
                                         KDL::RotationalInertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)));
-    const KDL::Joint joint(jt.name, jt.type == JointType::Revolute ? KDL::Joint::RotZ : KDL::Joint::TransZ);
+    KDL::Joint::JointType kdl_type = KDL::Joint::None;
+    switch (jt.type) {
+      case JointType::Revolute: kdl_type = KDL::Joint::RotZ; break;
+      case JointType::Prismatic: kdl_type = KDL::Joint::TransZ; break;
+    }
+    const KDL::Joint joint(jt.name, kdl_type);
     EXPECT_TRUE(tree.addSegment(KDL::Segment(child.name, joint, KDL::Frame::Identity(), inertia), origin));
     kdl_index[j] = next++;
   }

@@ -139,10 +139,10 @@ TEST(Kinematics, JointMotionEqualsTheGeneralProduct) {
         const Joint& jt = r.joints[static_cast<size_t>(j)];
         const double v = data.joint_values[j];
         Pose X_JL = Pose::Identity();
-        if (jt.type == JointType::Revolute)
-          X_JL = Pose(Eigen::AngleAxisd(v, Eigen::Vector3d::UnitZ()));
-        else
-          X_JL.translation().z() = v;
+        switch (jt.type) {
+          case JointType::Revolute: X_JL = Pose(Eigen::AngleAxisd(v, Eigen::Vector3d::UnitZ())); break;
+          case JointType::Prismatic: X_JL.translation().z() = v; break;
+        }
         const Pose expected = data.X_WJ[static_cast<size_t>(j)] * X_JL;
         const Pose& X = data.X_WL[static_cast<size_t>(jt.child_link)];
         for (int a = 0; a < 4; ++a)

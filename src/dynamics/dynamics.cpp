@@ -76,14 +76,17 @@ void inverse_dynamics(const RobotModel& robot, DynamicsData& data, const Eigen::
     const Eigen::Vector3d& wp = data.omega[p];
     const Eigen::Vector3d w_in = Rt * wp;  // parent's angular velocity in the child frame
     const Eigen::Vector3d a_origin = Rt * (data.accel[p] + data.alpha[p].cross(pv) + wp.cross(wp.cross(pv)));
-    if (jt.type == JointType::Revolute) {
-      data.omega[c] = w_in + z * thd;
-      data.alpha[c] = Rt * data.alpha[p] + w_in.cross(z * thd) + z * thdd;
-      data.accel[c] = a_origin;
-    } else {
-      data.omega[c] = w_in;
-      data.alpha[c] = Rt * data.alpha[p];
-      data.accel[c] = a_origin + z * thdd + 2 * w_in.cross(z * thd);
+    switch (jt.type) {
+      case JointType::Revolute:
+        data.omega[c] = w_in + z * thd;
+        data.alpha[c] = Rt * data.alpha[p] + w_in.cross(z * thd) + z * thdd;
+        data.accel[c] = a_origin;
+        break;
+      case JointType::Prismatic:
+        data.omega[c] = w_in;
+        data.alpha[c] = Rt * data.alpha[p];
+        data.accel[c] = a_origin + z * thdd + 2 * w_in.cross(z * thd);
+        break;
     }
   }
 
@@ -105,7 +108,10 @@ void inverse_dynamics(const RobotModel& robot, DynamicsData& data, const Eigen::
     const int j = *it;
     const Joint& jt = robot.joints[j];
     const int c = jt.child_link, p = jt.parent_link;
-    data.tau[j] = jt.type == JointType::Revolute ? data.moment[c].dot(z) : data.force[c].dot(z);
+    switch (jt.type) {
+      case JointType::Revolute: data.tau[j] = data.moment[c].dot(z); break;   // torque about the axis
+      case JointType::Prismatic: data.tau[j] = data.force[c].dot(z); break;   // force along it
+    }
     if (p == 0) continue;  // the base carries everything; nothing above it to report
     const Pose& X = data.X_PL[c];
     const Eigen::Vector3d f_in_parent = X.linear() * data.force[c];

@@ -33,24 +33,27 @@ void forward_kinematics(const RobotModel& robot, const Eigen::VectorXd& q, Kinem
 /// it: c, 0 − s, 0; 0 + s, c, 0; 0, 0, (1 − c) + c) forms each entry as the same two or one
 /// rounded products summed, plus products with exact zeros, and the translation plus R·0: so the
 /// same values, only the sign of an exact zero may differ (test
-/// `Kinematics.JointMotionEqualsTheGeneralProduct`). On sliding-door this took forward
-/// kinematics from 999 M to 727 M instructions.
+/// `Kinematics.JointMotionEqualsTheGeneralProduct`).
 inline void apply_joint_motion(JointType type, const Pose& X_J, double value, Pose& X_L) {
   const auto R = X_J.linear();
-  if (type != JointType::Revolute) {
-    X_L.linear() = R;
-    X_L.translation() = R.col(2) * value + X_J.translation();
-    return;
+  switch (type) {
+    case JointType::Prismatic:
+      X_L.linear() = R;
+      X_L.translation() = R.col(2) * value + X_J.translation();
+      return;
+    case JointType::Revolute: {
+      const double s = std::sin(value), c = std::cos(value);
+      auto L = X_L.linear();
+      for (int i = 0; i < 3; ++i) {
+        const double x = R(i, 0), y = R(i, 1);
+        L(i, 0) = c * x + s * y;
+        L(i, 1) = c * y - s * x;
+        L(i, 2) = R(i, 2) * ((1 - c) + c);
+      }
+      X_L.translation() = X_J.translation();
+      return;
+    }
   }
-  const double s = std::sin(value), c = std::cos(value);
-  auto L = X_L.linear();
-  for (int i = 0; i < 3; ++i) {
-    const double x = R(i, 0), y = R(i, 1);
-    L(i, 0) = c * x + s * y;
-    L(i, 1) = c * y - s * x;
-    L(i, 2) = R(i, 2) * ((1 - c) + c);
-  }
-  X_L.translation() = X_J.translation();
 }
 
 /// True if q respects every dimension's and every joint's limits; otherwise false and, if

@@ -51,7 +51,40 @@ struct MassProperties {
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();      ///< [kg·m²], about the centre of mass, body axes
 };
 
+/// The kinds of joint (section 4.1). Code that depends on the kind goes through the functions
+/// below or switches over every kind with no `default:` (the build has -Wswitch-enum), so a new
+/// kind is a compile error wherever it matters.
 enum class JointType { Revolute, Prismatic };
+
+/// Every kind, in the order the scene schema lists them.
+inline constexpr JointType kJointTypes[] = {JointType::Revolute, JointType::Prismatic};
+
+/// The scene file's word for the kind: "revolute", "prismatic".
+constexpr const char* to_string(JointType type) {
+  switch (type) {
+    case JointType::Revolute: return "revolute";
+    case JointType::Prismatic: return "prismatic";
+  }
+  return "";
+}
+
+/// True if the joint value is an angle [rad] (revolute), false if a length [m] (prismatic).
+constexpr bool is_rotational(JointType type) {
+  switch (type) {
+    case JointType::Revolute: return true;
+    case JointType::Prismatic: return false;
+  }
+  return false;
+}
+
+/// The SI unit of the effort a joint exerts: a torque "N·m" (revolute) or a force "N" (prismatic).
+constexpr const char* effort_unit_name(JointType type) {
+  switch (type) {
+    case JointType::Revolute: return "N\u00b7m";
+    case JointType::Prismatic: return "N";
+  }
+  return "";
+}
 
 /// A joint connects a parent link to a child link. Its motion is about (revolute) or
 /// along (prismatic) the local z axis of the joint frame, after the fixed origin transform

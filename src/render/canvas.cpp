@@ -223,14 +223,20 @@ void draw_axes(cairo_t* cr, const Axes& a, const std::string& x_label, const std
 }
 
 DisplayUnit position_unit(JointType type) {
-  return type == JointType::Revolute ? DisplayUnit{180 / M_PI, "deg"} : DisplayUnit{1, "m"};
+  switch (type) {
+    case JointType::Revolute: return {180 / M_PI, "deg"};
+    case JointType::Prismatic: return {1, "m"};
+  }
+  return {1, ""};
 }
 DisplayUnit velocity_unit(JointType type) {
-  return type == JointType::Revolute ? DisplayUnit{180 / M_PI, "deg/s"} : DisplayUnit{1, "m/s"};
+  switch (type) {
+    case JointType::Revolute: return {180 / M_PI, "deg/s"};
+    case JointType::Prismatic: return {1, "m/s"};
+  }
+  return {1, ""};
 }
-DisplayUnit effort_unit(JointType type) {
-  return type == JointType::Revolute ? DisplayUnit{1, "N\u00b7m"} : DisplayUnit{1, "N"};
-}
+DisplayUnit effort_unit(JointType type) { return {1, effort_unit_name(type)}; }
 
 void check_trajectory(const SampledTrajectory& tr, int num_dofs, const std::string& what) {
   if (tr.t.empty()) throw InputError(what + ": the trajectory has no samples");

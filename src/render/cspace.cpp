@@ -48,7 +48,7 @@ std::pair<double, double> dof_range(const RobotModel& robot, const SampledTrajec
   const Dof& dof = robot.dofs[d];
   auto [tlo, thi] = trajectory_range(tr, d);
   double lo = dof.lower, hi = dof.upper;
-  if (dof_type(robot, d) == JointType::Revolute) {
+  if (is_rotational(dof_type(robot, d))) {
     if (!std::isfinite(lo)) lo = std::min(-M_PI, tlo);
     if (!std::isfinite(hi)) hi = std::max(M_PI, thi);
   } else {
@@ -123,7 +123,7 @@ std::vector<int> dofs_by_motion(const RobotModel& robot, const SampledTrajectory
     auto [lo, hi] = trajectory_range(tr, d);
     const Dof& dof = robot.dofs[d];
     double span = dof.upper - dof.lower;
-    if (!std::isfinite(span) || !(span > 0)) span = dof_type(robot, d) == JointType::Revolute ? 2 * M_PI : 1.0;
+    if (!std::isfinite(span) || !(span > 0)) span = is_rotational(dof_type(robot, d)) ? 2 * M_PI : 1.0;
     motion[d] = (hi - lo) / span;
   }
   std::vector<int> order(robot.num_dofs());

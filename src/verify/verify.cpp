@@ -123,7 +123,7 @@ VerifyResult verify_trajectory(const Scene& scene, int task_index, const Sampled
       }
       if (tau > joint.max_effort * (1 + 1e-9))
         rec.add(Violation::Kind::Torque, s.t[i],
-                "joint '" + joint.name + "' needs " + fmt(dyn.tau[j]) + (joint.type == JointType::Revolute ? " N·m" : " N") +
+                "joint '" + joint.name + "' needs " + fmt(dyn.tau[j]) + " " + effort_unit_name(joint.type) +
                     " at t = " + fmt(s.t[i]) + " s, limit " + fmt(joint.max_effort));
     }
   }
