@@ -165,6 +165,14 @@ struct PendingSigmaCheck {
   MaxSpeed declared;
 };
 
+/// A robot's elements by link and joint index, and its links and joints by name.
+struct RobotElements {
+  std::vector<const XMLElement*> links;
+  std::vector<const XMLElement*> joints;
+  std::map<std::string, int> link_index;
+  std::map<std::string, int> joint_index;
+};
+
 class SceneParser {
  public:
   explicit SceneParser(const std::string& path) : file_(path), rules_(make_rules()) {
@@ -255,6 +263,20 @@ class SceneParser {
   void parse_parameters(const XMLElement* e, PlannerParameters& p) const;
   void parse_camera(const XMLElement* e, CameraSettings& c) const;
   RobotModel parse_robot(const XMLElement* e) const;
+  void parse_links(const XMLElement* e, RobotModel& robot, RobotElements& xml) const;
+  void parse_joints(const XMLElement* e, RobotModel& robot, RobotElements& xml) const;
+  JointType joint_type(const XMLElement* e) const;
+  int link_named(const XMLElement* e, const char* attribute, const RobotModel& robot, const RobotElements& xml) const;
+  void parse_limit(const XMLElement* limit, Joint& j) const;
+  [[noreturn]] void fail_tree(const RobotModel& robot, const RobotElements& xml, const TreeFault& fault) const;
+  void parse_dofs(RobotModel& robot, const RobotElements& xml) const;
+  /// A robot's <self_collision>: whether adjacent links stay excluded, and the pairs it excludes.
+  struct SelfCollision {
+    bool exclude_adjacent = true;
+    std::vector<std::pair<int, int>> excluded;  ///< link index pairs (a < b)
+  };
+  SelfCollision parse_self_collision(const XMLElement* e, const RobotModel& robot, const RobotElements& xml) const;
+  static void apply_self_collision(const SelfCollision& sc, RobotModel& robot);
   Shape parse_shape(const XMLElement* e) const;
   void parse_inertial(const XMLElement* e, Link& link) const;
   Obstacle parse_obstacle(const XMLElement* e, std::vector<PendingSigmaCheck>& pending) const;
@@ -264,9 +286,9 @@ class SceneParser {
   Eigen::VectorXd parse_configuration(const XMLElement* e, const RobotModel& robot, const std::string& task) const;
   void check_sigma(PendingSigmaCheck& check, double t0, double t1) const;
 
-  double unit_of(JointType type) const { return type == JointType::Revolute ? units_.angle : units_.length; }
+  double unit_of(JointType type) const { return is_rotational(type) ? units_.angle : units_.length; }
   const std::string& unit_name(JointType type) const {
-    return type == JointType::Revolute ? units_.angle_name : units_.length_name;
+    return is_rotational(type) ? units_.angle_name : units_.length_name;
   }
 
   std::string file_;
@@ -539,22 +561,45 @@ void SceneParser::parse_inertial(const XMLElement* e, Link& link) const {
   }
 }
 
+JointType SceneParser::joint_type(const XMLElement* e) const {
+  std::vector<std::string> names;
+  for (JointType t : kJointTypes) names.push_back(to_string(t));
+  const std::string name = choice(e, "type", names, "");
+  for (JointType t : kJointTypes)
+    if (name == to_string(t)) return t;
+  fail(e, tag(e) + " needs attribute 'type'");
+}
+
 RobotModel SceneParser::parse_robot(const XMLElement* e) const {
   RobotModel robot;
   robot.name = name_of(e);
   robot.source_line = e->GetLineNum();
   if (const XMLElement* origin = e->FirstChildElement("origin")) robot.X_WB = xyz_rpy(origin);
+  RobotElements xml;
+  parse_links(e, robot, xml);
+  parse_joints(e, robot, xml);
+  if (const std::optional<TreeFault> fault = link_tree(robot)) fail_tree(robot, xml, *fault);
+  parse_dofs(robot, xml);
+  if (const std::optional<DofLimitFault> fault = intersect_dof_limits(robot)) {
+    const Dof& dof = robot.dofs[fault->dof];
+    fail(xml.joints[fault->joint], "no value of dimension '" + dof.name + "' keeps joint '" + robot.joints[fault->joint].name +
+                                       "' and joint '" + robot.joints[dof.primary_joint].name + "' within their limits");
+  }
+  const SelfCollision self_collision = parse_self_collision(e, robot, xml);
+  finalize_robot(robot, file_);
+  apply_self_collision(self_collision, robot);
+  return robot;
+}
 
-  // Links: the first is the base L0 (section 4.1: the root of the tree, static in the world).
-  std::map<std::string, int> link_index;
-  std::vector<const XMLElement*> link_elements;
+// Links: the first is the base L0 (section 4.1: the root of the tree, static in the world).
+void SceneParser::parse_links(const XMLElement* e, RobotModel& robot, RobotElements& xml) const {
   for (const XMLElement* l = e->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
     Link link;
     link.name = name_of(l);
     link.source_line = l->GetLineNum();
-    if (link_index.count(link.name))
+    if (xml.link_index.count(link.name))
       fail_attr(l, "name", "robot '" + robot.name + "' already has a link of that name (line " +
-                               std::to_string(robot.links[link_index[link.name]].source_line) + ")");
+                               std::to_string(robot.links[xml.link_index[link.name]].source_line) + ")");
     for (const XMLElement* c = l->FirstChildElement(); c; c = c->NextSiblingElement()) {
       const std::string n = c->Name();
       if (n == "box" || n == "cylinder" || n == "sphere" || n == "mesh") link.shapes.push_back(parse_shape(c));
@@ -563,94 +608,95 @@ RobotModel SceneParser::parse_robot(const XMLElement* e) const {
     // Collision centre (ch. 7): by default the link frame origin, i.e. the joint origin.
     if (const XMLElement* centre = l->FirstChildElement("collision_centre"))
       link.collision_centre = vec3(centre, "xyz", Eigen::Vector3d::Zero()) * units_.length;
-    link_index[link.name] = static_cast<int>(robot.links.size());
+    xml.link_index[link.name] = static_cast<int>(robot.links.size());
     robot.links.push_back(std::move(link));
-    link_elements.push_back(l);
+    xml.links.push_back(l);
   }
+}
 
-  // Joints: parent and child by name; the tree is checked here so that messages name the
-  // scene's elements (finalize_robot checks again for models built in code).
-  std::map<std::string, int> joint_index;
-  std::vector<const XMLElement*> joint_elements;
+// Joints: parent and child by name, the fixed origin and the limits. The tree they form is
+// checked afterwards (link_tree).
+void SceneParser::parse_joints(const XMLElement* e, RobotModel& robot, RobotElements& xml) const {
   for (const XMLElement* je = e->FirstChildElement("joint"); je; je = je->NextSiblingElement("joint")) {
     Joint j;
     j.name = name_of(je);
     j.source_line = je->GetLineNum();
-    if (joint_index.count(j.name))
+    if (xml.joint_index.count(j.name))
       fail_attr(je, "name", "robot '" + robot.name + "' already has a joint of that name (line " +
-                                std::to_string(robot.joints[joint_index[j.name]].source_line) + ")");
-    j.type = choice(je, "type", {"revolute", "prismatic"}, "") == "revolute" ? JointType::Revolute : JointType::Prismatic;
-    for (const char* end : {"parent", "child"}) {
-      const XMLAttribute* a = required(je, end);
-      const auto it = link_index.find(a->Value());
-      if (it == link_index.end()) fail_attr(je, a, "robot '" + robot.name + "' has no link of that name");
-      (std::string(end) == "parent" ? j.parent_link : j.child_link) = it->second;
-    }
-    const Link& child = robot.links[j.child_link];
-    if (j.parent_link == j.child_link) fail_attr(je, "child", "a joint cannot connect link '" + child.name + "' to itself");
-    if (j.child_link == 0)
-      fail_attr(je, "child", "link '" + child.name + "' is the base of robot '" + robot.name +
-                                 "' (its first link) and cannot be the child of a joint");
-    if (child.parent_joint >= 0)
-      fail_attr(je, "child", "link '" + child.name + "' already is the child of joint '" + robot.joints[child.parent_joint].name +
-                                 "' (line " + std::to_string(robot.joints[child.parent_joint].source_line) +
-                                 "); a link has one parent");
-    robot.links[j.child_link].parent_joint = static_cast<int>(robot.joints.size());
-    robot.links[j.parent_link].child_joints.push_back(static_cast<int>(robot.joints.size()));
-
+                                std::to_string(robot.joints[xml.joint_index[j.name]].source_line) + ")");
+    j.type = joint_type(je);
+    j.parent_link = link_named(je, "parent", robot, xml);
+    j.child_link = link_named(je, "child", robot, xml);
     // Fixed origin X_PJ (section 4.1, iD_j at joint value 0): xyz + rpy, or modified DH.
     if (const XMLElement* origin = je->FirstChildElement("origin")) j.X_PJ = xyz_rpy(origin);
     if (const XMLElement* dh = je->FirstChildElement("dh"))
       j.X_PJ = dh_origin(number(dh, "a", 0) * units_.length, number(dh, "alpha", 0) * units_.angle,
                          number(dh, "d", 0) * units_.length, number(dh, "theta", 0) * units_.angle);
-
-    const XMLElement* limit = je->FirstChildElement("limit");
-    const double unit = unit_of(j.type);
-    const XMLAttribute* lower = required(limit, "lower");
-    const XMLAttribute* upper = required(limit, "upper");
-    j.lower = number(limit, lower) * unit;
-    j.upper = number(limit, upper) * unit;
-    if (j.lower > j.upper) fail_attr(limit, lower, std::string("above upper=\"") + upper->Value() + "\"");
-    j.max_effort = non_negative(limit, "effort", 0);  // [N·m | N], always SI
-    j.max_velocity = positive(limit, "velocity", kInfinity) * unit;
-    j.max_acceleration = positive(limit, "acceleration", kInfinity) * unit;
-
-    joint_index[j.name] = static_cast<int>(robot.joints.size());
+    parse_limit(je->FirstChildElement("limit"), j);
+    xml.joint_index[j.name] = static_cast<int>(robot.joints.size());
     robot.joints.push_back(std::move(j));
-    joint_elements.push_back(je);
+    xml.joints.push_back(je);
   }
+}
 
-  // Every link but the base hangs from exactly one joint, and following parents from any link
-  // must reach the base (a rooted directed tree, Def. 4.1).
-  for (int l = 1; l < robot.num_links(); ++l) {
-    if (robot.links[l].parent_joint < 0)
-      fail(link_elements[l], "link '" + robot.links[l].name + "' is not the child of any joint; every link but the base '" +
-                                 robot.links[0].name + "' needs a parent joint");
-  }
-  for (int l = 1; l < robot.num_links(); ++l) {
-    std::vector<std::string> path;
-    int at = l;
-    while (at != 0 && static_cast<int>(path.size()) <= robot.num_links()) {
-      path.push_back(robot.links[at].name);
-      at = robot.joints[robot.links[at].parent_joint].parent_link;
-    }
-    if (at != 0) {
-      // `path` ran round a cycle; name the links on it once.
-      std::vector<std::string> cycle;
-      for (const std::string& n : path) {
-        if (std::find(cycle.begin(), cycle.end(), n) != cycle.end()) break;
-        cycle.push_back(n);
-      }
-      fail(link_elements[l], "link '" + robot.links[l].name + "' is not connected to the base '" + robot.links[0].name +
-                                 "': its parent joints form a cycle through links " + join(cycle, ", "));
-    }
-  }
+int SceneParser::link_named(const XMLElement* e, const char* attribute, const RobotModel& robot, const RobotElements& xml) const {
+  const XMLAttribute* a = required(e, attribute);
+  const auto it = xml.link_index.find(a->Value());
+  if (it == xml.link_index.end()) fail_attr(e, a, "robot '" + robot.name + "' has no link of that name");
+  return it->second;
+}
 
-  // Configuration dimensions (Def. 4.6): one per independent joint, in file order; a joint
-  // with <follows> takes the dimension of the joint it follows, θ_j = a·x + b.
+void SceneParser::parse_limit(const XMLElement* limit, Joint& j) const {
+  const double unit = unit_of(j.type);
+  const XMLAttribute* lower = required(limit, "lower");
+  const XMLAttribute* upper = required(limit, "upper");
+  j.lower = number(limit, lower) * unit;
+  j.upper = number(limit, upper) * unit;
+  if (j.lower > j.upper) fail_attr(limit, lower, std::string("above upper=\"") + upper->Value() + "\"");
+  j.max_effort = non_negative(limit, "effort", 0);  // [N·m | N], always SI
+  j.max_velocity = positive(limit, "velocity", kInfinity) * unit;
+  j.max_acceleration = positive(limit, "acceleration", kInfinity) * unit;
+}
+
+// A tree fault (Def. 4.1: every link but the base hangs from exactly one joint, and following
+// parents from any link reaches the base) in the scene's terms, at the element that causes it.
+void SceneParser::fail_tree(const RobotModel& robot, const RobotElements& xml, const TreeFault& fault) const {
+  const std::string robot_name = "robot '" + robot.name + "'";
+  const auto link = [&](int l) { return "link '" + robot.links[l].name + "'"; };
+  switch (fault.kind) {
+    case TreeFault::Kind::NoLinks:
+    case TreeFault::Kind::UnknownParent:
+    case TreeFault::Kind::UnknownChild: throw tree_error(robot, fault, file_);  // names are resolved already
+    case TreeFault::Kind::SelfLoop:
+      fail_attr(xml.joints[fault.joint], "child", "a joint cannot connect " + link(fault.link) + " to itself");
+    case TreeFault::Kind::BaseAsChild:
+      fail_attr(xml.joints[fault.joint], "child",
+                link(0) + " is the base of " + robot_name + " (its first link) and cannot be the child of a joint");
+    case TreeFault::Kind::TwoParents: {
+      const Joint& first = robot.joints[fault.first_parent];
+      fail_attr(xml.joints[fault.joint], "child",
+                link(fault.link) + " already is the child of joint '" + first.name + "' (line " +
+                    std::to_string(first.source_line) + "); a link has one parent");
+    }
+    case TreeFault::Kind::NoParent:
+      fail(xml.links[fault.link], link(fault.link) + " is not the child of any joint; every link but the base '" +
+                                      robot.links[0].name + "' needs a parent joint");
+    case TreeFault::Kind::Cycle: {
+      std::vector<std::string> names;
+      for (int l : fault.path) names.push_back(robot.links[l].name);
+      fail(xml.links[fault.link], link(fault.link) + " is not connected to the base '" + robot.links[0].name +
+                                      "': its parent joints form a cycle through links " + join(names, ", "));
+    }
+  }
+  throw tree_error(robot, fault, file_);
+}
+
+// Configuration dimensions (Def. 4.6): one per independent joint, in file order; a joint
+// with <follows> takes the dimension of the joint it follows, θ_j = a·x + b.
+void SceneParser::parse_dofs(RobotModel& robot, const RobotElements& xml) const {
   std::vector<double> dof_unit;
   for (std::size_t j = 0; j < robot.joints.size(); ++j) {
-    if (joint_elements[j]->FirstChildElement("follows")) continue;
+    if (xml.joints[j]->FirstChildElement("follows")) continue;
     Joint& joint = robot.joints[j];
     joint.dof = robot.num_dofs();
     joint.dep_a = 1;
@@ -662,16 +708,16 @@ RobotModel SceneParser::parse_robot(const XMLElement* e) const {
     dof_unit.push_back(unit_of(joint.type));
   }
   for (std::size_t j = 0; j < robot.joints.size(); ++j) {
-    const XMLElement* follows = joint_elements[j]->FirstChildElement("follows");
+    const XMLElement* follows = xml.joints[j]->FirstChildElement("follows");
     if (follows == nullptr) continue;
     Joint& joint = robot.joints[j];
     const XMLAttribute* target = required(follows, "joint");
-    const auto it = joint_index.find(target->Value());
-    if (it == joint_index.end()) fail_attr(follows, target, "robot '" + robot.name + "' has no joint of that name");
+    const auto it = xml.joint_index.find(target->Value());
+    if (it == xml.joint_index.end()) fail_attr(follows, target, "robot '" + robot.name + "' has no joint of that name");
     if (it->second == static_cast<int>(j)) fail_attr(follows, target, "a joint cannot follow itself");
     const Joint& primary = robot.joints[it->second];
     if (primary.dof < 0) {
-      const XMLAttribute* next = joint_elements[it->second]->FirstChildElement("follows")->FindAttribute("joint");
+      const XMLAttribute* next = xml.joints[it->second]->FirstChildElement("follows")->FindAttribute("joint");
       fail_attr(follows, target, "joint '" + primary.name + "' itself follows joint '" + next->Value() +
                                      "'; name the independent joint");
     }
@@ -683,48 +729,34 @@ RobotModel SceneParser::parse_robot(const XMLElement* e) const {
     joint.dep_a = factor * unit_of(joint.type) / dof_unit[primary.dof];
     joint.dep_b = offset * unit_of(joint.type);
   }
+}
 
-  // Limits of each dimension: the values x keeping every joint following it within its limits
-  // (Def. 4.6, the bounds ω^l, ω^u); speeds and accelerations likewise, as f_j is linear.
-  for (int d = 0; d < robot.num_dofs(); ++d) {
-    Dof& dof = robot.dofs[d];
-    for (std::size_t j = 0; j < robot.joints.size(); ++j) {
-      const Joint& joint = robot.joints[j];
-      if (joint.dof != d) continue;
-      double lo = (joint.lower - joint.dep_b) / joint.dep_a, hi = (joint.upper - joint.dep_b) / joint.dep_a;
-      if (joint.dep_a < 0) std::swap(lo, hi);
-      dof.lower = std::max(dof.lower, lo);
-      dof.upper = std::min(dof.upper, hi);
-      dof.max_velocity = std::min(dof.max_velocity, joint.max_velocity / std::abs(joint.dep_a));
-      dof.max_acceleration = std::min(dof.max_acceleration, joint.max_acceleration / std::abs(joint.dep_a));
-      if (dof.lower > dof.upper)
-        fail(joint_elements[j], "no value of dimension '" + dof.name + "' keeps joint '" + joint.name + "' and joint '" +
-                                    robot.joints[dof.primary_joint].name + "' within their limits");
+// Self-collision: adjacent links are excluded unless exclude_adjacent="false".
+SceneParser::SelfCollision SceneParser::parse_self_collision(const XMLElement* e, const RobotModel& robot,
+                                                             const RobotElements& xml) const {
+  SelfCollision sc;
+  const XMLElement* element = e->FirstChildElement("self_collision");
+  if (element == nullptr) return sc;
+  sc.exclude_adjacent = boolean(element, "exclude_adjacent", true);
+  for (const XMLElement* x = element->FirstChildElement("exclude"); x; x = x->NextSiblingElement("exclude")) {
+    int ends[2];
+    for (int k = 0; k < 2; ++k) {
+      const XMLAttribute* a = required(x, k == 0 ? "link1" : "link2");
+      const auto it = xml.link_index.find(a->Value());
+      if (it == xml.link_index.end()) fail_attr(x, a, "robot '" + robot.name + "' has no link of that name");
+      ends[k] = it->second;
     }
+    if (ends[0] == ends[1]) fail_attr(x, "link2", "a link is never tested against itself");
+    sc.excluded.emplace_back(std::min(ends[0], ends[1]), std::max(ends[0], ends[1]));
   }
+  return sc;
+}
 
-  // Self-collision: adjacent links are excluded unless exclude_adjacent="false".
-  bool exclude_adjacent = true;
-  std::vector<std::pair<int, int>> excluded;
-  if (const XMLElement* sc = e->FirstChildElement("self_collision")) {
-    exclude_adjacent = boolean(sc, "exclude_adjacent", true);
-    for (const XMLElement* x = sc->FirstChildElement("exclude"); x; x = x->NextSiblingElement("exclude")) {
-      int ends[2];
-      for (int k = 0; k < 2; ++k) {
-        const XMLAttribute* a = required(x, k == 0 ? "link1" : "link2");
-        const auto it = link_index.find(a->Value());
-        if (it == link_index.end()) fail_attr(x, a, "robot '" + robot.name + "' has no link of that name");
-        ends[k] = it->second;
-      }
-      if (ends[0] == ends[1]) fail_attr(x, "link2", "a link is never tested against itself");
-      excluded.emplace_back(std::min(ends[0], ends[1]), std::max(ends[0], ends[1]));
-    }
-  }
-
-  finalize_robot(robot, file_);
-
-  if (!exclude_adjacent) {
-    auto& list = robot.self_collision_excluded;
+/// finalize_robot excludes every adjacent pair; this takes them out again if the scene says so
+/// and adds the scene's own exclusions.
+void SceneParser::apply_self_collision(const SelfCollision& sc, RobotModel& robot) {
+  auto& list = robot.self_collision_excluded;
+  if (!sc.exclude_adjacent) {
     list.erase(std::remove_if(list.begin(), list.end(),
                               [&](const std::pair<int, int>& p) {
                                 for (const Joint& j : robot.joints)
@@ -733,11 +765,9 @@ RobotModel SceneParser::parse_robot(const XMLElement* e) const {
                               }),
                list.end());
   }
-  robot.self_collision_excluded.insert(robot.self_collision_excluded.end(), excluded.begin(), excluded.end());
-  std::sort(robot.self_collision_excluded.begin(), robot.self_collision_excluded.end());
-  robot.self_collision_excluded.erase(std::unique(robot.self_collision_excluded.begin(), robot.self_collision_excluded.end()),
-                                      robot.self_collision_excluded.end());
-  return robot;
+  list.insert(list.end(), sc.excluded.begin(), sc.excluded.end());
+  std::sort(list.begin(), list.end());
+  list.erase(std::unique(list.begin(), list.end()), list.end());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -924,14 +954,20 @@ Scene SceneParser::parse(const std::string& text) {
     const std::string element =
         detail.rfind(element_prefix, 0) == 0 ? "<" + detail.substr(element_prefix.size()) + ">" : std::string("an element");
     detail = detail.empty() ? "" : " (" + detail + ")";
-    std::string what;
-    switch (doc.ErrorID()) {
-      case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: what = "the document is empty"; break;
-      case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: what = element + " is not closed by a matching end tag", detail = ""; break;
-      case tinyxml2::XML_ERROR_PARSING_ELEMENT: what = element + " is malformed or not closed", detail = ""; break;
-      case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: what = "an attribute is malformed or repeated"; break;
-      case tinyxml2::XML_ERROR_PARSING_COMMENT: what = "a comment is not closed"; break;
-      default: what = doc.ErrorName(); break;
+    // An if chain, not a switch: tinyxml2's error enumeration differs between its versions, and
+    // the errors not named here keep tinyxml2's own name.
+    const tinyxml2::XMLError id = doc.ErrorID();
+    std::string what = doc.ErrorName();
+    if (id == tinyxml2::XML_ERROR_EMPTY_DOCUMENT) {
+      what = "the document is empty";
+    } else if (id == tinyxml2::XML_ERROR_MISMATCHED_ELEMENT) {
+      what = element + " is not closed by a matching end tag", detail = "";
+    } else if (id == tinyxml2::XML_ERROR_PARSING_ELEMENT) {
+      what = element + " is malformed or not closed", detail = "";
+    } else if (id == tinyxml2::XML_ERROR_PARSING_ATTRIBUTE) {
+      what = "an attribute is malformed or repeated";
+    } else if (id == tinyxml2::XML_ERROR_PARSING_COMMENT) {
+      what = "a comment is not closed";
     }
     fail(doc.ErrorLineNum(), "malformed XML: " + what + detail);
   }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,49 @@ namespace tvplan {
 /// dependent joints, and adds adjacent link pairs to self_collision_excluded.
 /// Throws InputError naming `file` and the offending element's source_line.
 void finalize_robot(RobotModel& robot, const std::string& file = "");
+
+/// What is wrong with a robot's tree of links and joints (Def. 4.1: a rooted directed tree, link
+/// 0 the base), as link_tree finds it. Faults of joints come in joint index order, each joint's
+/// in the order of the kinds below; then links without a parent; then cycles.
+struct TreeFault {
+  enum class Kind {
+    NoLinks,       ///< the robot has no link at all
+    UnknownParent, ///< `joint`'s parent_link is no link index
+    UnknownChild,  ///< `joint`'s child_link is no link index
+    SelfLoop,      ///< `joint` connects `link` to itself
+    BaseAsChild,   ///< `joint` has the base (`link` = 0) as its child
+    TwoParents,    ///< `link` is the child of `first_parent` and of `joint`, a later joint
+    NoParent,      ///< `link`, not the base, is the child of no joint
+    Cycle,         ///< following parents from `link` (whose parent joint is `joint`) never reaches the base
+  };
+  Kind kind = Kind::NoLinks;
+  int joint = -1;         ///< index into RobotModel::joints, or -1
+  int link = -1;          ///< index into RobotModel::links, or -1
+  int first_parent = -1;  ///< TwoParents: the joint that has `link` as its child first
+  std::vector<int> path;  ///< Cycle: the links met following parents from `link`, each once
+};
+
+/// Links the tree: sets every link's parent_joint and child_joints and topology.joint_order
+/// (breadth-first from the base, parents before children) from the joints' parent_link and
+/// child_link. Returns the first fault, or nothing if the robot is a tree rooted at link 0.
+/// finalize_robot calls it; io/ calls it earlier to word a fault in the scene's terms.
+std::optional<TreeFault> link_tree(RobotModel& robot);
+
+/// The InputError finalize_robot raises for a tree fault (file, the offending element's line).
+InputError tree_error(const RobotModel& robot, const TreeFault& fault, const std::string& file);
+
+/// A configuration dimension that no value keeps within the limits of all joints following it.
+struct DofLimitFault {
+  int dof = -1;    ///< index into RobotModel::dofs
+  int joint = -1;  ///< the joint (in index order) whose limits left `dof` no valid value
+};
+
+/// Def. 4.6: narrows every dimension's limits to the values x with lower ≤ a·x + b ≤ upper for
+/// every joint following it (each an interval, so their intersection is one too), and its speed
+/// and acceleration bounds likewise, f_j being linear. Needs every joint's dof and dependency.
+/// Returns the first dimension left empty (dimensions, then joints, in index order), or nothing.
+/// Calling it again changes nothing; finalize_robot calls it, and io/ earlier for its messages.
+std::optional<DofLimitFault> intersect_dof_limits(RobotModel& robot);
 
 /// Fixed origin of a joint from modified (Craig) Denavit–Hartenberg parameters of the link
 /// before it: X_PJ = Rot_x(alpha)·Trans_x(a)·Trans_z(d)·Rot_z(theta_offset). Craig's form is

@@ -75,40 +75,32 @@ void check_joint_values(const RobotModel& robot, const std::string& file) {
   }
 }
 
-/// The tree checks of Def. 4.1: every link but the base has exactly one parent joint, every
-/// parent is a known link, and every link is reachable from the base (no cycle).
-void check_and_link_tree(RobotModel& robot, const std::string& file) {
+/// The first fault among the joints' ends, in index order, with links' parent_joint and
+/// child_joints filled in up to it.
+std::optional<TreeFault> link_joint_ends(RobotModel& robot) {
   const int nl = robot.num_links();
-  if (nl == 0) throw InputError(file, robot.source_line, "robot '" + robot.name + "' has no links");
   for (Link& l : robot.links) {
     l.parent_joint = -1;
     l.child_joints.clear();
   }
   for (int j = 0; j < robot.num_joints(); ++j) {
     const Joint& jt = robot.joints[j];
-    const std::string who = joint_label(jt, j);
-    if (jt.parent_link < 0 || jt.parent_link >= nl)
-      throw InputError(file, jt.source_line, who + ": unknown parent link (index " + std::to_string(jt.parent_link) + ")");
-    if (jt.child_link < 0 || jt.child_link >= nl)
-      throw InputError(file, jt.source_line, who + ": unknown child link (index " + std::to_string(jt.child_link) + ")");
-    if (jt.child_link == 0)
-      throw InputError(file, jt.source_line, who + ": the base " + link_label(robot.links[0], 0) + " cannot be a child");
-    if (jt.child_link == jt.parent_link)
-      throw InputError(file, jt.source_line, who + ": connects " + link_label(robot.links[jt.child_link], jt.child_link) + " to itself (cycle)");
+    if (jt.parent_link < 0 || jt.parent_link >= nl) return TreeFault{TreeFault::Kind::UnknownParent, j, -1, -1, {}};
+    if (jt.child_link < 0 || jt.child_link >= nl) return TreeFault{TreeFault::Kind::UnknownChild, j, -1, -1, {}};
+    if (jt.child_link == jt.parent_link) return TreeFault{TreeFault::Kind::SelfLoop, j, jt.child_link, -1, {}};
+    if (jt.child_link == 0) return TreeFault{TreeFault::Kind::BaseAsChild, j, 0, -1, {}};
     Link& child = robot.links[jt.child_link];
-    if (child.parent_joint >= 0)
-      throw InputError(file, jt.source_line,
-                       link_label(child, jt.child_link) + " has two parents: " + joint_label(robot.joints[child.parent_joint], child.parent_joint) +
-                           " and " + who);
+    if (child.parent_joint >= 0) return TreeFault{TreeFault::Kind::TwoParents, j, jt.child_link, child.parent_joint, {}};
     child.parent_joint = j;
     robot.links[jt.parent_link].child_joints.push_back(j);
   }
-  for (int l = 1; l < nl; ++l)
-    if (robot.links[l].parent_joint < 0)
-      throw InputError(file, robot.links[l].source_line, link_label(robot.links[l], l) + " is not connected to the robot by any joint");
+  return std::nullopt;
+}
 
-  // Breadth-first from the base: joint_order lists parents before children. A link that has a
-  // parent but is not reached lies on a cycle (its ancestors never lead to the base).
+/// Breadth-first from the base: joint_order lists parents before children. A link that has a
+/// parent but is not reached lies on a cycle or below one (its ancestors never lead to the base).
+std::optional<TreeFault> order_joints(RobotModel& robot) {
+  const int nl = robot.num_links();
   std::vector<bool> reached(nl, false);
   reached[0] = true;
   std::vector<int>& order = robot.topology.joint_order;
@@ -126,18 +118,19 @@ void check_and_link_tree(RobotModel& robot, const std::string& file) {
       pending.push(c);
     }
   }
-  for (int l = 1; l < nl; ++l)
-    if (!reached[l]) {
-      const Joint& jt = robot.joints[robot.links[l].parent_joint];
-      throw InputError(file, jt.source_line,
-                       link_label(robot.links[l], l) + " lies on a cycle of joints and is not reachable from the base " +
-                           link_label(robot.links[0], 0));
-    }
+  for (int l = 1; l < nl; ++l) {
+    if (reached[l]) continue;
+    TreeFault fault{TreeFault::Kind::Cycle, robot.links[l].parent_joint, l, -1, {}};
+    for (int at = l; std::find(fault.path.begin(), fault.path.end(), at) == fault.path.end();
+         at = robot.joints[robot.links[at].parent_joint].parent_link)
+      fault.path.push_back(at);
+    return fault;
+  }
+  return std::nullopt;
 }
 
 /// Assigns dimensions and primary joints, then the dimension limits implied by every joint that
-/// follows a dimension (Def. 4.6: the valid x are those with υ_min ≤ a·x + b ≤ υ_max for all j
-/// with d(j) = i; each is an interval, so their intersection is one too).
+/// follows a dimension (intersect_dof_limits).
 void complete_dofs(RobotModel& robot, const std::string& file) {
   // A joint without a dimension becomes the primary joint of a new dimension of its own.
   for (int j : robot.topology.joint_order) {
@@ -179,24 +172,13 @@ void complete_dofs(RobotModel& robot, const std::string& file) {
     if (d.name.empty()) d.name = robot.joints[d.primary_joint].name;
     if (std::isnan(d.lower) || std::isnan(d.upper) || d.lower > d.upper)
       throw InputError(file, robot.source_line, "configuration dimension '" + d.name + "': lower limit is greater than upper limit");
-    for (int j : members[i]) {
-      const Joint& jt = robot.joints[j];
-      // Invert υ = a·x + b at both limits; a < 0 swaps them. ±∞ stays ±∞ (a is finite, non-zero).
-      double lo = (jt.lower - jt.dep_b) / jt.dep_a;
-      double hi = (jt.upper - jt.dep_b) / jt.dep_a;
-      if (jt.dep_a < 0) std::swap(lo, hi);
-      d.lower = std::max(d.lower, lo);
-      d.upper = std::min(d.upper, hi);
-      const double abs_a = std::fabs(jt.dep_a);
-      d.max_velocity = std::min(d.max_velocity, jt.max_velocity / abs_a);
-      d.max_acceleration = std::min(d.max_acceleration, jt.max_acceleration / abs_a);
-    }
-    if (d.lower > d.upper) {
-      const Joint& jt = robot.joints[members[i].back()];
-      throw InputError(file, jt.source_line,
-                       "configuration dimension '" + d.name + "': the limits of its joints leave no valid value (implied range [" +
-                           number(d.lower) + ", " + number(d.upper) + "])");
-    }
+  }
+  if (const std::optional<DofLimitFault> fault = intersect_dof_limits(robot)) {
+    const Dof& d = robot.dofs[fault->dof];
+    const Joint& jt = robot.joints[members[fault->dof].back()];
+    throw InputError(file, jt.source_line,
+                     "configuration dimension '" + d.name + "': the limits of its joints leave no valid value (implied range [" +
+                         number(d.lower) + ", " + number(d.upper) + "])");
   }
 }
 
@@ -243,9 +225,66 @@ void compute_topology(RobotModel& robot) {
 
 }  // namespace
 
+std::optional<TreeFault> link_tree(RobotModel& robot) {
+  if (robot.links.empty()) return TreeFault{TreeFault::Kind::NoLinks, -1, -1, -1, {}};
+  if (std::optional<TreeFault> fault = link_joint_ends(robot)) return fault;
+  for (int l = 1; l < robot.num_links(); ++l)
+    if (robot.links[l].parent_joint < 0) return TreeFault{TreeFault::Kind::NoParent, -1, l, -1, {}};
+  return order_joints(robot);
+}
+
+InputError tree_error(const RobotModel& robot, const TreeFault& fault, const std::string& file) {
+  const auto joint = [&]() -> const Joint& { return robot.joints[fault.joint]; };
+  const auto link = [&](int l) { return link_label(robot.links[l], l); };
+  const std::string who = fault.joint >= 0 ? joint_label(joint(), fault.joint) : "";
+  switch (fault.kind) {
+    case TreeFault::Kind::NoLinks: return InputError(file, robot.source_line, "robot '" + robot.name + "' has no links");
+    case TreeFault::Kind::UnknownParent:
+      return InputError(file, joint().source_line, who + ": unknown parent link (index " + std::to_string(joint().parent_link) + ")");
+    case TreeFault::Kind::UnknownChild:
+      return InputError(file, joint().source_line, who + ": unknown child link (index " + std::to_string(joint().child_link) + ")");
+    case TreeFault::Kind::SelfLoop:
+      return InputError(file, joint().source_line, who + ": connects " + link(fault.link) + " to itself (cycle)");
+    case TreeFault::Kind::BaseAsChild:
+      return InputError(file, joint().source_line, who + ": the base " + link(0) + " cannot be a child");
+    case TreeFault::Kind::TwoParents:
+      return InputError(file, joint().source_line,
+                        link(fault.link) + " has two parents: " +
+                            joint_label(robot.joints[fault.first_parent], fault.first_parent) + " and " + who);
+    case TreeFault::Kind::NoParent:
+      return InputError(file, robot.links[fault.link].source_line, link(fault.link) + " is not connected to the robot by any joint");
+    case TreeFault::Kind::Cycle:
+      return InputError(file, joint().source_line,
+                        link(fault.link) + " lies on a cycle of joints and is not reachable from the base " + link(0));
+  }
+  return InputError(file, robot.source_line, "robot '" + robot.name + "': bad tree");
+}
+
+std::optional<DofLimitFault> intersect_dof_limits(RobotModel& robot) {
+  std::optional<DofLimitFault> fault;
+  for (int i = 0; i < robot.num_dofs(); ++i) {
+    Dof& d = robot.dofs[i];
+    for (int j = 0; j < robot.num_joints(); ++j) {
+      const Joint& jt = robot.joints[j];
+      if (jt.dof != i) continue;
+      // Invert υ = a·x + b at both limits; a < 0 swaps them. ±∞ stays ±∞ (a is finite, non-zero).
+      double lo = (jt.lower - jt.dep_b) / jt.dep_a;
+      double hi = (jt.upper - jt.dep_b) / jt.dep_a;
+      if (jt.dep_a < 0) std::swap(lo, hi);
+      d.lower = std::max(d.lower, lo);
+      d.upper = std::min(d.upper, hi);
+      const double abs_a = std::fabs(jt.dep_a);
+      d.max_velocity = std::min(d.max_velocity, jt.max_velocity / abs_a);
+      d.max_acceleration = std::min(d.max_acceleration, jt.max_acceleration / abs_a);
+      if (d.lower > d.upper && !fault) fault = DofLimitFault{i, j};
+    }
+  }
+  return fault;
+}
+
 void finalize_robot(RobotModel& robot, const std::string& file) {
   check_joint_values(robot, file);
-  check_and_link_tree(robot, file);
+  if (const std::optional<TreeFault> fault = link_tree(robot)) throw tree_error(robot, *fault, file);
   complete_dofs(robot, file);
   compute_topology(robot);
 
