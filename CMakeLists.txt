@@ -12,7 +12,9 @@ option(TVPLAN_WERROR "Treat warnings as errors" OFF)
 option(TVPLAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(TVPLAN_BENCH "Build benchmarks under tools/" ON)
 
-add_compile_options(-Wall -Wextra)
+# -Wswitch-enum: a switch over an enum names every enumerator (no `default:` hiding one), so a new
+# kind of joint, shape or trajectory is a compile error wherever it matters.
+add_compile_options(-Wall -Wextra -Wswitch-enum)
 if(TVPLAN_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -36,20 +38,26 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
-# The core library: every component under src/ except the command-line front end.
-# Components are folders (model, io, kinematics, dynamics, collision, trajectory,
-# rating, planner, render); each has a small public header named after the folder.
+# The core library: model, io, kinematics, dynamics, collision, trajectory, rating, planner and
+# verify, with no graphics dependency. Components are folders; each has a small public header
+# named after the folder.
 file(GLOB_RECURSE TVPLAN_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-list(FILTER TVPLAN_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
+list(FILTER TVPLAN_CORE_SOURCES EXCLUDE REGEX "/src/(cli|render)/")
 add_library(tvplan_core STATIC ${TVPLAN_CORE_SOURCES})
 target_include_directories(tvplan_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(tvplan_core PUBLIC TVPLAN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tvplan_core PUBLIC Eigen3::Eigen fcl tinyxml2::tinyxml2 assimp::assimp
-  muparser::muparser nlohmann_json::nlohmann_json PkgConfig::OSMESA PkgConfig::CAIRO)
+  muparser::muparser nlohmann_json::nlohmann_json)
+
+# Pictures (src/render/): scene strips, plots and c-space slices, on top of the core, drawn
+# with OSMesa (off-screen OpenGL) and cairo.
+file(GLOB TVPLAN_RENDER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/render/*.cpp)
+add_library(tvplan_render STATIC ${TVPLAN_RENDER_SOURCES})
+target_link_libraries(tvplan_render PUBLIC tvplan_core PkgConfig::OSMESA PkgConfig::CAIRO)
 
 file(GLOB TVPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(tvplan ${TVPLAN_CLI_SOURCES})
-target_link_libraries(tvplan PRIVATE tvplan_core CLI11::CLI11)
+target_link_libraries(tvplan PRIVATE tvplan_core tvplan_render CLI11::CLI11)
 
 include(CTest)
 if(BUILD_TESTING)
