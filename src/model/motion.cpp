@@ -10,8 +10,6 @@
 // first free one (try_lock, starting from a slot picked by the calling thread's id) and only
 // waits when every parser is busy. Each parser evaluates all six coordinates as one
 // comma-separated expression (muparser's multiple return values): one bytecode run per pose.
-// Measured (one core, -O2): 76 ns per pose, against 68 ns for six unguarded parsers; a
-// keyframe pose takes 29 ns.
 #include <algorithm>
 #include <functional>
 #include <cmath>
