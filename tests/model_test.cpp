@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <thread>
 
 #include "model/build.h"
@@ -234,6 +235,97 @@ TEST(ModelFinalize, ZeroDependencySlopeIsRejected) {
   RobotModel r = three_link_chain();
   r.joints[0].dep_a = 0;
   EXPECT_EQ(finalize_error(r).line(), 7);
+}
+
+// ---- link_tree and intersect_dof_limits: the checks finalize_robot and io/ share ----------
+
+TEST(ModelJointKinds, EveryKindHasADistinctNameAndAnEffortUnit) {
+  // Fails if a kind is listed twice in kJointTypes, or a name or unit is empty or changes (the
+  // scene files spell the names, the CSV and messages the units).
+  std::set<std::string> names;
+  for (JointType t : kJointTypes) {
+    EXPECT_STRNE(to_string(t), "");
+    EXPECT_STRNE(effort_unit_name(t), "");
+    names.insert(to_string(t));
+  }
+  EXPECT_EQ(names.size(), std::size(kJointTypes));
+  EXPECT_STREQ(to_string(JointType::Revolute), "revolute");
+  EXPECT_STREQ(to_string(JointType::Prismatic), "prismatic");
+  EXPECT_TRUE(is_rotational(JointType::Revolute));
+  EXPECT_FALSE(is_rotational(JointType::Prismatic));
+  EXPECT_STREQ(effort_unit_name(JointType::Revolute), "N\u00b7m");
+  EXPECT_STREQ(effort_unit_name(JointType::Prismatic), "N");
+}
+
+TEST(ModelTree, LinksAChainAndNamesBothParentsOfALink) {
+  RobotModel r = three_link_chain();
+  EXPECT_FALSE(link_tree(r));
+  EXPECT_EQ(r.topology.joint_order, (std::vector<int>{0, 1}));
+  EXPECT_EQ(r.links[2].parent_joint, 1);
+  EXPECT_EQ(r.links[1].child_joints, std::vector<int>{1});
+  // Fails if the fault names the wrong joint or link: the scene reader words its message
+  // (and picks the line) from these indices.
+  r.joints[1].parent_link = 0;
+  r.joints[1].child_link = 1;
+  const std::optional<TreeFault> f = link_tree(r);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->kind, TreeFault::Kind::TwoParents);
+  EXPECT_EQ(f->joint, 1);
+  EXPECT_EQ(f->link, 1);
+  EXPECT_EQ(f->first_parent, 0);
+}
+
+TEST(ModelTree, CycleFaultListsTheLinksOnIt) {
+  RobotModel r = three_link_chain();
+  r.joints[0].parent_link = 2;  // l1 hangs from l2, l2 from l1
+  const std::optional<TreeFault> f = link_tree(r);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->kind, TreeFault::Kind::Cycle);
+  EXPECT_EQ(f->link, 1);
+  EXPECT_EQ(f->joint, 0);
+  EXPECT_EQ(f->path, (std::vector<int>{1, 2}));
+  EXPECT_EQ(tree_error(r, *f, "robot.xml").line(), 7);
+}
+
+TEST(ModelTree, EveryFaultKindIsFound) {
+  // Fails if a check is lost from link_tree: each robot below has exactly one fault.
+  auto kind_of = [](RobotModel r) { return link_tree(r).value_or(TreeFault{}).kind; };
+  RobotModel r = three_link_chain();
+  r.joints[1].parent_link = 9;
+  EXPECT_EQ(kind_of(r), TreeFault::Kind::UnknownParent);
+  r = three_link_chain();
+  r.joints[1].child_link = -1;
+  EXPECT_EQ(kind_of(r), TreeFault::Kind::UnknownChild);
+  r = three_link_chain();
+  r.joints[1].parent_link = 2;
+  EXPECT_EQ(kind_of(r), TreeFault::Kind::SelfLoop);
+  r = three_link_chain();
+  r.joints[1].child_link = 0;
+  EXPECT_EQ(kind_of(r), TreeFault::Kind::BaseAsChild);
+  r = three_link_chain();
+  r.links.push_back(sample::make_link("loose"));
+  EXPECT_EQ(kind_of(r), TreeFault::Kind::NoParent);
+  r.links.clear();
+  EXPECT_EQ(kind_of(r), TreeFault::Kind::NoLinks);
+}
+
+TEST(ModelDofLimits, IntersectionIsIdempotentAndNamesTheJointThatEmptiesIt) {
+  RobotModel r = three_link_chain();
+  r.joints[1].dof = 0;
+  r.joints[1].dep_a = 2;  // υ2 = 2x ∈ [−1, 1] needs x ∈ [−0.5, 0.5]
+  r.dofs.pop_back();
+  EXPECT_FALSE(intersect_dof_limits(r));
+  EXPECT_EQ(r.dofs[0].lower, -0.5);
+  EXPECT_EQ(r.dofs[0].upper, 0.5);
+  // Fails if a second call narrows again (the reader and finalize_robot both call it).
+  EXPECT_FALSE(intersect_dof_limits(r));
+  EXPECT_EQ(r.dofs[0].lower, -0.5);
+  EXPECT_EQ(r.dofs[0].upper, 0.5);
+  r.joints[1].dep_b = 5;  // υ2 = 2x + 5 ∈ [−1, 1] needs x ∈ [−3, −2]: no x is left
+  const std::optional<DofLimitFault> f = intersect_dof_limits(r);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->dof, 0);
+  EXPECT_EQ(f->joint, 1);
 }
 
 // ---- tessellation ---------------------------------------------------------------------------

@@ -132,8 +132,10 @@ std::vector<int> dofs_by_motion(const RobotModel& robot, const SampledTrajectory
   return order;
 }
 
-CspaceLayout render_cspace(const RobotModel& robot, const SampledTrajectory& tr, const BasePointTrajectory* base_points,
-                           const ConfigurationRating& rating, const CspaceOptions& o, const std::string& path) {
+namespace {
+
+void check_cspace_input(const RobotModel& robot, const SampledTrajectory& tr, const BasePointTrajectory* base_points,
+                        const ConfigurationRating& rating, const CspaceOptions& o) {
   const bool joint_joint = o.kind == CspaceOptions::Kind::JointJoint;
   render_detail::check_trajectory(tr, robot.num_dofs(), "c-space");
   if (!rating) throw InputError("c-space: no rating function given");
@@ -155,8 +157,11 @@ CspaceLayout render_cspace(const RobotModel& robot, const SampledTrajectory& tr,
     for (size_t k = 0; k < base_points->points.size(); ++k)
       if (base_points->points[k].q.size() != robot.num_dofs())
         throw InputError("c-space: base point " + std::to_string(k) + " has the wrong number of positions");
+}
 
-  CspaceLayout L;
+/// The dimensions on the axes, the slice time and the axis ranges (L.x_*, L.y_*, L.time).
+void choose_axes(const RobotModel& robot, const SampledTrajectory& tr, const CspaceOptions& o, bool joint_joint,
+                 CspaceLayout& L) {
   const std::vector<int> by_motion = dofs_by_motion(robot, tr);
   auto pick = [&](int exclude) {
     for (int d : by_motion)
@@ -183,8 +188,12 @@ CspaceLayout render_cspace(const RobotModel& robot, const SampledTrajectory& tr,
     L.x_max = t1 > t0 ? t1 : t0 + 1;
   }
   std::tie(L.y_min, L.y_max) = dof_range(robot, tr, L.y_dof);
+}
 
-  // Rate every cell centre. Row iy = 0 is the bottom of the vertical axis.
+/// The rating of every cell centre, row-major with row iy = 0 at the bottom of the vertical
+/// axis; L.max_rating becomes the largest.
+std::vector<double> rate_cells(const SampledTrajectory& tr, const ConfigurationRating& rating, const CspaceOptions& o,
+                               bool joint_joint, CspaceLayout& L) {
   const int nx = o.resolution_x, ny = o.resolution_y;
   std::vector<double> cell(static_cast<size_t>(nx) * ny);
   const double dx = (L.x_max - L.x_min) / nx, dy = (L.y_max - L.y_min) / ny;
@@ -208,69 +217,69 @@ CspaceLayout render_cspace(const RobotModel& robot, const SampledTrajectory& tr,
       L.max_rating = std::max(L.max_rating, r);
     }
   }
-  const double scale = o.rating_scale > 0 ? o.rating_scale : (L.max_rating > 0 ? L.max_rating : 1);
+  return cell;
+}
 
-  // Layout [px].
-  const double fs = 14;
-  const int left = 96, top = 78, bottom = 70, legend_w = 190;
-  L.plot_x = left;
-  L.plot_y = top;
-  L.plot_w = o.plot_width;
-  L.plot_h = o.plot_height;
-  L.width = left + L.plot_w + 28 + legend_w;
-  L.height = top + L.plot_h + bottom;
-  Canvas canvas(L.width, L.height);
-  cairo_t* cr = canvas.cr();
-
-  // The cells as a small image, scaled up with nearest-neighbour filtering so each cell is a
-  // crisp block and boundaries land within a pixel of the cell edge.
-  {
-    cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, nx, ny);
-    cairo_surface_flush(img);
-    unsigned char* data = cairo_image_surface_get_data(img);
-    const int stride = cairo_image_surface_get_stride(img);
-    for (int iy = 0; iy < ny; ++iy) {
-      auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<size_t>(ny - 1 - iy) * stride);
-      for (int ix = 0; ix < nx; ++ix) {
-        const auto g = static_cast<std::uint32_t>(std::lround(255 * shade(cell[static_cast<size_t>(iy) * nx + ix], scale)));
-        row[ix] = 0xFF000000u | (g << 16) | (g << 8) | g;
-      }
+/// The cells as a small image, scaled up with nearest-neighbour filtering so each cell is a
+/// crisp block and boundaries land within a pixel of the cell edge.
+void paint_cells(cairo_t* cr, const std::vector<double>& cell, int nx, int ny, double scale, const CspaceLayout& L) {
+  cairo_surface_t* img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, nx, ny);
+  cairo_surface_flush(img);
+  unsigned char* data = cairo_image_surface_get_data(img);
+  const int stride = cairo_image_surface_get_stride(img);
+  for (int iy = 0; iy < ny; ++iy) {
+    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<size_t>(ny - 1 - iy) * stride);
+    for (int ix = 0; ix < nx; ++ix) {
+      const auto g = static_cast<std::uint32_t>(std::lround(255 * shade(cell[static_cast<size_t>(iy) * nx + ix], scale)));
+      row[ix] = 0xFF000000u | (g << 16) | (g << 8) | g;
     }
-    cairo_surface_mark_dirty(img);
-    cairo_save(cr);
-    cairo_rectangle(cr, L.plot_x, L.plot_y, L.plot_w, L.plot_h);
-    cairo_clip(cr);
-    cairo_translate(cr, L.plot_x, L.plot_y);
-    cairo_scale(cr, static_cast<double>(L.plot_w) / nx, static_cast<double>(L.plot_h) / ny);
-    cairo_set_source_surface(cr, img, 0, 0);
-    cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
-    cairo_paint(cr);
-    cairo_restore(cr);
-    cairo_surface_destroy(img);
   }
+  cairo_surface_mark_dirty(img);
+  cairo_save(cr);
+  cairo_rectangle(cr, L.plot_x, L.plot_y, L.plot_w, L.plot_h);
+  cairo_clip(cr);
+  cairo_translate(cr, L.plot_x, L.plot_y);
+  cairo_scale(cr, static_cast<double>(L.plot_w) / nx, static_cast<double>(L.plot_h) / ny);
+  cairo_set_source_surface(cr, img, 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+  cairo_paint(cr);
+  cairo_restore(cr);
+  cairo_surface_destroy(img);
+}
 
-  // Axes in display units.
-  const DisplayUnit yu = render_detail::position_unit(dof_type(robot, L.y_dof));
-  const DisplayUnit xu = joint_joint ? render_detail::position_unit(dof_type(robot, L.x_dof)) : DisplayUnit{1, "s"};
+/// Axes in display units: deg or m for a dimension, s for time.
+struct CspaceAxes {
   Axes ax;
+  DisplayUnit xu, yu;
+};
+
+CspaceAxes draw_cspace_axes(cairo_t* cr, const RobotModel& robot, const CspaceLayout& L, bool joint_joint) {
+  CspaceAxes a;
+  a.yu = render_detail::position_unit(dof_type(robot, L.y_dof));
+  a.xu = joint_joint ? render_detail::position_unit(dof_type(robot, L.x_dof)) : DisplayUnit{1, "s"};
+  Axes& ax = a.ax;
   ax.px = L.plot_x;
   ax.py = L.plot_y;
   ax.pw = L.plot_w;
   ax.ph = L.plot_h;
-  ax.x0 = L.x_min * xu.factor;
-  ax.x1 = L.x_max * xu.factor;
-  ax.y0 = L.y_min * yu.factor;
-  ax.y1 = L.y_max * yu.factor;
+  ax.x0 = L.x_min * a.xu.factor;
+  ax.x1 = L.x_max * a.xu.factor;
+  ax.y0 = L.y_min * a.yu.factor;
+  ax.y1 = L.y_max * a.yu.factor;
   render_detail::AxisStyle style;
-  style.font_size = fs;
+  style.font_size = 14;
   style.grid = false;  // grid lines would read as obstacle boundaries
   style.x_ticks = std::max(3, L.plot_w / 80);
   style.y_ticks = std::max(3, L.plot_h / 70);
   render_detail::draw_axes(cr, ax, joint_joint ? dof_label(robot, L.x_dof) : "time [s]", dof_label(robot, L.y_dof), style);
+  return a;
+}
 
-  // Overlays: the planned trajectory, base points, start, goal (and q(t) of the slice).
-  auto px = [&](const Eigen::VectorXd& q, double t) { return ax.sx((joint_joint ? q[L.x_dof] : t) * xu.factor); };
-  auto py = [&](const Eigen::VectorXd& q) { return ax.sy(q[L.y_dof] * yu.factor); };
+/// The planned trajectory, base points, start, goal (and q(t) of a joint × joint slice).
+void draw_trajectory_overlay(cairo_t* cr, const SampledTrajectory& tr, const BasePointTrajectory* base_points,
+                             const CspaceLayout& L, const CspaceAxes& a, bool joint_joint) {
+  auto px = [&](const Eigen::VectorXd& q, double t) { return a.ax.sx((joint_joint ? q[L.x_dof] : t) * a.xu.factor); };
+  auto py = [&](const Eigen::VectorXd& q) { return a.ax.sy(q[L.y_dof] * a.yu.factor); };
   cairo_save(cr);
   cairo_rectangle(cr, L.plot_x, L.plot_y, L.plot_w, L.plot_h);
   cairo_clip(cr);
@@ -299,10 +308,11 @@ CspaceLayout render_cspace(const RobotModel& robot, const SampledTrajectory& tr,
     const Eigen::VectorXd qn = configuration_at(tr, L.time);
     marker_ring(cr, px(qn, L.time), py(qn), 8, kNow);
   }
-  marker_circle(cr, px(qs, t0), py(qs), 7, kStart);
-  marker_square(cr, px(qg, t1), py(qg), 6, kGoal);
+  marker_circle(cr, px(qs, tr.t.front()), py(qs), 7, kStart);
+  marker_square(cr, px(qg, tr.t.back()), py(qg), 6, kGoal);
+}
 
-  // Title.
+void draw_titles(cairo_t* cr, const RobotModel& robot, const CspaceOptions& o, const CspaceLayout& L, bool joint_joint) {
   std::string title = o.title;
   const std::string who = robot.name.empty() ? "robot" : robot.name;
   if (title.empty())
@@ -317,8 +327,44 @@ CspaceLayout render_cspace(const RobotModel& robot, const SampledTrajectory& tr,
                               " s, other joints as planned then; trajectory over its whole duration"
                         : "collision rating over time; the other joints follow the planned trajectory",
             L.plot_x, 56, 13);
+}
 
-  // Legend and colour bar.
+/// The grey scale from 0 to `scale` at (lx, ly), `bar_h` high; top = `scale` (darkest), bottom
+/// just above 0, a white box below for "free".
+void draw_colour_bar(cairo_t* cr, double lx, double ly, double bar_h, double scale) {
+  const double bar_w = 20;
+  const int steps = static_cast<int>(bar_h);
+  for (int k = 0; k < steps; ++k) {
+    const double r = scale * (steps - k - 0.5) / steps;
+    const double g = shade(r, scale);
+    cairo_set_source_rgb(cr, g, g, g);
+    cairo_rectangle(cr, lx, ly + k, bar_w, 1);
+    cairo_fill(cr);
+  }
+  cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
+  cairo_set_line_width(cr, 1);
+  cairo_rectangle(cr, lx + 0.5, ly + 0.5, bar_w - 1, bar_h - 1);
+  cairo_stroke(cr);
+  const render_detail::Ticks t = render_detail::nice_ticks(0, scale, 4);
+  for (double v : t.values) {
+    if (v <= 0) continue;
+    const double y = ly + bar_h * (1 - v / scale);
+    cairo_move_to(cr, lx + bar_w, std::round(y) + 0.5);
+    cairo_line_to(cr, lx + bar_w + 4, std::round(y) + 0.5);
+    cairo_stroke(cr);
+    draw_text(cr, render_detail::format_fixed(v, t.decimals), lx + bar_w + 7, y, 12, HAlign::Left, VAlign::Middle);
+  }
+  const double fy = ly + bar_h + 8;
+  cairo_rectangle(cr, lx + 0.5, fy + 0.5, bar_w - 1, 13);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_fill_preserve(cr);
+  cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
+  cairo_stroke(cr);
+  draw_text(cr, "0 (free)", lx + bar_w + 7, fy + 7, 12, HAlign::Left, VAlign::Middle);
+}
+
+/// The legend right of the plot: the overlays' symbols, then the colour bar.
+void draw_legend(cairo_t* cr, const CspaceLayout& L, double scale, bool with_base_points, bool joint_joint) {
   const double lx = L.plot_x + L.plot_w + 28;
   double ly = L.plot_y + 6;
   auto legend_text = [&](const std::string& s) {
@@ -333,7 +379,7 @@ CspaceLayout render_cspace(const RobotModel& robot, const SampledTrajectory& tr,
   cairo_set_line_width(cr, 2.5);
   cairo_stroke(cr);
   legend_text("trajectory");
-  if (base_points) {
+  if (with_base_points) {
     marker_circle(cr, lx + 11, ly, 4, kPath);
     legend_text("base points");
   }
@@ -349,38 +395,37 @@ CspaceLayout render_cspace(const RobotModel& robot, const SampledTrajectory& tr,
   cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
   draw_text(cr, "collision rating", lx, ly, 13, HAlign::Left, VAlign::Middle, true);
   ly += 16;
-  const double bar_h = std::min(180.0, L.plot_y + L.plot_h - ly - 8), bar_w = 20;
-  if (bar_h > 40) {
-    // Top of the bar = `scale` (darkest), bottom = just above 0; a white box below for "free".
-    const int steps = static_cast<int>(bar_h);
-    for (int k = 0; k < steps; ++k) {
-      const double r = scale * (steps - k - 0.5) / steps;
-      const double g = shade(r, scale);
-      cairo_set_source_rgb(cr, g, g, g);
-      cairo_rectangle(cr, lx, ly + k, bar_w, 1);
-      cairo_fill(cr);
-    }
-    cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
-    cairo_set_line_width(cr, 1);
-    cairo_rectangle(cr, lx + 0.5, ly + 0.5, bar_w - 1, bar_h - 1);
-    cairo_stroke(cr);
-    const render_detail::Ticks t = render_detail::nice_ticks(0, scale, 4);
-    for (double v : t.values) {
-      if (v <= 0) continue;
-      const double y = ly + bar_h * (1 - v / scale);
-      cairo_move_to(cr, lx + bar_w, std::round(y) + 0.5);
-      cairo_line_to(cr, lx + bar_w + 4, std::round(y) + 0.5);
-      cairo_stroke(cr);
-      draw_text(cr, render_detail::format_fixed(v, t.decimals), lx + bar_w + 7, y, 12, HAlign::Left, VAlign::Middle);
-    }
-    const double fy = ly + bar_h + 8;
-    cairo_rectangle(cr, lx + 0.5, fy + 0.5, bar_w - 1, 13);
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_fill_preserve(cr);
-    cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
-    cairo_stroke(cr);
-    draw_text(cr, "0 (free)", lx + bar_w + 7, fy + 7, 12, HAlign::Left, VAlign::Middle);
-  }
+  const double bar_h = std::min(180.0, L.plot_y + L.plot_h - ly - 8);
+  if (bar_h > 40) draw_colour_bar(cr, lx, ly, bar_h, scale);
+}
+
+}  // namespace
+
+CspaceLayout render_cspace(const RobotModel& robot, const SampledTrajectory& tr, const BasePointTrajectory* base_points,
+                           const ConfigurationRating& rating, const CspaceOptions& o, const std::string& path) {
+  const bool joint_joint = o.kind == CspaceOptions::Kind::JointJoint;
+  check_cspace_input(robot, tr, base_points, rating, o);
+  CspaceLayout L;
+  choose_axes(robot, tr, o, joint_joint, L);
+  const std::vector<double> cell = rate_cells(tr, rating, o, joint_joint, L);
+  const double scale = o.rating_scale > 0 ? o.rating_scale : (L.max_rating > 0 ? L.max_rating : 1);
+
+  // Layout [px].
+  const int left = 96, top = 78, bottom = 70, legend_w = 190;
+  L.plot_x = left;
+  L.plot_y = top;
+  L.plot_w = o.plot_width;
+  L.plot_h = o.plot_height;
+  L.width = left + L.plot_w + 28 + legend_w;
+  L.height = top + L.plot_h + bottom;
+  Canvas canvas(L.width, L.height);
+  cairo_t* cr = canvas.cr();
+
+  paint_cells(cr, cell, o.resolution_x, o.resolution_y, scale, L);
+  const CspaceAxes axes = draw_cspace_axes(cr, robot, L, joint_joint);
+  draw_trajectory_overlay(cr, tr, base_points, L, axes, joint_joint);
+  draw_titles(cr, robot, o, L, joint_joint);
+  draw_legend(cr, L, scale, base_points != nullptr, joint_joint);
   canvas.write_png(path);
   return L;
 }
