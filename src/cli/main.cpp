@@ -59,6 +59,64 @@ bool is_subcommand(const char* s) {
   return false;
 }
 
+CLI::App* add_plan_command(CLI::App& app, PlanCommandOptions& plan) {
+  auto* cmd = app.add_subcommand("plan", "Plan the scene's task; write trajectory CSV, base points, summary and pictures");
+  cmd->add_option("scene", plan.scene, "scene file (XML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--out", plan.out_dir, "output folder (default: out/<scene>)");
+  cmd->add_option("--task", plan.task, "index of the task to plan (default 0)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--dt", plan.dt, "sample spacing of the trajectory CSV [s] (default 0.01)")->check(CLI::PositiveNumber);
+  cmd->add_flag("-q,--quiet", plan.quiet, "no progress on stderr");
+  cmd->add_option("--threads", plan.threads,
+                  "threads rating moves at once (default: the machine's, at most 8); results do not depend on it")
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--restarts", plan.restarts,
+                  "searches started again from the straight trajectory when one gives up, first in the other "
+                  "order of the move list (default 7 with random moves, 1 without; 0: the dissertation's single search)")
+      ->check(CLI::Range(0, 1000));
+  cmd->add_flag("!--no-render", plan.render.enabled, "skip the PNG pictures");
+  add_parameter_options(*cmd, plan.overrides);
+  add_render_options(*cmd, plan.render);
+  return cmd;
+}
+
+CLI::App* add_rate_command(CLI::App& app, RateOptions& rate) {
+  auto* cmd = app.add_subcommand("rate", "Rate the straight start-to-goal trajectory (or given base points) section by section");
+  cmd->add_option("scene", rate.scene, "scene file (XML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--basepoints", rate.basepoints, "base-point CSV (t, one column per dimension)")->check(CLI::ExistingFile);
+  cmd->add_option("--task", rate.task, "task index")->check(CLI::NonNegativeNumber);
+  add_parameter_options(*cmd, rate.overrides);
+  return cmd;
+}
+
+CLI::App* add_verify_command(CLI::App& app, VerifyOptions& verify) {
+  auto* cmd = app.add_subcommand("verify", "Re-check a trajectory CSV independently of the planner");
+  cmd->add_option("scene", verify.scene, "scene file (XML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("trajectory", verify.trajectory, "trajectory CSV written by tvplan")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--task", verify.task, "task index")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--precision", verify.overrides.precision, "precision p [m] of the interval collision test");
+  return cmd;
+}
+
+CLI::App* add_render_command(CLI::App& app, RenderCommandOptions& render) {
+  auto* cmd = app.add_subcommand("render", "Draw the pictures for an existing trajectory CSV");
+  cmd->add_option("scene", render.scene, "scene file (XML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("trajectory", render.trajectory, "trajectory CSV")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--basepoints", render.basepoints, "base-point CSV to overlay")->check(CLI::ExistingFile);
+  cmd->add_option("-o,--out", render.out_dir, "output folder (default: out/<scene>)");
+  cmd->add_option("--task", render.task, "task index")->check(CLI::NonNegativeNumber);
+  add_render_options(*cmd, render.render);
+  return cmd;
+}
+
+CLI::App* add_batch_command(CLI::App& app, BatchOptions& batch) {
+  auto* cmd = app.add_subcommand("batch", "Plan every scene under the folders, one tvplan process per scene");
+  cmd->add_option("dirs", batch.dirs, "folders searched recursively for *.xml scenes")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("-o,--out", batch.out_dir, "output root: one folder per scene plus batch-summary.{csv,md}");
+  cmd->add_option("-j,--jobs", batch.jobs, "scenes planned at once (default 1)")->check(CLI::Range(1, 256));
+  cmd->add_option("--plan-args", batch.plan_args, "arguments passed to every `tvplan plan` (quote them)")->allow_extra_args(false);
+  return cmd;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -78,57 +136,19 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
 
   PlanCommandOptions plan;
-  auto* plan_cmd = app.add_subcommand("plan", "Plan the scene's task; write trajectory CSV, base points, summary and pictures");
-  plan_cmd->add_option("scene", plan.scene, "scene file (XML)")->required()->check(CLI::ExistingFile);
-  plan_cmd->add_option("-o,--out", plan.out_dir, "output folder (default: out/<scene>)");
-  plan_cmd->add_option("--task", plan.task, "index of the task to plan (default 0)")->check(CLI::NonNegativeNumber);
-  plan_cmd->add_option("--dt", plan.dt, "sample spacing of the trajectory CSV [s] (default 0.01)")->check(CLI::PositiveNumber);
-  plan_cmd->add_flag("-q,--quiet", plan.quiet, "no progress on stderr");
-  plan_cmd->add_option("--threads", plan.threads,
-                       "threads rating moves at once (default: the machine's, at most 8); results do not depend on it")
-      ->check(CLI::Range(1, 256));
-  plan_cmd->add_option("--restarts", plan.restarts,
-                       "searches started again from the straight trajectory when one gives up, first in the other "
-                       "order of the move list (default 7 with random moves, 1 without; 0: the dissertation's single search)")
-      ->check(CLI::Range(0, 1000));
-  plan_cmd->add_flag("!--no-render", plan.render.enabled, "skip the PNG pictures");
-  add_parameter_options(*plan_cmd, plan.overrides);
-  add_render_options(*plan_cmd, plan.render);
-
+  auto* plan_cmd = add_plan_command(app, plan);
   std::string check_scene;
   auto* check_cmd = app.add_subcommand("check", "Summarise a scene; check each start and goal is within limits and collision-free");
   check_cmd->add_option("scene", check_scene, "scene file (XML)")->required()->check(CLI::ExistingFile);
-
   RateOptions rate;
-  auto* rate_cmd = app.add_subcommand("rate", "Rate the straight start-to-goal trajectory (or given base points) section by section");
-  rate_cmd->add_option("scene", rate.scene, "scene file (XML)")->required()->check(CLI::ExistingFile);
-  rate_cmd->add_option("--basepoints", rate.basepoints, "base-point CSV (t, one column per dimension)")->check(CLI::ExistingFile);
-  rate_cmd->add_option("--task", rate.task, "task index")->check(CLI::NonNegativeNumber);
-  add_parameter_options(*rate_cmd, rate.overrides);
-
+  auto* rate_cmd = add_rate_command(app, rate);
   VerifyOptions verify;
-  auto* verify_cmd = app.add_subcommand("verify", "Re-check a trajectory CSV independently of the planner");
-  verify_cmd->add_option("scene", verify.scene, "scene file (XML)")->required()->check(CLI::ExistingFile);
-  verify_cmd->add_option("trajectory", verify.trajectory, "trajectory CSV written by tvplan")->required()->check(CLI::ExistingFile);
-  verify_cmd->add_option("--task", verify.task, "task index")->check(CLI::NonNegativeNumber);
-  verify_cmd->add_option("--precision", verify.overrides.precision, "precision p [m] of the interval collision test");
-
+  auto* verify_cmd = add_verify_command(app, verify);
   RenderCommandOptions render;
-  auto* render_cmd = app.add_subcommand("render", "Draw the pictures for an existing trajectory CSV");
-  render_cmd->add_option("scene", render.scene, "scene file (XML)")->required()->check(CLI::ExistingFile);
-  render_cmd->add_option("trajectory", render.trajectory, "trajectory CSV")->required()->check(CLI::ExistingFile);
-  render_cmd->add_option("--basepoints", render.basepoints, "base-point CSV to overlay")->check(CLI::ExistingFile);
-  render_cmd->add_option("-o,--out", render.out_dir, "output folder (default: out/<scene>)");
-  render_cmd->add_option("--task", render.task, "task index")->check(CLI::NonNegativeNumber);
-  add_render_options(*render_cmd, render.render);
-
+  auto* render_cmd = add_render_command(app, render);
   BatchOptions batch;
   batch.self = argv[0];
-  auto* batch_cmd = app.add_subcommand("batch", "Plan every scene under the folders, one tvplan process per scene");
-  batch_cmd->add_option("dirs", batch.dirs, "folders searched recursively for *.xml scenes")->required()->check(CLI::ExistingDirectory);
-  batch_cmd->add_option("-o,--out", batch.out_dir, "output root: one folder per scene plus batch-summary.{csv,md}");
-  batch_cmd->add_option("-j,--jobs", batch.jobs, "scenes planned at once (default 1)")->check(CLI::Range(1, 256));
-  batch_cmd->add_option("--plan-args", batch.plan_args, "arguments passed to every `tvplan plan` (quote them)")->allow_extra_args(false);
+  auto* batch_cmd = add_batch_command(app, batch);
 
   try {
     std::vector<const char*> cargs;

@@ -116,19 +116,26 @@ void draw_panel(cairo_t* cr, const Axes& ax, const std::vector<double>& t, const
   cairo_restore(cr);
 }
 
-}  // namespace
-
-void render_plots(const RobotModel& robot, const SampledTrajectory& tr, const PlotOptions& o, const std::string& path) {
+void check_plot_input(const RobotModel& robot, const SampledTrajectory& tr, const PlotOptions& o) {
   render_detail::check_trajectory(tr, robot.num_dofs(), "plots");
   if (robot.num_joints() < 1) throw InputError("plots: the robot has no joints");
   if (o.panel_width < 80 || o.panel_height < 50 || o.panel_width > 4000 || o.panel_height > 2000)
     throw InputError("plots: panel size must lie in 80…4000 × 50…2000 px");
-  const int nj = robot.num_joints();
-  const size_t ns = tr.t.size();
   for (const Joint& j : robot.joints)
     if (j.dof < 0 || j.dof >= robot.num_dofs())
       throw InputError("plots: joint '" + j.name + "' follows no configuration dimension");
+}
 
+/// Position, velocity and effort of every joint over the samples, with their limits, in
+/// display units; effort empty if the trajectory carries none.
+struct JointSeries {
+  std::vector<Series> pos, vel, eff;
+  bool have_effort = false;
+};
+
+JointSeries joint_series(const RobotModel& robot, const SampledTrajectory& tr) {
+  const int nj = robot.num_joints();
+  const size_t ns = tr.t.size();
   // Velocities: the trajectory's own where present, else finite differences of q.
   bool have_qd = true;
   for (const auto& s : tr.states) have_qd = have_qd && s.qd.size() == robot.num_dofs();
@@ -138,55 +145,40 @@ void render_plots(const RobotModel& robot, const SampledTrajectory& tr, const Pl
     const size_t a = i == 0 ? 0 : i - 1, b = i + 1 < ns ? i + 1 : i;
     return (tr.states[b].q - tr.states[a].q) / (tr.t[b] - tr.t[a]);
   };
-  bool have_effort = tr.effort.size() == ns;
-  for (size_t i = 0; have_effort && i < ns; ++i) have_effort = tr.effort[i].size() == nj;
+  JointSeries js;
+  js.have_effort = tr.effort.size() == ns;
+  for (size_t i = 0; js.have_effort && i < ns; ++i) js.have_effort = tr.effort[i].size() == nj;
 
   // Joint values θ_j = a·q + b and θ̇_j = a·q̇ (Def. 4.6), per joint in display units.
-  std::vector<Series> pos(nj), vel(nj), eff(nj);
+  js.pos.resize(nj);
+  js.vel.resize(nj);
+  js.eff.resize(nj);
   Eigen::VectorXd theta(nj);
   for (size_t i = 0; i < ns; ++i) {
     joint_values(robot, tr.states[i].q, theta);
     const Eigen::VectorXd qd = qd_at(i);
     for (int j = 0; j < nj; ++j) {
       const Joint& J = robot.joints[j];
-      pos[j].v.push_back(theta[j] * render_detail::position_unit(J.type).factor);
-      vel[j].v.push_back(J.dep_a * qd[J.dof] * render_detail::velocity_unit(J.type).factor);
-      if (have_effort) eff[j].v.push_back(tr.effort[i][j] * render_detail::effort_unit(J.type).factor);
+      js.pos[j].v.push_back(theta[j] * render_detail::position_unit(J.type).factor);
+      js.vel[j].v.push_back(J.dep_a * qd[J.dof] * render_detail::velocity_unit(J.type).factor);
+      if (js.have_effort) js.eff[j].v.push_back(tr.effort[i][j] * render_detail::effort_unit(J.type).factor);
     }
   }
   for (int j = 0; j < nj; ++j) {
     const Joint& J = robot.joints[j];
     const double pf = render_detail::position_unit(J.type).factor, vf = render_detail::velocity_unit(J.type).factor;
-    pos[j].lower = J.lower * pf;
-    pos[j].upper = J.upper * pf;
-    vel[j].lower = -J.max_velocity * vf;
-    vel[j].upper = J.max_velocity * vf;
-    eff[j].lower = -J.max_effort;
-    eff[j].upper = J.max_effort;
-    eff[j].is_torque = true;
+    js.pos[j].lower = J.lower * pf;
+    js.pos[j].upper = J.upper * pf;
+    js.vel[j].lower = -J.max_velocity * vf;
+    js.vel[j].upper = J.max_velocity * vf;
+    js.eff[j].lower = -J.max_effort;
+    js.eff[j].upper = J.max_effort;
+    js.eff[j].is_torque = true;
   }
+  return js;
+}
 
-  std::vector<int> order;
-  if (static_cast<int>(robot.topology.joint_order.size()) == nj) order = robot.topology.joint_order;
-  else
-    for (int j = 0; j < nj; ++j) order.push_back(j);
-
-  const int cols = have_effort ? 3 : 2;
-  const int pw = o.panel_width, ph = o.panel_height;
-  const int left = 128, top = 104, hgap = 92, vgap = 34, bottom = 58, right = 24;
-  const int width = left + cols * pw + (cols - 1) * hgap + right;
-  const int height = top + nj * ph + (nj - 1) * vgap + bottom;
-  Canvas canvas(width, height);
-  cairo_t* cr = canvas.cr();
-
-  std::string title = o.title;
-  if (title.empty())
-    title = (robot.name.empty() ? std::string("robot") : robot.name) +
-            (have_effort ? " \u2014 joint positions, velocities and torques" : " \u2014 joint positions and velocities");
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  draw_text(cr, title, 20, 30, 19, HAlign::Left, VAlign::Baseline, true);
-
-  // Legend.
+void draw_plot_legend(cairo_t* cr, const JointSeries& js) {
   double lx = 20;
   const double ly = 52;
   auto legend = [&](const Rgb& c, bool dashed, double w, const std::string& s) {
@@ -207,42 +199,80 @@ void render_plots(const RobotModel& robot, const SampledTrajectory& tr, const Pl
   };
   legend(kCurve, false, 1.8, "planned");
   legend(kLimit, true, 1.5, "position / velocity limit");
-  if (have_effort) {
+  if (js.have_effort) {
     legend(kTorqueLimit, true, 1.5, "torque limit \u00b1\u03b8");
     // Shown only when some torque does exceed its limit, so its presence alone tells.
     bool over = false;
-    for (int j = 0; j < nj; ++j)
-      for (double v : eff[j].v) over = over || v > eff[j].upper || v < eff[j].lower;
+    for (const Series& e : js.eff)
+      for (double v : e.v) over = over || v > e.upper || v < e.lower;
     if (over) legend(kOver, false, 2.4, "over the limit");
   }
+}
 
+/// The grid of panels: one row per joint (base → tips), columns position, velocity (, effort).
+struct PanelGrid {
+  int cols = 2, pw = 0, ph = 0;
+  int left = 128, top = 104, hgap = 92, vgap = 34, bottom = 58, right = 24;
+};
+
+void draw_panels(cairo_t* cr, const RobotModel& robot, const SampledTrajectory& tr, const JointSeries& js, const PanelGrid& g) {
+  const int nj = robot.num_joints();
+  std::vector<int> order;
+  if (static_cast<int>(robot.topology.joint_order.size()) == nj) order = robot.topology.joint_order;
+  else
+    for (int j = 0; j < nj; ++j) order.push_back(j);
   const char* headers[3] = {"position", "velocity", "torque / force"};
-  for (int c = 0; c < cols; ++c) {
+  for (int c = 0; c < g.cols; ++c) {
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-    draw_text(cr, headers[c], left + c * (pw + hgap) + pw / 2.0, top - 14, 15, HAlign::Centre, VAlign::Baseline, true);
+    draw_text(cr, headers[c], g.left + c * (g.pw + g.hgap) + g.pw / 2.0, g.top - 14, 15, HAlign::Centre, VAlign::Baseline, true);
   }
   for (int r = 0; r < nj; ++r) {
     const int j = order[r];
     const Joint& J = robot.joints[j];
-    const double y = top + r * (ph + vgap);
+    const double y = g.top + r * (g.ph + g.vgap);
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-    draw_text(cr, J.name.empty() ? "joint " + std::to_string(j + 1) : J.name, 18, y + ph / 2.0, 14, HAlign::Centre,
+    draw_text(cr, J.name.empty() ? "joint " + std::to_string(j + 1) : J.name, 18, y + g.ph / 2.0, 14, HAlign::Centre,
               VAlign::Middle, true, -M_PI / 2);
-    const Series* series[3] = {&pos[j], &vel[j], &eff[j]};
+    const Series* series[3] = {&js.pos[j], &js.vel[j], &js.eff[j]};
     const std::string units[3] = {render_detail::position_unit(J.type).name, render_detail::velocity_unit(J.type).name,
                                   render_detail::effort_unit(J.type).name};
-    for (int c = 0; c < cols; ++c) {
+    for (int c = 0; c < g.cols; ++c) {
       Axes ax;
-      ax.px = left + c * (pw + hgap);
+      ax.px = g.left + c * (g.pw + g.hgap);
       ax.py = y;
-      ax.pw = pw;
-      ax.ph = ph;
+      ax.pw = g.pw;
+      ax.ph = g.ph;
       ax.x0 = tr.t.front();
       ax.x1 = tr.t.back() > tr.t.front() ? tr.t.back() : tr.t.front() + 1;
       std::tie(ax.y0, ax.y1) = y_range(*series[c]);
       draw_panel(cr, ax, tr.t, *series[c], units[c], r == nj - 1);
     }
   }
+}
+
+}  // namespace
+
+void render_plots(const RobotModel& robot, const SampledTrajectory& tr, const PlotOptions& o, const std::string& path) {
+  check_plot_input(robot, tr, o);
+  const JointSeries js = joint_series(robot, tr);
+  const int nj = robot.num_joints();
+  PanelGrid g;
+  g.cols = js.have_effort ? 3 : 2;
+  g.pw = o.panel_width;
+  g.ph = o.panel_height;
+  const int width = g.left + g.cols * g.pw + (g.cols - 1) * g.hgap + g.right;
+  const int height = g.top + nj * g.ph + (nj - 1) * g.vgap + g.bottom;
+  Canvas canvas(width, height);
+  cairo_t* cr = canvas.cr();
+
+  std::string title = o.title;
+  if (title.empty())
+    title = (robot.name.empty() ? std::string("robot") : robot.name) +
+            (js.have_effort ? " \u2014 joint positions, velocities and torques" : " \u2014 joint positions and velocities");
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  draw_text(cr, title, 20, 30, 19, HAlign::Left, VAlign::Baseline, true);
+  draw_plot_legend(cr, js);
+  draw_panels(cr, robot, tr, js, g);
   canvas.write_png(path);
 }
 

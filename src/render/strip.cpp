@@ -179,6 +179,83 @@ void legend_swatch(cairo_t* cr, double x, double y, double s, const Rgb& c) {
   cairo_stroke(cr);
 }
 
+/// The offset along `axis` (r or u) that centres the picture in the direction that did not
+/// set the distance D: the projected extremes (x_i − a)/(D + z_i) become symmetric about the
+/// image centre. Their max + min decreases in the offset: bisect (60 halvings reach rounding
+/// level from any scene size).
+double centre_offset(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& c, const Eigen::Vector3d& axis,
+                     const Eigen::Vector3d& f, double D) {
+  double lo = kInfinity, hi = -kInfinity;
+  std::vector<std::pair<double, double>> xz;
+  for (const auto& p : points) {
+    const Eigen::Vector3d d = p - c;
+    const double x = d.dot(axis);
+    xz.emplace_back(x, d.dot(f) + D);
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  for (int k = 0; k < 60; ++k) {
+    const double mid = (lo + hi) / 2;
+    double pmax = -kInfinity, pmin = kInfinity;
+    for (const auto& [x, depth] : xz) {
+      const double p = (x - mid) / std::max(depth, 1e-12);
+      pmax = std::max(pmax, p);
+      pmin = std::min(pmin, p);
+    }
+    (pmax + pmin > 0 ? lo : hi) = mid;
+  }
+  return (lo + hi) / 2;
+}
+
+/// An automatic camera: eye and target looking along `f` that fit the points exactly. With the
+/// eye at c + a·r + b·u − D·f, a point p (offsets x, y, z along r, u, f from the centre c) lies
+/// inside the left/right frustum planes iff a − tD ≤ x + t·z and a + tD ≥ x − t·z, t = tan(half
+/// horizontal fov). The tightest (a, D) meet both extremes: a = (L + R)/2, D = (R − L)/(2t);
+/// likewise vertically; the larger D wins and the other direction keeps equal slack on both sides.
+void fit_camera(const std::vector<Eigen::Vector3d>& points, const Box& box, const CameraSettings& cam, double aspect,
+                const Eigen::Vector3d& f, RenderView& v) {
+  const Eigen::Vector3d r = f.cross(cam.up).normalized();
+  const Eigen::Vector3d u = r.cross(f);
+  const Eigen::Vector3d c = (box.lo + box.hi) / 2;
+  const double margin = 1.08;  // the scene fills about 92 % of the frame
+  const double tv = std::tan(cam.fov_deg * M_PI / 360) / margin;
+  const double th = tv * aspect;
+  double lx = kInfinity, rx = -kInfinity, ly = kInfinity, ry = -kInfinity;
+  for (const auto& p : points) {
+    const Eigen::Vector3d d = p - c;
+    const double x = d.dot(r), y = d.dot(u), z = d.dot(f);
+    lx = std::min(lx, x + th * z);
+    rx = std::max(rx, x - th * z);
+    ly = std::min(ly, y + tv * z);
+    ry = std::max(ry, y - tv * z);
+  }
+  double a = (lx + rx) / 2, b = (ly + ry) / 2;
+  const double Dh = (rx - lx) / (2 * th), Dv = (ry - ly) / (2 * tv);
+  const double D = std::max({Dh, Dv, 1e-3});
+  if (Dh >= Dv) b = centre_offset(points, c, u, f, D);
+  else a = centre_offset(points, c, r, f, D);
+  v.eye = c + a * r + b * u - D * f;
+  v.target = v.eye + D * f;
+}
+
+/// Near and far planes from the box as seen from the eye; points behind the camera do not count.
+void set_depth_range(const Box& depth_box, const CameraSettings& cam, const Eigen::Vector3d& f, RenderView& v) {
+  double dmin = kInfinity, dmax = 0;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d p(k & 1 ? depth_box.hi.x() : depth_box.lo.x(), k & 2 ? depth_box.hi.y() : depth_box.lo.y(),
+                            k & 4 ? depth_box.hi.z() : depth_box.lo.z());
+    const double d = (p - v.eye).dot(f);
+    if (d > 0) {
+      dmin = std::min(dmin, d);
+      dmax = std::max(dmax, d);
+    }
+  }
+  if (!(dmax > 0)) dmax = 10 * (cam.target - cam.eye).norm();
+  v.z_far = 2 * dmax;
+  // A depth ratio of at most 10⁴ keeps the 24-bit depth buffer free of z-fighting.
+  v.z_near = std::max(std::isfinite(dmin) ? 0.5 * dmin : 0.0, v.z_far * 1e-4);
+}
+
 }  // namespace
 
 RenderView strip_view(const Scene& scene, const std::vector<RobotMotionView>& robots, const StripOptions& options,
@@ -191,12 +268,6 @@ RenderView strip_view(const Scene& scene, const std::vector<RobotMotionView>& ro
   // (framing it too would shrink the scene to a small island in the middle).
   const std::vector<Eigen::Vector3d> points = scene_points(scene, robots);
   const Box box = bounding_box(points);
-  auto corners_of = [](const Box& b) {
-    std::vector<Eigen::Vector3d> c;
-    for (int k = 0; k < 8; ++k)
-      c.emplace_back(k & 1 ? b.hi.x() : b.lo.x(), k & 2 ? b.hi.y() : b.lo.y(), k & 4 ? b.hi.z() : b.lo.z());
-    return c;
-  };
   Box depth_box = box;
   if (options.floor_grid) {
     const FloorGrid g = floor_grid(box);
@@ -209,76 +280,12 @@ RenderView strip_view(const Scene& scene, const std::vector<RobotMotionView>& ro
   v.up = cam.up;
   const Eigen::Vector3d f = (cam.target - cam.eye).normalized();
   if (cam.automatic) {
-    // Fit the points exactly: with the eye at c + a·r + b·u − D·f, a point p (offsets x, y, z
-    // along r, u, f from the centre c) lies inside the left/right frustum planes iff
-    // a − tD ≤ x + t·z and a + tD ≥ x − t·z, t = tan(half horizontal fov). The tightest
-    // (a, D) meet both extremes: a = (L + R)/2, D = (R − L)/(2t); likewise vertically; the
-    // larger D wins and the other direction keeps equal slack on both sides.
-    const Eigen::Vector3d r = f.cross(cam.up).normalized();
-    const Eigen::Vector3d u = r.cross(f);
-    const Eigen::Vector3d c = (box.lo + box.hi) / 2;
-    const double margin = 1.08;  // the scene fills about 92 % of the frame
-    const double tv = std::tan(cam.fov_deg * M_PI / 360) / margin;
-    const double th = tv * aspect;
-    double lx = kInfinity, rx = -kInfinity, ly = kInfinity, ry = -kInfinity;
-    for (const auto& p : points) {
-      const Eigen::Vector3d d = p - c;
-      const double x = d.dot(r), y = d.dot(u), z = d.dot(f);
-      lx = std::min(lx, x + th * z);
-      rx = std::max(rx, x - th * z);
-      ly = std::min(ly, y + tv * z);
-      ry = std::max(ry, y - tv * z);
-    }
-    double a = (lx + rx) / 2, b = (ly + ry) / 2;
-    const double Dh = (rx - lx) / (2 * th), Dv = (ry - ly) / (2 * tv);
-    const double D = std::max({Dh, Dv, 1e-3});
-    // The direction that did not set D has room to spare; centre the picture in it: choose
-    // its offset so the projected extremes (x_i − a)/(D + z_i) are symmetric about the
-    // image centre. Their max + min decreases in the offset: bisect (60 halvings reach
-    // rounding level from any scene size).
-    auto centre_offset = [&](bool horizontal) {
-      double lo = kInfinity, hi = -kInfinity;
-      std::vector<std::pair<double, double>> xz;
-      for (const auto& p : points) {
-        const Eigen::Vector3d d = p - c;
-        const double x = d.dot(horizontal ? r : u);
-        xz.emplace_back(x, d.dot(f) + D);
-        lo = std::min(lo, x);
-        hi = std::max(hi, x);
-      }
-      for (int k = 0; k < 60; ++k) {
-        const double mid = (lo + hi) / 2;
-        double pmax = -kInfinity, pmin = kInfinity;
-        for (const auto& [x, depth] : xz) {
-          const double p = (x - mid) / std::max(depth, 1e-12);
-          pmax = std::max(pmax, p);
-          pmin = std::min(pmin, p);
-        }
-        (pmax + pmin > 0 ? lo : hi) = mid;
-      }
-      return (lo + hi) / 2;
-    };
-    if (Dh >= Dv) b = centre_offset(false);
-    else a = centre_offset(true);
-    v.eye = c + a * r + b * u - D * f;
-    v.target = v.eye + D * f;
+    fit_camera(points, box, cam, aspect, f, v);
   } else {
     v.eye = cam.eye;
     v.target = cam.target;
   }
-  // Depth range from the box as seen from the eye; points behind the camera do not count.
-  double dmin = kInfinity, dmax = 0;
-  for (const auto& p : corners_of(depth_box)) {
-    const double d = (p - v.eye).dot(f);
-    if (d > 0) {
-      dmin = std::min(dmin, d);
-      dmax = std::max(dmax, d);
-    }
-  }
-  if (!(dmax > 0)) dmax = 10 * (cam.target - cam.eye).norm();
-  v.z_far = 2 * dmax;
-  // A depth ratio of at most 10⁴ keeps the 24-bit depth buffer free of z-fighting.
-  v.z_near = std::max(std::isfinite(dmin) ? 0.5 * dmin : 0.0, v.z_far * 1e-4);
+  set_depth_range(depth_box, cam, f, v);
   return v;
 }
 
@@ -361,102 +368,97 @@ StripLayout render_scene_strip(const Scene& scene, const RobotModel& robot, cons
   return render_scene_strip(scene, std::vector<RobotMotionView>{{&robot, &trajectory}}, options, path);
 }
 
-StripLayout render_scene_strip(const Scene& scene, const std::vector<RobotMotionView>& robots,
-                               const StripOptions& options, const std::string& path) {
-  check_robots(robots);
+namespace {
+
+void check_strip_options(const StripOptions& options) {
   if (options.frames < 1 || options.frames > 200) throw InputError("scene strip: frames must lie in 1…200");
   if (options.columns < 0) throw InputError("scene strip: columns must not be negative");
   if (options.frame_width < 16 || options.frame_height < 16 || options.frame_width > 8192 || options.frame_height > 8192)
     throw InputError("scene strip: frame size must lie in 16…8192 px a side");
   if (options.supersample < 1 || options.supersample > 8) throw InputError("scene strip: supersample must lie in 1…8");
+}
 
-  const int n = options.frames;
-  const int cols = options.columns > 0 ? std::min(options.columns, n) : (n <= 4 ? n : 4);
-  const int rows = (n + cols - 1) / cols;
-  const int fw = options.frame_width, fh = options.frame_height;
-  const double aspect = static_cast<double>(fw) / fh;
-
-  StripLayout layout;
-  layout.view = strip_view(scene, robots, options, aspect);
-  const auto [t0, t1] = time_span(robots);
-  for (int k = 0; k < n; ++k) layout.times.push_back(n == 1 ? t0 : t0 + (t1 - t0) * k / (n - 1));
-  // Decimals that tell neighbouring frames apart (at least one, at most four).
-  const double dt = n > 1 ? (t1 - t0) / (n - 1) : 1;
-  const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(std::max(dt, 1e-9)) + 1e-9)) + 1, 1, 4);
-
-  // Obstacle opacity: as asked, else translucent if the obstacles would hide more than half
-  // of the robot in some frame (judged on small renders: a 160 px wide frame resolves any
-  // robot that matters in the picture).
+/// Obstacle opacity: as asked, else translucent if the obstacles would hide more than half of
+/// the robot in some frame (judged on small renders: a 160 px wide frame resolves any robot
+/// that matters in the picture).
+double obstacle_opacity(const Scene& scene, const std::vector<RobotMotionView>& robots, const StripOptions& options,
+                        double aspect, const StripLayout& layout) {
   if (options.obstacle_opacity) {
-    layout.obstacle_opacity = *options.obstacle_opacity;
-    if (!(layout.obstacle_opacity >= 0 && layout.obstacle_opacity <= 1))
-      throw InputError("scene strip: obstacle opacity must lie in [0, 1]");
-  } else if (!scene.obstacles.empty()) {
-    const int sw = 160, sh = std::max(16, static_cast<int>(std::lround(160 / aspect)));
-    auto small = make_osmesa_renderer(sw, sh);
-    double worst = 1;
-    for (double t : layout.times) worst = std::min(worst, robot_visibility(*small, scene, robots, t, layout.view));
-    // 0.2: a thin wall seen through is two faces, 36 % of its colour over the robot, which
-    // keeps the link colours recognisable.
-    layout.obstacle_opacity = worst < 0.5 ? kSeeThroughOpacity : 1.0;
+    const double opacity = *options.obstacle_opacity;
+    if (!(opacity >= 0 && opacity <= 1)) throw InputError("scene strip: obstacle opacity must lie in [0, 1]");
+    return opacity;
   }
-  const double see_through = layout.obstacle_opacity;
+  if (scene.obstacles.empty()) return layout.obstacle_opacity;
+  const int sw = 160, sh = std::max(16, static_cast<int>(std::lround(160 / aspect)));
+  auto small = make_osmesa_renderer(sw, sh);
+  double worst = 1;
+  for (double t : layout.times) worst = std::min(worst, robot_visibility(*small, scene, robots, t, layout.view));
+  // 0.2: a thin wall seen through is two faces, 36 % of its colour over the robot, which
+  // keeps the link colours recognisable.
+  return worst < 0.5 ? kSeeThroughOpacity : 1.0;
+}
 
-  // Legend items: swatches and text, laid out in as many lines as the width needs.
-  struct LegendItem {
-    std::vector<Rgb> swatches;
-    std::string text;
-    double width = 0;  ///< [px]
-  };
+/// One legend entry: swatches and text.
+struct LegendItem {
+  std::vector<Rgb> swatches;
+  std::string text;
+  double width = 0;  ///< [px]
+};
+
+std::vector<LegendItem> strip_legend(const Scene& scene, const std::vector<RobotMotionView>& robots,
+                                     const StripOptions& options, double see_through) {
   std::vector<LegendItem> legend;
-  {
-    int max_links = 0;
-    for (const auto& r : robots) max_links = std::max(max_links, r.robot->num_links());
-    std::vector<Rgb> links;
-    for (int l = 0; l < std::min(max_links, 5); ++l) links.push_back(link_colour(0, l));
-    legend.push_back({links, "robot links (one colour per link, base dark)"});
-    int n_static = 0, n_moving = 0;
-    for (const Obstacle& o : scene.obstacles) (o.is_static() ? n_static : n_moving)++;
-    if (n_static > 0) legend.push_back({{hex_colour(kStaticColour)}, n_static > 1 ? "static obstacles" : "static obstacle"});
-    if (n_moving > 0) {
-      std::vector<Rgb> mc;
-      for (int k = 0; k < std::min(n_moving, 3); ++k) mc.push_back(moving_colour(k));
-      legend.push_back({mc, n_moving > 1 ? "moving obstacles" : "moving obstacle"});
-    }
-    if (see_through < 1) legend.push_back({{}, "obstacles drawn see-through (they would hide the robot)"});
-    if (options.floor_grid) {
-      const FloorGrid g = floor_grid(scene_box(scene, robots));
-      const int dec = std::max(0, static_cast<int>(std::ceil(-std::log10(g.step) - 1e-9)));
-      legend.push_back({{}, "floor grid " + render_detail::format_fixed(g.step, dec) + " m"});
-    }
+  int max_links = 0;
+  for (const auto& r : robots) max_links = std::max(max_links, r.robot->num_links());
+  std::vector<Rgb> links;
+  for (int l = 0; l < std::min(max_links, 5); ++l) links.push_back(link_colour(0, l));
+  legend.push_back({links, "robot links (one colour per link, base dark)"});
+  int n_static = 0, n_moving = 0;
+  for (const Obstacle& o : scene.obstacles) (o.is_static() ? n_static : n_moving)++;
+  if (n_static > 0) legend.push_back({{hex_colour(kStaticColour)}, n_static > 1 ? "static obstacles" : "static obstacle"});
+  if (n_moving > 0) {
+    std::vector<Rgb> mc;
+    for (int k = 0; k < std::min(n_moving, 3); ++k) mc.push_back(moving_colour(k));
+    legend.push_back({mc, n_moving > 1 ? "moving obstacles" : "moving obstacle"});
   }
+  if (see_through < 1) legend.push_back({{}, "obstacles drawn see-through (they would hide the robot)"});
+  if (options.floor_grid) {
+    const FloorGrid g = floor_grid(scene_box(scene, robots));
+    const int dec = std::max(0, static_cast<int>(std::ceil(-std::log10(g.step) - 1e-9)));
+    legend.push_back({{}, "floor grid " + render_detail::format_fixed(g.step, dec) + " m"});
+  }
+  return legend;
+}
 
-  // Layout [px]: title and legend on top, then a grid of frames, each with its time above.
-  const double title_size = 20, label_size = 15, legend_size = 14, swatch = 14, line_h = 24;
-  const int margin = 20, gap = 14, caption = 26;
-  layout.width = 2 * margin + cols * fw + (cols - 1) * gap;
-  std::vector<std::pair<double, int>> legend_at;  // x [px] and line of each item
-  {
-    Canvas measure(1, 1);
-    double x = margin;
-    int line = 0;
-    for (LegendItem& it : legend) {
-      it.width = it.swatches.size() * (swatch + 2) + (it.swatches.empty() ? 0 : 4) +
-                 render_detail::text_width(measure.cr(), it.text, legend_size);
-      if (x > margin && x + it.width > layout.width - margin) {
-        x = margin;
-        ++line;
-      }
-      legend_at.emplace_back(x, line);
-      x += it.width + 22;
+// Layout [px]: title and legend on top, then a grid of frames, each with its time above.
+constexpr double kTitleSize = 20, kLabelSize = 15, kLegendSize = 14, kSwatch = 14, kLineHeight = 24;
+constexpr int kMargin = 20, kGap = 14, kCaption = 26;
+
+/// Measures the legend items and lays them out in as many lines as `width` needs: x [px] and
+/// line of each item.
+std::vector<std::pair<double, int>> place_legend(std::vector<LegendItem>& legend, int width) {
+  std::vector<std::pair<double, int>> legend_at;
+  Canvas measure(1, 1);
+  double x = kMargin;
+  int line = 0;
+  for (LegendItem& it : legend) {
+    it.width = it.swatches.size() * (kSwatch + 2) + (it.swatches.empty() ? 0 : 4) +
+               render_detail::text_width(measure.cr(), it.text, kLegendSize);
+    if (x > kMargin && x + it.width > width - kMargin) {
+      x = kMargin;
+      ++line;
     }
+    legend_at.emplace_back(x, line);
+    x += it.width + 22;
   }
-  const int legend_lines = legend_at.empty() ? 0 : legend_at.back().second + 1;
-  const int top = 50 + static_cast<int>(legend_lines * line_h) + 14;
-  layout.height = top + rows * (caption + fh) + (rows - 1) * gap + margin;
-  Canvas canvas(layout.width, layout.height);
+  return legend_at;
+}
+
+/// Renders and places every frame with its time label (and start / goal).
+void draw_frames(Canvas& canvas, const Scene& scene, const std::vector<RobotMotionView>& robots,
+                 const StripOptions& options, int cols, int top, int decimals, StripLayout& layout) {
   cairo_t* cr = canvas.cr();
-
+  const int n = options.frames, fw = options.frame_width, fh = options.frame_height;
   FrameContent content;
   content.floor_grid = options.floor_grid;
   content.obstacle_opacity = layout.obstacle_opacity;
@@ -470,8 +472,8 @@ StripLayout render_scene_strip(const Scene& scene, const std::vector<RobotMotion
   auto renderer = make_osmesa_renderer(fw * ss, fh * ss);
   for (int k = 0; k < n; ++k) {
     const int col = k % cols, row = k / cols;
-    const int x = margin + col * (fw + gap);
-    const int y = top + row * (caption + fh + gap) + caption;
+    const int x = kMargin + col * (fw + kGap);
+    const int y = top + row * (kCaption + fh + kGap) + kCaption;
     const RgbaImage big = render_frame(*renderer, scene, robots, layout.times[k], layout.view, content);
     render_detail::blit(canvas, downsample(big, ss), x, y);
     layout.frame_box.push_back({x, y, fw, fh});
@@ -480,30 +482,64 @@ StripLayout render_scene_strip(const Scene& scene, const std::vector<RobotMotion
     cairo_rectangle(cr, x - 0.5, y - 0.5, fw + 1, fh + 1);
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-    draw_text(cr, time_label(layout.times[k], decimals), x + 2, y - 7, label_size, HAlign::Left, VAlign::Baseline, true);
+    draw_text(cr, time_label(layout.times[k], decimals), x + 2, y - 7, kLabelSize, HAlign::Left, VAlign::Baseline, true);
     if (k == 0 || k == n - 1) {
       cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);
-      draw_text(cr, k == 0 ? "start" : "goal", x + fw - 2, y - 7, label_size, HAlign::Right);
+      draw_text(cr, k == 0 ? "start" : "goal", x + fw - 2, y - 7, kLabelSize, HAlign::Right);
     }
   }
+}
 
-  // Title and legend.
+void draw_strip_title_and_legend(cairo_t* cr, const Scene& scene, const StripOptions& options,
+                                 const std::vector<LegendItem>& legend, const std::vector<std::pair<double, int>>& legend_at) {
   std::string title = options.title;
   if (title.empty()) title = (scene.name.empty() ? std::string("scene") : scene.name) + " \u2014 robot motion";
   cairo_set_source_rgb(cr, 0, 0, 0);
-  draw_text(cr, title, margin, 32, title_size, HAlign::Left, VAlign::Baseline, true);
+  draw_text(cr, title, kMargin, 32, kTitleSize, HAlign::Left, VAlign::Baseline, true);
   for (size_t k = 0; k < legend.size(); ++k) {
     double x = legend_at[k].first;
-    const double y = 50 + legend_at[k].second * line_h;
+    const double y = 50 + legend_at[k].second * kLineHeight;
     for (const Rgb& c : legend[k].swatches) {
-      legend_swatch(cr, x, y, swatch, c);
-      x += swatch + 2;
+      legend_swatch(cr, x, y, kSwatch, c);
+      x += kSwatch + 2;
     }
     if (!legend[k].swatches.empty()) x += 4;
     const double grey = legend[k].swatches.empty() ? 0.35 : 0.1;
     cairo_set_source_rgb(cr, grey, grey, grey);
-    draw_text(cr, legend[k].text, x, y + swatch / 2, legend_size, HAlign::Left, VAlign::Middle);
+    draw_text(cr, legend[k].text, x, y + kSwatch / 2, kLegendSize, HAlign::Left, VAlign::Middle);
   }
+}
+
+}  // namespace
+
+StripLayout render_scene_strip(const Scene& scene, const std::vector<RobotMotionView>& robots,
+                               const StripOptions& options, const std::string& path) {
+  check_robots(robots);
+  check_strip_options(options);
+  const int n = options.frames;
+  const int cols = options.columns > 0 ? std::min(options.columns, n) : (n <= 4 ? n : 4);
+  const int rows = (n + cols - 1) / cols;
+  const int fw = options.frame_width, fh = options.frame_height;
+  const double aspect = static_cast<double>(fw) / fh;
+
+  StripLayout layout;
+  layout.view = strip_view(scene, robots, options, aspect);
+  const auto [t0, t1] = time_span(robots);
+  for (int k = 0; k < n; ++k) layout.times.push_back(n == 1 ? t0 : t0 + (t1 - t0) * k / (n - 1));
+  // Decimals that tell neighbouring frames apart (at least one, at most four).
+  const double dt = n > 1 ? (t1 - t0) / (n - 1) : 1;
+  const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(std::max(dt, 1e-9)) + 1e-9)) + 1, 1, 4);
+  layout.obstacle_opacity = obstacle_opacity(scene, robots, options, aspect, layout);
+
+  std::vector<LegendItem> legend = strip_legend(scene, robots, options, layout.obstacle_opacity);
+  layout.width = 2 * kMargin + cols * fw + (cols - 1) * kGap;
+  const std::vector<std::pair<double, int>> legend_at = place_legend(legend, layout.width);
+  const int legend_lines = legend_at.empty() ? 0 : legend_at.back().second + 1;
+  const int top = 50 + static_cast<int>(legend_lines * kLineHeight) + 14;
+  layout.height = top + rows * (kCaption + fh) + (rows - 1) * kGap + kMargin;
+  Canvas canvas(layout.width, layout.height);
+  draw_frames(canvas, scene, robots, options, cols, top, decimals, layout);
+  draw_strip_title_and_legend(canvas.cr(), scene, options, legend, legend_at);
   canvas.write_png(path);
   return layout;
 }
