@@ -193,7 +193,7 @@ std::vector<ThesisScene> thesis_scenes() {
 Eigen::VectorXd to_si(const Scene& scene, const RobotModel& robot, const std::vector<double>& q) {
   Eigen::VectorXd v(robot.num_dofs());
   for (int d = 0; d < robot.num_dofs(); ++d) {
-    const bool revolute = robot.joints[static_cast<size_t>(robot.dofs[static_cast<size_t>(d)].primary_joint)].type == JointType::Revolute;
+    const bool revolute = is_rotational(robot.joints[static_cast<size_t>(robot.dofs[static_cast<size_t>(d)].primary_joint)].type);
     v[d] = q[static_cast<size_t>(d)] * (revolute ? scene.units.angle : scene.units.length);
   }
   return v;
@@ -343,7 +343,7 @@ TEST(ThesisScenes, AWitnessTrajectoryIsCollisionFree) {
       ASSERT_GE(b.t, a.t);
       int n = std::max(1, static_cast<int>(std::ceil((b.t - a.t) / 0.01)));
       for (int d = 0; d < probe.robot.num_dofs(); ++d) {
-        const bool revolute = probe.robot.joints[static_cast<size_t>(probe.robot.dofs[static_cast<size_t>(d)].primary_joint)].type == JointType::Revolute;
+        const bool revolute = is_rotational(probe.robot.joints[static_cast<size_t>(probe.robot.dofs[static_cast<size_t>(d)].primary_joint)].type);
         n = std::max(n, static_cast<int>(std::ceil(std::abs(b.q[d] - a.q[d]) / (revolute ? max_angle : max_length))));
       }
       for (int i = (k == 0 ? 0 : 1); i <= n; ++i) {

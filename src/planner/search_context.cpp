@@ -10,11 +10,7 @@ namespace {
 bool primary_joint_revolute(const RobotModel& robot, int j) {
   const int pj = robot.dofs[j].primary_joint;
   if (pj < 0 || pj >= robot.num_joints()) return true;
-  switch (robot.joints[pj].type) {
-    case JointType::Revolute: return true;
-    case JointType::Prismatic: return false;
-  }
-  return true;
+  return is_rotational(robot.joints[pj].type);
 }
 
 }  // namespace
