@@ -431,6 +431,55 @@ void section_bounds_bound_samples(TrajectoryType type) {
 }
 TRAJECTORY_PROPERTY(SectionBoundsBoundSamples, section_bounds_bound_samples)
 
+/// The largest |q̇_j| near t (within ±h, inside [lo, hi]) by ternary search: |q̇| of these
+/// types is continuous and, near its maximum, unimodal or flat (a vertex, a cruise, a line).
+double refined_max_speed(const Trajectory& tr, int j, double t, double h, double lo, double hi) {
+  double a = std::max(lo, t - h), b = std::min(hi, t + h);
+  TrajectoryState m;
+  auto speed = [&](double x) { tr.evaluate(x, m); return std::abs(m.qd[j]); };
+  for (int i = 0; i < 200 && b - a > 0; ++i) {
+    const double x1 = a + (b - a) / 3, x2 = b - (b - a) / 3;
+    (speed(x1) < speed(x2) ? a : b) = speed(x1) < speed(x2) ? x1 : x2;
+  }
+  return std::max(speed(t), speed(0.5 * (a + b)));
+}
+
+// section_max_speed and section_max_acceleration (the limit rating's maxima) are never below a
+// densely sampled |q̇|, |q̈| (no tolerance) and within 1e-9 (relative to 1 + the value) of the
+// sampled maximum: the acceleration's is attained in every type (piecewise constant, or linear
+// with its peak at a section's start), the speed's is found by refining the best sample. Fails
+// if a maximum is computed too small (a missed piece end or vertex) or needlessly loose.
+void section_maxima_are_exact(TrajectoryType type) {
+  const Case c = random_case();
+  const auto tr = make_trajectory(type, c.bp, c.dofs);
+  const double h = grid_step(c);
+  for (int s = 0; s < tr->num_sections(); ++s) {
+    const double t0 = c.bp.points[s].t, t1 = c.bp.points[s + 1].t;
+    const Eigen::VectorXd vbound = tr->section_max_speed(s), abound = tr->section_max_acceleration(s);
+    std::vector<double> ts = section_samples(c.bp, s, h);
+    ts.push_back(t0 + 0.5 * (t1 - t0));
+    for (int i = 0; i < 50; ++i) ts.push_back(uniform(t0, t1));
+    const std::vector<TrajectoryState> st = evaluate_all(*tr, ts);
+    const bool last = s + 1 == tr->num_sections();
+    for (int j = 0; j < vbound.size(); ++j) {
+      double v = 0, a = 0, t_v = t0;
+      for (size_t i = 0; i < ts.size(); ++i) {
+        if (std::abs(st[i].qd[j]) > v) v = std::abs(st[i].qd[j]), t_v = ts[i];
+        // q̈ jumps at t1, where evaluate() gives the next section's value.
+        if (ts[i] < t1 || last) a = std::max(a, std::abs(st[i].qdd[j]));
+      }
+      v = std::max(v, refined_max_speed(*tr, j, t_v, h, t0, t1));
+      REQUIRE(v <= vbound[j], "section " << s << " dim " << j << ": |q̇| " << v << " above " << vbound[j] << "; " << describe(c));
+      REQUIRE(a <= abound[j], "section " << s << " dim " << j << ": |q̈| " << a << " above " << abound[j] << "; " << describe(c));
+      REQUIRE(vbound[j] - v <= 1e-9 * (1 + v), "section " << s << " dim " << j << ": max speed " << vbound[j]
+                                                            << " loose, samples reach " << v << "; " << describe(c));
+      REQUIRE(abound[j] - a <= 1e-9 * (1 + a), "section " << s << " dim " << j << ": max acceleration " << abound[j]
+                                                            << " loose, samples reach " << a << "; " << describe(c));
+    }
+  }
+}
+TRAJECTORY_PROPERTY(SectionMaximaAreExact, section_maxima_are_exact)
+
 // Sections 5.3.3 / 5.4.3: changing one base point (configuration, and for inner points or
 // with room also time) changes only the sections affected_sections declares; every other
 // section is bit-for-bit the same at dense samples. And the declaration is not wider than

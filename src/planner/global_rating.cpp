@@ -14,9 +14,17 @@ double weighted_rating(double r, double factor, double exponent) {
   return factor * std::pow(r, exponent);
 }
 
+// The limit rating r_l (limit_rating.h) is not in the dissertation, so Table 8.1 has no factor
+// for it: f_l = e_l = 1, fixed. It is graded in the same unit as r_t (relative excess over a
+// limit), and with e_l = 1 a section twice as far over counts twice; the torque factor is not
+// reused so that a scene tuning f_t, e_t for its torques does not change how its speed limits
+// weigh. With no limit declared r_l is 0 and the sum is the dissertation's.
+constexpr double kLimitFactor = 1, kLimitExponent = 1;
+
 double mandatory_rating(const SectionRating& r, const PlannerParameters& p) {
   return weighted_rating(r.collision, p.collision_factor, p.collision_exponent) +
-         weighted_rating(r.torque, p.torque_factor, p.torque_exponent);
+         weighted_rating(r.torque, p.torque_factor, p.torque_exponent) +
+         weighted_rating(r.limits, kLimitFactor, kLimitExponent);
 }
 
 std::vector<double> extended_section_ratings(const std::vector<double>& mandatory,

@@ -14,7 +14,8 @@
 namespace tvplan {
 
 /// The mandatory rating of one section (Def. 8.2 restricted to the mandatory ratings):
-/// f_c·r_c^e_c + f_t·r_t^e_t. A rating of exactly zero contributes zero whatever its exponent
+/// f_c·r_c^e_c + f_t·r_t^e_t + f_l·r_l^e_l, with f_l = e_l = 1 for the limit rating (see
+/// global_rating.cpp). A rating of exactly zero contributes zero whatever its exponent
 /// (zero means "constraint fulfilled", and 0^0 would otherwise make it one).
 double mandatory_rating(const SectionRating& r, const PlannerParameters& parameters);
 

@@ -2,7 +2,7 @@
 //
 // The planner sees ratings only through this header. A rating is ≥ 0 and zero exactly when
 // the section satisfies the constraint (collision-free with the safety distances in use;
-// every sampled torque within its limit). Ratings are graded: small improvements show.
+// every sampled torque within its limit; every velocity and acceleration within its limit). Ratings are graded: small improvements show.
 #pragma once
 
 #include <atomic>
@@ -28,11 +28,13 @@ struct CollisionRecord;  // rating/collision_rating.h: what a collision rating's
 struct SectionRating {
   double collision = 0; ///< r_c ≥ 0 (sum over links of the per-link collision value Ĉ_l, ch. 7)
   double torque = 0;    ///< r_t ≥ 0 (sum over joints of max relative overload, eq. 6.9/6.10)
+  double limits = 0;    ///< r_l ≥ 0 (sum over dimensions of the relative velocity and acceleration excess, limit_rating.h)
   /// [s] the rated instant with the largest collision value (the earliest on ties); NaN when
   /// r_c = 0. Where the section is worst: the planner adds base points there.
   double worst_time = std::numeric_limits<double>::quiet_NaN();
   /// The rating stopped early because its lower bound on r_c is one RatingBound::rejects (or it
-  /// was cancelled): `collision` is then only a lower bound, `torque` was not rated.
+  /// was cancelled): `collision` is then only a lower bound, `torque` was not rated (`limits`,
+  /// cheap and rated first, is exact).
   bool exceeded = false;
   /// The outcomes of the collision rating's tests, for rating a moved copy of the section
   /// (RatingBound::precedent); null if the rater keeps none.
@@ -81,6 +83,7 @@ struct RatingBound {
 /// Time spent in each rating since construction (Table 9.2's shares) and call counts.
 struct RatingStatistics {
   double torque_rating_seconds = 0;
+  double limit_rating_seconds = 0;
   double collision_rating_seconds = 0;  ///< whole collision rating, tests included
   double collision_test_seconds = 0;    ///< of which yes/no/safety-distance tests
   long long collision_tests = 0;
@@ -89,6 +92,7 @@ struct RatingStatistics {
   void add(const RatingStatistics& o) {
     outcomes_taken += o.outcomes_taken;
     torque_rating_seconds += o.torque_rating_seconds;
+    limit_rating_seconds += o.limit_rating_seconds;
     collision_rating_seconds += o.collision_rating_seconds;
     collision_test_seconds += o.collision_test_seconds;
     collision_tests += o.collision_tests;

@@ -1,11 +1,13 @@
-// The SectionRater the planner uses: the collision rating (ch. 7) and the torque and force
-// rating (ch. 6) of one robot in one scene, with the time shares of Table 9.2.
+// The SectionRater the planner uses: the collision rating (ch. 7), the torque and force
+// rating (ch. 6) and the velocity and acceleration limit rating (limit_rating.h) of one robot
+// in one scene, with the time shares of Table 9.2.
 #include <chrono>
 #include <utility>
 #include <vector>
 
 #include "collision/collision.h"
 #include "rating/collision_rating.h"
+#include "rating/limit_rating.h"
 #include "rating/rating.h"
 #include "rating/torque_rating.h"
 
@@ -31,7 +33,10 @@ class SceneSectionRater final : public SectionRater {
     using Clock = std::chrono::steady_clock;
     const double p = precision_;
     SectionRating r;
+    const auto tl = Clock::now();
+    r.limits = rate_limits(robot_.dofs, trajectory, section).rating;  // analytic, cheap: always exact
     auto t0 = Clock::now();
+    stats_.limit_rating_seconds += std::chrono::duration<double>(t0 - tl).count();
     CollisionRatingResult c = rate_collision(world_, collision_, trajectory, section, p, mode, bound);
     auto t1 = Clock::now();
     r.collision = c.rating;

@@ -37,11 +37,13 @@ class SampledHermiteTrajectory final : public Trajectory {
     cubics_.resize(n - 1);
     bounds_.resize(n - 1);
     speeds_.resize(n - 1);
+    accelerations_.resize(n - 1);
     for (size_t i = 0; i + 1 < n; ++i) {
       const double h = s.t[i + 1] - s.t[i];
       bounds_[i].q_min.resize(dofs);
       bounds_[i].q_max.resize(dofs);
       speeds_[i].resize(dofs);
+      accelerations_[i].resize(dofs);
       for (int d = 0; d < dofs; ++d) {
         Cubic c = hermite(s.states[i].q[d], s.states[i].qd[d], s.states[i + 1].q[d], s.states[i + 1].qd[d], h);
         cubics_[i].push_back(c);
@@ -71,6 +73,8 @@ class SampledHermiteTrajectory final : public Trajectory {
         bounds_[i].q_min[d] = lo - margin;
         bounds_[i].q_max[d] = hi + margin;
         speeds_[i][d] = vmax + M * h / 2;
+        // The motion keeps |q̈| ≤ acc[d] by assumption; H'' is linear, largest at an end.
+        accelerations_[i][d] = std::max(acc[d], std::max(std::abs(c.qdd(0)), std::abs(c.qdd(h))));
       }
     }
   }
@@ -100,6 +104,9 @@ class SampledHermiteTrajectory final : public Trajectory {
   }
   SectionBounds section_bounds(int section) const override { return bounds_.at(static_cast<size_t>(section)); }
   Eigen::VectorXd section_max_speed(int section) const override { return speeds_.at(static_cast<size_t>(section)); }
+  Eigen::VectorXd section_max_acceleration(int section) const override {
+    return accelerations_.at(static_cast<size_t>(section));
+  }
   std::pair<int, int> affected_sections(int k) const override {
     // Moving sample k changes the two cubics that end or start there.
     return {std::max(0, k - 1), std::min(num_sections() - 1, k)};
@@ -111,6 +118,7 @@ class SampledHermiteTrajectory final : public Trajectory {
   std::vector<std::vector<Cubic>> cubics_;
   std::vector<SectionBounds> bounds_;
   std::vector<Eigen::VectorXd> speeds_;
+  std::vector<Eigen::VectorXd> accelerations_;
 };
 
 }  // namespace

@@ -275,6 +275,11 @@ class PiecewiseTrajectory final : public Trajectory {
     return max_speed_[section];
   }
 
+  Eigen::VectorXd section_max_acceleration(int section) const override {
+    check_section(section, "section_max_acceleration");
+    return max_acceleration_[section];
+  }
+
   std::pair<int, int> affected_sections(int base_point) const override {
     const int N = static_cast<int>(bp_.points.size());
     if (base_point < 0 || base_point >= N)
@@ -344,15 +349,17 @@ class PiecewiseTrajectory final : public Trajectory {
                        std::to_string(num_sections() - 1) + "]");
   }
 
-  // Exact extremes of q and |q̇| on each piece (at its ends and where the derivative of the
-  // quantity vanishes), padded for rounding (kRoundingPad), combined per section.
+  // Exact extremes of q, |q̇| and |q̈| on each piece (at its ends and where the derivative of
+  // the quantity vanishes), padded for rounding (kRoundingPad), combined per section.
   void compute_section_extremes() {
     const int m = num_sections();
     bounds_.assign(m, SectionBounds{Eigen::VectorXd::Constant(n_, kInfinity), Eigen::VectorXd::Constant(n_, -kInfinity)});
     max_speed_.assign(m, Eigen::VectorXd::Zero(n_));
+    max_acceleration_.assign(m, Eigen::VectorXd::Zero(n_));
     for (int s = 0; s < m; ++s) {
       SectionBounds& sb = bounds_[s];
       Eigen::VectorXd& vmax = max_speed_[s];
+      Eigen::VectorXd& amax = max_acceleration_[s];
       for (int p = section_first_[s]; p < section_first_[s + 1]; ++p) {
         const double lo = begin_[p] - ref_[p], hi = piece_end(p) - ref_[p];
         const double tau_max = std::max(std::abs(lo), std::abs(hi));
@@ -384,6 +391,9 @@ class PiecewiseTrajectory final : public Trajectory {
           if (c[3] != 0) v = std::max(v, std::abs(poly_speed(c, std::clamp(-c[2] / (3 * c[3]), lo, hi))));
           const double vscale = std::abs(c[1]) + tau_max * (2 * std::abs(c[2]) + tau_max * 3 * std::abs(c[3]));
           vmax[j] = std::max(vmax[j], v + kRoundingPad * vscale);
+          // q̈ = 2c2 + 6c3·τ is linear in τ: |q̈| is largest at a piece end.
+          const double a = std::max(std::abs(2 * c[2] + 6 * c[3] * lo), std::abs(2 * c[2] + 6 * c[3] * hi));
+          amax[j] = std::max(amax[j], a + kRoundingPad * (2 * std::abs(c[2]) + 6 * std::abs(c[3]) * tau_max));
         }
       }
     }
@@ -399,6 +409,7 @@ class PiecewiseTrajectory final : public Trajectory {
   std::vector<double> times_;           ///< [s] base point times
   std::vector<SectionBounds> bounds_;   ///< per section
   std::vector<Eigen::VectorXd> max_speed_;
+  std::vector<Eigen::VectorXd> max_acceleration_;
 };
 
 void validate(const BasePointTrajectory& bp, const std::vector<Dof>& dofs) {

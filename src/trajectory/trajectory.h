@@ -63,6 +63,12 @@ class Trajectory {
   virtual SectionBounds section_bounds(int section) const = 0;
   /// Maximal |q̇| per dimension over section i [rad/s | m/s], conservative.
   virtual Eigen::VectorXd section_max_speed(int section) const = 0;
+  /// Maximal |q̈| per dimension over section i [rad/s² | m/s²], conservative (never below the
+  /// true maximum). The default knows nothing and claims +∞, which is sound.
+  virtual Eigen::VectorXd section_max_acceleration(int section) const {
+    (void)section;
+    return Eigen::VectorXd::Constant(base_points().points.front().q.size(), kInfinity);
+  }
   /// Sections whose exact motion changes when base point k changes: [first, last] inclusive
   /// (cubic and bang-bang point-to-point: k-1..k; bang-bang path: k-2..k+1, clipped).
   virtual std::pair<int, int> affected_sections(int base_point) const = 0;

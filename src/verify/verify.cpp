@@ -8,6 +8,7 @@
 #include "dynamics/dynamics.h"
 #include "kinematics/kinematics.h"
 #include "rating/collision_rating.h"
+#include "rating/limit_rating.h"
 
 namespace tvplan {
 
@@ -15,15 +16,29 @@ const char* to_string(Violation::Kind kind) {
   switch (kind) {
     case Violation::Kind::Limits: return "joint limits";
     case Violation::Kind::Velocity: return "velocity limits";
+    case Violation::Kind::Acceleration: return "acceleration limits";
     case Violation::Kind::Rest: return "rest at start and goal";
     case Violation::Kind::Continuity: return "continuity";
     case Violation::Kind::Collision: return "collision";
     case Violation::Kind::Torque: return "torque/force limits";
+    case Violation::Kind::Effort: return "effort column limits";
+    case Violation::Kind::EffortMismatch: return "effort column vs. dynamics";
+    case Violation::Kind::Budget: return "not verified";
   }
   return "?";
 }
 
 namespace {
+
+constexpr int kKinds = static_cast<int>(Violation::Kind::Budget) + 1;
+
+/// The file's effort may differ from Newton–Euler recomputed from its q, q̇, q̈ by
+/// kEffortTolerance·(1 + |τ|) [N·m | N]. The CSV holds 17 significant digits, so the same model
+/// reproduces the effort to the rounding of Newton–Euler itself (about 1e-13 relative to the
+/// largest term); 1e-6 leaves room for another implementation's summation order and for a
+/// tiny effort next to large gravity terms, while a wrong payload, a wrong model or a made-up
+/// value (1e308) is far outside it.
+constexpr double kEffortTolerance = 1e-6;
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -32,77 +47,203 @@ std::string fmt(double v) {
   return s.str();
 }
 
-struct Recorder {
-  VerifyResult& r;
-  void add(Violation::Kind k, double t, const std::string& m) {
-    r.ok = false;
-    for (const auto& v : r.violations)
-      if (v.kind == k) return;  // keep the first of each kind
-    r.violations.push_back({k, t, m});
+bool counts_intervals(Violation::Kind k) {
+  return k == Violation::Kind::Continuity || k == Violation::Kind::Collision || k == Violation::Kind::Budget;
+}
+
+/// One Violation per kind: the instance with the largest excess (the earliest on ties) and how
+/// many samples or intervals had that kind. Messages are built only for a new worst.
+class Recorder {
+ public:
+  explicit Recorder(VerifyResult& r) : r_(r), slots_(kKinds) {}
+  template <class Message>
+  void add(Violation::Kind k, double t, double value, double excess, Message&& message) {
+    r_.ok = false;
+    Violation& v = slots_[static_cast<size_t>(k)];
+    if (!(excess == excess)) excess = kInfinity;  // NaN (a NaN effort) counts as the worst
+    if (v.count++ == 0 || excess > v.excess) {
+      v.kind = k;
+      v.t = t;
+      v.worst = value;
+      v.excess = excess;
+      v.message = message();
+    }
   }
+  /// Moves the kinds found into the result, the count appended to each message.
+  void finish() {
+    for (Violation& v : slots_) {
+      if (v.count == 0) continue;
+      if (v.count > 1)
+        v.message += " (the worst of " + std::to_string(v.count) + (counts_intervals(v.kind) ? " intervals)" : " samples)");
+      r_.violations.push_back(std::move(v));
+    }
+  }
+  VerifyResult& result() { return r_; }
+
+ private:
+  VerifyResult& r_;
+  std::vector<Violation> slots_;
 };
 
-/// Rest at start and goal, at the task's times and configurations. Tolerances: 1e-9 of the
-/// values' scale absorbs decimal round trips through the CSV (17 significant digits).
-void check_rest(Recorder& rec, const Task& task, const RobotModel& robot, const SampledTrajectory& s) {
-  auto near = [](double a, double b) { return std::abs(a - b) <= 1e-9 * (1 + std::abs(a) + std::abs(b)); };
-  if (!near(s.t.front(), task.t_start) || !near(s.t.back(), task.t_goal))
-    rec.add(Violation::Kind::Rest, s.t.front(),
-            "trajectory spans [" + fmt(s.t.front()) + ", " + fmt(s.t.back()) + "] s, the task [" + fmt(task.t_start) +
-                ", " + fmt(task.t_goal) + "] s");
-  for (int d = 0; d < robot.num_dofs(); ++d) {
-    const std::string& name = robot.dofs[static_cast<size_t>(d)].name;
-    if (!near(s.states.front().q[d], task.q_start[d]))
-      rec.add(Violation::Kind::Rest, s.t.front(), "'" + name + "' starts at " + fmt(s.states.front().q[d]) + ", the task at " + fmt(task.q_start[d]));
-    if (!near(s.states.back().q[d], task.q_goal[d]))
-      rec.add(Violation::Kind::Rest, s.t.back(), "'" + name + "' ends at " + fmt(s.states.back().q[d]) + ", the task at " + fmt(task.q_goal[d]));
-    if (std::abs(s.states.front().qd[d]) > 1e-9 || std::abs(s.states.back().qd[d]) > 1e-9)
-      rec.add(Violation::Kind::Rest, std::abs(s.states.front().qd[d]) > 1e-9 ? s.t.front() : s.t.back(),
-              "'" + name + "' is not at rest at the start or goal");
+/// The inputs verify refuses: sizes that disagree, non-finite times or states, sample
+/// intervals below kMinSampleInterval (a denormal step would make every bound meaningless).
+void validate_samples(const RobotModel& robot, const SampledTrajectory& s) {
+  const int dofs = robot.num_dofs();
+  if (s.t.size() < 2) throw InputError("a trajectory needs at least two samples");
+  if (s.states.size() != s.t.size()) throw InputError("trajectory samples: times and states differ in number");
+  for (size_t i = 0; i < s.t.size(); ++i) {
+    const TrajectoryState& st = s.states[i];
+    const std::string at = "sample " + std::to_string(i) + " at t = " + fmt(s.t[i]) + " s";
+    if (st.q.size() != dofs || st.qd.size() != dofs || st.qdd.size() != dofs)
+      throw InputError("trajectory samples do not match robot '" + robot.name + "'");
+    if (!std::isfinite(s.t[i]) || !st.q.allFinite() || !st.qd.allFinite() || !st.qdd.allFinite())
+      throw InputError(at + ": time, positions, velocities and accelerations must be finite");
+    if (i > 0 && !(s.t[i] - s.t[i - 1] >= kMinSampleInterval))
+      throw InputError(at + ": " + fmt(s.t[i] - s.t[i - 1]) + " s after the previous sample, at least " +
+                       fmt(kMinSampleInterval) + " s needed");
+    if (i < s.effort.size() && s.effort[i].size() != 0 && s.effort[i].size() != robot.num_joints())
+      throw InputError(at + ": " + std::to_string(s.effort[i].size()) + " efforts for " +
+                       std::to_string(robot.num_joints()) + " joints");
   }
 }
 
-/// The acceleration bound between samples per dimension (see the header).
+/// Rest at start and goal, at the task's times and configurations. Tolerances: 1e-9 of the
+/// values' scale absorbs decimal round trips through the CSV (17 significant digits).
+/// Excess: the absolute difference [s | rad | m | rad/s | m/s].
+void check_rest(Recorder& rec, const Task& task, const RobotModel& robot, const SampledTrajectory& s) {
+  auto near = [](double a, double b) { return std::abs(a - b) <= 1e-9 * (1 + std::abs(a) + std::abs(b)); };
+  const double t0 = s.t.front(), t1 = s.t.back();
+  if (!near(t0, task.t_start) || !near(t1, task.t_goal))
+    rec.add(Violation::Kind::Rest, t0, t0, std::max(std::abs(t0 - task.t_start), std::abs(t1 - task.t_goal)), [&] {
+      return "trajectory spans [" + fmt(t0) + ", " + fmt(t1) + "] s, the task [" + fmt(task.t_start) + ", " +
+             fmt(task.t_goal) + "] s";
+    });
+  for (int d = 0; d < robot.num_dofs(); ++d) {
+    const std::string& name = robot.dofs[static_cast<size_t>(d)].name;
+    const double q0 = s.states.front().q[d], q1 = s.states.back().q[d];
+    if (!near(q0, task.q_start[d]))
+      rec.add(Violation::Kind::Rest, t0, q0, std::abs(q0 - task.q_start[d]),
+              [&] { return "'" + name + "' starts at " + fmt(q0) + ", the task at " + fmt(task.q_start[d]); });
+    if (!near(q1, task.q_goal[d]))
+      rec.add(Violation::Kind::Rest, t1, q1, std::abs(q1 - task.q_goal[d]),
+              [&] { return "'" + name + "' ends at " + fmt(q1) + ", the task at " + fmt(task.q_goal[d]); });
+    const double v0 = s.states.front().qd[d], v1 = s.states.back().qd[d];
+    if (std::abs(v0) > 1e-9 || std::abs(v1) > 1e-9)
+      rec.add(Violation::Kind::Rest, std::abs(v0) > 1e-9 ? t0 : t1, std::max(std::abs(v0), std::abs(v1)),
+              std::max(std::abs(v0), std::abs(v1)), [&] { return "'" + name + "' is not at rest at the start or goal"; });
+  }
+}
+
+/// The acceleration bound between samples per dimension (see the header): the declared limit
+/// when there is one, else 1.5× the largest sampled |q̈|.
 Eigen::VectorXd acceleration_bound(const RobotModel& robot, const SampledTrajectory& s) {
   Eigen::VectorXd acc = Eigen::VectorXd::Zero(robot.num_dofs());
   for (const auto& st : s.states) acc = acc.cwiseMax(st.qdd.cwiseAbs());
   for (int d = 0; d < robot.num_dofs(); ++d) {
     const double declared = robot.dofs[static_cast<size_t>(d)].max_acceleration;
-    acc[d] = std::isfinite(declared) ? std::max(declared, acc[d]) : 1.5 * acc[d];
+    acc[d] = std::isfinite(declared) ? declared : 1.5 * acc[d];
   }
   return acc;
 }
 
-/// Limits at every sample; continuity of q and q̇ between samples. For a motion with
-/// |q̈| ≤ A the trapezoid rule gives |Δq − h·(q̇0 + q̇1)/2| ≤ A·h²/4 and |Δq̇| ≤ A·h.
-void check_limits_and_continuity(Recorder& rec, const RobotModel& robot, const SampledTrajectory& s,
-                                 const Eigen::VectorXd& acc) {
-  const size_t n = s.t.size();
-  for (size_t i = 0; i < n; ++i) {
-    std::string why;
-    if (!within_limits(robot, s.states[i].q, &why)) rec.add(Violation::Kind::Limits, s.t[i], why);
+/// The worst relative excess over the dimensions of one sample's |x_d| against limit(d).
+template <class Limit>
+std::pair<int, double> worst_dimension(const Eigen::VectorXd& x, Limit limit) {
+  std::pair<int, double> worst{-1, 0.0};
+  for (int d = 0; d < x.size(); ++d) {
+    const double e = limit_excess(x[d], limit(d));
+    if (e > worst.second) worst = {d, e};
+  }
+  return worst;
+}
+
+/// Joint limits, velocity and acceleration limits at sample i. Excess: outside the dimension's
+/// limits [rad | m] for Limits; |x|/limit − 1 for Velocity and Acceleration (limit_excess).
+void check_sample_limits(Recorder& rec, const RobotModel& robot, const SampledTrajectory& s, size_t i) {
+  const TrajectoryState& st = s.states[i];
+  const double t = s.t[i];
+  std::string why;
+  if (!within_limits(robot, st.q, &why)) {
+    double outside = 0;
     for (int d = 0; d < robot.num_dofs(); ++d) {
       const Dof& dof = robot.dofs[static_cast<size_t>(d)];
-      if (std::abs(s.states[i].qd[d]) > dof.max_velocity * (1 + 1e-9))
-        rec.add(Violation::Kind::Velocity, s.t[i], "'" + dof.name + "' moves at " + fmt(s.states[i].qd[d]) + ", limit " + fmt(dof.max_velocity));
+      outside = std::max({outside, dof.lower - st.q[d], st.q[d] - dof.upper});
     }
-    if (i + 1 == n) continue;
-    const double h = s.t[i + 1] - s.t[i];
-    for (int d = 0; d < robot.num_dofs(); ++d) {
-      const double dq = s.states[i + 1].q[d] - s.states[i].q[d];
-      const double trapezoid = h * (s.states[i].qd[d] + s.states[i + 1].qd[d]) / 2;
-      const double tol = acc[d] * h * h / 4 + 1e-9 * (1 + std::abs(dq));
-      const double dv = std::abs(s.states[i + 1].qd[d] - s.states[i].qd[d]);
-      if (std::abs(dq - trapezoid) > tol || dv > acc[d] * h + 1e-9)
-        rec.add(Violation::Kind::Continuity, s.t[i],
-                "'" + robot.dofs[static_cast<size_t>(d)].name + "' jumps between t = " + fmt(s.t[i]) + " and " + fmt(s.t[i + 1]) + " s");
-    }
+    rec.add(Violation::Kind::Limits, t, outside, outside, [&] { return why + " at t = " + fmt(t) + " s"; });
+  }
+  const auto dof = [&](int d) -> const Dof& { return robot.dofs[static_cast<size_t>(d)]; };
+  const auto [dv, ev] = worst_dimension(st.qd, [&](int d) { return dof(d).max_velocity; });
+  if (dv >= 0)
+    rec.add(Violation::Kind::Velocity, t, st.qd[dv], ev, [&, dv = dv] {
+      return "'" + dof(dv).name + "' moves at " + fmt(st.qd[dv]) + " at t = " + fmt(t) + " s, limit " +
+             fmt(dof(dv).max_velocity);
+    });
+  const auto [da, ea] = worst_dimension(st.qdd, [&](int d) { return dof(d).max_acceleration; });
+  if (da >= 0)
+    rec.add(Violation::Kind::Acceleration, t, st.qdd[da], ea, [&, da = da] {
+      return "'" + dof(da).name + "' accelerates at " + fmt(st.qdd[da]) + " at t = " + fmt(t) + " s, limit " +
+             fmt(dof(da).max_acceleration);
+    });
+}
+
+/// Continuity of q and q̇ between samples i and i+1. For a motion with |q̈| ≤ A the trapezoid
+/// rule gives |Δq − h·(q̇0 + q̇1)/2| ≤ A·h²/4 and |Δq̇| ≤ A·h. Excess: the jump's ratio to the
+/// largest the bound allows, minus 1. Returns false when the interval breaks it.
+bool check_continuity(Recorder& rec, const RobotModel& robot, const SampledTrajectory& s, const Eigen::VectorXd& acc,
+                      size_t i) {
+  const double h = s.t[i + 1] - s.t[i];
+  const TrajectoryState &a = s.states[i], &b = s.states[i + 1];
+  int worst_d = -1;
+  double worst = 0;
+  for (int d = 0; d < robot.num_dofs(); ++d) {
+    const double dq = b.q[d] - a.q[d];
+    const double tol_q = acc[d] * h * h / 4 + 1e-9 * (1 + std::abs(dq));
+    const double tol_v = acc[d] * h + 1e-9;
+    const double ratio = std::max(std::abs(dq - h * (a.qd[d] + b.qd[d]) / 2) / tol_q, std::abs(b.qd[d] - a.qd[d]) / tol_v);
+    if (ratio > 1 && ratio - 1 > worst) worst_d = d, worst = ratio - 1;
+  }
+  if (worst_d < 0) return true;
+  rec.add(Violation::Kind::Continuity, s.t[i], worst, worst, [&] {
+    return "'" + robot.dofs[static_cast<size_t>(worst_d)].name + "' jumps between t = " + fmt(s.t[i]) + " and " +
+           fmt(s.t[i + 1]) + " s (no motion within the acceleration bound " + fmt(acc[worst_d]) +
+           " joins them; not checked for collision)";
+  });
+  return false;
+}
+
+/// Excess of effort τ over the limit θ: |τ|/θ − 1 (|τ| per N·m or N when θ = 0), 0 within
+/// the 1e-9 relative tolerance.
+double effort_excess(double tau, double theta) {
+  if (theta > 0) return limit_excess(tau, theta);
+  return std::abs(tau) > 0 ? std::abs(tau) : 0;
+}
+
+/// At sample i: the file's efforts against the limits and against Newton–Euler `tau`.
+void check_file_efforts(Recorder& rec, const RobotModel& robot, const SampledTrajectory& s, size_t i,
+                        const Eigen::VectorXd& tau) {
+  if (i >= s.effort.size() || s.effort[i].size() == 0) return;
+  const double t = s.t[i];
+  for (int j = 0; j < robot.num_joints(); ++j) {
+    const Joint& joint = robot.joints[static_cast<size_t>(j)];
+    const double e = s.effort[i][j];
+    const double over = effort_excess(e, joint.max_effort);
+    if (over > 0 || !std::isfinite(e))
+      rec.add(Violation::Kind::Effort, t, e, over, [&] {
+        return "joint '" + joint.name + "' is given " + fmt(e) + " " + effort_unit_name(joint.type) + " at t = " + fmt(t) +
+               " s, limit " + fmt(joint.max_effort);
+      });
+    const double diff = std::abs(e - tau[j]);
+    if (!(diff <= kEffortTolerance * (1 + std::abs(tau[j]))))
+      rec.add(Violation::Kind::EffortMismatch, t, e, diff, [&] {
+        return "joint '" + joint.name + "' is given " + fmt(e) + " " + effort_unit_name(joint.type) + " at t = " + fmt(t) +
+               " s, its positions, velocities and accelerations need " + fmt(tau[j]);
+      });
   }
 }
 
-/// Torque/force limits from Newton–Euler at every sample (the file's effort column is not trusted).
+/// Torque/force limits from Newton–Euler at every sample, and the file's effort column.
 void check_efforts(Recorder& rec, const Scene& scene, const RobotModel& robot, const SampledTrajectory& s) {
-  VerifyResult& result = rec.r;
+  VerifyResult& result = rec.result();
   DynamicsData dyn = make_dynamics_data(robot);
   for (size_t i = 0; i < s.t.size(); ++i) {
     inverse_dynamics(robot, dyn, s.states[i].q, s.states[i].qd, s.states[i].qdd, scene.gravity);
@@ -113,28 +254,78 @@ void check_efforts(Recorder& rec, const Scene& scene, const RobotModel& robot, c
         result.max_relative_effort = tau / joint.max_effort;
         result.max_effort_joint = joint.name;
       }
-      if (tau > joint.max_effort * (1 + 1e-9))
-        rec.add(Violation::Kind::Torque, s.t[i],
-                "joint '" + joint.name + "' needs " + fmt(dyn.tau[j]) + " " + effort_unit_name(joint.type) +
-                    " at t = " + fmt(s.t[i]) + " s, limit " + fmt(joint.max_effort));
+      const double over = effort_excess(tau, joint.max_effort);
+      if (over > 0)
+        rec.add(Violation::Kind::Torque, s.t[i], dyn.tau[j], over, [&] {
+          return "joint '" + joint.name + "' needs " + fmt(dyn.tau[j]) + " " + effort_unit_name(joint.type) +
+                 " at t = " + fmt(s.t[i]) + " s, limit " + fmt(joint.max_effort);
+        });
     }
+    check_file_efforts(rec, robot, s, i, dyn.tau);
   }
 }
 
-/// Collision over every sample interval with the exact safety distances (7.3), up to the first.
+/// Thrown by BudgetedTrajectory when the bisection budget is spent.
+struct BudgetSpent {};
+
+/// A Trajectory that counts evaluate() calls — one per bisection step of first_collision —
+/// and stops the collision check (throws BudgetSpent) past the budget. Everything else passes through.
+class BudgetedTrajectory final : public Trajectory {
+ public:
+  BudgetedTrajectory(const Trajectory& inner, long long& steps, long long budget)
+      : inner_(inner), steps_(steps), budget_(budget) {}
+  TrajectoryType type() const override { return inner_.type(); }
+  const BasePointTrajectory& base_points() const override { return inner_.base_points(); }
+  void evaluate(double t, TrajectoryState& state) const override {
+    if (++steps_ > budget_) throw BudgetSpent{};
+    inner_.evaluate(t, state);
+  }
+  int section_of(double t) const override { return inner_.section_of(t); }
+  SectionBounds section_bounds(int section) const override { return inner_.section_bounds(section); }
+  Eigen::VectorXd section_max_speed(int section) const override { return inner_.section_max_speed(section); }
+  Eigen::VectorXd section_max_acceleration(int section) const override {
+    return inner_.section_max_acceleration(section);
+  }
+  std::pair<int, int> affected_sections(int k) const override { return inner_.affected_sections(k); }
+
+ private:
+  const Trajectory& inner_;
+  long long& steps_;
+  long long budget_;
+};
+
+/// Collision over every sample interval that passed the continuity check (`joined`), with the
+/// exact safety distances (7.3), within kVerifyBisectionBudget steps. Excess: 1 for a
+/// collision, 0 for an approach closer than p (so a collision is the one reported).
 void check_collisions(Recorder& rec, const Scene& scene, const Task& task, const SampledTrajectory& s,
-                      const Eigen::VectorXd& acc, double precision, const std::vector<Obstacle>& moving_bodies) {
+                      const Eigen::VectorXd& acc, const std::vector<char>& joined, double precision,
+                      const std::vector<Obstacle>& moving_bodies) {
   CollisionWorld world = make_collision_world(scene, task.robot, moving_bodies);
   CollisionRatingData data = make_collision_rating_data(world);
   auto hermite = make_sampled_trajectory(s, acc, scene.parameters.trajectory_type);
+  VerifyResult& r = rec.result();
+  const BudgetedTrajectory budgeted(*hermite, r.bisection_steps, kVerifyBisectionBudget);
   for (int i = 0; i < hermite->num_sections(); ++i) {
-    SectionCollision c = first_collision(world, data, *hermite, i, precision);
+    if (!joined[static_cast<size_t>(i)]) continue;
+    SectionCollision c;
+    try {
+      c = first_collision(world, data, budgeted, i, precision);
+    } catch (const BudgetSpent&) {
+      r.bisection_steps = kVerifyBisectionBudget;
+      const int left = hermite->num_sections() - i;
+      rec.add(Violation::Kind::Budget, s.t[static_cast<size_t>(i)], left, left, [&] {
+        return "budget exceeded: the collision check stopped after " + std::to_string(kVerifyBisectionBudget) +
+               " bisection steps at t = " + fmt(s.t[static_cast<size_t>(i)]) + " s, " + std::to_string(left) +
+               " of " + std::to_string(hermite->num_sections()) + " intervals unchecked";
+      });
+      return;
+    }
     if (c.status == SectionCollision::Status::Free) {
-      ++rec.r.intervals_checked;
+      ++r.intervals_checked;
       continue;
     }
-    rec.add(Violation::Kind::Collision, c.t, c.message);
-    break;
+    const double excess = c.status == SectionCollision::Status::Collision ? 1 : 0;
+    rec.add(Violation::Kind::Collision, c.t, c.t, excess, [&] { return c.message; });
   }
 }
 
@@ -146,21 +337,23 @@ VerifyResult verify_trajectory(const Scene& scene, int task_index, const Sampled
     throw InputError(scene.source_file, 0, "task index " + std::to_string(task_index) + " out of range");
   const Task& task = scene.tasks[static_cast<size_t>(task_index)];
   const RobotModel& robot = scene.robots[static_cast<size_t>(task.robot)];
-  const int dofs = robot.num_dofs();
-  if (s.t.size() < 2) throw InputError("a trajectory needs at least two samples");
-  for (const auto& st : s.states)
-    if (st.q.size() != dofs || st.qd.size() != dofs || st.qdd.size() != dofs)
-      throw InputError("trajectory samples do not match robot '" + robot.name + "'");
+  validate_samples(robot, s);
 
   VerifyResult result;
-  Recorder rec{result};
+  Recorder rec(result);
   result.samples = static_cast<long long>(s.t.size());
   check_rest(rec, task, robot, s);
   const Eigen::VectorXd acc = acceleration_bound(robot, s);
-  check_limits_and_continuity(rec, robot, s, acc);
+  std::vector<char> joined(s.t.size() - 1, 1);
+  for (size_t i = 0; i < s.t.size(); ++i) {
+    check_sample_limits(rec, robot, s, i);
+    if (i + 1 < s.t.size()) joined[i] = check_continuity(rec, robot, s, acc, i);
+  }
   check_efforts(rec, scene, robot, s);
-  check_collisions(rec, scene, task, s, acc, precision, moving_bodies);
-  std::sort(result.violations.begin(), result.violations.end(), [](const Violation& a, const Violation& b) { return a.t < b.t; });
+  check_collisions(rec, scene, task, s, acc, joined, precision, moving_bodies);
+  rec.finish();
+  std::stable_sort(result.violations.begin(), result.violations.end(),
+                   [](const Violation& a, const Violation& b) { return a.t < b.t; });
   return result;
 }
 
