@@ -126,7 +126,7 @@ TEST(Verify, AHugeIntervalStopsAtTheBudget) {
   const VerifyResult r = verify_trajectory(scene, 0, s, 0.01);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
   EXPECT_FALSE(r.ok);
-  EXPECT_LE(r.bisection_steps, kVerifyBisectionBudget);
+  EXPECT_LE(r.bisection_steps, kVerifyBisectionBudget + kVerifyStepsPerInterval);
 }
 
 // Fails if a denormal time step gets through (it gave a false collision at t = 5e-321).

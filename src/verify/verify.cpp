@@ -295,7 +295,7 @@ class BudgetedTrajectory final : public Trajectory {
 };
 
 /// Collision over every sample interval that passed the continuity check (`joined`), with the
-/// exact safety distances (7.3), within kVerifyBisectionBudget steps. Excess: 1 for a
+/// exact safety distances (7.3), within the budget of bisection steps (verify.h). Excess: 1 for a
 /// collision, 0 for an approach closer than p (so a collision is the one reported).
 void check_collisions(Recorder& rec, const Scene& scene, const Task& task, const SampledTrajectory& s,
                       const Eigen::VectorXd& acc, const std::vector<char>& joined, double precision,
@@ -304,17 +304,18 @@ void check_collisions(Recorder& rec, const Scene& scene, const Task& task, const
   CollisionRatingData data = make_collision_rating_data(world);
   auto hermite = make_sampled_trajectory(s, acc, scene.parameters.trajectory_type);
   VerifyResult& r = rec.result();
-  const BudgetedTrajectory budgeted(*hermite, r.bisection_steps, kVerifyBisectionBudget);
+  const long long budget = kVerifyBisectionBudget + kVerifyStepsPerInterval * hermite->num_sections();
+  const BudgetedTrajectory budgeted(*hermite, r.bisection_steps, budget);
   for (int i = 0; i < hermite->num_sections(); ++i) {
     if (!joined[static_cast<size_t>(i)]) continue;
     SectionCollision c;
     try {
       c = first_collision(world, data, budgeted, i, precision);
     } catch (const BudgetSpent&) {
-      r.bisection_steps = kVerifyBisectionBudget;
+      r.bisection_steps = budget;
       const int left = hermite->num_sections() - i;
       rec.add(Violation::Kind::Budget, s.t[static_cast<size_t>(i)], left, left, [&] {
-        return "budget exceeded: the collision check stopped after " + std::to_string(kVerifyBisectionBudget) +
+        return "budget exceeded: the collision check stopped after " + std::to_string(budget) +
                " bisection steps at t = " + fmt(s.t[static_cast<size_t>(i)]) + " s, " + std::to_string(left) +
                " of " + std::to_string(hermite->num_sections()) + " intervals unchecked";
       });

@@ -46,16 +46,18 @@ struct VerifyResult {
   std::vector<Violation> violations;  ///< one per kind found (the worst instance, with a count), in time order
   long long samples = 0;
   long long intervals_checked = 0;    ///< sample intervals proven collision-free
-  long long bisection_steps = 0;      ///< collision-check bisection steps spent (≤ kVerifyBisectionBudget)
+  long long bisection_steps = 0;      ///< collision-check bisection steps spent (within the budget above)
   double max_relative_effort = 0;     ///< max over samples and joints of |τ_j| / θ_j
   std::string max_effort_joint;
 };
 
-/// The collision check's budget: bisection steps (one configuration placed and tested each)
-/// over all intervals. A trajectory tvplan writes needs a few per interval; values no motion
-/// can have (a speed of 1e308, a sample step of 10⁹ s past moving obstacles) would need
-/// without end. Past the budget verify stops and reports a Budget violation.
+/// The collision check's budget: kVerifyBisectionBudget + kVerifyStepsPerInterval · intervals
+/// bisection steps (one configuration placed and tested each) over all intervals. A trajectory
+/// tvplan writes needs a few per interval; values no motion can have (a speed of 1e308, a
+/// sample step of 10⁹ s past moving obstacles) would need without end. Past the budget verify
+/// stops and reports a Budget violation.
 constexpr long long kVerifyBisectionBudget = 200000;
+constexpr long long kVerifyStepsPerInterval = 64;
 /// The shortest sample interval verify accepts [s]: a shorter one is an input error.
 constexpr double kMinSampleInterval = 1e-9;
 
