@@ -223,7 +223,7 @@ RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& param
     o.worst_collision = std::max(o.worst_collision, s.collision);
     o.worst_torque = std::max(o.worst_torque, s.torque);
     const double v = i < r.section_values.size() ? r.section_values[i] : s.collision + s.torque;
-    if (v > worst && (s.collision > 0 || s.torque > 0)) {
+    if (v > worst && (s.collision > 0 || s.torque > 0 || s.limits > 0)) {
       worst = v;
       o.worst_section = static_cast<int>(i);
       o.worst_t0 = r.base_points.points[i].t;
@@ -385,7 +385,7 @@ class TaskGenerator {
     rest.points = {BasePoint{q, is_start ? t : t - delta}, BasePoint{q, is_start ? t + delta : t}};
     auto trajectory = make_trajectory(scene_.parameters.trajectory_type, rest, robot_.dofs);
     SectionRating r = rater_->rate_section(*trajectory, 0, SafetyDistances::Approximate);
-    return r.collision == 0 && r.torque == 0;
+    return r.collision == 0 && r.torque == 0 && r.limits == 0;
   }
 
   const Scene& scene_;
