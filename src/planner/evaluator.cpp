@@ -35,7 +35,15 @@ SectionRating Evaluator::rate_section(const Trajectory& exact, int s, const Rati
   std::string key = RatingCache::key(exact, s, mode_);
   if (std::optional<SectionRating> hit = cache_.find(key, bound)) return *hit;
   SectionRater& rater = worker.main ? rater_ : *options_.helper_raters[static_cast<size_t>(worker.helper)];
-  const SectionRating rating = rater.rate_section(exact, s, mode_, bound);
+  RatingBound with_termination = bound;
+  with_termination.termination = &termination_;  // a long rating stops within the deadline too
+  const SectionRating rating = rater.rate_section(exact, s, mode_, with_termination);
+  // A rating cut by the termination condition is a lower bound like a cancelled one; the
+  // search stops at its next question, and the cut rating is not kept.
+  if (rating.exceeded && termination_()) {
+    stopped_ = true;
+    return rating;
+  }
   cache_.insert(std::move(key), rating);
   return rating;
 }
@@ -85,6 +93,10 @@ void Evaluator::rate(RatedTrajectory& r, int first, int last, const Worker& work
       return;
     }
     store(r, s, rate_section(*r.exact, s, RatingBound{}, w));
+    if (stopped_) {  // the rating was cut: r is not rated fully
+      stopped = true;
+      return;
+    }
     if (!options_.optimisation.empty()) {
       double o = 0;
       for (const OptimisationTerm& term : options_.optimisation)

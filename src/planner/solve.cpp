@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <cmath>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "dynamics/dynamics.h"
@@ -22,13 +24,47 @@ const Task& checked_task(const PlanningProblem& problem) {
   return scene.tasks[static_cast<size_t>(problem.task)];
 }
 
+/// Refuses a sample spacing that would give more than kMaxSolutionSamples samples.
+void check_sample_count(const PlanningProblem& problem, const Task& task, double dt) {
+  const double span = task.t_goal - task.t_start;
+  if (!(dt > 0) || !std::isfinite(dt))
+    throw InputError(problem.scene->source_file, 0, "sample spacing must be a positive number of seconds");
+  const double samples = span / dt + 1;
+  if (samples > kMaxSolutionSamples) {
+    std::ostringstream s;
+    s << "task '" << task.name << "': sample spacing " << dt << " s over " << span << " s gives " << samples
+      << " samples, more than the limit of " << kMaxSolutionSamples << " (raise the spacing, e.g. --dt "
+      << span / (kMaxSolutionSamples - 1) << ")";
+    throw InputError(problem.scene->source_file, task.source_line, s.str());
+  }
+}
+
+/// Samples the trajectory, adds the efforts and re-checks them (section 3.3's exact safety
+/// distances, dense torque samples). The samples are the run's output even when the deadline
+/// has passed (they are bounded by kMaxSolutionSamples), but not once `stop`'s flag is set; the
+/// re-check is skipped once `stop` says stop. False if a step was skipped.
+bool sample_and_verify(const PlanningProblem& problem, const SolveOptions& options,
+                       const TerminationCondition& stop, Solution& solution) {
+  const Scene& scene = *problem.scene;
+  const Task& task = scene.tasks[static_cast<size_t>(problem.task)];
+  if (stop.flagged()) return false;
+  solution.samples = sample_trajectory(*solution.plan.trajectory, options.sample_dt);
+  if (stop.flagged()) return false;
+  add_efforts(scene.robots[static_cast<size_t>(task.robot)], scene.gravity, solution.samples);
+  if (stop()) return false;
+  // verify_trajectory takes no termination condition: it runs to its end once started.
+  solution.verification = verify_trajectory(scene, problem.task, solution.samples, options.parameters.precision,
+                                            problem.moving_bodies);
+  return true;
+}
+
 }  // namespace
 
 Solution solve(const PlanningProblem& problem, const SolveOptions& options) {
   const Task& task = checked_task(problem);
   const Scene& scene = *problem.scene;
-  const RobotModel& robot = scene.robots[static_cast<size_t>(task.robot)];
   validate_parameters(options.parameters);
+  check_sample_count(problem, task, options.sample_dt);
   if (!options.search.helper_raters.empty()) throw InputError("solve(): SolveOptions::search.helper_raters must be empty");
 
   Solution solution;
@@ -40,6 +76,9 @@ Solution solve(const PlanningProblem& problem, const SolveOptions& options) {
     raters.push_back(make_section_rater(scene, problem.task, options.parameters, problem.moving_bodies));
     if (i > 0) search.helper_raters.push_back(raters.back().get());
   }
+  // What the search stops at also stops what follows it.
+  const TerminationCondition stop = TerminationCondition::either(
+      options.search.termination, TerminationCondition::after(options.parameters.time_limit));
   const std::clock_t cpu0 = std::clock();
   solution.plan = plan(scene, problem.task, *raters.front(), options.parameters, search);
   solution.plan_cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
@@ -48,20 +87,22 @@ Solution solve(const PlanningProblem& problem, const SolveOptions& options) {
       solution.plan.status == PlanStatus::InvalidGoal)
     return solution;
 
-  // The planner's own verdict is checked again from the samples alone (section 3.3's exact
-  // safety distances, dense torque samples); a disagreement makes the run unsolved.
+  // The planner's own verdict is checked again from the samples alone; a disagreement makes
+  // the run unsolved.
   const auto t0 = std::chrono::steady_clock::now();
-  solution.samples = sample_trajectory(*solution.plan.trajectory, options.sample_dt);
-  add_efforts(robot, scene.gravity, solution.samples);
-  solution.verification = verify_trajectory(scene, problem.task, solution.samples, options.parameters.precision,
-                                              problem.moving_bodies);
-  solution.verified = true;
+  solution.verified = sample_and_verify(problem, options, stop, solution);
+  if (!solution.verified) {
+    solution.verification_skipped = true;
+    if (stop.flagged()) solution.samples = SampledTrajectory{};
+    solution.verification = VerifyResult{};
+  }
   solution.verify_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return solution;
 }
 
 std::string status_text(const Solution& solution) {
   if (solution.solved()) return "solved";
+  if (solution.verification_skipped) return "time limit (not verified)";
   if (solution.plan.status == PlanStatus::Solved) return "unsolved (verification failed)";
   return to_string(solution.plan.status);
 }

@@ -33,13 +33,21 @@ struct PlanningProblem {
   std::vector<Obstacle> moving_bodies;
 };
 
+/// The most samples a solution may have ((t_goal − t_start)/sample_dt + 1): a million samples
+/// of a 7-joint arm with efforts hold about 400 MB. solve() refuses more before planning.
+constexpr double kMaxSolutionSamples = 1e6;
+
 /// How to plan it.
 struct SolveOptions {
   /// Table 8.1. The search, every rater (precision p) and the verification read these and
   /// nothing else: Scene::parameters is only where a scene file's values come from.
   PlannerParameters parameters;
   /// The search's extensions, progress callback and termination condition. helper_raters is
-  /// filled by solve() (one per thread beyond the first) and must be left empty.
+  /// filled by solve() (one per thread beyond the first) and must be left empty. The
+  /// termination condition (with parameters.time_limit, counted from the call) also bounds
+  /// the re-check: once it says stop, the re-check is skipped; once its flag is set
+  /// (terminate(), a signal), the samples are skipped too. Sampling is bounded by
+  /// kMaxSolutionSamples.
   PlanOptions search;
   int threads = 1;          ///< planning threads; the result does not depend on it
   double sample_dt = 0.01;  ///< [s] spacing of Solution::samples, which the verification checks
@@ -51,6 +59,9 @@ struct Solution {
   SampledTrajectory samples;      ///< every sample_dt with efforts; empty when start or goal is invalid
   VerifyResult verification;      ///< independent re-check of `samples` (verified = false when empty)
   bool verified = false;          ///< the re-check ran (a trajectory was returned)
+  /// The termination condition said stop before the re-check (a time limit or
+  /// PlanOptions::termination): `verification` is empty, and so is `samples` if its flag was set.
+  bool verification_skipped = false;
   RatingStatistics rating;        ///< the raters' counters, all threads together
   int threads = 1;                ///< planning threads used
   double plan_cpu_seconds = 0;    ///< [s] processor time of the search, all threads (std::clock)
@@ -61,10 +72,12 @@ struct Solution {
 
 /// Plans problem.task (chapter 8) and verifies the result. Deterministic for a given
 /// options.parameters.seed, except where the termination condition cuts the search.
-/// Throws InputError for a task index or parameters out of range.
+/// Throws InputError for a task index or parameters out of range, or for more samples than
+/// kMaxSolutionSamples.
 Solution solve(const PlanningProblem& problem, const SolveOptions& options);
 
-/// One word for a solution: "solved", "unsolved (verification failed)", or the search's status.
+/// One word for a solution: "solved", "unsolved (verification failed)", "time limit (not
+/// verified)", or the search's status.
 std::string status_text(const Solution& solution);
 
 }  // namespace tvplan

@@ -21,6 +21,10 @@ double chord(double delta) { return 2 * std::sin(std::min(std::abs(delta), kPi) 
 /// time step that matters; it only guards against a trajectory whose speeds do not shrink.
 constexpr int kMaxDepth = 40;
 
+/// RatingBound::termination is asked at every this many-th interval (a power of two): often
+/// enough to stop within microseconds, rarely enough that the clock reads cost nothing.
+constexpr long long kTerminationPeriod = 32;
+
 class StopWatch {
  public:
   explicit StopWatch(double& sink) : sink_(sink), start_(std::chrono::steady_clock::now()) {}
@@ -297,7 +301,7 @@ double place_interval(Section& s, double ta, double tb, const std::vector<char>&
 void rate_interval(Section& s, double ta, double tb, int depth, std::uint64_t name, const std::vector<char>& active,
                    const ReferenceSample* a, const ReferenceSample* b) {
   s.stats.max_depth = std::max(s.stats.max_depth, depth);
-  if (s.bound.cancelled()) {
+  if (s.bound.cancelled() || ((s.stats.intervals & (kTerminationPeriod - 1)) == 0 && s.bound.terminated())) {
     s.exceeded = true;  // s.worst is still a lower bound
     return;
   }

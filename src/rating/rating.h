@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "model/model.h"
+#include "termination/termination.h"
 #include "trajectory/trajectory.h"
 
 namespace tvplan {
@@ -32,7 +33,8 @@ struct SectionRating {
   /// r_c = 0. Where the section is worst: the planner adds base points there.
   double worst_time = std::numeric_limits<double>::quiet_NaN();
   /// The rating stopped early because its lower bound on r_c is one RatingBound::rejects (or it
-  /// was cancelled): `collision` is then only a lower bound, `torque` was not rated.
+  /// was cancelled, or cut by RatingBound::termination): `collision` and `torque` are then
+  /// only lower bounds (`torque` is 0 when it was not rated).
   bool exceeded = false;
   /// The outcomes of the collision rating's tests, for rating a moved copy of the section
   /// (RatingBound::precedent); null if the rater keeps none.
@@ -53,6 +55,9 @@ size_t record_bytes(const SectionRating& rating);
 /// `cancel` (optional): set by another thread when the rating is no longer needed (a move
 /// rated ahead of the scan turned out to come after an accepted one); the rating then stops at
 /// once and comes back exceeded with a lower bound, which the caller discards.
+/// `termination` (optional): the run's deadline and stop flag (a signal). The rating asks it
+/// every few dozen tests and, once it says stop, comes back exceeded like a cancelled one; the
+/// caller then stops too.
 /// `hint_path_only`: rate only the intervals of the bisection that contain hint_time (down to
 /// one rated instant, or until the path is found free) — a quick lower bound, which comes back
 /// exceeded (a rater that ignores bounds may return the full rating instead).
@@ -66,9 +71,12 @@ struct RatingBound {
   double hint_time = std::numeric_limits<double>::quiet_NaN();
   bool hint_path_only = false;
   const std::atomic<bool>* cancel = nullptr;
+  const TerminationCondition* termination = nullptr;
   const Trajectory* precedent = nullptr;
   std::shared_ptr<const CollisionRecord> precedent_record = nullptr;
   bool cancelled() const { return cancel && cancel->load(std::memory_order_relaxed); }
+  /// Whether `termination` says stop (a clock read: ask it every few dozen tests, not every one).
+  bool terminated() const { return termination && (*termination)(); }
   bool rejects(double collision) const { return rejects_collision && rejects_collision(collision); }
   /// The plain ceiling: rejects a rating above `c`, or (inclusive) at least `c`.
   static RatingBound ceiling(double c, bool inclusive = false) {

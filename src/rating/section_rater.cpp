@@ -43,11 +43,12 @@ class SceneSectionRater final : public SectionRater {
     stats_.collision_tests += c.statistics.tests;
     stats_.outcomes_taken += c.statistics.reused_outcomes + c.statistics.reused_values;
     if (c.exceeded) return r;  // the caller rejects the section whatever its torque rating
-    TorqueRating t = rate_torque(robot_, torque_, trajectory, section, p, scene_.gravity);
+    TorqueRating t = rate_torque(robot_, torque_, trajectory, section, p, scene_.gravity, bound.termination);
     auto t2 = Clock::now();
     r.torque = t.rating;
     stats_.torque_rating_seconds += std::chrono::duration<double>(t2 - t1).count();
     stats_.torque_evaluations += t.evaluations;
+    r.exceeded = t.cut;  // a lower bound, like a cancelled rating
     return r;
   }
   const RatingStatistics& statistics() const override { return stats_; }

@@ -21,6 +21,9 @@ namespace {
 // deeper bisection only happens when a trajectory jumps, and then the sample is accepted.
 constexpr int kMaxDepth = 48;
 
+/// The termination condition is asked at every this many-th sample (a power of two).
+constexpr long long kTerminationPeriod = 32;
+
 /// δ(|τ| − θ)/θ of eq. 6.9 for one joint. θ = ∞ never overloads. θ = 0 (a joint that can exert
 /// nothing) has no relative overload; |τ| itself keeps the rating graded and finite there.
 double relative_overload(double tau, double theta) {
@@ -35,10 +38,19 @@ struct Rater {
   const Trajectory& T;
   double p;
   const Eigen::Vector3d& g;
+  const TerminationCondition* termination;
   TorqueRating result;
+  long long samples = 0;
+
+  /// Whether to stop: the termination condition, asked every kTerminationPeriod samples.
+  bool cut() {
+    if (!result.cut && termination && (samples & (kTerminationPeriod - 1)) == 0) result.cut = (*termination)();
+    return result.cut;
+  }
 
   /// State and placed reference points at time t.
   void sample(double t, TrajectoryState& s, std::vector<LinkReferencePoints>& points) {
+    ++samples;
     T.evaluate(t, s);
     if (s.q.size() != robot.num_dofs() || s.qd.size() != robot.num_dofs() || s.qdd.size() != robot.num_dofs())
       throw InputError("rate_torque: trajectory has " + std::to_string(s.q.size()) + " dimensions, robot '" + robot.name + "' has " +
@@ -57,6 +69,7 @@ struct Rater {
 
   void embedded(int depth, double ts, double tg, const std::vector<LinkReferencePoints>& Ps,
                 const std::vector<LinkReferencePoints>& Pg, const TrajectoryState& Sg) {
+    if (cut()) return;
     if (depth < kMaxDepth && max_reference_movement(Ps, Pg) > p) {
       const double tm = 0.5 * (ts + tg);
       TrajectoryState& Sm = d.level_state[depth];
@@ -118,11 +131,12 @@ TorqueRatingData make_torque_rating_data(const RobotModel& robot) {
 }
 
 TorqueRating rate_torque_interval(const RobotModel& robot, TorqueRatingData& data, const Trajectory& trajectory, double t_s,
-                                  double t_g, double precision, const Eigen::Vector3d& gravity_W) {
+                                  double t_g, double precision, const Eigen::Vector3d& gravity_W,
+                                  const TerminationCondition* termination) {
   if (!(precision > 0) || !std::isfinite(precision)) throw InputError("rate_torque: precision p must be a positive length");
   if (!(t_g > t_s)) throw InputError("rate_torque: needs t_s < t_g");
   if (static_cast<int>(data.reference_points.size()) != robot.num_links()) data = make_torque_rating_data(robot);
-  Rater r{robot, data, trajectory, precision, gravity_W, {}};
+  Rater r{robot, data, trajectory, precision, gravity_W, termination, {}};
   r.result.joint_overload = Eigen::VectorXd::Zero(robot.num_joints());
   r.sample(t_s, data.end_state[0], data.end_points[0]);
   r.rate(data.end_state[0]);
@@ -133,12 +147,14 @@ TorqueRating rate_torque_interval(const RobotModel& robot, TorqueRatingData& dat
 }
 
 TorqueRating rate_torque(const RobotModel& robot, TorqueRatingData& data, const Trajectory& trajectory, int section,
-                         double precision, const Eigen::Vector3d& gravity_W) {
+                         double precision, const Eigen::Vector3d& gravity_W,
+                         const TerminationCondition* termination) {
   const BasePointTrajectory& bp = trajectory.base_points();
   if (section < 0 || section >= bp.num_sections())
     throw InputError("rate_torque: section " + std::to_string(section) + " of a trajectory with " + std::to_string(bp.num_sections()) +
                      " sections");
-  return rate_torque_interval(robot, data, trajectory, bp.points[section].t, bp.points[section + 1].t, precision, gravity_W);
+  return rate_torque_interval(robot, data, trajectory, bp.points[section].t, bp.points[section + 1].t, precision, gravity_W,
+                              termination);
 }
 
 }  // namespace tvplan

@@ -16,6 +16,7 @@
 #include "dynamics/dynamics.h"
 #include "kinematics/kinematics.h"
 #include "model/model.h"
+#include "termination/termination.h"
 #include "trajectory/trajectory.h"
 
 namespace tvplan {
@@ -45,6 +46,7 @@ struct TorqueRating {
   double rating = 0;              ///< r_t ≥ 0: Σ_j of joint_overload
   Eigen::VectorXd joint_overload; ///< per joint: max over the samples of δ(|τ_j| − θ_j)/θ_j (θ_j = 0: of |τ_j| per N·m or N)
   long long evaluations = 0;      ///< Newton–Euler evaluations (= samples) used
+  bool cut = false;               ///< stopped by the termination condition: `rating` is a lower bound
 };
 
 /// Per-thread scratch for rate_torque, sized for one robot by make_torque_rating_data().
@@ -63,13 +65,17 @@ struct TorqueRatingData {
 TorqueRatingData make_torque_rating_data(const RobotModel& robot);
 
 /// Rates section `section` of `trajectory` (from base point section to section+1) with
-/// precision p [m] under gravity_W [m/s²] (world frame). Throws InputError for a section out of
-/// range, p ≤ 0, or a trajectory whose size does not match the robot.
+/// precision p [m] under gravity_W [m/s²] (world frame). `termination` (optional) is asked every
+/// few dozen samples; once it says stop the rating returns at once, marked cut. Throws
+/// InputError for a section out of range, p ≤ 0, or a trajectory whose size does not match the
+/// robot.
 TorqueRating rate_torque(const RobotModel& robot, TorqueRatingData& data, const Trajectory& trajectory, int section,
-                         double precision, const Eigen::Vector3d& gravity_W);
+                         double precision, const Eigen::Vector3d& gravity_W,
+                         const TerminationCondition* termination = nullptr);
 
 /// The same over any interval [t_s, t_g] (t_s < t_g) of the trajectory.
 TorqueRating rate_torque_interval(const RobotModel& robot, TorqueRatingData& data, const Trajectory& trajectory, double t_s,
-                                  double t_g, double precision, const Eigen::Vector3d& gravity_W);
+                                  double t_g, double precision, const Eigen::Vector3d& gravity_W,
+                                  const TerminationCondition* termination = nullptr);
 
 }  // namespace tvplan

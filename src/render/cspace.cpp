@@ -199,6 +199,7 @@ std::vector<double> rate_cells(const SampledTrajectory& tr, const ConfigurationR
   const double dx = (L.x_max - L.x_min) / nx, dy = (L.y_max - L.y_min) / ny;
   Eigen::VectorXd q_slice = configuration_at(tr, L.time);
   for (int ix = 0; ix < nx; ++ix) {
+    if (o.termination && (*o.termination)()) throw Terminated();
     const double xv = L.x_min + (ix + 0.5) * dx;
     double t = L.time;
     Eigen::VectorXd q = q_slice;

@@ -3,7 +3,9 @@
 // Nothing here reads scene files or knows the planner: callers hand in a Scene, a robot, a
 // sampled trajectory (and, for c-space slices, a rating callback). Every function writes one
 // PNG atomically (temporary file + rename) and throws InputError if it cannot. Output is
-// deterministic: the same input gives a byte-identical PNG.
+// deterministic: the same input gives a byte-identical PNG. Each options struct may carry a
+// termination condition (not owned), asked between frames and between columns of cells;
+// once it says stop, the function throws Terminated (termination.h) and writes nothing.
 //
 // 3-D frames go through the small OffscreenRenderer interface (OSMesa today, so that an EGL
 // back end can replace it when Mesa drops OSMesa); 2-D drawing and text use cairo.
@@ -19,6 +21,7 @@
 #include <vector>
 
 #include "model/model.h"
+#include "termination/termination.h"
 #include "trajectory/trajectory.h"
 
 namespace tvplan {
@@ -100,6 +103,7 @@ struct StripOptions {
   /// frame, so the robot shows through.
   std::optional<double> obstacle_opacity;
   std::string title;         ///< "" → "<scene name> — robot motion"
+  const TerminationCondition* termination = nullptr;  ///< asked before every frame; null: never stops
 };
 
 /// Layout of a written strip (pixels of the PNG), returned for callers and tests.
@@ -168,6 +172,7 @@ struct CspaceOptions {
   int plot_height = 480;      ///< [px]
   double rating_scale = 0;    ///< rating drawn darkest; 0: the largest in the slice
   std::string title;          ///< "" → names the slice
+  const TerminationCondition* termination = nullptr;  ///< asked before every column of cells; null: never stops
 };
 
 /// Where the shaded area landed in the PNG and what its axes span, for callers and tests.

@@ -474,6 +474,7 @@ void draw_frames(Canvas& canvas, const Scene& scene, const std::vector<RobotMoti
     const int col = k % cols, row = k / cols;
     const int x = kMargin + col * (fw + kGap);
     const int y = top + row * (kCaption + fh + kGap) + kCaption;
+    if (options.termination && (*options.termination)()) throw Terminated();
     const RgbaImage big = render_frame(*renderer, scene, robots, layout.times[k], layout.view, content);
     render_detail::blit(canvas, downsample(big, ss), x, y);
     layout.frame_box.push_back({x, y, fw, fh});

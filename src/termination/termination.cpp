@@ -1,5 +1,5 @@
 // tvplan — TerminationCondition (see termination.h).
-#include "planner/termination.h"
+#include "termination/termination.h"
 
 #include <algorithm>
 #include <cmath>
@@ -46,9 +46,14 @@ TerminationCondition TerminationCondition::either(const TerminationCondition& a,
   return c;
 }
 
-bool TerminationCondition::operator()() const {
+bool TerminationCondition::flagged() const {
   for (const auto& f : flags_)
     if (f->load(std::memory_order_relaxed)) return true;
+  return false;
+}
+
+bool TerminationCondition::operator()() const {
+  if (flagged()) return true;
   return deadline_ != Clock::time_point::max() && Clock::now() >= deadline_;
 }
 
