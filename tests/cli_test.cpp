@@ -1,15 +1,22 @@
 // End-to-end tests of the `tvplan` executable: exit statuses, outputs, determinism, batch.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <cctype>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <utility>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -207,3 +214,187 @@ TEST(Cli, UnwritableOutputFolderIsBadInput) {
   EXPECT_EQ(std::count(f.output.begin(), f.output.end(), '\n'), 1) << f.output;
   EXPECT_EQ(f.output.find("solved"), std::string::npos) << f.output;
 }
+
+namespace {
+
+/// Every file under `d` (recursively), for messages.
+std::string listing(const fs::path& d) {
+  std::string s;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(d, ec); it != fs::recursive_directory_iterator(); it.increment(ec))
+    s += it->path().string() + "\n";
+  return s;
+}
+
+/// Whether anything under `d` looks like a result or a temporary (a file, a *.tmp* entry).
+bool leaves_anything(const fs::path& d) {
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(d, ec); it != fs::recursive_directory_iterator(); it.increment(ec))
+    if (it->is_regular_file() || it->path().filename().string().find(".tmp") != std::string::npos) return true;
+  return false;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+// Fails if SIGTERM kills tvplan without its handler (no message, temporaries left), if the
+// staged folder or its files survive, or if the exit status is not 128 + 15.
+TEST(Cli, SigtermStopsTheRunRemovesItsTemporariesAndSaysSo) {
+  const fs::path d = out_dir();
+  const fs::path target = d / "new" / "folder";  // neither exists: nothing may be left of either
+  const fs::path log = d / "stderr.txt";
+  // Precision 1e-12 makes the very first rating take hours: only the signal ends the run.
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen(log.c_str(), "w", stderr);
+    std::freopen("/dev/null", "w", stdout);
+    const std::string scene = src("scenes/thesis/puma-simple.xml");
+    execl(TVPLAN_BINARY, TVPLAN_BINARY, "plan", scene.c_str(), "--precision", "1e-12", "-q", "-o", target.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until the run has staged its folder (the handlers are installed by then), then ~0.5 s.
+  const auto t0 = std::chrono::steady_clock::now();
+  bool staged = false;
+  while (!staged && seconds_since(t0) < 20) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(d / "new", ec))
+      staged = staged || e.path().filename().string().find("folder.tmp-") == 0;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_TRUE(staged) << listing(d);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const auto signalled = std::chrono::steady_clock::now();
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_LT(seconds_since(signalled), 1.0) << "the signal is honoured inside the rating";
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status) << " instead of exiting";
+  EXPECT_EQ(WEXITSTATUS(status), 143);
+  const std::string message = slurp(log);
+  EXPECT_NE(message.find("interrupted by SIGTERM; nothing written"), std::string::npos) << message;
+  EXPECT_FALSE(fs::exists(target)) << listing(d);
+  EXPECT_FALSE(fs::exists(d / "new")) << "a parent the run created is removed too\n" << listing(d);
+}
+
+// Fails if the CSV and base points written before the summary stay behind when the summary
+// cannot be written (the set is all or nothing).
+TEST(Cli, BlockedSummaryPathLeavesNoResult) {
+  const fs::path d = out_dir();
+  const fs::path target = d / "result";
+  fs::create_directories(target / "demo.summary.json");  // a folder where the summary must go
+  Exec r = run(src("scenes/demo.xml") + " --no-render -q -o " + target.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_FALSE(fs::exists(target / "demo.csv")) << listing(d);
+  EXPECT_FALSE(fs::exists(target / "demo.basepoints.csv")) << listing(d);
+  EXPECT_FALSE(leaves_anything(d)) << listing(d);
+}
+
+// Fails if a refused start leaves the output folder (or a temporary) behind.
+TEST(Cli, RefusedStartCreatesNoFolder) {
+  const fs::path d = out_dir();
+  const fs::path target = d / "out" / "gripper";
+  // p = 0.5 m: the gripper's base, 1 cm above the table, rests "within p" of it: refused start.
+  Exec r = run(src("scenes/examples/gripper.xml") + " --no-render -q --precision 0.5 -o " + target.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("start: resting there"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "out")) << listing(d);
+}
+
+// Fails if a folder that cannot be written is found only after planning (it used to cost the
+// whole run first), or if anything is left in it.
+TEST(Cli, UnwritableFolderIsRefusedBeforePlanning) {
+  const auto t0 = std::chrono::steady_clock::now();
+  // dlr-asteroids plans for seconds; the refusal must come before that (loading is quick).
+  Exec r = run(src("scenes/thesis/dlr-asteroids.xml") + " --no-render -q -o /proc/self/tvplan-out");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_LT(seconds_since(t0), 3.0) << r.output;  // planning it takes 5 s or more
+  if (geteuid() != 0) {  // root writes into read-only folders: the probe cannot fail there
+    const fs::path d = out_dir();
+    fs::permissions(d, fs::perms::owner_read | fs::perms::owner_exec);
+    Exec ro = run(src("scenes/demo.xml") + " --no-render -q -o " + d.string());
+    fs::permissions(d, fs::perms::owner_all);
+    EXPECT_EQ(ro.status, 2) << ro.output;
+    EXPECT_NE(ro.output.find("not writable"), std::string::npos) << ro.output;
+  }
+}
+
+// Fails if a sample spacing giving billions of samples is accepted (it ran out of memory) or
+// if the message does not name the limit.
+TEST(Cli, AbsurdSampleCountIsRefusedUpFront) {
+  const fs::path d = out_dir();
+  const auto t0 = std::chrono::steady_clock::now();
+  Exec r = run(src("scenes/demo.xml") + " --no-render -q --dt 1e-9 -o " + (d / "o").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("more than the limit of 1e+06"), std::string::npos) << r.output;
+  EXPECT_LT(seconds_since(t0), 2.0);
+  EXPECT_FALSE(fs::exists(d / "o")) << listing(d);
+}
+
+// Fails if the time limit does not reach into the ratings: with p = 1e-12 one rating takes
+// hours, and the run must still end about when the limit says, with the best trajectory.
+TEST(Cli, TimeLimitStopsARatingThatWouldTakeHours) {
+  const fs::path d = out_dir();
+  const auto t0 = std::chrono::steady_clock::now();
+  Exec r = run(src("scenes/thesis/puma-simple.xml") + " -q --precision 1e-12 --time-limit 1 -o " + d.string());
+  EXPECT_LT(seconds_since(t0), 1 + 1.5) << r.output;  // the limit, plus loading and writing
+  EXPECT_EQ(r.status, 1) << r.output;
+  auto j = nlohmann::json::parse(slurp(d / "puma-simple.summary.json"));
+  EXPECT_EQ(j["planner_status"], "time limit");
+  EXPECT_TRUE(j["verification_skipped"].get<bool>());
+  EXPECT_TRUE(fs::exists(d / "puma-simple.csv"));
+}
+
+// Fails if task 1's files overwrite task 0's in one folder (issue 19, item 5).
+TEST(Cli, EachTaskOfASceneHasItsOwnFiles) {
+  const fs::path d = out_dir();
+  for (const char* task : {"0", "1"})
+    ASSERT_EQ(run(src("scenes/examples/two_robots.xml") + " --no-render -q --task " + task + " -o " + d.string()).status, 0);
+  for (const char* f : {"two_robots.raise.csv", "two_robots.raise.basepoints.csv", "two_robots.raise.summary.json",
+                        "two_robots.traverse.csv", "two_robots.traverse.basepoints.csv", "two_robots.traverse.summary.json"})
+    EXPECT_TRUE(fs::exists(d / f)) << f << "\n" << listing(d);
+  EXPECT_FALSE(fs::exists(d / "two_robots.csv"));
+  EXPECT_EQ(nlohmann::json::parse(slurp(d / "two_robots.traverse.summary.json"))["task"].get<int>(), 1);
+}
+
+namespace {
+
+/// Every (scene, task) under scenes/.
+std::vector<std::pair<std::string, int>> every_scene_task() {
+  std::vector<std::pair<std::string, int>> out;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(src("scenes")))
+    if (e.path().extension() == ".xml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const fs::path& f : files) {
+    const std::string text = slurp(f);
+    int tasks = 0;
+    for (size_t at = text.find("<task"); at != std::string::npos; at = text.find("<task", at + 1)) ++tasks;
+    for (int t = 0; t < tasks; ++t) out.emplace_back(fs::relative(f, src("")).string(), t);
+  }
+  return out;
+}
+
+class EveryScene : public ::testing::TestWithParam<std::pair<std::string, int>> {};
+
+}  // namespace
+
+// Fails if a shipped scene does not plan (issue 20: the examples exited 2).
+TEST_P(EveryScene, Plans) {
+  const auto& [scene, task] = GetParam();
+  const fs::path d = out_dir();
+  Exec r = run(src(scene) + " --no-render -q --threads 1 --task " + std::to_string(task) + " -o " + d.string());
+  EXPECT_EQ(r.status, 0) << scene << " task " << task << ":\n" << r.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, EveryScene, ::testing::ValuesIn(every_scene_task()),
+                         [](const ::testing::TestParamInfo<std::pair<std::string, int>>& info) {
+                           std::string name = info.param.first + "_" + std::to_string(info.param.second);
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });

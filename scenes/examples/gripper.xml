@@ -53,8 +53,10 @@
     </self_collision>
   </robot>
 
+  <!-- The table's top is 1 cm below the base, more than the precision p = 0.5 cm: a body
+       exactly p away is rated as touching. -->
   <obstacle name="table">
-    <box size="100 100 2"/>
+    <box size="100 100 1"/>
     <pose z="-1.5"/>
   </obstacle>
   <obstacle name="post">

@@ -42,6 +42,10 @@
       <limit lower="0" upper="0.2" effort="200" velocity="0.05"/>
       <follows joint="spin" factor="0.0001" offset="0"/>
     </joint>
+    <!-- The carriage rides on the nut (they touch at the start): not a collision. -->
+    <self_collision>
+      <exclude link1="nut" link2="carriage"/>
+    </self_collision>
   </robot>
 
   <robot name="slider">

@@ -95,6 +95,12 @@ void finish(BatchEntry& b, int status) {
     b.exit_code = 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
   }
   fs::path summary = b.out_dir / (b.scene.stem().string() + ".summary.json");
+  std::error_code ec;
+  if (!fs::exists(summary, ec) && fs::is_directory(b.out_dir, ec))  // a scene with several tasks: <scene>.<task>.summary.json
+    for (const fs::directory_entry& e : fs::directory_iterator(b.out_dir, ec)) {
+      const std::string f = e.path().filename().string();
+      if (f.size() > 13 && f.compare(f.size() - 13, 13, ".summary.json") == 0) summary = e.path();
+    }
   if (b.exit_code <= 1 && fs::exists(summary)) {
     try {
       std::ifstream in(summary);

@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <cstring>
 #include <iostream>
+#include <new>
 
 #include "cli/commands.h"
+#include "cli/outputs.h"
 #include "model/error.h"
 
 namespace {
@@ -168,6 +170,14 @@ int main(int argc, char** argv) {
     if (*batch_cmd) return run_batch(batch);
   } catch (const tvplan::InputError& e) {
     std::cerr << "tvplan: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const Interrupted& e) {
+    // The staged outputs were removed while the exception left run_plan / run_render.
+    std::cerr << "tvplan: " << e.what() << "; nothing written\n";
+    return 128 + e.signal();
+  } catch (const std::bad_alloc&) {
+    // A last resort: the inputs' own limits should refuse such work before it starts.
+    std::cerr << "tvplan: out of memory while " << current_phase() << "; nothing written\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "tvplan: internal error: " << e.what() << "\n";

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -11,6 +12,7 @@
 #include <thread>
 
 #include "cli/commands.h"
+#include "cli/outputs.h"
 #include "collision/collision.h"
 #include "dynamics/dynamics.h"
 #include "io/io.h"
@@ -105,12 +107,20 @@ ConfigurationRating configuration_rating(const Scene& scene, int task, std::shar
   return [w = world.get(), d = data.get(), p](const Eigen::VectorXd& q, double t) { return rate_collision_at(*w, *d, q, t, p); };
 }
 
-/// Writes <scene>-scene.png, <scene>-cspace.png (time × most moving joint), <scene>-cspace-joints.png
-/// (the two most moving joints at the middle time, for robots with ≥ 2 dimensions) and <scene>-torque.png.
-std::vector<std::string> write_pictures(const Scene& scene, int task, const SampledTrajectory& s,
-                                        const BasePointTrajectory* bp, const RenderOptions& r, const fs::path& dir) {
-  const RobotModel& robot = task_robot(scene, task);
-  std::vector<std::string> written;
+/// The stem of a run's file names: the scene's name, and for a scene with several tasks a dot
+/// and the task's name (its index if unnamed), so that no task overwrites another's files.
+/// Characters other than letters, digits, '-', '_' and '.' become '_'.
+std::string output_stem(const Scene& scene, int task) {
+  if (scene.tasks.size() <= 1) return scene.name;
+  const std::string& name = scene.tasks[static_cast<size_t>(task)].name;
+  std::string label = name.empty() ? std::to_string(task) : name;
+  for (char& c : label)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
+  return scene.name + "." + label;
+}
+
+/// The strip's options from the command line's.
+StripOptions strip_options(const Scene& scene, const RenderOptions& r) {
   StripOptions strip;
   strip.frames = r.frames;
   if (r.width > 0) strip.frame_width = r.width;
@@ -125,29 +135,61 @@ std::vector<std::string> write_pictures(const Scene& scene, int task, const Samp
     c.automatic = !(r.camera_eye && r.camera_target);
     strip.camera = c;
   }
-  const fs::path scene_png = dir / (scene.name + "-scene.png");
-  render_scene_strip(scene, robot, s, strip, scene_png.string());
-  written.push_back(scene_png.string());
+  return strip;
+}
+
+/// Writes <stem>-scene.png, <stem>-cspace.png (time × most moving joint), <stem>-cspace-joints.png
+/// (the two most moving joints at the middle time, for robots with ≥ 2 dimensions) and
+/// <stem>-torque.png into `out`; returns their final paths. Stops (Terminated) once `stop` says so.
+std::vector<std::string> write_pictures(const Scene& scene, int task, const SampledTrajectory& s,
+                                        const BasePointTrajectory* bp, const RenderOptions& r, StagedOutputs& out,
+                                        const TerminationCondition& stop) {
+  const RobotModel& robot = task_robot(scene, task);
+  const std::string stem = output_stem(scene, task);
+  std::vector<std::string> written;
+  StripOptions strip = strip_options(scene, r);
+  strip.termination = &stop;
+  render_scene_strip(scene, robot, s, strip, out.path(stem + "-scene.png").string());
+  written.push_back(out.final_path(stem + "-scene.png").string());
 
   std::shared_ptr<CollisionWorld> world;
   std::shared_ptr<CollisionRatingData> data;
   ConfigurationRating rating = configuration_rating(scene, task, world, data);
   CspaceOptions time_slice;
   time_slice.kind = CspaceOptions::Kind::TimeJoint;
-  const fs::path cspace_png = dir / (scene.name + "-cspace.png");
-  render_cspace(robot, s, bp, rating, time_slice, cspace_png.string());
-  written.push_back(cspace_png.string());
+  time_slice.termination = &stop;
+  render_cspace(robot, s, bp, rating, time_slice, out.path(stem + "-cspace.png").string());
+  written.push_back(out.final_path(stem + "-cspace.png").string());
   if (robot.num_dofs() >= 2) {
     CspaceOptions joints;
     joints.kind = CspaceOptions::Kind::JointJoint;
-    const fs::path joints_png = dir / (scene.name + "-cspace-joints.png");
-    render_cspace(robot, s, bp, rating, joints, joints_png.string());
-    written.push_back(joints_png.string());
+    joints.termination = &stop;
+    render_cspace(robot, s, bp, rating, joints, out.path(stem + "-cspace-joints.png").string());
+    written.push_back(out.final_path(stem + "-cspace-joints.png").string());
   }
-  const fs::path torque_png = dir / (scene.name + "-torque.png");
-  render_plots(robot, s, PlotOptions{}, torque_png.string());
-  written.push_back(torque_png.string());
+  if (stop()) throw Terminated();
+  render_plots(robot, s, PlotOptions{}, out.path(stem + "-torque.png").string());
+  written.push_back(out.final_path(stem + "-torque.png").string());
   return written;
+}
+
+/// The pictures of a planning run. A cut by the time limit drops them all (the set is complete
+/// or absent) and says so in `note`; a signal throws Interrupted.
+std::vector<std::string> write_plan_pictures(const Scene& scene, int task, const SampledTrajectory& s,
+                                             const BasePointTrajectory* bp, const RenderOptions& r,
+                                             StagedOutputs& out, const TerminationCondition& stop, std::string& note) {
+  const std::string stem = output_stem(scene, task);
+  try {
+    if (stop()) throw Terminated();
+    return write_pictures(scene, task, s, bp, r, out, stop);
+  } catch (const Terminated&) {
+    throw_if_interrupted();
+    std::error_code ec;
+    for (const char* suffix : {"-scene.png", "-cspace.png", "-cspace-joints.png", "-torque.png"})
+      fs::remove(out.path(stem + suffix), ec);
+    note = "pictures skipped: the time limit was reached";
+    return {};
+  }
 }
 
 /// Progress on stderr, rewritten in place, only when stderr is a terminal.
@@ -197,6 +239,7 @@ WorstRatings worst_ratings(const PlanResult& result) {
 struct PlanOutputs {
   fs::path csv, base_points, summary;
   std::vector<std::string> pictures;
+  std::string note;  ///< why pictures are missing, or ""
 };
 
 nlohmann::json statistics_json(const Solution& solution) {
@@ -243,11 +286,13 @@ nlohmann::json summary_json(const PlanCommandOptions& o, const Scene& scene, con
       {"base_points", result.base_points.points.size()},
       {"ratings", {{"collision", worst.collision}, {"torque", worst.torque}, {"worst_section", result.worst_rating}}},
       {"verification", verify_json(solution.verification)},
+      {"verification_skipped", solution.verification_skipped},
       {"parameters", parameters_json(scene.parameters)},
       {"seed", scene.parameters.seed},
       {"outputs",
        {{"trajectory", files.csv.string()}, {"base_points", files.base_points.string()}, {"pictures", files.pictures}}},
   };
+  if (!files.note.empty()) j["outputs"]["note"] = files.note;
   j.update(statistics_json(solution));
   return j;
 }
@@ -266,17 +311,22 @@ void print_outcome(const Scene& scene, const Solution& solution, const PlanOutpu
   std::cout << "  wrote " << files.csv.string() << ", " << files.base_points.string() << ", " << files.summary.string();
   for (const auto& p : files.pictures) std::cout << ", " << p;
   std::cout << "\n";
+  if (!files.note.empty()) std::cout << "  " << files.note << "\n";
 }
 
 }  // namespace
 
 int run_plan(const PlanCommandOptions& o) {
+  const TerminationCondition interrupted = signal_termination();
+  set_phase("reading the scene");
   Scene scene = load_for_task(o.scene, o.task, o.overrides);
+  // The time limit bounds the whole run: the search, its re-check and the pictures.
+  const TerminationCondition stop =
+      TerminationCondition::either(interrupted, TerminationCondition::after(scene.parameters.time_limit));
   const Task& task = scene.tasks[static_cast<size_t>(o.task)];
   const RobotModel& robot = task_robot(scene, o.task);
-  const fs::path dir = o.out_dir.empty() ? fs::path("out") / scene.name : fs::path(o.out_dir);
-  // Before planning: a folder that cannot be made must not cost a whole run first.
-  make_output_folder(dir.string());
+  // Before planning: a folder that cannot be made or written must not cost a whole run first.
+  StagedOutputs out(o.out_dir.empty() ? fs::path("out") / scene.name : fs::path(o.out_dir));
 
   SolveOptions options;
   options.parameters = scene.parameters;  // the file's values with the command line's overrides
@@ -284,24 +334,36 @@ int run_plan(const PlanCommandOptions& o) {
   options.sample_dt = o.dt;
   options.search.max_restarts = o.restarts;
   options.search.restart_other_order = o.restarts > 0;
+  options.search.termination = interrupted;
   ProgressLine progress(!o.quiet);
   ProgressCallback callback = [&](const PlanProgress& p) { progress(p); };
   options.search.progress = &callback;
+  set_phase("planning");
   const Solution solution = solve(PlanningProblem{&scene, o.task, {}}, options);
   progress.finish();
+  throw_if_interrupted();
   const PlanResult& result = solution.plan;
   if (result.status == PlanStatus::InvalidStart || result.status == PlanStatus::InvalidGoal)
     throw InputError(scene.source_file, task.source_line, result.message);
 
-  PlanOutputs files{dir / (scene.name + ".csv"), dir / (scene.name + ".basepoints.csv"),
-                    dir / (scene.name + ".summary.json"), {}};
-  write_file_atomically(files.csv.string(), [&](std::ostream& out) { write_trajectory_csv(out, robot, solution.samples); });
-  write_file_atomically(files.base_points.string(),
-                        [&](std::ostream& out) { write_basepoints_csv(out, robot, result.base_points); });
+  set_phase("writing the trajectory");
+  const std::string stem = output_stem(scene, o.task);
+  PlanOutputs files{out.final_path(stem + ".csv"), out.final_path(stem + ".basepoints.csv"),
+                    out.final_path(stem + ".summary.json"), {}, {}};
+  write_file_atomically(out.path(stem + ".csv").string(),
+                        [&](std::ostream& f) { write_trajectory_csv(f, robot, solution.samples); });
+  write_file_atomically(out.path(stem + ".basepoints.csv").string(),
+                        [&](std::ostream& f) { write_basepoints_csv(f, robot, result.base_points); });
+  throw_if_interrupted();
+  set_phase("drawing the pictures");
   if (o.render.enabled)
-    files.pictures = write_pictures(scene, o.task, solution.samples, &result.base_points, o.render, dir);
+    files.pictures = write_plan_pictures(scene, o.task, solution.samples, &result.base_points, o.render, out, stop,
+                                         files.note);
+  set_phase("writing the summary");
   const nlohmann::json summary = summary_json(o, scene, solution, files);
-  write_file_atomically(files.summary.string(), [&](std::ostream& out) { out << summary.dump(2) << "\n"; });
+  write_file_atomically(out.path(stem + ".summary.json").string(), [&](std::ostream& f) { f << summary.dump(2) << "\n"; });
+  throw_if_interrupted();
+  out.commit();
   print_outcome(scene, solution, files);
   return solution.solved() ? kExitOk : kExitNotSolved;
 }
@@ -335,6 +397,7 @@ int run_rate(const RateOptions& o) {
 }
 
 int run_verify(const VerifyOptions& o) {
+  set_phase("verifying the trajectory");
   Scene scene = load_for_task(o.scene, o.task, o.overrides);
   const RobotModel& robot = task_robot(scene, o.task);
   SampledTrajectory s = read_trajectory_csv(o.trajectory, robot);
@@ -349,15 +412,23 @@ int run_verify(const VerifyOptions& o) {
 }
 
 int run_render(const RenderCommandOptions& o) {
+  const TerminationCondition interrupted = signal_termination();
+  set_phase("drawing the pictures");
   Scene scene = load_for_task(o.scene, o.task, ParameterOverrides{});
   const RobotModel& robot = task_robot(scene, o.task);
   SampledTrajectory s = read_trajectory_csv(o.trajectory, robot);
   if (s.effort.empty() || s.effort.front().size() == 0) add_efforts(robot, scene.gravity, s);
   BasePointTrajectory bp;
   if (!o.basepoints.empty()) bp = read_basepoints_csv(o.basepoints, robot);
-  const fs::path dir = o.out_dir.empty() ? fs::path("out") / scene.name : fs::path(o.out_dir);
-  make_output_folder(dir.string());
-  auto written = write_pictures(scene, o.task, s, o.basepoints.empty() ? nullptr : &bp, o.render, dir);
+  StagedOutputs out(o.out_dir.empty() ? fs::path("out") / scene.name : fs::path(o.out_dir));
+  std::vector<std::string> written;
+  try {
+    written = write_pictures(scene, o.task, s, o.basepoints.empty() ? nullptr : &bp, o.render, out, interrupted);
+  } catch (const Terminated&) {
+    throw_if_interrupted();
+    throw;
+  }
+  out.commit();
   std::cout << "wrote";
   for (const auto& p : written) std::cout << " " << p;
   std::cout << "\n";
