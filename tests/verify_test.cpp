@@ -129,6 +129,31 @@ TEST(Verify, AHugeIntervalStopsAtTheBudget) {
   EXPECT_LE(r.bisection_steps, kVerifyBisectionBudget + kVerifyStepsPerInterval);
 }
 
+// A termination condition that says stop ends the collision check with a "not verified"
+// violation at once, instead of running the whole budget. Fails if verify ignores
+// VerifyOptions::termination (it would then spend the budget of the test above).
+TEST(Verify, AStopConditionEndsTheCollisionCheck) {
+  const Scene scene = track_scene("bang_bang_point_to_point", 1.0, 3.0);
+  SampledTrajectory s;
+  s.t = {0, 1e9};
+  for (double q : {0.0, 1.0}) {
+    TrajectoryState st;
+    st.q = st.qd = st.qdd = Eigen::VectorXd::Zero(1);
+    st.q[0] = q;
+    s.states.push_back(st);
+  }
+  VerifyOptions options;
+  options.precision = 0.01;
+  options.trajectory_type = TrajectoryType::BangBangPointToPoint;
+  options.termination = TerminationCondition::after(0);
+  const VerifyResult r = verify_trajectory(scene, 0, s, options);
+  EXPECT_FALSE(r.ok);
+  const Violation* stopped = find(r, Violation::Kind::Budget);
+  ASSERT_NE(stopped, nullptr);
+  EXPECT_NE(stopped->message.find("stopped"), std::string::npos) << stopped->message;
+  EXPECT_LE(r.bisection_steps, 64);
+}
+
 // Fails if a denormal time step gets through (it gave a false collision at t = 5e-321).
 TEST(Verify, ADenormalTimeStepIsAnInputError) {
   const Scene scene = track_scene("bang_bang_point_to_point", 1.0, 3.0);

@@ -84,7 +84,13 @@ nlohmann::json parameters_json(const PlannerParameters& p) {
 
 nlohmann::json verify_json(const VerifyResult& v) {
   nlohmann::json violations = nlohmann::json::array();
-  for (const auto& x : v.violations) violations.push_back({{"kind", to_string(x.kind)}, {"t", x.t}, {"message", x.message}});
+  for (const auto& x : v.violations)
+    violations.push_back({{"kind", to_string(x.kind)},
+                          {"t", x.t},
+                          {"count", x.count},
+                          {"worst", x.worst},
+                          {"excess", x.excess},
+                          {"message", x.message}});
   return {{"ok", v.ok},
           {"samples", v.samples},
           {"intervals_checked", v.intervals_checked},
@@ -224,13 +230,14 @@ namespace {
 
 /// The largest collision and torque section ratings of a result.
 struct WorstRatings {
-  double collision = 0, torque = 0;
+  double collision = 0, torque = 0, limits = 0;
 };
 WorstRatings worst_ratings(const PlanResult& result) {
   WorstRatings w;
   for (const auto& r : result.section_ratings) {
     w.collision = std::max(w.collision, r.collision);
     w.torque = std::max(w.torque, r.torque);
+    w.limits = std::max(w.limits, r.limits);
   }
   return w;
 }
@@ -284,7 +291,11 @@ nlohmann::json summary_json(const PlanCommandOptions& o, const Scene& scene, con
       {"solved", solution.solved()},
       {"exact_safety_needed", result.exact_safety_needed},
       {"base_points", result.base_points.points.size()},
-      {"ratings", {{"collision", worst.collision}, {"torque", worst.torque}, {"worst_section", result.worst_rating}}},
+      {"ratings",
+       {{"collision", worst.collision},
+        {"torque", worst.torque},
+        {"limits", worst.limits},
+        {"worst_section", result.worst_rating}}},
       {"verification", verify_json(solution.verification)},
       {"verification_skipped", solution.verification_skipped},
       {"parameters", parameters_json(scene.parameters)},
@@ -303,7 +314,8 @@ void print_outcome(const Scene& scene, const Solution& solution, const PlanOutpu
   const WorstRatings worst = worst_ratings(solution.plan);
   std::cout << scene.name << ": " << status_text(solution) << " in " << std::fixed << std::setprecision(2)
             << ps.wall_seconds << std::defaultfloat << " s, " << solution.plan.base_points.points.size()
-            << " base points, collision rating " << worst.collision << ", torque rating " << worst.torque << "\n";
+            << " base points, collision rating " << worst.collision << ", torque rating " << worst.torque
+            << (worst.limits > 0 ? ", limit rating " + std::to_string(worst.limits) : std::string()) << "\n";
   if (ps.restarts > 0)
     std::cout << "  the first search gave up; it was run again from the straight trajectory " << ps.restarts
               << (ps.restarts == 1 ? " time" : " times") << ", first with the move list in the other order (bottom-up / top-down)\n";

@@ -52,9 +52,12 @@ bool sample_and_verify(const PlanningProblem& problem, const SolveOptions& optio
   if (stop.flagged()) return false;
   add_efforts(scene.robots[static_cast<size_t>(task.robot)], scene.gravity, solution.samples);
   if (stop()) return false;
-  // verify_trajectory takes no termination condition: it runs to its end once started.
-  solution.verification = verify_trajectory(scene, problem.task, solution.samples, options.parameters.precision,
-                                            problem.moving_bodies);
+  VerifyOptions verify;
+  verify.precision = options.parameters.precision;
+  verify.trajectory_type = options.parameters.trajectory_type;
+  verify.moving_bodies = problem.moving_bodies;
+  verify.termination = stop;  // a re-check cut short is a Budget violation: not solved
+  solution.verification = verify_trajectory(scene, problem.task, solution.samples, verify);
   return true;
 }
 

@@ -265,19 +265,23 @@ void check_efforts(Recorder& rec, const Scene& scene, const RobotModel& robot, c
   }
 }
 
-/// Thrown by BudgetedTrajectory when the bisection budget is spent.
-struct BudgetSpent {};
+/// Thrown by BudgetedTrajectory when the bisection budget is spent, or when the termination
+/// condition says stop (`stopped`).
+struct BudgetSpent {
+  bool stopped = false;
+};
 
 /// A Trajectory that counts evaluate() calls — one per bisection step of first_collision —
 /// and stops the collision check (throws BudgetSpent) past the budget. Everything else passes through.
 class BudgetedTrajectory final : public Trajectory {
  public:
-  BudgetedTrajectory(const Trajectory& inner, long long& steps, long long budget)
-      : inner_(inner), steps_(steps), budget_(budget) {}
+  BudgetedTrajectory(const Trajectory& inner, long long& steps, long long budget, const TerminationCondition& stop)
+      : inner_(inner), steps_(steps), budget_(budget), stop_(stop) {}
   TrajectoryType type() const override { return inner_.type(); }
   const BasePointTrajectory& base_points() const override { return inner_.base_points(); }
   void evaluate(double t, TrajectoryState& state) const override {
-    if (++steps_ > budget_) throw BudgetSpent{};
+    if (++steps_ > budget_) throw BudgetSpent{false};
+    if (steps_ % 64 == 0 && stop_()) throw BudgetSpent{true};  // a clock read every 64 steps
     inner_.evaluate(t, state);
   }
   int section_of(double t) const override { return inner_.section_of(t); }
@@ -292,32 +296,34 @@ class BudgetedTrajectory final : public Trajectory {
   const Trajectory& inner_;
   long long& steps_;
   long long budget_;
+  const TerminationCondition& stop_;
 };
 
 /// Collision over every sample interval that passed the continuity check (`joined`), with the
 /// exact safety distances (7.3), within the budget of bisection steps (verify.h). Excess: 1 for a
 /// collision, 0 for an approach closer than p (so a collision is the one reported).
 void check_collisions(Recorder& rec, const Scene& scene, const Task& task, const SampledTrajectory& s,
-                      const Eigen::VectorXd& acc, const std::vector<char>& joined, double precision,
-                      const std::vector<Obstacle>& moving_bodies) {
-  CollisionWorld world = make_collision_world(scene, task.robot, moving_bodies);
+                      const Eigen::VectorXd& acc, const std::vector<char>& joined, const VerifyOptions& options) {
+  CollisionWorld world = make_collision_world(scene, task.robot, options.moving_bodies);
   CollisionRatingData data = make_collision_rating_data(world);
-  auto hermite = make_sampled_trajectory(s, acc, scene.parameters.trajectory_type);
+  auto hermite = make_sampled_trajectory(s, acc, options.trajectory_type);
   VerifyResult& r = rec.result();
   const long long budget = kVerifyBisectionBudget + kVerifyStepsPerInterval * hermite->num_sections();
-  const BudgetedTrajectory budgeted(*hermite, r.bisection_steps, budget);
+  const BudgetedTrajectory budgeted(*hermite, r.bisection_steps, budget, options.termination);
   for (int i = 0; i < hermite->num_sections(); ++i) {
     if (!joined[static_cast<size_t>(i)]) continue;
     SectionCollision c;
     try {
-      c = first_collision(world, data, budgeted, i, precision);
-    } catch (const BudgetSpent&) {
-      r.bisection_steps = budget;
+      c = first_collision(world, data, budgeted, i, options.precision);
+    } catch (const BudgetSpent& spent) {
+      if (!spent.stopped) r.bisection_steps = budget;
       const int left = hermite->num_sections() - i;
       rec.add(Violation::Kind::Budget, s.t[static_cast<size_t>(i)], left, left, [&] {
-        return "budget exceeded: the collision check stopped after " + std::to_string(budget) +
-               " bisection steps at t = " + fmt(s.t[static_cast<size_t>(i)]) + " s, " + std::to_string(left) +
-               " of " + std::to_string(hermite->num_sections()) + " intervals unchecked";
+        const std::string why = spent.stopped ? "stopped (time limit or signal): the collision check ended"
+                                              : "budget exceeded: the collision check stopped after " +
+                                                    std::to_string(budget) + " bisection steps";
+        return why + " at t = " + fmt(s.t[static_cast<size_t>(i)]) + " s, " + std::to_string(left) + " of " +
+               std::to_string(hermite->num_sections()) + " intervals unchecked";
       });
       return;
     }
@@ -334,6 +340,15 @@ void check_collisions(Recorder& rec, const Scene& scene, const Task& task, const
 
 VerifyResult verify_trajectory(const Scene& scene, int task_index, const SampledTrajectory& s, double precision,
                                const std::vector<Obstacle>& moving_bodies) {
+  VerifyOptions options;
+  options.precision = precision;
+  options.trajectory_type = scene.parameters.trajectory_type;
+  options.moving_bodies = moving_bodies;
+  return verify_trajectory(scene, task_index, s, options);
+}
+
+VerifyResult verify_trajectory(const Scene& scene, int task_index, const SampledTrajectory& s,
+                               const VerifyOptions& options) {
   if (task_index < 0 || task_index >= static_cast<int>(scene.tasks.size()))
     throw InputError(scene.source_file, 0, "task index " + std::to_string(task_index) + " out of range");
   const Task& task = scene.tasks[static_cast<size_t>(task_index)];
@@ -351,7 +366,7 @@ VerifyResult verify_trajectory(const Scene& scene, int task_index, const Sampled
     if (i + 1 < s.t.size()) joined[i] = check_continuity(rec, robot, s, acc, i);
   }
   check_efforts(rec, scene, robot, s);
-  check_collisions(rec, scene, task, s, acc, joined, precision, moving_bodies);
+  check_collisions(rec, scene, task, s, acc, joined, options);
   rec.finish();
   std::stable_sort(result.violations.begin(), result.violations.end(),
                    [](const Violation& a, const Violation& b) { return a.t < b.t; });

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "model/model.h"
+#include "termination/termination.h"
 #include "trajectory/trajectory.h"
 
 namespace tvplan {
@@ -75,5 +76,19 @@ constexpr double kMinSampleInterval = 1e-9;
 /// links of a robot planned before: moving_bodies/moving_bodies.h).
 VerifyResult verify_trajectory(const Scene& scene, int task, const SampledTrajectory& trajectory, double precision,
                                const std::vector<Obstacle>& moving_bodies = {});
+
+/// How to verify, for callers that plan (solve()): the same parameters as the search.
+struct VerifyOptions {
+  double precision = 0.01;  ///< p [m] of the interval collision test
+  /// How consecutive samples are joined between them (make_sampled_trajectory): the type the
+  /// trajectory was planned with. The overload above takes the scene's.
+  TrajectoryType trajectory_type = TrajectoryType::BangBangPath;
+  std::vector<Obstacle> moving_bodies;  ///< besides the scene's obstacles
+  /// Checked every few bisection steps; when it says stop, the collision check ends with a
+  /// Budget violation ("not verified: stopped") naming the intervals left unchecked.
+  TerminationCondition termination = TerminationCondition::never();
+};
+VerifyResult verify_trajectory(const Scene& scene, int task, const SampledTrajectory& trajectory,
+                               const VerifyOptions& options);
 
 }  // namespace tvplan
