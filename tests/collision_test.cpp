@@ -710,5 +710,69 @@ TEST(CollisionStaticRating, ParentCollisionPropagatesToChildren) {
   EXPECT_EQ(rate_configuration(w.world, w.data, d, &per_link), 0);
 }
 
+
+// ---- link–obstacle exclusions ----------------------------------------------------------------
+
+/// A base box sunk 1 cm into a table, and a second link 0.8 m from a post (and 0.99 m above the
+/// table): with (base, table) excluded nothing collides, and every query must say so.
+World bolted_base(bool exclude) {
+  RobotModel robot = chain_robot({{box({0.2, 0.2, 0.2})}, {box({0.2, 0.2, 0.2})}});
+  if (exclude) robot.obstacle_collision_excluded = {{0, 0}};
+  return World(std::move(robot), {obstacle("table", {box({1, 1, 0.1})}, translation(0, 0, -0.14)),
+                                  obstacle("post", {box({0.2, 0.2, 0.2})}, translation(1, 0, 1))});
+}
+
+TEST(CollisionExclusions, EveryQuerySkipsAnExcludedLinkObstaclePair) {
+  // Fails if any query still tests (base, table): it would see the 1 cm overlap.
+  const std::vector<Pose> X_WL = {Pose::Identity(), translation(0, 0, 1)};
+  for (bool exclude : {false, true}) {
+    SCOPED_TRACE(exclude ? "excluded" : "tested");
+    World w = bolted_base(exclude);
+    w.place(X_WL);
+    EXPECT_EQ(is_tested(w.world, {0, BodyId::obstacle(0)}), !exclude);
+    EXPECT_TRUE(is_tested(w.world, {0, BodyId::obstacle(1)}));
+    EXPECT_TRUE(is_tested(w.world, {1, BodyId::obstacle(0)}));
+    EXPECT_EQ(w.world.links[0].tested_obstacles, exclude ? std::vector<int>{1} : std::vector<int>({0, 1}));
+    CollisionPair first;
+    EXPECT_EQ(in_collision(w.world, w.data, &first), !exclude);
+    EXPECT_EQ(colliding_pairs(w.world, w.data).size(), exclude ? 0u : 1u);
+    CollisionPair closest;
+    const double nearest = minimum_distance(w.world, w.data, &closest);
+    if (exclude) {
+      EXPECT_NEAR(nearest, 0.8, 1e-9);  // link 1 to the post
+      EXPECT_EQ(describe(w.world, closest), "link 'link1' collides with obstacle 'post'");
+    } else {
+      EXPECT_EQ(nearest, 0);
+      EXPECT_EQ(describe(w.world, first), "link 'link0' collides with obstacle 'table'");
+    }
+    EXPECT_EQ(free_with_safety_distance(w.world, w.data, 0.5), exclude);
+    SafetyDistanceRequest request;
+    request.distances.link.assign(2, 0.25);
+    request.distances.obstacle.assign(2, 0.0);
+    request.decide_every_link = true;
+    request.record_outcomes = true;
+    SafetyDistanceResult result;
+    EXPECT_EQ(free_with_safety_distances(w.world, w.data, request, result), exclude);
+    EXPECT_EQ(result.outcomes[0], exclude ? kFreeOutcome : TestOutcome{0});
+    std::vector<double> per_link;
+    const double rating = rate_configuration(w.world, w.data, 0.01, &per_link);
+    EXPECT_EQ(rating == 0, exclude);
+    EXPECT_EQ(per_link[0] == 0, exclude);
+    EXPECT_EQ(pairs_within_distance(w.world, w.data, 0.01).size(), exclude ? 0u : 1u);
+    // The pair queries measure the pair they are given, excluded or not.
+    EXPECT_FALSE(pair_free_with_distance(w.world, w.data, {0, BodyId::obstacle(0)}, 0.01));
+  }
+}
+
+TEST(CollisionExclusions, AnExclusionOutsideTheSceneIsAnInputError) {
+  // Fails if make_collision_world accepts an obstacle index the scene does not have.
+  RobotModel robot = chain_robot({{box({0.2, 0.2, 0.2})}});
+  robot.obstacle_collision_excluded = {{0, 1}};
+  Scene scene;
+  scene.robots.push_back(robot);
+  scene.obstacles.push_back(obstacle("table", {box({1, 1, 0.1})}, translation(0, 0, -0.14)));
+  EXPECT_THROW(make_collision_world(scene, 0), InputError);
+}
+
 }  // namespace
 }  // namespace tvplan

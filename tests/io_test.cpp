@@ -2,7 +2,9 @@
 // motions and σ, the demo scene's promises), every bad scene under tests/bad_scenes/ with its
 // exact message, and the CSV readers/writers.
 #include <gtest/gtest.h>
+#include <muParser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -654,7 +656,8 @@ const std::vector<std::string> kBadScenes = {
     "negative_torque_limit", "non_finite_in_list", "non_finite_number", "periodic_keyframes_jump", "start_outside_limits",
     "task_unknown_robot", "topology_base_as_child", "topology_cycle", "topology_two_parents", "topology_unconnected_link",
     "topology_unknown_parent", "unknown_attribute", "unknown_element", "unknown_unit", "unreadable_mesh_file",
-    "wrong_configuration_size", "wrong_enumeration", "wrong_value_type", "wrong_vector_length"};
+    "wrong_configuration_size", "wrong_enumeration", "wrong_value_type", "wrong_vector_length",
+    "exclude_obstacle_unknown_link", "exclude_obstacle_unknown_obstacle", "stream_copy_name_taken"};
 
 INSTANTIATE_TEST_SUITE_P(Files, IoBadScene, ::testing::ValuesIn(kBadScenes),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
@@ -866,6 +869,90 @@ TEST(IoCsv, AtomicWriteLeavesNothingBehindOnFailure) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.message(), "cannot create a temporary file next to it");
   }
+}
+
+
+// ---------------------------------------------------------------------------------------------
+// Repeating motion (issue 19 item 6): the formula functions, streams of parts, and link–obstacle
+// exclusions.
+
+/// One moving obstacle whose x is `x`, in a scene with a 1-dof slider, over tasks [0, 10] s.
+std::string formula_scene(const std::string& x, const std::string& speed, const std::string& extra = "") {
+  return "<scene><robot name='r'><link name='base'><box size='0.1 0.1 0.1'/></link></robot>"
+         "<obstacle name='part'><box size='0.1 0.1 0.1'/><formula x='" + x + "' y='5'><max_speed translational='" +
+         speed + "' rotational='0'/></formula>" + extra + "</obstacle>"
+         "<task name='t'><start t='0' q=''/><goal t='10' q=''/></task></scene>";
+}
+
+double x_at(const Obstacle& o, double t) { return o.motion->pose(t).translation().x(); }
+
+TEST(IoFormulaFunctions, ModIsFlooredAndTheOthersAsDocumented) {
+  // Fails if mod is C's fmod (negative results for negative x) or a function is missing.
+  auto value = [](const std::string& f, double t) {
+    mu::Parser parser;
+    parser.DefineVar("t", &t);
+    define_formula_functions(parser);
+    parser.SetExpr(f);
+    return parser.Eval();
+  };
+  EXPECT_DOUBLE_EQ(value("mod(t, 3)", 7), 1);
+  EXPECT_DOUBLE_EQ(value("mod(t - 8, 3)", 7), 2);   // mod(-1, 3) = 2, in [0, 3)
+  EXPECT_DOUBLE_EQ(value("mod(t - 13, 3)", 7), 0);  // mod(-6, 3) = 0
+  EXPECT_DOUBLE_EQ(value("mod(t, -3)", 7), -2);     // in (-3, 0] for a negative divisor
+  EXPECT_DOUBLE_EQ(value("mod(t*0.5, 0.4)", 7), 0.3);
+  EXPECT_DOUBLE_EQ(value("floor(t - 7.5)", 7), -1);
+  EXPECT_DOUBLE_EQ(value("ceil(t - 7.5)", 7), 0);
+  EXPECT_DOUBLE_EQ(value("clamp(t, 2, 5)", 7), 5);
+  EXPECT_DOUBLE_EQ(value("clamp(t, 2, 5)", 1), 2);
+  EXPECT_DOUBLE_EQ(value("clamp(t, 2, 5)", 3), 3);
+  EXPECT_DOUBLE_EQ(value("step(t - 7)", 7), 1);
+  EXPECT_DOUBLE_EQ(value("step(t - 7.01)", 7), 0);
+  // In a scene: a continuous formula moves as written; a wrapping one jumps, and the σ check
+  // refuses it (no speed bound holds across a jump).
+  const Scene s = parse_scene(formula_scene("clamp(t, 2, 5) + step(t - 7)*(t - 7)", "1"), "f.xml");
+  EXPECT_DOUBLE_EQ(x_at(s.obstacles[0], 1), 2);
+  EXPECT_DOUBLE_EQ(x_at(s.obstacles[0], 8), 6);
+  EXPECT_NE(parse_error(formula_scene("mod(t, 3)", "1")).find("the formula moves faster"), std::string::npos);
+}
+
+TEST(IoStream, ExpandsIntoDelayedCopies) {
+  // Fails if the copies are missing, misnamed, or not the template delayed by k·interval.
+  const Scene s = parse_scene(formula_scene("clamp(-1 + 0.5*t, -3, 3)", "0.5", "<stream count='4' interval='2'/>"), "s.xml");
+  ASSERT_EQ(s.obstacles.size(), 4u);
+  for (int k = 0; k < 4; ++k) {
+    const Obstacle& o = s.obstacles[static_cast<size_t>(k)];
+    EXPECT_EQ(o.name, "part." + std::to_string(k));
+    EXPECT_EQ(o.sigma.translational, 0.5);
+    EXPECT_FALSE(o.is_static());
+    for (double t : {0.0, 1.5, 4.0, 9.0})
+      EXPECT_DOUBLE_EQ(x_at(o, t), std::clamp(-1 + 0.5 * (t - 2 * k), -3.0, 3.0)) << o.name << " t = " << t;
+    EXPECT_DOUBLE_EQ(o.motion->pose(3).translation().y(), 5);
+  }
+  // σ is checked where the last copy reads the template: 6 s before the tasks' start, where
+  // this formula moves at 2 m/s (before t = 0) although it is at rest over [0, 10] s.
+  EXPECT_NE(parse_error(formula_scene("step(-t)*2*t", "1.5", "<stream count='4' interval='2'/>")).find("moves faster, up to 2"),
+            std::string::npos);
+  EXPECT_EQ(parse_error(formula_scene("step(-t)*2*t", "1.5")), "");
+  EXPECT_EQ(parse_error(formula_scene("0", "0", "<stream count='2' interval='1'/>")),
+            "a <stream> repeats a moving obstacle: obstacle 'part' does not move, so its copies would all stand in one place");
+}
+
+TEST(IoExclusions, ExcludeObstacleNamesAnObstacleOrEveryCopyOfAStream) {
+  // Fails if the names are not resolved to (link, obstacle index) pairs, or a stream's copies
+  // are not all excluded.
+  const std::string xml =
+      "<scene><robot name='r'><link name='base'><box size='0.1 0.1 0.1'/></link>"
+      "<exclude_obstacle link='base' obstacle='table'/><exclude_obstacle link='base' obstacle='part'/>"
+      "<exclude_obstacle link='base' obstacle='part.1'/></robot>"
+      "<obstacle name='table'><box size='1 1 0.1'/></obstacle>"
+      "<obstacle name='part'><box size='0.1 0.1 0.1'/><formula x='t'><max_speed translational='1' rotational='0'/>"
+      "</formula><stream count='2' interval='1'/></obstacle>"
+      "<obstacle name='wall'><box size='1 1 0.1'/></obstacle>"
+      "<task name='t'><start t='0' q=''/><goal t='1' q=''/></task></scene>";
+  const Scene s = parse_scene(xml, "x.xml");
+  EXPECT_EQ(s.robots[0].obstacle_collision_excluded, (std::vector<std::pair<int, int>>{{0, 0}, {0, 1}, {0, 2}}));
+  const CollisionWorld w = make_collision_world(s, 0);
+  EXPECT_EQ(w.links[0].tested_obstacles, std::vector<int>{3});
 }
 
 }  // namespace

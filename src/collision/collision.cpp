@@ -135,6 +135,25 @@ ObstacleCollisionGeometry obstacle_geometry(const Obstacle& ob, const std::strin
   return g;
 }
 
+/// Every link's tested_obstacles: the obstacles with triangles, minus the robot's excluded
+/// (link, obstacle) pairs. The one place that decides which link–obstacle pairs exist.
+void obstacle_pairs(const RobotModel& r, CollisionWorld& w) {
+  std::set<std::pair<int, int>> excluded;
+  for (auto [l, o] : r.obstacle_collision_excluded) {
+    if (l < 0 || l >= w.num_links() || o < 0 || o >= w.num_scene_obstacles)
+      throw InputError("", r.source_line,
+                       "robot '" + r.name + "': excluded link–obstacle pair (" + std::to_string(l) + ", " +
+                           std::to_string(o) + ") outside the robot's links or the scene's obstacles");
+    excluded.insert({l, o});
+  }
+  for (int l = 0; l < w.num_links(); ++l) {
+    LinkCollisionGeometry& L = w.links[static_cast<size_t>(l)];
+    if (!L.mesh) continue;
+    for (int o = 0; o < w.num_obstacles(); ++o)
+      if (w.obstacles[static_cast<size_t>(o)].mesh && !excluded.count({l, o})) L.tested_obstacles.push_back(o);
+  }
+}
+
 }  // namespace
 
 CollisionWorld make_collision_world(const Scene& scene, int robot, std::vector<Obstacle> moving_bodies) {
@@ -151,6 +170,7 @@ CollisionWorld make_collision_world(const Scene& scene, int robot, std::vector<O
   for (const Obstacle& ob : scene.obstacles) w.obstacles.push_back(obstacle_geometry(ob, "obstacle"));
   w.num_scene_obstacles = w.num_obstacles();
   for (const Obstacle& ob : moving_bodies) w.obstacles.push_back(obstacle_geometry(ob, "moving body"));
+  obstacle_pairs(r, w);
   return w;
 }
 
@@ -215,19 +235,14 @@ bool fcl_pair_collides(CollisionData& data, const fcl::CollisionObjectd& a, cons
   return data.collision_result.isCollision();
 }
 
-// Visits every tested pair with triangles on both sides: links base → tips against all
-// obstacles, then the self pairs. f(pair) returns true to stop; returns whether it stopped.
+// Visits every tested pair (with triangles on both sides, not excluded): links base → tips
+// against their tested obstacles, then the self pairs. f(pair) returns true to stop; returns
+// whether it stopped.
 template <class F>
 bool for_each_pair(const CollisionWorld& world, F&& f) {
-  for (int l : world.link_order) {
-    const auto& L = world.links[static_cast<size_t>(l)];
-    if (!L.mesh) continue;
-    for (int o = 0; o < world.num_obstacles(); ++o) {
-      const auto& O = world.obstacles[static_cast<size_t>(o)];
-      if (!O.mesh) continue;
+  for (int l : world.link_order)
+    for (int o : world.links[static_cast<size_t>(l)].tested_obstacles)
       if (f(CollisionPair{l, BodyId::obstacle(o)})) return true;
-    }
-  }
   for (auto [a, b] : world.self_pairs)
     if (f(CollisionPair{a, BodyId::link(b)})) return true;
   return false;
@@ -318,9 +333,8 @@ struct SafetyTest {
   /// The first obstacle link l is too close to, or −1.
   int first_blocking_obstacle(int l, const Pose& X_LW) {
     const auto& L = world.links[static_cast<size_t>(l)];
-    for (int o = 0; o < world.num_obstacles(); ++o) {
+    for (int o : L.tested_obstacles) {
       const auto& O = world.obstacles[static_cast<size_t>(o)];
-      if (!O.mesh) continue;
       const double d = request.distances.link[static_cast<size_t>(l)] + request.distances.obstacle[static_cast<size_t>(o)];
       std::pair<int, int>* witness =
           &data.witness[static_cast<size_t>(l) * world.obstacles.size() + static_cast<size_t>(o)];
@@ -411,12 +425,10 @@ bool free_with_safety_distance(const CollisionWorld& world, CollisionData& data,
     const auto& L = world.links[static_cast<size_t>(l)];
     if (!L.mesh) continue;
     const Pose X_LW = data.X_WL[static_cast<size_t>(l)].inverse();
-    for (int o = 0; o < world.num_obstacles(); ++o) {
-      const auto& O = world.obstacles[static_cast<size_t>(o)];
-      if (O.mesh && !detail::free_with_distance(*L.mesh, *O.mesh, X_LW * data.X_WO[static_cast<size_t>(o)], d,
-                                                data.stack))
+    for (int o : L.tested_obstacles)
+      if (!detail::free_with_distance(*L.mesh, *world.obstacles[static_cast<size_t>(o)].mesh,
+                                      X_LW * data.X_WO[static_cast<size_t>(o)], d, data.stack))
         return false;
-    }
   }
   for (auto [a, b] : world.self_pairs) {
     const Pose X_AB = data.X_WL[static_cast<size_t>(a)].inverse() * data.X_WL[static_cast<size_t>(b)];
@@ -425,6 +437,19 @@ bool free_with_safety_distance(const CollisionWorld& world, CollisionData& data,
       return false;
   }
   return true;
+}
+
+bool is_tested(const CollisionWorld& world, const CollisionPair& pair) {
+  const LinkCollisionGeometry& L = world.links[static_cast<size_t>(pair.link)];
+  switch (pair.other.kind) {
+    case BodyId::Kind::Obstacle:
+      return std::binary_search(L.tested_obstacles.begin(), L.tested_obstacles.end(), pair.other.index);
+    case BodyId::Kind::Link: {
+      const std::pair<int, int> ab(std::min(pair.link, pair.other.index), std::max(pair.link, pair.other.index));
+      return std::find(world.self_pairs.begin(), world.self_pairs.end(), ab) != world.self_pairs.end();
+    }
+  }
+  throw std::logic_error("is_tested: unknown body kind");
 }
 
 bool pair_free_with_distance(const CollisionWorld& world, CollisionData& data, const CollisionPair& p, double d) {
@@ -441,6 +466,15 @@ double pair_distance(const CollisionWorld& world, CollisionData& data, const Col
   fcl::distance(data.link_objects[static_cast<size_t>(p.link)].get(), &other_object(data, p.other),
                 data.distance_request, data.distance_result);
   return std::max(0.0, data.distance_result.min_distance);
+}
+
+std::vector<CollisionPair> pairs_within_distance(const CollisionWorld& world, CollisionData& data, double d) {
+  std::vector<CollisionPair> out;
+  for_each_pair(world, [&](const CollisionPair& p) {
+    if (!pair_free_with_distance(world, data, p, d)) out.push_back(p);
+    return false;
+  });
+  return out;
 }
 
 double minimum_distance(const CollisionWorld& world, CollisionData& data, CollisionPair* closest) {

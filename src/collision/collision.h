@@ -93,6 +93,10 @@ struct LinkCollisionGeometry {
   std::vector<double> centre_distances;
   int parent = -1;                   ///< parent link, −1 for the base
   std::vector<int> rating_partners;  ///< links whose triangles count for C_l (not l, not its descendants, not excluded)
+  /// The obstacles this link is tested against, ascending: those with triangles that
+  /// RobotModel::obstacle_collision_excluded does not exclude (empty for a link without
+  /// triangles). Every query over link × obstacle pairs goes through this list.
+  std::vector<int> tested_obstacles;
 };
 
 /// Collision data of one obstacle (of the scene, or a moving body), fixed at construction.
@@ -124,8 +128,10 @@ struct CollisionWorld {
 
 /// Builds the world of robot `robot` among the scene's obstacles and `moving_bodies` (each with
 /// a motion and a σ that bounds it, as for the scene's obstacles; see moving_bodies.h for the
-/// links of other robots). Throws InputError (naming the shape's source line) for malformed
-/// meshes, a body without motion, or a bad robot index.
+/// links of other robots). The robot's obstacle_collision_excluded pairs are left out of every
+/// test (moving bodies are never excluded). Throws InputError (naming the shape's source line)
+/// for malformed meshes, a body without motion, an exclusion outside the robot or the scene,
+/// or a bad robot index.
 CollisionWorld make_collision_world(const Scene& scene, int robot, std::vector<Obstacle> moving_bodies = {});
 
 /// Per-query scratch: FCL objects, requests and results, placements of all bodies.
@@ -165,7 +171,7 @@ CollisionData make_collision_data(const CollisionWorld& world);
 /// Places the links at X_WL (size num_links) and every obstacle at X_WO(t).
 void place_bodies(const CollisionWorld& world, CollisionData& data, const std::vector<Pose>& X_WL, double t);
 
-/// Yes/no collision of the placed bodies: every link against every obstacle, and the
+/// Yes/no collision of the placed bodies: every link against its tested obstacles, and the
 /// self-collision pairs (FCL collide, early exit). If `first` is given it receives the first
 /// colliding pair found (links base → tips).
 bool in_collision(const CollisionWorld& world, CollisionData& data, CollisionPair* first = nullptr);
@@ -232,9 +238,19 @@ bool free_with_safety_distances(const CollisionWorld& world, CollisionData& data
 /// Same, with one safety distance d for every pair (robot against everything).
 bool free_with_safety_distance(const CollisionWorld& world, CollisionData& data, double d);
 
+/// Whether the world tests `pair`: both bodies have triangles and the pair is not excluded
+/// (a self pair in self_pairs, a link–obstacle pair in the link's tested_obstacles).
+bool is_tested(const CollisionWorld& world, const CollisionPair& pair);
+
 /// One pair: true if `pair.link` and `pair.other` are farther apart than d ≥ 0 (the same
-/// descent; for tests and for naming what blocks a link).
+/// descent; for tests and for naming what blocks a link). The pair queries below measure the
+/// pair they are given even if the world does not test it (see is_tested).
 bool pair_free_with_distance(const CollisionWorld& world, CollisionData& data, const CollisionPair& pair, double d);
+
+/// Every tested pair of the placed bodies that is not farther apart than d ≥ 0 (colliding
+/// pairs included), in for-each-pair order: links base → tips against their obstacles, then
+/// the self pairs. For `tvplan check`, which names pairs that stay within p.
+std::vector<CollisionPair> pairs_within_distance(const CollisionWorld& world, CollisionData& data, double d);
 
 /// Minimum distance between the placed bodies over all tested pairs (FCL distance; 0 when
 /// in collision) [m]. Slow: for tests and reports, never for planning. `closest` gets the pair.

@@ -120,7 +120,11 @@ Rules make_rules() {
                      {}};
   r["camera"] = {{{"eye"}, {"target"}, {"up"}, {"fov"}}, {}};
   r["robot"] = {{{"name", true}},
-                {{{"origin"}, 0, 1}, {{"link"}, 1, kMany}, {{"joint"}, 0, kMany}, {{"self_collision"}, 0, 1}}};
+                {{{"origin"}, 0, 1},
+                 {{"link"}, 1, kMany},
+                 {{"joint"}, 0, kMany},
+                 {{"self_collision"}, 0, 1},
+                 {{"exclude_obstacle"}, 0, kMany}}};
   r["origin"] = {{{"xyz"}, {"rpy"}}, {}};
   r["link"] = {{{"name", true}}, {{shapes, 0, kMany}, {{"inertial"}, 0, 1}, {{"collision_centre"}, 0, 1}}};
   r["box"] = {{{"size", true}, {"xyz"}, {"rpy"}}, {}};
@@ -136,7 +140,9 @@ Rules make_rules() {
   r["follows"] = {{{"joint", true}, {"factor"}, {"offset"}}, {}};
   r["self_collision"] = {{{"exclude_adjacent"}}, {{{"exclude"}, 0, kMany}}};
   r["exclude"] = {{{"link1", true}, {"link2", true}}, {}};
-  r["obstacle"] = {{{"name", true}}, {{shapes, 1, kMany}, {{"pose", "formula", "keyframes"}, 0, 1}}};
+  r["exclude_obstacle"] = {{{"link", true}, {"obstacle", true}}, {}};
+  r["obstacle"] = {{{"name", true}}, {{shapes, 1, kMany}, {{"pose", "formula", "keyframes"}, 0, 1}, {{"stream"}, 0, 1}}};
+  r["stream"] = {{{"count", true}, {"interval", true}}, {}};
   r["pose"] = {pose_coordinates, {}};
   r["formula"] = {with(pose_coordinates, {{"period"}}), {{{"max_speed"}, 1, 1}}};
   r["max_speed"] = {{{"translational", true}, {"rotational", true}}, {}};
@@ -163,6 +169,7 @@ struct PendingSigmaCheck {
   double period = 0;
   std::shared_ptr<const ObstacleMotion> motion;
   MaxSpeed declared;
+  double lead = 0;  ///< [s] a <stream>'s last copy reads the formula this long before the tasks' span
 };
 
 /// A robot's elements by link and joint index, and its links and joints by name.
@@ -285,6 +292,12 @@ class SceneParser {
   Task parse_task(const XMLElement* e, const Scene& scene) const;
   Eigen::VectorXd parse_configuration(const XMLElement* e, const RobotModel& robot, const std::string& task) const;
   void check_sigma(PendingSigmaCheck& check, double t0, double t1) const;
+  void add_obstacle(const XMLElement* e, Obstacle obstacle, std::vector<PendingSigmaCheck>& pending,
+                    std::vector<Obstacle>& obstacles);
+  void add_stream(const XMLElement* e, const XMLElement* stream, const Obstacle& obstacle,
+                  std::vector<PendingSigmaCheck>& pending, std::vector<Obstacle>& obstacles) const;
+  void parse_obstacle_exclusions(const XMLElement* root, Scene& scene) const;
+  std::vector<int> obstacles_named(const XMLElement* e, const XMLAttribute* a, const Scene& scene) const;
 
   double unit_of(JointType type) const { return is_rotational(type) ? units_.angle : units_.length; }
   const std::string& unit_name(JointType type) const {
@@ -295,6 +308,9 @@ class SceneParser {
   std::filesystem::path dir_;
   Rules rules_;
   Units units_;
+  /// Per <obstacle> element name: its first index in Scene::obstacles and how many it became
+  /// (a <stream>'s copies, else 1).
+  std::map<std::string, std::pair<int, int>> obstacle_elements_;
 };
 
 std::vector<double> SceneParser::numbers(const XMLElement* e, const XMLAttribute* a, int count) const {
@@ -788,6 +804,7 @@ std::shared_ptr<const ObstacleMotion> SceneParser::parse_formula(const XMLElemen
     try {
       f.parser->DefineVar("t", f.t.get());
       f.parser->DefineConst("pi", kPi);
+      define_formula_functions(*f.parser);
       f.parser->SetExpr(formulas[k]);
       f.parser->Eval();
     } catch (const mu::Parser::exception_type& error) {
@@ -892,6 +909,94 @@ void SceneParser::check_sigma(PendingSigmaCheck& check, double t0, double t1) co
   if (seen.rotational > check.declared.rotational * (1 + 1e-9) + 1e-12)
     fail_attr(check.max_speed, "rotational", "the formula turns faster, up to " + format_short(seen.rotational / units_.angle) +
                                                  " " + units_.angle_name + "/s" + span);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Streams of identical parts and link–obstacle exclusions.
+
+/// Appends the obstacle of element `e`, or the copies its <stream> makes of it.
+void SceneParser::add_obstacle(const XMLElement* e, Obstacle obstacle, std::vector<PendingSigmaCheck>& pending,
+                               std::vector<Obstacle>& obstacles) {
+  const int first = static_cast<int>(obstacles.size());
+  if (const XMLElement* stream = e->FirstChildElement("stream"))
+    add_stream(e, stream, obstacle, pending, obstacles);
+  else
+    obstacles.push_back(std::move(obstacle));
+  obstacle_elements_[e->Attribute("name")] = {first, static_cast<int>(obstacles.size()) - first};
+}
+
+/// A stream of `count` identical parts, one every `interval` seconds: copy k (named
+/// "<name>.<k>") follows the obstacle's motion k·interval later, o_k(t) = o(t − k·interval).
+/// Each copy moves as the template does, so the template's σ holds for every copy; the σ
+/// check then covers the template from the tasks' start minus (count − 1)·interval. A stream
+/// of an obstacle that never moves would stack its copies in one place: refused.
+void SceneParser::add_stream(const XMLElement* e, const XMLElement* stream, const Obstacle& obstacle,
+                             std::vector<PendingSigmaCheck>& pending, std::vector<Obstacle>& obstacles) const {
+  const std::uint64_t count = unsigned_integer(stream, "count", 1);
+  if (count < 1 || count > 10000) fail_attr(stream, "count", "must be between 1 and 10000");
+  const double interval = positive(stream, "interval", 0);
+  if (!e->FirstChildElement("formula") && !e->FirstChildElement("keyframes"))
+    fail(stream, "a <stream> repeats a moving obstacle: obstacle '" + obstacle.name + "' needs a <formula> or <keyframes>");
+  if (obstacle.is_static())
+    fail(stream, "a <stream> repeats a moving obstacle: obstacle '" + obstacle.name +
+                     "' does not move, so its copies would all stand in one place");
+  if (e->FirstChildElement("formula")) pending.back().lead = static_cast<double>(count - 1) * interval;
+  for (std::uint64_t k = 0; k < count; ++k) {
+    Obstacle copy = obstacle;
+    copy.name = obstacle.name + "." + std::to_string(k);
+    // A copy's name must not be that of another <obstacle> (copies of different streams differ:
+    // the text after the last '.' is the copy number, the text before it the stream's name).
+    for (const XMLElement* o = e->Parent()->FirstChildElement("obstacle"); o; o = o->NextSiblingElement("obstacle"))
+      if (copy.name == o->Attribute("name"))
+        fail(stream, "copy '" + copy.name + "' of the stream has the name of the obstacle at line " +
+                         std::to_string(o->GetLineNum()));
+    copy.motion = make_delayed_motion(obstacle.motion, static_cast<double>(k) * interval);
+    obstacles.push_back(std::move(copy));
+  }
+}
+
+/// The scene obstacles attribute `a` of `e` names: an <obstacle> element (all copies of a
+/// stream) or one copy of a stream by its own name.
+std::vector<int> SceneParser::obstacles_named(const XMLElement* e, const XMLAttribute* a, const Scene& scene) const {
+  const auto element = obstacle_elements_.find(a->Value());
+  std::vector<int> out;
+  if (element != obstacle_elements_.end()) {
+    for (int k = 0; k < element->second.second; ++k) out.push_back(element->second.first + k);
+    return out;
+  }
+  for (std::size_t o = 0; o < scene.obstacles.size(); ++o)
+    if (scene.obstacles[o].name == a->Value()) out.push_back(static_cast<int>(o));
+  if (out.empty()) {
+    std::vector<std::string> names;
+    for (const auto& [name, range] : obstacle_elements_) names.push_back(name);
+    fail_attr(e, a, "the scene has no obstacle of that name" +
+                        (names.empty() ? std::string(" (it has none)") : " (obstacles: " + join(names, ", ") + ")"));
+  }
+  return out;
+}
+
+/// Every robot's <exclude_obstacle link="…" obstacle="…"/>: pairs never tested (a base bolted
+/// to its table). Read after the obstacles, which come after the robots in the file.
+void SceneParser::parse_obstacle_exclusions(const XMLElement* root, Scene& scene) const {
+  std::size_t r = 0;
+  for (const XMLElement* re = root->FirstChildElement("robot"); re; re = re->NextSiblingElement("robot"), ++r) {
+    RobotModel& robot = scene.robots[r];
+    for (const XMLElement* x = re->FirstChildElement("exclude_obstacle"); x; x = x->NextSiblingElement("exclude_obstacle")) {
+      const XMLAttribute* link = required(x, "link");
+      const auto it = std::find_if(robot.links.begin(), robot.links.end(), [&](const Link& l) { return l.name == link->Value(); });
+      if (it == robot.links.end()) {
+        std::vector<std::string> names;
+        for (const Link& l : robot.links) names.push_back(l.name);
+        fail_attr(x, link, "robot '" + robot.name + "' has no link of that name (links: " + join(names, ", ") + ")");
+      }
+      const int l = static_cast<int>(it - robot.links.begin());
+      for (int o : obstacles_named(x, required(x, "obstacle"), scene)) robot.obstacle_collision_excluded.emplace_back(l, o);
+    }
+    std::sort(robot.obstacle_collision_excluded.begin(), robot.obstacle_collision_excluded.end());
+    robot.obstacle_collision_excluded.erase(
+        std::unique(robot.obstacle_collision_excluded.begin(), robot.obstacle_collision_excluded.end()),
+        robot.obstacle_collision_excluded.end());
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1006,8 +1111,9 @@ Scene SceneParser::parse(const std::string& text) {
   std::vector<PendingSigmaCheck> pending;
   for (const XMLElement* o = root->FirstChildElement("obstacle"); o; o = o->NextSiblingElement("obstacle")) {
     unique(o, "an obstacle", name_of(o));
-    scene.obstacles.push_back(parse_obstacle(o, pending));
+    add_obstacle(o, parse_obstacle(o, pending), pending, scene.obstacles);
   }
+  parse_obstacle_exclusions(root, scene);
   for (const XMLElement* t = root->FirstChildElement("task"); t; t = t->NextSiblingElement("task")) {
     unique(t, "a task", name_of(t));
     scene.tasks.push_back(parse_task(t, scene));
@@ -1015,7 +1121,7 @@ Scene SceneParser::parse(const std::string& text) {
   // σ must bound the formula's speed wherever the planner looks: over every task's time span.
   double t0 = kInfinity, t1 = -kInfinity;
   for (const Task& t : scene.tasks) t0 = std::min(t0, t.t_start), t1 = std::max(t1, t.t_goal);
-  for (PendingSigmaCheck& check : pending) check_sigma(check, t0, t1);
+  for (PendingSigmaCheck& check : pending) check_sigma(check, t0 - check.lead, t1);
   return scene;
 }
 

@@ -17,7 +17,19 @@
 
 #include "model/error.h"
 
+namespace mu {
+class ParserBase;
+}
+
 namespace tvplan {
+
+/// Defines the functions tvplan adds to muparser's for obstacle formulas (pure, so muparser may
+/// fold them into constants):
+///   mod(x, y)         floored modulo x − y·floor(x/y): in [0, y) for y > 0, e.g. mod(−1, 3) = 2
+///   floor(x), ceil(x) the integers below and above x
+///   clamp(x, lo, hi)  min(max(x, lo), hi)
+///   step(x)           0 for x < 0, 1 for x ≥ 0 (Heaviside)
+void define_formula_functions(mu::ParserBase& parser);
 
 using Pose = Eigen::Isometry3d;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -155,6 +167,9 @@ struct RobotModel {
   /// Link pairs (a < b) that are never tested against each other for self-collision.
   /// Adjacent links (parent/child) are excluded unless the scene asks otherwise.
   std::vector<std::pair<int, int>> self_collision_excluded;
+  /// (link, obstacle) pairs never tested against each other: a base bolted to its table, a
+  /// gripper touching the part it holds. The obstacle is an index into Scene::obstacles.
+  std::vector<std::pair<int, int>> obstacle_collision_excluded;
   int source_line = 0;
 
   int num_dofs() const { return static_cast<int>(dofs.size()); }
@@ -178,6 +193,10 @@ class ObstacleMotion {
   virtual Pose pose(double t) const = 0;
   virtual bool is_static() const = 0;
 };
+
+/// The motion `motion` delayed by `delay` [s]: pose(t) = motion->pose(t − delay). It moves as
+/// `motion` does, so the same σ bounds it (the copies of a <stream>, section 4.2).
+std::shared_ptr<const ObstacleMotion> make_delayed_motion(std::shared_ptr<const ObstacleMotion> motion, double delay);
 
 /// The maximum speed vector σ of a moving obstacle (section 4.2): bounds on the speed of the
 /// obstacle frame's origin and on its angular speed, valid for all t.

@@ -84,7 +84,26 @@ bool has_assignment(const std::string& f) {
 void define_names(mu::Parser& p, double* t) {
   p.DefineConst("pi", M_PI);
   p.DefineVar("t", t);
+  define_formula_functions(p);
 }
+
+double floored_mod(double x, double y) { return x - y * std::floor(x / y); }
+double floor_of(double x) { return std::floor(x); }
+double ceil_of(double x) { return std::ceil(x); }
+double clamp_of(double x, double lo, double hi) { return std::min(std::max(x, lo), hi); }
+double step_of(double x) { return x < 0 ? 0.0 : 1.0; }
+
+/// A motion shifted in time: the copies of a stream of parts.
+class DelayedMotion final : public ObstacleMotion {
+ public:
+  DelayedMotion(std::shared_ptr<const ObstacleMotion> motion, double delay) : motion_(std::move(motion)), delay_(delay) {}
+  Pose pose(double t) const override { return motion_->pose(t - delay_); }
+  bool is_static() const override { return motion_->is_static(); }
+
+ private:
+  std::shared_ptr<const ObstacleMotion> motion_;
+  double delay_;
+};
 
 class FormulaMotion final : public ObstacleMotion {
  public:
@@ -269,6 +288,20 @@ std::pair<double, double> sin_range(double lo, double hi) {
 }
 
 }  // namespace
+
+void define_formula_functions(mu::ParserBase& parser) {
+  parser.DefineFun("mod", floored_mod, true);
+  parser.DefineFun("floor", floor_of, true);
+  parser.DefineFun("ceil", ceil_of, true);
+  parser.DefineFun("clamp", clamp_of, true);
+  parser.DefineFun("step", step_of, true);
+}
+
+std::shared_ptr<const ObstacleMotion> make_delayed_motion(std::shared_ptr<const ObstacleMotion> motion, double delay) {
+  if (!motion) throw InputError("make_delayed_motion: no motion");
+  if (!std::isfinite(delay)) throw InputError("make_delayed_motion: the delay must be finite");
+  return std::make_shared<DelayedMotion>(std::move(motion), delay);
+}
 
 std::shared_ptr<const ObstacleMotion> make_static_motion(const Pose& X_WO) { return std::make_shared<StaticMotion>(X_WO); }
 

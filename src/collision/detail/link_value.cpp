@@ -84,8 +84,10 @@ void LinkValue::collect_partners(int l, const std::vector<char>* active) {
   if (data_.rating_witness.size() != world_.links.size() * num_bodies)
     data_.rating_witness.assign(world_.links.size() * num_bodies, {-1, -1});
   std::pair<int, int>* witness_of_l = &data_.rating_witness[static_cast<size_t>(l) * num_bodies];
-  for (size_t ob = 0; ob < world_.obstacles.size(); ++ob)
+  for (int o : L_.tested_obstacles) {
+    const size_t ob = static_cast<size_t>(o);
     add_partner(world_.obstacles[ob].mesh.get(), data_.X_WO[ob], witness_of_l + ob);
+  }
   for (int k : L_.rating_partners)
     if (!active || (*active)[static_cast<size_t>(k)])
       add_partner(world_.links[static_cast<size_t>(k)].mesh.get(), data_.X_WL[static_cast<size_t>(k)],
