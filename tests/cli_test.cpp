@@ -207,3 +207,70 @@ TEST(Cli, UnwritableOutputFolderIsBadInput) {
   EXPECT_EQ(std::count(f.output.begin(), f.output.end(), '\n'), 1) << f.output;
   EXPECT_EQ(f.output.find("solved"), std::string::npos) << f.output;
 }
+
+// ---------------------------------------------------------------------------------------------
+// Issue 19: check and rate name what they find.
+
+TEST(CliCheck, NamesTheNearestBodyTheHoldingEffortAndTheMasses) {
+  // Fails if check drops the nearest body, the effort of holding at rest or the masses. Demo:
+  // at shoulder 30° the forearm is nearest the base; holding needs cos 30° · 23.4 N·m.
+  Exec r = run("check " + src("scenes/demo.xml"));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("nearest: link 'forearm' at 0.439348 m from link 'base'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("held at rest: joint 'shoulder' needs |tau| 20.3047"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("link 'forearm': mass 2.7 kg, centre of mass (0.2, 0, 0) m"), std::string::npos) << r.output;
+}
+
+TEST(CliCheck, WarnsAboutPairsWithinPAtBothEndsWithTheXmlThatExcludesThem) {
+  // Fails if check misses a pair that stays within p (a rail on its table, a cable guide 5 mm
+  // beside the carriage) or prints an exclusion that does not make the scene plannable.
+  Exec r = run("check " + src("tests/scenes/bolted_slider.xml"));
+  EXPECT_EQ(r.status, 2) << r.output;  // the rail touches the table at start and goal
+  const std::string obstacle_xml = "<exclude_obstacle link=\"rail\" obstacle=\"table\"/>";
+  const std::string self_xml = "<self_collision><exclude link1=\"carriage\" link2=\"cable\"/></self_collision>";
+  EXPECT_NE(r.output.find("WARNING: link 'rail' and obstacle 'table' are within p = 0.01 m at both start and goal"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("    " + obstacle_xml + "\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("WARNING: link 'carriage' and link 'cable' are within p"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("    " + self_xml + "\n"), std::string::npos) << r.output;
+  // The scene with what check printed: valid, free, planned and verified.
+  fs::path d = out_dir();
+  std::string scene = slurp(src("tests/scenes/bolted_slider.xml"));
+  const std::string marker = "<!-- EXCLUSIONS -->";
+  scene.replace(scene.find(marker), marker.size(), self_xml + obstacle_xml);
+  { std::ofstream(d / "bolted.xml") << scene; }
+  Exec fixed = run("check " + (d / "bolted.xml").string());
+  EXPECT_EQ(fixed.status, 0) << fixed.output;
+  EXPECT_EQ(fixed.output.find("WARNING"), std::string::npos) << fixed.output;
+  Exec rate = run("rate " + (d / "bolted.xml").string());
+  EXPECT_EQ(rate.status, 0) << rate.output;
+  EXPECT_EQ(run("rate " + src("tests/scenes/bolted_slider.xml")).status, 1);
+  Exec plan = run((d / "bolted.xml").string() + " --no-render -o " + d.string());
+  EXPECT_EQ(plan.status, 0) << plan.output;
+  EXPECT_EQ(run("verify " + (d / "bolted.xml").string() + " " + (d / "bolted.csv").string()).status, 0);
+}
+
+TEST(CliRate, NamesTheCollidingPairOfASectionThatIsNotFree) {
+  // Fails if rate prints only numbers: the straight slide through the wall must name the
+  // carriage and the wall, at the worst instant and at the first collision.
+  Exec r = run("rate " + src("tests/scenes/blocked_goal.xml"));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("section 0 worst at t = "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("colliding: link 'carriage' and obstacle 'wall';"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("first: link 'carriage' collides with obstacle 'wall' at t = "), std::string::npos) << r.output;
+}
+
+TEST(CliConveyor, TheConveyorExamplePlansAndVerifies) {
+  // Fails if the stream of parts, the exclusion of the column's plinth or the formula
+  // functions break the example: it must plan (exit 0) and verify. The straight motion meets
+  // part.0, so rate names it.
+  fs::path d = out_dir();
+  const std::string scene = src("scenes/examples/conveyor.xml");
+  Exec rate = run("rate " + scene);
+  EXPECT_EQ(rate.status, 1) << rate.output;
+  EXPECT_NE(rate.output.find("link 'gripper' and obstacle 'part.0'"), std::string::npos) << rate.output;
+  Exec plan = run(scene + " --no-render -o " + d.string());
+  EXPECT_EQ(plan.status, 0) << plan.output;
+  Exec verify = run("verify " + scene + " " + (d / "conveyor.csv").string());
+  EXPECT_EQ(verify.status, 0) << verify.output;
+}

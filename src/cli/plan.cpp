@@ -318,8 +318,26 @@ int run_rate(const RateOptions& o) {
   }
   auto trajectory = make_trajectory(scene.parameters.trajectory_type, bp, robot.dofs);
   auto rater = make_section_rater(scene, o.task, scene.parameters);
+  // What collides, for the sections not free: the pairs at the worst rated instant (colliding,
+  // else within p there) and the first collision of the section (issue 19: `rate` names them).
+  const CollisionWorld world = make_collision_world(scene, task.robot);
+  CollisionRatingData data = make_collision_rating_data(world);
+  auto name_pairs = [&](int section, double worst_time) {
+    TrajectoryState state;
+    trajectory->evaluate(worst_time, state);
+    forward_kinematics(robot, state.q, data.kinematics);
+    place_bodies(world, data.collision, data.kinematics.X_WL, worst_time);
+    std::vector<CollisionPair> pairs = colliding_pairs(world, data.collision);
+    const char* how = " colliding:";
+    if (pairs.empty()) pairs = pairs_within_distance(world, data.collision, scene.parameters.precision), how = " within p:";
+    std::cout << "  section " << section << " worst at t = " << worst_time << " s," << how;
+    for (const CollisionPair& p : pairs)
+      std::cout << " " << body_name(world, BodyId::link(p.link)) << " and " << body_name(world, p.other) << ";";
+    std::cout << " first: " << first_collision(world, data, *trajectory, section, scene.parameters.precision).message << "\n";
+  };
   std::cout << "section  t_start [s]  t_end [s]  collision (approx.)  collision (exact)  torque\n";
   double total_c = 0, total_t = 0;
+  std::vector<std::pair<int, double>> colliding;  // (section, worst instant)
   for (int i = 0; i < trajectory->num_sections(); ++i) {
     SectionRating a = rater->rate_section(*trajectory, i, SafetyDistances::Approximate);
     SectionRating e = rater->rate_section(*trajectory, i, SafetyDistances::Exact);
@@ -328,7 +346,9 @@ int run_rate(const RateOptions& o) {
               << e.collision << "  " << e.torque << "\n";
     total_c += e.collision;
     total_t += e.torque;
+    if (e.collision > 0) colliding.emplace_back(i, e.worst_time);
   }
+  for (auto [section, worst_time] : colliding) name_pairs(section, worst_time);
   std::cout << "total: collision " << total_c << ", torque " << total_t << " ("
             << (total_c == 0 && total_t == 0 ? "free" : "not free") << ")\n";
   return total_c == 0 && total_t == 0 ? kExitOk : kExitNotSolved;
