@@ -3,6 +3,7 @@
 // exact message, and the CSV readers/writers.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,10 +12,13 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "collision/collision.h"
+#include "io/input_file.h"
 #include "io/io.h"
+#include "io/limits.h"
 #include "io/numbers.h"
 #include "kinematics/kinematics.h"
 #include "model/build.h"
@@ -654,7 +658,11 @@ const std::vector<std::string> kBadScenes = {
     "negative_torque_limit", "non_finite_in_list", "non_finite_number", "periodic_keyframes_jump", "start_outside_limits",
     "task_unknown_robot", "topology_base_as_child", "topology_cycle", "topology_two_parents", "topology_unconnected_link",
     "topology_unknown_parent", "unknown_attribute", "unknown_element", "unknown_unit", "unreadable_mesh_file",
-    "wrong_configuration_size", "wrong_enumeration", "wrong_value_type", "wrong_vector_length"};
+    "wrong_configuration_size", "wrong_enumeration", "wrong_value_type", "wrong_vector_length",
+    // Limits (issue 20): inputs implying absurd work or memory, and short messages.
+    "limit_box_too_large", "limit_coordinate_too_far", "limit_formula_period", "limit_goal_time",
+    "limit_precision_below_extent", "limit_precision_too_small", "limit_random_set", "limit_scene_triangles", "limit_segments",
+    "limit_time_distance", "long_configuration_echo", "utf16_scene"};
 
 INSTANTIATE_TEST_SUITE_P(Files, IoBadScene, ::testing::ValuesIn(kBadScenes),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
@@ -866,6 +874,153 @@ TEST(IoCsv, AtomicWriteLeavesNothingBehindOnFailure) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.message(), "cannot create a temporary file next to it");
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Limits (issue 20): every input is read in bounded time and memory.
+
+/// A chain of `n` links (n - 1 revolute joints) as scene XML.
+std::string chain_scene(int n, bool with_configurations = false) {
+  std::string xml = "<scene><robot name='chain'>";
+  for (int l = 0; l < n; ++l) xml += "<link name='l" + std::to_string(l) + "'/>";
+  for (int j = 1; j < n; ++j)
+    xml += "<joint name='j" + std::to_string(j) + "' type='revolute' parent='l" + std::to_string(j - 1) + "' child='l" +
+           std::to_string(j) + "'><origin xyz='0 0 0.001'/><limit lower='-1' upper='1' effort='1'/></joint>";
+  std::string q;
+  for (int j = 1; j < n && with_configurations; ++j) q += "0 ";
+  if (!with_configurations) q = std::string(2 * (n - 1), ' ');
+  xml += "</robot><task name='t'><start t='0' q='" + q + "'/><goal t='1' q='" + (with_configurations ? q : "") + "'/></task></scene>";
+  return xml;
+}
+
+TEST(IoLimits, TenThousandLinkChainIsReadInSeconds) {
+  // The topology was a cubic transitive closure (a 2000-link chain took 17.6 s); with it
+  // this test would time out. The task's q has the wrong size on purpose: the error comes
+  // after the robot (and its topology) is complete.
+  const auto begin = std::chrono::steady_clock::now();
+  const std::string message = parse_error(chain_scene(limits::kLinksPerRobot));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  EXPECT_NE(message.find("robot 'chain' has 9999 configuration dimensions, found 0 values"), std::string::npos) << message;
+  EXPECT_LT(seconds, 10.0);
+}
+
+TEST(IoLimits, ChainTopologyIsThePathToTheBase) {
+  // previous[i][j] iff joint j is below joint i on the way to the base: in a chain j < i.
+  const Scene s = parse_scene(chain_scene(40, true), "chain.xml");
+  const Topology& T = s.robots[0].topology;
+  for (int i = 0; i < 39; ++i)
+    for (int j = 0; j < 39; ++j) {
+      EXPECT_EQ(T.previous[i][j], j < i) << i << " " << j;
+      EXPECT_EQ(T.next[j][i], j < i) << i << " " << j;
+      EXPECT_EQ(T.dof_previous[i][j], j < i) << i << " " << j;
+    }
+}
+
+TEST(IoLimits, HundredThousandLinksAreRefusedWithTheLimit) {
+  // Fails if the link count is not checked before the links are read.
+  try {
+    parse_scene(chain_scene(100000), "star.xml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(), "<link> beyond the limit of 10000 links per robot");
+    EXPECT_EQ(e.line(), 1);
+  }
+}
+
+/// What load_scene says about `path` and how long it took [s].
+std::pair<std::string, double> load_error(const std::string& path) {
+  const auto begin = std::chrono::steady_clock::now();
+  std::string what;
+  try {
+    load_scene(path);
+  } catch (const InputError& e) {
+    what = e.message();
+  }
+  return {what, std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count()};
+}
+
+TEST(IoLimits, FifoAndDeviceAreRefusedAtOnce) {
+  // A FIFO blocked forever and /dev/zero grew to 3.1 GB when they were opened and read.
+  TempDir dir("fifo");
+  const std::string fifo = dir.file("scene.xml");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto [fifo_message, fifo_seconds] = load_error(fifo);
+  EXPECT_EQ(fifo_message, "is a FIFO, not a regular file; tvplan reads scene files only from regular files");
+  EXPECT_LT(fifo_seconds, 1.0);
+  const auto [zero_message, zero_seconds] = load_error("/dev/zero");
+  EXPECT_EQ(zero_message, "is a character device, not a regular file; tvplan reads scene files only from regular files");
+  EXPECT_LT(zero_seconds, 1.0);
+  const RobotModel r = load_scene(source_path("scenes/demo.xml")).robots[0];
+  try {
+    read_trajectory_csv("/dev/zero", r);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "/dev/zero: is a character device, not a regular file; tvplan reads CSV files only from regular files");
+  }
+}
+
+TEST(IoLimits, FilesOverTheSizeLimitAreRefused) {
+  // A sparse file: its size, not its bytes, is what is refused (fails if the reader reads first).
+  TempDir dir("big");
+  const std::string big = dir.file("big.xml");
+  std::ofstream(big).put('<');
+  fs::resize_file(big, limits::kSceneFileBytes + 1);
+  EXPECT_EQ(load_error(big).first, "is 65 MiB, over the limit of 64 MiB for a scene file");
+  fs::resize_file(big, limits::kCsvFileBytes + 1);
+  const RobotModel r = load_scene(source_path("scenes/demo.xml")).robots[0];
+  try {
+    read_trajectory_csv(big, r);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(), "is 257 MiB, over the limit of 256 MiB for a CSV file");
+  }
+}
+
+TEST(IoLimits, XmlErrorsAreWords) {
+  // tinyxml2's codes (XML_ERROR_PARSING_TEXT …) must not reach the user.
+  const std::string utf16("\xFF\xFE<\0s\0", 6);
+  EXPECT_EQ(parse_error(utf16), "UTF-16 is not supported; save the file as UTF-8");
+  EXPECT_EQ(parse_error(std::string("\xFE\xFF\0<", 4)), "UTF-16 is not supported; save the file as UTF-8");
+  for (const char* xml : {"<scene>a < b</scene>", "<scene><![CDATA[x</scene>", "<?xml version='1.0'<scene/>", "<!DOCTYPE"}) {
+    const std::string message = parse_error(xml);
+    EXPECT_EQ(message.rfind("malformed XML: ", 0), 0u) << message;
+    EXPECT_EQ(message.find("XML_"), std::string::npos) << message;
+  }
+  // A UTF-8 byte-order mark is fine.
+  EXPECT_EQ(parse_error("\xEF\xBB\xBF<robot/>"), "the top-level element is <robot>, a scene file starts with <scene>");
+}
+
+TEST(IoLimits, LongValuesAreEchoedCut) {
+  // A 10^7-value q was echoed as a 20 MB line; fails if the value is echoed whole.
+  const std::string q = "1 1 " + std::string(200000, '1');
+  std::string xml = chain_scene(3);
+  const std::string start_q = "q='    '";
+  xml.replace(xml.find(start_q), start_q.size(), "q='" + q + "'");
+  const std::string message = parse_error(xml);
+  EXPECT_LT(message.size(), 300u) << message;
+  EXPECT_NE(message.find(" … "), std::string::npos) << message;
+  EXPECT_NE(message.find("(3 values)"), std::string::npos) << message;
+  EXPECT_EQ(io_detail::echo("short"), "short");
+}
+
+TEST(IoLimits, CsvValuesTimesAndBom) {
+  const RobotModel r = load_scene(source_path("scenes/demo.xml")).robots[0];
+  TempDir dir("csvlimits");
+  const std::string header =
+      "t,shoulder.position,elbow.position,shoulder.velocity,elbow.velocity,shoulder.acceleration,elbow.acceleration,"
+      "shoulder.effort,elbow.effort\n";
+  const std::string row0 = "0,1,2,3,4,5,6,7,8\n";
+  // A UTF-8 byte-order mark before the header is accepted (it gave "'﻿t', expected 't'").
+  EXPECT_EQ(csv_error(dir, r, "\xEF\xBB\xBF" + header + row0 + "1,1,2,3,4,5,6,,\n"), "");
+  EXPECT_EQ(csv_error(dir, r, std::string("\xFF\xFEt\0", 4)), "1: UTF-16 is not supported; save the file as UTF-8");
+  EXPECT_EQ(csv_error(dir, r, header + row0 + "1,1,2,1e308,4,5,6,7,8\n"),
+            "3: column 'shoulder.velocity': 1e+308 is beyond the limit of 1e+12 for any value");
+  EXPECT_EQ(csv_error(dir, r, header + row0 + "1,1,2,3,4,5,6,nan,8\n"), "3: column 'shoulder.effort': 'nan' is not a finite number");
+  EXPECT_EQ(csv_error(dir, r, header + row0 + "-1,1,2,3,4,5,6,7,8\n"), "3: t = -1 s is not after the previous row's t = 0 s");
+  EXPECT_EQ(csv_error(dir, r, header + row0 + "1e-12,1,2,3,4,5,6,7,8\n"),
+            "3: t = 1e-12 s is less than 1e-09 s after the previous row's t = 0 s");
+  EXPECT_EQ(csv_error(dir, r, header + row0), "2: a trajectory needs at least two samples, the file has one");
+  EXPECT_EQ(csv_error(dir, r, header + "0," + std::string(100000, '7') + "x,2,3,4,5,6,7,8\n").size() < 200, true);
 }
 
 }  // namespace

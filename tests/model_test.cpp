@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
+#include <random>
 #include <set>
 #include <thread>
 
@@ -125,6 +128,60 @@ TEST(ModelTopology, AdjacentLinksExcludedFromSelfCollision) {
   const RobotModel r = sample::branched_gripper_robot();
   const std::vector<std::pair<int, int>> expected = {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {3, 5}};
   EXPECT_EQ(r.self_collision_excluded, expected);
+}
+
+/// The reflexive transitive closure of B by Warshall's algorithm (Def. 4.5), the oracle for the
+/// path walk compute_topology does instead.
+std::vector<std::vector<bool>> warshall_closure(std::vector<std::vector<bool>> c) {
+  const std::size_t n = c.size();
+  for (std::size_t i = 0; i < n; ++i) c[i][i] = true;
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t i = 0; i < n; ++i)
+      if (c[i][k])
+        for (std::size_t j = 0; j < n; ++j)
+          if (c[k][j]) c[i][j] = true;
+  return c;
+}
+
+TEST(ModelTopology, RandomTreesMatchTheClosureOfDefinition45) {
+  // Random trees with joints listed in random order and dimensions shared by several joints;
+  // previous, next and dof_previous must equal the values derived from B* (Def. 4.8, 4.11).
+  // Fails if the walk misses an ancestor, or marks a sibling or the joint itself.
+  std::mt19937 rng(20);
+  for (int trial = 0; trial < 200; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const int nl = std::uniform_int_distribution<int>(2, 30)(rng);
+    const int nd = std::uniform_int_distribution<int>(1, nl - 1)(rng);
+    RobotModel r;
+    r.name = "tree";
+    for (int l = 0; l < nl; ++l) r.links.push_back(sample::make_link("l" + std::to_string(l)));
+    for (int d = 0; d < nd; ++d) r.dofs.push_back(sample::make_dof("d" + std::to_string(d)));
+    std::vector<int> order(nl - 1);
+    std::iota(order.begin(), order.end(), 1);
+    std::shuffle(order.begin(), order.end(), rng);
+    for (int child : order) {
+      const int parent = std::uniform_int_distribution<int>(0, child - 1)(rng);
+      const int dof = static_cast<int>(r.joints.size()) < nd ? static_cast<int>(r.joints.size())
+                                                              : std::uniform_int_distribution<int>(0, nd - 1)(rng);
+      r.joints.push_back(sample::make_joint("j" + std::to_string(child), JointType::Revolute, parent, child, Pose::Identity(),
+                                            -1, 1, 1, dof));
+    }
+    finalize_robot(r, "tree.xml");
+    std::vector<std::vector<bool>> B(nl, std::vector<bool>(nl, false));
+    for (const Joint& j : r.joints) B[j.parent_link][j.child_link] = true;
+    const auto Bs = warshall_closure(B);
+    const int nj = r.num_joints();
+    std::vector<std::vector<bool>> previous(nj, std::vector<bool>(nj)), next(nj, std::vector<bool>(nj)),
+        dof_previous(nd, std::vector<bool>(nd, false));
+    for (int i = 0; i < nj; ++i)
+      for (int j = 0; j < nj; ++j) {
+        previous[i][j] = next[j][i] = Bs[r.joints[j].child_link][r.joints[i].parent_link];
+        if (previous[i][j]) dof_previous[r.joints[i].dof][r.joints[j].dof] = true;
+      }
+    EXPECT_EQ(r.topology.previous, previous);
+    EXPECT_EQ(r.topology.next, next);
+    EXPECT_EQ(r.topology.dof_previous, dof_previous);
+  }
 }
 
 // ---- finalize_robot: bad input --------------------------------------------------------------

@@ -13,12 +13,15 @@
 #include <ostream>
 #include <string_view>
 
+#include "io/input_file.h"
 #include "io/io.h"
+#include "io/limits.h"
 #include "io/numbers.h"
 
 namespace tvplan {
 namespace {
 
+using io_detail::echo;
 using io_detail::format_exact;
 using io_detail::format_short;
 
@@ -58,14 +61,7 @@ std::vector<std::string_view> split_commas(std::string_view line) {
 class CsvReader {
  public:
   CsvReader(const std::string& path, std::vector<std::string> header) : path_(path), header_(std::move(header)) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, 0, "cannot open the file");
-    std::string line;
-    while (std::getline(in, line)) {
-      if (!line.empty() && line.back() == '\r') line.pop_back();  // files written on Windows
-      lines_.push_back(line);
-    }
-    if (in.bad()) throw InputError(path, 0, "cannot read the file");
+    split_lines(io_detail::read_input_file(path, limits::kCsvFileBytes, "CSV file"));
     while (!lines_.empty() && lines_.back().empty()) lines_.pop_back();  // trailing blank lines
     if (lines_.empty()) throw InputError(path, 1, "the file is empty; expected the header " + joined_header());
     const auto found = split_commas(lines_[0]);
@@ -75,9 +71,9 @@ class CsvReader {
                     " should be '" + header_[c] + "'");
       if (c >= header_.size())
         fail(1, "the header has " + std::to_string(found.size()) + " columns, expected " + std::to_string(header_.size()) +
-                    " (extra column '" + std::string(found[c]) + "')");
+                    " (extra column '" + echo(std::string(found[c])) + "')");
       if (found[c] != header_[c])
-        fail(1, "header column " + std::to_string(c + 1) + " is '" + std::string(found[c]) + "', expected '" + header_[c] + "'");
+        fail(1, "header column " + std::to_string(c + 1) + " is '" + echo(std::string(found[c])) + "', expected '" + header_[c] + "'");
     }
   }
 
@@ -97,10 +93,14 @@ class CsvReader {
         switch (io_detail::parse_number(cells[c], v)) {
           case io_detail::NumberStatus::Ok: break;
           case io_detail::NumberStatus::NotANumber:
-            fail(line, "column '" + header_[c] + "': '" + std::string(cells[c]) + "' is not a number");
+            fail(line, "column '" + header_[c] + "': '" + echo(std::string(cells[c])) + "' is not a number");
           case io_detail::NumberStatus::NotFinite:
-            fail(line, "column '" + header_[c] + "': '" + std::string(cells[c]) + "' is not a finite number");
+            fail(line, "column '" + header_[c] + "': '" + echo(std::string(cells[c])) + "' is not a finite number");
         }
+        // Beyond 10^12 (SI) no robot value is meaningful, and later arithmetic could overflow.
+        if (!(std::abs(v) <= limits::kMaxCsvValue))
+          fail(line, "column '" + header_[c] + "': " + format_short(v) + " is beyond the limit of " +
+                         format_short(limits::kMaxCsvValue) + " for any value");
       }
       values.push_back(v);
     }
@@ -111,6 +111,22 @@ class CsvReader {
   const std::string& column(int c) const { return header_[c]; }
 
  private:
+  /// Lines without their end (LF or CRLF, as files written on Windows), after an optional
+  /// UTF-8 byte-order mark; UTF-16 is refused.
+  void split_lines(const std::string& text) {
+    std::string_view rest(text);
+    if (rest.size() >= 2 && ((rest[0] == '\xFF' && rest[1] == '\xFE') || (rest[0] == '\xFE' && rest[1] == '\xFF')))
+      fail(1, "UTF-16 is not supported; save the file as UTF-8");
+    if (rest.substr(0, 3) == "\xEF\xBB\xBF") rest.remove_prefix(3);
+    while (!rest.empty()) {
+      const std::size_t end = rest.find('\n');
+      std::string_view line = rest.substr(0, end);
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+      lines_.emplace_back(line);
+      if (end == std::string_view::npos) break;
+      rest.remove_prefix(end + 1);
+    }
+  }
   std::string joined_header() const {
     std::string s;
     for (std::size_t i = 0; i < header_.size(); ++i) s += (i ? "," : "") + header_[i];
@@ -125,6 +141,11 @@ void check_time(const CsvReader& csv, int row, double t, const std::vector<doubl
   if (std::isnan(t)) csv.fail(csv.line_of_row(row), "column 't' is empty");
   if (!times.empty() && !(t > times.back()))
     csv.fail(csv.line_of_row(row), "t = " + format_exact(t) + " s is not after the previous row's t = " + format_exact(times.back()) + " s");
+  // Closer samples carry no information a planner at δ ≈ 0.03 s makes, and their differences
+  // (velocities from positions) lose all digits.
+  if (!times.empty() && t - times.back() < limits::kMinCsvTimeStep)
+    csv.fail(csv.line_of_row(row), "t = " + format_exact(t) + " s is less than " + format_short(limits::kMinCsvTimeStep) +
+                                       " s after the previous row's t = " + format_exact(times.back()) + " s");
 }
 
 }  // namespace
@@ -197,6 +218,7 @@ SampledTrajectory read_trajectory_csv(const std::string& path, const RobotModel&
     trajectory.states.push_back(std::move(s));
     trajectory.effort.push_back(std::move(effort));
   }
+  if (csv.num_rows() == 1) csv.fail(csv.line_of_row(0), "a trajectory needs at least two samples, the file has one");
   return trajectory;
 }
 

@@ -11,6 +11,9 @@
 #include <filesystem>
 #include <system_error>
 
+#include "io/input_file.h"
+#include "io/limits.h"
+
 namespace tvplan::io_detail {
 namespace {
 
@@ -54,6 +57,10 @@ bool read_mesh_file(const std::string& path, double scale, TriangleMesh& mesh, s
   }
   if (std::filesystem::file_size(path, ec) == 0 && !ec) {
     why = "the file is empty";
+    return false;
+  }
+  if (const std::string bad = check_input_file(path, limits::kMeshFileBytes, "mesh file"); !bad.empty()) {
+    why = "the file " + bad;  // e.g. "the file is 300 MiB, over the limit of 256 MiB for a mesh file"
     return false;
   }
   Assimp::Importer importer;

@@ -32,7 +32,9 @@
 #include <set>
 #include <sstream>
 
+#include "io/input_file.h"
 #include "io/io.h"
+#include "io/limits.h"
 #include "io/mesh_file.h"
 #include "io/numbers.h"
 #include "model/build.h"
@@ -40,6 +42,7 @@
 namespace tvplan {
 namespace {
 
+using io_detail::echo;
 using io_detail::format_short;
 using io_detail::NumberStatus;
 using tinyxml2::XMLAttribute;
@@ -186,7 +189,7 @@ class SceneParser {
   [[noreturn]] void fail(int line, const std::string& message) const { throw InputError(file_, line, message); }
   [[noreturn]] void fail(const XMLElement* e, const std::string& message) const { fail(e->GetLineNum(), message); }
   [[noreturn]] void fail_attr(const XMLElement* e, const XMLAttribute* a, const std::string& message) const {
-    fail(a->GetLineNum(), tag(e) + " attribute " + a->Name() + "=\"" + a->Value() + "\": " + message);
+    fail(a->GetLineNum(), tag(e) + " attribute " + a->Name() + "=\"" + echo(a->Value()) + "\": " + message);
   }
   [[noreturn]] void fail_attr(const XMLElement* e, const char* name, const std::string& message) const {
     fail_attr(e, e->FindAttribute(name), message);
@@ -239,9 +242,38 @@ class SceneParser {
     return v;
   }
 
+  /// A length `si` [m] read from `a`, held to limits::kMaxLength: beyond it doubles no longer
+  /// resolve the millimetres a robot needs (and FCL's bounding-volume fits overflow). Every
+  /// length read widens the scene's extent, which bounds the precision from below.
+  double length(const XMLElement* e, const XMLAttribute* a, double si) const {
+    if (!(std::abs(si) <= limits::kMaxLength))
+      fail_attr(e, a, format_short(si) + " m is beyond the limit of " + format_short(limits::kMaxLength) +
+                          " m for any coordinate or size");
+    extent_ = std::max(extent_, std::abs(si));
+    return si;
+  }
+  double length(const XMLElement* e, const char* name, double fallback) const {
+    const XMLAttribute* a = e->FindAttribute(name);
+    return a ? length(e, a, number(e, a) * units_.length) : fallback;
+  }
+  /// An optional vector of lengths [m] (fallback already SI).
+  Eigen::Vector3d length_vec3(const XMLElement* e, const char* name, const Eigen::Vector3d& fallback) const {
+    const XMLAttribute* a = e->FindAttribute(name);
+    if (a == nullptr) return fallback;
+    const std::vector<double> v = numbers(e, a, 3);
+    return {length(e, a, v[0] * units_.length), length(e, a, v[1] * units_.length), length(e, a, v[2] * units_.length)};
+  }
+  /// A time [s] read from `a`, held to limits::kMaxTime: the span a plan covers bounds its work.
+  double time(const XMLElement* e, const XMLAttribute* a) const {
+    const double t = number(e, a);
+    if (!(std::abs(t) <= limits::kMaxTime))
+      fail_attr(e, a, "beyond the limit of " + format_short(limits::kMaxTime) + " s for times and periods");
+    return t;
+  }
+
   /// xyz [length] and rpy = roll pitch yaw [angle], R = Rz(yaw)·Ry(pitch)·Rx(roll) as for obstacles.
   Pose xyz_rpy(const XMLElement* e) const {
-    const Eigen::Vector3d xyz = vec3(e, "xyz", Eigen::Vector3d::Zero()) * units_.length;
+    const Eigen::Vector3d xyz = length_vec3(e, "xyz", Eigen::Vector3d::Zero());
     const Eigen::Vector3d rpy = vec3(e, "rpy", Eigen::Vector3d::Zero()) * units_.angle;
     PoseCoordinates c;
     c.x = xyz.x(), c.y = xyz.y(), c.z = xyz.z(), c.roll = rpy.x(), c.pitch = rpy.y(), c.yaw = rpy.z();
@@ -249,9 +281,9 @@ class SceneParser {
   }
   PoseCoordinates pose_coordinates(const XMLElement* e) const {
     PoseCoordinates c;
-    c.x = number(e, "x", 0) * units_.length;
-    c.y = number(e, "y", 0) * units_.length;
-    c.z = number(e, "z", 0) * units_.length;
+    c.x = length(e, "x", 0);
+    c.y = length(e, "y", 0);
+    c.z = length(e, "z", 0);
     c.yaw = number(e, "yaw", 0) * units_.angle;
     c.pitch = number(e, "pitch", 0) * units_.angle;
     c.roll = number(e, "roll", 0) * units_.angle;
@@ -263,6 +295,8 @@ class SceneParser {
   void parse_parameters(const XMLElement* e, PlannerParameters& p) const;
   void parse_camera(const XMLElement* e, CameraSettings& c) const;
   RobotModel parse_robot(const XMLElement* e) const;
+  /// Fails at the first <`child`> of `e` beyond `limit` of them.
+  void check_count(const XMLElement* e, const char* child, int limit, const std::string& what) const;
   void parse_links(const XMLElement* e, RobotModel& robot, RobotElements& xml) const;
   void parse_joints(const XMLElement* e, RobotModel& robot, RobotElements& xml) const;
   JointType joint_type(const XMLElement* e) const;
@@ -278,13 +312,16 @@ class SceneParser {
   SelfCollision parse_self_collision(const XMLElement* e, const RobotModel& robot, const RobotElements& xml) const;
   static void apply_self_collision(const SelfCollision& sc, RobotModel& robot);
   Shape parse_shape(const XMLElement* e) const;
+  /// Adds a shape's `n` triangles to the scene's, held to limits::kSceneTriangles.
+  void count_triangles(const XMLElement* e, std::int64_t n) const;
   void parse_inertial(const XMLElement* e, Link& link) const;
   Obstacle parse_obstacle(const XMLElement* e, std::vector<PendingSigmaCheck>& pending) const;
   std::shared_ptr<const ObstacleMotion> parse_formula(const XMLElement* e, PendingSigmaCheck& check) const;
   std::shared_ptr<const ObstacleMotion> parse_keyframes(const XMLElement* e, MaxSpeed& sigma) const;
   Task parse_task(const XMLElement* e, const Scene& scene) const;
   Eigen::VectorXd parse_configuration(const XMLElement* e, const RobotModel& robot, const std::string& task) const;
-  void check_sigma(PendingSigmaCheck& check, double t0, double t1) const;
+  void check_sigma(PendingSigmaCheck& check, double t0, double t1, int max_samples) const;
+  void check_precision(const XMLElement* root, double precision) const;
 
   double unit_of(JointType type) const { return is_rotational(type) ? units_.angle : units_.length; }
   const std::string& unit_name(JointType type) const {
@@ -295,6 +332,8 @@ class SceneParser {
   std::filesystem::path dir_;
   Rules rules_;
   Units units_;
+  mutable double extent_ = 0;          ///< the largest coordinate or size read so far [m]
+  mutable std::int64_t triangles_ = 0;  ///< of all shapes read so far
 };
 
 std::vector<double> SceneParser::numbers(const XMLElement* e, const XMLAttribute* a, int count) const {
@@ -306,8 +345,8 @@ std::vector<double> SceneParser::numbers(const XMLElement* e, const XMLAttribute
     double v = 0;
     switch (io_detail::parse_number(piece, v)) {
       case NumberStatus::Ok: break;
-      case NumberStatus::NotANumber: fail_attr(e, a, "'" + std::string(piece) + "' is not a number");
-      case NumberStatus::NotFinite: fail_attr(e, a, "'" + std::string(piece) + "' is not a finite number");
+      case NumberStatus::NotANumber: fail_attr(e, a, "'" + echo(std::string(piece)) + "' is not a number");
+      case NumberStatus::NotFinite: fail_attr(e, a, "'" + echo(std::string(piece)) + "' is not a finite number");
     }
     values.push_back(v);
   }
@@ -352,6 +391,8 @@ std::string SceneParser::name_of(const XMLElement* e, const char* attribute) con
   auto ok_rest = [&](char c) { return ok_first(c) || std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-'; };
   if (s.empty() || !ok_first(s[0]) || !std::all_of(s.begin() + 1, s.end(), ok_rest))
     fail_attr(e, a, "a name starts with a letter or '_' and continues with letters, digits, '_', '.' or '-'");
+  if (s.size() > limits::kNameCharacters)
+    fail_attr(e, a, "a name has at most " + std::to_string(limits::kNameCharacters) + " characters, this one " + std::to_string(s.size()));
   return s;
 }
 
@@ -442,12 +483,18 @@ void SceneParser::parse_parameters(const XMLElement* e, PlannerParameters& p) co
   const std::string search = choice(e, "search", {"bottom_up", "top_down", "best"}, "bottom_up");
   p.search = search == "bottom_up" ? SearchStrategy::BottomUp : search == "top_down" ? SearchStrategy::TopDown : SearchStrategy::Best;
   p.random_start = boolean(e, "random_start", p.random_start);
+  // The random moves cost time and the random set memory: both are bounded (limits.h).
   const std::uint64_t max_random = unsigned_integer(e, "max_random", static_cast<std::uint64_t>(p.max_random));
-  if (max_random > 1000000000) fail_attr(e, "max_random", "must be at most 1000000000");
+  if (max_random > static_cast<std::uint64_t>(limits::kMaxRandom))
+    fail_attr(e, "max_random", "must be at most " + std::to_string(limits::kMaxRandom));
   p.max_random = static_cast<int>(max_random);
   const std::uint64_t random_set = unsigned_integer(e, "random_set", static_cast<std::uint64_t>(p.random_set));
-  if (random_set < 1 || random_set > 1000000000) fail_attr(e, "random_set", "must be between 1 and 1000000000");
+  if (random_set < 1 || random_set > static_cast<std::uint64_t>(limits::kMaxRandomSet))
+    fail_attr(e, "random_set", "must be between 1 and " + std::to_string(limits::kMaxRandomSet) + " (trajectories held at once)");
   p.random_set = static_cast<int>(random_set);
+  for (const char* name : {"step_size_time", "time_distance"})
+    if (e->FindAttribute(name) && number(e, name) < limits::kMinTimeDistance)
+      fail_attr(e, name, "must be at least " + format_short(limits::kMinTimeDistance) + " s");
   p.time_limit = positive(e, "time_limit", p.time_limit);
   p.seed = unsigned_integer(e, "seed", p.seed);
 }
@@ -456,8 +503,8 @@ void SceneParser::parse_camera(const XMLElement* e, CameraSettings& c) const {
   const bool has_eye = e->FindAttribute("eye") != nullptr, has_target = e->FindAttribute("target") != nullptr;
   if (has_eye != has_target) fail(e, "<camera> needs both eye and target, or neither (automatic framing)");
   c.automatic = !has_eye;
-  c.eye = vec3(e, "eye", c.eye / units_.length) * units_.length;
-  c.target = vec3(e, "target", c.target / units_.length) * units_.length;
+  c.eye = length_vec3(e, "eye", c.eye);
+  c.target = length_vec3(e, "target", c.target);
   c.up = vec3(e, "up", c.up);
   const double fov = number(e, "fov", c.fov_deg * kPi / 180 / units_.angle) * units_.angle * 180 / kPi;
   if (!(fov > 0 && fov < 180)) fail_attr(e, "fov", "must lie between 0 and 180 degrees");
@@ -476,27 +523,34 @@ Shape SceneParser::parse_shape(const XMLElement* e) const {
   s.source_line = e->GetLineNum();
   s.X_FS = xyz_rpy(e);
   const std::string kind = e->Name();
-  auto segments = [&]() {
+  // The triangles of a tessellation (tessellate.cpp) are counted against the scene's budget
+  // before they are made.
+  auto segments = [&](bool sphere) {
     const std::uint64_t n = unsigned_integer(e, "segments", kDefaultSegments);
-    if (n < 3 || n > 1024) fail_attr(e, "segments", "must be between 3 and 1024");
+    if (n < 3 || n > static_cast<std::uint64_t>(limits::kMaxSegments))
+      fail_attr(e, "segments", "must be between 3 and " + std::to_string(limits::kMaxSegments));
+    const std::int64_t bands = std::max<std::int64_t>(2, static_cast<std::int64_t>(n) / 2);
+    count_triangles(e, sphere ? 2 * static_cast<std::int64_t>(n) * (bands - 1) : 4 * static_cast<std::int64_t>(n));
     return static_cast<int>(n);
   };
+  auto positive_length = [&](const char* name) { return length(e, required(e, name), positive(e, name, 0) * units_.length); };
   if (kind == "box") {
     const XMLAttribute* a = required(e, "size");
     const std::vector<double> size = numbers(e, a, 3);
     if (!(size[0] > 0 && size[1] > 0 && size[2] > 0)) fail_attr(e, a, "every edge length must be positive");
     s.kind = Shape::Kind::Box;
-    s.box_size = Eigen::Vector3d(size[0], size[1], size[2]) * units_.length;
+    s.box_size = length_vec3(e, "size", Eigen::Vector3d::Zero());
+    count_triangles(e, 12);
     s.mesh = tessellate_box(s.box_size);
   } else if (kind == "cylinder") {
     s.kind = Shape::Kind::Cylinder;
-    s.radius = positive(e, "radius", 0) * units_.length;
-    s.length = positive(e, "length", 0) * units_.length;
-    s.mesh = tessellate_cylinder(s.radius, s.length, segments());
+    s.radius = positive_length("radius");
+    s.length = positive_length("length");
+    s.mesh = tessellate_cylinder(s.radius, s.length, segments(false));
   } else if (kind == "sphere") {
     s.kind = Shape::Kind::Sphere;
-    s.radius = positive(e, "radius", 0) * units_.length;
-    s.mesh = tessellate_sphere(s.radius, segments());
+    s.radius = positive_length("radius");
+    s.mesh = tessellate_sphere(s.radius, segments(true));
   } else {
     s.kind = Shape::Kind::Mesh;
     const XMLAttribute* file = required(e, "file");
@@ -510,8 +564,23 @@ Shape SceneParser::parse_shape(const XMLElement* e) const {
     s.mesh_scale = io_detail::states_its_unit(s.mesh_file) ? scale : scale * units_.length;
     std::string why;
     if (!io_detail::read_mesh_file(s.mesh_file, s.mesh_scale, s.mesh, why)) fail_attr(e, file, "'" + s.mesh_file + "': " + why);
+    count_triangles(e, static_cast<std::int64_t>(s.mesh.triangles.size()));
+    double farthest = 0;
+    for (const Eigen::Vector3d& v : s.mesh.vertices) farthest = std::max(farthest, v.cwiseAbs().maxCoeff());
+    if (!(farthest <= limits::kMaxLength))
+      fail_attr(e, file, "'" + s.mesh_file + "': a vertex lies " + format_short(farthest) +
+                             " m from the mesh origin, beyond the limit of " + format_short(limits::kMaxLength) +
+                             " m for any coordinate or size");
+    extent_ = std::max(extent_, farthest);
   }
   return s;
+}
+
+void SceneParser::count_triangles(const XMLElement* e, std::int64_t n) const {
+  triangles_ += n;
+  if (triangles_ > limits::kSceneTriangles)
+    fail(e, "the scene's shapes need " + std::to_string(triangles_) + " triangles up to this " + tag(e) + ", over the limit of " +
+                std::to_string(limits::kSceneTriangles) + " per scene; use fewer segments or coarser meshes");
 }
 
 void SceneParser::parse_inertial(const XMLElement* e, Link& link) const {
@@ -542,7 +611,7 @@ void SceneParser::parse_inertial(const XMLElement* e, Link& link) const {
   if (mass == nullptr) fail(e, "<inertial> needs attribute 'mass' or 'density'");
   link.mass.mass = number(e, mass);
   if (link.mass.mass < 0) fail_attr(e, mass, "a mass must not be negative");
-  link.mass.centre_of_mass = vec3(e, "com", Eigen::Vector3d::Zero()) * units_.length;
+  link.mass.centre_of_mass = length_vec3(e, "com", Eigen::Vector3d::Zero());
   link.mass.inertia.setZero();  // without `inertia` a point mass
   if (const XMLAttribute* inertia = e->FindAttribute("inertia")) {
     const std::vector<double> v = numbers(e, inertia, 6);  // ixx ixy ixz iyy iyz izz [kg·m²]
@@ -575,6 +644,8 @@ RobotModel SceneParser::parse_robot(const XMLElement* e) const {
   robot.name = name_of(e);
   robot.source_line = e->GetLineNum();
   if (const XMLElement* origin = e->FirstChildElement("origin")) robot.X_WB = xyz_rpy(origin);
+  check_count(e, "link", limits::kLinksPerRobot, "links per robot");
+  check_count(e, "joint", limits::kJointsPerRobot, "joints per robot");
   RobotElements xml;
   parse_links(e, robot, xml);
   parse_joints(e, robot, xml);
@@ -589,6 +660,12 @@ RobotModel SceneParser::parse_robot(const XMLElement* e) const {
   finalize_robot(robot, file_);
   apply_self_collision(self_collision, robot);
   return robot;
+}
+
+void SceneParser::check_count(const XMLElement* e, const char* child, int limit, const std::string& what) const {
+  int n = 0;
+  for (const XMLElement* c = e->FirstChildElement(child); c; c = c->NextSiblingElement(child))
+    if (++n > limit) fail(c, tag(c) + " beyond the limit of " + std::to_string(limit) + " " + what);
 }
 
 // Links: the first is the base L0 (section 4.1: the root of the tree, static in the world).
@@ -607,7 +684,7 @@ void SceneParser::parse_links(const XMLElement* e, RobotModel& robot, RobotEleme
     if (const XMLElement* inertial = l->FirstChildElement("inertial")) parse_inertial(inertial, link);
     // Collision centre (ch. 7): by default the link frame origin, i.e. the joint origin.
     if (const XMLElement* centre = l->FirstChildElement("collision_centre"))
-      link.collision_centre = vec3(centre, "xyz", Eigen::Vector3d::Zero()) * units_.length;
+      link.collision_centre = length_vec3(centre, "xyz", Eigen::Vector3d::Zero());
     xml.link_index[link.name] = static_cast<int>(robot.links.size());
     robot.links.push_back(std::move(link));
     xml.links.push_back(l);
@@ -630,8 +707,8 @@ void SceneParser::parse_joints(const XMLElement* e, RobotModel& robot, RobotElem
     // Fixed origin X_PJ (section 4.1, iD_j at joint value 0): xyz + rpy, or modified DH.
     if (const XMLElement* origin = je->FirstChildElement("origin")) j.X_PJ = xyz_rpy(origin);
     if (const XMLElement* dh = je->FirstChildElement("dh"))
-      j.X_PJ = dh_origin(number(dh, "a", 0) * units_.length, number(dh, "alpha", 0) * units_.angle,
-                         number(dh, "d", 0) * units_.length, number(dh, "theta", 0) * units_.angle);
+      j.X_PJ = dh_origin(length(dh, "a", 0), number(dh, "alpha", 0) * units_.angle, length(dh, "d", 0),
+                         number(dh, "theta", 0) * units_.angle);
     parse_limit(je->FirstChildElement("limit"), j);
     xml.joint_index[j.name] = static_cast<int>(robot.joints.size());
     robot.joints.push_back(std::move(j));
@@ -652,7 +729,8 @@ void SceneParser::parse_limit(const XMLElement* limit, Joint& j) const {
   const XMLAttribute* upper = required(limit, "upper");
   j.lower = number(limit, lower) * unit;
   j.upper = number(limit, upper) * unit;
-  if (j.lower > j.upper) fail_attr(limit, lower, std::string("above upper=\"") + upper->Value() + "\"");
+  if (!is_rotational(j.type)) length(limit, lower, j.lower), length(limit, upper, j.upper);
+  if (j.lower > j.upper) fail_attr(limit, lower, std::string("above upper=\"") + echo(upper->Value()) + "\"");
   j.max_effort = non_negative(limit, "effort", 0);  // [N·m | N], always SI
   j.max_velocity = positive(limit, "velocity", kInfinity) * unit;
   j.max_acceleration = positive(limit, "acceleration", kInfinity) * unit;
@@ -802,6 +880,7 @@ std::shared_ptr<const ObstacleMotion> SceneParser::parse_formula(const XMLElemen
     check.formulas.push_back(std::move(f));
   }
   check.period = non_negative(e, "period", 0);
+  if (check.period > 0) time(e, e->FindAttribute("period"));
   check.formula = e;
   const XMLElement* max_speed = e->FirstChildElement("max_speed");
   check.max_speed = max_speed;
@@ -816,20 +895,21 @@ std::shared_ptr<const ObstacleMotion> SceneParser::parse_keyframes(const XMLElem
   const XMLElement* last = nullptr;
   for (const XMLElement* k = e->FirstChildElement("keyframe"); k; k = k->NextSiblingElement("keyframe")) {
     Keyframe f;
-    f.t = number(k, "t");
+    f.t = time(k, required(k, "t"));
     if (last && !(f.t > keyframes.back().t))
-      fail_attr(k, "t", std::string("not after the previous keyframe's t=\"") + last->Attribute("t") + "\"");
+      fail_attr(k, "t", std::string("not after the previous keyframe's t=\"") + echo(last->Attribute("t")) + "\"");
     f.pose = pose_coordinates(k);
     keyframes.push_back(f);
     last = k;
   }
   const double period = positive(e, "period", 0);
+  if (period > 0) time(e, e->FindAttribute("period"));
   if (period > 0) {
     // o(t) = o(fmod(t, period)): the keyframes must fit in one period and the last pose must be
     // the first, or the motion would jump where it repeats (σ would be infinite).
     if (keyframes.front().t < 0) fail_attr(e->FirstChildElement("keyframe"), "t", "with a period, keyframe times start at 0 or later");
     if (keyframes.back().t > period)
-      fail_attr(last, "t", std::string("beyond the period=\"") + e->Attribute("period") + "\" of <keyframes>");
+      fail_attr(last, "t", std::string("beyond the period=\"") + echo(e->Attribute("period")) + "\" of <keyframes>");
     const PoseCoordinates& a = keyframes.front().pose;
     const PoseCoordinates& b = keyframes.back().pose;
     const double da[6] = {a.x, a.y, a.z, a.yaw, a.pitch, a.roll}, db[6] = {b.x, b.y, b.z, b.yaw, b.pitch, b.roll};
@@ -837,7 +917,7 @@ std::shared_ptr<const ObstacleMotion> SceneParser::parse_keyframes(const XMLElem
       // 1e-12 relative: the same number written twice converts to the same double; this only
       // forgives rounding of equal values written differently (e.g. 0.1 and 1e-1).
       if (std::abs(da[i] - db[i]) > 1e-12 * (1 + std::abs(da[i])))
-        fail(last, std::string("<keyframes> period=\"") + e->Attribute("period") + "\": the last keyframe must repeat the pose of the first (line " +
+        fail(last, std::string("<keyframes> period=\"") + echo(e->Attribute("period")) + "\": the last keyframe must repeat the pose of the first (line " +
                        std::to_string(e->FirstChildElement("keyframe")->GetLineNum()) + "), or the motion jumps where it repeats");
   }
   sigma = keyframe_max_speed(keyframes);  // exact for piecewise-linear motion
@@ -867,10 +947,10 @@ Obstacle SceneParser::parse_obstacle(const XMLElement* e, std::vector<PendingSig
   return o;
 }
 
-void SceneParser::check_sigma(PendingSigmaCheck& check, double t0, double t1) const {
-  // One sample per millisecond, at least 1000 and at most 10^6 over the span: finer than any
-  // obstacle motion a planner with δ ≈ 0.03 s can react to, and fast to evaluate.
-  const int samples = static_cast<int>(std::clamp(std::ceil((t1 - t0) / 1e-3), 1000.0, 1e6));
+void SceneParser::check_sigma(PendingSigmaCheck& check, double t0, double t1, int max_samples) const {
+  // One sample per millisecond, at least 1000 and at most `max_samples` over the span: finer
+  // than any obstacle motion a planner with δ ≈ 0.03 s can react to, and fast to evaluate.
+  const int samples = static_cast<int>(std::clamp(std::ceil((t1 - t0) / 1e-3), 1000.0, static_cast<double>(max_samples)));
   for (CompiledFormula& f : check.formulas) {
     for (int i = 0; i <= samples; ++i) {
       const double t = t0 + (t1 - t0) * i / samples;
@@ -879,6 +959,11 @@ void SceneParser::check_sigma(PendingSigmaCheck& check, double t0, double t1) co
       const double v = f.parser->Eval();
       if (!std::isfinite(v))
         fail_attr(check.formula, f.attribute.c_str(), "the formula is not finite at t = " + format_short(t) + " s");
+      const bool is_position = f.attribute == "x" || f.attribute == "y" || f.attribute == "z";
+      if (is_position && !(std::abs(v * units_.length) <= limits::kMaxLength))
+        fail_attr(check.formula, f.attribute.c_str(), "the formula reaches " + format_short(v * units_.length) + " m at t = " +
+                                                          format_short(t) + " s, beyond the limit of " +
+                                                          format_short(limits::kMaxLength) + " m for any coordinate");
     }
   }
   const MaxSpeed seen = sampled_max_speed(*check.motion, t0, t1, samples);
@@ -933,17 +1018,37 @@ Task SceneParser::parse_task(const XMLElement* e, const Scene& scene) const {
   const RobotModel& robot = scene.robots[task.robot];
   const XMLElement* start = e->FirstChildElement("start");
   const XMLElement* goal = e->FirstChildElement("goal");
-  task.t_start = number(start, "t");
+  task.t_start = time(start, required(start, "t"));
   task.q_start = parse_configuration(start, robot, task.name);
-  task.t_goal = number(goal, "t");
+  task.t_goal = time(goal, required(goal, "t"));
   task.q_goal = parse_configuration(goal, robot, task.name);
   // Section 4.5: t_s < t_g.
   if (!(task.t_goal > task.t_start))
-    fail_attr(goal, "t", std::string("the goal time must be after the start time t=\"") + start->Attribute("t") + "\"");
+    fail_attr(goal, "t", std::string("the goal time must be after the start time t=\"") + echo(start->Attribute("t")) + "\"");
   return task;
 }
 
+/// tinyxml2's error `id` in words. An if chain, not a switch: tinyxml2's error enumeration
+/// differs between its versions; codes not named here are a general "not well-formed XML".
+std::string xml_error_words(tinyxml2::XMLError id, const std::string& element) {
+  using namespace tinyxml2;
+  if (id == XML_ERROR_EMPTY_DOCUMENT) return "the document is empty";
+  if (id == XML_ERROR_MISMATCHED_ELEMENT) return element + " is not closed by a matching end tag";
+  if (id == XML_ERROR_PARSING_ELEMENT) return element + " is malformed or not closed";
+  if (id == XML_ERROR_PARSING_ATTRIBUTE) return "an attribute is malformed or repeated";
+  if (id == XML_ERROR_PARSING_COMMENT) return "a comment is not closed";
+  if (id == XML_ERROR_PARSING_TEXT) return "text is malformed (a stray '<' or '&'?)";
+  if (id == XML_ERROR_PARSING_CDATA) return "a CDATA section is not closed";
+  if (id == XML_ERROR_PARSING_DECLARATION) return "an <?xml ...?> declaration is malformed";
+  if (id == XML_ERROR_PARSING_UNKNOWN) return "a <!...> construct is malformed or not closed";
+  if (id == XML_ELEMENT_DEPTH_EXCEEDED) return "elements are nested deeper than " + std::to_string(TINYXML2_MAX_ELEMENT_DEPTH);
+  return "a construct that is not well-formed XML";
+}
+
 Scene SceneParser::parse(const std::string& text) {
+  // tinyxml2 reads UTF-8 only (and skips a UTF-8 byte-order mark); UTF-16 would be "malformed".
+  if (text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') || (text[0] == '\xFE' && text[1] == '\xFF')))
+    fail(1, "UTF-16 is not supported; save the file as UTF-8");
   tinyxml2::XMLDocument doc;
   if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
     // tinyxml2's ErrorStr() reads "Error=NAME ErrorID=n (0x..) Line number=l: detail"; keep the detail.
@@ -951,25 +1056,12 @@ Scene SceneParser::parse(const std::string& text) {
     const std::size_t colon = detail.find(": ", detail.find("Line number="));
     detail = colon == std::string::npos ? "" : detail.substr(colon + 2);
     const std::string element_prefix = "XMLElement name=";
-    const std::string element =
-        detail.rfind(element_prefix, 0) == 0 ? "<" + detail.substr(element_prefix.size()) + ">" : std::string("an element");
-    detail = detail.empty() ? "" : " (" + detail + ")";
-    // An if chain, not a switch: tinyxml2's error enumeration differs between its versions, and
-    // the errors not named here keep tinyxml2's own name.
+    const bool names_element = detail.rfind(element_prefix, 0) == 0;
+    const std::string element = names_element ? "<" + echo(detail.substr(element_prefix.size())) + ">" : std::string("an element");
     const tinyxml2::XMLError id = doc.ErrorID();
-    std::string what = doc.ErrorName();
-    if (id == tinyxml2::XML_ERROR_EMPTY_DOCUMENT) {
-      what = "the document is empty";
-    } else if (id == tinyxml2::XML_ERROR_MISMATCHED_ELEMENT) {
-      what = element + " is not closed by a matching end tag", detail = "";
-    } else if (id == tinyxml2::XML_ERROR_PARSING_ELEMENT) {
-      what = element + " is malformed or not closed", detail = "";
-    } else if (id == tinyxml2::XML_ERROR_PARSING_ATTRIBUTE) {
-      what = "an attribute is malformed or repeated";
-    } else if (id == tinyxml2::XML_ERROR_PARSING_COMMENT) {
-      what = "a comment is not closed";
-    }
-    fail(doc.ErrorLineNum(), "malformed XML: " + what + detail);
+    const bool element_in_words = id == tinyxml2::XML_ERROR_MISMATCHED_ELEMENT || id == tinyxml2::XML_ERROR_PARSING_ELEMENT;
+    detail = detail.empty() || element_in_words ? "" : " (" + echo(detail) + ")";
+    fail(doc.ErrorLineNum(), "malformed XML: " + xml_error_words(id, element) + detail);
   }
   const XMLElement* root = doc.RootElement();
   for (const XMLNode* n = doc.FirstChild(); n; n = n->NextSibling()) {
@@ -1003,6 +1095,7 @@ Scene SceneParser::parse(const std::string& text) {
     unique(r, "a robot", name_of(r));
     scene.robots.push_back(parse_robot(r));
   }
+  check_count(root, "obstacle", limits::kObstacles, "obstacles per scene");
   std::vector<PendingSigmaCheck> pending;
   for (const XMLElement* o = root->FirstChildElement("obstacle"); o; o = o->NextSiblingElement("obstacle")) {
     unique(o, "an obstacle", name_of(o));
@@ -1015,8 +1108,28 @@ Scene SceneParser::parse(const std::string& text) {
   // σ must bound the formula's speed wherever the planner looks: over every task's time span.
   double t0 = kInfinity, t1 = -kInfinity;
   for (const Task& t : scene.tasks) t0 = std::min(t0, t.t_start), t1 = std::max(t1, t.t_goal);
-  for (PendingSigmaCheck& check : pending) check_sigma(check, t0, t1);
+  // 10^6 samples per formula obstacle, fewer when there are many (at least 1000 each): the
+  // check stays bounded however many formulas a file holds.
+  const int max_samples = static_cast<int>(std::max<std::size_t>(1000, 1000000 / std::max<std::size_t>(1, pending.size() / 10 + 1)));
+  for (PendingSigmaCheck& check : pending) check_sigma(check, t0, t1, max_samples);
+  check_precision(root, scene.parameters.precision);
   return scene;
+}
+
+// Rating samples a motion every p (Table 8.1); a p that doubles cannot resolve over the scene's
+// extent, or one so small that rating never ends, is refused up front.
+void SceneParser::check_precision(const XMLElement* root, double precision) const {
+  const double least = std::max(limits::kMinPrecision, limits::kPrecisionPerExtent * extent_);
+  if (precision >= least) return;
+  const std::string why = "below the least precision " + format_short(least / units_.length) + " " + units_.length_name +
+                          (least == limits::kMinPrecision
+                               ? std::string()
+                               : ", " + format_short(limits::kPrecisionPerExtent) + " × the scene's largest coordinate or size (" +
+                                     format_short(extent_) + " m)");
+  const XMLElement* parameters = root->FirstChildElement("parameters");
+  if (parameters && parameters->FindAttribute("precision")) fail_attr(parameters, "precision", why);
+  fail(parameters ? parameters : root,
+       "the default precision " + format_short(precision / units_.length) + " " + units_.length_name + " is " + why);
 }
 
 }  // namespace
@@ -1024,14 +1137,7 @@ Scene SceneParser::parse(const std::string& text) {
 Scene parse_scene(const std::string& xml_text, const std::string& path) { return SceneParser(path).parse(xml_text); }
 
 Scene load_scene(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a folder, not a scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open the scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, 0, "cannot read the scene file");
-  return parse_scene(text.str(), path);
+  return parse_scene(io_detail::read_input_file(path, limits::kSceneFileBytes, "scene file"), path);
 }
 
 }  // namespace tvplan

@@ -32,19 +32,6 @@ std::string number(double v) {
   return s.str();
 }
 
-/// Warshall's algorithm: the reflexive transitive closure I ∨ B ∨ … ∨ B^(n-1) of Def. 4.5,
-/// computed in O(n³) instead of by Boolean powers (same result).
-std::vector<std::vector<bool>> transitive_closure(std::vector<std::vector<bool>> c) {
-  const size_t n = c.size();
-  for (size_t i = 0; i < n; ++i) c[i][i] = true;
-  for (size_t k = 0; k < n; ++k)
-    for (size_t i = 0; i < n; ++i)
-      if (c[i][k])
-        for (size_t j = 0; j < n; ++j)
-          if (c[k][j]) c[i][j] = true;
-  return c;
-}
-
 void check_joint_values(const RobotModel& robot, const std::string& file) {
   for (int j = 0; j < robot.num_joints(); ++j) {
     const Joint& jt = robot.joints[j];
@@ -183,31 +170,27 @@ void complete_dofs(RobotModel& robot, const std::string& file) {
 }
 
 void compute_topology(RobotModel& robot) {
-  const int nl = robot.num_links(), nj = robot.num_joints(), nd = robot.num_dofs();
-  // B over links (Def. 4.1, eq. 4.1) and its closure (Def. 4.5, eq. 4.2).
-  std::vector<std::vector<bool>> B(nl, std::vector<bool>(nl, false));
-  for (const Joint& jt : robot.joints) B[jt.parent_link][jt.child_link] = true;
-  const std::vector<std::vector<bool>> Bs = transitive_closure(B);
-
+  const int nj = robot.num_joints(), nd = robot.num_dofs();
   // Joint j lies on the path from the base to joint i iff j's child link reaches i's parent
-  // link in B* (Def. 4.8). This is never true for j = i (the tree is acyclic).
+  // link in the closure B* of B (Def. 4.5, 4.8); never for j = i (the tree is acyclic). In a
+  // tree that path is the chain of parent joints from i's parent link up to the base, so one
+  // walk per joint gives row i of `previous` without forming B*: O(joints · depth), at most
+  // quadratic, where closing B would be cubic.
   Topology& T = robot.topology;
   T.previous.assign(nj, std::vector<bool>(nj, false));
   T.next.assign(nj, std::vector<bool>(nj, false));
-  for (int i = 0; i < nj; ++i)
-    for (int j = 0; j < nj; ++j)
-      if (Bs[robot.joints[j].child_link][robot.joints[i].parent_link]) {
-        T.previous[i][j] = true;
-        T.next[j][i] = true;
-      }
-
   // Modified closure (Def. 4.11) lifted to dimensions: dimension l moves dimension k when a
   // joint of l precedes a joint of k. The diagonal is true only when one joint of a dimension
   // moves another joint of the same dimension (e.g. the soft gripper).
   T.dof_previous.assign(nd, std::vector<bool>(nd, false));
   for (int i = 0; i < nj; ++i)
-    for (int j = 0; j < nj; ++j)
-      if (T.previous[i][j]) T.dof_previous[robot.joints[i].dof][robot.joints[j].dof] = true;
+    for (int at = robot.joints[i].parent_link; at != 0;) {
+      const int j = robot.links[at].parent_joint;
+      T.previous[i][j] = true;
+      T.next[j][i] = true;
+      T.dof_previous[robot.joints[i].dof][robot.joints[j].dof] = true;
+      at = robot.joints[j].parent_link;
+    }
 
   // Bottom-up order of dimensions: "the first joint of the dependent joints gives the position
   // in the bottom-up or top-down sequence" (section 8.2, line ~5651). joint_order is
