@@ -1001,6 +1001,9 @@ TEST(IoLimits, LongValuesAreEchoedCut) {
   EXPECT_NE(message.find(" … "), std::string::npos) << message;
   EXPECT_NE(message.find("(3 values)"), std::string::npos) << message;
   EXPECT_EQ(io_detail::echo("short"), "short");
+  // Names of unknown elements and attributes are echoed cut as well.
+  EXPECT_LT(parse_error("<scene><" + std::string(100000, 'x') + "/></scene>").size(), 300u);
+  EXPECT_LT(parse_error("<scene " + std::string(100000, 'x') + "='1'/>").size(), 300u);
 }
 
 TEST(IoLimits, CsvValuesTimesAndBom) {

@@ -403,7 +403,7 @@ void SceneParser::check_structure(const XMLElement* e) const {
   for (const AttributeRule& r : rule.attributes) allowed_attributes.push_back(r.name);
   for (const XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
     if (std::find(allowed_attributes.begin(), allowed_attributes.end(), a->Name()) == allowed_attributes.end())
-      fail(a->GetLineNum(), "unknown attribute '" + std::string(a->Name()) + "' of " + tag(e) +
+      fail(a->GetLineNum(), "unknown attribute '" + echo(a->Name()) + "' of " + tag(e) +
                                 (allowed_attributes.empty() ? " (it takes none)" : " (allowed: " + join(allowed_attributes, ", ") + ")"));
   }
   for (const AttributeRule& r : rule.attributes)
@@ -429,7 +429,7 @@ void SceneParser::check_structure(const XMLElement* e) const {
       if (std::find(m.begin(), m.end(), child->Name()) != m.end()) group = static_cast<int>(g);
     }
     if (group < 0)
-      fail(child, "unknown element " + tag(child) + " in " + tag(e) +
+      fail(child, "unknown element <" + echo(child->Name()) + "> in " + tag(e) +
                       (allowed_children.empty() ? " (it takes no elements)" : " (allowed: " + join(allowed_children, ", ") + ")"));
     if (group < current_group) fail(child, tag(child) + " must come before " + tag(last_name.c_str()) + " in " + tag(e));
     if (group > current_group || last_name.empty()) last_name = child->Name();
@@ -1065,13 +1065,13 @@ Scene SceneParser::parse(const std::string& text) {
   }
   const XMLElement* root = doc.RootElement();
   for (const XMLNode* n = doc.FirstChild(); n; n = n->NextSibling()) {
-    if (n->ToElement() && n != root) fail(n->GetLineNum(), "malformed XML: a second top-level element <" + std::string(n->Value()) + ">");
+    if (n->ToElement() && n != root) fail(n->GetLineNum(), "malformed XML: a second top-level element <" + echo(n->Value()) + ">");
     if (const auto* t = n->ToText(); t && !io_detail::trim(t->Value()).empty())
       fail(n->GetLineNum(), "malformed XML: text outside <scene>");
   }
   if (root == nullptr) fail(1, "malformed XML: no element");
   if (std::string(root->Name()) != "scene")
-    fail(root, "the top-level element is " + tag(root) + ", a scene file starts with <scene>");
+    fail(root, "the top-level element is <" + echo(root->Name()) + ">, a scene file starts with <scene>");
   check_structure(root);
 
   Scene scene;
