@@ -961,6 +961,7 @@ TEST(IoExclusions, ExcludeObstacleNamesAnObstacleOrEveryCopyOfAStream) {
   EXPECT_EQ(s.robots[0].obstacle_collision_excluded, (std::vector<std::pair<int, int>>{{0, 0}, {0, 1}, {0, 2}}));
   const CollisionWorld w = make_collision_world(s, 0);
   EXPECT_EQ(w.links[0].tested_obstacles, std::vector<int>{3});
+}
 
 // ---------------------------------------------------------------------------------------------
 // Limits (issue 20): every input is read in bounded time and memory.
