@@ -42,6 +42,20 @@ SampledTrajectory straight(const Scene& scene, TrajectoryType type, double dt) {
   return sample_trajectory(*make_trajectory(type, bp, scene.robots[0].dofs), dt);
 }
 
+/// Two samples at rest, 0 m at t = 0 and 1 m at t = 10⁹ s: no motion within the bounds joins
+/// them, and their interval is far longer than any collision check could bisect.
+SampledTrajectory resting_samples_far_apart() {
+  SampledTrajectory s;
+  s.t = {0, 1e9};
+  for (double q : {0.0, 1.0}) {
+    TrajectoryState st;
+    st.q = st.qd = st.qdd = Eigen::VectorXd::Zero(1);
+    st.q[0] = q;
+    s.states.push_back(st);
+  }
+  return s;
+}
+
 const Violation* find(const VerifyResult& r, Violation::Kind k) {
   for (const Violation& v : r.violations)
     if (v.kind == k) return &v;
@@ -114,14 +128,7 @@ TEST(Verify, AHugeVelocityIsReportedQuickly) {
 // Fails if verify hangs on an interval of 10⁹ s: it must stop at the budget and say so.
 TEST(Verify, AHugeIntervalStopsAtTheBudget) {
   const Scene scene = track_scene("bang_bang_point_to_point", 1.0, 3.0);
-  SampledTrajectory s;
-  s.t = {0, 1e9};
-  for (double q : {0.0, 1.0}) {
-    TrajectoryState st;
-    st.q = st.qd = st.qdd = Eigen::VectorXd::Zero(1);
-    st.q[0] = q;
-    s.states.push_back(st);
-  }
+  const SampledTrajectory s = resting_samples_far_apart();
   const auto t0 = std::chrono::steady_clock::now();
   const VerifyResult r = verify_trajectory(scene, 0, s, 0.01);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
@@ -134,14 +141,7 @@ TEST(Verify, AHugeIntervalStopsAtTheBudget) {
 // VerifyOptions::termination (it would then spend the budget of the test above).
 TEST(Verify, AStopConditionEndsTheCollisionCheck) {
   const Scene scene = track_scene("bang_bang_point_to_point", 1.0, 3.0);
-  SampledTrajectory s;
-  s.t = {0, 1e9};
-  for (double q : {0.0, 1.0}) {
-    TrajectoryState st;
-    st.q = st.qd = st.qdd = Eigen::VectorXd::Zero(1);
-    st.q[0] = q;
-    s.states.push_back(st);
-  }
+  const SampledTrajectory s = resting_samples_far_apart();
   VerifyOptions options;
   options.precision = 0.01;
   options.trajectory_type = TrajectoryType::BangBangPointToPoint;
