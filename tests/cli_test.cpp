@@ -302,6 +302,10 @@ TEST(Cli, RefusedStartCreatesNoFolder) {
   Exec r = run(src("scenes/examples/gripper.xml") + " --no-render -q --precision 0.5 -o " + target.string());
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("start: resting there"), std::string::npos) << r.output;
+  // The refusal names what is too close, by how much and when (fails if solve() does not).
+  EXPECT_NE(r.output.find("link 'base' is 0.01 m from obstacle 'table' at t = 0 s (closer than p = 0.5 m)"),
+            std::string::npos)
+      << r.output;
   EXPECT_FALSE(fs::exists(d / "out")) << listing(d);
 }
 
