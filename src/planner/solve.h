@@ -45,9 +45,9 @@ struct SolveOptions {
   /// The search's extensions, progress callback and termination condition. helper_raters is
   /// filled by solve() (one per thread beyond the first) and must be left empty. The
   /// termination condition (with parameters.time_limit, counted from the call) also bounds
-  /// the re-check: once it says stop, the re-check is skipped; once its flag is set
-  /// (terminate(), a signal), the samples are skipped too. Sampling is bounded by
-  /// kMaxSolutionSamples.
+  /// the re-check: once it says stop, the re-check is skipped, and a re-check it stops half-way
+  /// ends with a "not verified" violation; once its flag is set (terminate(), a signal), the
+  /// samples are skipped too. Sampling is bounded by kMaxSolutionSamples.
   PlanOptions search;
   int threads = 1;          ///< planning threads; the result does not depend on it
   double sample_dt = 0.01;  ///< [s] spacing of Solution::samples, which the verification checks
@@ -71,7 +71,9 @@ struct Solution {
 };
 
 /// Plans problem.task (chapter 8) and verifies the result. Deterministic for a given
-/// options.parameters.seed, except where the termination condition cuts the search.
+/// options.parameters.seed, except where the termination condition cuts the search. A start
+/// or goal the search refuses (InvalidStart, InvalidGoal) gets the pairs closer than p while
+/// resting there appended to PlanResult::message.
 /// Throws InputError for a task index or parameters out of range, or for more samples than
 /// kMaxSolutionSamples.
 Solution solve(const PlanningProblem& problem, const SolveOptions& options);
