@@ -798,12 +798,16 @@ std::string csv_error(const TempDir& dir, const RobotModel& r, const std::string
   return "";
 }
 
+/// The trajectory CSV header of the demo scene's robot (two joints), with its newline.
+std::string demo_csv_header() {
+  return "t,shoulder.position,elbow.position,shoulder.velocity,elbow.velocity,shoulder.acceleration,elbow.acceleration,"
+         "shoulder.effort,elbow.effort\n";
+}
+
 TEST(IoCsv, BadTrajectoryFilesNameLineAndProblem) {
   const RobotModel r = load_scene(source_path("scenes/demo.xml")).robots[0];
   TempDir dir("badcsv");
-  const std::string header =
-      "t,shoulder.position,elbow.position,shoulder.velocity,elbow.velocity,shoulder.acceleration,elbow.acceleration,"
-      "shoulder.effort,elbow.effort\n";
+  const std::string header = demo_csv_header();
   EXPECT_EQ(csv_error(dir, r, header + "0,1,2,3,4,5,6,7,8\n1,1,2,3,4,5,6,,\n"), "");
   EXPECT_EQ(csv_error(dir, r, ""), "1: the file is empty; expected the header " + header.substr(0, header.size() - 1));
   EXPECT_EQ(csv_error(dir, r, header), "1: the file has a header but no samples");
@@ -1096,9 +1100,7 @@ TEST(IoLimits, LongValuesAreEchoedCut) {
 TEST(IoLimits, CsvValuesTimesAndBom) {
   const RobotModel r = load_scene(source_path("scenes/demo.xml")).robots[0];
   TempDir dir("csvlimits");
-  const std::string header =
-      "t,shoulder.position,elbow.position,shoulder.velocity,elbow.velocity,shoulder.acceleration,elbow.acceleration,"
-      "shoulder.effort,elbow.effort\n";
+  const std::string header = demo_csv_header();
   const std::string row0 = "0,1,2,3,4,5,6,7,8\n";
   // A UTF-8 byte-order mark before the header is accepted (it gave "'﻿t', expected 't'").
   EXPECT_EQ(csv_error(dir, r, "\xEF\xBB\xBF" + header + row0 + "1,1,2,3,4,5,6,,\n"), "");
