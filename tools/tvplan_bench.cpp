@@ -5,12 +5,15 @@
 // torque rating, the collision rating and the collision tests (Table 9.2's split), next to the
 // time the dissertation reported for that task and the ratio between the two.
 //
-// Then two random-task series like the dissertation's:
+// Then three random-task series like the dissertation's:
 //  - 2-dof robot in the rotating cube, Table 9.5 (lines 6918–7078): start and goal
 //    configurations "free", start time in [0, 20] s, goal time in [40, 60] s, precision 10 mm
 //    and step 10 (the text's parameters for this series, not the scene's best cell).
 //  - sliding door, Table 9.14 (lines 7917–7962): start time in [0, 30] s, goal time in
 //    [50, 80] s, step 50 (the scene's parameters; the table also has step 20).
+//  - DLR 26-joint space robot in the asteroid field, section 9.2.6 (lines 8004–8013): start
+//    t = 0, goal t = 60 s, precision and step 20 (mm, degrees). Target (issue 21): ≥ 95 %
+//    solved and a median planning time under 10 s.
 // Each series reports solved %, solved % of the tasks whose straight trajectory was not
 // already free (the table's right-hand column), and mean and median planning time.
 //
@@ -120,6 +123,9 @@ struct SeriesSpec {
   double thesis_solved_nontrivial;  ///< [%] of the tasks whose straight trajectory was not free
   double thesis_mean;      ///< [s] mean planning time over all tasks
   std::string source;
+  double step_prismatic = -1;  ///< [m], ≤ 0: the scene's
+  double target_solved = -1;   ///< [%] the target, ≤ 0: the thesis's solved %
+  double target_median = -1;   ///< [s] the target on the median planning time, ≤ 0: none
 };
 
 std::vector<SeriesSpec> series_specs() {
@@ -133,6 +139,12 @@ std::vector<SeriesSpec> series_specs() {
        "Table 9.5: bang-bang path, bottom-up, p 10, step 10, 100 tasks"},
       {"sliding-door-random", "sliding-door", 0, 30, 50, 80, -1, -1, 89, 89, 31.71,
        "Table 9.14: step 50, 1000 tasks"},
+      // 9.2.6 (lines 8004–8013): 100 random tasks in the asteroid field, start t = 0, goal t =
+      // 60 s, "epsilon 0.001, step size and precision 20" (mm and degrees, the scene's units);
+      // none had a free straight trajectory; 63 % solved, mean 5.3 min. Issue 21's target:
+      // ≥ 95 % solved with a median under 10 s.
+      {"dlr-asteroids-random", "dlr-asteroids", 0, 0, 60, 60, 0.020, 20 * kDeg, 63, 63, 318,
+       "9.2.6: p 20, step 20, epsilon 0.001, 100 tasks", 0.020, 95, 10},
   };
 }
 
@@ -498,7 +510,7 @@ struct Options {
 const std::vector<std::string>& extension_names() {
   static const std::vector<std::string> names = {"step-escalation", "reduce-epsilon", "bounded-ratings",
                                                  "precedent", "add-at-worst-instant", "switch-order",
-                                                 "restart", "more-restarts"};
+                                                 "restart", "more-restarts", "explore"};
   return names;
 }
 void switch_off(PlanOptions& o, const std::string& name) {
@@ -510,6 +522,7 @@ void switch_off(PlanOptions& o, const std::string& name) {
   if (name == "switch-order") o.switch_order_on_stall = false;
   if (name == "restart") o.restart_other_order = false;
   if (name == "more-restarts") o.max_restarts = 1;  // the one restart in the other order only
+  if (name == "explore") o.explore_on_stall = false;
 }
 
 bool selected(const Options& o, const std::string& name) {
@@ -733,7 +746,8 @@ void write_report(std::ostream& out, Report& rep, const Options& opt) {
       const double pct = n > 0 ? 100.0 * solved / n : 0;
       const double nt = n - trivial;
       const double pct_nt = nt > 0 ? 100.0 * nontrivial_solved / nt : 0;
-      const bool met = n > 0 && pct >= row.spec.thesis_solved;
+      const bool met = n > 0 && pct >= (row.spec.target_solved > 0 ? row.spec.target_solved : row.spec.thesis_solved) &&
+                       (row.spec.target_median <= 0 || median(walls) < row.spec.target_median);
       rep.all_targets_met = rep.all_targets_met && met;
       out << "| " << row.spec.name << " | " << row.runs.size() << " | " << fmt(pct, 0) << " % | " << fmt(pct_nt, 0)
           << " % | " << trivial << " | " << fmt(mean(walls), 3) << " | " << fmt(median(walls), 3) << " | "
@@ -793,7 +807,7 @@ int main(int argc, char** argv) {
   app.add_option("--dt", opt.dt, "sampling interval for verification [s]")->check(CLI::PositiveNumber);
   app.add_option("--scenes", opt.scenes_dir, "folder of the chapter-9 scenes");
   app.add_option("--only", opt.only,
-                 "run only these (scene stems, or rotating-cube-random / sliding-door-random / panda-cell-random / "
+                 "run only these (scene stems, or rotating-cube-random / sliding-door-random / dlr-asteroids-random / panda-cell-random / "
                  "ur5e-gripper-cell-random); repeatable or comma-separated")
       ->delimiter(',')
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
@@ -898,6 +912,7 @@ int main(int argc, char** argv) {
         if (!opt.series_scene_parameters) {
           if (spec.precision > 0) scene.parameters.precision = spec.precision;
           if (spec.step_revolute > 0) scene.parameters.step_size_revolute = spec.step_revolute;
+          if (spec.step_prismatic > 0) scene.parameters.step_size_prismatic = spec.step_prismatic;
         }
         scene.parameters.time_limit = opt.time_limit;
         validate_parameters(scene.parameters);

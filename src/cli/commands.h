@@ -80,6 +80,7 @@ struct PlanCommandOptions {
   bool timings = false;         ///< print the process-time breakdown (PhaseTimes) on stdout
   int threads = 0;              ///< threads rating moves at once; 0 = default_threads()
   int restarts = PlanOptions{}.max_restarts;  ///< PlanOptions::max_restarts; 0: the dissertation's single search
+  bool explore = PlanOptions{}.explore_on_stall;  ///< PlanOptions::explore_on_stall
   ParameterOverrides overrides;
   RenderOptions render;
 };

@@ -96,6 +96,9 @@ CLI::App* add_plan_command(CLI::App& app, PlanCommandOptions& plan) {
                   "searches started again from the straight trajectory when one gives up, first in the other "
                   "order of the move list (default 7 with random moves, 1 without; 0: the dissertation's single search)")
       ->check(CLI::Range(0, 1000));
+  cmd->add_option("--explore", plan.explore,
+                  "when the search and its restarts give up, grow space-time trees over (q, t) whose paths give it "
+                  "new base points (on|off, default on)");
   cmd->add_flag("!--no-render", plan.render.enabled, "skip the PNG pictures");
   add_team_options(*cmd, plan.team);
   add_parameter_options(*cmd, plan.overrides);

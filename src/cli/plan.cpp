@@ -289,6 +289,9 @@ nlohmann::json statistics_json(const Solution& solution) {
           {"random_moves", ps.random_moves},
           {"order_switches", ps.order_switches},
           {"restarts", ps.restarts},
+          {"explorations", ps.explorations},
+          {"explorations_found", ps.explorations_found},
+          {"exploration_edges", ps.exploration_edges},
           {"sections_rated", ps.sections_rated},
           {"sections_rated_bounded", ps.ratings_cut},
           {"rating_cache_hits", ps.rating_cache_hits},
@@ -385,6 +388,10 @@ void print_outcome(const Scene& scene, const Solution& solution, const PlanOutpu
   if (ps.restarts > 0)
     std::cout << "  the first search gave up; it was run again from the straight trajectory " << ps.restarts
               << (ps.restarts == 1 ? " time" : " times") << ", first with the move list in the other order (bottom-up / top-down)\n";
+  if (ps.explorations > 0)
+    std::cout << "  the search and its restarts gave up; " << ps.explorations << " space-time exploration"
+              << (ps.explorations == 1 ? "" : "s") << " (" << ps.exploration_edges << " edges rated), "
+              << ps.explorations_found << " reaching the goal and giving the search new base points\n";
   if (!not_free.empty()) std::cout << "  not free: " << not_free << "\n";
   print_violations(solution.verification);
   std::cout << "  wrote " << files.csv.string() << ", " << files.base_points.string() << ", " << files.summary.string();
@@ -424,6 +431,7 @@ int run_plan(const PlanCommandOptions& o) {
   options.sample_dt = o.dt;
   options.search.max_restarts = o.restarts;
   options.search.restart_other_order = o.restarts > 0;
+  options.search.explore_on_stall = o.explore;
   options.search.termination = interrupted;
   ProgressLine progress(!o.quiet);
   ProgressCallback callback = [&](const PlanProgress& p) { progress(p); };

@@ -96,6 +96,7 @@ TeamOptions team_options(const PlanCommandOptions& o, const Scene& scene, const 
   options.solve.sample_dt = o.dt;
   options.solve.search.max_restarts = o.restarts;
   options.solve.search.restart_other_order = o.restarts > 0;
+  options.solve.search.explore_on_stall = o.explore;
   options.solve.search.termination = stop;
   return options;
 }

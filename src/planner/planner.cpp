@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "planner/add_section.h"
+#include "planner/explore.h"
 #include "planner/global_rating.h"
 #include "planner/move_section.h"
 #include "planner/progress.h"
@@ -102,6 +103,8 @@ const Task& checked_task(const Scene& scene, int task, SectionRater& rater, cons
   require(options.step_reduction_threshold >= 0 && std::isfinite(options.step_reduction_threshold),
           "step reduction threshold must be ≥ 0");
   require(options.step_escalations >= 0 && options.step_escalations <= 30, "step escalations must be in [0, 30]");
+  require(options.max_explorations >= 0, "max explorations must be ≥ 0");
+  require(options.explore_edges >= 1, "explore edges must be ≥ 1");
   auto task_error = [&](const std::string& what) {
     return InputError(scene.source_file, t.source_line, "task '" + t.name + "': " + what);
   };
@@ -146,7 +149,8 @@ class Planner {
         progress_(options, start_),
         ctx_(scene.robots[task.robot], rater, parameters, options,
              TerminationCondition::either(options.termination, TerminationCondition::after(parameters.time_limit, start_)),
-             &progress_) {
+             &progress_),
+        explore_random_(parameters.seed ^ 0x9E3779B97F4A7C15ULL) {
     trivial_.points = {BasePoint{task.q_start, task.t_start}, BasePoint{task.q_goal, task.t_goal}};
   }
 
@@ -163,6 +167,7 @@ class Planner {
   PlanResult give_up();
   bool switch_order();
   bool restart();
+  std::optional<RatedTrajectory> explore();
   void note_best(const RatedTrajectory& r);
   void watch(const RatedTrajectory* current);
   PlanResult result(const RatedTrajectory& r, PlanStatus status) const;
@@ -180,6 +185,9 @@ class Planner {
   bool order_switched_ = false;  ///< switched since the last accepted change
   bool exact_needed_ = false;
   std::optional<RatedTrajectory> best_;
+  /// The explorations' own random stream (explore.h), apart from the search's: a search that
+  /// never explores draws exactly what it drew before.
+  RandomStream explore_random_;
 };
 
 PlanResult Planner::run() {
@@ -242,10 +250,18 @@ PlanResult Planner::search() {
     // experiments used (Table 9.1), so it is "≤": the search fails once a random move beyond
     // max would be needed.
     if (r > p_.max_random) {
-      if (!restart()) break;
-      r = 0;
-      t = ctx_.evaluator.rate_all(trivial_);
+      if (restart()) {
+        r = 0;
+        t = ctx_.evaluator.rate_all(trivial_);
+        if (stopped()) return time_limit();
+        continue;
+      }
+      std::optional<RatedTrajectory> explored = explore();
       if (stopped()) return time_limit();
+      if (!explored) break;
+      r = 0;
+      t = std::move(*explored);
+      note_best(t);
       continue;
     }
     ++ctx_.statistics.iterations;
@@ -350,6 +366,31 @@ bool Planner::restart() {
   ctx_.list_order = restarts % 2 == 1 && p_.search != SearchStrategy::Best ? other_order(p_.search) : p_.search;
   order_switched_ = false;
   return true;
+}
+
+// When the search and its restarts have given up (PlanOptions::explore_on_stall): grow
+// space-time trees (explore.h) until one reaches the goal, at most max_explorations in one
+// plan(); the search goes on from its path's base points in the parameters' order, with its
+// random moves counted afresh.
+std::optional<RatedTrajectory> Planner::explore() {
+  if (!options_.explore_on_stall) return std::nullopt;
+  ExploreLimits limits;
+  limits.max_edges = options_.explore_edges;
+  PlanStatistics& stats = ctx_.statistics;
+  while (stats.explorations < options_.max_explorations) {
+    ++stats.explorations;
+    ExploreOutcome o = explore_space_time(ctx_, task_, explore_random_, limits);
+    stats.exploration_edges += o.edges_rated;
+    if (stopped()) return std::nullopt;
+    if (!o.path) continue;
+    ++stats.explorations_found;
+    ctx_.list_order = p_.search;
+    order_switched_ = false;
+    RatedTrajectory t = ctx_.evaluator.rate_all(std::move(*o.path));
+    if (stopped()) return std::nullopt;
+    return t;
+  }
+  return std::nullopt;
 }
 
 // The best trajectory seen (for NotSolved and TimeLimit results): lexicographic on the rating

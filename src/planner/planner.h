@@ -117,6 +117,15 @@ struct PlanOptions {
   /// random start), alternating the order and going on with the random stream. A search without
   /// randomness restarts once only: another restart would repeat a search already made.
   int max_restarts = 7;
+  /// When the search has given up and every restart is used, explore globally instead of
+  /// returning NotSolved: a space-time tree over (q, t) rated by the same SectionRater proposes
+  /// base points, from which the search goes on (explore.h, issue 21 item 1). Only turns "not
+  /// solved" into another search. false: give up as before.
+  bool explore_on_stall = true;
+  /// With explore_on_stall, the most explorations (each a new tree) in one plan().
+  int max_explorations = 4;
+  /// Edges one exploration may rate before it gives up (ExploreLimits::max_edges).
+  int explore_edges = 1500;
   /// Raters for helper threads (not owned; each for the same scene and task as the planner's own
   /// and used by one thread only). moveSection rates the first steps of later tuples ahead on
   /// them, and the sections of one trajectory and the random set are shared. No decision.
@@ -139,6 +148,9 @@ struct PlanStatistics {
   long long restarts = 0;        ///< searches started again from the trivial trajectory (restart_other_order, max_restarts)
   long long order_switches = 0;  ///< stalls met by switching the move list's order (switch_order_on_stall)
   long long validations = 0;     ///< re-ratings of a zero trajectory with exact safety distances
+  long long explorations = 0;    ///< space-time trees grown after the search gave up (explore_on_stall)
+  long long explorations_found = 0; ///< of explorations: those that reached the goal and gave the search base points
+  long long exploration_edges = 0;  ///< edges the explorations rated
   double wall_seconds = 0;       ///< [s]
 };
 

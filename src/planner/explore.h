@@ -1,0 +1,49 @@
+// tvplan — global exploration where the local search of chapter 8 stalls (issue 21 item 1).
+//
+// When moves, adds, deletes, random moves (8.2.4) and the restarts all give up, the planner
+// asks explore_space_time() for a new starting trajectory instead of returning "not solved".
+// It grows a tree of time configurations (q, t) from the start (a space-time RRT: time only
+// forward, at least δ between a node and its parent), each edge a rest-to-rest motion of the
+// task's trajectory type from parent to child rated by the planner's own SectionRater —
+// collision with safety distances (chapter 7), torque (6.3) and the velocity/acceleration
+// limits — and accepted only where that rating is zero. Every new node also tries the edge to
+// the goal (q_goal, t_goal). The tree path's nodes become the base points the local search
+// refines under every rating (its trajectory type blends them; the stops of the edges are
+// gone), so the result is the same kind of trajectory, verified the same way.
+//
+// This is the dissertation's outlook in another form: "define subgoals and then try to find a
+// connection between the start and goal configurations via these subgoals [Glavina, 1991]"
+// (8.2.4, lines 6215–6222) — the tree's nodes are random subgoals, its edges the solved
+// connections — with the time axis directed as in ST-RRT (Grothe et al., ICRA 2022).
+//
+// Deterministic: the samples come from `random` alone, and each batch of edges is rated with
+// Evaluator::rate_all (results in input order, the same on any number of threads).
+#pragma once
+
+#include <optional>
+
+#include "planner/search_context.h"
+
+namespace tvplan {
+
+/// Bounds of one exploration.
+struct ExploreLimits {
+  int max_edges = 1500;  ///< edges rated (tree edges and goal connections) before giving up
+  int batch = 8;         ///< tree edges drawn and rated together (their order fixes the tree)
+};
+
+/// What one exploration did.
+struct ExploreOutcome {
+  std::optional<BasePointTrajectory> path;  ///< start … goal through the tree, if found
+  int nodes = 0;                            ///< tree nodes (the start included)
+  int edges_rated = 0;                      ///< edges rated (free or not)
+};
+
+/// Grows a space-time tree for `task` (start and goal at rest) and returns the base points of a
+/// path through free rest-to-rest edges from (q_start, t_start) to (q_goal, t_goal), or none
+/// within `limits` or before the evaluator stops. Uses ctx.evaluator in its present safety-
+/// distance mode; draws only from `random`.
+ExploreOutcome explore_space_time(SearchContext& ctx, const Task& task, RandomStream& random,
+                                  const ExploreLimits& limits = ExploreLimits{});
+
+}  // namespace tvplan
