@@ -17,6 +17,7 @@
 #include <thread>
 #include <utility>
 #include <vector>
+#include "planner/planner.h"
 #include "test_files.h"
 
 namespace fs = std::filesystem;
@@ -171,12 +172,17 @@ TEST(Cli, BlockedGoalEndsNotSolvedWithExit1) {
   EXPECT_FALSE(j["solved"].get<bool>());
   EXPECT_TRUE(fs::exists(d / "blocked_goal.csv")) << "the best trajectory is still written";
   EXPECT_EQ(run("verify " + src("tests/scenes/blocked_goal.xml") + " " + (d / "blocked_goal.csv").string()).status, 1);
-  // --restarts 0: the dissertation's single search gives up without starting again.
+  // --restarts 0 --explore off: the dissertation's single search gives up without starting again.
   fs::path single = d / "single";
-  Exec s = run(src("tests/scenes/blocked_goal.xml") + " --no-render -q --restarts 0 -o " + single.string());
+  Exec s = run(src("tests/scenes/blocked_goal.xml") + " --no-render -q --restarts 0 --explore off -o " + single.string());
   EXPECT_EQ(s.status, 1) << s.output;
-  EXPECT_EQ(nlohmann::json::parse(slurp(single / "blocked_goal.summary.json"))["restarts"].get<int>(), 0);
+  const auto js = nlohmann::json::parse(slurp(single / "blocked_goal.summary.json"));
+  EXPECT_EQ(js["restarts"].get<int>(), 0);
+  EXPECT_EQ(js["explorations"].get<int>(), 0);
   EXPECT_GT(j["restarts"].get<int>(), 0);  // the default did start again
+  // and then explored (planner/explore.h) as often as allowed, never reaching the walled-off goal
+  EXPECT_EQ(j["explorations"].get<int>(), tvplan::PlanOptions{}.max_explorations);
+  EXPECT_EQ(j["explorations_found"].get<int>(), 0);
 }
 
 TEST(Cli, VerifyFindsTamperedTrajectory) {

@@ -29,9 +29,17 @@ double rest_to_rest_time(double dq, double v, double a) {
   return dq / v + v / a;
 }
 
-class SpaceTimeTree {
+/// One edge to rate: the rest-to-rest motion from `from` to `to` (to.t ≥ from.t + δ).
+struct Edge {
+  BasePoint from, to;
+};
+
+/// The two trees of the exploration: forward in time from the start, backward in time from
+/// the goal (a node's parent is later than it), as ST-RRT grows them; a path is found where an
+/// edge from a forward node to a later backward node is free.
+class SpaceTimeTrees {
  public:
-  SpaceTimeTree(SearchContext& ctx, const Task& task, RandomStream& random)
+  SpaceTimeTrees(SearchContext& ctx, const Task& task, RandomStream& random)
       : ctx_(ctx), task_(task), random_(random), lo_(ctx.n), hi_(ctx.n), reach_(ctx.n) {
     for (int j = 0; j < ctx.n; ++j) {
       const Dof& dof = ctx.robot.dofs[j];
@@ -44,7 +52,8 @@ class SpaceTimeTree {
       // are rarely free and costly to rate.
       reach_[j] = std::max((hi_[j] - lo_[j]) / 4, ctx.step[j]);
     }
-    nodes_.push_back(Node{BasePoint{task.q_start, task.t_start}, -1});
+    trees_[0].push_back(Node{BasePoint{task.q_start, task.t_start}, -1});
+    trees_[1].push_back(Node{BasePoint{task.q_goal, task.t_goal}, -1});
   }
 
   ExploreOutcome grow(const ExploreLimits& limits) {
@@ -52,48 +61,74 @@ class SpaceTimeTree {
     const long long max_draws = 20LL * limits.max_edges;
     long long draws = 0;
     while (out.edges_rated < limits.max_edges && draws < max_draws && !ctx_.evaluator.stopped()) {
-      // A batch of candidate edges from the tree as it is now.
-      std::vector<Node> candidates;
+      // A batch of candidate edges from the trees as they are now.
+      std::vector<std::pair<int, Node>> candidates;  // tree, node
       while (static_cast<int>(candidates.size()) < limits.batch && draws < max_draws) {
         ++draws;
-        if (std::optional<Node> c = candidate()) candidates.push_back(*c);
+        const int tree = random_.uniform() < 0.5 ? 0 : 1;
+        if (std::optional<Node> c = candidate(tree)) candidates.emplace_back(tree, *c);
       }
       if (candidates.empty()) break;
-      std::vector<char> free = rate_edges(candidates, out);
-      std::vector<int> added;
+      std::vector<Edge> edges;
+      for (const auto& [tree, c] : candidates) edges.push_back(edge_to_parent(tree, c));
+      const std::vector<char> free = rate_edges(edges, out);
+      std::vector<std::pair<int, int>> added;  // tree, index
       for (size_t i = 0; i < candidates.size(); ++i)
         if (free[i]) {
-          nodes_.push_back(candidates[i]);
-          added.push_back(static_cast<int>(nodes_.size()) - 1);
+          auto& nodes = trees_[candidates[i].first];
+          nodes.push_back(candidates[i].second);
+          added.emplace_back(candidates[i].first, static_cast<int>(nodes.size()) - 1);
         }
-      // Every new node tries the edge to the goal; the first free one (in node order) ends it.
-      std::vector<Node> to_goal;
-      std::vector<int> from;
-      for (int k : added)
-        if (feasible(nodes_[k].point, goal())) {
-          to_goal.push_back(Node{goal(), k});
-          from.push_back(k);
-        }
-      const std::vector<char> reached = rate_edges(to_goal, out);
-      for (size_t i = 0; i < to_goal.size(); ++i)
+      // Every new node tries the edge to the nearest node of the other tree it can reach; the
+      // first free one (in the order the nodes were added) ends the exploration.
+      std::vector<Edge> joins;
+      std::vector<std::pair<int, int>> joined;  // forward index, backward index
+      for (const auto& [tree, k] : added) {
+        const BasePoint& p = trees_[tree][k].point;
+        const int other = nearest(1 - tree, p, tree == 1);
+        if (other < 0) continue;
+        const int f = tree == 0 ? k : other, b = tree == 0 ? other : k;
+        const Edge e{trees_[0][f].point, trees_[1][b].point};
+        if (!feasible(e.from, e.to)) continue;
+        joins.push_back(e);
+        joined.emplace_back(f, b);
+      }
+      const std::vector<char> reached = rate_edges(joins, out);
+      for (size_t i = 0; i < joins.size(); ++i)
         if (reached[i]) {
-          out.path = path_to(from[i]);
+          out.path = path_through(joined[i].first, joined[i].second);
           break;
         }
       if (out.path) break;
     }
-    out.nodes = static_cast<int>(nodes_.size());
+    out.nodes = static_cast<int>(trees_[0].size() + trees_[1].size());
     return out;
   }
 
  private:
-  BasePoint goal() const { return BasePoint{task_.q_goal, task_.t_goal}; }
+  Edge edge_to_parent(int tree, const Node& c) const {
+    const BasePoint& parent = trees_[tree][c.parent].point;
+    return tree == 0 ? Edge{parent, c.point} : Edge{c.point, parent};
+  }
 
-  /// Whether a rest-to-rest edge a → b keeps δ and can be driven within the speed and
-  /// acceleration limits of every dimension.
+  /// The largest share of its range an edge a → b moves any dimension.
+  double extent(const BasePoint& a, const BasePoint& b) const {
+    double e = 0;
+    for (int j = 0; j < ctx_.n; ++j) e = std::max(e, std::abs(b.q[j] - a.q[j]) / (hi_[j] - lo_[j]));
+    return e;
+  }
+
+  /// The shortest duration the trees allow for an edge of extent e: τ·√e, τ learnt from edges
+  /// rated above zero for torque or the limits (a rest-to-rest motion's duration grows with the
+  /// square root of its distance at a bounded acceleration, 5.4.1).
+  double min_duration(double e) const { return tau_ * std::sqrt(e); }
+
+  /// Whether a rest-to-rest edge a → b keeps δ, can be driven within the speed and
+  /// acceleration limits of every dimension, and is not shorter than min_duration.
   bool feasible(const BasePoint& a, const BasePoint& b) const {
     const double dt = b.t - a.t;
     if (!spaced(a.t, b.t, ctx_.parameters.time_distance)) return false;
+    if (dt < min_duration(extent(a, b))) return false;
     for (int j = 0; j < ctx_.n; ++j) {
       const Dof& dof = ctx_.robot.dofs[j];
       if (rest_to_rest_time(b.q[j] - a.q[j], dof.max_velocity, dof.max_acceleration) > dt) return false;
@@ -101,41 +136,54 @@ class SpaceTimeTree {
     return true;
   }
 
-  /// One candidate edge: a wait at a random node (the robot stays where it is until a later
-  /// time: what lets it give way to a moving obstacle), or the nearest node steered towards a
-  /// random time configuration (the goal configuration one time in ten).
-  std::optional<Node> candidate() {
-    const double tg = task_.t_goal, delta = ctx_.parameters.time_distance;
+  /// Whether a node at time t leaves room (δ) before the goal (forward tree) or after the start
+  /// (backward tree).
+  bool room(int tree, double t) const {
+    const double delta = ctx_.parameters.time_distance;
+    return tree == 0 ? spaced(t, task_.t_goal, delta) : spaced(task_.t_start, t, delta);
+  }
+
+  /// One candidate node of `tree` with its parent: a wait at a random node (the robot stays
+  /// where it is until a later time — earlier for the backward tree: what lets it give way to
+  /// a moving obstacle), or the nearest node steered towards a random time configuration (the
+  /// other end's configuration one time in ten).
+  std::optional<Node> candidate(int tree) {
+    const auto& nodes = trees_[tree];
+    const double ts = task_.t_start, tg = task_.t_goal, delta = ctx_.parameters.time_distance;
     const double u = random_.uniform();
     if (u < 0.2) {
-      const int k = std::min(static_cast<int>(random_.uniform() * nodes_.size()), static_cast<int>(nodes_.size()) - 1);
-      const BasePoint& a = nodes_[k].point;
-      BasePoint b{a.q, a.t + delta + random_.uniform() * (tg - a.t - 2 * delta) / 4};
-      if (!feasible(a, b) || !spaced(b.t, tg, delta)) return std::nullopt;
+      const int k = std::min(static_cast<int>(random_.uniform() * nodes.size()), static_cast<int>(nodes.size()) - 1);
+      const BasePoint& a = nodes[k].point;
+      const double left = tree == 0 ? tg - a.t : a.t - ts;
+      const double dt = delta + random_.uniform() * (left - 2 * delta) / 4;
+      BasePoint b{a.q, tree == 0 ? a.t + dt : a.t - dt};
+      if (!room(tree, b.t) || !spaced(std::min(a.t, b.t), std::max(a.t, b.t), delta)) return std::nullopt;
       return Node{b, k};
     }
     BasePoint r;
-    r.t = task_.t_start + random_.uniform() * (tg - task_.t_start);
+    r.t = ts + random_.uniform() * (tg - ts);
     if (u < 0.3) {
-      r.q = task_.q_goal;
+      r.q = tree == 0 ? task_.q_goal : task_.q_start;
     } else {
       r.q.resize(ctx_.n);
       for (int j = 0; j < ctx_.n; ++j) r.q[j] = lo_[j] + random_.uniform() * (hi_[j] - lo_[j]);
     }
-    const int k = nearest(r);
+    const int k = nearest(tree, r, tree == 0);
     if (k < 0) return std::nullopt;
-    return steer(k, r);
+    return steer(tree, k, r);
   }
 
-  /// The node nearest to r among those at least δ earlier, in the metric of configurations
-  /// scaled by their ranges and time scaled by the task's duration.
-  int nearest(const BasePoint& r) const {
-    const double span = task_.t_goal - task_.t_start;
+  /// The node of `tree` nearest to r among those at least δ earlier than r (`earlier`) or at
+  /// least δ later, in the metric of configurations scaled by their ranges and time scaled by
+  /// the task's duration; −1 if there is none.
+  int nearest(int tree, const BasePoint& r, bool earlier) const {
+    const double span = task_.t_goal - task_.t_start, delta = ctx_.parameters.time_distance;
     int best = -1;
     double best_d = kInfinity;
-    for (size_t k = 0; k < nodes_.size(); ++k) {
-      const BasePoint& a = nodes_[k].point;
-      if (!spaced(a.t, r.t, ctx_.parameters.time_distance)) continue;
+    const auto& nodes = trees_[tree];
+    for (size_t k = 0; k < nodes.size(); ++k) {
+      const BasePoint& a = nodes[k].point;
+      if (earlier ? !spaced(a.t, r.t, delta) : !spaced(r.t, a.t, delta)) continue;
       double d = std::pow((r.t - a.t) / span, 2);
       for (int j = 0; j < ctx_.n; ++j) d += std::pow((r.q[j] - a.q[j]) / (hi_[j] - lo_[j]), 2);
       if (d < best_d) {
@@ -146,29 +194,34 @@ class SpaceTimeTree {
     return best;
   }
 
-  /// From node k towards r, shortened to the reach in every dimension (time shortened alike,
-  /// never below δ); none if that edge is infeasible or leaves no room before the goal.
-  std::optional<Node> steer(int k, const BasePoint& r) const {
-    const BasePoint& a = nodes_[k].point;
+  /// From node k of `tree` towards r, shortened to the reach in every dimension (time
+  /// shortened alike, but never below δ or the shortest duration learnt); none if that edge is
+  /// infeasible or leaves no room before the goal (after the start).
+  std::optional<Node> steer(int tree, int k, const BasePoint& r) const {
+    const BasePoint& a = trees_[tree][k].point;
     double f = 1;
     for (int j = 0; j < ctx_.n; ++j) {
       const double d = std::abs(r.q[j] - a.q[j]);
       if (d > reach_[j]) f = std::min(f, reach_[j] / d);
     }
-    const double delta = ctx_.parameters.time_distance;
-    BasePoint b{a.q + f * (r.q - a.q), a.t + std::max(delta, f * (r.t - a.t))};
+    BasePoint b;
+    b.q = a.q + f * (r.q - a.q);
     for (int j = 0; j < ctx_.n; ++j) b.q[j] = std::clamp(b.q[j], lo_[j], hi_[j]);
-    if (!feasible(a, b) || !spaced(b.t, task_.t_goal, delta)) return std::nullopt;
+    const double dt = std::max({ctx_.parameters.time_distance, f * std::abs(r.t - a.t), min_duration(extent(a, b))});
+    b.t = tree == 0 ? a.t + dt : a.t - dt;
+    if (!room(tree, b.t)) return std::nullopt;
+    if (tree == 0 ? !feasible(a, b) : !feasible(b, a)) return std::nullopt;
     return Node{b, k};
   }
 
-  /// Rates the rest-to-rest edge parent → node of every candidate (all threads, results in
-  /// input order); 1 where it is free: every mandatory rating zero.
-  std::vector<char> rate_edges(const std::vector<Node>& edges, ExploreOutcome& out) {
+  /// Rates the rest-to-rest motion of every edge (all threads, results in input order); 1
+  /// where it is free: every mandatory rating zero. An edge rated above zero for torque or the
+  /// limits raises τ (min_duration) to 1.5 times what it would have allowed.
+  std::vector<char> rate_edges(const std::vector<Edge>& edges, ExploreOutcome& out) {
     std::vector<BasePointTrajectory> bps;
-    for (const Node& e : edges) {
+    for (const Edge& e : edges) {
       BasePointTrajectory bp;
-      bp.points = {nodes_[e.parent].point, e.point};
+      bp.points = {e.from, e.to};
       bps.push_back(std::move(bp));
     }
     out.edges_rated += static_cast<int>(edges.size());
@@ -183,17 +236,23 @@ class SpaceTimeTree {
     };
     std::vector<char> free(edges.size(), 0);
     const std::vector<RatedTrajectory> rated = ctx_.evaluator.rate_all(std::move(bps), ceiling);
-    for (size_t i = 0; i < rated.size(); ++i)
-      free[i] = !rated[i].partial &&
-                std::all_of(rated[i].mandatory.begin(), rated[i].mandatory.end(), [](double v) { return v <= 0; });
+    const double longest = (task_.t_goal - task_.t_start) / 2;
+    for (size_t i = 0; i < rated.size(); ++i) {
+      const RatedTrajectory& r = rated[i];
+      free[i] = !r.partial && std::all_of(r.mandatory.begin(), r.mandatory.end(), [](double v) { return v <= 0; });
+      if (free[i] || r.ratings.empty() || (r.ratings[0].torque <= 0 && r.ratings[0].limits <= 0)) continue;
+      const double e = extent(edges[i].from, edges[i].to);
+      if (e > 0) tau_ = std::min(std::max(tau_, 1.5 * (edges[i].to.t - edges[i].from.t) / std::sqrt(e)), longest);
+    }
     return free;
   }
 
-  BasePointTrajectory path_to(int k) const {
+  /// start … forward node f, then backward node b … goal.
+  BasePointTrajectory path_through(int f, int b) const {
     BasePointTrajectory bp;
-    bp.points.push_back(goal());
-    for (; k >= 0; k = nodes_[k].parent) bp.points.push_back(nodes_[k].point);
+    for (int k = f; k >= 0; k = trees_[0][k].parent) bp.points.push_back(trees_[0][k].point);
     std::reverse(bp.points.begin(), bp.points.end());
+    for (int k = b; k >= 0; k = trees_[1][k].parent) bp.points.push_back(trees_[1][k].point);
     return bp;
   }
 
@@ -202,15 +261,16 @@ class SpaceTimeTree {
   RandomStream& random_;
   Eigen::VectorXd lo_, hi_;  ///< where configurations are drawn [rad | m]
   Eigen::VectorXd reach_;    ///< the most an edge moves each dimension [rad | m]
-  std::vector<Node> nodes_;
+  std::vector<Node> trees_[2];  ///< forward from the start, backward from the goal
+  double tau_ = 0;           ///< [s] the shortest duration of an edge of extent 1 (min_duration)
 };
 
 }  // namespace
 
 ExploreOutcome explore_space_time(SearchContext& ctx, const Task& task, RandomStream& random,
                                   const ExploreLimits& limits) {
-  SpaceTimeTree tree(ctx, task, random);
-  return tree.grow(limits);
+  SpaceTimeTrees trees(ctx, task, random);
+  return trees.grow(limits);
 }
 
 }  // namespace tvplan

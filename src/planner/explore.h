@@ -2,14 +2,16 @@
 //
 // When moves, adds, deletes, random moves (8.2.4) and the restarts all give up, the planner
 // asks explore_space_time() for a new starting trajectory instead of returning "not solved".
-// It grows a tree of time configurations (q, t) from the start (a space-time RRT: time only
-// forward, at least δ between a node and its parent), each edge a rest-to-rest motion of the
-// task's trajectory type from parent to child rated by the planner's own SectionRater —
-// collision with safety distances (chapter 7), torque (6.3) and the velocity/acceleration
-// limits — and accepted only where that rating is zero. Every new node also tries the edge to
-// the goal (q_goal, t_goal). The tree path's nodes become the base points the local search
-// refines under every rating (its trajectory type blends them; the stops of the edges are
-// gone), so the result is the same kind of trajectory, verified the same way.
+// It grows two trees of time configurations (q, t), one forward in time from the start and one
+// backward from the goal (space-time RRT: at least δ between a node and its parent, time
+// running one way along each tree). Each edge is a rest-to-rest motion of the task's
+// trajectory type, rated by the planner's own SectionRater — collision with safety distances
+// (chapter 7), torque (6.3) and the velocity/acceleration limits — and kept only where that
+// rating is zero. Every new node tries the edge to the nearest node of the other tree. Edges
+// rated above zero for torque or the limits teach the trees a shortest duration per distance
+// (no torque limit is known in advance as a speed). The path's nodes become the base points
+// the local search refines under every rating (its trajectory type blends them; the stops of
+// the edges are gone), so the result is the same kind of trajectory, verified the same way.
 //
 // This is the dissertation's outlook in another form: "define subgoals and then try to find a
 // connection between the start and goal configurations via these subgoals [Glavina, 1991]"
