@@ -495,6 +495,7 @@ bool refused_within_p(const Scene& scene, const Task& task, PlanStatus status) {
 struct Options {
   int seeds = 5;
   int random = 100;
+  std::vector<int> series_tasks;  ///< plan only these tasks (1-based) of each random series; empty: all
   double time_limit = 120;
   double dt = 0.01;
   std::string scenes_dir;
@@ -807,6 +808,9 @@ int main(int argc, char** argv) {
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   app.add_option("--seeds", opt.seeds, "planner seeds per scene (1..N)")->check(CLI::Range(1, 1000));
   app.add_option("--random", opt.random, "random tasks per series (0 skips the series)")->check(CLI::Range(0, 100000));
+  app.add_option("--series-tasks", opt.series_tasks,
+                 "plan only these tasks (1-based, comma-separated) of each random series, e.g. to re-run the unsolved ones")
+      ->delimiter(',');
   app.add_option("--time-limit", opt.time_limit, "wall-clock limit per planning run [s]")->check(CLI::PositiveNumber);
   app.add_option("--dt", opt.dt, "sampling interval for verification [s]")->check(CLI::PositiveNumber);
   app.add_option("--scenes", opt.scenes_dir, "folder of the chapter-9 scenes");
@@ -925,6 +929,9 @@ int main(int argc, char** argv) {
         for (int i = 0; i < opt.random; ++i) row.tasks.push_back(gen.random_task(spec.t_start_lo, spec.t_start_hi, spec.t_goal_lo, spec.t_goal_hi, i));
         row.rejected_samples = gen.rejected();
         for (int i = 0; i < opt.random; ++i) {
+          if (!opt.series_tasks.empty() &&
+              std::find(opt.series_tasks.begin(), opt.series_tasks.end(), i + 1) == opt.series_tasks.end())
+            continue;
           Scene task_scene = scene;
           task_scene.tasks = {row.tasks[static_cast<size_t>(i)]};
           PlannerParameters p = task_scene.parameters;

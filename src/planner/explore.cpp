@@ -29,7 +29,10 @@ double rest_to_rest_time(double dq, double v, double a) {
   return dq / v + v / a;
 }
 
-/// One edge to rate: the rest-to-rest motion from `from` to `to` (to.t ≥ from.t + δ).
+/// One edge to rate: the rest-to-rest motion from `from` to `to` (to.t ≥ from.t + δ). Rated
+/// alone, so that a path of free edges is free with a stop at every node. (Rating an edge as
+/// the last section of its whole branch, blended as the path motion blends it, was tried and
+/// solved fewer tasks: cup_trap and rotating-cube-random 61 both failed with it.)
 struct Edge {
   BasePoint from, to;
 };
@@ -111,24 +114,20 @@ class SpaceTimeTrees {
     return tree == 0 ? Edge{parent, c.point} : Edge{c.point, parent};
   }
 
-  /// The largest share of its range an edge a → b moves any dimension.
-  double extent(const BasePoint& a, const BasePoint& b) const {
-    double e = 0;
-    for (int j = 0; j < ctx_.n; ++j) e = std::max(e, std::abs(b.q[j] - a.q[j]) / (hi_[j] - lo_[j]));
-    return e;
+  /// The branch of `tree` through node k in time order: start … k (forward tree) or k … goal
+  /// (backward tree).
+  BasePointTrajectory branch(int tree, int k) const {
+    BasePointTrajectory bp;
+    for (; k >= 0; k = trees_[tree][k].parent) bp.points.push_back(trees_[tree][k].point);
+    if (tree == 0) std::reverse(bp.points.begin(), bp.points.end());
+    return bp;
   }
 
-  /// The shortest duration the trees allow for an edge of extent e: τ·√e, τ learnt from edges
-  /// rated above zero for torque or the limits (a rest-to-rest motion's duration grows with the
-  /// square root of its distance at a bounded acceleration, 5.4.1).
-  double min_duration(double e) const { return tau_ * std::sqrt(e); }
-
-  /// Whether a rest-to-rest edge a → b keeps δ, can be driven within the speed and
-  /// acceleration limits of every dimension, and is not shorter than min_duration.
+  /// Whether a rest-to-rest edge a → b keeps δ and can be driven within the speed and
+  /// acceleration limits of every dimension.
   bool feasible(const BasePoint& a, const BasePoint& b) const {
     const double dt = b.t - a.t;
     if (!spaced(a.t, b.t, ctx_.parameters.time_distance)) return false;
-    if (dt < min_duration(extent(a, b))) return false;
     for (int j = 0; j < ctx_.n; ++j) {
       const Dof& dof = ctx_.robot.dofs[j];
       if (rest_to_rest_time(b.q[j] - a.q[j], dof.max_velocity, dof.max_acceleration) > dt) return false;
@@ -195,7 +194,7 @@ class SpaceTimeTrees {
   }
 
   /// From node k of `tree` towards r, shortened to the reach in every dimension (time
-  /// shortened alike, but never below δ or the shortest duration learnt); none if that edge is
+  /// shortened alike, but never below δ); none if that edge is
   /// infeasible or leaves no room before the goal (after the start).
   std::optional<Node> steer(int tree, int k, const BasePoint& r) const {
     const BasePoint& a = trees_[tree][k].point;
@@ -207,7 +206,7 @@ class SpaceTimeTrees {
     BasePoint b;
     b.q = a.q + f * (r.q - a.q);
     for (int j = 0; j < ctx_.n; ++j) b.q[j] = std::clamp(b.q[j], lo_[j], hi_[j]);
-    const double dt = std::max({ctx_.parameters.time_distance, f * std::abs(r.t - a.t), min_duration(extent(a, b))});
+    const double dt = std::max(ctx_.parameters.time_distance, f * std::abs(r.t - a.t));
     b.t = tree == 0 ? a.t + dt : a.t - dt;
     if (!room(tree, b.t)) return std::nullopt;
     if (tree == 0 ? !feasible(a, b) : !feasible(b, a)) return std::nullopt;
@@ -215,8 +214,7 @@ class SpaceTimeTrees {
   }
 
   /// Rates the rest-to-rest motion of every edge (all threads, results in input order); 1
-  /// where it is free: every mandatory rating zero. An edge rated above zero for torque or the
-  /// limits raises τ (min_duration) to 1.5 times what it would have allowed.
+  /// where it is free: every mandatory rating zero.
   std::vector<char> rate_edges(const std::vector<Edge>& edges, ExploreOutcome& out) {
     std::vector<BasePointTrajectory> bps;
     for (const Edge& e : edges) {
@@ -236,23 +234,18 @@ class SpaceTimeTrees {
     };
     std::vector<char> free(edges.size(), 0);
     const std::vector<RatedTrajectory> rated = ctx_.evaluator.rate_all(std::move(bps), ceiling);
-    const double longest = (task_.t_goal - task_.t_start) / 2;
     for (size_t i = 0; i < rated.size(); ++i) {
       const RatedTrajectory& r = rated[i];
       free[i] = !r.partial && std::all_of(r.mandatory.begin(), r.mandatory.end(), [](double v) { return v <= 0; });
-      if (free[i] || r.ratings.empty() || (r.ratings[0].torque <= 0 && r.ratings[0].limits <= 0)) continue;
-      const double e = extent(edges[i].from, edges[i].to);
-      if (e > 0) tau_ = std::min(std::max(tau_, 1.5 * (edges[i].to.t - edges[i].from.t) / std::sqrt(e)), longest);
     }
     return free;
   }
 
   /// start … forward node f, then backward node b … goal.
   BasePointTrajectory path_through(int f, int b) const {
-    BasePointTrajectory bp;
-    for (int k = f; k >= 0; k = trees_[0][k].parent) bp.points.push_back(trees_[0][k].point);
-    std::reverse(bp.points.begin(), bp.points.end());
-    for (int k = b; k >= 0; k = trees_[1][k].parent) bp.points.push_back(trees_[1][k].point);
+    BasePointTrajectory bp = branch(0, f);
+    const BasePointTrajectory rest = branch(1, b);
+    bp.points.insert(bp.points.end(), rest.points.begin(), rest.points.end());
     return bp;
   }
 
@@ -262,7 +255,6 @@ class SpaceTimeTrees {
   Eigen::VectorXd lo_, hi_;  ///< where configurations are drawn [rad | m]
   Eigen::VectorXd reach_;    ///< the most an edge moves each dimension [rad | m]
   std::vector<Node> trees_[2];  ///< forward from the start, backward from the goal
-  double tau_ = 0;           ///< [s] the shortest duration of an edge of extent 1 (min_duration)
 };
 
 }  // namespace

@@ -7,9 +7,8 @@
 // running one way along each tree). Each edge is a rest-to-rest motion of the task's
 // trajectory type, rated by the planner's own SectionRater — collision with safety distances
 // (chapter 7), torque (6.3) and the velocity/acceleration limits — and kept only where that
-// rating is zero. Every new node tries the edge to the nearest node of the other tree. Edges
-// rated above zero for torque or the limits teach the trees a shortest duration per distance
-// (no torque limit is known in advance as a speed). The path's nodes become the base points
+// rating is zero. Every new node tries the edge to the nearest node of the other tree. The
+// path's nodes become the base points
 // the local search refines under every rating (its trajectory type blends them; the stops of
 // the edges are gone), so the result is the same kind of trajectory, verified the same way.
 //
