@@ -808,6 +808,12 @@ int main(int argc, char** argv) {
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   app.add_option("--seeds", opt.seeds, "planner seeds per scene (1..N)")->check(CLI::Range(1, 1000));
   app.add_option("--random", opt.random, "random tasks per series (0 skips the series)")->check(CLI::Range(0, 100000));
+  app.add_option("--explore-edges", opt.plan_options.explore_edges,
+                 "edges one exploration may rate (PlanOptions::explore_edges)")
+      ->check(CLI::Range(1, 100000000));
+  app.add_option("--explorations", opt.plan_options.max_explorations,
+                 "explorations per plan (PlanOptions::max_explorations)")
+      ->check(CLI::Range(0, 1000));
   app.add_option("--series-tasks", opt.series_tasks,
                  "plan only these tasks (1-based, comma-separated) of each random series, e.g. to re-run the unsolved ones")
       ->delimiter(',');
