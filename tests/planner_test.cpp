@@ -1037,6 +1037,7 @@ TEST(Planner, StepEscalationLeavesAFlatRating) {
   p.max_random = 0;
   PlanOptions plain;
   plain.step_escalations = 0;
+  plain.explore_on_stall = false;  // the exploration (explore.h) would find a way round the disc too
   const PlanResult stuck = plan(scene, 0, rater, p, plain);
   EXPECT_EQ(stuck.status, PlanStatus::NotSolved);
   const PlanResult res = plan(scene, 0, rater, p, PlanOptions{});
@@ -1070,6 +1071,7 @@ TEST(Planner, EpsilonShrinksNearZero) {
   PlanOptions fixed;
   fixed.reduce_epsilon = false;
   fixed.step_escalations = 0;  // so that only large steps do not zero it by chance
+  fixed.explore_on_stall = false;  // the search's own stop is what is measured
   PlanOptions reduced;
   reduced.step_escalations = 0;
   const PlanResult with_fixed = plan(scene, 0, rater, p, fixed);
