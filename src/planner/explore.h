@@ -17,6 +17,12 @@
 // (8.2.4, lines 6215–6222) — the tree's nodes are random subgoals, its edges the solved
 // connections — with the time axis directed as in ST-RRT (Grothe et al., ICRA 2022).
 //
+// Limitation: every node is a stop. Where the robot cannot stop for long (an arm with a small
+// torque limit inside the rotating cube, whose walls sweep through any configuration held still)
+// few edges are free and the trees rarely join (bench/RESULTS.md: 4 tasks of
+// rotating-cube-random). Edges rated as the last section of their blended branch were tried and
+// solved fewer tasks.
+//
 // Deterministic: the samples come from `random` alone, and each batch of edges is rated with
 // Evaluator::rate_all (results in input order, the same on any number of threads).
 #pragma once
