@@ -5,12 +5,15 @@
 // torque rating, the collision rating and the collision tests (Table 9.2's split), next to the
 // time the dissertation reported for that task and the ratio between the two.
 //
-// Then two random-task series like the dissertation's:
+// Then three random-task series like the dissertation's:
 //  - 2-dof robot in the rotating cube, Table 9.5 (lines 6918–7078): start and goal
 //    configurations "free", start time in [0, 20] s, goal time in [40, 60] s, precision 10 mm
 //    and step 10 (the text's parameters for this series, not the scene's best cell).
 //  - sliding door, Table 9.14 (lines 7917–7962): start time in [0, 30] s, goal time in
 //    [50, 80] s, step 50 (the scene's parameters; the table also has step 20).
+//  - DLR 26-joint space robot in the asteroid field, section 9.2.6 (lines 8004–8013): start
+//    t = 0, goal t = 60 s, precision and step 20 (mm, degrees). Target (issue 21): ≥ 95 %
+//    solved and a median planning time under 10 s.
 // Each series reports solved %, solved % of the tasks whose straight trajectory was not
 // already free (the table's right-hand column), and mean and median planning time.
 //
@@ -120,6 +123,9 @@ struct SeriesSpec {
   double thesis_solved_nontrivial;  ///< [%] of the tasks whose straight trajectory was not free
   double thesis_mean;      ///< [s] mean planning time over all tasks
   std::string source;
+  double step_prismatic = -1;  ///< [m], ≤ 0: the scene's
+  double target_solved = -1;   ///< [%] the target, ≤ 0: the thesis's solved %
+  double target_median = -1;   ///< [s] the target on the median planning time, ≤ 0: none
 };
 
 std::vector<SeriesSpec> series_specs() {
@@ -133,6 +139,12 @@ std::vector<SeriesSpec> series_specs() {
        "Table 9.5: bang-bang path, bottom-up, p 10, step 10, 100 tasks"},
       {"sliding-door-random", "sliding-door", 0, 30, 50, 80, -1, -1, 89, 89, 31.71,
        "Table 9.14: step 50, 1000 tasks"},
+      // 9.2.6 (lines 8004–8013): 100 random tasks in the asteroid field, start t = 0, goal t =
+      // 60 s, "epsilon 0.001, step size and precision 20" (mm and degrees, the scene's units);
+      // none had a free straight trajectory; 63 % solved, mean 5.3 min. Issue 21's target:
+      // ≥ 95 % solved with a median under 10 s.
+      {"dlr-asteroids-random", "dlr-asteroids", 0, 0, 60, 60, 0.020, 20 * kDeg, 63, 63, 318,
+       "9.2.6: p 20, step 20, epsilon 0.001, 100 tasks", 0.020, 95, 10},
   };
 }
 
@@ -198,6 +210,7 @@ struct RunOutcome {
   double worst_t0 = 0, worst_t1 = 0;  ///< [s] time span of the worst section
   long long moves = 0, adds = 0, iterations = 0;
   long long move_attempts = 0;   ///< moved trajectories generated and rated
+  long long explorations = 0, explorations_found = 0;  ///< PlanStatistics: space-time trees grown, and reaching the goal
   long long sections_rated = 0;  ///< SectionRater::rate_section calls
   long long collision_tests = 0; ///< RatingStatistics::collision_tests
   bool exact_safety_needed = false;
@@ -241,6 +254,8 @@ RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& param
   o.adds = r.statistics.adds;
   o.iterations = r.statistics.iterations;
   o.move_attempts = r.statistics.move_attempts;
+  o.explorations = r.statistics.explorations;
+  o.explorations_found = r.statistics.explorations_found;
   o.sections_rated = r.statistics.sections_rated;
   o.exact_safety_needed = r.exact_safety_needed;
   o.trivial = r.status == PlanStatus::Solved && r.statistics.moves == 0 && o.base_points == 2;
@@ -307,6 +322,7 @@ std::string progress_line(const RunOutcome& o) {
   std::ostringstream s;
   s << outcome_word(o) << ", " << fmt(o.wall) << " s wall (" << fmt(o.cpu) << " s CPU), " << o.base_points
     << " base points, " << o.moves << " moves";
+  if (o.explorations > 0) s << ", " << o.explorations << " explorations (" << o.explorations_found << " reaching the goal)";
   if (!o.solved)
     s << " (" << o.move_attempts << " attempts, " << o.sections_rated << " sections rated, " << o.collision_tests
       << " collision tests)";
@@ -479,6 +495,7 @@ bool refused_within_p(const Scene& scene, const Task& task, PlanStatus status) {
 struct Options {
   int seeds = 5;
   int random = 100;
+  std::vector<int> series_tasks;  ///< plan only these tasks (1-based) of each random series; empty: all
   double time_limit = 120;
   double dt = 0.01;
   std::string scenes_dir;
@@ -498,7 +515,7 @@ struct Options {
 const std::vector<std::string>& extension_names() {
   static const std::vector<std::string> names = {"step-escalation", "reduce-epsilon", "bounded-ratings",
                                                  "precedent", "add-at-worst-instant", "switch-order",
-                                                 "restart", "more-restarts"};
+                                                 "restart", "more-restarts", "explore"};
   return names;
 }
 void switch_off(PlanOptions& o, const std::string& name) {
@@ -510,6 +527,7 @@ void switch_off(PlanOptions& o, const std::string& name) {
   if (name == "switch-order") o.switch_order_on_stall = false;
   if (name == "restart") o.restart_other_order = false;
   if (name == "more-restarts") o.max_restarts = 1;  // the one restart in the other order only
+  if (name == "explore") o.explore_on_stall = false;
 }
 
 bool selected(const Options& o, const std::string& name) {
@@ -733,7 +751,8 @@ void write_report(std::ostream& out, Report& rep, const Options& opt) {
       const double pct = n > 0 ? 100.0 * solved / n : 0;
       const double nt = n - trivial;
       const double pct_nt = nt > 0 ? 100.0 * nontrivial_solved / nt : 0;
-      const bool met = n > 0 && pct >= row.spec.thesis_solved;
+      const bool met = n > 0 && pct >= (row.spec.target_solved > 0 ? row.spec.target_solved : row.spec.thesis_solved) &&
+                       (row.spec.target_median <= 0 || median(walls) < row.spec.target_median);
       rep.all_targets_met = rep.all_targets_met && met;
       out << "| " << row.spec.name << " | " << row.runs.size() << " | " << fmt(pct, 0) << " % | " << fmt(pct_nt, 0)
           << " % | " << trivial << " | " << fmt(mean(walls), 3) << " | " << fmt(median(walls), 3) << " | "
@@ -789,11 +808,20 @@ int main(int argc, char** argv) {
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   app.add_option("--seeds", opt.seeds, "planner seeds per scene (1..N)")->check(CLI::Range(1, 1000));
   app.add_option("--random", opt.random, "random tasks per series (0 skips the series)")->check(CLI::Range(0, 100000));
+  app.add_option("--explore-edges", opt.plan_options.explore_edges,
+                 "edges one exploration may rate (PlanOptions::explore_edges)")
+      ->check(CLI::Range(1, 100000000));
+  app.add_option("--explorations", opt.plan_options.max_explorations,
+                 "explorations per plan (PlanOptions::max_explorations)")
+      ->check(CLI::Range(0, 1000));
+  app.add_option("--series-tasks", opt.series_tasks,
+                 "plan only these tasks (1-based, comma-separated) of each random series, e.g. to re-run the unsolved ones")
+      ->delimiter(',');
   app.add_option("--time-limit", opt.time_limit, "wall-clock limit per planning run [s]")->check(CLI::PositiveNumber);
   app.add_option("--dt", opt.dt, "sampling interval for verification [s]")->check(CLI::PositiveNumber);
   app.add_option("--scenes", opt.scenes_dir, "folder of the chapter-9 scenes");
   app.add_option("--only", opt.only,
-                 "run only these (scene stems, or rotating-cube-random / sliding-door-random / panda-cell-random / "
+                 "run only these (scene stems, or rotating-cube-random / sliding-door-random / dlr-asteroids-random / panda-cell-random / "
                  "ur5e-gripper-cell-random); repeatable or comma-separated")
       ->delimiter(',')
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
@@ -898,6 +926,7 @@ int main(int argc, char** argv) {
         if (!opt.series_scene_parameters) {
           if (spec.precision > 0) scene.parameters.precision = spec.precision;
           if (spec.step_revolute > 0) scene.parameters.step_size_revolute = spec.step_revolute;
+          if (spec.step_prismatic > 0) scene.parameters.step_size_prismatic = spec.step_prismatic;
         }
         scene.parameters.time_limit = opt.time_limit;
         validate_parameters(scene.parameters);
@@ -906,6 +935,9 @@ int main(int argc, char** argv) {
         for (int i = 0; i < opt.random; ++i) row.tasks.push_back(gen.random_task(spec.t_start_lo, spec.t_start_hi, spec.t_goal_lo, spec.t_goal_hi, i));
         row.rejected_samples = gen.rejected();
         for (int i = 0; i < opt.random; ++i) {
+          if (!opt.series_tasks.empty() &&
+              std::find(opt.series_tasks.begin(), opt.series_tasks.end(), i + 1) == opt.series_tasks.end())
+            continue;
           Scene task_scene = scene;
           task_scene.tasks = {row.tasks[static_cast<size_t>(i)]};
           PlannerParameters p = task_scene.parameters;
