@@ -37,6 +37,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# URDF robots (src/io/urdf_reader.cpp): urdfdom, which logs through console_bridge.
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
 # The core library: model, io, kinematics, dynamics, collision, trajectory, rating, planner and
 # verify, with no graphics dependency. Components are folders; each has a small public header
@@ -48,6 +50,7 @@ target_include_directories(tvplan_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(tvplan_core PUBLIC TVPLAN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tvplan_core PUBLIC Eigen3::Eigen fcl tinyxml2::tinyxml2 assimp::assimp
   muparser::muparser nlohmann_json::nlohmann_json)
+target_link_libraries(tvplan_core PRIVATE PkgConfig::URDFDOM)
 
 # Pictures (src/render/): scene strips, plots and c-space slices, on top of the core, drawn
 # with OSMesa (off-screen OpenGL) and cairo.
@@ -62,6 +65,10 @@ file(GLOB TVPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.c
 add_executable(tvplan ${TVPLAN_CLI_SOURCES})
 target_include_directories(tvplan PRIVATE $<TARGET_PROPERTY:PkgConfig::OSMESA,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(tvplan PRIVATE tvplan_core tvplan_render CLI11::CLI11 ${CMAKE_DL_LIBS})
+
+# tools/joint_trajectory: a trajectory CSV as ROS's trajectory_msgs/JointTrajectory in JSON.
+add_executable(joint_trajectory ${PROJECT_SOURCE_DIR}/tools/joint_trajectory.cpp)
+target_link_libraries(joint_trajectory PRIVATE tvplan_core CLI11::CLI11)
 
 include(CTest)
 if(BUILD_TESTING)

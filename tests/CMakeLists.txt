@@ -14,8 +14,13 @@ target_link_libraries(tvplan_tests PRIVATE tvplan_core tvplan_render PkgConfig::
   rapidcheck rapidcheck_gtest ${orocos_kdl_LIBRARIES})
 target_compile_definitions(tvplan_tests PRIVATE
   TVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  TVPLAN_BINARY="$<TARGET_FILE:tvplan>")
-add_dependencies(tvplan_tests tvplan)
+  TVPLAN_BINARY="$<TARGET_FILE:tvplan>"
+  TVPLAN_JOINT_TRAJECTORY="$<TARGET_FILE:joint_trajectory>")
+add_dependencies(tvplan_tests tvplan joint_trajectory)
+# urdf_test.cpp: KDL's own URDF parser as the oracle (libkdl-parser-dev; its header needs urdfdom's).
+find_library(KDL_PARSER_LIBRARY kdl_parser REQUIRED)
+pkg_check_modules(URDFDOM_TESTS REQUIRED IMPORTED_TARGET urdfdom)
+target_link_libraries(tvplan_tests PRIVATE ${KDL_PARSER_LIBRARY} PkgConfig::URDFDOM_TESTS)
 gtest_discover_tests(tvplan_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 # Every scene under scenes/ must validate against the schema.

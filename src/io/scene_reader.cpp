@@ -37,6 +37,7 @@
 #include "io/limits.h"
 #include "io/mesh_file.h"
 #include "io/numbers.h"
+#include "io/urdf_reader.h"
 #include "model/build.h"
 
 namespace tvplan {
@@ -128,6 +129,19 @@ Rules make_rules() {
                  {{"joint"}, 0, kMany},
                  {{"self_collision"}, 0, 1},
                  {{"exclude_obstacle"}, 0, kMany}}};
+  // A robot from a URDF file (urdf_reader.h): what the file lacks, the scene adds or overrides.
+  r["robot urdf"] = {{{"name", true}, {"urdf", true}},
+                     {{{"origin"}, 0, 1},
+                      {{"package"}, 0, kMany},
+                      {{"srdf"}, 0, 1},
+                      {{"link_override"}, 0, kMany},
+                      {{"joint_override"}, 0, kMany},
+                      {{"disable_collisions"}, 0, kMany}}};
+  r["disable_collisions"] = {{{"link1", true}, {"link2", true}, {"reason"}}, {}};
+  r["package"] = {{{"name", true}, {"path", true}}, {}};
+  r["srdf"] = {{{"file", true}}, {}};
+  r["link_override"] = {{{"name", true}, {"collision_centre", true}}, {}};
+  r["joint_override"] = {{{"name", true}, {"lower"}, {"upper"}, {"effort"}, {"velocity"}, {"acceleration"}}, {}};
   r["origin"] = {{{"xyz"}, {"rpy"}}, {}};
   r["link"] = {{{"name", true}}, {{shapes, 0, kMany}, {{"inertial"}, 0, 1}, {{"collision_centre"}, 0, 1}}};
   r["box"] = {{{"size", true}, {"xyz"}, {"rpy"}}, {}};
@@ -304,6 +318,10 @@ class SceneParser {
   void parse_parameters(const XMLElement* e, PlannerParameters& p) const;
   void parse_camera(const XMLElement* e, CameraSettings& c) const;
   RobotModel parse_robot(const XMLElement* e) const;
+  /// <robot urdf="…">: the URDF robot (urdf_reader.h) with the scene's additions.
+  RobotModel parse_urdf_robot(const XMLElement* e) const;
+  io_detail::PackagePaths parse_packages(const XMLElement* e) const;
+  void apply_overrides(const XMLElement* e, const io_detail::UrdfRobot& urdf, RobotModel& robot) const;
   /// Fails at the first <`child`> of `e` beyond `limit` of them.
   void check_count(const XMLElement* e, const char* child, int limit, const std::string& what) const;
   void parse_links(const XMLElement* e, RobotModel& robot, RobotElements& xml) const;
@@ -353,6 +371,9 @@ class SceneParser {
   std::map<std::string, std::pair<int, int>> obstacle_elements_;
   mutable double extent_ = 0;          ///< the largest coordinate or size read so far [m]
   mutable std::int64_t triangles_ = 0;  ///< of all shapes read so far
+  /// Per robot read so far: its link names besides its links' own (a URDF robot's links merged
+  /// away by fixed joints), for <exclude_obstacle>.
+  mutable std::vector<std::map<std::string, int>> link_aliases_;
 };
 
 std::vector<double> SceneParser::numbers(const XMLElement* e, const XMLAttribute* a, int count) const {
@@ -416,7 +437,8 @@ std::string SceneParser::name_of(const XMLElement* e, const char* attribute) con
 }
 
 void SceneParser::check_structure(const XMLElement* e) const {
-  const auto found = rules_.find(e->Name());
+  const bool urdf_robot = std::string(e->Name()) == "robot" && e->FindAttribute("urdf");
+  const auto found = rules_.find(urdf_robot ? "robot urdf" : e->Name());
   const ElementRule& rule = found->second;  // callers check that the element is known
   std::vector<std::string> allowed_attributes;
   for (const AttributeRule& r : rule.attributes) allowed_attributes.push_back(r.name);
@@ -659,6 +681,8 @@ JointType SceneParser::joint_type(const XMLElement* e) const {
 }
 
 RobotModel SceneParser::parse_robot(const XMLElement* e) const {
+  if (e->FindAttribute("urdf")) return parse_urdf_robot(e);
+  link_aliases_.emplace_back();
   RobotModel robot;
   robot.name = name_of(e);
   robot.source_line = e->GetLineNum();
@@ -868,6 +892,108 @@ void SceneParser::apply_self_collision(const SelfCollision& sc, RobotModel& robo
 }
 
 // ---------------------------------------------------------------------------------------------
+// Robots from URDF (schemas/FORMAT.md, "Robots from URDF"): the file gives links, joints, limits,
+// inertia and collision geometry in metres and radians; the scene's elements inside <robot>
+// (in the scene's units) add what URDF lacks.
+
+io_detail::PackagePaths SceneParser::parse_packages(const XMLElement* e) const {
+  io_detail::PackagePaths packages;
+  for (const XMLElement* p = e->FirstChildElement("package"); p; p = p->NextSiblingElement("package")) {
+    const XMLAttribute* name = required(p, "name");
+    const std::string n = name->Value();
+    if (n.empty() || n.find('/') != std::string::npos) fail_attr(p, name, "a package name is not empty and holds no '/'");
+    const std::filesystem::path written(required(p, "path")->Value());
+    if (written.empty()) fail_attr(p, "path", "names no folder");
+    const std::filesystem::path folder = written.is_absolute() ? written : (dir_ / written).lexically_normal();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder, ec)) fail_attr(p, "path", "'" + folder.string() + "' is not a folder");
+    if (!packages.scene.emplace(n, folder.string()).second) fail_attr(p, name, "this robot already names that package");
+  }
+  packages.ros_package_path = io_detail::split_ros_package_path(std::getenv("ROS_PACKAGE_PATH"));
+  return packages;
+}
+
+RobotModel SceneParser::parse_urdf_robot(const XMLElement* e) const {
+  const XMLAttribute* urdf_attribute = required(e, "urdf");
+  const std::filesystem::path written(urdf_attribute->Value());
+  if (written.empty()) fail_attr(e, urdf_attribute, "names no file");
+  const std::string path = (written.is_absolute() ? written : (dir_ / written).lexically_normal()).string();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) fail_attr(e, urdf_attribute, "'" + path + "': file not found");
+  io_detail::UrdfRobot urdf = io_detail::read_urdf_robot(path, parse_packages(e));
+  RobotModel robot = std::move(urdf.robot);
+  robot.name = name_of(e);
+  robot.source_line = e->GetLineNum();
+  if (const XMLElement* origin = e->FirstChildElement("origin")) robot.X_WB = xyz_rpy(origin);
+  if (robot.num_links() > limits::kLinksPerRobot || robot.num_joints() > limits::kJointsPerRobot)
+    fail_attr(e, urdf_attribute, "the robot has more than " + std::to_string(limits::kLinksPerRobot) + " links or joints");
+  for (const Link& l : robot.links)
+    for (const Shape& s : l.shapes) {
+      count_triangles(e, static_cast<std::int64_t>(s.mesh.triangles.size()));
+      for (const Eigen::Vector3d& v : s.mesh.vertices) extent_ = std::max(extent_, (s.X_FS * v).cwiseAbs().maxCoeff());
+    }
+  apply_overrides(e, urdf, robot);
+  // <disable_collisions link1= link2=/> (SRDF's element) name URDF links, also those merged into
+  // another by a fixed joint; adjacent links stay excluded.
+  std::map<std::string, int> aliases;
+  for (const auto& [name, place] : urdf.links) aliases[name] = place.link;
+  SelfCollision self_collision;
+  for (const XMLElement* x = e->FirstChildElement("disable_collisions"); x; x = x->NextSiblingElement("disable_collisions")) {
+    int ends[2];
+    for (int k = 0; k < 2; ++k) {
+      const XMLAttribute* a = required(x, k == 0 ? "link1" : "link2");
+      const auto it = aliases.find(a->Value());
+      if (it == aliases.end()) fail_attr(x, a, "the URDF robot has no link of that name");
+      ends[k] = it->second;
+    }
+    if (ends[0] != ends[1]) self_collision.excluded.emplace_back(std::min(ends[0], ends[1]), std::max(ends[0], ends[1]));
+  }
+  if (const XMLElement* srdf = e->FirstChildElement("srdf")) {
+    const std::filesystem::path file(required(srdf, "file")->Value());
+    const std::string srdf_path = (file.is_absolute() ? file : (dir_ / file).lexically_normal()).string();
+    if (!std::filesystem::exists(srdf_path, ec)) fail_attr(srdf, "file", "'" + srdf_path + "': file not found");
+    for (const auto& pair : io_detail::read_srdf_disabled_pairs(srdf_path, urdf)) self_collision.excluded.push_back(pair);
+  }
+  finalize_robot(robot, path);
+  apply_self_collision(self_collision, robot);
+  link_aliases_.push_back(std::move(aliases));
+  return robot;
+}
+
+/// <link_override name="…" collision_centre="x y z"/> (in the URDF link's frame) and
+/// <joint_override name="…" lower= upper= effort= velocity= acceleration=/>.
+void SceneParser::apply_overrides(const XMLElement* e, const io_detail::UrdfRobot& urdf, RobotModel& robot) const {
+  for (const XMLElement* o = e->FirstChildElement("link_override"); o; o = o->NextSiblingElement("link_override")) {
+    const XMLAttribute* name = required(o, "name");
+    const auto it = urdf.links.find(name->Value());
+    if (it == urdf.links.end()) fail_attr(o, name, "the URDF robot has no link of that name");
+    robot.links[it->second.link].collision_centre = it->second.X_LU * length_vec3(o, "collision_centre", Eigen::Vector3d::Zero());
+  }
+  for (const XMLElement* o = e->FirstChildElement("joint_override"); o; o = o->NextSiblingElement("joint_override")) {
+    const XMLAttribute* name = required(o, "name");
+    const auto it = urdf.joints.find(name->Value());
+    if (it == urdf.joints.end())
+      fail_attr(o, name, urdf.joint_lines.count(name->Value()) ? "a fixed joint, merged into its parent link, has no limits"
+                                                              : "the URDF robot has no joint of that name");
+    Joint& j = robot.joints[it->second];
+    const double unit = unit_of(j.type);
+    j.lower = o->FindAttribute("lower") ? number(o, "lower") * unit : j.lower;
+    j.upper = o->FindAttribute("upper") ? number(o, "upper") * unit : j.upper;
+    if (j.lower > j.upper) fail(o, "<joint_override> makes joint '" + j.name + "''s lower limit exceed its upper limit");
+    j.max_effort = non_negative(o, "effort", j.max_effort);  // [N·m | N], always SI
+    j.max_velocity = o->FindAttribute("velocity") ? positive(o, "velocity", 0) * unit : j.max_velocity;
+    j.max_acceleration = o->FindAttribute("acceleration") ? positive(o, "acceleration", 0) * unit : j.max_acceleration;
+  }
+  for (Dof& d : robot.dofs) {  // intersect_dof_limits narrows; start again from the primary joint's
+    const Joint& p = robot.joints[d.primary_joint];
+    d.lower = p.lower, d.upper = p.upper, d.max_velocity = p.max_velocity, d.max_acceleration = p.max_acceleration;
+  }
+  if (const std::optional<DofLimitFault> fault = intersect_dof_limits(robot))
+    fail(e, "no value of dimension '" + robot.dofs[fault->dof].name + "' keeps joint '" + robot.joints[fault->joint].name +
+                "' within its limits");
+}
+
+// ---------------------------------------------------------------------------------------------
 
 std::shared_ptr<const ObstacleMotion> SceneParser::parse_formula(const XMLElement* e, PendingSigmaCheck& check) const {
   // Section 4.2: o_i(t) = (x, y, z, yaw, pitch, roll), each a formula of t. Each formula is
@@ -1073,7 +1199,9 @@ void SceneParser::parse_obstacle_exclusions(const XMLElement* root, Scene& scene
     RobotModel& robot = scene.robots[r];
     for (const XMLElement* x = re->FirstChildElement("exclude_obstacle"); x; x = x->NextSiblingElement("exclude_obstacle")) {
       const XMLAttribute* link = required(x, "link");
-      const auto it = std::find_if(robot.links.begin(), robot.links.end(), [&](const Link& l) { return l.name == link->Value(); });
+      auto it = std::find_if(robot.links.begin(), robot.links.end(), [&](const Link& l) { return l.name == link->Value(); });
+      if (const auto alias = link_aliases_[r].find(link->Value()); it == robot.links.end() && alias != link_aliases_[r].end())
+        it = robot.links.begin() + alias->second;
       if (it == robot.links.end()) {
         std::vector<std::string> names;
         for (const Link& l : robot.links) names.push_back(l.name);
