@@ -9,14 +9,15 @@
 //                                relative to the file, a fixed world joint, efforts "0" (unknown)
 //   urdf/wam/wam.urdf            Barrett WAM, 7 joints: package:// meshes, COLLADA visuals
 //   urdf/drchubo/drchubo.urdf    DRC-Hubo: a tree of 51 revolute joints (two arms, legs, hands)
-//   sdf/atlas/atlas_v3.urdf      Atlas v3: a tree of 28 revolute and 6 fixed joints; its package
+//   sdf/atlas/atlas_v3_no_head.urdf  Atlas v3: a tree of 27 revolute and 6 fixed joints; its package
 //                                folder layout (meshes_v3/) is made with a link in a temporary folder
 //                                and found through ROS_PACKAGE_PATH's folders
 //   urdf/test/joint_properties.urdf, issue838.urdf  continuous and fixed joints, visual-only links
 //   urdf/test/invalid.urdf, invalid_mesh.urdf, missing_mesh.urdf, missing_package.urdf, and
-//   testWorld.urdf (a <world>, not a robot): the broken ones, each with its message.
-// Not used: KR5/ground.urdf and atlas/ground.urdf (one static box, no joint: nothing to compare)
-// and atlas_v3_no_head.urdf (atlas_v3 without two links).
+//   testWorld.urdf (a <world>, not a robot), and sdf/atlas/atlas_v3.urdf (its neck joint names a
+//   link "head" the file does not have; DART's own parser tolerates that, urdfdom does not): the
+//   broken ones, each with its message.
+// Not used: KR5/ground.urdf and atlas/ground.urdf (one static box, no joint: nothing to compare).
 #include <gtest/gtest.h>
 #include <kdl/frames.hpp>
 #include <kdl/tree.hpp>
@@ -74,7 +75,7 @@ std::vector<RealRobot> real_robots() {
   robots.push_back({"kr5", kDart + "/urdf/KR5/KR5 sixx R650.urdf", {}, 6});
   robots.push_back({"wam", kDart + "/urdf/wam/wam.urdf", {{{"herb_description", kDart + "/urdf/wam"}}, {}}, 7});
   robots.push_back({"drchubo", kDart + "/urdf/drchubo/drchubo.urdf", {{{"drchubo", kDart + "/urdf/drchubo"}}, {}}, 51});
-  robots.push_back({"atlas", kDart + "/sdf/atlas/atlas_v3.urdf", {{}, {"/nonexistent", atlas_package_root()}}, 28});
+  robots.push_back({"atlas", kDart + "/sdf/atlas/atlas_v3_no_head.urdf", {{}, {"/nonexistent", atlas_package_root()}}, 27});
   robots.push_back({"joint_properties", kDart + "/urdf/test/joint_properties.urdf", {}, 2});
   robots.push_back({"issue838", kDart + "/urdf/test/issue838.urdf", {}, 1});
   return robots;
@@ -157,7 +158,9 @@ void expect_fk_agrees(const RealRobot& r, int configurations) {
     }
   }
   EXPECT_LE(worst, kFkTolerance) << "seed " << seed;
-  RecordProperty(r.name + "_fk_worst", std::to_string(worst));
+  std::ostringstream text;
+  text << worst;
+  ::testing::Test::RecordProperty(r.name + "_fk_worst_m", text.str());  // the figure itself, for reports
 }
 
 // Inverse dynamics: as in dynamics_test.cpp, both are exact recursive Newton–Euler differing in
@@ -327,7 +330,7 @@ TEST(Urdf, RealMeshesComeOutInMetres) {
     for (const Eigen::Vector3d& v : m.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
     return std::make_pair(lo, hi);
   };
-  for (const std::string& part : {"wam1", "wam2", "wam3", "wam4", "wam5", "wam6", "wam7", "wam_base"}) {
+  for (const char* part : {"wam1", "wam2", "wam3", "wam4", "wam5", "wam6", "wam7", "wam_base"}) {
     TriangleMesh dae, stl;
     std::string why;
     const std::string folder = kDart + "/urdf/wam/meshes/wam/";
@@ -335,7 +338,9 @@ TEST(Urdf, RealMeshesComeOutInMetres) {
     ASSERT_TRUE(io_detail::read_mesh_file(folder + part + ".STL", 1, stl, why)) << why;
     const auto [dlo, dhi] = box(dae);
     const auto [slo, shi] = box(stl);
-    EXPECT_LT((dlo - slo).norm() + (dhi - shi).norm(), 2e-3) << part;  // the files were exported apart: 2 mm
+    // The two files were exported apart and differ by up to 12 mm (wam7); a unit taken wrongly
+    // would scale one by 1000 (mm) or 25.4 (inch). 5 % of the diagonal tells the two apart.
+    EXPECT_NEAR((dhi - dlo).norm() / (shi - slo).norm(), 1, 0.05) << part;
   }
   for (const RealRobot& r : real_robots()) {
     const io_detail::UrdfRobot urdf = read(r);
@@ -379,16 +384,18 @@ std::string urdf_error(const std::string& path, const io_detail::PackagePaths& p
 
 TEST(Urdf, BrokenDartFilesGiveOneMessage) {
   const std::string t = kDart + "/urdf/test/";
-  EXPECT_EQ(urdf_error(t + "invalid.urdf"), "invalid.urdf:1: not a URDF file: no <robot> element");
+  EXPECT_EQ(urdf_error(t + "invalid.urdf"), "invalid.urdf:1: not a URDF file: no XML element, only text");
   EXPECT_EQ(urdf_error(t + "invalid_mesh.urdf"),
-            "invalid_mesh.urdf:4: mesh 'invalid_mesh.stl' ('invalid_mesh.stl'): cannot read it: "
-            "STL: ASCII file is empty or corrupt");
+            "invalid_mesh.urdf:6: mesh 'invalid_mesh.stl' ('invalid_mesh.stl'): cannot read it: "
+            "Failed to determine STL storage representation for invalid_mesh.stl.");
   EXPECT_EQ(urdf_error(t + "missing_mesh.urdf"),
-            "missing_mesh.urdf:4: mesh 'this_file_does_not_exist.stl' ('this_file_does_not_exist.stl'): file not found");
+            "missing_mesh.urdf:6: mesh 'this_file_does_not_exist.stl' ('this_file_does_not_exist.stl'): file not found");
   EXPECT_EQ(urdf_error(t + "missing_package.urdf"),
-            "missing_package.urdf:4: mesh 'package://missing_package/foo.stl': package 'missing_package' is unknown "
+            "missing_package.urdf:6: mesh 'package://missing_package/foo.stl': package 'missing_package' is unknown "
             "(give it as <package name=\"missing_package\" path=\"...\"/> in the scene's <robot>, or in ROS_PACKAGE_PATH)");
   EXPECT_EQ(urdf_error(t + "testWorld.urdf"), "testWorld.urdf:1: not a URDF file: the top-level element is <world>, not <robot>");
+  EXPECT_EQ(urdf_error(kDart + "/sdf/atlas/atlas_v3.urdf"),
+            "atlas_v3.urdf:715: not a valid URDF robot (urdfdom: Failed to build tree: child link [head] of joint [neck_ry] not found)");
 }
 
 TEST(Urdf, BrokenFilesGiveOneMessage) {
@@ -406,9 +413,9 @@ TEST(Urdf, BrokenFilesGiveOneMessage) {
       {"missing_limit", "missing_limit.urdf:8: not a valid URDF robot (urdfdom: Joint [j1] is of type REVOLUTE but it does not "
                         "specify limits)"},
       {"zero_axis", "zero_axis.urdf:11: joint 'j1': the axis is the zero vector"},
-      {"unknown_child", "unknown_child.urdf:3: not a valid URDF robot (urdfdom: Failed to build tree: child link [nowhere] of "
+      {"unknown_child", "unknown_child.urdf:5: not a valid URDF robot (urdfdom: Failed to build tree: child link [nowhere] of "
                         "joint [j1] not found)"},
-      {"malformed", "malformed.urdf:3: malformed XML: XML_ERROR_PARSING_ELEMENT"},
+      {"malformed", "malformed.urdf:3: malformed XML: a construct that is not well-formed XML"},
   };
   std::set<std::string> files;
   for (const auto& e : fs::directory_iterator(source("tests/urdf/bad"))) files.insert(e.path().stem().string());
@@ -475,25 +482,34 @@ TEST(UrdfScene, RobotFromUrdfWithOverrides) {
   EXPECT_FALSE(excluded("base", "finger_link"));
 }
 
+TEST(UrdfScene, ObstacleExclusionsNameUrdfLinks) {
+  std::string text = scene_text(kPackage + "<disable_obstacle_collisions link=\"column\" obstacle=\"table\"/>\n");
+  text.insert(text.find("<task"), "<obstacle name=\"table\"><box size=\"1000 1000 10\" xyz=\"0 0 -5\"/></obstacle>\n");
+  const Scene scene = parse_in_tests(text);
+  // column is merged into the base, link 0; the table is obstacle 0.
+  EXPECT_EQ(scene.robots[0].obstacle_collision_excluded, (std::vector<std::pair<int, int>>{{0, 0}}));
+  EXPECT_EQ(scene.robots[0].urdf_file, source("tests/urdf/mapping.urdf"));
+}
+
 TEST(UrdfScene, ScenesErrorsNameTheSceneElement) {
   EXPECT_EQ(scene_error(scene_text(kPackage + "<joint_override name=\"base_to_column\" effort=\"1\"/>\n")),
-            "scene.xml:6: <joint_override> attribute name=\"base_to_column\": a fixed joint, merged into its parent link, has no limits");
+            "scene.xml:5: <joint_override> attribute name=\"base_to_column\": a fixed joint, merged into its parent link, has no limits");
   EXPECT_EQ(scene_error(scene_text(kPackage + "<link_override name=\"nowhere\" collision_centre=\"0 0 0\"/>\n")),
-            "scene.xml:6: <link_override> attribute name=\"nowhere\": the URDF robot has no link of that name");
+            "scene.xml:5: <link_override> attribute name=\"nowhere\": the URDF robot has no link of that name");
   EXPECT_EQ(scene_error(scene_text(kPackage + "<joint_override name=\"shoulder\" lower=\"10\" upper=\"5\"/>\n")),
-            "scene.xml:6: <joint_override> makes joint 'shoulder''s lower limit exceed its upper limit");
+            "scene.xml:5: <joint_override> makes joint 'shoulder''s lower limit exceed its upper limit");
   EXPECT_EQ(scene_error(scene_text(kPackage + "<srdf file=\"urdf/bad.srdf\"/>\n")),
-            "scene.xml:6: <srdf> attribute file=\"urdf/bad.srdf\": '" + source("tests/urdf/bad.srdf") + "': file not found");
+            "scene.xml:5: <srdf> attribute file=\"urdf/bad.srdf\": 'urdf/bad.srdf': file not found");
   EXPECT_EQ(scene_error(scene_text("")),
-            "urdf/mapping.urdf:12: mesh 'package://testpkg/meshes/tetra_m.dae': package 'testpkg' is unknown (give it as "
+            "urdf/mapping.urdf:11: mesh 'package://testpkg/meshes/tetra_m.dae': package 'testpkg' is unknown (give it as "
             "<package name=\"testpkg\" path=\"...\"/> in the scene's <robot>, or in ROS_PACKAGE_PATH)");
   EXPECT_EQ(scene_error("<scene><robot name=\"m\" urdf=\"urdf/none.urdf\"/><task name=\"t\"><start t=\"0\" q=\"\"/><goal t=\"1\" "
                         "q=\"\"/></task></scene>"),
-            "scene.xml:1: <robot> attribute urdf=\"urdf/none.urdf\": '" + source("tests/urdf/none.urdf") + "': file not found");
+            "scene.xml:1: <robot> attribute urdf=\"urdf/none.urdf\": 'urdf/none.urdf': file not found");
   EXPECT_EQ(scene_error("<scene><robot name=\"m\" urdf=\"urdf/mapping.urdf\"><link name=\"a\"/></robot><task name=\"t\"><start "
                         "t=\"0\" q=\"\"/><goal t=\"1\" q=\"\"/></task></scene>"),
             "scene.xml:1: unknown element <link> in <robot> (allowed: origin, package, srdf, link_override, joint_override, "
-            "disable_collisions)");
+            "disable_collisions, disable_obstacle_collisions)");
 }
 
 TEST(UrdfScene, BrokenUrdfExitsWithStatusTwoAndOneLine) {
@@ -505,7 +521,7 @@ TEST(UrdfScene, BrokenUrdfExitsWithStatusTwoAndOneLine) {
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2);
-  EXPECT_EQ(test::slurp(dir / "err.txt"), "tvplan: " + kDart + "/urdf/test/invalid.urdf:1: not a URDF file: no <robot> element\n");
+  EXPECT_EQ(test::slurp(dir / "err.txt"), "tvplan: " + kDart + "/urdf/test/invalid.urdf:1: not a URDF file: no XML element, only text\n");
 }
 
 // ---------------------------------------------------------------------------------------------

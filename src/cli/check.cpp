@@ -62,11 +62,17 @@ void print_holding_effort(const RobotModel& robot, const ConfigurationCheck& fou
 /// The XML that excludes `pair` from every test, as it goes inside the robot's element.
 std::string exclusion_xml(const CollisionWorld& world, const CollisionPair& pair) {
   const std::string link = world.links[static_cast<size_t>(pair.link)].name;
+  const bool urdf = !world.robot_model().urdf_file.empty();  // a URDF robot's elements (FORMAT.md)
   switch (pair.other.kind) {
     case BodyId::Kind::Link:
+      if (urdf)
+        return "<disable_collisions link1=\"" + link + "\" link2=\"" + world.links[static_cast<size_t>(pair.other.index)].name + "\"/>";
       return "<self_collision><exclude link1=\"" + link + "\" link2=\"" +
              world.links[static_cast<size_t>(pair.other.index)].name + "\"/></self_collision>";
     case BodyId::Kind::Obstacle:
+      if (urdf)
+        return "<disable_obstacle_collisions link=\"" + link + "\" obstacle=\"" +
+               world.obstacles[static_cast<size_t>(pair.other.index)].name + "\"/>";
       return "<exclude_obstacle link=\"" + link + "\" obstacle=\"" +
              world.obstacles[static_cast<size_t>(pair.other.index)].name + "\"/>";
   }

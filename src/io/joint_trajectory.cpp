@@ -9,7 +9,8 @@
 namespace tvplan {
 namespace {
 
-using nlohmann::json;
+// ordered_json keeps the message's field order (header, joint_names, points; positions … time_from_start).
+using json = nlohmann::ordered_json;
 
 /// A time [s] as ROS's builtin_interfaces/Duration (sec, nanosec ∈ [0, 10⁹)).
 json duration(double seconds) {

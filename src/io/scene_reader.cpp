@@ -38,6 +38,7 @@
 #include "io/mesh_file.h"
 #include "io/numbers.h"
 #include "io/urdf_reader.h"
+#include "io/xml_words.h"
 #include "model/build.h"
 
 namespace tvplan {
@@ -46,6 +47,7 @@ namespace {
 using io_detail::echo;
 using io_detail::format_short;
 using io_detail::NumberStatus;
+using io_detail::xml_error_words;
 using tinyxml2::XMLAttribute;
 using tinyxml2::XMLElement;
 using tinyxml2::XMLNode;
@@ -136,7 +138,9 @@ Rules make_rules() {
                       {{"srdf"}, 0, 1},
                       {{"link_override"}, 0, kMany},
                       {{"joint_override"}, 0, kMany},
-                      {{"disable_collisions"}, 0, kMany}}};
+                      {{"disable_collisions"}, 0, kMany},
+                      {{"disable_obstacle_collisions"}, 0, kMany}}};
+  r["disable_obstacle_collisions"] = {{{"link", true}, {"obstacle", true}}, {}};
   r["disable_collisions"] = {{{"link1", true}, {"link2", true}, {"reason"}}, {}};
   r["package"] = {{{"name", true}, {"path", true}}, {}};
   r["srdf"] = {{{"file", true}}, {}};
@@ -922,6 +926,7 @@ RobotModel SceneParser::parse_urdf_robot(const XMLElement* e) const {
   if (!std::filesystem::exists(path, ec)) fail_attr(e, urdf_attribute, "'" + path + "': file not found");
   io_detail::UrdfRobot urdf = io_detail::read_urdf_robot(path, parse_packages(e));
   RobotModel robot = std::move(urdf.robot);
+  robot.urdf_file = path;
   robot.name = name_of(e);
   robot.source_line = e->GetLineNum();
   if (const XMLElement* origin = e->FirstChildElement("origin")) robot.X_WB = xyz_rpy(origin);
@@ -1191,13 +1196,15 @@ std::vector<int> SceneParser::obstacles_named(const XMLElement* e, const XMLAttr
   return out;
 }
 
-/// Every robot's <exclude_obstacle link="…" obstacle="…"/>: pairs never tested (a base bolted
-/// to its table). Read after the obstacles, which come after the robots in the file.
+/// Every robot's <exclude_obstacle link="…" obstacle="…"/> (a URDF robot's
+/// <disable_obstacle_collisions>, naming URDF links): pairs never tested (a base bolted to its
+/// table). Read after the obstacles, which come after the robots in the file.
 void SceneParser::parse_obstacle_exclusions(const XMLElement* root, Scene& scene) const {
   std::size_t r = 0;
   for (const XMLElement* re = root->FirstChildElement("robot"); re; re = re->NextSiblingElement("robot"), ++r) {
     RobotModel& robot = scene.robots[r];
-    for (const XMLElement* x = re->FirstChildElement("exclude_obstacle"); x; x = x->NextSiblingElement("exclude_obstacle")) {
+    const char* element = robot.urdf_file.empty() ? "exclude_obstacle" : "disable_obstacle_collisions";
+    for (const XMLElement* x = re->FirstChildElement(element); x; x = x->NextSiblingElement(element)) {
       const XMLAttribute* link = required(x, "link");
       auto it = std::find_if(robot.links.begin(), robot.links.end(), [&](const Link& l) { return l.name == link->Value(); });
       if (const auto alias = link_aliases_[r].find(link->Value()); it == robot.links.end() && alias != link_aliases_[r].end())
@@ -1269,23 +1276,6 @@ Task SceneParser::parse_task(const XMLElement* e, const Scene& scene) const {
   if (!(task.t_goal > task.t_start))
     fail_attr(goal, "t", std::string("the goal time must be after the start time t=\"") + echo(start->Attribute("t")) + "\"");
   return task;
-}
-
-/// tinyxml2's error `id` in words. An if chain, not a switch: tinyxml2's error enumeration
-/// differs between its versions; codes not named here are a general "not well-formed XML".
-std::string xml_error_words(tinyxml2::XMLError id, const std::string& element) {
-  using namespace tinyxml2;
-  if (id == XML_ERROR_EMPTY_DOCUMENT) return "the document is empty";
-  if (id == XML_ERROR_MISMATCHED_ELEMENT) return element + " is not closed by a matching end tag";
-  if (id == XML_ERROR_PARSING_ELEMENT) return element + " is malformed or not closed";
-  if (id == XML_ERROR_PARSING_ATTRIBUTE) return "an attribute is malformed or repeated";
-  if (id == XML_ERROR_PARSING_COMMENT) return "a comment is not closed";
-  if (id == XML_ERROR_PARSING_TEXT) return "text is malformed (a stray '<' or '&'?)";
-  if (id == XML_ERROR_PARSING_CDATA) return "a CDATA section is not closed";
-  if (id == XML_ERROR_PARSING_DECLARATION) return "an <?xml ...?> declaration is malformed";
-  if (id == XML_ERROR_PARSING_UNKNOWN) return "a <!...> construct is malformed or not closed";
-  if (id == XML_ELEMENT_DEPTH_EXCEEDED) return "elements are nested deeper than " + std::to_string(TINYXML2_MAX_ELEMENT_DEPTH);
-  return "a construct that is not well-formed XML";
 }
 
 Scene SceneParser::parse(const std::string& text) {

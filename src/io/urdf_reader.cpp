@@ -20,6 +20,7 @@
 #include "io/limits.h"
 #include "io/mesh_file.h"
 #include "io/numbers.h"
+#include "io/xml_words.h"
 #include "model/build.h"
 
 namespace tvplan::io_detail {
@@ -27,8 +28,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Lines of a URDF file's elements, by link and joint name, and of each link's <collision> and
-/// <visual> elements in file order (urdfdom keeps them in that order).
+/// Lines of a URDF file's elements, by link and joint name, and of the shapes of each link's
+/// <collision> and <visual> elements in file order (urdfdom keeps them in that order).
 struct UrdfLines {
   int robot = 1;
   std::map<std::string, int> link, joint;
@@ -94,8 +95,9 @@ class UrdfMapper {
 
 void UrdfMapper::index_lines(const std::string& text) {
   tinyxml2::XMLDocument doc;
+  if (text.find('<') == std::string::npos) fail(1, "not a URDF file: no XML element, only text");
   if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
-    fail(doc.ErrorLineNum(), std::string("malformed XML: ") + doc.ErrorName());
+    fail(doc.ErrorLineNum(), "malformed XML: " + xml_error_words(doc.ErrorID(), "an element"));
   const tinyxml2::XMLElement* root = doc.RootElement();
   if (root == nullptr) fail(1, "not a URDF file: no <robot> element");
   if (std::string(root->Name()) != "robot")
@@ -108,8 +110,12 @@ void UrdfMapper::index_lines(const std::string& text) {
     if (element == "link") {
       lines_.link.emplace(name, e->GetLineNum());
       for (const char* kind : {"collision", "visual"})
-        for (const tinyxml2::XMLElement* g = e->FirstChildElement(kind); g; g = g->NextSiblingElement(kind))
-          (std::string(kind) == "collision" ? lines_.collision : lines_.visual)[name].push_back(g->GetLineNum());
+        for (const tinyxml2::XMLElement* g = e->FirstChildElement(kind); g; g = g->NextSiblingElement(kind)) {
+          // The line of the shape element (<mesh>, <box>, …) where there is one.
+          const tinyxml2::XMLElement* geometry = g->FirstChildElement("geometry");
+          const tinyxml2::XMLElement* shape = geometry ? geometry->FirstChildElement() : nullptr;
+          (std::string(kind) == "collision" ? lines_.collision : lines_.visual)[name].push_back((shape ? shape : g)->GetLineNum());
+        }
     } else if (element == "joint") {
       lines_.joint.emplace(name, e->GetLineNum());
       if (const auto* axis = e->FirstChildElement("axis")) lines_.axis[name] = axis->GetLineNum();
@@ -133,14 +139,17 @@ urdf::ModelInterfaceSharedPtr UrdfMapper::parse(const std::string& text) const {
   if (model) return model;
   std::string message = !thrown.empty() ? thrown : capture.errors.empty() ? "urdfdom cannot read it" : capture.errors.front();
   while (!message.empty() && (message.back() == '\n' || message.back() == '.')) message.pop_back();
-  int line = lines_.robot;
-  const std::size_t open = message.find('['), close = message.find(']', open == std::string::npos ? 0 : open);
-  if (open != std::string::npos && close != std::string::npos) {
+  // The first bracketed name that is a joint of the file, else the first that is a link.
+  int joint_line = 0, link_line = 0;
+  for (std::size_t open = message.find('['); open != std::string::npos; open = message.find('[', open + 1)) {
+    const std::size_t close = message.find(']', open);
+    if (close == std::string::npos) break;
     const std::string name = message.substr(open + 1, close - open - 1);
-    if (lines_.joint.count(name)) line = lines_.joint.at(name);
-    else if (lines_.link.count(name)) line = lines_.link.at(name);
+    if (!joint_line && lines_.joint.count(name)) joint_line = lines_.joint.at(name);
+    if (!link_line && lines_.link.count(name)) link_line = lines_.link.at(name);
   }
-  fail(line, "not a valid URDF robot (urdfdom: " + echo(message) + ")");
+  if (message.size() > 300) message = message.substr(0, 300) + "…";  // urdfdom's words, whole
+  fail(joint_line ? joint_line : link_line ? link_line : lines_.robot, "not a valid URDF robot (urdfdom: " + message + ")");
 }
 
 /// URDF names become CSV column names: no separators, quotes, white space or control characters.
@@ -428,7 +437,7 @@ std::vector<std::pair<int, int>> read_srdf_disabled_pairs(const std::string& pat
   const std::string text = read_input_file(path, limits::kSceneFileBytes, "SRDF file");
   tinyxml2::XMLDocument doc;
   if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
-    throw InputError(path, doc.ErrorLineNum(), std::string("malformed XML: ") + doc.ErrorName());
+    throw InputError(path, doc.ErrorLineNum(), "malformed XML: " + xml_error_words(doc.ErrorID(), "an element"));
   const tinyxml2::XMLElement* root = doc.RootElement();
   if (root == nullptr || std::string(root->Name()) != "robot")
     throw InputError(path, root ? root->GetLineNum() : 1, "not an SRDF file: the top-level element is not <robot>");

@@ -172,6 +172,9 @@ struct RobotModel {
   /// gripper touching the part it holds. The obstacle is an index into Scene::obstacles.
   std::vector<std::pair<int, int>> obstacle_collision_excluded;
   int source_line = 0;
+  /// The URDF file the robot was read from (<robot urdf="…">), "" for one of <link> and <joint>
+  /// elements: its exclusions are then written <disable_collisions>, <disable_obstacle_collisions>.
+  std::string urdf_file;
 
   int num_dofs() const { return static_cast<int>(dofs.size()); }
   int num_joints() const { return static_cast<int>(joints.size()); }
