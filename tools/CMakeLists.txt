@@ -16,6 +16,10 @@ add_executable(tvplan_bench ${CMAKE_CURRENT_SOURCE_DIR}/tvplan_bench.cpp ${CMAKE
 target_link_libraries(tvplan_bench PRIVATE tvplan_core CLI11::CLI11)
 target_compile_definitions(tvplan_bench PRIVATE TVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Seed 001's experiments on the corridor scenes (tools/bench-teams runs it; the plot needs cairo).
+add_executable(teams_bench ${CMAKE_CURRENT_SOURCE_DIR}/teams_bench.cpp)
+target_link_libraries(teams_bench PRIVATE tvplan_core CLI11::CLI11 PkgConfig::CAIRO)
+
 # tvplan against a peer planner (tools/bench-peer): OMPL's RRTConnect on the static Puma
 # benchmarks. Optional, because OMPL (and Boost with it) is needed for nothing else.
 option(TVPLAN_OMPL_PEER "build tools/ompl_peer (needs libompl-dev)" OFF)

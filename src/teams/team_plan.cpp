@@ -26,6 +26,7 @@ const MemberPlan* PlanCache::find(const std::string& key) {
 
 int PlanCache::add(const std::string& key, MemberPlan plan) {
   ++made_;
+  seconds_ += plan.seconds;
   plans_[key] = std::move(plan);
   const int id = static_cast<int>(ids_.size());
   ids_[key] = id;

@@ -61,6 +61,8 @@ class PlanCache {
  public:
   int plans_made() const { return made_; }
   int plans_reused() const { return reused_; }
+  /// [s] wall time of making the plans stored (MemberPlan::seconds summed).
+  double plan_seconds() const { return seconds_; }
   /// The plan under `key`, or null; counts a reuse when found.
   const MemberPlan* find(const std::string& key);
   /// Stores a plan just made; returns its id (part of the keys of the robots planned after it).
@@ -72,6 +74,7 @@ class PlanCache {
   std::map<std::string, MemberPlan> plans_;
   std::map<std::string, int> ids_;
   int made_ = 0, reused_ = 0;
+  double seconds_ = 0;
 };
 
 /// The team's check as one (`tvplan verify` with several trajectories): each robot against the

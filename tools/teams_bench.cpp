@@ -1,0 +1,524 @@
+// tools/bench-teams: seed 001's experiments (section 4), reproduced on the corridor scenes of
+// scenes/teams/ (not part of ctest).
+//
+// For each environment (a team scene: its first robot is the disk every robot of an instance
+// copies, its obstacles the walls) and each team size, random instances: starts and goals drawn
+// from the free cells of the corridors, at least the conflict distance apart (seed 001: 1.2 m
+// between centres); every robot starts at t = 0 s, and its goal time is 2·d/v + 4 s rounded up
+// to 0.5 s (d the shortest corridor path, v the slower axis's speed limit), generous so that a
+// robot can wait in a room or go round. Each instance runs the four strategies of section 4.2
+// with maxTries = maxFlips = 3, all with one plan cache (a plan another strategy already made
+// for the same robot after the same plans is taken, not made again: the results are those of
+// separate runs, the time is not). Every solved team is checked again by verify_team at a finer
+// precision than the planner's.
+//
+// Reports (stdout, Markdown): % solved per team size and strategy (Figs. 8, 9), the robots on
+// cycles (Fig. 10), the iterations the unconstrained search needs to solve as often as the
+// constrained one (section 4.3), medians of one robot's plan and of a team's search, where the
+// time goes, and the hill climb's path-length reduction (section 4.4, Fig. 12); a cairo PNG
+// with one panel per environment like Figs. 8/9.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <queue>
+#include <random>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <cairo.h>
+
+#include "check/check.h"
+#include "collision/collision.h"
+#include "io/io.h"
+#include "teams/teams.h"
+
+namespace fs = std::filesystem;
+using namespace tvplan;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+/// [s] processor time of this process (one planning thread: the time a run would take on an idle
+/// core; the wall times of a shared machine are not).
+double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? std::nan("") : s / static_cast<double>(v.size());
+}
+
+// ---- the environment: free cells and corridor distances ---------------------------------------
+
+/// The free cells of an environment on a square grid over the disk's joint limits: a cell is free
+/// when the disk resting at its centre is usable (check_configuration) with `margin` to spare.
+struct FreeGrid {
+  double x0 = 0, y0 = 0, h = 0.1;  ///< [m] the first cell's centre, the spacing
+  int nx = 0, ny = 0;
+  std::vector<char> free;
+  int index(int ix, int iy) const { return iy * nx + ix; }
+  Eigen::Vector2d centre(int c) const { return {x0 + h * (c % nx), y0 + h * (c / nx)}; }
+  int cell_of(const Eigen::Vector2d& p) const {
+    const int ix = static_cast<int>(std::lround((p.x() - x0) / h)), iy = static_cast<int>(std::lround((p.y() - y0) / h));
+    return ix < 0 || iy < 0 || ix >= nx || iy >= ny ? -1 : index(ix, iy);
+  }
+};
+
+FreeGrid free_grid(const Scene& env, double h, double margin) {
+  const RobotModel& disk = env.robots.front();
+  FreeGrid g;
+  g.h = h;
+  const double lx = disk.joints[0].lower, ux = disk.joints[0].upper, ly = disk.joints[1].lower, uy = disk.joints[1].upper;
+  g.x0 = lx + h, g.y0 = ly + h;
+  g.nx = static_cast<int>((ux - lx) / h) - 1, g.ny = static_cast<int>((uy - ly) / h) - 1;
+  g.free.assign(static_cast<size_t>(g.nx * g.ny), 0);
+  const CollisionWorld world = make_collision_world(env, 0);
+  CollisionData data = make_collision_data(world);
+  for (int c = 0; c < g.nx * g.ny; ++c) {
+    const Eigen::Vector2d p = g.centre(c);
+    g.free[static_cast<size_t>(c)] = check_configuration(env, 0, world, data, Eigen::Vector2d(p), 0, margin).usable();
+  }
+  return g;
+}
+
+/// Shortest-path distances [m] from cell `from` over the free cells (8-neighbours; Dijkstra).
+std::vector<double> corridor_distances(const FreeGrid& g, int from) {
+  std::vector<double> d(g.free.size(), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  d[static_cast<size_t>(from)] = 0;
+  open.push({0, from});
+  while (!open.empty()) {
+    const auto [dc, c] = open.top();
+    open.pop();
+    if (dc > d[static_cast<size_t>(c)]) continue;
+    const int ix = c % g.nx, iy = c / g.nx;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int jx = ix + dx, jy = iy + dy;
+        if ((dx == 0 && dy == 0) || jx < 0 || jy < 0 || jx >= g.nx || jy >= g.ny) continue;
+        const int n = g.index(jx, jy);
+        if (!g.free[static_cast<size_t>(n)]) continue;
+        const double nd = dc + g.h * std::hypot(dx, dy);
+        if (nd < d[static_cast<size_t>(n)]) d[static_cast<size_t>(n)] = nd, open.push({nd, n});
+      }
+  }
+  return d;
+}
+
+/// The goal-time rule: 2·d/v + 4 s, rounded up to 0.5 s.
+double goal_time(double d, double v) { return std::ceil((2 * d / v + 4) * 2) / 2; }
+
+// ---- instances ----------------------------------------------------------------------------------
+
+/// An environment's scene with `n` copies of its disk robot ("r1" … "rn") and one task each.
+Scene make_instance(const Scene& env, const FreeGrid& g, int n, double min_centre_distance, std::mt19937_64& rng) {
+  std::vector<int> cells;
+  for (int c = 0; c < static_cast<int>(g.free.size()); ++c)
+    if (g.free[static_cast<size_t>(c)]) cells.push_back(c);
+  auto draw = [&](int count) {
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+      std::vector<Eigen::Vector2d> out;
+      for (int k = 0; k < 100 * count && static_cast<int>(out.size()) < count; ++k) {
+        const Eigen::Vector2d p = g.centre(cells[static_cast<size_t>(rng() % cells.size())]);
+        bool apart = true;
+        for (const auto& q : out) apart = apart && (p - q).norm() >= min_centre_distance;
+        if (apart) out.push_back(p);
+      }
+      if (static_cast<int>(out.size()) == count) return out;
+    }
+    throw InputError(env.source_file, 0, "bench-teams: cannot place " + std::to_string(count) + " robots apart");
+  };
+  const std::vector<Eigen::Vector2d> starts = draw(n), goals = draw(n);
+  Scene s = env;
+  s.name = env.name + "-n" + std::to_string(n);
+  const RobotModel disk = env.robots.front();
+  const double v = std::min(disk.joints[0].max_velocity, disk.joints[1].max_velocity);
+  s.robots.clear();
+  s.tasks.clear();
+  for (int i = 0; i < n; ++i) {
+    RobotModel r = disk;
+    r.name = "r" + std::to_string(i + 1);
+    s.robots.push_back(r);
+    Task t;
+    t.name = "task" + std::to_string(i + 1);
+    t.robot = i;
+    t.q_start = starts[static_cast<size_t>(i)];
+    t.q_goal = goals[static_cast<size_t>(i)];
+    const double d = corridor_distances(g, g.cell_of(starts[static_cast<size_t>(i)]))[static_cast<size_t>(g.cell_of(goals[static_cast<size_t>(i)]))];
+    t.t_start = 0;
+    t.t_goal = goal_time(d, v);
+    s.tasks.push_back(t);
+  }
+  return s;
+}
+
+// ---- the runs -----------------------------------------------------------------------------------
+
+constexpr PrioritySearch kStrategies[] = {PrioritySearch::Random, PrioritySearch::ConstrainedSingle,
+                                          PrioritySearch::Randomized, PrioritySearch::ConstrainedRandomized};
+constexpr int kNumStrategies = 4;
+
+struct Run {
+  bool found = false, reverified = true;
+  int iterations = 0, plans_made = 0, on_cycle = 0;
+  double seconds = 0, plan_seconds = 0;  ///< [s] wall: the search, the plans made in it
+  double cpu = 0;                        ///< [s] processor time of the search
+};
+
+struct Cell {  // one environment, one team size, one rule
+  std::vector<Run> runs[kNumStrategies];
+  std::vector<double> independent_plan_cpu;  ///< [s] processor time of each robot planned alone (its search)
+  int unsolved_alone = 0;                    ///< robots not solved even alone
+  std::vector<int> match_iterations;             ///< unconstrained search: iterations to solve (−1 never)
+};
+
+struct Options {
+  std::vector<std::string> scenes;
+  std::vector<int> sizes;
+  int instances = 100, max_tries = 3, max_flips = 3, match_tries = 0;
+  int improve_robots = 0, improve_iterations = 100;
+  std::string rule = "revised", plot, markdown;
+  double conflict_distance = 0.6, verify_precision = 0.02;
+  double plan_time_limit = kInfinity;  ///< [s] wall, per robot's plan
+  std::uint64_t seed = 1;
+  int threads = 1;
+};
+
+TeamOptions team_options(const Scene& s, TeamRule rule, const Options& bench) {
+  TeamOptions o;
+  o.rule = rule;
+  o.solve.parameters = s.parameters;
+  o.solve.parameters.time_limit = std::min(s.parameters.time_limit, bench.plan_time_limit);
+  o.solve.threads = bench.threads;
+  return o;
+}
+
+/// Every solved team checked again at a finer precision (verify_team).
+bool reverify(const TeamProblem& problem, const TeamSolution& s, double precision) {
+  std::vector<const SampledTrajectory*> samples;
+  for (const MemberPlan& p : s.plans) samples.push_back(&p.solution->samples);
+  VerifyOptions v;
+  v.precision = precision;
+  v.trajectory_type = problem.scene->parameters.trajectory_type;
+  return verify_team(*problem.scene, problem.tasks, samples, v).ok;
+}
+
+void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t seed, Cell& cell) {
+  TeamProblem problem{&s, {}};
+  for (int t = 0; t < static_cast<int>(s.tasks.size()); ++t) problem.tasks.push_back(t);
+  const TeamOptions options = team_options(s, rule, o);
+  PlanCache cache;
+  for (const auto& plan : plan_independently(problem, options, cache)) {
+    cell.independent_plan_cpu.push_back(plan->plan_cpu_seconds);
+    cell.unsolved_alone += !plan->solved();
+  }
+  for (int k = 0; k < kNumStrategies; ++k) {
+    PrioritySearchOptions search;
+    search.strategy = kStrategies[k];
+    search.max_tries = o.max_tries;
+    search.max_flips = o.max_flips;
+    search.seed = seed;
+    search.conflict_distance = o.conflict_distance;
+    const int made0 = cache.plans_made();
+    const double planning0 = cache.plan_seconds();
+    const auto t0 = Clock::now();
+    const double c0 = cpu_now();
+    const PrioritySearchResult r = search_priorities(problem, search, options, cache);
+    Run run;
+    run.seconds = since(t0);
+    run.cpu = cpu_now() - c0;
+    run.plan_seconds = cache.plan_seconds() - planning0;
+    run.found = r.found;
+    run.iterations = r.iterations;
+    run.plans_made = cache.plans_made() - made0;
+    run.on_cycle = static_cast<int>(r.split.on_cycle.size());
+    if (r.found) run.reverified = reverify(problem, r.best, o.verify_precision);
+    cell.runs[k].push_back(run);
+  }
+  if (o.match_tries > 0) {  // section 4.3: the unconstrained search with a larger budget
+    PrioritySearchOptions search;
+    search.strategy = PrioritySearch::Randomized;
+    search.max_tries = o.match_tries;
+    search.max_flips = o.max_flips;
+    search.seed = seed + 1000003;
+    const PrioritySearchResult r = search_priorities(problem, search, options, cache);
+    cell.match_iterations.push_back(r.found ? r.iterations : -1);
+  }
+}
+
+double percent(const std::vector<Run>& runs) {
+  int n = 0;
+  for (const Run& r : runs) n += r.found;
+  return runs.empty() ? std::nan("") : 100.0 * n / static_cast<double>(runs.size());
+}
+
+/// The smallest budget of iterations within which the unconstrained search solves at least as
+/// many instances as the constrained search did (−1 if no budget tried does).
+int matching_budget(const Cell& c) {
+  int constrained = 0;
+  for (const Run& r : c.runs[3]) constrained += r.found;
+  for (int budget = 1; budget <= 100000; ++budget) {
+    int solved = 0, beyond = 0;
+    for (int it : c.match_iterations) solved += it > 0 && it <= budget, beyond += it > budget;
+    if (solved >= constrained) return budget;
+    if (beyond == 0) return -1;
+  }
+  return -1;
+}
+
+// ---- the plot (Figs. 8, 9) --------------------------------------------------------------------
+
+void plot(const std::string& path, const std::vector<std::string>& envs, const std::vector<int>& sizes,
+          const std::map<std::pair<size_t, int>, Cell>& cells) {
+  const int pw = 420, ph = 300, ml = 60, mr = 20, mt = 40, mb = 50;
+  const int W = static_cast<int>(envs.size()) * (pw + ml + mr), H = ph + mt + mb + 40;
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H);
+  cairo_t* cr = cairo_create(surface);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  const double colours[4][3] = {{0.6, 0.6, 0.6}, {0.1, 0.5, 0.1}, {0.2, 0.3, 0.8}, {0.8, 0.1, 0.1}};
+  const int lo = sizes.front(), hi = std::max(sizes.back(), sizes.front() + 1);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  for (size_t e = 0; e < envs.size(); ++e) {
+    const double ox = static_cast<double>(e) * (pw + ml + mr) + ml, oy = mt;
+    auto X = [&](double n) { return ox + pw * (n - lo) / (hi - lo); };
+    auto Y = [&](double p) { return oy + ph * (1 - p / 100); };
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 1);
+    cairo_rectangle(cr, ox, oy, pw, ph);
+    cairo_stroke(cr);
+    cairo_set_font_size(cr, 13);
+    cairo_move_to(cr, ox, oy - 12);
+    cairo_show_text(cr, envs[e].c_str());
+    cairo_set_font_size(cr, 10);
+    for (int p = 0; p <= 100; p += 20) {
+      cairo_move_to(cr, ox - 28, Y(p) + 4);
+      cairo_show_text(cr, std::to_string(p).c_str());
+    }
+    for (int n : sizes) {
+      cairo_move_to(cr, X(n) - 4, oy + ph + 14);
+      cairo_show_text(cr, std::to_string(n).c_str());
+    }
+    cairo_move_to(cr, ox + pw / 2 - 40, oy + ph + 32);
+    cairo_show_text(cr, "number of robots");
+    cairo_move_to(cr, ox - 50, oy - 26);
+    cairo_show_text(cr, "% solved");
+    for (int k = 0; k < kNumStrategies; ++k) {
+      cairo_set_source_rgb(cr, colours[k][0], colours[k][1], colours[k][2]);
+      cairo_set_line_width(cr, 2);
+      bool first = true;
+      for (int n : sizes) {
+        const auto it = cells.find({e, n});
+        if (it == cells.end() || it->second.runs[k].empty()) continue;
+        const double x = X(n), y = Y(percent(it->second.runs[k]));
+        first ? cairo_move_to(cr, x, y) : cairo_line_to(cr, x, y);
+        first = false;
+      }
+      cairo_stroke(cr);
+      for (int n : sizes) {
+        const auto it = cells.find({e, n});
+        if (it == cells.end() || it->second.runs[k].empty()) continue;
+        cairo_arc(cr, X(n), Y(percent(it->second.runs[k])), 3, 0, 2 * M_PI);
+        cairo_fill(cr);
+      }
+    }
+  }
+  cairo_set_font_size(cr, 12);
+  for (int k = 0; k < kNumStrategies; ++k) {
+    const double x = ml + k * 200.0, y = H - 14;
+    cairo_set_source_rgb(cr, colours[k][0], colours[k][1], colours[k][2]);
+    cairo_rectangle(cr, x, y - 9, 14, 10);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_move_to(cr, x + 20, y);
+    cairo_show_text(cr, to_string(kStrategies[k]));
+  }
+  cairo_destroy(cr);
+  const cairo_status_t status = cairo_surface_write_to_png(surface, path.c_str());
+  cairo_surface_destroy(surface);
+  if (status != CAIRO_STATUS_SUCCESS) throw InputError(path + ": cannot write the plot");
+}
+
+std::string fmt(double x, int digits = 1) {
+  if (std::isnan(x)) return "–";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*f", digits, x);
+  return b;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"bench-teams: seed 001's experiments on the corridor scenes (section 4)"};
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // tools/bench-teams' defaults, then the caller's
+  Options o;
+  std::string sizes = "2-20";
+  app.add_option("--scenes", o.scenes, "environment scenes (first robot = the disk)")
+      ->required()
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--sizes", sizes, "team sizes: a range a-b, or a list a,b,c")->capture_default_str();
+  app.add_option("--instances", o.instances, "random instances per environment and team size")->capture_default_str();
+  app.add_option("--max-tries", o.max_tries, "Table 1's maxTries")->capture_default_str();
+  app.add_option("--max-flips", o.max_flips, "Table 1's maxFlips")->capture_default_str();
+  app.add_option("--match-tries", o.match_tries,
+                 "maxTries of an extra unconstrained search (section 4.3: iterations to match the constrained one); 0: skip")
+      ->capture_default_str();
+  app.add_option("--rule", o.rule, "revised, seed001 or both")->capture_default_str();
+  app.add_option("--conflict-distance", o.conflict_distance, "[m] between the disks' surfaces")->capture_default_str();
+  app.add_option("--verify-precision", o.verify_precision, "[m] of the re-check of solved teams")->capture_default_str();
+  app.add_option("--improve-robots", o.improve_robots, "team size of the hill climb (section 4.4; 0: skip)")
+      ->capture_default_str();
+  app.add_option("--improve-iterations", o.improve_iterations, "iterations of the hill climb")->capture_default_str();
+  app.add_option("--plan-time-limit", o.plan_time_limit, "[s] wall-clock limit of each robot's plan (default none)");
+  app.add_option("--seed", o.seed, "of the instances and searches")->capture_default_str();
+  app.add_option("--threads", o.threads, "planning threads per plan")->capture_default_str();
+  app.add_option("--plot", o.plot, "PNG of % solved per team size (Figs. 8, 9)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (const auto dash = sizes.find('-'); dash != std::string::npos) {
+      for (int n = std::stoi(sizes.substr(0, dash)); n <= std::stoi(sizes.substr(dash + 1)); ++n) o.sizes.push_back(n);
+    } else {
+      std::stringstream ss(sizes);
+      for (std::string item; std::getline(ss, item, ',');) o.sizes.push_back(std::stoi(item));
+    }
+  } catch (const std::exception&) {
+    std::cerr << "bench-teams: --sizes '" << sizes << "': give a range a-b or a list a,b,c\n";
+    return 2;
+  }
+  std::vector<TeamRule> rules;
+  if (o.rule == "revised" || o.rule == "both") rules.push_back(TeamRule::Revised);
+  if (o.rule == "seed001" || o.rule == "both") rules.push_back(TeamRule::Seed001);
+  if (rules.empty() || o.sizes.empty()) {
+    std::cerr << "bench-teams: --rule must be revised, seed001 or both, and --sizes not empty\n";
+    return 2;
+  }
+  try {
+    std::vector<Scene> envs;
+    std::vector<FreeGrid> grids;
+    std::vector<std::string> names;
+    for (const std::string& path : o.scenes) {
+      envs.push_back(load_scene(path));
+      grids.push_back(free_grid(envs.back(), 0.1, 0.05));
+      names.push_back(envs.back().name);
+    }
+    const double radius = 0.3;  // the corridor scenes' disks (the conflict distance is between surfaces)
+    std::map<std::pair<size_t, int>, Cell> cells[2];
+    const auto start = Clock::now();
+    for (size_t ri = 0; ri < rules.size(); ++ri)
+      for (size_t e = 0; e < envs.size(); ++e)
+        for (int n : o.sizes) {
+          Cell& cell = cells[ri][{e, n}];
+          std::mt19937_64 rng(o.seed * 7919 + e * 104729 + static_cast<std::uint64_t>(n));
+          for (int i = 0; i < o.instances; ++i) {
+            const Scene s = make_instance(envs[e], grids[e], n, o.conflict_distance + 2 * radius, rng);
+            run_instance(s, o, rules[ri], o.seed + static_cast<std::uint64_t>(i), cell);
+          }
+          std::cerr << "bench-teams: " << to_string(rules[ri]) << " " << names[e] << " n=" << n << ": ";
+          for (int k = 0; k < kNumStrategies; ++k) std::cerr << fmt(percent(cell.runs[k]), 0) << "% ";
+          std::cerr << "(" << fmt(since(start), 0) << " s so far)\n";
+        }
+    // ---- the report ----
+    std::ostream& out = std::cout;
+    out << "instances per cell: " << o.instances << ", maxTries = " << o.max_tries << ", maxFlips = " << o.max_flips
+        << ", conflict distance " << o.conflict_distance << " m between surfaces (" << o.conflict_distance + 2 * radius
+        << " m between centres), seed " << o.seed << ", " << fmt(since(start), 0) << " s in all\n\n";
+    for (size_t ri = 0; ri < rules.size(); ++ri) {
+      for (size_t e = 0; e < envs.size(); ++e) {
+        out << "### " << names[e] << ", rule " << to_string(rules[ri]) << ": % solved (verified again at "
+            << o.verify_precision << " m)\n\n| robots | random | constrained-single | randomized | constrained-randomized | "
+               "on cycles (mean) | iterations rnd / con (mean) | plans made rnd / con (mean) | plan alone median [s] | "
+               "constrained search median [s] | of it in plans | re-check failures |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        for (int n : o.sizes) {
+          const Cell& c = cells[ri].at({e, n});
+          std::vector<double> cyc, it_r, it_c, pm_r, pm_c, t_c, share;
+          int refail = 0;
+          for (int k = 0; k < kNumStrategies; ++k)
+            for (const Run& r : c.runs[k]) refail += r.found && !r.reverified;
+          for (const Run& r : c.runs[3]) {
+            cyc.push_back(r.on_cycle), it_c.push_back(r.iterations), pm_c.push_back(r.plans_made), t_c.push_back(r.cpu);
+            share.push_back(r.seconds > 0 ? r.plan_seconds / r.seconds : 0);
+          }
+          for (const Run& r : c.runs[2]) it_r.push_back(r.iterations), pm_r.push_back(r.plans_made);
+          out << "| " << n;
+          for (int k = 0; k < kNumStrategies; ++k) out << " | " << fmt(percent(c.runs[k]), 0);
+          out << " | " << fmt(mean(cyc)) << " | " << fmt(mean(it_r)) << " / " << fmt(mean(it_c)) << " | " << fmt(mean(pm_r))
+              << " / " << fmt(mean(pm_c)) << " | " << fmt(median(c.independent_plan_cpu), 2) << " (" << c.unsolved_alone << ") | "
+              << fmt(median(t_c), 1) << " | " << fmt(100 * mean(share), 0) << " % | " << refail << " |\n";
+        }
+        out << "\n";
+        if (o.match_tries > 0) {
+          out << "Iterations for the unconstrained search (maxTries = " << o.match_tries << ") to solve as many instances as "
+              << "the constrained search (section 4.3):\n\n| robots | constrained: solved, mean iterations | "
+                 "unconstrained: budget that matches | ratio |\n|---|---|---|---|\n";
+          for (int n : o.sizes) {
+            const Cell& c = cells[ri].at({e, n});
+            std::vector<double> it_c;
+            int solved = 0;
+            for (const Run& r : c.runs[3]) it_c.push_back(r.iterations), solved += r.found;
+            const int budget = matching_budget(c);
+            out << "| " << n << " | " << solved << ", " << fmt(mean(it_c)) << " | "
+                << (budget < 0 ? std::string("not within ") + std::to_string(o.match_tries * (1 + o.max_flips))
+                               : std::to_string(budget))
+                << " | " << (budget < 0 ? "–" : fmt(budget / mean(it_c))) << " |\n";
+          }
+          out << "\n";
+        }
+      }
+    }
+    if (!o.plot.empty()) {
+      plot(o.plot, names, o.sizes, cells[0]);
+      out << "plot: " << o.plot << " (rule " << to_string(rules[0]) << ")\n\n";
+    }
+    if (o.improve_robots > 0) {  // section 4.4: hill climbing on one team of the first environment
+      std::mt19937_64 rng(o.seed * 31337);
+      for (int attempt = 0; attempt < 20; ++attempt) {
+        const Scene s = make_instance(envs.front(), grids.front(), o.improve_robots, o.conflict_distance + 2 * radius, rng);
+        TeamProblem problem{&s, {}};
+        for (int t = 0; t < o.improve_robots; ++t) problem.tasks.push_back(t);
+        const TeamOptions options = team_options(s, rules.front(), o);
+        PlanCache cache;
+        PrioritySearchOptions search;
+        search.strategy = PrioritySearch::ConstrainedRandomized;
+        search.seed = o.seed;
+        search.conflict_distance = o.conflict_distance;
+        const auto t0 = Clock::now();
+        const PrioritySearchResult r = search_priorities(problem, search, options, cache);
+        if (!r.found) {
+          out << "hill climb: instance " << attempt + 1 << " of " << o.improve_robots << " robots not solved by the "
+              << "constrained search (" << fmt(since(t0), 0) << " s); drawing another\n";
+          continue;
+        }
+        ImproveOptions improve;
+        improve.iterations = o.improve_iterations;
+        improve.seed = o.seed;
+        const ImproveResult best = improve_priorities(problem, r.best, improve, options, cache);
+        const double before = team_path_length(r.best);
+        out << "hill climb (section 4.4), " << names.front() << ", " << o.improve_robots << " robots, "
+            << o.improve_iterations << " iterations: team path length " << fmt(before, 2) << " m → "
+            << fmt(best.best_cost, 2) << " m (" << fmt(100 * (best.best_cost - before) / before, 1) << " %), "
+            << cache.plans_made() << " plans made, " << cache.plans_reused() << " reused, " << fmt(since(t0), 0)
+            << " s; re-check " << (reverify(problem, best.best, o.verify_precision) ? "ok" : "FAILED")
+            << "\nbest cost after each iteration:";
+        for (double c : best.best_costs) out << " " << fmt(c, 2);
+        out << "\n";
+        break;
+      }
+    }
+  } catch (const InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
