@@ -385,6 +385,8 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed, "of the instances and searches")->capture_default_str();
   app.add_option("--threads", o.threads, "planning threads per plan")->capture_default_str();
   app.add_option("--plot", o.plot, "PNG of % solved per team size (Figs. 8, 9)");
+  bool goal_times = false;
+  app.add_flag("--goal-times", goal_times, "print the rule's goal time of each task of the scenes, and stop");
   CLI11_PARSE(app, argc, argv);
   try {
     if (const auto dash = sizes.find('-'); dash != std::string::npos) {
@@ -412,6 +414,18 @@ int main(int argc, char** argv) {
       envs.push_back(load_scene(path));
       grids.push_back(free_grid(envs.back(), 0.1, 0.05));
       names.push_back(envs.back().name);
+    }
+    if (goal_times) {
+      for (size_t e = 0; e < envs.size(); ++e)
+        for (const Task& t : envs[e].tasks) {
+          const FreeGrid& g = grids[e];
+          const RobotModel& r = envs[e].robots[static_cast<size_t>(t.robot)];
+          const double d = corridor_distances(g, g.cell_of(t.q_start))[static_cast<size_t>(g.cell_of(t.q_goal))];
+          std::cout << names[e] << " " << t.name << ": d = " << fmt(d, 2) << " m, goal time "
+                    << goal_time(d, std::min(r.joints[0].max_velocity, r.joints[1].max_velocity)) << " s (scene: "
+                    << t.t_goal << " s)\n";
+        }
+      return 0;
     }
     const double radius = 0.3;  // the corridor scenes' disks (the conflict distance is between surfaces)
     std::map<std::pair<size_t, int>, Cell> cells[2];

@@ -10,7 +10,8 @@
   Conflict distance: seed 001's 1.2 m between robot centres (section 2.2) is 0.6 m between the
   disks' surfaces, the value to give tvplan (--conflict-distance 0.6; tools/bench-teams uses it).
   Goal times by the rule of tools/bench-teams: 2·d/v + 4 s rounded up to 0.5 s, d the length
-  of the shortest corridor path between start and goal (v = 1 m/s): generous, so that a robot
+  of the shortest corridor path between start and goal (v = 1 m/s; `teams_bench --goal-times`
+  prints it): generous, so that a robot
   can wait in a room or in the hallway for others to pass.
   Planner parameters: precision p = 0.1 m (half of the 0.2 m clearance a disk has on each side
   of a 1 m corridor; with the default 0.01 m one robot's plan took 38 s on this machine, with
@@ -139,18 +140,18 @@
   </obstacle>
   <task name="r1_task" robot="r1">
     <start t="0" q="0 3"/>
-    <goal t="25" q="4.5 -3"/>
+    <goal t="23" q="4.5 -3"/>
   </task>
   <task name="r2_task" robot="r2">
     <start t="0" q="-4.5 -3"/>
-    <goal t="22" q="0 1.5"/>
+    <goal t="20" q="0 1.5"/>
   </task>
   <task name="r3_task" robot="r3">
     <start t="0" q="-4.5 3"/>
-    <goal t="34" q="4.5 3"/>
+    <goal t="31" q="4.5 3"/>
   </task>
   <task name="r4_task" robot="r4">
     <start t="0" q="4.5 2"/>
-    <goal t="30" q="-4.5 -2"/>
+    <goal t="28" q="-4.5 -2"/>
   </task>
 </scene>
