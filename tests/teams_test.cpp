@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include "check/check.h"
+#include "collision/collision.h"
 #include "io/io.h"
 #include "render/render.h"
 #include "teams/teams.h"
@@ -462,4 +464,28 @@ TEST(TeamScenes, TheTwoArmsCollideAloneAndNotAsATeam) {
   verify.trajectory_type = scene.parameters.trajectory_type;
   EXPECT_FALSE(verify_team(scene, {0, 1}, {&alone[0]->samples, &alone[1]->samples}, verify).ok);
   EXPECT_TRUE(plan_team(whole_team(scene), {0, 1}, options, cache).solved());
+}
+
+// Fails if a corridor scene (seed 001's environments for disk robots) no longer holds what its
+// comment says: every robot's start and goal usable (free, within limits, free at rest), and a
+// 1 m corridor too narrow for two disks side by side (0.6 m each).
+TEST(TeamScenes, TheCorridorScenesEndsAreUsableAndTheirCorridorsTooNarrowToPass) {
+  for (const char* name : {"cyclic-corridor", "rooms", "rooms-5"}) {
+    SCOPED_TRACE(name);
+    const Scene scene = load_scene(source_path(std::string("scenes/teams/") + name + ".xml"));
+    ASSERT_GE(scene.tasks.size(), 4u);
+    for (const Task& task : scene.tasks) {
+      const CollisionWorld world = make_collision_world(scene, task.robot);
+      CollisionData data = make_collision_data(world);
+      EXPECT_TRUE(check_task_end(scene, task, world, data, true).usable()) << task.name;
+      EXPECT_TRUE(check_task_end(scene, task, world, data, false).usable()) << task.name;
+    }
+    // Two disks side by side across the corridor at x = 0 (south side in the rooms, the middle
+    // corridor in the cyclic one): each alone fits, the second does not fit beside the first.
+    const CollisionWorld world = make_collision_world(scene, 0);
+    CollisionData data = make_collision_data(world);
+    const double y = std::string(name) == "cyclic-corridor" ? 2.0 : -2.5;
+    EXPECT_TRUE(check_configuration(scene, 0, world, data, Eigen::Vector2d(0, y), 0, 0).colliding.empty());
+    EXPECT_FALSE(check_configuration(scene, 0, world, data, Eigen::Vector2d(0.6, y), 0, 0).colliding.empty());
+  }
 }

@@ -17,8 +17,9 @@
   Planner parameters: precision p = 0.1 m (half of the 0.2 m clearance a disk has on each side
   of a 1 m corridor; with the default 0.01 m one robot's plan took 38 s on this machine, with
   0.1 m 6.5 s, both under load), prismatic step size 0.25 m, time step 0.5 s.
-  The team: four robots whose shortest paths meet head-on in the middle corridor and on the
-  south side.
+  The team: r3 crosses the north end of the middle corridor where r1 starts (r1 must leave
+  first); r1 comes down the middle corridor to a goal 1 m from the south corridor that r2 runs
+  along; r4 follows r2 down the west corridor to a goal on r2's path.
 -->
 <scene>
   <units length="m" angle="deg"/>
@@ -116,19 +117,19 @@
     <pose x="2.75" y="0" z="0.3"/>
   </obstacle>
   <task name="r1_task" robot="r1">
-    <start t="0" q="0 3.5"/>
-    <goal t="18" q="0 -3.5"/>
+    <start t="0" q="0 3"/>
+    <goal t="15" q="0 -2.5"/>
   </task>
   <task name="r2_task" robot="r2">
-    <start t="0" q="0 -2"/>
-    <goal t="13" q="0 2.5"/>
+    <start t="0" q="-5.5 -1"/>
+    <goal t="28.5" q="4.5 -3.5"/>
   </task>
   <task name="r3_task" robot="r3">
-    <start t="0" q="-5.5 -3.5"/>
-    <goal t="26" q="5.5 -3.5"/>
+    <start t="0" q="-5 3.5"/>
+    <goal t="24" q="5 3.5"/>
   </task>
   <task name="r4_task" robot="r4">
-    <start t="0" q="4 -3.5"/>
-    <goal t="18" q="-3 -3.5"/>
+    <start t="0" q="-5.5 2.5"/>
+    <goal t="21.5" q="-2.5 -3.5"/>
   </task>
 </scene>
