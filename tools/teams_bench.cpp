@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <queue>
@@ -385,6 +386,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed, "of the instances and searches")->capture_default_str();
   app.add_option("--threads", o.threads, "planning threads per plan")->capture_default_str();
   app.add_option("--plot", o.plot, "PNG of % solved per team size (Figs. 8, 9)");
+  app.add_option("--markdown", o.markdown, "the tables, rewritten after every team size and environment");
   bool goal_times = false;
   app.add_flag("--goal-times", goal_times, "print the rule's goal time of each task of the scenes, and stop");
   CLI11_PARSE(app, argc, argv);
@@ -430,21 +432,9 @@ int main(int argc, char** argv) {
     const double radius = 0.3;  // the corridor scenes' disks (the conflict distance is between surfaces)
     std::map<std::pair<size_t, int>, Cell> cells[2];
     const auto start = Clock::now();
-    for (size_t ri = 0; ri < rules.size(); ++ri)
-      for (size_t e = 0; e < envs.size(); ++e)
-        for (int n : o.sizes) {
-          Cell& cell = cells[ri][{e, n}];
-          std::mt19937_64 rng(o.seed * 7919 + e * 104729 + static_cast<std::uint64_t>(n));
-          for (int i = 0; i < o.instances; ++i) {
-            const Scene s = make_instance(envs[e], grids[e], n, o.conflict_distance + 2 * radius, rng);
-            run_instance(s, o, rules[ri], o.seed + static_cast<std::uint64_t>(i), cell);
-          }
-          std::cerr << "bench-teams: " << to_string(rules[ri]) << " " << names[e] << " n=" << n << ": ";
-          for (int k = 0; k < kNumStrategies; ++k) std::cerr << fmt(percent(cell.runs[k]), 0) << "% ";
-          std::cerr << "(" << fmt(since(start), 0) << " s so far)\n";
-        }
-    // ---- the report ----
-    std::ostream& out = std::cout;
+    // The report so far (--markdown is rewritten after every cell, so that a run stopped early
+    // keeps what it measured), and at the end on stdout.
+    auto report = [&](std::ostream& out) {
     out << "instances per cell: " << o.instances << ", maxTries = " << o.max_tries << ", maxFlips = " << o.max_flips
         << ", conflict distance " << o.conflict_distance << " m between surfaces (" << o.conflict_distance + 2 * radius
         << " m between centres), seed " << o.seed << ", " << fmt(since(start), 0) << " s in all\n\n";
@@ -455,6 +445,7 @@ int main(int argc, char** argv) {
                "on cycles (mean) | iterations rnd / con (mean) | plans made rnd / con (mean) | plan alone median [s] | "
                "constrained search median [s] | of it in plans | re-check failures |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (int n : o.sizes) {
+          if (!cells[ri].count({e, n})) continue;
           const Cell& c = cells[ri].at({e, n});
           std::vector<double> cyc, it_r, it_c, pm_r, pm_c, t_c, share;
           int refail = 0;
@@ -477,6 +468,7 @@ int main(int argc, char** argv) {
               << "the constrained search (section 4.3):\n\n| robots | constrained: solved, mean iterations | "
                  "unconstrained: budget that matches | ratio |\n|---|---|---|---|\n";
           for (int n : o.sizes) {
+            if (!cells[ri].count({e, n})) continue;
             const Cell& c = cells[ri].at({e, n});
             std::vector<double> it_c;
             int solved = 0;
@@ -495,6 +487,26 @@ int main(int argc, char** argv) {
       plot(o.plot, names, o.sizes, cells[0]);
       out << "plot: " << o.plot << " (rule " << to_string(rules[0]) << ")\n\n";
     }
+    };
+    for (int n : o.sizes)
+      for (size_t ri = 0; ri < rules.size(); ++ri)
+        for (size_t e = 0; e < envs.size(); ++e) {
+          Cell& cell = cells[ri][{e, n}];
+          std::mt19937_64 rng(o.seed * 7919 + e * 104729 + static_cast<std::uint64_t>(n));
+          for (int i = 0; i < o.instances; ++i) {
+            const Scene s = make_instance(envs[e], grids[e], n, o.conflict_distance + 2 * radius, rng);
+            run_instance(s, o, rules[ri], o.seed + static_cast<std::uint64_t>(i), cell);
+          }
+          std::cerr << "bench-teams: " << to_string(rules[ri]) << " " << names[e] << " n=" << n << ": ";
+          for (int k = 0; k < kNumStrategies; ++k) std::cerr << fmt(percent(cell.runs[k]), 0) << "% ";
+          std::cerr << "(" << fmt(since(start), 0) << " s so far)\n";
+          if (!o.markdown.empty()) {
+            std::ofstream md(o.markdown);
+            report(md);
+          }
+        }
+    std::ostream& out = std::cout;
+    report(out);
     if (o.improve_robots > 0) {  // section 4.4: hill climbing on one team of the first environment
       std::mt19937_64 rng(o.seed * 31337);
       for (int attempt = 0; attempt < 20; ++attempt) {
