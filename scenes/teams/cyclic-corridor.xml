@@ -9,9 +9,9 @@
   robots Albert and Ludwig of Fig. 5) on two prismatic joints x, y, at most 1 m/s and 1 m/s²
   along each, resting at its start at t = 0 s and at its goal from its own goal time on.
   Conflict distance: seed 001's 1.2 m between robot centres (section 2.2) is 0.6 m between the
-  disks' surfaces, the value to give tvplan (--conflict-distance 0.6; tools/bench-teams uses it).
+  disks' surfaces, the value of tvplan plan's option conflict-distance (tools/bench-teams uses it).
   Goal times by the rule of tools/bench-teams: 2·d/v + 4 s rounded up to 0.5 s, d the length
-  of the shortest corridor path between start and goal (v = 1 m/s; `teams_bench --goal-times`
+  of the shortest corridor path between start and goal (v = 1 m/s; teams_bench's option goal-times
   prints it): generous, so that a robot
   can wait in a room or in the hallway for others to pass.
   Planner parameters: precision p = 0.1 m (half of the 0.2 m clearance a disk has on each side
@@ -19,7 +19,9 @@
   0.1 m 6.5 s, both under load), prismatic step size 0.25 m, time step 0.5 s.
   The team: r3 crosses the north end of the middle corridor where r1 starts (r1 must leave
   first); r1 comes down the middle corridor to a goal 1 m from the south corridor that r2 runs
-  along; r4 follows r2 down the west corridor to a goal on r2's path.
+  along to a goal 1 m short of r4's, and r4 starts on r2's path: r4 must go first (in the file's
+  order the revised rule makes r2 go round r4 at rest at its start, and the corridor is too
+  narrow for that).
 -->
 <scene>
   <units length="m" angle="deg"/>
@@ -129,7 +131,7 @@
     <goal t="24" q="5 3.5"/>
   </task>
   <task name="r4_task" robot="r4">
-    <start t="0" q="-5.5 2.5"/>
-    <goal t="21.5" q="-2.5 -3.5"/>
+    <start t="0" q="2 -3.5"/>
+    <goal t="11" q="5.5 -3.5"/>
   </task>
 </scene>

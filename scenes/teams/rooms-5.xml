@@ -8,9 +8,9 @@
   robots Albert and Ludwig of Fig. 5) on two prismatic joints x, y, at most 1 m/s and 1 m/s²
   along each, resting at its start at t = 0 s and at its goal from its own goal time on.
   Conflict distance: seed 001's 1.2 m between robot centres (section 2.2) is 0.6 m between the
-  disks' surfaces, the value to give tvplan (--conflict-distance 0.6; tools/bench-teams uses it).
+  disks' surfaces, the value of tvplan plan's option conflict-distance (tools/bench-teams uses it).
   Goal times by the rule of tools/bench-teams: 2·d/v + 4 s rounded up to 0.5 s, d the length
-  of the shortest corridor path between start and goal (v = 1 m/s; `teams_bench --goal-times`
+  of the shortest corridor path between start and goal (v = 1 m/s; teams_bench's option goal-times
   prints it): generous, so that a robot
   can wait in a room or in the hallway for others to pass.
   Planner parameters: precision p = 0.1 m (half of the 0.2 m clearance a disk has on each side
