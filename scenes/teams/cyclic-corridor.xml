@@ -132,6 +132,6 @@
   </task>
   <task name="r4_task" robot="r4">
     <start t="0" q="2 -3.5"/>
-    <goal t="11" q="5.5 -3.5"/>
+    <goal t="11.5" q="5.5 -3.5"/>
   </task>
 </scene>
