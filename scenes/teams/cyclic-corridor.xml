@@ -19,7 +19,8 @@
   0.1 m 6.5 s, both under load), prismatic step size 0.25 m, time step 0.5 s.
   The team: r3 crosses the north end of the middle corridor where r1 starts (r1 must leave
   first); r1 comes down the middle corridor to a goal 1 m from the south corridor that r2 runs
-  along to a goal 1 m short of r4's, and r4 starts on r2's path: r4 must go first (in the file's
+  along (a first r2 came down the west corridor and round the corner: its plan, alone, stalled
+  with the straight line through the block) to a goal 1 m short of r4's, and r4 starts on r2's path: r4 must go first (in the file's
   order the revised rule makes r2 go round r4 at rest at its start, and the corridor is too
   narrow for that).
 -->
@@ -123,8 +124,8 @@
     <goal t="15" q="0 -2.5"/>
   </task>
   <task name="r2_task" robot="r2">
-    <start t="0" q="-5.5 -1"/>
-    <goal t="28.5" q="4.5 -3.5"/>
+    <start t="0" q="-2.5 -3.5"/>
+    <goal t="18" q="4.5 -3.5"/>
   </task>
   <task name="r3_task" robot="r3">
     <start t="0" q="-5 3.5"/>
