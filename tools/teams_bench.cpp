@@ -442,8 +442,9 @@ int main(int argc, char** argv) {
       for (size_t e = 0; e < envs.size(); ++e) {
         out << "### " << names[e] << ", rule " << to_string(rules[ri]) << ": % solved (verified again at "
             << o.verify_precision << " m)\n\n| robots | random | constrained-single | randomized | constrained-randomized | "
-               "on cycles (mean) | iterations rnd / con (mean) | plans made rnd / con (mean) | plan alone median [s] | "
-               "constrained search median [s] | of it in plans | re-check failures |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+               "on cycles (mean) | iterations rnd / con (mean) | plans made rnd / con (mean, shared cache) | "
+               "robot alone: median CPU [s] (unsolved) | constrained-randomized: median CPU [s] | "
+               "of its wall time in plans | re-check failures |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (int n : o.sizes) {
           if (!cells[ri].count({e, n})) continue;
           const Cell& c = cells[ri].at({e, n});
