@@ -9,7 +9,8 @@
 // robot can wait in a room or go round. Each instance runs the four strategies of section 4.2
 // with maxTries = maxFlips = 3, all with one plan cache (a plan another strategy already made
 // for the same robot after the same plans is taken, not made again: the results are those of
-// separate runs, the time is not). Every solved team is checked again by verify_team at a finer
+// separate runs, the time is not), except the constrained randomized search, run first with a
+// cache of its own, whose time and plans made are those of a run alone. Every solved team is checked again by verify_team at a finer
 // precision than the planner's.
 //
 // Reports (stdout, Markdown): % solved per team size and strategy (Figs. 8, 9), the robots on
@@ -220,12 +221,17 @@ void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t
   TeamProblem problem{&s, {}};
   for (int t = 0; t < static_cast<int>(s.tasks.size()); ++t) problem.tasks.push_back(t);
   const TeamOptions options = team_options(s, rule, o);
-  PlanCache cache;
-  for (const auto& plan : plan_independently(problem, options, cache)) {
+  PlanCache shared;
+  for (const auto& plan : plan_independently(problem, options, shared)) {
     cell.independent_plan_cpu.push_back(plan->plan_cpu_seconds);
     cell.unsolved_alone += !plan->solved();
   }
-  for (int k = 0; k < kNumStrategies; ++k) {
+  // The constrained search first, with a cache of its own, so that its time and plans are those
+  // of a run alone (section 4.3's costs); the other three share `cache` (their results are those
+  // of separate runs, their times are not).
+  for (int k : {3, 0, 1, 2}) {
+    PlanCache fresh;
+    PlanCache& cache = k == 3 ? fresh : shared;
     PrioritySearchOptions search;
     search.strategy = kStrategies[k];
     search.max_tries = o.max_tries;
@@ -246,7 +252,7 @@ void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t
     run.plans_made = cache.plans_made() - made0;
     run.on_cycle = static_cast<int>(r.split.on_cycle.size());
     if (r.found) run.reverified = reverify(problem, r.best, o.verify_precision);
-    cell.runs[k].push_back(run);
+    cell.runs[static_cast<size_t>(k)].push_back(run);
   }
   if (o.match_tries > 0) {  // section 4.3: the unconstrained search with a larger budget
     PrioritySearchOptions search;
@@ -254,7 +260,7 @@ void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t
     search.max_tries = o.match_tries;
     search.max_flips = o.max_flips;
     search.seed = seed + 1000003;
-    const PrioritySearchResult r = search_priorities(problem, search, options, cache);
+    const PrioritySearchResult r = search_priorities(problem, search, options, shared);
     cell.match_iterations.push_back(r.found ? r.iterations : -1);
   }
 }
