@@ -22,7 +22,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -38,7 +37,6 @@
 #include "io/io.h"
 #include "teams/teams.h"
 
-namespace fs = std::filesystem;
 using namespace tvplan;
 
 namespace {
