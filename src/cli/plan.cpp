@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "arrival/arrival.h"
 #include "cli/commands.h"
 #include "cli/outputs.h"
 #include "collision/collision.h"
@@ -393,6 +394,24 @@ void print_outcome(const Scene& scene, const Solution& solution, const PlanOutpu
   if (!files.note.empty()) std::cout << "  " << files.note << "\n";
 }
 
+/// Issue 17: the goal-time search's outcome — the arrival, its lower bounds, every attempt.
+nlohmann::json arrival_json(const TimedSolution& timed) {
+  const double duration = timed.task.t_goal - timed.task.t_start;
+  nlohmann::json attempts = nlohmann::json::array();
+  for (const ArrivalAttempt& a : timed.attempts)
+    attempts.push_back({{"segment", a.segment}, {"t_goal_s", a.t_goal}, {"solved", a.solved}, {"status", a.status},
+                        {"wall_time_s", a.wall_seconds}});
+  return {{"t_arrival_s", timed.task.t_goal},
+          {"duration_s", duration},
+          {"lower_bound_s", timed.lower_bound},
+          {"path_lower_bound_s", timed.path_bound},
+          {"ratio_to_lower_bound", timed.lower_bound > 0 ? duration / timed.lower_bound : 0.0},
+          {"ratio_to_path_bound", timed.path_bound > 0 ? duration / timed.path_bound : 0.0},
+          {"via_times_s", timed.via_times},
+          {"search_wall_time_s", timed.seconds},
+          {"attempts", attempts}};
+}
+
 /// The --timings line on stdout.
 void print_timings(const PhaseTimes& t) {
   std::cout << std::fixed << std::setprecision(4) << "  timings [s]: read " << t.read << ", setup " << t.setup
@@ -430,7 +449,11 @@ int run_plan(const PlanCommandOptions& o) {
   options.search.progress = &callback;
   set_phase("planning");
   const Clock::time_point solve_start = Clock::now();
-  const Solution solution = solve(PlanningProblem{&scene, o.task, other_robots_at_rest(scene, o.task)}, options);
+  // Issue 17: a goal window, a moving goal or vias go through the goal-time search (a fixed
+  // task goes straight to solve() there); the task is then the one planned.
+  TimedSolution timed = solve_timed(PlanningProblem{&scene, o.task, other_robots_at_rest(scene, o.task)}, options);
+  const Solution& solution = timed.solution;
+  if (timed.timed && !solution.samples.t.empty()) scene.tasks[static_cast<size_t>(o.task)] = timed.task;
   times.plan = solution.plan.statistics.wall_seconds;
   times.verify = solution.verify_seconds;
   times.setup = std::max(0.0, seconds_since(solve_start) - times.plan - times.verify);
@@ -462,6 +485,7 @@ int run_plan(const PlanCommandOptions& o) {
   const std::string not_free = describe_unsolved(scene, o.task, solution);
   nlohmann::json summary = summary_json(o, scene, solution, files, times);
   if (!not_free.empty()) summary["not_free"] = not_free;
+  if (timed.timed) summary["arrival"] = arrival_json(timed);
   write_file_atomically(out.path(stem + ".summary.json").string(), [&](std::ostream& f) { f << summary.dump(2) << "\n"; });
   throw_if_interrupted();
   out.commit();
@@ -533,8 +557,15 @@ int run_verify(const VerifyOptions& o) {
   options.trajectory_type = scene.parameters.trajectory_type;
   options.moving_bodies = other_robots_at_rest(scene, o.task);
   options.termination = interrupted;
+  // Issue 17: a timed task is checked at the arrival the file shows, and its vias must be met.
+  const Task as_given = scene.tasks[static_cast<size_t>(o.task)];
+  if (!as_given.timing.fixed()) scene.tasks[static_cast<size_t>(o.task)] = task_as_planned(as_given, s);
   VerifyResult v = verify_trajectory(scene, o.task, s, options);
   throw_if_interrupted();  // a check the signal ended is "not verified", not an answer
+  for (const std::string& missed : vias_missed(as_given, s)) {
+    std::cout << "  " << missed << "\n";
+    v.ok = false;
+  }
   std::cout << o.trajectory << ": " << v.samples << " samples, " << v.intervals_checked
             << " intervals proven collision-free (exact safety distances, p = " << scene.parameters.precision
             << " m), max |torque|/limit " << v.max_relative_effort

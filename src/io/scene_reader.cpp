@@ -151,9 +151,13 @@ Rules make_rules() {
   r["max_speed"] = {{{"translational", true}, {"rotational", true}}, {}};
   r["keyframes"] = {{{"period"}}, {{{"keyframe"}, 1, kMany}}};
   r["keyframe"] = {with({{"t", true}}, pose_coordinates), {}};
-  r["task"] = {{{"name", true}, {"robot"}, {"priority"}}, {{{"start"}, 1, 1}, {{"goal"}, 1, 1}}};
+  r["task"] = {{{"name", true}, {"robot"}, {"priority"}}, {{{"start"}, 1, 1}, {{"via"}, 0, kMany}, {{"goal"}, 1, 1}}};
   r["start"] = {{{"t", true}, {"q", true}}, {}};
-  r["goal"] = r["start"];
+  // Issue 17: a goal time window (t_min, t_max, or t="free"), a moving goal (<q_formula> per
+  // configuration dimension instead of q) and via points.
+  r["goal"] = {{{"t"}, {"t_min"}, {"t_max"}, {"q"}}, {{{"q_formula"}, 0, kMany}}};
+  r["q_formula"] = {{{"dof", true}, {"q", true}}, {}};
+  r["via"] = {{{"t"}, {"t_min"}, {"t_max"}, {"q", true}}, {}};
   return r;
 }
 
@@ -326,6 +330,10 @@ class SceneParser {
   void parse_inertial(const XMLElement* e, Link& link) const;
   Obstacle parse_obstacle(const XMLElement* e, std::vector<PendingSigmaCheck>& pending) const;
   std::shared_ptr<const ObstacleMotion> parse_formula(const XMLElement* e, PendingSigmaCheck& check) const;
+  void parse_task_timing(const XMLElement* goal, const XMLElement* start, const RobotModel& robot, Task& task) const;
+  Via parse_via(const XMLElement* v, const RobotModel& robot, const Task& task) const;
+  void parse_moving_goal(const XMLElement* goal, const RobotModel& robot, Task& task) const;
+  void check_moving_goal(const XMLElement* goal, const RobotModel& robot, const Task& task) const;
   std::shared_ptr<const ObstacleMotion> parse_keyframes(const XMLElement* e, MaxSpeed& sigma) const;
   Task parse_task(const XMLElement* e, const Scene& scene) const;
   Eigen::VectorXd parse_configuration(const XMLElement* e, const RobotModel& robot, const std::string& task) const;
@@ -1135,12 +1143,118 @@ Task SceneParser::parse_task(const XMLElement* e, const Scene& scene) const {
   const XMLElement* goal = e->FirstChildElement("goal");
   task.t_start = time(start, required(start, "t"));
   task.q_start = parse_configuration(start, robot, task.name);
-  task.t_goal = time(goal, required(goal, "t"));
-  task.q_goal = parse_configuration(goal, robot, task.name);
-  // Section 4.5: t_s < t_g.
-  if (!(task.t_goal > task.t_start))
-    fail_attr(goal, "t", std::string("the goal time must be after the start time t=\"") + echo(start->Attribute("t")) + "\"");
+  parse_task_timing(goal, start, robot, task);
   return task;
+}
+
+// Issue 17: <goal t="…"> (fixed), t="free" or t_min/t_max (a window), q or <q_formula> per
+// configuration dimension (a moving goal), and <via> points between start and goal.
+void SceneParser::parse_task_timing(const XMLElement* goal, const XMLElement* start, const RobotModel& robot,
+                                    Task& task) const {
+  task.timing.goal_line = goal->GetLineNum();
+  const XMLAttribute* t = goal->FindAttribute("t");
+  const XMLAttribute* t_min = goal->FindAttribute("t_min");
+  const XMLAttribute* t_max = goal->FindAttribute("t_max");
+  const std::string after_start = std::string(" must be after the start time t=\"") + echo(start->Attribute("t")) + "\"";
+  if (t && (t_min || t_max)) fail(goal, "<goal> takes either t or t_min/t_max, not both");
+  if (t && std::string(t->Value()) != "free") {
+    task.t_goal = time(goal, t);
+    // Section 4.5: t_s < t_g.
+    if (!(task.t_goal > task.t_start)) fail_attr(goal, "t", "the goal time" + after_start);
+  } else if (t || t_min || t_max) {
+    GoalWindow w;
+    w.free = t != nullptr;
+    w.t_min = t_min ? time(goal, t_min) : task.t_start;
+    w.t_max = t_max ? time(goal, t_max) : kInfinity;
+    if (t_max && !(w.t_max > task.t_start)) fail_attr(goal, "t_max", "the latest goal time" + after_start);
+    if (t_min && t_max && !(w.t_min <= w.t_max))
+      fail_attr(goal, "t_min", "the goal window is empty: t_min is after t_max=\"" + echo(t_max->Value()) + "\"");
+    if (t_min && !(w.t_min >= task.t_start)) fail_attr(goal, "t_min", "the earliest goal time is before the start time");
+    // Until the planner resolves the arrival (arrival/), t_goal is the latest finite time.
+    task.t_goal = std::isfinite(w.t_max) ? w.t_max : std::min(limits::kMaxTime, task.t_start + kFreeGoalSpan);
+    task.timing.goal_window = w;
+  } else {
+    required(goal, "t");
+  }
+  parse_moving_goal(goal, robot, task);
+  for (const XMLElement* v = goal->Parent()->FirstChildElement("via"); v; v = v->NextSiblingElement("via"))
+    task.timing.vias.push_back(parse_via(v, robot, task));
+}
+
+Via SceneParser::parse_via(const XMLElement* v, const RobotModel& robot, const Task& task) const {
+  Via via;
+  via.source_line = v->GetLineNum();
+  via.q = parse_configuration(v, robot, task.name);
+  const XMLAttribute* t = v->FindAttribute("t");
+  const XMLAttribute* t_min = v->FindAttribute("t_min");
+  const XMLAttribute* t_max = v->FindAttribute("t_max");
+  if (t && (t_min || t_max)) fail(v, "<via> takes either t or t_min and t_max, not both");
+  if (!t && !(t_min && t_max)) fail(v, "<via> needs attribute 't' or both 't_min' and 't_max'");
+  via.t_min = time(v, t ? t : t_min);
+  via.t_max = time(v, t ? t : t_max);
+  const char* first = t ? "t" : "t_min";
+  if (!(via.t_min <= via.t_max))
+    fail_attr(v, "t_min", "the via's window is empty: t_min is after t_max=\"" + echo(t_max->Value()) + "\"");
+  const double goal_latest = task.timing.goal_window ? task.timing.goal_window->t_max : task.t_goal;
+  if (!(via.t_min > task.t_start) || !(via.t_max < goal_latest))
+    fail_attr(v, via.t_min > task.t_start ? (t ? "t" : "t_max") : first,
+              "outside the task's time: a via must lie after the start (" + format_short(task.t_start) +
+                  " s) and before the goal (" + format_short(goal_latest) + " s)");
+  if (!task.timing.vias.empty() && !(via.t_min > task.timing.vias.back().t_max))
+    fail_attr(v, first, "a via must come after the one before it (line " + std::to_string(task.timing.vias.back().source_line) + ")");
+  return via;
+}
+
+void SceneParser::parse_moving_goal(const XMLElement* goal, const RobotModel& robot, Task& task) const {
+  const XMLElement* f = goal->FirstChildElement("q_formula");
+  if (!f) {
+    task.q_goal = parse_configuration(goal, robot, task.name);
+    return;
+  }
+  if (goal->FindAttribute("q")) fail(goal, "<goal> takes either q or <q_formula> elements, not both");
+  std::vector<std::string> formulas(static_cast<size_t>(robot.num_dofs()));
+  std::vector<int> lines(formulas.size(), 0);
+  for (; f; f = f->NextSiblingElement("q_formula")) {
+    const std::string dof = required(f, "dof")->Value();
+    const auto it = std::find_if(robot.dofs.begin(), robot.dofs.end(), [&](const Dof& d) { return d.name == dof; });
+    if (it == robot.dofs.end()) fail_attr(f, "dof", "robot '" + robot.name + "' has no configuration dimension of that name");
+    const size_t d = static_cast<size_t>(it - robot.dofs.begin());
+    if (lines[d]) fail_attr(f, "dof", "given twice (line " + std::to_string(lines[d]) + ")");
+    formulas[d] = required(f, "q")->Value();
+    lines[d] = f->GetLineNum();
+  }
+  for (size_t d = 0; d < formulas.size(); ++d)
+    if (!lines[d]) fail(goal, "<goal> has no <q_formula> for configuration dimension '" + robot.dofs[d].name + "'");
+  std::vector<double> units;
+  for (const Dof& d : robot.dofs) units.push_back(unit_of(robot.joints[static_cast<size_t>(d.primary_joint)].type));
+  task.timing.moving_goal = make_goal_formula_motion(formulas, units, file_, task.timing.goal_line);
+  check_moving_goal(goal, robot, task);
+  task.q_goal = task.timing.moving_goal->position(task.t_goal);
+}
+
+// The goal must be reachable where the robot may arrive: within the limits and no faster than
+// the robot's velocity limits, over the whole window (sampled, 1000 intervals).
+void SceneParser::check_moving_goal(const XMLElement* goal, const RobotModel& robot, const Task& task) const {
+  const GoalMotion& g = *task.timing.moving_goal;
+  const double t0 = task.timing.goal_window ? task.timing.goal_window->t_min : task.t_goal;
+  const double t1 = task.t_goal;
+  constexpr int kSamples = 1000;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double t = t0 + (t1 - t0) * i / kSamples;
+    const Eigen::VectorXd q = g.position(t), v = g.velocity(t);
+    for (int d = 0; d < robot.num_dofs(); ++d) {
+      const Dof& dof = robot.dofs[static_cast<size_t>(d)];
+      const double unit = unit_of(robot.joints[static_cast<size_t>(dof.primary_joint)].type);
+      const std::string at = "the goal formula of '" + dof.name + "' at t = " + format_short(t) + " s ";
+      if (!std::isfinite(q[d]) || !std::isfinite(v[d])) fail(goal, at + "is not finite");
+      if (q[d] < dof.lower || q[d] > dof.upper)
+        fail(goal, at + "is " + format_short(q[d] / unit) + ", outside the limits [" + format_short(dof.lower / unit) +
+                       ", " + format_short(dof.upper / unit) + "]");
+      if (std::abs(v[d]) > dof.max_velocity)
+        fail(goal, at + "moves at " + format_short(std::abs(v[d]) / unit) + " per s, faster than the robot's velocity limit " +
+                       format_short(dof.max_velocity / unit) + " per s: the robot could not follow it");
+    }
+  }
 }
 
 /// tinyxml2's error `id` in words. An if chain, not a switch: tinyxml2's error enumeration

@@ -102,6 +102,14 @@ std::shared_ptr<const ObstacleMotion> make_formula_motion(const std::array<std::
                                                           double length_unit, double angle_unit, double period,
                                                           const std::string& file, int line);
 
+/// A moving goal (issue 17): configuration dimension d at time t is formulas[d] (muparser, of t
+/// [s], with tvplan's formula functions) times units[d] (to rad or m). The velocity is the
+/// central difference of the formula over ±10⁻⁶ s (exact up to rounding for polynomials of
+/// degree ≤ 2). Throws InputError (file, line) if a formula does not parse or uses another name.
+std::shared_ptr<const GoalMotion> make_goal_formula_motion(const std::vector<std::string>& formulas,
+                                                           const std::vector<double>& units, const std::string& file,
+                                                           int line);
+
 struct Keyframe {
   double t = 0;               ///< [s], strictly increasing
   PoseCoordinates pose;       ///< SI

@@ -215,6 +215,45 @@ struct Obstacle {
   bool is_static() const { return motion->is_static(); }
 };
 
+/// Goal time windows, moving goals and via points (issue 17; the dissertation's future research,
+/// lines 8102–8200). Kept apart from the rest of Task so that other additions merge easily.
+///
+/// A goal configuration that moves: q_goal(t) per configuration dimension, formulas of t
+/// (muparser, as obstacle formulas). Implementations are immutable and safe to call concurrently.
+class GoalMotion {
+ public:
+  virtual ~GoalMotion() = default;
+  virtual Eigen::VectorXd position(double t) const = 0;   ///< [rad | m] per Dof
+  virtual Eigen::VectorXd velocity(double t) const = 0;   ///< [rad/s | m/s] per Dof, d/dt of position
+};
+
+/// When the goal may be reached: the window [t_min, t_max] [s] (t="free": t_max = +∞, t_min the
+/// start time). The planner returns the earliest arrival it can prove within it (arrival/).
+/// [s] the latest arrival a free goal time (t="free") is searched for after the start.
+constexpr double kFreeGoalSpan = 600;
+struct GoalWindow {
+  double t_min = 0;            ///< [s]
+  double t_max = kInfinity;    ///< [s]
+  bool free = false;           ///< t="free": as early as possible, no upper bound
+};
+
+/// A configuration the trajectory must pass (issue 17, item 3): a base point the search does
+/// not move. At t (t_min = t_max) or within a window, where the earliest passage is taken.
+/// The robot stops there (a pick or a place); `velocity` is not supported by the types yet.
+struct Via {
+  Eigen::VectorXd q;           ///< [rad | m] per Dof
+  double t_min = 0, t_max = 0; ///< [s]
+  int source_line = 0;
+};
+
+struct TaskTiming {
+  std::optional<GoalWindow> goal_window;       ///< none: the goal time is Task::t_goal, fixed
+  std::shared_ptr<const GoalMotion> moving_goal; ///< null: the goal is Task::q_goal
+  std::vector<Via> vias;                       ///< in time order, each within (t_start, goal)
+  int goal_line = 0;                           ///< the <goal> element's line (for messages)
+  bool fixed() const { return !goal_window && !moving_goal && vias.empty(); }
+};
+
 /// A planning task (section 4.5): the robot rests at q_start at t_start and at q_goal at t_goal.
 struct Task {
   std::string name;
@@ -226,6 +265,10 @@ struct Task {
   /// `priority` of <task>: in a team plan (teams/teams.h) a higher value is planned first.
   std::optional<int> priority;
   int source_line = 0;
+  /// Issue 17: a goal window, a moving goal, via points. With a window, t_goal is the latest
+  /// time the window allows that is finite (t_max, or for t="free" an upper bound the reader
+  /// sets) and q_goal the goal at that time; the planner (arrival/) resolves both.
+  TaskTiming timing;
 };
 
 enum class TrajectoryType { CubicPointToPoint, BangBangPointToPoint, BangBangPath };

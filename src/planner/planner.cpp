@@ -130,6 +130,17 @@ bool within_limits(const RobotModel& robot, const Eigen::VectorXd& q, std::strin
   return true;
 }
 
+/// Whether PlanOptions::initial can replace the trivial trajectory: at least two base points,
+/// from the task's start to its goal (exactly), times spaced by δ.
+bool usable_initial(const BasePointTrajectory& bp, const Task& task, double delta) {
+  if (bp.points.size() < 2) return false;
+  const BasePoint &a = bp.points.front(), &b = bp.points.back();
+  if (a.t != task.t_start || b.t != task.t_goal || a.q != task.q_start || b.q != task.q_goal) return false;
+  for (size_t i = 1; i < bp.points.size(); ++i)
+    if (bp.points[i].q.size() != task.q_start.size() || !spaced(bp.points[i - 1].t, bp.points[i].t, delta)) return false;
+  return true;
+}
+
 /// Bottom-up ⇄ top-down (best search has no order).
 SearchStrategy other_order(SearchStrategy s) {
   return s == SearchStrategy::BottomUp ? SearchStrategy::TopDown : SearchStrategy::BottomUp;
@@ -148,6 +159,7 @@ class Planner {
              TerminationCondition::either(options.termination, TerminationCondition::after(parameters.time_limit, start_)),
              &progress_) {
     trivial_.points = {BasePoint{task.q_start, task.t_start}, BasePoint{task.q_goal, task.t_goal}};
+    if (usable_initial(options.initial, task, parameters.time_distance)) trivial_ = options.initial;
   }
 
   PlanResult run();

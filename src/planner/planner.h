@@ -122,6 +122,11 @@ struct PlanOptions {
   /// them, and the sections of one trajectory and the random set are shared. No decision.
   /// Needs bounded_ratings and no optimisation ratings; otherwise the search stays sequential.
   std::vector<SectionRater*> helper_raters;
+  /// Where the search starts instead of the trivial start→goal trajectory (issue 17: a goal-time
+  /// search reuses the trajectory of an earlier attempt, see arrival/arrival.h). Its first and
+  /// last base points must be the task's start and goal, its times spaced by δ. Empty: the
+  /// dissertation's trivial trajectory.
+  BasePointTrajectory initial;
 };
 
 /// Counters of one planning run.

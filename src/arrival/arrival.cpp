@@ -1,0 +1,290 @@
+#include "arrival/arrival.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+namespace tvplan {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string seconds_text(double t) {
+  std::ostringstream s;
+  s << t << " s";
+  return s.str();
+}
+
+/// What one segment of the task goes to: a via or the goal, with the window its time may take
+/// and its configuration at a time (fixed, or the moving goal's).
+struct Target {
+  Eigen::VectorXd q;                           ///< fixed configuration (unused when moving)
+  std::shared_ptr<const GoalMotion> moving;    ///< null: q
+  double t_min = 0, t_max = 0;                 ///< [s]
+  int line = 0;
+  Eigen::VectorXd at(double t) const { return moving ? moving->position(t) : q; }
+};
+
+std::vector<Target> targets_of(const Task& task) {
+  std::vector<Target> out;
+  for (const Via& v : task.timing.vias) out.push_back({v.q, nullptr, v.t_min, v.t_max, v.source_line});
+  Target goal{task.q_goal, task.timing.moving_goal, task.t_goal, task.t_goal, task.timing.goal_line};
+  if (const auto& w = task.timing.goal_window) goal.t_min = w->t_min, goal.t_max = w->t_max;
+  out.push_back(goal);
+  return out;
+}
+
+void add_statistics(PlanStatistics& a, const PlanStatistics& b) {
+  a.iterations += b.iterations, a.moves += b.moves, a.move_attempts += b.move_attempts, a.adds += b.adds;
+  a.deletes += b.deletes, a.random_moves += b.random_moves, a.sections_rated += b.sections_rated;
+  a.rating_cache_hits += b.rating_cache_hits, a.ratings_cut += b.ratings_cut;
+  a.speculative_ratings += b.speculative_ratings, a.restarts += b.restarts, a.order_switches += b.order_switches;
+  a.validations += b.validations, a.wall_seconds += b.wall_seconds;
+}
+
+/// The base points of an earlier attempt with their times scaled from [t0, t_old] to [t0, t_new],
+/// the goal at `goal`; inner points that would come closer than δ to a neighbour are dropped.
+BasePointTrajectory rescaled(const BasePointTrajectory& bp, double t_new, const Eigen::VectorXd& goal, double delta) {
+  BasePointTrajectory out;
+  const double t0 = bp.points.front().t, f = (t_new - t0) / (bp.points.back().t - t0);
+  out.points.push_back(bp.points.front());
+  for (size_t i = 1; i + 1 < bp.points.size(); ++i) {
+    const double t = t0 + (bp.points[i].t - t0) * f;
+    if (spaced(out.points.back().t, t, delta) && spaced(t, t_new, delta)) out.points.push_back({bp.points[i].q, t});
+  }
+  out.points.push_back({goal, t_new});
+  return out;
+}
+
+/// The goal-time search over one segment (from `from` to `target`), attempts appended to `out`.
+class SegmentSearch {
+ public:
+  SegmentSearch(Scene& work, const PlanningProblem& problem, const SolveOptions& options, const TimedSolveOptions& timed,
+                const TerminationCondition& stop, int segment, TimedSolution& out, PlanStatistics& total)
+      : work_(work), problem_(problem), options_(options), timed_(timed), stop_(stop), segment_(segment), out_(out),
+        total_(total) {}
+
+  /// The solution of the earliest arrival proven, else the last attempt's.
+  Solution run(const BasePoint& from, const Target& target);
+
+ private:
+  double earliest(const BasePoint& from, const Target& target) const;
+  bool attempt(const BasePoint& from, const Target& target, double t);
+
+  Scene& work_;
+  const PlanningProblem& problem_;
+  const SolveOptions& options_;
+  const TimedSolveOptions& timed_;
+  const TerminationCondition& stop_;
+  const int segment_;
+  TimedSolution& out_;
+  PlanStatistics& total_;
+  std::optional<Solution> best_;   ///< the earliest solved attempt
+  double best_t_ = kInfinity;
+  Solution last_;
+  int attempts_ = 0;
+};
+
+/// The earliest time the limits allow: at least the lower bound to the target's configuration
+/// there (a moving goal's depends on the time: iterated to its fixed point) and 2δ after `from`.
+double SegmentSearch::earliest(const BasePoint& from, const Target& target) const {
+  const RobotModel& robot = work_.robots[static_cast<size_t>(work_.tasks[static_cast<size_t>(problem_.task)].robot)];
+  const double least = from.t + 2 * options_.parameters.time_distance;
+  double t = std::max(target.t_min, least);
+  for (int i = 0; i < 50; ++i) {
+    const double next = std::max({target.t_min, least, from.t + arrival_lower_bound(robot, from.q, target.at(t))});
+    if (next <= t) break;
+    t = next;
+  }
+  return t;
+}
+
+bool SegmentSearch::attempt(const BasePoint& from, const Target& target, double t) {
+  Task& task = work_.tasks[static_cast<size_t>(problem_.task)];
+  task.t_start = from.t;
+  task.q_start = from.q;
+  task.t_goal = t;
+  task.q_goal = target.at(t);
+  task.timing = TaskTiming{};
+  SolveOptions o = options_;
+  o.parameters.time_limit = kInfinity;  // the whole search's deadline is in stop_
+  o.search.termination = stop_;
+  if (best_) o.search.initial = rescaled(best_->plan.base_points, t, task.q_goal, o.parameters.time_distance);
+  ++attempts_;
+  Solution s = solve(PlanningProblem{&work_, problem_.task, problem_.moving_bodies}, o);
+  out_.attempts.push_back({segment_, t, s.solved(), status_text(s), s.plan.statistics.wall_seconds});
+  add_statistics(total_, s.plan.statistics);
+  const bool solved = s.solved();
+  if (solved && t < best_t_) best_t_ = t, best_ = std::move(s);
+  else last_ = std::move(s);
+  return solved;
+}
+
+Solution SegmentSearch::run(const BasePoint& from, const Target& target) {
+  const double lo = earliest(from, target);
+  if (lo > target.t_max + 1e-12)
+    throw InputError(work_.source_file, target.line,
+                     "the window ends at " + seconds_text(target.t_max) + ", before the earliest arrival the robot's " +
+                         "velocity and acceleration limits allow, " + seconds_text(lo));
+  const double resolution = timed_.resolution > 0 ? timed_.resolution : options_.parameters.step_size_time;
+  const double latest = std::isfinite(target.t_max) ? target.t_max : from.t + kFreeGoalSpan;
+  double failed = lo;
+  if (!attempt(from, target, lo) && lo < latest && !stop_()) {
+    // No trajectory at the earliest time: find a time that works, then bisect towards `failed`.
+    double t = std::isfinite(target.t_max) ? target.t_max : std::min(latest, lo + std::max(lo - from.t, 1.0));
+    while (!attempt(from, target, t) && !stop_() && t < latest && attempts_ < timed_.max_attempts) {
+      failed = t;
+      t = std::min(latest, from.t + 2 * (t - from.t));
+    }
+    while (best_ && best_t_ - failed > resolution && !stop_() && attempts_ < timed_.max_attempts) {
+      const double mid = 0.5 * (failed + best_t_);
+      if (!attempt(from, target, mid)) failed = mid;
+    }
+  }
+  return best_ ? std::move(*best_) : std::move(last_);
+}
+
+/// Joins segment b onto a (b starts where a ends, at rest).
+void join(Solution& a, const Solution& b) {
+  for (size_t i = 1; i < b.samples.t.size(); ++i) {
+    a.samples.t.push_back(b.samples.t[i]);
+    a.samples.states.push_back(b.samples.states[i]);
+    if (i < b.samples.effort.size()) a.samples.effort.push_back(b.samples.effort[i]);
+  }
+  const auto& pts = b.plan.base_points.points;
+  a.plan.base_points.points.insert(a.plan.base_points.points.end(), pts.begin() + 1, pts.end());
+  a.plan.section_ratings.insert(a.plan.section_ratings.end(), b.plan.section_ratings.begin(), b.plan.section_ratings.end());
+  a.plan.section_values.insert(a.plan.section_values.end(), b.plan.section_values.begin(), b.plan.section_values.end());
+  if (a.solved() || !b.solved()) {
+    // The status, ratings and trajectory that describe the whole: the first segment not solved.
+    a.plan.status = b.plan.status, a.plan.message = b.plan.message, a.plan.trajectory = b.plan.trajectory;
+    a.plan.rating = b.plan.rating, a.plan.worst_rating = b.plan.worst_rating, a.plan.section_ratings = b.plan.section_ratings;
+    a.plan.safety_distances = b.plan.safety_distances, a.verification_skipped = b.verification_skipped;
+    a.verified = b.verified, a.verification = b.verification;
+  }
+  a.plan.exact_safety_needed = a.plan.exact_safety_needed || b.plan.exact_safety_needed;
+  a.rating.add(b.rating);
+  a.plan_cpu_seconds += b.plan_cpu_seconds, a.verify_seconds += b.verify_seconds;
+}
+
+}  // namespace
+
+double rest_to_rest_time(double distance, double v_max, double a_max) {
+  const double d = std::abs(distance);
+  if (d == 0) return 0;
+  if (!std::isfinite(a_max)) return std::isfinite(v_max) ? d / v_max : 0;
+  if (!std::isfinite(v_max) || d < v_max * v_max / a_max) return 2 * std::sqrt(d / a_max);  // triangular
+  return d / v_max + v_max / a_max;                                                         // trapezoidal
+}
+
+double arrival_lower_bound(const RobotModel& robot, const Eigen::VectorXd& q_start, const Eigen::VectorXd& q_goal) {
+  double t = 0;
+  for (int d = 0; d < robot.num_dofs(); ++d) {
+    const Dof& dof = robot.dofs[static_cast<size_t>(d)];
+    t = std::max(t, rest_to_rest_time(q_goal[d] - q_start[d], dof.max_velocity, dof.max_acceleration));
+  }
+  return t;
+}
+
+double path_lower_bound(const RobotModel& robot, const SampledTrajectory& samples) {
+  double t = 0;
+  for (int d = 0; d < robot.num_dofs(); ++d) {
+    double distance = 0;
+    for (size_t i = 1; i < samples.states.size(); ++i) distance += std::abs(samples.states[i].q[d] - samples.states[i - 1].q[d]);
+    const Dof& dof = robot.dofs[static_cast<size_t>(d)];
+    t = std::max(t, rest_to_rest_time(distance, dof.max_velocity, dof.max_acceleration));
+  }
+  return t;
+}
+
+TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& options, const TimedSolveOptions& timed) {
+  const Clock::time_point t0 = Clock::now();
+  TimedSolution out;
+  if (!problem.scene || problem.task < 0 || problem.task >= static_cast<int>(problem.scene->tasks.size())) {
+    out.solution = solve(problem, options);  // solve() names the problem
+    return out;
+  }
+  const Task& task = problem.scene->tasks[static_cast<size_t>(problem.task)];
+  out.task = task;
+  if (task.timing.fixed()) {
+    out.solution = solve(problem, options);
+    out.seconds = seconds_since(t0);
+    return out;
+  }
+  out.timed = true;
+  const RobotModel& robot = problem.scene->robots[static_cast<size_t>(task.robot)];
+  const TerminationCondition stop =
+      TerminationCondition::either(options.search.termination, TerminationCondition::after(options.parameters.time_limit));
+  Scene work = *problem.scene;
+  BasePoint from{task.q_start, task.t_start};
+  const std::vector<Target> targets = targets_of(task);
+  PlanStatistics total;
+  for (size_t k = 0; k < targets.size(); ++k) {
+    SegmentSearch search(work, problem, options, timed, stop, static_cast<int>(k), out, total);
+    Solution s = search.run(from, targets[k]);
+    const double t = s.plan.base_points.points.back().t;
+    out.lower_bound += arrival_lower_bound(robot, from.q, targets[k].at(t));
+    if (!s.samples.t.empty()) out.path_bound += path_lower_bound(robot, s.samples);
+    const bool solved = s.solved();
+    if (k == 0) out.solution = std::move(s);
+    else join(out.solution, s);
+    from = BasePoint{targets[k].at(t), t};
+    if (k + 1 < targets.size()) out.via_times.push_back(t);
+    if (!solved) break;
+  }
+  out.solution.plan.statistics = total;  // every attempt's: the search's whole work
+  out.task.t_goal = from.t;
+  out.task.q_goal = from.q;
+  out.task.timing = TaskTiming{};
+  if (targets.size() > 1 && out.solution.solved()) {
+    // The joined trajectory, re-checked as a whole against the task as planned.
+    const Clock::time_point v0 = Clock::now();
+    work.tasks[static_cast<size_t>(problem.task)] = out.task;
+    VerifyOptions verify;
+    verify.precision = options.parameters.precision;
+    verify.trajectory_type = options.parameters.trajectory_type;
+    verify.moving_bodies = problem.moving_bodies;
+    verify.termination = stop;
+    out.solution.verification = verify_trajectory(work, problem.task, out.solution.samples, verify);
+    out.solution.verify_seconds += seconds_since(v0);
+  }
+  out.seconds = seconds_since(t0);
+  return out;
+}
+
+Task task_as_planned(const Task& task, const SampledTrajectory& samples) {
+  Task out = task;
+  if (task.timing.goal_window && !samples.t.empty())
+    out.t_goal = std::clamp(samples.t.back(), task.timing.goal_window->t_min, task.timing.goal_window->t_max);
+  if (task.timing.moving_goal) out.q_goal = task.timing.moving_goal->position(out.t_goal);
+  out.timing = TaskTiming{};
+  return out;
+}
+
+std::vector<std::string> vias_missed(const Task& task, const SampledTrajectory& samples) {
+  auto near = [](double a, double b) { return std::abs(a - b) <= 1e-9 * (1 + std::abs(a) + std::abs(b)); };
+  std::vector<std::string> out;
+  for (const Via& v : task.timing.vias) {
+    bool passed = false;
+    for (size_t i = 0; i < samples.t.size() && !passed; ++i) {
+      if (samples.t[i] < v.t_min - 1e-9 || samples.t[i] > v.t_max + 1e-9) continue;
+      const TrajectoryState& s = samples.states[i];
+      bool at = true;
+      for (Eigen::Index d = 0; d < v.q.size(); ++d) at = at && near(s.q[d], v.q[d]) && std::abs(s.qd[d]) <= 1e-9;
+      passed = at;
+    }
+    if (!passed) {
+      std::ostringstream m;
+      m << "the via at line " << v.source_line << " (t in [" << v.t_min << ", " << v.t_max << "] s) is not passed at rest";
+      out.push_back(m.str());
+    }
+  }
+  return out;
+}
+
+}  // namespace tvplan

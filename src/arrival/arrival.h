@@ -1,0 +1,87 @@
+// tvplan — goal time windows, moving goals and via points (issue 17; the dissertation's future
+// research, lines 8102–8200: "free goal time", "time-varying goals", "via configurations").
+//
+// The search of chapter 8 plans a task whose goal time is fixed. solve_timed() puts it in a
+// search over goal times: for a window [t_min, t_max] (t="free": no t_max) it tries the earliest
+// time the velocity and acceleration limits allow (arrival_lower_bound), then the latest, then
+// bisects between the latest time that failed and the earliest that was solved until they are
+// `resolution` apart. Each attempt starts from the solved trajectory of the attempt before it,
+// its times scaled to the new goal time (PlanOptions::initial): the reuse between attempts.
+// Collision-freeness is not monotonic in the goal time (a door may close again), so the result
+// is the earliest arrival *proven* (solved and verified) among the attempts, not a global
+// optimum; the lower bounds below say how far from the best possible it can be at most.
+//
+// A moving goal (TaskTiming::moving_goal) is the goal configuration at the attempt's time. Via
+// points split the task into segments, start → via 1 → … → goal, each planned with the fixed
+// via as its goal (the search never moves it) and its window searched as the goal's; the robot
+// rests at each via (a pick or a place). A fixed task without vias goes straight to solve():
+// the same decisions, the same outputs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "planner/solve.h"
+
+namespace tvplan {
+
+/// The least time [s] a motion over `distance` [rad | m] takes from rest to rest with speed ≤
+/// v_max and acceleration ≤ a_max (trapezoidal, or triangular when v_max is not reached).
+double rest_to_rest_time(double distance, double v_max, double a_max);
+
+/// The least duration [s] of any trajectory from q_start to q_goal at rest at both ends: the
+/// largest rest_to_rest_time over the configuration dimensions. No trajectory can be faster.
+double arrival_lower_bound(const RobotModel& robot, const Eigen::VectorXd& q_start, const Eigen::VectorXd& q_goal);
+
+/// The least duration [s] of a motion along the path of `samples` (rest at both ends): per
+/// dimension the distance it travels (the sum of |Δq| over the samples, which never exceeds the
+/// trajectory's own) at the limits, the largest over the dimensions.
+double path_lower_bound(const RobotModel& robot, const SampledTrajectory& samples);
+
+struct TimedSolveOptions {
+  double resolution = 0;  ///< [s] bisection ends when solved and failed times are this close; 0: λ_t (Table 8.1)
+  int max_attempts = 40;  ///< plans per segment at most (a free goal time doubles its span up to kFreeGoalSpan)
+};
+
+/// One plan of the goal-time search.
+struct ArrivalAttempt {
+  int segment = 0;          ///< 0 … number of vias (the last is the goal)
+  double t_goal = 0;        ///< [s] the goal (or via) time tried
+  bool solved = false;
+  std::string status;       ///< status_text of the attempt
+  double wall_seconds = 0;  ///< [s] the attempt's search
+};
+
+struct TimedSolution {
+  /// The whole trajectory: samples of all segments joined, their base points joined, the
+  /// statistics summed, and its re-check against `task` (vias rest; verify_trajectory).
+  Solution solution;
+  Task task;                          ///< the task as planned: t_goal and q_goal at the arrival
+  bool timed = false;                 ///< the task had a window, a moving goal or vias
+  std::vector<double> via_times;      ///< [s] when each via is passed
+  std::vector<ArrivalAttempt> attempts;
+  /// [s] durations from t_start: the least any trajectory could take (arrival_lower_bound
+  /// through every via), and the least along the path found (path_lower_bound per segment).
+  double lower_bound = 0, path_bound = 0;
+  double seconds = 0;                 ///< [s] wall time of the whole search
+};
+
+/// Plans problem.task as solve() does, searching its goal time in its window, meeting a moving
+/// goal and passing its vias. options.parameters.time_limit and options.search.termination
+/// bound the whole search (anytime: the earliest arrival solved so far is the result when they
+/// stop it). Throws InputError (the goal's line) when the window ends before the earliest
+/// arrival the limits allow.
+TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& options,
+                          const TimedSolveOptions& timed = {});
+
+/// The task a trajectory of a timed task is checked against (`tvplan verify`): the goal time is
+/// the samples' end where that lies in the window (else the nearest end of the window, which
+/// the re-check then reports), the goal configuration the moving goal's there; no window or vias.
+Task task_as_planned(const Task& task, const SampledTrajectory& samples);
+
+/// The vias the samples do not pass: for each, why ("via at line 12 (t in [2, 3] s) is not
+/// passed at rest"); empty when every via is met by a sample at rest within its window (to 10⁻⁹
+/// of the values' scale, the CSV's round trip).
+std::vector<std::string> vias_missed(const Task& task, const SampledTrajectory& samples);
+
+}  // namespace tvplan

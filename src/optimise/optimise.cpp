@@ -1,0 +1,331 @@
+#include "optimise/optimise.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <optional>
+#include <sstream>
+
+#include "arrival/arrival.h"
+#include "collision/collision.h"
+#include "dynamics/dynamics.h"
+#include "kinematics/kinematics.h"
+#include "rating/collision_rating.h"
+
+namespace tvplan {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+double energy(const RobotModel& robot, const SampledTrajectory& s) {
+  double e = 0;
+  for (size_t i = 1; i < s.t.size(); ++i) {
+    const double dt = s.t[i] - s.t[i - 1];
+    for (int j = 0; j < robot.num_joints(); ++j) {
+      const Joint& joint = robot.joints[static_cast<size_t>(j)];
+      // Trapezoidal rule over the interval; the joint moves at a·q̇ of its dimension.
+      auto power = [&](size_t k) { return std::abs(s.effort[k][j] * joint.dep_a * s.states[k].qd[joint.dof]); };
+      e += 0.5 * dt * (power(i - 1) + power(i));
+    }
+  }
+  return e;
+}
+
+double arrival_time(const Task& task, const SampledTrajectory& s) {
+  size_t i = s.t.size() - 1;
+  while (i > 0 && (s.states[i - 1].q - task.q_goal).lpNorm<Eigen::Infinity>() <= 1e-6) --i;
+  return s.t[i] - task.t_start;
+}
+
+double length(const SampledTrajectory& s) {
+  double l = 0;
+  for (size_t i = 1; i < s.t.size(); ++i) l += (s.states[i].q - s.states[i - 1].q).lpNorm<1>();
+  return l;
+}
+
+double relative_effort(const RobotModel& robot, const Eigen::VectorXd& effort) {
+  double r = 0;
+  for (int j = 0; j < robot.num_joints(); ++j) {
+    const double limit = robot.joints[static_cast<size_t>(j)].max_effort;
+    if (std::isfinite(limit) && limit > 0) r += std::abs(effort[j]) / limit;
+  }
+  return r;
+}
+
+double even_load(const RobotModel& robot, const SampledTrajectory& s, const BasePointTrajectory& bp) {
+  const int m = bp.num_sections();
+  std::vector<double> worst(static_cast<size_t>(m), 0.0);
+  int section = 0;
+  for (size_t i = 0; i < s.t.size(); ++i) {
+    while (section + 1 < m && s.t[i] > bp.points[static_cast<size_t>(section) + 1].t) ++section;
+    worst[static_cast<size_t>(section)] = std::max(worst[static_cast<size_t>(section)], relative_effort(robot, s.effort[i]));
+  }
+  double mean = 0;
+  for (double w : worst) mean += w / m;
+  double dev = 0;
+  for (double w : worst) dev += std::abs(w - mean) / m;
+  return dev;
+}
+
+double clearance_time(const Scene& scene, int robot, const std::vector<Obstacle>& moving_bodies,
+                      const SampledTrajectory& s, double distance) {
+  const CollisionWorld world = make_collision_world(scene, robot, moving_bodies);
+  CollisionRatingData data = make_collision_rating_data(world);
+  const RobotModel& model = scene.robots[static_cast<size_t>(robot)];
+  double near_time = 0;
+  for (size_t i = 0; i + 1 < s.t.size(); ++i) {
+    forward_kinematics(model, s.states[i].q, data.kinematics);
+    place_bodies(world, data.collision, data.kinematics.X_WL, s.t[i]);
+    if (!pairs_within_distance(world, data.collision, distance).empty()) near_time += s.t[i + 1] - s.t[i];
+  }
+  return near_time;
+}
+
+double lower_bound_of(Criterion c, const RobotModel& robot, const Task& task) {
+  switch (c) {
+    case Criterion::Energy: return 0;
+    case Criterion::Time: return arrival_lower_bound(robot, task.q_start, task.q_goal);
+    case Criterion::Length: return (task.q_goal - task.q_start).lpNorm<1>();
+    case Criterion::EvenLoad: return 0;
+    case Criterion::Clearance: return 0;
+  }
+  return 0;
+}
+
+/// The local search of optimise(); one instance per call.
+class Optimiser {
+ public:
+  Optimiser(const PlanningProblem& problem, const SolveOptions& so, const OptimiseOptions& o,
+            const std::vector<double>& fixed_times)
+      : scene_(*problem.scene),
+        task_index_(problem.task),
+        task_(scene_.tasks[static_cast<size_t>(problem.task)]),
+        robot_(scene_.robots[static_cast<size_t>(task_.robot)]),
+        problem_(problem),
+        so_(so),
+        o_(o),
+        fixed_(fixed_times),
+        rater_(make_section_rater(scene_, problem.task, so.parameters, problem.moving_bodies)) {
+    for (const WeightedCriterion& c : o.criteria) bounds_.push_back(lower_bound_of(c.criterion, robot_, task_));
+  }
+
+  std::vector<double> values(const BasePointTrajectory& bp, SampledTrajectory* samples_out = nullptr) const {
+    const auto trajectory = make_trajectory(so_.parameters.trajectory_type, bp, robot_.dofs);
+    SampledTrajectory s = sample_trajectory(*trajectory, so_.sample_dt);
+    add_efforts(robot_, scene_.gravity, s);
+    std::vector<double> v = criterion_values(scene_, task_index_, problem_.moving_bodies, s, bp, o_.criteria, o_.clearance);
+    if (samples_out) *samples_out = std::move(s);
+    return v;
+  }
+  double weighted(const std::vector<double>& v) const {
+    double c = 0;
+    for (size_t k = 0; k < v.size(); ++k) {
+      const double span = start_[k] - bounds_[k];
+      if (span > 1e-12) c += o_.criteria[k].weight * std::max(0.0, v[k] - bounds_[k]) / span;
+    }
+    return c;
+  }
+  bool is_feasible(const BasePointTrajectory& bp) {
+    const auto trajectory = make_trajectory(so_.parameters.trajectory_type, bp, robot_.dofs);
+    const RatingBound any = RatingBound::ceiling(0);
+    for (int s = 0; s < trajectory->num_sections(); ++s) {
+      const SectionRating r = rater_->rate_section(*trajectory, s, SafetyDistances::Exact, any);
+      if (r.exceeded || r.collision > 0 || r.torque > 0 || r.limits > 0) return false;
+    }
+    return true;
+  }
+  bool is_fixed(double t) const {
+    return std::any_of(fixed_.begin(), fixed_.end(), [&](double f) { return std::abs(f - t) < 1e-12; });
+  }
+  /// The candidates of one pass at step scale `scale`, in order.
+  std::vector<BasePointTrajectory> candidates(const BasePointTrajectory& bp, double scale) const;
+
+  OptimiseResult run(const Solution& feasible);
+
+ private:
+  const Scene& scene_;
+  const int task_index_;
+  const Task& task_;
+  const RobotModel& robot_;
+  const PlanningProblem& problem_;
+  const SolveOptions& so_;
+  const OptimiseOptions& o_;
+  std::vector<double> fixed_;
+  std::unique_ptr<SectionRater> rater_;
+  std::vector<double> bounds_, start_;
+};
+
+std::vector<BasePointTrajectory> Optimiser::candidates(const BasePointTrajectory& bp, double scale) const {
+  std::vector<BasePointTrajectory> out;
+  const PlannerParameters& p = so_.parameters;
+  const double delta = p.time_distance;
+  const int n = robot_.num_dofs();
+  for (size_t k = 1; k + 1 < bp.points.size(); ++k) {
+    if (is_fixed(bp.points[k].t)) continue;
+    for (int d = 0; d < n; ++d) {
+      const Dof& dof = robot_.dofs[static_cast<size_t>(d)];
+      const bool rotational = is_rotational(robot_.joints[static_cast<size_t>(dof.primary_joint)].type);
+      const double step = scale * (rotational ? p.step_size_revolute : p.step_size_prismatic);
+      for (double sign : {-1.0, 1.0}) {
+        BasePointTrajectory c = bp;
+        double& q = c.points[k].q[d];
+        q += sign * step;
+        if (q < dof.lower || q > dof.upper) continue;
+        out.push_back(std::move(c));
+      }
+    }
+    for (double sign : {-1.0, 1.0}) {
+      BasePointTrajectory c = bp;
+      if (shift_section_times(c, static_cast<int>(k), sign * scale * p.step_size_time, 0, delta)) out.push_back(std::move(c));
+    }
+    BasePointTrajectory c = bp;
+    if (delete_base_point(c, static_cast<int>(k))) out.push_back(std::move(c));
+  }
+  const auto trajectory = make_trajectory(p.trajectory_type, bp, robot_.dofs);
+  for (int s = 0; s < bp.num_sections(); ++s) {
+    const double t = 0.5 * (bp.points[static_cast<size_t>(s)].t + bp.points[static_cast<size_t>(s) + 1].t);
+    TrajectoryState state;
+    trajectory->evaluate(t, state);
+    BasePointTrajectory c = bp;
+    if (insert_base_point(c, s + 1, BasePoint{state.q, t}, delta)) out.push_back(std::move(c));
+    const bool time_wanted = std::any_of(o_.criteria.begin(), o_.criteria.end(),
+                                         [](const WeightedCriterion& w) { return w.criterion == Criterion::Time; });
+    if (time_wanted && s == bp.num_sections() - 1) {
+      BasePointTrajectory g = bp;
+      if (insert_base_point(g, s + 1, BasePoint{task_.q_goal, t}, delta)) out.push_back(std::move(g));
+    }
+  }
+  return out;
+}
+
+OptimiseResult Optimiser::run(const Solution& feasible) {
+  const Clock::time_point t0 = Clock::now();
+  const TerminationCondition stop =
+      TerminationCondition::either(o_.termination, TerminationCondition::after(o_.budget, t0));
+  OptimiseResult r;
+  BasePointTrajectory current = feasible.plan.base_points;
+  start_ = criterion_values(scene_, task_index_, problem_.moving_bodies, feasible.samples, current, o_.criteria, o_.clearance);
+  r.before = start_;
+  double c_current = weighted(start_);
+  r.weighted_before = c_current;
+  std::vector<double> v_current = start_;
+  double scale = 1;
+  while (true) {
+    if (c_current <= o_.bound + 1e-12) { r.stopped_by = "bound"; break; }
+    if (stop()) { r.stopped_by = o_.termination() ? "termination" : "budget"; break; }
+    bool improved = false;
+    for (BasePointTrajectory& c : candidates(current, scale)) {
+      if (stop()) break;
+      ++r.candidates;
+      const std::vector<double> v = values(c);
+      const double w = weighted(v);
+      if (!(w < c_current - 1e-9 * (1 + c_current))) continue;
+      ++r.rated;
+      if (!is_feasible(c)) {
+        ++r.infeasible;
+        continue;
+      }
+      current = std::move(c), c_current = w, v_current = v, improved = true;
+      ++r.accepted;
+      if (o_.keep_history) r.history.push_back(current);
+      break;
+    }
+    if (!improved && !stop()) {
+      scale /= 2;
+      if (scale < o_.min_step_fraction) { r.stopped_by = "no improvement"; break; }
+    }
+  }
+  r.solution = feasible;
+  if (r.accepted > 0) {
+    // The best, sampled with efforts and re-checked independently as solve() does.
+    Solution s = feasible;
+    s.plan.base_points = current;
+    s.plan.trajectory = make_trajectory(so_.parameters.trajectory_type, current, robot_.dofs);
+    s.plan.section_ratings.assign(static_cast<size_t>(current.num_sections()), SectionRating{});
+    s.samples = sample_trajectory(*s.plan.trajectory, so_.sample_dt);
+    add_efforts(robot_, scene_.gravity, s.samples);
+    VerifyOptions verify;
+    verify.precision = so_.parameters.precision;
+    verify.trajectory_type = so_.parameters.trajectory_type;
+    verify.moving_bodies = problem_.moving_bodies;
+    s.verification = verify_trajectory(scene_, task_index_, s.samples, verify);
+    if (s.verification.ok) r.solution = std::move(s);
+    else r.reverted = true;
+  }
+  r.after = r.reverted || r.accepted == 0 ? r.before : v_current;
+  r.weighted_after = r.reverted || r.accepted == 0 ? r.weighted_before : c_current;
+  r.seconds = seconds_since(t0);
+  return r;
+}
+
+}  // namespace
+
+const char* to_string(Criterion c) {
+  switch (c) {
+    case Criterion::Energy: return "energy";
+    case Criterion::Time: return "time";
+    case Criterion::Length: return "length";
+    case Criterion::EvenLoad: return "even-load";
+    case Criterion::Clearance: return "clearance";
+  }
+  return "";
+}
+
+Criterion criterion_from_string(const std::string& word) {
+  for (Criterion c : {Criterion::Energy, Criterion::Time, Criterion::Length, Criterion::EvenLoad, Criterion::Clearance})
+    if (word == to_string(c)) return c;
+  throw InputError("unknown optimisation criterion '" + word + "' (energy, time, length, even-load, clearance)");
+}
+
+std::vector<WeightedCriterion> parse_criteria(const std::string& text) {
+  std::vector<WeightedCriterion> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    WeightedCriterion w;
+    const size_t colon = item.find(':');
+    w.criterion = criterion_from_string(item.substr(0, colon));
+    if (colon != std::string::npos) {
+      const std::string weight = item.substr(colon + 1);
+      char* end = nullptr;
+      w.weight = std::strtod(weight.c_str(), &end);
+      if (weight.empty() || *end != '\0' || !(w.weight > 0) || !std::isfinite(w.weight))
+        throw InputError("optimisation weight '" + weight + "' of " + to_string(w.criterion) + " must be a positive number");
+    }
+    out.push_back(w);
+  }
+  if (out.empty()) throw InputError("no optimisation criterion given");
+  return out;
+}
+
+std::vector<double> criterion_values(const Scene& scene, int task, const std::vector<Obstacle>& moving_bodies,
+                                     const SampledTrajectory& samples, const BasePointTrajectory& base_points,
+                                     const std::vector<WeightedCriterion>& criteria, double clearance) {
+  const Task& t = scene.tasks[static_cast<size_t>(task)];
+  const RobotModel& robot = scene.robots[static_cast<size_t>(t.robot)];
+  std::vector<double> v;
+  for (const WeightedCriterion& c : criteria) {
+    switch (c.criterion) {
+      case Criterion::Energy: v.push_back(energy(robot, samples)); break;
+      case Criterion::Time: v.push_back(arrival_time(t, samples)); break;
+      case Criterion::Length: v.push_back(length(samples)); break;
+      case Criterion::EvenLoad: v.push_back(even_load(robot, samples, base_points)); break;
+      case Criterion::Clearance: v.push_back(clearance_time(scene, t.robot, moving_bodies, samples, clearance)); break;
+    }
+  }
+  return v;
+}
+
+OptimiseResult optimise(const PlanningProblem& problem, const SolveOptions& solve_options, const Solution& feasible,
+                        const OptimiseOptions& options, const std::vector<double>& fixed_times) {
+  if (!feasible.solved()) throw InputError("optimise(): the trajectory to optimise is not solved and verified");
+  if (options.criteria.empty()) throw InputError("optimise(): no optimisation criterion given");
+  Optimiser o(problem, solve_options, options, fixed_times);
+  return o.run(feasible);
+}
+
+}  // namespace tvplan
