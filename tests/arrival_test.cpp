@@ -1,11 +1,16 @@
 // Goal time windows, moving goals and via points (arrival/arrival.h, issue 17).
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "arrival/arrival.h"
 #include "io/io.h"
+#include "test_files.h"
 
 namespace tvplan {
 namespace {
@@ -60,6 +65,63 @@ TEST(Arrival, EarliestArrivalMatchesBruteForceOnAOneDofGate) {
   EXPECT_LE(arrival, first_solved + 1e-9);
   EXPECT_GT(arrival, first_solved - 0.25 - options.parameters.step_size_time);
   EXPECT_GT(arrival, 4.5);  // the analysis in the scene's comment: no arrival before about 4.6 s
+}
+
+}  // namespace
+}  // namespace tvplan
+
+namespace tvplan {
+namespace {
+
+std::string binary() { return TVPLAN_BINARY; }
+std::string source(const std::string& p) { return std::string(TVPLAN_SOURCE_DIR) + "/" + p; }
+
+// Vias are passed: plan the pick-and-place scene with the command line, read the CSV it wrote
+// and look, sample by sample, for the via's configuration at rest inside its window [10, 20] s;
+// `tvplan verify` must accept the file (it checks the vias too). The same check on a
+// trajectory planned without the via finds it missed, so the check can fail. Fails if the
+// search moves the via, the segments do not rest there, or the CSV loses the sample.
+TEST(Arrival, ViaPointsArePassedInTheWrittenTrajectory) {
+  const auto dir = test::fresh_test_dir("tvplan-arrival");
+  const std::string scene = source("scenes/examples/pick_and_place.xml");
+  ASSERT_EQ(std::system((binary() + " plan " + scene + " -q --no-render -o " + dir.string() + " > /dev/null").c_str()), 0);
+  const Scene s = load_scene(scene);
+  const Task& task = s.tasks[0];
+  ASSERT_EQ(task.timing.vias.size(), 1u);
+  const SampledTrajectory written = read_trajectory_csv((dir / "pick_and_place.csv").string(), s.robots[0]);
+  EXPECT_TRUE(vias_missed(task, written).empty());
+  int at_via = 0;
+  for (size_t i = 0; i < written.t.size(); ++i)
+    if (written.t[i] >= 10 - 1e-9 && written.t[i] <= 20 + 1e-9 &&
+        (written.states[i].q - task.timing.vias[0].q).lpNorm<Eigen::Infinity>() < 1e-9 &&
+        written.states[i].qd.lpNorm<Eigen::Infinity>() < 1e-9)
+      ++at_via;
+  EXPECT_GE(at_via, 1);
+  EXPECT_NEAR(written.t.back(), 45, 1e-9);
+  EXPECT_EQ(std::system((binary() + " verify " + scene + " " + (dir / "pick_and_place.csv").string() + " > /dev/null").c_str()), 0);
+
+  Scene without = s;
+  without.tasks[0].timing.vias.clear();
+  SolveOptions o;
+  o.parameters = s.parameters;
+  o.sample_dt = 0.05;
+  const Solution direct = solve(PlanningProblem{&without, 0, {}}, o);
+  ASSERT_TRUE(direct.solved());
+  EXPECT_EQ(vias_missed(task, direct.samples).size(), 1u);
+}
+
+// Bad input: an empty window, a via outside the task's time and a goal formula faster than the
+// robot can follow are refused by `tvplan plan` with file:line, exit status 2 and no output.
+TEST(Arrival, BadTimingIsBadInputWithNoOutput) {
+  for (const char* name : {"goal_window_empty", "via_outside_task_time", "goal_formula_too_fast"}) {
+    const auto dir = test::fresh_test_dir("tvplan-arrival") / name;
+    const std::string scene = source(std::string("tests/bad_scenes/") + name + ".xml");
+    const std::string err = (dir.parent_path() / (std::string(name) + ".err")).string();
+    const int rc = std::system((binary() + " plan " + scene + " -q -o " + dir.string() + " 2> " + err).c_str());
+    EXPECT_EQ(WEXITSTATUS(rc), 2) << name;
+    EXPECT_FALSE(std::filesystem::exists(dir)) << name;
+    EXPECT_NE(test::slurp(err).find(std::string(name) + ".xml:16: "), std::string::npos) << test::slurp(err);
+  }
 }
 
 }  // namespace

@@ -1250,9 +1250,10 @@ void SceneParser::check_moving_goal(const XMLElement* goal, const RobotModel& ro
       if (q[d] < dof.lower || q[d] > dof.upper)
         fail(goal, at + "is " + format_short(q[d] / unit) + ", outside the limits [" + format_short(dof.lower / unit) +
                        ", " + format_short(dof.upper / unit) + "]");
+      const std::string per_s = std::string(" ") + unit_name(robot.joints[static_cast<size_t>(dof.primary_joint)].type) + "/s";
       if (std::abs(v[d]) > dof.max_velocity)
-        fail(goal, at + "moves at " + format_short(std::abs(v[d]) / unit) + " per s, faster than the robot's velocity limit " +
-                       format_short(dof.max_velocity / unit) + " per s: the robot could not follow it");
+        fail(goal, at + "moves at " + format_short(std::abs(v[d]) / unit) + per_s + ", faster than the robot's velocity limit " +
+                       format_short(dof.max_velocity / unit) + per_s + ": the robot could not follow it");
     }
   }
 }
