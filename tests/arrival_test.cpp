@@ -126,3 +126,33 @@ TEST(Arrival, BadTimingIsBadInputWithNoOutput) {
 
 }  // namespace
 }  // namespace tvplan
+
+namespace tvplan {
+namespace {
+
+// A moving goal: the conveyor pick's goal follows the part along the belt. The arrival lies in
+// the window and the trajectory ends exactly at the goal formula's value at that time, at rest
+// (no trajectory type meets the goal's velocity yet: FORMAT.md, Moving goals); the arrival is
+// no earlier than the speed limits allow towards the goal at that time. Fails if q_goal is
+// taken at another time than the arrival, or the arrival leaves the window.
+TEST(Arrival, MovingGoalPositionIsMetAtArrival) {
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/examples/conveyor_pick.xml");
+  SolveOptions o;
+  o.parameters = scene.parameters;
+  o.sample_dt = 0.02;
+  const TimedSolution timed = solve_timed(PlanningProblem{&scene, 0, {}}, o);
+  ASSERT_TRUE(timed.solution.solved()) << status_text(timed.solution);
+  const double t = timed.solution.samples.t.back();
+  EXPECT_DOUBLE_EQ(t, timed.task.t_goal);
+  EXPECT_GE(t, 1.0);
+  EXPECT_LE(t, 8.0);
+  const Eigen::VectorXd goal = scene.tasks[0].timing.moving_goal->position(t);
+  EXPECT_NEAR(goal[0], -0.8 + 0.2 * t, 1e-12);
+  EXPECT_LT((timed.solution.samples.states.back().q - goal).lpNorm<Eigen::Infinity>(), 1e-9);
+  EXPECT_NEAR(scene.tasks[0].timing.moving_goal->velocity(t)[0], 0.2, 1e-6);
+  const RobotModel& robot = scene.robots[0];
+  EXPECT_GE(t - scene.tasks[0].t_start + 1e-9, arrival_lower_bound(robot, scene.tasks[0].q_start, goal));
+}
+
+}  // namespace
+}  // namespace tvplan

@@ -82,6 +82,10 @@ struct PlanCommandOptions {
   int restarts = PlanOptions{}.max_restarts;  ///< PlanOptions::max_restarts; 0: the dissertation's single search
   ParameterOverrides overrides;
   RenderOptions render;
+  /// Issue 17: optimisation once feasible (optimise/optimise.h); override <parameters optimise=…>.
+  std::optional<std::string> optimise;
+  std::optional<double> optimise_budget;  ///< [s]
+  std::optional<double> clearance;        ///< [m]
 };
 int run_plan(const PlanCommandOptions& o);
 

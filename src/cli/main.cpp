@@ -97,6 +97,13 @@ CLI::App* add_plan_command(CLI::App& app, PlanCommandOptions& plan) {
                   "order of the move list (default 7 with random moves, 1 without; 0: the dissertation's single search)")
       ->check(CLI::Range(0, 1000));
   cmd->add_flag("!--no-render", plan.render.enabled, "skip the PNG pictures");
+  cmd->add_option("--optimise", plan.optimise,
+                  "once feasible, optimise energy|time|length|even-load|clearance, several as energy:2,length:1");
+  cmd->add_option("--optimise-budget", plan.optimise_budget,
+                  "wall time of the optimisation [s] (default: as long as planning took, at least 1 s)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--clearance", plan.clearance, "distance the clearance criterion asks for [m] (default 0.05)")
+      ->check(CLI::PositiveNumber);
   add_team_options(*cmd, plan.team);
   add_parameter_options(*cmd, plan.overrides);
   add_render_options(*cmd, plan.render);

@@ -19,6 +19,7 @@
 #include "collision/collision.h"
 #include "dynamics/dynamics.h"
 #include "io/io.h"
+#include "optimise/optimise.h"
 #include "planner/planner.h"
 #include "planner/solve.h"
 #include "rating/collision_rating.h"
@@ -412,6 +413,41 @@ nlohmann::json arrival_json(const TimedSolution& timed) {
           {"attempts", attempts}};
 }
 
+/// Issue 17: the optimisation the command line or <parameters> asks for, once the plan is
+/// solved (the mandatory ratings zero); none for a task with vias (each segment rests at its
+/// via, which one trajectory through all would not keep).
+std::optional<OptimiseResult> optimise_if_asked(const PlanCommandOptions& o, const Scene& scene, const TimedSolution& timed,
+                                                const PlanningProblem& problem, const SolveOptions& solve_options,
+                                                const TerminationCondition& stop) {
+  const std::string criteria = o.optimise ? *o.optimise : scene.optimisation.criteria;
+  if (criteria.empty()) return std::nullopt;
+  OptimiseOptions options;
+  try {
+    options.criteria = parse_criteria(criteria);
+  } catch (const InputError& e) {
+    if (o.optimise) throw InputError(std::string("--optimise: ") + e.what());
+    throw InputError(scene.source_file, scene.optimisation.source_line, std::string("<parameters> optimise: ") + e.what());
+  }
+  if (!timed.solution.solved() || !timed.via_times.empty()) return std::nullopt;
+  const double budget = o.optimise_budget ? *o.optimise_budget : scene.optimisation.budget;
+  options.budget = budget >= 0 ? budget : std::max(1.0, timed.solution.plan.statistics.wall_seconds);
+  options.clearance = o.clearance ? *o.clearance : scene.optimisation.clearance;
+  options.termination = stop;
+  return optimise(problem, solve_options, timed.solution, options);
+}
+
+nlohmann::json optimisation_json(const OptimiseResult& r, const PlanCommandOptions& o, const Scene& scene) {
+  nlohmann::json criteria = nlohmann::json::object();
+  const std::vector<WeightedCriterion> asked = parse_criteria(o.optimise ? *o.optimise : scene.optimisation.criteria);
+  for (size_t k = 0; k < asked.size(); ++k)
+    criteria[to_string(asked[k].criterion)] = {{"weight", asked[k].weight}, {"before", r.before[k]}, {"after", r.after[k]},
+                                               {"change", r.before[k] != 0 ? r.after[k] / r.before[k] - 1 : 0.0}};
+  return {{"criteria", criteria},           {"weighted_before", r.weighted_before}, {"weighted_after", r.weighted_after},
+          {"candidates", r.candidates},     {"rated", r.rated},                     {"infeasible", r.infeasible},
+          {"accepted", r.accepted},         {"stopped_by", r.stopped_by},           {"reverted", r.reverted},
+          {"wall_time_s", r.seconds}};
+}
+
 /// The --timings line on stdout.
 void print_timings(const PhaseTimes& t) {
   std::cout << std::fixed << std::setprecision(4) << "  timings [s]: read " << t.read << ", setup " << t.setup
@@ -452,8 +488,11 @@ int run_plan(const PlanCommandOptions& o) {
   // Issue 17: a goal window, a moving goal or vias go through the goal-time search (a fixed
   // task goes straight to solve() there); the task is then the one planned.
   TimedSolution timed = solve_timed(PlanningProblem{&scene, o.task, other_robots_at_rest(scene, o.task)}, options);
-  const Solution& solution = timed.solution;
+  Solution& solution = timed.solution;
   if (timed.timed && !solution.samples.t.empty()) scene.tasks[static_cast<size_t>(o.task)] = timed.task;
+  const std::optional<OptimiseResult> optimised =
+      optimise_if_asked(o, scene, timed, PlanningProblem{&scene, o.task, other_robots_at_rest(scene, o.task)}, options, stop);
+  if (optimised) solution = optimised->solution;
   times.plan = solution.plan.statistics.wall_seconds;
   times.verify = solution.verify_seconds;
   times.setup = std::max(0.0, seconds_since(solve_start) - times.plan - times.verify);
@@ -486,6 +525,7 @@ int run_plan(const PlanCommandOptions& o) {
   nlohmann::json summary = summary_json(o, scene, solution, files, times);
   if (!not_free.empty()) summary["not_free"] = not_free;
   if (timed.timed) summary["arrival"] = arrival_json(timed);
+  if (optimised) summary["optimisation"] = optimisation_json(*optimised, o, scene);
   write_file_atomically(out.path(stem + ".summary.json").string(), [&](std::ostream& f) { f << summary.dump(2) << "\n"; });
   throw_if_interrupted();
   out.commit();

@@ -119,7 +119,10 @@ Rules make_rules() {
                       {"max_random"},
                       {"random_set"},
                       {"time_limit"},
-                      {"seed"}},
+                      {"seed"},
+                      {"optimise"},
+                      {"optimise_budget"},
+                      {"clearance"}},
                      {}};
   r["camera"] = {{{"eye"}, {"target"}, {"up"}, {"fov"}}, {}};
   r["robot"] = {{{"name", true}},
@@ -330,6 +333,18 @@ class SceneParser {
   void parse_inertial(const XMLElement* e, Link& link) const;
   Obstacle parse_obstacle(const XMLElement* e, std::vector<PendingSigmaCheck>& pending) const;
   std::shared_ptr<const ObstacleMotion> parse_formula(const XMLElement* e, PendingSigmaCheck& check) const;
+  void parse_optimisation(const XMLElement* p, OptimisationSettings& o) const {
+    o.source_line = p->GetLineNum();
+    if (const XMLAttribute* a = p->FindAttribute("optimise")) o.criteria = a->Value();
+    if (const XMLAttribute* a = p->FindAttribute("optimise_budget")) {
+      o.budget = time(p, a);
+      if (!(o.budget >= 0)) fail_attr(p, a, "the optimisation budget must be at least 0 s");
+    }
+    if (const XMLAttribute* a = p->FindAttribute("clearance")) {
+      o.clearance = number(p, a) * units_.length;
+      if (!(o.clearance > 0)) fail_attr(p, a, "the clearance must be positive");
+    }
+  }
   void parse_task_timing(const XMLElement* goal, const XMLElement* start, const RobotModel& robot, Task& task) const;
   Via parse_via(const XMLElement* v, const RobotModel& robot, const Task& task) const;
   void parse_moving_goal(const XMLElement* goal, const RobotModel& robot, Task& task) const;
@@ -1311,7 +1326,10 @@ Scene SceneParser::parse(const std::string& text) {
   scene.units = units_;
   if (const XMLElement* g = root->FirstChildElement("gravity"))
     scene.gravity = vec3(g, "xyz", Eigen::Vector3d::Zero()) * units_.length;  // [length unit/s²]
-  if (const XMLElement* p = root->FirstChildElement("parameters")) parse_parameters(p, scene.parameters);
+  if (const XMLElement* p = root->FirstChildElement("parameters")) {
+    parse_parameters(p, scene.parameters);
+    parse_optimisation(p, scene.optimisation);
+  }
   if (const XMLElement* c = root->FirstChildElement("camera")) parse_camera(c, scene.camera);
 
   std::map<std::string, int> lines;

@@ -313,6 +313,15 @@ struct Units {
   std::string angle_name = "rad";
 };
 
+/// Optimisation after feasibility (issue 17, item 4; optimise/optimise.h): <parameters
+/// optimise="energy:1,length:0.5" optimise_budget="5" clearance="0.05">. Empty: none.
+struct OptimisationSettings {
+  std::string criteria;     ///< criterion[:weight], comma separated; "" = no optimisation
+  double budget = -1;       ///< [s] wall time of the optimisation; < 0: as long as planning took, at least 1 s
+  double clearance = 0.05;  ///< [m] the distance the clearance criterion asks for
+  int source_line = 0;      ///< the <parameters> element's line
+};
+
 /// A whole scene: robots, obstacles, tasks and planner parameters.
 struct Scene {
   std::string name;                     ///< file stem, names outputs
@@ -323,6 +332,7 @@ struct Scene {
   std::vector<Obstacle> obstacles;
   std::vector<Task> tasks;
   PlannerParameters parameters;
+  OptimisationSettings optimisation;    ///< issue 17: what to optimise once the trajectory is feasible
   CameraSettings camera;
   /// The largest coordinate or size the reader met [m]: it bounds the precision p from below
   /// (io/limits.h), for the scene's own p and for one given on the command line.

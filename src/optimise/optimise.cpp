@@ -147,6 +147,7 @@ class Optimiser {
   OptimiseResult run(const Solution& feasible);
 
  private:
+  bool out_of_candidates(const OptimiseResult& r) const { return o_.max_candidates >= 0 && r.candidates >= o_.max_candidates; }
   const Scene& scene_;
   const int task_index_;
   const Task& task_;
@@ -217,9 +218,10 @@ OptimiseResult Optimiser::run(const Solution& feasible) {
   while (true) {
     if (c_current <= o_.bound + 1e-12) { r.stopped_by = "bound"; break; }
     if (stop()) { r.stopped_by = o_.termination() ? "termination" : "budget"; break; }
+    if (out_of_candidates(r)) { r.stopped_by = "candidates"; break; }
     bool improved = false;
     for (BasePointTrajectory& c : candidates(current, scale)) {
-      if (stop()) break;
+      if (stop() || out_of_candidates(r)) break;
       ++r.candidates;
       const std::vector<double> v = values(c);
       const double w = weighted(v);
@@ -234,7 +236,7 @@ OptimiseResult Optimiser::run(const Solution& feasible) {
       if (o_.keep_history) r.history.push_back(current);
       break;
     }
-    if (!improved && !stop()) {
+    if (!improved && !stop() && !out_of_candidates(r)) {
       scale /= 2;
       if (scale < o_.min_step_fraction) { r.stopped_by = "no improvement"; break; }
     }

@@ -55,6 +55,7 @@ struct OptimiseOptions {
   double min_step_fraction = 1.0 / 64;  ///< λ is halved down to this fraction of Table 8.1's step
   TerminationCondition termination = TerminationCondition::never();
   bool keep_history = false;   ///< keep every accepted base-point trajectory (tests)
+  long long max_candidates = -1;  ///< stop after this many candidates (< 0: no limit; deterministic tests)
 };
 
 struct OptimiseResult {
@@ -65,7 +66,7 @@ struct OptimiseResult {
   long long rated = 0;                 ///< of those rated for feasibility (the criterion fell)
   long long infeasible = 0;            ///< of those refused: a mandatory rating was not zero
   long long accepted = 0;
-  std::string stopped_by;              ///< "bound", "budget", "no improvement", "termination"
+  std::string stopped_by;              ///< "bound", "budget", "candidates", "no improvement", "termination"
   double seconds = 0;                  ///< [s] search and re-check
   bool reverted = false;               ///< the best failed the re-check and the input was kept
   std::vector<BasePointTrajectory> history;  ///< with keep_history

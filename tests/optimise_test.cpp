@@ -1,0 +1,67 @@
+// Optimisation after feasibility (optimise/optimise.h, issue 17 item 4).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "dynamics/dynamics.h"
+#include "io/io.h"
+#include "optimise/optimise.h"
+#include "verify/verify.h"
+
+namespace tvplan {
+namespace {
+
+TEST(Optimise, ParsesCriteriaWithWeights) {
+  const std::vector<WeightedCriterion> c = parse_criteria("energy:2,length,even-load:0.5");
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[0].criterion, Criterion::Energy);
+  EXPECT_DOUBLE_EQ(c[0].weight, 2);
+  EXPECT_EQ(c[1].criterion, Criterion::Length);
+  EXPECT_DOUBLE_EQ(c[1].weight, 1);
+  EXPECT_EQ(c[2].criterion, Criterion::EvenLoad);
+  EXPECT_THROW(parse_criteria("speed"), InputError);
+  EXPECT_THROW(parse_criteria("energy:-1"), InputError);
+  EXPECT_THROW(parse_criteria(""), InputError);
+}
+
+// The demo's solution goes around the obstacle; shortening it in configuration space pulls it
+// back into the obstacle, so the search meets candidates whose mandatory ratings are not zero.
+// Every trajectory it accepts is re-checked here independently (samples, Newton–Euler efforts,
+// verify_trajectory with exact safety distances) and must be valid; the criterion never rises.
+// Bounded by a count of candidates, not a time. Fails if an infeasible candidate is accepted,
+// or if none was ever refused (then the test would prove nothing).
+TEST(Optimise, NeverAcceptsAnInfeasibleTrajectory) {
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/demo.xml");
+  SolveOptions so;
+  so.parameters = scene.parameters;
+  so.sample_dt = 0.02;
+  const PlanningProblem problem{&scene, 0, {}};
+  const Solution feasible = solve(problem, so);
+  ASSERT_TRUE(feasible.solved());
+  OptimiseOptions o;
+  o.criteria = parse_criteria("length");
+  o.budget = 1e6;  // the candidate count bounds it
+  o.max_candidates = 400;
+  o.keep_history = true;
+  const OptimiseResult r = optimise(problem, so, feasible, o);
+  EXPECT_GT(r.infeasible, 0);
+  EXPECT_GT(r.accepted, 0);
+  EXPECT_LE(r.after[0], r.before[0]);
+  EXPECT_LE(r.weighted_after, r.weighted_before);
+  ASSERT_EQ(static_cast<long long>(r.history.size()), r.accepted);
+  const RobotModel& robot = scene.robots[0];
+  VerifyOptions vo;
+  vo.precision = so.parameters.precision;
+  vo.trajectory_type = so.parameters.trajectory_type;
+  for (const BasePointTrajectory& bp : r.history) {
+    SampledTrajectory s = sample_trajectory(*make_trajectory(so.parameters.trajectory_type, bp, robot.dofs), 0.02);
+    add_efforts(robot, scene.gravity, s);
+    const VerifyResult v = verify_trajectory(scene, 0, s, vo);
+    EXPECT_TRUE(v.ok) << bp.points.size() << " base points";
+  }
+  EXPECT_TRUE(r.solution.solved());
+  EXPECT_FALSE(r.reverted);
+}
+
+}  // namespace
+}  // namespace tvplan
