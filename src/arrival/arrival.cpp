@@ -91,17 +91,19 @@ class SegmentSearch {
 };
 
 /// The earliest time the limits allow: at least the lower bound to the target's configuration
-/// there (a moving goal's depends on the time: iterated to its fixed point) and 2δ after `from`.
+/// there and 2δ after `from`. A moving goal's bound depends on the time: the first time on a
+/// 1 ms grid at which the bound is met (+∞ if none before the window's end).
 double SegmentSearch::earliest(const BasePoint& from, const Target& target) const {
   const RobotModel& robot = work_.robots[static_cast<size_t>(work_.tasks[static_cast<size_t>(problem_.task)].robot)];
-  const double least = from.t + 2 * options_.parameters.time_distance;
-  double t = std::max(target.t_min, least);
-  for (int i = 0; i < 50; ++i) {
-    const double next = std::max({target.t_min, least, from.t + arrival_lower_bound(robot, from.q, target.at(t))});
-    if (next <= t) break;
-    t = next;
+  const double t0 = std::max(target.t_min, from.t + 2 * options_.parameters.time_distance);
+  if (!target.moving) return std::max(t0, from.t + arrival_lower_bound(robot, from.q, target.q));
+  const double latest = std::isfinite(target.t_max) ? target.t_max : from.t + kFreeGoalSpan;
+  constexpr double kGrid = 1e-3;  // [s]
+  for (long k = 0; t0 + static_cast<double>(k) * kGrid <= latest + 1e-12; ++k) {
+    const double t = t0 + static_cast<double>(k) * kGrid;
+    if (t - from.t >= arrival_lower_bound(robot, from.q, target.at(t))) return t;
   }
-  return t;
+  return kInfinity;
 }
 
 bool SegmentSearch::attempt(const BasePoint& from, const Target& target, double t) {
@@ -127,10 +129,10 @@ bool SegmentSearch::attempt(const BasePoint& from, const Target& target, double 
 
 Solution SegmentSearch::run(const BasePoint& from, const Target& target) {
   const double lo = earliest(from, target);
-  if (lo > target.t_max + 1e-12)
+  if (!std::isfinite(lo) || lo > target.t_max + 1e-12)
     throw InputError(work_.source_file, target.line,
                      "the window ends at " + seconds_text(target.t_max) + ", before the earliest arrival the robot's " +
-                         "velocity and acceleration limits allow, " + seconds_text(lo));
+                         "velocity and acceleration limits allow" + (std::isfinite(lo) ? ", " + seconds_text(lo) : ""));
   const double resolution = timed_.resolution > 0 ? timed_.resolution : options_.parameters.step_size_time;
   const double latest = std::isfinite(target.t_max) ? target.t_max : from.t + kFreeGoalSpan;
   double failed = lo;
