@@ -83,6 +83,10 @@ struct PlanCommandOptions {
   bool explore = PlanOptions{}.explore_on_stall;  ///< PlanOptions::explore_on_stall
   ParameterOverrides overrides;
   RenderOptions render;
+  /// Issue 17: optimisation once feasible (optimise/optimise.h); override <parameters optimise=…>.
+  std::optional<std::string> optimise;
+  std::optional<double> optimise_budget;  ///< [s]
+  std::optional<double> clearance;        ///< [m]
 };
 int run_plan(const PlanCommandOptions& o);
 

@@ -13,11 +13,13 @@
 #include <sstream>
 #include <thread>
 
+#include "arrival/arrival.h"
 #include "cli/commands.h"
 #include "cli/outputs.h"
 #include "collision/collision.h"
 #include "dynamics/dynamics.h"
 #include "io/io.h"
+#include "optimise/optimise.h"
 #include "planner/planner.h"
 #include "planner/solve.h"
 #include "rating/collision_rating.h"
@@ -400,6 +402,59 @@ void print_outcome(const Scene& scene, const Solution& solution, const PlanOutpu
   if (!files.note.empty()) std::cout << "  " << files.note << "\n";
 }
 
+/// Issue 17: the goal-time search's outcome — the arrival, its lower bounds, every attempt.
+nlohmann::json arrival_json(const TimedSolution& timed) {
+  const double duration = timed.task.t_goal - timed.task.t_start;
+  nlohmann::json attempts = nlohmann::json::array();
+  for (const ArrivalAttempt& a : timed.attempts)
+    attempts.push_back({{"segment", a.segment}, {"t_goal_s", a.t_goal}, {"solved", a.solved}, {"status", a.status},
+                        {"wall_time_s", a.wall_seconds}});
+  return {{"t_arrival_s", timed.task.t_goal},
+          {"duration_s", duration},
+          {"lower_bound_s", timed.lower_bound},
+          {"path_lower_bound_s", timed.path_bound},
+          {"ratio_to_lower_bound", timed.lower_bound > 0 ? duration / timed.lower_bound : 0.0},
+          {"ratio_to_path_bound", timed.path_bound > 0 ? duration / timed.path_bound : 0.0},
+          {"via_times_s", timed.via_times},
+          {"search_wall_time_s", timed.seconds},
+          {"attempts", attempts}};
+}
+
+/// Issue 17: the optimisation the command line or <parameters> asks for, once the plan is
+/// solved (the mandatory ratings zero); none for a task with vias (each segment rests at its
+/// via, which one trajectory through all would not keep).
+std::optional<OptimiseResult> optimise_if_asked(const PlanCommandOptions& o, const Scene& scene, const TimedSolution& timed,
+                                                const PlanningProblem& problem, const SolveOptions& solve_options,
+                                                const TerminationCondition& stop) {
+  const std::string criteria = o.optimise ? *o.optimise : scene.optimisation.criteria;
+  if (criteria.empty()) return std::nullopt;
+  OptimiseOptions options;
+  try {
+    options.criteria = parse_criteria(criteria);
+  } catch (const InputError& e) {
+    if (o.optimise) throw InputError(std::string("--optimise: ") + e.what());
+    throw InputError(scene.source_file, scene.optimisation.source_line, std::string("<parameters> optimise: ") + e.what());
+  }
+  if (!timed.solution.solved() || !timed.via_times.empty()) return std::nullopt;
+  const double budget = o.optimise_budget ? *o.optimise_budget : scene.optimisation.budget;
+  options.budget = budget >= 0 ? budget : std::max(1.0, timed.solution.plan.statistics.wall_seconds);
+  options.clearance = o.clearance ? *o.clearance : scene.optimisation.clearance;
+  options.termination = stop;
+  return optimise(problem, solve_options, timed.solution, options);
+}
+
+nlohmann::json optimisation_json(const OptimiseResult& r, const PlanCommandOptions& o, const Scene& scene) {
+  nlohmann::json criteria = nlohmann::json::object();
+  const std::vector<WeightedCriterion> asked = parse_criteria(o.optimise ? *o.optimise : scene.optimisation.criteria);
+  for (size_t k = 0; k < asked.size(); ++k)
+    criteria[to_string(asked[k].criterion)] = {{"weight", asked[k].weight}, {"before", r.before[k]}, {"after", r.after[k]},
+                                               {"change", r.before[k] != 0 ? r.after[k] / r.before[k] - 1 : 0.0}};
+  return {{"criteria", criteria},           {"weighted_before", r.weighted_before}, {"weighted_after", r.weighted_after},
+          {"candidates", r.candidates},     {"rated", r.rated},                     {"infeasible", r.infeasible},
+          {"accepted", r.accepted},         {"stopped_by", r.stopped_by},           {"reverted", r.reverted},
+          {"wall_time_s", r.seconds}};
+}
+
 /// The --timings line on stdout.
 void print_timings(const PhaseTimes& t) {
   std::cout << std::fixed << std::setprecision(4) << "  timings [s]: read " << t.read << ", setup " << t.setup
@@ -438,7 +493,14 @@ int run_plan(const PlanCommandOptions& o) {
   options.search.progress = &callback;
   set_phase("planning");
   const Clock::time_point solve_start = Clock::now();
-  const Solution solution = solve(PlanningProblem{&scene, o.task, other_robots_at_rest(scene, o.task)}, options);
+  // Issue 17: a goal window, a moving goal or vias go through the goal-time search (a fixed
+  // task goes straight to solve() there); the task is then the one planned.
+  TimedSolution timed = solve_timed(PlanningProblem{&scene, o.task, other_robots_at_rest(scene, o.task)}, options);
+  Solution& solution = timed.solution;
+  if (timed.timed && !solution.samples.t.empty()) scene.tasks[static_cast<size_t>(o.task)] = timed.task;
+  const std::optional<OptimiseResult> optimised =
+      optimise_if_asked(o, scene, timed, PlanningProblem{&scene, o.task, other_robots_at_rest(scene, o.task)}, options, stop);
+  if (optimised) solution = optimised->solution;
   times.plan = solution.plan.statistics.wall_seconds;
   times.verify = solution.verify_seconds;
   times.setup = std::max(0.0, seconds_since(solve_start) - times.plan - times.verify);
@@ -470,6 +532,8 @@ int run_plan(const PlanCommandOptions& o) {
   const std::string not_free = describe_unsolved(scene, o.task, solution);
   nlohmann::json summary = summary_json(o, scene, solution, files, times);
   if (!not_free.empty()) summary["not_free"] = not_free;
+  if (timed.timed) summary["arrival"] = arrival_json(timed);
+  if (optimised) summary["optimisation"] = optimisation_json(*optimised, o, scene);
   write_file_atomically(out.path(stem + ".summary.json").string(), [&](std::ostream& f) { f << summary.dump(2) << "\n"; });
   throw_if_interrupted();
   out.commit();
@@ -541,8 +605,15 @@ int run_verify(const VerifyOptions& o) {
   options.trajectory_type = scene.parameters.trajectory_type;
   options.moving_bodies = other_robots_at_rest(scene, o.task);
   options.termination = interrupted;
+  // Issue 17: a timed task is checked at the arrival the file shows, and its vias must be met.
+  const Task as_given = scene.tasks[static_cast<size_t>(o.task)];
+  if (!as_given.timing.fixed()) scene.tasks[static_cast<size_t>(o.task)] = task_as_planned(as_given, s);
   VerifyResult v = verify_trajectory(scene, o.task, s, options);
   throw_if_interrupted();  // a check the signal ended is "not verified", not an answer
+  for (const std::string& missed : vias_missed(as_given, s)) {
+    std::cout << "  " << missed << "\n";
+    v.ok = false;
+  }
   std::cout << o.trajectory << ": " << v.samples << " samples, " << v.intervals_checked
             << " intervals proven collision-free (exact safety distances, p = " << scene.parameters.precision
             << " m), max |torque|/limit " << v.max_relative_effort

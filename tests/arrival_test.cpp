@@ -1,0 +1,158 @@
+// Goal time windows, moving goals and via points (arrival/arrival.h, issue 17).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "arrival/arrival.h"
+#include "io/io.h"
+#include "test_files.h"
+
+namespace tvplan {
+namespace {
+
+Scene gate_scene() { return load_scene(std::string(TVPLAN_SOURCE_DIR) + "/tests/scenes/gate_slider.xml"); }
+
+SolveOptions options_of(const Scene& scene) {
+  SolveOptions o;
+  o.parameters = scene.parameters;
+  o.sample_dt = 0.02;
+  o.search.max_restarts = 0;  // a failing attempt gives up after one search: the test stays fast
+  o.search.restart_other_order = false;
+  return o;
+}
+
+// The speed-limit bound: 1 m at 1 m/s and 2 m/s² from rest to rest is 1 s cruise + 0.5 s of
+// acceleration and braking; 0.1 m is triangular, 2·√(0.1/2).
+TEST(Arrival, RestToRestTimeIsTheTrapezoidOrTheTriangle) {
+  EXPECT_DOUBLE_EQ(rest_to_rest_time(1, 1, 2), 1.5);
+  EXPECT_DOUBLE_EQ(rest_to_rest_time(-0.1, 1, 2), 2 * std::sqrt(0.05));
+  EXPECT_DOUBLE_EQ(rest_to_rest_time(0, 1, 2), 0);
+}
+
+// Brute force on the 1-dof gate: plan the task with the goal time fixed at every 0.25 s from the
+// speed limits' bound on, take the first that is solved. The free-time search must find an
+// arrival no later than that (it may find one between the grid times, never one the grid
+// shows impossible), and its answer must be a verified solution. Fails if the search stops at
+// a later solved time, or returns an arrival that a fixed-time plan cannot reach.
+TEST(Arrival, EarliestArrivalMatchesBruteForceOnAOneDofGate) {
+  const Scene scene = gate_scene();
+  const SolveOptions options = options_of(scene);
+  const TimedSolution timed = solve_timed(PlanningProblem{&scene, 0, {}}, options);
+  ASSERT_TRUE(timed.solution.solved()) << status_text(timed.solution);
+  const double arrival = timed.task.t_goal;
+  EXPECT_NEAR(timed.lower_bound, 1.5, 1e-12);
+  EXPECT_GE(arrival, timed.lower_bound);
+  EXPECT_GE(timed.path_bound, 1.5 - 1e-9);
+  EXPECT_DOUBLE_EQ(timed.solution.samples.t.back(), arrival);
+
+  Scene fixed = scene;
+  fixed.tasks[0].timing = TaskTiming{};
+  double first_solved = kInfinity;
+  for (double t = 1.5; t <= 8.0 + 1e-9; t += 0.25) {
+    fixed.tasks[0].t_goal = t;
+    if (solve(PlanningProblem{&fixed, 0, {}}, options).solved()) {
+      first_solved = t;
+      break;
+    }
+  }
+  ASSERT_TRUE(std::isfinite(first_solved));
+  EXPECT_GT(first_solved, 4.0);  // the gate stands until t = 4 s: the case is not trivial
+  EXPECT_LE(arrival, first_solved + 1e-9);
+  EXPECT_GT(arrival, first_solved - 0.25 - options.parameters.step_size_time);
+  EXPECT_GT(arrival, 4.5);  // the analysis in the scene's comment: no arrival before about 4.6 s
+}
+
+}  // namespace
+}  // namespace tvplan
+
+namespace tvplan {
+namespace {
+
+std::string binary() { return TVPLAN_BINARY; }
+std::string source(const std::string& p) { return std::string(TVPLAN_SOURCE_DIR) + "/" + p; }
+
+// Vias are passed: plan the pick-and-place scene with the command line, read the CSV it wrote
+// and look, sample by sample, for the via's configuration at rest inside its window [10, 20] s;
+// `tvplan verify` must accept the file (it checks the vias too). The same check on a
+// trajectory planned without the via finds it missed, so the check can fail. Fails if the
+// search moves the via, the segments do not rest there, or the CSV loses the sample.
+TEST(Arrival, ViaPointsArePassedInTheWrittenTrajectory) {
+  const auto dir = test::fresh_test_dir("tvplan-arrival");
+  const std::string scene = source("scenes/examples/pick_and_place.xml");
+  ASSERT_EQ(std::system((binary() + " plan " + scene + " -q --no-render -o " + dir.string() + " > /dev/null").c_str()), 0);
+  const Scene s = load_scene(scene);
+  const Task& task = s.tasks[0];
+  ASSERT_EQ(task.timing.vias.size(), 1u);
+  const SampledTrajectory written = read_trajectory_csv((dir / "pick_and_place.csv").string(), s.robots[0]);
+  EXPECT_TRUE(vias_missed(task, written).empty());
+  int at_via = 0;
+  for (size_t i = 0; i < written.t.size(); ++i)
+    if (written.t[i] >= 10 - 1e-9 && written.t[i] <= 20 + 1e-9 &&
+        (written.states[i].q - task.timing.vias[0].q).lpNorm<Eigen::Infinity>() < 1e-9 &&
+        written.states[i].qd.lpNorm<Eigen::Infinity>() < 1e-9)
+      ++at_via;
+  EXPECT_GE(at_via, 1);
+  EXPECT_NEAR(written.t.back(), 45, 1e-9);
+  EXPECT_EQ(std::system((binary() + " verify " + scene + " " + (dir / "pick_and_place.csv").string() + " > /dev/null").c_str()), 0);
+
+  Scene without = s;
+  without.tasks[0].timing.vias.clear();
+  SolveOptions o;
+  o.parameters = s.parameters;
+  o.sample_dt = 0.05;
+  const Solution direct = solve(PlanningProblem{&without, 0, {}}, o);
+  ASSERT_TRUE(direct.solved());
+  EXPECT_EQ(vias_missed(task, direct.samples).size(), 1u);
+}
+
+// Bad input: an empty window, a via outside the task's time and a goal formula faster than the
+// robot can follow are refused by `tvplan plan` with file:line, exit status 2 and no output.
+TEST(Arrival, BadTimingIsBadInputWithNoOutput) {
+  for (const char* name : {"goal_window_empty", "via_outside_task_time", "goal_formula_too_fast"}) {
+    const auto dir = test::fresh_test_dir("tvplan-arrival") / name;
+    const std::string scene = source(std::string("tests/bad_scenes/") + name + ".xml");
+    const std::string err = (dir.parent_path() / (std::string(name) + ".err")).string();
+    const int rc = std::system((binary() + " plan " + scene + " -q -o " + dir.string() + " 2> " + err).c_str());
+    EXPECT_EQ(WEXITSTATUS(rc), 2) << name;
+    EXPECT_FALSE(std::filesystem::exists(dir)) << name;
+    EXPECT_NE(test::slurp(err).find(std::string(name) + ".xml:16: "), std::string::npos) << test::slurp(err);
+  }
+}
+
+}  // namespace
+}  // namespace tvplan
+
+namespace tvplan {
+namespace {
+
+// A moving goal: the conveyor pick's goal follows the part along the belt. The arrival lies in
+// the window and the trajectory ends exactly at the goal formula's value at that time, at rest
+// (no trajectory type meets the goal's velocity yet: FORMAT.md, Moving goals); the arrival is
+// no earlier than the speed limits allow towards the goal at that time. Fails if q_goal is
+// taken at another time than the arrival, or the arrival leaves the window.
+TEST(Arrival, MovingGoalPositionIsMetAtArrival) {
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/examples/conveyor_pick.xml");
+  SolveOptions o;
+  o.parameters = scene.parameters;
+  o.sample_dt = 0.02;
+  const TimedSolution timed = solve_timed(PlanningProblem{&scene, 0, {}}, o);
+  ASSERT_TRUE(timed.solution.solved()) << status_text(timed.solution);
+  const double t = timed.solution.samples.t.back();
+  EXPECT_DOUBLE_EQ(t, timed.task.t_goal);
+  EXPECT_GE(t, 1.0);
+  EXPECT_LE(t, 8.0);
+  const Eigen::VectorXd goal = scene.tasks[0].timing.moving_goal->position(t);
+  EXPECT_NEAR(goal[0], -0.8 + 0.2 * t, 1e-12);
+  EXPECT_LT((timed.solution.samples.states.back().q - goal).lpNorm<Eigen::Infinity>(), 1e-9);
+  EXPECT_NEAR(scene.tasks[0].timing.moving_goal->velocity(t)[0], 0.2, 1e-6);
+  const RobotModel& robot = scene.robots[0];
+  EXPECT_GE(t - scene.tasks[0].t_start + 1e-9, arrival_lower_bound(robot, scene.tasks[0].q_start, goal));
+}
+
+}  // namespace
+}  // namespace tvplan
