@@ -34,6 +34,9 @@ struct ParameterOverrides {
   std::optional<int> random_set;
   std::optional<double> time_limit;           ///< [s]
   std::optional<unsigned long long> seed;
+  // Issue 16: the planner and DKP's mode.
+  std::optional<std::string> planner;         ///< base_points | dkp
+  std::optional<std::string> dkp_mode;        ///< optimal | greedy | backtracking
 };
 /// Applies overrides to `p`; throws InputError naming the option for a bad value.
 /// Applies the command line's parameters to `p`, holding them to the limits a scene's own
@@ -94,6 +97,18 @@ std::vector<int> team_tasks(const Scene& scene, const PlanCommandOptions& o);
 int run_team_plan(const PlanCommandOptions& o, const Scene& scene, const std::vector<int>& tasks);
 /// The bodies of the robots other than task `task`'s, each resting at the start of its first task.
 std::vector<Obstacle> other_robots_at_rest(const Scene& scene, int task);
+
+// --- DKP, the second planner (issue 16, seed 002; dkp.cpp) ---
+/// `tvplan plan` with the DKP planner: the same CSV, base points (the subtrajectories' ends),
+/// summary and pictures, plus <stem>-path.png (a top view) for a planar robot.
+int run_dkp_plan(const PlanCommandOptions& o, const Scene& scene);
+/// The file-name stem of a run (plan.cpp): the scene's name, ".<task>" when it has several.
+std::string plan_output_stem(const Scene& scene, int task);
+class StagedOutputs;
+/// The pictures of a planning run (plan.cpp); a time limit drops them all and says so in `note`.
+std::vector<std::string> write_run_pictures(const Scene& scene, int task, const SampledTrajectory& s,
+                                            const BasePointTrajectory* bp, const RenderOptions& r, StagedOutputs& out,
+                                            const TerminationCondition& stop, std::string& note);
 
 /// The machine's hardware threads, at least 1 and at most 8 (speculation beyond a few tuples
 /// of the move list is mostly wasted work).

@@ -22,6 +22,15 @@ const CLI::Validator dashes_to_underscores(
     },
     "", "dashes_to_underscores");
 
+// Issue 16: DKP, the second planner (seed 002).
+void add_dkp_options(CLI::App& app, ParameterOverrides& o) {
+  const char* g = "Planner choice (seed 002: DKP for flat robots)";
+  app.add_option("--planner", o.planner, "base_points (default: the dissertation's search) | dkp")
+      ->group(g)->transform(dashes_to_underscores)->check(CLI::IsMember({"base_points", "dkp"}));
+  app.add_option("--dkp-mode", o.dkp_mode, "optimal (default, bias 1) | greedy (bias 10) | backtracking")
+      ->group(g)->check(CLI::IsMember({"optimal", "greedy", "backtracking"}));
+}
+
 void add_parameter_options(CLI::App& app, ParameterOverrides& o) {
   const char* g = "Planner parameters (Table 8.1; override the scene's <parameters>)";
   app.add_option("--trajectory-type", o.trajectory_type,
@@ -42,6 +51,7 @@ void add_parameter_options(CLI::App& app, ParameterOverrides& o) {
   app.add_option("--random-set", o.random_set, "random trajectories generated before the best is taken")->group(g);
   app.add_option("--time-limit", o.time_limit, "wall-clock limit [s] of the whole run (search, check, pictures); stops with the best trajectory found. A team run: one limit for the team, each robot's plan gets what is left")->group(g);
   app.add_option("--seed", o.seed, "random seed; same scene and seed give byte-identical outputs")->group(g);
+  add_dkp_options(app, o);
 }
 
 void add_render_options(CLI::App& app, RenderOptions& r) {
@@ -120,6 +130,8 @@ CLI::App* add_verify_command(CLI::App& app, VerifyOptions& verify) {
       ->required()->check(CLI::ExistingFile);
   cmd->add_option("--task", verify.task, "task index")->check(CLI::NonNegativeNumber);
   cmd->add_option("--precision", verify.overrides.precision, "precision p [m] of the interval collision test");
+  cmd->add_option("--planner", verify.overrides.planner, "dkp: the trajectory may arrive before the goal time (DKP's earliest arrival)")
+      ->transform(dashes_to_underscores)->check(CLI::IsMember({"base_points", "dkp"}));
   return cmd;
 }
 

@@ -64,6 +64,9 @@ void apply_overrides(const ParameterOverrides& o, PlannerParameters& p, double e
                                             "trajectories held at once"));
   if (o.time_limit) p.time_limit = positive("time-limit", *o.time_limit);
   if (o.seed) p.seed = *o.seed;
+  if (o.planner) p.planner = *o.planner == "dkp" ? PlannerKind::Dkp : PlannerKind::BasePoints;
+  if (o.dkp_mode)
+    p.dkp_mode = *o.dkp_mode == "greedy" ? DkpMode::Greedy : *o.dkp_mode == "backtracking" ? DkpMode::Backtracking : DkpMode::Optimal;
 }
 
 void make_output_folder(const std::string& path) {

@@ -227,6 +227,13 @@ class ProgressLine {
 
 }  // namespace
 
+std::string plan_output_stem(const Scene& scene, int task) { return output_stem(scene, task); }
+std::vector<std::string> write_run_pictures(const Scene& scene, int task, const SampledTrajectory& s,
+                                            const BasePointTrajectory* bp, const RenderOptions& r, StagedOutputs& out,
+                                            const TerminationCondition& stop, std::string& note) {
+  return write_plan_pictures(scene, task, s, bp, r, out, stop, note);
+}
+
 int default_threads() {
   const unsigned n = std::thread::hardware_concurrency();
   return static_cast<int>(std::clamp(n, 1u, 8u));
@@ -410,6 +417,11 @@ int run_plan(const PlanCommandOptions& o) {
   Scene scene = load_for_task(o.scene, o.task, o.overrides);
   times.read = seconds_since(start);
   if (const std::vector<int> team = team_tasks(scene, o); !team.empty()) return run_team_plan(o, scene, team);
+  if (scene.parameters.planner == PlannerKind::Dkp) return run_dkp_plan(o, scene);
+  if (const Task& t = scene.tasks[static_cast<size_t>(o.task)]; !t.at_rest_at_both_ends())
+    throw InputError(scene.source_file, t.source_line,
+                     "the base-point planner needs the robot at rest at the start and the goal (section 4.5); this task "
+                     "gives a start or goal velocity: plan it with --planner dkp");
   // The time limit bounds the whole run: the search, its re-check and the pictures.
   const TerminationCondition stop =
       TerminationCondition::either(interrupted, TerminationCondition::after(scene.parameters.time_limit));

@@ -119,7 +119,9 @@ Rules make_rules() {
                       {"max_random"},
                       {"random_set"},
                       {"time_limit"},
-                      {"seed"}},
+                      {"seed"},
+                      {"planner"},
+                      {"dkp_mode"}},
                      {}};
   r["camera"] = {{{"eye"}, {"target"}, {"up"}, {"fov"}}, {}};
   r["robot"] = {{{"name", true}},
@@ -152,7 +154,7 @@ Rules make_rules() {
   r["keyframes"] = {{{"period"}}, {{{"keyframe"}, 1, kMany}}};
   r["keyframe"] = {with({{"t", true}}, pose_coordinates), {}};
   r["task"] = {{{"name", true}, {"robot"}, {"priority"}}, {{{"start"}, 1, 1}, {{"goal"}, 1, 1}}};
-  r["start"] = {{{"t", true}, {"q", true}}, {}};
+  r["start"] = {{{"t", true}, {"q", true}, {"velocity"}}, {}};  // velocity: issue 16
   r["goal"] = r["start"];
   return r;
 }
@@ -329,6 +331,9 @@ class SceneParser {
   std::shared_ptr<const ObstacleMotion> parse_keyframes(const XMLElement* e, MaxSpeed& sigma) const;
   Task parse_task(const XMLElement* e, const Scene& scene) const;
   Eigen::VectorXd parse_configuration(const XMLElement* e, const RobotModel& robot, const std::string& task) const;
+  void parse_planner_choice(const XMLElement* e, PlannerParameters& p) const;
+  void parse_end_velocities(const XMLElement* start, const XMLElement* goal, const RobotModel& robot, Task& task) const;
+  Eigen::VectorXd parse_velocity(const XMLElement* e, const RobotModel& robot, const std::string& task) const;
   void check_sigma(PendingSigmaCheck& check, double t0, double t1, int max_samples) const;
   void check_precision(const XMLElement* root, double precision) const;
   void add_obstacle(const XMLElement* e, Obstacle obstacle, std::vector<PendingSigmaCheck>& pending,
@@ -516,6 +521,15 @@ void SceneParser::parse_parameters(const XMLElement* e, PlannerParameters& p) co
       fail_attr(e, name, "must be at least " + format_short(limits::kMinTimeDistance) + " s");
   p.time_limit = positive(e, "time_limit", p.time_limit);
   p.seed = unsigned_integer(e, "seed", p.seed);
+  parse_planner_choice(e, p);
+}
+
+// Issue 16: which planner, and DKP's mode (seed 002, IV-D).
+void SceneParser::parse_planner_choice(const XMLElement* e, PlannerParameters& p) const {
+  const std::string planner = choice(e, "planner", {"base_points", "dkp"}, "base_points");
+  p.planner = planner == "dkp" ? PlannerKind::Dkp : PlannerKind::BasePoints;
+  const std::string mode = choice(e, "dkp_mode", {"optimal", "greedy", "backtracking"}, "optimal");
+  p.dkp_mode = mode == "greedy" ? DkpMode::Greedy : mode == "backtracking" ? DkpMode::Backtracking : DkpMode::Optimal;
 }
 
 void SceneParser::parse_camera(const XMLElement* e, CameraSettings& c) const {
@@ -1140,7 +1154,54 @@ Task SceneParser::parse_task(const XMLElement* e, const Scene& scene) const {
   // Section 4.5: t_s < t_g.
   if (!(task.t_goal > task.t_start))
     fail_attr(goal, "t", std::string("the goal time must be after the start time t=\"") + echo(start->Attribute("t")) + "\"");
+  parse_end_velocities(start, goal, robot, task);
   return task;
+}
+
+// --- Velocities at the ends of a task (issue 16) ---
+
+/// `velocity` of <start> or <goal>: one value per configuration dimension, in the unit of its
+/// primary joint per second, each within the dimension's speed limit, and for a planar base the
+/// norm of (x, y) within its max_speed.
+Eigen::VectorXd SceneParser::parse_velocity(const XMLElement* e, const RobotModel& robot, const std::string& task) const {
+  const XMLAttribute* a = e->FindAttribute("velocity");
+  const std::vector<double> values = numbers(e, a, -1);
+  if (static_cast<int>(values.size()) != robot.num_dofs())
+    fail_attr(e, a, "robot '" + robot.name + "' has " + count(robot.num_dofs(), "configuration dimension") + ", found " +
+                        count(static_cast<int>(values.size()), "value"));
+  Eigen::VectorXd v(robot.num_dofs());
+  for (int d = 0; d < robot.num_dofs(); ++d) {
+    const JointType type = robot.joints[robot.dofs[d].primary_joint].type;
+    v[d] = values[d] * unit_of(type);
+    const double limit = robot.dofs[d].max_velocity;
+    if (std::abs(v[d]) > limit * (1 + 1e-12))
+      fail_attr(e, a, "task '" + task + "' gives dimension '" + robot.dofs[d].name + "' the speed " +
+                          format_short(std::abs(values[d])) + " " + unit_name(type) + "/s, above its limit " +
+                          format_short(limit / unit_of(type)) + " " + unit_name(type) + "/s");
+  }
+  if (const auto& base = robot.planar_base) {
+    const double speed = std::hypot(v[base->dof_x], v[base->dof_y]);
+    if (speed > base->max_speed * (1 + 1e-12))
+      fail_attr(e, a, "task '" + task + "' gives the planar base the speed " + format_short(speed / units_.length) + " " +
+                          units_.length_name + "/s, above its max_speed " + format_short(base->max_speed / units_.length) +
+                          " " + units_.length_name + "/s");
+  }
+  return v;
+}
+
+void SceneParser::parse_end_velocities(const XMLElement* start, const XMLElement* goal, const RobotModel& robot,
+                                       Task& task) const {
+  if (start->FindAttribute("velocity")) {
+    if (std::string(start->Attribute("velocity")) == "free")
+      fail_attr(start, "velocity", "the start velocity must be given (\"free\" is for the goal)");
+    task.v_start = parse_velocity(start, robot, task.name);
+  }
+  if (const char* v = goal->Attribute("velocity")) {
+    if (std::string(v) == "free")
+      task.goal_velocity_free = true;
+    else
+      task.v_goal = parse_velocity(goal, robot, task.name);
+  }
 }
 
 /// tinyxml2's error `id` in words. An if chain, not a switch: tinyxml2's error enumeration

@@ -157,6 +157,19 @@ struct Topology {
   std::vector<int> dof_order_bottom_up;        ///< configuration dimensions ordered base → tips
 };
 
+/// A planar mobile base (issue 16): configuration dimensions x, y [m] that translate the robot
+/// along two orthogonal horizontal world directions, optionally a heading [rad] about the
+/// vertical, with bounds on the norms of the planar velocity and acceleration (seed 002's S+, A+).
+/// The per-dimension limits of x and y are at least these (a norm bound implies them).
+struct PlanarBase {
+  int dof_x = -1, dof_y = -1;
+  int dof_heading = -1;                ///< -1: no heading dimension
+  double max_speed = kInfinity;        ///< |(ẋ, ẏ)| [m/s]
+  double max_acceleration = kInfinity; ///< |(ẍ, ÿ)| [m/s²]
+  double max_turn_rate = kInfinity;    ///< |θ̇| [rad/s]
+  int source_line = 0;
+};
+
 /// A robot: an immutable tree of links and joints (section 4.1).
 struct RobotModel {
   std::string name;
@@ -172,6 +185,9 @@ struct RobotModel {
   /// gripper touching the part it holds. The obstacle is an index into Scene::obstacles.
   std::vector<std::pair<int, int>> obstacle_collision_excluded;
   int source_line = 0;
+  /// A planar base declared in the scene (issue 16), else empty (dkp/ then infers one from two
+  /// prismatic dimensions along world x and y).
+  std::optional<PlanarBase> planar_base;
 
   int num_dofs() const { return static_cast<int>(dofs.size()); }
   int num_joints() const { return static_cast<int>(joints.size()); }
@@ -226,10 +242,26 @@ struct Task {
   /// `priority` of <task>: in a team plan (teams/teams.h) a higher value is planned first.
   std::optional<int> priority;
   int source_line = 0;
+
+  // --- Velocities at the ends (issue 16; seed 002's worlds start moving) ---
+  // The base-point planner needs rest at both ends (section 4.5) and refuses a task that gives
+  // another velocity; DKP (dkp/dkp.h) starts from v_start and, with goal_velocity_free, arrives
+  // at whatever speed it has (the paper's study), else at v_goal.
+  Eigen::VectorXd v_start;          ///< per Dof [rad/s | m/s]; empty = at rest
+  Eigen::VectorXd v_goal;           ///< per Dof [rad/s | m/s]; empty = at rest
+  bool goal_velocity_free = false;  ///< the goal is a position only (`<goal velocity="free">`)
+  /// True when the task starts and ends at rest (what the base-point planner needs).
+  bool at_rest_at_both_ends() const {
+    return !goal_velocity_free && (v_start.size() == 0 || v_start.isZero(0)) && (v_goal.size() == 0 || v_goal.isZero(0));
+  }
 };
 
 enum class TrajectoryType { CubicPointToPoint, BangBangPointToPoint, BangBangPath };
 enum class SearchStrategy { BottomUp, TopDown, Best };
+/// The planner of a task: the dissertation's base-point search (planner/) or DKP (dkp/, seed 002).
+enum class PlannerKind { BasePoints, Dkp };
+/// DKP's exploration modes (seed 002, section IV-D): A* with bias 1, bias 10, backtracking.
+enum class DkpMode { Optimal, Greedy, Backtracking };
 
 /// Every parameter of Table 8.1, with the dissertation's defaults (Table 9.1, converted to SI).
 struct PlannerParameters {
@@ -251,6 +283,10 @@ struct PlannerParameters {
   int random_set = 25;               ///< random trajectories generated before the best is taken
   double time_limit = kInfinity;     ///< wall-clock limit [s]; stops with the best trajectory so far
   std::uint64_t seed = 1;
+
+  // --- Which planner, and DKP's parameters (issue 16; seed 002, dkp/dkp.h) ---
+  PlannerKind planner = PlannerKind::BasePoints;
+  DkpMode dkp_mode = DkpMode::Optimal;
 };
 
 /// Camera for rendered frames; `automatic` frames the scene's bounding box.

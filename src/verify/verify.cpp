@@ -111,10 +111,15 @@ void validate_samples(const RobotModel& robot, const SampledTrajectory& s) {
 /// Rest at start and goal, at the task's times and configurations. Tolerances: 1e-9 of the
 /// values' scale absorbs decimal round trips through the CSV (17 significant digits).
 /// Excess: the absolute difference [s | rad | m | rad/s | m/s].
-void check_rest(Recorder& rec, const Task& task, const RobotModel& robot, const SampledTrajectory& s) {
+/// Issue 16: the task's start and goal velocities replace rest where given (a free goal velocity
+/// is not checked), and with the DKP planner the goal time is the latest arrival: the trajectory
+/// may end earlier (DKP arrives as early as it finds).
+void check_rest(Recorder& rec, const Task& task, const RobotModel& robot, const SampledTrajectory& s,
+                bool arrival_by_goal_time) {
   auto near = [](double a, double b) { return std::abs(a - b) <= 1e-9 * (1 + std::abs(a) + std::abs(b)); };
   const double t0 = s.t.front(), t1 = s.t.back();
-  if (!near(t0, task.t_start) || !near(t1, task.t_goal))
+  const bool end_ok = near(t1, task.t_goal) || (arrival_by_goal_time && t1 < task.t_goal);
+  if (!near(t0, task.t_start) || !end_ok)
     rec.add(Violation::Kind::Rest, t0, t0, std::max(std::abs(t0 - task.t_start), std::abs(t1 - task.t_goal)), [&] {
       return "trajectory spans [" + fmt(t0) + ", " + fmt(t1) + "] s, the task [" + fmt(task.t_start) + ", " +
              fmt(task.t_goal) + "] s";
@@ -128,10 +133,15 @@ void check_rest(Recorder& rec, const Task& task, const RobotModel& robot, const 
     if (!near(q1, task.q_goal[d]))
       rec.add(Violation::Kind::Rest, t1, q1, std::abs(q1 - task.q_goal[d]),
               [&] { return "'" + name + "' ends at " + fmt(q1) + ", the task at " + fmt(task.q_goal[d]); });
-    const double v0 = s.states.front().qd[d], v1 = s.states.back().qd[d];
-    if (std::abs(v0) > 1e-9 || std::abs(v1) > 1e-9)
+    const double w0 = task.v_start.size() ? task.v_start[d] : 0.0, w1 = task.v_goal.size() ? task.v_goal[d] : 0.0;
+    const double v0 = s.states.front().qd[d] - w0;
+    const double v1 = task.goal_velocity_free ? 0.0 : s.states.back().qd[d] - w1;
+    if (std::abs(v0) > 1e-9 * (1 + std::abs(w0)) || std::abs(v1) > 1e-9 * (1 + std::abs(w1)))
       rec.add(Violation::Kind::Rest, std::abs(v0) > 1e-9 ? t0 : t1, std::max(std::abs(v0), std::abs(v1)),
-              std::max(std::abs(v0), std::abs(v1)), [&] { return "'" + name + "' is not at rest at the start or goal"; });
+              std::max(std::abs(v0), std::abs(v1)), [&] {
+                return task.at_rest_at_both_ends() ? "'" + name + "' is not at rest at the start or goal"
+                                                   : "'" + name + "' does not have the task's velocity at the start or goal";
+              });
   }
 }
 
@@ -357,7 +367,7 @@ VerifyResult verify_trajectory(const Scene& scene, int task_index, const Sampled
   VerifyResult result;
   Recorder rec(result);
   result.samples = static_cast<long long>(s.t.size());
-  check_rest(rec, task, robot, s);
+  check_rest(rec, task, robot, s, scene.parameters.planner == PlannerKind::Dkp);
   const Eigen::VectorXd acc = sampled_acceleration_bound(robot, s);
   std::vector<char> joined(s.t.size() - 1, 1);
   // The termination condition is asked every 1024 samples and before each whole-trajectory

@@ -1,0 +1,137 @@
+// `tvplan plan --planner dkp`: DKP (seed 002) through the same outputs as the base-point planner.
+#include <chrono>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/outputs.h"
+#include "dkp/dkp.h"
+#include "dynamics/dynamics.h"
+#include "io/io.h"
+#include "render/render.h"
+#include "verify/verify.h"
+
+namespace tvplan::cli {
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json dkp_verification_json(const VerifyResult& v) {
+  nlohmann::json violations = nlohmann::json::array();
+  for (const auto& x : v.violations)
+    violations.push_back({{"kind", to_string(x.kind)}, {"t", x.t}, {"count", x.count}, {"message", x.message}});
+  return {{"ok", v.ok}, {"samples", v.samples}, {"intervals_checked", v.intervals_checked},
+          {"max_relative_effort", v.max_relative_effort}, {"violations", violations}};
+}
+
+nlohmann::json dkp_parameters_json(const DkpParameters& p, double precision) {
+  return {{"mode", to_string(p.mode)},        {"bias", p.bias},
+          {"durations_s", p.durations},       {"step_s", p.step},
+          {"max_iterations", p.max_iterations}, {"clearance_m", p.clearance},
+          {"quadtree_depth", p.quadtree_depth}, {"directions", p.directions},
+          {"virtual_obstacle_size", p.size},  {"trigger", p.trigger},
+          {"precision_m", precision}};
+}
+
+}  // namespace
+
+int run_dkp_plan(const PlanCommandOptions& o, const Scene& scene) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point start = Clock::now();
+  const TerminationCondition stop =
+      TerminationCondition::either(signal_termination(), TerminationCondition::after(scene.parameters.time_limit));
+  const Task& task = scene.tasks[static_cast<size_t>(o.task)];
+  const RobotModel& robot = scene.robots[static_cast<size_t>(task.robot)];
+  StagedOutputs out(o.out_dir.empty() ? fs::path("out") / scene.name : fs::path(o.out_dir));
+
+  DkpOptions options;
+  options.parameters = dkp_parameters(scene.parameters.dkp_mode);
+  options.precision = scene.parameters.precision;
+  options.moving_bodies = other_robots_at_rest(scene, o.task);
+  options.termination = stop;
+  set_phase("planning");
+  const DkpResult result = plan_dkp(scene, o.task, options);
+  throw_if_interrupted();
+
+  const std::string stem = plan_output_stem(scene, o.task);
+  nlohmann::json summary = {{"tvplan_version", TVPLAN_VERSION},
+                            {"scene", o.scene},
+                            {"task", o.task},
+                            {"robot", robot.name},
+                            {"planner", "dkp"},
+                            {"planner_status", to_string(result.status)},
+                            {"message", result.message},
+                            {"parameters", dkp_parameters_json(options.parameters, options.precision)},
+                            {"statistics",
+                             {{"wall_time_s", result.statistics.wall_seconds},
+                              {"iterations", result.statistics.iterations},
+                              {"nodes", result.statistics.nodes},
+                              {"duplicates", result.statistics.duplicates},
+                              {"collision_checks", result.statistics.collision_checks},
+                              {"collision_rejected", result.statistics.collision_rejected},
+                              {"backtracks", result.statistics.backtracks},
+                              {"point_tests", result.statistics.point_tests}}}};
+  const Eigen::Vector2d from(task.q_start[result.robot.dof_x], task.q_start[result.robot.dof_y]);
+  const Eigen::Vector2d to(task.q_goal[result.robot.dof_x], task.q_goal[result.robot.dof_y]);
+  summary["straight_line_duration_s"] = (to - from).norm() / result.robot.max_speed;
+  bool solved = false;
+  std::vector<std::string> written;
+  if (result.status == DkpStatus::Solved) {
+    set_phase("verifying the trajectory");
+    const auto trajectory = make_dkp_trajectory(robot, task, result.robot, result.pieces);
+    SampledTrajectory samples = sample_trajectory(*trajectory, o.dt);
+    add_efforts(robot, scene.gravity, samples);
+    tvplan::VerifyOptions v;
+    v.precision = scene.parameters.precision;
+    v.trajectory_type = trajectory->type();
+    v.moving_bodies = options.moving_bodies;
+    v.termination = stop;
+    const VerifyResult verification = verify_trajectory(scene, o.task, samples, v);
+    throw_if_interrupted();
+    solved = verification.ok;
+    summary["verification"] = dkp_verification_json(verification);
+    summary["arrival_s"] = result.arrival;
+    summary["duration_s"] = result.arrival - task.t_start;
+    summary["subtrajectories"] = result.pieces.size();
+    set_phase("writing the trajectory");
+    write_file_atomically(out.path(stem + ".csv").string(), [&](std::ostream& f) { write_trajectory_csv(f, robot, samples); });
+    write_file_atomically(out.path(stem + ".basepoints.csv").string(),
+                          [&](std::ostream& f) { write_basepoints_csv(f, robot, trajectory->base_points()); });
+    written = {out.final_path(stem + ".csv").string(), out.final_path(stem + ".basepoints.csv").string()};
+    if (o.render.enabled) {
+      set_phase("drawing the pictures");
+      std::string note;
+      for (auto& p : write_run_pictures(scene, o.task, samples, &trajectory->base_points(), o.render, out, stop, note))
+        written.push_back(p);
+      if (note.empty() && is_planar_robot(robot)) {
+        const RobotMotionView view{&robot, &samples};
+        TeamPathsOptions paths;
+        paths.title = scene.name + " - DKP path (" + to_string(options.parameters.mode) + ", colour: time)";
+        render_team_paths(scene, {view}, paths, out.path(stem + "-path.png").string());
+        written.push_back(out.final_path(stem + "-path.png").string());
+      }
+      if (!note.empty()) summary["pictures_note"] = note;
+    }
+    for (const auto& x : verification.violations)
+      std::cout << "  VIOLATION (" << to_string(x.kind) << ") at t = " << x.t << " s: " << x.message << "\n";
+  }
+  summary["status"] = solved ? "solved" : result.status == DkpStatus::Solved ? "not solved (verify rejected it)"
+                                                                                : "not solved";
+  summary["solved"] = solved;
+  summary["outputs"] = written;
+  summary["timings_s"] = {{"total", std::chrono::duration<double>(Clock::now() - start).count()}};
+  write_file_atomically(out.path(stem + ".summary.json").string(), [&](std::ostream& f) { f << summary.dump(2) << "\n"; });
+  throw_if_interrupted();
+  out.commit();
+  std::cout << scene.name << ": DKP (" << to_string(options.parameters.mode) << ") " << summary["status"].get<std::string>()
+            << ": " << result.message << "; " << result.statistics.iterations << " propagations, "
+            << result.statistics.collision_checks << " subtrajectories checked, " << std::fixed << std::setprecision(3)
+            << result.statistics.wall_seconds << std::defaultfloat << " s\n  wrote";
+  for (const auto& p : written) std::cout << " " << p;
+  std::cout << " " << out.final_path(stem + ".summary.json").string() << "\n";
+  return solved ? kExitOk : kExitNotSolved;
+}
+
+}  // namespace tvplan::cli

@@ -1,0 +1,135 @@
+// tvplan — DKP, deterministic kinodynamic planning for flat robots (seed 002).
+//
+// A second planner, beside the dissertation's base-point search (planner/), for robots whose
+// configuration is a position in the plane (a disk, or any footprint that translates): an
+// exploration tree whose branches are quadratic subtrajectories p(τ) = p0 + v0·τ + a·τ²/2 of
+// constant acceleration a (section III-A). The parameter space E(T) is the set of accelerations
+// a whose subtrajectory of duration T keeps |a| ≤ A+, |v| ≤ S+ and clears every obstacle at the
+// instants k·step (III-B, III-C); the propagation takes from it, per duration (0.5, 1, 1.5, 2 s
+// in the paper, III-F), the point nearest the goal (III-E); the selection is A*-like on
+// f = g + bias·h (IV-A), with bias 1 (optimal), 10 (greedy), or a backtracking mode that re-
+// propagates a dead branch's parent with virtual obstacles (IV-D). Each subtrajectory taken is
+// checked by the project's collision test with exact safety distances (rating/collision_rating.h)
+// before the tree grows from it, so a path DKP returns is free between its sampled instants too.
+//
+// Deviation (stated where made): g is the elapsed time and h a lower bound of the time left (the
+// time-optimal motion along the line to the goal under A+ and S+, from the velocity's component
+// along it), so that bias 1 finds the earliest arrival the tree holds; the paper's study used
+// the branch's length and the Euclidean distance, which agree with times at full speed.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/model.h"
+#include "termination/termination.h"
+#include "trajectory/trajectory.h"
+
+namespace tvplan {
+
+/// DKP's parameters (seed 002, sections III–VI); dkp_parameters(mode) gives the paper's.
+struct DkpParameters {
+  DkpMode mode = DkpMode::Optimal;
+  double bias = 1;                                ///< f = g + bias·h (IV-A): 1 optimal, 10 greedy
+  std::vector<double> durations{0.5, 1, 1.5, 2};  ///< subtrajectory durations T [s] (III-F, Table II)
+  double step = 0.1;           ///< [s] instants at which E(T) is built (III-C "step")
+  int max_iterations = 500;    ///< propagations before giving up (VI-A)
+  double clearance = 0.1;      ///< [m] added to the robot's radius around obstacles (the "security distance", III-D)
+  int quadtree_depth = 6;      ///< levels of the quadtree over [−A+, A+]² (III-E)
+  /// Extra targets per duration besides the goal: the points of E nearest A+·(cos θ, sin θ) for
+  /// this many θ evenly spread (0: the paper's one locally optimal subtrajectory per duration).
+  /// tvplan's addition for diversity, like the paper's "various locally optimal subtrajectories".
+  int directions = 0;
+  double size = 10;            ///< minimal virtual-obstacle radius T·S+/size (IV-D, V-C)
+  int trigger = 4;             ///< backtracks at one node before it is removed too (IV-D)
+  double position_resolution = 0.25;  ///< [m] duplicate filter on endpoints (IV-A)
+  double speed_resolution = 0.25;      ///< [m/s] duplicate filter on end velocities (IV-A)
+};
+/// The paper's parameters for a mode: optimal bias 1, greedy bias 10, durations 0.5–2 s;
+/// backtracking bias 1 with 0.5 s subtrajectories (Table II).
+DkpParameters dkp_parameters(DkpMode mode);
+const char* to_string(DkpMode mode);
+
+/// One subtrajectory: p(τ) = p0 + v0·τ + a·τ²/2 for τ ∈ [0, duration], starting at t0.
+/// Positions are in the robot's planar coordinates, its (x, y) configuration dimensions [m].
+struct QuadraticPiece {
+  double t0 = 0;                  ///< [s]
+  double duration = 0;            ///< [s]
+  Eigen::Vector2d p0{0, 0};       ///< [m]
+  Eigen::Vector2d v0{0, 0};       ///< [m/s]
+  Eigen::Vector2d a{0, 0};        ///< [m/s²]
+  Eigen::Vector2d position(double tau) const { return p0 + v0 * tau + 0.5 * a * tau * tau; }
+  Eigen::Vector2d velocity(double tau) const { return v0 + a * tau; }
+};
+
+/// How a robot is flat for DKP: its planar dimensions and bounds, and its footprint.
+struct PlanarRobot {
+  int dof_x = -1, dof_y = -1;
+  int dof_heading = -1;               ///< held at the start's value (DKP plans the translation)
+  Eigen::Vector3d e_x{1, 0, 0}, e_y{0, 1, 0};  ///< world directions of +x and +y
+  double max_speed = kInfinity;       ///< S+ [m/s]
+  double max_acceleration = kInfinity; ///< A+ [m/s²]
+  Eigen::Vector3d reference_W{0, 0, 0}; ///< footprint centre in the world at the task's start [m]
+  double radius = 0;        ///< every point of the robot within this of the reference axis [m]
+  /// A disk of this radius about the reference point is inside the robot at height reference_W.z
+  /// (one vertical cylinder or a sphere), 0 if tvplan cannot say: what the braking proof needs.
+  double inner_radius = 0;
+  double z_lo = 0, z_hi = 0;          ///< the robot's height range [m]
+};
+/// The robot of `task` as a flat robot: planar_base if the scene declares one, else two
+/// prismatic dimensions that translate every link with geometry along orthogonal horizontal
+/// directions (S+ and A+ the smaller of their speed and acceleration limits). Every other
+/// dimension must keep its start value at the goal. Throws InputError naming the task's line.
+PlanarRobot planar_robot(const Scene& scene, int task);
+
+enum class DkpStatus {
+  Solved,            ///< a trajectory to the goal, checked free with the exact safety distances
+  ProvenInfeasible,  ///< the braking check: every motion from the start collides (see below)
+  Exhausted,         ///< the tree cannot grow any more ("DKP fails" in Table II)
+  IterationLimit,    ///< max_iterations propagations without reaching the goal ("not finished")
+  Stopped,           ///< the termination condition said stop
+};
+const char* to_string(DkpStatus status);
+
+struct DkpStatistics {
+  int iterations = 0;          ///< propagations (parameter spaces built from a node)
+  long long nodes = 0;         ///< subtrajectories added to the tree
+  long long duplicates = 0;    ///< children dropped by the duplicate filter
+  long long collision_checks = 0;    ///< subtrajectories checked by the exact collision test
+  long long collision_rejected = 0;  ///< of which not proven free (dropped)
+  long long backtracks = 0;    ///< virtual obstacles added (backtracking mode)
+  long long point_tests = 0;   ///< accelerations tested against all constraints
+  double wall_seconds = 0;     ///< [s]
+};
+
+struct DkpResult {
+  DkpStatus status = DkpStatus::Exhausted;
+  std::string message;               ///< what happened, for people
+  std::vector<QuadraticPiece> pieces; ///< the path, start to goal (Solved only)
+  double arrival = 0;                ///< [s] time at the goal (Solved only)
+  DkpStatistics statistics;
+  PlanarRobot robot;
+};
+
+struct DkpOptions {
+  DkpParameters parameters;
+  double precision = 0.01;             ///< p [m] of the exact collision check (the scene's)
+  std::vector<Obstacle> moving_bodies; ///< besides the scene's obstacles
+  TerminationCondition termination = TerminationCondition::never();
+};
+
+/// Plans task `task` of `scene` with DKP from q_start (moving at v_start) to q_goal, arriving by
+/// t_goal at the earliest time the search finds (at v_goal, or at any velocity when the task's
+/// goal velocity is free). Before searching, the braking check: if at some instant τ every
+/// position the robot can reach (the disk of radius A+·τ²/2 about p0 + v0·τ) lies within an
+/// obstacle that is a vertical prism across the robot's centre height, by at least the robot's
+/// inner radius, no motion avoids it: ProvenInfeasible, with τ and the obstacle named.
+DkpResult plan_dkp(const Scene& scene, int task, const DkpOptions& options);
+
+/// The exact trajectory of every configuration dimension through the pieces (sections =
+/// pieces; other dimensions held at q_start), for the collision test, sampling and verify.
+std::unique_ptr<Trajectory> make_dkp_trajectory(const RobotModel& robot, const Task& task, const PlanarRobot& planar,
+                                                const std::vector<QuadraticPiece>& pieces);
+
+}  // namespace tvplan

@@ -1,0 +1,432 @@
+// DKP's selection and propagation (seed 002, sections III-E, III-F, IV).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <queue>
+#include <sstream>
+#include <unordered_map>
+
+#include "collision/collision.h"
+#include "dkp/detail/parameter_space.h"
+#include "rating/collision_rating.h"
+
+namespace tvplan {
+
+DkpParameters dkp_parameters(DkpMode mode) {
+  DkpParameters p;
+  p.mode = mode;
+  switch (mode) {
+    case DkpMode::Optimal: p.bias = 1; break;
+    case DkpMode::Greedy: p.bias = 10; break;
+    case DkpMode::Backtracking:  // Table II: bias 1, subtrajectories of 0.5 s
+      p.bias = 1;
+      p.durations = {0.5};
+      break;
+  }
+  return p;
+}
+
+const char* to_string(DkpMode mode) {
+  switch (mode) {
+    case DkpMode::Optimal: return "optimal";
+    case DkpMode::Greedy: return "greedy";
+    case DkpMode::Backtracking: return "backtracking";
+  }
+  return "";
+}
+
+const char* to_string(DkpStatus status) {
+  switch (status) {
+    case DkpStatus::Solved: return "solved";
+    case DkpStatus::ProvenInfeasible: return "proven infeasible";
+    case DkpStatus::Exhausted: return "exhausted";
+    case DkpStatus::IterationLimit: return "iteration limit";
+    case DkpStatus::Stopped: return "stopped";
+  }
+  return "";
+}
+
+namespace {
+
+using namespace dkp_detail;
+
+/// A lower bound of the time [s] to cover distance d ≥ 0 along a line, starting at speed u along
+/// it (|u| ≤ S), with |acceleration| ≤ A and |speed| ≤ S, ending at rest (`stop`) or at any speed:
+/// the time-optimal 1-D motion. The projection of a planar motion onto the line to the goal is
+/// such a motion, so this bounds the planar time from below (an admissible A* heuristic).
+double time_to_go(double d, double u, double A, double S, bool stop) {
+  double t = 0;
+  if (u < 0) t += -u / A, d += u * u / (2 * A), u = 0;  // stop first, having drifted back
+  if (!stop) {
+    const double t1 = (S - u) / A, d1 = (u + S) / 2 * t1;
+    if (d1 >= d) return t + (-u + std::sqrt(u * u + 2 * A * d)) / A;
+    return t + t1 + (d - d1) / S;
+  }
+  const double braking = u * u / (2 * A);
+  if (braking > d) {  // overshoot: brake, then come back by e from rest to rest
+    const double e = braking - d;
+    const double back = std::sqrt(e * A) <= S ? 2 * std::sqrt(e / A) : e / S + S / A;
+    return t + u / A + back;
+  }
+  const double peak = std::sqrt((2 * A * d + u * u) / 2);
+  if (peak <= S) return t + (peak - u) / A + peak / A;
+  return t + (S - u) / A + S / A + (d - (S * S - u * u) / (2 * A) - S * S / (2 * A)) / S;
+}
+
+struct Node {
+  int parent = -1;
+  std::vector<QuadraticPiece> pieces;  ///< from the parent's end (a goal node may have two); root: none
+  NodeState end;
+  double g = 0;      ///< [s] since the task's start
+  double f = 0;
+  bool goal = false;
+  bool checked = false, free = true;
+  int backtracks = 0;
+  std::vector<VirtualObstacle> virtual_obstacles;  ///< added at this node, inherited by its branch
+  std::vector<int> children;
+  size_t next_child = 0;
+  bool propagated = false;
+  std::array<long long, 4> key{};
+};
+
+struct KeyHash {
+  size_t operator()(const std::array<long long, 4>& k) const {
+    size_t h = 1469598103934665603ull;
+    for (long long x : k) h = (h ^ static_cast<size_t>(x)) * 1099511628211ull;
+    return h;
+  }
+};
+
+class Search {
+ public:
+  Search(const Scene& scene, int task, const DkpOptions& options)
+      : scene_(scene),
+        task_(scene.tasks[static_cast<size_t>(task)]),
+        robot_model_(scene.robots[static_cast<size_t>(task_.robot)]),
+        o_(options),
+        P_(options.parameters),
+        planar_(planar_robot(scene, task)),
+        world_(make_planar_world(scene, task, planar_, options.moving_bodies)),
+        collision_(make_collision_world(scene, task_.robot, options.moving_bodies)),
+        data_(make_collision_rating_data(collision_)) {
+    auto planar_of = [&](const Eigen::VectorXd& v) {
+      return v.size() == 0 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(v[planar_.dof_x], v[planar_.dof_y]);
+    };
+    goal_ = planar_of(task_.q_goal);
+    goal_velocity_ = planar_of(task_.v_goal);
+    Node root;
+    root.end = NodeState{task_.t_start, planar_of(task_.q_start), planar_of(task_.v_start)};
+    root.checked = true;
+    nodes_.push_back(root);
+    if (P_.durations.empty()) throw InputError("DKP: no subtrajectory durations");
+    max_duration_ = *std::max_element(P_.durations.begin(), P_.durations.end());
+  }
+
+  DkpResult run() {
+    const auto start = std::chrono::steady_clock::now();
+    DkpResult r;
+    r.robot = planar_;
+    const NodeState& s0 = nodes_[0].end;
+    if (s0.v0.norm() > planar_.max_speed * (1 + 1e-12))
+      throw InputError(scene_.source_file, task_.source_line, "DKP: the start velocity exceeds the robot's speed bound");
+    if (std::string proof = braking_proof(); !proof.empty()) {
+      r.status = DkpStatus::ProvenInfeasible;
+      r.message = proof;
+    } else {
+      const int goal = P_.mode == DkpMode::Backtracking ? backtracking(r) : best_first(r);
+      if (goal >= 0) {
+        r.status = DkpStatus::Solved;
+        for (int n = goal; n > 0; n = nodes_[static_cast<size_t>(n)].parent) {
+          const auto& pieces = nodes_[static_cast<size_t>(n)].pieces;
+          r.pieces.insert(r.pieces.begin(), pieces.begin(), pieces.end());
+        }
+        r.arrival = nodes_[static_cast<size_t>(goal)].end.t0;
+        std::ostringstream m;
+        m << "reached the goal at t = " << r.arrival << " s in " << r.pieces.size() << " subtrajectories";
+        r.message = m.str();
+      }
+    }
+    stats_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.statistics = stats_;
+    return r;
+  }
+
+ private:
+  // --- The braking check (issue 16; Table II's failures) ---
+  // At τ every reachable position lies in the disk of radius A+·τ²/2 about p0 + v0·τ. The signed
+  // distance to a convex polygon is 1-Lipschitz, so if it is below r_in − A+·τ²/2 at the centre,
+  // the robot's inner disk overlaps the prism's footprint wherever it is: a collision whatever
+  // the braking. Tested at instants 0.01 s apart (each instant is a proof on its own).
+  std::string braking_proof() const {
+    const double r_in = planar_.inner_radius, A = planar_.max_acceleration;
+    if (r_in <= 0) return "";
+    const NodeState& s = nodes_[0].end;
+    double reach = 0;
+    for (const PlanarShape& sh : world_.shapes) reach = std::max(reach, sh.reach);
+    const double tau_end = std::min(std::sqrt(2 * (r_in + reach) / A), task_.t_goal - s.t0);
+    ShapeAt at;
+    for (int k = 1; k * 0.01 <= tau_end + 1e-12; ++k) {
+      const double tau = k * 0.01, rho = 0.5 * A * tau * tau;
+      const Eigen::Vector2d c = s.p0 + s.v0 * tau;
+      for (const PlanarShape& sh : world_.shapes) {
+        shape_at(world_, sh, s.t0 + tau, at);
+        if (!at.prism_at_centre || !at.meets) continue;
+        if (signed_distance(at.polygon, c) + rho < r_in) {
+          std::ostringstream m;
+          m << "proven infeasible: moving at (" << s.v0.x() << ", " << s.v0.y() << ") m/s, the robot meets obstacle '"
+            << world_.obstacles[static_cast<size_t>(sh.obstacle)]->name << "' by t = " << s.t0 + tau
+            << " s however it brakes (|a| <= " << A << " m/s^2)";
+          return m.str();
+        }
+      }
+    }
+    return "";
+  }
+
+  // --- The exact collision check of a subtrajectory taken (chapter 7's test, sound between instants) ---
+  bool check(int n) {
+    Node& node = nodes_[static_cast<size_t>(n)];
+    if (node.checked) return node.free;
+    node.checked = true;
+    ++stats_.collision_checks;
+    const auto trajectory = make_dkp_trajectory(robot_model_, task_, planar_, node.pieces);
+    for (int s = 0; s < trajectory->num_sections() && node.free; ++s)
+      node.free = first_collision(collision_, data_, *trajectory, s, o_.precision).status == SectionCollision::Status::Free;
+    if (!node.free) ++stats_.collision_rejected;
+    return node.free;
+  }
+
+  std::vector<VirtualObstacle> inherited_virtual_obstacles(int n) const {
+    std::vector<VirtualObstacle> v;
+    for (; n >= 0; n = nodes_[static_cast<size_t>(n)].parent) {
+      const auto& own = nodes_[static_cast<size_t>(n)].virtual_obstacles;
+      v.insert(v.end(), own.begin(), own.end());
+    }
+    return v;
+  }
+
+  /// h of IV-A: the time-optimal 1-D motion along the line to the goal (time_to_go).
+  double heuristic(const NodeState& s) const {
+    const Eigen::Vector2d to = goal_ - s.p0;
+    const double d = to.norm();
+    if (d == 0) return task_.goal_velocity_free ? 0 : time_to_go(0, 0, planar_.max_acceleration, planar_.max_speed, true) +
+                                                         s.v0.norm() / planar_.max_acceleration;
+    const double u = s.v0.dot(to) / d;
+    const bool stop = !task_.goal_velocity_free && goal_velocity_.isZero(0);
+    return time_to_go(d, u, planar_.max_acceleration, planar_.max_speed, stop);
+  }
+
+  std::array<long long, 4> key_of(const NodeState& s) const {
+    auto q = [](double x, double r) { return static_cast<long long>(std::floor(x / r)); };
+    return {q(s.p0.x(), P_.position_resolution), q(s.p0.y(), P_.position_resolution),
+            q(s.v0.x(), P_.speed_resolution), q(s.v0.y(), P_.speed_resolution)};
+  }
+
+  /// Adds a child of n made of `pieces`; returns its index or −1 if the duplicate filter drops it.
+  int add_child(int n, std::vector<QuadraticPiece> pieces, bool goal) {
+    Node c;
+    c.parent = n;
+    const QuadraticPiece& last = pieces.back();
+    c.end = NodeState{last.t0 + last.duration, last.position(last.duration), last.velocity(last.duration)};
+    c.g = c.end.t0 - task_.t_start;
+    c.goal = goal;
+    c.f = c.g + (goal ? 0.0 : P_.bias * heuristic(c.end));
+    c.pieces = std::move(pieces);
+    c.key = key_of(c.end);
+    if (!goal) {
+      auto [it, fresh] = seen_.emplace(c.key, c.end.t0);
+      if (!fresh) {
+        if (it->second <= c.end.t0 + 1e-12) {
+          ++stats_.duplicates;
+          return -1;
+        }
+        it->second = c.end.t0;
+      }
+    }
+    nodes_.push_back(std::move(c));
+    ++stats_.nodes;
+    return static_cast<int>(nodes_.size()) - 1;
+  }
+
+  /// The propagation (III-E, III-F): per duration T the point of E(T) nearest the goal's
+  /// acceleration a* = 2(g − p0 − v0·T)/T² (the goal itself when a* ∈ E(T) and the goal velocity
+  /// is free), and the points nearest A+·(cos θ, sin θ); then, for a goal velocity, the
+  /// two-subtrajectory arrivals. Returns the children.
+  std::vector<int> propagate(int n) {
+    ++stats_.iterations;
+    const NodeState s = nodes_[static_cast<size_t>(n)].end;
+    const std::vector<VirtualObstacle> virtuals = inherited_virtual_obstacles(n);
+    const Constraints c = make_constraints(world_, s, max_duration_, P_, virtuals);
+    std::vector<int> children;
+    const double A = planar_.max_acceleration;
+    auto piece = [&](const NodeState& from, double T, const Eigen::Vector2d& a) {
+      return QuadraticPiece{from.t0, T, from.p0, from.v0, a};
+    };
+    if (task_.goal_velocity_free) {
+      // The goal reached by one subtrajectory of any duration k·step up to the longest: an arrival
+      // as early as the instants allow (the durations of III-F diversify the tree; the goal
+      // needs no such coarse grid).
+      for (int k = 1; k * P_.step <= max_duration_ + 1e-9; ++k) {
+        const double T = k * P_.step;
+        if (s.t0 + T > task_.t_goal + 1e-9) break;
+        const Eigen::Vector2d a_goal = 2 * (goal_ - s.p0 - s.v0 * T) / (T * T);
+        if (a_goal.norm() > A * (1 + 1e-12) || !admissible(c, T, a_goal)) continue;
+        if (int child = add_child(n, {piece(s, T, a_goal)}, true); child >= 0) children.push_back(child);
+        break;  // the earliest
+      }
+    }
+    for (double T : P_.durations) {
+      if (s.t0 + T > task_.t_goal + 1e-9) continue;  // the task's goal time is the latest arrival
+      const Eigen::Vector2d a_goal = 2 * (goal_ - s.p0 - s.v0 * T) / (T * T);
+      std::vector<Eigen::Vector2d> taken;
+      auto take = [&](const std::optional<Eigen::Vector2d>& a, bool goal) {
+        if (!a) return;
+        for (const auto& t : taken)
+          if ((t - *a).norm() < 1e-9) return;
+        taken.push_back(*a);
+        if (int k = add_child(n, {piece(s, T, *a)}, goal); k >= 0) children.push_back(k);
+      };
+      take(nearest_admissible(c, T, a_goal, P_.quadtree_depth), false);
+      for (int i = 0; i < P_.directions; ++i) {
+        const double theta = 2 * M_PI * i / P_.directions;
+        take(nearest_admissible(c, T, A * Eigen::Vector2d(std::cos(theta), std::sin(theta)), P_.quadtree_depth), false);
+      }
+    }
+    if (!task_.goal_velocity_free) arrivals(n, s, c, virtuals, children);
+    stats_.point_tests += c.point_tests;
+    return children;
+  }
+
+  /// Two subtrajectories T1, T2 from s that end at the goal with the goal velocity: linear in
+  /// (a1, a2) for given durations, a1 = 2(g − p0 − v0(T1 + T2/2) − vg·T2/2) / (T1(T1 + T2)),
+  /// a2 = (vg − v0 − a1·T1)/T2 (tvplan's addition: the paper's goal is a position only).
+  void arrivals(int n, const NodeState& s, const Constraints& c, const std::vector<VirtualObstacle>& virtuals,
+                std::vector<int>& children) {
+    const double A = planar_.max_acceleration;
+    // Durations k·step up to the longest, so that the arrival is as early as the instants allow.
+    const int K = static_cast<int>(std::floor(max_duration_ / P_.step + 1e-9));
+    for (int k1 = 1; k1 <= K; ++k1)
+      for (int k2 = 1; k2 <= K; ++k2) {
+        const double T1 = k1 * P_.step, T2 = k2 * P_.step;
+        if (s.t0 + T1 + T2 > task_.t_goal + 1e-9) continue;
+        const Eigen::Vector2d a1 =
+            2 * (goal_ - s.p0 - s.v0 * (T1 + T2 / 2) - goal_velocity_ * T2 / 2) / (T1 * (T1 + T2));
+        const Eigen::Vector2d a2 = (goal_velocity_ - s.v0 - a1 * T1) / T2;
+        if (a1.norm() > A * (1 + 1e-12) || a2.norm() > A * (1 + 1e-12)) continue;
+        if (!admissible(c, T1, a1)) continue;
+        const QuadraticPiece first{s.t0, T1, s.p0, s.v0, a1};
+        const NodeState mid{s.t0 + T1, first.position(T1), first.velocity(T1)};
+        const Constraints c2 = make_constraints(world_, mid, T2, P_, virtuals);
+        const bool ok = admissible(c2, T2, a2);
+        stats_.point_tests += c2.point_tests;
+        if (!ok) continue;
+        QuadraticPiece second{mid.t0, T2, mid.p0, mid.v0, a2};
+        if (int k = add_child(n, {first, second}, true); k >= 0) children.push_back(k);
+      }
+  }
+
+  /// Optimal and greedy modes: A* on f = g + bias·h (IV-A), the earliest f first (ties: the
+  /// older node). Returns the goal node reached, or −1 with r.status set.
+  int best_first(DkpResult& r) {
+    auto later = [&](int a, int b) {
+      const Node &x = nodes_[static_cast<size_t>(a)], &y = nodes_[static_cast<size_t>(b)];
+      if (x.f != y.f) return x.f > y.f;
+      return x.g != y.g ? x.g < y.g : a > b;  // ties: the deeper node, then the older
+    };
+    std::priority_queue<int, std::vector<int>, decltype(later)> open(later);
+    open.push(0);
+    while (!open.empty()) {
+      if (o_.termination()) return fail(r, DkpStatus::Stopped, "stopped");
+      const int n = open.top();
+      open.pop();
+      if (!check(n)) continue;
+      if (nodes_[static_cast<size_t>(n)].goal) return n;
+      if (stats_.iterations >= P_.max_iterations) return fail(r, DkpStatus::IterationLimit, "no goal within the propagations allowed");
+      for (int k : propagate(n)) open.push(k);
+    }
+    return fail(r, DkpStatus::Exhausted, "the exploration tree cannot grow any more");
+  }
+
+  /// Backtracking mode (IV-D): one branch, its best child first; a node with no child left is
+  /// removed and its parent propagated again with a virtual obstacle at the removed end of
+  /// radius T·S+/size, doubled at every further backtrack there; once a node has backtracked
+  /// `trigger` times it is removed too and its own parent gets the next, bigger, obstacle.
+  /// (The OCR does not say how much bigger: doubling is tvplan's reconstruction.)
+  int backtracking(DkpResult& r) {
+    int cur = 0;
+    for (;;) {
+      if (o_.termination()) return fail(r, DkpStatus::Stopped, "stopped");
+      bool dead = !check(cur);
+      if (!dead) {
+        Node& n = nodes_[static_cast<size_t>(cur)];
+        if (n.goal) return cur;
+        if (!n.propagated) {
+          for (int k : n.children) seen_.erase(nodes_[static_cast<size_t>(k)].key);  // the discarded branch
+          if (stats_.iterations >= P_.max_iterations) return fail(r, DkpStatus::IterationLimit, "no goal within the propagations allowed");
+          std::vector<int> children = propagate(cur);
+          std::stable_sort(children.begin(), children.end(), [&](int a, int b) {
+            return nodes_[static_cast<size_t>(a)].f < nodes_[static_cast<size_t>(b)].f;
+          });
+          Node& m = nodes_[static_cast<size_t>(cur)];
+          m.children = std::move(children);
+          m.next_child = 0;
+          m.propagated = true;
+        }
+        Node& m = nodes_[static_cast<size_t>(cur)];
+        if (m.next_child < m.children.size()) {
+          cur = m.children[m.next_child++];
+          continue;
+        }
+      }
+      // cur cannot be pursued: remove it and back up.
+      for (;;) {
+        Node& n = nodes_[static_cast<size_t>(cur)];
+        const int parent = n.parent;
+        if (parent < 0) return fail(r, DkpStatus::Exhausted, "the exploration tree cannot grow any more");
+        seen_.erase(n.key);
+        Node& p = nodes_[static_cast<size_t>(parent)];
+        const double duration = n.pieces.empty() ? P_.durations.front() : n.pieces.back().duration;
+        const double radius = duration * planar_.max_speed / P_.size * std::ldexp(1.0, p.backtracks);
+        p.virtual_obstacles.push_back({n.end.p0, radius});
+        ++p.backtracks;
+        ++stats_.backtracks;
+        cur = parent;
+        if (p.backtracks < P_.trigger) {
+          p.propagated = false;  // propagate again with the virtual obstacle
+          break;
+        }
+      }
+    }
+  }
+
+  int fail(DkpResult& r, DkpStatus status, const std::string& message) {
+    r.status = status;
+    r.message = message;
+    return -1;
+  }
+
+  const Scene& scene_;
+  const Task& task_;
+  const RobotModel& robot_model_;
+  const DkpOptions& o_;
+  const DkpParameters& P_;
+  PlanarRobot planar_;
+  PlanarWorld world_;
+  CollisionWorld collision_;
+  CollisionRatingData data_;
+  std::vector<Node> nodes_;
+  std::unordered_map<std::array<long long, 4>, double, KeyHash> seen_;
+  Eigen::Vector2d goal_, goal_velocity_;
+  double max_duration_ = 0;
+  DkpStatistics stats_;
+};
+
+}  // namespace
+
+DkpResult plan_dkp(const Scene& scene, int task, const DkpOptions& options) {
+  if (task < 0 || task >= static_cast<int>(scene.tasks.size())) throw InputError("DKP: no task " + std::to_string(task));
+  Search search(scene, task, options);
+  return search.run();
+}
+
+}  // namespace tvplan
