@@ -658,3 +658,28 @@ TEST(CliConveyor, TheConveyorExamplePlansAndVerifies) {
   Exec verify = run("verify " + scene + " " + (d / "conveyor.csv").string());
   EXPECT_EQ(verify.status, 0) << verify.output;
 }
+
+// ---------------------------------------------------------------------------------------------
+// DKP, the second planner (issue 16, seed 002).
+
+TEST(CliDkp, PlansWritesTheSameOutputsAndAPathPicture) {
+  const fs::path out = out_dir();
+  const Exec r = run("plan " + src("scenes/mobile/disk-among-moving-disks.xml") + " -q -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {".csv", ".basepoints.csv", ".summary.json", "-scene.png", "-torque.png", "-path.png"})
+    EXPECT_TRUE(fs::exists(out / (std::string("disk-among-moving-disks") + f))) << f;
+  const auto summary = nlohmann::json::parse(slurp(out / "disk-among-moving-disks.summary.json"));
+  EXPECT_EQ(summary["planner"], "dkp");
+  EXPECT_EQ(summary["verification"]["ok"], true);
+  // verify needs to be told that the arrival may come before the goal time.
+  const std::string csv = (out / "disk-among-moving-disks.csv").string();
+  EXPECT_EQ(run("verify --planner dkp " + src("scenes/mobile/disk-among-moving-disks.xml") + " " + csv).status, 0);
+}
+
+TEST(CliDkp, TheBasePointPlannerRefusesAStartVelocity) {
+  const Exec r = run("plan --planner base_points " + src("scenes/mobile/disk-among-moving-disks.xml") + " -q --no-render -o " +
+                     out_dir().string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("disk-among-moving-disks.xml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("needs the robot at rest"), std::string::npos) << r.output;
+}

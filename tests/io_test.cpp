@@ -689,7 +689,9 @@ const std::vector<std::string> kBadScenes = {
     // Limits (issue 20): inputs implying absurd work or memory, and short messages.
     "limit_box_too_large", "limit_coordinate_too_far", "limit_formula_period", "limit_goal_time",
     "limit_precision_below_extent", "limit_precision_too_small", "limit_random_set", "limit_scene_triangles", "limit_segments",
-    "limit_time_distance", "long_configuration_echo", "utf16_scene"};
+    "limit_time_distance", "long_configuration_echo", "utf16_scene",
+    // Issue 16: velocities at the ends of a task.
+    "start_velocity_above_bound"};
 
 INSTANTIATE_TEST_SUITE_P(Files, IoBadScene, ::testing::ValuesIn(kBadScenes),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });

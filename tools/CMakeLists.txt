@@ -26,3 +26,7 @@ if(TVPLAN_OMPL_PEER)
   target_link_libraries(ompl_peer PRIVATE tvplan_core CLI11::CLI11 ${OMPL_LIBRARIES})
   target_compile_definitions(ompl_peer PRIVATE TVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# seed 002's DKP study (tools/bench-dkp runs it): a plain program with a cairo plot.
+add_executable(dkp_bench ${CMAKE_CURRENT_SOURCE_DIR}/dkp_bench.cpp)
+target_link_libraries(dkp_bench PRIVATE tvplan_core CLI11::CLI11 PkgConfig::CAIRO)

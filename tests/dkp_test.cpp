@@ -1,0 +1,204 @@
+// Tests of DKP (seed 002; src/dkp): the parameter space against brute force, bounds at dense
+// samples, the exact collision check and verify, determinism, the braking check.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "dkp/detail/parameter_space.h"
+#include "dkp/dkp.h"
+#include "io/io.h"
+#include "verify/verify.h"
+
+using namespace tvplan;
+using namespace tvplan::dkp_detail;
+
+namespace {
+
+/// A disk robot (vertical cylinder, radius 0.3 m) on x, y in [-5, 5] m with |v|, |a| ≤ 1, among
+/// `obstacles` (XML), with the task's start and goal elements as given.
+Scene disk_scene(const std::string& obstacles, const std::string& start, const std::string& goal) {
+  std::ostringstream s;
+  s << R"(<scene><units length="m" angle="deg"/><parameters planner="dkp"/>
+  <robot name="disk"><origin xyz="0 0 0.2"/><link name="base"/><link name="carriage"/>
+    <link name="body"><cylinder radius="0.3" length="0.4" rpy="0 90 0"/><inertial mass="20" inertia="0.5 0 0 0.5 0 0.9"/></link>
+    <joint name="x" type="prismatic" parent="base" child="carriage"><origin rpy="0 90 0"/>
+      <limit lower="-5" upper="5" effort="1000" velocity="1" acceleration="1"/></joint>
+    <joint name="y" type="prismatic" parent="carriage" child="body"><origin rpy="-90 0 0"/>
+      <limit lower="-5" upper="5" effort="1000" velocity="1" acceleration="1"/></joint>
+  </robot>)"
+    << obstacles << "<task name=\"t\">" << start << goal << "</task></scene>";
+  return parse_scene(s.str(), "dkp_test.xml");
+}
+
+const char* kPosts = R"(
+  <obstacle name="post"><cylinder radius="0.4" length="1"/><pose x="0" y="0.2" z="0.5"/></obstacle>
+  <obstacle name="crate"><box size="0.6 1.2 1"/><pose x="-1.5" y="-1" z="0.5" yaw="30"/></obstacle>
+  <obstacle name="walker"><cylinder radius="0.3" length="1"/>
+    <formula x="1.5" y="-3 + 0.8*t" z="0.5"><max_speed translational="0.8" rotational="0"/></formula></obstacle>)";
+
+DkpResult plan(const Scene& scene, DkpMode mode) {
+  DkpOptions o;
+  o.parameters = dkp_parameters(mode);
+  o.precision = scene.parameters.precision;
+  return plan_dkp(scene, 0, o);
+}
+
+}  // namespace
+
+// The robot as DKP sees it: the cylinder's radius inside, its 16-gon's corner radius around.
+TEST(Dkp, PlanarRobotFromTwoPrismaticDimensions) {
+  const Scene scene = disk_scene("", R"(<start t="0" q="0 0"/>)", R"(<goal t="10" q="1 1"/>)");
+  const PlanarRobot r = planar_robot(scene, 0);
+  EXPECT_EQ(r.dof_x, 0);
+  EXPECT_EQ(r.dof_y, 1);
+  EXPECT_DOUBLE_EQ(r.max_speed, 1);
+  EXPECT_DOUBLE_EQ(r.max_acceleration, 1);
+  EXPECT_DOUBLE_EQ(r.inner_radius, 0.3);
+  EXPECT_NEAR(r.radius, 0.3 / std::cos(M_PI / 16), 1e-9);
+  EXPECT_NEAR(r.e_x.x(), 1, 1e-12);
+  EXPECT_NEAR(r.e_y.y(), 1, 1e-12);
+}
+
+// Brute force on small cases: every acceleration of a cell the quadtree calls Inside is
+// admissible and none of an Outside cell is (a 9×9 grid of points in each of a 32×32 grid of
+// cells, corners included),
+// and the point nearest the target it finds is admissible and no farther than the best of a
+// 151×151 grid over [−A, A]² plus one finest cell's diagonal (the quadtree's resolution).
+TEST(Dkp, ParameterSpaceAgreesWithBruteForce) {
+  const Scene scene = disk_scene(kPosts, R"(<start t="0" q="-1 0.5" velocity="0.6 -0.3"/>)", R"(<goal t="20" q="3 0"/>)");
+  const PlanarRobot robot = planar_robot(scene, 0);
+  const PlanarWorld world = make_planar_world(scene, 0, robot, {});
+  const DkpParameters p = dkp_parameters(DkpMode::Optimal);
+  struct Case {
+    NodeState state;
+    Eigen::Vector2d target;
+  };
+  const std::vector<Case> cases = {{{0, {-1, 0.5}, {0.6, -0.3}}, {1, 0}},
+                                   {{1.0, {-0.9, -0.2}, {0.9, 0.1}}, {0, 1}},
+                                   {{2.0, {1.0, -1.2}, {0.0, 0.0}}, {-1, -1}},
+                                   {{0.5, {0.5, 1.1}, {-0.7, -0.7}}, {0.2, -0.9}}};
+  long long inside_cells = 0, outside_cells = 0;
+  for (const Case& k : cases) {
+    const Constraints c = make_constraints(world, k.state, 2.0, p, {});
+    for (double T : p.durations) {
+      // The classification, on a 32×32 grid of cells.
+      const double A = c.A, h = 2 * A / 32;
+      for (int i = 0; i < 32; ++i)
+        for (int j = 0; j < 32; ++j) {
+          const Eigen::Vector2d lo(-A + i * h, -A + j * h), hi = lo + Eigen::Vector2d(h, h);
+          const CellClass cls = classify(c, T, lo, hi);
+          if (cls == CellClass::Partial) continue;
+          (cls == CellClass::Inside ? inside_cells : outside_cells)++;
+          for (int u = 0; u <= 8; ++u)
+            for (int v = 0; v <= 8; ++v) {
+              const Eigen::Vector2d a = lo + Eigen::Vector2d(u * h / 8, v * h / 8);
+              EXPECT_EQ(admissible(c, T, a), cls == CellClass::Inside) << "T " << T << " a " << a.transpose();
+            }
+        }
+      // The nearest point.
+      double brute = kInfinity;
+      for (int u = 0; u <= 150; ++u)
+        for (int v = 0; v <= 150; ++v) {
+          const Eigen::Vector2d a(-A + u * 2 * A / 150, -A + v * 2 * A / 150);
+          if (admissible(c, T, a)) brute = std::min(brute, (a - k.target).norm());
+        }
+      const auto found = nearest_admissible(c, T, k.target, p.quadtree_depth);
+      if (!std::isfinite(brute)) {
+        EXPECT_FALSE(found) << "T " << T;
+        continue;
+      }
+      ASSERT_TRUE(found) << "T " << T;
+      EXPECT_TRUE(admissible(c, T, *found));
+      EXPECT_LE((*found - k.target).norm(), brute + std::sqrt(2.0) * 2 * A / (1 << p.quadtree_depth)) << "T " << T;
+    }
+  }
+  EXPECT_GT(inside_cells, 20);
+  EXPECT_GT(outside_cells, 20);
+}
+
+// Every mode reaches the goal among static and moving obstacles; the trajectory keeps |v| ≤ S+
+// and |a| ≤ A+ at samples 1 ms apart, starts with the task's velocity, ends at rest at the goal
+// and passes verify (exact safety distances between samples).
+TEST(Dkp, TrajectoriesKeepTheBoundsAndPassVerify) {
+  const Scene scene = disk_scene(kPosts, R"(<start t="0" q="-3 0" velocity="0.8 0.2"/>)", R"(<goal t="30" q="3 0.5"/>)");
+  for (DkpMode mode : {DkpMode::Optimal, DkpMode::Greedy, DkpMode::Backtracking}) {
+    const DkpResult r = plan(scene, mode);
+    ASSERT_EQ(r.status, DkpStatus::Solved) << to_string(mode) << ": " << r.message;
+    const Task& task = scene.tasks[0];
+    const auto trajectory = make_dkp_trajectory(scene.robots[0], task, r.robot, r.pieces);
+    const SampledTrajectory s = sample_trajectory(*trajectory, 0.001);
+    for (const TrajectoryState& st : s.states) {
+      EXPECT_LE(st.qd.head<2>().norm(), 1 + 1e-9);
+      EXPECT_LE(st.qdd.head<2>().norm(), 1 + 1e-9);
+    }
+    EXPECT_NEAR(s.states.front().qd[0], 0.8, 1e-12);
+    EXPECT_NEAR(s.states.back().q[0], 3, 1e-9);
+    EXPECT_NEAR(s.states.back().qd.norm(), 0, 1e-9);
+    // Continuity between subtrajectories.
+    for (size_t i = 1; i < r.pieces.size(); ++i) {
+      const QuadraticPiece &a = r.pieces[i - 1], &b = r.pieces[i];
+      EXPECT_NEAR(a.t0 + a.duration, b.t0, 1e-12);
+      EXPECT_LT((a.position(a.duration) - b.p0).norm(), 1e-12);
+      EXPECT_LT((a.velocity(a.duration) - b.v0).norm(), 1e-12);
+    }
+    const VerifyResult v = verify_trajectory(scene, 0, sample_trajectory(*trajectory, 0.01), scene.parameters.precision);
+    EXPECT_TRUE(v.ok) << to_string(mode) << ": " << (v.violations.empty() ? "" : v.violations.front().message);
+  }
+}
+
+// A free goal velocity: the goal is a position (the paper's study); the arrival is no later
+// than with rest at the goal.
+TEST(Dkp, FreeGoalVelocityArrivesNoLater) {
+  const Scene rest = disk_scene(kPosts, R"(<start t="0" q="-3 0" velocity="0.8 0.2"/>)", R"(<goal t="30" q="3 0.5"/>)");
+  const Scene free = disk_scene(kPosts, R"(<start t="0" q="-3 0" velocity="0.8 0.2"/>)",
+                                R"(<goal t="30" q="3 0.5" velocity="free"/>)");
+  const DkpResult a = plan(rest, DkpMode::Optimal), b = plan(free, DkpMode::Optimal);
+  ASSERT_EQ(a.status, DkpStatus::Solved);
+  ASSERT_EQ(b.status, DkpStatus::Solved);
+  EXPECT_LE(b.arrival, a.arrival + 1e-9);
+  // Not slower than the straight line at full speed allows (6.02 m at 1 m/s).
+  EXPECT_GE(b.arrival, std::hypot(6, 0.5) - 1e-9);
+}
+
+// The same scene twice: the same pieces, bit for bit.
+TEST(Dkp, IsDeterministic) {
+  const Scene scene = disk_scene(kPosts, R"(<start t="0" q="-3 0" velocity="0.8 0.2"/>)", R"(<goal t="30" q="3 0.5"/>)");
+  for (DkpMode mode : {DkpMode::Optimal, DkpMode::Backtracking}) {
+    const DkpResult a = plan(scene, mode), b = plan(scene, mode);
+    ASSERT_EQ(a.pieces.size(), b.pieces.size());
+    for (size_t i = 0; i < a.pieces.size(); ++i) {
+      EXPECT_EQ(a.pieces[i].t0, b.pieces[i].t0);
+      EXPECT_EQ(a.pieces[i].a, b.pieces[i].a);
+      EXPECT_EQ(a.pieces[i].p0, b.pieces[i].p0);
+    }
+    EXPECT_EQ(a.statistics.iterations, b.statistics.iterations);
+  }
+}
+
+// A start at 1 m/s towards a wall 0.3 m ahead of the disk's surface, where braking at 1 m/s²
+// needs 0.5 m: proven infeasible before any propagation, naming the wall. The same start at
+// 0.5 m/s (0.125 m of braking) is solved.
+TEST(Dkp, BrakingCheckProvesAStartInfeasible) {
+  const char* wall = R"(<obstacle name="wall"><box size="0.2 4 1"/><pose x="0.7" y="0" z="0.5"/></obstacle>)";
+  const Scene fast = disk_scene(wall, R"(<start t="0" q="0 0" velocity="1 0"/>)", R"(<goal t="30" q="-3 0"/>)");
+  const DkpResult r = plan(fast, DkpMode::Optimal);
+  EXPECT_EQ(r.status, DkpStatus::ProvenInfeasible);
+  EXPECT_EQ(r.statistics.iterations, 0);
+  EXPECT_NE(r.message.find("'wall'"), std::string::npos) << r.message;
+  const Scene slow = disk_scene(wall, R"(<start t="0" q="0 0" velocity="0.5 0"/>)", R"(<goal t="30" q="-3 0"/>)");
+  EXPECT_EQ(plan(slow, DkpMode::Optimal).status, DkpStatus::Solved);
+}
+
+// Robots DKP cannot plan, and bad velocities, are input errors naming the task's line.
+TEST(Dkp, RefusesWhatItCannotPlan) {
+  Scene scene = disk_scene("", R"(<start t="0" q="0 0"/>)", R"(<goal t="10" q="1 1"/>)");
+  for (Dof& d : scene.robots[0].dofs) d.max_acceleration = kInfinity;
+  EXPECT_THROW(planar_robot(scene, 0), InputError);
+  try {
+    disk_scene("", R"(<start t="0" q="0 0" velocity="1.5 0"/>)", R"(<goal t="10" q="1 1"/>)");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("above its limit"), std::string::npos) << e.what();
+  }
+}

@@ -1,0 +1,323 @@
+// tools/bench-dkp: seed 002's simulation study (section VI, Table II, Fig. 9), reproduced.
+//
+// Worlds of 24 m × 24 m with N = 0, 10, …, 100 non-overlapping static disks; a random start
+// (position and velocity) and goal in the central 20 m × 20 m, 5–10 m apart, both clear; a disk
+// robot with |a| ≤ 1 m/s², |v| ≤ 1 m/s; at most 500 propagations; the goal is a position (its
+// velocity free, as in the paper). Each world is planned in the three modes; every solution is
+// sampled and checked by `verify_trajectory` (exact safety distances). The obstacle radius was
+// lost in the OCR: it is an option (default 0.5 m, stated in the report), as is the robot's
+// radius (default 0.2 m; the paper's robot is a point grown by its clearance).
+// Optional: a series with moving disks crossing the world at up to 1 m/s (--moving).
+#include <cairo.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "dkp/dkp.h"
+#include "io/io.h"
+#include "verify/verify.h"
+
+using namespace tvplan;
+
+namespace {
+
+struct Disk {
+  double x, y, r;
+  double vx = 0, vy = 0;  ///< [m/s] moving series
+};
+
+struct World {
+  std::vector<Disk> disks;
+  double sx, sy, svx, svy, gx, gy;
+};
+
+double uniform(std::mt19937_64& g, double lo, double hi) {
+  // Our own mapping of the generator's bits, so that worlds are the same with every library.
+  return lo + (hi - lo) * static_cast<double>(g() >> 11) * (1.0 / 9007199254740992.0);
+}
+
+/// World `index` of series N: obstacles by rejection (non-overlapping), then start and goal,
+/// each at least robot + clearance + 0.05 m from every disk (so both are clear).
+World make_world(int n, int index, double radius, double robot, double clearance, std::uint64_t seed, bool moving,
+                 double moving_speed) {
+  std::mt19937_64 g(seed * 1000003ull + static_cast<std::uint64_t>(n) * 1009ull + static_cast<std::uint64_t>(index));
+  World w;
+  const double half = 12;
+  for (int tries = 0; static_cast<int>(w.disks.size()) < n && tries < 100000; ++tries) {
+    Disk d{uniform(g, -half + radius, half - radius), uniform(g, -half + radius, half - radius), radius};
+    bool ok = true;
+    for (const Disk& o : w.disks) ok = ok && std::hypot(d.x - o.x, d.y - o.y) >= 2 * radius;
+    if (moving) {
+      const double a = uniform(g, 0, 2 * M_PI), s = uniform(g, 0.2, moving_speed);
+      d.vx = s * std::cos(a), d.vy = s * std::sin(a);
+    }
+    if (ok) w.disks.push_back(d);
+  }
+  const double margin = robot / std::cos(M_PI / 16) + clearance + 0.05;
+  auto clear = [&](double x, double y) {
+    for (const Disk& o : w.disks)
+      if (std::hypot(x - o.x, y - o.y) < o.r / std::cos(M_PI / 16) + margin) return false;
+    return true;
+  };
+  for (;;) {
+    w.sx = uniform(g, -10, 10), w.sy = uniform(g, -10, 10);
+    if (!clear(w.sx, w.sy)) continue;
+    const double a = uniform(g, 0, 2 * M_PI), s = uniform(g, 0, 1);
+    w.svx = s * std::cos(a), w.svy = s * std::sin(a);
+    int goal_tries = 0;
+    for (; goal_tries < 1000; ++goal_tries) {
+      w.gx = uniform(g, -10, 10), w.gy = uniform(g, -10, 10);
+      const double d = std::hypot(w.gx - w.sx, w.gy - w.sy);
+      if (d >= 5 && d <= 10 && clear(w.gx, w.gy)) break;
+    }
+    if (goal_tries < 1000) return w;
+  }
+}
+
+std::string world_xml(const World& w, double robot, bool moving) {
+  std::ostringstream s;
+  s << std::setprecision(17);
+  const double lim = 12 - robot / std::cos(M_PI / 16) - 1e-3;
+  s << R"(<scene><units length="m" angle="deg"/><parameters planner="dkp"/>
+  <robot name="disk"><origin xyz="0 0 0.2"/><link name="base"/><link name="carriage"/>
+    <link name="body"><cylinder radius=")"
+    << robot << R"(" length="0.4" rpy="0 90 0"/><inertial mass="20" inertia="0.5 0 0 0.5 0 0.9"/></link>
+    <joint name="x" type="prismatic" parent="base" child="carriage"><origin rpy="0 90 0"/>
+      <limit lower=")" << -lim << "\" upper=\"" << lim << R"(" effort="1000" velocity="1" acceleration="1"/></joint>
+    <joint name="y" type="prismatic" parent="carriage" child="body"><origin rpy="-90 0 0"/>
+      <limit lower=")" << -lim << "\" upper=\"" << lim << R"(" effort="1000" velocity="1" acceleration="1"/></joint>
+  </robot>)";
+  for (size_t i = 0; i < w.disks.size(); ++i) {
+    const Disk& d = w.disks[i];
+    s << "<obstacle name=\"disk" << i << "\"><cylinder radius=\"" << d.r << "\" length=\"1\"/>";
+    if (moving) {
+      // Crossing the world and wrapping around (period: the 24 m side at the speed).
+      const double speed = std::hypot(d.vx, d.vy);
+      s << "<formula x=\"mod(" << d.x << " + 12 + " << d.vx << "*t, 24) - 12\" y=\"mod(" << d.y << " + 12 + " << d.vy
+        << "*t, 24) - 12\" z=\"0.5\"><max_speed translational=\"" << speed << "\" rotational=\"0\"/></formula>";
+    } else {
+      s << "<pose x=\"" << d.x << "\" y=\"" << d.y << "\" z=\"0.5\"/>";
+    }
+    s << "</obstacle>";
+  }
+  s << "<task name=\"t\"><start t=\"0\" q=\"" << w.sx << " " << w.sy << "\" velocity=\"" << w.svx << " " << w.svy
+    << "\"/><goal t=\"1000\" q=\"" << w.gx << " " << w.gy << "\" velocity=\"free\"/></task></scene>";
+  return s.str();
+}
+
+struct Run {
+  int n = 0;
+  DkpStatus status = DkpStatus::Exhausted;
+  double seconds = 0, duration = 0, line = 0;
+  bool verified = false;
+  int iterations = 0;
+};
+
+struct Stats {
+  double mean = 0, sd = 0, median = 0, lo = 0, hi = 0, p15 = 0, p85 = 0;
+};
+Stats stats(std::vector<double> v) {
+  Stats s;
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  for (double x : v) s.mean += x;
+  s.mean /= v.size();
+  for (double x : v) s.sd += (x - s.mean) * (x - s.mean);
+  s.sd = v.size() > 1 ? std::sqrt(s.sd / (v.size() - 1)) : 0;
+  auto q = [&](double f) { return v[static_cast<size_t>(std::min<double>(v.size() - 1, std::floor(f * (v.size() - 1) + 0.5)))]; };
+  s.median = q(0.5), s.lo = v.front(), s.hi = v.back(), s.p15 = q(0.15), s.p85 = q(0.85);
+  return s;
+}
+
+/// Fig. 9: per mode a panel, time against N (min–max whiskers, 15th–85th percentile box, mean dot).
+void plot(const std::vector<std::vector<Run>>& runs, const std::vector<std::string>& modes, const std::vector<int>& ns,
+          const std::string& title, const std::string& path) {
+  const int pw = 360, ph = 260, left = 60, top = 50, gap = 40;
+  const int W = left + static_cast<int>(modes.size()) * (pw + gap), H = top + ph + 60;
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H);
+  cairo_t* cr = cairo_create(surface);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  double ymax = 0;
+  for (const auto& m : runs)
+    for (const Run& r : m) ymax = std::max(ymax, r.seconds);
+  ymax = ymax > 0 ? ymax * 1.05 : 1;
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+  cairo_set_font_size(cr, 15);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_move_to(cr, 10, 22);
+  cairo_show_text(cr, title.c_str());
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  for (size_t m = 0; m < modes.size(); ++m) {
+    const double x0 = left + m * (pw + gap), y0 = top;
+    auto X = [&](double n) { return x0 + 20 + (pw - 40) * n / std::max(1, ns.back()); };
+    auto Y = [&](double t) { return y0 + ph - ph * t / ymax; };
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 1);
+    cairo_rectangle(cr, x0, y0, pw, ph);
+    cairo_stroke(cr);
+    cairo_set_font_size(cr, 13);
+    cairo_move_to(cr, x0 + 5, y0 - 6);
+    cairo_show_text(cr, ("(" + std::string(1, static_cast<char>('a' + m)) + ") " + modes[m]).c_str());
+    cairo_set_font_size(cr, 10);
+    for (int k = 0; k <= 4; ++k) {
+      const double t = ymax * k / 4;
+      char label[32];
+      std::snprintf(label, sizeof label, "%.2f", t);
+      cairo_move_to(cr, x0 - 34, Y(t) + 3);
+      cairo_show_text(cr, label);
+    }
+    for (int n : ns) {
+      std::vector<double> t;
+      for (const Run& r : runs[m])
+        if (r.n == n && r.status == DkpStatus::Solved) t.push_back(r.seconds);
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      cairo_move_to(cr, X(n) - 8, y0 + ph + 14);
+      cairo_show_text(cr, std::to_string(n).c_str());
+      if (t.empty()) continue;
+      const Stats s = stats(t);
+      cairo_set_source_rgb(cr, 0.2, 0.3, 0.7);
+      cairo_move_to(cr, X(n), Y(s.lo));
+      cairo_line_to(cr, X(n), Y(s.hi));
+      cairo_stroke(cr);
+      cairo_set_source_rgb(cr, 0.6, 0.7, 0.95);
+      cairo_rectangle(cr, X(n) - 6, Y(s.p85), 12, Y(s.p15) - Y(s.p85));
+      cairo_fill(cr);
+      cairo_set_source_rgb(cr, 0.8, 0.1, 0.1);
+      cairo_arc(cr, X(n), Y(s.mean), 2.5, 0, 2 * M_PI);
+      cairo_fill(cr);
+    }
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_move_to(cr, x0 + pw / 2 - 60, y0 + ph + 32);
+    cairo_show_text(cr, "number of obstacles N");
+  }
+  cairo_move_to(cr, 8, top + ph / 2);
+  cairo_save(cr);
+  cairo_rotate(cr, -M_PI / 2);
+  cairo_restore(cr);
+  cairo_set_font_size(cr, 10);
+  cairo_move_to(cr, 10, H - 8);
+  cairo_show_text(cr, "computation time [s] of solved runs: min-max line, 15th-85th percentile box, mean dot");
+  cairo_surface_write_to_png(surface, path.c_str());
+  cairo_destroy(cr);
+  cairo_surface_destroy(surface);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"seed 002's DKP simulation study (Table II, Fig. 9)"};
+  int worlds = 100;
+  std::vector<int> ns{0, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100};
+  std::vector<std::string> mode_names{"optimal", "greedy", "backtracking"};
+  double radius = 0.5, robot = 0.2, moving_speed = 1;
+  std::uint64_t seed = 1;
+  bool moving = false, verify = true;
+  std::string plot_path = "bench/dkp-fig9.png";
+  app.add_option("--worlds", worlds, "worlds per N (the paper: 100)");
+  app.add_option("--n", ns, "numbers of obstacles (default 0,10,...,100; moving series: e.g. 0,5,...,20)")->delimiter(',');
+  app.add_option("--modes", mode_names, "optimal,greedy,backtracking")->delimiter(',');
+  app.add_option("--radius", radius, "obstacle radius [m] (the OCR lost the paper's)");
+  app.add_option("--robot-radius", robot, "robot radius [m]");
+  app.add_option("--seed", seed, "world generator seed");
+  app.add_flag("--moving", moving, "obstacles move (crossing the world, wrapping around) at 0.2 m/s up to --moving-speed");
+  app.add_option("--moving-speed", moving_speed, "largest obstacle speed [m/s] of the moving series");
+  app.add_flag("--verify,!--no-verify", verify, "verify every solution (default on)");
+  app.add_option("--plot", plot_path, "Fig. 9-like PNG ('' for none)");
+  CLI11_PARSE(app, argc, argv);
+
+  std::vector<DkpMode> modes;
+  for (const auto& m : mode_names)
+    modes.push_back(m == "greedy" ? DkpMode::Greedy : m == "backtracking" ? DkpMode::Backtracking : DkpMode::Optimal);
+  std::vector<std::vector<Run>> runs(modes.size());
+  const DkpParameters reference = dkp_parameters(DkpMode::Optimal);
+  for (int n : ns)
+    for (int i = 0; i < worlds; ++i) {
+      const World w = make_world(n, i, radius, robot, reference.clearance, seed, moving, moving_speed);
+      const Scene scene = parse_scene(world_xml(w, robot, moving), "world-" + std::to_string(n) + "-" + std::to_string(i) + ".xml");
+      for (size_t m = 0; m < modes.size(); ++m) {
+        DkpOptions o;
+        o.parameters = dkp_parameters(modes[m]);
+        o.precision = scene.parameters.precision;
+        const DkpResult r = plan_dkp(scene, 0, o);
+        Run run;
+        run.n = n, run.status = r.status, run.seconds = r.statistics.wall_seconds, run.iterations = r.statistics.iterations;
+        run.line = std::hypot(w.gx - w.sx, w.gy - w.sy) / 1.0;
+        if (r.status == DkpStatus::Solved) {
+          run.duration = r.arrival;
+          if (verify) {
+            const auto traj = make_dkp_trajectory(scene.robots[0], scene.tasks[0], r.robot, r.pieces);
+            run.verified = verify_trajectory(scene, 0, sample_trajectory(*traj, 0.01), scene.parameters.precision).ok;
+          }
+        }
+        runs[m].push_back(run);
+      }
+      std::fprintf(stderr, "\rN = %3d world %3d/%d", n, i + 1, worlds);
+    }
+  std::fprintf(stderr, "\n");
+
+  std::cout << "# DKP study (seed 002, section VI): " << worlds << " worlds per N in {";
+  for (size_t i = 0; i < ns.size(); ++i) std::cout << (i ? "," : "") << ns[i];
+  std::cout << "}, obstacle radius " << radius << " m, robot radius " << robot << " m, clearance "
+            << reference.clearance << " m, " << (moving ? "moving" : "static") << " obstacles, seed " << seed << "\n\n";
+  std::cout << "| mode | bias | durations [s] | time mean ± sd [s] | median [s] | solution duration [s] | line duration [s] "
+               "| runs | solved | verified | proven infeasible (braking) | DKP fails | not finished (500) |\n";
+  std::cout << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (size_t m = 0; m < modes.size(); ++m) {
+    const DkpParameters p = dkp_parameters(modes[m]);
+    std::vector<double> t, dur, line;
+    int solved = 0, verified = 0, infeasible = 0, exhausted = 0, limit = 0;
+    for (const Run& r : runs[m]) {
+      t.push_back(r.seconds);
+      if (r.status == DkpStatus::Solved) ++solved, dur.push_back(r.duration), line.push_back(r.line);
+      verified += r.verified;
+      infeasible += r.status == DkpStatus::ProvenInfeasible;
+      exhausted += r.status == DkpStatus::Exhausted;
+      limit += r.status == DkpStatus::IterationLimit;
+    }
+    const Stats st = stats(t), sd = stats(dur), sl = stats(line);
+    std::ostringstream durations;
+    for (size_t i = 0; i < p.durations.size(); ++i) durations << (i ? ";" : "") << p.durations[i];
+    std::cout << std::fixed << std::setprecision(3) << "| " << mode_names[m] << " | " << std::setprecision(0) << p.bias
+              << " | " << durations.str() << std::setprecision(3) << " | " << st.mean << " ± " << st.sd << " | "
+              << st.median << " | " << std::setprecision(2) << sd.mean << " ± " << sd.sd << " | " << sl.mean << " ± "
+              << sl.sd << " | " << runs[m].size() << " | " << solved << " | " << (verify ? std::to_string(verified) : "-")
+              << " | " << infeasible << " | " << exhausted << " | " << limit << " |\n";
+  }
+  std::cout << "\nPaper (Table II, 2.53 GHz, 1100 runs per mode): optimal 1.54 ± 0.7 s, duration 8.79 ± 1.62 s, line "
+               "7.46 ± 1.39 s, 57 fails, 59 not finished; greedy 0.4 ± 0.07 s, 12.88 ± 2.87 s, line 7.58, 57 fails; "
+               "backtracking 0.5 ± 0.19 s, 9.97 ± 1.98 s, line 7.59, 61 fails.\n\n";
+  std::cout << "Per N (mean / median time [s], solved of runs):\n\n| N |";
+  for (const auto& m : mode_names) std::cout << " " << m << " |";
+  std::cout << "\n|---|";
+  for (size_t m = 0; m < modes.size(); ++m) std::cout << "---|";
+  std::cout << "\n";
+  for (int n : ns) {
+    std::cout << "| " << n << " |";
+    for (size_t m = 0; m < modes.size(); ++m) {
+      std::vector<double> t;
+      int solved = 0, count = 0;
+      for (const Run& r : runs[m])
+        if (r.n == n) ++count, t.push_back(r.seconds), solved += r.status == DkpStatus::Solved;
+      const Stats s = stats(t);
+      std::cout << std::setprecision(3) << " " << s.mean << " / " << s.median << " (" << solved << "/" << count << ") |";
+    }
+    std::cout << "\n";
+  }
+  if (!plot_path.empty()) {
+    plot(runs, mode_names, ns,
+         std::string("DKP computation time against the number of obstacles (") + (moving ? "moving" : "static") + ", cf. Fig. 9)",
+         plot_path);
+    std::cout << "\nplot: " << plot_path << "\n";
+  }
+  return 0;
+}
