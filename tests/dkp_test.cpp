@@ -202,3 +202,21 @@ TEST(Dkp, RefusesWhatItCannotPlan) {
     EXPECT_NE(std::string(e.what()).find("above its limit"), std::string::npos) << e.what();
   }
 }
+
+// A planar base (<planar_base>) carrying an arm: DKP plans the base within its own norm bounds
+// (0.8 m/s, 0.8 m/s², below the joints' 1) and holds heading and arm at their start values.
+TEST(Dkp, PlanarBaseCarryingAnArm) {
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/mobile/mobile-manipulator.xml");
+  ASSERT_TRUE(scene.robots[0].planar_base);
+  const DkpResult r = plan(scene, DkpMode::Optimal);
+  ASSERT_EQ(r.status, DkpStatus::Solved) << r.message;
+  EXPECT_DOUBLE_EQ(r.robot.max_speed, 0.8);
+  const auto trajectory = make_dkp_trajectory(scene.robots[0], scene.tasks[0], r.robot, r.pieces);
+  const SampledTrajectory s = sample_trajectory(*trajectory, 0.001);
+  for (const TrajectoryState& st : s.states) {
+    EXPECT_LE(st.qd.head<2>().norm(), 0.8 + 1e-9);
+    EXPECT_LE(st.qdd.head<2>().norm(), 0.8 + 1e-9);
+    EXPECT_EQ(st.q.tail<4>(), scene.tasks[0].q_start.tail<4>());
+  }
+  EXPECT_TRUE(verify_trajectory(scene, 0, sample_trajectory(*trajectory, 0.01), scene.parameters.precision).ok);
+}

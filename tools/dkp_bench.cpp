@@ -100,10 +100,17 @@ std::string world_xml(const World& w, double robot, bool moving) {
     const Disk& d = w.disks[i];
     s << "<obstacle name=\"disk" << i << "\"><cylinder radius=\"" << d.r << "\" length=\"1\"/>";
     if (moving) {
-      // Crossing the world and wrapping around (period: the 24 m side at the speed).
-      const double speed = std::hypot(d.vx, d.vy);
-      s << "<formula x=\"mod(" << d.x << " + 12 + " << d.vx << "*t, 24) - 12\" y=\"mod(" << d.y << " + 12 + " << d.vy
-        << "*t, 24) - 12\" z=\"0.5\"><max_speed translational=\"" << speed << "\" rotational=\"0\"/></formula>";
+      // Crossing the world and bouncing off its walls: per axis −12 + r + tri(u), tri the
+      // triangle wave of period 2L over [0, L], L = 24 − 2r (continuous, speed constant).
+      const double speed = std::hypot(d.vx, d.vy), L = 24 - 2 * d.r;
+      auto axis = [&](double p, double v) {
+        std::ostringstream a;
+        a << std::setprecision(17) << (-12 + d.r) << " + " << L << " - abs(mod(" << (p + 12 - d.r) << " + " << v << "*t, "
+          << 2 * L << ") - " << L << ")";
+        return a.str();
+      };
+      s << "<formula x=\"" << axis(d.x, d.vx) << "\" y=\"" << axis(d.y, d.vy) << "\" z=\"0.5\"><max_speed translational=\""
+        << speed * (1 + 1e-9) << "\" rotational=\"0\"/></formula>";
     } else {
       s << "<pose x=\"" << d.x << "\" y=\"" << d.y << "\" z=\"0.5\"/>";
     }
@@ -229,7 +236,7 @@ int main(int argc, char** argv) {
   app.add_option("--radius", radius, "obstacle radius [m] (the OCR lost the paper's)");
   app.add_option("--robot-radius", robot, "robot radius [m]");
   app.add_option("--seed", seed, "world generator seed");
-  app.add_flag("--moving", moving, "obstacles move (crossing the world, wrapping around) at 0.2 m/s up to --moving-speed");
+  app.add_flag("--moving", moving, "obstacles move (crossing the world, bouncing off its walls) at 0.2 m/s up to --moving-speed");
   app.add_option("--moving-speed", moving_speed, "largest obstacle speed [m/s] of the moving series");
   app.add_flag("--verify,!--no-verify", verify, "verify every solution (default on)");
   app.add_option("--plot", plot_path, "Fig. 9-like PNG ('' for none)");

@@ -129,7 +129,8 @@ Rules make_rules() {
                  {{"link"}, 1, kMany},
                  {{"joint"}, 0, kMany},
                  {{"self_collision"}, 0, 1},
-                 {{"exclude_obstacle"}, 0, kMany}}};
+                 {{"exclude_obstacle"}, 0, kMany},
+                 {{"planar_base"}, 0, 1}}};
   r["origin"] = {{{"xyz"}, {"rpy"}}, {}};
   r["link"] = {{{"name", true}}, {{shapes, 0, kMany}, {{"inertial"}, 0, 1}, {{"collision_centre"}, 0, 1}}};
   r["box"] = {{{"size", true}, {"xyz"}, {"rpy"}}, {}};
@@ -146,6 +147,8 @@ Rules make_rules() {
   r["self_collision"] = {{{"exclude_adjacent"}}, {{{"exclude"}, 0, kMany}}};
   r["exclude"] = {{{"link1", true}, {"link2", true}}, {}};
   r["exclude_obstacle"] = {{{"link", true}, {"obstacle", true}}, {}};
+  // Issue 16: a planar mobile base over prismatic joints x, y (and a revolute heading).
+  r["planar_base"] = {{{"x", true}, {"y", true}, {"heading"}, {"max_speed", true}, {"max_acceleration", true}, {"max_turn_rate"}}, {}};
   r["obstacle"] = {{{"name", true}}, {{shapes, 1, kMany}, {{"pose", "formula", "keyframes"}, 0, 1}, {{"stream"}, 0, 1}}};
   r["stream"] = {{{"count", true}, {"interval", true}}, {}};
   r["pose"] = {pose_coordinates, {}};
@@ -332,6 +335,7 @@ class SceneParser {
   Task parse_task(const XMLElement* e, const Scene& scene) const;
   Eigen::VectorXd parse_configuration(const XMLElement* e, const RobotModel& robot, const std::string& task) const;
   void parse_planner_choice(const XMLElement* e, PlannerParameters& p) const;
+  PlanarBase parse_planar_base(const XMLElement* e, const RobotModel& robot) const;
   void parse_end_velocities(const XMLElement* start, const XMLElement* goal, const RobotModel& robot, Task& task) const;
   Eigen::VectorXd parse_velocity(const XMLElement* e, const RobotModel& robot, const std::string& task) const;
   void check_sigma(PendingSigmaCheck& check, double t0, double t1, int max_samples) const;
@@ -692,7 +696,47 @@ RobotModel SceneParser::parse_robot(const XMLElement* e) const {
   const SelfCollision self_collision = parse_self_collision(e, robot, xml);
   finalize_robot(robot, file_);
   apply_self_collision(self_collision, robot);
+  if (const XMLElement* base = e->FirstChildElement("planar_base")) robot.planar_base = parse_planar_base(base, robot);
   return robot;
+}
+
+// --- Planar mobile bases (issue 16) ---
+
+/// <planar_base x="jx" y="jy" heading="jh" max_speed=".." max_acceleration=".." max_turn_rate=".."/>:
+/// x and y name independent prismatic joints, heading a revolute one; the bounds are on the norms
+/// of the planar velocity and acceleration [length/s, length/s²] and on |heading rate| [angle/s],
+/// positive, and no larger than the joints' own limits (which a norm bound implies).
+PlanarBase SceneParser::parse_planar_base(const XMLElement* e, const RobotModel& robot) const {
+  PlanarBase b;
+  b.source_line = e->GetLineNum();
+  auto dof_of = [&](const char* attribute, JointType type) {
+    const XMLAttribute* a = required(e, attribute);
+    const auto it = std::find_if(robot.joints.begin(), robot.joints.end(), [&](const Joint& j) { return j.name == a->Value(); });
+    if (it == robot.joints.end()) fail_attr(e, a, "robot '" + robot.name + "' has no joint of that name");
+    if (it->type != type) fail_attr(e, a, std::string("joint '") + it->name + "' must be " + to_string(type));
+    if (robot.dofs[it->dof].primary_joint != static_cast<int>(it - robot.joints.begin()) || it->dep_a != 1 || it->dep_b != 0)
+      fail_attr(e, a, "joint '" + it->name + "' must be an independent joint (it follows another)");
+    return it->dof;
+  };
+  b.dof_x = dof_of("x", JointType::Prismatic);
+  b.dof_y = dof_of("y", JointType::Prismatic);
+  if (b.dof_x == b.dof_y) fail_attr(e, "y", "x and y must be two different joints");
+  if (e->FindAttribute("heading")) b.dof_heading = dof_of("heading", JointType::Revolute);
+  b.max_speed = positive(e, "max_speed", 0) * units_.length;
+  b.max_acceleration = positive(e, "max_acceleration", 0) * units_.length;
+  b.max_turn_rate = positive(e, "max_turn_rate", kInfinity) * units_.angle;
+  for (int d : {b.dof_x, b.dof_y}) {
+    const Dof& dof = robot.dofs[d];
+    if (dof.max_velocity < b.max_speed * (1 - 1e-12))
+      fail_attr(e, "max_speed", "is above the velocity limit of joint '" + dof.name + "', " +
+                                    format_short(dof.max_velocity / units_.length) + " " + units_.length_name + "/s");
+    if (dof.max_acceleration < b.max_acceleration * (1 - 1e-12))
+      fail_attr(e, "max_acceleration", "is above the acceleration limit of joint '" + dof.name + "', " +
+                                           format_short(dof.max_acceleration / units_.length) + " " + units_.length_name + "/s^2");
+  }
+  if (b.dof_heading >= 0 && robot.dofs[b.dof_heading].max_velocity < b.max_turn_rate * (1 - 1e-12))
+    fail_attr(e, "max_turn_rate", "is above the velocity limit of joint '" + robot.dofs[b.dof_heading].name + "'");
+  return b;
 }
 
 void SceneParser::check_count(const XMLElement* e, const char* child, int limit, const std::string& what) const {
