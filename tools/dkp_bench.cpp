@@ -240,6 +240,8 @@ int main(int argc, char** argv) {
   app.add_option("--moving-speed", moving_speed, "largest obstacle speed [m/s] of the moving series");
   app.add_flag("--verify,!--no-verify", verify, "verify every solution (default on)");
   app.add_option("--plot", plot_path, "Fig. 9-like PNG ('' for none)");
+  int directions = -1;
+  app.add_option("--directions", directions, "DkpParameters::directions (default: the mode's, 0 = the paper's)");
   CLI11_PARSE(app, argc, argv);
 
   std::vector<DkpMode> modes;
@@ -254,6 +256,7 @@ int main(int argc, char** argv) {
       for (size_t m = 0; m < modes.size(); ++m) {
         DkpOptions o;
         o.parameters = dkp_parameters(modes[m]);
+        if (directions >= 0) o.parameters.directions = directions;
         o.precision = scene.parameters.precision;
         const DkpResult r = plan_dkp(scene, 0, o);
         Run run;

@@ -18,7 +18,9 @@
 // the branch's length and the Euclidean distance, which agree with times at full speed.
 #pragma once
 
+#include <algorithm>
 #include <memory>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -61,6 +63,17 @@ struct QuadraticPiece {
   Eigen::Vector2d a{0, 0};        ///< [m/s²]
   Eigen::Vector2d position(double tau) const { return p0 + v0 * tau + 0.5 * a * tau * tau; }
   Eigen::Vector2d velocity(double tau) const { return v0 + a * tau; }
+  /// The smallest and largest coordinate `axis` (0: x, 1: y) takes over [0, duration] [m]:
+  /// the ends, and the parabola's vertex where it lies inside.
+  std::pair<double, double> extent(int axis) const {
+    auto f = [&](double tau) { return p0[axis] + v0[axis] * tau + 0.5 * a[axis] * tau * tau; };
+    double lo = std::min(f(0), f(duration)), hi = std::max(f(0), f(duration));
+    if (a[axis] != 0) {
+      const double vertex = -v0[axis] / a[axis];
+      if (vertex > 0 && vertex < duration) lo = std::min(lo, f(vertex)), hi = std::max(hi, f(vertex));
+    }
+    return {lo, hi};
+  }
 };
 
 /// How a robot is flat for DKP: its planar dimensions and bounds, and its footprint.

@@ -24,14 +24,9 @@ std::array<Eigen::Vector2d, 4> corners(const Eigen::Vector2d& lo, const Eigen::V
 /// Per axis: p0 + v0·τ + a·τ²/2 within [lower, upper] for all τ ∈ [0, T] (its extremes: the
 /// ends and the vertex of the parabola).
 bool within_limits(const Constraints& c, double T, const Eigen::Vector2d& a) {
+  const QuadraticPiece piece{c.state.t0, T, c.state.p0, c.state.v0, a};
   for (int i = 0; i < 2; ++i) {
-    const double p0 = c.state.p0[i], v0 = c.state.v0[i];
-    auto f = [&](double tau) { return p0 + v0 * tau + 0.5 * a[i] * tau * tau; };
-    double lo = std::min(p0, f(T)), hi = std::max(p0, f(T));
-    if (a[i] != 0) {
-      const double vertex = -v0 / a[i];
-      if (vertex > 0 && vertex < T) lo = std::min(lo, f(vertex)), hi = std::max(hi, f(vertex));
-    }
+    const auto [lo, hi] = piece.extent(i);
     if (lo < c.lower[i] - 1e-12 || hi > c.upper[i] + 1e-12) return false;
   }
   return true;

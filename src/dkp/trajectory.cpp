@@ -51,12 +51,7 @@ class DkpTrajectory final : public Trajectory {
     SectionBounds b{hold_, hold_};
     for (int i = 0; i < 2; ++i) {
       const int d = i == 0 ? dx_ : dy_;
-      auto f = [&](double tau) { return p.p0[i] + p.v0[i] * tau + 0.5 * p.a[i] * tau * tau; };
-      double lo = std::min(f(0), f(p.duration)), hi = std::max(f(0), f(p.duration));
-      if (p.a[i] != 0) {
-        const double vertex = -p.v0[i] / p.a[i];
-        if (vertex > 0 && vertex < p.duration) lo = std::min(lo, f(vertex)), hi = std::max(hi, f(vertex));
-      }
+      const auto [lo, hi] = p.extent(i);
       // Rounding of the evaluation is far below this margin [m].
       b.q_min[d] = lo - 1e-12 * (1 + std::abs(lo)), b.q_max[d] = hi + 1e-12 * (1 + std::abs(hi));
     }
