@@ -125,7 +125,9 @@ Rules make_rules() {
                       {"seed"},
                       {"optimise"},
                       {"optimise_budget"},
-                      {"clearance"}},
+                      {"clearance"},
+                      {"planner"},
+                      {"dkp_mode"}},
                      {}};
   r["camera"] = {{{"eye"}, {"target"}, {"up"}, {"fov"}}, {}};
   r["robot"] = {{{"name", true}},
@@ -133,7 +135,8 @@ Rules make_rules() {
                  {{"link"}, 1, kMany},
                  {{"joint"}, 0, kMany},
                  {{"self_collision"}, 0, 1},
-                 {{"exclude_obstacle"}, 0, kMany}}};
+                 {{"exclude_obstacle"}, 0, kMany},
+                 {{"planar_base"}, 0, 1}}};
   // A robot from a URDF file (urdf_reader.h): what the file lacks, the scene adds or overrides.
   r["robot urdf"] = {{{"name", true}, {"urdf", true}},
                      {{{"origin"}, 0, 1},
@@ -165,6 +168,8 @@ Rules make_rules() {
   r["self_collision"] = {{{"exclude_adjacent"}}, {{{"exclude"}, 0, kMany}}};
   r["exclude"] = {{{"link1", true}, {"link2", true}}, {}};
   r["exclude_obstacle"] = {{{"link", true}, {"obstacle", true}}, {}};
+  // Issue 16: a planar mobile base over prismatic joints x, y (and a revolute heading).
+  r["planar_base"] = {{{"x", true}, {"y", true}, {"heading"}, {"max_speed", true}, {"max_acceleration", true}, {"max_turn_rate"}}, {}};
   r["obstacle"] = {{{"name", true}}, {{shapes, 1, kMany}, {{"pose", "formula", "keyframes"}, 0, 1}, {{"stream"}, 0, 1}}};
   r["stream"] = {{{"count", true}, {"interval", true}}, {}};
   r["pose"] = {pose_coordinates, {}};
@@ -173,10 +178,10 @@ Rules make_rules() {
   r["keyframes"] = {{{"period"}}, {{{"keyframe"}, 1, kMany}}};
   r["keyframe"] = {with({{"t", true}}, pose_coordinates), {}};
   r["task"] = {{{"name", true}, {"robot"}, {"priority"}}, {{{"start"}, 1, 1}, {{"via"}, 0, kMany}, {{"goal"}, 1, 1}}};
-  r["start"] = {{{"t", true}, {"q", true}}, {}};
+  r["start"] = {{{"t", true}, {"q", true}, {"velocity"}}, {}};  // velocity: issue 16
   // Issue 17: a goal time window (t_min, t_max, or t="free"), a moving goal (<q_formula> per
   // configuration dimension instead of q) and via points.
-  r["goal"] = {{{"t"}, {"t_min"}, {"t_max"}, {"q"}}, {{{"q_formula"}, 0, kMany}}};
+  r["goal"] = {{{"t"}, {"t_min"}, {"t_max"}, {"q"}, {"velocity"}}, {{{"q_formula"}, 0, kMany}}};
   r["q_formula"] = {{{"dof", true}, {"q", true}}, {}};
   r["via"] = {{{"t"}, {"t_min"}, {"t_max"}, {"q", true}}, {}};
   return r;
@@ -374,6 +379,10 @@ class SceneParser {
   std::shared_ptr<const ObstacleMotion> parse_keyframes(const XMLElement* e, MaxSpeed& sigma) const;
   Task parse_task(const XMLElement* e, const Scene& scene) const;
   Eigen::VectorXd parse_configuration(const XMLElement* e, const RobotModel& robot, const std::string& task) const;
+  void parse_planner_choice(const XMLElement* e, PlannerParameters& p) const;
+  PlanarBase parse_planar_base(const XMLElement* e, const RobotModel& robot) const;
+  void parse_end_velocities(const XMLElement* start, const XMLElement* goal, const RobotModel& robot, Task& task) const;
+  Eigen::VectorXd parse_velocity(const XMLElement* e, const RobotModel& robot, const std::string& task) const;
   void check_sigma(PendingSigmaCheck& check, double t0, double t1, int max_samples) const;
   void check_precision(const XMLElement* root, double precision) const;
   void add_obstacle(const XMLElement* e, Obstacle obstacle, std::vector<PendingSigmaCheck>& pending,
@@ -565,6 +574,15 @@ void SceneParser::parse_parameters(const XMLElement* e, PlannerParameters& p) co
       fail_attr(e, name, "must be at least " + format_short(limits::kMinTimeDistance) + " s");
   p.time_limit = positive(e, "time_limit", p.time_limit);
   p.seed = unsigned_integer(e, "seed", p.seed);
+  parse_planner_choice(e, p);
+}
+
+// Issue 16: which planner, and DKP's mode (seed 002, IV-D).
+void SceneParser::parse_planner_choice(const XMLElement* e, PlannerParameters& p) const {
+  const std::string planner = choice(e, "planner", {"base_points", "dkp"}, "base_points");
+  p.planner = planner == "dkp" ? PlannerKind::Dkp : PlannerKind::BasePoints;
+  const std::string mode = choice(e, "dkp_mode", {"optimal", "greedy", "backtracking"}, "optimal");
+  p.dkp_mode = mode == "greedy" ? DkpMode::Greedy : mode == "backtracking" ? DkpMode::Backtracking : DkpMode::Optimal;
 }
 
 void SceneParser::parse_camera(const XMLElement* e, CameraSettings& c) const {
@@ -729,7 +747,47 @@ RobotModel SceneParser::parse_robot(const XMLElement* e) const {
   const SelfCollision self_collision = parse_self_collision(e, robot, xml);
   finalize_robot(robot, file_);
   apply_self_collision(self_collision, robot);
+  if (const XMLElement* base = e->FirstChildElement("planar_base")) robot.planar_base = parse_planar_base(base, robot);
   return robot;
+}
+
+// --- Planar mobile bases (issue 16) ---
+
+/// <planar_base x="jx" y="jy" heading="jh" max_speed=".." max_acceleration=".." max_turn_rate=".."/>:
+/// x and y name independent prismatic joints, heading a revolute one; the bounds are on the norms
+/// of the planar velocity and acceleration [length/s, length/s²] and on |heading rate| [angle/s],
+/// positive, and no larger than the joints' own limits (which a norm bound implies).
+PlanarBase SceneParser::parse_planar_base(const XMLElement* e, const RobotModel& robot) const {
+  PlanarBase b;
+  b.source_line = e->GetLineNum();
+  auto dof_of = [&](const char* attribute, JointType type) {
+    const XMLAttribute* a = required(e, attribute);
+    const auto it = std::find_if(robot.joints.begin(), robot.joints.end(), [&](const Joint& j) { return j.name == a->Value(); });
+    if (it == robot.joints.end()) fail_attr(e, a, "robot '" + robot.name + "' has no joint of that name");
+    if (it->type != type) fail_attr(e, a, std::string("joint '") + it->name + "' must be " + to_string(type));
+    if (robot.dofs[it->dof].primary_joint != static_cast<int>(it - robot.joints.begin()) || it->dep_a != 1 || it->dep_b != 0)
+      fail_attr(e, a, "joint '" + it->name + "' must be an independent joint (it follows another)");
+    return it->dof;
+  };
+  b.dof_x = dof_of("x", JointType::Prismatic);
+  b.dof_y = dof_of("y", JointType::Prismatic);
+  if (b.dof_x == b.dof_y) fail_attr(e, "y", "x and y must be two different joints");
+  if (e->FindAttribute("heading")) b.dof_heading = dof_of("heading", JointType::Revolute);
+  b.max_speed = positive(e, "max_speed", 0) * units_.length;
+  b.max_acceleration = positive(e, "max_acceleration", 0) * units_.length;
+  b.max_turn_rate = positive(e, "max_turn_rate", kInfinity) * units_.angle;
+  for (int d : {b.dof_x, b.dof_y}) {
+    const Dof& dof = robot.dofs[d];
+    if (dof.max_velocity < b.max_speed * (1 - 1e-12))
+      fail_attr(e, "max_speed", "is above the velocity limit of joint '" + dof.name + "', " +
+                                    format_short(dof.max_velocity / units_.length) + " " + units_.length_name + "/s");
+    if (dof.max_acceleration < b.max_acceleration * (1 - 1e-12))
+      fail_attr(e, "max_acceleration", "is above the acceleration limit of joint '" + dof.name + "', " +
+                                           format_short(dof.max_acceleration / units_.length) + " " + units_.length_name + "/s^2");
+  }
+  if (b.dof_heading >= 0 && robot.dofs[b.dof_heading].max_velocity < b.max_turn_rate * (1 - 1e-12))
+    fail_attr(e, "max_turn_rate", "is above the velocity limit of joint '" + robot.dofs[b.dof_heading].name + "'");
+  return b;
 }
 
 void SceneParser::check_count(const XMLElement* e, const char* child, int limit, const std::string& what) const {
@@ -1294,6 +1352,7 @@ Task SceneParser::parse_task(const XMLElement* e, const Scene& scene) const {
   task.t_start = time(start, required(start, "t"));
   task.q_start = parse_configuration(start, robot, task.name);
   parse_task_timing(goal, start, robot, task);
+  parse_end_velocities(start, goal, robot, task);
   return task;
 }
 
@@ -1405,6 +1464,52 @@ void SceneParser::check_moving_goal(const XMLElement* goal, const RobotModel& ro
         fail(goal, at + "moves at " + format_short(std::abs(v[d]) / unit) + per_s + ", faster than the robot's velocity limit " +
                        format_short(dof.max_velocity / unit) + per_s + ": the robot could not follow it");
     }
+  }
+}
+
+// --- Velocities at the ends of a task (issue 16) ---
+
+/// `velocity` of <start> or <goal>: one value per configuration dimension, in the unit of its
+/// primary joint per second, each within the dimension's speed limit, and for a planar base the
+/// norm of (x, y) within its max_speed.
+Eigen::VectorXd SceneParser::parse_velocity(const XMLElement* e, const RobotModel& robot, const std::string& task) const {
+  const XMLAttribute* a = e->FindAttribute("velocity");
+  const std::vector<double> values = numbers(e, a, -1);
+  if (static_cast<int>(values.size()) != robot.num_dofs())
+    fail_attr(e, a, "robot '" + robot.name + "' has " + count(robot.num_dofs(), "configuration dimension") + ", found " +
+                        count(static_cast<int>(values.size()), "value"));
+  Eigen::VectorXd v(robot.num_dofs());
+  for (int d = 0; d < robot.num_dofs(); ++d) {
+    const JointType type = robot.joints[robot.dofs[d].primary_joint].type;
+    v[d] = values[d] * unit_of(type);
+    const double limit = robot.dofs[d].max_velocity;
+    if (std::abs(v[d]) > limit * (1 + 1e-12))
+      fail_attr(e, a, "task '" + task + "' gives dimension '" + robot.dofs[d].name + "' the speed " +
+                          format_short(std::abs(values[d])) + " " + unit_name(type) + "/s, above its limit " +
+                          format_short(limit / unit_of(type)) + " " + unit_name(type) + "/s");
+  }
+  if (const auto& base = robot.planar_base) {
+    const double speed = std::hypot(v[base->dof_x], v[base->dof_y]);
+    if (speed > base->max_speed * (1 + 1e-12))
+      fail_attr(e, a, "task '" + task + "' gives the planar base the speed " + format_short(speed / units_.length) + " " +
+                          units_.length_name + "/s, above its max_speed " + format_short(base->max_speed / units_.length) +
+                          " " + units_.length_name + "/s");
+  }
+  return v;
+}
+
+void SceneParser::parse_end_velocities(const XMLElement* start, const XMLElement* goal, const RobotModel& robot,
+                                       Task& task) const {
+  if (start->FindAttribute("velocity")) {
+    if (std::string(start->Attribute("velocity")) == "free")
+      fail_attr(start, "velocity", "the start velocity must be given (\"free\" is for the goal)");
+    task.v_start = parse_velocity(start, robot, task.name);
+  }
+  if (const char* v = goal->Attribute("velocity")) {
+    if (std::string(v) == "free")
+      task.goal_velocity_free = true;
+    else
+      task.v_goal = parse_velocity(goal, robot, task.name);
   }
 }
 
