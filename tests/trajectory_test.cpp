@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <random>
 #include <string>
 
 #include "trajectory/detail/allowed_area.h"
@@ -710,6 +711,44 @@ TEST(TrajectoryUnit, BangBangPointToPointTwoPoints) {
   const double t_a = 1 - 1 / std::sqrt(11.0);
   expect_state(*both, 0.5 * t_a, 1 + 0.5 * 2.2 * 0.25 * t_a * t_a, 1.1 * t_a, 2.2);
   expect_state(*both, 1, 2, 2.2 * t_a, 0);
+}
+
+// Every type stays within the hull of its base points (chapter 5), and evaluate() holds it
+// there exactly: a dimension whose base points sit at its limit (the planner clamps moves to
+// the limits) must never come out one rounding step beyond it, or verify refuses a trajectory
+// the planner called solved (dlr-asteroids random task 31: 'f4-spread' = 0.349066 outside
+// [-0.349066, 0.349066]). Values at ±20°, ±90° and random ones, base points every k·0.5 s (main before the clamp: 5 samples out).
+TEST(TrajectoryUnit, PositionsNeverLeaveTheBasePointsHullByRounding) {
+  std::mt19937_64 random(31);
+  const double limits[] = {20 * M_PI / 180, M_PI / 2, 0.1, 2.0 / 3};
+  std::uniform_real_distribution<double> unit(0, 1);
+  long outside = 0;
+  for (TrajectoryType type : kAllTypes)
+    for (int trial = 0; trial < 3000; ++trial) {
+      const double lim = limits[trial % 4];
+      BasePointTrajectory bp;
+      double t = 0;
+      const int points = 3 + trial % 5;
+      for (int i = 0; i < points; ++i) {
+        const double u = unit(random);
+        const double q = i == 0 || i == points - 1 ? lim * (2 * unit(random) - 1) : u < 0.4 ? lim : u < 0.6 ? -lim : lim * (2 * unit(random) - 1);
+        bp.points.push_back({Eigen::VectorXd::Constant(1, q), t});
+        t += 0.5 * (1 + static_cast<int>(20 * unit(random)));
+      }
+      const auto tr = make_trajectory(type, bp, unlimited(1));
+      double lo = bp.points[0].q[0], hi = lo;
+      for (const BasePoint& p : bp.points) lo = std::min(lo, p.q[0]), hi = std::max(hi, p.q[0]);
+      TrajectoryState s;
+      for (int k = 0; k <= 200; ++k) {
+        tr->evaluate(bp.points.back().t * k / 200.0, s);
+        if (s.q[0] < lo || s.q[0] > hi) ++outside;
+      }
+      for (const BasePoint& p : bp.points) {  // at the base point times themselves
+        tr->evaluate(p.t, s);
+        if (s.q[0] < lo || s.q[0] > hi) ++outside;
+      }
+    }
+  EXPECT_EQ(outside, 0) << "samples outside the base points' hull";
 }
 
 // Section 5.4.2: with two base points the path motion is the point-to-point profile with

@@ -233,6 +233,16 @@ class PiecewiseTrajectory final : public Trajectory {
     section_first_.push_back(static_cast<int>(begin_.size()));
     times_.reserve(bp_.points.size());
     for (const BasePoint& p : bp_.points) times_.push_back(p.t);
+    // Every type stays within the per-dimension hull of its base points (monotone point-to-point
+    // pieces; path blends tangent to the two segments they join: chapter 5), so evaluate() holds
+    // positions to it: that removes only the rounding of the polynomials, which could put a
+    // dimension whose base point lies at its limit one ulp beyond it (verify would refuse it).
+    hull_lo_ = bp_.points.front().q;
+    hull_hi_ = bp_.points.front().q;
+    for (const BasePoint& p : bp_.points) {
+      hull_lo_ = hull_lo_.cwiseMin(p.q);
+      hull_hi_ = hull_hi_.cwiseMax(p.q);
+    }
     compute_section_extremes();
   }
 
@@ -254,7 +264,7 @@ class PiecewiseTrajectory final : public Trajectory {
     const double tau = t - ref_[p];
     const double* c = &coeff_[static_cast<size_t>(p) * n_ * kCoefficients];
     for (int j = 0; j < n_; ++j, c += kCoefficients) {
-      state.q[j] = poly_value(c, tau);
+      state.q[j] = std::clamp(poly_value(c, tau), hull_lo_[j], hull_hi_[j]);
       state.qd[j] = poly_speed(c, tau);
       state.qdd[j] = 2 * c[2] + 6 * c[3] * tau;
     }
@@ -407,6 +417,7 @@ class PiecewiseTrajectory final : public Trajectory {
   std::vector<double> coeff_;           ///< [piece][dim][c0..c3]
   std::vector<int> section_first_;      ///< first piece of each section, plus a sentinel
   std::vector<double> times_;           ///< [s] base point times
+  Eigen::VectorXd hull_lo_, hull_hi_;   ///< per dimension, the least and greatest base point value
   std::vector<SectionBounds> bounds_;   ///< per section
   std::vector<Eigen::VectorXd> max_speed_;
   std::vector<Eigen::VectorXd> max_acceleration_;
