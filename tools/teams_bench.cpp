@@ -35,6 +35,7 @@
 #include "check/check.h"
 #include "collision/collision.h"
 #include "io/io.h"
+#include "stats.h"
 #include "teams/teams.h"
 
 using namespace tvplan;
@@ -47,17 +48,8 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 /// core; the wall times of a shared machine are not).
 double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-double mean(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? std::nan("") : s / static_cast<double>(v.size());
-}
+using bench::mean;
+using bench::median;
 
 // ---- the environment: free cells and corridor distances ---------------------------------------
 

@@ -68,6 +68,7 @@
 #include "planner/planner.h"
 #include "planner/solve.h"
 #include "rating/rating.h"
+#include "stats.h"
 #include "trajectory/trajectory.h"
 #include "verify/verify.h"
 
@@ -338,17 +339,8 @@ std::string progress_line(const RunOutcome& o) {
   return s.str();
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double mean(const std::vector<double>& v) {
-  if (v.empty()) return std::nan("");
-  return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-}
+using bench::mean;
+using bench::median;
 
 /// "×12.3 faster" (thesis/ours ≥ 1) or "×2.1 slower" (ours/thesis > 1).
 std::string ratio_text(double thesis, double ours) {

@@ -128,9 +128,9 @@ int run_dkp_plan(const PlanCommandOptions& o, const Scene& scene) {
   std::cout << scene.name << ": DKP (" << to_string(options.parameters.mode) << ") " << summary["status"].get<std::string>()
             << ": " << result.message << "; " << result.statistics.iterations << " propagations, "
             << result.statistics.collision_checks << " subtrajectories checked, " << std::fixed << std::setprecision(3)
-            << result.statistics.wall_seconds << std::defaultfloat << " s\n  wrote";
-  for (const auto& p : written) std::cout << " " << p;
-  std::cout << " " << out.final_path(stem + ".summary.json").string() << "\n";
+            << result.statistics.wall_seconds << std::defaultfloat << " s\n  wrote ";
+  for (const auto& p : written) std::cout << p << ", ";  // as the base-point planner lists them
+  std::cout << out.final_path(stem + ".summary.json").string() << "\n";
   return solved ? kExitOk : kExitNotSolved;
 }
 
