@@ -260,6 +260,23 @@ TEST(Teams, BadTeamInputNamesFileAndLine) {
   EXPECT_NE(r.output.find(scene + ":" + std::to_string(line_of(scene, "robot=\"b\" priority")) + ": priority=\"1\""),
             std::string::npos) << r.output;
 
+  // What a team plan does not support is refused, not planned as something else: a via point, a
+  // goal window, a start velocity.
+  for (const auto& [edit, words] : std::vector<std::pair<std::string, std::string>>{
+           {"<start t=\"0\" q=\"0 -2.5\"/>\n    <via t=\"5\" q=\"0 0\"/>", "via points"},
+           {"<goal t=\"10\" q=\"0 2.5\"/>", "goal window"},
+           {"<start t=\"0\" q=\"0 -2.5\" velocity=\"0 0.1\"/>", "start or goal velocity"}}) {
+    const std::string from = edit.rfind("<goal", 0) == 0 ? edit : "<start t=\"0\" q=\"0 -2.5\"/>";
+    const std::string to = edit.rfind("<goal", 0) == 0 ? "<goal t_min=\"8\" t_max=\"10\" q=\"0 2.5\"/>" : edit;
+    scene = edited_crossing(d, {{from, to}});
+    r = run(scene + " -q --no-render -o " + (d / "out").string());
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(scene + ":" + std::to_string(line_of(scene, b_task)) + ": team plan: task 'south_north'"),
+              std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(words), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(d / "out")) << words;
+  }
+
   r = run(source_path("scenes/teams/crossing.xml") + " -q --no-render --priorities a,a -o " + (d / "out").string());
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("named twice"), std::string::npos) << r.output;

@@ -327,6 +327,22 @@ std::vector<int> team_tasks(const Scene& scene, const PlanCommandOptions& o) {
     if (o.team.requested()) throw InputError(scene.source_file, 0, "team options need tasks for at least two robots");
     return {};
   }
+  // A team is planned by the base-point planner with fixed goal times and rest at both ends
+  // (seed 001's scheme over chapter 8's search); a task it would silently plan as something else
+  // is refused, so that a team trajectory never misses a via or a window it was given.
+  for (int t : tasks) {
+    const Task& task = task_of(scene, t);
+    const std::string at = "team plan: task '" + task.name + "' ";
+    if (!task.timing.fixed())
+      throw InputError(scene.source_file, task.source_line,
+                       at + "has a goal window, a moving goal or via points, which team planning does not support yet; "
+                            "give it a fixed goal time, or plan it alone with --task");
+    if (!task.at_rest_at_both_ends())
+      throw InputError(scene.source_file, task.source_line,
+                       at + "gives a start or goal velocity; a team is planned from rest to rest");
+  }
+  if (scene.parameters.planner == PlannerKind::Dkp)
+    throw InputError(scene.source_file, 0, "team plan: teams are planned by the base-point planner, not DKP");
   return tasks;
 }
 
