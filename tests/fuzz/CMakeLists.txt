@@ -15,6 +15,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
 find_package(assimp 5.2 REQUIRED)
 find_package(muparser REQUIRED)
+# URDF robots (src/io/urdf_reader.cpp): urdfdom, which logs through console_bridge.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
 # -O1 (after the build type's -O2, so it wins): clang 14 crashes compiling scene_reader.cpp at
 # -O2 with these sanitizers.
@@ -25,7 +28,7 @@ file(GLOB READER_SOURCES CONFIGURE_DEPENDS ${ROOT}/src/io/*.cpp ${ROOT}/src/mode
 add_library(tvplan_readers STATIC ${READER_SOURCES})
 target_include_directories(tvplan_readers PUBLIC ${ROOT}/src)
 target_compile_options(tvplan_readers PUBLIC ${FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
-target_link_libraries(tvplan_readers PUBLIC Eigen3::Eigen tinyxml2::tinyxml2 assimp::assimp muparser::muparser)
+target_link_libraries(tvplan_readers PUBLIC Eigen3::Eigen tinyxml2::tinyxml2 assimp::assimp muparser::muparser PkgConfig::URDFDOM)
 
 foreach(harness scene_reader_fuzz csv_reader_fuzz)
   add_executable(${harness} ${harness}.cpp)
