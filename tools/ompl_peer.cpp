@@ -35,6 +35,7 @@
 #include "kinematics/kinematics.h"
 #include "planner/planner.h"
 #include "rating/rating.h"
+#include "stats.h"
 
 namespace {
 
@@ -115,11 +116,7 @@ Runs run_ompl(const Scene& scene, int runs, double time_limit, double resolution
   return r;
 }
 
-std::string fmt(double v, int digits = 3) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
+std::string fmt(double v, int digits = 3) { return bench::fixed(v, digits); }
 
 }  // namespace
 

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
+#include <string>
 #include <vector>
 
 namespace tvplan::bench {
@@ -20,6 +22,14 @@ inline double median(std::vector<double> v) {
 inline double mean(const std::vector<double>& v) {
   if (v.empty()) return std::nan("");
   return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+/// `x` with `digits` digits after the point, for the benchmark tables; "–" for NaN (no runs).
+inline std::string fixed(double x, int digits) {
+  if (std::isnan(x)) return "–";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*f", digits, x);
+  return b;
 }
 
 }  // namespace tvplan::bench

@@ -348,12 +348,7 @@ void plot(const std::string& path, const std::vector<std::string>& envs, const s
   if (status != CAIRO_STATUS_SUCCESS) throw InputError(path + ": cannot write the plot");
 }
 
-std::string fmt(double x, int digits = 1) {
-  if (std::isnan(x)) return "–";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.*f", digits, x);
-  return b;
-}
+std::string fmt(double x, int digits = 1) { return bench::fixed(x, digits); }
 
 }  // namespace
 
