@@ -131,10 +131,11 @@ namespace tvplan {
 namespace {
 
 // A moving goal: the conveyor pick's goal follows the part along the belt. The arrival lies in
-// the window and the trajectory ends exactly at the goal formula's value at that time, at rest
-// (no trajectory type meets the goal's velocity yet: FORMAT.md, Moving goals); the arrival is
-// no earlier than the speed limits allow towards the goal at that time. Fails if q_goal is
-// taken at another time than the arrival, or the arrival leaves the window.
+// the window and the trajectory ends exactly at the goal formula's value at that time, moving
+// with the goal's velocity there (the formulas' derivative, FORMAT.md, Boundary velocities); the
+// arrival is no earlier than the speed limits allow towards the moving goal at that time. Fails
+// if q_goal is taken at another time than the arrival, the arrival leaves the window, or the
+// robot arrives at rest.
 TEST(Arrival, MovingGoalPositionIsMetAtArrival) {
   const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/examples/conveyor_pick.xml");
   SolveOptions o;
@@ -149,9 +150,77 @@ TEST(Arrival, MovingGoalPositionIsMetAtArrival) {
   const Eigen::VectorXd goal = scene.tasks[0].timing.moving_goal->position(t);
   EXPECT_NEAR(goal[0], -0.8 + 0.2 * t, 1e-12);
   EXPECT_LT((timed.solution.samples.states.back().q - goal).lpNorm<Eigen::Infinity>(), 1e-9);
-  EXPECT_NEAR(scene.tasks[0].timing.moving_goal->velocity(t)[0], 0.2, 1e-6);
+  const Eigen::VectorXd goal_velocity = scene.tasks[0].timing.moving_goal->velocity(t);
+  EXPECT_NEAR(goal_velocity[0], 0.2, 1e-6);
+  EXPECT_LT((timed.solution.samples.states.back().qd - goal_velocity).lpNorm<Eigen::Infinity>(), 1e-9);
+  EXPECT_LT((timed.task.v_goal - goal_velocity).lpNorm<Eigen::Infinity>(), 1e-12);
   const RobotModel& robot = scene.robots[0];
-  EXPECT_GE(t - scene.tasks[0].t_start + 1e-9, arrival_lower_bound(robot, scene.tasks[0].q_start, goal));
+  EXPECT_GE(t - scene.tasks[0].t_start + 1e-9,
+            arrival_lower_bound(robot, scene.tasks[0].q_start, goal, Eigen::VectorXd(), goal_velocity));
+}
+
+// The same through the command line, checked on the written CSV at fine sampling (--dt 0.002):
+// the last row is the goal's position and velocity at its time; over the last 0.1 s the rows'
+// positions change as their velocities say (no jump into the goal: the difference quotient of
+// consecutive rows agrees with their mean velocity to the acceleration bound's h/2·a_max); and
+// `tvplan verify` accepts the file and refuses it with the last row's velocity set to rest.
+TEST(Arrival, MovingGoalPositionAndVelocityAreMetInTheWrittenCsv) {
+  const auto dir = test::fresh_test_dir("tvplan-arrival-moving");
+  const std::string scene = source("scenes/examples/conveyor_pick.xml");
+  ASSERT_EQ(std::system((binary() + " plan " + scene + " -q --no-render --dt 0.002 -o " + dir.string() + " > /dev/null").c_str()), 0);
+  const Scene s = load_scene(scene);
+  const std::string csv = (dir / "conveyor_pick.csv").string();
+  const SampledTrajectory written = read_trajectory_csv(csv, s.robots[0]);
+  const double t = written.t.back();
+  const GoalMotion& goal = *s.tasks[0].timing.moving_goal;
+  EXPECT_LT((written.states.back().q - goal.position(t)).lpNorm<Eigen::Infinity>(), 1e-9);
+  EXPECT_LT((written.states.back().qd - goal.velocity(t)).lpNorm<Eigen::Infinity>(), 1e-9);
+  EXPECT_GT(written.states.back().qd[0], 0.19);  // moving with the belt, not at rest
+  const double a_max = 2;                         // both joints' acceleration limit
+  for (size_t i = written.t.size() - 50; i < written.t.size(); ++i) {
+    const double h = written.t[i] - written.t[i - 1];
+    const Eigen::VectorXd quotient = (written.states[i].q - written.states[i - 1].q) / h;
+    const Eigen::VectorXd mean = 0.5 * (written.states[i].qd + written.states[i - 1].qd);
+    EXPECT_LT((quotient - mean).lpNorm<Eigen::Infinity>(), 0.5 * h * a_max + 1e-6) << written.t[i];
+  }
+  EXPECT_EQ(std::system((binary() + " verify " + scene + " " + csv + " > /dev/null").c_str()), 0);
+  // verify checks the velocity at arrival: the same file ending at rest is refused.
+  SampledTrajectory at_rest = written;
+  at_rest.states.back().qd.setZero();
+  const std::string bad = (dir / "at_rest.csv").string();
+  write_file_atomically(bad, [&](std::ostream& out) { write_trajectory_csv(out, s.robots[0], at_rest); });
+  EXPECT_EQ(WEXITSTATUS(std::system((binary() + " verify " + scene + " " + bad + " > /dev/null").c_str())), 1);
+}
+
+// A via with a velocity is passed with it: tests/scenes/via_velocity.xml hands over at t = 2 s
+// moving at −0.3 m/s along x. The written CSV has a row at t = 2 s at the via's configuration
+// and velocity, `tvplan verify` accepts it; a plan of the same task whose via rests is refused
+// by vias_missed against the via with velocity, so the check can fail.
+TEST(Arrival, ViaWithVelocityIsPassedWithIt) {
+  const auto dir = test::fresh_test_dir("tvplan-arrival-via-velocity");
+  const std::string scene = source("tests/scenes/via_velocity.xml");
+  ASSERT_EQ(std::system((binary() + " plan " + scene + " -q --no-render --dt 0.01 -o " + dir.string() + " > /dev/null").c_str()), 0);
+  const Scene s = load_scene(scene);
+  const Via& via = s.tasks[0].timing.vias.at(0);
+  ASSERT_EQ(via.v.size(), 2);
+  EXPECT_DOUBLE_EQ(via.v[0], -0.3);
+  const std::string csv = (dir / "via_velocity.csv").string();
+  const SampledTrajectory written = read_trajectory_csv(csv, s.robots[0]);
+  EXPECT_TRUE(vias_missed(s.tasks[0], written).empty());
+  int passed = 0;
+  for (size_t i = 0; i < written.t.size(); ++i)
+    if (std::abs(written.t[i] - 2) < 1e-9 && (written.states[i].q - via.q).lpNorm<Eigen::Infinity>() < 1e-9 &&
+        (written.states[i].qd - via.v).lpNorm<Eigen::Infinity>() < 1e-9)
+      ++passed;
+  EXPECT_EQ(passed, 1);
+  EXPECT_EQ(std::system((binary() + " verify " + scene + " " + csv + " > /dev/null").c_str()), 0);
+
+  Scene resting = s;
+  resting.tasks[0].timing.vias[0].v = Eigen::VectorXd();
+  const TimedSolution r = solve_timed(PlanningProblem{&resting, 0, {}}, options_of(resting));
+  ASSERT_TRUE(r.solution.solved()) << status_text(r.solution);
+  EXPECT_TRUE(vias_missed(resting.tasks[0], r.solution.samples).empty());
+  EXPECT_EQ(vias_missed(s.tasks[0], r.solution.samples).size(), 1u);
 }
 
 }  // namespace

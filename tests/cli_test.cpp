@@ -687,10 +687,20 @@ TEST(CliDkp, PlansWritesTheSameOutputsAndAPathPicture) {
   EXPECT_EQ(run("verify --planner dkp " + src("scenes/mobile/disk-among-moving-disks.xml") + " " + csv).status, 0);
 }
 
-TEST(CliDkp, TheBasePointPlannerRefusesAStartVelocity) {
-  const Exec r = run("plan --planner base_points " + src("scenes/mobile/disk-among-moving-disks.xml") + " -q --no-render -o " +
-                     out_dir().string());
+// The base-point planner meets given end velocities (issue 17) but not a goal of any velocity
+// (`velocity="free"`, DKP's study): refused with the task's file:line, exit 2, no output.
+TEST(CliDkp, TheBasePointPlannerRefusesAFreeGoalVelocity) {
+  const fs::path dir = out_dir();
+  fs::create_directories(dir);
+  std::string text = slurp(src("scenes/mobile/disk-among-moving-disks.xml"));
+  const std::string goal = "<goal t=\"30\" q=\"4 0\"/>";
+  ASSERT_NE(text.find(goal), std::string::npos);
+  text.replace(text.find(goal), goal.size(), "<goal t=\"30\" q=\"4 0\" velocity=\"free\"/>");
+  const fs::path scene = dir / "free-goal-velocity.xml";
+  std::ofstream(scene) << text;
+  const Exec r = run("plan --planner base_points " + scene.string() + " -q --no-render -o " + (dir / "out").string());
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("disk-among-moving-disks.xml:"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("needs the robot at rest"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("free-goal-velocity.xml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("needs the goal velocity given"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
 }

@@ -691,7 +691,8 @@ const std::vector<std::string> kBadScenes = {
     "limit_precision_below_extent", "limit_precision_too_small", "limit_random_set", "limit_scene_triangles", "limit_segments",
     "limit_time_distance", "long_configuration_echo", "utf16_scene",
     // Goal windows, vias and moving goals (issue 17).
-    "goal_window_empty", "via_outside_task_time", "goal_formula_too_fast",
+    "goal_window_empty", "via_outside_task_time", "goal_formula_too_fast", "moving_goal_with_velocity",
+    "via_velocity_above_limit",
     // Issue 16: velocities at the ends of a task.
     "start_velocity_above_bound", "start_speed_above_planar_bound", "planar_base_negative_speed",
     "planar_base_heading_as_y", "planar_base_above_joint_limit"};

@@ -8,10 +8,9 @@
   0.2 m/s: x = -0.8 + 0.2·t m. The goal is the pick pose over the part, 2 cm above its top:
   x = -0.8 + 0.2·t, z = -0.03 m, a formula of t per configuration dimension (<q_formula>), to
   be reached as early as possible between t = 1 s and t = 8 s.
-  What is met at arrival: the goal's position at the arrival time (the part below the gripper).
-  The goal's velocity (0.2 m/s along x) is not: every trajectory type of tvplan ends at rest
-  (schemas/FORMAT.md, Moving goals), so the robot arrives over the part and stops there while
-  the part moves on; a grasp that follows the part needs a type with a boundary velocity.
+  What is met at arrival: the goal's position and velocity at the arrival time (the part below
+  the gripper, the carriage moving with the belt at 0.2 m/s), so a grasp can follow the part
+  (schemas/FORMAT.md, Boundary velocities).
 -->
 <scene>
   <units length="m" angle="deg"/>

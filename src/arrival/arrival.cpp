@@ -27,13 +27,16 @@ struct Target {
   std::shared_ptr<const GoalMotion> moving;    ///< null: q
   double t_min = 0, t_max = 0;                 ///< [s]
   int line = 0;
+  Eigen::VectorXd v;                           ///< [rad/s | m/s] velocity there when fixed; empty: rest
   Eigen::VectorXd at(double t) const { return moving ? moving->position(t) : q; }
+  /// The velocity to arrive with: a moving goal's (the derivative of its formulas), else v.
+  Eigen::VectorXd velocity_at(double t) const { return moving ? moving->velocity(t) : v; }
 };
 
 std::vector<Target> targets_of(const Task& task) {
   std::vector<Target> out;
-  for (const Via& v : task.timing.vias) out.push_back({v.q, nullptr, v.t_min, v.t_max, v.source_line});
-  Target goal{task.q_goal, task.timing.moving_goal, task.t_goal, task.t_goal, task.timing.goal_line};
+  for (const Via& v : task.timing.vias) out.push_back({v.q, nullptr, v.t_min, v.t_max, v.source_line, v.v});
+  Target goal{task.q_goal, task.timing.moving_goal, task.t_goal, task.t_goal, task.timing.goal_line, task.v_goal};
   if (const auto& w = task.timing.goal_window) goal.t_min = w->t_min, goal.t_max = w->t_max;
   out.push_back(goal);
   return out;
@@ -57,7 +60,7 @@ BasePointTrajectory rescaled(const BasePointTrajectory& bp, double t_new, const 
     const double t = t0 + (bp.points[i].t - t0) * f;
     if (spaced(out.points.back().t, t, delta) && spaced(t, t_new, delta)) out.points.push_back({bp.points[i].q, t});
   }
-  out.points.push_back({goal, t_new});
+  out.points.push_back({goal, t_new});  // its velocity: the task's (the planner sets it)
   return out;
 }
 
@@ -96,12 +99,12 @@ class SegmentSearch {
 double SegmentSearch::earliest(const BasePoint& from, const Target& target) const {
   const RobotModel& robot = work_.robots[static_cast<size_t>(work_.tasks[static_cast<size_t>(problem_.task)].robot)];
   const double t0 = std::max(target.t_min, from.t + 2 * options_.parameters.time_distance);
-  if (!target.moving) return std::max(t0, from.t + arrival_lower_bound(robot, from.q, target.q));
+  if (!target.moving) return std::max(t0, from.t + arrival_lower_bound(robot, from.q, target.q, from.qd, target.v));
   const double latest = std::isfinite(target.t_max) ? target.t_max : from.t + kFreeGoalSpan;
   constexpr double kGrid = 1e-3;  // [s]
   for (long k = 0; t0 + static_cast<double>(k) * kGrid <= latest + 1e-12; ++k) {
     const double t = t0 + static_cast<double>(k) * kGrid;
-    if (t - from.t >= arrival_lower_bound(robot, from.q, target.at(t))) return t;
+    if (t - from.t >= arrival_lower_bound(robot, from.q, target.at(t), from.qd, target.velocity_at(t))) return t;
   }
   return kInfinity;
 }
@@ -112,6 +115,8 @@ bool SegmentSearch::attempt(const BasePoint& from, const Target& target, double 
   task.q_start = from.q;
   task.t_goal = t;
   task.q_goal = target.at(t);
+  task.v_start = from.qd;
+  task.v_goal = target.velocity_at(t);
   task.timing = TaskTiming{};
   SolveOptions o = options_;
   o.parameters.time_limit = kInfinity;  // the whole search's deadline is in stop_
@@ -184,11 +189,43 @@ double rest_to_rest_time(double distance, double v_max, double a_max) {
   return d / v_max + v_max / a_max;                                                         // trapezoidal
 }
 
-double arrival_lower_bound(const RobotModel& robot, const Eigen::VectorXd& q_start, const Eigen::VectorXd& q_goal) {
+namespace {
+
+/// The least time of the profiles that accelerate first (+a to a peak v_p ≥ max(v0, v1), a cruise
+/// at v_max if v_p would exceed it, −a to v1) over distance d: with signed velocities a phase from
+/// u to w at ±a covers ±(w² − u²)/(2a), so v_p² = a·d + (v0² + v1²)/2; the least such v_p is taken.
+/// +∞ when no such profile covers d.
+double accelerate_first_time(double d, double v0, double v1, double v_max, double a_max) {
+  const double p = a_max * d + 0.5 * (v0 * v0 + v1 * v1);
+  if (p < 0) return kInfinity;
+  const double floor = std::max(v0, v1), root = std::sqrt(p);
+  const double peak = -root >= floor ? -root : root >= floor ? root : kInfinity;
+  if (!std::isfinite(peak)) return kInfinity;
+  if (peak <= v_max) return (2 * peak - v0 - v1) / a_max;
+  const double ramps = (2 * v_max * v_max - v0 * v0 - v1 * v1) / (2 * a_max);  // distance of the two ramps
+  return (2 * v_max - v0 - v1) / a_max + (d - ramps) / v_max;
+}
+
+}  // namespace
+
+double state_to_state_time(double distance, double v0, double v1, double v_max, double a_max) {
+  if (v0 == 0 && v1 == 0) return rest_to_rest_time(distance, v_max, a_max);
+  if (!std::isfinite(a_max)) return std::isfinite(v_max) ? std::abs(distance) / v_max : 0;
+  // Time-optimal motions of a double integrator are bang-bang with at most one switch, plus a
+  // cruise at the speed limit: the better of "accelerate first" and its mirror "brake first".
+  const double t = std::min(accelerate_first_time(distance, v0, v1, v_max, a_max),
+                            accelerate_first_time(-distance, -v0, -v1, v_max, a_max));
+  // Never below the time the velocity change alone needs (also the answer if rounding left no profile).
+  return std::isfinite(t) ? std::max(t, std::abs(v1 - v0) / a_max) : std::abs(v1 - v0) / a_max;
+}
+
+double arrival_lower_bound(const RobotModel& robot, const Eigen::VectorXd& q_start, const Eigen::VectorXd& q_goal,
+                           const Eigen::VectorXd& v_start, const Eigen::VectorXd& v_goal) {
   double t = 0;
   for (int d = 0; d < robot.num_dofs(); ++d) {
     const Dof& dof = robot.dofs[static_cast<size_t>(d)];
-    t = std::max(t, rest_to_rest_time(q_goal[d] - q_start[d], dof.max_velocity, dof.max_acceleration));
+    const double v0 = v_start.size() ? v_start[d] : 0.0, v1 = v_goal.size() ? v_goal[d] : 0.0;
+    t = std::max(t, state_to_state_time(q_goal[d] - q_start[d], v0, v1, dof.max_velocity, dof.max_acceleration));
   }
   return t;
 }
@@ -199,7 +236,10 @@ double path_lower_bound(const RobotModel& robot, const SampledTrajectory& sample
     double distance = 0;
     for (size_t i = 1; i < samples.states.size(); ++i) distance += std::abs(samples.states[i].q[d] - samples.states[i - 1].q[d]);
     const Dof& dof = robot.dofs[static_cast<size_t>(d)];
-    t = std::max(t, rest_to_rest_time(distance, dof.max_velocity, dof.max_acceleration));
+    // Along the distance travelled the speed |q̇| changes no faster than |q̈|: a motion of that
+    // length from speed |q̇(start)| to |q̇(end)| (rest to rest when both rest).
+    const double v0 = std::abs(samples.states.front().qd[d]), v1 = std::abs(samples.states.back().qd[d]);
+    t = std::max(t, state_to_state_time(distance, v0, v1, dof.max_velocity, dof.max_acceleration));
   }
   return t;
 }
@@ -230,18 +270,19 @@ TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& op
     SegmentSearch search(work, problem, options, timed, stop, static_cast<int>(k), out, total);
     Solution s = search.run(from, targets[k]);
     const double t = s.plan.base_points.points.back().t;
-    out.lower_bound += arrival_lower_bound(robot, from.q, targets[k].at(t));
+    out.lower_bound += arrival_lower_bound(robot, from.q, targets[k].at(t), from.qd, targets[k].velocity_at(t));
     if (!s.samples.t.empty()) out.path_bound += path_lower_bound(robot, s.samples);
     const bool solved = s.solved();
     if (k == 0) out.solution = std::move(s);
     else join(out.solution, s);
-    from = BasePoint{targets[k].at(t), t};
+    from = BasePoint{targets[k].at(t), t, targets[k].velocity_at(t)};
     if (k + 1 < targets.size()) out.via_times.push_back(t);
     if (!solved) break;
   }
   out.solution.plan.statistics = total;  // every attempt's: the search's whole work
   out.task.t_goal = from.t;
   out.task.q_goal = from.q;
+  out.task.v_goal = from.qd;
   out.task.timing = TaskTiming{};
   if (targets.size() > 1 && out.solution.solved()) {
     // The joined trajectory, re-checked as a whole against the task as planned.
@@ -263,7 +304,10 @@ Task task_as_planned(const Task& task, const SampledTrajectory& samples) {
   Task out = task;
   if (task.timing.goal_window && !samples.t.empty())
     out.t_goal = std::clamp(samples.t.back(), task.timing.goal_window->t_min, task.timing.goal_window->t_max);
-  if (task.timing.moving_goal) out.q_goal = task.timing.moving_goal->position(out.t_goal);
+  if (task.timing.moving_goal) {
+    out.q_goal = task.timing.moving_goal->position(out.t_goal);
+    out.v_goal = task.timing.moving_goal->velocity(out.t_goal);  // met at arrival (issue 17, item 2)
+  }
   out.timing = TaskTiming{};
   return out;
 }
@@ -277,12 +321,16 @@ std::vector<std::string> vias_missed(const Task& task, const SampledTrajectory& 
       if (samples.t[i] < v.t_min - 1e-9 || samples.t[i] > v.t_max + 1e-9) continue;
       const TrajectoryState& s = samples.states[i];
       bool at = true;
-      for (Eigen::Index d = 0; d < v.q.size(); ++d) at = at && near(s.q[d], v.q[d]) && std::abs(s.qd[d]) <= 1e-9;
+      for (Eigen::Index d = 0; d < v.q.size(); ++d) {
+        const double w = v.v.size() ? v.v[d] : 0.0;
+        at = at && near(s.q[d], v.q[d]) && std::abs(s.qd[d] - w) <= 1e-9 * (1 + std::abs(w));
+      }
       passed = at;
     }
     if (!passed) {
       std::ostringstream m;
-      m << "the via at line " << v.source_line << " (t in [" << v.t_min << ", " << v.t_max << "] s) is not passed at rest";
+      m << "the via at line " << v.source_line << " (t in [" << v.t_min << ", " << v.t_max << "] s) is not passed "
+        << (v.v.size() && !v.v.isZero(0) ? "with its velocity" : "at rest");
       out.push_back(m.str());
     }
   }

@@ -29,13 +29,20 @@ namespace tvplan {
 /// v_max and acceleration ≤ a_max (trapezoidal, or triangular when v_max is not reached).
 double rest_to_rest_time(double distance, double v_max, double a_max);
 
-/// The least duration [s] of any trajectory from q_start to q_goal at rest at both ends: the
-/// largest rest_to_rest_time over the configuration dimensions. No trajectory can be faster.
-double arrival_lower_bound(const RobotModel& robot, const Eigen::VectorXd& q_start, const Eigen::VectorXd& q_goal);
+/// The least time [s] a motion over `distance` takes from velocity v0 to velocity v1 [per s],
+/// with speed ≤ v_max and acceleration ≤ a_max (the time-optimal double-integrator profile; at
+/// rest at both ends rest_to_rest_time). A moving goal is met with its velocity (issue 17).
+double state_to_state_time(double distance, double v0, double v1, double v_max, double a_max);
 
-/// The least duration [s] of a motion along the path of `samples` (rest at both ends): per
-/// dimension the distance it travels (the sum of |Δq| over the samples, which never exceeds the
-/// trajectory's own) at the limits, the largest over the dimensions.
+/// The least duration [s] of any trajectory from q_start to q_goal, with the velocities v_start
+/// and v_goal there (empty: at rest): the largest state_to_state_time over the configuration
+/// dimensions. No trajectory can be faster.
+double arrival_lower_bound(const RobotModel& robot, const Eigen::VectorXd& q_start, const Eigen::VectorXd& q_goal,
+                           const Eigen::VectorXd& v_start = {}, const Eigen::VectorXd& v_goal = {});
+
+/// The least duration [s] of a motion along the path of `samples`: per dimension the distance it
+/// travels (the sum of |Δq| over the samples, which never exceeds the trajectory's own) at the
+/// limits, from the speed at its first sample to that at its last, the largest over the dimensions.
 double path_lower_bound(const RobotModel& robot, const SampledTrajectory& samples);
 
 struct TimedSolveOptions {
@@ -80,8 +87,8 @@ TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& op
 Task task_as_planned(const Task& task, const SampledTrajectory& samples);
 
 /// The vias the samples do not pass: for each, why ("via at line 12 (t in [2, 3] s) is not
-/// passed at rest"); empty when every via is met by a sample at rest within its window (to 10⁻⁹
-/// of the values' scale, the CSV's round trip).
+/// passed at rest"); empty when every via is met by a sample at rest (or with the via's
+/// velocity) within its window (to 10⁻⁹ of the values' scale, the CSV's round trip).
 std::vector<std::string> vias_missed(const Task& task, const SampledTrajectory& samples);
 
 }  // namespace tvplan

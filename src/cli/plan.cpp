@@ -480,10 +480,16 @@ int run_plan(const PlanCommandOptions& o) {
   times.read = seconds_since(start);
   if (const std::vector<int> team = team_tasks(scene, o); !team.empty()) return run_team_plan(o, scene, team);
   if (scene.parameters.planner == PlannerKind::Dkp) return run_dkp_plan(o, scene);
-  if (const Task& t = scene.tasks[static_cast<size_t>(o.task)]; !t.at_rest_at_both_ends())
+  // Issue 17: the base-point planner meets given start and goal velocities (the trajectory types
+  // take boundary velocities, FORMAT.md); a goal of any velocity and a planar base's norm bounds
+  // are DKP's.
+  if (const Task& t = scene.tasks[static_cast<size_t>(o.task)];
+      !t.at_rest_at_both_ends() && (t.goal_velocity_free || task_robot(scene, o.task).planar_base))
     throw InputError(scene.source_file, t.source_line,
-                     "the base-point planner needs the robot at rest at the start and the goal (section 4.5); this task "
-                     "gives a start or goal velocity: plan it with --planner dkp");
+                     t.goal_velocity_free
+                         ? "the base-point planner needs the goal velocity given (default rest), not \"free\": plan it with --planner dkp"
+                         : "the base-point planner needs the robot at rest at the start and the goal of a planar base (its "
+                           "speed bounds are on norms, which only DKP rates): plan it with --planner dkp");
   // The time limit bounds the whole run: the search, its re-check and the pictures.
   const TerminationCondition stop =
       TerminationCondition::either(interrupted, TerminationCondition::after(scene.parameters.time_limit));

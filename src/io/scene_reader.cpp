@@ -183,7 +183,7 @@ Rules make_rules() {
   // configuration dimension instead of q) and via points.
   r["goal"] = {{{"t"}, {"t_min"}, {"t_max"}, {"q"}, {"velocity"}}, {{{"q_formula"}, 0, kMany}}};
   r["q_formula"] = {{{"dof", true}, {"q", true}}, {}};
-  r["via"] = {{{"t"}, {"t_min"}, {"t_max"}, {"q", true}}, {}};
+  r["via"] = {{{"t"}, {"t_min"}, {"t_max"}, {"q", true}, {"velocity"}}, {}};
   return r;
 }
 
@@ -1394,6 +1394,7 @@ Via SceneParser::parse_via(const XMLElement* v, const RobotModel& robot, const T
   Via via;
   via.source_line = v->GetLineNum();
   via.q = parse_configuration(v, robot, task.name);
+  if (v->FindAttribute("velocity")) via.v = parse_velocity(v, robot, task.name);  // issue 17: passed at speed
   const XMLAttribute* t = v->FindAttribute("t");
   const XMLAttribute* t_min = v->FindAttribute("t_min");
   const XMLAttribute* t_max = v->FindAttribute("t_max");
@@ -1508,6 +1509,8 @@ void SceneParser::parse_end_velocities(const XMLElement* start, const XMLElement
   if (const char* v = goal->Attribute("velocity")) {
     if (std::string(v) == "free")
       task.goal_velocity_free = true;
+    else if (task.timing.moving_goal)  // issue 17: a moving goal is met with its formulas' derivative
+      fail_attr(goal, "velocity", "a moving goal (<q_formula>) is met with its own velocity, the formulas' derivative; give no velocity");
     else
       task.v_goal = parse_velocity(goal, robot, task.name);
   }

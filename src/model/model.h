@@ -258,11 +258,12 @@ struct GoalWindow {
 
 /// A configuration the trajectory must pass (issue 17, item 3): a base point the search does
 /// not move. At t (t_min = t_max) or within a window, where the earliest passage is taken.
-/// The robot stops there (a pick or a place); `velocity` is not supported by the types yet.
+/// The robot stops there (a pick or a place), or passes it with the velocity v (`velocity`).
 struct Via {
   Eigen::VectorXd q;           ///< [rad | m] per Dof
   double t_min = 0, t_max = 0; ///< [s]
   int source_line = 0;
+  Eigen::VectorXd v = Eigen::VectorXd();  ///< [rad/s | m/s] per Dof; empty: at rest
 };
 
 struct TaskTiming {

@@ -88,7 +88,7 @@ double clearance_time(const Scene& scene, int robot, const std::vector<Obstacle>
 double lower_bound_of(Criterion c, const RobotModel& robot, const Task& task) {
   switch (c) {
     case Criterion::Energy: return 0;
-    case Criterion::Time: return arrival_lower_bound(robot, task.q_start, task.q_goal);
+    case Criterion::Time: return arrival_lower_bound(robot, task.q_start, task.q_goal, task.v_start, task.v_goal);
     case Criterion::Length: return (task.q_goal - task.q_start).lpNorm<1>();
     case Criterion::EvenLoad: return 0;
     case Criterion::Clearance: return 0;

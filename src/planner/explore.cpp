@@ -55,8 +55,8 @@ class SpaceTimeTrees {
       // are rarely free and costly to rate.
       reach_[j] = std::max((hi_[j] - lo_[j]) / 4, ctx.step[j]);
     }
-    trees_[0].push_back(Node{BasePoint{task.q_start, task.t_start}, -1});
-    trees_[1].push_back(Node{BasePoint{task.q_goal, task.t_goal}, -1});
+    trees_[0].push_back(Node{BasePoint{task.q_start, task.t_start, task.v_start}, -1});  // issue 17: end velocities
+    trees_[1].push_back(Node{BasePoint{task.q_goal, task.t_goal, task.v_goal}, -1});
   }
 
   ExploreOutcome grow(const ExploreLimits& limits) {

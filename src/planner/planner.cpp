@@ -162,8 +162,12 @@ class Planner {
              TerminationCondition::either(options.termination, TerminationCondition::after(parameters.time_limit, start_)),
              &progress_),
         explore_random_(parameters.seed ^ 0x9E3779B97F4A7C15ULL) {
-    trivial_.points = {BasePoint{task.q_start, task.t_start}, BasePoint{task.q_goal, task.t_goal}};
-    if (usable_initial(options.initial, task, parameters.time_distance)) trivial_ = options.initial;
+    // Issue 17: the task's end velocities (empty: at rest) ride on the start and goal base points.
+    trivial_.points = {BasePoint{task.q_start, task.t_start, task.v_start}, BasePoint{task.q_goal, task.t_goal, task.v_goal}};
+    if (usable_initial(options.initial, task, parameters.time_distance)) {
+      trivial_ = options.initial;
+      trivial_.points.front().qd = task.v_start, trivial_.points.back().qd = task.v_goal;
+    }
   }
 
   PlanResult run();

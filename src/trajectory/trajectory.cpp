@@ -70,6 +70,57 @@ inline double poly_value(const double* c, double tau) { return c[0] + tau * (c[1
 inline double poly_speed(const double* c, double tau) { return c[1] + tau * (2 * c[2] + tau * 3 * c[3]); }
 
 // ---------------------------------------------------------------------------------------
+// Boundary velocities (issue 17): the first and last base points may give a velocity qd (a
+// moving goal met with its velocity, a via passed at speed, a start in motion). The
+// dissertation's types rest there (section 4.5); each is extended where it is natural, and a
+// trajectory whose ends rest is built by the unchanged code, bit for bit.
+
+bool moves(const BasePoint& p) { return p.qd.size() > 0 && !p.qd.isZero(0); }
+
+bool moves_at_ends(const BasePointTrajectory& bp) { return moves(bp.points.front()) || moves(bp.points.back()); }
+
+/// The velocities at the two ends of section s: the first base point's qd on section 0, the
+/// last one's on the last section, zero elsewhere (point-to-point types rest at inner points).
+struct EndVelocities {
+  Eigen::VectorXd a, b;  ///< [rad/s | m/s] per dimension
+  bool moving = false;   ///< either is nonzero
+};
+
+EndVelocities end_velocities(const BasePointTrajectory& bp, int s) {
+  const Eigen::Index n = bp.points.front().q.size();
+  EndVelocities v{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
+  if (s == 0 && moves(bp.points.front())) v.a = bp.points.front().qd, v.moving = true;
+  if (s == bp.num_sections() - 1 && moves(bp.points.back())) v.b = bp.points.back().qd, v.moving = true;
+  return v;
+}
+
+/// Coefficients c2, c3 of the cubic Hermite polynomial q0 + v0·τ + c2·τ² + c3·τ³ that reaches q1
+/// with velocity v1 at τ = h (h < 0 expands it about the section's end): with A = q1 − q0 − v0·h
+/// and B = v1 − v0, c2 = (3A − B·h)/h², c3 = (B·h − 2A)/h³. For v0 = v1 = 0 these are eq. 5.5.
+std::pair<double, double> hermite(double q0, double v0, double q1, double v1, double h) {
+  const double A = q1 - q0 - v0 * h, B = v1 - v0;
+  return {(3 * A - B * h) / (h * h), (B * h - 2 * A) / (h * h * h)};
+}
+
+/// A cubic section with the end tangents v.a, v.b: the Hermite cubic, its first half expanded
+/// about the start and its second about the end (as the rest-to-rest cubic, so that both base
+/// points and their velocities are hit exactly).
+void add_hermite_section(const BasePoint& a, const BasePoint& b, const EndVelocities& v, PieceList& pl) {
+  std::vector<double> c(pl.n * kCoefficients, 0.0);
+  const double dt = b.t - a.t, mid = a.t + 0.5 * dt;
+  for (int j = 0; j < pl.n; ++j) {
+    const auto [c2, c3] = hermite(a.q[j], v.a[j], b.q[j], v.b[j], dt);
+    set_poly(c, j, a.q[j], v.a[j], c2, c3);
+  }
+  pl.add(a.t, mid, a.t, c);
+  for (int j = 0; j < pl.n; ++j) {
+    const auto [c2, c3] = hermite(b.q[j], v.b[j], a.q[j], v.a[j], -dt);
+    set_poly(c, j, b.q[j], v.b[j], c2, c3);
+  }
+  pl.add(mid, b.t, b.t, c);
+}
+
+// ---------------------------------------------------------------------------------------
 // Cubic point-to-point (section 5.3.1, eqs. 5.4, 5.5): per section and dimension
 //   o(τ) = ω_{i-1} + b̌τ² + ǎτ³,  b̌ = 3(ω_i − ω_{i-1})/Δt²,  ǎ = 2(ω_{i-1} − ω_i)/Δt³,
 // at rest at both base points. The second half is re-expanded about the end base point,
@@ -81,6 +132,10 @@ void build_cubic(const BasePointTrajectory& bp, PieceList& pl) {
     const BasePoint &a = bp.points[s], &b = bp.points[s + 1];
     const double dt = b.t - a.t, mid = a.t + 0.5 * dt;
     pl.start_section();
+    if (const EndVelocities v = end_velocities(bp, s); v.moving) {
+      add_hermite_section(a, b, v, pl);
+      continue;
+    }
     for (int j = 0; j < pl.n; ++j) {
       const double d = b.q[j] - a.q[j];
       set_poly(c, j, a.q[j], 0, 3 * d / (dt * dt), -2 * d / (dt * dt * dt));
@@ -144,10 +199,34 @@ void add_trapezoid_section(const BasePoint& a, const BasePoint& b, double t_a, P
   pl.add(b2, b.t, b.t, c);
 }
 
+/// A trapezoidal section that starts with velocity v.a and ends with v.b (issue 17): the same
+/// t_a as at rest, acceleration (s − v_a)/t_a to the cruise speed s, cruise, and (v_b − s)/t_a
+/// to v_b, with s = (Δω − (v_a + v_b)·t_a/2)/(Δt − t_a) so that the section covers Δω.
+void add_moving_trapezoid_section(const BasePoint& a, const BasePoint& b, double t_a, const EndVelocities& v,
+                                  PieceList& pl) {
+  std::vector<double> c(pl.n * kCoefficients, 0.0);
+  const double dt = b.t - a.t;
+  const double b1 = std::min(a.t + t_a, b.t);
+  const double b2 = std::min(std::max(b.t - t_a, b1), b.t);
+  pl.start_section();
+  std::vector<double> cruise(pl.n);
+  for (int j = 0; j < pl.n; ++j) cruise[j] = (b.q[j] - a.q[j] - 0.5 * (v.a[j] + v.b[j]) * t_a) / (dt - t_a);
+  for (int j = 0; j < pl.n; ++j) set_poly(c, j, a.q[j], v.a[j], 0.5 * (cruise[j] - v.a[j]) / t_a, 0);
+  pl.add(a.t, b1, a.t, c);
+  for (int j = 0; j < pl.n; ++j) set_poly(c, j, a.q[j] + 0.5 * (v.a[j] + cruise[j]) * t_a, cruise[j], 0, 0);
+  pl.add(b1, b2, a.t + t_a, c);
+  for (int j = 0; j < pl.n; ++j) set_poly(c, j, b.q[j], v.b[j], 0.5 * (v.b[j] - cruise[j]) / t_a, 0);
+  pl.add(b2, b.t, b.t, c);
+}
+
 void build_bang_bang_p2p(const BasePointTrajectory& bp, const std::vector<Dof>& dofs, PieceList& pl) {
   for (int s = 0; s < bp.num_sections(); ++s) {
     const BasePoint &a = bp.points[s], &b = bp.points[s + 1];
-    add_trapezoid_section(a, b, acceleration_duration(b.t - a.t, a.q, b.q, dofs), pl);
+    const double t_a = acceleration_duration(b.t - a.t, a.q, b.q, dofs);
+    if (const EndVelocities v = end_velocities(bp, s); v.moving)
+      add_moving_trapezoid_section(a, b, t_a, v, pl);
+    else
+      add_trapezoid_section(a, b, t_a, pl);
   }
 }
 
@@ -172,11 +251,17 @@ void build_bang_bang_p2p(const BasePointTrajectory& bp, const std::vector<Dof>& 
 void build_bang_bang_path(const BasePointTrajectory& bp, PieceList& pl) {
   const int N = static_cast<int>(bp.points.size());
   const int m = N - 1;  // sections
-  if (N == 2) {
+  const bool moving = moves_at_ends(bp);
+  if (N == 2 && !moving) {
     const BasePoint &a = bp.points[0], &b = bp.points[1];
     add_trapezoid_section(a, b, 0.5 * (b.t - a.t), pl);
     return;
   }
+  // Issue 17: with velocities v_0, v_m at the ends, the end blends run from v_0 to the first
+  // line's slope and from the last line's slope to v_m; the end lines' slopes keep them joined:
+  // g_0 = (Δω_0 − v_0·T_0/2)/(Δt_0 − T_0/2), likewise at the goal (both on one section alone).
+  const EndVelocities ends{moving ? end_velocities(bp, 0).a : Eigen::VectorXd(),
+                           moving ? end_velocities(bp, m - 1).b : Eigen::VectorXd(), moving};
   auto dt = [&](int s) { return bp.points[s + 1].t - bp.points[s].t; };
   std::vector<double> T(N);
   T[0] = 0.5 * dt(0);
@@ -190,14 +275,24 @@ void build_bang_bang_path(const BasePointTrajectory& bp, PieceList& pl) {
     double span = dt(s);
     if (s == 0) span -= 0.5 * T[0];
     if (s == m - 1) span -= 0.5 * T[m];
-    for (int j = 0; j < n; ++j) g[s * n + j] = (bp.points[s + 1].q[j] - bp.points[s].q[j]) / span;
+    for (int j = 0; j < n; ++j) {
+      double rise = bp.points[s + 1].q[j] - bp.points[s].q[j];
+      if (moving && s == 0) rise -= 0.5 * ends.a[j] * T[0];
+      if (moving && s == m - 1) rise -= 0.5 * ends.b[j] * T[m];
+      g[s * n + j] = rise / span;
+    }
   }
 
   // Blend polynomials about each base point, reference time t_k.
   std::vector<std::vector<double>> blend(N, std::vector<double>(n * kCoefficients, 0.0));
   for (int j = 0; j < n; ++j) {
-    set_poly(blend[0], j, bp.points[0].q[j], 0, g[j] / (2 * T[0]), 0);
-    set_poly(blend[m], j, bp.points[m].q[j], 0, -g[(m - 1) * n + j] / (2 * T[m]), 0);
+    if (moving) {
+      set_poly(blend[0], j, bp.points[0].q[j], ends.a[j], (g[j] - ends.a[j]) / (2 * T[0]), 0);
+      set_poly(blend[m], j, bp.points[m].q[j], ends.b[j], (ends.b[j] - g[(m - 1) * n + j]) / (2 * T[m]), 0);
+    } else {
+      set_poly(blend[0], j, bp.points[0].q[j], 0, g[j] / (2 * T[0]), 0);
+      set_poly(blend[m], j, bp.points[m].q[j], 0, -g[(m - 1) * n + j] / (2 * T[m]), 0);
+    }
   }
   for (int k = 1; k < m; ++k) {
     for (int j = 0; j < n; ++j) {
@@ -215,7 +310,8 @@ void build_bang_bang_path(const BasePointTrajectory& bp, PieceList& pl) {
     const BasePoint& through = s == 0 ? b : a;
     for (int j = 0; j < n; ++j) set_poly(line, j, through.q[j], g[s * n + j], 0, 0);
     const double b1 = std::min(a.t + T[s], b.t);
-    const double b2 = std::min(std::max(b.t - T[s + 1], b1), b.t);
+    // One section alone has no line: its two blends meet at its middle.
+    const double b2 = m == 1 ? b1 : std::min(std::max(b.t - T[s + 1], b1), b.t);
     pl.start_section();
     pl.add(a.t, b1, a.t, blend[s]);
     pl.add(b1, b2, through.t, line);
@@ -244,6 +340,10 @@ class PiecewiseTrajectory final : public Trajectory {
       hull_hi_ = hull_hi_.cwiseMax(p.q);
     }
     compute_section_extremes();
+    // With a velocity at an end (issue 17) an end piece may leave that hull (overshoot towards
+    // the velocity): the hold widens to the pieces' own extremes (unpadded, so it still removes
+    // rounding only).
+    if (moves_at_ends(bp_)) hull_lo_ = hull_lo_.cwiseMin(reach_lo_), hull_hi_ = hull_hi_.cwiseMax(reach_hi_);
   }
 
   TrajectoryType type() const override { return type_; }
@@ -366,6 +466,8 @@ class PiecewiseTrajectory final : public Trajectory {
     bounds_.assign(m, SectionBounds{Eigen::VectorXd::Constant(n_, kInfinity), Eigen::VectorXd::Constant(n_, -kInfinity)});
     max_speed_.assign(m, Eigen::VectorXd::Zero(n_));
     max_acceleration_.assign(m, Eigen::VectorXd::Zero(n_));
+    reach_lo_ = Eigen::VectorXd::Constant(n_, kInfinity);
+    reach_hi_ = Eigen::VectorXd::Constant(n_, -kInfinity);
     for (int s = 0; s < m; ++s) {
       SectionBounds& sb = bounds_[s];
       Eigen::VectorXd& vmax = max_speed_[s];
@@ -393,6 +495,8 @@ class PiecewiseTrajectory final : public Trajectory {
           for (int i = 0; i < count; ++i) {
             const double tau = std::clamp(taus[i], lo, hi);
             const double q = poly_value(c, tau);
+            reach_lo_[j] = std::min(reach_lo_[j], q);
+            reach_hi_[j] = std::max(reach_hi_[j], q);
             sb.q_min[j] = std::min(sb.q_min[j], q - pad);
             sb.q_max[j] = std::max(sb.q_max[j], q + pad);
           }
@@ -418,6 +522,7 @@ class PiecewiseTrajectory final : public Trajectory {
   std::vector<int> section_first_;      ///< first piece of each section, plus a sentinel
   std::vector<double> times_;           ///< [s] base point times
   Eigen::VectorXd hull_lo_, hull_hi_;   ///< per dimension, the least and greatest base point value
+  Eigen::VectorXd reach_lo_, reach_hi_; ///< per dimension, the pieces' least and greatest value (unpadded)
   std::vector<SectionBounds> bounds_;   ///< per section
   std::vector<Eigen::VectorXd> max_speed_;
   std::vector<Eigen::VectorXd> max_acceleration_;
@@ -438,6 +543,8 @@ void validate(const BasePointTrajectory& bp, const std::vector<Dof>& dofs) {
                        " configuration values, base point 0 has " + std::to_string(n));
     if (!std::isfinite(p.t) || !p.q.allFinite())
       throw InputError("base point " + std::to_string(i) + ": time and configuration must be finite");
+    if (p.qd.size() != 0 && (p.qd.size() != n || !p.qd.allFinite()))
+      throw InputError("base point " + std::to_string(i) + ": its velocity must be finite, one value per dimension");
     if (i > 0 && !(p.t > bp.points[i - 1].t))
       throw InputError("base point " + std::to_string(i) + ": time " + std::to_string(p.t) +
                        " s is not after the previous base point's " + std::to_string(bp.points[i - 1].t) + " s");

@@ -16,10 +16,14 @@ namespace tvplan {
 struct BasePoint {
   Eigen::VectorXd q; ///< configuration [rad | m], one value per Dof
   double t = 0;      ///< [s]
+  /// Boundary velocity [rad/s | m/s] per Dof, read on the first and last base point only
+  /// (issue 17: a moving goal, a via with a velocity, a start in motion); empty = at rest.
+  /// Every type takes it (make_trajectory); inner base points keep the type's own velocity.
+  Eigen::VectorXd qd = Eigen::VectorXd();
 };
 
 /// Base points with strictly increasing times, at least δ apart (section 5.2). The first and
-/// last are the task's start and goal; the robot rests there.
+/// last are the task's start and goal; the robot rests there unless they give a velocity (qd).
 struct BasePointTrajectory {
   std::vector<BasePoint> points;
   int num_sections() const { return static_cast<int>(points.size()) - 1; }
@@ -85,7 +89,11 @@ class Trajectory {
 };
 
 /// Generates the exact trajectory of `type` through the base points. `dofs` gives the
-/// velocity/acceleration limits some types use to shape blends. Throws InputError if the
+/// velocity/acceleration limits some types use to shape blends. The first and last base points'
+/// qd (if given and not zero) are the velocities there: cubic point-to-point takes them as the
+/// Hermite end tangents of its end sections, bang-bang point-to-point starts and ends its
+/// trapezoids there, bang-bang path starts its first blend and ends its last one there. The
+/// section bounds, speeds and accelerations stay exact extremes of the pieces (conservative). Throws InputError if the
 /// base points are not strictly increasing in time or sizes disagree.
 std::unique_ptr<Trajectory> make_trajectory(TrajectoryType type, const BasePointTrajectory& base_points,
                                             const std::vector<Dof>& dofs);

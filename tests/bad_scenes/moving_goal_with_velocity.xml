@@ -1,0 +1,20 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Bad scene: a moving goal given a velocity too; it is met with its formulas' derivative (issue 17). -->
+<scene>
+  <robot name="arm">
+    <link name="base"/>
+    <link name="upper">
+      <box size="0.5 0.05 0.05" xyz="0.25 0 0"/>
+      <inertial mass="1" com="0.25 0 0" inertia="0.0004 0 0 0.021 0 0.021"/>
+    </link>
+    <joint name="shoulder" type="revolute" parent="base" child="upper">
+      <limit lower="-3" upper="3" effort="50" velocity="1" acceleration="2"/>
+    </joint>
+  </robot>
+  <task name="move">
+    <start t="0" q="0"/>
+    <goal t_min="1" t_max="5" velocity="0.5">
+      <q_formula dof="shoulder" q="-2 + 0.5*t"/>
+    </goal>
+  </task>
+</scene>
