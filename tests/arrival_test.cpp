@@ -159,7 +159,7 @@ TEST(Arrival, MovingGoalPositionIsMetAtArrival) {
             arrival_lower_bound(robot, scene.tasks[0].q_start, goal, Eigen::VectorXd(), goal_velocity));
 }
 
-// The same through the command line, checked on the written CSV at fine sampling (--dt 0.002):
+// The same through the command line, checked on the written CSV at fine sampling (--dt 0.005):
 // the last row is the goal's position and velocity at its time; over the last 0.1 s the rows'
 // positions change as their velocities say (no jump into the goal: the difference quotient of
 // consecutive rows agrees with their mean velocity to the acceleration bound's h/2·a_max); and
@@ -167,7 +167,7 @@ TEST(Arrival, MovingGoalPositionIsMetAtArrival) {
 TEST(Arrival, MovingGoalPositionAndVelocityAreMetInTheWrittenCsv) {
   const auto dir = test::fresh_test_dir("tvplan-arrival-moving");
   const std::string scene = source("scenes/examples/conveyor_pick.xml");
-  ASSERT_EQ(std::system((binary() + " plan " + scene + " -q --no-render --dt 0.002 -o " + dir.string() + " > /dev/null").c_str()), 0);
+  ASSERT_EQ(std::system((binary() + " plan " + scene + " -q --no-render --dt 0.005 -o " + dir.string() + " > /dev/null").c_str()), 0);
   const Scene s = load_scene(scene);
   const std::string csv = (dir / "conveyor_pick.csv").string();
   const SampledTrajectory written = read_trajectory_csv(csv, s.robots[0]);

@@ -78,6 +78,7 @@ class SegmentSearch {
  private:
   double earliest(const BasePoint& from, const Target& target) const;
   bool attempt(const BasePoint& from, const Target& target, double t);
+  bool attempt_once(const BasePoint& from, const Target& target, double t, bool reuse);
 
   Scene& work_;
   const PlanningProblem& problem_;
@@ -91,6 +92,9 @@ class SegmentSearch {
   double best_t_ = kInfinity;
   Solution last_;
   int attempts_ = 0;
+  double resolution_ = 0;        ///< [s] of the bisection
+  double earliest_ = 0;          ///< [s] the earliest time the limits allow
+  bool last_near_miss_ = false;  ///< the last attempt's search reached zero, its re-check refused it
 };
 
 /// The earliest time the limits allow: at least the lower bound to the target's configuration
@@ -109,7 +113,23 @@ double SegmentSearch::earliest(const BasePoint& from, const Target& target) cons
   return kInfinity;
 }
 
+// A failure taken for infeasibility cuts the bisection off above a time that may work, so a
+// failed attempt is tried again where that is cheap and may help:
+// - a plan whose search reached zero but whose verification refused it (a contact the re-check
+//   cannot prove free) is a near miss, not a proof: the same plan a quarter of the resolution
+//   earlier (rotating-cube freed, 30°/s: 14.34 s is refused by the re-check, 1.6e-4 m from the
+//   cube at 8.3 s, while fixed goal times 14.0 and 14.2 s are solved);
+// - an attempt started from the earlier solution once more from the straight trajectory (the
+//   rescaled solution may lead the search astray where the straight one does not).
 bool SegmentSearch::attempt(const BasePoint& from, const Target& target, double t) {
+  if (attempt_once(from, target, t, true)) return true;
+  auto more = [&] { return !stop_() && attempts_ < timed_.max_attempts; };
+  const double nudged = t - 0.25 * resolution_;
+  if (last_near_miss_ && nudged >= earliest_ && more() && attempt_once(from, target, nudged, true)) return true;
+  return best_ && more() && attempt_once(from, target, t, false);
+}
+
+bool SegmentSearch::attempt_once(const BasePoint& from, const Target& target, double t, bool reuse) {
   Task& task = work_.tasks[static_cast<size_t>(problem_.task)];
   task.t_start = from.t;
   task.q_start = from.q;
@@ -121,12 +141,13 @@ bool SegmentSearch::attempt(const BasePoint& from, const Target& target, double 
   SolveOptions o = options_;
   o.parameters.time_limit = kInfinity;  // the whole search's deadline is in stop_
   o.search.termination = stop_;
-  if (best_) o.search.initial = rescaled(best_->plan.base_points, t, task.q_goal, o.parameters.time_distance);
+  if (best_ && reuse) o.search.initial = rescaled(best_->plan.base_points, t, task.q_goal, o.parameters.time_distance);
   ++attempts_;
   Solution s = solve(PlanningProblem{&work_, problem_.task, problem_.moving_bodies}, o);
   out_.attempts.push_back({segment_, t, s.solved(), status_text(s), s.plan.statistics.wall_seconds});
   add_statistics(total_, s.plan.statistics);
   const bool solved = s.solved();
+  last_near_miss_ = !solved && s.plan.status == PlanStatus::Solved;
   if (solved && t < best_t_) best_t_ = t, best_ = std::move(s);
   else last_ = std::move(s);
   return solved;
@@ -139,6 +160,7 @@ Solution SegmentSearch::run(const BasePoint& from, const Target& target) {
                      "the window ends at " + seconds_text(target.t_max) + ", before the earliest arrival the robot's " +
                          "velocity and acceleration limits allow" + (std::isfinite(lo) ? ", " + seconds_text(lo) : ""));
   const double resolution = timed_.resolution > 0 ? timed_.resolution : options_.parameters.step_size_time;
+  resolution_ = resolution, earliest_ = lo;
   const double latest = std::isfinite(target.t_max) ? target.t_max : from.t + kFreeGoalSpan;
   double failed = lo;
   if (!attempt(from, target, lo) && lo < latest && !stop_()) {
