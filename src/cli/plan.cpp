@@ -572,6 +572,8 @@ int run_rate(const RateOptions& o) {
   } else {
     bp = read_basepoints_csv(o.basepoints, robot);
   }
+  // The task's end velocities (issue 17; empty: at rest), as the planner generates the trajectory.
+  if (!bp.points.empty()) bp.points.front().qd = task.v_start, bp.points.back().qd = task.v_goal;
   auto trajectory = make_trajectory(scene.parameters.trajectory_type, bp, robot.dofs);
   auto rater = make_section_rater(scene, o.task, scene.parameters);
   // What collides, for the sections not free: the pairs at the worst rated instant (colliding,
