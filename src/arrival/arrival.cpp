@@ -263,7 +263,19 @@ double path_lower_bound(const RobotModel& robot, const SampledTrajectory& sample
     const double v0 = std::abs(samples.states.front().qd[d]), v1 = std::abs(samples.states.back().qd[d]);
     t = std::max(t, state_to_state_time(distance, v0, v1, dof.max_velocity, dof.max_acceleration));
   }
-  return t;
+  // The dimensions share the time: each sample interval lasts at least as long as its slowest
+  // dimension needs at its speed limit (|Δq_d| ≤ v_d·Δt), so Σ_i max_d |Δq_{i,d}|/v_d bounds
+  // any timing of the path too, and is never below the largest dimension's distance / v_d.
+  double shared = 0;
+  for (size_t i = 1; i < samples.states.size(); ++i) {
+    double slowest = 0;
+    for (int d = 0; d < robot.num_dofs(); ++d) {
+      const double v = robot.dofs[static_cast<size_t>(d)].max_velocity;
+      if (std::isfinite(v)) slowest = std::max(slowest, std::abs(samples.states[i].q[d] - samples.states[i - 1].q[d]) / v);
+    }
+    shared += slowest;
+  }
+  return std::max(t, shared);
 }
 
 TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& options, const TimedSolveOptions& timed) {

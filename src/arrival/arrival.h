@@ -42,7 +42,9 @@ double arrival_lower_bound(const RobotModel& robot, const Eigen::VectorXd& q_sta
 
 /// The least duration [s] of a motion along the path of `samples`: per dimension the distance it
 /// travels (the sum of |Δq| over the samples, which never exceeds the trajectory's own) at the
-/// limits, from the speed at its first sample to that at its last, the largest over the dimensions.
+/// limits, from the speed at its first sample to that at its last, the largest over the dimensions;
+/// or, if larger, the sum over the sample intervals of the time the slowest dimension needs there
+/// at its speed limit.
 double path_lower_bound(const RobotModel& robot, const SampledTrajectory& samples);
 
 struct TimedSolveOptions {
