@@ -225,3 +225,28 @@ TEST(Arrival, ViaWithVelocityIsPassedWithIt) {
 
 }  // namespace
 }  // namespace tvplan
+
+namespace tvplan {
+namespace {
+
+// A fixed task that starts moving (issue 16's tasks with a start velocity, for the base-point
+// planner): the via_velocity scene without its via, starting at x = 0.6 m moving at −0.3 m/s.
+// The solution starts with that velocity and is verified against it (solve() re-checks it; the
+// same samples checked against a task at rest are refused, so the check can fail).
+TEST(Arrival, AStartVelocityIsMetByTheBasePointPlanner) {
+  Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/tests/scenes/via_velocity.xml");
+  scene.tasks[0].timing.vias.clear();
+  scene.tasks[0].v_start = Eigen::Vector2d(-0.3, 0);
+  const Solution s = solve(PlanningProblem{&scene, 0, {}}, options_of(scene));
+  ASSERT_TRUE(s.solved()) << status_text(s);
+  EXPECT_LT((s.samples.states.front().qd - scene.tasks[0].v_start).lpNorm<Eigen::Infinity>(), 1e-12);
+  EXPECT_LT(s.samples.states.back().qd.lpNorm<Eigen::Infinity>(), 1e-12);
+  Scene at_rest = scene;
+  at_rest.tasks[0].v_start = Eigen::VectorXd();
+  VerifyOptions verify;
+  verify.precision = scene.parameters.precision;
+  EXPECT_FALSE(verify_trajectory(at_rest, 0, s.samples, verify).ok);
+}
+
+}  // namespace
+}  // namespace tvplan
