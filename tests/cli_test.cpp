@@ -8,6 +8,7 @@
 #include <array>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,7 @@
 #include <thread>
 #include <utility>
 #include <vector>
+#include "io/io.h"
 #include "planner/planner.h"
 #include "test_files.h"
 
@@ -693,4 +695,37 @@ TEST(CliDkp, TheBasePointPlannerRefusesAStartVelocity) {
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("disk-among-moving-disks.xml:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("needs the robot at rest"), std::string::npos) << r.output;
+}
+
+// ---------------------------------------------------------------------------------------------
+// A differential drive planned by the base-point planner (issue 16): the trajectory written has
+// no lateral velocity and keeps the wheel bounds at every CSV sample, and verify accepts it.
+
+TEST(CliDifferentialDrive, PlansTheDoorwayWithoutLateralVelocity) {
+  const fs::path out = out_dir();
+  const std::string scene_file = src("scenes/mobile/doorway.xml");
+  const Exec r = run("plan " + scene_file + " -q --no-render -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const tvplan::Scene scene = tvplan::load_scene(scene_file);
+  const tvplan::RobotModel& robot = scene.robots[0];
+  const tvplan::PlanarBase& base = *robot.planar_base;
+  const std::string csv = (out / "doorway.csv").string();
+  const tvplan::SampledTrajectory s = tvplan::read_trajectory_csv(csv, robot);
+  ASSERT_GT(s.t.size(), 1000u);  // a sample every 10 ms over 14 s
+  const double half = base.differential_drive->wheel_separation / 2;
+  for (const tvplan::TrajectoryState& st : s.states) {
+    const double th = st.q[base.dof_heading], vx = st.qd[base.dof_x], vy = st.qd[base.dof_y];
+    // tolerance: the CSV's printed digits
+    EXPECT_LT(std::abs(-vx * std::sin(th) + vy * std::cos(th)), 1e-9);
+    const double forward = vx * std::cos(th) + vy * std::sin(th), turn = st.qd[base.dof_heading] * half;
+    EXPECT_LE(std::abs(forward) + std::abs(turn), base.differential_drive->max_wheel_speed * (1 + 1e-9));
+  }
+  EXPECT_EQ(run("verify " + scene_file + " " + csv).status, 0);
+}
+
+TEST(CliDifferentialDrive, DkpRefusesADifferentialDrive) {
+  const Exec r = run("plan --planner dkp " + src("scenes/mobile/doorway.xml") + " -q --no-render -o " + out_dir().string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("doorway.xml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("differential drive"), std::string::npos) << r.output;
 }

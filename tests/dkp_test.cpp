@@ -206,7 +206,7 @@ TEST(Dkp, RefusesWhatItCannotPlan) {
 // A planar base (<planar_base>) carrying an arm: DKP plans the base within its own norm bounds
 // (0.8 m/s, 0.8 m/s², below the joints' 1) and holds heading and arm at their start values.
 TEST(Dkp, PlanarBaseCarryingAnArm) {
-  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/mobile/mobile-manipulator.xml");
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/mobile/mobile-manipulator-dkp.xml");
   ASSERT_TRUE(scene.robots[0].planar_base);
   const DkpResult r = plan(scene, DkpMode::Optimal);
   ASSERT_EQ(r.status, DkpStatus::Solved) << r.message;

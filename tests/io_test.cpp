@@ -694,7 +694,10 @@ const std::vector<std::string> kBadScenes = {
     "goal_window_empty", "via_outside_task_time", "goal_formula_too_fast",
     // Issue 16: velocities at the ends of a task.
     "start_velocity_above_bound", "start_speed_above_planar_bound", "planar_base_negative_speed",
-    "planar_base_heading_as_y", "planar_base_above_joint_limit"};
+    "planar_base_heading_as_y", "planar_base_above_joint_limit",
+    // Issue 16: differential drives.
+    "differential_drive_without_wheels", "differential_drive_negative_wheel_speed", "differential_drive_zero_separation",
+    "differential_drive_without_heading", "wheels_on_holonomic_base", "planar_base_unknown_drive"};
 
 INSTANTIATE_TEST_SUITE_P(Files, IoBadScene, ::testing::ValuesIn(kBadScenes),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });

@@ -15,7 +15,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <iomanip>
+#include <map>
+#include <queue>
 #include <iostream>
 #include <random>
 #include <sstream>
@@ -24,6 +27,7 @@
 
 #include "dkp/dkp.h"
 #include "io/io.h"
+#include "planner/solve.h"
 #include "verify/verify.h"
 
 using namespace tvplan;
@@ -83,19 +87,28 @@ World make_world(int n, int index, double radius, double robot, double clearance
   }
 }
 
-std::string world_xml(const World& w, double robot, bool moving) {
+/// The goal time the base-point planner is given (it plans to a fixed time, from rest to rest):
+/// 1.5 × the rest-to-rest time along the straight line at the bounds (d/S+ + S+/A+), rounded up
+/// to a whole second: room for a detour of about half the distance.
+double base_point_goal_time(const World& w) { return std::ceil(1.5 * (std::hypot(w.gx - w.sx, w.gy - w.sy) / 1.0 + 1.0)); }
+
+/// The world as a scene: for DKP (goal_time < 0: the start velocity, the goal velocity free), or
+/// for the base-point planner (from rest, at rest at goal_time, the same bounds as norms on a
+/// <planar_base>).
+std::string world_xml(const World& w, double robot, bool moving, double goal_time = -1) {
   std::ostringstream s;
   s << std::setprecision(17);
   const double lim = 12 - robot / std::cos(M_PI / 16) - 1e-3;
-  s << R"(<scene><units length="m" angle="deg"/><parameters planner="dkp"/>
+  s << (goal_time < 0 ? R"(<scene><units length="m" angle="deg"/><parameters planner="dkp"/>)"
+                      : R"(<scene><units length="m" angle="deg"/><parameters precision="0.05" step_size_prismatic="0.1"/>)") << R"(
   <robot name="disk"><origin xyz="0 0 0.2"/><link name="base"/><link name="carriage"/>
     <link name="body"><cylinder radius=")"
     << robot << R"(" length="0.4" rpy="0 90 0"/><inertial mass="20" inertia="0.5 0 0 0.5 0 0.9"/></link>
     <joint name="x" type="prismatic" parent="base" child="carriage"><origin rpy="0 90 0"/>
       <limit lower=")" << -lim << "\" upper=\"" << lim << R"(" effort="1000" velocity="1" acceleration="1"/></joint>
     <joint name="y" type="prismatic" parent="carriage" child="body"><origin rpy="-90 0 0"/>
-      <limit lower=")" << -lim << "\" upper=\"" << lim << R"(" effort="1000" velocity="1" acceleration="1"/></joint>
-  </robot>)";
+      <limit lower=")" << -lim << "\" upper=\"" << lim << R"(" effort="1000" velocity="1" acceleration="1"/></joint>)"
+    << (goal_time < 0 ? "" : R"(<planar_base x="x" y="y" max_speed="1" max_acceleration="1"/>)") << "</robot>";
   for (size_t i = 0; i < w.disks.size(); ++i) {
     const Disk& d = w.disks[i];
     s << "<obstacle name=\"disk" << i << "\"><cylinder radius=\"" << d.r << "\" length=\"1\"/>";
@@ -116,9 +129,56 @@ std::string world_xml(const World& w, double robot, bool moving) {
     }
     s << "</obstacle>";
   }
+  if (goal_time >= 0) {
+    s << "<task name=\"t\"><start t=\"0\" q=\"" << w.sx << " " << w.sy << "\"/><goal t=\"" << goal_time << "\" q=\"" << w.gx
+      << " " << w.gy << "\"/></task></scene>";
+    return s.str();
+  }
   s << "<task name=\"t\"><start t=\"0\" q=\"" << w.sx << " " << w.sy << "\" velocity=\"" << w.svx << " " << w.svy
     << "\"/><goal t=\"1000\" q=\"" << w.gx << " " << w.gy << "\" velocity=\"free\"/></task></scene>";
   return s.str();
+}
+
+/// Why a world is hard for a planner that must rest at a fixed goal time, from an 8-connected
+/// grid of 0.05 m over the free plane (disks grown by robot radius + clearance): "enclosed" if
+/// start and goal are not connected, "detour too long" if the grid's shortest path, divided by
+/// 1.0824 (the most an 8-connected path overestimates a straight one) and driven rest to rest at
+/// the bounds (L/S+ + S+/A+), does not fit in the goal time. Both are estimates of the grid.
+std::string grid_reason(const World& w, double robot, double clearance, double goal_time) {
+  const double h = 0.05, half = 12;
+  const int n = static_cast<int>(2 * half / h);
+  std::vector<char> free(static_cast<size_t>(n) * n, 1);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double x = -half + (i + 0.5) * h, y = -half + (j + 0.5) * h;
+      bool f = std::abs(x) < half - robot && std::abs(y) < half - robot;
+      for (const Disk& d : w.disks) f = f && std::hypot(x - d.x, y - d.y) >= d.r + robot + clearance;
+      free[static_cast<size_t>(i) * n + j] = f;
+    }
+  auto cell = [&](double x) { return std::clamp(static_cast<int>((x + half) / h), 0, n - 1); };
+  const int si = cell(w.sx), sj = cell(w.sy), gi = cell(w.gx), gj = cell(w.gy);
+  std::vector<double> dist(free.size(), kInfinity);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  dist[static_cast<size_t>(si) * n + sj] = 0;
+  open.push({0, si * n + sj});
+  while (!open.empty()) {
+    const auto [d, c] = open.top();
+    open.pop();
+    if (d > dist[static_cast<size_t>(c)]) continue;
+    const int i = c / n, j = c % n;
+    for (int di = -1; di <= 1; ++di)
+      for (int dj = -1; dj <= 1; ++dj) {
+        const int a = i + di, b = j + dj;
+        if ((!di && !dj) || a < 0 || b < 0 || a >= n || b >= n || !free[static_cast<size_t>(a) * n + b]) continue;
+        const double nd = d + h * std::hypot(di, dj);
+        if (nd < dist[static_cast<size_t>(a) * n + b]) dist[static_cast<size_t>(a) * n + b] = nd, open.push({nd, a * n + b});
+      }
+  }
+  const double L = dist[static_cast<size_t>(gi) * n + gj];
+  if (!std::isfinite(L)) return "enclosed";
+  if (L / 1.0824 + 1.0 > goal_time) return "detour too long";
+  return "";
 }
 
 struct Run {
@@ -127,6 +187,7 @@ struct Run {
   double seconds = 0, duration = 0, line = 0;
   bool verified = false;
   int iterations = 0;
+  bool enclosed = false;  ///< not solved, and the grid (grid_reason) finds no free path at all
 };
 
 struct Stats {
@@ -219,6 +280,61 @@ void plot(const std::vector<std::vector<Run>>& runs, const std::vector<std::stri
   cairo_surface_destroy(surface);
 }
 
+// --- The base-point planner on the same worlds (issue 16, item 4) ---
+
+struct BaseRun {
+  int n = 0;
+  PlanStatus status = PlanStatus::NotSolved;
+  bool solved = false;      ///< search solved and verify agrees
+  double seconds = 0, cpu = 0, goal_time = 0, line = 0;
+  std::string reason;       ///< grid_reason for an unsolved world
+};
+
+BaseRun run_base_points(const World& w, int n, int index, double robot, double clearance, bool moving, double time_limit) {
+  BaseRun r;
+  r.n = n, r.goal_time = base_point_goal_time(w), r.line = std::hypot(w.gx - w.sx, w.gy - w.sy);
+  const Scene scene = parse_scene(world_xml(w, robot, moving, r.goal_time),
+                                  "bp-world-" + std::to_string(n) + "-" + std::to_string(index) + ".xml");
+  SolveOptions o;
+  o.parameters = scene.parameters;
+  o.parameters.time_limit = time_limit;
+  PlanningProblem problem;
+  problem.scene = &scene;
+  const std::clock_t c0 = std::clock();
+  const Solution s = solve(problem, o);
+  r.cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  r.seconds = s.plan.statistics.wall_seconds;
+  r.status = s.plan.status;
+  r.solved = s.solved();
+  if (!r.solved && !moving) r.reason = grid_reason(w, robot, clearance, r.goal_time);
+  return r;
+}
+
+void report_base_points(const std::vector<BaseRun>& runs, double time_limit) {
+  std::vector<double> t, cpu, ratio;
+  int solved = 0, unverified = 0;
+  std::map<std::string, int> fails;
+  for (const BaseRun& r : runs) {
+    t.push_back(r.seconds), cpu.push_back(r.cpu);
+    if (r.solved) {
+      ++solved, ratio.push_back(r.goal_time / r.line);
+      continue;
+    }
+    if (r.status == PlanStatus::Solved) ++unverified;
+    fails[std::string(to_string(r.status)) + (r.reason.empty() ? "" : ", " + r.reason)]++;
+  }
+  const Stats st = stats(t), sc = stats(cpu);
+  std::cout << "\n## Base-point planner on the same worlds (from rest, at rest at t_goal = ceil(1.5·(d/S+ + S+/A+)), "
+               "precision 0.05 m, prismatic step 0.1 m, time limit "
+            << time_limit << " s)\n\n| runs | solved (verified) | wall mean ± sd [s] | median [s] | cpu mean [s] | goal time / line |\n"
+            << "|---|---|---|---|---|---|\n"
+            << std::fixed << std::setprecision(3) << "| " << runs.size() << " | " << solved << " | " << st.mean << " ± " << st.sd
+            << " | " << st.median << " | " << sc.mean << " | " << (ratio.empty() ? 0.0 : stats(ratio).mean) << " |\n\n"
+            << "Unsolved, by status and grid estimate (search solved but verify disagreed: " << unverified << "):\n\n"
+            << "| status, grid estimate | worlds |\n|---|---|\n";
+  for (const auto& [k, v] : fails) std::cout << "| " << k << " | " << v << " |\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -242,6 +358,10 @@ int main(int argc, char** argv) {
   app.add_option("--plot", plot_path, "Fig. 9-like PNG ('' for none)");
   int directions = -1;
   app.add_option("--directions", directions, "DkpParameters::directions (default: the mode's, 0 = the paper's)");
+  double base_time_limit = 10;
+  bool base_points = false;
+  app.add_flag("--base-points", base_points, "also run the base-point planner on every world (from rest; see report)");
+  app.add_option("--base-time-limit", base_time_limit, "the base-point planner's time limit per world [s]");
   CLI11_PARSE(app, argc, argv);
 
   std::vector<DkpMode> modes;
@@ -249,10 +369,12 @@ int main(int argc, char** argv) {
     modes.push_back(m == "greedy" ? DkpMode::Greedy : m == "backtracking" ? DkpMode::Backtracking : DkpMode::Optimal);
   std::vector<std::vector<Run>> runs(modes.size());
   const DkpParameters reference = dkp_parameters(DkpMode::Optimal);
+  std::vector<BaseRun> base_runs;
   for (int n : ns)
     for (int i = 0; i < worlds; ++i) {
       const World w = make_world(n, i, radius, robot, reference.clearance, seed, moving, moving_speed);
       const Scene scene = parse_scene(world_xml(w, robot, moving), "world-" + std::to_string(n) + "-" + std::to_string(i) + ".xml");
+      int enclosed = -1;  // grid_reason, computed once per world when a mode fails
       for (size_t m = 0; m < modes.size(); ++m) {
         DkpOptions o;
         o.parameters = dkp_parameters(modes[m]);
@@ -269,8 +391,13 @@ int main(int argc, char** argv) {
             run.verified = verify_trajectory(scene, 0, sample_trajectory(*traj, 0.01), scene.parameters.precision).ok;
           }
         }
+        if (r.status != DkpStatus::Solved && r.status != DkpStatus::ProvenInfeasible && !moving) {
+          if (enclosed < 0) enclosed = grid_reason(w, robot, reference.clearance, kInfinity) == "enclosed";
+          run.enclosed = enclosed;
+        }
         runs[m].push_back(run);
       }
+      if (base_points) base_runs.push_back(run_base_points(w, n, i, robot, reference.clearance, moving, base_time_limit));
       std::fprintf(stderr, "\rN = %3d world %3d/%d", n, i + 1, worlds);
     }
   std::fprintf(stderr, "\n");
@@ -303,6 +430,22 @@ int main(int argc, char** argv) {
               << sl.sd << " | " << runs[m].size() << " | " << solved << " | " << (verify ? std::to_string(verified) : "-")
               << " | " << infeasible << " | " << exhausted << " | " << limit << " |\n";
   }
+  if (!moving) {
+    std::cout << "\nDKP's failures (not solved, not proven infeasible), by the grid of grid_reason: enclosed (start and "
+                 "goal not connected in the free plane, so provably unsolvable up to the grid's 0.05 m) or not:\n\n"
+                 "| mode | fails | enclosed | not enclosed: tree died out | not enclosed: 500 propagations |\n|---|---|---|---|---|\n";
+    for (size_t m = 0; m < modes.size(); ++m) {
+      int fails = 0, enclosed = 0, died = 0, unfinished = 0;
+      for (const Run& r : runs[m]) {
+        if (r.status == DkpStatus::Solved || r.status == DkpStatus::ProvenInfeasible) continue;
+        ++fails;
+        if (r.enclosed) ++enclosed;
+        else if (r.status == DkpStatus::Exhausted) ++died;
+        else ++unfinished;
+      }
+      std::cout << "| " << mode_names[m] << " | " << fails << " | " << enclosed << " | " << died << " | " << unfinished << " |\n";
+    }
+  }
   std::cout << "\nPaper (Table II, 2.53 GHz, 1100 runs per mode): optimal 1.54 ± 0.7 s, duration 8.79 ± 1.62 s, line "
                "7.46 ± 1.39 s, 57 fails, 59 not finished; greedy 0.4 ± 0.07 s, 12.88 ± 2.87 s, line 7.58, 57 fails; "
                "backtracking 0.5 ± 0.19 s, 9.97 ± 1.98 s, line 7.59, 61 fails.\n\n";
@@ -323,6 +466,7 @@ int main(int argc, char** argv) {
     }
     std::cout << "\n";
   }
+  if (base_points) report_base_points(base_runs, base_time_limit);
   if (!plot_path.empty()) {
     plot(runs, mode_names, ns,
          std::string("DKP computation time against the number of obstacles (") + (moving ? "moving" : "static") + ", cf. Fig. 9)",

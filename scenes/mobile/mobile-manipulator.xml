@@ -1,22 +1,24 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
   A mobile manipulator: a planar base (x, y, heading; <planar_base>, issue 16) carrying a
-  three-joint arm, driven by DKP past a table while a person-sized cylinder walks across.
+  three-joint arm, planned by the base-point planner: the base drives to the table while a
+  person walks across its lane, and the arm unfolds to reach over the table top
+  (mobile-manipulator-dkp.xml is the DKP variant, arm held folded).
 
-  The base is a cylinder of radius 0.35 m, 0.3 m high, at most 0.8 m/s and 0.8 m/s^2 in norm,
-  turning at most 90 deg/s. The arm (turret about the vertical, shoulder and elbow about
-  horizontal axes; links of 0.35 m and 0.3 m) is carried folded up over the base: DKP plans the
-  base's translation (seed 002 is for flat robots) and holds every other dimension - heading
-  and arm - at its start value, which the goal repeats. Reaching over the table while driving
-  would need the base-point planner to move the arm too, which it cannot yet with a moving start
-  (it needs rest at both ends); not done here.
-  The person: a cylinder of radius 0.3 m, 1.8 m tall, walking from (1, -3) north at 0.7 m/s.
-  The table: 1.2 m x 0.8 m, 0.75 m high, at (0, 1.2).
+  The base is a cylinder of radius 0.35 m, 0.3 m high, at most 0.8 m/s and 0.8 m/s^2 in norm
+  (rated as norms, planar_base_rating.h), turning at most 90 deg/s. The arm: turret about the
+  vertical, shoulder and elbow about horizontal axes; links of 0.35 m and 0.3 m, shoulder 0.4 m
+  above the floor. The person: a cylinder of radius 0.3 m, 1.8 m tall, walking north from
+  (-2.2, -3) at 0.7 m/s, through the base's lane y = 0.3 near t = 4.7 s. The table: 1.2 m x
+  0.8 m, 0.45 m high, at (0, 1.2). At the goal the base rests at (0, 0.3) facing east, the arm
+  turned north (turret 90 deg) with the shoulder 30 deg up and the forearm level: the hand is
+  0.6 m north of the base, 0.1 m inside the table's edge, the forearm's underside 0.1 m above the top.
+  The plan (tvplan plan, 0.07 s): the base creeps 0.14 m in the first 4.7 s while the person
+  crosses in front of it, then drives on, the arm unfolding on the way, and reaches at t = 14 s.
 -->
 <scene>
   <units length="m" angle="deg"/>
-  <parameters planner="dkp" dkp_mode="optimal"/>
-
+  
   <robot name="mm">
     <link name="world_base"/>
     <link name="carriage_x"/>
@@ -66,19 +68,19 @@
   </robot>
 
   <obstacle name="table">
-    <box size="1.2 0.8 0.75"/>
-    <pose x="0" y="1.2" z="0.375"/>
+    <box size="1.2 0.8 0.45"/>
+    <pose x="0" y="1.2" z="0.225"/>
   </obstacle>
   <obstacle name="person">
     <cylinder radius="0.3" length="1.8"/>
-    <formula x="1" y="-3 + 0.7*t" z="0.9">
+    <formula x="-2.2" y="-3 + 0.7*t" z="0.9">
       <max_speed translational="0.7" rotational="0"/>
     </formula>
   </obstacle>
 
-  <task name="drive_past">
-    <!-- arm folded: shoulder up 80 deg, elbow back -150 deg -->
+  <task name="reach_over_table">
+    <!-- start: arm folded (shoulder up 80 deg, elbow back -150 deg); goal: reaching north over the table -->
     <start t="0" q="-3.5 0.3 0 0 80 -150"/>
-    <goal t="30" q="3.5 0.5 0 0 80 -150"/>
+    <goal t="14" q="0 0.3 0 90 30 -30"/>
   </task>
 </scene>

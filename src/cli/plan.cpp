@@ -25,6 +25,7 @@
 #include "rating/collision_rating.h"
 #include "rating/rating.h"
 #include "render/render.h"
+#include "trajectory/differential_drive.h"
 #include "verify/verify.h"
 
 namespace tvplan::cli {
@@ -566,7 +567,7 @@ int run_rate(const RateOptions& o) {
   } else {
     bp = read_basepoints_csv(o.basepoints, robot);
   }
-  auto trajectory = make_trajectory(scene.parameters.trajectory_type, bp, robot.dofs);
+  auto trajectory = make_robot_trajectory(scene.parameters.trajectory_type, bp, robot);
   auto rater = make_section_rater(scene, o.task, scene.parameters);
   // What collides, for the sections not free: the pairs at the worst rated instant (colliding,
   // else within p there) and the first collision of the section (issue 19: `rate` names them).

@@ -47,6 +47,12 @@ PlanarRobot planar_robot(const Scene& scene, int task_index) {
   };
   PlanarRobot p;
   std::optional<Eigen::Vector3d> ex, ey;
+  if (robot.planar_base && robot.planar_base->differential_drive)
+    // Seed 002's subtrajectories have constant planar acceleration in any direction: a
+    // differential drive would have to turn at θ̇ = (v × a)/|v|², unbounded as it passes
+    // through rest, which DKP's parameter space E(T) cannot bound (section III).
+    throw fail("has a differential drive, which DKP's holonomic quadratic subtrajectories cannot drive "
+               "(the heading would turn without bound near rest); plan it with the base-point planner");
   if (robot.planar_base) {
     p.dof_x = robot.planar_base->dof_x, p.dof_y = robot.planar_base->dof_y, p.dof_heading = robot.planar_base->dof_heading;
     ex = translation_of(robot, task.q_start, p.dof_x);

@@ -169,7 +169,9 @@ Rules make_rules() {
   r["exclude"] = {{{"link1", true}, {"link2", true}}, {}};
   r["exclude_obstacle"] = {{{"link", true}, {"obstacle", true}}, {}};
   // Issue 16: a planar mobile base over prismatic joints x, y (and a revolute heading).
-  r["planar_base"] = {{{"x", true}, {"y", true}, {"heading"}, {"max_speed", true}, {"max_acceleration", true}, {"max_turn_rate"}}, {}};
+  r["planar_base"] = {{{"x", true}, {"y", true}, {"heading"}, {"max_speed", true}, {"max_acceleration", true}, {"max_turn_rate"}, {"drive"}},
+                      {{{"wheels"}, 0, 1}}};
+  r["wheels"] = {{{"separation", true}, {"max_speed", true}, {"max_acceleration", true}}, {}};
   r["obstacle"] = {{{"name", true}}, {{shapes, 1, kMany}, {{"pose", "formula", "keyframes"}, 0, 1}, {{"stream"}, 0, 1}}};
   r["stream"] = {{{"count", true}, {"interval", true}}, {}};
   r["pose"] = {pose_coordinates, {}};
@@ -381,6 +383,7 @@ class SceneParser {
   Eigen::VectorXd parse_configuration(const XMLElement* e, const RobotModel& robot, const std::string& task) const;
   void parse_planner_choice(const XMLElement* e, PlannerParameters& p) const;
   PlanarBase parse_planar_base(const XMLElement* e, const RobotModel& robot) const;
+  void parse_drive(const XMLElement* e, PlanarBase& b) const;
   void parse_end_velocities(const XMLElement* start, const XMLElement* goal, const RobotModel& robot, Task& task) const;
   Eigen::VectorXd parse_velocity(const XMLElement* e, const RobotModel& robot, const std::string& task) const;
   void check_sigma(PendingSigmaCheck& check, double t0, double t1, int max_samples) const;
@@ -785,9 +788,30 @@ PlanarBase SceneParser::parse_planar_base(const XMLElement* e, const RobotModel&
       fail_attr(e, "max_acceleration", "is above the acceleration limit of joint '" + dof.name + "', " +
                                            format_short(dof.max_acceleration / units_.length) + " " + units_.length_name + "/s^2");
   }
-  if (b.dof_heading >= 0 && robot.dofs[b.dof_heading].max_velocity < b.max_turn_rate * (1 - 1e-12))
+  // (without max_turn_rate the heading joint's own velocity limit bounds the turn rate)
+  if (b.dof_heading >= 0 && e->FindAttribute("max_turn_rate") && robot.dofs[b.dof_heading].max_velocity < b.max_turn_rate * (1 - 1e-12))
     fail_attr(e, "max_turn_rate", "is above the velocity limit of joint '" + robot.dofs[b.dof_heading].name + "'");
+  parse_drive(e, b);
   return b;
+}
+
+/// drive="holonomic" (the default) or "differential"; a differential drive needs a heading and
+/// its <wheels separation max_speed max_acceleration> (positive, in length units).
+void SceneParser::parse_drive(const XMLElement* e, PlanarBase& b) const {
+  const XMLElement* wheels = e->FirstChildElement("wheels");
+  const std::string drive = e->Attribute("drive") ? e->Attribute("drive") : "holonomic";
+  if (drive == "holonomic") {
+    if (wheels) fail(wheels, tag(wheels) + " belong to a differential drive: give <planar_base drive=\"differential\">");
+    return;
+  }
+  if (drive != "differential") fail_attr(e, "drive", "must be \"holonomic\" or \"differential\"");
+  if (!wheels) fail(e, tag(e) + ": a differential drive without wheels: add <wheels separation=\"..\" max_speed=\"..\" max_acceleration=\"..\"/>");
+  if (b.dof_heading < 0) fail(e, tag(e) + ": a differential drive needs a heading joint (its heading follows the direction of travel)");
+  PlanarBase::DifferentialDrive d;
+  d.wheel_separation = positive(wheels, "separation", 0) * units_.length;
+  d.max_wheel_speed = positive(wheels, "max_speed", 0) * units_.length;
+  d.max_wheel_acceleration = positive(wheels, "max_acceleration", 0) * units_.length;
+  b.differential_drive = d;
 }
 
 void SceneParser::check_count(const XMLElement* e, const char* child, int limit, const std::string& what) const {

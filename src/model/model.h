@@ -168,6 +168,15 @@ struct PlanarBase {
   double max_acceleration = kInfinity; ///< |(ẍ, ÿ)| [m/s²]
   double max_turn_rate = kInfinity;    ///< |θ̇| [rad/s]
   int source_line = 0;
+  /// A differential drive (issue 16): two driven wheels on an axle through the base point, so
+  /// the base moves only along its heading (no lateral velocity: −ẋ·sin θ + ẏ·cos θ = 0) and
+  /// turns by driving its wheels apart. Wheel ground speeds v ± θ̇·b/2 are bounded.
+  struct DifferentialDrive {
+    double wheel_separation = 0;           ///< b [m], between the wheels' contact points
+    double max_wheel_speed = kInfinity;    ///< ground speed of either wheel [m/s]
+    double max_wheel_acceleration = kInfinity;  ///< [m/s²]
+  };
+  std::optional<DifferentialDrive> differential_drive;  ///< empty: holonomic
 };
 
 /// A robot: an immutable tree of links and joints (section 4.1).

@@ -12,6 +12,7 @@
 #include "dynamics/dynamics.h"
 #include "kinematics/kinematics.h"
 #include "rating/collision_rating.h"
+#include "trajectory/differential_drive.h"
 
 namespace tvplan {
 
@@ -114,7 +115,7 @@ class Optimiser {
   }
 
   std::vector<double> values(const BasePointTrajectory& bp, SampledTrajectory* samples_out = nullptr) const {
-    const auto trajectory = make_trajectory(so_.parameters.trajectory_type, bp, robot_.dofs);
+    const auto trajectory = make_robot_trajectory(so_.parameters.trajectory_type, bp, robot_);
     SampledTrajectory s = sample_trajectory(*trajectory, so_.sample_dt);
     add_efforts(robot_, scene_.gravity, s);
     std::vector<double> v = criterion_values(scene_, task_index_, problem_.moving_bodies, s, bp, o_.criteria, o_.clearance);
@@ -130,7 +131,7 @@ class Optimiser {
     return c;
   }
   bool is_feasible(const BasePointTrajectory& bp) {
-    const auto trajectory = make_trajectory(so_.parameters.trajectory_type, bp, robot_.dofs);
+    const auto trajectory = make_robot_trajectory(so_.parameters.trajectory_type, bp, robot_);
     const RatingBound any = RatingBound::ceiling(0);
     for (int s = 0; s < trajectory->num_sections(); ++s) {
       const SectionRating r = rater_->rate_section(*trajectory, s, SafetyDistances::Exact, any);
@@ -186,7 +187,7 @@ std::vector<BasePointTrajectory> Optimiser::candidates(const BasePointTrajectory
     BasePointTrajectory c = bp;
     if (delete_base_point(c, static_cast<int>(k))) out.push_back(std::move(c));
   }
-  const auto trajectory = make_trajectory(p.trajectory_type, bp, robot_.dofs);
+  const auto trajectory = make_robot_trajectory(p.trajectory_type, bp, robot_);
   for (int s = 0; s < bp.num_sections(); ++s) {
     const double t = 0.5 * (bp.points[static_cast<size_t>(s)].t + bp.points[static_cast<size_t>(s) + 1].t);
     TrajectoryState state;
@@ -246,7 +247,7 @@ OptimiseResult Optimiser::run(const Solution& feasible) {
     // The best, sampled with efforts and re-checked independently as solve() does.
     Solution s = feasible;
     s.plan.base_points = current;
-    s.plan.trajectory = make_trajectory(so_.parameters.trajectory_type, current, robot_.dofs);
+    s.plan.trajectory = make_robot_trajectory(so_.parameters.trajectory_type, current, robot_);
     s.plan.section_ratings.assign(static_cast<size_t>(current.num_sections()), SectionRating{});
     s.samples = sample_trajectory(*s.plan.trajectory, so_.sample_dt);
     add_efforts(robot_, scene_.gravity, s.samples);

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "planner/global_rating.h"
+#include "trajectory/differential_drive.h"
 
 namespace tvplan {
 
@@ -18,7 +19,7 @@ Evaluator::Evaluator(const RobotModel& robot, SectionRater& rater, const Planner
 }
 
 std::shared_ptr<const Trajectory> Evaluator::generate(const BasePointTrajectory& bp) const {
-  return std::shared_ptr<const Trajectory>(make_trajectory(p_.trajectory_type, bp, robot_.dofs));
+  return std::shared_ptr<const Trajectory>(make_robot_trajectory(p_.trajectory_type, bp, robot_));
 }
 
 bool Evaluator::stop(const Worker& worker) {

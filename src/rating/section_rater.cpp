@@ -8,6 +8,7 @@
 #include "collision/collision.h"
 #include "rating/collision_rating.h"
 #include "rating/limit_rating.h"
+#include "rating/planar_base_rating.h"
 #include "rating/rating.h"
 #include "rating/torque_rating.h"
 
@@ -35,6 +36,7 @@ class SceneSectionRater final : public SectionRater {
     SectionRating r;
     const auto tl = Clock::now();
     r.limits = rate_limits(robot_.dofs, trajectory, section).rating;  // analytic, cheap: always exact
+    if (robot_.planar_base) r.limits += rate_planar_base(robot_, trajectory, section);  // issue 16
     auto t0 = Clock::now();
     stats_.limit_rating_seconds += std::chrono::duration<double>(t0 - tl).count();
     CollisionRatingResult c = rate_collision(world_, collision_, trajectory, section, p, mode, bound);
