@@ -288,6 +288,7 @@ struct BaseRun {
   bool solved = false;      ///< search solved and verify agrees
   double seconds = 0, cpu = 0, goal_time = 0, line = 0;
   std::string reason;       ///< grid_reason for an unsolved world
+  std::string rejected;     ///< the search said solved and verify disagreed: the world and verify's first violation
 };
 
 BaseRun run_base_points(const World& w, int n, int index, double robot, double clearance, bool moving, double time_limit) {
@@ -307,13 +308,16 @@ BaseRun run_base_points(const World& w, int n, int index, double robot, double c
   r.status = s.plan.status;
   r.solved = s.solved();
   if (!r.solved && !moving) r.reason = grid_reason(w, robot, clearance, r.goal_time);
+  // (a re-check cut by the time limit also ends "not verified", PlanStatus still Solved)
+  if (r.status == PlanStatus::Solved && !r.solved && !s.verification.violations.empty())
+    r.rejected = scene.source_file + ": " + s.verification.violations.front().message;
   return r;
 }
 
 void report_base_points(const std::vector<BaseRun>& runs, double time_limit) {
   std::vector<double> t, cpu, ratio;
   int solved = 0, unverified = 0;
-  std::map<std::string, int> fails;
+  std::map<std::string, std::vector<int>> fails;  // class → N of each world
   for (const BaseRun& r : runs) {
     t.push_back(r.seconds), cpu.push_back(r.cpu);
     if (r.solved) {
@@ -321,7 +325,9 @@ void report_base_points(const std::vector<BaseRun>& runs, double time_limit) {
       continue;
     }
     if (r.status == PlanStatus::Solved) ++unverified;
-    fails[std::string(to_string(r.status)) + (r.reason.empty() ? "" : ", " + r.reason)]++;
+    fails[(r.status == PlanStatus::Solved ? std::string("solved, verify rejected") : std::string(to_string(r.status))) +
+          (r.reason.empty() ? "" : ", " + r.reason)]
+        .push_back(r.n);
   }
   const Stats st = stats(t), sc = stats(cpu);
   std::cout << "\n## Base-point planner on the same worlds (from rest, at rest at t_goal = ceil(1.5·(d/S+ + S+/A+)), "
@@ -331,8 +337,14 @@ void report_base_points(const std::vector<BaseRun>& runs, double time_limit) {
             << std::fixed << std::setprecision(3) << "| " << runs.size() << " | " << solved << " | " << st.mean << " ± " << st.sd
             << " | " << st.median << " | " << sc.mean << " | " << (ratio.empty() ? 0.0 : stats(ratio).mean) << " |\n\n"
             << "Unsolved, by status and grid estimate (search solved but verify disagreed: " << unverified << "):\n\n"
-            << "| status, grid estimate | worlds |\n|---|---|\n";
-  for (const auto& [k, v] : fails) std::cout << "| " << k << " | " << v << " |\n";
+            << "| status, grid estimate | worlds | their N |\n|---|---|---|\n";
+  for (const auto& [k, v] : fails) {
+    std::cout << "| " << k << " | " << v.size() << " |";
+    for (size_t i = 0; i < v.size(); ++i) std::cout << (i ? ", " : " ") << v[i];
+    std::cout << " |\n";
+  }
+  for (const BaseRun& r : runs)
+    if (!r.rejected.empty()) std::cout << "\nverify rejected a solved plan: " << r.rejected << "\n";
 }
 
 }  // namespace
