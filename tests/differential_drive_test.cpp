@@ -7,6 +7,7 @@
 #include "io/io.h"
 #include "rating/planar_base_rating.h"
 #include "trajectory/differential_drive.h"
+#include "verify/verify.h"
 
 using namespace tvplan;
 
@@ -126,4 +127,19 @@ TEST(PlanarBaseRating, NormBoundsOfAHolonomicBase) {
   const auto fast = make_robot_trajectory(TrajectoryType::BangBangPointToPoint, bp, robot);
   EXPECT_LE(fast->section_max_speed(0)[0], 1 + 1e-9);
   EXPECT_GT(rate_planar_base(robot, *fast, 0), 0.7);
+}
+
+// verify re-checks the samples alone: a sideways motion of the differential drive (a holonomic
+// trajectory through the same base points) is reported, the drive's own trajectory is not.
+TEST(DifferentialDrive, VerifyReportsLateralVelocity) {
+  const Scene scene = doorway();
+  const RobotModel& robot = scene.robots[0];
+  const BasePointTrajectory bp = through({{-2.5, -1.5, 0, 0}, {-2.5, -0.5, 0, 7}, {-2.5, -1.5, 0, 14}});  // sideways and back
+  auto lateral = [&](const Trajectory& t) {
+    for (const Violation& v : verify_trajectory(scene, 0, sample_trajectory(t, 0.01), scene.parameters.precision).violations)
+      if (v.message.find("lateral speed") != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(lateral(*make_trajectory(TrajectoryType::BangBangPath, bp, robot.dofs)));
+  EXPECT_FALSE(lateral(*make_robot_trajectory(TrajectoryType::BangBangPath, bp, robot)));
 }

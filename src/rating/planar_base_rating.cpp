@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "rating/limit_rating.h"
 #include "trajectory/differential_drive.h"
@@ -35,6 +36,34 @@ double rate_planar_base(const RobotModel& robot, const Trajectory& trajectory, i
     r += speed / base.max_speed;
   }
   return r + limit_excess(wheels.speed, drive.max_wheel_speed) + limit_excess(wheels.acceleration, drive.max_wheel_acceleration);
+}
+
+PlanarBaseSampleExcess planar_base_sample_excess(const RobotModel& robot, const TrajectoryState& state) {
+  PlanarBaseSampleExcess worst;
+  if (!robot.planar_base) return worst;
+  const PlanarBase& base = *robot.planar_base;
+  auto consider = [&](double value, double bound, double excess, bool acceleration, const char* what, const char* unit) {
+    if (excess <= worst.excess) return;
+    std::ostringstream s;
+    s << "the planar base's " << what << " is " << value << " " << unit << ", bound " << bound << " " << unit;
+    worst = {excess, acceleration, s.str()};
+  };
+  const double vx = state.qd[base.dof_x], vy = state.qd[base.dof_y];
+  const double speed = std::hypot(vx, vy), acceleration = std::hypot(state.qdd[base.dof_x], state.qdd[base.dof_y]);
+  consider(speed, base.max_speed, limit_excess(speed, base.max_speed), false, "speed", "m/s");
+  consider(acceleration, base.max_acceleration, limit_excess(acceleration, base.max_acceleration), true, "acceleration", "m/s^2");
+  if (base.dof_heading < 0) return worst;
+  const double turn = state.qd[base.dof_heading];
+  consider(std::abs(turn), base.max_turn_rate, limit_excess(turn, base.max_turn_rate), false, "turn rate", "rad/s");
+  if (!base.differential_drive) return worst;
+  const PlanarBase::DifferentialDrive& drive = *base.differential_drive;
+  const double th = state.q[base.dof_heading];
+  const double forward = vx * std::cos(th) + vy * std::sin(th), lateral = -vx * std::sin(th) + vy * std::cos(th);
+  const double lateral_excess = std::abs(lateral) / base.max_speed;
+  consider(std::abs(lateral), 0, lateral_excess > kLimitTolerance ? lateral_excess : 0, false, "lateral speed", "m/s");
+  const double wheel = std::abs(forward) + std::abs(turn) * drive.wheel_separation / 2;
+  consider(wheel, drive.max_wheel_speed, limit_excess(wheel, drive.max_wheel_speed), false, "faster wheel's speed", "m/s");
+  return worst;
 }
 
 }  // namespace tvplan

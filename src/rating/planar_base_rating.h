@@ -13,6 +13,8 @@
 // with its planar speed as lateral speed (a bound on it), so r_b = 0 proves every bound kept.
 #pragma once
 
+#include <string>
+
 #include "model/model.h"
 #include "trajectory/trajectory.h"
 
@@ -20,5 +22,15 @@ namespace tvplan {
 
 /// r_b of section `section` of `trajectory` (0 for a robot without a planar base).
 double rate_planar_base(const RobotModel& robot, const Trajectory& trajectory, int section);
+
+/// The worst planar-base bound one sample breaks (for `verify`, which re-checks samples alone):
+/// excess as in limit_excess (lateral speed: |−ẋ sin θ + ẏ cos θ|/S+, counted above
+/// kLimitTolerance), 0 and an empty text when every bound holds or there is no planar base.
+struct PlanarBaseSampleExcess {
+  double excess = 0;
+  bool acceleration = false;  ///< an acceleration bound (else a speed bound)
+  std::string what;           ///< e.g. "the planar base moves at 1.2 m/s, max_speed 1 m/s"
+};
+PlanarBaseSampleExcess planar_base_sample_excess(const RobotModel& robot, const TrajectoryState& state);
 
 }  // namespace tvplan

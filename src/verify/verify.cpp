@@ -9,6 +9,7 @@
 #include "kinematics/kinematics.h"
 #include "rating/collision_rating.h"
 #include "rating/limit_rating.h"
+#include "rating/planar_base_rating.h"
 
 namespace tvplan {
 
@@ -184,6 +185,12 @@ void check_sample_limits(Recorder& rec, const RobotModel& robot, const SampledTr
       return "'" + dof(da).name + "' accelerates at " + fmt(st.qdd[da]) + " at t = " + fmt(t) + " s, limit " +
              fmt(dof(da).max_acceleration);
     });
+  if (robot.planar_base) {  // issue 16: norm, turn-rate, wheel and lateral bounds (planar_base_rating.h)
+    const PlanarBaseSampleExcess b = planar_base_sample_excess(robot, st);
+    if (b.excess > 0)
+      rec.add(b.acceleration ? Violation::Kind::Acceleration : Violation::Kind::Velocity, t, b.excess, b.excess,
+              [&] { return b.what + " at t = " + fmt(t) + " s"; });
+  }
 }
 
 /// Continuity of q and q̇ between samples i and i+1. For a motion with |q̈| ≤ A the trapezoid
