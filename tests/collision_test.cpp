@@ -376,6 +376,64 @@ TEST(CollisionWorld, BoxPairsAnswerAsTheirTriangles) {
   EXPECT_GT(inside_free, 100);
 }
 
+TEST(CollisionWorld, ConvexBoundsProveOnlyWhatTheTrianglesShow) {
+  // detail::convex_bounds_apart certifies "farther apart than d" for bodies of one box,
+  // cylinder or sphere from the solids that contain their triangles. On random shapes, poses
+  // and distances d (a third of them within 1e-6 m of the meshes' FCL distance), every pair it
+  // certifies must be free by the triangle descent without it; it must certify often, and the
+  // answer of free_with_distance must be the triangles' either way.
+  const uint64_t seed = 7011;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> size(0.02, 0.4), ud(0, 0.3), near(-1e-6, 1e-6);
+  std::uniform_int_distribution<int> kind(0, 2), segments(3, 20);
+  auto shape = [&]() {
+    const Pose X = random_pose(rng, 0.2);
+    switch (kind(rng)) {
+      case 0: return box({size(rng), size(rng), size(rng)}, X);
+      case 1: return sphere(size(rng), segments(rng), X);
+      default: {
+        Shape c;
+        c.kind = Shape::Kind::Cylinder;
+        c.radius = size(rng);
+        c.length = 2 * size(rng);
+        c.X_FS = X;
+        c.mesh = tessellate_cylinder(c.radius, c.length, segments(rng));
+        return c;
+      }
+    }
+  };
+  detail::TraversalScratch scratch;
+  int certified = 0, tight = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const auto A = detail::build_geometry({shape()}, "a");
+    const auto B = detail::build_geometry({shape()}, "b");
+    ASSERT_TRUE(A->convex && B->convex);
+    auto plain_a = std::make_shared<detail::MeshGeometry>(*A), plain_b = std::make_shared<detail::MeshGeometry>(*B);
+    plain_a->convex.reset();
+    plain_b->convex.reset();
+    plain_a->box.reset();
+    plain_b->box.reset();
+    const Pose X_AB = random_pose(rng, 0.7);
+    double d = ud(rng);
+    if (trial % 3 == 0) {
+      fcl::CollisionObjectd oa(A->bvh), ob(B->bvh, X_AB);
+      fcl::DistanceRequestd request;
+      fcl::DistanceResultd result;
+      fcl::distance(&oa, &ob, request, result);
+      d = std::max(0.0, result.min_distance + near(rng));
+    }
+    const bool triangles = detail::free_with_distance(*plain_a, *plain_b, X_AB, d, scratch);
+    EXPECT_EQ(triangles, detail::free_with_distance(*A, *B, X_AB, d, scratch)) << "trial " << trial;
+    if (!detail::convex_bounds_apart(*A, *B, X_AB, d)) continue;
+    ++certified;
+    if (trial % 3 == 0) ++tight;
+    EXPECT_TRUE(triangles) << "trial " << trial << " d " << d;
+  }
+  std::printf("certified free %d of 3000 (%d within 1e-6 m of the distance)\n", certified, tight);
+  EXPECT_GT(certified, 300);
+}
+
 TEST(CollisionWorld, WitnessPairsChangeNoAnswer) {
   // free_with_safety_distances tries first the triangle pair that last proved a pair too close
   // (CollisionData::witness). Along a random walk of small steps (as a bisection or a move

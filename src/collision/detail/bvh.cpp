@@ -3,10 +3,43 @@
 #include <fcl/narrowphase/detail/gjk_solver_indep.h>
 
 #include <cmath>
+#include <limits>
 
 #include "model/error.h"
 
 namespace tvplan::detail {
+
+namespace {
+
+/// The convex solid of a box, cylinder or sphere shape that contains its triangles, measured
+/// from the vertices in the shape frame; none for a mesh.
+std::optional<MeshGeometry::ConvexBound> convex_bound(const Shape& shape) {
+  MeshGeometry::ConvexBound b;
+  b.kind = shape.kind;
+  b.X_BS = shape.X_FS;
+  Vec3 half = Vec3::Zero();
+  double radial = 0, radius = 0;
+  for (const Eigen::Vector3d& v : shape.mesh.vertices) {
+    half = half.cwiseMax(v.cwiseAbs());
+    radial = std::max(radial, v.head<2>().norm());
+    radius = std::max(radius, v.norm());
+  }
+  switch (shape.kind) {
+    case Shape::Kind::Box:
+      b.half = half;
+      return b;
+    case Shape::Kind::Cylinder:
+      b.half = Vec3(radial, radial, half.z());
+      return b;
+    case Shape::Kind::Sphere:
+      b.half = Vec3::Constant(radius);
+      return b;
+    case Shape::Kind::Mesh: return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
 
 std::shared_ptr<const MeshGeometry> build_geometry(const std::vector<Shape>& shapes, const std::string& owner) {
   auto g = std::make_shared<MeshGeometry>();
@@ -59,6 +92,7 @@ std::shared_ptr<const MeshGeometry> build_geometry(const std::vector<Shape>& sha
     g->box = MeshGeometry::BoxShape{box.X_FS, box.X_FS.inverse(), box.X_FS.linear() == Eigen::Matrix3d::Identity(),
                                     box.box_size / 2, std::make_shared<const fcl::Boxd>(box.box_size)};
   }
+  if (shapes.size() == 1) g->convex = convex_bound(shapes.front());
   if (shapes.size() > 1) {
     int first = 0;
     for (const Shape& shape : shapes) {
@@ -154,6 +188,60 @@ BoxPairAnswer box_pair_answer(const MeshGeometry& A, const MeshGeometry& B, cons
 
 namespace {
 
+/// max over the bound of e·x, e a unit direction in the body frame: the support function.
+double support(const MeshGeometry::ConvexBound& b, const Vec3& e) {
+  const Vec3 l = b.X_BS.linear().transpose() * e;  // e in the shape frame
+  double s = 0;
+  switch (b.kind) {
+    case Shape::Kind::Box: s = l.cwiseAbs().dot(b.half); break;
+    case Shape::Kind::Cylinder: s = std::abs(l.z()) * b.half.z() + b.half.x() * l.head<2>().norm(); break;
+    case Shape::Kind::Sphere: s = b.half.x() * l.norm(); break;
+    case Shape::Kind::Mesh: return std::numeric_limits<double>::infinity();
+  }
+  return e.dot(b.X_BS.translation()) + s;
+}
+
+/// The gap between the projections of a (below) and b (above) on the unit direction e:
+/// a lower bound of the distance of any point of a from any point of b when positive.
+double projection_gap(const MeshGeometry::ConvexBound& a, const MeshGeometry::ConvexBound& b, const Vec3& e) {
+  return -support(b, -e) - support(a, e);
+}
+
+}  // namespace
+
+bool convex_bounds_apart(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d) {
+  if (!A.convex || !B.convex) return false;
+  const MeshGeometry::ConvexBound& a = *A.convex;
+  const MeshGeometry::ConvexBound b{B.convex->kind, X_AB * B.convex->X_BS, B.convex->half};  // in A's frame
+  // Candidate directions, each tried both ways: the line of the centres, then the axes of
+  // boxes (a face normal separates a body from a wall) and of cylinders. A direction is only
+  // a candidate; the proof is the gap of the projections (the bounds contain the triangles).
+  const double need = d + kBoxMargin;
+  const Vec3 c = b.X_BS.translation() - a.X_BS.translation();
+  const double n = c.norm();
+  if (n > 0 && std::isfinite(n) && projection_gap(a, b, c / n) > need) return true;
+  auto axes_separate = [&](const MeshGeometry::ConvexBound& k) {
+    switch (k.kind) {
+      case Shape::Kind::Box:
+        for (int i = 0; i < 3; ++i) {
+          const Vec3 e = k.X_BS.linear().col(i);
+          if (projection_gap(a, b, e) > need || projection_gap(a, b, -e) > need) return true;
+        }
+        return false;
+      case Shape::Kind::Cylinder: {
+        const Vec3 e = k.X_BS.linear().col(2);
+        return projection_gap(a, b, e) > need || projection_gap(a, b, -e) > need;
+      }
+      case Shape::Kind::Sphere:
+      case Shape::Kind::Mesh: return false;
+    }
+    return false;
+  };
+  return axes_separate(b) || axes_separate(a);
+}
+
+namespace {
+
 /// free_with_distance of two bodies of one shape each, or of a shape and a whole body: their
 /// bounding spheres (unless the caller has just tested them: `spheres_tested`), then the
 /// descent of their trees. `found` receives the pair too close.
@@ -168,6 +256,8 @@ bool shapes_free_with_distance(const MeshGeometry& A, const MeshGeometry& B, con
     const BoxPairAnswer answer = box_pair_answer(A, B, X_AB, d);
     if (answer == BoxPairAnswer::Free) return true;
     if (answer == BoxPairAnswer::TooClose) return false;  // no triangle pair to name
+  } else if (convex_bounds_apart(A, B, X_AB, d)) {
+    return true;
   }
   bool free = true;
   auto leaf = [&](int ia, int ib, const Triangle& ta, const Triangle& tb) {

@@ -55,6 +55,16 @@ struct MeshGeometry {
     std::shared_ptr<const fcl::Boxd> fcl_box;
   };
   std::optional<BoxShape> box;
+  /// A body (or part) of one box, cylinder or sphere shape: a convex solid that contains all
+  /// its triangles (the tessellations are circumscribed, model/tessellate.cpp; the sizes here
+  /// are measured from the vertices, so they hold whatever the tessellation), in the body
+  /// frame. convex_bounds_apart uses it.
+  struct ConvexBound {
+    Shape::Kind kind = Shape::Kind::Box;  ///< Box, Cylinder or Sphere
+    Pose X_BS;
+    Vec3 half;  ///< [m] Box: half-extents; Cylinder: (radius, radius, half length); Sphere: radius ×3
+  };
+  std::optional<ConvexBound> convex;
   Triangle triangle(int i) const {
     const Eigen::Vector3i& t = triangles[static_cast<size_t>(i)];
     return {vertices[static_cast<size_t>(t[0])], vertices[static_cast<size_t>(t[1])],
@@ -138,6 +148,15 @@ void for_each_pair_nearest(const MeshGeometry& A, const MeshGeometry& B, const P
 /// boxes shows them farther apart than d + 10⁻¹² m (B placed in A's frame by X_AB): then no
 /// triangle pair of theirs is within d, whatever the rounding of the triangle tests.
 bool boxes_apart(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d);
+
+/// True if A and B both have convex bounds (MeshGeometry::convex) and some direction shows the
+/// bounds' projections more than d + 10⁻¹² m apart (B placed in A's frame by X_AB): then every
+/// triangle pair of theirs is farther apart than d (a certificate in the manner of
+/// box_pair_answer's Free). The directions tried are the line of the centres and the axes of
+/// the boxes and cylinders (a face normal separates a link from a wall): a few dot products,
+/// where descending a cylinder's tree along a wall it keeps clear of visits many node pairs.
+/// (GJK's direction was tried too and cost more than the descents it spared on puma-trap.)
+bool convex_bounds_apart(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d);
 
 /// What the exact distance of two boxes decides about "farther apart than d".
 enum class BoxPairAnswer { Free, TooClose, Unknown };
