@@ -563,9 +563,12 @@ struct SafetyTest {
   }
   void self_pairs() {
     const bool every = request.decide_every_link;
-    size_t k = 0;
-    for (auto it = world.self_pairs.begin(); it != world.self_pairs.end(); ++it, ++k) {
-      const auto [a, b] = *it;
+    if (data.self_pair_list.size() != world.self_pairs.size()) {
+      data.self_pair_list.clear();
+      for (const auto& pair : world.self_pairs) data.self_pair_list.push_back(pair);
+    }
+    for (size_t k = 0; k < data.self_pair_list.size(); ++k) {
+      const auto [a, b] = data.self_pair_list[k];
       if (!is_active(request, a) || !is_active(request, b)) continue;
       if (every && !result.link_free[static_cast<size_t>(a)] && !result.link_free[static_cast<size_t>(b)]) continue;
       if (self_pair_free(k, a, b)) continue;

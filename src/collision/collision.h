@@ -204,6 +204,10 @@ struct CollisionData {
   /// the triangle pair last found intersecting or nearest. Tried first, it bounds the searches
   /// from the start; their results (the minima of 7.2) are the same. Sized by the first rating.
   std::vector<std::pair<int, int>> rating_witness;
+  /// world.self_pairs as a list (self test k is entry k), for the walks of every
+  /// free_with_safety_distances call: SelfPairs' iterator looks up the exclusions at every
+  /// step. Made by the first test that needs it (a world that is only checked never does).
+  std::vector<std::pair<int, int>> self_pair_list;
   long long triangle_tests = 0;            ///< leaf pairs examined by the safety-distance and rating descents
   /// Whether link_objects and obstacle_objects stand at X_WL and X_WO (place_bodies leaves that
   /// to the queries that use FCL: the safety-distance tests and the rating read the poses).
