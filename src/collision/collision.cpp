@@ -87,6 +87,13 @@ void SelfPairs::Iterator::skip_excluded() {
   }
 }
 
+void list_self_pairs(const CollisionWorld& world, std::vector<std::pair<int, int>>& list) {
+  list.clear();
+  if (world.self_pairs.size() > kListedSelfPairs) return;
+  list.reserve(world.self_pairs.size());
+  for (const auto& pair : world.self_pairs) list.push_back(pair);
+}
+
 bool SelfPairs::excluded(int a, int b) const {
   return std::binary_search(excluded_.begin(), excluded_.end(), std::make_pair(std::min(a, b), std::max(a, b)));
 }
@@ -563,20 +570,19 @@ struct SafetyTest {
   }
   void self_pairs() {
     const bool every = request.decide_every_link;
-    if (data.self_pair_list.size() != world.self_pairs.size()) {
-      data.self_pair_list.clear();
-      for (const auto& pair : world.self_pairs) data.self_pair_list.push_back(pair);
-    }
-    for (size_t k = 0; k < data.self_pair_list.size(); ++k) {
-      const auto [a, b] = data.self_pair_list[k];
-      if (!is_active(request, a) || !is_active(request, b)) continue;
-      if (every && !result.link_free[static_cast<size_t>(a)] && !result.link_free[static_cast<size_t>(b)]) continue;
-      if (self_pair_free(k, a, b)) continue;
+    if (data.self_pair_list.size() != world.self_pairs.size()) list_self_pairs(world, data.self_pair_list);
+    size_t k = 0;
+    for_each_self_pair(world, data.self_pair_list, [&](int a, int b) {
+      const size_t pair = k++;
+      if (!is_active(request, a) || !is_active(request, b)) return true;
+      if (every && !result.link_free[static_cast<size_t>(a)] && !result.link_free[static_cast<size_t>(b)]) return true;
+      if (self_pair_free(pair, a, b)) return true;
       fail({b, BodyId::link(a)});
-      if (!every) break;
+      if (!every) return false;
       result.link_free[static_cast<size_t>(a)] = 0;
       result.link_free[static_cast<size_t>(b)] = 0;
-    }
+      return true;
+    });
   }
 };
 

@@ -204,9 +204,8 @@ struct CollisionData {
   /// the triangle pair last found intersecting or nearest. Tried first, it bounds the searches
   /// from the start; their results (the minima of 7.2) are the same. Sized by the first rating.
   std::vector<std::pair<int, int>> rating_witness;
-  /// world.self_pairs as a list (self test k is entry k), for the walks of every
-  /// free_with_safety_distances call: SelfPairs' iterator looks up the exclusions at every
-  /// step. Made by the first test that needs it (a world that is only checked never does).
+  /// world.self_pairs as a list (list_self_pairs), for the walks of every
+  /// free_with_safety_distances call. Made by the first test that needs it.
   std::vector<std::pair<int, int>> self_pair_list;
   long long triangle_tests = 0;            ///< leaf pairs examined by the safety-distance and rating descents
   /// Whether link_objects and obstacle_objects stand at X_WL and X_WO (place_bodies leaves that
@@ -288,6 +287,26 @@ bool free_with_safety_distances(const CollisionWorld& world, CollisionData& data
 
 /// Same, with one safety distance d for every pair (robot against everything).
 bool free_with_safety_distance(const CollisionWorld& world, CollisionData& data, double d);
+
+/// At most this many self pairs are listed (list_self_pairs): a robot of n links has up to
+/// n²/2, and a list of them all would cost more memory than walking them saves.
+constexpr size_t kListedSelfPairs = size_t{1} << 16;
+/// Fills `list` with world.self_pairs in order (self test k is entry k) if there are at most
+/// kListedSelfPairs of them; leaves it empty otherwise.
+void list_self_pairs(const CollisionWorld& world, std::vector<std::pair<int, int>>& list);
+/// Calls f(a, b) for self pair k = 0, 1, … (pair (a, b)) until f returns false: from `list`
+/// when it holds every pair (SelfPairs' iterator looks up the exclusions at every step), else
+/// by the iterator.
+template <class F>
+void for_each_self_pair(const CollisionWorld& world, const std::vector<std::pair<int, int>>& list, F&& f) {
+  if (list.size() == world.self_pairs.size()) {
+    for (const auto& [a, b] : list)
+      if (!f(a, b)) return;
+    return;
+  }
+  for (const auto& [a, b] : world.self_pairs)
+    if (!f(a, b)) return;
+}
 
 /// Whether the world tests `pair`: both bodies have triangles and the pair is not excluded
 /// (a self pair in self_pairs, a link–obstacle pair in the link's tested_obstacles).

@@ -144,7 +144,10 @@ struct Section {
       any = any || same;
     }
     size_t k = world.links.size();
-    for (auto [a, b] : data.self_pairs) alike[k++] = alike[static_cast<size_t>(a)] && alike[static_cast<size_t>(b)];
+    for_each_self_pair(world, data.self_pairs, [&](int a, int b) {
+      alike[k++] = alike[static_cast<size_t>(a)] && alike[static_cast<size_t>(b)];
+      return true;
+    });
     value_alike.assign(world.links.size(), 0);
     for (size_t l = 0; l < world.links.size(); ++l) {
       bool same = alike[l];
@@ -292,9 +295,11 @@ double largest_pair_distance(const Section& s, const std::vector<char>& active) 
   if (obstacle_max >= 0)
     for (size_t l = 0; l < s.world.links.size(); ++l)
       if (active[l] && s.world.links[l].mesh) m = std::max(m, d.link[l] + obstacle_max);
-  for (auto [a, b] : s.data.self_pairs)
+  for_each_self_pair(s.world, s.data.self_pairs, [&](int a, int b) {
     if (active[static_cast<size_t>(a)] && active[static_cast<size_t>(b)])
       m = std::max(m, d.link[static_cast<size_t>(a)] + d.link[static_cast<size_t>(b)]);
+    return true;
+  });
   return m;
 }
 
@@ -431,7 +436,7 @@ CollisionRatingData make_collision_rating_data(const CollisionWorld& world) {
   d.test.distances.obstacle.assign(world.obstacles.size(), 0.0);
   d.levels.resize(kMaxDepth + 1);
   d.contact.distances = d.test.distances;  // all 0
-  for (const auto& pair : world.self_pairs) d.self_pairs.push_back(pair);
+  list_self_pairs(world, d.self_pairs);
   // The joint whose child each link is, then each link's chain of joints from the base.
   std::vector<int> joint_of(world.links.size(), -1);
   for (int j = 0; j < robot.num_joints(); ++j) joint_of[static_cast<size_t>(robot.joints[static_cast<size_t>(j)].child_link)] = j;

@@ -57,7 +57,7 @@ struct CollisionRatingData {
   SafetyDistanceResult contact_result;  ///< its result (the touching pair)
   std::vector<std::vector<int>> chains;  ///< per link: the joints from the base to it, base first
   std::vector<BisectionLevel> levels;    ///< one per depth of the bisection (never resized: frames hold them)
-  std::vector<std::pair<int, int>> self_pairs;  ///< world.self_pairs as a list (walked at every interval)
+  std::vector<std::pair<int, int>> self_pairs;  ///< world.self_pairs as a list (list_self_pairs; walked at every interval)
 };
 CollisionRatingData make_collision_rating_data(const CollisionWorld& world);
 
