@@ -199,6 +199,7 @@ struct RunOutcome {
   std::string violation_messages;  ///< their sentences (what, where, by how much)
   bool solved = false;        ///< Solved and verified
   bool trivial = false;       ///< the straight start→goal trajectory was already a solution
+  BasePointTrajectory returned;  ///< the planner's base points (for --dump-dir)
   double wall = 0;            ///< [s] planning wall time (PlanStatistics::wall_seconds)
   double cpu = 0;             ///< [s] planning thread CPU time
   double verify_wall = 0;     ///< [s] sampling, efforts and the re-check (Solution::verify_seconds)
@@ -251,6 +252,7 @@ RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& param
   o.message = r.message;
   o.wall = r.statistics.wall_seconds;
   o.base_points = static_cast<int>(r.base_points.points.size());
+  o.returned = r.base_points;
   o.moves = r.statistics.moves;
   o.adds = r.statistics.adds;
   o.iterations = r.statistics.iterations;
@@ -496,6 +498,8 @@ struct Options {
   double cell_dt = 1e-3;         ///< [s] sampling of a cell series' verification
   std::vector<std::string> only;
   std::string markdown;
+  int series_seeds = 1;  ///< --series-seeds: planner seeds tried per series task until one solves it
+  std::string dump_dir;  ///< --dump-dir: each series run's base points, to re-rate or verify a task alone
   std::uint64_t task_seed = 20021;
   bool series_scene_parameters = false;
   std::vector<std::string> without;  ///< planner extensions switched off (ablation)
@@ -810,6 +814,12 @@ int main(int argc, char** argv) {
                  "plan only these tasks (1-based, comma-separated) of each random series, e.g. to re-run the unsolved ones")
       ->delimiter(',');
   app.add_option("--time-limit", opt.time_limit, "wall-clock limit per planning run [s]")->check(CLI::PositiveNumber);
+  app.add_option("--series-seeds", opt.series_seeds,
+                 "try planner seeds 1..N on each random-series task until one solves it (an oracle of solvability; "
+                 "default 1)")
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--dump-dir", opt.dump_dir,
+                 "write each random-series run's base points to DIR/SERIES-TASK.basepoints.csv (the folder must exist)");
   app.add_option("--dt", opt.dt, "sampling interval for verification [s]")->check(CLI::PositiveNumber);
   app.add_option("--scenes", opt.scenes_dir, "folder of the chapter-9 scenes");
   app.add_option("--only", opt.only,
@@ -937,6 +947,19 @@ int main(int argc, char** argv) {
           RunOutcome o = run_once(task_scene, 0, p, opt.plan_options, opt.threads, opt.dt);
           std::cerr << "[" << spec.name << " " << (i + 1) << "/" << opt.random << " t " << fmt(task_scene.tasks[0].t_start, 1)
                     << " -> " << fmt(task_scene.tasks[0].t_goal, 1) << " s] " << progress_line(o) << std::endl;
+          // --series-seeds N (an oracle of solvability): seeds 2..N until one solves the task.
+          for (int seed = 2; seed <= opt.series_seeds && !o.solved; ++seed) {
+            p.seed = static_cast<std::uint64_t>(seed);
+            o = run_once(task_scene, 0, p, opt.plan_options, opt.threads, opt.dt);
+            std::cerr << "[" << spec.name << " " << (i + 1) << "/" << opt.random << " seed " << seed << "] "
+                      << progress_line(o) << std::endl;
+          }
+          if (!opt.dump_dir.empty() && !o.returned.points.empty()) {
+            // Start and goal are the first and last base points: the file alone gives the task.
+            const RobotModel& robot = task_scene.robots[static_cast<size_t>(task_scene.tasks[0].robot)];
+            write_file_atomically((fs::path(opt.dump_dir) / (spec.name + "-" + std::to_string(i + 1) + ".basepoints.csv")).string(),
+                                  [&](std::ostream& out) { write_basepoints_csv(out, robot, o.returned); });
+          }
           row.runs.push_back(std::move(o));
         }
       } catch (const InputError& e) {

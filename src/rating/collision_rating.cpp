@@ -23,9 +23,9 @@ constexpr int kMaxDepth = 40;
 
 /// Below the precision p (issue 19 item 2) an interval that is not proven free is bisected at
 /// most kFinerLevels levels further, and not once its safety distances are at most
-/// p·kFloorFraction: the clearance the rating resolves for a moving robot.
-constexpr int kFinerLevels = 6;
-constexpr double kFloorFraction = 1.0 / (1 << kFinerLevels);
+/// p/2^kFinerLevels (Section::floor): the clearance the rating resolves for a moving robot.
+constexpr int kFinerLevels = kClearanceFinerLevels;
+static_assert(kVerifyFinerLevels > kFinerLevels && kVerifyFinerLevels < 30, "the floor p/2^levels stays a normal number");
 
 /// What the clearance criterion (Section::decide) makes of one interval of the bisection.
 enum class Verdict {
@@ -87,13 +87,17 @@ struct Section {
   /// Per link: it and every body it is rated against (its rating partners) move alike.
   std::vector<char> value_alike;
   std::vector<double> values;         ///< scratch of one rated instant
+  /// Levels the clearance criterion bisects below the first within p, and the floor p/2^levels
+  /// of safety distances (Section::decide): kFinerLevels, or more for verify's finer re-check.
+  int finer_levels = kFinerLevels;
+  double floor = 0;
   double worst = 0;  ///< largest rated value so far
   double worst_time = std::numeric_limits<double>::quiet_NaN();
   bool exceeded = false;  ///< bound.rejects(worst): stop
 
   Section(const CollisionWorld& w, CollisionRatingData& d, const Trajectory& tr, int section, double precision,
           SafetyDistances m)
-      : world(w), data(d), trajectory(tr), p(precision), mode(m) {
+      : world(w), data(d), trajectory(tr), p(precision), mode(m), floor(precision / (1 << kFinerLevels)) {
     check_section(tr, section, precision);
     const RobotModel& robot = w.robot_model();
     const auto& points = tr.base_points().points;
@@ -224,14 +228,14 @@ struct Section {
   /// safety distances are what the motion between the rated instants needs (7.3): an interval
   /// is free when the test with its own distances proves it free (a body at rest needs 0).
   /// Within p, one that is not is bisected further while its midpoint touches nothing, for at
-  /// most kFinerLevels levels and down to p·kFloorFraction; then it is rated as 7.4 rates it
+  /// most finer_levels levels and down to the floor; then it is rated as 7.4 rates it
   /// (safety distance p), which keeps the search's gradient at a real (near-)collision.
   Verdict decide(std::uint64_t name, int depth, int finer, double largest, const std::vector<char>& active,
                  SafetyDistanceResult& result) {
     if (test_interval(name, active, result)) return Verdict::Free;
     if (depth >= kMaxDepth) return Verdict::Rate;
     if (largest > p) return Verdict::Bisect;
-    if (finer >= kFinerLevels || largest <= p * kFloorFraction || touching(active)) return Verdict::Rate;
+    if (finer >= finer_levels || largest <= floor || touching(active)) return Verdict::Rate;
     return Verdict::Bisect;
   }
 
@@ -574,8 +578,13 @@ bool search_collision(Section& s, double ta, double tb, int depth, int finer, st
 }  // namespace
 
 SectionCollision first_collision(const CollisionWorld& world, CollisionRatingData& data, const Trajectory& trajectory,
-                                 int section, double precision) {
+                                 int section, double precision, int finer_levels) {
+  if (finer_levels < 0 || finer_levels > kVerifyFinerLevels)
+    throw InputError("first_collision: " + std::to_string(finer_levels) + " finer levels, at most " +
+                     std::to_string(kVerifyFinerLevels));
   Section s(world, data, trajectory, section, precision, SafetyDistances::Exact);
+  s.finer_levels = finer_levels;
+  s.floor = precision / static_cast<double>(1 << finer_levels);
   SectionCollision out;
   search_collision(s, s.t0, s.t1, 0, 0, 1, std::vector<char>(world.links.size(), 1), out);
   char p[32];

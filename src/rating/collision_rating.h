@@ -146,11 +146,22 @@ struct SectionCollision {
   double distance = 0; ///< [m] TooClose: the largest safety distance of the interval the pair was not free with
   std::string message; ///< e.g. "link 'forearm' collides with obstacle 'cube' at t = 3.2 s"
 };
+/// Levels the clearance criterion bisects below the first interval within p, down to safety
+/// distances of p/2^levels (schemas/FORMAT.md, Clearance): what the planner, `rate` and `check`
+/// call free.
+constexpr int kClearanceFinerLevels = 6;
+/// The finer levels verify re-checks an interval with that the criterion does not prove free
+/// (issue 21): its sample intervals lie elsewhere than the planner's bisection, so a pass
+/// within about p/64 that the planner proved free may not be proven at the same floor there.
+/// The exact safety distances keep the finer proof sound; 12 levels resolve p/4096.
+constexpr int kVerifyFinerLevels = 12;
+
 /// Searches the section left to right with the exact safety distances and precision p [m],
-/// by the rating's clearance criterion: Free exactly when rate_collision in Exact mode rates
-/// the section 0.
+/// by the rating's clearance criterion: with finer_levels = kClearanceFinerLevels, Free
+/// exactly when rate_collision in Exact mode rates the section 0. More levels (at most
+/// kVerifyFinerLevels) prove closer passes free.
 SectionCollision first_collision(const CollisionWorld& world, CollisionRatingData& data, const Trajectory& trajectory,
-                                 int section, double precision);
+                                 int section, double precision, int finer_levels = kClearanceFinerLevels);
 
 /// first_collision of the robot resting at q from ta to tb (ta < tb [s]): what the planner's
 /// refusal of a start or goal (section 4.5) and `tvplan check` decide with.

@@ -67,6 +67,29 @@ struct Rater {
       result.joint_overload[j] = std::max(result.joint_overload[j], relative_overload(d.dynamics.tau[j], robot.joints[j].max_effort));
   }
 
+  /// Both sides of every switching time b in (t_s, t_g]: b itself (evaluate() takes the piece
+  /// that starts there; t_g is rated already) and the last representable time before it, which
+  /// the piece that ends at b gives (q and q̇ are continuous, so that is the left limit at b to
+  /// the rounding of one ulp of time).
+  void switching_times(double t_s, double t_g) {
+    T.switching_times(t_s, t_g, d.switches);
+    TrajectoryState& S = d.end_state[0];
+    for (const double b : d.switches) {
+      if (cut()) return;
+      const double before = std::nextafter(b, t_s);
+      if (before > t_s) {
+        ++samples;
+        T.evaluate(before, S);
+        rate(S);
+      }
+      if (b < t_g) {
+        ++samples;
+        T.evaluate(b, S);
+        rate(S);
+      }
+    }
+  }
+
   void embedded(int depth, double ts, double tg, const std::vector<LinkReferencePoints>& Ps,
                 const std::vector<LinkReferencePoints>& Pg, const TrajectoryState& Sg) {
     if (cut()) return;
@@ -142,6 +165,7 @@ TorqueRating rate_torque_interval(const RobotModel& robot, TorqueRatingData& dat
   r.rate(data.end_state[0]);
   r.sample(t_g, data.end_state[1], data.end_points[1]);
   r.embedded(0, t_s, t_g, data.end_points[0], data.end_points[1], data.end_state[1]);
+  r.switching_times(t_s, t_g);
   r.result.rating = r.result.joint_overload.sum();
   return r.result;
 }

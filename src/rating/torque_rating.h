@@ -61,9 +61,16 @@ struct TorqueRatingData {
   std::vector<std::vector<LinkReferencePoints>> level_points;
   std::array<TrajectoryState, 2> end_state;
   std::array<std::vector<LinkReferencePoints>, 2> end_points;
+  std::vector<double> switches;  ///< the interval's switching times (Trajectory::switching_times)
 };
 TorqueRatingData make_torque_rating_data(const RobotModel& robot);
 
+/// Besides the samples of 6.3, the efforts on both sides of every time where q̈ may jump
+/// (Trajectory::switching_times; issue 21): a bang-bang blend ends at full speed, where the
+/// effort of an arm that speeds up peaks, and the samples chosen by reference-point movement
+/// alone pass it by up to one sample interval (sliding-door-random task 16: 0.9 % over there,
+/// rated 0).
+///
 /// Rates section `section` of `trajectory` (from base point section to section+1) with
 /// precision p [m] under gravity_W [m/s²] (world frame). `termination` (optional) is asked every
 /// few dozen samples; once it says stop the rating returns at once, marked cut. Throws

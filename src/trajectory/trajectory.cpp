@@ -304,6 +304,13 @@ class PiecewiseTrajectory final : public Trajectory {
     return {std::max(0, base_point - reach_before), std::min(num_sections() - 1, base_point + reach_after)};
   }
 
+  /// The starts of the pieces in (t_a, t_b] (pieces of degree ≤ 3: q̈ is continuous within one).
+  void switching_times(double t_a, double t_b, std::vector<double>& out) const override {
+    out.clear();
+    for (auto it = std::upper_bound(begin_.begin(), begin_.end(), t_a); it != begin_.end() && *it <= t_b; ++it)
+      out.push_back(*it);
+  }
+
   std::vector<char> dimensions_alike(int section, const Trajectory& other) const override {
     check_section(section, "dimensions_alike");
     std::vector<char> alike(static_cast<size_t>(n_), 0);

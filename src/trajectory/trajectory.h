@@ -69,6 +69,14 @@ class Trajectory {
     (void)section;
     return Eigen::VectorXd::Constant(base_points().points.front().q.size(), kInfinity);
   }
+  /// The times in (t_a, t_b] where q̈ may jump (issue 21: the torque rating rates both sides
+  /// of each, since a peak of the effort sits there), in increasing order, into `out` (cleared
+  /// first). The default knows none, which only makes the torque rating rely on its sampling.
+  virtual void switching_times(double t_a, double t_b, std::vector<double>& out) const {
+    (void)t_a;
+    (void)t_b;
+    out.clear();
+  }
   /// Sections whose exact motion changes when base point k changes: [first, last] inclusive
   /// (cubic and bang-bang point-to-point: k-1..k; bang-bang path: k-2..k+1, clipped).
   virtual std::pair<int, int> affected_sections(int base_point) const = 0;

@@ -315,6 +315,12 @@ void check_collisions(Recorder& rec, const Scene& scene, const Task& task, const
     SectionCollision c;
     try {
       c = first_collision(world, data, budgeted, i, options.precision);
+      // An approach the clearance criterion does not prove free at its floor (about p/64) is
+      // bisected further before it is reported (issue 21: the planner's bisection of a section
+      // places its intervals elsewhere and may prove the same pass free). Exact safety
+      // distances at every level: what this proves free is free.
+      if (c.status == SectionCollision::Status::TooClose)
+        c = first_collision(world, data, budgeted, i, options.precision, kVerifyFinerLevels);
     } catch (const BudgetSpent& spent) {
       if (!spent.stopped) r.bisection_steps = budget;
       const int left = hermite->num_sections() - i;
