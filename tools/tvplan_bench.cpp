@@ -213,6 +213,7 @@ struct RunOutcome {
   long long moves = 0, adds = 0, iterations = 0;
   long long move_attempts = 0;   ///< moved trajectories generated and rated
   long long explorations = 0, explorations_found = 0;  ///< PlanStatistics: space-time trees grown, and reaching the goal
+  long long explorations_proposed = 0;  ///< PlanStatistics: trees that proposed base points instead
   long long sections_rated = 0;  ///< SectionRater::rate_section calls
   long long collision_tests = 0; ///< RatingStatistics::collision_tests
   bool exact_safety_needed = false;
@@ -259,6 +260,7 @@ RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& param
   o.move_attempts = r.statistics.move_attempts;
   o.explorations = r.statistics.explorations;
   o.explorations_found = r.statistics.explorations_found;
+  o.explorations_proposed = r.statistics.explorations_proposed;
   o.sections_rated = r.statistics.sections_rated;
   o.exact_safety_needed = r.exact_safety_needed;
   o.trivial = r.status == PlanStatus::Solved && r.statistics.moves == 0 && o.base_points == 2;
@@ -325,7 +327,9 @@ std::string progress_line(const RunOutcome& o) {
   std::ostringstream s;
   s << outcome_word(o) << ", " << fmt(o.wall) << " s wall (" << fmt(o.cpu) << " s CPU), " << o.base_points
     << " base points, " << o.moves << " moves";
-  if (o.explorations > 0) s << ", " << o.explorations << " explorations (" << o.explorations_found << " reaching the goal)";
+  if (o.explorations > 0)
+    s << ", " << o.explorations << " explorations (" << o.explorations_found << " reaching the goal, "
+      << o.explorations_proposed << " proposing)";
   if (!o.solved)
     s << " (" << o.move_attempts << " attempts, " << o.sections_rated << " sections rated, " << o.collision_tests
       << " collision tests)";

@@ -300,6 +300,7 @@ nlohmann::json statistics_json(const Solution& solution) {
           {"restarts", ps.restarts},
           {"explorations", ps.explorations},
           {"explorations_found", ps.explorations_found},
+          {"explorations_proposed", ps.explorations_proposed},
           {"exploration_edges", ps.exploration_edges},
           {"sections_rated", ps.sections_rated},
           {"sections_rated_bounded", ps.ratings_cut},
@@ -400,7 +401,8 @@ void print_outcome(const Scene& scene, const Solution& solution, const PlanOutpu
   if (ps.explorations > 0)
     std::cout << "  the search and its restarts gave up; " << ps.explorations << " space-time exploration"
               << (ps.explorations == 1 ? "" : "s") << " (" << ps.exploration_edges << " edges rated), "
-              << ps.explorations_found << " reaching the goal and giving the search new base points\n";
+              << ps.explorations_found << " reaching the goal and giving the search new base points, "
+              << ps.explorations_proposed << " proposing the branch nearest the goal\n";
   if (!not_free.empty()) std::cout << "  not free: " << not_free << "\n";
   print_violations(solution.verification);
   std::cout << "  wrote " << files.csv.string() << ", " << files.base_points.string() << ", " << files.summary.string();

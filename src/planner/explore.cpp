@@ -105,6 +105,7 @@ class SpaceTimeTrees {
       if (out.path) break;
     }
     out.nodes = static_cast<int>(trees_[0].size() + trees_[1].size());
+    if (!out.path) out.proposal = proposal();
     return out;
   }
 
@@ -239,6 +240,28 @@ class SpaceTimeTrees {
       free[i] = !r.partial && std::all_of(r.mandatory.begin(), r.mandatory.end(), [](double v) { return v <= 0; });
     }
     return free;
+  }
+
+  /// The forward branch to the node nearest the goal configuration (scaled by the ranges) that
+  /// leaves a feasible edge to the goal, then the goal; none if that is the start itself.
+  std::optional<BasePointTrajectory> proposal() const {
+    const BasePoint goal{task_.q_goal, task_.t_goal};
+    int best = -1;
+    double best_d = kInfinity;
+    for (size_t k = 1; k < trees_[0].size(); ++k) {
+      const BasePoint& a = trees_[0][k].point;
+      if (!feasible(a, goal)) continue;
+      double d = 0;
+      for (int j = 0; j < ctx_.n; ++j) d += std::pow((goal.q[j] - a.q[j]) / (hi_[j] - lo_[j]), 2);
+      if (d < best_d) {
+        best_d = d;
+        best = static_cast<int>(k);
+      }
+    }
+    if (best < 0) return std::nullopt;
+    BasePointTrajectory bp = branch(0, best);
+    bp.points.push_back(goal);
+    return bp;
   }
 
   /// start … forward node f, then backward node b … goal.

@@ -42,6 +42,10 @@ struct ExploreLimits {
 /// What one exploration did.
 struct ExploreOutcome {
   std::optional<BasePointTrajectory> path;  ///< start … goal through the tree, if found
+  /// Without a path: base points for the local search to refine (issue 21, "proposing base
+  /// points"): the branch of the forward tree to its node nearest the goal, then the goal
+  /// (that last section is not free; the search repairs it), if that node is not the start.
+  std::optional<BasePointTrajectory> proposal;
   int nodes = 0;                            ///< tree nodes (the start included)
   int edges_rated = 0;                      ///< edges rated (free or not)
 };

@@ -383,7 +383,9 @@ bool Planner::restart() {
 // When the search and its restarts have given up (PlanOptions::explore_on_stall): grow
 // space-time trees (explore.h) until one reaches the goal, at most max_explorations in one
 // plan(); the search goes on from its path's base points in the parameters' order, with its
-// random moves counted afresh.
+// random moves counted afresh. An exploration that does not reach the goal proposes base points
+// instead (ExploreOutcome::proposal: its forward branch nearest the goal, then the goal), and
+// the search goes on from those: the subgoals of 8.2.4's outlook, refined by the local search.
 std::optional<RatedTrajectory> Planner::explore() {
   if (!options_.explore_on_stall) return std::nullopt;
   ExploreLimits limits;
@@ -394,8 +396,10 @@ std::optional<RatedTrajectory> Planner::explore() {
     ExploreOutcome o = explore_space_time(ctx_, task_, explore_random_, limits);
     stats.exploration_edges += o.edges_rated;
     if (stopped()) return std::nullopt;
-    if (!o.path) continue;
-    ++stats.explorations_found;
+    if (!o.path && !o.proposal) continue;
+    if (o.path) ++stats.explorations_found;
+    else ++stats.explorations_proposed;
+    if (!o.path) o.path = std::move(o.proposal);
     ctx_.list_order = p_.search;
     order_switched_ = false;
     RatedTrajectory t = ctx_.evaluator.rate_all(std::move(*o.path));

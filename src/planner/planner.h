@@ -156,6 +156,7 @@ struct PlanStatistics {
   long long explorations = 0;    ///< space-time trees grown after the search gave up (explore_on_stall)
   long long explorations_found = 0; ///< of explorations: those that reached the goal and gave the search base points
   long long exploration_edges = 0;  ///< edges the explorations rated
+  long long explorations_proposed = 0;  ///< of explorations: those that did not reach the goal and proposed base points (ExploreOutcome::proposal)
   double wall_seconds = 0;       ///< [s]
 };
 
