@@ -92,6 +92,28 @@ TEST(Explore, LeadsTheSearchOutOfADeadEnd) {
   EXPECT_TRUE(densely_free(scene, *s.plan.trajectory));
 }
 
+// Issue 21: an exploration that does not reach the goal (here: 8 edges, too few to leave the
+// cup) proposes base points — its forward branch nearest the goal, then the goal — and the
+// search goes on from them: more iterations than the search alone, and whatever it returns is
+// what verify accepts or the planner did not call solved. Fails if a tree that does not join
+// ends the plan, as before (the search would not iterate after it).
+TEST(Explore, ATreeThatDoesNotJoinProposesBasePointsTheSearchRefines) {
+  const Scene scene = cup_trap();
+  const Solution local = solve_cup(scene, false);
+  SolveOptions o;
+  o.parameters = scene.parameters;
+  o.search.explore_edges = 8;
+  o.threads = 1;
+  o.sample_dt = 0.01;
+  const Solution s = solve(PlanningProblem{&scene, 0, {}}, o);
+  EXPECT_EQ(s.plan.statistics.explorations_found, 0);
+  EXPECT_GE(s.plan.statistics.explorations_proposed, 1);
+  EXPECT_GT(s.plan.statistics.iterations, local.plan.statistics.iterations);
+  if (s.plan.status == PlanStatus::Solved) {
+    EXPECT_TRUE(s.verified && s.verification.ok);
+  }
+}
+
 // Same seed: the same base points bit for bit, whatever the number of planning threads (the
 // exploration rates its edges in batches whose results come back in input order).
 TEST(Explore, SameSeedAndAnyThreadsGiveTheSameBasePoints) {
