@@ -64,7 +64,10 @@ TEST(Arrival, EarliestArrivalMatchesBruteForceOnAOneDofGate) {
   EXPECT_GT(first_solved, 4.0);  // the gate stands until t = 4 s: the case is not trivial
   EXPECT_LE(arrival, first_solved + 1e-9);
   EXPECT_GT(arrival, first_solved - 0.25 - options.parameters.step_size_time);
-  EXPECT_GT(arrival, 4.5);  // the analysis in the scene's comment: no arrival before about 4.6 s
+  // The gate (half-width 0.15 m) clears the carriage (half-width 0.05 m) at x = clamp(t − 4, 0, 1)
+  // > 0.2 m: no arrival at z = 1 m before t = 4.2 s (the scene's comment: about 4.3 s). The
+  // search finds 4.5 s since explorations propose base points (issue 21), 4.6 s before.
+  EXPECT_GT(arrival, 4.2);
 }
 
 }  // namespace

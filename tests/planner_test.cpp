@@ -480,11 +480,14 @@ TEST(Planner, EnclosedGoalEndsNotSolved) {
   EXPECT_EQ(res.status, PlanStatus::NotSolved);
   EXPECT_FALSE(res.rating.empty());
   EXPECT_GT(res.worst_rating, 0);
-  // Every search, the first and each restart (PlanOptions::max_restarts, alternating the
-  // order), used its random moves.
+  // Every search, the first, each restart (PlanOptions::max_restarts, alternating the order)
+  // and each from an exploration's proposed base points (the ring stops every tree), used its
+  // random moves.
   const PlanOptions defaults;
   EXPECT_EQ(res.statistics.restarts, defaults.max_restarts);
-  EXPECT_EQ(res.statistics.random_moves, (defaults.max_restarts + 1) * p.max_random);
+  EXPECT_EQ(res.statistics.explorations_found, 0);
+  EXPECT_EQ(res.statistics.random_moves,
+            (defaults.max_restarts + 1 + res.statistics.explorations_proposed) * p.max_random);
   ASSERT_TRUE(res.trajectory);
   EXPECT_EQ(res.section_ratings.size(), static_cast<size_t>(res.base_points.num_sections()));
   // Without random moves a further restart would repeat a search already made: one restart,
