@@ -199,6 +199,7 @@ struct RunOutcome {
   std::string violation_messages;  ///< their sentences (what, where, by how much)
   bool solved = false;        ///< Solved and verified
   bool trivial = false;       ///< the straight start→goal trajectory was already a solution
+  BasePointTrajectory returned;  ///< the planner's base points (for --dump-dir)
   double wall = 0;            ///< [s] planning wall time (PlanStatistics::wall_seconds)
   double cpu = 0;             ///< [s] planning thread CPU time
   double verify_wall = 0;     ///< [s] sampling, efforts and the re-check (Solution::verify_seconds)
@@ -212,6 +213,7 @@ struct RunOutcome {
   long long moves = 0, adds = 0, iterations = 0;
   long long move_attempts = 0;   ///< moved trajectories generated and rated
   long long explorations = 0, explorations_found = 0;  ///< PlanStatistics: space-time trees grown, and reaching the goal
+  long long explorations_proposed = 0;  ///< PlanStatistics: trees that proposed base points instead
   long long sections_rated = 0;  ///< SectionRater::rate_section calls
   long long collision_tests = 0; ///< RatingStatistics::collision_tests
   bool exact_safety_needed = false;
@@ -251,12 +253,14 @@ RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& param
   o.message = r.message;
   o.wall = r.statistics.wall_seconds;
   o.base_points = static_cast<int>(r.base_points.points.size());
+  o.returned = r.base_points;
   o.moves = r.statistics.moves;
   o.adds = r.statistics.adds;
   o.iterations = r.statistics.iterations;
   o.move_attempts = r.statistics.move_attempts;
   o.explorations = r.statistics.explorations;
   o.explorations_found = r.statistics.explorations_found;
+  o.explorations_proposed = r.statistics.explorations_proposed;
   o.sections_rated = r.statistics.sections_rated;
   o.exact_safety_needed = r.exact_safety_needed;
   o.trivial = r.status == PlanStatus::Solved && r.statistics.moves == 0 && o.base_points == 2;
@@ -323,7 +327,9 @@ std::string progress_line(const RunOutcome& o) {
   std::ostringstream s;
   s << outcome_word(o) << ", " << fmt(o.wall) << " s wall (" << fmt(o.cpu) << " s CPU), " << o.base_points
     << " base points, " << o.moves << " moves";
-  if (o.explorations > 0) s << ", " << o.explorations << " explorations (" << o.explorations_found << " reaching the goal)";
+  if (o.explorations > 0)
+    s << ", " << o.explorations << " explorations (" << o.explorations_found << " reaching the goal, "
+      << o.explorations_proposed << " proposing)";
   if (!o.solved)
     s << " (" << o.move_attempts << " attempts, " << o.sections_rated << " sections rated, " << o.collision_tests
       << " collision tests)";
@@ -496,6 +502,8 @@ struct Options {
   double cell_dt = 1e-3;         ///< [s] sampling of a cell series' verification
   std::vector<std::string> only;
   std::string markdown;
+  int series_seeds = 1;  ///< --series-seeds: planner seeds tried per series task until one solves it
+  std::string dump_dir;  ///< --dump-dir: each series run's base points, to re-rate or verify a task alone
   std::uint64_t task_seed = 20021;
   bool series_scene_parameters = false;
   std::vector<std::string> without;  ///< planner extensions switched off (ablation)
@@ -810,6 +818,12 @@ int main(int argc, char** argv) {
                  "plan only these tasks (1-based, comma-separated) of each random series, e.g. to re-run the unsolved ones")
       ->delimiter(',');
   app.add_option("--time-limit", opt.time_limit, "wall-clock limit per planning run [s]")->check(CLI::PositiveNumber);
+  app.add_option("--series-seeds", opt.series_seeds,
+                 "try planner seeds 1..N on each random-series task until one solves it (an oracle of solvability; "
+                 "default 1)")
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--dump-dir", opt.dump_dir,
+                 "write each random-series run's base points to DIR/SERIES-TASK.basepoints.csv (the folder must exist)");
   app.add_option("--dt", opt.dt, "sampling interval for verification [s]")->check(CLI::PositiveNumber);
   app.add_option("--scenes", opt.scenes_dir, "folder of the chapter-9 scenes");
   app.add_option("--only", opt.only,
@@ -937,6 +951,19 @@ int main(int argc, char** argv) {
           RunOutcome o = run_once(task_scene, 0, p, opt.plan_options, opt.threads, opt.dt);
           std::cerr << "[" << spec.name << " " << (i + 1) << "/" << opt.random << " t " << fmt(task_scene.tasks[0].t_start, 1)
                     << " -> " << fmt(task_scene.tasks[0].t_goal, 1) << " s] " << progress_line(o) << std::endl;
+          // --series-seeds N (an oracle of solvability): seeds 2..N until one solves the task.
+          for (int seed = 2; seed <= opt.series_seeds && !o.solved; ++seed) {
+            p.seed = static_cast<std::uint64_t>(seed);
+            o = run_once(task_scene, 0, p, opt.plan_options, opt.threads, opt.dt);
+            std::cerr << "[" << spec.name << " " << (i + 1) << "/" << opt.random << " seed " << seed << "] "
+                      << progress_line(o) << std::endl;
+          }
+          if (!opt.dump_dir.empty() && !o.returned.points.empty()) {
+            // Start and goal are the first and last base points: the file alone gives the task.
+            const RobotModel& robot = task_scene.robots[static_cast<size_t>(task_scene.tasks[0].robot)];
+            write_file_atomically((fs::path(opt.dump_dir) / (spec.name + "-" + std::to_string(i + 1) + ".basepoints.csv")).string(),
+                                  [&](std::ostream& out) { write_basepoints_csv(out, robot, o.returned); });
+          }
           row.runs.push_back(std::move(o));
         }
       } catch (const InputError& e) {
