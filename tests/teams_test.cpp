@@ -149,6 +149,77 @@ TEST(Teams, TheSearchFindsTheOnlySolvableOrderOfFigure1) {
   EXPECT_EQ(randomized.best.order, (std::vector<int>{1, 0}));
 }
 
+// Fails without the constrained search's fallback (search_priorities: a deviation from section
+// 4.2): given no constraints, R1 holds both robots in member order, r3 first, Fig. 1's unsolvable
+// order, and section 4.2's search would try that order only; the rest of Table 1's budget on the
+// unconstrained search must reach r1 first, within the randomized search's maxTries·(1 + maxFlips).
+TEST(Teams, TheConstrainedSearchGoesOnWhenItsConstraintsMissTheConflict) {
+  const Scene scene = load_scene(source_path("scenes/teams/dead-end.xml"));
+  const TeamOptions options = quick(scene, TeamRule::Seed001, 1);
+  PlanCache cache;
+  PrioritySearchOptions search;
+  search.strategy = PrioritySearch::ConstrainedRandomized;
+  search.constraints = std::vector<PriorityConstraint>{};
+  search.seed = 3;
+  const PrioritySearchResult r = search_priorities(whole_team(scene), search, options, cache);
+  EXPECT_EQ(r.split.r1, (std::vector<int>{0, 1}));
+  EXPECT_TRUE(r.split.r2.empty());
+  EXPECT_TRUE(r.found);
+  EXPECT_EQ(r.best.order, (std::vector<int>{1, 0}));
+  EXPECT_GE(r.iterations, 2);
+  EXPECT_LE(r.iterations, search.max_tries * (1 + search.max_flips));
+  search.constraints = std::vector<PriorityConstraint>{{0, 2}};
+  EXPECT_THROW(search_priorities(whole_team(scene), search, options, cache), InputError);
+}
+
+// Fails if the static-path warm start (initial_path.h) runs through a wall, misses the task's
+// ends or δ, or is not given to the search: r1 of rooms.xml goes from a northern room down the
+// hallway into a southern room, round two corners where the straight line crosses the walls.
+TEST(InitialPath, TheStaticPathGoesRoundTheCornersAndTheTeamPlanStartsFromIt) {
+  const Scene scene = load_scene(source_path("scenes/teams/rooms.xml"));
+  const Task& task = scene.tasks[0];
+  StaticPathStatistics stats;
+  const BasePointTrajectory bp = static_path_initial(scene, 0, scene.parameters, &stats);
+  ASSERT_GE(bp.points.size(), 4u);
+  EXPECT_EQ(stats.base_points, static_cast<int>(bp.points.size()));
+  EXPECT_GT(stats.points_tested, 0);
+  EXPECT_EQ(bp.points.front().q, task.q_start);
+  EXPECT_EQ(bp.points.back().q, task.q_goal);
+  EXPECT_EQ(bp.points.front().t, task.t_start);
+  EXPECT_EQ(bp.points.back().t, task.t_goal);
+  const CollisionWorld world = make_collision_world(scene, task.robot);
+  CollisionData data = make_collision_data(world);
+  auto collides = [&](const Eigen::VectorXd& q) {
+    return !check_configuration(scene, task.robot, world, data, q, 0, scene.parameters.precision).colliding.empty();
+  };
+  double length = 0;
+  for (size_t k = 1; k < bp.points.size(); ++k) {
+    const Eigen::VectorXd &a = bp.points[k - 1].q, &b = bp.points[k].q;
+    EXPECT_GE(bp.points[k].t - bp.points[k - 1].t, scene.parameters.time_distance);
+    length += (b - a).norm();
+    for (double u = 0; u <= 1; u += 0.01) EXPECT_FALSE(collides(a + u * (b - a))) << "section " << k << " at " << u;
+  }
+  bool straight_collides = false;
+  for (double u = 0; u <= 1; u += 0.01) straight_collides |= collides(task.q_start + u * (task.q_goal - task.q_start));
+  EXPECT_TRUE(straight_collides);
+  EXPECT_GT(length, (task.q_goal - task.q_start).norm() + 1);
+  // A task with a via point gets none (its plan then starts from the straight line).
+  Scene other = scene;
+  other.tasks[0].timing.vias.push_back({});
+  EXPECT_TRUE(static_path_initial(other, 0, scene.parameters).points.empty());
+
+  // The team's plans start from it by default: r1 alone is solved, on a path as long as the warm
+  // start's at least (it cannot cut the corners the walls make).
+  TeamOptions options = quick(scene, TeamRule::Revised);
+  ASSERT_EQ(options.initial, InitialTrajectory::StaticPath);
+  PlanCache cache;
+  const auto alone = plan_independently(TeamProblem{&scene, {0}}, options, cache);
+  ASSERT_TRUE(alone[0]->solved()) << status_text(*alone[0]);
+  TeamSolution one;
+  one.plans.push_back(MemberPlan{alone[0], 0, false});
+  EXPECT_GT(team_path_length(one), (task.q_goal - task.q_start).norm() + 1);
+}
+
 // Fails if the hill climb (section 4.4) does not keep the cheapest solved order it meets, or
 // ignores the cost function it is given: here a cost that prefers b planned first.
 TEST(Teams, HillClimbingKeepsTheCheapestSolvedOrder) {

@@ -186,6 +186,7 @@ struct Options {
   double plan_time_limit = kInfinity;  ///< [s] wall, per robot's plan
   std::uint64_t seed = 1;
   int threads = 1;
+  InitialTrajectory initial = InitialTrajectory::StaticPath;  ///< of every robot's plan (TeamOptions::initial)
 };
 
 TeamOptions team_options(const Scene& s, TeamRule rule, const Options& bench) {
@@ -194,6 +195,7 @@ TeamOptions team_options(const Scene& s, TeamRule rule, const Options& bench) {
   o.solve.parameters = s.parameters;
   o.solve.parameters.time_limit = std::min(s.parameters.time_limit, bench.plan_time_limit);
   o.solve.threads = bench.threads;
+  o.initial = bench.initial;
   return o;
 }
 
@@ -383,6 +385,8 @@ int main(int argc, char** argv) {
   app.add_option("--threads", o.threads, "planning threads per plan")->capture_default_str();
   app.add_option("--plot", o.plot, "PNG of % solved per team size (Figs. 8, 9)");
   app.add_option("--markdown", o.markdown, "the tables, rewritten after every team size and environment");
+  std::string initial = to_string(o.initial);
+  app.add_option("--initial", initial, "where each robot's plan starts: static-path or straight")->capture_default_str();
   bool goal_times = false;
   app.add_flag("--goal-times", goal_times, "print the rule's goal time of each task of the scenes, and stop");
   CLI11_PARSE(app, argc, argv);
@@ -395,6 +399,10 @@ int main(int argc, char** argv) {
     }
   } catch (const std::exception&) {
     std::cerr << "bench-teams: --sizes '" << sizes << "': give a range a-b or a list a,b,c\n";
+    return 2;
+  }
+  if (!parse_initial_trajectory(initial, o.initial)) {
+    std::cerr << "bench-teams: --initial must be static-path or straight\n";
     return 2;
   }
   std::vector<TeamRule> rules;
@@ -439,7 +447,7 @@ int main(int argc, char** argv) {
         out << "### " << names[e] << ", rule " << to_string(rules[ri]) << ": % solved (verified again at "
             << o.verify_precision << " m)\n\n| robots | random | constrained-single | randomized | constrained-randomized | "
                "on cycles (mean) | iterations rnd / con (mean) | plans made rnd / con (mean, shared cache) | "
-               "robot alone: median CPU [s] (unsolved) | constrained-randomized: median CPU [s] | "
+               "robot alone: median / max CPU [s] (unsolved) | constrained-randomized: median CPU [s] | "
                "of its wall time in plans | re-check failures |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (int n : o.sizes) {
           if (!cells[ri].count({e, n})) continue;
@@ -456,7 +464,11 @@ int main(int argc, char** argv) {
           out << "| " << n;
           for (int k = 0; k < kNumStrategies; ++k) out << " | " << fmt(percent(c.runs[k]), 0);
           out << " | " << fmt(mean(cyc)) << " | " << fmt(mean(it_r)) << " / " << fmt(mean(it_c)) << " | " << fmt(mean(pm_r))
-              << " / " << fmt(mean(pm_c)) << " | " << fmt(median(c.independent_plan_cpu), 2) << " (" << c.unsolved_alone << ") | "
+              << " / " << fmt(mean(pm_c)) << " | " << fmt(median(c.independent_plan_cpu), 2) << " / "
+              << fmt(c.independent_plan_cpu.empty() ? std::nan("")
+                                                    : *std::max_element(c.independent_plan_cpu.begin(), c.independent_plan_cpu.end()),
+                     2)
+              << " (" << c.unsolved_alone << ") | "
               << fmt(median(t_c), 1) << " | " << fmt(100 * mean(share), 0) << " % | " << refail << " |\n";
         }
         out << "\n";

@@ -84,6 +84,8 @@ struct PlanCommandOptions {
   int threads = 0;              ///< threads rating moves at once; 0 = default_threads()
   int restarts = PlanOptions{}.max_restarts;  ///< PlanOptions::max_restarts; 0: the dissertation's single search
   bool explore = PlanOptions{}.explore_on_stall;  ///< PlanOptions::explore_on_stall
+  /// --initial (SolveOptions::initial): none = straight for one task, static-path for a team.
+  std::optional<std::string> initial;
   ParameterOverrides overrides;
   RenderOptions render;
   /// Issue 17: optimisation once feasible (optimise/optimise.h); override <parameters optimise=…>.

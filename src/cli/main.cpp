@@ -109,6 +109,11 @@ CLI::App* add_plan_command(CLI::App& app, PlanCommandOptions& plan) {
   cmd->add_option("--explore", plan.explore,
                   "when the search and its restarts give up, grow space-time trees over (q, t) whose paths give it "
                   "new base points (on|off, default on)");
+  cmd->add_option("--initial", plan.initial,
+                  "where each search starts: straight (the dissertation's start-goal line; default for one task) | "
+                  "static-path (a shortest path among the static obstacles, for robots of two dimensions; default "
+                  "for a team)")
+      ->check(CLI::IsMember({"straight", "static-path"}));
   cmd->add_flag("!--no-render", plan.render.enabled, "skip the PNG pictures");
   cmd->add_option("--optimise", plan.optimise,
                   "once feasible, optimise energy|time|length|even-load|clearance, several as energy:2,length:1");

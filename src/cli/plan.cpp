@@ -499,6 +499,7 @@ int run_plan(const PlanCommandOptions& o) {
   options.search.max_restarts = o.restarts;
   options.search.restart_other_order = o.restarts > 0;
   options.search.explore_on_stall = o.explore;
+  if (o.initial) parse_initial_trajectory(*o.initial, options.initial);  // checked by the option's IsMember
   options.search.termination = interrupted;
   ProgressLine progress(!o.quiet);
   ProgressCallback callback = [&](const PlanProgress& p) { progress(p); };

@@ -97,6 +97,7 @@ TeamOptions team_options(const PlanCommandOptions& o, const Scene& scene, const 
   options.solve.search.max_restarts = o.restarts;
   options.solve.search.restart_other_order = o.restarts > 0;
   options.solve.search.explore_on_stall = o.explore;
+  if (o.initial) parse_initial_trajectory(*o.initial, options.initial);  // checked by the option's IsMember
   options.solve.search.termination = stop;
   return options;
 }
@@ -404,6 +405,7 @@ int run_team_plan(const PlanCommandOptions& o, const Scene& scene, const std::ve
                             {"rule", to_string(options.rule)}, {"strategy", to_string(search.strategy)},
                             {"max_tries", search.max_tries}, {"max_flips", search.max_flips},
                             {"conflict_distance_m", search.conflict_distance}, {"seed", search.seed},
+                            {"initial", to_string(options.initial)},
                             {"solved", r.best.solved()}, {"robots", robots},
                             {"time_limit_s", std::isfinite(scene.parameters.time_limit) ? nlohmann::json(scene.parameters.time_limit)
                                                                                          : nlohmann::json(nullptr)},

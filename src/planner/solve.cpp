@@ -10,6 +10,7 @@
 
 #include "collision/collision.h"
 #include "dynamics/dynamics.h"
+#include "initial_path/initial_path.h"
 #include "kinematics/kinematics.h"
 #include "rating/collision_rating.h"
 
@@ -105,6 +106,8 @@ Solution solve(const PlanningProblem& problem, const SolveOptions& options) {
   const TerminationCondition stop = TerminationCondition::either(
       options.search.termination, TerminationCondition::after(options.parameters.time_limit));
   const std::clock_t cpu0 = std::clock();
+  if (options.initial == InitialTrajectory::StaticPath && search.initial.points.empty())
+    search.initial = static_path_initial(scene, problem.task, options.parameters);  // counted in plan_cpu_seconds
   solution.plan = plan(scene, problem.task, *raters.front(), options.parameters, search);
   solution.plan_cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   for (const auto& r : raters) solution.rating.add(r->statistics());

@@ -14,6 +14,7 @@
 
 #include <vector>
 
+#include "initial_path/initial_path.h"
 #include "model/model.h"
 #include "planner/planner.h"
 #include "rating/rating.h"
@@ -51,6 +52,10 @@ struct SolveOptions {
   PlanOptions search;
   int threads = 1;          ///< planning threads; the result does not depend on it
   double sample_dt = 0.01;  ///< [s] spacing of Solution::samples, which the verification checks
+  /// Where the search starts when search.initial is empty (initial_path/initial_path.h): the
+  /// dissertation's straight line, or a path among the static obstacles for two-dimensional
+  /// robots (issue 15; team plans use it by default, TeamOptions::initial).
+  InitialTrajectory initial = InitialTrajectory::Straight;
 };
 
 /// The outcome: the search's result, the samples that are its output, and their re-check.

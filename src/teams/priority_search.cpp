@@ -196,7 +196,15 @@ PrioritySearchResult search_priorities(const TeamProblem& problem, const Priorit
     case PrioritySearch::ConstrainedRandomized: constrained = true; break;
   }
   if (constrained) {
-    result.constraints = priority_constraints(problem, plan_independently(problem, options, cache), search.conflict_distance);
+    if (search.constraints) {
+      for (const PriorityConstraint& c : *search.constraints)
+        if (c.higher < 0 || c.lower < 0 || c.higher >= n || c.lower >= n || c.higher == c.lower)
+          throw InputError(problem.scene->source_file, 0, "priority search: a given constraint names no member pair");
+      result.constraints = *search.constraints;
+    } else {
+      result.constraints =
+          priority_constraints(problem, plan_independently(problem, options, cache), search.conflict_distance);
+    }
     result.split = split_constraints(n, result.constraints);
   } else {
     result.split.r2 = all;
@@ -217,21 +225,43 @@ PrioritySearchResult search_priorities(const TeamProblem& problem, const Priorit
     case PrioritySearch::Randomized:
     case PrioritySearch::ConstrainedRandomized: break;
   }
-  // Table 1: maxTries restarts of maxFlips random swaps (within R2 for the constrained search).
-  const size_t first = result.split.r1.size(), free = result.split.r2.size();
+  // Table 1: maxTries restarts of maxFlips random swaps of the positions from `first` on (R2 for
+  // the constrained search), each try from start(tries); at most `budget` orders in all.
   const TerminationCondition& stop = options.solve.search.termination;
-  for (int tries = 0; tries < search.max_tries && (tries == 0 || !stop()); ++tries) {  // one order at least
-    std::vector<int> order = start_order();
-    if (s.tried(order)) return result;
-    if (free < 2) break;  // one order only: nothing to swap, every restart the same
-    for (int flips = 0; flips < search.max_flips && !stop(); ++flips) {
-      const size_t i = first + static_cast<size_t>(rng() % free);
-      size_t j = first + static_cast<size_t>(rng() % (free - 1));
-      if (j >= i) ++j;
-      std::swap(order[i], order[j]);
-      if (s.tried(order)) return result;
+  const int budget = search.max_tries * (1 + search.max_flips);
+  auto table_1 = [&](size_t first, const std::function<std::vector<int>(int)>& start) {
+    const size_t free = static_cast<size_t>(n) - first;
+    for (int tries = 0; tries < search.max_tries && (tries == 0 || !stop()) && result.iterations < budget; ++tries) {
+      std::vector<int> order = start(tries);
+      if (s.tried(order)) return true;
+      if (free < 2) return false;  // one order only: nothing to swap, every restart the same
+      for (int flips = 0; flips < search.max_flips && !stop() && result.iterations < budget; ++flips) {
+        const size_t i = first + static_cast<size_t>(rng() % free);
+        size_t j = first + static_cast<size_t>(rng() % (free - 1));
+        if (j >= i) ++j;
+        std::swap(order[i], order[j]);
+        if (s.tried(order)) return true;
+      }
     }
-  }
+    return false;
+  };
+  std::vector<int> constrained_order;
+  if (table_1(result.split.r1.size(), [&](int) { return constrained_order = start_order(); })) return result;
+  // Reconstruction, a deviation from section 4.2: when the constrained orders fail with budget
+  // left (R2 too short to swap in, e.g. no robot on a cycle, where R1 holds every robot and
+  // section 4.2's search tries a single order), the rest of the budget goes to the unconstrained
+  // search of Table 1 over every robot, its first try from the last constrained order (its plans
+  // reused from the cache), later tries from random orders. The constraints come from the
+  // independent plans and the conflict distance, a heuristic that may miss a conflict of timing
+  // (bench-teams, rooms-5 with 2 robots: 67 % solved against the randomized search's 100 %); so
+  // the constrained search spends no more orders than the randomized one and never stops early.
+  if (search.strategy == PrioritySearch::ConstrainedRandomized && !stop())
+    table_1(0, [&](int tries) {
+      if (tries == 0) return constrained_order;
+      std::vector<int> order = all;
+      shuffle(order, rng);
+      return order;
+    });
   return result;
 }
 

@@ -104,7 +104,9 @@ MemberPlan plan_member(const TeamProblem& problem, int m, std::vector<Obstacle> 
   const auto t0 = std::chrono::steady_clock::now();
   PlanningProblem p{problem.scene, problem.tasks[static_cast<size_t>(m)], std::move(bodies)};
   MemberPlan plan;
-  plan.solution = std::make_shared<const Solution>(solve(p, options.solve));
+  SolveOptions solve_options = options.solve;
+  solve_options.initial = options.initial;
+  plan.solution = std::make_shared<const Solution>(solve(p, solve_options));
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   cache.add(key, plan);
   return plan;

@@ -17,6 +17,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,10 @@ struct TeamOptions {
   /// getting what is left (tvplan's --time-limit for a team).
   SolveOptions solve;
   TeamRule rule = TeamRule::Revised;
+  /// Every member's plan starts from this (it replaces solve.initial): by default a path among
+  /// the static obstacles (initial_path.h), since the straight line of a corridor robot runs
+  /// through walls and single plans stalled on it (issue 15; README, "Teams").
+  InitialTrajectory initial = InitialTrajectory::StaticPath;
 };
 
 /// One robot's plan within an order.
@@ -155,7 +160,9 @@ enum class PrioritySearch {
   Random,                 ///< 1. one random order
   ConstrainedSingle,      ///< 2. R1 in constraint order, then R2 in a random order
   Randomized,             ///< 3. Table 1 from random orders
-  ConstrainedRandomized,  ///< 4. Table 1 from orders as in 2, swapping within R2 only
+  /// 4. Table 1 from orders as in 2, swapping within R2 only; then (a deviation, see
+  /// search_priorities) the rest of Table 1's budget on the unconstrained search from that order.
+  ConstrainedRandomized,
 };
 /// "fixed", "random", "constrained-single", "randomized", "constrained-randomized".
 const char* to_string(PrioritySearch search);
@@ -167,6 +174,9 @@ struct PrioritySearchOptions {
   std::uint64_t seed = 1;         ///< of the orders and swaps
   double conflict_distance = 0;   ///< δ [m] of priority_constraints
   std::vector<int> initial_order; ///< for Fixed (members, highest priority first)
+  /// For the constrained strategies: these constraints instead of those priority_constraints
+  /// finds (e.g. kept from an earlier run of the same team). Members must be in range.
+  std::optional<std::vector<PriorityConstraint>> constraints;
 };
 
 struct PrioritySearchResult {
@@ -178,7 +188,11 @@ struct PrioritySearchResult {
 };
 
 /// Searches for a solvable priority scheme (seed 001, Table 1; section 4.2's strategies). Each
-/// try's first order is planned too, before its swaps. Deterministic for a given seed.
+/// try's first order is planned too, before its swaps: at most maxTries·(1 + maxFlips) orders.
+/// The constrained randomized search is never given fewer orders than the randomized one: when
+/// its swaps within R2 end early (fewer than two robots in R2), the rest of the budget goes to
+/// Table 1 over every robot from the constrained order (a deviation from section 4.2, whose
+/// search then tries one order only). Deterministic for a given seed.
 PrioritySearchResult search_priorities(const TeamProblem& problem, const PrioritySearchOptions& search,
                                        const TeamOptions& options, PlanCache& cache);
 

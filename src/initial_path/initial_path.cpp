@@ -1,0 +1,264 @@
+// The static-path warm start (initial_path.h): A* on a grid over the two joint limits, shortcuts,
+// corner points and timing along the path.
+#include "initial_path/initial_path.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "collision/collision.h"
+#include "kinematics/kinematics.h"
+
+namespace tvplan {
+
+const char* to_string(InitialTrajectory initial) {
+  switch (initial) {
+    case InitialTrajectory::Straight: return "straight";
+    case InitialTrajectory::StaticPath: return "static-path";
+  }
+  return "?";
+}
+
+bool parse_initial_trajectory(const std::string& name, InitialTrajectory& out) {
+  for (InitialTrajectory i : {InitialTrajectory::Straight, InitialTrajectory::StaticPath})
+    if (name == to_string(i)) return out = i, true;
+  return false;
+}
+
+namespace {
+
+/// At most this many configurations are tested before the search gives up (the straight line
+/// then): a bound on the warm start's cost, a few per cent of a corridor plan.
+constexpr long long kMaxTests = 60000;
+/// Grid points per dimension at most.
+constexpr int kMaxCells = 1000;
+
+/// The robot of one task against the scene's static obstacles: one configuration at a time.
+class StaticWorld {
+ public:
+  StaticWorld(const Scene& scene, const Task& task, double t, long long& tests)
+      : scene_(scene),
+        model_(scene.robots[static_cast<size_t>(task.robot)]),
+        world_(make_collision_world(scene, task.robot)),
+        data_(make_collision_data(world_)),
+        kinematics_(make_kinematics_data(model_)),
+        t_(t),
+        tests_(tests) {}
+
+  /// Whether q is within the limits and every link farther than d from every static obstacle.
+  bool free(const Eigen::VectorXd& q, double d) {
+    ++tests_;
+    for (int j = 0; j < model_.num_dofs(); ++j)
+      if (q[j] < model_.dofs[j].lower || q[j] > model_.dofs[j].upper) return false;
+    forward_kinematics(model_, q, kinematics_);
+    place_bodies(world_, data_, kinematics_.X_WL, t_);
+    for (const CollisionPair& p : pairs_within_distance(world_, data_, d))
+      if (p.other.kind == BodyId::Kind::Obstacle && p.other.index < world_.num_scene_obstacles &&
+          scene_.obstacles[static_cast<size_t>(p.other.index)].is_static())
+        return false;
+    return true;
+  }
+
+  /// Whether the straight segment a→b is free at d, tested every `step` (per dimension).
+  bool free_segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& step, double d) {
+    const int n = std::max(1, static_cast<int>(std::ceil(((b - a).cwiseAbs().cwiseQuotient(step)).maxCoeff())));
+    for (int k = 1; k < n; ++k)
+      if (!free(a + (b - a) * (static_cast<double>(k) / n), d)) return false;
+    return free(b, d);
+  }
+
+  long long tests() const { return tests_; }
+
+ private:
+  const Scene& scene_;
+  const RobotModel& model_;
+  CollisionWorld world_;
+  CollisionData data_;
+  KinematicsData kinematics_;
+  double t_;
+  long long& tests_;
+};
+
+/// The grid over the joint limits: point (i, j) at lower + h·(i, j).
+struct Grid {
+  Eigen::Vector2d lower, h;
+  int n[2] = {0, 0};
+  int index(int i, int j) const { return j * n[0] + i; }
+  Eigen::VectorXd point(int c) const {
+    return Eigen::Vector2d(lower[0] + h[0] * (c % n[0]), lower[1] + h[1] * (c / n[0]));
+  }
+};
+
+/// Grid points of a shortest grid path (8 neighbours, A* with the Euclidean distance) from a grid
+/// point visible from q_start to one visible from q_goal, every point free at d; empty if none.
+std::vector<Eigen::VectorXd> grid_path(StaticWorld& world, const Grid& g, const Eigen::VectorXd& q_start,
+                                       const Eigen::VectorXd& q_goal, const Eigen::VectorXd& step, double d) {
+  std::vector<char> state(static_cast<size_t>(g.n[0] * g.n[1]), 0);  // 0 untested, 1 free, 2 blocked
+  auto is_free = [&](int c) {
+    char& s = state[static_cast<size_t>(c)];
+    if (s == 0) s = world.free(g.point(c), d) ? 1 : 2;
+    return s == 1;
+  };
+  // The grid points near q (within two cells), nearest first, that a free segment reaches.
+  auto attach = [&](const Eigen::VectorXd& q) {
+    std::vector<std::pair<double, int>> near;
+    const int i0 = static_cast<int>(std::floor((q[0] - g.lower[0]) / g.h[0]));
+    const int j0 = static_cast<int>(std::floor((q[1] - g.lower[1]) / g.h[1]));
+    for (int i = i0 - 1; i <= i0 + 2; ++i)
+      for (int j = j0 - 1; j <= j0 + 2; ++j)
+        if (i >= 0 && j >= 0 && i < g.n[0] && j < g.n[1]) near.push_back({(g.point(g.index(i, j)) - q).norm(), g.index(i, j)});
+    std::sort(near.begin(), near.end());
+    std::vector<int> out;
+    for (const auto& [dist, c] : near)
+      if (is_free(c) && world.free_segment(q, g.point(c), step, d)) out.push_back(c);
+    return out;
+  };
+  const std::vector<int> sources = attach(q_start), targets = attach(q_goal);
+  if (sources.empty() || targets.empty()) return {};
+  std::vector<char> target(state.size(), 0);
+  for (int c : targets) target[static_cast<size_t>(c)] = 1;
+  std::vector<double> cost(state.size(), kInfinity);
+  std::vector<int> parent(state.size(), -1);
+  using Item = std::pair<double, int>;  // (cost + heuristic, cell)
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  auto heuristic = [&](int c) { return (g.point(c) - q_goal).norm(); };
+  for (int c : sources) {
+    cost[static_cast<size_t>(c)] = (g.point(c) - q_start).norm();
+    open.push({cost[static_cast<size_t>(c)] + heuristic(c), c});
+  }
+  int reached = -1;
+  while (!open.empty() && world.tests() < kMaxTests) {
+    const auto [f, c] = open.top();
+    open.pop();
+    if (f > cost[static_cast<size_t>(c)] + heuristic(c) + 1e-12) continue;  // a stale entry
+    if (target[static_cast<size_t>(c)]) {
+      reached = c;
+      break;
+    }
+    const int i = c % g.n[0], j = c / g.n[0];
+    for (int di = -1; di <= 1; ++di)
+      for (int dj = -1; dj <= 1; ++dj) {
+        const int ni = i + di, nj = j + dj;
+        if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= g.n[0] || nj >= g.n[1]) continue;
+        const int nc = g.index(ni, nj);
+        // A diagonal step needs both its orthogonal neighbours free (no corner cut).
+        if (di != 0 && dj != 0 && !(is_free(g.index(ni, j)) && is_free(g.index(i, nj)))) continue;
+        if (!is_free(nc)) continue;
+        const double nd = cost[static_cast<size_t>(c)] + std::hypot(di * g.h[0], dj * g.h[1]);
+        if (nd < cost[static_cast<size_t>(nc)]) {
+          cost[static_cast<size_t>(nc)] = nd, parent[static_cast<size_t>(nc)] = c;
+          open.push({nd + heuristic(nc), nc});
+        }
+      }
+  }
+  if (reached < 0) return {};
+  std::vector<Eigen::VectorXd> path;
+  for (int c = reached; c >= 0; c = parent[static_cast<size_t>(c)]) path.push_back(g.point(c));
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+/// The vertices of `path` where its direction changes (its ends kept).
+std::vector<Eigen::VectorXd> turning_points(const std::vector<Eigen::VectorXd>& path) {
+  std::vector<Eigen::VectorXd> out{path.front()};
+  for (size_t k = 1; k + 1 < path.size(); ++k)
+    if (((path[k] - path[k - 1]) - (path[k + 1] - path[k])).norm() > 1e-9) out.push_back(path[k]);
+  out.push_back(path.back());
+  return out;
+}
+
+/// Shortcuts: from each kept vertex, the farthest later vertex a free segment at d reaches
+/// (searched by doubling, then bisection; the next vertex is always taken).
+std::vector<Eigen::VectorXd> shortcut(StaticWorld& world, const std::vector<Eigen::VectorXd>& v,
+                                      const Eigen::VectorXd& step, double d) {
+  std::vector<Eigen::VectorXd> out{v.front()};
+  const size_t last = v.size() - 1;
+  for (size_t i = 0; i < last;) {
+    size_t good = i + 1, bad = last + 1;
+    for (size_t s = 2; i + s <= last; s *= 2) {
+      if (!world.free_segment(v[i], v[i + s], step, d)) {
+        bad = i + s;
+        break;
+      }
+      good = i + s;
+    }
+    if (bad == last + 1 && good != last && world.free_segment(v[i], v[last], step, d)) good = last;
+    else if (bad == last + 1) bad = last;
+    while (bad - good > 1) {
+      const size_t mid = (good + bad) / 2;
+      (world.free_segment(v[i], v[mid], step, d) ? good : bad) = mid;
+    }
+    out.push_back(v[good]);
+    i = good;
+  }
+  return out;
+}
+
+}  // namespace
+
+BasePointTrajectory static_path_initial(const Scene& scene, int task_index, const PlannerParameters& parameters,
+                                        StaticPathStatistics* statistics) {
+  StaticPathStatistics local;
+  StaticPathStatistics& stats = statistics ? *statistics : local;
+  stats = {};
+  const Task& task = scene.tasks[static_cast<size_t>(task_index)];
+  const RobotModel& model = scene.robots[static_cast<size_t>(task.robot)];
+  if (model.num_dofs() != 2 || !task.timing.fixed() || !task.at_rest_at_both_ends()) return {};
+  Grid g;
+  Eigen::VectorXd step(2);
+  for (int j = 0; j < 2; ++j) {
+    const Dof& dof = model.dofs[j];
+    const double range = dof.upper - dof.lower;
+    if (!std::isfinite(range) || range <= 0) return {};
+    // Prismatic: the precision p, the distance the rating counts as touching; revolute: 1/200 of
+    // the range (no length to compare with p). At most kMaxCells points.
+    const bool prismatic = model.joints[static_cast<size_t>(dof.primary_joint)].type == JointType::Prismatic;
+    g.h[j] = std::max(prismatic ? parameters.precision : range / 200, range / (kMaxCells - 1));
+    g.lower[j] = dof.lower;
+    g.n[j] = static_cast<int>(std::floor(range / g.h[j] + 1e-9)) + 1;
+    step[j] = g.h[j] / 2;
+  }
+  long long tests = 0;
+  StaticWorld world(scene, task, task.t_start, tests);
+  // Grid points free at p; segments of the shortened path at p + h/2, so that the blends round
+  // the corners stay off the walls (the next grid point is taken when no longer segment is).
+  const double d_point = parameters.precision, d_segment = parameters.precision + g.h.minCoeff() / 2;
+  std::vector<Eigen::VectorXd> path = grid_path(world, g, task.q_start, task.q_goal, step, d_point);
+  stats.points_tested = tests;
+  if (path.empty()) return {};
+  stats.grid_points = static_cast<int>(path.size());
+  path.insert(path.begin(), task.q_start);
+  path.push_back(task.q_goal);
+  std::vector<Eigen::VectorXd> v = shortcut(world, turning_points(path), step, d_segment);
+  stats.points_tested = tests;
+  // Around each corner, points at a short distance c before and after it: the blend at a base
+  // point lasts half the shorter of its sections (section 5.4.3), so short sections there make
+  // the bang-bang path follow the corner closely.
+  std::vector<Eigen::VectorXd> q{v.front()};
+  const double c0 = 2 * g.h.maxCoeff();
+  for (size_t k = 1; k + 1 < v.size(); ++k) {
+    const double before = (v[k] - v[k - 1]).norm(), after = (v[k + 1] - v[k]).norm();
+    const double c = std::min({c0, before / 3, after / 3});
+    q.push_back(v[k] + (v[k - 1] - v[k]) * (c / before));
+    q.push_back(v[k]);
+    q.push_back(v[k] + (v[k + 1] - v[k]) * (c / after));
+  }
+  q.push_back(v.back());
+  // Times along the path at one path speed; a base point less than δ after the previous one
+  // (or before the goal) is left out.
+  std::vector<double> s{0};
+  for (size_t k = 1; k < q.size(); ++k) s.push_back(s.back() + (q[k] - q[k - 1]).norm());
+  const double length = s.back(), T = task.t_goal - task.t_start, delta = parameters.time_distance;
+  if (!(length > 0) || !(T > 2 * delta)) return {};
+  BasePointTrajectory out;
+  out.points.push_back(BasePoint{task.q_start, task.t_start});
+  for (size_t k = 1; k + 1 < q.size(); ++k) {
+    const double t = task.t_start + T * s[k] / length;
+    if (t - out.points.back().t >= delta && task.t_goal - t >= delta) out.points.push_back(BasePoint{q[k], t});
+  }
+  out.points.push_back(BasePoint{task.q_goal, task.t_goal});
+  stats.base_points = static_cast<int>(out.points.size());
+  return out;
+}
+
+}  // namespace tvplan
