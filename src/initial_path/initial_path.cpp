@@ -231,11 +231,17 @@ BasePointTrajectory static_path_initial(const Scene& scene, int task_index, cons
   path.push_back(task.q_goal);
   std::vector<Eigen::VectorXd> v = shortcut(world, turning_points(path), step, d_segment);
   stats.points_tested = tests;
-  // Around each corner, points at a short distance c before and after it: the blend at a base
-  // point lasts half the shorter of its sections (section 5.4.3), so short sections there make
-  // the bang-bang path follow the corner closely.
-  std::vector<Eigen::VectorXd> q{v.front()};
+  // Around each corner of a long section, points at a short distance c before and after it.
+  // Speeds: a blend of the bang-bang path lasts the shorter of the sections at its base point
+  // (section 5.4.3), so the turn |Δd| of the unit direction at a base point, at speed s, asks an
+  // acceleration s²·|Δd|/l of the shorter section l: each section is capped at the speed that
+  // keeps that within half the limit at both its ends, and the path speed u, below the caps,
+  // is the one that ends the path at t_goal (bisection). Without time enough for that, one
+  // speed for the whole path (the planner's search takes it from there).
   const double c0 = 2 * g.h.maxCoeff();
+  double a_max = kInfinity;
+  for (const Dof& dof : model.dofs) a_max = std::min(a_max, dof.max_acceleration);
+  std::vector<Eigen::VectorXd> q{v.front()};
   for (size_t k = 1; k + 1 < v.size(); ++k) {
     const double before = (v[k] - v[k - 1]).norm(), after = (v[k + 1] - v[k]).norm();
     const double c = std::min({c0, before / 3, after / 3});
@@ -244,16 +250,40 @@ BasePointTrajectory static_path_initial(const Scene& scene, int task_index, cons
     q.push_back(v[k] + (v[k + 1] - v[k]) * (c / after));
   }
   q.push_back(v.back());
-  // Times along the path at one path speed; a base point less than δ after the previous one
-  // (or before the goal) is left out.
-  std::vector<double> s{0};
-  for (size_t k = 1; k < q.size(); ++k) s.push_back(s.back() + (q[k] - q[k - 1]).norm());
-  const double length = s.back(), T = task.t_goal - task.t_start, delta = parameters.time_distance;
-  if (!(length > 0) || !(T > 2 * delta)) return {};
+  const size_t m = q.size() - 1;  // sections
+  std::vector<double> length(m), cap(m, kInfinity);
+  std::vector<Eigen::VectorXd> dir(m);
+  for (size_t k = 0; k < m; ++k) length[k] = (q[k + 1] - q[k]).norm(), dir[k] = (q[k + 1] - q[k]) / length[k];
+  for (size_t k = 1; k < m && std::isfinite(a_max); ++k) {
+    const double turn = (dir[k] - dir[k - 1]).norm();
+    if (turn < 1e-9) continue;
+    const double s = std::sqrt(0.5 * a_max * std::min(length[k - 1], length[k]) / turn);
+    cap[k - 1] = std::min(cap[k - 1], s), cap[k] = std::min(cap[k], s);
+  }
+  const double T = task.t_goal - task.t_start, delta = parameters.time_distance;
+  double total = 0;
+  for (double l : length) total += l;
+  if (!(total > 0) || !(T > 2 * delta)) return {};
+  auto duration = [&](double u) {
+    double d = 0;
+    for (size_t k = 0; k < m; ++k) d += length[k] / std::min(u, cap[k]);
+    return d;
+  };
+  std::vector<double> speed(m, total / T);
+  if (duration(1e9) < T) {
+    double lo = total / T, hi = 1e9;  // duration(lo) ≥ T > duration(hi)
+    for (int i = 0; i < 100; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (duration(mid) >= T ? lo : hi) = mid;
+    }
+    for (size_t k = 0; k < m; ++k) speed[k] = std::min(hi, cap[k]);
+  }
+  // Times; a base point less than δ after the previous one (or before the goal) is left out.
   BasePointTrajectory out;
   out.points.push_back(BasePoint{task.q_start, task.t_start});
-  for (size_t k = 1; k + 1 < q.size(); ++k) {
-    const double t = task.t_start + T * s[k] / length;
+  double t = task.t_start;
+  for (size_t k = 1; k < m; ++k) {
+    t += length[k - 1] / speed[k - 1];
     if (t - out.points.back().t >= delta && task.t_goal - t >= delta) out.points.push_back(BasePoint{q[k], t});
   }
   out.points.push_back(BasePoint{task.q_goal, task.t_goal});
