@@ -11,7 +11,8 @@
 // for the same robot after the same plans is taken, not made again: the results are those of
 // separate runs, the time is not), except the constrained randomized search, run first with a
 // cache of its own, whose time and plans made are those of a run alone. Every solved team is checked again by verify_team at a finer
-// precision than the planner's.
+// precision than the planner's. Every robot's plan starts where TeamOptions::initial says
+// (--initial: the static-path warm start of initial_path.h by default, or the straight line).
 //
 // Reports (stdout, Markdown): % solved per team size and strategy (Figs. 8, 9), the robots on
 // cycles (Fig. 10), the iterations the unconstrained search needs to solve as often as the
