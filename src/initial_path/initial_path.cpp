@@ -229,6 +229,11 @@ BasePointTrajectory static_path_initial(const Scene& scene, int task_index, cons
   stats.grid_points = static_cast<int>(path.size());
   path.insert(path.begin(), task.q_start);
   path.push_back(task.q_goal);
+  // An end on a grid point appears twice: no section of length zero.
+  path.erase(std::unique(path.begin(), path.end(),
+                         [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return (a - b).norm() < 1e-12; }),
+             path.end());
+  if (path.size() < 2) return {};
   std::vector<Eigen::VectorXd> v = shortcut(world, turning_points(path), step, d_segment);
   stats.points_tested = tests;
   // Around each corner of a long section, points at a short distance c before and after it.

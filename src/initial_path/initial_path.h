@@ -10,9 +10,10 @@
 // collision test (the robot's real shape against each static obstacle at the precision p, the
 // distance the collision rating counts as touching, section 7.2), the path shortened where a
 // straight segment stays free, short sections put around each corner so that the blends of the
-// bang-bang path (section 5.4) cut it little, and the base points timed along the path at one
-// path speed from t_start to t_goal. The planner still rates and proves everything (an addition
-// to the dissertation, not a decision: nothing of the warm start is trusted).
+// bang-bang path (section 5.4) cut it little, and the base points timed along the path from
+// t_start to t_goal: one path speed, slower where a turn would ask more than half the
+// acceleration limit. The planner still rates and proves everything (an addition to the
+// dissertation, not a decision: nothing of the warm start is trusted).
 #pragma once
 
 #include <string>
