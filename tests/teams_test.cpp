@@ -220,6 +220,19 @@ TEST(InitialPath, TheStaticPathGoesRoundTheCornersAndTheTeamPlanStartsFromIt) {
   EXPECT_GT(team_path_length(one), (task.q_goal - task.q_start).norm() + 1);
 }
 
+// Fails if --initial is not read: a team run says in its summary where its plans started (the
+// static path by default, the straight line when asked), and a single task takes it too.
+TEST(InitialPath, TheCommandLineChoosesWhereThePlansStart) {
+  const fs::path d = out_dir();
+  const std::string scene = source_path("scenes/teams/crossing.xml");
+  ASSERT_EQ(run(scene + " -q --no-render -o " + (d / "team").string()).status, 0);
+  EXPECT_NE(slurp(d / "team" / "crossing.summary.json").find("\"initial\": \"static-path\""), std::string::npos);
+  ASSERT_EQ(run(scene + " -q --no-render --initial straight -o " + (d / "straight").string()).status, 0);
+  EXPECT_NE(slurp(d / "straight" / "crossing.summary.json").find("\"initial\": \"straight\""), std::string::npos);
+  EXPECT_EQ(run(scene + " -q --no-render --task 0 --initial static-path -o " + (d / "one").string()).status, 0);
+  EXPECT_NE(run(scene + " -q --no-render --initial sideways -o " + (d / "bad").string()).status, 0);
+}
+
 // Fails if the hill climb (section 4.4) does not keep the cheapest solved order it meets, or
 // ignores the cost function it is given: here a cost that prefers b planned first.
 TEST(Teams, HillClimbingKeepsTheCheapestSolvedOrder) {
