@@ -17,6 +17,7 @@
 #include <tuple>
 
 #include "arrival/arrival.h"
+#include "rc_require.h"
 #include "trajectory/trajectory.h"
 
 namespace tvplan {
@@ -67,16 +68,6 @@ Case random_case() {
   for (Dof& d : c.dofs) d.max_velocity = uniform(0.5, 10), d.max_acceleration = uniform(1, 100);
   return c;
 }
-
-#define REQUIRE(condition, message)                     \
-  do {                                                 \
-    if (!(condition)) {                                \
-      std::ostringstream rc_ss_;                       \
-      rc_ss_.precision(17);                            \
-      rc_ss_ << #condition << ": " << message;         \
-      RC_FAIL(rc_ss_.str());                           \
-    }                                                  \
-  } while (0)
 
 void check(TrajectoryType type) {
   const Case c = random_case();

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "trajectory/detail/allowed_area.h"
+#include "rc_require.h"
 #include "trajectory/trajectory.h"
 
 namespace tvplan {
@@ -188,16 +189,6 @@ double max_abs(const std::vector<TrajectoryState>& states, Eigen::VectorXd Traje
   for (const TrajectoryState& s : states) m = std::max(m, (s.*member).cwiseAbs().maxCoeff());
   return m;
 }
-
-#define REQUIRE(condition, message)                                                        \
-  do {                                                                                    \
-    if (!(condition)) {                                                                   \
-      std::ostringstream rc_ss_;                                                          \
-      rc_ss_.precision(17);                                                               \
-      rc_ss_ << #condition << ": " << message;                                            \
-      RC_FAIL(rc_ss_.str());                                                              \
-    }                                                                                     \
-  } while (0)
 
 // ---------------------------------------------------------------------------------------
 // Properties.
