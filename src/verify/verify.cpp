@@ -248,11 +248,24 @@ void check_file_efforts(Recorder& rec, const RobotModel& robot, const SampledTra
   }
 }
 
-/// Torque/force limits from Newton–Euler at every sample, and the file's effort column.
-void check_efforts(Recorder& rec, const Scene& scene, const RobotModel& robot, const SampledTrajectory& s) {
+/// Whether the termination condition says stop; if so, records at time t [s] that `what` was
+/// not made (a Budget violation, as the collision check does when it stops).
+bool stopped_at(Recorder& rec, double t, const std::string& what, const VerifyOptions& options) {
+  if (!options.termination()) return false;
+  rec.add(Violation::Kind::Budget, t, 0, 0,
+          [&] { return "stopped (time limit or signal) at t = " + fmt(t) + " s: " + what + " not made"; });
+  return true;
+}
+
+/// Torque/force limits from Newton–Euler at every sample, and the file's effort column. Asks the
+/// termination condition every 1024 samples (a long file takes seconds here); returns whether it
+/// said stop.
+bool check_efforts(Recorder& rec, const Scene& scene, const RobotModel& robot, const SampledTrajectory& s,
+                   const VerifyOptions& options) {
   VerifyResult& result = rec.result();
   DynamicsData dyn = make_dynamics_data(robot);
   for (size_t i = 0; i < s.t.size(); ++i) {
+    if (i % 1024 == 0 && stopped_at(rec, s.t[i], "the effort checks from this sample on", options)) return true;
     inverse_dynamics(robot, dyn, s.states[i].q, s.states[i].qd, s.states[i].qdd, scene.gravity);
     for (int j = 0; j < robot.num_joints(); ++j) {
       const Joint& joint = robot.joints[static_cast<size_t>(j)];
@@ -270,6 +283,7 @@ void check_efforts(Recorder& rec, const Scene& scene, const RobotModel& robot, c
     }
     check_file_efforts(rec, robot, s, i, dyn.tau);
   }
+  return false;
 }
 
 /// Thrown by BudgetedTrajectory when the bisection budget is spent, or when the termination
@@ -349,14 +363,6 @@ void check_collisions(Recorder& rec, const Scene& scene, const Task& task, const
   }
 }
 
-/// Whether the termination condition says stop; if so, records at time t [s] that `what` was
-/// not made (a Budget violation, as the collision check does when it stops).
-bool stopped_at(Recorder& rec, double t, const std::string& what, const VerifyOptions& options) {
-  if (!options.termination()) return false;
-  rec.add(Violation::Kind::Budget, t, 0, 0,
-          [&] { return "stopped (time limit or signal) at t = " + fmt(t) + " s: " + what + " not made"; });
-  return true;
-}
 
 }  // namespace
 
@@ -392,7 +398,7 @@ VerifyResult verify_trajectory(const Scene& scene, int task_index, const Sampled
     if (i + 1 < s.t.size()) joined[i] = check_continuity(rec, robot, s, acc, i);
   }
   stopped = stopped || stopped_at(rec, s.t.back(), "the effort and collision checks", options);
-  if (!stopped) check_efforts(rec, scene, robot, s);
+  if (!stopped) stopped = check_efforts(rec, scene, robot, s, options);
   if (!stopped) check_collisions(rec, scene, task, s, acc, joined, options);
   rec.finish();
   std::stable_sort(result.violations.begin(), result.violations.end(),
