@@ -26,11 +26,6 @@ namespace {
 constexpr TrajectoryType kAllTypes[] = {TrajectoryType::CubicPointToPoint, TrajectoryType::BangBangPointToPoint,
                                         TrajectoryType::BangBangPath};
 
-double uniform(double lo, double hi) {
-  constexpr int kSteps = 1 << 24;
-  return lo + (hi - lo) * *rc::gen::inRange(0, kSteps + 1) / kSteps;
-}
-
 struct Case {
   BasePointTrajectory bp;
   std::vector<Dof> dofs;

@@ -81,11 +81,6 @@ void check_property(Property&& property) {
 // ---------------------------------------------------------------------------------------
 // Random base-point trajectories.
 
-double uniform(double lo, double hi) {
-  constexpr int kSteps = 1 << 24;
-  return lo + (hi - lo) * *rc::gen::inRange(0, kSteps + 1) / kSteps;
-}
-
 struct Case {
   BasePointTrajectory bp;
   std::vector<Dof> dofs;
