@@ -68,6 +68,11 @@ TEST(Arrival, EarliestArrivalMatchesBruteForceOnAOneDofGate) {
   // > 0.2 m: no arrival at z = 1 m before t = 4.2 s (the scene's comment: about 4.3 s). The
   // search finds 4.5 s since explorations propose base points (issue 21), 4.6 s before.
   EXPECT_GT(arrival, 4.2);
+  // The schedule bound (arrival/schedule_bound.h) sees the gate: above the speed limits' 1.5 s,
+  // never above the arrival found.
+  ASSERT_TRUE(timed.schedule.computed) << timed.schedule.why_not;
+  EXPECT_LE(timed.schedule_duration(), arrival + 1e-12);
+  EXPECT_GT(timed.schedule_duration(), 4.0);
 }
 
 }  // namespace
@@ -249,6 +254,87 @@ TEST(Arrival, AStartVelocityIsMetByTheBasePointPlanner) {
   VerifyOptions verify;
   verify.precision = scene.parameters.precision;
   EXPECT_FALSE(verify_trajectory(at_rest, 0, s.samples, verify).ok);
+}
+
+}  // namespace
+}  // namespace tvplan
+
+#include "arrival/schedule_bound.h"
+#include "collision/collision.h"
+#include "kinematics/kinematics.h"
+
+namespace tvplan {
+namespace {
+
+/// Position along a rest-to-rest trapezoid from a to b (speed v, acceleration acc) at time s
+/// after its start.
+double trapezoid(double a, double b, double v, double acc, double s) {
+  const double d = std::abs(b - a), dir = b > a ? 1 : -1;
+  const double ta = std::min(v / acc, std::sqrt(d / acc)), vp = acc * ta, tc = (d - acc * ta * ta) / vp;
+  const double total = 2 * ta + tc;
+  s = std::clamp(s, 0.0, total);
+  double x = 0;
+  if (s < ta) x = 0.5 * acc * s * s;
+  else if (s < ta + tc) x = 0.5 * acc * ta * ta + vp * (s - ta);
+  else x = d - 0.5 * acc * (total - s) * (total - s);
+  return a + dir * x;
+}
+
+// The schedule bound against brute force on a 1-dof arm with a moving block (swing_gate.xml).
+// Brute force: trajectories that move at the limits to q_w, wait there until t_w and move on to
+// the goal, for q_w every 5° up to the block and t_w every 0.02 s, each checked for collision
+// every 2 ms with the exact geometry (FCL): the earliest free one is an arrival some trajectory
+// reaches, so no valid lower bound may lie above it. Fails if the bound is unsound (above the
+// brute force), or ignores the block (not above the 1.25 s of the speed limits), or is far too
+// loose (more than 0.3 s below the brute force).
+TEST(ScheduleBound, NeverAboveABruteForceArrivalOnAOneDofArm) {
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/tests/scenes/swing_gate.xml");
+  const RobotModel& robot = scene.robots[0];
+  const Task& task = scene.tasks[0];
+  const double v = robot.dofs[0].max_velocity, acc = robot.dofs[0].max_acceleration;
+  const double q0 = task.q_start[0], q1 = task.q_goal[0];
+  const CollisionWorld world = make_collision_world(scene, 0);
+  CollisionData data = make_collision_data(world);
+  KinematicsData kin = make_kinematics_data(robot);
+  auto collides = [&](double q, double t) {
+    forward_kinematics(robot, Eigen::VectorXd::Constant(1, q), kin);
+    place_bodies(world, data, kin.X_WL, t);
+    return in_collision(world, data);
+  };
+  const double t_move = rest_to_rest_time(q1 - q0, v, acc);
+  double brute = kInfinity;
+  for (double qw = q0; qw <= q0 + 0.5 * (q1 - q0); qw += 5 * 3.14159265358979323846 / 180) {
+    const double t_first = rest_to_rest_time(qw - q0, v, acc), t_last = rest_to_rest_time(q1 - qw, v, acc);
+    for (double tw = t_first; tw + t_last < brute && tw < 6; tw += 0.02) {
+      bool free = true;
+      for (double t = 0; t <= tw + t_last + 1e-12 && free; t += 0.002) {
+        const double q = t < tw ? trapezoid(q0, qw, v, acc, t) : trapezoid(qw, q1, v, acc, t - tw);
+        free = !collides(q, t);
+      }
+      if (free) {
+        brute = tw + t_last;
+        break;
+      }
+    }
+  }
+  ASSERT_TRUE(std::isfinite(brute));
+  const ScheduleBound bound = schedule_lower_bound(scene, 0, task.q_start, task.t_start, task.q_goal, 10);
+  ASSERT_TRUE(bound.computed) << bound.why_not;
+  EXPECT_LE(bound.t_arrival, brute) << "brute force " << brute << " s";
+  EXPECT_GT(bound.t_arrival, t_move + 1.0) << "speed bound " << t_move << " s";
+  EXPECT_GT(bound.t_arrival, brute - 0.3) << "brute force " << brute << " s";
+  // Stopped early, it never exceeds where it stopped.
+  EXPECT_LE(schedule_lower_bound(scene, 0, task.q_start, task.t_start, task.q_goal, 1.0).t_arrival, 1.0);
+}
+
+// More than max_dofs dimensions: no bound, and the reason.
+TEST(ScheduleBound, NotComputedForManyDimensions) {
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/tests/scenes/swing_gate.xml");
+  ScheduleBoundOptions o;
+  o.max_dofs = 0;
+  const ScheduleBound b = schedule_lower_bound(scene, 0, scene.tasks[0].q_start, 0, scene.tasks[0].q_goal, 10, o);
+  EXPECT_FALSE(b.computed);
+  EXPECT_NE(b.why_not.find("1 configuration dimensions"), std::string::npos) << b.why_not;
 }
 
 }  // namespace

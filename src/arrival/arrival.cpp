@@ -330,6 +330,10 @@ TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& op
     out.solution.verification = verify_trajectory(work, problem.task, out.solution.samples, verify);
     out.solution.verify_seconds += seconds_since(v0);
   }
+  if (targets.size() == 1 && !targets[0].moving && out.solution.solved())
+    out.schedule = schedule_lower_bound(*problem.scene, task.robot, task.q_start, task.t_start, out.task.q_goal, out.task.t_goal);
+  else
+    out.schedule.why_not = targets.size() > 1 ? "a task with vias" : targets[0].moving ? "a moving goal" : "no arrival solved";
   out.seconds = seconds_since(t0);
   return out;
 }

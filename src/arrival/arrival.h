@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "arrival/schedule_bound.h"
 #include "planner/solve.h"
 
 namespace tvplan {
@@ -72,6 +73,11 @@ struct TimedSolution {
   /// [s] durations from t_start: the least any trajectory could take (arrival_lower_bound
   /// through every via), and the least along the path found (path_lower_bound per segment).
   double lower_bound = 0, path_bound = 0;
+  /// The obstacles' schedule: schedule_lower_bound() from the start to the goal, for a task
+  /// without vias whose goal is fixed, once an arrival is solved (its t_arrival never above it).
+  /// The duration it proves is schedule_duration() (never below lower_bound).
+  ScheduleBound schedule;
+  double schedule_duration() const { return std::max(lower_bound, schedule.t_arrival - task.t_start); }
   double seconds = 0;                 ///< [s] wall time of the whole search
 };
 

@@ -425,6 +425,11 @@ nlohmann::json arrival_json(const TimedSolution& timed) {
           {"path_lower_bound_s", timed.path_bound},
           {"ratio_to_lower_bound", timed.lower_bound > 0 ? duration / timed.lower_bound : 0.0},
           {"ratio_to_path_bound", timed.path_bound > 0 ? duration / timed.path_bound : 0.0},
+          {"schedule_lower_bound_s", timed.schedule.computed ? nlohmann::json(timed.schedule_duration()) : nlohmann::json()},
+          {"schedule_lower_bound_note", timed.schedule.computed ? "" : timed.schedule.why_not},
+          {"schedule_bound", {{"t_arrival_s", timed.schedule.t_arrival}, {"dt_s", timed.schedule.dt}, {"cells", timed.schedule.cells},
+                              {"steps", timed.schedule.steps}, {"blocked_tests", timed.schedule.blocked_tests}}},
+          {"ratio_to_schedule_bound", timed.schedule.computed && timed.schedule_duration() > 0 ? duration / timed.schedule_duration() : 0.0},
           {"via_times_s", timed.via_times},
           {"search_wall_time_s", timed.seconds},
           {"attempts", attempts}};
