@@ -34,3 +34,7 @@ endif()
 # seed 002's DKP study (tools/bench-dkp runs it): a plain program with a cairo plot.
 add_executable(dkp_bench ${CMAKE_CURRENT_SOURCE_DIR}/dkp_bench.cpp)
 target_link_libraries(dkp_bench PRIVATE tvplan_core CLI11::CLI11 PkgConfig::CAIRO)
+
+# Issue 17: the schedule lower bound at several grid resolutions (tools/bench-time quotes it).
+add_executable(schedule_bound_bench ${CMAKE_CURRENT_SOURCE_DIR}/schedule_bound_bench.cpp)
+target_link_libraries(schedule_bound_bench PRIVATE tvplan_core CLI11::CLI11)

@@ -49,7 +49,7 @@ double arrival_lower_bound(const RobotModel& robot, const Eigen::VectorXd& q_sta
 double path_lower_bound(const RobotModel& robot, const SampledTrajectory& samples);
 
 struct TimedSolveOptions {
-  double resolution = 0;  ///< [s] bisection ends when solved and failed times are this close; 0: λ_t (Table 8.1)
+  double resolution = 0;  ///< [s] bisection ends when solved and failed times are a quarter of this apart; 0: λ_t (Table 8.1)
   int max_attempts = 40;  ///< plans per segment at most (a free goal time doubles its span up to kFreeGoalSpan)
 };
 
