@@ -64,38 +64,7 @@ BasePointTrajectory rescaled(const BasePointTrajectory& bp, double t_new, const 
   return out;
 }
 
-/// The base points of an earlier attempt at their times, up to δ before t_new, then the goal at
-/// `goal` and t_new: the last section shortened, the rest timed as it was.
-BasePointTrajectory shortened(const BasePointTrajectory& bp, double t_new, const Eigen::VectorXd& goal, double delta) {
-  BasePointTrajectory out;
-  out.points.push_back(bp.points.front());
-  for (size_t i = 1; i + 1 < bp.points.size(); ++i)
-    if (spaced(out.points.back().t, bp.points[i].t, delta) && spaced(bp.points[i].t, t_new, delta)) out.points.push_back(bp.points[i]);
-  out.points.push_back({goal, t_new});
-  return out;
-}
-
-/// The schedule bound's route (ScheduleBound::witness) as base points from its start to `goal`
-/// at t_new, its times scaled to end there: about kWitnessPoints inner points evenly in time,
-/// none closer than δ to a neighbour.
-BasePointTrajectory witness_base_points(const std::vector<std::pair<double, Eigen::VectorXd>>& witness, double t_new,
-                                        const Eigen::VectorXd& goal, double delta) {
-  constexpr int kWitnessPoints = 12;
-  BasePointTrajectory route;
-  const double t0 = witness.front().first, span = witness.back().first - t0;
-  route.points.push_back({witness.front().second, t0});
-  double next = t0 + span / (kWitnessPoints + 1);
-  for (size_t i = 1; i + 1 < witness.size(); ++i) {
-    if (witness[i].first + 1e-12 < next) continue;
-    route.points.push_back({witness[i].second, witness[i].first});
-    next += span / (kWitnessPoints + 1);
-  }
-  route.points.push_back({goal, witness.back().first});
-  return rescaled(route, t_new, goal, delta);
-}
-
 constexpr double kFinerBisection = 0.25;  ///< the bisection ends this fraction of the resolution apart
-constexpr double kWitnessSlack = 1.1;  ///< the schedule witness's duration × this: the second attempt
 
 /// The goal-time search over one segment (from `from` to `target`), attempts appended to `out`.
 class SegmentSearch {
@@ -111,10 +80,7 @@ class SegmentSearch {
  private:
   double earliest(const BasePoint& from, const Target& target) const;
   bool attempt(const BasePoint& from, const Target& target, double t);
-  /// Where an attempt's search starts: the earlier solution with its times scaled, or with its
-  /// times kept up to the new goal time (the last section shortened), or the straight trajectory.
-  enum class Start { Scaled, KeptTimes, Straight };
-  bool attempt_once(const BasePoint& from, const Target& target, double t, Start start);
+  bool attempt_once(const BasePoint& from, const Target& target, double t, bool reuse);
 
   Scene& work_;
   const PlanningProblem& problem_;
@@ -158,17 +124,14 @@ double SegmentSearch::earliest(const BasePoint& from, const Target& target) cons
 // - an attempt started from the earlier solution once more from the straight trajectory (the
 //   rescaled solution may lead the search astray where the straight one does not).
 bool SegmentSearch::attempt(const BasePoint& from, const Target& target, double t) {
-  if (attempt_once(from, target, t, Start::Scaled)) return true;
+  if (attempt_once(from, target, t, true)) return true;
   auto more = [&] { return !stop_() && attempts_ < timed_.max_attempts; };
   const double nudged = t - 0.25 * resolution_;
-  if (last_near_miss_ && nudged >= earliest_ && more() && attempt_once(from, target, nudged, Start::Scaled)) return true;
-  // The earlier solution as it was timed, only its end moved earlier: where the obstacles'
-  // schedule decides (a gate that opens at one time) scaling every time moves the passage too.
-  if (best_ && best_t_ > t && more() && attempt_once(from, target, t, Start::KeptTimes)) return true;
-  return (best_ || !out_.schedule.witness.empty()) && more() && attempt_once(from, target, t, Start::Straight);
+  if (last_near_miss_ && nudged >= earliest_ && more() && attempt_once(from, target, nudged, true)) return true;
+  return best_ && more() && attempt_once(from, target, t, false);
 }
 
-bool SegmentSearch::attempt_once(const BasePoint& from, const Target& target, double t, Start start) {
+bool SegmentSearch::attempt_once(const BasePoint& from, const Target& target, double t, bool reuse) {
   Task& task = work_.tasks[static_cast<size_t>(problem_.task)];
   task.t_start = from.t;
   task.q_start = from.q;
@@ -180,11 +143,7 @@ bool SegmentSearch::attempt_once(const BasePoint& from, const Target& target, do
   SolveOptions o = options_;
   o.parameters.time_limit = kInfinity;  // the whole search's deadline is in stop_
   o.search.termination = stop_;
-  const double delta = o.parameters.time_distance;
-  if (best_ && start == Start::Scaled) o.search.initial = rescaled(best_->plan.base_points, t, task.q_goal, delta);
-  else if (best_ && start == Start::KeptTimes) o.search.initial = shortened(best_->plan.base_points, t, task.q_goal, delta);
-  else if (start == Start::Scaled && !out_.schedule.witness.empty())
-    o.search.initial = witness_base_points(out_.schedule.witness, t, task.q_goal, o.parameters.time_distance);
+  if (best_ && reuse) o.search.initial = rescaled(best_->plan.base_points, t, task.q_goal, o.parameters.time_distance);
   ++attempts_;
   Solution s = solve(PlanningProblem{&work_, problem_.task, problem_.moving_bodies}, o);
   out_.attempts.push_back({segment_, t, s.solved(), status_text(s), s.plan.statistics.wall_seconds});
@@ -211,12 +170,6 @@ Solution SegmentSearch::run(const BasePoint& from, const Target& target) {
   if (!attempt(from, target, lo) && lo < latest && !stop_()) {
     // No trajectory at the earliest time: find a time that works, then bisect towards `failed`.
     double t = std::isfinite(target.t_max) ? target.t_max : std::min(latest, lo + std::max(lo - from.t, 1.0));
-    // The witness's arrival with a tenth more time (it ignores the acceleration limits) first.
-    const auto& witness = out_.schedule.witness;
-    if (!witness.empty() && segment_ == 0) {
-      const double w = from.t + kWitnessSlack * (witness.back().first - from.t);
-      if (w > lo + resolution && w < t) t = w;
-    }
     while (!attempt(from, target, t) && !stop_() && t < latest && attempts_ < timed_.max_attempts) {
       failed = t;
       t = std::min(latest, from.t + 2 * (t - from.t));
@@ -354,19 +307,12 @@ TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& op
   const std::vector<Target> targets = targets_of(task);
   PlanStatistics total;
   // The obstacles' schedule bounds the arrival from below (a proof: no attempt before it can be
-  // solved) and its route through the reachable cells is where the first attempts start.
+  // solved), so the first attempt is there.
   if (targets.size() == 1 && !targets[0].moving) {
     const double latest = std::isfinite(targets[0].t_max) ? targets[0].t_max : task.t_start + kFreeGoalSpan;
-    out.schedule = schedule_lower_bound(*problem.scene, task.robot, task.q_start, task.t_start, task.q_goal, latest);
-    if (out.schedule.computed) {
-      // The route from a second pass that keeps some clearance from the obstacles' boxes (a
-      // heuristic, not the bound): a route along the relaxation's edge grazes the obstacles.
-      ScheduleBoundOptions o;
-      o.witness = true;
-      o.clearance = 2 * options.parameters.precision;  // [m] twice what a rated instant may move
-      out.schedule.witness =
-          schedule_lower_bound(*problem.scene, task.robot, task.q_start, task.t_start, task.q_goal, latest, o).witness;
-    }
+    ScheduleBoundOptions o;
+    o.termination = stop;
+    out.schedule = schedule_lower_bound(*problem.scene, task.robot, task.q_start, task.t_start, task.q_goal, latest, o);
   } else {
     out.schedule.why_not = targets.size() > 1 ? "a task with vias" : "a moving goal";
   }

@@ -3,10 +3,11 @@
 //
 // The search of chapter 8 plans a task whose goal time is fixed. solve_timed() puts it in a
 // search over goal times: for a window [t_min, t_max] (t="free": no t_max) it tries the earliest
-// time the velocity and acceleration limits allow (arrival_lower_bound), then the latest, then
-// bisects between the latest time that failed and the earliest that was solved until they are
-// `resolution` apart. Each attempt starts from the solved trajectory of the attempt before it,
-// its times scaled to the new goal time (PlanOptions::initial): the reuse between attempts.
+// time the velocity and acceleration limits allow (arrival_lower_bound), or the later one the
+// obstacles' schedule proves (schedule_bound.h, robots of ≤ 2 dimensions), then the latest, then
+// bisects between the latest time that failed and the earliest that was solved until they are a
+// quarter of `resolution` apart. Each attempt starts from the solved trajectory of the attempt
+// before it, its times scaled to the new goal time (PlanOptions::initial): the reuse between attempts.
 // Collision-freeness is not monotonic in the goal time (a door may close again), so the result
 // is the earliest arrival *proven* (solved and verified) among the attempts, not a global
 // optimum; the lower bounds below say how far from the best possible it can be at most.

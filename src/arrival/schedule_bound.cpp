@@ -156,43 +156,6 @@ bool contains(const Grid& g, const std::vector<char>& set, const Eigen::VectorXd
   return std::any_of(cells.begin(), cells.end(), [&](long long c) { return set[static_cast<size_t>(c)] != 0; });
 }
 
-/// The cell's index along every dimension.
-std::vector<int> indices(const Grid& g, long long c) {
-  std::vector<int> i;
-  for (size_t d = 0; d < g.n.size(); ++d) i.push_back(static_cast<int>((c / g.stride[d]) % g.n[d]));
-  return i;
-}
-
-/// A route back from the last reachable set: a cell of R_K within one cell of the goal, then per
-/// step a cell of R_{k−1} within one cell of the one after it, the same cell where it can (wait).
-std::vector<std::pair<double, Eigen::VectorXd>> trace_back(const Grid& g, const std::vector<std::vector<char>>& history,
-                                                           const Eigen::VectorXd& q_start, double t_start,
-                                                           const Eigen::VectorXd& q_goal, double dt) {
-  auto near = [&](long long a, const std::vector<int>& b) {
-    const std::vector<int> i = indices(g, a);
-    for (size_t d = 0; d < i.size(); ++d)
-      if (std::abs(i[d] - b[d]) > 1) return false;
-    return true;
-  };
-  std::vector<int> goal;
-  for (size_t d = 0; d < g.n.size(); ++d) goal.push_back(g.cells_of(d, q_goal[static_cast<Eigen::Index>(d)]).front());
-  const size_t K = history.size() - 1;
-  std::vector<long long> route(K + 1, -1);
-  for (size_t k = K + 1; k-- > 0;) {
-    const std::vector<int> next = k == K ? goal : indices(g, route[k + 1]);
-    long long same = 0;
-    for (size_t d = 0; d < next.size(); ++d) same += next[d] * g.stride[d];
-    if (history[k][static_cast<size_t>(same)]) route[k] = same;
-    for (long long c = 0; c < g.size && route[k] < 0; ++c)
-      if (history[k][static_cast<size_t>(c)] && near(c, next)) route[k] = c;
-    if (route[k] < 0) return {};  // cannot happen: every cell of R_{k+1} came from R_k
-  }
-  std::vector<std::pair<double, Eigen::VectorXd>> out{{t_start, q_start}};
-  for (size_t k = 1; k <= K; ++k) out.push_back({t_start + static_cast<double>(k) * dt, g.centre(route[k])});
-  out.push_back({t_start + static_cast<double>(K + 1) * dt, q_goal});
-  return out;
-}
-
 }  // namespace
 
 ScheduleBound schedule_lower_bound(const Scene& scene, int robot_index, const Eigen::VectorXd& q_start, double t_start,
@@ -249,12 +212,9 @@ ScheduleBound schedule_lower_bound(const Scene& scene, int robot_index, const Ei
     reach[static_cast<size_t>(start)] = 1;
   }
   std::vector<std::pair<int, PlacedBox>> obstacle_boxes;  // (obstacle, box) at the step's time
-  std::vector<std::vector<char>> history;                 // R_0 … R_k with options.witness
   for (long long k = 0;; ++k) {
     const double t = t_start + static_cast<double>(k) * dt;
-    if (options.witness && (k + 1) * g.size <= options.max_history) history.push_back(reach);
-    else history.clear();  // too long a route to keep: no witness
-    if (t >= t_until || k >= options.max_steps) {
+    if (t >= t_until || k >= options.max_steps || options.termination()) {
       out.t_arrival = std::min(t, t_until);
       break;
     }
@@ -262,7 +222,6 @@ ScheduleBound schedule_lower_bound(const Scene& scene, int robot_index, const Ei
     grow(g, grown, scratch);
     if (contains(g, grown, q_goal)) {
       out.t_arrival = t;
-      if (options.witness && !history.empty()) out.witness = trace_back(g, history, q_start, t_start, q_goal, dt);
       break;
     }
     // R_{k+1}: grown minus the cells blocked at t + Δt.
@@ -282,7 +241,7 @@ ScheduleBound schedule_lower_bound(const Scene& scene, int robot_index, const Ei
       bool blocked = false;
       for (size_t b = 0; b < boxes.boxes.size() && !blocked; ++b) {
         const int link = boxes.boxes[b].first;
-        const double m = boxes.margin[static_cast<size_t>(link)] - options.clearance;
+        const double m = boxes.margin[static_cast<size_t>(link)];
         if (!std::isfinite(m)) continue;
         for (const auto& [o, box] : obstacle_boxes) {
           if (excluded(link, o)) continue;

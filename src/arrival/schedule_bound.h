@@ -33,18 +33,16 @@
 #include <string>
 
 #include "model/model.h"
+#include "termination/termination.h"
 
 namespace tvplan {
 
 struct ScheduleBoundOptions {
   int max_dofs = 2;               ///< larger robots are not bounded (the grid has cells^dofs cells)
   int cells_per_dof = 160;        ///< cells along the dimension that needs the most (the others follow v_d·Δt)
-  bool witness = false;           ///< keep every step's reachable set and trace a route back from the goal
-  /// [m] 0: the proof. > 0: a heuristic, not a bound — cells count as blocked where a box segment
-  /// comes within about this distance of an obstacle box, so the witness keeps away from them.
-  double clearance = 0;
   long long max_steps = 3000;     ///< time steps at most (the bound is then the time reached)
-  long long max_history = 50'000'000;  ///< cells × steps kept for the witness at most [bytes]
+  /// Asked every step; when it fires the bound is the time reached (still a proof, only lower).
+  TerminationCondition termination = TerminationCondition::never();
 };
 
 struct ScheduleBound {
@@ -55,11 +53,6 @@ struct ScheduleBound {
   long long cells = 0;            ///< cells of the grid
   long long steps = 0;            ///< time steps propagated
   long long blocked_tests = 0;    ///< cell-and-time tests whether a cell is blocked
-  /// A route through the reachable cells (with `ScheduleBoundOptions::witness`): the start, a
-  /// cell centre per time step (each within one cell of the one before, never blocked), q_goal
-  /// at t_arrival + Δt. Not a trajectory anyone checked: the relaxation's best guess of where a
-  /// fast one goes, which the goal-time search gives the planner as its first base points.
-  std::vector<std::pair<double, Eigen::VectorXd>> witness;  ///< ([s], [rad | m])
 };
 
 /// The bound for robot `robot` of `scene` from q_start at t_start to the fixed configuration
