@@ -34,3 +34,11 @@ endif()
 # seed 002's DKP study (tools/bench-dkp runs it): a plain program with a cairo plot.
 add_executable(dkp_bench ${CMAKE_CURRENT_SOURCE_DIR}/dkp_bench.cpp)
 target_link_libraries(dkp_bench PRIVATE tvplan_core CLI11::CLI11 PkgConfig::CAIRO)
+
+# The space-time oracle and peer (issue 21 item 1, issue 17 item 5): OMPL's RRTConnect over
+# (q, t), forward in time within the speed limits. Built with the OMPL peer.
+if(TVPLAN_OMPL_PEER)
+  add_executable(ompl_spacetime ${CMAKE_CURRENT_SOURCE_DIR}/ompl_spacetime.cpp)
+  target_include_directories(ompl_spacetime PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(ompl_spacetime PRIVATE tvplan_core CLI11::CLI11 ${OMPL_LIBRARIES})
+endif()
