@@ -57,10 +57,13 @@ namespace {
 
 using namespace tvplan;
 namespace ob = ompl::base;
+constexpr double kPi = 3.14159265358979323846;
 namespace og = ompl::geometric;
 
 /// The collision question of one state: tvplan's world and scratch for the task's robot.
 struct StateChecker {
+  StateChecker(const RobotModel& r, const CollisionWorld& w, double precision)
+      : robot(r), world(w), collision(make_collision_data(w)), kinematics(make_kinematics_data(r)), p(precision) {}
   const RobotModel& robot;
   const CollisionWorld& world;
   CollisionData collision;
@@ -159,6 +162,7 @@ struct Run {
   double seconds = 0;   ///< OMPL's planning time (getLastPlanComputationTime)
   double arrival = 0;   ///< [s] the time of the goal state reached
   long long tests = 0;  ///< configurations tested
+  double reached = 0;   ///< --grid: the last time a grid state was reached (where every branch ends, if unsolved)
   std::vector<std::pair<Eigen::VectorXd, double>> path;  ///< (q, t) of the path's states
 };
 
@@ -176,7 +180,7 @@ Run run_once(const Problem& pb, double time_limit) {
   const Task& task = pb.task;
   const RobotModel& robot = pb.scene.robots.at(static_cast<size_t>(task.robot));
   const CollisionWorld world = make_collision_world(pb.scene, task.robot);
-  StateChecker checker{robot, world, make_collision_data(world), make_kinematics_data(robot), pb.scene.parameters.precision};
+  StateChecker checker(robot, world, pb.scene.parameters.precision);
   const int n = robot.num_dofs();
   if (pb.acceleration.size() > 0) {
     checker.a = pb.acceleration, checker.v = pb.speed;
@@ -235,7 +239,7 @@ Run run_once(const Problem& pb, double time_limit) {
   r.tests = checker.tests;
   r.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
   if (r.solved) {
-    const og::PathGeometric& path = setup.getSolutionPath();
+    og::PathGeometric& path = setup.getSolutionPath();
     for (const ob::State* s : path.getStates()) r.path.emplace_back(config_of(s, n), time_of(s));
     r.arrival = r.path.back().second;
   }
@@ -254,7 +258,7 @@ Run grid_search(const Problem& pb, double grid_dt) {
   const Task& task = pb.task;
   const RobotModel& robot = pb.scene.robots.at(static_cast<size_t>(task.robot));
   const CollisionWorld world = make_collision_world(pb.scene, task.robot);
-  StateChecker checker{robot, world, make_collision_data(world), make_kinematics_data(robot), pb.scene.parameters.precision};
+  StateChecker checker(robot, world, pb.scene.parameters.precision);
   const int n = robot.num_dofs();
   const auto t0 = std::chrono::steady_clock::now();
   const int K = std::max(1, static_cast<int>(std::ceil((task.t_goal - task.t_start) / grid_dt)));
@@ -343,6 +347,7 @@ Run grid_search(const Problem& pb, double grid_dt) {
       }
     }
     if (std::none_of(next.begin(), next.end(), [](long long p) { return p >= 0; })) break;  // every branch blocked
+    r.reached = t_next;
   }
   r.tests = checker.tests;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -412,9 +417,10 @@ Eigen::VectorXd acceleration_near_rest(const Scene& scene, const Task& task) {
 
 int main(int argc, char** argv) {
   CLI::App app{"ompl_spacetime: OMPL RRTConnect in the space-time (q, t) of a tvplan task (forward in time, within speed limits)"};
-  std::string scene_file, task_from, csv;
+  std::string scene_file, task_from, csv, basepoints;
   int task_index = 0, runs = 1, goal_times = 200;
   bool rest_ends = false;
+  double precision = 0;
   double grid = 0;
   double time_limit = 60, speed = 0, check_q = 0.005, check_t = 0.02, range = 0, csv_step = 0.01;
   app.add_option("scene", scene_file, "scene file (XML)")->required()->check(CLI::ExistingFile);
@@ -422,6 +428,9 @@ int main(int argc, char** argv) {
   app.add_option("--task-from", task_from,
                  "base-point CSV (tvplan_bench --dump-dir): start = its first row, goal = its last row (q and t)");
   app.add_option("--speed", speed, "speed limit [rad/s | m/s] for every dimension the scene gives none")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--precision", precision,
+                 "safety distance p [m] instead of the scene's (tvplan_bench's rotating-cube series plans with 0.01)")
       ->check(CLI::PositiveNumber);
   app.add_option("--runs", runs, "runs (OMPL's generator seeded once with 1; the runs continue its sequence)")
       ->check(CLI::Range(1, 1000));
@@ -441,6 +450,9 @@ int main(int argc, char** argv) {
                  "(cells one speed-limit step apart; at most 3 dimensions)")
       ->check(CLI::PositiveNumber);
   app.add_option("--csv", csv, "write the first run's path here as a trajectory CSV for tvplan verify");
+  app.add_option("--basepoints", basepoints,
+                 "write the first run's path states as a base-point CSV (for tvplan rate --basepoints: the task's "
+                 "trajectory type through them, rated under every limit)");
   app.add_option("--csv-step", csv_step, "sample step of that CSV [s]")->check(CLI::PositiveNumber);
   try {
     app.parse(argc, argv);
@@ -458,6 +470,7 @@ int main(int argc, char** argv) {
       throw InputError(scene_file + ": no task " + std::to_string(task_index) + " (the scene has " +
                        std::to_string(scene.tasks.size()) + ")");
     task = scene.tasks[static_cast<size_t>(task_index)];
+    if (precision > 0) scene.parameters.precision = precision;
     if (!task_from.empty()) {
       const BasePointTrajectory b = read_basepoints_csv(task_from, scene.robots.at(static_cast<size_t>(task.robot)));
       task.q_start = b.points.front().q, task.t_start = b.points.front().t;
@@ -510,6 +523,7 @@ int main(int argc, char** argv) {
     const Run r = grid > 0 ? grid_search(pb, grid) : run_once(pb, time_limit);
     std::cout << "run " << i + 1 << ": " << (r.solved ? "solved" : "not solved") << ", planning "
               << bench::fixed(r.seconds, 4) << " s, " << r.tests << " states tested";
+    if (grid > 0 && !r.solved) std::cout << ", grid reached up to t = " << bench::fixed(r.reached, 2) << " s";
     if (r.solved) std::cout << ", arrival " << bench::fixed(r.arrival, 3) << " s, " << r.path.size() << " states";
     std::cout << std::endl;
     seconds.push_back(r.seconds);
@@ -517,6 +531,11 @@ int main(int argc, char** argv) {
       ++solved;
       arrivals.push_back(r.arrival);
       if (!csv.empty() && solved == 1) write_path_csv(csv, robot, r, csv_step);
+      if (!basepoints.empty() && solved == 1) {
+        BasePointTrajectory b;
+        for (const auto& [q, t] : r.path) b.points.push_back(BasePoint{q, t});
+        write_file_atomically(basepoints, [&](std::ostream& out) { write_basepoints_csv(out, robot, b); });
+      }
     }
   }
   std::sort(seconds.begin(), seconds.end());
