@@ -22,7 +22,9 @@
 //
 // Goal: the task's goal configuration at its goal time, or for a goal window (issue 17:
 // <goal t="free"> or t_min/t_max) at any of --goal-times times spread over the window; the
-// first solution's arrival is the time of the goal state it reached.
+// first solution's arrival is the time of the goal state it reached (RRTConnect does not
+// optimise it; a horizon growing per restarted round, as ST-RRT* bounds time, solved nothing
+// in 3 × 60 s wall at load 15 on the free-time rotating cube, so it was dropped).
 //
 // Usage: ompl_spacetime SCENE [--task N] [--task-from CSV] [--speed V] [--runs N]
 //                             [--time-limit S] [--csv FILE]
@@ -176,7 +178,7 @@ struct Problem {
   double range;  ///< RRTConnect's range, 0: OMPL's default
 };
 
-Run run_once(const Problem& pb, double time_limit) {
+Run run_once(const Problem& pb, double time_limit, double t_upper) {
   const Task& task = pb.task;
   const RobotModel& robot = pb.scene.robots.at(static_cast<size_t>(task.robot));
   const CollisionWorld world = make_collision_world(pb.scene, task.robot);
@@ -192,7 +194,7 @@ Run run_once(const Problem& pb, double time_limit) {
   // Goal times: the goal time, or --goal-times times spread over the window (issue 17).
   std::vector<double> goal_times{task.t_goal};
   if (task.timing.goal_window) {
-    const double lo = std::max(task.timing.goal_window->t_min, task.t_start), hi = task.t_goal;
+    const double lo = std::max(task.timing.goal_window->t_min, task.t_start), hi = std::max(lo, t_upper);
     goal_times.clear();
     for (int k = 0; k < pb.goal_times; ++k) goal_times.push_back(lo + (hi - lo) * (k + 1) / pb.goal_times);
   }
@@ -206,7 +208,7 @@ Run run_once(const Problem& pb, double time_limit) {
   }
   qspace->setBounds(bounds);
   auto tspace = std::make_shared<ob::TimeStateSpace>();
-  tspace->setBounds(task.t_start, task.t_goal);
+  tspace->setBounds(task.t_start, t_upper);
   auto space = std::make_shared<ob::CompoundStateSpace>();
   // Distance: one second of time weighs as much as the largest joint moves in it, so the
   // nearest node is one the speed limits can plausibly join.
@@ -407,6 +409,8 @@ Eigen::VectorXd acceleration_near_rest(const Scene& scene, const Task& task) {
       M.col(k) = dyn.tau - g;
     }
     const Eigen::VectorXd bound = M.inverse().cwiseAbs() * (effort + g.cwiseAbs());
+    if (i < 2) std::cout << (i == 0 ? "rest-ends: at the start up to" : "rest-ends: at the goal up to") << " "
+                         << bench::fixed(bound[0], 4) << (n > 1 ? " " + bench::fixed(bound[1], 4) : std::string()) << (n > 2 ? " …" : "") << "\n";
     a = a.cwiseMax(bound);
   }
   for (int j = 0; j < n; ++j) a[j] = std::min(a[j], robot.dofs[static_cast<size_t>(j)].max_acceleration);
@@ -517,10 +521,24 @@ int main(int argc, char** argv) {
   }
   const Problem pb{scene, task, v, a, check_q, check_t, goal_times, range};
 
+  {
+    // How long the robot may rest at its ends: the start configuration held from t_start, the
+    // goal configuration held until t_goal, scanned every 1 ms with the safety distance p. If the
+    // start must be left within X s, a motion from rest with |q̈| ≤ a moves at most a·X²/2 by then.
+    const CollisionWorld world = make_collision_world(scene, task.robot);
+    StateChecker checker(robot, world, scene.parameters.precision);
+    double hold_start = 0, hold_goal = 0;
+    const double span = task.t_goal - task.t_start;
+    while (hold_start < span && checker.free(task.q_start, task.t_start + hold_start + 1e-3)) hold_start += 1e-3;
+    while (hold_goal < span && checker.free(task.q_goal, task.t_goal - hold_goal - 1e-3)) hold_goal += 1e-3;
+    std::cout << "rest: the start configuration stays free for " << bench::fixed(hold_start, 3)
+              << " s after t_start, the goal configuration for " << bench::fixed(hold_goal, 3)
+              << " s before t_goal (p = " << scene.parameters.precision << " m, 1 ms scan)\n";
+  }
   int solved = 0;
   std::vector<double> seconds, arrivals;
   for (int i = 0; i < runs; ++i) {
-    const Run r = grid > 0 ? grid_search(pb, grid) : run_once(pb, time_limit);
+    const Run r = grid > 0 ? grid_search(pb, grid) : run_once(pb, time_limit, task.t_goal);
     std::cout << "run " << i + 1 << ": " << (r.solved ? "solved" : "not solved") << ", planning "
               << bench::fixed(r.seconds, 4) << " s, " << r.tests << " states tested";
     if (grid > 0 && !r.solved) std::cout << ", grid reached up to t = " << bench::fixed(r.reached, 2) << " s";
