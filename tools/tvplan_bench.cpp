@@ -371,6 +371,7 @@ struct SeriesRow {
   std::string error;
   std::vector<Task> tasks;
   std::vector<RunOutcome> runs;
+  std::vector<int> task_numbers;   ///< per run: its task's 1-based number in `tasks` (--series-tasks plans some)
   long long rejected_samples = 0;  ///< configurations resampled because they were not free
 };
 
@@ -788,9 +789,10 @@ void write_report(std::ostream& out, Report& rep, const Options& opt) {
     for (size_t i = 0; i < row.runs.size(); ++i) failure(row.scene + " seed " + std::to_string(i + 1), row.runs[i]);
   for (const SeriesRow& row : rep.series)
     for (size_t i = 0; i < row.runs.size(); ++i) {
-      const Task& t = row.tasks[i];
+      const int number = row.task_numbers[i];
+      const Task& t = row.tasks[static_cast<size_t>(number - 1)];
       std::ostringstream w;
-      w << row.spec.name << " " << (i + 1) << "/" << row.runs.size() << " (t " << fmt(t.t_start, 1) << " -> " << fmt(t.t_goal, 1) << " s)";
+      w << row.spec.name << " " << number << "/" << row.tasks.size() << " (t " << fmt(t.t_start, 1) << " -> " << fmt(t.t_goal, 1) << " s)";
       failure(w.str(), row.runs[i]);
     }
   write_cell_report(out, rep, opt);
@@ -965,6 +967,7 @@ int main(int argc, char** argv) {
                                   [&](std::ostream& out) { write_basepoints_csv(out, robot, o.returned); });
           }
           row.runs.push_back(std::move(o));
+          row.task_numbers.push_back(i + 1);
         }
       } catch (const InputError& e) {
         row.error = e.what();
