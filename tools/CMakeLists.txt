@@ -38,3 +38,11 @@ target_link_libraries(dkp_bench PRIVATE tvplan_core CLI11::CLI11 PkgConfig::CAIR
 # Issue 17: the schedule lower bound at several grid resolutions (tools/bench-time quotes it).
 add_executable(schedule_bound_bench ${CMAKE_CURRENT_SOURCE_DIR}/schedule_bound_bench.cpp)
 target_link_libraries(schedule_bound_bench PRIVATE tvplan_core CLI11::CLI11)
+
+# The space-time oracle and peer (issue 21 item 1, issue 17 item 5): OMPL's RRTConnect over
+# (q, t), forward in time within the speed limits. Built with the OMPL peer.
+if(TVPLAN_OMPL_PEER)
+  add_executable(ompl_spacetime ${CMAKE_CURRENT_SOURCE_DIR}/ompl_spacetime.cpp)
+  target_include_directories(ompl_spacetime PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(ompl_spacetime PRIVATE tvplan_core CLI11::CLI11 ${OMPL_LIBRARIES})
+endif()
