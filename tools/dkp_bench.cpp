@@ -187,6 +187,12 @@ struct Run {
   double seconds = 0, duration = 0, line = 0;
   bool verified = false;
   int iterations = 0;
+  DkpStatus paper_status = DkpStatus::Exhausted;  ///< the paper's pass alone (DkpResult::paper_status)
+  double paper_duration = 0;  ///< its arrival, before the shortcut (paper_status Solved)
+  double search_duration = 0; ///< the solving pass's arrival, before the shortcut
+  int pass = 0;
+  int index = 0;
+  std::string message;  ///< DkpResult::message and counts, for the unsolved list
   bool enclosed = false;  ///< not solved, and the grid (grid_reason) finds no free path at all
 };
 
@@ -370,6 +376,10 @@ int main(int argc, char** argv) {
   app.add_option("--plot", plot_path, "Fig. 9-like PNG ('' for none)");
   int directions = -1;
   app.add_option("--directions", directions, "DkpParameters::directions (default: the mode's, 0 = the paper's)");
+  bool paper_only = false;
+  app.add_flag("--paper", paper_only, "the paper's method alone: no wavefront fallback, no shortcut (tvplan's additions)");
+  std::vector<std::string> only;
+  app.add_option("--only", only, "only these worlds, as N:index (e.g. 60:17,100:3)")->delimiter(',');
   double base_time_limit = 10;
   bool base_points = false;
   app.add_flag("--base-points", base_points, "also run the base-point planner on every world (from rest; see report)");
@@ -384,6 +394,8 @@ int main(int argc, char** argv) {
   std::vector<BaseRun> base_runs;
   for (int n : ns)
     for (int i = 0; i < worlds; ++i) {
+      if (!only.empty() && std::find(only.begin(), only.end(), std::to_string(n) + ":" + std::to_string(i)) == only.end())
+        continue;
       const World w = make_world(n, i, radius, robot, reference.clearance, seed, moving, moving_speed);
       const Scene scene = parse_scene(world_xml(w, robot, moving), "world-" + std::to_string(n) + "-" + std::to_string(i) + ".xml");
       int enclosed = -1;  // grid_reason, computed once per world when a mode fails
@@ -391,11 +403,17 @@ int main(int argc, char** argv) {
         DkpOptions o;
         o.parameters = dkp_parameters(modes[m]);
         if (directions >= 0) o.parameters.directions = directions;
+        if (paper_only) o.parameters.fallback = false, o.parameters.shortcut = false;
         o.precision = scene.parameters.precision;
         const DkpResult r = plan_dkp(scene, 0, o);
         Run run;
         run.n = n, run.status = r.status, run.seconds = r.statistics.wall_seconds, run.iterations = r.statistics.iterations;
         run.line = std::hypot(w.gx - w.sx, w.gy - w.sy) / 1.0;
+        run.paper_status = r.paper_status, run.paper_duration = r.paper_arrival, run.search_duration = r.search_arrival;
+        run.pass = r.pass, run.index = i;
+        run.message = r.message + "; nodes " + std::to_string(r.statistics.nodes) + ", duplicates " +
+                      std::to_string(r.statistics.duplicates) + ", collision-rejected " +
+                      std::to_string(r.statistics.collision_rejected) + " of " + std::to_string(r.statistics.collision_checks);
         if (r.status == DkpStatus::Solved) {
           run.duration = r.arrival;
           if (verify) {
@@ -442,6 +460,33 @@ int main(int argc, char** argv) {
               << sl.sd << " | " << runs[m].size() << " | " << solved << " | " << (verify ? std::to_string(verified) : "-")
               << " | " << infeasible << " | " << exhausted << " | " << limit << " |\n";
   }
+  std::cout << "\nThe paper's pass and tvplan's additions (DkpParameters::fallback, shortcut; `--paper` runs without "
+               "them): solved by the paper's pass, solved in the end (of which by the wavefront fallback), and the mean "
+               "durations over the worlds each solved; line: the straight line at full speed over the same worlds:\n\n"
+               "| mode | solved by the paper's pass | its duration / line [s] | solved in the end | by the fallback | "
+               "duration before the shortcut / line [s] | after the shortcut [s] | ratio after | shortened |\n"
+               "|---|---|---|---|---|---|---|---|---|\n";
+  for (size_t m = 0; m < modes.size(); ++m) {
+    std::vector<double> paper, paper_line, before, after, line;
+    int by_paper = 0, solved = 0, by_fallback = 0, shortened = 0;
+    for (const Run& r : runs[m]) {
+      if (r.paper_status == DkpStatus::Solved) ++by_paper, paper.push_back(r.paper_duration), paper_line.push_back(r.line);
+      if (r.status != DkpStatus::Solved) continue;
+      ++solved, by_fallback += r.pass == 2, shortened += r.duration < r.search_duration;
+      before.push_back(r.search_duration), after.push_back(r.duration), line.push_back(r.line);
+    }
+    const Stats sp = stats(paper), spl = stats(paper_line), sb = stats(before), sa = stats(after), sl = stats(line);
+    std::cout << std::fixed << std::setprecision(2) << "| " << mode_names[m] << " | " << by_paper << " | " << sp.mean
+              << " / " << spl.mean << " = " << std::setprecision(3) << (spl.mean > 0 ? sp.mean / spl.mean : 0)
+              << std::setprecision(2) << " | " << solved << " | " << by_fallback << " | " << sb.mean << " / " << sl.mean
+              << " | " << sa.mean << " | " << std::setprecision(3) << (sl.mean > 0 ? sa.mean / sl.mean : 0) << " | "
+              << shortened << " |\n";
+  }
+  for (size_t m = 0; m < modes.size(); ++m)
+    for (const Run& r : runs[m])
+      if (r.status != DkpStatus::Solved && r.status != DkpStatus::ProvenInfeasible)
+        std::cout << "unsolved: " << mode_names[m] << " N = " << r.n << " world " << r.index << " (" << to_string(r.status)
+                  << ", " << r.iterations << " propagations: " << r.message << ")\n";
   if (!moving) {
     std::cout << "\nDKP's failures (not solved, not proven infeasible), by the grid of grid_reason: enclosed (start and "
                  "goal not connected in the free plane, so provably unsolvable up to the grid's 0.05 m) or not:\n\n"

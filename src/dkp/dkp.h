@@ -47,6 +47,26 @@ struct DkpParameters {
   int trigger = 4;             ///< backtracks at one node before it is removed too (IV-D)
   double position_resolution = 0.25;  ///< [m] duplicate filter on endpoints (IV-A)
   double speed_resolution = 0.25;      ///< [m/s] duplicate filter on end velocities (IV-A)
+
+  // tvplan's additions beyond the paper (issue 16); false / 0 gives the paper's method alone.
+  /// When the paper's pass ends with its tree died out (Exhausted) or at max_iterations, search
+  /// again, from the start: best-first on f = g + bias·h with h from the free plane's wavefront
+  /// (dkp/detail/wavefront.h: the grid path's length to the goal around the static obstacles,
+  /// never below the paper's h), each duration also aiming at the point S+·T along that path,
+  /// durations 0.5–2 s in every mode (backtracking's too), the security distance
+  /// `fallback_clearance`, `fallback_iterations` propagations.
+  bool fallback = true;
+  int fallback_iterations = 2000;
+  /// [m] the security distance of the fallback pass's E(T) (the paper's pass: `clearance`). A
+  /// start moving fast within 0.1 m of a disk can have an empty E(T) under the paper's 0.1 m and
+  /// still be feasible; soundness rests on the exact collision test, not on this margin.
+  double fallback_clearance = 0.02;
+  double wavefront_cell = 0.05;  ///< [m] the wavefront's grid
+  /// After a solution whose goal velocity is free: the earliest arrival by "one piece of constant
+  /// acceleration to a velocity aimed at the goal, then coasting straight to it" from any instant
+  /// k·step of the solution, admissible in E (bounds, obstacles at the instants) and checked
+  /// free by the exact collision test like every piece, if it arrives earlier (never later).
+  bool shortcut = true;
 };
 /// The paper's parameters for a mode: optimal bias 1, greedy bias 10, durations 0.5–2 s;
 /// backtracking bias 1 with 0.5 s subtrajectories (Table II).
@@ -113,6 +133,7 @@ struct DkpStatistics {
   long long collision_rejected = 0;  ///< of which not proven free (dropped)
   long long backtracks = 0;    ///< virtual obstacles added (backtracking mode)
   long long point_tests = 0;   ///< accelerations tested against all constraints
+  int shortcuts = 0;           ///< rounds of the shortcut that made the solution earlier
   double wall_seconds = 0;     ///< [s]
 };
 
@@ -123,6 +144,13 @@ struct DkpResult {
   double arrival = 0;                ///< [s] time at the goal (Solved only)
   DkpStatistics statistics;
   PlanarRobot robot;
+  /// The paper's pass alone (DkpParameters::fallback and shortcut are tvplan's): its outcome and,
+  /// if it solved, its arrival before the shortcut [s]. `pass` says which pass solved: 1 the
+  /// paper's, 2 the wavefront fallback (0: not solved).
+  DkpStatus paper_status = DkpStatus::Exhausted;
+  double paper_arrival = 0;
+  int pass = 0;
+  double search_arrival = 0;  ///< [s] the arrival the solving pass found, before the shortcut
 };
 
 struct DkpOptions {

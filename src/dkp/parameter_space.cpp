@@ -34,11 +34,12 @@ bool within_limits(const Constraints& c, double T, const Eigen::Vector2d& a) {
 }  // namespace
 
 Constraints make_constraints(const PlanarWorld& world, const NodeState& state, double t_max,
-                             const DkpParameters& parameters, std::vector<VirtualObstacle> virtual_obstacles) {
+                             const DkpParameters& parameters, std::vector<VirtualObstacle> virtual_obstacles,
+                             double max_acceleration) {
   Constraints c;
   c.state = state;
   c.step = parameters.step;
-  c.A = world.robot.max_acceleration, c.S = world.robot.max_speed;
+  c.A = max_acceleration >= 0 ? max_acceleration : world.robot.max_acceleration, c.S = world.robot.max_speed;
   c.R = world.robot.radius + parameters.clearance;
   c.lower = world.lower, c.upper = world.upper;
   c.virtual_obstacles = std::move(virtual_obstacles);

@@ -8,6 +8,7 @@
 
 #include "collision/collision.h"
 #include "dkp/detail/parameter_space.h"
+#include "dkp/detail/wavefront.h"
 #include "rating/collision_rating.h"
 
 namespace tvplan {
@@ -120,6 +121,7 @@ class Search {
     nodes_.push_back(root);
     if (P_.durations.empty()) throw InputError("DKP: no subtrajectory durations");
     max_duration_ = *std::max_element(P_.durations.begin(), P_.durations.end());
+    iteration_limit_ = P_.max_iterations;
   }
 
   DkpResult run() {
@@ -133,16 +135,26 @@ class Search {
       r.status = DkpStatus::ProvenInfeasible;
       r.message = proof;
     } else {
-      const int goal = P_.mode == DkpMode::Backtracking ? backtracking(r) : best_first(r);
+      int goal = P_.mode == DkpMode::Backtracking ? backtracking(r) : best_first(r);
+      r.paper_status = goal >= 0 ? DkpStatus::Solved : r.status;
+      r.pass = goal >= 0 ? 1 : 0;
+      if (goal < 0 && P_.fallback && (r.status == DkpStatus::Exhausted || r.status == DkpStatus::IterationLimit)) {
+        goal = fallback(r);
+        if (goal >= 0) r.pass = 2;
+      }
       if (goal >= 0) {
         r.status = DkpStatus::Solved;
         for (int n = goal; n > 0; n = nodes_[static_cast<size_t>(n)].parent) {
           const auto& pieces = nodes_[static_cast<size_t>(n)].pieces;
           r.pieces.insert(r.pieces.begin(), pieces.begin(), pieces.end());
         }
-        r.arrival = nodes_[static_cast<size_t>(goal)].end.t0;
+        r.arrival = r.search_arrival = nodes_[static_cast<size_t>(goal)].end.t0;
+        if (r.pass == 1) r.paper_arrival = r.arrival;
+        if (P_.shortcut && task_.goal_velocity_free) shortcut(r);
         std::ostringstream m;
         m << "reached the goal at t = " << r.arrival << " s in " << r.pieces.size() << " subtrajectories";
+        if (r.pass == 2) m << " (by the wavefront fallback: the paper's pass " << to_string(r.paper_status) << ")";
+        if (r.arrival < r.search_arrival) m << " (shortcut from " << r.search_arrival << " s)";
         r.message = m.str();
       }
     }
@@ -205,8 +217,22 @@ class Search {
     return v;
   }
 
-  /// h of IV-A: the time-optimal 1-D motion along the line to the goal (time_to_go).
+  /// h of IV-A: the time-optimal 1-D motion along the line to the goal (time_to_go); in the
+  /// fallback pass the larger of it and the same motion along the wavefront's path (its length
+  /// /1.0824, the most an 8-connected path exceeds a straight one, the speed taken along the
+  /// path's first 0.5 m): a lower bound where the grid is exact, tvplan's estimate elsewhere.
   double heuristic(const NodeState& s) const {
+    const double h = euclidean_heuristic(s);
+    if (!wavefront_) return h;
+    const double d = wavefront_->distance_at(s.p0);
+    if (!std::isfinite(d)) return 1e6 + h;  // no grid path: last
+    const Eigen::Vector2d to = wavefront_->ahead(s.p0, 0.5) - s.p0;
+    const double u = to.norm() > 0 ? s.v0.dot(to) / to.norm() : 0;
+    const bool stop = !task_.goal_velocity_free && goal_velocity_.isZero(0);
+    return std::max(h, time_to_go(d / 1.0824, u, planar_.max_acceleration, planar_.max_speed, stop));
+  }
+
+  double euclidean_heuristic(const NodeState& s) const {
     const Eigen::Vector2d to = goal_ - s.p0;
     const double d = to.norm();
     if (d == 0) return task_.goal_velocity_free ? 0 : time_to_go(0, 0, planar_.max_acceleration, planar_.max_speed, true) +
@@ -287,6 +313,10 @@ class Search {
         if (int k = add_child(n, {piece(s, T, *a)}, goal); k >= 0) children.push_back(k);
       };
       take(nearest_admissible(c, T, a_goal, P_.quadtree_depth), false);
+      if (wavefront_) {  // the fallback: also aim at the point S+·T along the wavefront's path
+        const Eigen::Vector2d aim = wavefront_->ahead(s.p0, planar_.max_speed * T);
+        take(nearest_admissible(c, T, 2 * (aim - s.p0 - s.v0 * T) / (T * T), P_.quadtree_depth), false);
+      }
       for (int i = 0; i < P_.directions; ++i) {
         const double theta = 2 * M_PI * i / P_.directions;
         take(nearest_admissible(c, T, A * Eigen::Vector2d(std::cos(theta), std::sin(theta)), P_.quadtree_depth), false);
@@ -341,7 +371,7 @@ class Search {
       open.pop();
       if (!check(n)) continue;
       if (nodes_[static_cast<size_t>(n)].goal) return n;
-      if (stats_.iterations >= P_.max_iterations) return fail(r, DkpStatus::IterationLimit, "no goal within the propagations allowed");
+      if (stats_.iterations >= iteration_limit_) return fail(r, DkpStatus::IterationLimit, "no goal within the propagations allowed");
       for (int k : propagate(n)) open.push(k);
     }
     return fail(r, DkpStatus::Exhausted, "the exploration tree cannot grow any more");
@@ -362,7 +392,7 @@ class Search {
         if (n.goal) return cur;
         if (!n.propagated) {
           for (int k : n.children) seen_.erase(nodes_[static_cast<size_t>(k)].key);  // the discarded branch
-          if (stats_.iterations >= P_.max_iterations) return fail(r, DkpStatus::IterationLimit, "no goal within the propagations allowed");
+          if (stats_.iterations >= iteration_limit_) return fail(r, DkpStatus::IterationLimit, "no goal within the propagations allowed");
           std::vector<int> children = propagate(cur);
           std::stable_sort(children.begin(), children.end(), [&](int a, int b) {
             return nodes_[static_cast<size_t>(a)].f < nodes_[static_cast<size_t>(b)].f;
@@ -399,6 +429,155 @@ class Search {
     }
   }
 
+  /// The fallback pass (tvplan's, see DkpParameters::fallback): the tree again from the root,
+  /// best-first with the wavefront. Returns the goal node or −1 with r.status set.
+  int fallback(DkpResult& r) {
+    const Eigen::Vector2d start = nodes_[0].end.p0;
+    P_.clearance = P_.fallback_clearance;
+    wavefront_ = make_wavefront(world_, start, goal_, planar_.radius + P_.clearance, P_.wavefront_cell);
+    nodes_.resize(1);
+    nodes_[0].children.clear(), nodes_[0].virtual_obstacles.clear(), nodes_[0].backtracks = 0;
+    nodes_[0].propagated = false, nodes_[0].next_child = 0;
+    seen_.clear();
+    const DkpParameters paper = dkp_parameters(DkpMode::Optimal);
+    if (P_.mode == DkpMode::Backtracking) P_.durations = paper.durations;
+    max_duration_ = *std::max_element(P_.durations.begin(), P_.durations.end());
+    iteration_limit_ = stats_.iterations + P_.fallback_iterations;
+    return best_first(r);
+  }
+
+  /// One "accelerate, then coast" motion from a state to a target position (see shortcut()).
+  struct Direct {
+    double arrival = kInfinity;
+    QuadraticPiece accelerate, coast;
+  };
+
+  /// The accelerate-then-coast motions from s to `target` arriving before `before`, earliest
+  /// first: for T1 = m·step up to 2S+/A+ (time enough to reverse any velocity), the velocity w
+  /// aimed at the target with |w − v| ≤ A+·T1 and |w| ≤ S+ that arrives earliest. The end of
+  /// the first piece, p1 = p + (v + w)·T1/2, must see the target along w: target − p1 = w·T2,
+  /// which for c = target − p − v·T1/2 gives w = c/(T1/2 + T2), so w = s·ĉ with the largest
+  /// s ≤ S+ in |s·ĉ − v| ≤ A+·T1 (a quadratic in s), and T2 = |c|/s − T1/2 > 0.
+  std::vector<Direct> direct_motions(const NodeState& s, const Eigen::Vector2d& target, double before) const {
+    const double A = planar_.max_acceleration, S = planar_.max_speed;
+    std::vector<Direct> out;
+    const int M = static_cast<int>(std::ceil(2 * S / A / P_.step - 1e-9));
+    for (int m = 1; m <= M; ++m) {
+      const double T1 = m * P_.step;
+      const Eigen::Vector2d c = target - s.p0 - s.v0 * T1 / 2;
+      const double cn = c.norm();
+      if (cn < 1e-9) continue;
+      const Eigen::Vector2d u = c / cn;
+      const double b = u.dot(s.v0), D = b * b - s.v0.squaredNorm() + A * T1 * A * T1;
+      if (D < 0) continue;
+      const double speed = std::min(S, b + std::sqrt(D));
+      if (speed <= 0 || speed < b - std::sqrt(D)) continue;
+      const double T2 = cn / speed - T1 / 2;
+      const double arrival = s.t0 + T1 + T2;
+      if (T2 <= 0 || arrival >= before - 1e-9 || arrival > task_.t_goal + 1e-9) continue;
+      const Eigen::Vector2d w = speed * u;
+      Direct d;
+      d.arrival = arrival;
+      d.accelerate = QuadraticPiece{s.t0, T1, s.p0, s.v0, (w - s.v0) / T1};
+      d.coast = QuadraticPiece{s.t0 + T1, T2, d.accelerate.position(T1), w, Eigen::Vector2d::Zero()};
+      out.push_back(d);
+    }
+    std::stable_sort(out.begin(), out.end(), [](const Direct& a, const Direct& b) { return a.arrival < b.arrival; });
+    return out;
+  }
+
+  /// Whether both pieces are in E (bounds, obstacles at the instants k·step, the coast's a = 0)
+  /// and proven free by the exact collision test with safety distances.
+  bool direct_is_free(const Direct& d) {
+    const NodeState s{d.accelerate.t0, d.accelerate.p0, d.accelerate.v0};
+    const Constraints c1 = make_constraints(world_, s, d.accelerate.duration, P_, {});
+    bool ok = admissible(c1, d.accelerate.duration, d.accelerate.a);
+    stats_.point_tests += c1.point_tests;
+    if (ok) {
+      const NodeState mid{d.coast.t0, d.coast.p0, d.coast.v0};
+      const Constraints c2 = make_constraints(world_, mid, d.coast.duration, P_, {}, 0);
+      ok = admissible(c2, d.coast.duration, Eigen::Vector2d::Zero());
+      stats_.point_tests += c2.point_tests;
+    }
+    if (!ok) return false;
+    ++stats_.collision_checks;
+    const auto trajectory = make_dkp_trajectory(robot_model_, task_, planar_, {d.accelerate, d.coast});
+    for (int sec = 0; sec < trajectory->num_sections() && ok; ++sec)
+      ok = first_collision(collision_, data_, *trajectory, sec, o_.precision).status == SectionCollision::Status::Free;
+    if (!ok) ++stats_.collision_rejected;
+    return ok;
+  }
+
+  /// The earliest free direct motion from s to target before `before` (arrival kInfinity: none).
+  Direct earliest_direct(const NodeState& s, const Eigen::Vector2d& target, double before) {
+    for (const Direct& d : direct_motions(s, target, before))
+      if (direct_is_free(d)) return d;
+    return Direct{};
+  }
+
+  /// The shortcut (tvplan's, see DkpParameters::shortcut), on a solution whose goal velocity is
+  /// free. The states s of the solution at the instants k·step of its pieces; from each, the
+  /// direct motion to the goal (direct_motions), and, from every fifth, a direct motion to the
+  /// solution's position at a later instant 0.5 s apart followed by a direct motion from there
+  /// to the goal. The earliest arrival that is free replaces the solution from s on; repeated
+  /// on the new solution while it gains (at most 4 rounds). Never later than the solution.
+  void shortcut(DkpResult& r) {
+    const double A = planar_.max_acceleration, S = planar_.max_speed;
+    if (!std::isfinite(A) || !std::isfinite(S) || A <= 0 || S <= 0) return;
+    for (int round = 0; round < 4; ++round) {
+      struct Instant {
+        size_t piece;
+        double tau;
+        NodeState s;
+      };
+      std::vector<Instant> instants;
+      for (size_t i = 0; i < r.pieces.size(); ++i) {
+        const QuadraticPiece& piece = r.pieces[i];
+        for (int k = 0; k * P_.step < piece.duration - 1e-9; ++k) {
+          const double tau = k * P_.step;
+          instants.push_back({i, tau, NodeState{piece.t0 + tau, piece.position(tau), piece.velocity(tau)}});
+        }
+      }
+      double best = r.arrival;
+      size_t best_from = instants.size();
+      std::vector<QuadraticPiece> best_tail;
+      // Direct to the goal: every instant's motions in one list, the earliest first.
+      std::vector<std::pair<Direct, size_t>> all;
+      for (size_t k = 0; k < instants.size(); ++k)
+        for (const Direct& d : direct_motions(instants[k].s, goal_, best)) all.push_back({d, k});
+      std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first.arrival < b.first.arrival; });
+      for (const auto& [d, k] : all)
+        if (direct_is_free(d)) {
+          best = d.arrival, best_from = k, best_tail = {d.accelerate, d.coast};
+          break;
+        }
+      // Through one of the solution's later positions.
+      const size_t every = static_cast<size_t>(std::max(1.0, std::round(0.5 / P_.step)));
+      for (size_t i = 0; i < instants.size(); i += every)
+        for (size_t j = i + every; j < instants.size(); j += every) {
+          const NodeState& s = instants[i].s;
+          const Eigen::Vector2d via = instants[j].s.p0;
+          const double rest = (goal_ - via).norm() / S;
+          if (s.t0 + ((via - s.p0).norm()) / S + rest >= best - 1e-9) continue;
+          const Direct first = earliest_direct(s, via, best - rest);
+          if (!std::isfinite(first.arrival)) continue;
+          const NodeState at{first.arrival, via, first.coast.v0};
+          const Direct second = earliest_direct(at, goal_, best);
+          if (!std::isfinite(second.arrival)) continue;
+          best = second.arrival, best_from = i;
+          best_tail = {first.accelerate, first.coast, second.accelerate, second.coast};
+        }
+      if (best_from == instants.size()) return;
+      const Instant& from = instants[best_from];
+      r.pieces.resize(from.piece + 1);
+      if (from.tau > 0) r.pieces.back().duration = from.tau;
+      else r.pieces.pop_back();
+      r.pieces.insert(r.pieces.end(), best_tail.begin(), best_tail.end());
+      r.arrival = best;
+      ++stats_.shortcuts;
+    }
+  }
+
   int fail(DkpResult& r, DkpStatus status, const std::string& message) {
     r.status = status;
     r.message = message;
@@ -409,7 +588,7 @@ class Search {
   const Task& task_;
   const RobotModel& robot_model_;
   const DkpOptions& o_;
-  const DkpParameters& P_;
+  DkpParameters P_;  ///< a copy: the fallback pass changes the durations
   PlanarRobot planar_;
   PlanarWorld world_;
   CollisionWorld collision_;
@@ -418,6 +597,8 @@ class Search {
   std::unordered_map<std::array<long long, 4>, double, KeyHash> seen_;
   Eigen::Vector2d goal_, goal_velocity_;
   double max_duration_ = 0;
+  int iteration_limit_ = 0;
+  std::optional<Wavefront> wavefront_;  ///< the fallback pass only
   DkpStatistics stats_;
 };
 

@@ -47,9 +47,11 @@ struct Constraints {
   mutable long long point_tests = 0;
 };
 /// The constraints of the subtrajectories from `state` up to duration t_max [s]. Polygons are
-/// culled by the reachable disk (centre p0 + v0·τ, radius A+·τ²/2) grown by R.
+/// culled by the reachable disk (centre p0 + v0·τ, radius A·τ²/2) grown by R, A the robot's A+
+/// unless `max_acceleration` ≥ 0 is given (0 for a coasting piece: only a = 0 is admissible).
 Constraints make_constraints(const PlanarWorld& world, const NodeState& state, double t_max,
-                             const DkpParameters& parameters, std::vector<VirtualObstacle> virtual_obstacles);
+                             const DkpParameters& parameters, std::vector<VirtualObstacle> virtual_obstacles,
+                             double max_acceleration = -1);
 
 /// Whether a lies in E(T): every constraint above, tested exactly at the instants τk ≤ T and T.
 bool admissible(const Constraints& c, double T, const Eigen::Vector2d& a);
