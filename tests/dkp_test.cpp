@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "dkp/detail/parameter_space.h"
+#include "dkp/detail/wavefront.h"
 #include "dkp/dkp.h"
 #include "io/io.h"
 #include "verify/verify.h"
@@ -37,11 +38,45 @@ const char* kPosts = R"(
   <obstacle name="walker"><cylinder radius="0.3" length="1"/>
     <formula x="1.5" y="-3 + 0.8*t" z="0.5"><max_speed translational="0.8" rotational="0"/></formula></obstacle>)";
 
-DkpResult plan(const Scene& scene, DkpMode mode) {
+// --- tvplan's additions (issue 16): the wavefront fallback and the shortcut ---
+
+/// A pocket open to −x: a back wall at x = 0.6 from y = −2.2 to 2.2 and two arms along x from
+/// −2 to 0.6 at y = ±2.1. A start inside moving towards the goal beyond the back wall.
+const char* kPocket = R"(
+  <obstacle name="back"><box size="0.2 4.4 1"/><pose x="0.6" y="0" z="0.5"/></obstacle>
+  <obstacle name="upper"><box size="2.6 0.2 1"/><pose x="-0.7" y="2.1" z="0.5"/></obstacle>
+  <obstacle name="lower"><box size="2.6 0.2 1"/><pose x="-0.7" y="-2.1" z="0.5"/></obstacle>)";
+
+DkpResult plan_with(const Scene& scene, DkpMode mode, bool fallback, bool shortcut) {
   DkpOptions o;
   o.parameters = dkp_parameters(mode);
+  o.parameters.fallback = fallback, o.parameters.shortcut = shortcut;
   o.precision = scene.parameters.precision;
   return plan_dkp(scene, 0, o);
+}
+
+/// With the defaults (fallback and shortcut on).
+DkpResult plan(const Scene& scene, DkpMode mode) { return plan_with(scene, mode, true, true); }
+
+/// The solution keeps |v| ≤ 1 and |a| ≤ 1 at samples 1 ms apart, is continuous, ends at the
+/// goal and passes verify (exact safety distances between samples).
+void expect_sound(const Scene& scene, const DkpResult& r, const Eigen::Vector2d& goal) {
+  const auto trajectory = make_dkp_trajectory(scene.robots[0], scene.tasks[0], r.robot, r.pieces);
+  const SampledTrajectory s = sample_trajectory(*trajectory, 0.001);
+  for (const TrajectoryState& st : s.states) {
+    EXPECT_LE(st.qd.head<2>().norm(), 1 + 1e-9);
+    EXPECT_LE(st.qdd.head<2>().norm(), 1 + 1e-9);
+  }
+  for (size_t i = 1; i < r.pieces.size(); ++i) {
+    const QuadraticPiece &a = r.pieces[i - 1], &b = r.pieces[i];
+    EXPECT_NEAR(a.t0 + a.duration, b.t0, 1e-9);
+    EXPECT_LT((a.position(a.duration) - b.p0).norm(), 1e-9);
+    EXPECT_LT((a.velocity(a.duration) - b.v0).norm(), 1e-9);
+  }
+  EXPECT_LT((s.states.back().q.head<2>() - goal).norm(), 1e-9);
+  EXPECT_NEAR(r.pieces.back().t0 + r.pieces.back().duration, r.arrival, 1e-9);
+  const VerifyResult v = verify_trajectory(scene, 0, sample_trajectory(*trajectory, 0.01), scene.parameters.precision);
+  EXPECT_TRUE(v.ok) << (v.violations.empty() ? "" : v.violations.front().message);
 }
 
 }  // namespace
@@ -219,4 +254,85 @@ TEST(Dkp, PlanarBaseCarryingAnArm) {
     EXPECT_EQ(st.q.tail<4>(), scene.tasks[0].q_start.tail<4>());
   }
   EXPECT_TRUE(verify_trajectory(scene, 0, sample_trajectory(*trajectory, 0.01), scene.parameters.precision).ok);
+}
+
+
+// The wavefront sees the pocket: from inside, its path to the goal leaves by the open side, so
+// its distance exceeds the straight line's by the detour; it is the straight line in the open.
+TEST(Dkp, WavefrontGoesAroundThePocket) {
+  const Scene scene = disk_scene(kPocket, R"(<start t="0" q="-0.5 0" velocity="0.5 0"/>)",
+                                 R"(<goal t="60" q="3 0" velocity="free"/>)");
+  const PlanarRobot robot = planar_robot(scene, 0);
+  const std::vector<Obstacle> none;
+  const PlanarWorld world = make_planar_world(scene, 0, robot, none);
+  const Wavefront w = make_wavefront(world, {-0.5, 0}, {3, 0}, robot.radius + 0.1, 0.05);
+  // Out past x = −2.4, along an arm and round the back wall's corner at (1.1, ±2.6), R = 0.41 m:
+  // about 3.2 + 3.5 + 3.2 m, and the 8-connected grid at most 8.24 % longer.
+  EXPECT_GT(w.distance_at({-0.5, 0}), 9.5);
+  EXPECT_LT(w.distance_at({-0.5, 0}), 10.0 * 1.0824);
+  EXPECT_NEAR(w.distance_at({3, -4}), 4, 4 * 0.0824 + 0.1);  // open: the line, up to the 8-connected grid
+  const Eigen::Vector2d ahead = w.ahead({-0.5, 0}, 1.0);
+  EXPECT_LT(ahead.x(), -0.5 + 0.1);  // the first metre leads away from the goal, out of the pocket
+}
+
+// Inside the pocket the paper's pass is trapped (the subtrajectories nearest the goal run into
+// the back wall; it dies out or spends its 500 propagations there). The wavefront fallback
+// leaves by the open side and reaches the goal, soundly, and says so.
+TEST(Dkp, FallbackSolvesWhatThePapersPassIsTrappedBy) {
+  const Scene scene = disk_scene(kPocket, R"(<start t="0" q="-0.5 0" velocity="0.5 0"/>)",
+                                 R"(<goal t="60" q="3 0" velocity="free"/>)");
+  const DkpResult paper = plan_with(scene, DkpMode::Optimal, false, false);
+  EXPECT_NE(paper.status, DkpStatus::Solved) << paper.message;
+  EXPECT_NE(paper.status, DkpStatus::ProvenInfeasible);
+  for (DkpMode mode : {DkpMode::Optimal, DkpMode::Greedy, DkpMode::Backtracking}) {
+    const DkpResult r = plan_with(scene, mode, true, true);
+    ASSERT_EQ(r.status, DkpStatus::Solved) << to_string(mode) << ": " << r.message;
+    EXPECT_EQ(r.pass, 2) << to_string(mode);
+    EXPECT_NE(r.paper_status, DkpStatus::Solved);
+    EXPECT_NE(r.message.find("wavefront fallback"), std::string::npos) << r.message;
+    expect_sound(scene, r, {3, 0});
+  }
+}
+
+// The shortcut never arrives later than the search, and what it returns stays within the
+// bounds and free at dense samples; it arrives strictly earlier on an open floor with posts
+// (the search's pieces aim at the goal only at their ends).
+TEST(Dkp, ShortcutIsNeverLaterAndStaysFree) {
+  const std::vector<std::pair<std::string, std::string>> tasks{
+      {R"(<start t="0" q="-3 0" velocity="0.8 0.2"/>)", R"(<goal t="30" q="3 0.5" velocity="free"/>)"},
+      {R"(<start t="0" q="-3 2" velocity="0 -1"/>)", R"(<goal t="30" q="3 -2" velocity="free"/>)"},
+      {R"(<start t="0" q="4 -4" velocity="-0.7 0.7"/>)", R"(<goal t="30" q="-4 3" velocity="free"/>)"},
+  };
+  int earlier = 0;
+  for (const auto& [start, goal] : tasks) {
+    const Scene scene = disk_scene(kPosts, start, goal);
+    const Eigen::Vector2d g = scene.tasks[0].q_goal.head<2>();
+    for (DkpMode mode : {DkpMode::Optimal, DkpMode::Greedy}) {
+      const DkpResult without = plan_with(scene, mode, true, false), with = plan_with(scene, mode, true, true);
+      ASSERT_EQ(without.status, DkpStatus::Solved) << without.message;
+      ASSERT_EQ(with.status, DkpStatus::Solved) << with.message;
+      EXPECT_EQ(with.search_arrival, without.arrival);  // the same search
+      EXPECT_LE(with.arrival, without.arrival);
+      earlier += with.arrival < without.arrival - 1e-6;
+      expect_sound(scene, with, g);
+    }
+  }
+  EXPECT_GE(earlier, 4);
+}
+
+// Fallback and shortcut are deterministic: the same scene twice gives the same pieces, bit for bit.
+TEST(Dkp, FallbackAndShortcutAreDeterministic) {
+  const Scene scene = disk_scene(kPocket, R"(<start t="0" q="-0.5 0" velocity="0.5 0"/>)",
+                                 R"(<goal t="60" q="3 0" velocity="free"/>)");
+  const DkpResult a = plan_with(scene, DkpMode::Optimal, true, true), b = plan_with(scene, DkpMode::Optimal, true, true);
+  ASSERT_EQ(a.status, DkpStatus::Solved);
+  ASSERT_EQ(a.pieces.size(), b.pieces.size());
+  for (size_t i = 0; i < a.pieces.size(); ++i) {
+    EXPECT_EQ(a.pieces[i].t0, b.pieces[i].t0);
+    EXPECT_EQ(a.pieces[i].duration, b.pieces[i].duration);
+    EXPECT_EQ(a.pieces[i].a, b.pieces[i].a);
+    EXPECT_EQ(a.pieces[i].p0, b.pieces[i].p0);
+  }
+  EXPECT_EQ(a.statistics.iterations, b.statistics.iterations);
+  EXPECT_EQ(a.statistics.collision_checks, b.statistics.collision_checks);
 }

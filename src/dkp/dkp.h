@@ -52,15 +52,17 @@ struct DkpParameters {
   /// When the paper's pass ends with its tree died out (Exhausted) or at max_iterations, search
   /// again, from the start: best-first on f = g + bias·h with h from the free plane's wavefront
   /// (dkp/detail/wavefront.h: the grid path's length to the goal around the static obstacles,
-  /// never below the paper's h), each duration also aiming at the point S+·T along that path,
-  /// durations 0.5–2 s in every mode (backtracking's too), the security distance
+  /// never below the paper's h) and bias at least `fallback_bias`, each duration also aiming at the point S+·T along that path,
+  /// durations 0.2, 0.3, 0.5–2 s in every mode, quadtree depth 8, the security distance
   /// `fallback_clearance`, `fallback_iterations` propagations.
   bool fallback = true;
   int fallback_iterations = 2000;
   /// [m] the security distance of the fallback pass's E(T) (the paper's pass: `clearance`). A
   /// start moving fast within 0.1 m of a disk can have an empty E(T) under the paper's 0.1 m and
   /// still be feasible; soundness rests on the exact collision test, not on this margin.
-  double fallback_clearance = 0.02;
+  double fallback_clearance = 0;
+  /// The fallback's bias, at least (weighted A*: with 1 it fills a pocket before leaving it).
+  double fallback_bias = 2;
   double wavefront_cell = 0.05;  ///< [m] the wavefront's grid
   /// After a solution whose goal velocity is free: the earliest arrival by "one piece of constant
   /// acceleration to a velocity aimed at the goal, then coasting straight to it" from any instant

@@ -434,15 +434,18 @@ class Search {
   int fallback(DkpResult& r) {
     const Eigen::Vector2d start = nodes_[0].end.p0;
     P_.clearance = P_.fallback_clearance;
+    P_.quadtree_depth = std::max(P_.quadtree_depth, 8);  // thin parameter spaces near obstacles
     wavefront_ = make_wavefront(world_, start, goal_, planar_.radius + P_.clearance, P_.wavefront_cell);
     nodes_.resize(1);
     nodes_[0].children.clear(), nodes_[0].virtual_obstacles.clear(), nodes_[0].backtracks = 0;
     nodes_[0].propagated = false, nodes_[0].next_child = 0;
     seen_.clear();
     const DkpParameters paper = dkp_parameters(DkpMode::Optimal);
-    if (P_.mode == DkpMode::Backtracking) P_.durations = paper.durations;
+    P_.durations = paper.durations;
+    P_.durations.insert(P_.durations.begin(), {0.2, 0.3});
     max_duration_ = *std::max_element(P_.durations.begin(), P_.durations.end());
     iteration_limit_ = stats_.iterations + P_.fallback_iterations;
+    P_.bias = std::max(P_.bias, P_.fallback_bias);
     return best_first(r);
   }
 
@@ -518,13 +521,13 @@ class Search {
   /// The shortcut (tvplan's, see DkpParameters::shortcut), on a solution whose goal velocity is
   /// free. The states s of the solution at the instants k·step of its pieces; from each, the
   /// direct motion to the goal (direct_motions), and, from every fifth, a direct motion to the
-  /// solution's position at a later instant 0.5 s apart followed by a direct motion from there
-  /// to the goal. The earliest arrival that is free replaces the solution from s on; repeated
-  /// on the new solution while it gains (at most 4 rounds). Never later than the solution.
+  /// solution's position at a later instant (every 1 s from every 0.5 s) followed by a direct
+  /// motion from there to the goal. The earliest arrival that is free replaces the solution from
+  /// s on; repeated on the new solution while it gains (at most 2 rounds). Never later.
   void shortcut(DkpResult& r) {
     const double A = planar_.max_acceleration, S = planar_.max_speed;
     if (!std::isfinite(A) || !std::isfinite(S) || A <= 0 || S <= 0) return;
-    for (int round = 0; round < 4; ++round) {
+    for (int round = 0; round < 2; ++round) {
       struct Instant {
         size_t piece;
         double tau;
@@ -553,7 +556,7 @@ class Search {
         }
       // Through one of the solution's later positions.
       const size_t every = static_cast<size_t>(std::max(1.0, std::round(0.5 / P_.step)));
-      for (size_t i = 0; i < instants.size(); i += every)
+      for (size_t i = 0; i < instants.size(); i += 2 * every)
         for (size_t j = i + every; j < instants.size(); j += every) {
           const NodeState& s = instants[i].s;
           const Eigen::Vector2d via = instants[j].s.p0;
