@@ -32,7 +32,11 @@ nlohmann::json dkp_parameters_json(const DkpParameters& p, double precision) {
           {"max_iterations", p.max_iterations}, {"clearance_m", p.clearance},
           {"quadtree_depth", p.quadtree_depth}, {"directions", p.directions},
           {"virtual_obstacle_size", p.size},  {"trigger", p.trigger},
-          {"precision_m", precision}};
+          {"precision_m", precision},
+          // tvplan's additions (issue 16): the wavefront fallback pass and the shortcut
+          {"fallback", p.fallback}, {"fallback_iterations", p.fallback_iterations},
+          {"fallback_clearance_m", p.fallback_clearance}, {"fallback_bias", p.fallback_bias},
+          {"shortcut", p.shortcut}};
 }
 
 }  // namespace
@@ -72,7 +76,11 @@ int run_dkp_plan(const PlanCommandOptions& o, const Scene& scene) {
                               {"collision_checks", result.statistics.collision_checks},
                               {"collision_rejected", result.statistics.collision_rejected},
                               {"backtracks", result.statistics.backtracks},
-                              {"point_tests", result.statistics.point_tests}}}};
+                              {"point_tests", result.statistics.point_tests},
+                              {"shortcuts", result.statistics.shortcuts}}}};
+  // Which pass solved (1: the paper's, 2: the wavefront fallback) and what the paper's pass did.
+  summary["pass"] = result.pass;
+  summary["paper_pass_status"] = to_string(result.paper_status);
   const Eigen::Vector2d from(task.q_start[result.robot.dof_x], task.q_start[result.robot.dof_y]);
   const Eigen::Vector2d to(task.q_goal[result.robot.dof_x], task.q_goal[result.robot.dof_y]);
   summary["straight_line_duration_s"] = (to - from).norm() / result.robot.max_speed;
