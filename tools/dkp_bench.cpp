@@ -380,6 +380,8 @@ int main(int argc, char** argv) {
   app.add_flag("--paper", paper_only, "the paper's method alone: no wavefront fallback, no shortcut (tvplan's additions)");
   std::vector<std::string> only;
   app.add_option("--only", only, "only these worlds, as N:index (e.g. 60:17,100:3)")->delimiter(',');
+  std::string scenes_dir;
+  app.add_option("--write-scenes", scenes_dir, "write each world's DKP scene (world-N-index.xml) into this folder, for tvplan plan");
   double base_time_limit = 10;
   bool base_points = false;
   app.add_flag("--base-points", base_points, "also run the base-point planner on every world (from rest; see report)");
@@ -398,6 +400,8 @@ int main(int argc, char** argv) {
         continue;
       const World w = make_world(n, i, radius, robot, reference.clearance, seed, moving, moving_speed);
       const Scene scene = parse_scene(world_xml(w, robot, moving), "world-" + std::to_string(n) + "-" + std::to_string(i) + ".xml");
+      if (!scenes_dir.empty())
+        write_file_atomically(scenes_dir + "/" + scene.source_file, [&](std::ostream& f) { f << world_xml(w, robot, moving); });
       int enclosed = -1;  // grid_reason, computed once per world when a mode fails
       for (size_t m = 0; m < modes.size(); ++m) {
         DkpOptions o;
