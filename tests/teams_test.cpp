@@ -264,6 +264,34 @@ TEST(Teams, RobotsOnACycleAreSearchedTheRestKeepTheirOrder) {
   EXPECT_TRUE(none.r2.empty());
 }
 
+// Fails if a start constrains the order where the team rule makes it no obstacle, or misses where
+// it does (priority_constraints). In cyclic-corridor.xml r1 (member 0) starts at the north end of
+// the middle corridor, where r3 (member 2) passes: under the revised rule r3 planned first must go
+// round the resting r1, so r1 > r3; under seed 001's rule, with every start time at 0 s, a start
+// blocks no one (section 3.2's goal constraints only), until r1 is given a start time after r3
+// has passed it.
+TEST(Teams, AStartConstrainsTheOrderOnlyWhereTheTeamRuleMakesItBlock) {
+  Scene scene = load_scene(source_path("scenes/teams/cyclic-corridor.xml"));
+  const TeamProblem problem{&scene, {0, 1, 2, 3}};
+  PlanCache cache;
+  const auto alone = plan_independently(problem, quick(scene, TeamRule::Seed001), cache);
+  for (const auto& plan : alone) ASSERT_TRUE(plan->solved()) << status_text(*plan);
+  auto has = [](const std::vector<PriorityConstraint>& c, PriorityConstraint x) {
+    return std::find(c.begin(), c.end(), x) != c.end();
+  };
+  const auto revised = priority_constraints(problem, alone, 0.6, TeamRule::Revised);
+  const auto seed001 = priority_constraints(problem, alone, 0.6, TeamRule::Seed001);
+  EXPECT_TRUE(has(revised, {0, 2}));
+  EXPECT_FALSE(has(seed001, {0, 2}));
+  EXPECT_FALSE(seed001.empty());  // the goal constraints stay
+  EXPECT_LT(seed001.size(), revised.size());
+  for (const PriorityConstraint& c : seed001) EXPECT_TRUE(has(revised, c)) << c.higher << " > " << c.lower;
+  // r1 waits at its start until just before r3's goal time: r3 passes it while it rests there.
+  scene.tasks[0].t_start = scene.tasks[2].t_goal - 0.1;
+  scene.tasks[0].t_goal = scene.tasks[0].t_start + 20;
+  EXPECT_TRUE(has(priority_constraints(problem, alone, 0.6, TeamRule::Seed001), {0, 2}));
+}
+
 // Fails if the search or the plans depend on anything but the seed: two runs of the randomised
 // search write the same bytes for every robot.
 TEST(Teams, TheSameSeedGivesByteIdenticalFilesForEveryRobot) {

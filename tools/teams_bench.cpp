@@ -110,13 +110,20 @@ std::vector<double> corridor_distances(const FreeGrid& g, int from) {
   return d;
 }
 
-/// The goal-time rule: 2·d/v + 4 s, rounded up to 0.5 s.
-double goal_time(double d, double v) { return std::ceil((2 * d / v + 4) * 2) / 2; }
+/// The goal-time rule: factor·d/v + slack, rounded up to 0.5 s (by default 2·d/v + 4 s; seed
+/// 001's robots have no goal time, A* in configuration time-space arrives when it can).
+struct GoalTimeRule {
+  double factor = 2, slack = 4;  ///< [1], [s]
+};
+double goal_time(double d, double v, const GoalTimeRule& rule = {}) {
+  return std::ceil((rule.factor * d / v + rule.slack) * 2) / 2;
+}
 
 // ---- instances ----------------------------------------------------------------------------------
 
 /// An environment's scene with `n` copies of its disk robot ("r1" … "rn") and one task each.
-Scene make_instance(const Scene& env, const FreeGrid& g, int n, double min_centre_distance, std::mt19937_64& rng) {
+Scene make_instance(const Scene& env, const FreeGrid& g, int n, double min_centre_distance, std::mt19937_64& rng,
+                    const GoalTimeRule& goal_rule) {
   std::vector<int> cells;
   for (int c = 0; c < static_cast<int>(g.free.size()); ++c)
     if (g.free[static_cast<size_t>(c)]) cells.push_back(c);
@@ -151,7 +158,7 @@ Scene make_instance(const Scene& env, const FreeGrid& g, int n, double min_centr
     t.q_goal = goals[static_cast<size_t>(i)];
     const double d = corridor_distances(g, g.cell_of(starts[static_cast<size_t>(i)]))[static_cast<size_t>(g.cell_of(goals[static_cast<size_t>(i)]))];
     t.t_start = 0;
-    t.t_goal = goal_time(d, v);
+    t.t_goal = goal_time(d, v, goal_rule);
     s.tasks.push_back(t);
   }
   return s;
@@ -182,11 +189,15 @@ struct Options {
   std::vector<int> sizes;
   int instances = 100, max_tries = 3, max_flips = 3, match_tries = 0;
   int improve_robots = 0, improve_iterations = 100;
-  std::string rule = "revised", plot, markdown;
+  /// seed 001's rule by default: the paper's setting (section 2.2: a robot ignores those of lower
+  /// priority), under which the constraints are section 3.2's (priority_constraints).
+  std::string rule = "seed001", plot, markdown;
+  std::string improve_scene;  ///< the environment of the hill climb (Fig. 11); default the first of --scenes
   double conflict_distance = 0.6, verify_precision = 0.02;
   double plan_time_limit = kInfinity;  ///< [s] wall, per robot's plan
   std::uint64_t seed = 1;
   int threads = 1;
+  GoalTimeRule goal_rule;
   InitialTrajectory initial = InitialTrajectory::StaticPath;  ///< of every robot's plan (TeamOptions::initial)
 };
 
@@ -376,14 +387,20 @@ int main(int argc, char** argv) {
   app.add_option("--improve-robots", o.improve_robots, "team size of the hill climb (section 4.4; 0: skip)")
       ->capture_default_str();
   app.add_option("--improve-iterations", o.improve_iterations, "iterations of the hill climb")->capture_default_str();
+  app.add_option("--improve-scene", o.improve_scene, "environment of the hill climb (default: the first of --scenes)");
   app.add_option("--plan-time-limit", o.plan_time_limit, "[s] wall-clock limit of each robot's plan (default none)");
   app.add_option("--seed", o.seed, "of the instances and searches")->capture_default_str();
+  app.add_option("--goal-factor", o.goal_rule.factor, "goal time = factor·d/v + slack (d the shortest corridor path)")
+      ->capture_default_str();
+  app.add_option("--goal-slack", o.goal_rule.slack, "[s] of the goal-time rule")->capture_default_str();
   app.add_option("--threads", o.threads, "planning threads per plan")->capture_default_str();
   app.add_option("--plot", o.plot, "PNG of % solved per team size (Figs. 8, 9)");
   app.add_option("--markdown", o.markdown, "the tables, rewritten after every team size and environment");
   std::string initial = to_string(o.initial);
   app.add_option("--initial", initial, "where each robot's plan starts: static-path or straight")->capture_default_str();
-  bool goal_times = false;
+  bool goal_times = false, cycles_only = false;
+  app.add_flag("--cycles-only", cycles_only,
+               "only Fig. 10: robots on cycles per team size under both rules' constraints (plans alone only), and stop");
   app.add_flag("--goal-times", goal_times, "print the rule's goal time of each task of the scenes, and stop");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -424,18 +441,49 @@ int main(int argc, char** argv) {
           const RobotModel& r = envs[e].robots[static_cast<size_t>(t.robot)];
           const double d = corridor_distances(g, g.cell_of(t.q_start))[static_cast<size_t>(g.cell_of(t.q_goal))];
           std::cout << names[e] << " " << t.name << ": d = " << fmt(d, 2) << " m, goal time "
-                    << goal_time(d, std::min(r.joints[0].max_velocity, r.joints[1].max_velocity)) << " s (scene: "
+                    << goal_time(d, std::min(r.joints[0].max_velocity, r.joints[1].max_velocity), o.goal_rule)
+                    << " s (scene: "
                     << t.t_goal << " s)\n";
         }
       return 0;
     }
     const double radius = 0.3;  // the corridor scenes' disks (the conflict distance is between surfaces)
+    if (cycles_only) {  // Fig. 10 for both rules from the same instances and plans alone
+      std::cout << "robots on cycles of the constraint graph (mean over " << o.instances << " instances; conflict distance "
+                << o.conflict_distance << " m between surfaces; seed 001's rule: goal constraints (section 3.2); revised: "
+                << "goal and start constraints)\n\n| environment | robots | seed001: constraints, on cycles, R1 | "
+                   "revised: constraints, on cycles, R1 |\n|---|---:|---|---|\n";
+      for (size_t e = 0; e < envs.size(); ++e)
+        for (int n : o.sizes) {
+          std::mt19937_64 rng(o.seed * 7919 + e * 104729 + static_cast<std::uint64_t>(n));  // the instances of the runs
+          std::vector<double> count[2], cycle[2], r1[2];
+          for (int i = 0; i < o.instances; ++i) {
+            const Scene s = make_instance(envs[e], grids[e], n, o.conflict_distance + 2 * radius, rng, o.goal_rule);
+            TeamProblem problem{&s, {}};
+            for (int t = 0; t < n; ++t) problem.tasks.push_back(t);
+            PlanCache cache;
+            const auto alone = plan_independently(problem, team_options(s, TeamRule::Seed001, o), cache);
+            for (int ri = 0; ri < 2; ++ri) {
+              const auto c = priority_constraints(problem, alone, o.conflict_distance, ri == 0 ? TeamRule::Seed001 : TeamRule::Revised);
+              const ConstraintSplit split = split_constraints(n, c);
+              count[ri].push_back(static_cast<double>(c.size()));
+              cycle[ri].push_back(static_cast<double>(split.on_cycle.size()));
+              r1[ri].push_back(static_cast<double>(split.r1.size()));
+            }
+          }
+          std::cout << "| " << names[e] << " | " << n;
+          for (int ri = 0; ri < 2; ++ri)
+            std::cout << " | " << fmt(mean(count[ri])) << ", " << fmt(mean(cycle[ri])) << ", " << fmt(mean(r1[ri]));
+          std::cout << " |" << std::endl;
+        }
+      return 0;
+    }
     std::map<std::pair<size_t, int>, Cell> cells[2];
     const auto start = Clock::now();
     // The report so far (--markdown is rewritten after every cell, so that a run stopped early
     // keeps what it measured), and at the end on stdout.
     auto report = [&](std::ostream& out) {
-    out << "instances per cell: " << o.instances << ", maxTries = " << o.max_tries << ", maxFlips = " << o.max_flips
+    out << "goal times " << o.goal_rule.factor << "·d/v + " << o.goal_rule.slack << " s, instances per cell: " << o.instances << ", maxTries = " << o.max_tries << ", maxFlips = " << o.max_flips
         << ", conflict distance " << o.conflict_distance << " m between surfaces (" << o.conflict_distance + 2 * radius
         << " m between centres), seed " << o.seed << ", " << fmt(since(start), 0) << " s in all\n\n";
     for (size_t ri = 0; ri < rules.size(); ++ri) {
@@ -499,7 +547,7 @@ int main(int argc, char** argv) {
           Cell& cell = cells[ri][{e, n}];
           std::mt19937_64 rng(o.seed * 7919 + e * 104729 + static_cast<std::uint64_t>(n));
           for (int i = 0; i < o.instances; ++i) {
-            const Scene s = make_instance(envs[e], grids[e], n, o.conflict_distance + 2 * radius, rng);
+            const Scene s = make_instance(envs[e], grids[e], n, o.conflict_distance + 2 * radius, rng, o.goal_rule);
             run_instance(s, o, rules[ri], o.seed + static_cast<std::uint64_t>(i), cell);
           }
           std::cerr << "bench-teams: " << to_string(rules[ri]) << " " << names[e] << " n=" << n << ": ";
@@ -512,10 +560,12 @@ int main(int argc, char** argv) {
         }
     std::ostream& out = std::cout;
     report(out);
-    if (o.improve_robots > 0) {  // section 4.4: hill climbing on one team of the first environment
+    if (o.improve_robots > 0) {  // section 4.4: hill climbing on one team of --improve-scene
       std::mt19937_64 rng(o.seed * 31337);
+      const Scene climb_env = o.improve_scene.empty() ? envs.front() : load_scene(o.improve_scene);
+      const FreeGrid climb_grid = o.improve_scene.empty() ? grids.front() : free_grid(climb_env, 0.1, 0.05);
       for (int attempt = 0; attempt < 20; ++attempt) {
-        const Scene s = make_instance(envs.front(), grids.front(), o.improve_robots, o.conflict_distance + 2 * radius, rng);
+        const Scene s = make_instance(climb_env, climb_grid, o.improve_robots, o.conflict_distance + 2 * radius, rng, o.goal_rule);
         TeamProblem problem{&s, {}};
         for (int t = 0; t < o.improve_robots; ++t) problem.tasks.push_back(t);
         const TeamOptions options = team_options(s, rules.front(), o);
@@ -536,7 +586,7 @@ int main(int argc, char** argv) {
         improve.seed = o.seed;
         const ImproveResult best = improve_priorities(problem, r.best, improve, options, cache);
         const double before = team_path_length(r.best);
-        out << "hill climb (section 4.4), " << names.front() << ", " << o.improve_robots << " robots, "
+        out << "hill climb (section 4.4), " << climb_env.name << ", " << o.improve_robots << " robots, "
             << o.improve_iterations << " iterations: team path length " << fmt(before, 2) << " m → "
             << fmt(best.best_cost, 2) << " m (" << fmt(100 * (best.best_cost - before) / before, 1) << " %), "
             << cache.plans_made() << " plans made, " << cache.plans_reused() << " reused, " << fmt(since(t0), 0)

@@ -215,7 +215,8 @@ ConstraintGraphView constraint_view(const TeamProblem& problem, const PrioritySe
   std::string note = "from the search's robots planned alone";
   if (r.constraints.empty() && r.split.r1.empty() && r.split.on_cycle.empty()) {
     PlanCache scratch = cache;
-    constraints = priority_constraints(problem, plan_independently(problem, options, scratch), conflict_distance);
+    constraints = priority_constraints(problem, plan_independently(problem, options, scratch), conflict_distance,
+                                       options.rule);
     split = split_constraints(static_cast<int>(problem.tasks.size()), constraints);
     note = "from the robots planned alone (the search used none)";
   }

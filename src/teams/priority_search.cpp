@@ -29,8 +29,10 @@ namespace {
 /// distance is a coarse margin (section 2.2), so a coarser look at the path is enough.
 constexpr size_t kConflictSamples = 400;
 
-/// Whether robot `robot` following `s` comes within d of `resting` (bodies of another robot).
-bool comes_near(const Scene& scene, int robot, const SampledTrajectory& s, std::vector<Obstacle> resting, double d) {
+/// Whether robot `robot` following `s` comes within d of `resting` (bodies of another robot) at a
+/// sample before time `until`.
+bool comes_near(const Scene& scene, int robot, const SampledTrajectory& s, std::vector<Obstacle> resting, double d,
+                double until = kInfinity) {
   const CollisionWorld world = make_collision_world(scene, robot, std::move(resting));
   CollisionData data = make_collision_data(world);
   const RobotModel& model = scene.robots[static_cast<size_t>(robot)];
@@ -38,6 +40,7 @@ bool comes_near(const Scene& scene, int robot, const SampledTrajectory& s, std::
   const size_t stride = std::max<size_t>(1, s.t.size() / kConflictSamples);
   const size_t last = s.t.size() - 1;
   for (size_t i = 0;; i = std::min(i + stride, last)) {
+    if (!(s.t[i] < until)) break;
     forward_kinematics(model, s.states[i].q, kinematics);
     place_bodies(world, data, kinematics.X_WL, s.t[i]);
     for (int l = 0; l < world.num_links(); ++l)
@@ -92,7 +95,7 @@ std::vector<int> components(int n, const std::vector<std::vector<int>>& next) {
 
 std::vector<PriorityConstraint> priority_constraints(const TeamProblem& problem,
                                                      const std::vector<std::shared_ptr<const Solution>>& independent,
-                                                     double conflict_distance) {
+                                                     double conflict_distance, TeamRule rule) {
   const Scene& scene = *problem.scene;
   const int n = static_cast<int>(problem.tasks.size());
   std::vector<PriorityConstraint> out;
@@ -109,7 +112,13 @@ std::vector<PriorityConstraint> priority_constraints(const TeamProblem& problem,
       const Task& tj = scene.tasks[static_cast<size_t>(problem.tasks[static_cast<size_t>(j)])];
       if (comes_near(scene, robot_i, plan->samples, robot_at_rest_bodies(scene, tj.robot, tj.q_goal), conflict_distance))
         add(i, j);
-      if (comes_near(scene, robot_i, plan->samples, robot_at_rest_bodies(scene, tj.robot, tj.q_start), conflict_distance))
+      // Robot j at its start blocks robot i planned before it for the whole run under the revised
+      // rule (i avoids j's start), under seed 001's only before j's start time (j, planned first,
+      // rests there until then; planned after i, it is ignored by i). Section 3.2 has the goal
+      // constraint only: with every start time at 0 s, seed 001's rule adds none.
+      const double until = rule == TeamRule::Revised ? kInfinity : tj.t_start;
+      if (comes_near(scene, robot_i, plan->samples, robot_at_rest_bodies(scene, tj.robot, tj.q_start), conflict_distance,
+                     until))
         add(j, i);
     }
   }
@@ -203,7 +212,8 @@ PrioritySearchResult search_priorities(const TeamProblem& problem, const Priorit
       result.constraints = *search.constraints;
     } else {
       result.constraints =
-          priority_constraints(problem, plan_independently(problem, options, cache), search.conflict_distance);
+          priority_constraints(problem, plan_independently(problem, options, cache), search.conflict_distance,
+                             options.rule);
     }
     result.split = split_constraints(n, result.constraints);
   } else {

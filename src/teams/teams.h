@@ -137,12 +137,16 @@ struct PriorityConstraint {
 /// distance δ [m] between bodies (section 2.2; 1.2 m between robot centres in the paper):
 ///  - p_i > p_j when robot j at its goal is within δ of robot i's trajectory (j resting there
 ///    would block i);
-///  - p_j > p_i when robot j at its start is within δ of robot i's trajectory: j rests at its
-///    start until its own start time, so i, planned after j, must go around it.
+///  - p_j > p_i when robot j at its start is within δ of robot i's trajectory where it blocks i
+///    planned before j: under TeamRule::Revised anywhere on the trajectory (i must avoid j's
+///    start throughout), under TeamRule::Seed001 only before j's start time (j, planned before i,
+///    rests there until then; planned after i, it is ignored by i). Section 3.2 has the goal
+///    constraint only; with every start time at 0 s (the bench's instances) seed 001's rule
+///    gives exactly that.
 /// `independent[m]` null means member m has no trajectory (no constraints from it).
 std::vector<PriorityConstraint> priority_constraints(const TeamProblem& problem,
                                                      const std::vector<std::shared_ptr<const Solution>>& independent,
-                                                     double conflict_distance);
+                                                     double conflict_distance, TeamRule rule);
 
 /// Section 3.2's split of the members: R1, the robots off every cycle of the constraint graph
 /// with a higher priority than every robot on one, in an order that satisfies the constraints
