@@ -584,7 +584,13 @@ int main(int argc, char** argv) {
         ImproveOptions improve;
         improve.iterations = o.improve_iterations;
         improve.seed = o.seed;
+        std::cerr << "bench-teams: hill climb: " << o.improve_robots << " robots solved by the constrained search after "
+                  << r.iterations << " orders (" << fmt(since(t0), 0) << " s, " << cache.plans_made()
+                  << " plans made); climbing\n";
+        const double climb_cpu0 = cpu_now();
         const ImproveResult best = improve_priorities(problem, r.best, improve, options, cache);
+        std::cerr << "bench-teams: hill climb: " << fmt(cpu_now() - climb_cpu0, 1) << " s CPU for "
+                  << best.best_costs.size() << " iterations\n";
         const double before = team_path_length(r.best);
         out << "hill climb (section 4.4), " << climb_env.name << ", " << o.improve_robots << " robots, "
             << o.improve_iterations << " iterations: team path length " << fmt(before, 2) << " m → "
