@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
   Seed 001, section 4.4 and Fig. 11: "a team of 30 robots in an unstructured environment",
-  rebuilt for the hill climb of tools/bench-teams (--improve-scene). The paper shows it only as a
+  rebuilt for the hill climb of tools/bench-teams (its option improve-scene). The paper shows it only as a
   figure. Chosen here: a 20 m x 14 m floor, walled, with eight free-standing blocks of 1.5 m to
   3 m scattered over it (no corridors: robots can pass each other almost anywhere), so that 30
   robots 1.2 m apart (seed 001's conflict distance between centres) fit with room to move.
