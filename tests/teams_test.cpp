@@ -17,6 +17,7 @@
 #include "check/check.h"
 #include "collision/collision.h"
 #include "io/io.h"
+#include "kinematics/kinematics.h"
 #include "render/render.h"
 #include "teams/teams.h"
 #include "test_files.h"
@@ -492,6 +493,54 @@ TEST(TeamPictures, ThePathsPictureShowsEachPathInTimeColoursAndTheObstacles) {
   const auto block = L.to_px(1.95, 1.95);
   EXPECT_EQ(chroma(pic.at(block[0], block[1])), 0);
   EXPECT_LT(pic.at(block[0], block[1])[0], 230);  // grey, not the white background
+}
+
+// Issue 16: a robot of more than two dimensions on a <planar_base> gets the top view too. Fails
+// if the path is not the base's (the reference point must be the platform, not the forearm), if
+// the footprint at a frame time leaves out the arm (its forearm stretches 0.5–0.65 m from the
+// base, off the path's band), or if a moving obstacle is not drawn at the frame times (the person
+// at t = 7 s stands where none of the six default instants puts it).
+TEST(TopView, AMobileManipulatorShowsItsFootprintAtTheFrameTimes) {
+  const Scene scene = load_scene(source_path("scenes/mobile/mobile-manipulator.xml"));
+  const RobotModel& robot = scene.robots[0];
+  ASSERT_EQ(robot.num_dofs(), 6);
+  ASSERT_TRUE(has_top_view(robot));
+  ASSERT_FALSE(is_planar_robot(robot));
+  // The base drives east along y = 0.3 from x = −3.5 to 0 in 14 s; the arm stretched level
+  // across the lane (turret, shoulder and elbow 0) all the way.
+  SampledTrajectory s;
+  for (int i = 0; i <= 140; ++i) {
+    const double t = 0.1 * i;
+    Eigen::VectorXd q(6);
+    q << -3.5 + 3.5 * t / 14, 0.3, 0, 0, 0, 0;
+    s.t.push_back(t);
+    s.states.push_back(TrajectoryState{q, Eigen::VectorXd(), Eigen::VectorXd()});
+  }
+  const RobotMotionView view{&robot, &s};
+  TeamPathsOptions with, without;
+  with.frame_times = {0, 7, 14};
+  const std::string a = (out_dir() / "top-frames.png").string(), b = (out_dir() / "top-plain.png").string();
+  const TeamPathsLayout La = render_team_paths(scene, {view}, with, a);
+  const TeamPathsLayout Lb = render_team_paths(scene, {view}, without, b);
+  ASSERT_EQ(La.frame_positions.size(), 1u);
+  ASSERT_EQ(La.frame_positions[0].size(), 3u);
+  EXPECT_NEAR(La.frame_positions[0][1].x(), -1.75, 1e-9);
+  EXPECT_NEAR(La.frame_positions[0][1].y(), 0.3, 1e-9);
+  EXPECT_NEAR(La.paths[0].front().x(), -3.5, 1e-9);
+  const Pixels pa = read_png(a), pb = read_png(b);
+  auto background = [](const std::array<int, 3>& c) { return c[0] > 245 && c[1] > 245 && c[2] > 245; };
+  // The forearm's centre at t = 7 s, by forward kinematics (0.15 m along the link's x).
+  KinematicsData data = make_kinematics_data(robot);
+  forward_kinematics(robot, configuration_at(s, 7), data);
+  const Eigen::Vector3d arm = data.X_WL[static_cast<size_t>(robot.num_links() - 1)] * Eigen::Vector3d(0.15, 0, 0);
+  ASSERT_GT(std::hypot(arm.x() + 1.75, arm.y() - 0.3), 0.45);  // off the base's disk (0.35 m)
+  ASSERT_GT(std::abs(arm.y() - 0.3), 0.1);                       // and off the path's band
+  const auto arm_a = La.to_px(arm.x(), arm.y()), arm_b = Lb.to_px(arm.x(), arm.y());
+  EXPECT_FALSE(background(pa.at(arm_a[0], arm_a[1]))) << "the forearm at t = 7 s";
+  EXPECT_TRUE(background(pb.at(arm_b[0], arm_b[1]))) << "no footprint without frame times";
+  const auto person_a = La.to_px(-2.2, -3 + 0.7 * 7), person_b = Lb.to_px(-2.2, -3 + 0.7 * 7);
+  EXPECT_FALSE(background(pa.at(person_a[0], person_a[1]))) << "the person at t = 7 s";
+  EXPECT_TRUE(background(pb.at(person_b[0], person_b[1]))) << "the person at the six default instants";
 }
 
 // Fails if the constraint graph does not ring the robots on a cycle (and only them) or does

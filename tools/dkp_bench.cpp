@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "dkp/dkp.h"
+#include "initial_path/initial_path.h"
 #include "io/io.h"
 #include "planner/solve.h"
 #include "verify/verify.h"
@@ -181,6 +182,33 @@ std::string grid_reason(const World& w, double robot, double clearance, double g
   return "";
 }
 
+/// How a moving world is read. The scene reader's σ check (section 4.2) samples each formula
+/// obstacle once per millisecond over the tasks' span, up to 10⁶/(n/10 + 1) samples: over the DKP
+/// task's 1000 s horizon (500 propagations of up to 2 s) that was 1.2 s of CPU per world of 20
+/// moving disks (perf: muparser and sampled_max_speed, 60 % of the process), while planning
+/// took 0.14 s and verify 0.01 s. The bench's motions are exact by construction (make_world: a
+/// constant speed, the triangle wave's bounces keep it, σ declared as that speed·(1 + 10⁻⁹)), so
+/// the check only re-confirms them; 10⁴ samples (one per 0.1 s, the triangle wave's period is at
+/// least 46 s) still would catch a wrong σ of the generator. verify's guarantee between samples
+/// rests on σ, which stays exact.
+ReadOptions world_read_options(bool moving, bool full_sigma_check) {
+  ReadOptions r;
+  if (moving && !full_sigma_check) r.max_sigma_samples = 10000;
+  return r;
+}
+
+/// CPU time [s] of each stage over all worlds (std::clock, one thread).
+struct StageCpu {
+  double read = 0, plan = 0, verify = 0;
+  static double now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+};
+
+void report_stage_cpu(const StageCpu& c, bool moving) {
+  std::cout << std::fixed << std::setprecision(2) << "\nCPU time over all worlds and DKP modes [s] (std::clock): reading the "
+            << (moving ? "moving" : "static") << " worlds " << c.read << ", planning " << c.plan << ", verify " << c.verify
+            << "\n";
+}
+
 struct Run {
   int n = 0;
   DkpStatus status = DkpStatus::Exhausted;
@@ -282,23 +310,37 @@ void plot(const std::vector<std::vector<Run>>& runs, const std::vector<std::stri
 
 // --- The base-point planner on the same worlds (issue 16, item 4) ---
 
+/// How the base-point planner is run on the worlds: a deterministic budget of planTrajectory
+/// rounds (PlanOptions::max_iterations) rather than wall time, so that its counts repeat on a
+/// loaded machine; the wall-clock limit stays only as a guard (infinite by default).
+struct BaseSettings {
+  double time_limit = kInfinity;            ///< [s] wall clock per world
+  long long max_iterations = 20000;         ///< rounds per world (0: none)
+  InitialTrajectory initial = InitialTrajectory::StaticPath;  ///< the A* warm start (initial_path.h) or the straight line
+};
+
 struct BaseRun {
   int n = 0;
   PlanStatus status = PlanStatus::NotSolved;
   bool solved = false;      ///< search solved and verify agrees
+  bool budget = false;      ///< gave up at BaseSettings::max_iterations
+  long long iterations = 0; ///< PlanStatistics::iterations
   double seconds = 0, cpu = 0, goal_time = 0, line = 0;
   std::string reason;       ///< grid_reason for an unsolved world
   std::string rejected;     ///< the search said solved and verify disagreed: the world and verify's first violation
 };
 
-BaseRun run_base_points(const World& w, int n, int index, double robot, double clearance, bool moving, double time_limit) {
+BaseRun run_base_points(const World& w, int n, int index, double robot, double clearance, bool moving,
+                        const BaseSettings& settings, bool full_sigma_check) {
   BaseRun r;
   r.n = n, r.goal_time = base_point_goal_time(w), r.line = std::hypot(w.gx - w.sx, w.gy - w.sy);
   const Scene scene = parse_scene(world_xml(w, robot, moving, r.goal_time),
-                                  "bp-world-" + std::to_string(n) + "-" + std::to_string(index) + ".xml");
+                                  "bp-world-" + std::to_string(n) + "-" + std::to_string(index) + ".xml", world_read_options(moving, full_sigma_check));
   SolveOptions o;
   o.parameters = scene.parameters;
-  o.parameters.time_limit = time_limit;
+  o.parameters.time_limit = settings.time_limit;
+  o.search.max_iterations = settings.max_iterations;
+  o.initial = settings.initial;
   PlanningProblem problem;
   problem.scene = &scene;
   const std::clock_t c0 = std::clock();
@@ -307,6 +349,8 @@ BaseRun run_base_points(const World& w, int n, int index, double robot, double c
   r.seconds = s.plan.statistics.wall_seconds;
   r.status = s.plan.status;
   r.solved = s.solved();
+  r.budget = s.plan.statistics.iteration_budget_spent;
+  r.iterations = s.plan.statistics.iterations;
   if (!r.solved && !moving) r.reason = grid_reason(w, robot, clearance, r.goal_time);
   // (a re-check cut by the time limit also ends "not verified", PlanStatus still Solved)
   if (r.status == PlanStatus::Solved && !r.solved && !s.verification.violations.empty())
@@ -314,28 +358,32 @@ BaseRun run_base_points(const World& w, int n, int index, double robot, double c
   return r;
 }
 
-void report_base_points(const std::vector<BaseRun>& runs, double time_limit) {
-  std::vector<double> t, cpu, ratio;
+void report_base_points(const std::vector<BaseRun>& runs, const BaseSettings& settings) {
+  std::vector<double> t, cpu, ratio, iterations;
   int solved = 0, unverified = 0;
   std::map<std::string, std::vector<int>> fails;  // class → N of each world
   for (const BaseRun& r : runs) {
-    t.push_back(r.seconds), cpu.push_back(r.cpu);
+    t.push_back(r.seconds), cpu.push_back(r.cpu), iterations.push_back(static_cast<double>(r.iterations));
     if (r.solved) {
       ++solved, ratio.push_back(r.goal_time / r.line);
       continue;
     }
     if (r.status == PlanStatus::Solved) ++unverified;
-    fails[(r.status == PlanStatus::Solved ? std::string("solved, verify rejected") : std::string(to_string(r.status))) +
+    fails[(r.status == PlanStatus::Solved ? std::string("solved, verify rejected")
+           : r.budget                       ? "iteration budget (" + std::to_string(settings.max_iterations) + " rounds) spent"
+                                            : std::string(to_string(r.status))) +
           (r.reason.empty() ? "" : ", " + r.reason)]
         .push_back(r.n);
   }
-  const Stats st = stats(t), sc = stats(cpu);
+  const Stats st = stats(t), sc = stats(cpu), si = stats(iterations);
   std::cout << "\n## Base-point planner on the same worlds (from rest, at rest at t_goal = ceil(1.5·(d/S+ + S+/A+)), "
-               "precision 0.05 m, prismatic step 0.1 m, time limit "
-            << time_limit << " s)\n\n| runs | solved (verified) | wall mean ± sd [s] | median [s] | cpu mean [s] | goal time / line |\n"
-            << "|---|---|---|---|---|---|\n"
-            << std::fixed << std::setprecision(3) << "| " << runs.size() << " | " << solved << " | " << st.mean << " ± " << st.sd
-            << " | " << st.median << " | " << sc.mean << " | " << (ratio.empty() ? 0.0 : stats(ratio).mean) << " |\n\n"
+               "precision 0.05 m, prismatic step 0.1 m, initial trajectory "
+            << to_string(settings.initial) << ", budget " << settings.max_iterations << " rounds (planTrajectory iterations), wall-clock limit "
+            << settings.time_limit << " s)\n\n| runs | solved (verified) | cpu mean ± sd [s] | cpu median [s] | cpu max [s] "
+               "| rounds mean / median / max | wall mean [s] | goal time / line |\n|---|---|---|---|---|---|---|---|\n"
+            << std::fixed << std::setprecision(3) << "| " << runs.size() << " | " << solved << " | " << sc.mean << " ± " << sc.sd
+            << " | " << sc.median << " | " << sc.hi << " | " << std::setprecision(0) << si.mean << " / " << si.median << " / "
+            << si.hi << std::setprecision(3) << " | " << st.mean << " | " << (ratio.empty() ? 0.0 : stats(ratio).mean) << " |\n\n"
             << "Unsolved, by status and grid estimate (search solved but verify disagreed: " << unverified << "):\n\n"
             << "| status, grid estimate | worlds | their N |\n|---|---|---|\n";
   for (const auto& [k, v] : fails) {
@@ -367,14 +415,22 @@ int main(int argc, char** argv) {
   app.add_flag("--moving", moving, "obstacles move (crossing the world, bouncing off its walls) at 0.2 m/s up to --moving-speed");
   app.add_option("--moving-speed", moving_speed, "largest obstacle speed [m/s] of the moving series");
   app.add_flag("--verify,!--no-verify", verify, "verify every solution (default on)");
+  bool full_sigma_check = false;
+  app.add_flag("--full-sigma-check", full_sigma_check, "read moving worlds with the reader's full σ check (see world_read_options)");
   app.add_option("--plot", plot_path, "Fig. 9-like PNG ('' for none)");
   int directions = -1;
   app.add_option("--directions", directions, "DkpParameters::directions (default: the mode's, 0 = the paper's)");
-  double base_time_limit = 10;
+  BaseSettings base_settings;
   bool base_points = false;
+  std::string base_initial = to_string(base_settings.initial);
   app.add_flag("--base-points", base_points, "also run the base-point planner on every world (from rest; see report)");
-  app.add_option("--base-time-limit", base_time_limit, "the base-point planner's time limit per world [s]");
+  app.add_option("--base-time-limit", base_settings.time_limit, "the base-point planner's wall-clock guard per world [s] (default none)");
+  app.add_option("--base-iterations", base_settings.max_iterations,
+                 "the base-point planner's deterministic budget: planTrajectory rounds per world (0: none)");
+  app.add_option("--base-initial", base_initial, "the base-point planner's initial trajectory")
+      ->check(CLI::IsMember({to_string(InitialTrajectory::Straight), to_string(InitialTrajectory::StaticPath)}));
   CLI11_PARSE(app, argc, argv);
+  parse_initial_trajectory(base_initial, base_settings.initial);  // checked by IsMember
 
   std::vector<DkpMode> modes;
   for (const auto& m : mode_names)
@@ -382,25 +438,33 @@ int main(int argc, char** argv) {
   std::vector<std::vector<Run>> runs(modes.size());
   const DkpParameters reference = dkp_parameters(DkpMode::Optimal);
   std::vector<BaseRun> base_runs;
+  StageCpu cpu;
   for (int n : ns)
     for (int i = 0; i < worlds; ++i) {
       const World w = make_world(n, i, radius, robot, reference.clearance, seed, moving, moving_speed);
-      const Scene scene = parse_scene(world_xml(w, robot, moving), "world-" + std::to_string(n) + "-" + std::to_string(i) + ".xml");
+      double c0 = StageCpu::now();
+      const Scene scene = parse_scene(world_xml(w, robot, moving), "world-" + std::to_string(n) + "-" + std::to_string(i) + ".xml",
+                                      world_read_options(moving, full_sigma_check));
+      cpu.read += StageCpu::now() - c0;
       int enclosed = -1;  // grid_reason, computed once per world when a mode fails
       for (size_t m = 0; m < modes.size(); ++m) {
         DkpOptions o;
         o.parameters = dkp_parameters(modes[m]);
         if (directions >= 0) o.parameters.directions = directions;
         o.precision = scene.parameters.precision;
+        c0 = StageCpu::now();
         const DkpResult r = plan_dkp(scene, 0, o);
+        cpu.plan += StageCpu::now() - c0;
         Run run;
         run.n = n, run.status = r.status, run.seconds = r.statistics.wall_seconds, run.iterations = r.statistics.iterations;
         run.line = std::hypot(w.gx - w.sx, w.gy - w.sy) / 1.0;
         if (r.status == DkpStatus::Solved) {
           run.duration = r.arrival;
           if (verify) {
+            c0 = StageCpu::now();
             const auto traj = make_dkp_trajectory(scene.robots[0], scene.tasks[0], r.robot, r.pieces);
             run.verified = verify_trajectory(scene, 0, sample_trajectory(*traj, 0.01), scene.parameters.precision).ok;
+            cpu.verify += StageCpu::now() - c0;
           }
         }
         if (r.status != DkpStatus::Solved && r.status != DkpStatus::ProvenInfeasible && !moving) {
@@ -409,7 +473,7 @@ int main(int argc, char** argv) {
         }
         runs[m].push_back(run);
       }
-      if (base_points) base_runs.push_back(run_base_points(w, n, i, robot, reference.clearance, moving, base_time_limit));
+      if (base_points) base_runs.push_back(run_base_points(w, n, i, robot, reference.clearance, moving, base_settings, full_sigma_check));
       std::fprintf(stderr, "\rN = %3d world %3d/%d", n, i + 1, worlds);
     }
   std::fprintf(stderr, "\n");
@@ -478,7 +542,8 @@ int main(int argc, char** argv) {
     }
     std::cout << "\n";
   }
-  if (base_points) report_base_points(base_runs, base_time_limit);
+  report_stage_cpu(cpu, moving);
+  if (base_points) report_base_points(base_runs, base_settings);
   if (!plot_path.empty()) {
     plot(runs, mode_names, ns,
          std::string("DKP computation time against the number of obstacles (") + (moving ? "moving" : "static") + ", cf. Fig. 9)",

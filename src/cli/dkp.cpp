@@ -105,13 +105,7 @@ int run_dkp_plan(const PlanCommandOptions& o, const Scene& scene) {
       std::string note;
       for (auto& p : write_run_pictures(scene, o.task, samples, &trajectory->base_points(), o.render, out, stop, note))
         written.push_back(p);
-      if (note.empty() && is_planar_robot(robot)) {
-        const RobotMotionView view{&robot, &samples};
-        TeamPathsOptions paths;
-        paths.title = scene.name + " - DKP path (" + to_string(options.parameters.mode) + ", colour: time)";
-        render_team_paths(scene, {view}, paths, out.path(stem + "-path.png").string());
-        written.push_back(out.final_path(stem + "-path.png").string());
-      }
+      // The top view (-path.png) of a planar robot or a <planar_base> is one of write_run_pictures'.
       if (!note.empty()) summary["pictures_note"] = note;
     }
     for (const auto& x : verification.violations)

@@ -160,8 +160,18 @@ std::vector<std::string> write_pictures(const Scene& scene, int task, const Samp
   std::vector<std::string> written;
   StripOptions strip = strip_options(scene, r);
   strip.termination = &stop;
-  render_scene_strip(scene, robot, s, strip, out.path(stem + "-scene.png").string());
+  const StripLayout strip_layout = render_scene_strip(scene, robot, s, strip, out.path(stem + "-scene.png").string());
   written.push_back(out.final_path(stem + "-scene.png").string());
+  if (has_top_view(robot)) {
+    // Issue 16: a top view of the (base's) path with the footprint at the strip's frame times.
+    const RobotMotionView view{&robot, &s};
+    TeamPathsOptions top;
+    top.title = scene.name + " \u2014 top view of the path (colour: time)";
+    top.frame_times = strip_layout.times;
+    top.termination = &stop;
+    render_team_paths(scene, {view}, top, out.path(stem + "-path.png").string());
+    written.push_back(out.final_path(stem + "-path.png").string());
+  }
 
   // Cells are classed as the planner's criterion reads them (section 7.2): collision where
   // the configuration intersects a body (safety distance 0), near where it is within p.
@@ -200,7 +210,7 @@ std::vector<std::string> write_plan_pictures(const Scene& scene, int task, const
   } catch (const Terminated&) {
     throw_if_interrupted();
     std::error_code ec;
-    for (const char* suffix : {"-scene.png", "-cspace.png", "-cspace-joints.png", "-torque.png"})
+    for (const char* suffix : {"-scene.png", "-path.png", "-cspace.png", "-cspace-joints.png", "-torque.png"})
       fs::remove(out.path(stem + suffix), ec);
     note = "pictures skipped: the time limit was reached";
     return {};

@@ -280,6 +280,10 @@ PlanResult Planner::search() {
       note_best(t);
       continue;
     }
+    if (options_.max_iterations > 0 && ctx_.statistics.iterations >= options_.max_iterations) {
+      ctx_.statistics.iteration_budget_spent = true;
+      break;
+    }
     ++ctx_.statistics.iterations;
     round(t, r);
     if (stopped()) return time_limit();

@@ -86,6 +86,12 @@ struct PlanOptions {
   /// Stops the search (status TimeLimit, best trajectory so far), in addition to
   /// PlannerParameters::time_limit. May be shared with other plans and threads.
   TerminationCondition termination;
+  /// A deterministic budget (issue 16, the base-point study): once the planTrajectory loop has
+  /// run this many rounds (PlanStatistics::iterations), the search gives up as when max_random is
+  /// spent (status NotSolved, best trajectory, iteration_budget_spent set). Unlike a time limit
+  /// the outcome repeats on any machine and load, and on any number of threads (rounds are
+  /// counted on the planning thread). 0: no budget, the dissertation's rule.
+  long long max_iterations = 0;
   std::vector<OptimisationTerm> optimisation; ///< optimisation ratings (none by default)
   /// ρ of the step-size reduction near the optimum (8.3) [rating units]: while the worst rating
   /// r (minus c_o) is below ρ, each step λ becomes λ·log_{1+ρ}(1 + r). The dissertation used the
@@ -141,6 +147,7 @@ struct PlanOptions {
 /// Counters of one planning run.
 struct PlanStatistics {
   long long iterations = 0;      ///< rounds of the planTrajectory loop
+  bool iteration_budget_spent = false;  ///< the search gave up at PlanOptions::max_iterations
   long long moves = 0;           ///< accepted base-point moves (each step of a doubling sequence counts)
   long long move_attempts = 0;   ///< moved trajectories generated and rated
   long long adds = 0;            ///< accepted addSection operations

@@ -257,8 +257,17 @@ Rgb team_colour(int member);
 /// as in scenes/teams/), so that its top view shows all of its motion.
 bool is_planar_robot(const RobotModel& robot);
 
+/// A robot whose motion the top view shows (render_team_paths): a planar robot, or any robot with
+/// a <planar_base> (issue 16: a differential drive, a mobile manipulator), whose path is its
+/// base's and whose footprint is every link projected onto the floor.
+bool has_top_view(const RobotModel& robot);
+
 struct TeamPathsOptions {
   int plot_size = 640;  ///< [px] of the plot area's longer side (metres are equal on both axes)
+  /// Times [s] at which every robot's footprint (all its links projected onto the floor) is drawn
+  /// over its path in the time's colour, and moving obstacles are drawn at these times instead of
+  /// six instants (a single robot's top view: the frame times of its strip). Empty: none.
+  std::vector<double> frame_times;
   std::string title;    ///< "" → "<scene name> — paths of the team (colour: time)"
   /// A robot standing still for longer than this [s] (between its first motion and its last)
   /// gets a ring with the time it waits.
@@ -274,17 +283,21 @@ struct TeamPathsLayout {
   double t_min = 0, t_max = 0;       ///< [s] of the colour scale
   std::array<double, 2> to_px(double x, double y) const;
   std::vector<std::vector<Eigen::Vector2d>> paths;  ///< per robot, its reference point at every sample [m]
+  /// per robot, per TeamPathsOptions::frame_times, its reference point then [m]
+  std::vector<std::vector<Eigen::Vector2d>> frame_positions;
   std::vector<int> waits;            ///< per robot, the waits marked
 };
 
-/// The reference point of a planar robot: the world (x, y) [m] of its last link's frame.
+/// The reference point of a planar robot: the world (x, y) [m] of its last link's frame; of a
+/// robot with a <planar_base>: the frame of the link its base joints (x, y, heading) carry.
 Eigen::Vector2d planar_position(const RobotModel& robot, const Eigen::VectorXd& q);
 
 /// A top view (looking down −z) of every robot's path among the obstacles: each path coloured
 /// by time on one scale for the team (a colour bar), the robots' bodies outlined at their starts
 /// and filled at their goals in their team_colour and labelled with their names, waits ringed.
 /// Obstacles whose height range overlaps the robots' are drawn as their footprints (moving ones
-/// at several instants, fading). Every robot must be planar. Throws InputError on bad input or
+/// at several instants, fading, or at the frame times). Every robot must have a top view
+/// (has_top_view). Throws InputError on bad input or
 /// if the file cannot be written; Terminated once options.termination says stop.
 TeamPathsLayout render_team_paths(const Scene& scene, const std::vector<RobotMotionView>& robots,
                                   const TeamPathsOptions& options, const std::string& path);

@@ -129,17 +129,21 @@ void add_extent(Span& x, Span& y, const Footprints& fs) {
 struct TopView {
   std::vector<Footprints> start, goal;        ///< per robot, its bodies at its start and goal
   std::vector<std::vector<double>> times;    ///< per robot, its sample times [s]
+  std::vector<std::vector<Footprints>> frames;  ///< per robot, its bodies at each TeamPathsOptions::frame_times
   std::vector<std::pair<Footprints, double>> obstacles;  ///< footprints with their time [s] (NaN: static)
   Span x, y;                                 ///< [m] of everything drawn
 };
 
 /// Each obstacle whose height range meets the robots' (a floor under them or a ceiling above them
-/// hides nothing from the top view's reader), static ones once, moving ones at six instants.
-void gather_obstacles(const Scene& scene, const Span& robots_z, double t0, double t1, TopView& v) {
+/// hides nothing from the top view's reader), static ones once, moving ones at six instants or,
+/// if given, at the frame times.
+void gather_obstacles(const Scene& scene, const Span& robots_z, double t0, double t1, const std::vector<double>& frame_times,
+                      TopView& v) {
   for (const Obstacle& o : scene.obstacles) {
-    const int n = o.is_static() ? 1 : 6;
+    const int n = o.is_static() ? 1 : frame_times.empty() ? 6 : static_cast<int>(frame_times.size());
     for (int k = 0; k < n; ++k) {
-      const double t = n == 1 ? t0 : t0 + (t1 - t0) * k / (n - 1);
+      const double t = o.is_static() ? t0 : !frame_times.empty() ? frame_times[static_cast<size_t>(k)]
+                                                                 : t0 + (t1 - t0) * k / (n - 1);
       Footprints tris;
       add_shapes(tris, o.shapes, o.motion->pose(t));
       if (!z_span(tris).overlaps(robots_z)) continue;
@@ -148,7 +152,8 @@ void gather_obstacles(const Scene& scene, const Span& robots_z, double t0, doubl
   }
 }
 
-TopView gather(const Scene& scene, const std::vector<RobotMotionView>& robots, TeamPathsLayout& L) {
+TopView gather(const Scene& scene, const std::vector<RobotMotionView>& robots, const std::vector<double>& frame_times,
+               TeamPathsLayout& L) {
   TopView v;
   Span robots_z;
   L.t_min = kInfinity, L.t_max = -kInfinity;
@@ -159,6 +164,14 @@ TopView gather(const Scene& scene, const std::vector<RobotMotionView>& robots, T
     v.times.push_back(s.t);
     L.paths.emplace_back();
     for (const TrajectoryState& st : s.states) L.paths.back().push_back(planar_position(*r.robot, st.q));
+    v.frames.emplace_back();
+    L.frame_positions.emplace_back();
+    for (double t : frame_times) {
+      const Eigen::VectorXd q = configuration_at(s, t);
+      v.frames.back().push_back(robot_footprints(*r.robot, q));
+      L.frame_positions.back().push_back(planar_position(*r.robot, q));
+      add_extent(v.x, v.y, v.frames.back().back());
+    }
     L.t_min = std::min(L.t_min, s.t.front()), L.t_max = std::max(L.t_max, s.t.back());
     for (const Footprints* f : {&v.start.back(), &v.goal.back()}) {
       const Span z = z_span(*f);
@@ -168,12 +181,12 @@ TopView gather(const Scene& scene, const std::vector<RobotMotionView>& robots, T
     for (const Eigen::Vector2d& p : L.paths.back()) v.x.add(p.x()), v.y.add(p.y());
   }
   if (!(L.t_max > L.t_min)) L.t_max = L.t_min + 1;
-  gather_obstacles(scene, robots_z, L.t_min, L.t_max, v);
+  gather_obstacles(scene, robots_z, L.t_min, L.t_max, frame_times, v);
   for (const auto& o : v.obstacles) add_extent(v.x, v.y, o.first);
   return v;
 }
 
-constexpr int kLeft = 78, kTop = 104, kBarGap = 28, kBarWidth = 18, kRight = 86, kBottom = 62;
+constexpr int kLeft = 78, kTop = 104, kBarGap = 28, kBarWidth = 18, kRight = 86, kBottom = 62, kMinWidth = 1000;
 
 /// The plot area: the drawing's extent grown by 4 %, metres equal on both axes.
 void lay_out(const TopView& v, const TeamPathsOptions& o, TeamPathsLayout& L) {
@@ -189,7 +202,8 @@ void lay_out(const TopView& v, const TeamPathsOptions& o, TeamPathsLayout& L) {
   const double cx = (L.x_min + L.x_max) / 2, cy = (L.y_min + L.y_max) / 2;
   L.x_min = cx - L.plot_w / s / 2, L.x_max = cx + L.plot_w / s / 2;
   L.y_min = cy - L.plot_h / s / 2, L.y_max = cy + L.plot_h / s / 2;
-  L.width = kLeft + L.plot_w + kBarGap + kBarWidth + kRight;
+  // At least as wide as the legend lines (up to about 980 px at 13 px), so a narrow plot does not cut them.
+  L.width = std::max(kLeft + L.plot_w + kBarGap + kBarWidth + kRight, kMinWidth);
   L.height = kTop + L.plot_h + kBottom;
 }
 
@@ -283,6 +297,21 @@ void name_label(cairo_t* cr, const std::string& text, std::array<double, 2> p, c
   draw_text(cr, text, p[0] + 12, p[1] - 12.5, 14, HAlign::Left, VAlign::Middle, true);
 }
 
+/// Each robot's bodies at the frame times: filled lightly and outlined in the time's colour, over
+/// the path, under the start and goal bodies.
+void draw_frame_footprints(cairo_t* cr, const TopView& v, const std::vector<double>& frame_times, const TeamPathsLayout& L) {
+  for (const std::vector<Footprints>& robot : v.frames)
+    for (size_t k = 0; k < robot.size(); ++k) {
+      const Rgb c = time_colour((frame_times[k] - L.t_min) / (L.t_max - L.t_min));
+      footprint_path(cr, robot[k], L);
+      set_colour(cr, c, 0.3);
+      cairo_fill_preserve(cr);
+      set_colour(cr, c);
+      cairo_set_line_width(cr, 1.5);
+      cairo_stroke(cr);
+    }
+}
+
 /// Bodies at the start (outlined) and goal (filled), each robot named at its start.
 void draw_bodies(cairo_t* cr, const TopView& v, const std::vector<RobotMotionView>& robots, const TeamPathsLayout& L) {
   for (size_t r = 0; r < robots.size(); ++r) {
@@ -343,9 +372,14 @@ void draw_paths_title(cairo_t* cr, const Scene& scene, const TeamPathsOptions& o
   cairo_set_source_rgb(cr, 0, 0, 0);
   draw_text(cr, title, 20, 30, 19, HAlign::Left, VAlign::Baseline, true);
   cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
-  draw_text(cr, "top view; dashed outline: start, filled: goal; each path over a band in its robot's colour, a dot every " +
+  const std::string frames = o.frame_times.empty() ? std::string()
+                                                   : "; thin outlines: footprint at the " + std::to_string(o.frame_times.size()) +
+                                                         " frame times";
+  draw_text(cr, "top view; dashed outline: start, filled: goal" + frames + "; path over a band in its robot's colour, a dot every " +
                     step_text(L) + " s", 20, 54, 13);
-  draw_text(cr, "grey: obstacles at the robots' height (moving ones at six instants, in their time's colour)" +
+  draw_text(cr, "grey: obstacles at the robots' height (moving ones at " +
+                    (o.frame_times.empty() ? std::string("six instants") : std::string("the frame times")) +
+                    ", in their time's colour)" +
                     std::string(std::count_if(L.waits.begin(), L.waits.end(), [](int w) { return w > 0; }) ? "; ring: the robot waits" : ""),
             20, 74, 13);
 }
@@ -367,10 +401,26 @@ bool is_planar_robot(const RobotModel& robot) {
   return true;
 }
 
+bool has_top_view(const RobotModel& robot) { return is_planar_robot(robot) || robot.planar_base.has_value(); }
+
+namespace {
+/// The link a <planar_base>'s joints carry: the child of the last of them from the base out.
+int planar_base_link(const RobotModel& robot) {
+  const PlanarBase& b = *robot.planar_base;
+  int link = robot.num_links() - 1;
+  for (int j : robot.topology.joint_order) {
+    const int d = robot.joints[static_cast<size_t>(j)].dof;
+    if (d >= 0 && (d == b.dof_x || d == b.dof_y || d == b.dof_heading)) link = robot.joints[static_cast<size_t>(j)].child_link;
+  }
+  return link;
+}
+}  // namespace
+
 Eigen::Vector2d planar_position(const RobotModel& robot, const Eigen::VectorXd& q) {
   KinematicsData data = make_kinematics_data(robot);
   forward_kinematics(robot, q, data);
-  const Eigen::Vector3d p = data.X_WL.back().translation();
+  const int link = robot.planar_base && !is_planar_robot(robot) ? planar_base_link(robot) : robot.num_links() - 1;
+  const Eigen::Vector3d p = data.X_WL[static_cast<size_t>(link)].translation();
   return {p.x(), p.y()};
 }
 
@@ -384,11 +434,14 @@ TeamPathsLayout render_team_paths(const Scene& scene, const std::vector<RobotMot
   if (options.plot_size < 120 || options.plot_size > 8000) throw InputError("team paths: plot size must lie in 120…8000 px");
   for (const RobotMotionView& r : robots) {
     if (!r.robot || !r.trajectory) throw InputError("team paths: robot or trajectory missing");
-    if (!is_planar_robot(*r.robot)) throw InputError("team paths: robot '" + r.robot->name + "' is not planar (two prismatic dimensions)");
+    if (!has_top_view(*r.robot))
+      throw InputError("team paths: robot '" + r.robot->name + "' is not planar (two prismatic dimensions) and has no <planar_base>");
     render_detail::check_trajectory(*r.trajectory, r.robot->num_dofs(), "team paths, robot '" + r.robot->name + "'");
   }
   TeamPathsLayout L;
-  const TopView v = gather(scene, robots, L);
+  for (double t : options.frame_times)
+    if (!std::isfinite(t)) throw InputError("team paths: a frame time is not finite");
+  const TopView v = gather(scene, robots, options.frame_times, L);
   lay_out(v, options, L);
   Canvas canvas(L.width, L.height);
   cairo_t* cr = canvas.cr();
@@ -408,6 +461,7 @@ TeamPathsLayout render_team_paths(const Scene& scene, const std::vector<RobotMot
   }
   for (size_t r = 0; r < robots.size(); ++r) draw_time_dots(cr, L.paths[r], v.times[r], L);
   for (size_t r = 0; r < robots.size(); ++r) L.waits.push_back(draw_waits(cr, L.paths[r], v.times[r], options, L));
+  draw_frame_footprints(cr, v, options.frame_times, L);
   draw_bodies(cr, v, robots, L);
   cairo_restore(cr);
   draw_colour_bar(cr, L);
