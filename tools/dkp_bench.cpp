@@ -358,6 +358,12 @@ BaseRun run_base_points(const World& w, int n, int index, double robot, double c
   return r;
 }
 
+/// One line per world on stderr, so that a long run shows where its time goes.
+void log_base_run(const BaseRun& r, int index) {
+  std::fprintf(stderr, "\nbase points N = %d world %d: %s%s, %lld rounds, %.3f s CPU", r.n, index,
+               r.solved ? "solved" : to_string(r.status), r.budget ? " (budget)" : "", r.iterations, r.cpu);
+}
+
 void report_base_points(const std::vector<BaseRun>& runs, const BaseSettings& settings) {
   std::vector<double> t, cpu, ratio, iterations;
   int solved = 0, unverified = 0;
@@ -473,7 +479,10 @@ int main(int argc, char** argv) {
         }
         runs[m].push_back(run);
       }
-      if (base_points) base_runs.push_back(run_base_points(w, n, i, robot, reference.clearance, moving, base_settings, full_sigma_check));
+      if (base_points) {
+        base_runs.push_back(run_base_points(w, n, i, robot, reference.clearance, moving, base_settings, full_sigma_check));
+        log_base_run(base_runs.back(), i);
+      }
       std::fprintf(stderr, "\rN = %3d world %3d/%d", n, i + 1, worlds);
     }
   std::fprintf(stderr, "\n");
