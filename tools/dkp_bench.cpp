@@ -317,6 +317,7 @@ struct BaseSettings {
   double time_limit = kInfinity;            ///< [s] wall clock per world
   long long max_iterations = 20000;         ///< rounds per world (0: none)
   InitialTrajectory initial = InitialTrajectory::StaticPath;  ///< the A* warm start (initial_path.h) or the straight line
+  bool fallback = true;  ///< if the first attempt fails, try once more from the other initial trajectory
 };
 
 struct BaseRun {
@@ -324,6 +325,7 @@ struct BaseRun {
   PlanStatus status = PlanStatus::NotSolved;
   bool solved = false;      ///< search solved and verify agrees
   bool budget = false;      ///< gave up at BaseSettings::max_iterations
+  bool fallback = false;    ///< the first attempt failed and the other initial trajectory was tried (BaseSettings::fallback)
   long long iterations = 0; ///< PlanStatistics::iterations
   double seconds = 0, cpu = 0, goal_time = 0, line = 0;
   std::string reason;       ///< grid_reason for an unsolved world
@@ -343,14 +345,26 @@ BaseRun run_base_points(const World& w, int n, int index, double robot, double c
   o.initial = settings.initial;
   PlanningProblem problem;
   problem.scene = &scene;
-  const std::clock_t c0 = std::clock();
-  const Solution s = solve(problem, o);
+  std::clock_t c0 = std::clock();
+  Solution s = solve(problem, o);
   r.cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   r.seconds = s.plan.statistics.wall_seconds;
+  r.iterations = s.plan.statistics.iterations;
+  if (!s.solved() && settings.fallback) {
+    // The second attempt from the other initial trajectory, with the same budget: the A* warm
+    // start can lead the search into a detour it does not finish where the straight line does,
+    // and the other way round. Deterministic as the first; counts and CPU add up.
+    o.initial = o.initial == InitialTrajectory::StaticPath ? InitialTrajectory::Straight : InitialTrajectory::StaticPath;
+    c0 = std::clock();
+    s = solve(problem, o);
+    r.cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    r.seconds += s.plan.statistics.wall_seconds;
+    r.iterations += s.plan.statistics.iterations;
+    r.fallback = true;
+  }
   r.status = s.plan.status;
   r.solved = s.solved();
   r.budget = s.plan.statistics.iteration_budget_spent;
-  r.iterations = s.plan.statistics.iterations;
   if (!r.solved && !moving) r.reason = grid_reason(w, robot, clearance, r.goal_time);
   // (a re-check cut by the time limit also ends "not verified", PlanStatus still Solved)
   if (r.status == PlanStatus::Solved && !r.solved && !s.verification.violations.empty())
@@ -360,8 +374,9 @@ BaseRun run_base_points(const World& w, int n, int index, double robot, double c
 
 /// One line per world on stderr, so that a long run shows where its time goes.
 void log_base_run(const BaseRun& r, int index) {
-  std::fprintf(stderr, "\nbase points N = %d world %d: %s%s, %lld rounds, %.3f s CPU", r.n, index,
-               r.solved ? "solved" : to_string(r.status), r.budget ? " (budget)" : "", r.iterations, r.cpu);
+  std::fprintf(stderr, "\nbase points N = %d world %d: %s%s%s, %lld rounds, %.3f s CPU", r.n, index,
+               r.solved ? "solved" : to_string(r.status), r.budget ? " (budget)" : "",
+               r.fallback ? " (second attempt, other initial trajectory)" : "", r.iterations, r.cpu);
 }
 
 void report_base_points(const std::vector<BaseRun>& runs, const BaseSettings& settings) {
@@ -384,7 +399,7 @@ void report_base_points(const std::vector<BaseRun>& runs, const BaseSettings& se
   const Stats st = stats(t), sc = stats(cpu), si = stats(iterations);
   std::cout << "\n## Base-point planner on the same worlds (from rest, at rest at t_goal = ceil(1.5·(d/S+ + S+/A+)), "
                "precision 0.05 m, prismatic step 0.1 m, initial trajectory "
-            << to_string(settings.initial) << ", budget " << settings.max_iterations << " rounds (planTrajectory iterations), wall-clock limit "
+            << to_string(settings.initial) << (settings.fallback ? " (a failed world once more from the other)" : "") << ", budget " << settings.max_iterations << " rounds (planTrajectory iterations), wall-clock limit "
             << settings.time_limit << " s)\n\n| runs | solved (verified) | cpu mean ± sd [s] | cpu median [s] | cpu max [s] "
                "| rounds mean / median / max | wall mean [s] | goal time / line |\n|---|---|---|---|---|---|---|---|\n"
             << std::fixed << std::setprecision(3) << "| " << runs.size() << " | " << solved << " | " << sc.mean << " ± " << sc.sd
@@ -413,6 +428,8 @@ int main(int argc, char** argv) {
   bool moving = false, verify = true;
   std::string plot_path = "bench/dkp-fig9.png";
   app.add_option("--worlds", worlds, "worlds per N (the paper: 100)");
+  int first_world = 0;
+  app.add_option("--first-world", first_world, "index of the first world per N (to re-run one world: --worlds 1)");
   app.add_option("--n", ns, "numbers of obstacles (default 0,10,...,100; moving series: e.g. 0,5,...,20)")->delimiter(',');
   app.add_option("--modes", mode_names, "optimal,greedy,backtracking")->delimiter(',');
   app.add_option("--radius", radius, "obstacle radius [m] (the OCR lost the paper's)");
@@ -433,6 +450,8 @@ int main(int argc, char** argv) {
   app.add_option("--base-time-limit", base_settings.time_limit, "the base-point planner's wall-clock guard per world [s] (default none)");
   app.add_option("--base-iterations", base_settings.max_iterations,
                  "the base-point planner's deterministic budget: planTrajectory rounds per world (0: none)");
+  app.add_flag("--base-fallback,!--no-base-fallback", base_settings.fallback,
+               "a world the first attempt fails is planned once more from the other initial trajectory (default on)");
   app.add_option("--base-initial", base_initial, "the base-point planner's initial trajectory")
       ->check(CLI::IsMember({to_string(InitialTrajectory::Straight), to_string(InitialTrajectory::StaticPath)}));
   CLI11_PARSE(app, argc, argv);
@@ -446,7 +465,7 @@ int main(int argc, char** argv) {
   std::vector<BaseRun> base_runs;
   StageCpu cpu;
   for (int n : ns)
-    for (int i = 0; i < worlds; ++i) {
+    for (int i = first_world; i < first_world + worlds; ++i) {
       const World w = make_world(n, i, radius, robot, reference.clearance, seed, moving, moving_speed);
       double c0 = StageCpu::now();
       const Scene scene = parse_scene(world_xml(w, robot, moving), "world-" + std::to_string(n) + "-" + std::to_string(i) + ".xml",
