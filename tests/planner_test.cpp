@@ -777,6 +777,31 @@ void expect_same_search_path(const PlanResult& a, const PlanResult& b) {
   expect_same_base_points(a, b);
 }
 
+// Issue 16: PlanOptions::max_iterations, the deterministic budget of the base-point study.
+// Fails if the search goes on past the budget, does not say that the budget ended it, takes
+// another path on a second run, or if a budget the search does not reach changes the result.
+TEST(Planner, AnIterationBudgetEndsTheSearchDeterministically) {
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/puma-bottleneck.xml");
+  auto run = [&](long long budget) {
+    auto rater = make_section_rater(scene, 0, scene.parameters);
+    PlanOptions o;
+    o.max_iterations = budget;
+    return plan(scene, 0, *rater, scene.parameters, o);
+  };
+  const PlanResult free = run(0);
+  ASSERT_EQ(free.status, PlanStatus::Solved) << free.message;
+  ASSERT_GE(free.statistics.iterations, 3) << "puma-bottleneck needs several rounds for this test";
+  EXPECT_FALSE(free.statistics.iteration_budget_spent);
+  const PlanResult a = run(2), b = run(2);
+  EXPECT_EQ(a.status, PlanStatus::NotSolved);
+  EXPECT_TRUE(a.statistics.iteration_budget_spent);
+  EXPECT_EQ(a.statistics.iterations, 2);
+  expect_same_search_path(a, b);
+  const PlanResult enough = run(free.statistics.iterations);
+  EXPECT_FALSE(enough.statistics.iteration_budget_spent);
+  expect_same_search_path(free, enough);
+}
+
 /// Puma-star planned with `without` (an extension switched off) and with the default options:
 /// the two results and their raters' statistics.
 struct PumaStarRuns {
