@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "dkp/dkp.h"
+#include "initial_path/initial_path.h"
 #include "io/io.h"
 #include "planner/solve.h"
 #include "verify/verify.h"
@@ -181,6 +182,33 @@ std::string grid_reason(const World& w, double robot, double clearance, double g
   return "";
 }
 
+/// How a moving world is read. The scene reader's σ check (section 4.2) samples each formula
+/// obstacle once per millisecond over the tasks' span, up to 10⁶/(n/10 + 1) samples: over the DKP
+/// task's 1000 s horizon (500 propagations of up to 2 s) that was 1.2 s of CPU per world of 20
+/// moving disks (perf: muparser and sampled_max_speed, 60 % of the process), while planning
+/// took 0.14 s and verify 0.01 s. The bench's motions are exact by construction (make_world: a
+/// constant speed, the triangle wave's bounces keep it, σ declared as that speed·(1 + 10⁻⁹)), so
+/// the check only re-confirms them; 10⁴ samples (one per 0.1 s, the triangle wave's period is at
+/// least 46 s) still would catch a wrong σ of the generator. verify's guarantee between samples
+/// rests on σ, which stays exact.
+ReadOptions world_read_options(bool moving, bool full_sigma_check) {
+  ReadOptions r;
+  if (moving && !full_sigma_check) r.max_sigma_samples = 10000;
+  return r;
+}
+
+/// CPU time [s] of each stage over all worlds (std::clock, one thread).
+struct StageCpu {
+  double read = 0, plan = 0, verify = 0;
+  static double now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+};
+
+void report_stage_cpu(const StageCpu& c, bool moving) {
+  std::cout << std::fixed << std::setprecision(2) << "\nCPU time over all worlds and DKP modes [s] (std::clock): reading the "
+            << (moving ? "moving" : "static") << " worlds " << c.read << ", planning " << c.plan << ", verify " << c.verify
+            << "\n";
+}
+
 struct Run {
   int n = 0;
   DkpStatus status = DkpStatus::Exhausted;
@@ -288,31 +316,61 @@ void plot(const std::vector<std::vector<Run>>& runs, const std::vector<std::stri
 
 // --- The base-point planner on the same worlds (issue 16, item 4) ---
 
+/// How the base-point planner is run on the worlds: a deterministic budget of planTrajectory
+/// rounds (PlanOptions::max_iterations) rather than wall time, so that its counts repeat on a
+/// loaded machine; the wall-clock limit stays only as a guard (infinite by default).
+struct BaseSettings {
+  double time_limit = kInfinity;            ///< [s] wall clock per world
+  long long max_iterations = 20000;         ///< rounds per world (0: none)
+  InitialTrajectory initial = InitialTrajectory::StaticPath;  ///< the A* warm start (initial_path.h) or the straight line
+  bool fallback = true;  ///< if the first attempt fails, try once more from the other initial trajectory
+};
+
 struct BaseRun {
   int n = 0;
   PlanStatus status = PlanStatus::NotSolved;
   bool solved = false;      ///< search solved and verify agrees
+  bool budget = false;      ///< gave up at BaseSettings::max_iterations
+  bool fallback = false;    ///< the first attempt failed and the other initial trajectory was tried (BaseSettings::fallback)
+  long long iterations = 0; ///< PlanStatistics::iterations
   double seconds = 0, cpu = 0, goal_time = 0, line = 0;
   std::string reason;       ///< grid_reason for an unsolved world
   std::string rejected;     ///< the search said solved and verify disagreed: the world and verify's first violation
 };
 
-BaseRun run_base_points(const World& w, int n, int index, double robot, double clearance, bool moving, double time_limit) {
+BaseRun run_base_points(const World& w, int n, int index, double robot, double clearance, bool moving,
+                        const BaseSettings& settings, bool full_sigma_check) {
   BaseRun r;
   r.n = n, r.goal_time = base_point_goal_time(w), r.line = std::hypot(w.gx - w.sx, w.gy - w.sy);
   const Scene scene = parse_scene(world_xml(w, robot, moving, r.goal_time),
-                                  "bp-world-" + std::to_string(n) + "-" + std::to_string(index) + ".xml");
+                                  "bp-world-" + std::to_string(n) + "-" + std::to_string(index) + ".xml", world_read_options(moving, full_sigma_check));
   SolveOptions o;
   o.parameters = scene.parameters;
-  o.parameters.time_limit = time_limit;
+  o.parameters.time_limit = settings.time_limit;
+  o.search.max_iterations = settings.max_iterations;
+  o.initial = settings.initial;
   PlanningProblem problem;
   problem.scene = &scene;
-  const std::clock_t c0 = std::clock();
-  const Solution s = solve(problem, o);
+  std::clock_t c0 = std::clock();
+  Solution s = solve(problem, o);
   r.cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   r.seconds = s.plan.statistics.wall_seconds;
+  r.iterations = s.plan.statistics.iterations;
+  if (!s.solved() && settings.fallback) {
+    // The second attempt from the other initial trajectory, with the same budget: the A* warm
+    // start can lead the search into a detour it does not finish where the straight line does,
+    // and the other way round. Deterministic as the first; counts and CPU add up.
+    o.initial = o.initial == InitialTrajectory::StaticPath ? InitialTrajectory::Straight : InitialTrajectory::StaticPath;
+    c0 = std::clock();
+    s = solve(problem, o);
+    r.cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    r.seconds += s.plan.statistics.wall_seconds;
+    r.iterations += s.plan.statistics.iterations;
+    r.fallback = true;
+  }
   r.status = s.plan.status;
   r.solved = s.solved();
+  r.budget = s.plan.statistics.iteration_budget_spent;
   if (!r.solved && !moving) r.reason = grid_reason(w, robot, clearance, r.goal_time);
   // (a re-check cut by the time limit also ends "not verified", PlanStatus still Solved)
   if (r.status == PlanStatus::Solved && !r.solved && !s.verification.violations.empty())
@@ -320,28 +378,39 @@ BaseRun run_base_points(const World& w, int n, int index, double robot, double c
   return r;
 }
 
-void report_base_points(const std::vector<BaseRun>& runs, double time_limit) {
-  std::vector<double> t, cpu, ratio;
+/// One line per world on stderr, so that a long run shows where its time goes.
+void log_base_run(const BaseRun& r, int index) {
+  std::fprintf(stderr, "\nbase points N = %d world %d: %s%s%s, %lld rounds, %.3f s CPU", r.n, index,
+               r.solved ? "solved" : to_string(r.status), r.budget ? " (budget)" : "",
+               r.fallback ? " (second attempt, other initial trajectory)" : "", r.iterations, r.cpu);
+}
+
+void report_base_points(const std::vector<BaseRun>& runs, const BaseSettings& settings) {
+  std::vector<double> t, cpu, ratio, iterations;
   int solved = 0, unverified = 0;
   std::map<std::string, std::vector<int>> fails;  // class → N of each world
   for (const BaseRun& r : runs) {
-    t.push_back(r.seconds), cpu.push_back(r.cpu);
+    t.push_back(r.seconds), cpu.push_back(r.cpu), iterations.push_back(static_cast<double>(r.iterations));
     if (r.solved) {
       ++solved, ratio.push_back(r.goal_time / r.line);
       continue;
     }
     if (r.status == PlanStatus::Solved) ++unverified;
-    fails[(r.status == PlanStatus::Solved ? std::string("solved, verify rejected") : std::string(to_string(r.status))) +
+    fails[(r.status == PlanStatus::Solved ? std::string("solved, verify rejected")
+           : r.budget                       ? "iteration budget (" + std::to_string(settings.max_iterations) + " rounds) spent"
+                                            : std::string(to_string(r.status))) +
           (r.reason.empty() ? "" : ", " + r.reason)]
         .push_back(r.n);
   }
-  const Stats st = stats(t), sc = stats(cpu);
+  const Stats st = stats(t), sc = stats(cpu), si = stats(iterations);
   std::cout << "\n## Base-point planner on the same worlds (from rest, at rest at t_goal = ceil(1.5·(d/S+ + S+/A+)), "
-               "precision 0.05 m, prismatic step 0.1 m, time limit "
-            << time_limit << " s)\n\n| runs | solved (verified) | wall mean ± sd [s] | median [s] | cpu mean [s] | goal time / line |\n"
-            << "|---|---|---|---|---|---|\n"
-            << std::fixed << std::setprecision(3) << "| " << runs.size() << " | " << solved << " | " << st.mean << " ± " << st.sd
-            << " | " << st.median << " | " << sc.mean << " | " << (ratio.empty() ? 0.0 : stats(ratio).mean) << " |\n\n"
+               "precision 0.05 m, prismatic step 0.1 m, initial trajectory "
+            << to_string(settings.initial) << (settings.fallback ? " (a failed world once more from the other)" : "") << ", budget " << settings.max_iterations << " rounds (planTrajectory iterations), wall-clock limit "
+            << settings.time_limit << " s)\n\n| runs | solved (verified) | cpu mean ± sd [s] | cpu median [s] | cpu max [s] "
+               "| rounds mean / median / max | wall mean [s] | goal time / line |\n|---|---|---|---|---|---|---|---|\n"
+            << std::fixed << std::setprecision(3) << "| " << runs.size() << " | " << solved << " | " << sc.mean << " ± " << sc.sd
+            << " | " << sc.median << " | " << sc.hi << " | " << std::setprecision(0) << si.mean << " / " << si.median << " / "
+            << si.hi << std::setprecision(3) << " | " << st.mean << " | " << (ratio.empty() ? 0.0 : stats(ratio).mean) << " |\n\n"
             << "Unsolved, by status and grid estimate (search solved but verify disagreed: " << unverified << "):\n\n"
             << "| status, grid estimate | worlds | their N |\n|---|---|---|\n";
   for (const auto& [k, v] : fails) {
@@ -365,6 +434,8 @@ int main(int argc, char** argv) {
   bool moving = false, verify = true;
   std::string plot_path = "bench/dkp-fig9.png";
   app.add_option("--worlds", worlds, "worlds per N (the paper: 100)");
+  int first_world = 0;
+  app.add_option("--first-world", first_world, "index of the first world per N (to re-run one world: --worlds 1)");
   app.add_option("--n", ns, "numbers of obstacles (default 0,10,...,100; moving series: e.g. 0,5,...,20)")->delimiter(',');
   app.add_option("--modes", mode_names, "optimal,greedy,backtracking")->delimiter(',');
   app.add_option("--radius", radius, "obstacle radius [m] (the OCR lost the paper's)");
@@ -373,6 +444,8 @@ int main(int argc, char** argv) {
   app.add_flag("--moving", moving, "obstacles move (crossing the world, bouncing off its walls) at 0.2 m/s up to --moving-speed");
   app.add_option("--moving-speed", moving_speed, "largest obstacle speed [m/s] of the moving series");
   app.add_flag("--verify,!--no-verify", verify, "verify every solution (default on)");
+  bool full_sigma_check = false;
+  app.add_flag("--full-sigma-check", full_sigma_check, "read moving worlds with the reader's full σ check (see world_read_options)");
   app.add_option("--plot", plot_path, "Fig. 9-like PNG ('' for none)");
   int directions = -1;
   app.add_option("--directions", directions, "DkpParameters::directions (default: the mode's, 0 = the paper's)");
@@ -382,11 +455,19 @@ int main(int argc, char** argv) {
   app.add_option("--only", only, "only these worlds, as N:index (e.g. 60:17,100:3)")->delimiter(',');
   std::string scenes_dir;
   app.add_option("--write-scenes", scenes_dir, "write each world's DKP scene (world-N-index.xml) into this folder, for tvplan plan");
-  double base_time_limit = 10;
+  BaseSettings base_settings;
   bool base_points = false;
+  std::string base_initial = to_string(base_settings.initial);
   app.add_flag("--base-points", base_points, "also run the base-point planner on every world (from rest; see report)");
-  app.add_option("--base-time-limit", base_time_limit, "the base-point planner's time limit per world [s]");
+  app.add_option("--base-time-limit", base_settings.time_limit, "the base-point planner's wall-clock guard per world [s] (default none)");
+  app.add_option("--base-iterations", base_settings.max_iterations,
+                 "the base-point planner's deterministic budget: planTrajectory rounds per world (0: none)");
+  app.add_flag("--base-fallback,!--no-base-fallback", base_settings.fallback,
+               "a world the first attempt fails is planned once more from the other initial trajectory (default on)");
+  app.add_option("--base-initial", base_initial, "the base-point planner's initial trajectory")
+      ->check(CLI::IsMember({to_string(InitialTrajectory::Straight), to_string(InitialTrajectory::StaticPath)}));
   CLI11_PARSE(app, argc, argv);
+  parse_initial_trajectory(base_initial, base_settings.initial);  // checked by IsMember
 
   std::vector<DkpMode> modes;
   for (const auto& m : mode_names)
@@ -394,12 +475,16 @@ int main(int argc, char** argv) {
   std::vector<std::vector<Run>> runs(modes.size());
   const DkpParameters reference = dkp_parameters(DkpMode::Optimal);
   std::vector<BaseRun> base_runs;
+  StageCpu cpu;
   for (int n : ns)
-    for (int i = 0; i < worlds; ++i) {
+    for (int i = first_world; i < first_world + worlds; ++i) {
       if (!only.empty() && std::find(only.begin(), only.end(), std::to_string(n) + ":" + std::to_string(i)) == only.end())
         continue;
       const World w = make_world(n, i, radius, robot, reference.clearance, seed, moving, moving_speed);
-      const Scene scene = parse_scene(world_xml(w, robot, moving), "world-" + std::to_string(n) + "-" + std::to_string(i) + ".xml");
+      double c0 = StageCpu::now();
+      const Scene scene = parse_scene(world_xml(w, robot, moving), "world-" + std::to_string(n) + "-" + std::to_string(i) + ".xml",
+                                      world_read_options(moving, full_sigma_check));
+      cpu.read += StageCpu::now() - c0;
       if (!scenes_dir.empty())
         write_file_atomically(scenes_dir + "/" + scene.source_file, [&](std::ostream& f) { f << world_xml(w, robot, moving); });
       int enclosed = -1;  // grid_reason, computed once per world when a mode fails
@@ -409,7 +494,9 @@ int main(int argc, char** argv) {
         if (directions >= 0) o.parameters.directions = directions;
         if (paper_only) o.parameters.fallback = false, o.parameters.shortcut = false;
         o.precision = scene.parameters.precision;
+        c0 = StageCpu::now();
         const DkpResult r = plan_dkp(scene, 0, o);
+        cpu.plan += StageCpu::now() - c0;
         Run run;
         run.n = n, run.status = r.status, run.seconds = r.statistics.wall_seconds, run.iterations = r.statistics.iterations;
         run.line = std::hypot(w.gx - w.sx, w.gy - w.sy) / 1.0;
@@ -421,8 +508,10 @@ int main(int argc, char** argv) {
         if (r.status == DkpStatus::Solved) {
           run.duration = r.arrival;
           if (verify) {
+            c0 = StageCpu::now();
             const auto traj = make_dkp_trajectory(scene.robots[0], scene.tasks[0], r.robot, r.pieces);
             run.verified = verify_trajectory(scene, 0, sample_trajectory(*traj, 0.01), scene.parameters.precision).ok;
+            cpu.verify += StageCpu::now() - c0;
           }
         }
         if (r.status != DkpStatus::Solved && r.status != DkpStatus::ProvenInfeasible && !moving) {
@@ -431,7 +520,10 @@ int main(int argc, char** argv) {
         }
         runs[m].push_back(run);
       }
-      if (base_points) base_runs.push_back(run_base_points(w, n, i, robot, reference.clearance, moving, base_time_limit));
+      if (base_points) {
+        base_runs.push_back(run_base_points(w, n, i, robot, reference.clearance, moving, base_settings, full_sigma_check));
+        log_base_run(base_runs.back(), i);
+      }
       std::fprintf(stderr, "\rN = %3d world %3d/%d", n, i + 1, worlds);
     }
   std::fprintf(stderr, "\n");
@@ -527,7 +619,8 @@ int main(int argc, char** argv) {
     }
     std::cout << "\n";
   }
-  if (base_points) report_base_points(base_runs, base_time_limit);
+  report_stage_cpu(cpu, moving);
+  if (base_points) report_base_points(base_runs, base_settings);
   if (!plot_path.empty()) {
     plot(runs, mode_names, ns,
          std::string("DKP computation time against the number of obstacles (") + (moving ? "moving" : "static") + ", cf. Fig. 9)",
