@@ -56,6 +56,16 @@ struct TraversalScratch {
   std::vector<PreparedTriangle> placed;
   std::vector<Eigen::AlignedBox3d> placed_boxes;
   std::vector<double> placed_bounds;
+  /// B's tree nodes placed in A's frame by one descent (R0·axis, R0·centre + T0), each computed
+  /// when first met: a node of B meets many of A's. `node_stamp[j] == descent` marks node j as
+  /// placed by the current descent, so nothing is cleared between descents.
+  struct PlacedNode {
+    Eigen::Matrix3d axis;
+    Eigen::Vector3d centre;
+  };
+  std::vector<PlacedNode> placed_nodes;
+  std::vector<unsigned> node_stamp;
+  unsigned descent = 0;
 };
 }  // namespace detail
 

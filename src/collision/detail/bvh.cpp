@@ -135,6 +135,9 @@ bool boxes_separated(const Eigen::Matrix3d& R, const Vec3& T, const Vec3& a, con
       const double t = std::abs(T[i2] * R(i1, j) - T[i1] * R(i2, j));
       const double r = a[i1] * Bf(i2, j) + a[i2] * Bf(i1, j) + b[j1] * Bf(i, j2) + b[j2] * Bf(i, j1);
       // |L|² = 1 − R_ij² for unit axes; the 2e-6 covers rounding in R (it only enlarges d·|L|).
+      // d·|L| ≥ 0, so t ≤ r decides "no gap" without it: the square root is only taken where
+      // it can matter (the same comparison, so the same answer).
+      if (t <= r) continue;
       const double len = d > 0 ? std::sqrt(std::min(1.0, std::max(0.0, 1 - R(i, j) * R(i, j)) + 2e-6)) : 0;
       if (t > r + d * len) return true;
     }

@@ -187,8 +187,9 @@ template <class F>
 void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
                         TraversalScratch& scratch, F&& f);
 
-/// The general descent: node pairs for which skip(obb_a, obb_b, R0, T0) is true are not
-/// entered (R0, T0 = X_AB); leaves go to leaf(ia, ib, ta, tb) (triangles in A's frame), which
+/// The general descent: node pairs for which skip(obb_a, Rb, cb, eb) is true are not
+/// entered (node b placed in A's frame: axes Rb = R0·axis, centre cb = R0·centre + T0,
+/// half-extents eb; R0, T0 = X_AB); leaves go to leaf(ia, ib, ta, tb) (triangles in A's frame), which
 /// returns false to stop. When A's node is split, second_first(c0, c1) true visits child c1
 /// first (best-first search of section 7.2). `skip` may read state that `leaf` changes.
 template <class Skip, class Leaf, class SecondFirst>
@@ -208,12 +209,20 @@ bool boxes_separated(const Eigen::Matrix3d& R, const Vec3& T, const Vec3& ea, co
 
 // ---- implementation of the template --------------------------------------------------------
 
+/// Relative placement of node b in node a, b already placed in A's model frame (Rb = R0·axis,
+/// cb = R0·centre + T0).
+inline bool placed_nodes_separated(const fcl::OBBd& a, const Eigen::Matrix3d& Rb, const Vec3& cb, const Vec3& eb,
+                                   double d) {
+  const Vec3 t = cb - a.To;
+  return boxes_separated(a.axis.transpose() * Rb, a.axis.transpose() * t, a.extent, eb, d);
+}
+
 /// Relative placement of node b in node a, given X_AB of the models (as FCL's OBB overlap does).
 inline bool nodes_separated(const fcl::OBBd& a, const fcl::OBBd& b, const Eigen::Matrix3d& R0, const Vec3& T0,
                             double d) {
   const Eigen::Matrix3d Rb = R0 * b.axis;
-  const Vec3 t = R0 * b.To + T0 - a.To;
-  return boxes_separated(a.axis.transpose() * Rb, a.axis.transpose() * t, a.extent, b.extent, d);
+  const Vec3 cb = R0 * b.To + T0;
+  return placed_nodes_separated(a, Rb, cb, b.extent, d);
 }
 
 template <class Skip, class Leaf, class SecondFirst>
@@ -223,6 +232,17 @@ void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, Tra
   const Vec3 T0 = X_AB.translation();
   const Bvh& a = *A.bvh;
   const Bvh& b = *B.bvh;
+  // B's nodes placed in A's frame once per descent (TraversalScratch::PlacedNode).
+  const size_t nodes_b = static_cast<size_t>(b.getNumBVs());
+  if (scratch.node_stamp.size() < nodes_b) {
+    scratch.node_stamp.resize(nodes_b, 0);
+    scratch.placed_nodes.resize(nodes_b);
+  }
+  if (++scratch.descent == 0) {  // the stamps wrapped round: start afresh
+    std::fill(scratch.node_stamp.begin(), scratch.node_stamp.end(), 0u);
+    scratch.descent = 1;
+  }
+  const unsigned descent = scratch.descent;
   std::vector<std::pair<int, int>>& stack = scratch.stack;
   stack.clear();
   stack.emplace_back(0, 0);
@@ -231,7 +251,13 @@ void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, Tra
     stack.pop_back();
     const auto& na = a.getBV(i);
     const auto& nb = b.getBV(j);
-    if (skip(na.bv.obb, nb.bv.obb, R0, T0)) continue;
+    TraversalScratch::PlacedNode& placed = scratch.placed_nodes[static_cast<size_t>(j)];
+    if (scratch.node_stamp[static_cast<size_t>(j)] != descent) {
+      placed.axis = R0 * nb.bv.obb.axis;
+      placed.centre = R0 * nb.bv.obb.To + T0;
+      scratch.node_stamp[static_cast<size_t>(j)] = descent;
+    }
+    if (skip(na.bv.obb, placed.axis, placed.centre, nb.bv.obb.extent)) continue;
     // BVNodeBase: first_child < 0 marks a leaf holding primitive −(first_child + 1); inner
     // nodes have children first_child and first_child + 1 (isLeaf / primitiveId / leftChild).
     const bool leaf_a = na.first_child < 0, leaf_b = nb.first_child < 0;
@@ -264,8 +290,8 @@ void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose
                         TraversalScratch& scratch, F&& f) {
   descend(
       A, B, X_AB, scratch,
-      [d](const fcl::OBBd& a, const fcl::OBBd& b, const Eigen::Matrix3d& R0, const Vec3& T0) {
-        return nodes_separated(a, b, R0, T0, d);
+      [d](const fcl::OBBd& a, const Eigen::Matrix3d& Rb, const Vec3& cb, const Vec3& eb) {
+        return placed_nodes_separated(a, Rb, cb, eb, d);
       },
       f, [](const fcl::OBBd&, const fcl::OBBd&) { return false; });
 }

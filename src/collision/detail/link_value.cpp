@@ -141,8 +141,8 @@ void LinkValue::for_each_candidate_pair(const Partner& P, const double& distance
   }
   descend(
       *L_.mesh, *P.mesh, P.X_LB, data_.stack,
-      [&](const fcl::OBBd& a, const fcl::OBBd& b, const Eigen::Matrix3d& R0, const Vec3& T0) {
-        return nodes_separated(a, b, R0, T0, distance);
+      [&](const fcl::OBBd& a, const Eigen::Matrix3d& Rb, const Vec3& cb, const Vec3& eb) {
+        return placed_nodes_separated(a, Rb, cb, eb, distance);
       },
       [&](int ia, int ib, const Triangle&, const Triangle& tb) {
         const PreparedTriangle pb = prepare(tb);
