@@ -270,7 +270,9 @@ bool shapes_free_with_distance(const MeshGeometry& A, const MeshGeometry& B, con
     found = {ia, ib};
     return false;
   };
-  for_each_near_pair(A, B, X_AB, d, scratch, leaf);
+  // A leaf pair goes to the triangle test without its boxes' test: that test is exact and
+  // starts with the triangles' own box gap, as cheap as the boxes' fifteen axes.
+  for_each_near_pair<false>(A, B, X_AB, d, scratch, leaf);
   return free;
 }
 

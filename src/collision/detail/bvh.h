@@ -183,7 +183,8 @@ bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose
 
 /// Calls f(ia, ib, ta, tb) for every triangle pair whose boxes are not separated by d, with
 /// both triangles expressed in A's frame. f returns false to stop the descent early.
-template <class F>
+/// `test_leaf_pairs` false: every pair of leaves whose parents are not separated (see descend).
+template <bool test_leaf_pairs = true, class F>
 void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
                         TraversalScratch& scratch, F&& f);
 
@@ -192,7 +193,9 @@ void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose
 /// half-extents eb; R0, T0 = X_AB); leaves go to leaf(ia, ib, ta, tb) (triangles in A's frame), which
 /// returns false to stop. When A's node is split, second_first(c0, c1) true visits child c1
 /// first (best-first search of section 7.2). `skip` may read state that `leaf` changes.
-template <class Skip, class Leaf, class SecondFirst>
+/// `test_leaf_pairs` false: a pair of two leaves goes to `leaf` without `skip` — for a leaf
+/// test that is exact and starts with bounds as cheap as the boxes' (for_each_near_pair).
+template <bool test_leaf_pairs = true, class Skip, class Leaf, class SecondFirst>
 void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, TraversalScratch& scratch, Skip&& skip,
              Leaf&& leaf, SecondFirst&& second_first);
 
@@ -225,7 +228,7 @@ inline bool nodes_separated(const fcl::OBBd& a, const fcl::OBBd& b, const Eigen:
   return placed_nodes_separated(a, Rb, cb, b.extent, d);
 }
 
-template <class Skip, class Leaf, class SecondFirst>
+template <bool test_leaf_pairs, class Skip, class Leaf, class SecondFirst>
 void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, TraversalScratch& scratch, Skip&& skip,
              Leaf&& leaf, SecondFirst&& second_first) {
   const Eigen::Matrix3d R0 = X_AB.linear();
@@ -251,16 +254,18 @@ void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, Tra
     stack.pop_back();
     const auto& na = a.getBV(i);
     const auto& nb = b.getBV(j);
-    TraversalScratch::PlacedNode& placed = scratch.placed_nodes[static_cast<size_t>(j)];
-    if (scratch.node_stamp[static_cast<size_t>(j)] != descent) {
-      placed.axis = R0 * nb.bv.obb.axis;
-      placed.centre = R0 * nb.bv.obb.To + T0;
-      scratch.node_stamp[static_cast<size_t>(j)] = descent;
-    }
-    if (skip(na.bv.obb, placed.axis, placed.centre, nb.bv.obb.extent)) continue;
     // BVNodeBase: first_child < 0 marks a leaf holding primitive −(first_child + 1); inner
     // nodes have children first_child and first_child + 1 (isLeaf / primitiveId / leftChild).
     const bool leaf_a = na.first_child < 0, leaf_b = nb.first_child < 0;
+    if (test_leaf_pairs || !leaf_a || !leaf_b) {
+      TraversalScratch::PlacedNode& placed = scratch.placed_nodes[static_cast<size_t>(j)];
+      if (scratch.node_stamp[static_cast<size_t>(j)] != descent) {
+        placed.axis = R0 * nb.bv.obb.axis;
+        placed.centre = R0 * nb.bv.obb.To + T0;
+        scratch.node_stamp[static_cast<size_t>(j)] = descent;
+      }
+      if (skip(na.bv.obb, placed.axis, placed.centre, nb.bv.obb.extent)) continue;
+    }
     if (leaf_a && leaf_b) {
       const int ia = -(na.first_child + 1), ib = -(nb.first_child + 1);
       if (!leaf(ia, ib, A.triangle(ia), placed_triangle(B, ib, R0, T0))) return;
@@ -285,10 +290,10 @@ void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, Tra
   }
 }
 
-template <class F>
+template <bool test_leaf_pairs, class F>
 void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
                         TraversalScratch& scratch, F&& f) {
-  descend(
+  descend<test_leaf_pairs>(
       A, B, X_AB, scratch,
       [d](const fcl::OBBd& a, const Eigen::Matrix3d& Rb, const Vec3& cb, const Vec3& eb) {
         return placed_nodes_separated(a, Rb, cb, eb, d);
