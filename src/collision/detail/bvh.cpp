@@ -191,23 +191,33 @@ BoxPairAnswer box_pair_answer(const MeshGeometry& A, const MeshGeometry& B, cons
 
 namespace {
 
-/// max over the bound of e·x, e a unit direction in the body frame: the support function.
-double support(const MeshGeometry::ConvexBound& b, const Vec3& e) {
+/// The bound's projection on the unit direction e (body frame): its centre's e·t and its
+/// half-width r, so that max over the bound of e·x (the support function) is e·t + r, and
+/// that of −e is (−e·t) + r — the same numbers as computing along −e, which only flips signs.
+struct Projection {
+  double centre = 0, radius = 0;
+};
+Projection project(const MeshGeometry::ConvexBound& b, const Vec3& e) {
   const Vec3 l = b.X_BS.linear().transpose() * e;  // e in the shape frame
-  double s = 0;
+  Projection p;
   switch (b.kind) {
-    case Shape::Kind::Box: s = l.cwiseAbs().dot(b.half); break;
-    case Shape::Kind::Cylinder: s = std::abs(l.z()) * b.half.z() + b.half.x() * l.head<2>().norm(); break;
-    case Shape::Kind::Sphere: s = b.half.x() * l.norm(); break;
-    case Shape::Kind::Mesh: return std::numeric_limits<double>::infinity();
+    case Shape::Kind::Box: p.radius = l.cwiseAbs().dot(b.half); break;
+    case Shape::Kind::Cylinder: p.radius = std::abs(l.z()) * b.half.z() + b.half.x() * l.head<2>().norm(); break;
+    case Shape::Kind::Sphere: p.radius = b.half.x() * l.norm(); break;
+    case Shape::Kind::Mesh: p.radius = std::numeric_limits<double>::infinity(); break;
   }
-  return e.dot(b.X_BS.translation()) + s;
+  p.centre = e.dot(b.X_BS.translation());
+  return p;
 }
 
-/// The gap between the projections of a (below) and b (above) on the unit direction e:
-/// a lower bound of the distance of any point of a from any point of b when positive.
-double projection_gap(const MeshGeometry::ConvexBound& a, const MeshGeometry::ConvexBound& b, const Vec3& e) {
-  return -support(b, -e) - support(a, e);
+/// Whether the projections of a (below) and b (above) on the unit direction e are more than
+/// `need` apart — the gap is a lower bound of the distance of any point of a from any point of
+/// b when positive — or, with `both`, also a above and b below (along −e).
+bool projections_apart(const MeshGeometry::ConvexBound& a, const MeshGeometry::ConvexBound& b, const Vec3& e,
+                       double need, bool both = false) {
+  const Projection pa = project(a, e), pb = project(b, e);
+  if (-(-pb.centre + pb.radius) - (pa.centre + pa.radius) > need) return true;
+  return both && -(pb.centre + pb.radius) - (-pa.centre + pa.radius) > need;
 }
 
 }  // namespace
@@ -222,18 +232,18 @@ bool convex_bounds_apart(const MeshGeometry& A, const MeshGeometry& B, const Pos
   const double need = d + kBoxMargin;
   const Vec3 c = b.X_BS.translation() - a.X_BS.translation();
   const double n = c.norm();
-  if (n > 0 && std::isfinite(n) && projection_gap(a, b, c / n) > need) return true;
+  if (n > 0 && std::isfinite(n) && projections_apart(a, b, c / n, need)) return true;
   auto axes_separate = [&](const MeshGeometry::ConvexBound& k) {
     switch (k.kind) {
       case Shape::Kind::Box:
         for (int i = 0; i < 3; ++i) {
           const Vec3 e = k.X_BS.linear().col(i);
-          if (projection_gap(a, b, e) > need || projection_gap(a, b, -e) > need) return true;
+          if (projections_apart(a, b, e, need, true)) return true;
         }
         return false;
       case Shape::Kind::Cylinder: {
         const Vec3 e = k.X_BS.linear().col(2);
-        return projection_gap(a, b, e) > need || projection_gap(a, b, -e) > need;
+        return projections_apart(a, b, e, need, true);
       }
       case Shape::Kind::Sphere:
       case Shape::Kind::Mesh: return false;
