@@ -273,9 +273,9 @@ bool shapes_free_with_distance(const MeshGeometry& A, const MeshGeometry& B, con
     return true;
   }
   bool free = true;
-  auto leaf = [&](int ia, int ib, const Triangle& ta, const Triangle& tb) {
+  auto leaf = [&](int ia, int ib, const Triangle&, const Triangle& tb) {
     ++leaves;
-    if (triangles_farther_than(ta, tb, d)) return true;
+    if (triangles_farther_than(A.prepared[static_cast<size_t>(ia)], tb, d)) return true;
     free = false;
     found = {ia, ib};
     return false;

@@ -386,12 +386,25 @@ bool separated_by_edge_axes(const Triangle& a, const Triangle& b, double d) {
 }
 }  // namespace
 
+namespace {
+/// triangles_farther_than after the box gap: the plane projections, the edge-pair axes, then
+/// the exact distance.
+bool farther_than_beyond_box_gap(const PreparedTriangle& pa, const Triangle& b, double d) {
+  const PreparedTriangle pb = prepare(b);
+  return separated_by_planes(pa, pb, d) || separated_by_edge_axes(pa.t, b, d) || triangle_distance(pa, pb) > d;
+}
+}  // namespace
+
 bool triangles_farther_than(const Triangle& a, const Triangle& b, double d) {
   // Cheap sound bounds first (box gap, plane projections, edge-pair axes), which decide most
   // leaf pairs of a tree descent; the exact distance the rest.
   if (separated_by_box_gap(a, b, d)) return true;
-  const PreparedTriangle pa = prepare(a), pb = prepare(b);
-  return separated_by_planes(pa, pb, d) || separated_by_edge_axes(a, b, d) || triangle_distance(pa, pb) > d;
+  return farther_than_beyond_box_gap(prepare(a), b, d);
+}
+
+bool triangles_farther_than(const PreparedTriangle& a, const Triangle& b, double d) {
+  if (separated_by_box_gap(a.t, b, d)) return true;
+  return farther_than_beyond_box_gap(a, b, d);
 }
 
 double distance_to_intersection(const Vec3& p, const TriangleIntersection& x) {

@@ -68,6 +68,8 @@ bool separated_by_planes(const PreparedTriangle& a, const PreparedTriangle& b, d
 /// True if the distance of a and b is greater than d ≥ 0 [m]: cheap plane tests first (the
 /// first two of the seventeen projections of section 7.2), the exact distance only if needed.
 bool triangles_farther_than(const Triangle& a, const Triangle& b, double d);
+/// The same with a already prepared (a body's own triangles: MeshGeometry::prepared).
+bool triangles_farther_than(const PreparedTriangle& a, const Triangle& b, double d);
 
 /// Distance from p to the closest point of an intersection (segment or coplanar polygon) [m].
 double distance_to_intersection(const Vec3& p, const TriangleIntersection& x);
