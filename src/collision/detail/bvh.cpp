@@ -135,6 +135,9 @@ bool boxes_separated(const Eigen::Matrix3d& R, const Vec3& T, const Vec3& a, con
       const double t = std::abs(T[i2] * R(i1, j) - T[i1] * R(i2, j));
       const double r = a[i1] * Bf(i2, j) + a[i2] * Bf(i1, j) + b[j1] * Bf(i, j2) + b[j2] * Bf(i, j1);
       // |L|² = 1 − R_ij² for unit axes; the 2e-6 covers rounding in R (it only enlarges d·|L|).
+      // d·|L| ≥ 0, so t ≤ r decides "no gap" without it: the square root is only taken where
+      // it can matter (the same comparison, so the same answer).
+      if (t <= r) continue;
       const double len = d > 0 ? std::sqrt(std::min(1.0, std::max(0.0, 1 - R(i, j) * R(i, j)) + 2e-6)) : 0;
       if (t > r + d * len) return true;
     }
@@ -188,23 +191,33 @@ BoxPairAnswer box_pair_answer(const MeshGeometry& A, const MeshGeometry& B, cons
 
 namespace {
 
-/// max over the bound of e·x, e a unit direction in the body frame: the support function.
-double support(const MeshGeometry::ConvexBound& b, const Vec3& e) {
+/// The bound's projection on the unit direction e (body frame): its centre's e·t and its
+/// half-width r, so that max over the bound of e·x (the support function) is e·t + r, and
+/// that of −e is (−e·t) + r — the same numbers as computing along −e, which only flips signs.
+struct Projection {
+  double centre = 0, radius = 0;
+};
+Projection project(const MeshGeometry::ConvexBound& b, const Vec3& e) {
   const Vec3 l = b.X_BS.linear().transpose() * e;  // e in the shape frame
-  double s = 0;
+  Projection p;
   switch (b.kind) {
-    case Shape::Kind::Box: s = l.cwiseAbs().dot(b.half); break;
-    case Shape::Kind::Cylinder: s = std::abs(l.z()) * b.half.z() + b.half.x() * l.head<2>().norm(); break;
-    case Shape::Kind::Sphere: s = b.half.x() * l.norm(); break;
-    case Shape::Kind::Mesh: return std::numeric_limits<double>::infinity();
+    case Shape::Kind::Box: p.radius = l.cwiseAbs().dot(b.half); break;
+    case Shape::Kind::Cylinder: p.radius = std::abs(l.z()) * b.half.z() + b.half.x() * l.head<2>().norm(); break;
+    case Shape::Kind::Sphere: p.radius = b.half.x() * l.norm(); break;
+    case Shape::Kind::Mesh: p.radius = std::numeric_limits<double>::infinity(); break;
   }
-  return e.dot(b.X_BS.translation()) + s;
+  p.centre = e.dot(b.X_BS.translation());
+  return p;
 }
 
-/// The gap between the projections of a (below) and b (above) on the unit direction e:
-/// a lower bound of the distance of any point of a from any point of b when positive.
-double projection_gap(const MeshGeometry::ConvexBound& a, const MeshGeometry::ConvexBound& b, const Vec3& e) {
-  return -support(b, -e) - support(a, e);
+/// Whether the projections of a (below) and b (above) on the unit direction e are more than
+/// `need` apart — the gap is a lower bound of the distance of any point of a from any point of
+/// b when positive — or, with `both`, also a above and b below (along −e).
+bool projections_apart(const MeshGeometry::ConvexBound& a, const MeshGeometry::ConvexBound& b, const Vec3& e,
+                       double need, bool both = false) {
+  const Projection pa = project(a, e), pb = project(b, e);
+  if (-(-pb.centre + pb.radius) - (pa.centre + pa.radius) > need) return true;
+  return both && -(pb.centre + pb.radius) - (-pa.centre + pa.radius) > need;
 }
 
 }  // namespace
@@ -219,18 +232,18 @@ bool convex_bounds_apart(const MeshGeometry& A, const MeshGeometry& B, const Pos
   const double need = d + kBoxMargin;
   const Vec3 c = b.X_BS.translation() - a.X_BS.translation();
   const double n = c.norm();
-  if (n > 0 && std::isfinite(n) && projection_gap(a, b, c / n) > need) return true;
+  if (n > 0 && std::isfinite(n) && projections_apart(a, b, c / n, need)) return true;
   auto axes_separate = [&](const MeshGeometry::ConvexBound& k) {
     switch (k.kind) {
       case Shape::Kind::Box:
         for (int i = 0; i < 3; ++i) {
           const Vec3 e = k.X_BS.linear().col(i);
-          if (projection_gap(a, b, e) > need || projection_gap(a, b, -e) > need) return true;
+          if (projections_apart(a, b, e, need, true)) return true;
         }
         return false;
       case Shape::Kind::Cylinder: {
         const Vec3 e = k.X_BS.linear().col(2);
-        return projection_gap(a, b, e) > need || projection_gap(a, b, -e) > need;
+        return projections_apart(a, b, e, need, true);
       }
       case Shape::Kind::Sphere:
       case Shape::Kind::Mesh: return false;
@@ -260,14 +273,16 @@ bool shapes_free_with_distance(const MeshGeometry& A, const MeshGeometry& B, con
     return true;
   }
   bool free = true;
-  auto leaf = [&](int ia, int ib, const Triangle& ta, const Triangle& tb) {
+  auto leaf = [&](int ia, int ib, const Triangle&, const Triangle& tb) {
     ++leaves;
-    if (triangles_farther_than(ta, tb, d)) return true;
+    if (triangles_farther_than(A.prepared[static_cast<size_t>(ia)], tb, d)) return true;
     free = false;
     found = {ia, ib};
     return false;
   };
-  for_each_near_pair(A, B, X_AB, d, scratch, leaf);
+  // A leaf pair goes to the triangle test without its boxes' test: that test is exact and
+  // starts with the triangles' own box gap, as cheap as the boxes' fifteen axes.
+  for_each_near_pair<false>(A, B, X_AB, d, scratch, leaf);
   return free;
 }
 
