@@ -38,3 +38,7 @@ target_link_libraries(dkp_bench PRIVATE tvplan_core CLI11::CLI11 PkgConfig::CAIR
 # Issue 17: the schedule lower bound at several grid resolutions (tools/bench-time quotes it).
 add_executable(schedule_bound_bench ${CMAKE_CURRENT_SOURCE_DIR}/schedule_bound_bench.cpp)
 target_link_libraries(schedule_bound_bench PRIVATE tvplan_core CLI11::CLI11)
+
+# Issue 17: the energy of hand-made base-point paths (README, optimisation paragraph).
+add_executable(energy_paths ${CMAKE_CURRENT_SOURCE_DIR}/energy_paths.cpp)
+target_link_libraries(energy_paths PRIVATE tvplan_core)

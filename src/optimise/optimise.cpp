@@ -115,8 +115,11 @@ class Optimiser {
   }
 
   std::vector<double> values(const BasePointTrajectory& bp, SampledTrajectory* samples_out = nullptr) const {
+    return values_at(bp, so_.sample_dt, samples_out);
+  }
+  std::vector<double> values_at(const BasePointTrajectory& bp, double dt, SampledTrajectory* samples_out = nullptr) const {
     const auto trajectory = make_robot_trajectory(so_.parameters.trajectory_type, bp, robot_);
-    SampledTrajectory s = sample_trajectory(*trajectory, so_.sample_dt);
+    SampledTrajectory s = sample_trajectory(*trajectory, dt);
     add_efforts(robot_, scene_.gravity, s);
     std::vector<double> v = criterion_values(scene_, task_index_, problem_.moving_bodies, s, bp, o_.criteria, o_.clearance);
     if (samples_out) *samples_out = std::move(s);
@@ -144,6 +147,11 @@ class Optimiser {
   }
   /// The candidates of one pass at step scale `scale`, in order.
   std::vector<BasePointTrajectory> candidates(const BasePointTrajectory& bp, double scale) const;
+
+  /// Global moves (before the local search): the corner paths from the first to the last base
+  /// point, ranked on coarse samples; the best feasible one that lowers the criterion is taken.
+  void global_moves(BasePointTrajectory& current, double& c_current, std::vector<double>& v_current,
+                    OptimiseResult& r, const TerminationCondition& stop);
 
   OptimiseResult run(const Solution& feasible);
 
@@ -204,6 +212,86 @@ std::vector<BasePointTrajectory> Optimiser::candidates(const BasePointTrajectory
   return out;
 }
 
+/// The ordered set partitions of `items` (every way to move them in groups one after another):
+/// 1, 3, 13, 75, 541 of them for 1–5 items.
+void ordered_partitions(const std::vector<int>& items, std::vector<std::vector<int>>& prefix,
+                        std::vector<std::vector<std::vector<int>>>& out) {
+  if (items.empty()) {
+    out.push_back(prefix);
+    return;
+  }
+  const size_t n = items.size();
+  for (unsigned mask = 1; mask < (1u << n); ++mask) {  // the first group: any non-empty subset
+    std::vector<int> group, rest;
+    for (size_t i = 0; i < n; ++i) ((mask >> i) & 1u ? group : rest).push_back(items[i]);
+    prefix.push_back(group);
+    ordered_partitions(rest, prefix, out);
+    prefix.pop_back();
+  }
+}
+
+void Optimiser::global_moves(BasePointTrajectory& current, double& c_current, std::vector<double>& v_current,
+                             OptimiseResult& r, const TerminationCondition& stop) {
+  // Why (README, optimisation): the joints' work depends on which joints move while others
+  // hold the arm folded or stretched; the local steps around the planned path do not reach
+  // that. A corner path moves groups of dimensions from start to goal one group after the
+  // other, the groups' sections of equal length. Not for vias (their times are fixed) and only
+  // for at most five moving dimensions (541 orders).
+  if (!fixed_.empty() || current.points.size() < 2) return;
+  const BasePoint& a = current.points.front();
+  const BasePoint& b = current.points.back();
+  std::vector<int> moving;
+  for (int d = 0; d < robot_.num_dofs(); ++d)
+    if (std::abs(b.q[d] - a.q[d]) > 1e-9) moving.push_back(d);
+  if (moving.empty() || moving.size() > 5) return;
+  std::vector<std::vector<int>> prefix;
+  std::vector<std::vector<std::vector<int>>> orders;
+  ordered_partitions(moving, prefix, orders);
+  // Ranked on about 100 samples over the whole task (the criterion's order, not its value; the
+  // candidate taken is rated on the output's samples).
+  const double coarse_dt = std::max(so_.sample_dt, (b.t - a.t) / 100);
+  struct Ranked {
+    double coarse;
+    size_t index;
+    BasePointTrajectory bp;
+  };
+  std::vector<Ranked> ranked;
+  for (size_t k = 0; k < orders.size(); ++k) {
+    if (stop() || out_of_candidates(r)) return;
+    const std::vector<std::vector<int>>& groups = orders[k];
+    const size_t m = groups.size();
+    BasePointTrajectory c = current;
+    c.points.assign(1, a);
+    Eigen::VectorXd q = a.q;
+    for (size_t g = 0; g + 1 < m; ++g) {
+      for (int d : groups[g]) q[d] = b.q[d];
+      c.points.push_back(BasePoint{q, a.t + (b.t - a.t) * static_cast<double>(g + 1) / static_cast<double>(m)});
+    }
+    c.points.push_back(b);
+    if (m > 1 && (b.t - a.t) / static_cast<double>(m) < so_.parameters.time_distance) continue;
+    ++r.candidates;
+    ranked.push_back(Ranked{weighted(values_at(c, coarse_dt)), k, std::move(c)});
+  }
+  std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& x, const Ranked& y) { return x.coarse < y.coarse; });
+  for (Ranked& c : ranked) {
+    if (stop()) return;
+    if (!(c.coarse < c_current)) return;  // ranked: no later one is better on the coarse samples
+    // Feasibility first: most of the best-ranked collide, and the rating stops at the first hit.
+    ++r.rated;
+    if (!is_feasible(c.bp)) {
+      ++r.infeasible;
+      continue;
+    }
+    const std::vector<double> v = values(c.bp);
+    const double w = weighted(v);
+    if (!(w < c_current - 1e-9 * (1 + c_current))) continue;
+    current = std::move(c.bp), c_current = w, v_current = v;
+    ++r.accepted, ++r.global_accepted;
+    if (o_.keep_history) r.history.push_back(current);
+    return;
+  }
+}
+
 OptimiseResult Optimiser::run(const Solution& feasible) {
   const Clock::time_point t0 = Clock::now();
   const TerminationCondition stop =
@@ -215,6 +303,7 @@ OptimiseResult Optimiser::run(const Solution& feasible) {
   double c_current = weighted(start_);
   r.weighted_before = c_current;
   std::vector<double> v_current = start_;
+  global_moves(current, c_current, v_current, r, stop);
   double scale = 1;
   while (true) {
     if (c_current <= o_.bound + 1e-12) { r.stopped_by = "bound"; break; }

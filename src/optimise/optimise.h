@@ -4,7 +4,9 @@
 //
 // The dissertation rates optimisation criteria only once every mandatory rating is zero and
 // searches on until they reach the optimisation bound c_o. optimise() does that as a phase of
-// its own after solve(): a first-improvement local search on the base points of the feasible
+// its own after solve(): first global moves (the corner paths from start to goal that move
+// groups of dimensions one after another, ranked on coarse samples, the best feasible taken),
+// then a first-improvement local search on the base points of the feasible
 // solution (move one coordinate of an inner base point by ±λ, shift its time by ±λ_t, delete it,
 // insert one in a section's middle — or, for `time`, the goal configuration there), halving λ
 // when a whole pass improves nothing. A candidate is taken only if the weighted criterion falls
@@ -66,6 +68,7 @@ struct OptimiseResult {
   long long rated = 0;                 ///< of those rated for feasibility (the criterion fell)
   long long infeasible = 0;            ///< of those refused: a mandatory rating was not zero
   long long accepted = 0;
+  long long global_accepted = 0;       ///< of those accepted, corner paths (global moves)
   std::string stopped_by;              ///< "bound", "budget", "candidates", "no improvement", "termination"
   double seconds = 0;                  ///< [s] search and re-check
   bool reverted = false;               ///< the best failed the re-check and the input was kept
