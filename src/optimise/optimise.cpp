@@ -133,6 +133,11 @@ class Optimiser {
     }
     return c;
   }
+  /// About 100 samples over the whole trajectory, never finer than the output's: candidates are
+  /// ranked and screened on them, the one taken is rated on the output's samples.
+  double coarse_sample_dt(const BasePointTrajectory& bp) const {
+    return std::max(so_.sample_dt, (bp.points.back().t - bp.points.front().t) / 100);
+  }
   bool is_feasible(const BasePointTrajectory& bp) {
     const auto trajectory = make_robot_trajectory(so_.parameters.trajectory_type, bp, robot_);
     const RatingBound any = RatingBound::ceiling(0);
@@ -249,7 +254,7 @@ void Optimiser::global_moves(BasePointTrajectory& current, double& c_current, st
   ordered_partitions(moving, prefix, orders);
   // Ranked on about 100 samples over the whole task (the criterion's order, not its value; the
   // candidate taken is rated on the output's samples).
-  const double coarse_dt = std::max(so_.sample_dt, (b.t - a.t) / 100);
+  const double coarse_dt = coarse_sample_dt(current);
   struct Ranked {
     double coarse;
     size_t index;
@@ -304,6 +309,8 @@ OptimiseResult Optimiser::run(const Solution& feasible) {
   r.weighted_before = c_current;
   std::vector<double> v_current = start_;
   global_moves(current, c_current, v_current, r, stop);
+  const double coarse_dt = coarse_sample_dt(current);
+  double coarse_current = weighted(values_at(current, coarse_dt));
   double scale = 1;
   while (true) {
     if (c_current <= o_.bound + 1e-12) { r.stopped_by = "bound"; break; }
@@ -313,6 +320,9 @@ OptimiseResult Optimiser::run(const Solution& feasible) {
     for (BasePointTrajectory& c : candidates(current, scale)) {
       if (stop() || out_of_candidates(r)) break;
       ++r.candidates;
+      // Cheap first: the criterion on the coarse samples must fall, then the exact one.
+      const double coarse = weighted(values_at(c, coarse_dt));
+      if (!(coarse < coarse_current - 1e-9 * (1 + coarse_current))) continue;
       const std::vector<double> v = values(c);
       const double w = weighted(v);
       if (!(w < c_current - 1e-9 * (1 + c_current))) continue;
@@ -321,6 +331,7 @@ OptimiseResult Optimiser::run(const Solution& feasible) {
         ++r.infeasible;
         continue;
       }
+      coarse_current = coarse;
       current = std::move(c), c_current = w, v_current = v, improved = true;
       ++r.accepted;
       if (o_.keep_history) r.history.push_back(current);
