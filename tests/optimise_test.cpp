@@ -63,5 +63,28 @@ TEST(Optimise, NeverAcceptsAnInfeasibleTrajectory) {
   EXPECT_FALSE(r.reverted);
 }
 
+// The global moves (corner paths from start to goal) reach a path the local steps do not: on
+// industrial-loading the planned path's 13.45 J of joint work falls by more than 15 % with the
+// 75 corner paths and a few local candidates (bounded by count, not time); the result verifies.
+TEST(Optimise, GlobalMovesLowerTheIndustrialEnergy) {
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/industrial-loading.xml");
+  SolveOptions so;
+  so.parameters = scene.parameters;
+  const PlanningProblem problem{&scene, 0, {}};
+  const Solution feasible = solve(problem, so);
+  ASSERT_TRUE(feasible.solved());
+  OptimiseOptions o;
+  o.criteria = parse_criteria("energy");
+  o.budget = 1e6;  // the candidate count bounds it
+  o.max_candidates = 80;
+  const OptimiseResult r = optimise(problem, so, feasible, o);
+  EXPECT_GE(r.global_accepted, 1);
+  EXPECT_GT(r.infeasible, 0);  // the best-ranked corner paths run into the guard panels
+  EXPECT_LT(r.after[0], 0.85 * r.before[0]) << r.before[0] << " -> " << r.after[0];
+  EXPECT_TRUE(r.solution.solved());
+  EXPECT_TRUE(r.solution.verification.ok);
+  EXPECT_FALSE(r.reverted);
+}
+
 }  // namespace
 }  // namespace tvplan
