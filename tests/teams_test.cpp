@@ -17,6 +17,7 @@
 #include "check/check.h"
 #include "collision/collision.h"
 #include "io/io.h"
+#include "kinematics/kinematics.h"
 #include "render/render.h"
 #include "teams/teams.h"
 #include "test_files.h"
@@ -264,6 +265,34 @@ TEST(Teams, RobotsOnACycleAreSearchedTheRestKeepTheirOrder) {
   EXPECT_TRUE(none.r2.empty());
 }
 
+// Fails if a start constrains the order where the team rule makes it no obstacle, or misses where
+// it does (priority_constraints). In cyclic-corridor.xml r1 (member 0) starts at the north end of
+// the middle corridor, where r3 (member 2) passes: under the revised rule r3 planned first must go
+// round the resting r1, so r1 > r3; under seed 001's rule, with every start time at 0 s, a start
+// blocks no one (section 3.2's goal constraints only), until r1 is given a start time after r3
+// has passed it.
+TEST(Teams, AStartConstrainsTheOrderOnlyWhereTheTeamRuleMakesItBlock) {
+  Scene scene = load_scene(source_path("scenes/teams/cyclic-corridor.xml"));
+  const TeamProblem problem{&scene, {0, 1, 2, 3}};
+  PlanCache cache;
+  const auto alone = plan_independently(problem, quick(scene, TeamRule::Seed001), cache);
+  for (const auto& plan : alone) ASSERT_TRUE(plan->solved()) << status_text(*plan);
+  auto has = [](const std::vector<PriorityConstraint>& c, PriorityConstraint x) {
+    return std::find(c.begin(), c.end(), x) != c.end();
+  };
+  const auto revised = priority_constraints(problem, alone, 0.6, TeamRule::Revised);
+  const auto seed001 = priority_constraints(problem, alone, 0.6, TeamRule::Seed001);
+  EXPECT_TRUE(has(revised, {0, 2}));
+  EXPECT_FALSE(has(seed001, {0, 2}));
+  EXPECT_FALSE(seed001.empty());  // the goal constraints stay
+  EXPECT_LT(seed001.size(), revised.size());
+  for (const PriorityConstraint& c : seed001) EXPECT_TRUE(has(revised, c)) << c.higher << " > " << c.lower;
+  // r1 waits at its start until just before r3's goal time: r3 passes it while it rests there.
+  scene.tasks[0].t_start = scene.tasks[2].t_goal - 0.1;
+  scene.tasks[0].t_goal = scene.tasks[0].t_start + 20;
+  EXPECT_TRUE(has(priority_constraints(problem, alone, 0.6, TeamRule::Seed001), {0, 2}));
+}
+
 // Fails if the search or the plans depend on anything but the seed: two runs of the randomised
 // search write the same bytes for every robot.
 TEST(Teams, TheSameSeedGivesByteIdenticalFilesForEveryRobot) {
@@ -492,6 +521,54 @@ TEST(TeamPictures, ThePathsPictureShowsEachPathInTimeColoursAndTheObstacles) {
   const auto block = L.to_px(1.95, 1.95);
   EXPECT_EQ(chroma(pic.at(block[0], block[1])), 0);
   EXPECT_LT(pic.at(block[0], block[1])[0], 230);  // grey, not the white background
+}
+
+// Issue 16: a robot of more than two dimensions on a <planar_base> gets the top view too. Fails
+// if the path is not the base's (the reference point must be the platform, not the forearm), if
+// the footprint at a frame time leaves out the arm (its forearm stretches 0.5–0.65 m from the
+// base, off the path's band), or if a moving obstacle is not drawn at the frame times (the person
+// at t = 7 s stands where none of the six default instants puts it).
+TEST(TopView, AMobileManipulatorShowsItsFootprintAtTheFrameTimes) {
+  const Scene scene = load_scene(source_path("scenes/mobile/mobile-manipulator.xml"));
+  const RobotModel& robot = scene.robots[0];
+  ASSERT_EQ(robot.num_dofs(), 6);
+  ASSERT_TRUE(has_top_view(robot));
+  ASSERT_FALSE(is_planar_robot(robot));
+  // The base drives east along y = 0.3 from x = −3.5 to 0 in 14 s; the arm stretched level
+  // across the lane (turret, shoulder and elbow 0) all the way.
+  SampledTrajectory s;
+  for (int i = 0; i <= 140; ++i) {
+    const double t = 0.1 * i;
+    Eigen::VectorXd q(6);
+    q << -3.5 + 3.5 * t / 14, 0.3, 0, 0, 0, 0;
+    s.t.push_back(t);
+    s.states.push_back(TrajectoryState{q, Eigen::VectorXd(), Eigen::VectorXd()});
+  }
+  const RobotMotionView view{&robot, &s};
+  TeamPathsOptions with, without;
+  with.frame_times = {0, 7, 14};
+  const std::string a = (out_dir() / "top-frames.png").string(), b = (out_dir() / "top-plain.png").string();
+  const TeamPathsLayout La = render_team_paths(scene, {view}, with, a);
+  const TeamPathsLayout Lb = render_team_paths(scene, {view}, without, b);
+  ASSERT_EQ(La.frame_positions.size(), 1u);
+  ASSERT_EQ(La.frame_positions[0].size(), 3u);
+  EXPECT_NEAR(La.frame_positions[0][1].x(), -1.75, 1e-9);
+  EXPECT_NEAR(La.frame_positions[0][1].y(), 0.3, 1e-9);
+  EXPECT_NEAR(La.paths[0].front().x(), -3.5, 1e-9);
+  const Pixels pa = read_png(a), pb = read_png(b);
+  auto background = [](const std::array<int, 3>& c) { return c[0] > 245 && c[1] > 245 && c[2] > 245; };
+  // The forearm's centre at t = 7 s, by forward kinematics (0.15 m along the link's x).
+  KinematicsData data = make_kinematics_data(robot);
+  forward_kinematics(robot, configuration_at(s, 7), data);
+  const Eigen::Vector3d arm = data.X_WL[static_cast<size_t>(robot.num_links() - 1)] * Eigen::Vector3d(0.15, 0, 0);
+  ASSERT_GT(std::hypot(arm.x() + 1.75, arm.y() - 0.3), 0.45);  // off the base's disk (0.35 m)
+  ASSERT_GT(std::abs(arm.y() - 0.3), 0.1);                       // and off the path's band
+  const auto arm_a = La.to_px(arm.x(), arm.y()), arm_b = Lb.to_px(arm.x(), arm.y());
+  EXPECT_FALSE(background(pa.at(arm_a[0], arm_a[1]))) << "the forearm at t = 7 s";
+  EXPECT_TRUE(background(pb.at(arm_b[0], arm_b[1]))) << "no footprint without frame times";
+  const auto person_a = La.to_px(-2.2, -3 + 0.7 * 7), person_b = Lb.to_px(-2.2, -3 + 0.7 * 7);
+  EXPECT_FALSE(background(pa.at(person_a[0], person_a[1]))) << "the person at t = 7 s";
+  EXPECT_TRUE(background(pb.at(person_b[0], person_b[1]))) << "the person at the six default instants";
 }
 
 // Fails if the constraint graph does not ring the robots on a cycle (and only them) or does

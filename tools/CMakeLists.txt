@@ -42,3 +42,11 @@ target_link_libraries(schedule_bound_bench PRIVATE tvplan_core CLI11::CLI11)
 # Issue 17: the energy of hand-made base-point paths (README, optimisation paragraph).
 add_executable(energy_paths ${CMAKE_CURRENT_SOURCE_DIR}/energy_paths.cpp)
 target_link_libraries(energy_paths PRIVATE tvplan_core)
+
+# The space-time oracle and peer (issue 21 item 1, issue 17 item 5): OMPL's RRTConnect over
+# (q, t), forward in time within the speed limits. Built with the OMPL peer.
+if(TVPLAN_OMPL_PEER)
+  add_executable(ompl_spacetime ${CMAKE_CURRENT_SOURCE_DIR}/ompl_spacetime.cpp)
+  target_include_directories(ompl_spacetime PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(ompl_spacetime PRIVATE tvplan_core CLI11::CLI11 ${OMPL_LIBRARIES})
+endif()
