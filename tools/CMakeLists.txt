@@ -39,6 +39,10 @@ target_link_libraries(dkp_bench PRIVATE tvplan_core CLI11::CLI11 PkgConfig::CAIR
 add_executable(schedule_bound_bench ${CMAKE_CURRENT_SOURCE_DIR}/schedule_bound_bench.cpp)
 target_link_libraries(schedule_bound_bench PRIVATE tvplan_core CLI11::CLI11)
 
+# Issue 17: the energy of hand-made base-point paths (README, optimisation paragraph).
+add_executable(energy_paths ${CMAKE_CURRENT_SOURCE_DIR}/energy_paths.cpp)
+target_link_libraries(energy_paths PRIVATE tvplan_core)
+
 # The space-time oracle and peer (issue 21 item 1, issue 17 item 5): OMPL's RRTConnect over
 # (q, t), forward in time within the speed limits. Built with the OMPL peer.
 if(TVPLAN_OMPL_PEER)
