@@ -8,6 +8,7 @@
 
 #include "dynamics/dynamics.h"
 #include "io/io.h"
+#include "optimise/optimise.h"
 #include "rating/rating.h"
 #include "trajectory/differential_drive.h"
 #include "trajectory/trajectory.h"
@@ -27,18 +28,15 @@ int main(int argc, char** argv) {
     const auto trajectory = make_robot_trajectory(scene.parameters.trajectory_type, bp, robot);
     SampledTrajectory s = sample_trajectory(*trajectory, 0.01);
     add_efforts(robot, scene.gravity, s);
-    std::vector<double> work(static_cast<size_t>(robot.num_joints()), 0.0), net(work.size(), 0.0);
+    const JointWork w = joint_work(robot, s);
+    const std::vector<double>& work = w.absolute;
+    const std::vector<double>& net = w.net;
     double peak = 0;
-    for (size_t i = 1; i < s.t.size(); ++i) {
-      const double dt = s.t[i] - s.t[i - 1];
+    for (size_t i = 1; i < s.t.size(); ++i)
       for (int j = 0; j < robot.num_joints(); ++j) {
         const Joint& joint = robot.joints[static_cast<size_t>(j)];
-        auto power = [&](size_t k) { return s.effort[k][j] * joint.dep_a * s.states[k].qd[joint.dof]; };
-        work[static_cast<size_t>(j)] += 0.5 * dt * (std::abs(power(i - 1)) + std::abs(power(i)));
-        net[static_cast<size_t>(j)] += 0.5 * dt * (power(i - 1) + power(i));
         if (std::isfinite(joint.max_effort)) peak = std::max(peak, std::abs(s.effort[i][j]) / joint.max_effort);
       }
-    }
     bool feasible = true;
     for (int k = 0; k < trajectory->num_sections() && feasible; ++k) {
       const SectionRating r = rater->rate_section(*trajectory, k, SafetyDistances::Exact, RatingBound::ceiling(0));

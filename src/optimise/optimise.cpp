@@ -24,15 +24,7 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 
 double energy(const RobotModel& robot, const SampledTrajectory& s) {
   double e = 0;
-  for (size_t i = 1; i < s.t.size(); ++i) {
-    const double dt = s.t[i] - s.t[i - 1];
-    for (int j = 0; j < robot.num_joints(); ++j) {
-      const Joint& joint = robot.joints[static_cast<size_t>(j)];
-      // Trapezoidal rule over the interval; the joint moves at a·q̇ of its dimension.
-      auto power = [&](size_t k) { return std::abs(s.effort[k][j] * joint.dep_a * s.states[k].qd[joint.dof]); };
-      e += 0.5 * dt * (power(i - 1) + power(i));
-    }
-  }
+  for (double w : joint_work(robot, s).absolute) e += w;
   return e;
 }
 
@@ -366,6 +358,21 @@ OptimiseResult Optimiser::run(const Solution& feasible) {
 }
 
 }  // namespace
+
+JointWork joint_work(const RobotModel& robot, const SampledTrajectory& s) {
+  JointWork w{std::vector<double>(static_cast<size_t>(robot.num_joints()), 0.0),
+              std::vector<double>(static_cast<size_t>(robot.num_joints()), 0.0)};
+  for (size_t i = 1; i < s.t.size(); ++i) {
+    const double dt = s.t[i] - s.t[i - 1];
+    for (int j = 0; j < robot.num_joints(); ++j) {
+      const Joint& joint = robot.joints[static_cast<size_t>(j)];
+      auto power = [&](size_t k) { return s.effort[k][j] * joint.dep_a * s.states[k].qd[joint.dof]; };
+      w.absolute[static_cast<size_t>(j)] += 0.5 * dt * (std::abs(power(i - 1)) + std::abs(power(i)));
+      w.net[static_cast<size_t>(j)] += 0.5 * dt * (power(i - 1) + power(i));
+    }
+  }
+  return w;
+}
 
 const char* to_string(Criterion c) {
   switch (c) {

@@ -49,6 +49,14 @@ struct WeightedCriterion {
 /// Parses "energy", "energy:2,length:1" (criterion[:weight], comma separated); throws InputError.
 std::vector<WeightedCriterion> parse_criteria(const std::string& text);
 
+/// The joints' work over a sampled trajectory with efforts, joint by joint [J]: `absolute` is
+/// ∫ |τ_j·q̇_j| dt (the energy criterion: motors without recuperation), `net` is ∫ τ_j·q̇_j dt.
+/// Trapezoidal rule over the sample intervals; a joint moves at a·q̇ of its dimension.
+struct JointWork {
+  std::vector<double> absolute, net;
+};
+JointWork joint_work(const RobotModel& robot, const SampledTrajectory& s);
+
 struct OptimiseOptions {
   std::vector<WeightedCriterion> criteria;
   double budget = 1;           ///< [s] wall time of the search (the re-check comes on top)
