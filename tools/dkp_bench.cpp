@@ -446,7 +446,7 @@ int main(int argc, char** argv) {
   app.add_flag("--verify,!--no-verify", verify, "verify every solution (default on)");
   bool full_sigma_check = false;
   app.add_flag("--full-sigma-check", full_sigma_check, "read moving worlds with the reader's full σ check (see world_read_options)");
-  app.add_option("--plot", plot_path, "Fig. 9-like PNG ('' for none)");
+  auto* plot_option = app.add_option("--plot", plot_path, "Fig. 9-like PNG ('' for none; default none with --only)");
   int directions = -1;
   app.add_option("--directions", directions, "DkpParameters::directions (default: the mode's, 0 = the paper's)");
   bool paper_only = false;
@@ -621,6 +621,8 @@ int main(int argc, char** argv) {
   }
   report_stage_cpu(cpu, moving);
   if (base_points) report_base_points(base_runs, base_settings);
+  // A run of a few worlds (--only) must not overwrite the study's figure unless asked to.
+  if (!only.empty() && plot_option->count() == 0) plot_path.clear();
   if (!plot_path.empty()) {
     plot(runs, mode_names, ns,
          std::string("DKP computation time against the number of obstacles (") + (moving ? "moving" : "static") + ", cf. Fig. 9)",
