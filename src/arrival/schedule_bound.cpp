@@ -112,6 +112,7 @@ bool crosses(const Segment& s, const PlacedBox& b, double m) {
 
 /// The grid over the configuration space: per dimension the cell count, width and stride.
 struct Grid {
+  double dt = 0;  ///< [s] the time step Δt: a cell is as wide as the speed limit allows in one step
   std::vector<int> n;
   std::vector<double> lower, width;
   std::vector<long long> stride;
@@ -156,6 +157,55 @@ bool contains(const Grid& g, const std::vector<char>& set, const Eigen::VectorXd
   return std::any_of(cells.begin(), cells.end(), [&](long long c) { return set[static_cast<size_t>(c)] != 0; });
 }
 
+
+/// The grid of Δt from the dimension that needs the most cells of width v_d·Δt; `why_not` set
+/// (and the grid empty) if a dimension has no finite limits or speed limit.
+Grid make_grid(const RobotModel& robot, int cells_per_dof, std::string& why_not) {
+  Grid g;
+  for (const Dof& d : robot.dofs) {
+    if (!std::isfinite(d.lower) || !std::isfinite(d.upper) || !std::isfinite(d.max_velocity) || d.max_velocity <= 0) {
+      why_not = "dimension " + d.name + " has no finite limits or speed limit";
+      return g;
+    }
+    g.dt = std::max(g.dt, (d.upper - d.lower) / (d.max_velocity * cells_per_dof));
+  }
+  for (const Dof& d : robot.dofs) {
+    g.lower.push_back(d.lower);
+    g.width.push_back(d.max_velocity * g.dt);
+    g.n.push_back(std::max(1, static_cast<int>(std::ceil((d.upper - d.lower) / g.width.back() - 1e-9))));
+    g.stride.push_back(g.size);
+    g.size *= g.n.back();
+  }
+  return g;
+}
+
+/// Each cell's box segments at its centre: per (cell, box) the box's centre and three half axes.
+std::vector<std::array<Segment, 3>> cell_segments(const RobotModel& robot, const Grid& g, const LinkBoxes& boxes) {
+  std::vector<std::array<Segment, 3>> segments(static_cast<size_t>(g.size) * boxes.boxes.size());
+  KinematicsData kin = make_kinematics_data(robot);
+  for (long long c = 0; c < g.size; ++c) {
+    forward_kinematics(robot, g.centre(c), kin);
+    for (size_t b = 0; b < boxes.boxes.size(); ++b) {
+      const Pose X = kin.X_WL[static_cast<size_t>(boxes.boxes[b].first)] * boxes.boxes[b].second;
+      for (int a = 0; a < 3; ++a) segments[static_cast<size_t>(c) * boxes.boxes.size() + b][static_cast<size_t>(a)] = {X.translation(), X.linear().col(a)};
+    }
+  }
+  return segments;
+}
+
+/// The obstacles' box shapes placed at time t, each with its obstacle's index.
+void obstacle_boxes_at(const Scene& scene, double t, std::vector<std::pair<int, PlacedBox>>& out) {
+  out.clear();
+  for (size_t o = 0; o < scene.obstacles.size(); ++o) {
+    const Pose X_WO = scene.obstacles[o].motion->pose(t);
+    for (const Shape& s : scene.obstacles[o].shapes) {
+      if (s.kind != Shape::Kind::Box) continue;
+      const Pose X = X_WO * s.X_FS;
+      out.push_back({static_cast<int>(o), {X.linear(), X.translation(), 0.5 * s.box_size}});
+    }
+  }
+}
+
 }  // namespace
 
 ScheduleBound schedule_lower_bound(const Scene& scene, int robot_index, const Eigen::VectorXd& q_start, double t_start,
@@ -167,42 +217,33 @@ ScheduleBound schedule_lower_bound(const Scene& scene, int robot_index, const Ei
     out.why_not = std::to_string(dofs) + " configuration dimensions (at most " + std::to_string(options.max_dofs) + ")";
     return out;
   }
-  // Δt from the dimension that needs the most cells of width v_d·Δt.
-  double dt = 0;
-  for (const Dof& d : robot.dofs) {
-    if (!std::isfinite(d.lower) || !std::isfinite(d.upper) || !std::isfinite(d.max_velocity) || d.max_velocity <= 0) {
-      out.why_not = "dimension " + d.name + " has no finite limits or speed limit";
-      return out;
-    }
-    dt = std::max(dt, (d.upper - d.lower) / (d.max_velocity * options.cells_per_dof));
-  }
-  Grid g;
+  const Grid g = make_grid(robot, options.cells_per_dof, out.why_not);
+  if (!out.why_not.empty()) return out;
+  const double dt = g.dt;
   Eigen::VectorXd half(dofs);
-  for (int k = 0; k < dofs; ++k) {
-    const Dof& d = robot.dofs[static_cast<size_t>(k)];
-    g.lower.push_back(d.lower);
-    g.width.push_back(d.max_velocity * dt);
-    g.n.push_back(std::max(1, static_cast<int>(std::ceil((d.upper - d.lower) / g.width.back() - 1e-9))));
-    g.stride.push_back(g.size);
-    g.size *= g.n.back();
-    half[k] = 0.5 * g.width.back();
-  }
+  for (int k = 0; k < dofs; ++k) half[k] = 0.5 * g.width[static_cast<size_t>(k)];
   out.dt = dt, out.cells = g.size;
 
-  // Each cell's box segments at its centre: per box its centre and three half axes.
   const LinkBoxes boxes = link_boxes(robot, half);
-  std::vector<std::array<Segment, 3>> segments(static_cast<size_t>(g.size) * boxes.boxes.size());
-  KinematicsData kin = make_kinematics_data(robot);
-  for (long long c = 0; c < g.size; ++c) {
-    forward_kinematics(robot, g.centre(c), kin);
-    for (size_t b = 0; b < boxes.boxes.size(); ++b) {
-      const Pose X = kin.X_WL[static_cast<size_t>(boxes.boxes[b].first)] * boxes.boxes[b].second;
-      for (int a = 0; a < 3; ++a) segments[static_cast<size_t>(c) * boxes.boxes.size() + b][static_cast<size_t>(a)] = {X.translation(), X.linear().col(a)};
-    }
-  }
+  const std::vector<std::array<Segment, 3>> segments = cell_segments(robot, g, boxes);
   auto excluded = [&](int link, int obstacle) {
     const auto& ex = robot.obstacle_collision_excluded;
     return std::find(ex.begin(), ex.end(), std::make_pair(link, obstacle)) != ex.end();
+  };
+  std::vector<std::pair<int, PlacedBox>> obstacle_boxes;  // (obstacle, box) at the step's time
+  // Whether every configuration of cell c collides with an obstacle box (the header's proof).
+  auto blocked = [&](long long c) {
+    for (size_t b = 0; b < boxes.boxes.size(); ++b) {
+      const int link = boxes.boxes[b].first;
+      const double m = boxes.margin[static_cast<size_t>(link)];
+      if (!std::isfinite(m)) continue;
+      for (const auto& [o, box] : obstacle_boxes) {
+        if (excluded(link, o)) continue;
+        for (const Segment& s : segments[static_cast<size_t>(c) * boxes.boxes.size() + b])
+          if (crosses(s, box, m)) return true;
+      }
+    }
+    return false;
   };
 
   std::vector<char> reach(static_cast<size_t>(g.size), 0), scratch;
@@ -211,7 +252,6 @@ ScheduleBound schedule_lower_bound(const Scene& scene, int robot_index, const Ei
     for (size_t d = 0; d < g.n.size(); ++d) start += g.cells_of(d, q_start[static_cast<Eigen::Index>(d)]).front() * g.stride[d];
     reach[static_cast<size_t>(start)] = 1;
   }
-  std::vector<std::pair<int, PlacedBox>> obstacle_boxes;  // (obstacle, box) at the step's time
   for (long long k = 0;; ++k) {
     const double t = t_start + static_cast<double>(k) * dt;
     if (t >= t_until || k >= options.max_steps || options.termination()) {
@@ -225,31 +265,11 @@ ScheduleBound schedule_lower_bound(const Scene& scene, int robot_index, const Ei
       break;
     }
     // R_{k+1}: grown minus the cells blocked at t + Δt.
-    const double t_next = t + dt;
-    obstacle_boxes.clear();
-    for (size_t o = 0; o < scene.obstacles.size(); ++o) {
-      const Pose X_WO = scene.obstacles[o].motion->pose(t_next);
-      for (const Shape& s : scene.obstacles[o].shapes) {
-        if (s.kind != Shape::Kind::Box) continue;
-        const Pose X = X_WO * s.X_FS;
-        obstacle_boxes.push_back({static_cast<int>(o), {X.linear(), X.translation(), 0.5 * s.box_size}});
-      }
-    }
+    obstacle_boxes_at(scene, t + dt, obstacle_boxes);
     for (long long c = 0; c < g.size; ++c) {
       if (!grown[static_cast<size_t>(c)]) continue;
       ++out.blocked_tests;
-      bool blocked = false;
-      for (size_t b = 0; b < boxes.boxes.size() && !blocked; ++b) {
-        const int link = boxes.boxes[b].first;
-        const double m = boxes.margin[static_cast<size_t>(link)];
-        if (!std::isfinite(m)) continue;
-        for (const auto& [o, box] : obstacle_boxes) {
-          if (excluded(link, o)) continue;
-          for (const Segment& s : segments[static_cast<size_t>(c) * boxes.boxes.size() + b]) blocked = blocked || crosses(s, box, m);
-          if (blocked) break;
-        }
-      }
-      if (blocked) grown[static_cast<size_t>(c)] = 0;
+      if (blocked(c)) grown[static_cast<size_t>(c)] = 0;
     }
     reach = std::move(grown);
     out.steps = k + 1;
