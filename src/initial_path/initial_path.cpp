@@ -194,6 +194,88 @@ std::vector<Eigen::VectorXd> shortcut(StaticWorld& world, const std::vector<Eige
   return out;
 }
 
+/// The grid over the two dimensions' limits and the half-cell step of the shortcut; false if a
+/// range is not finite and positive.
+bool make_grid(const RobotModel& model, const PlannerParameters& parameters, Grid& g, Eigen::VectorXd& step) {
+  step.resize(2);
+  for (int j = 0; j < 2; ++j) {
+    const Dof& dof = model.dofs[j];
+    const double range = dof.upper - dof.lower;
+    if (!std::isfinite(range) || range <= 0) return false;
+    // Prismatic: the precision p, the distance the rating counts as touching; revolute: 1/200 of
+    // the range (no length to compare with p). At most kMaxCells points.
+    const bool prismatic = model.joints[static_cast<size_t>(dof.primary_joint)].type == JointType::Prismatic;
+    g.h[j] = std::max(prismatic ? parameters.precision : range / 200, range / (kMaxCells - 1));
+    g.lower[j] = dof.lower;
+    g.n[j] = static_cast<int>(std::floor(range / g.h[j] + 1e-9)) + 1;
+    step[j] = g.h[j] / 2;
+  }
+  return true;
+}
+
+/// Around each corner of the path v, points at a short distance c (at most c0, a third of either
+/// section) before and after it.
+std::vector<Eigen::VectorXd> with_corner_points(const std::vector<Eigen::VectorXd>& v, double c0) {
+  std::vector<Eigen::VectorXd> q{v.front()};
+  for (size_t k = 1; k + 1 < v.size(); ++k) {
+    const double before = (v[k] - v[k - 1]).norm(), after = (v[k + 1] - v[k]).norm();
+    const double c = std::min({c0, before / 3, after / 3});
+    q.push_back(v[k] + (v[k - 1] - v[k]) * (c / before));
+    q.push_back(v[k]);
+    q.push_back(v[k] + (v[k + 1] - v[k]) * (c / after));
+  }
+  q.push_back(v.back());
+  return q;
+}
+
+/// The path q timed from the task's start to its goal time. Speeds: a blend of the bang-bang path
+/// lasts the shorter of the sections at its base point (section 5.4.3), so the turn |Δd| of the
+/// unit direction at a base point, at speed s, asks an acceleration s²·|Δd|/l of the shorter
+/// section l: each section is capped at the speed that keeps that within half the limit a_max at
+/// both its ends, and the path speed u, below the caps, is the one that ends the path at t_goal
+/// (bisection). Without time enough for that, one speed for the whole path (the planner's search
+/// takes it from there). A base point less than δ after the previous one (or before the goal) is
+/// left out. Empty if the path has no length or the task no time.
+BasePointTrajectory timed_path(const Task& task, const std::vector<Eigen::VectorXd>& q, double a_max, double delta) {
+  const size_t m = q.size() - 1;  // sections
+  std::vector<double> length(m), cap(m, kInfinity);
+  std::vector<Eigen::VectorXd> dir(m);
+  for (size_t k = 0; k < m; ++k) length[k] = (q[k + 1] - q[k]).norm(), dir[k] = (q[k + 1] - q[k]) / length[k];
+  for (size_t k = 1; k < m && std::isfinite(a_max); ++k) {
+    const double turn = (dir[k] - dir[k - 1]).norm();
+    if (turn < 1e-9) continue;
+    const double s = std::sqrt(0.5 * a_max * std::min(length[k - 1], length[k]) / turn);
+    cap[k - 1] = std::min(cap[k - 1], s), cap[k] = std::min(cap[k], s);
+  }
+  const double T = task.t_goal - task.t_start;
+  double total = 0;
+  for (double l : length) total += l;
+  if (!(total > 0) || !(T > 2 * delta)) return {};
+  auto duration = [&](double u) {
+    double d = 0;
+    for (size_t k = 0; k < m; ++k) d += length[k] / std::min(u, cap[k]);
+    return d;
+  };
+  std::vector<double> speed(m, total / T);
+  if (duration(1e9) < T) {
+    double lo = total / T, hi = 1e9;  // duration(lo) ≥ T > duration(hi)
+    for (int i = 0; i < 100; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (duration(mid) >= T ? lo : hi) = mid;
+    }
+    for (size_t k = 0; k < m; ++k) speed[k] = std::min(hi, cap[k]);
+  }
+  BasePointTrajectory out;
+  out.points.push_back(BasePoint{task.q_start, task.t_start});
+  double t = task.t_start;
+  for (size_t k = 1; k < m; ++k) {
+    t += length[k - 1] / speed[k - 1];
+    if (t - out.points.back().t >= delta && task.t_goal - t >= delta) out.points.push_back(BasePoint{q[k], t});
+  }
+  out.points.push_back(BasePoint{task.q_goal, task.t_goal});
+  return out;
+}
+
 }  // namespace
 
 BasePointTrajectory static_path_initial(const Scene& scene, int task_index, const PlannerParameters& parameters,
@@ -205,19 +287,8 @@ BasePointTrajectory static_path_initial(const Scene& scene, int task_index, cons
   const RobotModel& model = scene.robots[static_cast<size_t>(task.robot)];
   if (model.num_dofs() != 2 || !task.timing.fixed() || !task.at_rest_at_both_ends()) return {};
   Grid g;
-  Eigen::VectorXd step(2);
-  for (int j = 0; j < 2; ++j) {
-    const Dof& dof = model.dofs[j];
-    const double range = dof.upper - dof.lower;
-    if (!std::isfinite(range) || range <= 0) return {};
-    // Prismatic: the precision p, the distance the rating counts as touching; revolute: 1/200 of
-    // the range (no length to compare with p). At most kMaxCells points.
-    const bool prismatic = model.joints[static_cast<size_t>(dof.primary_joint)].type == JointType::Prismatic;
-    g.h[j] = std::max(prismatic ? parameters.precision : range / 200, range / (kMaxCells - 1));
-    g.lower[j] = dof.lower;
-    g.n[j] = static_cast<int>(std::floor(range / g.h[j] + 1e-9)) + 1;
-    step[j] = g.h[j] / 2;
-  }
+  Eigen::VectorXd step;
+  if (!make_grid(model, parameters, g, step)) return {};
   long long tests = 0;
   StaticWorld world(scene, task, task.t_start, tests);
   // Grid points free at p; segments of the shortened path at p + h/2, so that the blends round
@@ -236,62 +307,10 @@ BasePointTrajectory static_path_initial(const Scene& scene, int task_index, cons
   if (path.size() < 2) return {};
   std::vector<Eigen::VectorXd> v = shortcut(world, turning_points(path), step, d_segment);
   stats.points_tested = tests;
-  // Around each corner of a long section, points at a short distance c before and after it.
-  // Speeds: a blend of the bang-bang path lasts the shorter of the sections at its base point
-  // (section 5.4.3), so the turn |Δd| of the unit direction at a base point, at speed s, asks an
-  // acceleration s²·|Δd|/l of the shorter section l: each section is capped at the speed that
-  // keeps that within half the limit at both its ends, and the path speed u, below the caps,
-  // is the one that ends the path at t_goal (bisection). Without time enough for that, one
-  // speed for the whole path (the planner's search takes it from there).
-  const double c0 = 2 * g.h.maxCoeff();
   double a_max = kInfinity;
   for (const Dof& dof : model.dofs) a_max = std::min(a_max, dof.max_acceleration);
-  std::vector<Eigen::VectorXd> q{v.front()};
-  for (size_t k = 1; k + 1 < v.size(); ++k) {
-    const double before = (v[k] - v[k - 1]).norm(), after = (v[k + 1] - v[k]).norm();
-    const double c = std::min({c0, before / 3, after / 3});
-    q.push_back(v[k] + (v[k - 1] - v[k]) * (c / before));
-    q.push_back(v[k]);
-    q.push_back(v[k] + (v[k + 1] - v[k]) * (c / after));
-  }
-  q.push_back(v.back());
-  const size_t m = q.size() - 1;  // sections
-  std::vector<double> length(m), cap(m, kInfinity);
-  std::vector<Eigen::VectorXd> dir(m);
-  for (size_t k = 0; k < m; ++k) length[k] = (q[k + 1] - q[k]).norm(), dir[k] = (q[k + 1] - q[k]) / length[k];
-  for (size_t k = 1; k < m && std::isfinite(a_max); ++k) {
-    const double turn = (dir[k] - dir[k - 1]).norm();
-    if (turn < 1e-9) continue;
-    const double s = std::sqrt(0.5 * a_max * std::min(length[k - 1], length[k]) / turn);
-    cap[k - 1] = std::min(cap[k - 1], s), cap[k] = std::min(cap[k], s);
-  }
-  const double T = task.t_goal - task.t_start, delta = parameters.time_distance;
-  double total = 0;
-  for (double l : length) total += l;
-  if (!(total > 0) || !(T > 2 * delta)) return {};
-  auto duration = [&](double u) {
-    double d = 0;
-    for (size_t k = 0; k < m; ++k) d += length[k] / std::min(u, cap[k]);
-    return d;
-  };
-  std::vector<double> speed(m, total / T);
-  if (duration(1e9) < T) {
-    double lo = total / T, hi = 1e9;  // duration(lo) ≥ T > duration(hi)
-    for (int i = 0; i < 100; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      (duration(mid) >= T ? lo : hi) = mid;
-    }
-    for (size_t k = 0; k < m; ++k) speed[k] = std::min(hi, cap[k]);
-  }
-  // Times; a base point less than δ after the previous one (or before the goal) is left out.
-  BasePointTrajectory out;
-  out.points.push_back(BasePoint{task.q_start, task.t_start});
-  double t = task.t_start;
-  for (size_t k = 1; k < m; ++k) {
-    t += length[k - 1] / speed[k - 1];
-    if (t - out.points.back().t >= delta && task.t_goal - t >= delta) out.points.push_back(BasePoint{q[k], t});
-  }
-  out.points.push_back(BasePoint{task.q_goal, task.t_goal});
+  BasePointTrajectory out = timed_path(task, with_corner_points(v, 2 * g.h.maxCoeff()), a_max, parameters.time_distance);
+  if (out.points.empty()) return {};
   stats.base_points = static_cast<int>(out.points.size());
   return out;
 }
