@@ -39,6 +39,76 @@ nlohmann::json dkp_parameters_json(const DkpParameters& p, double precision) {
           {"shortcut", p.shortcut}};
 }
 
+/// The summary's head: the task, DKP's parameters and statistics, which pass solved (1: the
+/// paper's, 2: the wavefront fallback), what the paper's pass did, and the straight line's time.
+nlohmann::json dkp_summary_head(const PlanCommandOptions& o, const Task& task, const RobotModel& robot,
+                                const DkpOptions& options, const DkpResult& result) {
+  nlohmann::json summary = {{"tvplan_version", TVPLAN_VERSION},
+                            {"scene", o.scene},
+                            {"task", o.task},
+                            {"robot", robot.name},
+                            {"planner", "dkp"},
+                            {"planner_status", to_string(result.status)},
+                            {"message", result.message},
+                            {"parameters", dkp_parameters_json(options.parameters, options.precision)},
+                            {"statistics",
+                             {{"wall_time_s", result.statistics.wall_seconds},
+                              {"iterations", result.statistics.iterations},
+                              {"nodes", result.statistics.nodes},
+                              {"duplicates", result.statistics.duplicates},
+                              {"collision_checks", result.statistics.collision_checks},
+                              {"collision_rejected", result.statistics.collision_rejected},
+                              {"backtracks", result.statistics.backtracks},
+                              {"point_tests", result.statistics.point_tests},
+                              {"shortcuts", result.statistics.shortcuts}}}};
+  summary["pass"] = result.pass;
+  summary["paper_pass_status"] = to_string(result.paper_status);
+  const Eigen::Vector2d from(task.q_start[result.robot.dof_x], task.q_start[result.robot.dof_y]);
+  const Eigen::Vector2d to(task.q_goal[result.robot.dof_x], task.q_goal[result.robot.dof_y]);
+  summary["straight_line_duration_s"] = (to - from).norm() / result.robot.max_speed;
+  return summary;
+}
+
+/// A solved DKP result verified as the base-point planner's are, then written (CSV, base points,
+/// pictures) into `out`; the summary gets the verification and arrival. True if verify accepts it.
+bool verify_and_write_dkp(const PlanCommandOptions& o, const Scene& scene, const DkpOptions& options,
+                          const DkpResult& result, const std::string& stem, StagedOutputs& out,
+                          nlohmann::json& summary, std::vector<std::string>& written) {
+  const Task& task = scene.tasks[static_cast<size_t>(o.task)];
+  const RobotModel& robot = scene.robots[static_cast<size_t>(task.robot)];
+  set_phase("verifying the trajectory");
+  const auto trajectory = make_dkp_trajectory(robot, task, result.robot, result.pieces);
+  SampledTrajectory samples = sample_trajectory(*trajectory, o.dt);
+  add_efforts(robot, scene.gravity, samples);
+  tvplan::VerifyOptions v;
+  v.precision = scene.parameters.precision;
+  v.trajectory_type = trajectory->type();
+  v.moving_bodies = options.moving_bodies;
+  v.termination = options.termination;
+  const VerifyResult verification = verify_trajectory(scene, o.task, samples, v);
+  throw_if_interrupted();
+  summary["verification"] = dkp_verification_json(verification);
+  summary["arrival_s"] = result.arrival;
+  summary["duration_s"] = result.arrival - task.t_start;
+  summary["subtrajectories"] = result.pieces.size();
+  set_phase("writing the trajectory");
+  write_file_atomically(out.path(stem + ".csv").string(), [&](std::ostream& f) { write_trajectory_csv(f, robot, samples); });
+  write_file_atomically(out.path(stem + ".basepoints.csv").string(),
+                        [&](std::ostream& f) { write_basepoints_csv(f, robot, trajectory->base_points()); });
+  written = {out.final_path(stem + ".csv").string(), out.final_path(stem + ".basepoints.csv").string()};
+  if (o.render.enabled) {
+    set_phase("drawing the pictures");
+    std::string note;
+    for (auto& p : write_run_pictures(scene, o.task, samples, &trajectory->base_points(), o.render, out, options.termination, note))
+      written.push_back(p);
+    // The top view (-path.png) of a planar robot or a <planar_base> is one of write_run_pictures'.
+    if (!note.empty()) summary["pictures_note"] = note;
+  }
+  for (const auto& x : verification.violations)
+    std::cout << "  VIOLATION (" << to_string(x.kind) << ") at t = " << x.t << " s: " << x.message << "\n";
+  return verification.ok;
+}
+
 }  // namespace
 
 int run_dkp_plan(const PlanCommandOptions& o, const Scene& scene) {
@@ -60,65 +130,10 @@ int run_dkp_plan(const PlanCommandOptions& o, const Scene& scene) {
   throw_if_interrupted();
 
   const std::string stem = plan_output_stem(scene, o.task);
-  nlohmann::json summary = {{"tvplan_version", TVPLAN_VERSION},
-                            {"scene", o.scene},
-                            {"task", o.task},
-                            {"robot", robot.name},
-                            {"planner", "dkp"},
-                            {"planner_status", to_string(result.status)},
-                            {"message", result.message},
-                            {"parameters", dkp_parameters_json(options.parameters, options.precision)},
-                            {"statistics",
-                             {{"wall_time_s", result.statistics.wall_seconds},
-                              {"iterations", result.statistics.iterations},
-                              {"nodes", result.statistics.nodes},
-                              {"duplicates", result.statistics.duplicates},
-                              {"collision_checks", result.statistics.collision_checks},
-                              {"collision_rejected", result.statistics.collision_rejected},
-                              {"backtracks", result.statistics.backtracks},
-                              {"point_tests", result.statistics.point_tests},
-                              {"shortcuts", result.statistics.shortcuts}}}};
-  // Which pass solved (1: the paper's, 2: the wavefront fallback) and what the paper's pass did.
-  summary["pass"] = result.pass;
-  summary["paper_pass_status"] = to_string(result.paper_status);
-  const Eigen::Vector2d from(task.q_start[result.robot.dof_x], task.q_start[result.robot.dof_y]);
-  const Eigen::Vector2d to(task.q_goal[result.robot.dof_x], task.q_goal[result.robot.dof_y]);
-  summary["straight_line_duration_s"] = (to - from).norm() / result.robot.max_speed;
+  nlohmann::json summary = dkp_summary_head(o, task, robot, options, result);
   bool solved = false;
   std::vector<std::string> written;
-  if (result.status == DkpStatus::Solved) {
-    set_phase("verifying the trajectory");
-    const auto trajectory = make_dkp_trajectory(robot, task, result.robot, result.pieces);
-    SampledTrajectory samples = sample_trajectory(*trajectory, o.dt);
-    add_efforts(robot, scene.gravity, samples);
-    tvplan::VerifyOptions v;
-    v.precision = scene.parameters.precision;
-    v.trajectory_type = trajectory->type();
-    v.moving_bodies = options.moving_bodies;
-    v.termination = stop;
-    const VerifyResult verification = verify_trajectory(scene, o.task, samples, v);
-    throw_if_interrupted();
-    solved = verification.ok;
-    summary["verification"] = dkp_verification_json(verification);
-    summary["arrival_s"] = result.arrival;
-    summary["duration_s"] = result.arrival - task.t_start;
-    summary["subtrajectories"] = result.pieces.size();
-    set_phase("writing the trajectory");
-    write_file_atomically(out.path(stem + ".csv").string(), [&](std::ostream& f) { write_trajectory_csv(f, robot, samples); });
-    write_file_atomically(out.path(stem + ".basepoints.csv").string(),
-                          [&](std::ostream& f) { write_basepoints_csv(f, robot, trajectory->base_points()); });
-    written = {out.final_path(stem + ".csv").string(), out.final_path(stem + ".basepoints.csv").string()};
-    if (o.render.enabled) {
-      set_phase("drawing the pictures");
-      std::string note;
-      for (auto& p : write_run_pictures(scene, o.task, samples, &trajectory->base_points(), o.render, out, stop, note))
-        written.push_back(p);
-      // The top view (-path.png) of a planar robot or a <planar_base> is one of write_run_pictures'.
-      if (!note.empty()) summary["pictures_note"] = note;
-    }
-    for (const auto& x : verification.violations)
-      std::cout << "  VIOLATION (" << to_string(x.kind) << ") at t = " << x.t << " s: " << x.message << "\n";
-  }
+  if (result.status == DkpStatus::Solved) solved = verify_and_write_dkp(o, scene, options, result, stem, out, summary, written);
   summary["status"] = solved ? "solved" : result.status == DkpStatus::Solved ? "not solved (verify rejected it)"
                                                                                 : "not solved";
   summary["solved"] = solved;
