@@ -489,6 +489,38 @@ void print_timings(const PhaseTimes& t) {
 
 }  // namespace
 
+namespace {
+
+// Issue 17: the base-point planner meets given start and goal velocities (the trajectory types
+// take boundary velocities, FORMAT.md); a goal of any velocity and a planar base's norm bounds
+// are DKP's: such a task is refused with its line.
+void refuse_boundary_velocities_of_dkp(const Scene& scene, int task) {
+  const Task& t = scene.tasks[static_cast<size_t>(task)];
+  if (!t.at_rest_at_both_ends() && (t.goal_velocity_free || task_robot(scene, task).planar_base))
+    throw InputError(scene.source_file, t.source_line,
+                     t.goal_velocity_free
+                         ? "the base-point planner needs the goal velocity given (default rest), not \"free\": plan it with --planner dkp"
+                         : "the base-point planner needs the robot at rest at the start and the goal of a planar base (its "
+                           "speed bounds are on norms, which only DKP rates): plan it with --planner dkp");
+}
+
+/// The planner's options from the scene's parameters (the file's values with the command line's
+/// overrides) and the command's threads, sampling, restarts, explorations and initial trajectory.
+SolveOptions solve_options_of(const PlanCommandOptions& o, const Scene& scene, const TerminationCondition& interrupted) {
+  SolveOptions options;
+  options.parameters = scene.parameters;
+  options.threads = o.threads > 0 ? o.threads : default_threads();
+  options.sample_dt = o.dt;
+  options.search.max_restarts = o.restarts;
+  options.search.restart_other_order = o.restarts > 0;
+  options.search.explore_on_stall = o.explore;
+  if (o.initial) parse_initial_trajectory(*o.initial, options.initial);  // checked by the option's IsMember
+  options.search.termination = interrupted;
+  return options;
+}
+
+}  // namespace
+
 int run_plan(const PlanCommandOptions& o) {
   const Clock::time_point start = Clock::now();
   PhaseTimes times;
@@ -498,16 +530,7 @@ int run_plan(const PlanCommandOptions& o) {
   times.read = seconds_since(start);
   if (const std::vector<int> team = team_tasks(scene, o); !team.empty()) return run_team_plan(o, scene, team);
   if (scene.parameters.planner == PlannerKind::Dkp) return run_dkp_plan(o, scene);
-  // Issue 17: the base-point planner meets given start and goal velocities (the trajectory types
-  // take boundary velocities, FORMAT.md); a goal of any velocity and a planar base's norm bounds
-  // are DKP's.
-  if (const Task& t = scene.tasks[static_cast<size_t>(o.task)];
-      !t.at_rest_at_both_ends() && (t.goal_velocity_free || task_robot(scene, o.task).planar_base))
-    throw InputError(scene.source_file, t.source_line,
-                     t.goal_velocity_free
-                         ? "the base-point planner needs the goal velocity given (default rest), not \"free\": plan it with --planner dkp"
-                         : "the base-point planner needs the robot at rest at the start and the goal of a planar base (its "
-                           "speed bounds are on norms, which only DKP rates): plan it with --planner dkp");
+  refuse_boundary_velocities_of_dkp(scene, o.task);
   // The time limit bounds the whole run: the search, its re-check and the pictures.
   const TerminationCondition stop =
       TerminationCondition::either(interrupted, TerminationCondition::after(scene.parameters.time_limit));
@@ -516,15 +539,7 @@ int run_plan(const PlanCommandOptions& o) {
   // Before planning: a folder that cannot be made or written must not cost a whole run first.
   StagedOutputs out(o.out_dir.empty() ? fs::path("out") / scene.name : fs::path(o.out_dir));
 
-  SolveOptions options;
-  options.parameters = scene.parameters;  // the file's values with the command line's overrides
-  options.threads = o.threads > 0 ? o.threads : default_threads();
-  options.sample_dt = o.dt;
-  options.search.max_restarts = o.restarts;
-  options.search.restart_other_order = o.restarts > 0;
-  options.search.explore_on_stall = o.explore;
-  if (o.initial) parse_initial_trajectory(*o.initial, options.initial);  // checked by the option's IsMember
-  options.search.termination = interrupted;
+  SolveOptions options = solve_options_of(o, scene, interrupted);
   ProgressLine progress(!o.quiet);
   ProgressCallback callback = [&](const PlanProgress& p) { progress(p); };
   options.search.progress = &callback;
