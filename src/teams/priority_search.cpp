@@ -187,6 +187,31 @@ struct Search {
   }
 };
 
+bool is_constrained(PrioritySearch strategy) {
+  switch (strategy) {
+    case PrioritySearch::Fixed:
+    case PrioritySearch::Random:
+    case PrioritySearch::Randomized: return false;
+    case PrioritySearch::ConstrainedSingle:
+    case PrioritySearch::ConstrainedRandomized: return true;
+  }
+  return false;
+}
+
+/// The constrained search's constraints: the given ones (checked to name member pairs), or those
+/// of the robots' independently planned trajectories at the conflict distance (section 4.2).
+std::vector<PriorityConstraint> constraints_of(const TeamProblem& problem, const PrioritySearchOptions& search,
+                                               const TeamOptions& options, PlanCache& cache) {
+  const int n = static_cast<int>(problem.tasks.size());
+  if (!search.constraints)
+    return priority_constraints(problem, plan_independently(problem, options, cache), search.conflict_distance,
+                                options.rule);
+  for (const PriorityConstraint& c : *search.constraints)
+    if (c.higher < 0 || c.lower < 0 || c.higher >= n || c.lower >= n || c.higher == c.lower)
+      throw InputError(problem.scene->source_file, 0, "priority search: a given constraint names no member pair");
+  return *search.constraints;
+}
+
 }  // namespace
 
 PrioritySearchResult search_priorities(const TeamProblem& problem, const PrioritySearchOptions& search,
@@ -196,25 +221,8 @@ PrioritySearchResult search_priorities(const TeamProblem& problem, const Priorit
   std::mt19937_64 rng(search.seed);
   std::vector<int> all(static_cast<size_t>(n));
   for (int m = 0; m < n; ++m) all[static_cast<size_t>(m)] = m;
-  bool constrained = false;
-  switch (search.strategy) {
-    case PrioritySearch::Fixed:
-    case PrioritySearch::Random:
-    case PrioritySearch::Randomized: break;
-    case PrioritySearch::ConstrainedSingle:
-    case PrioritySearch::ConstrainedRandomized: constrained = true; break;
-  }
-  if (constrained) {
-    if (search.constraints) {
-      for (const PriorityConstraint& c : *search.constraints)
-        if (c.higher < 0 || c.lower < 0 || c.higher >= n || c.lower >= n || c.higher == c.lower)
-          throw InputError(problem.scene->source_file, 0, "priority search: a given constraint names no member pair");
-      result.constraints = *search.constraints;
-    } else {
-      result.constraints =
-          priority_constraints(problem, plan_independently(problem, options, cache), search.conflict_distance,
-                             options.rule);
-    }
+  if (is_constrained(search.strategy)) {
+    result.constraints = constraints_of(problem, search, options, cache);
     result.split = split_constraints(n, result.constraints);
   } else {
     result.split.r2 = all;
