@@ -1,6 +1,7 @@
 // End-to-end tests of the `tvplan` executable: exit statuses, outputs, determinism, batch.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -43,6 +44,15 @@ Exec run(const std::string& args, const std::string& env = "") {
   int st = pclose(p);
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
   return r;
+}
+
+/// User + system CPU seconds of every child process waited for so far (and their waited-for
+/// children: `run`'s shell waits for tvplan).
+double children_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_CHILDREN, &u);
+  auto sec = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return sec(u.ru_utime) + sec(u.ru_stime);
 }
 
 std::string src(const std::string& rel) { return std::string(TVPLAN_SOURCE_DIR) + "/" + rel; }
@@ -268,9 +278,11 @@ std::string boxed_chain_scene(int n, int near) {
 TEST(Cli, CheckOfTenThousandBoxedLinksTakesSeconds) {
   const fs::path scene = out_dir() / "chain.xml";
   std::ofstream(scene) << boxed_chain_scene(10000, 5000);
-  const auto t0 = std::chrono::steady_clock::now();
+  // CPU seconds of the child, not wall time: the bound guards against a quadratic check and
+  // must not fail because the machine is loaded.
+  const double cpu0 = children_cpu_seconds();
   Exec r = run("check " + scene.string());
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = children_cpu_seconds() - cpu0;
   EXPECT_EQ(r.status, 0) << r.output.substr(0, 2000);
   EXPECT_NE(r.output.find("nearest: obstacle 'probe' at "), std::string::npos) << r.output.substr(0, 2000);
   EXPECT_NE(r.output.find("note: link 'l5000' and obstacle 'probe' are within p"), std::string::npos)
