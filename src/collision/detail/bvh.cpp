@@ -297,7 +297,8 @@ bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose
   Triangle ta, tb;
   if (witness && witness_triangles(A, B, *witness, X_AB.linear(), X_AB.translation(), ta, tb)) {
     ++leaves;
-    if (!triangles_farther_than(ta, tb, d)) {
+    // A's prepared triangle is prepare(ta) (make_mesh_geometry), made once instead of per test.
+    if (!triangles_farther_than(A.prepared[static_cast<size_t>(witness->first)], tb, d)) {
       if (counters) counters->triangle_tests += leaves;
       return false;
     }
