@@ -479,11 +479,11 @@ TEST(CliClearance, CheckRatePlanAndVerifyAgreeOnABlockResting2mmAboveATable) {
 // Fails if a folder that cannot be written is found only after planning (it used to cost the
 // whole run first), or if anything is left in it.
 TEST(Cli, UnwritableFolderIsRefusedBeforePlanning) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = children_cpu_seconds();  // CPU, not wall: must hold on a loaded machine
   // dlr-asteroids plans for seconds; the refusal must come before that (loading is quick).
   Exec r = run(src("scenes/thesis/dlr-asteroids.xml") + " --no-render -q -o /proc/self/tvplan-out");
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_LT(seconds_since(t0), 3.0) << r.output;  // planning it takes 5 s or more
+  EXPECT_LT(children_cpu_seconds() - cpu0, 3.0) << r.output;  // planning it takes 5 s or more
   if (geteuid() != 0) {  // root writes into read-only folders: the probe cannot fail there
     const fs::path d = out_dir();
     fs::permissions(d, fs::perms::owner_read | fs::perms::owner_exec);
@@ -498,11 +498,11 @@ TEST(Cli, UnwritableFolderIsRefusedBeforePlanning) {
 // if the message does not name the limit.
 TEST(Cli, AbsurdSampleCountIsRefusedUpFront) {
   const fs::path d = out_dir();
-  const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = children_cpu_seconds();
   Exec r = run(src("scenes/demo.xml") + " --no-render -q --dt 1e-9 -o " + (d / "o").string());
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("more than the limit of 1e+06"), std::string::npos) << r.output;
-  EXPECT_LT(seconds_since(t0), 2.0);
+  EXPECT_LT(children_cpu_seconds() - cpu0, 2.0);
   EXPECT_FALSE(fs::exists(d / "o")) << listing(d);
 }
 
@@ -524,9 +524,11 @@ TEST(Cli, CommandLineParametersAreHeldToTheSceneLimits) {
 // sliding-door's first rating alone takes more than 15 s, and the run must still end about when the limit says, with the best trajectory.
 TEST(Cli, TimeLimitStopsARatingThatWouldTakeHours) {
   const fs::path d = out_dir();
-  const auto t0 = std::chrono::steady_clock::now();
-  Exec r = run(src("scenes/thesis/sliding-door.xml") + " -q --precision 1e-6 --time-limit 1 -o " + d.string());
-  EXPECT_LT(seconds_since(t0), 1 + 1.5) << r.output;  // the limit, plus loading and writing
+  // One thread and its CPU seconds, so that a loaded machine (wall time stretched) cannot fail it,
+  // while a limit that waits for the 15 s rating still does.
+  const double cpu0 = children_cpu_seconds();
+  Exec r = run(src("scenes/thesis/sliding-door.xml") + " -q --threads 1 --precision 1e-6 --time-limit 1 -o " + d.string());
+  EXPECT_LT(children_cpu_seconds() - cpu0, 1 + 1.5) << r.output;  // the limit, plus loading and writing
   EXPECT_EQ(r.status, 1) << r.output;
   auto j = nlohmann::json::parse(slurp(d / "sliding-door.summary.json"));
   EXPECT_EQ(j["planner_status"], "time limit");
