@@ -86,6 +86,9 @@ struct PlanCommandOptions {
   bool explore = PlanOptions{}.explore_on_stall;  ///< PlanOptions::explore_on_stall
   /// --initial (SolveOptions::initial): none = straight for one task, static-path for a team.
   std::optional<std::string> initial;
+  /// --initial-basepoints: a base-point CSV the search starts from (issue 17: a timed path from
+  /// elsewhere, e.g. a slower solution retimed); its first and last rows the task's start and goal.
+  std::string initial_basepoints;
   ParameterOverrides overrides;
   RenderOptions render;
   /// Issue 17: optimisation once feasible (optimise/optimise.h); override <parameters optimise=…>.

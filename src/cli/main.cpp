@@ -114,6 +114,10 @@ CLI::App* add_plan_command(CLI::App& app, PlanCommandOptions& plan) {
                   "static-path (a shortest path among the static obstacles, for robots of two dimensions; default "
                   "for a team)")
       ->check(CLI::IsMember({"straight", "static-path"}));
+  cmd->add_option("--initial-basepoints", plan.initial_basepoints,
+                  "base-point CSV the search starts from (t, one column per dimension, as written by plan); its "
+                  "first and last rows must be the task's start and goal, its times spaced by delta")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("!--no-render", plan.render.enabled, "skip the PNG pictures");
   cmd->add_option("--optimise", plan.optimise,
                   "once feasible, optimise energy|time|length|even-load|clearance, several as energy:2,length:1");

@@ -504,6 +504,33 @@ void refuse_boundary_velocities_of_dkp(const Scene& scene, int task) {
                            "speed bounds are on norms, which only DKP rates): plan it with --planner dkp");
 }
 
+/// --initial-basepoints: the file's base points as the search's first trajectory (PlanOptions::
+/// initial). Its first and last rows must be the task's start and goal (time and configuration,
+/// to 10⁻⁹ of their scale: the CSV's round trip) and its times spaced by δ; else one message
+/// naming the file and row (exit 2). The boundary velocities are the task's.
+BasePointTrajectory initial_basepoints_of(const std::string& path, const Scene& scene, int task_index) {
+  const Task& task = scene.tasks[static_cast<size_t>(task_index)];
+  BasePointTrajectory bp = read_basepoints_csv(path, task_robot(scene, task_index));
+  auto near = [](double a, double b) { return std::abs(a - b) <= 1e-9 * (1 + std::abs(a) + std::abs(b)); };
+  auto is = [&](const BasePoint& p, const Eigen::VectorXd& q, double t) {
+    bool same = near(p.t, t);
+    for (Eigen::Index d = 0; d < q.size(); ++d) same = same && near(p.q[d], q[d]);
+    return same;
+  };
+  const int last_line = static_cast<int>(bp.points.size()) + 1;  // line 1 is the header
+  if (task.timing.goal_window || task.timing.moving_goal || !task.timing.vias.empty())
+    throw InputError(path, 0, "an initial trajectory is for a task with a fixed goal time and no vias");
+  if (!is(bp.points.front(), task.q_start, task.t_start))
+    throw InputError(path, 2, "the first base point is not the task's start (t and q in the scene's SI units)");
+  if (!is(bp.points.back(), task.q_goal, task.t_goal))
+    throw InputError(path, last_line, "the last base point is not the task's goal (t and q in the scene's SI units)");
+  for (size_t i = 1; i < bp.points.size(); ++i)
+    if (!spaced(bp.points[i - 1].t, bp.points[i].t, scene.parameters.time_distance))
+      throw InputError(path, static_cast<int>(i) + 2, "base point closer in time than delta to the one before");
+  bp.points.front().qd = task.v_start, bp.points.back().qd = task.v_goal;
+  return bp;
+}
+
 /// The planner's options from the scene's parameters (the file's values with the command line's
 /// overrides) and the command's threads, sampling, restarts, explorations and initial trajectory.
 SolveOptions solve_options_of(const PlanCommandOptions& o, const Scene& scene, const TerminationCondition& interrupted) {
@@ -515,6 +542,7 @@ SolveOptions solve_options_of(const PlanCommandOptions& o, const Scene& scene, c
   options.search.restart_other_order = o.restarts > 0;
   options.search.explore_on_stall = o.explore;
   if (o.initial) parse_initial_trajectory(*o.initial, options.initial);  // checked by the option's IsMember
+  if (!o.initial_basepoints.empty()) options.search.initial = initial_basepoints_of(o.initial_basepoints, scene, o.task);
   options.search.termination = interrupted;
   return options;
 }
