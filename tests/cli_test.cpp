@@ -739,3 +739,41 @@ TEST(CliDifferentialDrive, DkpRefusesADifferentialDrive) {
   EXPECT_NE(r.output.find("doorway.xml:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("differential drive"), std::string::npos) << r.output;
 }
+
+// Issue 17: --initial-basepoints starts the search from a given trajectory. A solved plan's own
+// base points are already free, so the search must keep them (fails if the option is ignored:
+// the demo's straight trajectory collides, so a search from it moves its base points); a file
+// whose first row is not the task's start, or whose goal time differs, is bad input.
+TEST(Cli, InitialBasepointsStartTheSearchAndMustMeetTheTask) {
+  const fs::path d = out_dir();
+  const std::string scene = src("scenes/demo.xml");
+  ASSERT_EQ(run("plan " + scene + " -q --no-render -o " + (d / "a").string()).status, 0);
+  const std::string bp = (d / "a/demo.basepoints.csv").string();
+  const Exec r = run("plan " + scene + " -q --no-render --initial-basepoints " + bp + " -o " + (d / "b").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(slurp(d / "b/demo.basepoints.csv"), slurp(bp));
+  const auto j = nlohmann::json::parse(slurp(d / "b/demo.summary.json"));
+  EXPECT_EQ(j["moves"].get<long long>(), 0) << j.dump();
+  EXPECT_EQ(run("verify " + scene + " " + (d / "b/demo.csv").string()).status, 0);
+
+  // The rows of the plan's base points; a start moved, and a goal at another configuration.
+  std::vector<std::string> rows;
+  std::istringstream in(slurp(bp));
+  for (std::string line; std::getline(in, line);) rows.push_back(line);
+  ASSERT_GE(rows.size(), 3u);
+  fs::create_directories(d / "bad");
+  auto write = [&](const std::string& name, size_t row, const std::string& replacement) {
+    std::ofstream f(d / "bad" / name);
+    for (size_t i = 0; i < rows.size(); ++i) f << (i == row ? replacement : rows[i]) << "\n";
+  };
+  write("start.csv", 1, "0,0.1,0");
+  write("goal.csv", rows.size() - 1, rows.back().substr(0, rows.back().find(',')) + ",0.5,0");
+  for (const char* f : {"start.csv", "goal.csv"}) {
+    const fs::path out = d / (std::string("out-") + f);
+    const Exec b = run("plan " + scene + " -q --no-render --initial-basepoints " + (d / "bad" / f).string() + " -o " + out.string());
+    EXPECT_EQ(b.status, 2) << f << ": " << b.output;
+    EXPECT_EQ(std::count(b.output.begin(), b.output.end(), '\n'), 1) << b.output;
+    EXPECT_NE(b.output.find((d / "bad" / f).string() + ":"), std::string::npos) << b.output;
+    EXPECT_FALSE(fs::exists(out / "demo.csv")) << f;
+  }
+}
