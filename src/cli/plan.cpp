@@ -527,7 +527,9 @@ BasePointTrajectory initial_basepoints_of(const std::string& path, const Scene& 
   for (size_t i = 1; i < bp.points.size(); ++i)
     if (!spaced(bp.points[i - 1].t, bp.points[i].t, scene.parameters.time_distance))
       throw InputError(path, static_cast<int>(i) + 2, "base point closer in time than delta to the one before");
-  bp.points.front().qd = task.v_start, bp.points.back().qd = task.v_goal;
+  // The planner takes an initial trajectory only from exactly the task's start to its goal.
+  bp.points.front() = BasePoint{task.q_start, task.t_start, task.v_start};
+  bp.points.back() = BasePoint{task.q_goal, task.t_goal, task.v_goal};
   return bp;
 }
 
@@ -650,8 +652,9 @@ int run_rate(const RateOptions& o) {
   };
   RatingBound bound;  // no ceiling: the full ratings, stopped only by a signal
   bound.termination = &interrupted;
-  std::cout << "section  t_start [s]  t_end [s]  collision (approx.)  collision (exact)  torque\n";
-  double total_c = 0, total_t = 0;
+  // Issue 17: with velocity/acceleration limits the limit rating r_l counts too (it was left out).
+  std::cout << "section  t_start [s]  t_end [s]  collision (approx.)  collision (exact)  torque  limits\n";
+  double total_c = 0, total_t = 0, total_l = 0;
   std::vector<std::pair<int, double>> colliding;  // (section, worst instant)
   for (int i = 0; i < trajectory->num_sections(); ++i) {
     SectionRating a = rater->rate_section(*trajectory, i, SafetyDistances::Approximate, bound);
@@ -659,15 +662,17 @@ int run_rate(const RateOptions& o) {
     throw_if_interrupted();  // a rating cut by the signal is only a bound: not printed
     std::cout << std::setw(7) << i << "  " << std::setw(11) << bp.points[static_cast<size_t>(i)].t << "  " << std::setw(9)
               << bp.points[static_cast<size_t>(i) + 1].t << "  " << std::setw(19) << a.collision << "  " << std::setw(17)
-              << e.collision << "  " << e.torque << "\n";
+              << e.collision << "  " << e.torque << "  " << e.limits << "\n";
     total_c += e.collision;
     total_t += e.torque;
+    total_l += e.limits;
     if (e.collision > 0) colliding.emplace_back(i, e.worst_time);
   }
   for (auto [section, worst_time] : colliding) name_pairs(section, worst_time);
-  std::cout << "total: collision " << total_c << ", torque " << total_t << " ("
-            << (total_c == 0 && total_t == 0 ? "free" : "not free") << ")\n";
-  return total_c == 0 && total_t == 0 ? kExitOk : kExitNotSolved;
+  const bool free = total_c == 0 && total_t == 0 && total_l == 0;
+  std::cout << "total: collision " << total_c << ", torque " << total_t << ", limits " << total_l << " ("
+            << (free ? "free" : "not free") << ")\n";
+  return free ? kExitOk : kExitNotSolved;
 }
 
 int run_verify(const VerifyOptions& o) {
