@@ -777,3 +777,18 @@ TEST(Cli, InitialBasepointsStartTheSearchAndMustMeetTheTask) {
     EXPECT_FALSE(fs::exists(out / "demo.csv")) << f;
   }
 }
+
+// `rate` counts the velocity/acceleration limit rating r_l: the lift of torque_only.xml with a
+// generous effort but 30 °/s cannot cover 180° in 4 s, so it is not free (it was called free).
+TEST(Cli, RateCountsTheVelocityLimits) {
+  const fs::path d = out_dir();
+  std::string scene = slurp(src("tests/scenes/torque_only.xml"));
+  const std::string limit = "effort=\"10\" velocity=\"180\"";
+  ASSERT_NE(scene.find(limit), std::string::npos);
+  scene.replace(scene.find(limit), limit.size(), "effort=\"1000\" velocity=\"30\"");
+  std::ofstream(d / "slow_lift.xml") << scene;
+  const Exec r = run("rate " + (d / "slow_lift.xml").string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("total: collision 0, torque 0, limits "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(not free)"), std::string::npos) << r.output;
+}
