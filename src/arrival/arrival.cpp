@@ -6,6 +6,8 @@
 #include <optional>
 #include <sstream>
 
+#include "arrival/retime_repair.h"
+
 namespace tvplan {
 
 namespace {
@@ -143,7 +145,16 @@ bool SegmentSearch::attempt_once(const BasePoint& from, const Target& target, do
   SolveOptions o = options_;
   o.parameters.time_limit = kInfinity;  // the whole search's deadline is in stop_
   o.search.termination = stop_;
-  if (best_ && reuse) o.search.initial = rescaled(best_->plan.base_points, t, task.q_goal, o.parameters.time_distance);
+  if (best_ && reuse) {
+    o.search.initial = rescaled(best_->plan.base_points, t, task.q_goal, o.parameters.time_distance);
+    // The retimed solution repaired as a whole first (retime_repair.h); its result replaces it
+    // only when every section's ratings reach zero (the planner then validates it).
+    RetimeRepairOptions ro;
+    ro.termination = stop_;
+    RetimeRepair r = repair_retimed(work_, problem_.task, o.parameters, o.search.initial, ro, problem_.moving_bodies);
+    out_.repair_ratings += r.ratings;
+    if (r.free()) o.search.initial = std::move(r.candidate), ++out_.repairs_free;
+  }
   ++attempts_;
   Solution s = solve(PlanningProblem{&work_, problem_.task, problem_.moving_bodies}, o);
   out_.attempts.push_back({segment_, t, s.solved(), status_text(s), s.plan.statistics.wall_seconds});

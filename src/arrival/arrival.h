@@ -80,6 +80,10 @@ struct TimedSolution {
   ScheduleBound schedule;
   double schedule_duration() const { return std::max(lower_bound, schedule.t_arrival - task.t_start); }
   double seconds = 0;                 ///< [s] wall time of the whole search
+  /// The retimed solutions repaired before an attempt (retime_repair.h): trajectory ratings
+  /// spent, and how many repairs reached zero (and became the attempt's initial trajectory).
+  long long repair_ratings = 0;
+  int repairs_free = 0;
 };
 
 /// Plans problem.task as solve() does, searching its goal time in its window, meeting a moving

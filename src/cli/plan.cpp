@@ -442,6 +442,7 @@ nlohmann::json arrival_json(const TimedSolution& timed) {
           {"ratio_to_schedule_bound", timed.schedule.computed && timed.schedule_duration() > 0 ? duration / timed.schedule_duration() : 0.0},
           {"via_times_s", timed.via_times},
           {"search_wall_time_s", timed.seconds},
+          {"retime_repair", {{"ratings", timed.repair_ratings}, {"reached_zero", timed.repairs_free}}},
           {"attempts", attempts}};
 }
 
