@@ -50,3 +50,7 @@ if(TVPLAN_OMPL_PEER)
   target_include_directories(ompl_spacetime PRIVATE ${OMPL_INCLUDE_DIRS})
   target_link_libraries(ompl_spacetime PRIVATE tvplan_core CLI11::CLI11 ${OMPL_LIBRARIES})
 endif()
+
+# Issue 17: a solved trajectory retimed earlier and repaired (arrival/retime_repair.h).
+add_executable(retime_repair_bench ${CMAKE_CURRENT_SOURCE_DIR}/retime_repair_bench.cpp)
+target_link_libraries(retime_repair_bench PRIVATE tvplan_core CLI11::CLI11)
