@@ -442,6 +442,7 @@ nlohmann::json arrival_json(const TimedSolution& timed) {
           {"ratio_to_schedule_bound", timed.schedule.computed && timed.schedule_duration() > 0 ? duration / timed.schedule_duration() : 0.0},
           {"via_times_s", timed.via_times},
           {"search_wall_time_s", timed.seconds},
+          {"retime_repair", {{"ratings", timed.repair_ratings}, {"reached_zero", timed.repairs_free}}},
           {"attempts", attempts}};
 }
 
@@ -504,6 +505,35 @@ void refuse_boundary_velocities_of_dkp(const Scene& scene, int task) {
                            "speed bounds are on norms, which only DKP rates): plan it with --planner dkp");
 }
 
+/// --initial-basepoints: the file's base points as the search's first trajectory (PlanOptions::
+/// initial). Its first and last rows must be the task's start and goal (time and configuration,
+/// to 10⁻⁹ of their scale: the CSV's round trip) and its times spaced by δ; else one message
+/// naming the file and row (exit 2). The boundary velocities are the task's.
+BasePointTrajectory initial_basepoints_of(const std::string& path, const Scene& scene, int task_index) {
+  const Task& task = scene.tasks[static_cast<size_t>(task_index)];
+  BasePointTrajectory bp = read_basepoints_csv(path, task_robot(scene, task_index));
+  auto near = [](double a, double b) { return std::abs(a - b) <= 1e-9 * (1 + std::abs(a) + std::abs(b)); };
+  auto is = [&](const BasePoint& p, const Eigen::VectorXd& q, double t) {
+    bool same = near(p.t, t);
+    for (Eigen::Index d = 0; d < q.size(); ++d) same = same && near(p.q[d], q[d]);
+    return same;
+  };
+  const int last_line = static_cast<int>(bp.points.size()) + 1;  // line 1 is the header
+  if (task.timing.goal_window || task.timing.moving_goal || !task.timing.vias.empty())
+    throw InputError(path, 0, "an initial trajectory is for a task with a fixed goal time and no vias");
+  if (!is(bp.points.front(), task.q_start, task.t_start))
+    throw InputError(path, 2, "the first base point is not the task's start (t and q in the scene's SI units)");
+  if (!is(bp.points.back(), task.q_goal, task.t_goal))
+    throw InputError(path, last_line, "the last base point is not the task's goal (t and q in the scene's SI units)");
+  for (size_t i = 1; i < bp.points.size(); ++i)
+    if (!spaced(bp.points[i - 1].t, bp.points[i].t, scene.parameters.time_distance))
+      throw InputError(path, static_cast<int>(i) + 2, "base point closer in time than delta to the one before");
+  // The planner takes an initial trajectory only from exactly the task's start to its goal.
+  bp.points.front() = BasePoint{task.q_start, task.t_start, task.v_start};
+  bp.points.back() = BasePoint{task.q_goal, task.t_goal, task.v_goal};
+  return bp;
+}
+
 /// The planner's options from the scene's parameters (the file's values with the command line's
 /// overrides) and the command's threads, sampling, restarts, explorations and initial trajectory.
 SolveOptions solve_options_of(const PlanCommandOptions& o, const Scene& scene, const TerminationCondition& interrupted) {
@@ -515,6 +545,7 @@ SolveOptions solve_options_of(const PlanCommandOptions& o, const Scene& scene, c
   options.search.restart_other_order = o.restarts > 0;
   options.search.explore_on_stall = o.explore;
   if (o.initial) parse_initial_trajectory(*o.initial, options.initial);  // checked by the option's IsMember
+  if (!o.initial_basepoints.empty()) options.search.initial = initial_basepoints_of(o.initial_basepoints, scene, o.task);
   options.search.termination = interrupted;
   return options;
 }
@@ -622,8 +653,9 @@ int run_rate(const RateOptions& o) {
   };
   RatingBound bound;  // no ceiling: the full ratings, stopped only by a signal
   bound.termination = &interrupted;
-  std::cout << "section  t_start [s]  t_end [s]  collision (approx.)  collision (exact)  torque\n";
-  double total_c = 0, total_t = 0;
+  // Issue 17: with velocity/acceleration limits the limit rating r_l counts too (it was left out).
+  std::cout << "section  t_start [s]  t_end [s]  collision (approx.)  collision (exact)  torque  limits\n";
+  double total_c = 0, total_t = 0, total_l = 0;
   std::vector<std::pair<int, double>> colliding;  // (section, worst instant)
   for (int i = 0; i < trajectory->num_sections(); ++i) {
     SectionRating a = rater->rate_section(*trajectory, i, SafetyDistances::Approximate, bound);
@@ -631,15 +663,17 @@ int run_rate(const RateOptions& o) {
     throw_if_interrupted();  // a rating cut by the signal is only a bound: not printed
     std::cout << std::setw(7) << i << "  " << std::setw(11) << bp.points[static_cast<size_t>(i)].t << "  " << std::setw(9)
               << bp.points[static_cast<size_t>(i) + 1].t << "  " << std::setw(19) << a.collision << "  " << std::setw(17)
-              << e.collision << "  " << e.torque << "\n";
+              << e.collision << "  " << e.torque << "  " << e.limits << "\n";
     total_c += e.collision;
     total_t += e.torque;
+    total_l += e.limits;
     if (e.collision > 0) colliding.emplace_back(i, e.worst_time);
   }
   for (auto [section, worst_time] : colliding) name_pairs(section, worst_time);
-  std::cout << "total: collision " << total_c << ", torque " << total_t << " ("
-            << (total_c == 0 && total_t == 0 ? "free" : "not free") << ")\n";
-  return total_c == 0 && total_t == 0 ? kExitOk : kExitNotSolved;
+  const bool free = total_c == 0 && total_t == 0 && total_l == 0;
+  std::cout << "total: collision " << total_c << ", torque " << total_t << ", limits " << total_l << " ("
+            << (free ? "free" : "not free") << ")\n";
+  return free ? kExitOk : kExitNotSolved;
 }
 
 int run_verify(const VerifyOptions& o) {
