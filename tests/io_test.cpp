@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -1021,9 +1022,10 @@ TEST(IoLimits, TenThousandLinkChainIsReadInSeconds) {
   // The topology was a cubic transitive closure (a 2000-link chain took 17.6 s); with it
   // this test would time out. The task's q has the wrong size on purpose: the error comes
   // after the robot (and its topology) is complete.
-  const auto begin = std::chrono::steady_clock::now();
+  // CPU seconds (std::clock), not wall time: a loaded machine must not fail a scaling guard.
+  const std::clock_t begin = std::clock();
   const std::string message = parse_error(chain_scene(limits::kLinksPerRobot));
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  const double seconds = static_cast<double>(std::clock() - begin) / CLOCKS_PER_SEC;
   EXPECT_NE(message.find("robot 'chain' has 9999 configuration dimensions, found 0 values"), std::string::npos) << message;
   EXPECT_LT(seconds, 10.0);
 }
