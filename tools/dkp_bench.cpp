@@ -332,11 +332,33 @@ struct BaseRun {
   bool solved = false;      ///< search solved and verify agrees
   bool budget = false;      ///< gave up at BaseSettings::max_iterations
   bool fallback = false;    ///< the first attempt failed and the other initial trajectory was tried (BaseSettings::fallback)
+  bool third = false;       ///< both failed and a third attempt started from DKP's path (dkp_path_initial)
   long long iterations = 0; ///< PlanStatistics::iterations
   double seconds = 0, cpu = 0, goal_time = 0, line = 0;
   std::string reason;       ///< grid_reason for an unsolved world
   std::string rejected;     ///< the search said solved and verify disagreed: the world and verify's first violation
 };
+
+/// The third attempt's warm start: DKP's path (optimal mode, the same world from rest, goal
+/// velocity free) through the ends and middles of its pieces, timed from rest to rest at the
+/// base-point task's goal time by timed_path_initial. Empty if DKP does not solve the world.
+BasePointTrajectory dkp_path_initial(const World& w, double robot, bool moving, const Scene& scene,
+                                     const PlannerParameters& parameters, bool full_sigma_check) {
+  World rest = w;
+  rest.svx = rest.svy = 0;
+  const Scene dkp_scene = parse_scene(world_xml(rest, robot, moving), "dkp-rest-" + scene.source_file,
+                                      world_read_options(moving, full_sigma_check));
+  DkpOptions o;
+  o.parameters = dkp_parameters(DkpMode::Optimal);
+  o.precision = dkp_scene.parameters.precision;
+  const DkpResult d = plan_dkp(dkp_scene, 0, o);
+  if (d.status != DkpStatus::Solved) return {};
+  std::vector<Eigen::VectorXd> path;
+  for (const QuadraticPiece& piece : d.pieces)
+    for (double f : {0.0, 0.5}) path.push_back(piece.position(f * piece.duration));
+  path.push_back(d.pieces.back().position(d.pieces.back().duration));
+  return timed_path_initial(scene, 0, parameters, path);
+}
 
 BaseRun run_base_points(const World& w, int n, int index, double robot, double clearance, bool moving,
                         const BaseSettings& settings, bool full_sigma_check) {
@@ -368,6 +390,19 @@ BaseRun run_base_points(const World& w, int n, int index, double robot, double c
     r.iterations += s.plan.statistics.iterations;
     r.fallback = true;
   }
+  if (!s.solved() && settings.fallback) {
+    // The third attempt (issue 16), only where both fail: from DKP's path, retimed to rest at
+    // both ends, the same budget; DKP's CPU counts as the attempt's. The first two unchanged.
+    c0 = std::clock();
+    o.search.initial = dkp_path_initial(w, robot, moving, scene, o.parameters, full_sigma_check);
+    if (!o.search.initial.points.empty()) {
+      s = solve(problem, o);
+      r.seconds += s.plan.statistics.wall_seconds;
+      r.iterations += s.plan.statistics.iterations;
+      r.third = true;
+    }
+    r.cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  }
   r.status = s.plan.status;
   r.solved = s.solved();
   r.budget = s.plan.statistics.iteration_budget_spent;
@@ -382,7 +417,10 @@ BaseRun run_base_points(const World& w, int n, int index, double robot, double c
 void log_base_run(const BaseRun& r, int index) {
   std::fprintf(stderr, "\nbase points N = %d world %d: %s%s%s, %lld rounds, %.3f s CPU", r.n, index,
                r.solved ? "solved" : to_string(r.status), r.budget ? " (budget)" : "",
-               r.fallback ? " (second attempt, other initial trajectory)" : "", r.iterations, r.cpu);
+               r.third      ? " (third attempt, DKP's path)"
+               : r.fallback ? " (second attempt, other initial trajectory)"
+                            : "",
+               r.iterations, r.cpu);
 }
 
 void report_base_points(const std::vector<BaseRun>& runs, const BaseSettings& settings) {
@@ -405,7 +443,7 @@ void report_base_points(const std::vector<BaseRun>& runs, const BaseSettings& se
   const Stats st = stats(t), sc = stats(cpu), si = stats(iterations);
   std::cout << "\n## Base-point planner on the same worlds (from rest, at rest at t_goal = ceil(1.5·(d/S+ + S+/A+)), "
                "precision 0.05 m, prismatic step 0.1 m, initial trajectory "
-            << to_string(settings.initial) << (settings.fallback ? " (a failed world once more from the other)" : "") << ", budget " << settings.max_iterations << " rounds (planTrajectory iterations), wall-clock limit "
+            << to_string(settings.initial) << (settings.fallback ? " (a failed world once more from the other, then from DKP's path)" : "") << ", budget " << settings.max_iterations << " rounds (planTrajectory iterations), wall-clock limit "
             << settings.time_limit << " s)\n\n| runs | solved (verified) | cpu mean ± sd [s] | cpu median [s] | cpu max [s] "
                "| rounds mean / median / max | wall mean [s] | goal time / line |\n|---|---|---|---|---|---|---|---|\n"
             << std::fixed << std::setprecision(3) << "| " << runs.size() << " | " << solved << " | " << sc.mean << " ± " << sc.sd
@@ -463,7 +501,7 @@ int main(int argc, char** argv) {
   app.add_option("--base-iterations", base_settings.max_iterations,
                  "the base-point planner's deterministic budget: planTrajectory rounds per world (0: none)");
   app.add_flag("--base-fallback,!--no-base-fallback", base_settings.fallback,
-               "a world the first attempt fails is planned once more from the other initial trajectory (default on)");
+               "a world the first attempt fails is planned once more from the other initial trajectory, then from DKP's path (default on)");
   app.add_option("--base-initial", base_initial, "the base-point planner's initial trajectory")
       ->check(CLI::IsMember({to_string(InitialTrajectory::Straight), to_string(InitialTrajectory::StaticPath)}));
   CLI11_PARSE(app, argc, argv);

@@ -64,6 +64,16 @@ struct DkpParameters {
   /// The fallback's bias, at least (weighted A*: with 1 it fills a pocket before leaving it).
   double fallback_bias = 2;
   double wavefront_cell = 0.05;  ///< [m] the wavefront's grid
+  /// When the fallback pass fails too: the escape pass. E(T) sees the robot as a disk of its
+  /// footprint's corner radius about obstacles' circumscribing polygons, so a start that must
+  /// brake and swerve within millimetres of an obstacle can have an empty E(T) although a
+  /// motion exists. The escape pass searches as the fallback does, from the start's escapes as
+  /// well as from the start: every constant acceleration A+·(cos θ, sin θ), θ = 2πi/
+  /// `escape_directions`, for every duration k·step up to the longest, within the speed and
+  /// position bounds, kept only if the exact collision test proves it free (the test, not E,
+  /// is what makes any piece sound). Resolution completeness over escapes of that form.
+  bool escape = true;
+  int escape_directions = 360;
   /// After a solution whose goal velocity is free: the earliest arrival by "one piece of constant
   /// acceleration to a velocity aimed at the goal, then coasting straight to it" from any instant
   /// k·step of the solution, admissible in E (bounds, obstacles at the instants) and checked
@@ -136,6 +146,7 @@ struct DkpStatistics {
   long long backtracks = 0;    ///< virtual obstacles added (backtracking mode)
   long long point_tests = 0;   ///< accelerations tested against all constraints
   int shortcuts = 0;           ///< rounds of the shortcut that made the solution earlier
+  int escapes = 0;             ///< escape pass: the start's escapes proven free (DkpParameters::escape)
   double wall_seconds = 0;     ///< [s]
 };
 
@@ -148,7 +159,7 @@ struct DkpResult {
   PlanarRobot robot;
   /// The paper's pass alone (DkpParameters::fallback and shortcut are tvplan's): its outcome and,
   /// if it solved, its arrival before the shortcut [s]. `pass` says which pass solved: 1 the
-  /// paper's, 2 the wavefront fallback (0: not solved).
+  /// paper's, 2 the wavefront fallback, 3 the escape pass (0: not solved).
   DkpStatus paper_status = DkpStatus::Exhausted;
   double paper_arrival = 0;
   int pass = 0;

@@ -138,9 +138,14 @@ class Search {
       int goal = P_.mode == DkpMode::Backtracking ? backtracking(r) : best_first(r);
       r.paper_status = goal >= 0 ? DkpStatus::Solved : r.status;
       r.pass = goal >= 0 ? 1 : 0;
-      if (goal < 0 && P_.fallback && (r.status == DkpStatus::Exhausted || r.status == DkpStatus::IterationLimit)) {
+      auto failed = [&] { return goal < 0 && (r.status == DkpStatus::Exhausted || r.status == DkpStatus::IterationLimit); };
+      if (failed() && P_.fallback) {
         goal = fallback(r);
         if (goal >= 0) r.pass = 2;
+      }
+      if (failed() && P_.fallback && P_.escape) {
+        goal = escape(r);
+        if (goal >= 0) r.pass = 3;
       }
       if (goal >= 0) {
         r.status = DkpStatus::Solved;
@@ -154,6 +159,9 @@ class Search {
         std::ostringstream m;
         m << "reached the goal at t = " << r.arrival << " s in " << r.pieces.size() << " subtrajectories";
         if (r.pass == 2) m << " (by the wavefront fallback: the paper's pass " << to_string(r.paper_status) << ")";
+        if (r.pass == 3)
+          m << " (by the escape pass, " << stats_.escapes << " escapes free: the paper's pass and the fallback "
+            << to_string(r.paper_status) << ")";
         if (r.arrival < r.search_arrival) m << " (shortcut from " << r.search_arrival << " s)";
         r.message = m.str();
       }
@@ -200,12 +208,20 @@ class Search {
     Node& node = nodes_[static_cast<size_t>(n)];
     if (node.checked) return node.free;
     node.checked = true;
-    ++stats_.collision_checks;
-    const auto trajectory = make_dkp_trajectory(robot_model_, task_, planar_, node.pieces);
-    for (int s = 0; s < trajectory->num_sections() && node.free; ++s)
-      node.free = first_collision(collision_, data_, *trajectory, s, o_.precision).status == SectionCollision::Status::Free;
-    if (!node.free) ++stats_.collision_rejected;
+    node.free = pieces_free(node.pieces);
     return node.free;
+  }
+
+  /// Whether the exact trajectory through `pieces` is proven free by the collision test with
+  /// exact safety distances, section by section (counted in collision_checks / _rejected).
+  bool pieces_free(const std::vector<QuadraticPiece>& pieces) {
+    ++stats_.collision_checks;
+    const auto trajectory = make_dkp_trajectory(robot_model_, task_, planar_, pieces);
+    bool free = true;
+    for (int s = 0; s < trajectory->num_sections() && free; ++s)
+      free = first_collision(collision_, data_, *trajectory, s, o_.precision).status == SectionCollision::Status::Free;
+    if (!free) ++stats_.collision_rejected;
+    return free;
   }
 
   std::vector<VirtualObstacle> inherited_virtual_obstacles(int n) const {
@@ -248,8 +264,9 @@ class Search {
             q(s.v0.x(), P_.speed_resolution), q(s.v0.y(), P_.speed_resolution)};
   }
 
-  /// Adds a child of n made of `pieces`; returns its index or −1 if the duplicate filter drops it.
-  int add_child(int n, std::vector<QuadraticPiece> pieces, bool goal) {
+  /// Adds a child of n made of `pieces`; returns its index or −1 if the duplicate filter drops it
+  /// (a goal, or with `filter` false: never).
+  int add_child(int n, std::vector<QuadraticPiece> pieces, bool goal, bool filter = true) {
     Node c;
     c.parent = n;
     const QuadraticPiece& last = pieces.back();
@@ -259,7 +276,7 @@ class Search {
     c.f = c.g + (goal ? 0.0 : P_.bias * heuristic(c.end));
     c.pieces = std::move(pieces);
     c.key = key_of(c.end);
-    if (!goal) {
+    if (!goal && filter) {
       auto [it, fresh] = seen_.emplace(c.key, c.end.t0);
       if (!fresh) {
         if (it->second <= c.end.t0 + 1e-12) {
@@ -357,14 +374,14 @@ class Search {
 
   /// Optimal and greedy modes: A* on f = g + bias·h (IV-A), the earliest f first (ties: the
   /// older node). Returns the goal node reached, or −1 with r.status set.
-  int best_first(DkpResult& r) {
+  int best_first(DkpResult& r, const std::vector<int>& seeds = {0}) {
     auto later = [&](int a, int b) {
       const Node &x = nodes_[static_cast<size_t>(a)], &y = nodes_[static_cast<size_t>(b)];
       if (x.f != y.f) return x.f > y.f;
       return x.g != y.g ? x.g < y.g : a > b;  // ties: the deeper node, then the older
     };
     std::priority_queue<int, std::vector<int>, decltype(later)> open(later);
-    open.push(0);
+    for (int n : seeds) open.push(n);
     while (!open.empty()) {
       if (o_.termination()) return fail(r, DkpStatus::Stopped, "stopped");
       const int n = open.top();
@@ -436,17 +453,57 @@ class Search {
     P_.clearance = P_.fallback_clearance;
     P_.quadtree_depth = std::max(P_.quadtree_depth, 8);  // thin parameter spaces near obstacles
     wavefront_ = make_wavefront(world_, start, goal_, planar_.radius + P_.clearance, P_.wavefront_cell);
-    nodes_.resize(1);
-    nodes_[0].children.clear(), nodes_[0].virtual_obstacles.clear(), nodes_[0].backtracks = 0;
-    nodes_[0].propagated = false, nodes_[0].next_child = 0;
-    seen_.clear();
+    restart_tree();
     const DkpParameters paper = dkp_parameters(DkpMode::Optimal);
     P_.durations = paper.durations;
     P_.durations.insert(P_.durations.begin(), {0.2, 0.3});
     max_duration_ = *std::max_element(P_.durations.begin(), P_.durations.end());
-    iteration_limit_ = stats_.iterations + P_.fallback_iterations;
     P_.bias = std::max(P_.bias, P_.fallback_bias);
     return best_first(r);
+  }
+
+  /// The tree cut back to its root, for a pass that searches again from the start, with
+  /// fallback_iterations more propagations.
+  void restart_tree() {
+    nodes_.resize(1);
+    nodes_[0].children.clear(), nodes_[0].virtual_obstacles.clear(), nodes_[0].backtracks = 0;
+    nodes_[0].propagated = false, nodes_[0].next_child = 0;
+    seen_.clear();
+    iteration_limit_ = stats_.iterations + P_.fallback_iterations;
+  }
+
+  /// The escape pass (tvplan's, see DkpParameters::escape), after the fallback (its parameters
+  /// and wavefront kept): the fallback's search seeded with the start and with each of its
+  /// escapes that the exact test proves free. An escape is one piece of constant acceleration of
+  /// norm A+ (in E(T)'s model a braking start may have no admissible piece at all, so these are
+  /// taken outside E and rest on the exact test alone); its end velocity within S+ (|v| is
+  /// convex along a piece, so the ends suffice), its extent within the position limits.
+  int escape(DkpResult& r) {
+    restart_tree();
+    const NodeState s = nodes_[0].end;
+    const double A = planar_.max_acceleration, S = planar_.max_speed;
+    if (!std::isfinite(A) || !(A > 0) || P_.escape_directions <= 0) return fail(r, r.status, r.message);
+    std::vector<int> seeds{0};
+    for (int i = 0; i < P_.escape_directions; ++i) {
+      const double theta = 2 * M_PI * i / P_.escape_directions;
+      const Eigen::Vector2d a = A * Eigen::Vector2d(std::cos(theta), std::sin(theta));
+      for (int k = 1; k * P_.step <= max_duration_ + 1e-9; ++k) {
+        const QuadraticPiece piece{s.t0, k * P_.step, s.p0, s.v0, a};
+        if (s.t0 + piece.duration > task_.t_goal + 1e-9 || piece.velocity(piece.duration).norm() > S * (1 + 1e-12)) break;
+        bool inside = true;
+        for (int axis = 0; axis < 2; ++axis) {
+          const auto [lo, hi] = piece.extent(axis);
+          inside = inside && lo >= world_.lower[axis] - 1e-12 && hi <= world_.upper[axis] + 1e-12;
+        }
+        if (!inside) break;
+        if (!pieces_free({piece})) break;  // a longer one passes through the same collision
+        ++stats_.escapes;
+        const int child = add_child(0, {piece}, false, false);  // each escape its own: no duplicate filter
+        nodes_[static_cast<size_t>(child)].checked = true;
+        seeds.push_back(child);
+      }
+    }
+    return best_first(r, seeds);
   }
 
   /// One "accelerate, then coast" motion from a state to a target position (see shortcut()).
@@ -502,13 +559,7 @@ class Search {
       ok = admissible(c2, d.coast.duration, Eigen::Vector2d::Zero());
       stats_.point_tests += c2.point_tests;
     }
-    if (!ok) return false;
-    ++stats_.collision_checks;
-    const auto trajectory = make_dkp_trajectory(robot_model_, task_, planar_, {d.accelerate, d.coast});
-    for (int sec = 0; sec < trajectory->num_sections() && ok; ++sec)
-      ok = first_collision(collision_, data_, *trajectory, sec, o_.precision).status == SectionCollision::Status::Free;
-    if (!ok) ++stats_.collision_rejected;
-    return ok;
+    return ok && pieces_free({d.accelerate, d.coast});
   }
 
   /// The earliest free direct motion from s to target before `before` (arrival kInfinity: none).

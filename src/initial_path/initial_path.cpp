@@ -307,12 +307,22 @@ BasePointTrajectory static_path_initial(const Scene& scene, int task_index, cons
   if (path.size() < 2) return {};
   std::vector<Eigen::VectorXd> v = shortcut(world, turning_points(path), step, d_segment);
   stats.points_tested = tests;
-  double a_max = kInfinity;
-  for (const Dof& dof : model.dofs) a_max = std::min(a_max, dof.max_acceleration);
-  BasePointTrajectory out = timed_path(task, with_corner_points(v, 2 * g.h.maxCoeff()), a_max, parameters.time_distance);
-  if (out.points.empty()) return {};
+  BasePointTrajectory out = timed_path_initial(scene, task_index, parameters, v);
   stats.base_points = static_cast<int>(out.points.size());
   return out;
+}
+
+BasePointTrajectory timed_path_initial(const Scene& scene, int task_index, const PlannerParameters& parameters,
+                                       const std::vector<Eigen::VectorXd>& path) {
+  const Task& task = scene.tasks[static_cast<size_t>(task_index)];
+  const RobotModel& model = scene.robots[static_cast<size_t>(task.robot)];
+  if (model.num_dofs() != 2 || !task.timing.fixed() || !task.at_rest_at_both_ends() || path.size() < 2) return {};
+  Grid g;
+  Eigen::VectorXd step;
+  if (!make_grid(model, parameters, g, step)) return {};
+  double a_max = kInfinity;
+  for (const Dof& dof : model.dofs) a_max = std::min(a_max, dof.max_acceleration);
+  return timed_path(task, with_corner_points(path, 2 * g.h.maxCoeff()), a_max, parameters.time_distance);
 }
 
 }  // namespace tvplan

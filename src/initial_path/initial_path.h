@@ -17,6 +17,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "model/model.h"
 #include "trajectory/trajectory.h"
@@ -47,5 +48,12 @@ struct StaticPathStatistics {
 /// from the straight line.
 BasePointTrajectory static_path_initial(const Scene& scene, int task, const PlannerParameters& parameters,
                                         StaticPathStatistics* statistics = nullptr);
+
+/// A given path of the robot's two dimensions (start to goal, e.g. another planner's, such as
+/// DKP's positions) as a warm start: points put around its corners and timed from t_start to
+/// t_goal as static_path_initial does with its own path (nothing of it is trusted either).
+/// Empty under the same conditions as static_path_initial, or for fewer than two points.
+BasePointTrajectory timed_path_initial(const Scene& scene, int task, const PlannerParameters& parameters,
+                                       const std::vector<Eigen::VectorXd>& path);
 
 }  // namespace tvplan
