@@ -18,11 +18,12 @@ namespace {
 
 /// A disk robot (vertical cylinder, radius 0.3 m) on x, y in [-5, 5] m with |v|, |a| ≤ 1, among
 /// `obstacles` (XML), with the task's start and goal elements as given.
-Scene disk_scene(const std::string& obstacles, const std::string& start, const std::string& goal) {
+Scene disk_scene(const std::string& obstacles, const std::string& start, const std::string& goal,
+                 double radius = 0.3) {
   std::ostringstream s;
   s << R"(<scene><units length="m" angle="deg"/><parameters planner="dkp"/>
   <robot name="disk"><origin xyz="0 0 0.2"/><link name="base"/><link name="carriage"/>
-    <link name="body"><cylinder radius="0.3" length="0.4" rpy="0 90 0"/><inertial mass="20" inertia="0.5 0 0 0.5 0 0.9"/></link>
+    <link name="body"><cylinder radius=")" << radius << R"(" length="0.4" rpy="0 90 0"/><inertial mass="20" inertia="0.5 0 0 0.5 0 0.9"/></link>
     <joint name="x" type="prismatic" parent="base" child="carriage"><origin rpy="0 90 0"/>
       <limit lower="-5" upper="5" effort="1000" velocity="1" acceleration="1"/></joint>
     <joint name="y" type="prismatic" parent="carriage" child="body"><origin rpy="-90 0 0"/>
@@ -334,5 +335,53 @@ TEST(Dkp, FallbackAndShortcutAreDeterministic) {
     EXPECT_EQ(a.pieces[i].p0, b.pieces[i].p0);
   }
   EXPECT_EQ(a.statistics.iterations, b.statistics.iterations);
+  EXPECT_EQ(a.statistics.collision_checks, b.statistics.collision_checks);
+}
+
+// --- The escape pass (issue 16): bench-dkp's static N = 100 world 9, its one nearby disk ---
+
+// The start moves at 0.59 m/s almost straight at a disk (radius 0.5 m; the robot's 0.2 m). E(T)
+// sees the robot as a disk of its 16-gon's corner radius (0.2039 m) about the disk's
+// circumscribed 16-gon, and there braking straight stops 1.5 mm short: no piece is admissible
+// and both the paper's pass and the wavefront fallback die out. The two 16-gons themselves, as
+// the collision test sees them, let a full braking at 259° pass 3.4 mm clear (tvplan's own
+// computation from the scene). The escape pass finds such an escape, proven free by the exact
+// test, and reaches the goal; the braking check rightly proves nothing.
+const char* kEscapeDisk =
+    R"(<obstacle name="disk"><cylinder radius="0.5" length="1"/><pose x="-0.26429112511332775" y="1.0986687563730584" z="0.5"/></obstacle>)";
+const char* kEscapeStart = R"(<start t="0" q="-0.34546710019226268 0.22227083645118739" velocity="0.052376125379932185 0.58760774455519016"/>)";
+const char* kEscapeGoal = R"(<goal t="1000" q="-3 4" velocity="free"/>)";
+
+TEST(Dkp, EscapePassSolvesAStartThatBrakesWithinMillimetres) {
+  const Scene scene = disk_scene(kEscapeDisk, kEscapeStart, kEscapeGoal, 0.2);
+  DkpOptions o;
+  o.parameters = dkp_parameters(DkpMode::Optimal);
+  o.precision = scene.parameters.precision;
+  o.parameters.escape = false;
+  const DkpResult without = plan_dkp(scene, 0, o);
+  EXPECT_EQ(without.status, DkpStatus::Exhausted) << without.message;
+  for (DkpMode mode : {DkpMode::Optimal, DkpMode::Greedy, DkpMode::Backtracking}) {
+    const DkpResult r = plan(scene, mode);
+    ASSERT_EQ(r.status, DkpStatus::Solved) << to_string(mode) << ": " << r.message;
+    EXPECT_EQ(r.pass, 3) << to_string(mode);
+    EXPECT_NE(r.paper_status, DkpStatus::Solved);
+    EXPECT_GT(r.statistics.escapes, 0);
+    EXPECT_NE(r.message.find("escape pass"), std::string::npos) << r.message;
+    expect_sound(scene, r, {-3, 4});
+  }
+}
+
+TEST(Dkp, EscapePassIsDeterministic) {
+  const Scene scene = disk_scene(kEscapeDisk, kEscapeStart, kEscapeGoal, 0.2);
+  const DkpResult a = plan(scene, DkpMode::Greedy), b = plan(scene, DkpMode::Greedy);
+  ASSERT_EQ(a.status, DkpStatus::Solved) << a.message;
+  ASSERT_EQ(a.pieces.size(), b.pieces.size());
+  for (size_t i = 0; i < a.pieces.size(); ++i) {
+    EXPECT_EQ(a.pieces[i].t0, b.pieces[i].t0);
+    EXPECT_EQ(a.pieces[i].duration, b.pieces[i].duration);
+    EXPECT_EQ(a.pieces[i].a, b.pieces[i].a);
+    EXPECT_EQ(a.pieces[i].p0, b.pieces[i].p0);
+  }
+  EXPECT_EQ(a.statistics.escapes, b.statistics.escapes);
   EXPECT_EQ(a.statistics.collision_checks, b.statistics.collision_checks);
 }
