@@ -324,6 +324,9 @@ struct BaseSettings {
   long long max_iterations = 20000;         ///< rounds per world (0: none)
   InitialTrajectory initial = InitialTrajectory::StaticPath;  ///< the A* warm start (initial_path.h) or the straight line
   bool fallback = true;  ///< if the first attempt fails, try once more from the other initial trajectory
+  /// Run the third attempt alone (a measurement shortcut for worlds whose first two attempts,
+  /// deterministic under the round budget, are known to fail; their counts are not included).
+  bool third_only = false;
 };
 
 struct BaseRun {
@@ -374,11 +377,12 @@ BaseRun run_base_points(const World& w, int n, int index, double robot, double c
   PlanningProblem problem;
   problem.scene = &scene;
   std::clock_t c0 = std::clock();
-  Solution s = solve(problem, o);
+  Solution s;
+  if (!settings.third_only) s = solve(problem, o);
   r.cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   r.seconds = s.plan.statistics.wall_seconds;
   r.iterations = s.plan.statistics.iterations;
-  if (!s.solved() && settings.fallback) {
+  if (!s.solved() && settings.fallback && !settings.third_only) {
     // The second attempt from the other initial trajectory, with the same budget: the A* warm
     // start can lead the search into a detour it does not finish where the straight line does,
     // and the other way round. Deterministic as the first; counts and CPU add up.
@@ -502,6 +506,8 @@ int main(int argc, char** argv) {
                  "the base-point planner's deterministic budget: planTrajectory rounds per world (0: none)");
   app.add_flag("--base-fallback,!--no-base-fallback", base_settings.fallback,
                "a world the first attempt fails is planned once more from the other initial trajectory, then from DKP's path (default on)");
+  app.add_flag("--base-third-only", base_settings.third_only,
+               "only the base-point planner's third attempt (from DKP's path), for worlds whose first two are known to fail");
   app.add_option("--base-initial", base_initial, "the base-point planner's initial trajectory")
       ->check(CLI::IsMember({to_string(InitialTrajectory::Straight), to_string(InitialTrajectory::StaticPath)}));
   CLI11_PARSE(app, argc, argv);
