@@ -40,7 +40,7 @@ nlohmann::json dkp_parameters_json(const DkpParameters& p, double precision) {
 }
 
 /// The summary's head: the task, DKP's parameters and statistics, which pass solved (1: the
-/// paper's, 2: the wavefront fallback), what the paper's pass did, and the straight line's time.
+/// paper's, 2: the wavefront fallback, 3: the escape pass), what the paper's pass did, and the straight line's time.
 nlohmann::json dkp_summary_head(const PlanCommandOptions& o, const Task& task, const RobotModel& robot,
                                 const DkpOptions& options, const DkpResult& result) {
   nlohmann::json summary = {{"tvplan_version", TVPLAN_VERSION},
