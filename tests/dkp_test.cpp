@@ -80,6 +80,19 @@ void expect_sound(const Scene& scene, const DkpResult& r, const Eigen::Vector2d&
   EXPECT_TRUE(v.ok) << (v.violations.empty() ? "" : v.violations.front().message);
 }
 
+/// The same pieces, bit for bit, after the same counts of propagations and exact checks.
+void expect_same_plan(const DkpResult& a, const DkpResult& b) {
+  ASSERT_EQ(a.pieces.size(), b.pieces.size());
+  for (size_t i = 0; i < a.pieces.size(); ++i) {
+    EXPECT_EQ(a.pieces[i].t0, b.pieces[i].t0);
+    EXPECT_EQ(a.pieces[i].duration, b.pieces[i].duration);
+    EXPECT_EQ(a.pieces[i].a, b.pieces[i].a);
+    EXPECT_EQ(a.pieces[i].p0, b.pieces[i].p0);
+  }
+  EXPECT_EQ(a.statistics.iterations, b.statistics.iterations);
+  EXPECT_EQ(a.statistics.collision_checks, b.statistics.collision_checks);
+}
+
 }  // namespace
 
 // The robot as DKP sees it: the cylinder's radius inside, its 16-gon's corner radius around.
@@ -327,15 +340,7 @@ TEST(Dkp, FallbackAndShortcutAreDeterministic) {
                                  R"(<goal t="60" q="3 0" velocity="free"/>)");
   const DkpResult a = plan_with(scene, DkpMode::Optimal, true, true), b = plan_with(scene, DkpMode::Optimal, true, true);
   ASSERT_EQ(a.status, DkpStatus::Solved);
-  ASSERT_EQ(a.pieces.size(), b.pieces.size());
-  for (size_t i = 0; i < a.pieces.size(); ++i) {
-    EXPECT_EQ(a.pieces[i].t0, b.pieces[i].t0);
-    EXPECT_EQ(a.pieces[i].duration, b.pieces[i].duration);
-    EXPECT_EQ(a.pieces[i].a, b.pieces[i].a);
-    EXPECT_EQ(a.pieces[i].p0, b.pieces[i].p0);
-  }
-  EXPECT_EQ(a.statistics.iterations, b.statistics.iterations);
-  EXPECT_EQ(a.statistics.collision_checks, b.statistics.collision_checks);
+  expect_same_plan(a, b);
 }
 
 // --- The escape pass (issue 16): bench-dkp's static N = 100 world 9, its one nearby disk ---
@@ -375,13 +380,6 @@ TEST(Dkp, EscapePassIsDeterministic) {
   const Scene scene = disk_scene(kEscapeDisk, kEscapeStart, kEscapeGoal, 0.2);
   const DkpResult a = plan(scene, DkpMode::Greedy), b = plan(scene, DkpMode::Greedy);
   ASSERT_EQ(a.status, DkpStatus::Solved) << a.message;
-  ASSERT_EQ(a.pieces.size(), b.pieces.size());
-  for (size_t i = 0; i < a.pieces.size(); ++i) {
-    EXPECT_EQ(a.pieces[i].t0, b.pieces[i].t0);
-    EXPECT_EQ(a.pieces[i].duration, b.pieces[i].duration);
-    EXPECT_EQ(a.pieces[i].a, b.pieces[i].a);
-    EXPECT_EQ(a.pieces[i].p0, b.pieces[i].p0);
-  }
+  expect_same_plan(a, b);
   EXPECT_EQ(a.statistics.escapes, b.statistics.escapes);
-  EXPECT_EQ(a.statistics.collision_checks, b.statistics.collision_checks);
 }
