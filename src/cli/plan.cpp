@@ -477,7 +477,9 @@ nlohmann::json optimisation_json(const OptimiseResult& r, const PlanCommandOptio
   return {{"criteria", criteria},           {"weighted_before", r.weighted_before}, {"weighted_after", r.weighted_after},
           {"candidates", r.candidates},     {"rated", r.rated},                     {"infeasible", r.infeasible},
           {"accepted", r.accepted},         {"stopped_by", r.stopped_by},           {"reverted", r.reverted},
-          {"wall_time_s", r.seconds}};
+          {"wall_time_s", r.seconds},
+          {"search_cpu_time_s", r.search_cpu_seconds}, {"cpu_time_s", r.cpu_seconds},
+          {"plan_cpu_time_s", r.solution.plan_cpu_seconds}};
 }
 
 /// The --timings line on stdout.

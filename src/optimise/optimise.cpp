@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <sstream>
+#include <ctime>
 
 #include "arrival/arrival.h"
 #include "collision/collision.h"
@@ -102,7 +103,8 @@ class Optimiser {
         so_(so),
         o_(o),
         fixed_(fixed_times),
-        rater_(make_section_rater(scene_, problem.task, so.parameters, problem.moving_bodies)) {
+        rater_(make_section_rater(scene_, problem.task, so.parameters, problem.moving_bodies)),
+        scratch_kinematics_(make_kinematics_data(robot_)) {
     for (const WeightedCriterion& c : o.criteria) bounds_.push_back(lower_bound_of(c.criterion, robot_, task_));
   }
 
@@ -145,12 +147,61 @@ class Optimiser {
   /// The candidates of one pass at step scale `scale`, in order.
   std::vector<BasePointTrajectory> candidates(const BasePointTrajectory& bp, double scale) const;
 
+  /// The dimension that holds the tool in the held corner paths: the last moving dimension
+  /// along the chain if it is a revolute joint's, there are other moving ones and the last
+  /// link has a pointing axis (see hold_tool); −1 otherwise.
+  int wrist_dimension(const std::vector<int>& moving) const {
+    if (moving.size() < 2) return -1;
+    const int w = moving.back();
+    const Dof& dof = robot_.dofs[static_cast<size_t>(w)];
+    if (dof.primary_joint < 0 || !is_rotational(robot_.joints[static_cast<size_t>(dof.primary_joint)].type)) return -1;
+    return w;
+  }
+  /// Sets q[wrist] so that the tool's pointing axis (the axis of the last link's frame that is
+  /// nearest the gravity direction at the start — the gripper pointing down) points as the
+  /// start's and goal's, interpolated by `fraction`, as nearly as turning the wrist allows. Why:
+  /// lifting joints moved alone tilt the tool; the hand-made corner path that held the gripper
+  /// down with J5 saved −20.6 % of the work against −17.5 % without (README, optimisation). Not
+  /// from the dissertation (its optimisation ratings are per section, ch. 6): a candidate only.
+  /// A rotation by θ about the joint axis k turns v into v∥ + cos θ·v⊥ + sin θ·(k × v), so
+  /// u·v is largest at θ = atan2(u·(k × v), u·v⊥).
+  void hold_tool(Eigen::VectorXd& q, int wrist, const Eigen::VectorXd& q_start, const Eigen::VectorXd& q_goal,
+                 double fraction) {
+    KinematicsData& kin = scratch_kinematics_;
+    const Eigen::Vector3d down = scene_.gravity.norm() > 0 ? Eigen::Vector3d(scene_.gravity.normalized())
+                                                           : Eigen::Vector3d(-Eigen::Vector3d::UnitZ());
+    forward_kinematics(robot_, q_start, kin);
+    const Eigen::Matrix3d R_start = kin.X_WL.back().linear();
+    int axis = 0;
+    (R_start.transpose() * down).cwiseAbs().maxCoeff(&axis);
+    const Eigen::Vector3d u_start = R_start.col(axis);
+    forward_kinematics(robot_, q_goal, kin);
+    const Eigen::Vector3d u_goal = kin.X_WL.back().linear().col(axis);
+    const Eigen::Vector3d u = ((1 - fraction) * u_start + fraction * u_goal).normalized();
+    forward_kinematics(robot_, q, kin);
+    const Dof& dof = robot_.dofs[static_cast<size_t>(wrist)];
+    const Joint& joint = robot_.joints[static_cast<size_t>(dof.primary_joint)];
+    const Eigen::Vector3d k = kin.X_WJ[static_cast<size_t>(dof.primary_joint)].linear().col(2);
+    const Eigen::Vector3d v = kin.X_WL.back().linear().col(axis);
+    const Eigen::Vector3d v_perp = v - k.dot(v) * k;
+    if (v_perp.norm() < 1e-9 || joint.dep_a == 0) return;
+    const double turn = std::atan2(u.dot(k.cross(v)), u.dot(v_perp));
+    q[wrist] = std::clamp(q[wrist] + turn / joint.dep_a, dof.lower, dof.upper);
+  }
+
+  /// The corner paths of the dimensions `dims` (with `wrist` ≥ 0: that dimension holding the
+  /// tool at the corners), ranked on coarse samples and tried best-first; takes the first
+  /// feasible one that lowers the criterion and says whether it took one.
+  bool corner_paths(const std::vector<int>& dims, int wrist, BasePointTrajectory& current, double& c_current,
+                    std::vector<double>& v_current, OptimiseResult& r, const TerminationCondition& stop);
+
   /// Global moves (before the local search): the corner paths from the first to the last base
   /// point, ranked on coarse samples; the best feasible one that lowers the criterion is taken.
   void global_moves(BasePointTrajectory& current, double& c_current, std::vector<double>& v_current,
                     OptimiseResult& r, const TerminationCondition& stop);
 
-  OptimiseResult run(const Solution& feasible);
+  /// `cpu0`: std::clock() before the optimiser was made (its processor time counts from there).
+  OptimiseResult run(const Solution& feasible, std::clock_t cpu0);
 
  private:
   bool out_of_candidates(const OptimiseResult& r) const { return o_.max_candidates >= 0 && r.candidates >= o_.max_candidates; }
@@ -164,6 +215,7 @@ class Optimiser {
   std::vector<double> fixed_;
   std::unique_ptr<SectionRater> rater_;
   std::vector<double> bounds_, start_;
+  KinematicsData scratch_kinematics_;  ///< hold_tool's (per-query scratch)
 };
 
 std::vector<BasePointTrajectory> Optimiser::candidates(const BasePointTrajectory& bp, double scale) const {
@@ -232,8 +284,8 @@ void Optimiser::global_moves(BasePointTrajectory& current, double& c_current, st
   // Why (README, optimisation): the joints' work depends on which joints move while others
   // hold the arm folded or stretched; the local steps around the planned path do not reach
   // that. A corner path moves groups of dimensions from start to goal one group after the
-  // other, the groups' sections of equal length. Not for vias (their times are fixed) and only
-  // for at most five moving dimensions (541 orders).
+  // other. Not for vias (their times are fixed) and only for at most five moving dimensions
+  // (541 orders).
   if (!fixed_.empty() || current.points.size() < 2) return;
   const BasePoint& a = current.points.front();
   const BasePoint& b = current.points.back();
@@ -241,38 +293,66 @@ void Optimiser::global_moves(BasePointTrajectory& current, double& c_current, st
   for (int d = 0; d < robot_.num_dofs(); ++d)
     if (std::abs(b.q[d] - a.q[d]) > 1e-9) moving.push_back(d);
   if (moving.empty() || moving.size() > 5) return;
+  // First the held corner paths: the other moving dimensions in every order with the wrist
+  // holding the tool (hold_tool), as a cell carrying a part would move; then, if none of them
+  // is feasible and better, the plain ones (every moving dimension in a group).
+  const int wrist = wrist_dimension(moving);
+  if (wrist >= 0) {
+    std::vector<int> others;
+    for (int d : moving)
+      if (d != wrist) others.push_back(d);
+    if (corner_paths(others, wrist, current, c_current, v_current, r, stop)) return;
+  }
+  corner_paths(moving, -1, current, c_current, v_current, r, stop);
+}
+
+bool Optimiser::corner_paths(const std::vector<int>& dims, int wrist, BasePointTrajectory& current, double& c_current,
+                             std::vector<double>& v_current, OptimiseResult& r, const TerminationCondition& stop) {
+  const BasePoint a = current.points.front();
+  const BasePoint b = current.points.back();
   std::vector<std::vector<int>> prefix;
   std::vector<std::vector<std::vector<int>>> orders;
-  ordered_partitions(moving, prefix, orders);
+  ordered_partitions(dims, prefix, orders);
   // Ranked on about 100 samples over the whole task (the criterion's order, not its value; the
   // candidate taken is rated on the output's samples).
   const double coarse_dt = coarse_sample_dt(current);
   struct Ranked {
     double coarse;
-    size_t index;
     BasePointTrajectory bp;
   };
   std::vector<Ranked> ranked;
-  for (size_t k = 0; k < orders.size(); ++k) {
-    if (stop() || out_of_candidates(r)) return;
-    const std::vector<std::vector<int>>& groups = orders[k];
+  for (const std::vector<std::vector<int>>& groups : orders) {
     const size_t m = groups.size();
-    BasePointTrajectory c = current;
-    c.points.assign(1, a);
-    Eigen::VectorXd q = a.q;
-    for (size_t g = 0; g + 1 < m; ++g) {
-      for (int d : groups[g]) q[d] = b.q[d];
-      c.points.push_back(BasePoint{q, a.t + (b.t - a.t) * static_cast<double>(g + 1) / static_cast<double>(m)});
+    // The groups' shares of the task time: equal; for the held paths also each group in turn
+    // given half (how long a group takes changes where a bang-bang path rounds the corners,
+    // README: the held "J2, then J1, then J3" collides with 15 s each, not with J1 22.5 s).
+    std::vector<std::vector<double>> splits{std::vector<double>(m, 1.0 / static_cast<double>(m))};
+    for (size_t g = 0; wrist >= 0 && m >= 3 && g < m; ++g) {
+      splits.emplace_back(m, 0.5 / static_cast<double>(m - 1));
+      splits.back()[g] = 0.5;
     }
-    c.points.push_back(b);
-    if (m > 1 && (b.t - a.t) / static_cast<double>(m) < so_.parameters.time_distance) continue;
-    ++r.candidates;
-    ranked.push_back(Ranked{weighted(values_at(c, coarse_dt)), k, std::move(c)});
+    for (const std::vector<double>& shares : splits) {
+      if (stop() || out_of_candidates(r)) return false;
+      if (m > 1 && (b.t - a.t) * *std::min_element(shares.begin(), shares.end()) < so_.parameters.time_distance) continue;
+      BasePointTrajectory c = current;
+      c.points.assign(1, a);
+      Eigen::VectorXd q = a.q;
+      double fraction = 0;
+      for (size_t g = 0; g + 1 < m; ++g) {
+        for (int d : groups[g]) q[d] = b.q[d];
+        fraction += shares[g];
+        if (wrist >= 0) hold_tool(q, wrist, a.q, b.q, fraction);
+        c.points.push_back(BasePoint{q, a.t + (b.t - a.t) * fraction});
+      }
+      c.points.push_back(b);
+      ++r.candidates;
+      ranked.push_back(Ranked{weighted(values_at(c, coarse_dt)), std::move(c)});
+    }
   }
   std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& x, const Ranked& y) { return x.coarse < y.coarse; });
   for (Ranked& c : ranked) {
-    if (stop()) return;
-    if (!(c.coarse < c_current)) return;  // ranked: no later one is better on the coarse samples
+    if (stop()) return false;
+    if (!(c.coarse < c_current)) return false;  // ranked: no later one is better on the coarse samples
     // Feasibility first: most of the best-ranked collide, and the rating stops at the first hit.
     ++r.rated;
     if (!is_feasible(c.bp)) {
@@ -285,11 +365,12 @@ void Optimiser::global_moves(BasePointTrajectory& current, double& c_current, st
     current = std::move(c.bp), c_current = w, v_current = v;
     ++r.accepted, ++r.global_accepted;
     if (o_.keep_history) r.history.push_back(current);
-    return;
+    return true;
   }
+  return false;
 }
 
-OptimiseResult Optimiser::run(const Solution& feasible) {
+OptimiseResult Optimiser::run(const Solution& feasible, std::clock_t cpu0) {
   const Clock::time_point t0 = Clock::now();
   const TerminationCondition stop =
       TerminationCondition::either(o_.termination, TerminationCondition::after(o_.budget, t0));
@@ -334,6 +415,7 @@ OptimiseResult Optimiser::run(const Solution& feasible) {
       if (scale < o_.min_step_fraction) { r.stopped_by = "no improvement"; break; }
     }
   }
+  r.search_cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   r.solution = feasible;
   if (r.accepted > 0) {
     // The best, sampled with efforts and re-checked independently as solve() does.
@@ -354,6 +436,7 @@ OptimiseResult Optimiser::run(const Solution& feasible) {
   r.after = r.reverted || r.accepted == 0 ? r.before : v_current;
   r.weighted_after = r.reverted || r.accepted == 0 ? r.weighted_before : c_current;
   r.seconds = seconds_since(t0);
+  r.cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   return r;
 }
 
@@ -434,8 +517,9 @@ OptimiseResult optimise(const PlanningProblem& problem, const SolveOptions& solv
                         const OptimiseOptions& options, const std::vector<double>& fixed_times) {
   if (!feasible.solved()) throw InputError("optimise(): the trajectory to optimise is not solved and verified");
   if (options.criteria.empty()) throw InputError("optimise(): no optimisation criterion given");
+  const std::clock_t cpu0 = std::clock();
   Optimiser o(problem, solve_options, options, fixed_times);
-  return o.run(feasible);
+  return o.run(feasible, cpu0);
 }
 
 }  // namespace tvplan

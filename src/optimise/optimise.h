@@ -79,6 +79,9 @@ struct OptimiseResult {
   long long global_accepted = 0;       ///< of those accepted, corner paths (global moves)
   std::string stopped_by;              ///< "bound", "budget", "candidates", "no improvement", "termination"
   double seconds = 0;                  ///< [s] search and re-check
+  /// [s] processor time (std::clock, as Solution::plan_cpu_seconds): the search alone (what
+  /// "within 2x the planning time" compares with plan_cpu_seconds), and with the re-check.
+  double search_cpu_seconds = 0, cpu_seconds = 0;
   bool reverted = false;               ///< the best failed the re-check and the input was kept
   std::vector<BasePointTrajectory> history;  ///< with keep_history
 };
