@@ -1,10 +1,12 @@
 // Optimisation after feasibility (optimise/optimise.h, issue 17 item 4).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "dynamics/dynamics.h"
 #include "io/io.h"
+#include "kinematics/kinematics.h"
 #include "optimise/optimise.h"
 #include "verify/verify.h"
 
@@ -84,6 +86,42 @@ TEST(Optimise, GlobalMovesLowerTheIndustrialEnergy) {
   EXPECT_TRUE(r.solution.solved());
   EXPECT_TRUE(r.solution.verification.ok);
   EXPECT_FALSE(r.reverted);
+}
+
+// Issue 17 item 5's energy target: the held corner paths (the wrist holding the gripper down
+// while the lifting joints move) reach −20 % in the global phase alone; counted, not timed.
+TEST(Optimise, HeldCornerPathsKeepTheGripperDownAndSaveAFifth) {
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/industrial-loading.xml");
+  SolveOptions so;
+  so.parameters = scene.parameters;
+  const PlanningProblem problem{&scene, 0, {}};
+  const Solution feasible = solve(problem, so);
+  ASSERT_TRUE(feasible.solved());
+  OptimiseOptions o;
+  o.criteria = parse_criteria("energy");
+  o.budget = 1e6;  // the candidate count bounds it
+  o.max_candidates = 40;  // the 31 held corner paths and a few local steps
+  o.keep_history = true;
+  const OptimiseResult r = optimise(problem, so, feasible, o);
+  ASSERT_GE(r.global_accepted, 1);
+  EXPECT_LT(r.after[0], 0.8 * r.before[0]) << r.before[0] << " -> " << r.after[0];
+  EXPECT_TRUE(r.solution.verification.ok);
+  EXPECT_FALSE(r.reverted);
+  // The corner path taken (the first accepted): at its inner base points the gripper's axis
+  // that points down at the start points down within a degree.
+  const RobotModel& robot = scene.robots[0];
+  const BasePointTrajectory& held = r.history.front();
+  ASSERT_GE(held.points.size(), 3u);
+  KinematicsData kin = make_kinematics_data(robot);
+  forward_kinematics(robot, held.points.front().q, kin);
+  int axis = 0;
+  (kin.X_WL.back().linear().transpose() * Eigen::Vector3d::UnitZ()).cwiseAbs().maxCoeff(&axis);
+  const Eigen::Vector3d start_axis = kin.X_WL.back().linear().col(axis);
+  EXPECT_GT(std::abs(start_axis.z()), 0.99);
+  for (size_t k = 1; k + 1 < held.points.size(); ++k) {
+    forward_kinematics(robot, held.points[k].q, kin);
+    EXPECT_GT(kin.X_WL.back().linear().col(axis).dot(start_axis), std::cos(M_PI / 180)) << "base point " << k;
+  }
 }
 
 }  // namespace
