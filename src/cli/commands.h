@@ -91,6 +91,7 @@ struct PlanCommandOptions {
   /// Issue 17: optimisation once feasible (optimise/optimise.h); override <parameters optimise=…>.
   std::optional<std::string> optimise;
   std::optional<double> optimise_budget;  ///< [s]
+  std::optional<double> optimise_cpu_budget;  ///< [s] processor time (issue 17: "within 2x the planning time" on a loaded machine)
   std::optional<double> clearance;        ///< [m]
 };
 int run_plan(const PlanCommandOptions& o);

@@ -120,6 +120,9 @@ CLI::App* add_plan_command(CLI::App& app, PlanCommandOptions& plan) {
   cmd->add_option("--optimise-budget", plan.optimise_budget,
                   "wall time of the optimisation [s] (default: as long as planning took, at least 1 s)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--optimise-cpu-budget", plan.optimise_cpu_budget,
+                  "processor time of the optimisation's search [s] as well (default: none)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--clearance", plan.clearance, "distance the clearance criterion asks for [m] (default 0.05)")
       ->check(CLI::PositiveNumber);
   add_team_options(*cmd, plan.team);

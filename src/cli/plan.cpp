@@ -464,6 +464,7 @@ std::optional<OptimiseResult> optimise_if_asked(const PlanCommandOptions& o, con
   const double budget = o.optimise_budget ? *o.optimise_budget : scene.optimisation.budget;
   options.budget = budget >= 0 ? budget : std::max(1.0, timed.solution.plan.statistics.wall_seconds);
   options.clearance = o.clearance ? *o.clearance : scene.optimisation.clearance;
+  if (o.optimise_cpu_budget) options.cpu_budget = *o.optimise_cpu_budget;
   options.termination = stop;
   return optimise(problem, solve_options, timed.solution, options);
 }

@@ -193,12 +193,12 @@ class Optimiser {
   /// tool at the corners), ranked on coarse samples and tried best-first; takes the first
   /// feasible one that lowers the criterion and says whether it took one.
   bool corner_paths(const std::vector<int>& dims, int wrist, BasePointTrajectory& current, double& c_current,
-                    std::vector<double>& v_current, OptimiseResult& r, const TerminationCondition& stop);
+                    std::vector<double>& v_current, OptimiseResult& r, const std::function<bool()>& stop);
 
   /// Global moves (before the local search): the corner paths from the first to the last base
   /// point, ranked on coarse samples; the best feasible one that lowers the criterion is taken.
   void global_moves(BasePointTrajectory& current, double& c_current, std::vector<double>& v_current,
-                    OptimiseResult& r, const TerminationCondition& stop);
+                    OptimiseResult& r, const std::function<bool()>& stop);
 
   /// `cpu0`: std::clock() before the optimiser was made (its processor time counts from there).
   OptimiseResult run(const Solution& feasible, std::clock_t cpu0);
@@ -280,7 +280,7 @@ void ordered_partitions(const std::vector<int>& items, std::vector<std::vector<i
 }
 
 void Optimiser::global_moves(BasePointTrajectory& current, double& c_current, std::vector<double>& v_current,
-                             OptimiseResult& r, const TerminationCondition& stop) {
+                             OptimiseResult& r, const std::function<bool()>& stop) {
   // Why (README, optimisation): the joints' work depends on which joints move while others
   // hold the arm folded or stretched; the local steps around the planned path do not reach
   // that. A corner path moves groups of dimensions from start to goal one group after the
@@ -307,7 +307,7 @@ void Optimiser::global_moves(BasePointTrajectory& current, double& c_current, st
 }
 
 bool Optimiser::corner_paths(const std::vector<int>& dims, int wrist, BasePointTrajectory& current, double& c_current,
-                             std::vector<double>& v_current, OptimiseResult& r, const TerminationCondition& stop) {
+                             std::vector<double>& v_current, OptimiseResult& r, const std::function<bool()>& stop) {
   const BasePoint a = current.points.front();
   const BasePoint b = current.points.back();
   std::vector<std::vector<int>> prefix;
@@ -372,8 +372,13 @@ bool Optimiser::corner_paths(const std::vector<int>& dims, int wrist, BasePointT
 
 OptimiseResult Optimiser::run(const Solution& feasible, std::clock_t cpu0) {
   const Clock::time_point t0 = Clock::now();
-  const TerminationCondition stop =
+  const TerminationCondition wall =
       TerminationCondition::either(o_.termination, TerminationCondition::after(o_.budget, t0));
+  // The processor-time budget (OptimiseOptions::cpu_budget) as well: a wall-clock budget on a
+  // loaded machine buys less work than the planning it is compared with got.
+  const std::function<bool()> stop = [&] {
+    return wall() || static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC > o_.cpu_budget;
+  };
   OptimiseResult r;
   BasePointTrajectory current = feasible.plan.base_points;
   start_ = criterion_values(scene_, task_index_, problem_.moving_bodies, feasible.samples, current, o_.criteria, o_.clearance);

@@ -29,6 +29,7 @@
 // start), 1 at the start and 0 when every criterion is at its bound.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,8 @@ JointWork joint_work(const RobotModel& robot, const SampledTrajectory& s);
 struct OptimiseOptions {
   std::vector<WeightedCriterion> criteria;
   double budget = 1;           ///< [s] wall time of the search (the re-check comes on top)
+  /// [s] processor time (std::clock, from the call) of the search as well; infinite: none
+  double cpu_budget = std::numeric_limits<double>::infinity();
   double clearance = 0.05;     ///< [m] the distance `clearance` asks for
   double bound = 0;            ///< stop when the weighted criterion is ≤ this (0: every criterion at its bound)
   double min_step_fraction = 1.0 / 64;  ///< λ is halved down to this fraction of Table 8.1's step
