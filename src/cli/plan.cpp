@@ -465,6 +465,7 @@ std::optional<OptimiseResult> optimise_if_asked(const PlanCommandOptions& o, con
   const double budget = o.optimise_budget ? *o.optimise_budget : scene.optimisation.budget;
   options.budget = budget >= 0 ? budget : std::max(1.0, timed.solution.plan.statistics.wall_seconds);
   options.clearance = o.clearance ? *o.clearance : scene.optimisation.clearance;
+  if (o.optimise_cpu_budget) options.cpu_budget = *o.optimise_cpu_budget;
   options.termination = stop;
   return optimise(problem, solve_options, timed.solution, options);
 }
@@ -478,7 +479,9 @@ nlohmann::json optimisation_json(const OptimiseResult& r, const PlanCommandOptio
   return {{"criteria", criteria},           {"weighted_before", r.weighted_before}, {"weighted_after", r.weighted_after},
           {"candidates", r.candidates},     {"rated", r.rated},                     {"infeasible", r.infeasible},
           {"accepted", r.accepted},         {"stopped_by", r.stopped_by},           {"reverted", r.reverted},
-          {"wall_time_s", r.seconds}};
+          {"wall_time_s", r.seconds},
+          {"search_cpu_time_s", r.search_cpu_seconds}, {"cpu_time_s", r.cpu_seconds},
+          {"plan_cpu_time_s", r.solution.plan_cpu_seconds}};
 }
 
 /// The --timings line on stdout.
