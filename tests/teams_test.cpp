@@ -111,6 +111,25 @@ TEST(Teams, TheRobotOfLowerPriorityWaitsForTheOther) {
   EXPECT_EQ(cache.plans_made(), 2);
 }
 
+// Fails if a goal that a robot planned earlier passes after the goal time is not refused at once
+// (goal_blocked_after_arrival, team_plan.cpp): b must arrive at the crossing's centre at 4 s and
+// rest there, a (planned first, goal time 10 s) crosses the centre later. b's plan alone sees
+// a only until 4 s, so without the check it is "solved" and only the team's verification fails.
+TEST(Teams, AGoalARobotOfHigherPriorityPassesLaterIsRefusedWithoutASearch) {
+  Scene scene = load_scene(source_path("scenes/teams/crossing.xml"));
+  scene.tasks[1].q_goal = Eigen::Vector2d(0, 0);
+  scene.tasks[1].t_goal = 4;
+  PlanCache cache;
+  const TeamSolution team = plan_team(whole_team(scene), {0, 1}, quick(scene, TeamRule::Seed001), cache);
+  EXPECT_FALSE(team.solved());
+  ASSERT_TRUE(team.plans[1].solution);
+  const PlanResult& b = team.plans[1].solution->plan;
+  EXPECT_EQ(b.status, PlanStatus::InvalidGoal);
+  EXPECT_NE(b.message.find("after the goal time"), std::string::npos) << b.message;
+  EXPECT_NE(b.message.find("a.disk"), std::string::npos) << b.message;
+  EXPECT_EQ(b.statistics.iterations, 0);
+}
+
 // Fails if the same order planned again is planned anew instead of taken from the cache.
 TEST(Teams, APlanNeededAgainIsReused) {
   const Scene scene = load_scene(source_path("scenes/teams/crossing.xml"));

@@ -114,6 +114,11 @@ std::vector<double> corridor_distances(const FreeGrid& g, int from) {
 /// 001's robots have no goal time, A* in configuration time-space arrives when it can).
 struct GoalTimeRule {
   double factor = 2, slack = 4;  ///< [1], [s]
+  /// Every robot of an instance gets the latest of the team's goal times (the paper's robots have
+  /// none: A* arrives when it can and the robot rests there; with a goal time of its own, a robot
+  /// whose goal lies on the later path of a robot of higher priority, which section 3.2's goal
+  /// constraint p_i > p_j makes the rule, cannot wait for it to pass and fails).
+  bool common = true;
 };
 double goal_time(double d, double v, const GoalTimeRule& rule = {}) {
   return std::ceil((rule.factor * d / v + rule.slack) * 2) / 2;
@@ -161,6 +166,11 @@ Scene make_instance(const Scene& env, const FreeGrid& g, int n, double min_centr
     t.t_goal = goal_time(d, v, goal_rule);
     s.tasks.push_back(t);
   }
+  if (goal_rule.common) {
+    double latest = 0;
+    for (const Task& t : s.tasks) latest = std::max(latest, t.t_goal);
+    for (Task& t : s.tasks) t.t_goal = latest;
+  }
   return s;
 }
 
@@ -175,6 +185,9 @@ struct Run {
   int iterations = 0, plans_made = 0, on_cycle = 0;
   double seconds = 0, plan_seconds = 0;  ///< [s] wall: the search, the plans made in it
   double cpu = 0;                        ///< [s] processor time of the search
+  /// Why the plans made in the search that failed failed, by status ("invalid goal", "time limit", …;
+  /// "verification" for a search that was solved but failed the re-check): counts.
+  std::map<std::string, int> failures;
 };
 
 struct Cell {  // one environment, one team size, one rule
@@ -255,6 +268,13 @@ void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t
     run.iterations = r.iterations;
     run.plans_made = cache.plans_made() - made0;
     run.on_cycle = static_cast<int>(r.split.on_cycle.size());
+    if (k == 3) {
+      for (const auto& [key, plan] : cache.plans())
+        if (!plan.solution->solved())
+          ++run.failures[plan.solution->plan.status == PlanStatus::Solved ? "plan verification"
+                                                                          : to_string(plan.solution->plan.status)];
+      if (!r.found && r.best.all_planned_solved) ++run.failures["team verification of its best order"];
+    }
     if (r.found) run.reverified = reverify(problem, r.best, o.verify_precision);
     cell.runs[static_cast<size_t>(k)].push_back(run);
   }
@@ -393,6 +413,10 @@ int main(int argc, char** argv) {
   app.add_option("--goal-factor", o.goal_rule.factor, "goal time = factor·d/v + slack (d the shortest corridor path)")
       ->capture_default_str();
   app.add_option("--goal-slack", o.goal_rule.slack, "[s] of the goal-time rule")->capture_default_str();
+  std::string goal_times_of = o.goal_rule.common ? "common" : "own";
+  app.add_option("--goal-time", goal_times_of,
+                 "common: every robot gets the team's latest goal time (the paper's robots have none); own: its own")
+      ->capture_default_str();
   app.add_option("--threads", o.threads, "planning threads per plan")->capture_default_str();
   app.add_option("--plot", o.plot, "PNG of % solved per team size (Figs. 8, 9)");
   app.add_option("--markdown", o.markdown, "the tables, rewritten after every team size and environment");
@@ -414,6 +438,11 @@ int main(int argc, char** argv) {
     std::cerr << "bench-teams: --sizes '" << sizes << "': give a range a-b or a list a,b,c\n";
     return 2;
   }
+  if (goal_times_of != "common" && goal_times_of != "own") {
+    std::cerr << "bench-teams: --goal-time must be common or own\n";
+    return 2;
+  }
+  o.goal_rule.common = goal_times_of == "common";
   if (!parse_initial_trajectory(initial, o.initial)) {
     std::cerr << "bench-teams: --initial must be static-path or straight\n";
     return 2;
@@ -483,7 +512,8 @@ int main(int argc, char** argv) {
     // The report so far (--markdown is rewritten after every cell, so that a run stopped early
     // keeps what it measured), and at the end on stdout.
     auto report = [&](std::ostream& out) {
-    out << "goal times " << o.goal_rule.factor << "·d/v + " << o.goal_rule.slack << " s, instances per cell: " << o.instances << ", maxTries = " << o.max_tries << ", maxFlips = " << o.max_flips
+    out << "goal times " << o.goal_rule.factor << "·d/v + " << o.goal_rule.slack << " s ("
+        << (o.goal_rule.common ? "the team's latest for every robot" : "each robot its own") << "), instances per cell: " << o.instances << ", maxTries = " << o.max_tries << ", maxFlips = " << o.max_flips
         << ", conflict distance " << o.conflict_distance << " m between surfaces (" << o.conflict_distance + 2 * radius
         << " m between centres), seed " << o.seed << ", " << fmt(since(start), 0) << " s in all\n\n";
     for (size_t ri = 0; ri < rules.size(); ++ri) {
@@ -492,7 +522,8 @@ int main(int argc, char** argv) {
             << o.verify_precision << " m)\n\n| robots | random | constrained-single | randomized | constrained-randomized | "
                "on cycles (mean) | iterations rnd / con (mean) | plans made rnd / con (mean, shared cache) | "
                "robot alone: median / max CPU [s] (unsolved) | constrained-randomized: median CPU [s] | "
-               "of its wall time in plans | re-check failures |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+               "of its wall time in plans | re-check failures | its plans not solved, by status |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (int n : o.sizes) {
           if (!cells[ri].count({e, n})) continue;
           const Cell& c = cells[ri].at({e, n});
@@ -513,7 +544,12 @@ int main(int argc, char** argv) {
                                                     : *std::max_element(c.independent_plan_cpu.begin(), c.independent_plan_cpu.end()),
                      2)
               << " (" << c.unsolved_alone << ") | "
-              << fmt(median(t_c), 1) << " | " << fmt(100 * mean(share), 0) << " % | " << refail << " |\n";
+              << fmt(median(t_c), 1) << " | " << fmt(100 * mean(share), 0) << " % | " << refail << " | ";
+          std::map<std::string, int> failures;
+          for (const Run& r : c.runs[3])
+            for (const auto& [why, count] : r.failures) failures[why] += count;
+          for (const auto& [why, count] : failures) out << why << " " << count << "; ";
+          out << "|\n";
         }
         out << "\n";
         if (o.match_tries > 0) {

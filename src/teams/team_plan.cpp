@@ -4,7 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "collision/collision.h"
 #include "moving_bodies/moving_bodies.h"
+#include "rating/collision_rating.h"
 #include "teams/teams.h"
 
 namespace tvplan {
@@ -93,9 +95,38 @@ std::vector<Obstacle> bodies_for(const TeamProblem& problem, int m, const std::v
   return bodies;
 }
 
-/// Plans member m against `bodies` (or takes the plan from the cache).
+/// [s] when the last of the planned members reaches its goal (their bodies rest from then on).
+double last_goal_time(const TeamProblem& problem, const std::vector<MemberPlan>& plans) {
+  double t = -kInfinity;
+  for (int k = 0; k < static_cast<int>(plans.size()); ++k)
+    if (plans[static_cast<size_t>(k)].solution) t = std::max(t, member_task(problem, k).t_goal);
+  return t;
+}
+
+/// A member's goal rest after its goal time (seed 001, section 2.2: a robot that has arrived
+/// stays there "for as long as anyone else still moves"): its plan ends at t_goal, so a robot
+/// planned before it that passes its goal later makes the order unsolvable, which the plan
+/// cannot see and verify_team finds only after every later plan. Tested first, over
+/// [t_goal, t_end] (t_end: the last goal time of the members planned) by rest_collision: a
+/// collision there (not a mere near pass, which verify_team's finer levels may still prove free)
+/// gives an InvalidGoal solution naming the bodies and the time, without a search.
+std::optional<Solution> goal_blocked_after_arrival(const PlanningProblem& p, double t_end) {
+  const Task& task = p.scene->tasks[static_cast<size_t>(p.task)];
+  if (!(t_end > task.t_goal) || p.moving_bodies.empty()) return std::nullopt;
+  const CollisionWorld world = make_collision_world(*p.scene, task.robot, p.moving_bodies);
+  CollisionRatingData data = make_collision_rating_data(world);
+  const SectionCollision rest = rest_collision(world, data, task.q_goal, task.t_goal, t_end, p.scene->parameters.precision);
+  if (rest.status != SectionCollision::Status::Collision) return std::nullopt;
+  Solution s;
+  s.plan.status = PlanStatus::InvalidGoal;
+  s.plan.message = "the goal is not free after the goal time, while robots planned before it still move: " + rest.message;
+  return s;
+}
+
+/// Plans member m against `bodies` (or takes the plan from the cache). `t_end`: see
+/// goal_blocked_after_arrival.
 MemberPlan plan_member(const TeamProblem& problem, int m, std::vector<Obstacle> bodies, const std::string& key,
-                       const TeamOptions& options, PlanCache& cache) {
+                       const TeamOptions& options, PlanCache& cache, double t_end = -kInfinity) {
   if (const MemberPlan* cached = cache.find(key)) {
     MemberPlan plan = *cached;
     plan.reused = true;
@@ -106,7 +137,8 @@ MemberPlan plan_member(const TeamProblem& problem, int m, std::vector<Obstacle> 
   MemberPlan plan;
   SolveOptions solve_options = options.solve;
   solve_options.initial = options.initial;
-  plan.solution = std::make_shared<const Solution>(solve(p, solve_options));
+  std::optional<Solution> blocked = goal_blocked_after_arrival(p, t_end);
+  plan.solution = std::make_shared<const Solution>(blocked ? std::move(*blocked) : solve(p, solve_options));
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   cache.add(key, plan);
   return plan;
@@ -132,7 +164,8 @@ TeamSolution plan_team(const TeamProblem& problem, const std::vector<int>& order
   for (int m : order) {
     const std::string key = plan_key(m, higher, options.rule);
     MemberPlan& plan = result.plans[static_cast<size_t>(m)];
-    plan = plan_member(problem, m, bodies_for(problem, m, result.plans, options.rule), key, options, cache);
+    plan = plan_member(problem, m, bodies_for(problem, m, result.plans, options.rule), key, options, cache,
+                       last_goal_time(problem, result.plans));
     if (!plan.solution->solved()) return result;
     higher.insert(std::upper_bound(higher.begin(), higher.end(), std::make_pair(m, -1)), {m, cache.id(key)});
   }

@@ -74,6 +74,8 @@ class PlanCache {
   int add(const std::string& key, MemberPlan plan);
   /// The id of the plan stored under `key` (which must exist).
   int id(const std::string& key) const { return ids_.at(key); }
+  /// Every plan stored, by key (e.g. to count why plans failed).
+  const std::map<std::string, MemberPlan>& plans() const { return plans_; }
 
  private:
   std::map<std::string, MemberPlan> plans_;
