@@ -192,6 +192,39 @@ TEST(Teams, TheConstrainedSearchGoesOnWhenItsConstraintsMissTheConflict) {
   EXPECT_THROW(search_priorities(whole_team(scene), search, options, cache), InputError);
 }
 
+// Fails if the constrained search keeps drawing orders of R2 once it has tried them all: a third
+// robot r9, outside the hallway and in nobody's way, is put on a cycle with r1 by the given
+// constraints, so R1 = {r3} (Fig. 1's robot that must not go first) and R2 = {r1, r9} has two
+// orders, both failing; Table 1 within R2 would repeat them for the whole budget of 12, the
+// fallback must reach an order with r1 before r3.
+TEST(Teams, TheConstrainedSearchGoesOnOnceItHasTriedEveryOrderOfR2) {
+  Scene scene = load_scene(source_path("scenes/teams/dead-end.xml"));
+  RobotModel r9 = scene.robots[1];
+  r9.name = "r9";
+  scene.robots.push_back(r9);
+  Task t = scene.tasks[1];
+  t.name = "aside";
+  t.robot = 2;
+  t.t_start = 0;
+  t.q_start = Eigen::Vector2d(2.5, -2.5);
+  t.q_goal = Eigen::Vector2d(1.5, -2.5);
+  scene.tasks.push_back(t);
+  const TeamProblem team{&scene, {0, 1, 2}};
+  const TeamOptions options = quick(scene, TeamRule::Seed001, 1);
+  PlanCache cache;
+  PrioritySearchOptions search;
+  search.strategy = PrioritySearch::ConstrainedRandomized;
+  search.constraints = std::vector<PriorityConstraint>{{1, 2}, {2, 1}};
+  search.seed = 3;
+  const PrioritySearchResult r = search_priorities(team, search, options, cache);
+  EXPECT_EQ(r.split.r1, (std::vector<int>{0}));
+  EXPECT_EQ(r.split.on_cycle, (std::vector<int>{1, 2}));
+  ASSERT_TRUE(r.found);
+  const auto& order = r.best.order;
+  EXPECT_LT(std::find(order.begin(), order.end(), 1) - order.begin(), std::find(order.begin(), order.end(), 0) - order.begin());
+  EXPECT_LE(r.iterations, search.max_tries * (1 + search.max_flips));
+}
+
 // Fails if the static-path warm start (initial_path.h) runs through a wall, misses the task's
 // ends or δ, or is not given to the search: r1 of rooms.xml goes from a northern room down the
 // hallway into a southern room, round two corners where the straight line crosses the walls.

@@ -208,6 +208,9 @@ struct Options {
   std::string improve_scene;  ///< the environment of the hill climb (Fig. 11); default the first of --scenes
   double conflict_distance = 0.6, verify_precision = 0.02;
   double plan_time_limit = kInfinity;  ///< [s] wall, per robot's plan
+  /// [s] wall per plan of a second look at each failed constrained search: its best order planned
+  /// again with this limit (0: none). Tells a plan cut by the limit from one that cannot succeed.
+  double diagnose_time_limit = 0;
   std::uint64_t seed = 1;
   int threads = 1;
   GoalTimeRule goal_rule;
@@ -233,6 +236,8 @@ bool reverify(const TeamProblem& problem, const TeamSolution& s, double precisio
   v.trajectory_type = problem.scene->parameters.trajectory_type;
   return verify_team(*problem.scene, problem.tasks, samples, v).ok;
 }
+
+std::string fmt(double x, int digits = 1) { return bench::fixed(x, digits); }
 
 void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t seed, Cell& cell) {
   TeamProblem problem{&s, {}};
@@ -268,6 +273,25 @@ void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t
     run.iterations = r.iterations;
     run.plans_made = cache.plans_made() - made0;
     run.on_cycle = static_cast<int>(r.split.on_cycle.size());
+    if (k == 3 && !r.found && o.diagnose_time_limit > 0) {
+      Options longer = o;
+      longer.plan_time_limit = o.diagnose_time_limit;
+      PlanCache again;
+      const double c1 = cpu_now();
+      const TeamSolution t = plan_team(problem, r.best.order, team_options(s, rule, longer), again);
+      int before = 0, after = 0;
+      std::string why;
+      for (size_t m = 0; m < t.plans.size(); ++m) {
+        before += r.best.plans[m].solution && r.best.plans[m].solution->solved();
+        after += t.plans[m].solution && t.plans[m].solution->solved();
+        if (t.plans[m].solution && !t.plans[m].solution->solved())
+          why = status_text(*t.plans[m].solution) + " after " + fmt(t.plans[m].solution->plan_cpu_seconds, 1) + " s CPU";
+      }
+      std::cerr << "bench-teams: diagnose: best order of a failed constrained search, " << before << " of "
+                << t.plans.size() << " robots solved; with " << o.diagnose_time_limit << " s per plan " << after
+                << (t.solved() ? " (team solved)" : t.all_planned_solved ? " (team verification fails)" : ", then " + why)
+                << ", " << fmt(cpu_now() - c1, 1) << " s CPU\n";
+    }
     if (k == 3) {
       for (const auto& [key, plan] : cache.plans())
         if (!plan.solution->solved())
@@ -382,7 +406,6 @@ void plot(const std::string& path, const std::vector<std::string>& envs, const s
   if (status != CAIRO_STATUS_SUCCESS) throw InputError(path + ": cannot write the plot");
 }
 
-std::string fmt(double x, int digits = 1) { return bench::fixed(x, digits); }
 
 }  // namespace
 
@@ -410,6 +433,8 @@ int main(int argc, char** argv) {
   app.add_option("--improve-scene", o.improve_scene, "environment of the hill climb (default: the first of --scenes)");
   app.add_option("--plan-time-limit", o.plan_time_limit, "[s] wall-clock limit of each robot's plan (default none)");
   app.add_option("--seed", o.seed, "of the instances and searches")->capture_default_str();
+  app.add_option("--diagnose-time-limit", o.diagnose_time_limit,
+                 "[s] wall per plan: each failed constrained search's best order planned again with it (stderr)");
   app.add_option("--goal-factor", o.goal_rule.factor, "goal time = factor·d/v + slack (d the shortest corridor path)")
       ->capture_default_str();
   app.add_option("--goal-slack", o.goal_rule.slack, "[s] of the goal-time rule")->capture_default_str();

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <functional>
 #include <random>
+#include <set>
 
 #include "collision/collision.h"
 #include "kinematics/kinematics.h"
@@ -247,18 +248,31 @@ PrioritySearchResult search_priorities(const TeamProblem& problem, const Priorit
   // the constrained search), each try from start(tries); at most `budget` orders in all.
   const TerminationCondition& stop = options.solve.search.termination;
   const int budget = search.max_tries * (1 + search.max_flips);
+  //
+  // A phase ends early once it has tried every order of its free positions (free! of them, e.g.
+  // 2 for two robots on a cycle): Table 1's draws would only repeat failed orders (taken from the
+  // cache, but counted as iterations), so the constrained search gives the rest of the budget to
+  // its fallback below (a reconstruction: section 4.2 does not say what happens then).
   auto table_1 = [&](size_t first, const std::function<std::vector<int>(int)>& start) {
     const size_t free = static_cast<size_t>(n) - first;
+    size_t orders = 1;  // free!, capped above the budget
+    for (size_t k = 2; k <= free && orders <= static_cast<size_t>(budget); ++k) orders *= k;
+    std::set<std::vector<int>> seen;
+    auto tried = [&](const std::vector<int>& order) {
+      seen.insert(order);
+      return s.tried(order);
+    };
     for (int tries = 0; tries < search.max_tries && (tries == 0 || !stop()) && result.iterations < budget; ++tries) {
       std::vector<int> order = start(tries);
-      if (s.tried(order)) return true;
-      if (free < 2) return false;  // one order only: nothing to swap, every restart the same
+      if (tried(order)) return true;
+      if (seen.size() >= orders) return false;  // every order tried (one only: nothing to swap)
       for (int flips = 0; flips < search.max_flips && !stop() && result.iterations < budget; ++flips) {
         const size_t i = first + static_cast<size_t>(rng() % free);
         size_t j = first + static_cast<size_t>(rng() % (free - 1));
         if (j >= i) ++j;
         std::swap(order[i], order[j]);
-        if (s.tried(order)) return true;
+        if (tried(order)) return true;
+        if (seen.size() >= orders) return false;
       }
     }
     return false;
@@ -267,7 +281,7 @@ PrioritySearchResult search_priorities(const TeamProblem& problem, const Priorit
   if (table_1(result.split.r1.size(), [&](int) { return constrained_order = start_order(); })) return result;
   // Reconstruction, a deviation from section 4.2: when the constrained orders fail with budget
   // left (R2 too short to swap in, e.g. no robot on a cycle, where R1 holds every robot and
-  // section 4.2's search tries a single order), the rest of the budget goes to the unconstrained
+  // section 4.2's search tries a single order; or every order of R2 tried), the rest of the budget goes to the unconstrained
   // search of Table 1 over every robot, its first try from the last constrained order (its plans
   // reused from the cache), later tries from random orders. The constraints come from the
   // independent plans and the conflict distance, a heuristic that may miss a conflict of timing
