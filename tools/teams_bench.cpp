@@ -6,7 +6,8 @@
 // from the free cells of the corridors, at least the conflict distance apart (seed 001: 1.2 m
 // between centres); every robot starts at t = 0 s, and its goal time is 2·d/v + 4 s rounded up
 // to 0.5 s (d the shortest corridor path, v the slower axis's speed limit), generous so that a
-// robot can wait in a room or go round. Each instance runs the four strategies of section 4.2
+// robot can wait in a room or go round. With --goal-time common (the default) every robot of an instance gets the
+// latest of these (GoalTimeRule::common). Each instance runs the four strategies of section 4.2
 // with maxTries = maxFlips = 3, all with one plan cache (a plan another strategy already made
 // for the same robot after the same plans is taken, not made again: the results are those of
 // separate runs, the time is not), except the constrained randomized search, run first with a
