@@ -111,6 +111,25 @@ TEST(Teams, TheRobotOfLowerPriorityWaitsForTheOther) {
   EXPECT_EQ(cache.plans_made(), 2);
 }
 
+// Fails if a goal that a robot planned earlier passes after the goal time is not refused at once
+// (goal_blocked_after_arrival, team_plan.cpp): b must arrive at the crossing's centre at 4 s and
+// rest there, a (planned first, goal time 10 s) crosses the centre later. b's plan alone sees
+// a only until 4 s, so without the check it is "solved" and only the team's verification fails.
+TEST(Teams, AGoalARobotOfHigherPriorityPassesLaterIsRefusedWithoutASearch) {
+  Scene scene = load_scene(source_path("scenes/teams/crossing.xml"));
+  scene.tasks[1].q_goal = Eigen::Vector2d(0, 0);
+  scene.tasks[1].t_goal = 4;
+  PlanCache cache;
+  const TeamSolution team = plan_team(whole_team(scene), {0, 1}, quick(scene, TeamRule::Seed001), cache);
+  EXPECT_FALSE(team.solved());
+  ASSERT_TRUE(team.plans[1].solution);
+  const PlanResult& b = team.plans[1].solution->plan;
+  EXPECT_EQ(b.status, PlanStatus::InvalidGoal);
+  EXPECT_NE(b.message.find("after the goal time"), std::string::npos) << b.message;
+  EXPECT_NE(b.message.find("a.disk"), std::string::npos) << b.message;
+  EXPECT_EQ(b.statistics.iterations, 0);
+}
+
 // Fails if the same order planned again is planned anew instead of taken from the cache.
 TEST(Teams, APlanNeededAgainIsReused) {
   const Scene scene = load_scene(source_path("scenes/teams/crossing.xml"));
@@ -171,6 +190,39 @@ TEST(Teams, TheConstrainedSearchGoesOnWhenItsConstraintsMissTheConflict) {
   EXPECT_LE(r.iterations, search.max_tries * (1 + search.max_flips));
   search.constraints = std::vector<PriorityConstraint>{{0, 2}};
   EXPECT_THROW(search_priorities(whole_team(scene), search, options, cache), InputError);
+}
+
+// Fails if the constrained search keeps drawing orders of R2 once it has tried them all: a third
+// robot r9, outside the hallway and in nobody's way, is put on a cycle with r1 by the given
+// constraints, so R1 = {r3} (Fig. 1's robot that must not go first) and R2 = {r1, r9} has two
+// orders, both failing; Table 1 within R2 would repeat them for the whole budget of 12, the
+// fallback must reach an order with r1 before r3.
+TEST(Teams, TheConstrainedSearchGoesOnOnceItHasTriedEveryOrderOfR2) {
+  Scene scene = load_scene(source_path("scenes/teams/dead-end.xml"));
+  RobotModel r9 = scene.robots[1];
+  r9.name = "r9";
+  scene.robots.push_back(r9);
+  Task t = scene.tasks[1];
+  t.name = "aside";
+  t.robot = 2;
+  t.t_start = 0;
+  t.q_start = Eigen::Vector2d(2.5, -2.5);
+  t.q_goal = Eigen::Vector2d(1.5, -2.5);
+  scene.tasks.push_back(t);
+  const TeamProblem team{&scene, {0, 1, 2}};
+  const TeamOptions options = quick(scene, TeamRule::Seed001, 1);
+  PlanCache cache;
+  PrioritySearchOptions search;
+  search.strategy = PrioritySearch::ConstrainedRandomized;
+  search.constraints = std::vector<PriorityConstraint>{{1, 2}, {2, 1}};
+  search.seed = 3;
+  const PrioritySearchResult r = search_priorities(team, search, options, cache);
+  EXPECT_EQ(r.split.r1, (std::vector<int>{0}));
+  EXPECT_EQ(r.split.on_cycle, (std::vector<int>{1, 2}));
+  ASSERT_TRUE(r.found);
+  const auto& order = r.best.order;
+  EXPECT_LT(std::find(order.begin(), order.end(), 1) - order.begin(), std::find(order.begin(), order.end(), 0) - order.begin());
+  EXPECT_LE(r.iterations, search.max_tries * (1 + search.max_flips));
 }
 
 // Fails if the static-path warm start (initial_path.h) runs through a wall, misses the task's

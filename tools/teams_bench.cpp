@@ -6,7 +6,8 @@
 // from the free cells of the corridors, at least the conflict distance apart (seed 001: 1.2 m
 // between centres); every robot starts at t = 0 s, and its goal time is 2·d/v + 4 s rounded up
 // to 0.5 s (d the shortest corridor path, v the slower axis's speed limit), generous so that a
-// robot can wait in a room or go round. Each instance runs the four strategies of section 4.2
+// robot can wait in a room or go round. With --goal-time common (the default) every robot of an instance gets the
+// latest of these (GoalTimeRule::common). Each instance runs the four strategies of section 4.2
 // with maxTries = maxFlips = 3, all with one plan cache (a plan another strategy already made
 // for the same robot after the same plans is taken, not made again: the results are those of
 // separate runs, the time is not), except the constrained randomized search, run first with a
@@ -114,6 +115,11 @@ std::vector<double> corridor_distances(const FreeGrid& g, int from) {
 /// 001's robots have no goal time, A* in configuration time-space arrives when it can).
 struct GoalTimeRule {
   double factor = 2, slack = 4;  ///< [1], [s]
+  /// Every robot of an instance gets the latest of the team's goal times (the paper's robots have
+  /// none: A* arrives when it can and the robot rests there; with a goal time of its own, a robot
+  /// whose goal lies on the later path of a robot of higher priority, which section 3.2's goal
+  /// constraint p_i > p_j makes the rule, cannot wait for it to pass and fails).
+  bool common = true;
 };
 double goal_time(double d, double v, const GoalTimeRule& rule = {}) {
   return std::ceil((rule.factor * d / v + rule.slack) * 2) / 2;
@@ -161,6 +167,11 @@ Scene make_instance(const Scene& env, const FreeGrid& g, int n, double min_centr
     t.t_goal = goal_time(d, v, goal_rule);
     s.tasks.push_back(t);
   }
+  if (goal_rule.common) {
+    double latest = 0;
+    for (const Task& t : s.tasks) latest = std::max(latest, t.t_goal);
+    for (Task& t : s.tasks) t.t_goal = latest;
+  }
   return s;
 }
 
@@ -175,6 +186,9 @@ struct Run {
   int iterations = 0, plans_made = 0, on_cycle = 0;
   double seconds = 0, plan_seconds = 0;  ///< [s] wall: the search, the plans made in it
   double cpu = 0;                        ///< [s] processor time of the search
+  /// Why the plans made in the search that failed failed, by status ("invalid goal", "time limit", …;
+  /// "verification" for a search that was solved but failed the re-check): counts.
+  std::map<std::string, int> failures;
 };
 
 struct Cell {  // one environment, one team size, one rule
@@ -195,6 +209,9 @@ struct Options {
   std::string improve_scene;  ///< the environment of the hill climb (Fig. 11); default the first of --scenes
   double conflict_distance = 0.6, verify_precision = 0.02;
   double plan_time_limit = kInfinity;  ///< [s] wall, per robot's plan
+  /// [s] wall per plan of a second look at each failed constrained search: its best order planned
+  /// again with this limit (0: none). Tells a plan cut by the limit from one that cannot succeed.
+  double diagnose_time_limit = 0;
   std::uint64_t seed = 1;
   int threads = 1;
   GoalTimeRule goal_rule;
@@ -220,6 +237,8 @@ bool reverify(const TeamProblem& problem, const TeamSolution& s, double precisio
   v.trajectory_type = problem.scene->parameters.trajectory_type;
   return verify_team(*problem.scene, problem.tasks, samples, v).ok;
 }
+
+std::string fmt(double x, int digits = 1) { return bench::fixed(x, digits); }
 
 void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t seed, Cell& cell) {
   TeamProblem problem{&s, {}};
@@ -255,6 +274,32 @@ void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t
     run.iterations = r.iterations;
     run.plans_made = cache.plans_made() - made0;
     run.on_cycle = static_cast<int>(r.split.on_cycle.size());
+    if (k == 3 && !r.found && o.diagnose_time_limit > 0) {
+      Options longer = o;
+      longer.plan_time_limit = o.diagnose_time_limit;
+      PlanCache again;
+      const double c1 = cpu_now();
+      const TeamSolution t = plan_team(problem, r.best.order, team_options(s, rule, longer), again);
+      int before = 0, after = 0;
+      std::string why;
+      for (size_t m = 0; m < t.plans.size(); ++m) {
+        before += r.best.plans[m].solution && r.best.plans[m].solution->solved();
+        after += t.plans[m].solution && t.plans[m].solution->solved();
+        if (t.plans[m].solution && !t.plans[m].solution->solved())
+          why = status_text(*t.plans[m].solution) + " after " + fmt(t.plans[m].solution->plan_cpu_seconds, 1) + " s CPU";
+      }
+      std::cerr << "bench-teams: diagnose: best order of a failed constrained search, " << before << " of "
+                << t.plans.size() << " robots solved; with " << o.diagnose_time_limit << " s per plan " << after
+                << (t.solved() ? " (team solved)" : t.all_planned_solved ? " (team verification fails)" : ", then " + why)
+                << ", " << fmt(cpu_now() - c1, 1) << " s CPU\n";
+    }
+    if (k == 3) {
+      for (const auto& [key, plan] : cache.plans())
+        if (!plan.solution->solved())
+          ++run.failures[plan.solution->plan.status == PlanStatus::Solved ? "plan verification"
+                                                                          : to_string(plan.solution->plan.status)];
+      if (!r.found && r.best.all_planned_solved) ++run.failures["team verification of its best order"];
+    }
     if (r.found) run.reverified = reverify(problem, r.best, o.verify_precision);
     cell.runs[static_cast<size_t>(k)].push_back(run);
   }
@@ -362,7 +407,6 @@ void plot(const std::string& path, const std::vector<std::string>& envs, const s
   if (status != CAIRO_STATUS_SUCCESS) throw InputError(path + ": cannot write the plot");
 }
 
-std::string fmt(double x, int digits = 1) { return bench::fixed(x, digits); }
 
 }  // namespace
 
@@ -390,9 +434,15 @@ int main(int argc, char** argv) {
   app.add_option("--improve-scene", o.improve_scene, "environment of the hill climb (default: the first of --scenes)");
   app.add_option("--plan-time-limit", o.plan_time_limit, "[s] wall-clock limit of each robot's plan (default none)");
   app.add_option("--seed", o.seed, "of the instances and searches")->capture_default_str();
+  app.add_option("--diagnose-time-limit", o.diagnose_time_limit,
+                 "[s] wall per plan: each failed constrained search's best order planned again with it (stderr)");
   app.add_option("--goal-factor", o.goal_rule.factor, "goal time = factor·d/v + slack (d the shortest corridor path)")
       ->capture_default_str();
   app.add_option("--goal-slack", o.goal_rule.slack, "[s] of the goal-time rule")->capture_default_str();
+  std::string goal_times_of = o.goal_rule.common ? "common" : "own";
+  app.add_option("--goal-time", goal_times_of,
+                 "common: every robot gets the team's latest goal time (the paper's robots have none); own: its own")
+      ->capture_default_str();
   app.add_option("--threads", o.threads, "planning threads per plan")->capture_default_str();
   app.add_option("--plot", o.plot, "PNG of % solved per team size (Figs. 8, 9)");
   app.add_option("--markdown", o.markdown, "the tables, rewritten after every team size and environment");
@@ -414,6 +464,11 @@ int main(int argc, char** argv) {
     std::cerr << "bench-teams: --sizes '" << sizes << "': give a range a-b or a list a,b,c\n";
     return 2;
   }
+  if (goal_times_of != "common" && goal_times_of != "own") {
+    std::cerr << "bench-teams: --goal-time must be common or own\n";
+    return 2;
+  }
+  o.goal_rule.common = goal_times_of == "common";
   if (!parse_initial_trajectory(initial, o.initial)) {
     std::cerr << "bench-teams: --initial must be static-path or straight\n";
     return 2;
@@ -483,7 +538,8 @@ int main(int argc, char** argv) {
     // The report so far (--markdown is rewritten after every cell, so that a run stopped early
     // keeps what it measured), and at the end on stdout.
     auto report = [&](std::ostream& out) {
-    out << "goal times " << o.goal_rule.factor << "·d/v + " << o.goal_rule.slack << " s, instances per cell: " << o.instances << ", maxTries = " << o.max_tries << ", maxFlips = " << o.max_flips
+    out << "goal times " << o.goal_rule.factor << "·d/v + " << o.goal_rule.slack << " s ("
+        << (o.goal_rule.common ? "the team's latest for every robot" : "each robot its own") << "), instances per cell: " << o.instances << ", maxTries = " << o.max_tries << ", maxFlips = " << o.max_flips
         << ", conflict distance " << o.conflict_distance << " m between surfaces (" << o.conflict_distance + 2 * radius
         << " m between centres), seed " << o.seed << ", " << fmt(since(start), 0) << " s in all\n\n";
     for (size_t ri = 0; ri < rules.size(); ++ri) {
@@ -492,7 +548,8 @@ int main(int argc, char** argv) {
             << o.verify_precision << " m)\n\n| robots | random | constrained-single | randomized | constrained-randomized | "
                "on cycles (mean) | iterations rnd / con (mean) | plans made rnd / con (mean, shared cache) | "
                "robot alone: median / max CPU [s] (unsolved) | constrained-randomized: median CPU [s] | "
-               "of its wall time in plans | re-check failures |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+               "of its wall time in plans | re-check failures | its plans not solved, by status |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (int n : o.sizes) {
           if (!cells[ri].count({e, n})) continue;
           const Cell& c = cells[ri].at({e, n});
@@ -513,7 +570,12 @@ int main(int argc, char** argv) {
                                                     : *std::max_element(c.independent_plan_cpu.begin(), c.independent_plan_cpu.end()),
                      2)
               << " (" << c.unsolved_alone << ") | "
-              << fmt(median(t_c), 1) << " | " << fmt(100 * mean(share), 0) << " % | " << refail << " |\n";
+              << fmt(median(t_c), 1) << " | " << fmt(100 * mean(share), 0) << " % | " << refail << " | ";
+          std::map<std::string, int> failures;
+          for (const Run& r : c.runs[3])
+            for (const auto& [why, count] : r.failures) failures[why] += count;
+          for (const auto& [why, count] : failures) out << why << " " << count << "; ";
+          out << "|\n";
         }
         out << "\n";
         if (o.match_tries > 0) {
