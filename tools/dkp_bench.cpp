@@ -327,6 +327,10 @@ struct BaseSettings {
   /// Run the third attempt alone (a measurement shortcut for worlds whose first two attempts,
   /// deterministic under the round budget, are known to fail; their counts are not included).
   bool third_only = false;
+  /// Where both fail, a third attempt from DKP's path (off by default: on session 13's first four
+  /// such worlds, 60:92, 60:93, 70:43 and 80:98, it solved none in 40 rounds, while 400 rounds per
+  /// attempt from the first two initial trajectories solved 60:93; bench/dkp-study-base-points.md).
+  bool third = false;
 };
 
 struct BaseRun {
@@ -394,7 +398,7 @@ BaseRun run_base_points(const World& w, int n, int index, double robot, double c
     r.iterations += s.plan.statistics.iterations;
     r.fallback = true;
   }
-  if (!s.solved() && settings.fallback) {
+  if (!s.solved() && (settings.third || settings.third_only)) {
     // The third attempt (issue 16), only where both fail: from DKP's path, retimed to rest at
     // both ends, the same budget; DKP's CPU counts as the attempt's. The first two unchanged.
     c0 = std::clock();
@@ -505,7 +509,9 @@ int main(int argc, char** argv) {
   app.add_option("--base-iterations", base_settings.max_iterations,
                  "the base-point planner's deterministic budget: planTrajectory rounds per world (0: none)");
   app.add_flag("--base-fallback,!--no-base-fallback", base_settings.fallback,
-               "a world the first attempt fails is planned once more from the other initial trajectory, then from DKP's path (default on)");
+               "a world the first attempt fails is planned once more from the other initial trajectory (default on)");
+  app.add_flag("--base-third", base_settings.third,
+               "where both attempts fail, a third from DKP's path retimed to rest (default off)");
   app.add_flag("--base-third-only", base_settings.third_only,
                "only the base-point planner's third attempt (from DKP's path), for worlds whose first two are known to fail");
   app.add_option("--base-initial", base_initial, "the base-point planner's initial trajectory")
