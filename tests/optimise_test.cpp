@@ -65,21 +65,34 @@ TEST(Optimise, NeverAcceptsAnInfeasibleTrajectory) {
   EXPECT_FALSE(r.reverted);
 }
 
+/// industrial-loading planned with its own parameters, and energy optimisation from that plan
+/// bounded by a count of candidates, not a time.
+class OptimiseIndustrial : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    so.parameters = scene.parameters;
+    feasible = solve(problem(), so);
+    ASSERT_TRUE(feasible.solved());
+  }
+  PlanningProblem problem() const { return {&scene, 0, {}}; }
+  OptimiseResult optimise_energy(long long max_candidates, bool keep_history) {
+    OptimiseOptions o;
+    o.criteria = parse_criteria("energy");
+    o.budget = 1e6;  // the candidate count bounds it
+    o.max_candidates = max_candidates;
+    o.keep_history = keep_history;
+    return optimise(problem(), so, feasible, o);
+  }
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/industrial-loading.xml");
+  SolveOptions so;
+  Solution feasible;
+};
+
 // The global moves (corner paths from start to goal) reach a path the local steps do not: on
 // industrial-loading the planned path's 13.45 J of joint work falls by more than 15 % with the
 // 75 corner paths and a few local candidates (bounded by count, not time); the result verifies.
-TEST(Optimise, GlobalMovesLowerTheIndustrialEnergy) {
-  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/industrial-loading.xml");
-  SolveOptions so;
-  so.parameters = scene.parameters;
-  const PlanningProblem problem{&scene, 0, {}};
-  const Solution feasible = solve(problem, so);
-  ASSERT_TRUE(feasible.solved());
-  OptimiseOptions o;
-  o.criteria = parse_criteria("energy");
-  o.budget = 1e6;  // the candidate count bounds it
-  o.max_candidates = 80;
-  const OptimiseResult r = optimise(problem, so, feasible, o);
+TEST_F(OptimiseIndustrial, GlobalMovesLowerTheIndustrialEnergy) {
+  const OptimiseResult r = optimise_energy(80, false);
   EXPECT_GE(r.global_accepted, 1);
   EXPECT_GT(r.infeasible, 0);  // the best-ranked corner paths run into the guard panels
   EXPECT_LT(r.after[0], 0.85 * r.before[0]) << r.before[0] << " -> " << r.after[0];
@@ -90,19 +103,8 @@ TEST(Optimise, GlobalMovesLowerTheIndustrialEnergy) {
 
 // Issue 17 item 5's energy target: the held corner paths (the wrist holding the gripper down
 // while the lifting joints move) reach −20 % in the global phase alone; counted, not timed.
-TEST(Optimise, HeldCornerPathsKeepTheGripperDownAndSaveAFifth) {
-  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/industrial-loading.xml");
-  SolveOptions so;
-  so.parameters = scene.parameters;
-  const PlanningProblem problem{&scene, 0, {}};
-  const Solution feasible = solve(problem, so);
-  ASSERT_TRUE(feasible.solved());
-  OptimiseOptions o;
-  o.criteria = parse_criteria("energy");
-  o.budget = 1e6;  // the candidate count bounds it
-  o.max_candidates = 40;  // the 31 held corner paths and a few local steps
-  o.keep_history = true;
-  const OptimiseResult r = optimise(problem, so, feasible, o);
+TEST_F(OptimiseIndustrial, HeldCornerPathsKeepTheGripperDownAndSaveAFifth) {
+  const OptimiseResult r = optimise_energy(40, true);  // the 31 held corner paths and a few local steps
   ASSERT_GE(r.global_accepted, 1);
   EXPECT_LT(r.after[0], 0.8 * r.before[0]) << r.before[0] << " -> " << r.after[0];
   EXPECT_TRUE(r.solution.verification.ok);
