@@ -186,6 +186,42 @@ struct Search {
     result.found = result.best.solved();
     return result.found;
   }
+
+  /// Table 1: maxTries restarts of maxFlips random swaps of the positions from `first` on (R2 for
+  /// the constrained search), each try from start(tries); at most `budget` orders in all. Whether
+  /// an order was solved.
+  //
+  // A phase ends early once it has tried every order of its free positions (free! of them, e.g.
+  // 2 for two robots on a cycle): Table 1's draws would only repeat failed orders (taken from the
+  // cache, but counted as iterations), so the constrained search gives the rest of the budget to
+  // its fallback (a reconstruction: section 4.2 does not say what happens then).
+  bool table_1(size_t first, const std::function<std::vector<int>(int)>& start, const PrioritySearchOptions& search,
+               long long budget, std::mt19937_64& rng) {
+    const TerminationCondition& stop = options.solve.search.termination;
+    const size_t n = problem.tasks.size();
+    const size_t free = n - first;
+    size_t orders = 1;  // free!, capped above the budget
+    for (size_t k = 2; k <= free && orders <= static_cast<size_t>(budget); ++k) orders *= k;
+    std::set<std::vector<int>> seen;
+    auto try_order = [&](const std::vector<int>& order) {
+      seen.insert(order);
+      return tried(order);
+    };
+    for (int tries = 0; tries < search.max_tries && (tries == 0 || !stop()) && result.iterations < budget; ++tries) {
+      std::vector<int> order = start(tries);
+      if (try_order(order)) return true;
+      if (seen.size() >= orders) return false;  // every order tried (one only: nothing to swap)
+      for (int flips = 0; flips < search.max_flips && !stop() && result.iterations < budget; ++flips) {
+        const size_t i = first + static_cast<size_t>(rng() % free);
+        size_t j = first + static_cast<size_t>(rng() % (free - 1));
+        if (j >= i) ++j;
+        std::swap(order[i], order[j]);
+        if (try_order(order)) return true;
+        if (seen.size() >= orders) return false;
+      }
+    }
+    return false;
+  }
 };
 
 bool is_constrained(PrioritySearch strategy) {
@@ -244,41 +280,11 @@ PrioritySearchResult search_priorities(const TeamProblem& problem, const Priorit
     case PrioritySearch::Randomized:
     case PrioritySearch::ConstrainedRandomized: break;
   }
-  // Table 1: maxTries restarts of maxFlips random swaps of the positions from `first` on (R2 for
-  // the constrained search), each try from start(tries); at most `budget` orders in all.
   const TerminationCondition& stop = options.solve.search.termination;
   const int budget = search.max_tries * (1 + search.max_flips);
-  //
-  // A phase ends early once it has tried every order of its free positions (free! of them, e.g.
-  // 2 for two robots on a cycle): Table 1's draws would only repeat failed orders (taken from the
-  // cache, but counted as iterations), so the constrained search gives the rest of the budget to
-  // its fallback below (a reconstruction: section 4.2 does not say what happens then).
-  auto table_1 = [&](size_t first, const std::function<std::vector<int>(int)>& start) {
-    const size_t free = static_cast<size_t>(n) - first;
-    size_t orders = 1;  // free!, capped above the budget
-    for (size_t k = 2; k <= free && orders <= static_cast<size_t>(budget); ++k) orders *= k;
-    std::set<std::vector<int>> seen;
-    auto tried = [&](const std::vector<int>& order) {
-      seen.insert(order);
-      return s.tried(order);
-    };
-    for (int tries = 0; tries < search.max_tries && (tries == 0 || !stop()) && result.iterations < budget; ++tries) {
-      std::vector<int> order = start(tries);
-      if (tried(order)) return true;
-      if (seen.size() >= orders) return false;  // every order tried (one only: nothing to swap)
-      for (int flips = 0; flips < search.max_flips && !stop() && result.iterations < budget; ++flips) {
-        const size_t i = first + static_cast<size_t>(rng() % free);
-        size_t j = first + static_cast<size_t>(rng() % (free - 1));
-        if (j >= i) ++j;
-        std::swap(order[i], order[j]);
-        if (tried(order)) return true;
-        if (seen.size() >= orders) return false;
-      }
-    }
-    return false;
-  };
   std::vector<int> constrained_order;
-  if (table_1(result.split.r1.size(), [&](int) { return constrained_order = start_order(); })) return result;
+  if (s.table_1(result.split.r1.size(), [&](int) { return constrained_order = start_order(); }, search, budget, rng))
+    return result;
   // Reconstruction, a deviation from section 4.2: when the constrained orders fail with budget
   // left (R2 too short to swap in, e.g. no robot on a cycle, where R1 holds every robot and
   // section 4.2's search tries a single order; or every order of R2 tried), the rest of the budget goes to the unconstrained
@@ -288,12 +294,15 @@ PrioritySearchResult search_priorities(const TeamProblem& problem, const Priorit
   // (bench-teams, rooms-5 with 2 robots: 67 % solved against the randomized search's 100 %); so
   // the constrained search spends no more orders than the randomized one and never stops early.
   if (search.strategy == PrioritySearch::ConstrainedRandomized && !stop())
-    table_1(0, [&](int tries) {
-      if (tries == 0) return constrained_order;
-      std::vector<int> order = all;
-      shuffle(order, rng);
-      return order;
-    });
+    s.table_1(
+        0,
+        [&](int tries) {
+          if (tries == 0) return constrained_order;
+          std::vector<int> order = all;
+          shuffle(order, rng);
+          return order;
+        },
+        search, budget, rng);
   return result;
 }
 
