@@ -4,8 +4,16 @@
 // then consumes them in list order as the sequential search would (PlanOptions::helper_raters).
 // This pool runs one job per worker and the caller's own job at the same time, and returns
 // when all are done. It holds no planning state; one pool belongs to one plan() call.
+//
+// A search hands the pool hundreds of short runs a second (puma-trap: ~600 in 0.4 s), each a
+// few hundred microseconds of rating. Waking a sleeping thread through the condition variable
+// takes tens of microseconds on a virtual machine (the futex, the host waking the idle vCPU),
+// which the instruction counts never show. So both sides first spin briefly on atomics —
+// a worker for the next run, the caller for the last job — and only then sleep. Which thread
+// runs what is unchanged, so the results are too.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <exception>
 #include <functional>
@@ -33,15 +41,21 @@ class WorkerPool {
 
  private:
   void loop(size_t index);
+  /// Waits for `ready()` by spinning for at most kSpinMicroseconds, then under the mutex on
+  /// `cv` (the caller's predicate is read again under the lock, so no wake-up is lost).
+  template <class Ready>
+  void wait_for(std::condition_variable& cv, Ready&& ready);
 
   std::vector<std::thread> threads_;
   std::mutex mutex_;
   std::condition_variable start_, done_;
   std::vector<std::function<void()>> jobs_;
   std::vector<std::exception_ptr> errors_;
-  long long generation_ = 0;  ///< bumped by each run(); a worker runs its job once per generation
-  size_t pending_ = 0;        ///< jobs of the current generation not yet finished
-  bool stop_ = false;
+  /// Bumped by each run() (under the mutex; read by spinning workers without it); a worker runs
+  /// its job once per generation.
+  std::atomic<long long> generation_{0};
+  std::atomic<size_t> pending_{0};  ///< jobs of the current generation not yet finished (written under the mutex)
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace tvplan
