@@ -58,7 +58,10 @@ class BoundedRating {
       bound.precedent = base_->exact.get();
       bound.precedent_record = base_->ratings[s].record;
     }
-    bound.cancel = ceiling_.cancel;
+    // A move rated ahead of the scan is cancelled when it is no longer needed (rate_ahead); a
+    // section rated beside others on the helper threads stops as soon as another one has
+    // rejected the move, which rating it in order would not have started.
+    bound.cancel = ceiling_.cancel ? ceiling_.cancel : &rejected_;
     bound.rejects_collision = [this, s](double rc) { return !possible(s, ev_.weighted_collision(rc)); };
     return bound;
   }
