@@ -315,14 +315,48 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-/// Sends SIGTERM to child `pid` and expects it to exit within 1 s with 143 and to say on stderr
-/// (written to `log`) that it was interrupted and wrote nothing; `where` names what was running.
+/// Whether process `pid` catches SIGTERM: its handler is installed (the SigCgt mask of
+/// /proc/PID/status has bit SIGTERM − 1).
+static bool catches_sigterm(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (SIGTERM - 1)) & 1;
+  return false;
+}
+
+/// Waits (at most 60 s) until child `pid` has installed its SIGTERM handler.
+static void wait_for_sigterm_handler(pid_t pid) {
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!catches_sigterm(pid) && seconds_since(t0) < 60) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_TRUE(catches_sigterm(pid)) << "no SIGTERM handler after 60 s";
+}
+
+/// User + system CPU seconds child `pid` has used so far (/proc/PID/stat, fields 14 and 15).
+static double cpu_seconds_of(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  std::istringstream fields(text.substr(text.rfind(')') + 2));  // after "pid (comm) "
+  std::string field;
+  double ticks = 0;
+  for (int k = 3; k <= 15 && fields >> field; ++k)
+    if (k >= 14) ticks += std::stod(field);
+  return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+/// Sends SIGTERM to child `pid` and expects it to exit with 143 and to say on stderr (written
+/// to `log`) that it was interrupted and wrote nothing; `where` names what was running. "At
+/// once" is measured in the child's CPU seconds after the signal (under 1 s), so a loaded
+/// machine does not fail it; a wall bound of 30 s catches a hang.
 static void expect_sigterm_ends(pid_t pid, const fs::path& log, const char* where) {
+  const double cpu_before = cpu_seconds_of(pid);
   const auto signalled = std::chrono::steady_clock::now();
   kill(pid, SIGTERM);
   int status = 0;
-  waitpid(pid, &status, 0);
-  EXPECT_LT(seconds_since(signalled), 1.0) << where;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  auto sec = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  EXPECT_LT(sec(usage.ru_utime) + sec(usage.ru_stime) - cpu_before, 1.0) << where << " (CPU seconds after the signal)";
+  EXPECT_LT(seconds_since(signalled), 30.0) << where;
   ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status) << " instead of exiting";
   EXPECT_EQ(WEXITSTATUS(status), 143);
   const std::string message = slurp(log);
@@ -380,7 +414,8 @@ TEST(Cli, SigtermStopsAVerifyOfALongTrajectory) {
     execl(TVPLAN_BINARY, TVPLAN_BINARY, "verify", scene.c_str(), csv.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  wait_for_sigterm_handler(pid);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // into the reading and checking
   expect_sigterm_ends(pid, log, "the signal is honoured while reading and checking");
 }
 
