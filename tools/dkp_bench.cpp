@@ -25,6 +25,8 @@
 #include <string>
 #include <vector>
 
+#include "dkp/detail/planar_world.h"
+#include "dkp/detail/wavefront.h"
 #include "dkp/dkp.h"
 #include "initial_path/initial_path.h"
 #include "io/io.h"
@@ -140,45 +142,21 @@ std::string world_xml(const World& w, double robot, bool moving, double goal_tim
   return s.str();
 }
 
-/// Why a world is hard for a planner that must rest at a fixed goal time, from an 8-connected
-/// grid of 0.05 m over the free plane (disks grown by robot radius + clearance): "enclosed" if
-/// start and goal are not connected, "detour too long" if the grid's shortest path, divided by
-/// 1.0824 (the most an 8-connected path overestimates a straight one) and driven rest to rest at
-/// the bounds (L/S+ + S+/A+), does not fit in the goal time. Both are estimates of the grid.
-std::string grid_reason(const World& w, double robot, double clearance, double goal_time) {
-  const double h = 0.05, half = 12;
-  const int n = static_cast<int>(2 * half / h);
-  std::vector<char> free(static_cast<size_t>(n) * n, 1);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const double x = -half + (i + 0.5) * h, y = -half + (j + 0.5) * h;
-      bool f = std::abs(x) < half - robot && std::abs(y) < half - robot;
-      for (const Disk& d : w.disks) f = f && std::hypot(x - d.x, y - d.y) >= d.r + robot + clearance;
-      free[static_cast<size_t>(i) * n + j] = f;
-    }
-  auto cell = [&](double x) { return std::clamp(static_cast<int>((x + half) / h), 0, n - 1); };
-  const int si = cell(w.sx), sj = cell(w.sy), gi = cell(w.gx), gj = cell(w.gy);
-  std::vector<double> dist(free.size(), kInfinity);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  dist[static_cast<size_t>(si) * n + sj] = 0;
-  open.push({0, si * n + sj});
-  while (!open.empty()) {
-    const auto [d, c] = open.top();
-    open.pop();
-    if (d > dist[static_cast<size_t>(c)]) continue;
-    const int i = c / n, j = c % n;
-    for (int di = -1; di <= 1; ++di)
-      for (int dj = -1; dj <= 1; ++dj) {
-        const int a = i + di, b = j + dj;
-        if ((!di && !dj) || a < 0 || b < 0 || a >= n || b >= n || !free[static_cast<size_t>(a) * n + b]) continue;
-        const double nd = d + h * std::hypot(di, dj);
-        if (nd < dist[static_cast<size_t>(a) * n + b]) dist[static_cast<size_t>(a) * n + b] = nd, open.push({nd, a * n + b});
-      }
-  }
-  const double L = dist[static_cast<size_t>(gi) * n + gj];
+/// Why a world is hard for a planner that must rest at a fixed goal time, from DKP's own
+/// wavefront (dkp/detail/wavefront.h: an 8-connected grid of 0.05 m over the plane, static
+/// obstacles grown by the robot's radius + clearance): "enclosed" if start and goal are not
+/// connected, "detour too long" if the grid's shortest path, divided by 1.0824 (the most an
+/// 8-connected path overestimates a straight one) and driven rest to rest at the bounds
+/// (L/S+ + S+/A+), does not fit in the goal time. Both are estimates of the grid.
+std::string grid_reason(const Scene& scene, double clearance, double goal_time) {
+  const PlanarRobot robot = planar_robot(scene, 0);
+  const dkp_detail::PlanarWorld world = dkp_detail::make_planar_world(scene, 0, robot, {});
+  const Task& task = scene.tasks[0];
+  const Eigen::Vector2d start(task.q_start[robot.dof_x], task.q_start[robot.dof_y]);
+  const Eigen::Vector2d goal(task.q_goal[robot.dof_x], task.q_goal[robot.dof_y]);
+  const double L = dkp_detail::make_wavefront(world, start, goal, robot.radius + clearance, 0.05).distance_at(start);
   if (!std::isfinite(L)) return "enclosed";
-  if (L / 1.0824 + 1.0 > goal_time) return "detour too long";
+  if (L / 1.0824 / robot.max_speed + robot.max_speed / robot.max_acceleration > goal_time) return "detour too long";
   return "";
 }
 
@@ -414,7 +392,7 @@ BaseRun run_base_points(const World& w, int n, int index, double robot, double c
   r.status = s.plan.status;
   r.solved = s.solved();
   r.budget = s.plan.statistics.iteration_budget_spent;
-  if (!r.solved && !moving) r.reason = grid_reason(w, robot, clearance, r.goal_time);
+  if (!r.solved && !moving) r.reason = grid_reason(scene, clearance, r.goal_time);
   // (a re-check cut by the time limit also ends "not verified", PlanStatus still Solved)
   if (r.status == PlanStatus::Solved && !r.solved && !s.verification.violations.empty())
     r.rejected = scene.source_file + ": " + s.verification.violations.front().message;
@@ -565,7 +543,7 @@ int main(int argc, char** argv) {
           }
         }
         if (r.status != DkpStatus::Solved && r.status != DkpStatus::ProvenInfeasible && !moving) {
-          if (enclosed < 0) enclosed = grid_reason(w, robot, reference.clearance, kInfinity) == "enclosed";
+          if (enclosed < 0) enclosed = grid_reason(scene, reference.clearance, kInfinity) == "enclosed";
           run.enclosed = enclosed;
         }
         runs[m].push_back(run);
@@ -606,25 +584,25 @@ int main(int argc, char** argv) {
               << sl.sd << " | " << runs[m].size() << " | " << solved << " | " << (verify ? std::to_string(verified) : "-")
               << " | " << infeasible << " | " << exhausted << " | " << limit << " |\n";
   }
-  std::cout << "\nThe paper's pass and tvplan's additions (DkpParameters::fallback, shortcut; `--paper` runs without "
-               "them): solved by the paper's pass, solved in the end (of which by the wavefront fallback), and the mean "
+  std::cout << "\nThe paper's pass and tvplan's additions (DkpParameters::fallback, escape, shortcut; `--paper` runs without "
+               "them): solved by the paper's pass, solved in the end (of which by the wavefront fallback and by the escape pass), and the mean "
                "durations over the worlds each solved; line: the straight line at full speed over the same worlds:\n\n"
                "| mode | solved by the paper's pass | its duration / line [s] | solved in the end | by the fallback | "
-               "duration before the shortcut / line [s] | after the shortcut [s] | ratio after | shortened |\n"
-               "|---|---|---|---|---|---|---|---|---|\n";
+               "by the escape pass | duration before the shortcut / line [s] | after the shortcut [s] | ratio after | shortened |\n"
+               "|---|---|---|---|---|---|---|---|---|---|\n";
   for (size_t m = 0; m < modes.size(); ++m) {
     std::vector<double> paper, paper_line, before, after, line;
-    int by_paper = 0, solved = 0, by_fallback = 0, shortened = 0;
+    int by_paper = 0, solved = 0, by_fallback = 0, by_escape = 0, shortened = 0;
     for (const Run& r : runs[m]) {
       if (r.paper_status == DkpStatus::Solved) ++by_paper, paper.push_back(r.paper_duration), paper_line.push_back(r.line);
       if (r.status != DkpStatus::Solved) continue;
-      ++solved, by_fallback += r.pass == 2, shortened += r.duration < r.search_duration;
+      ++solved, by_fallback += r.pass == 2, by_escape += r.pass == 3, shortened += r.duration < r.search_duration;
       before.push_back(r.search_duration), after.push_back(r.duration), line.push_back(r.line);
     }
     const Stats sp = stats(paper), spl = stats(paper_line), sb = stats(before), sa = stats(after), sl = stats(line);
     std::cout << std::fixed << std::setprecision(2) << "| " << mode_names[m] << " | " << by_paper << " | " << sp.mean
               << " / " << spl.mean << " = " << std::setprecision(3) << (spl.mean > 0 ? sp.mean / spl.mean : 0)
-              << std::setprecision(2) << " | " << solved << " | " << by_fallback << " | " << sb.mean << " / " << sl.mean
+              << std::setprecision(2) << " | " << solved << " | " << by_fallback << " | " << by_escape << " | " << sb.mean << " / " << sl.mean
               << " | " << sa.mean << " | " << std::setprecision(3) << (sl.mean > 0 ? sa.mean / sl.mean : 0) << " | "
               << shortened << " |\n";
   }

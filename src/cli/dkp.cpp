@@ -33,10 +33,11 @@ nlohmann::json dkp_parameters_json(const DkpParameters& p, double precision) {
           {"quadtree_depth", p.quadtree_depth}, {"directions", p.directions},
           {"virtual_obstacle_size", p.size},  {"trigger", p.trigger},
           {"precision_m", precision},
-          // tvplan's additions (issue 16): the wavefront fallback pass and the shortcut
+          // tvplan's additions (issue 16): the wavefront fallback pass, the escape pass and the shortcut
           {"fallback", p.fallback}, {"fallback_iterations", p.fallback_iterations},
           {"fallback_clearance_m", p.fallback_clearance}, {"fallback_bias", p.fallback_bias},
-          {"shortcut", p.shortcut}};
+          {"wavefront_cell_m", p.wavefront_cell}, {"escape", p.escape},
+          {"escape_directions", p.escape_directions}, {"shortcut", p.shortcut}};
 }
 
 /// The summary's head: the task, DKP's parameters and statistics, which pass solved (1: the
@@ -60,7 +61,7 @@ nlohmann::json dkp_summary_head(const PlanCommandOptions& o, const Task& task, c
                               {"collision_rejected", result.statistics.collision_rejected},
                               {"backtracks", result.statistics.backtracks},
                               {"point_tests", result.statistics.point_tests},
-                              {"shortcuts", result.statistics.shortcuts}}}};
+                              {"shortcuts", result.statistics.shortcuts}, {"escapes", result.statistics.escapes}}}};
   summary["pass"] = result.pass;
   summary["paper_pass_status"] = to_string(result.paper_status);
   const Eigen::Vector2d from(task.q_start[result.robot.dof_x], task.q_start[result.robot.dof_y]);
