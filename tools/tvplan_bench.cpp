@@ -211,6 +211,7 @@ struct RunOutcome {
   int worst_section = -1;
   double worst_t0 = 0, worst_t1 = 0;  ///< [s] time span of the worst section
   long long moves = 0, adds = 0, iterations = 0;
+  bool budget_spent = false;     ///< PlanStatistics::iteration_budget_spent: stopped by PlanOptions::max_iterations
   long long move_attempts = 0;   ///< moved trajectories generated and rated
   long long explorations = 0, explorations_found = 0;  ///< PlanStatistics: space-time trees grown, and reaching the goal
   long long explorations_proposed = 0;  ///< PlanStatistics: trees that proposed base points instead
@@ -257,6 +258,7 @@ RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& param
   o.moves = r.statistics.moves;
   o.adds = r.statistics.adds;
   o.iterations = r.statistics.iterations;
+  o.budget_spent = r.statistics.iteration_budget_spent;
   o.move_attempts = r.statistics.move_attempts;
   o.explorations = r.statistics.explorations;
   o.explorations_found = r.statistics.explorations_found;
@@ -323,10 +325,37 @@ std::string fmt_rating(double x) {
   return s.str();
 }
 
+/// What ended an unsolved run (issue 21 item 5): the deterministic round budget, the wall-clock
+/// cap, or the search itself (moves, restarts and explorations spent: the same on any machine).
+enum class StopCause { Solved, SearchGaveUp, IterationBudget, WallClockCap, VerificationFailed, Refused };
+StopCause stop_cause(const RunOutcome& o) {
+  if (o.solved) return StopCause::Solved;
+  switch (o.status) {
+    case PlanStatus::TimeLimit: return StopCause::WallClockCap;
+    case PlanStatus::NotSolved: return o.budget_spent ? StopCause::IterationBudget : StopCause::SearchGaveUp;
+    case PlanStatus::Solved: return StopCause::VerificationFailed;
+    case PlanStatus::InvalidStart:
+    case PlanStatus::InvalidGoal: return StopCause::Refused;
+  }
+  return StopCause::Refused;
+}
+const char* stop_cause_text(StopCause c) {
+  switch (c) {
+    case StopCause::Solved: return "solved";
+    case StopCause::SearchGaveUp: return "the search gave up";
+    case StopCause::IterationBudget: return "the round budget";
+    case StopCause::WallClockCap: return "the wall-clock cap";
+    case StopCause::VerificationFailed: return "the verification";
+    case StopCause::Refused: return "the refusal of its start or goal";
+  }
+  return "?";
+}
+
 std::string progress_line(const RunOutcome& o) {
   std::ostringstream s;
   s << outcome_word(o) << ", " << fmt(o.wall) << " s wall (" << fmt(o.cpu) << " s CPU), " << o.base_points
-    << " base points, " << o.moves << " moves";
+    << " base points, " << o.moves << " moves, " << o.iterations << " rounds";
+  if (!o.solved) s << ", stopped by " << stop_cause_text(stop_cause(o));
   if (o.explorations > 0)
     s << ", " << o.explorations << " explorations (" << o.explorations_found << " reaching the goal, "
       << o.explorations_proposed << " proposing)";
@@ -491,6 +520,8 @@ bool refused_within_p(const Scene& scene, const Task& task, PlanStatus status) {
 // ---------------------------------------------------------------------------------------------
 // Output.
 
+constexpr long long kSeriesRounds = 2000;
+
 struct Options {
   int seeds = 5;
   int random = 100;
@@ -509,6 +540,10 @@ struct Options {
   bool series_scene_parameters = false;
   std::vector<std::string> without;  ///< planner extensions switched off (ablation)
   int threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+  /// Rounds per random-series task (PlanOptions::max_iterations; issue 21 item 5): the budget
+  /// that decides a series' outcome on any machine and load; --time-limit is then a safety cap.
+  /// The default is above the most rounds any task solved on a quiet machine used (bench/RESULTS.md).
+  long long series_rounds = kSeriesRounds;
   PlanOptions plan_options;
 };
 
@@ -660,6 +695,29 @@ void write_phase_table(std::ostream& out, const Report& rep) {
   }
 }
 
+/// Which limit stopped a series' unsolved tasks, and the rounds its solved ones took (the
+/// round budget must stay above them for the series to mean the same on any machine).
+void write_stop_causes(std::ostream& out, const SeriesRow& row, const Options& opt) {
+  int by_search = 0, by_budget = 0, by_wall = 0, by_verify = 0, refused = 0;
+  std::vector<double> rounds;
+  for (const RunOutcome& r : row.runs) {
+    switch (stop_cause(r)) {
+      case StopCause::Solved: rounds.push_back(static_cast<double>(r.iterations)); break;
+      case StopCause::SearchGaveUp: ++by_search; break;
+      case StopCause::IterationBudget: ++by_budget; break;
+      case StopCause::WallClockCap: ++by_wall; break;
+      case StopCause::VerificationFailed: ++by_verify; break;
+      case StopCause::Refused: ++refused; break;
+    }
+  }
+  const double most = rounds.empty() ? 0 : *std::max_element(rounds.begin(), rounds.end());
+  out << "  - budget " << (opt.series_rounds > 0 ? std::to_string(opt.series_rounds) + " rounds" : std::string("none"))
+      << " per task, wall-clock cap " << fmt(opt.time_limit, 0) << " s; solved tasks took median "
+      << fmt(rounds.empty() ? 0 : median(rounds), 0) << ", most " << fmt(most, 0) << " rounds; unsolved: "
+      << by_search << " the search gave up, " << by_budget << " the round budget, " << by_wall
+      << " the wall-clock cap, " << by_verify << " failed verification, " << refused << " refused (invalid start or goal)\n";
+}
+
 void write_report(std::ostream& out, Report& rep, const Options& opt) {
   out << "Machine: " << rep.machine << "\n\n";
   out << "Command: `" << rep.command << "`\n\n";
@@ -771,6 +829,7 @@ void write_report(std::ostream& out, Report& rep, const Options& opt) {
         out << "; precision " << row.spec.precision * 1000 << " mm, step " << fmt(row.spec.step_revolute / kDeg, 0)
             << "° (the thesis's parameters for the series)";
       out << "; " << row.rejected_samples << " random configurations resampled because they were not free\n";
+      write_stop_causes(out, row, opt);
     }
   }
 
@@ -820,6 +879,10 @@ int main(int argc, char** argv) {
                  "plan only these tasks (1-based, comma-separated) of each random series, e.g. to re-run the unsolved ones")
       ->delimiter(',');
   app.add_option("--time-limit", opt.time_limit, "wall-clock limit per planning run [s]")->check(CLI::PositiveNumber);
+  app.add_option("--series-rounds", opt.series_rounds,
+                 "rounds of the search per random-series task (PlanOptions::max_iterations; 0: none, the wall-clock "
+                 "limit alone); default " + std::to_string(kSeriesRounds))
+      ->check(CLI::Range(0LL, 1000000000LL));
   app.add_option("--series-seeds", opt.series_seeds,
                  "try planner seeds 1..N on each random-series task until one solves it (an oracle of solvability; "
                  "default 1)")
@@ -950,13 +1013,15 @@ int main(int argc, char** argv) {
           task_scene.tasks = {row.tasks[static_cast<size_t>(i)]};
           PlannerParameters p = task_scene.parameters;
           p.seed = 1;
-          RunOutcome o = run_once(task_scene, 0, p, opt.plan_options, opt.threads, opt.dt);
+          PlanOptions budgeted = opt.plan_options;
+          budgeted.max_iterations = opt.series_rounds;
+          RunOutcome o = run_once(task_scene, 0, p, budgeted, opt.threads, opt.dt);
           std::cerr << "[" << spec.name << " " << (i + 1) << "/" << opt.random << " t " << fmt(task_scene.tasks[0].t_start, 1)
                     << " -> " << fmt(task_scene.tasks[0].t_goal, 1) << " s] " << progress_line(o) << std::endl;
           // --series-seeds N (an oracle of solvability): seeds 2..N until one solves the task.
           for (int seed = 2; seed <= opt.series_seeds && !o.solved; ++seed) {
             p.seed = static_cast<std::uint64_t>(seed);
-            o = run_once(task_scene, 0, p, opt.plan_options, opt.threads, opt.dt);
+            o = run_once(task_scene, 0, p, budgeted, opt.threads, opt.dt);
             std::cerr << "[" << spec.name << " " << (i + 1) << "/" << opt.random << " seed " << seed << "] "
                       << progress_line(o) << std::endl;
           }
