@@ -1210,6 +1210,7 @@ void SceneParser::check_sigma(PendingSigmaCheck& check, double t0, double t1, in
   const double least = std::min(1000.0, static_cast<double>(max_samples));
   const int samples = static_cast<int>(std::clamp(std::ceil((t1 - t0) / 1e-3), least, static_cast<double>(max_samples)));
   for (CompiledFormula& f : check.formulas) {
+    const bool is_position = f.attribute == "x" || f.attribute == "y" || f.attribute == "z";  // once, not per sample
     for (int i = 0; i <= samples; ++i) {
       const double t = t0 + (t1 - t0) * i / samples;
       *f.t = check.period > 0 ? std::fmod(t, check.period) : t;
@@ -1217,7 +1218,6 @@ void SceneParser::check_sigma(PendingSigmaCheck& check, double t0, double t1, in
       const double v = f.parser->Eval();
       if (!std::isfinite(v))
         fail_attr(check.formula, f.attribute.c_str(), "the formula is not finite at t = " + format_short(t) + " s");
-      const bool is_position = f.attribute == "x" || f.attribute == "y" || f.attribute == "z";
       if (is_position && !(std::abs(v * units_.length) <= limits::kMaxLength))
         fail_attr(check.formula, f.attribute.c_str(), "the formula reaches " + format_short(v * units_.length) + " m at t = " +
                                                           format_short(t) + " s, beyond the limit of " +
