@@ -520,7 +520,7 @@ bool refused_within_p(const Scene& scene, const Task& task, PlanStatus status) {
 // ---------------------------------------------------------------------------------------------
 // Output.
 
-constexpr long long kSeriesRounds = 2000;
+constexpr long long kSeriesRounds = 200;
 
 struct Options {
   int seeds = 5;
@@ -542,7 +542,8 @@ struct Options {
   int threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
   /// Rounds per random-series task (PlanOptions::max_iterations; issue 21 item 5): the budget
   /// that decides a series' outcome on any machine and load; --time-limit is then a safety cap.
-  /// The default is above the most rounds any task solved on a quiet machine used (bench/RESULTS.md).
+  /// The default is four times the most rounds any task of the rotating-cube and sliding-door
+  /// series took, solved or given up (51, bench/RESULTS.md): it reproduces their results.
   long long series_rounds = kSeriesRounds;
   PlanOptions plan_options;
 };
