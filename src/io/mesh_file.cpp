@@ -1,6 +1,6 @@
 #include "io/mesh_file.h"
 
-#include <assimp/Importer.hpp>
+#include <assimp/cimport.h>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -9,6 +9,7 @@
 #include <cctype>
 #include <map>
 #include <filesystem>
+#include <memory>
 #include <system_error>
 
 #include "io/input_file.h"
@@ -63,13 +64,21 @@ bool read_mesh_file(const std::string& path, double scale, TriangleMesh& mesh, s
     why = "the file " + bad;  // e.g. "the file is 300 MiB, over the limit of 256 MiB for a mesh file"
     return false;
   }
-  Assimp::Importer importer;
+  // assimp's C interface (an Importer with these properties inside, the same import): the
+  // tvplan executable resolves it from libassimp on the first mesh file instead of at start-up
+  // (src/cli/assimp_loader.cpp; issue 21 item 2).
+  const std::unique_ptr<aiPropertyStore, void (*)(aiPropertyStore*)> properties(aiCreatePropertyStore(),
+                                                                              aiReleasePropertyStore);
   // assimp turns COLLADA's up_axis into a rotation to its own Y-up convention. Robot models
   // are Z-up like tvplan's world, so keep the file's axes as written (as ROS tools do).
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  aiSetImportPropertyInteger(properties.get(), AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, 1);
+  const std::unique_ptr<const aiScene, void (*)(const aiScene*)> imported(
+      aiImportFileExWithProperties(path.c_str(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices, nullptr,
+                                   properties.get()),
+      aiReleaseImport);
+  const aiScene* scene = imported.get();
   if (scene == nullptr || scene->mRootNode == nullptr) {
-    why = std::string("cannot read it: ") + importer.GetErrorString();
+    why = std::string("cannot read it: ") + aiGetErrorString();
     return false;
   }
   TriangleMesh raw;
