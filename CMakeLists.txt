@@ -65,8 +65,9 @@ file(GLOB TVPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.c
 add_executable(tvplan ${TVPLAN_CLI_SOURCES})
 target_include_directories(tvplan PRIVATE $<TARGET_PROPERTY:PkgConfig::OSMESA,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(tvplan PRIVATE tvplan_core tvplan_render CLI11::CLI11 ${CMAKE_DL_LIBS})
-# src/cli/assimp_loader.cpp defines the assimp entry points tvplan calls and loads libassimp on
-# the first mesh file: with --as-needed the executable does not load it at start-up.
+# src/cli/assimp_loader.cpp and cairo_loader.cpp define the assimp and cairo entry points tvplan
+# calls and load each library on its first use (a mesh file, a picture): with --as-needed the
+# executable does not load them at start-up.
 target_link_options(tvplan PRIVATE LINKER:--as-needed)
 
 # tools/joint_trajectory: a trajectory CSV as ROS's trajectory_msgs/JointTrajectory in JSON.
