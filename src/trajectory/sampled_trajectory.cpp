@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "trajectory/trajectory.h"
 
@@ -28,40 +30,46 @@ class SampledHermiteTrajectory final : public Trajectory {
     if (n < 2 || s.states.size() != n) throw InputError("a sampled trajectory needs at least two samples with states");
     const int dofs = static_cast<int>(s.states[0].q.size());
     if (acc.size() != dofs) throw InputError("acceleration bound size does not match the trajectory");
+    bp_.points.reserve(n);
     for (size_t i = 0; i < n; ++i) {
       if (i > 0 && !(s.t[i] > s.t[i - 1])) throw InputError("sample times must strictly increase");
       if (s.states[i].q.size() != dofs || s.states[i].qd.size() != dofs)
         throw InputError("every sample needs q and qd of the same size");
       bp_.points.push_back({s.states[i].q, s.t[i]});
     }
-    cubics_.resize(n - 1);
-    bounds_.resize(n - 1);
-    speeds_.resize(n - 1);
-    accelerations_.resize(n - 1);
+    // One block per quantity rather than small vectors per interval: a verification builds one
+    // of these per run, with thousands of intervals (issue 21 item 2).
+    dofs_ = dofs;
+    const Eigen::Index sections = static_cast<Eigen::Index>(n - 1);
+    cubics_.reserve((n - 1) * static_cast<size_t>(dofs));
+    q_min_.resize(dofs, sections);
+    q_max_.resize(dofs, sections);
+    speeds_.resize(dofs, sections);
+    accelerations_.resize(dofs, sections);
     for (size_t i = 0; i + 1 < n; ++i) {
       const double h = s.t[i + 1] - s.t[i];
-      bounds_[i].q_min.resize(dofs);
-      bounds_[i].q_max.resize(dofs);
-      speeds_[i].resize(dofs);
-      accelerations_[i].resize(dofs);
+      const Eigen::Index col = static_cast<Eigen::Index>(i);
       for (int d = 0; d < dofs; ++d) {
         Cubic c = hermite(s.states[i].q[d], s.states[i].qd[d], s.states[i + 1].q[d], s.states[i + 1].qd[d], h);
-        cubics_[i].push_back(c);
+        cubics_.push_back(c);
         // Extremes of the cubic: the ends and the roots of q̇ inside (0, h).
         double lo = std::min(c.q(0), c.q(h)), hi = std::max(c.q(0), c.q(h));
         double a = 3 * c.c3, b = 2 * c.c2, k = c.c1;
-        std::vector<double> roots;
+        double roots[2];  // on the stack: this runs for every sample and dimension
+        int num_roots = 0;
         if (std::abs(a) > 1e-300) {
           double disc = b * b - 4 * a * k;
           if (disc >= 0) {
-            roots.push_back((-b + std::sqrt(disc)) / (2 * a));
-            roots.push_back((-b - std::sqrt(disc)) / (2 * a));
+            roots[num_roots++] = (-b + std::sqrt(disc)) / (2 * a);
+            roots[num_roots++] = (-b - std::sqrt(disc)) / (2 * a);
           }
         } else if (std::abs(b) > 1e-300) {
-          roots.push_back(-k / b);
+          roots[num_roots++] = -k / b;
         }
-        for (double r : roots)
+        for (int j = 0; j < num_roots; ++j) {
+          const double r = roots[j];
           if (r > 0 && r < h) lo = std::min(lo, c.q(r)), hi = std::max(hi, c.q(r));
+        }
         // Speed extremes of the quadratic q̇: the ends and its vertex.
         double vmax = std::max(std::abs(c.qd(0)), std::abs(c.qd(h)));
         if (std::abs(c.c3) > 1e-300) {
@@ -70,11 +78,11 @@ class SampledHermiteTrajectory final : public Trajectory {
         }
         const double M = acc[d] + std::max(std::abs(c.qdd(0)), std::abs(c.qdd(h)));
         const double margin = M * h * h / 8;
-        bounds_[i].q_min[d] = lo - margin;
-        bounds_[i].q_max[d] = hi + margin;
-        speeds_[i][d] = vmax + M * h / 2;
+        q_min_(d, col) = lo - margin;
+        q_max_(d, col) = hi + margin;
+        speeds_(d, col) = vmax + M * h / 2;
         // The motion keeps |q̈| ≤ acc[d] by assumption; H'' is linear, largest at an end.
-        accelerations_[i][d] = std::max(acc[d], std::max(std::abs(c.qdd(0)), std::abs(c.qdd(h))));
+        accelerations_(d, col) = std::max(acc[d], std::max(std::abs(c.qdd(0)), std::abs(c.qdd(h))));
       }
     }
   }
@@ -84,16 +92,16 @@ class SampledHermiteTrajectory final : public Trajectory {
 
   void evaluate(double t, TrajectoryState& state) const override {
     const int i = section_of(t);
-    const auto& cs = cubics_[static_cast<size_t>(i)];
+    const Cubic* cs = &cubics_[static_cast<size_t>(i) * static_cast<size_t>(dofs_)];
     const double s = std::clamp(t, start_time(), end_time()) - bp_.points[static_cast<size_t>(i)].t;
-    const int dofs = static_cast<int>(cs.size());
+    const int dofs = dofs_;
     state.q.resize(dofs);
     state.qd.resize(dofs);
     state.qdd.resize(dofs);
     for (int d = 0; d < dofs; ++d) {
-      state.q[d] = cs[static_cast<size_t>(d)].q(s);
-      state.qd[d] = cs[static_cast<size_t>(d)].qd(s);
-      state.qdd[d] = cs[static_cast<size_t>(d)].qdd(s);
+      state.q[d] = cs[d].q(s);
+      state.qd[d] = cs[d].qd(s);
+      state.qdd[d] = cs[d].qdd(s);
     }
   }
   int section_of(double t) const override {
@@ -102,23 +110,29 @@ class SampledHermiteTrajectory final : public Trajectory {
     int i = static_cast<int>(it - p.begin()) - 1;
     return std::clamp(i, 0, num_sections() - 1);
   }
-  SectionBounds section_bounds(int section) const override { return bounds_.at(static_cast<size_t>(section)); }
-  Eigen::VectorXd section_max_speed(int section) const override { return speeds_.at(static_cast<size_t>(section)); }
-  Eigen::VectorXd section_max_acceleration(int section) const override {
-    return accelerations_.at(static_cast<size_t>(section));
+  SectionBounds section_bounds(int section) const override {
+    const Eigen::Index c = column(section);
+    return {q_min_.col(c), q_max_.col(c)};
   }
+  Eigen::VectorXd section_max_speed(int section) const override { return speeds_.col(column(section)); }
+  Eigen::VectorXd section_max_acceleration(int section) const override { return accelerations_.col(column(section)); }
   std::pair<int, int> affected_sections(int k) const override {
     // Moving sample k changes the two cubics that end or start there.
     return {std::max(0, k - 1), std::min(num_sections() - 1, k)};
   }
 
  private:
+  /// The column of `section` in the per-interval blocks (std::out_of_range as vector::at gave).
+  Eigen::Index column(int section) const {
+    if (section < 0 || section >= num_sections()) throw std::out_of_range("section " + std::to_string(section));
+    return section;
+  }
+
   TrajectoryType type_;
   BasePointTrajectory bp_;
-  std::vector<std::vector<Cubic>> cubics_;
-  std::vector<SectionBounds> bounds_;
-  std::vector<Eigen::VectorXd> speeds_;
-  std::vector<Eigen::VectorXd> accelerations_;
+  int dofs_ = 0;
+  std::vector<Cubic> cubics_;  ///< interval i's cubic of dimension d at i·dofs + d
+  Eigen::MatrixXd q_min_, q_max_, speeds_, accelerations_;  ///< dimension × interval: SectionBounds, speed, acceleration bounds
 };
 
 }  // namespace
