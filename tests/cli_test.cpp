@@ -144,6 +144,24 @@ TEST(Cli, LoadsOsmesaOnlyToDraw) {
   EXPECT_EQ(r.output.find("libOSMesa"), std::string::npos) << r.output;
 }
 
+// The same for libassimp (src/cli/assimp_loader.cpp) and libcairo (cairo_loader.cpp): neither
+// is loaded at start-up; a scene with a mesh file loads assimp, and a plan without pictures
+// never loads cairo. Fails if the executable links either again, or if src/render calls a cairo
+// function the loader does not forward (the linker then takes it from libcairo).
+TEST(Cli, LoadsAssimpOnlyForMeshesAndCairoOnlyToDraw) {
+  Exec v = run("--version", "LD_DEBUG=libs ");
+  ASSERT_EQ(v.status, 0) << v.output;
+  EXPECT_NE(v.output.find("libc.so"), std::string::npos) << "no loader trace: " << v.output;
+  EXPECT_EQ(v.output.find("libassimp"), std::string::npos) << v.output;
+  EXPECT_EQ(v.output.find("libcairo"), std::string::npos) << v.output;
+  const fs::path out = out_dir();
+  Exec p = run("plan " + src("scenes/examples/mesh_link.xml") + " --no-render -q -o " + out.string(), "LD_DEBUG=libs ");
+  ASSERT_EQ(p.status, 0) << p.output;
+  EXPECT_NE(p.output.find("libassimp"), std::string::npos) << "the mesh file was read without assimp? " << p.output;
+  EXPECT_EQ(p.output.find("libcairo"), std::string::npos) << p.output;
+  EXPECT_TRUE(fs::exists(out / "mesh_link.csv"));
+}
+
 TEST(Cli, SameSeedGivesByteIdenticalOutputs) {
   fs::path d = out_dir();
   // Twice, and once more on another number of threads: the trajectory must not depend on it.
