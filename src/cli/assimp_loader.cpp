@@ -9,39 +9,21 @@
 // osmesa_loader.cpp, the prototypes come from <assimp/cimport.h>, so a forwarder whose
 // signature disagrees with the header does not compile.
 #include <assimp/cimport.h>
-#include <dlfcn.h>
 
-#include <stdexcept>
-#include <string>
+#include "cli/lazy_library.h"
 
 namespace {
 
-/// libassimp, opened on the first call (thread-safe: a function-local static).
-void* assimp_library() {
-  static void* const library = [] {
-    void* l = dlopen("libassimp.so.5", RTLD_NOW | RTLD_LOCAL);
-    if (!l) l = dlopen("libassimp.so", RTLD_NOW | RTLD_LOCAL);
-    if (!l) throw std::runtime_error(std::string("cannot load libassimp for the mesh files: ") + dlerror());
-    return l;
-  }();
-  return library;
-}
-
-/// The library's own definition of `name` (dlsym on its handle, never this file's forwarder).
+/// libassimp's definition of `name`, the library opened on the first call.
 void* assimp_symbol(const char* name) {
-  void* f = dlsym(assimp_library(), name);
-  if (!f) throw std::runtime_error(std::string("libassimp has no ") + name);
-  return f;
+  static void* const library =
+      tvplan::cli::open_library({"libassimp.so.5", "libassimp.so"}, "libassimp", "the mesh files");
+  return tvplan::cli::library_symbol(library, "libassimp", name);
 }
 
 }  // namespace
 
-// One forwarder per entry point: look the real one up once, then call it.
-#define TVPLAN_ASSIMP_FORWARD(ret, name, params, args)                                        \
-  ret name params {                                                                           \
-    static const auto real = reinterpret_cast<ret(*) params>(assimp_symbol(#name));           \
-    return real args;                                                                         \
-  }
+#define TVPLAN_ASSIMP_FORWARD(ret, name, params, args) TVPLAN_LAZY_FORWARD(assimp_symbol, ret, , name, params, args)
 
 extern "C" {
 TVPLAN_ASSIMP_FORWARD(aiPropertyStore*, aiCreatePropertyStore, (void), ())

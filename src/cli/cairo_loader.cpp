@@ -11,39 +11,21 @@
 // is every cairo function src/render/ calls; one it misses is resolved from libcairo at link
 // time, and the executable then loads libcairo at start-up again (`ldd build/tvplan` shows it).
 #include <cairo.h>
-#include <dlfcn.h>
 
-#include <stdexcept>
-#include <string>
+#include "cli/lazy_library.h"
 
 namespace {
 
-/// libcairo, opened on the first call (thread-safe: a function-local static).
-void* cairo_library() {
-  static void* const library = [] {
-    void* l = dlopen("libcairo.so.2", RTLD_NOW | RTLD_LOCAL);
-    if (!l) l = dlopen("libcairo.so", RTLD_NOW | RTLD_LOCAL);
-    if (!l) throw std::runtime_error(std::string("cannot load libcairo for the pictures: ") + dlerror());
-    return l;
-  }();
-  return library;
-}
-
-/// The library's own definition of `name` (dlsym on its handle, never this file's forwarder).
+/// libcairo's definition of `name`, the library opened on the first call.
 void* cairo_symbol(const char* name) {
-  void* f = dlsym(cairo_library(), name);
-  if (!f) throw std::runtime_error(std::string("libcairo has no ") + name);
-  return f;
+  static void* const library =
+      tvplan::cli::open_library({"libcairo.so.2", "libcairo.so"}, "libcairo", "the pictures");
+  return tvplan::cli::library_symbol(library, "libcairo", name);
 }
 
 }  // namespace
 
-// One forwarder per entry point: look the real one up once, then call it.
-#define TVPLAN_CAIRO_FORWARD(ret, name, params, args)                              \
-  ret name params {                                                                \
-    static const auto real = reinterpret_cast<ret(*) params>(cairo_symbol(#name)); \
-    return real args;                                                              \
-  }
+#define TVPLAN_CAIRO_FORWARD(ret, name, params, args) TVPLAN_LAZY_FORWARD(cairo_symbol, ret, , name, params, args)
 
 extern "C" {
 // clang-format off

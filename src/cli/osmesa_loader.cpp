@@ -7,39 +7,22 @@
 // libOSMesa itself. The prototypes come from <GL/osmesa.h> (which includes <GL/gl.h>) in an
 // extern "C" scope, so a forwarder whose signature disagrees with the header does not compile.
 #include <GL/osmesa.h>
-#include <dlfcn.h>
 
-#include <stdexcept>
-#include <string>
+#include "cli/lazy_library.h"
 
 namespace {
 
-/// libOSMesa, opened on the first call (thread-safe: a function-local static).
-void* osmesa_library() {
-  static void* const library = [] {
-    void* l = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
-    if (!l) l = dlopen("libOSMesa.so", RTLD_NOW | RTLD_LOCAL);
-    if (!l) throw std::runtime_error(std::string("cannot load libOSMesa for the pictures: ") + dlerror());
-    return l;
-  }();
-  return library;
-}
-
-/// The library's own definition of `name` (dlsym on its handle, never this file's forwarder).
+/// libOSMesa's definition of `name`, the library opened on the first call.
 void* osmesa_symbol(const char* name) {
-  void* f = dlsym(osmesa_library(), name);
-  if (!f) throw std::runtime_error(std::string("libOSMesa has no ") + name);
-  return f;
+  static void* const library =
+      tvplan::cli::open_library({"libOSMesa.so.8", "libOSMesa.so"}, "libOSMesa", "the pictures");
+  return tvplan::cli::library_symbol(library, "libOSMesa", name);
 }
 
 }  // namespace
 
-// One forwarder per entry point: look the real one up once, then call it.
-#define TVPLAN_OSMESA_FORWARD(ret, name, params, args)                                    \
-  ret GLAPIENTRY name params {                                                            \
-    static const auto real = reinterpret_cast<ret(GLAPIENTRY*) params>(osmesa_symbol(#name)); \
-    return real args;                                                                     \
-  }
+#define TVPLAN_OSMESA_FORWARD(ret, name, params, args) \
+  TVPLAN_LAZY_FORWARD(osmesa_symbol, ret, GLAPIENTRY, name, params, args)
 
 extern "C" {
 TVPLAN_OSMESA_FORWARD(OSMesaContext, OSMesaCreateContextExt, (GLenum format, GLint depthBits, GLint stencilBits, GLint accumBits, OSMesaContext sharelist), (format, depthBits, stencilBits, accumBits, sharelist))

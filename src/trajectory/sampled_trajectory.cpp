@@ -132,7 +132,8 @@ class SampledHermiteTrajectory final : public Trajectory {
   BasePointTrajectory bp_;
   int dofs_ = 0;
   std::vector<Cubic> cubics_;  ///< interval i's cubic of dimension d at i·dofs + d
-  Eigen::MatrixXd q_min_, q_max_, speeds_, accelerations_;  ///< dimension × interval: SectionBounds, speed, acceleration bounds
+  /// Dimension × interval: the SectionBounds, the speed and the acceleration bounds.
+  Eigen::MatrixXd q_min_, q_max_, speeds_, accelerations_;
 };
 
 }  // namespace
