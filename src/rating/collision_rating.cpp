@@ -38,16 +38,30 @@ enum class Verdict {
 /// enough to stop within microseconds, rarely enough that the clock reads cost nothing.
 constexpr long long kTerminationPeriod = 32;
 
-class StopWatch {
+/// A counter read in a few nanoseconds: x86's time-stamp counter (constant-rate on the
+/// machines tvplan targets), elsewhere steady_clock's ticks. The tests are timed with it, not
+/// with steady_clock: two clock reads per test cost 4 % of an easy plan (rotating cube, a box
+/// test takes well under a microsecond), and the counter is converted to seconds per section by
+/// the section's own steady_clock time (rate_collision), so its rate need not be known.
+std::uint64_t ticks() {
+#if defined(__x86_64__) || defined(__i386__)
+  return __builtin_ia32_rdtsc();
+#else
+  return static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+#endif
+}
+
+/// Adds the ticks of a scope to `sink`.
+class TickWatch {
  public:
-  explicit StopWatch(double& sink) : sink_(sink), start_(std::chrono::steady_clock::now()) {}
-  ~StopWatch() { sink_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
-  StopWatch(const StopWatch&) = delete;
-  StopWatch& operator=(const StopWatch&) = delete;
+  explicit TickWatch(std::uint64_t& sink) : sink_(sink), start_(ticks()) {}
+  ~TickWatch() { sink_ += ticks() - start_; }
+  TickWatch(const TickWatch&) = delete;
+  TickWatch& operator=(const TickWatch&) = delete;
 
  private:
-  double& sink_;
-  std::chrono::steady_clock::time_point start_;
+  std::uint64_t& sink_;
+  std::uint64_t start_;
 };
 
 
@@ -78,6 +92,7 @@ struct Section {
   TrajectoryState ref_state;
   KinematicsData ref_kinematics;
   CollisionRatingStatistics stats;
+  std::uint64_t test_ticks = 0;  ///< ticks() inside the static tests
   RatingBound bound;
   /// The record being made, and the precedent's with which test outcomes it may take (per
   /// outcome entry: the link, or both links of the self pair, move alike).
@@ -193,7 +208,7 @@ struct Section {
   /// in data.test), deciding every link and taking the outcomes the precedent knows; records
   /// the outcomes. True if free.
   bool test_interval(std::uint64_t name, const std::vector<char>& active, SafetyDistanceResult& result) {
-    StopWatch w(stats.test_seconds);
+    TickWatch w(test_ticks);
     ++stats.tests;
     SafetyDistanceRequest& request = data.test;
     request.active = active;
@@ -217,7 +232,7 @@ struct Section {
   /// Whether some active link of the placed configuration touches what it is tested against
   /// (the test with safety distance 0).
   bool touching(const std::vector<char>& active) {
-    StopWatch w(stats.test_seconds);
+    TickWatch w(test_ticks);
     ++stats.tests;
     data.contact.active = active;
     return !free_with_safety_distances(world, data.collision, data.contact, data.contact_result);
@@ -245,7 +260,7 @@ struct Section {
   /// Rates the placed instant tm of interval `name` with safety distance d and keeps the
   /// section's maximum (and its time) in worst; asks the bound when the maximum grows.
   void rate_leaf(std::uint64_t name, double tm, double d, const std::vector<char>& active) {
-    StopWatch w(stats.test_seconds);
+    TickWatch w(test_ticks);
     ++stats.tests;
     ++stats.rated_tests;
     const double value = rate_instant(name, d, active);
@@ -505,6 +520,8 @@ double obstacle_safety_distance(const ObstacleCollisionGeometry& obstacle, doubl
 
 CollisionRatingResult rate_collision(const CollisionWorld& world, CollisionRatingData& data, const Trajectory& trajectory,
                                      int section, double precision, SafetyDistances mode, const RatingBound& bound) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const std::uint64_t ticks0 = ticks();
   Section s(world, data, trajectory, section, precision, mode);
   s.bound = bound;
   s.take_precedent(bound, section);
@@ -536,6 +553,12 @@ CollisionRatingResult rate_collision(const CollisionWorld& world, CollisionRatin
   result.worst_time = s.worst_time;
   result.exceeded = s.exceeded || bound.hint_path_only;  // the path's maximum is a lower bound
   result.statistics = s.stats;
+  // The tests' share of the section's ticks, in the section's seconds.
+  const std::uint64_t section_ticks = ticks() - ticks0;
+  if (section_ticks > 0)
+    result.statistics.test_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() *
+        (static_cast<double>(s.test_ticks) / static_cast<double>(section_ticks));
   return result;
 }
 
