@@ -281,8 +281,14 @@ bool shapes_free_with_distance(const MeshGeometry& A, const MeshGeometry& B, con
     return false;
   };
   // A leaf pair goes to the triangle test without its boxes' test: that test is exact and
-  // starts with the triangles' own box gap, as cheap as the boxes' fifteen axes.
-  for_each_near_pair<false>(A, B, X_AB, d, scratch, leaf);
+  // starts with the triangles' own box gap, as cheap as the boxes' fifteen axes. Nearer
+  // children first: most descents here end at a pair too close.
+  descend</*test_leaf_pairs=*/false, /*nearer_first=*/true>(
+      A, B, X_AB, scratch,
+      [d](const fcl::OBBd& a, const Eigen::Matrix3d& Rb, const Vec3& cb, const Vec3& eb) {
+        return placed_nodes_separated(a, Rb, cb, eb, d);
+      },
+      leaf);
   return free;
 }
 

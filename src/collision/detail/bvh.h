@@ -191,13 +191,16 @@ void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose
 /// The general descent: node pairs for which skip(obb_a, Rb, cb, eb) is true are not
 /// entered (node b placed in A's frame: axes Rb = R0·axis, centre cb = R0·centre + T0,
 /// half-extents eb; R0, T0 = X_AB); leaves go to leaf(ia, ib, ta, tb) (triangles in A's frame), which
-/// returns false to stop. When A's node is split, second_first(c0, c1) true visits child c1
-/// first (best-first search of section 7.2). `skip` may read state that `leaf` changes.
+/// returns false to stop. `skip` may read state that `leaf` changes.
 /// `test_leaf_pairs` false: a pair of two leaves goes to `leaf` without `skip` — for a leaf
 /// test that is exact and starts with bounds as cheap as the boxes' (for_each_near_pair).
-template <bool test_leaf_pairs = true, class Skip, class Leaf, class SecondFirst>
+/// `nearer_first`: of the two children of the node split, the one whose box centre is nearer
+/// the other node's is entered first (else child 0 first). A search that stops at the first
+/// leaf pair too close meets one sooner; a search that visits every pair not separated visits
+/// the same pairs either way.
+template <bool test_leaf_pairs = true, bool nearer_first = false, class Skip, class Leaf>
 void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, TraversalScratch& scratch, Skip&& skip,
-             Leaf&& leaf, SecondFirst&& second_first);
+             Leaf&& leaf);
 
 /// Distance from point p to box b (0 inside), both in the same frame [m].
 inline double point_box_distance(const Vec3& p, const fcl::OBBd& b) {
@@ -228,9 +231,9 @@ inline bool nodes_separated(const fcl::OBBd& a, const fcl::OBBd& b, const Eigen:
   return placed_nodes_separated(a, Rb, cb, b.extent, d);
 }
 
-template <bool test_leaf_pairs, class Skip, class Leaf, class SecondFirst>
+template <bool test_leaf_pairs, bool nearer_first, class Skip, class Leaf>
 void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, TraversalScratch& scratch, Skip&& skip,
-             Leaf&& leaf, SecondFirst&& second_first) {
+             Leaf&& leaf) {
   const Eigen::Matrix3d R0 = X_AB.linear();
   const Vec3 T0 = X_AB.translation();
   const Bvh& a = *A.bvh;
@@ -246,6 +249,16 @@ void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, Tra
     scratch.descent = 1;
   }
   const unsigned descent = scratch.descent;
+  auto place = [&](int j) -> const TraversalScratch::PlacedNode& {
+    TraversalScratch::PlacedNode& placed = scratch.placed_nodes[static_cast<size_t>(j)];
+    if (scratch.node_stamp[static_cast<size_t>(j)] != descent) {
+      const fcl::OBBd& obb = b.getBV(j).bv.obb;
+      placed.axis = R0 * obb.axis;
+      placed.centre = R0 * obb.To + T0;
+      scratch.node_stamp[static_cast<size_t>(j)] = descent;
+    }
+    return placed;
+  };
   std::vector<std::pair<int, int>>& stack = scratch.stack;
   stack.clear();
   stack.emplace_back(0, 0);
@@ -258,12 +271,7 @@ void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, Tra
     // nodes have children first_child and first_child + 1 (isLeaf / primitiveId / leftChild).
     const bool leaf_a = na.first_child < 0, leaf_b = nb.first_child < 0;
     if (test_leaf_pairs || !leaf_a || !leaf_b) {
-      TraversalScratch::PlacedNode& placed = scratch.placed_nodes[static_cast<size_t>(j)];
-      if (scratch.node_stamp[static_cast<size_t>(j)] != descent) {
-        placed.axis = R0 * nb.bv.obb.axis;
-        placed.centre = R0 * nb.bv.obb.To + T0;
-        scratch.node_stamp[static_cast<size_t>(j)] = descent;
-      }
+      const TraversalScratch::PlacedNode& placed = place(j);
       if (skip(na.bv.obb, placed.axis, placed.centre, nb.bv.obb.extent)) continue;
     }
     if (leaf_a && leaf_b) {
@@ -276,7 +284,12 @@ void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, Tra
     const bool split_a = !leaf_a && (leaf_b || na.bv.obb.extent.squaredNorm() > nb.bv.obb.extent.squaredNorm());
     if (split_a) {
       const int c0 = na.first_child, c1 = na.first_child + 1;
-      if (second_first(a.getBV(c0).bv.obb, a.getBV(c1).bv.obb)) {
+      bool second_first = false;
+      if constexpr (nearer_first) {
+        const Vec3& cb = place(j).centre;
+        second_first = (a.getBV(c1).bv.obb.To - cb).squaredNorm() < (a.getBV(c0).bv.obb.To - cb).squaredNorm();
+      }
+      if (second_first) {
         stack.emplace_back(c0, j);
         stack.emplace_back(c1, j);
       } else {
@@ -284,8 +297,19 @@ void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, Tra
         stack.emplace_back(c0, j);
       }
     } else {
-      stack.emplace_back(i, nb.first_child + 1);
-      stack.emplace_back(i, nb.first_child);
+      const int c0 = nb.first_child, c1 = nb.first_child + 1;
+      bool second_first = false;
+      if constexpr (nearer_first) {
+        const Vec3& ca = na.bv.obb.To;
+        second_first = (place(c1).centre - ca).squaredNorm() < (place(c0).centre - ca).squaredNorm();
+      }
+      if (second_first) {
+        stack.emplace_back(i, c0);
+        stack.emplace_back(i, c1);
+      } else {
+        stack.emplace_back(i, c1);
+        stack.emplace_back(i, c0);
+      }
     }
   }
 }
@@ -298,7 +322,7 @@ void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose
       [d](const fcl::OBBd& a, const Eigen::Matrix3d& Rb, const Vec3& cb, const Vec3& eb) {
         return placed_nodes_separated(a, Rb, cb, eb, d);
       },
-      f, [](const fcl::OBBd&, const fcl::OBBd&) { return false; });
+      f);
 }
 
 template <class F>

@@ -147,8 +147,7 @@ void LinkValue::for_each_candidate_pair(const Partner& P, const double& distance
       [&](int ia, int ib, const Triangle&, const Triangle& tb) {
         const PreparedTriangle pb = prepare(tb);
         return leaf(ia, ib, L_.mesh->prepared[static_cast<size_t>(ia)], pb);
-      },
-      [](const fcl::OBBd&, const fcl::OBBd&) { return false; });
+      });
 }
 
 /// Step 1: does any triangle of l intersect? (early exit) This decides which case of C_l
