@@ -2,6 +2,7 @@
 
 #include <fcl/narrowphase/detail/gjk_solver_indep.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -292,6 +293,13 @@ bool shapes_free_with_distance(const MeshGeometry& A, const MeshGeometry& B, con
   return free;
 }
 
+/// The part (MeshGeometry::parts) holding triangle t of G; 0 for a body of one shape.
+size_t part_of(const MeshGeometry& G, int t) {
+  const auto after = std::upper_bound(G.parts.begin(), G.parts.end(), t,
+                                      [](int x, const MeshGeometry::Part& p) { return x < p.first; });
+  return after == G.parts.begin() ? 0 : static_cast<size_t>(after - G.parts.begin() - 1);
+}
+
 }  // namespace
 
 bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
@@ -312,19 +320,24 @@ bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose
   // Shape by shape (MeshGeometry::parts); a body of one shape is its own only part.
   const MeshGeometry::Part whole{nullptr, 0};
   const size_t na = std::max<size_t>(1, A.parts.size()), nb = std::max<size_t>(1, B.parts.size());
+  // The witness's part pair first (its triangles were tested above and were not too close,
+  // but a pair too close is most likely near them), then the others in order: the answer is
+  // the same in any order, only the pair that decides "too close" may differ.
+  const size_t start = witness && witness->first >= 0 && witness->second >= 0
+                           ? part_of(A, witness->first) * nb + part_of(B, witness->second)
+                           : 0;
   bool free = true;
-  for (size_t i = 0; i < na && free; ++i) {
-    const MeshGeometry::Part& pa = A.parts.empty() ? whole : A.parts[i];
-    for (size_t j = 0; j < nb && free; ++j) {
-      const MeshGeometry::Part& pb = B.parts.empty() ? whole : B.parts[j];
-      std::pair<int, int> found{-1, -1};
-      // Two whole bodies: their spheres were tested above.
-      if (shapes_free_with_distance(pa.geometry ? *pa.geometry : A, pb.geometry ? *pb.geometry : B, X_AB, d,
-                                    !pa.geometry && !pb.geometry, scratch, leaves, found))
-        continue;
-      free = false;
-      if (witness && found.first >= 0) *witness = {found.first + pa.first, found.second + pb.first};
-    }
+  for (size_t n = 0; n < na * nb && free; ++n) {
+    const size_t k = n == 0 ? start : n - 1 < start ? n - 1 : n;
+    const MeshGeometry::Part& pa = A.parts.empty() ? whole : A.parts[k / nb];
+    const MeshGeometry::Part& pb = B.parts.empty() ? whole : B.parts[k % nb];
+    std::pair<int, int> found{-1, -1};
+    // Two whole bodies: their spheres were tested above.
+    if (shapes_free_with_distance(pa.geometry ? *pa.geometry : A, pb.geometry ? *pb.geometry : B, X_AB, d,
+                                  !pa.geometry && !pb.geometry, scratch, leaves, found))
+      continue;
+    free = false;
+    if (witness && found.first >= 0) *witness = {found.first + pa.first, found.second + pb.first};
   }
   if (counters) counters->triangle_tests += leaves;
   return free;
