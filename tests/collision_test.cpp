@@ -438,7 +438,10 @@ TEST(CollisionWorld, WitnessPairsChangeNoAnswer) {
   // free_with_safety_distances tries first the triangle pair that last proved a pair too close
   // (CollisionData::witness). Along a random walk of small steps (as a bisection or a move
   // sees them) the answers, per link and overall, must equal those of a fresh scratch without
-  // any history, while fewer leaf pairs are examined.
+  // any history, while fewer tree descents are begun. (Fewer leaf pairs too, until the
+  // descent went nearer children first: it now meets a pair too close within a few leaf
+  // pairs, about what the witnesses that miss cost on this walk. In the planner they still
+  // pay: puma-star's plan takes 875 M instructions with them, 1,050 M without, bench/RESULTS.md.)
   const uint64_t seed = 7002;
   std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
   std::mt19937_64 rng(seed);
@@ -450,7 +453,7 @@ TEST(CollisionWorld, WitnessPairsChangeNoAnswer) {
            obstacle("slab", {box({0.2, 0.7, 0.3})}, translation(-0.2, 0.2, 0.1))});
   std::vector<Pose> X = {random_pose(rng, 0.6), random_pose(rng, 0.6), random_pose(rng, 0.6)};
   std::vector<double> margin = {0.05, 0.05, 0.05};
-  long long with_history = 0, fresh_tests = 0;
+  long long with_history = 0, fresh_tests = 0, descents_with_history = 0, fresh_descents = 0;
   int too_close = 0, free_count = 0;
   for (int trial = 0; trial < 600; ++trial) {
     for (Pose& x : X) {
@@ -465,22 +468,24 @@ TEST(CollisionWorld, WitnessPairsChangeNoAnswer) {
     request.decide_every_link = true;
     w.place(X);
     SafetyDistanceResult result_a, result_b;
-    const long long before = w.data.triangle_tests;
+    const long long before = w.data.triangle_tests, descents_before = w.data.descents;
     const bool a = free_with_safety_distances(w.world, w.data, request, result_a);
     with_history += w.data.triangle_tests - before;
+    descents_with_history += w.data.descents - descents_before;
     CollisionData fresh = make_collision_data(w.world);
     place_bodies(w.world, fresh, X, 0);
     const bool b = free_with_safety_distances(w.world, fresh, request, result_b);
     fresh_tests += fresh.triangle_tests;
+    fresh_descents += fresh.descents;
     ASSERT_EQ(a, b) << "trial " << trial;
     ASSERT_EQ(result_a.link_free, result_b.link_free) << "trial " << trial;
     a ? ++free_count : ++too_close;
   }
-  std::printf("free %d, too close %d; leaf pairs %lld with witnesses, %lld without\n", free_count, too_close,
-              with_history, fresh_tests);
+  std::printf("free %d, too close %d; leaf pairs %lld with witnesses, %lld without; descents %lld, %lld\n",
+              free_count, too_close, with_history, fresh_tests, descents_with_history, fresh_descents);
   EXPECT_GT(free_count, 50);  // the walk sees both outcomes
   EXPECT_GT(too_close, 50);
-  EXPECT_LT(with_history, fresh_tests);
+  EXPECT_LT(descents_with_history, fresh_descents);
 }
 
 TEST(CollisionWorld, TriangleContactsGiveSegmentsOnBothSurfaces) {

@@ -608,6 +608,7 @@ bool free_with_safety_distances(const CollisionWorld& world, CollisionData& data
   SafetyTest test{world, data, request, result, {}};
   if (test.links_against_obstacles()) test.self_pairs();
   data.triangle_tests += test.counters.triangle_tests;
+  data.descents += test.counters.descents;
   return result.free;
 }
 

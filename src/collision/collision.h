@@ -66,6 +66,14 @@ struct TraversalScratch {
   std::vector<PlacedNode> placed_nodes;
   std::vector<unsigned> node_stamp;
   unsigned descent = 0;
+  /// B's triangles placed in A's frame and prepared by one descent, with their boxes, each
+  /// made when first met (stamped as the nodes): a triangle of B meets many of A's.
+  struct PlacedLeaf {
+    PreparedTriangle triangle;
+    Eigen::AlignedBox3d box;
+  };
+  std::vector<PlacedLeaf> placed_leaves;
+  std::vector<unsigned> leaf_stamp;
 };
 }  // namespace detail
 
@@ -218,6 +226,7 @@ struct CollisionData {
   /// free_with_safety_distances call. Made by the first test that needs it.
   std::vector<std::pair<int, int>> self_pair_list;
   long long triangle_tests = 0;            ///< leaf pairs examined by the safety-distance and rating descents
+  long long descents = 0;                  ///< tree descents begun by the safety-distance tests
   /// Whether link_objects and obstacle_objects stand at X_WL and X_WO (place_bodies leaves that
   /// to the queries that use FCL: the safety-distance tests and the rating read the poses).
   bool fcl_objects_placed = false;

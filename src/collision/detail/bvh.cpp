@@ -260,7 +260,7 @@ namespace {
 /// bounding spheres (unless the caller has just tested them: `spheres_tested`), then the
 /// descent of their trees. `found` receives the pair too close.
 bool shapes_free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
-                               bool spheres_tested, TraversalScratch& scratch, long long& leaves,
+                               bool spheres_tested, TraversalScratch& scratch, TraversalCounters& count,
                                std::pair<int, int>& found) {
   if (!spheres_tested) {
     const Vec3 cB = X_AB * B.sphere_centre;
@@ -274,9 +274,13 @@ bool shapes_free_with_distance(const MeshGeometry& A, const MeshGeometry& B, con
     return true;
   }
   bool free = true;
-  auto leaf = [&](int ia, int ib, const Triangle&, const Triangle& tb) {
-    ++leaves;
-    if (triangles_farther_than(A.prepared[static_cast<size_t>(ia)], tb, d)) return true;
+  const Eigen::Matrix3d R0 = X_AB.linear();
+  const Vec3 T0 = X_AB.translation();
+  auto leaf = [&](int ia, int ib) {
+    ++count.triangle_tests;
+    const TraversalScratch::PlacedLeaf& b = placed_leaf(B, ib, R0, T0, scratch);
+    const size_t a = static_cast<size_t>(ia);
+    if (triangles_farther_than(A.prepared[a], A.triangle_boxes[a], b.triangle, b.box, d)) return true;
     free = false;
     found = {ia, ib};
     return false;
@@ -284,6 +288,7 @@ bool shapes_free_with_distance(const MeshGeometry& A, const MeshGeometry& B, con
   // A leaf pair goes to the triangle test without its boxes' test: that test is exact and
   // starts with the triangles' own box gap, as cheap as the boxes' fifteen axes. Nearer
   // children first: most descents here end at a pair too close.
+  ++count.descents;
   descend</*test_leaf_pairs=*/false, /*nearer_first=*/true>(
       A, B, X_AB, scratch,
       [d](const fcl::OBBd& a, const Eigen::Matrix3d& Rb, const Vec3& cb, const Vec3& eb) {
@@ -307,13 +312,13 @@ bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose
   // Whole-body bound first: bounding spheres farther apart than d.
   const Vec3 cB = X_AB * B.sphere_centre;
   if ((cB - A.sphere_centre).norm() - A.sphere_radius - B.sphere_radius > d) return true;
-  long long leaves = 0;
+  TraversalCounters count;
   Triangle ta, tb;
   if (witness && witness_triangles(A, B, *witness, X_AB.linear(), X_AB.translation(), ta, tb)) {
-    ++leaves;
+    ++count.triangle_tests;
     // A's prepared triangle is prepare(ta) (make_mesh_geometry), made once instead of per test.
     if (!triangles_farther_than(A.prepared[static_cast<size_t>(witness->first)], tb, d)) {
-      if (counters) counters->triangle_tests += leaves;
+      if (counters) counters->add(count);
       return false;
     }
   }
@@ -334,12 +339,12 @@ bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose
     std::pair<int, int> found{-1, -1};
     // Two whole bodies: their spheres were tested above.
     if (shapes_free_with_distance(pa.geometry ? *pa.geometry : A, pb.geometry ? *pb.geometry : B, X_AB, d,
-                                  !pa.geometry && !pb.geometry, scratch, leaves, found))
+                                  !pa.geometry && !pb.geometry, scratch, count, found))
       continue;
     free = false;
     if (witness && found.first >= 0) *witness = {found.first + pa.first, found.second + pb.first};
   }
-  if (counters) counters->triangle_tests += leaves;
+  if (counters) counters->add(count);
   return free;
 }
 

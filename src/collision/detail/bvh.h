@@ -91,6 +91,22 @@ inline Triangle placed_triangle(const MeshGeometry& B, int i, const Eigen::Matri
   return t;
 }
 
+/// The axis-aligned box of a triangle.
+Eigen::AlignedBox3d triangle_box(const Triangle& t);
+
+/// Triangle ib of B placed in A's frame by X_AB = (R0, T0) and prepared, with its box: made
+/// once per descent (TraversalScratch::PlacedLeaf; to be called within a descent of B).
+inline const TraversalScratch::PlacedLeaf& placed_leaf(const MeshGeometry& B, int ib, const Eigen::Matrix3d& R0,
+                                                       const Vec3& T0, TraversalScratch& scratch) {
+  TraversalScratch::PlacedLeaf& leaf = scratch.placed_leaves[static_cast<size_t>(ib)];
+  if (scratch.leaf_stamp[static_cast<size_t>(ib)] != scratch.descent) {
+    leaf.triangle = prepare(placed_triangle(B, ib, R0, T0));
+    leaf.box = triangle_box(leaf.triangle.t);
+    scratch.leaf_stamp[static_cast<size_t>(ib)] = scratch.descent;
+  }
+  return leaf;
+}
+
 /// The triangles of a witness pair w = (index in A, index in B), both in A's frame; false if w
 /// names no pair of these meshes (none recorded yet: (−1, −1)).
 inline bool witness_triangles(const MeshGeometry& A, const MeshGeometry& B, std::pair<int, int> w,
@@ -106,6 +122,11 @@ inline bool witness_triangles(const MeshGeometry& A, const MeshGeometry& B, std:
 /// Counters of one descent (for benchmarks and tests).
 struct TraversalCounters {
   long long triangle_tests = 0; ///< leaf pairs whose boxes were not separated
+  long long descents = 0;       ///< tree descents begun (free_with_distance)
+  void add(const TraversalCounters& o) {
+    triangle_tests += o.triangle_tests;
+    descents += o.descents;
+  }
 };
 
 /// Pairs of meshes with at most this many triangle pairs are searched pair by pair (with box
@@ -123,9 +144,6 @@ constexpr size_t kSmallPairLimit = 144;
 inline bool small_pair(const MeshGeometry& A, const MeshGeometry& B) {
   return A.triangles.size() * B.triangles.size() <= kSmallPairLimit;
 }
-
-/// The axis-aligned box of a triangle.
-Eigen::AlignedBox3d triangle_box(const Triangle& t);
 
 /// The largest gap between two boxes along an axis: a lower bound on the distance of anything
 /// inside them (0 if they overlap).
@@ -190,7 +208,7 @@ void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose
 
 /// The general descent: node pairs for which skip(obb_a, Rb, cb, eb) is true are not
 /// entered (node b placed in A's frame: axes Rb = R0·axis, centre cb = R0·centre + T0,
-/// half-extents eb; R0, T0 = X_AB); leaves go to leaf(ia, ib, ta, tb) (triangles in A's frame), which
+/// half-extents eb; R0, T0 = X_AB); leaf pairs go to leaf(ia, ib) (triangle indices), which
 /// returns false to stop. `skip` may read state that `leaf` changes.
 /// `test_leaf_pairs` false: a pair of two leaves goes to `leaf` without `skip` — for a leaf
 /// test that is exact and starts with bounds as cheap as the boxes' (for_each_near_pair).
@@ -244,8 +262,13 @@ void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, Tra
     scratch.node_stamp.resize(nodes_b, 0);
     scratch.placed_nodes.resize(nodes_b);
   }
+  if (scratch.leaf_stamp.size() < B.triangles.size()) {
+    scratch.leaf_stamp.resize(B.triangles.size(), 0);
+    scratch.placed_leaves.resize(B.triangles.size());
+  }
   if (++scratch.descent == 0) {  // the stamps wrapped round: start afresh
     std::fill(scratch.node_stamp.begin(), scratch.node_stamp.end(), 0u);
+    std::fill(scratch.leaf_stamp.begin(), scratch.leaf_stamp.end(), 0u);
     scratch.descent = 1;
   }
   const unsigned descent = scratch.descent;
@@ -276,7 +299,7 @@ void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, Tra
     }
     if (leaf_a && leaf_b) {
       const int ia = -(na.first_child + 1), ib = -(nb.first_child + 1);
-      if (!leaf(ia, ib, A.triangle(ia), placed_triangle(B, ib, R0, T0))) return;
+      if (!leaf(ia, ib)) return;
       continue;
     }
     // Split the larger box (section 7.2: "each child of the larger box is tested against the
@@ -317,12 +340,14 @@ void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, Tra
 template <bool test_leaf_pairs, class F>
 void for_each_near_pair(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
                         TraversalScratch& scratch, F&& f) {
+  const Eigen::Matrix3d R0 = X_AB.linear();
+  const Vec3 T0 = X_AB.translation();
   descend<test_leaf_pairs>(
       A, B, X_AB, scratch,
       [d](const fcl::OBBd& a, const Eigen::Matrix3d& Rb, const Vec3& cb, const Vec3& eb) {
         return placed_nodes_separated(a, Rb, cb, eb, d);
       },
-      f);
+      [&](int ia, int ib) { return f(ia, ib, A.triangle(ia), placed_triangle(B, ib, R0, T0)); });
 }
 
 template <class F>

@@ -139,13 +139,15 @@ void LinkValue::for_each_candidate_pair(const Partner& P, const double& distance
                           unbounded, data_.stack, leaf);
     return;
   }
+  const Eigen::Matrix3d R0 = P.X_LB.linear();
+  const Vec3 T0 = P.X_LB.translation();
   descend(
       *L_.mesh, *P.mesh, P.X_LB, data_.stack,
       [&](const fcl::OBBd& a, const Eigen::Matrix3d& Rb, const Vec3& cb, const Vec3& eb) {
         return placed_nodes_separated(a, Rb, cb, eb, distance);
       },
-      [&](int ia, int ib, const Triangle&, const Triangle& tb) {
-        const PreparedTriangle pb = prepare(tb);
+      [&](int ia, int ib) {
+        const PreparedTriangle pb = placed_leaf(*P.mesh, ib, R0, T0, data_.stack).triangle;
         return leaf(ia, ib, L_.mesh->prepared[static_cast<size_t>(ia)], pb);
       });
 }

@@ -389,9 +389,8 @@ bool separated_by_edge_axes(const Triangle& a, const Triangle& b, double d) {
 namespace {
 /// triangles_farther_than after the box gap: the plane projections, the edge-pair axes, then
 /// the exact distance.
-bool farther_than_beyond_box_gap(const PreparedTriangle& pa, const Triangle& b, double d) {
-  const PreparedTriangle pb = prepare(b);
-  return separated_by_planes(pa, pb, d) || separated_by_edge_axes(pa.t, b, d) || triangle_distance(pa, pb) > d;
+bool farther_than_beyond_box_gap(const PreparedTriangle& pa, const PreparedTriangle& pb, double d) {
+  return separated_by_planes(pa, pb, d) || separated_by_edge_axes(pa.t, pb.t, d) || triangle_distance(pa, pb) > d;
 }
 }  // namespace
 
@@ -399,11 +398,19 @@ bool triangles_farther_than(const Triangle& a, const Triangle& b, double d) {
   // Cheap sound bounds first (box gap, plane projections, edge-pair axes), which decide most
   // leaf pairs of a tree descent; the exact distance the rest.
   if (separated_by_box_gap(a, b, d)) return true;
-  return farther_than_beyond_box_gap(prepare(a), b, d);
+  return farther_than_beyond_box_gap(prepare(a), prepare(b), d);
 }
 
 bool triangles_farther_than(const PreparedTriangle& a, const Triangle& b, double d) {
   if (separated_by_box_gap(a.t, b, d)) return true;
+  return farther_than_beyond_box_gap(a, prepare(b), d);
+}
+
+bool triangles_farther_than(const PreparedTriangle& a, const Eigen::AlignedBox3d& box_a, const PreparedTriangle& b,
+                            const Eigen::AlignedBox3d& box_b, double d) {
+  // separated_by_box_gap on the boxes' corners: the same minima and maxima, the same sums.
+  for (int k = 0; k < 3; ++k)
+    if (box_b.min()[k] - box_a.max()[k] > d || box_a.min()[k] - box_b.max()[k] > d) return true;
   return farther_than_beyond_box_gap(a, b, d);
 }
 

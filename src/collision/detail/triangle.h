@@ -70,6 +70,10 @@ bool separated_by_planes(const PreparedTriangle& a, const PreparedTriangle& b, d
 bool triangles_farther_than(const Triangle& a, const Triangle& b, double d);
 /// The same with a already prepared (a body's own triangles: MeshGeometry::prepared).
 bool triangles_farther_than(const PreparedTriangle& a, const Triangle& b, double d);
+/// The same with both prepared and with their axis-aligned boxes (triangle_box), the same
+/// answer: for the leaf pairs of a descent, where each triangle of B meets many of A.
+bool triangles_farther_than(const PreparedTriangle& a, const Eigen::AlignedBox3d& box_a, const PreparedTriangle& b,
+                            const Eigen::AlignedBox3d& box_b, double d);
 
 /// Distance from p to the closest point of an intersection (segment or coplanar polygon) [m].
 double distance_to_intersection(const Vec3& p, const TriangleIntersection& x);
