@@ -141,7 +141,7 @@ void LinkValue::for_each_candidate_pair(const Partner& P, const double& distance
   }
   const Eigen::Matrix3d R0 = P.X_LB.linear();
   const Vec3 T0 = P.X_LB.translation();
-  descend(
+  descend</*test_leaf_pairs=*/true, /*nearer_first=*/true>(
       *L_.mesh, *P.mesh, P.X_LB, data_.stack,
       [&](const fcl::OBBd& a, const Eigen::Matrix3d& Rb, const Vec3& cb, const Vec3& eb) {
         return placed_nodes_separated(a, Rb, cb, eb, distance);
