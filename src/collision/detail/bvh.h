@@ -305,35 +305,22 @@ void descend(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, Tra
     // Split the larger box (section 7.2: "each child of the larger box is tested against the
     // smaller box"); a leaf cannot be split. The stack is last-in first-out.
     const bool split_a = !leaf_a && (leaf_b || na.bv.obb.extent.squaredNorm() > nb.bv.obb.extent.squaredNorm());
+    // The two node pairs of the split, entered `first` then `second`.
+    std::pair<int, int> first{i, nb.first_child}, second{i, nb.first_child + 1};
     if (split_a) {
-      const int c0 = na.first_child, c1 = na.first_child + 1;
-      bool second_first = false;
-      if constexpr (nearer_first) {
-        const Vec3& cb = place(j).centre;
-        second_first = (a.getBV(c1).bv.obb.To - cb).squaredNorm() < (a.getBV(c0).bv.obb.To - cb).squaredNorm();
-      }
-      if (second_first) {
-        stack.emplace_back(c0, j);
-        stack.emplace_back(c1, j);
-      } else {
-        stack.emplace_back(c1, j);
-        stack.emplace_back(c0, j);
-      }
-    } else {
-      const int c0 = nb.first_child, c1 = nb.first_child + 1;
-      bool second_first = false;
-      if constexpr (nearer_first) {
-        const Vec3& ca = na.bv.obb.To;
-        second_first = (place(c1).centre - ca).squaredNorm() < (place(c0).centre - ca).squaredNorm();
-      }
-      if (second_first) {
-        stack.emplace_back(i, c0);
-        stack.emplace_back(i, c1);
-      } else {
-        stack.emplace_back(i, c1);
-        stack.emplace_back(i, c0);
-      }
+      first = {na.first_child, j};
+      second = {na.first_child + 1, j};
     }
+    if constexpr (nearer_first) {
+      const bool swap =
+          split_a ? (a.getBV(second.first).bv.obb.To - place(j).centre).squaredNorm() <
+                        (a.getBV(first.first).bv.obb.To - place(j).centre).squaredNorm()
+                  : (place(second.second).centre - na.bv.obb.To).squaredNorm() <
+                        (place(first.second).centre - na.bv.obb.To).squaredNorm();
+      if (swap) std::swap(first, second);
+    }
+    stack.push_back(second);
+    stack.push_back(first);
   }
 }
 
