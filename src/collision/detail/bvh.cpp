@@ -256,16 +256,26 @@ bool convex_bounds_apart(const MeshGeometry& A, const MeshGeometry& B, const Pos
 
 namespace {
 
+/// Whether the bounding spheres of A and of B (its centre cB in A's frame) are farther apart
+/// than d: |cB − c_A| − r_A − r_B > d, exactly as written. The squared distance decides first
+/// where it is clear by a relative 10⁻⁹ either way (no square root: this test opens every
+/// free_with_distance); only the rest takes the root.
+bool spheres_apart(const MeshGeometry& A, const MeshGeometry& B, const Vec3& cB, double d) {
+  const double reach = d + A.sphere_radius + B.sphere_radius;
+  const double squared = (cB - A.sphere_centre).squaredNorm();
+  if (reach < 0) return true;
+  if (squared > reach * reach * (1 + 1e-9)) return true;
+  if (squared < reach * reach * (1 - 1e-9)) return false;
+  return std::sqrt(squared) - A.sphere_radius - B.sphere_radius > d;
+}
+
 /// free_with_distance of two bodies of one shape each, or of a shape and a whole body: their
 /// bounding spheres (unless the caller has just tested them: `spheres_tested`), then the
 /// descent of their trees. `found` receives the pair too close.
 bool shapes_free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
                                bool spheres_tested, TraversalScratch& scratch, TraversalCounters& count,
                                std::pair<int, int>& found) {
-  if (!spheres_tested) {
-    const Vec3 cB = X_AB * B.sphere_centre;
-    if ((cB - A.sphere_centre).norm() - A.sphere_radius - B.sphere_radius > d) return true;
-  }
+  if (!spheres_tested && spheres_apart(A, B, X_AB * B.sphere_centre, d)) return true;
   if (A.box && B.box) {
     const BoxPairAnswer answer = box_pair_answer(A, B, X_AB, d);
     if (answer == BoxPairAnswer::Free) return true;
@@ -310,8 +320,7 @@ size_t part_of(const MeshGeometry& G, int t) {
 bool free_with_distance(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
                         TraversalScratch& scratch, TraversalCounters* counters, std::pair<int, int>* witness) {
   // Whole-body bound first: bounding spheres farther apart than d.
-  const Vec3 cB = X_AB * B.sphere_centre;
-  if ((cB - A.sphere_centre).norm() - A.sphere_radius - B.sphere_radius > d) return true;
+  if (spheres_apart(A, B, X_AB * B.sphere_centre, d)) return true;
   TraversalCounters count;
   Triangle ta, tb;
   if (witness && witness_triangles(A, B, *witness, X_AB.linear(), X_AB.translation(), ta, tb)) {
