@@ -20,6 +20,11 @@
 // constrained one (section 4.3), medians of one robot's plan and of a team's search, where the
 // time goes, and the hill climb's path-length reduction (section 4.4, Fig. 12); a cairo PNG
 // with one panel per environment like Figs. 8/9.
+//
+// Every robot is planned by --planner: the base-point planner (default) or DKP (seed 002; the
+// disks are flat robots). Each plan's budget is counted, not timed (--plan-iterations for the
+// base-point planner, DKP's propagations), so that a cell's result does not depend on the load;
+// --plan-time-limit stays as a safety cap, and plans that reach it are counted ("time limit").
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -186,6 +191,7 @@ struct Run {
   int iterations = 0, plans_made = 0, on_cycle = 0;
   double seconds = 0, plan_seconds = 0;  ///< [s] wall: the search, the plans made in it
   double cpu = 0;                        ///< [s] processor time of the search
+  std::vector<double> plan_cpu;          ///< [s] processor time of each plan made in the search (its planner's search)
   /// Why the plans made in the search that failed failed, by status ("invalid goal", "time limit", …;
   /// "verification" for a search that was solved but failed the re-check): counts.
   std::map<std::string, int> failures;
@@ -208,7 +214,15 @@ struct Options {
   std::string rule = "seed001", plot, markdown;
   std::string improve_scene;  ///< the environment of the hill climb (Fig. 11); default the first of --scenes
   double conflict_distance = 0.6, verify_precision = 0.02;
-  double plan_time_limit = kInfinity;  ///< [s] wall, per robot's plan
+  /// [s] wall, per robot's plan: a safety cap only; the per-plan budget is counted (below), so
+  /// that a cell's result does not depend on the machine's load unless a plan reaches the cap.
+  double plan_time_limit = 120;
+  /// Which planner plans every robot (issue 15): the base-point planner, or DKP (seed 002).
+  PlannerKind planner = PlannerKind::BasePoints;
+  /// Base-point planner: PlanOptions::max_iterations of each plan (0: none). DKP: its own counted
+  /// budgets, DkpParameters::max_iterations propagations (then the fallback's and the escape's).
+  long long plan_iterations = 2000;
+  int dkp_iterations = DkpParameters{}.max_iterations;
   /// [s] wall per plan of a second look at each failed constrained search: its best order planned
   /// again with this limit (0: none). Tells a plan cut by the limit from one that cannot succeed.
   double diagnose_time_limit = 0;
@@ -223,8 +237,12 @@ TeamOptions team_options(const Scene& s, TeamRule rule, const Options& bench) {
   o.rule = rule;
   o.solve.parameters = s.parameters;
   o.solve.parameters.time_limit = std::min(s.parameters.time_limit, bench.plan_time_limit);
+  o.solve.parameters.planner = bench.planner;
   o.solve.threads = bench.threads;
+  o.solve.search.max_iterations = bench.plan_iterations;
   o.initial = bench.initial;
+  o.dkp = dkp_parameters(s.parameters.dkp_mode);
+  o.dkp.max_iterations = bench.dkp_iterations;
   return o;
 }
 
@@ -294,10 +312,14 @@ void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t
                 << ", " << fmt(cpu_now() - c1, 1) << " s CPU\n";
     }
     if (k == 3) {
-      for (const auto& [key, plan] : cache.plans())
+      for (const auto& [key, plan] : cache.plans()) {
+        run.plan_cpu.push_back(plan.solution->plan_cpu_seconds);
+        const PlanResult& p = plan.solution->plan;
         if (!plan.solution->solved())
-          ++run.failures[plan.solution->plan.status == PlanStatus::Solved ? "plan verification"
-                                                                          : to_string(plan.solution->plan.status)];
+          ++run.failures[p.status == PlanStatus::Solved         ? "plan verification"
+                         : p.statistics.iteration_budget_spent ? "iteration budget"
+                                                                : to_string(p.status)];
+      }
       if (!r.found && r.best.all_planned_solved) ++run.failures["team verification of its best order"];
     }
     if (r.found) run.reverified = reverify(problem, r.best, o.verify_precision);
@@ -432,7 +454,18 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--improve-iterations", o.improve_iterations, "iterations of the hill climb")->capture_default_str();
   app.add_option("--improve-scene", o.improve_scene, "environment of the hill climb (default: the first of --scenes)");
-  app.add_option("--plan-time-limit", o.plan_time_limit, "[s] wall-clock limit of each robot's plan (default none)");
+  app.add_option("--plan-time-limit", o.plan_time_limit,
+                 "[s] wall-clock cap of each robot's plan, a safety cap only (the budget is --plan-iterations)")
+      ->capture_default_str();
+  std::string planner = "base_points";
+  app.add_option("--planner", planner, "base_points (the dissertation's search) or dkp (seed 002)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"base_points", "dkp"}));
+  app.add_option("--plan-iterations", o.plan_iterations,
+                 "base-point planner: iterations of each plan (PlanOptions::max_iterations; 0: none)")
+      ->capture_default_str();
+  app.add_option("--dkp-iterations", o.dkp_iterations, "DKP: propagations of the paper's pass (DkpParameters::max_iterations)")
+      ->capture_default_str();
   app.add_option("--seed", o.seed, "of the instances and searches")->capture_default_str();
   app.add_option("--diagnose-time-limit", o.diagnose_time_limit,
                  "[s] wall per plan: each failed constrained search's best order planned again with it (stderr)");
@@ -469,6 +502,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   o.goal_rule.common = goal_times_of == "common";
+  o.planner = planner == "dkp" ? PlannerKind::Dkp : PlannerKind::BasePoints;
   if (!parse_initial_trajectory(initial, o.initial)) {
     std::cerr << "bench-teams: --initial must be static-path or straight\n";
     return 2;
@@ -486,6 +520,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> names;
     for (const std::string& path : o.scenes) {
       envs.push_back(load_scene(path));
+      envs.back().parameters.planner = o.planner;  // verify reads it: DKP may arrive before the goal time
       grids.push_back(free_grid(envs.back(), 0.1, 0.05));
       names.push_back(envs.back().name);
     }
@@ -538,7 +573,9 @@ int main(int argc, char** argv) {
     // The report so far (--markdown is rewritten after every cell, so that a run stopped early
     // keeps what it measured), and at the end on stdout.
     auto report = [&](std::ostream& out) {
-    out << "goal times " << o.goal_rule.factor << "·d/v + " << o.goal_rule.slack << " s ("
+    out << "planner " << (o.planner == PlannerKind::Dkp ? "dkp (" + std::to_string(o.dkp_iterations) + " propagations, then its fallback and escape passes)"
+                                                         : "base_points (max_iterations " + std::to_string(o.plan_iterations) + ")")
+        << ", wall cap per plan " << o.plan_time_limit << " s, goal times " << o.goal_rule.factor << "·d/v + " << o.goal_rule.slack << " s ("
         << (o.goal_rule.common ? "the team's latest for every robot" : "each robot its own") << "), instances per cell: " << o.instances << ", maxTries = " << o.max_tries << ", maxFlips = " << o.max_flips
         << ", conflict distance " << o.conflict_distance << " m between surfaces (" << o.conflict_distance + 2 * radius
         << " m between centres), seed " << o.seed << ", " << fmt(since(start), 0) << " s in all\n\n";
@@ -548,18 +585,19 @@ int main(int argc, char** argv) {
             << o.verify_precision << " m)\n\n| robots | random | constrained-single | randomized | constrained-randomized | "
                "on cycles (mean) | iterations rnd / con (mean) | plans made rnd / con (mean, shared cache) | "
                "robot alone: median / max CPU [s] (unsolved) | constrained-randomized: median CPU [s] | "
-               "of its wall time in plans | re-check failures | its plans not solved, by status |\n"
-               "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+               "its plans: median / max CPU [s] | of its wall time in plans | re-check failures | its plans not solved, by status |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (int n : o.sizes) {
           if (!cells[ri].count({e, n})) continue;
           const Cell& c = cells[ri].at({e, n});
-          std::vector<double> cyc, it_r, it_c, pm_r, pm_c, t_c, share;
+          std::vector<double> cyc, it_r, it_c, pm_r, pm_c, t_c, share, plan_cpu;
           int refail = 0;
           for (int k = 0; k < kNumStrategies; ++k)
             for (const Run& r : c.runs[k]) refail += r.found && !r.reverified;
           for (const Run& r : c.runs[3]) {
             cyc.push_back(r.on_cycle), it_c.push_back(r.iterations), pm_c.push_back(r.plans_made), t_c.push_back(r.cpu);
             share.push_back(r.seconds > 0 ? r.plan_seconds / r.seconds : 0);
+            plan_cpu.insert(plan_cpu.end(), r.plan_cpu.begin(), r.plan_cpu.end());
           }
           for (const Run& r : c.runs[2]) it_r.push_back(r.iterations), pm_r.push_back(r.plans_made);
           out << "| " << n;
@@ -570,7 +608,9 @@ int main(int argc, char** argv) {
                                                     : *std::max_element(c.independent_plan_cpu.begin(), c.independent_plan_cpu.end()),
                      2)
               << " (" << c.unsolved_alone << ") | "
-              << fmt(median(t_c), 1) << " | " << fmt(100 * mean(share), 0) << " % | " << refail << " | ";
+              << fmt(median(t_c), 1) << " | " << fmt(median(plan_cpu), 3) << " / "
+              << fmt(plan_cpu.empty() ? std::nan("") : *std::max_element(plan_cpu.begin(), plan_cpu.end()), 2) << " | "
+              << fmt(100 * mean(share), 0) << " % | " << refail << " | ";
           std::map<std::string, int> failures;
           for (const Run& r : c.runs[3])
             for (const auto& [why, count] : r.failures) failures[why] += count;
@@ -624,7 +664,8 @@ int main(int argc, char** argv) {
     report(out);
     if (o.improve_robots > 0) {  // section 4.4: hill climbing on one team of --improve-scene
       std::mt19937_64 rng(o.seed * 31337);
-      const Scene climb_env = o.improve_scene.empty() ? envs.front() : load_scene(o.improve_scene);
+      Scene climb_env = o.improve_scene.empty() ? envs.front() : load_scene(o.improve_scene);
+      climb_env.parameters.planner = o.planner;
       const FreeGrid climb_grid = o.improve_scene.empty() ? grids.front() : free_grid(climb_env, 0.1, 0.05);
       for (int attempt = 0; attempt < 20; ++attempt) {
         const Scene s = make_instance(climb_env, climb_grid, o.improve_robots, o.conflict_distance + 2 * radius, rng, o.goal_rule);

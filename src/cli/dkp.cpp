@@ -8,8 +8,8 @@
 #include "cli/commands.h"
 #include "cli/outputs.h"
 #include "dkp/dkp.h"
-#include "dynamics/dynamics.h"
 #include "io/io.h"
+#include "planner/solve.h"
 #include "render/render.h"
 #include "verify/verify.h"
 
@@ -69,23 +69,17 @@ nlohmann::json dkp_summary_head(const PlanCommandOptions& o, const Task& task, c
   return summary;
 }
 
-/// A solved DKP result verified as the base-point planner's are, then written (CSV, base points,
-/// pictures) into `out`; the summary gets the verification and arrival. True if verify accepts it.
+/// A solved DKP result verified as the base-point planner's are (dkp_solution), then written (CSV,
+/// base points, pictures) into `out`; the summary gets the verification and arrival. True if verify accepts it.
 bool verify_and_write_dkp(const PlanCommandOptions& o, const Scene& scene, const DkpOptions& options,
                           const DkpResult& result, const std::string& stem, StagedOutputs& out,
                           nlohmann::json& summary, std::vector<std::string>& written) {
   const Task& task = scene.tasks[static_cast<size_t>(o.task)];
   const RobotModel& robot = scene.robots[static_cast<size_t>(task.robot)];
   set_phase("verifying the trajectory");
-  const auto trajectory = make_dkp_trajectory(robot, task, result.robot, result.pieces);
-  SampledTrajectory samples = sample_trajectory(*trajectory, o.dt);
-  add_efforts(robot, scene.gravity, samples);
-  tvplan::VerifyOptions v;
-  v.precision = scene.parameters.precision;
-  v.trajectory_type = trajectory->type();
-  v.moving_bodies = options.moving_bodies;
-  v.termination = options.termination;
-  const VerifyResult verification = verify_trajectory(scene, o.task, samples, v);
+  const Solution solution = dkp_solution(scene, o.task, options, result, o.dt);
+  const SampledTrajectory& samples = solution.samples;
+  const VerifyResult& verification = solution.verification;
   throw_if_interrupted();
   summary["verification"] = dkp_verification_json(verification);
   summary["arrival_s"] = result.arrival;
@@ -94,12 +88,12 @@ bool verify_and_write_dkp(const PlanCommandOptions& o, const Scene& scene, const
   set_phase("writing the trajectory");
   write_file_atomically(out.path(stem + ".csv").string(), [&](std::ostream& f) { write_trajectory_csv(f, robot, samples); });
   write_file_atomically(out.path(stem + ".basepoints.csv").string(),
-                        [&](std::ostream& f) { write_basepoints_csv(f, robot, trajectory->base_points()); });
+                        [&](std::ostream& f) { write_basepoints_csv(f, robot, solution.plan.base_points); });
   written = {out.final_path(stem + ".csv").string(), out.final_path(stem + ".basepoints.csv").string()};
   if (o.render.enabled) {
     set_phase("drawing the pictures");
     std::string note;
-    for (auto& p : write_run_pictures(scene, o.task, samples, &trajectory->base_points(), o.render, out, options.termination, note))
+    for (auto& p : write_run_pictures(scene, o.task, samples, &solution.plan.base_points, o.render, out, options.termination, note))
       written.push_back(p);
     // The top view (-path.png) of a planar robot or a <planar_base> is one of write_run_pictures'.
     if (!note.empty()) summary["pictures_note"] = note;

@@ -12,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "cli/outputs.h"
+#include "dkp/dkp.h"
 #include "io/io.h"
 #include "moving_bodies/moving_bodies.h"
 #include "render/render.h"
@@ -99,6 +100,7 @@ TeamOptions team_options(const PlanCommandOptions& o, const Scene& scene, const 
   options.solve.search.explore_on_stall = o.explore;
   if (o.initial) parse_initial_trajectory(*o.initial, options.initial);  // checked by the option's IsMember
   options.solve.search.termination = stop;
+  options.dkp = dkp_parameters(scene.parameters.dkp_mode);  // used with --planner dkp (issue 15)
   return options;
 }
 
@@ -300,6 +302,19 @@ void check_file_names(const Scene& scene, const std::vector<int>& tasks, const s
   }
 }
 
+/// A team planned by DKP: member task `t`'s robot must be flat (planar_robot), else the
+/// InputError names the robot and the task's line.
+void refuse_non_flat_member(const Scene& scene, int t) {
+  try {
+    (void)planar_robot(scene, t);
+  } catch (const InputError& e) {
+    const Task& task = task_of(scene, t);
+    throw InputError(scene.source_file, task.source_line,
+                     "team plan with --planner dkp: robot '" + robot_of(scene, t).name + "' of task '" + task.name +
+                         "' is not a flat robot DKP can plan: " + e.message());
+  }
+}
+
 }  // namespace
 
 std::vector<int> team_tasks(const Scene& scene, const PlanCommandOptions& o) {
@@ -343,8 +358,9 @@ std::vector<int> team_tasks(const Scene& scene, const PlanCommandOptions& o) {
       throw InputError(scene.source_file, task.source_line,
                        at + "gives a start or goal velocity; a team is planned from rest to rest");
   }
+  // Issue 15: with --planner dkp every member is planned by DKP, which takes flat robots only.
   if (scene.parameters.planner == PlannerKind::Dkp)
-    throw InputError(scene.source_file, 0, "team plan: teams are planned by the base-point planner, not DKP");
+    for (int t : tasks) refuse_non_flat_member(scene, t);
   return tasks;
 }
 
@@ -403,6 +419,7 @@ int run_team_plan(const PlanCommandOptions& o, const Scene& scene, const std::ve
   if (o.render.enabled)
     pictures = team_pictures(problem, r, search.conflict_distance, options, cache, o.render, out, stop, note);
   nlohmann::json summary = {{"tvplan_version", TVPLAN_VERSION}, {"scene", o.scene}, {"team", true},
+                            {"planner", scene.parameters.planner == PlannerKind::Dkp ? "dkp" : "base_points"},
                             {"rule", to_string(options.rule)}, {"strategy", to_string(search.strategy)},
                             {"max_tries", search.max_tries}, {"max_flips", search.max_flips},
                             {"conflict_distance_m", search.conflict_distance}, {"seed", search.seed},
@@ -432,6 +449,7 @@ int run_team_verify(const VerifyOptions& o) {
   set_phase("verifying the team");
   Scene scene = load_scene(o.scene);
   if (o.overrides.precision) scene.parameters.precision = *o.overrides.precision;
+  if (o.overrides.planner) scene.parameters.planner = *o.overrides.planner == "dkp" ? PlannerKind::Dkp : PlannerKind::BasePoints;
   PlanCommandOptions team_request;
   team_request.team.search = "fixed";  // bad input if the scene is no team
   const std::vector<int> tasks = team_tasks(scene, team_request);

@@ -30,6 +30,8 @@
 
 namespace tvplan {
 
+struct Solution;  // planner/solve.h: what dkp_solution returns
+
 /// DKP's parameters (seed 002, sections III–VI); dkp_parameters(mode) gives the paper's.
 struct DkpParameters {
   DkpMode mode = DkpMode::Optimal;
@@ -171,6 +173,11 @@ struct DkpOptions {
   double precision = 0.01;             ///< p [m] of the exact collision check (the scene's)
   std::vector<Obstacle> moving_bodies; ///< besides the scene's obstacles
   TerminationCondition termination = TerminationCondition::never();
+  /// [s] A goal reached at t_a is taken only if resting at the goal from t_a to this time is free
+  /// among the obstacles and moving_bodies (rest_collision); otherwise the search goes on. A team
+  /// member arrives early and rests there while the robots planned before it still move (issue
+  /// 15, seed 001 section 2.2); −∞: no such check (a single plan ends at its arrival).
+  double goal_rest_until = -kInfinity;
 };
 
 /// Plans task `task` of `scene` with DKP from q_start (moving at v_start) to q_goal, arriving by
@@ -185,5 +192,15 @@ DkpResult plan_dkp(const Scene& scene, int task, const DkpOptions& options);
 /// pieces; other dimensions held at q_start), for the collision test, sampling and verify.
 std::unique_ptr<Trajectory> make_dkp_trajectory(const RobotModel& robot, const Task& task, const PlanarRobot& planar,
                                                 const std::vector<QuadraticPiece>& pieces);
+
+/// A DKP result as the base-point planner's Solution (planner/solve.h), for `tvplan plan
+/// --planner dkp` and team plans alike: the exact trajectory through the pieces (plan.trajectory,
+/// its piece ends as plan.base_points), sampled every `sample_dt` with efforts by Newton–Euler,
+/// and verified independently among the obstacles and options.moving_bodies at options.precision
+/// (verify_trajectory; the scene's planner must be PlannerKind::Dkp for verify to accept an arrival
+/// before the goal time). plan.status: Solved, NotSolved (Exhausted, IterationLimit),
+/// InvalidStart (ProvenInfeasible) or TimeLimit (Stopped); no samples unless solved.
+/// plan_cpu_seconds is left to the caller.
+Solution dkp_solution(const Scene& scene, int task, const DkpOptions& options, const DkpResult& result, double sample_dt);
 
 }  // namespace tvplan

@@ -208,7 +208,7 @@ class Search {
     Node& node = nodes_[static_cast<size_t>(n)];
     if (node.checked) return node.free;
     node.checked = true;
-    node.free = pieces_free(node.pieces);
+    node.free = pieces_free(node.pieces) && (!node.goal || goal_rest_free(node.end.t0));
     return node.free;
   }
 
@@ -222,6 +222,14 @@ class Search {
       free = first_collision(collision_, data_, *trajectory, s, o_.precision).status == SectionCollision::Status::Free;
     if (!free) ++stats_.collision_rejected;
     return free;
+  }
+
+  /// Resting at the goal from `arrival` to DkpOptions::goal_rest_until is free (rest_collision:
+  /// the clearance criterion the base-point planner's goal refusal uses); true without such a time.
+  bool goal_rest_free(double arrival) {
+    if (!(o_.goal_rest_until > arrival)) return true;
+    return rest_collision(collision_, data_, task_.q_goal, arrival, o_.goal_rest_until, o_.precision).status ==
+           SectionCollision::Status::Free;
   }
 
   std::vector<VirtualObstacle> inherited_virtual_obstacles(int n) const {

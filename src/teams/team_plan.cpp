@@ -1,6 +1,7 @@
 // Prioritised planning of a team in one order (seed 001, section 2.2), with the plan cache.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <limits>
 
@@ -123,6 +124,24 @@ std::optional<Solution> goal_blocked_after_arrival(const PlanningProblem& p, dou
   return s;
 }
 
+/// Member p.task planned by DKP (TeamOptions::dkp) among p.moving_bodies, its goal rest free
+/// until t_end; plan_cpu_seconds is DKP's search alone, as solve() counts the base-point search.
+Solution dkp_member(const PlanningProblem& p, const TeamOptions& options, double t_end) {
+  DkpOptions d;
+  d.parameters = options.dkp;
+  d.precision = options.solve.parameters.precision;
+  d.moving_bodies = p.moving_bodies;
+  d.termination = TerminationCondition::either(options.solve.search.termination,
+                                               TerminationCondition::after(options.solve.parameters.time_limit));
+  d.goal_rest_until = t_end;
+  const std::clock_t cpu0 = std::clock();
+  const DkpResult result = plan_dkp(*p.scene, p.task, d);
+  const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  Solution s = dkp_solution(*p.scene, p.task, d, result, options.solve.sample_dt);
+  s.plan_cpu_seconds = cpu;
+  return s;
+}
+
 /// Plans member m against `bodies` (or takes the plan from the cache). `t_end`: see
 /// goal_blocked_after_arrival.
 MemberPlan plan_member(const TeamProblem& problem, int m, std::vector<Obstacle> bodies, const std::string& key,
@@ -138,7 +157,12 @@ MemberPlan plan_member(const TeamProblem& problem, int m, std::vector<Obstacle> 
   SolveOptions solve_options = options.solve;
   solve_options.initial = options.initial;
   std::optional<Solution> blocked = goal_blocked_after_arrival(p, t_end);
-  plan.solution = std::make_shared<const Solution>(blocked ? std::move(*blocked) : solve(p, solve_options));
+  if (blocked)
+    plan.solution = std::make_shared<const Solution>(std::move(*blocked));
+  else if (options.solve.parameters.planner == PlannerKind::Dkp)
+    plan.solution = std::make_shared<const Solution>(dkp_member(p, options, t_end));
+  else
+    plan.solution = std::make_shared<const Solution>(solve(p, solve_options));
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   cache.add(key, plan);
   return plan;

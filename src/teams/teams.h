@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "dkp/dkp.h"
 #include "planner/solve.h"
 
 namespace tvplan {
@@ -50,6 +51,12 @@ struct TeamOptions {
   /// the static obstacles (initial_path.h), since the straight line of a corridor robot runs
   /// through walls and single plans stalled on it (issue 15; README, "Teams").
   InitialTrajectory initial = InitialTrajectory::StaticPath;
+  /// With solve.parameters.planner = PlannerKind::Dkp every member is planned by DKP (seed 002,
+  /// dkp/dkp.h; the members must be flat) with these parameters, among the same bodies, arriving
+  /// at its earliest arrival and resting at its goal from then on (DkpOptions::goal_rest_until:
+  /// free while the robots planned before it still move). Its precision, time limit, termination
+  /// and sample step are solve's. The scene's planner must be Dkp too (verify reads it there).
+  DkpParameters dkp = dkp_parameters(DkpMode::Optimal);
 };
 
 /// One robot's plan within an order.
