@@ -221,7 +221,7 @@ struct Options {
   PlannerKind planner = PlannerKind::BasePoints;
   /// Base-point planner: PlanOptions::max_iterations of each plan (0: none). DKP: its own counted
   /// budgets, DkpParameters::max_iterations propagations (then the fallback's and the escape's).
-  long long plan_iterations = 2000;
+  long long plan_iterations = 100;
   int dkp_iterations = DkpParameters{}.max_iterations;
   /// [s] wall per plan of a second look at each failed constrained search: its best order planned
   /// again with this limit (0: none). Tells a plan cut by the limit from one that cannot succeed.
@@ -651,6 +651,9 @@ int main(int argc, char** argv) {
           for (int i = 0; i < o.instances; ++i) {
             const Scene s = make_instance(envs[e], grids[e], n, o.conflict_distance + 2 * radius, rng, o.goal_rule);
             run_instance(s, o, rules[ri], o.seed + static_cast<std::uint64_t>(i), cell);
+            std::cerr << "bench-teams: " << names[e] << " n=" << n << " instance " << i + 1 << ":";  // progress
+            for (int k = 0; k < kNumStrategies; ++k) std::cerr << " " << cell.runs[k].back().found;
+            std::cerr << " (" << fmt(since(start), 0) << " s so far)\n";
           }
           std::cerr << "bench-teams: " << to_string(rules[ri]) << " " << names[e] << " n=" << n << ": ";
           for (int k = 0; k < kNumStrategies; ++k) std::cerr << fmt(percent(cell.runs[k]), 0) << "% ";
