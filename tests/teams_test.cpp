@@ -719,3 +719,110 @@ TEST(TeamScenes, TheCorridorScenesEndsAreUsableAndTheirCorridorsTooNarrowToPass)
     EXPECT_FALSE(check_configuration(scene, 0, world, data, Eigen::Vector2d(0.6, y), 0, 0).colliding.empty());
   }
 }
+
+// ---- teams planned by DKP (issue 15: the corridor disks are flat robots, seed 002) ------------
+
+namespace {
+
+/// `scene` with every member planned by DKP (the scene's planner too: verify reads it there).
+TeamOptions dkp_team(Scene& scene, TeamRule rule) {
+  scene.parameters.planner = PlannerKind::Dkp;
+  TeamOptions o = quick(scene, rule);
+  o.solve.parameters.planner = PlannerKind::Dkp;
+  return o;
+}
+
+}  // namespace
+
+// Fails if DKP team members ignore the robots planned before them (b would drive through a), if
+// the team's verification does not test one against the other (the independent DKP pair meets
+// at the centre), or if a member does not arrive at DKP's earliest arrival (before its goal
+// time) and rest there.
+TEST(TeamsDkp, PlanningSeparatesRobotsWhoseIndependentDkpTrajectoriesCollide) {
+  Scene scene = load_scene(source_path("scenes/teams/crossing.xml"));
+  const TeamOptions options = dkp_team(scene, TeamRule::Revised);
+  PlanCache cache;
+  const auto independent = plan_independently(whole_team(scene), options, cache);
+  ASSERT_TRUE(independent[0]->solved() && independent[1]->solved());
+  tvplan::VerifyOptions verify;
+  verify.precision = scene.parameters.precision;
+  const TeamVerification alone = verify_team(scene, {0, 1}, {&independent[0]->samples, &independent[1]->samples}, verify);
+  EXPECT_FALSE(alone.ok);
+  ASSERT_GE(alone.first_member, 0);
+  EXPECT_EQ(alone.first.kind, Violation::Kind::Collision) << alone.first.message;
+
+  const TeamSolution team = plan_team(whole_team(scene), {0, 1}, options, cache);
+  ASSERT_TRUE(team.solved()) << (team.verification.first_member >= 0 ? team.verification.first.message : "");
+  for (const MemberPlan& p : team.plans) {
+    EXPECT_LT(p.solution->samples.t.back(), 10 - 1) << "DKP arrives well before the goal time of 10 s";
+    EXPECT_EQ(p.solution->samples.states.back().qd.norm(), 0);
+  }
+  // b, planned second, is not at the centre when a is there.
+  const SampledTrajectory& a = team.plans[0].solution->samples;
+  size_t centre = 0;
+  for (size_t i = 0; i < a.t.size(); ++i)
+    if (std::abs(a.states[i].q[0]) < std::abs(a.states[centre].q[0])) centre = i;
+  EXPECT_GT(q_at(team.plans[1].solution->samples, a.t[centre]).norm(), 0.5) << "t = " << a.t[centre];
+}
+
+// Fails without DkpOptions::goal_rest_until: b's goal is the crossing's centre, which b reaches
+// at 2.5 s, before a (planned first, starting at 3 s) passes it at about 6 s; resting there from
+// that arrival would collide with a, which b's plan must see, so b arrives after a has passed,
+// never "solved" with a team verification that fails.
+TEST(TeamsDkp, AMemberArrivesOnlyWhereItCanRestWhileHigherRobotsStillMove) {
+  Scene scene = load_scene(source_path("scenes/teams/crossing.xml"));
+  scene.tasks[0].t_start = 3;
+  scene.tasks[1].q_start = Eigen::Vector2d(0, -1.5);
+  scene.tasks[1].q_goal = Eigen::Vector2d(0, 0);
+  const TeamOptions options = dkp_team(scene, TeamRule::Seed001);
+  PlanCache cache;
+  const auto alone = plan_independently(whole_team(scene), options, cache);
+  ASSERT_TRUE(alone[0]->solved() && alone[1]->solved());
+  const TeamSolution team = plan_team(whole_team(scene), {0, 1}, options, cache);
+  ASSERT_TRUE(team.plans[1].solution);
+  EXPECT_FALSE(team.all_planned_solved && !team.verification.ok) << team.verification.first.message;
+  ASSERT_TRUE(team.solved()) << status_text(*team.plans[1].solution) << ": " << team.plans[1].solution->plan.message;
+  // When b arrives, a is more than a disk diameter past the centre.
+  const double arrival = team.plans[1].solution->samples.t.back();
+  EXPECT_GT(arrival, alone[1]->samples.t.back());
+  EXPECT_GT(q_at(team.plans[0].solution->samples, arrival)[0], 0.5) << "arrival " << arrival;
+}
+
+// Fails if a DKP team run depends on anything but the seed, or if `tvplan verify --planner dkp`
+// does not accept the team's files (arrivals before the goal time) while the plain verify,
+// which asks for the goal time, does not.
+TEST(TeamsDkp, TheSameSeedGivesByteIdenticalFilesAndVerifyAcceptsThem) {
+  const fs::path d = out_dir();
+  const std::string scene = source_path("scenes/teams/crossing.xml");
+  for (const char* run_name : {"1", "2"}) {
+    const Exec r = run(scene + " -q --no-render --planner dkp --seed 7 --priority-search randomized -o " +
+                       (d / run_name).string());
+    ASSERT_EQ(r.status, 0) << r.output;
+  }
+  for (const char* f : {"crossing.a.csv", "crossing.a.basepoints.csv", "crossing.b.csv", "crossing.b.basepoints.csv"}) {
+    ASSERT_TRUE(fs::exists(d / "1" / f)) << f;
+    EXPECT_EQ(slurp(d / "1" / f), slurp(d / "2" / f)) << f;
+  }
+  EXPECT_NE(slurp(d / "1" / "crossing.summary.json").find("\"planner\": \"dkp\""), std::string::npos);
+  const std::string files = " " + (d / "1" / "crossing.a.csv").string() + " " + (d / "1" / "crossing.b.csv").string();
+  const Exec ok = run("verify " + scene + files + " --planner dkp");
+  EXPECT_EQ(ok.status, 0) << ok.output;
+  const Exec strict = run("verify " + scene + files);
+  EXPECT_EQ(strict.status, 1) << strict.output;
+  EXPECT_NE(strict.output.find("the task [0, 10] s"), std::string::npos) << strict.output;
+}
+
+// Fails if a team member DKP cannot plan (not flat) is not refused as bad input naming the
+// task's file:line, with exit 2 and no output.
+TEST(TeamsDkp, AMemberThatIsNotFlatIsBadInput) {
+  const fs::path d = out_dir();
+  const std::string scene = source_path("tests/scenes/team_dkp_not_flat.xml");
+  const Exec r = run(scene + " -q --no-render -o " + (d / "out").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_NE(r.output.find(scene + ":" + std::to_string(line_of(scene, "<task name=\"south_north\"")) +
+                          ": team plan with --planner dkp: robot 'b' of task 'south_north' is not a flat robot"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(d / "out"));
+}
