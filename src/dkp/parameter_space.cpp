@@ -65,8 +65,12 @@ Constraints make_constraints(const PlanarWorld& world, const NodeState& state, d
         if (!far(o, s.reach)) c.polygons[k].push_back(&s.fixed);
         continue;
       }
-      shape_at(world, s, state.t0 + tau, at);
-      if (!at.meets || far(at.centre, at.reach)) continue;
+      // Culled by its centre before the polygon is made (the same test as after it: the
+      // polygon's hull is the costly part, issue 15's teams of moving bodies).
+      const Pose X_WO = world.obstacles[static_cast<size_t>(s.obstacle)]->motion->pose(state.t0 + tau);
+      if (far(world.to_planar(X_WO * s.centre_O), s.reach)) continue;
+      shape_at(world, s, X_WO, at);
+      if (!at.meets) continue;
       c.storage.push_back(at.polygon);
       c.polygons[k].push_back(&c.storage.back());
     }
@@ -83,7 +87,7 @@ bool admissible(const Constraints& c, double T, const Eigen::Vector2d& a) {
     const double tau = c.tau[k];
     const Eigen::Vector2d x = c.state.p0 + c.state.v0 * tau + 0.5 * a * tau * tau;
     for (const Polygon* p : c.polygons[k])
-      if (signed_distance(*p, x) < c.R) return false;
+      if (!clear_of(*p, x, c.R)) return false;
     for (const VirtualObstacle& v : c.virtual_obstacles)
       if ((x - v.centre).norm() < v.radius) return false;
   }
@@ -122,8 +126,8 @@ CellClass classify(const Constraints& c, double T, const Eigen::Vector2d& lo, co
       return true;
     };
     for (const Polygon* p : c.polygons[k]) {
-      if (signed_distance(*p, x) >= c.R + half_diagonal) continue;
-      if (corners_inside([&](const Eigen::Vector2d& y) { return signed_distance(*p, y) < c.R; })) return CellClass::Outside;
+      if (clear_of(*p, x, c.R + half_diagonal)) continue;
+      if (corners_inside([&](const Eigen::Vector2d& y) { return !clear_of(*p, y, c.R); })) return CellClass::Outside;
       partial = true;
     }
     for (const VirtualObstacle& v : c.virtual_obstacles) {

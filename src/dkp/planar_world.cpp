@@ -122,10 +122,20 @@ PlanarRobot planar_robot(const Scene& scene, int task_index) {
 
 namespace dkp_detail {
 
+namespace {
+/// `polygon` with its vertices' bounding box.
+Polygon with_bounding_box(Polygon polygon) {
+  if (polygon.vertices.empty()) return polygon;
+  polygon.box_lo = polygon.box_hi = polygon.vertices.front();
+  for (const auto& v : polygon.vertices) polygon.box_lo = polygon.box_lo.cwiseMin(v), polygon.box_hi = polygon.box_hi.cwiseMax(v);
+  return polygon;
+}
+}  // namespace
+
 Polygon convex_hull(std::vector<Eigen::Vector2d> pts) {
   std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
   pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  if (pts.size() < 3) return Polygon{pts};
+  if (pts.size() < 3) return with_bounding_box(Polygon{pts});
   auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
   };
@@ -140,7 +150,7 @@ Polygon convex_hull(std::vector<Eigen::Vector2d> pts) {
     h[k++] = pts[i];
   }
   h.resize(k - 1);
-  return Polygon{h};
+  return with_bounding_box(Polygon{h});
 }
 
 namespace {
@@ -222,8 +232,11 @@ PlanarWorld make_planar_world(const Scene& scene, int task_index, const PlanarRo
 }
 
 void shape_at(const PlanarWorld& world, const PlanarShape& shape, double t, ShapeAt& out) {
+  shape_at(world, shape, world.obstacles[static_cast<size_t>(shape.obstacle)]->motion->pose(t), out);
+}
+
+void shape_at(const PlanarWorld& world, const PlanarShape& shape, const Pose& X_WO, ShapeAt& out) {
   const Obstacle& ob = *world.obstacles[static_cast<size_t>(shape.obstacle)];
-  const Pose X_WO = ob.motion->pose(t);
   const double zc = world.robot.reference_W.z();
   out.centre = world.to_planar(X_WO * shape.centre_O);
   out.reach = shape.reach;

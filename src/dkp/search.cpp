@@ -189,7 +189,11 @@ class Search {
       const double tau = k * 0.01, rho = 0.5 * A * tau * tau;
       const Eigen::Vector2d c = s.p0 + s.v0 * tau;
       for (const PlanarShape& sh : world_.shapes) {
-        shape_at(world_, sh, s.t0 + tau, at);
+        // Culled first: every vertex is within sh.reach of the centre, so the signed distance is
+        // at least |centre − c| − reach (the polygon's hull is the costly part).
+        const Pose X_WO = world_.obstacles[static_cast<size_t>(sh.obstacle)]->motion->pose(s.t0 + tau);
+        if ((world_.to_planar(X_WO * sh.centre_O) - c).norm() - sh.reach + rho >= r_in) continue;
+        shape_at(world_, sh, X_WO, at);
         if (!at.prism_at_centre || !at.meets) continue;
         if (signed_distance(at.polygon, c) + rho < r_in) {
           std::ostringstream m;

@@ -16,12 +16,23 @@ namespace tvplan::dkp_detail {
 /// A convex polygon, counter-clockwise, in planar coordinates [m].
 struct Polygon {
   std::vector<Eigen::Vector2d> vertices;
+  /// The vertices' bounding box [m] (convex_hull sets it; by default unbounded): what clear_of
+  /// tests before the exact distance.
+  Eigen::Vector2d box_lo{-kInfinity, -kInfinity}, box_hi{kInfinity, kInfinity};
 };
 /// Convex hull (Andrew's monotone chain) of points; collinear points dropped.
 Polygon convex_hull(std::vector<Eigen::Vector2d> points);
 /// Signed distance from x to the polygon: > 0 outside (the Euclidean distance), < 0 inside
 /// (minus the distance to the boundary). A polygon of one or two vertices is a point or segment.
 double signed_distance(const Polygon& polygon, const Eigen::Vector2d& x);
+/// signed_distance(polygon, x) >= d, decided by the bounding box where it can (the distance to
+/// the box bounds the distance to the polygon from below; 1e-9 m to spare, so that it never
+/// decides otherwise than the exact distance would), else by the exact distance.
+inline bool clear_of(const Polygon& polygon, const Eigen::Vector2d& x, double d) {
+  const Eigen::Vector2d gap = (polygon.box_lo - x).cwiseMax(x - polygon.box_hi).cwiseMax(0.0);
+  if (gap.norm() >= d + 1e-9) return true;
+  return signed_distance(polygon, x) >= d;
+}
 
 struct PlanarShape {
   int obstacle = 0;                 ///< index into PlanarWorld::obstacles
@@ -57,5 +68,8 @@ struct ShapeAt {
   double reach = 0;
 };
 void shape_at(const PlanarWorld& world, const PlanarShape& shape, double t, ShapeAt& out);
+/// The same at the obstacle's pose X_WO (its pose at some t), for callers that cull by the
+/// shape's centre (X_WO·centre_O, within `reach`) before paying for the polygon.
+void shape_at(const PlanarWorld& world, const PlanarShape& shape, const Pose& X_WO, ShapeAt& out);
 
 }  // namespace tvplan::dkp_detail
