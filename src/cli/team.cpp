@@ -124,6 +124,7 @@ nlohmann::json member_json(const Scene& scene, const std::vector<int>& tasks, co
             {"ratings", {{"collision", c}, {"torque", t}, {"limits", l}, {"worst_section", s.plan.worst_rating}}},
             {"outputs", {{"trajectory", csv}, {"base_points", bp}}}});
   if (!s.plan.message.empty()) j["message"] = s.plan.message;  // why a start or goal was refused
+  if (!s.samples.t.empty()) j["arrival_s"] = s.samples.t.back();  // DKP: its earliest arrival (issue 15)
   if (!best.verification.members.empty()) {
     nlohmann::json v = nlohmann::json::array();
     for (const Violation& x : best.verification.members[m].violations) v.push_back(violation_json(x));

@@ -2,7 +2,8 @@
 // search for a solvable priority scheme (seed 001, section 3).
 //
 // The robots of a team are planned one after another in a priority order, each with solve()
-// (planner/solve.h). A planned robot's links become moving bodies for every robot planned
+// (planner/solve.h), or, for flat robots, with DKP (dkp/dkp.h, TeamOptions::dkp: each arrives at
+// its earliest arrival and rests at its goal from then on). A planned robot's links become moving bodies for every robot planned
 // after it (robot_as_moving_bodies: exact poses from its trajectory, σ from its joint speeds);
 // before its start time it rests at its start configuration and after its goal time at its
 // goal, for as long as anyone else still moves. Robots not yet planned are either ignored
