@@ -70,6 +70,16 @@ Eigen::VectorXd q_at(const SampledTrajectory& s, double t) {
   return s.states[best].q;
 }
 
+/// The team's verification of the members planned independently (each alone among the
+/// obstacles), which must both be solved.
+TeamVerification independent_pair(const Scene& scene, const TeamOptions& options, PlanCache& cache) {
+  const auto independent = plan_independently(whole_team(scene), options, cache);
+  EXPECT_TRUE(independent[0]->solved() && independent[1]->solved());
+  tvplan::VerifyOptions verify;
+  verify.precision = scene.parameters.precision;
+  return verify_team(scene, {0, 1}, {&independent[0]->samples, &independent[1]->samples}, verify);
+}
+
 }  // namespace
 
 // Fails if team planning ignores the robot planned first (b would drive through a), or if the
@@ -79,12 +89,7 @@ TEST(Teams, PlanningSeparatesRobotsWhoseIndependentTrajectoriesCollide) {
   const Scene scene = load_scene(source_path("scenes/teams/crossing.xml"));
   const TeamOptions options = quick(scene, TeamRule::Revised);
   PlanCache cache;
-  const auto independent = plan_independently(whole_team(scene), options, cache);
-  ASSERT_TRUE(independent[0]->solved() && independent[1]->solved());
-  tvplan::VerifyOptions verify;
-  verify.precision = scene.parameters.precision;
-  const TeamVerification alone =
-      verify_team(scene, {0, 1}, {&independent[0]->samples, &independent[1]->samples}, verify);
+  const TeamVerification alone = independent_pair(scene, options, cache);
   EXPECT_FALSE(alone.ok);
   ASSERT_GE(alone.first_member, 0);
   EXPECT_EQ(alone.first.kind, Violation::Kind::Collision);
@@ -742,11 +747,7 @@ TEST(TeamsDkp, PlanningSeparatesRobotsWhoseIndependentDkpTrajectoriesCollide) {
   Scene scene = load_scene(source_path("scenes/teams/crossing.xml"));
   const TeamOptions options = dkp_team(scene, TeamRule::Revised);
   PlanCache cache;
-  const auto independent = plan_independently(whole_team(scene), options, cache);
-  ASSERT_TRUE(independent[0]->solved() && independent[1]->solved());
-  tvplan::VerifyOptions verify;
-  verify.precision = scene.parameters.precision;
-  const TeamVerification alone = verify_team(scene, {0, 1}, {&independent[0]->samples, &independent[1]->samples}, verify);
+  const TeamVerification alone = independent_pair(scene, options, cache);
   EXPECT_FALSE(alone.ok);
   ASSERT_GE(alone.first_member, 0);
   EXPECT_EQ(alone.first.kind, Violation::Kind::Collision) << alone.first.message;
