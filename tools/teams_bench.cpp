@@ -223,6 +223,8 @@ struct Options {
   /// budgets, DkpParameters::max_iterations propagations (then the fallback's and the escape's).
   long long plan_iterations = 100;
   int dkp_iterations = DkpParameters{}.max_iterations;
+  /// Which of the four strategies run (indices into kStrategies; --strategies): all by default.
+  std::vector<int> strategies{3, 0, 1, 2};
   /// [s] wall per plan of a second look at each failed constrained search: its best order planned
   /// again with this limit (0: none). Tells a plan cut by the limit from one that cannot succeed.
   double diagnose_time_limit = 0;
@@ -270,7 +272,7 @@ void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t
   // The constrained search first, with a cache of its own, so that its time and plans are those
   // of a run alone (section 4.3's costs); the other three share `cache` (their results are those
   // of separate runs, their times are not).
-  for (int k : {3, 0, 1, 2}) {
+  for (int k : o.strategies) {
     PlanCache fresh;
     PlanCache& cache = k == 3 ? fresh : shared;
     PrioritySearchOptions search;
@@ -464,6 +466,9 @@ int main(int argc, char** argv) {
   app.add_option("--plan-iterations", o.plan_iterations,
                  "base-point planner: iterations of each plan (PlanOptions::max_iterations; 0: none)")
       ->capture_default_str();
+  std::string strategies = "random,constrained-single,randomized,constrained-randomized";
+  app.add_option("--strategies", strategies, "which of the four strategies to run (a list; the others' columns stay empty)")
+      ->capture_default_str();
   app.add_option("--dkp-iterations", o.dkp_iterations, "DKP: propagations of the paper's pass (DkpParameters::max_iterations)")
       ->capture_default_str();
   app.add_option("--seed", o.seed, "of the instances and searches")->capture_default_str();
@@ -503,6 +508,23 @@ int main(int argc, char** argv) {
   }
   o.goal_rule.common = goal_times_of == "common";
   o.planner = planner == "dkp" ? PlannerKind::Dkp : PlannerKind::BasePoints;
+  {
+    std::vector<int> chosen;
+    std::stringstream ss(strategies);
+    for (std::string item; std::getline(ss, item, ',');) {
+      int k = 0;
+      while (k < kNumStrategies && item != to_string(kStrategies[k])) ++k;
+      if (k == kNumStrategies) {
+        std::cerr << "bench-teams: --strategies: '" << item << "' is none of random, constrained-single, randomized, constrained-randomized\n";
+        return 2;
+      }
+      chosen.push_back(k);
+    }
+    o.strategies.clear();  // the constrained randomized search first (its cache of its own), then the order given
+    if (std::find(chosen.begin(), chosen.end(), 3) != chosen.end()) o.strategies.push_back(3);
+    for (int k : chosen)
+      if (k != 3 && std::find(o.strategies.begin(), o.strategies.end(), k) == o.strategies.end()) o.strategies.push_back(k);
+  }
   if (!parse_initial_trajectory(initial, o.initial)) {
     std::cerr << "bench-teams: --initial must be static-path or straight\n";
     return 2;
@@ -652,7 +674,7 @@ int main(int argc, char** argv) {
             const Scene s = make_instance(envs[e], grids[e], n, o.conflict_distance + 2 * radius, rng, o.goal_rule);
             run_instance(s, o, rules[ri], o.seed + static_cast<std::uint64_t>(i), cell);
             std::cerr << "bench-teams: " << names[e] << " n=" << n << " instance " << i + 1 << ":";  // progress
-            for (int k = 0; k < kNumStrategies; ++k) std::cerr << " " << cell.runs[k].back().found;
+            for (int k = 0; k < kNumStrategies; ++k) std::cerr << " " << (cell.runs[k].empty() ? std::string("-") : std::to_string(cell.runs[k].back().found));
             std::cerr << " (" << fmt(since(start), 0) << " s so far)\n";
           }
           std::cerr << "bench-teams: " << to_string(rules[ri]) << " " << names[e] << " n=" << n << ": ";
