@@ -230,10 +230,15 @@ class Search {
 
   /// Resting at the goal from `arrival` to DkpOptions::goal_rest_until is free (rest_collision:
   /// the clearance criterion the base-point planner's goal refusal uses); true without such a time.
+  /// A rest found not free at t_c (a collision, or an approach not proven free) refuses every
+  /// arrival up to t_c without another check: its rest would span t_c too (goal_rest_blocked_).
   bool goal_rest_free(double arrival) {
     if (!(o_.goal_rest_until > arrival)) return true;
-    return rest_collision(collision_, data_, task_.q_goal, arrival, o_.goal_rest_until, o_.precision).status ==
-           SectionCollision::Status::Free;
+    if (arrival <= goal_rest_blocked_) return false;
+    const SectionCollision c = rest_collision(collision_, data_, task_.q_goal, arrival, o_.goal_rest_until, o_.precision);
+    if (c.status == SectionCollision::Status::Free) return true;
+    goal_rest_blocked_ = std::max(goal_rest_blocked_, c.t);
+    return false;
   }
 
   std::vector<VirtualObstacle> inherited_virtual_obstacles(int n) const {
@@ -662,6 +667,7 @@ class Search {
   std::vector<Node> nodes_;
   std::unordered_map<std::array<long long, 4>, double, KeyHash> seen_;
   Eigen::Vector2d goal_, goal_velocity_;
+  double goal_rest_blocked_ = -kInfinity;  ///< [s] arrivals up to this cannot rest at the goal (goal_rest_free)
   double max_duration_ = 0;
   int iteration_limit_ = 0;
   std::optional<Wavefront> wavefront_;  ///< the fallback pass only
