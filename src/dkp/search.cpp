@@ -189,7 +189,11 @@ class Search {
       const double tau = k * 0.01, rho = 0.5 * A * tau * tau;
       const Eigen::Vector2d c = s.p0 + s.v0 * tau;
       for (const PlanarShape& sh : world_.shapes) {
-        shape_at(world_, sh, s.t0 + tau, at);
+        // Culled first: every vertex is within sh.reach of the centre, so the signed distance is
+        // at least |centre − c| − reach (the polygon's hull is the costly part).
+        const Pose X_WO = world_.obstacles[static_cast<size_t>(sh.obstacle)]->motion->pose(s.t0 + tau);
+        if ((world_.to_planar(X_WO * sh.centre_O) - c).norm() - sh.reach + rho >= r_in) continue;
+        shape_at(world_, sh, X_WO, at);
         if (!at.prism_at_centre || !at.meets) continue;
         if (signed_distance(at.polygon, c) + rho < r_in) {
           std::ostringstream m;
@@ -208,7 +212,7 @@ class Search {
     Node& node = nodes_[static_cast<size_t>(n)];
     if (node.checked) return node.free;
     node.checked = true;
-    node.free = pieces_free(node.pieces);
+    node.free = pieces_free(node.pieces) && (!node.goal || goal_rest_free(node.end.t0));
     return node.free;
   }
 
@@ -222,6 +226,19 @@ class Search {
       free = first_collision(collision_, data_, *trajectory, s, o_.precision).status == SectionCollision::Status::Free;
     if (!free) ++stats_.collision_rejected;
     return free;
+  }
+
+  /// Resting at the goal from `arrival` to DkpOptions::goal_rest_until is free (rest_collision:
+  /// the clearance criterion the base-point planner's goal refusal uses); true without such a time.
+  /// A rest found not free at t_c (a collision, or an approach not proven free) refuses every
+  /// arrival up to t_c without another check: its rest would span t_c too (goal_rest_blocked_).
+  bool goal_rest_free(double arrival) {
+    if (!(o_.goal_rest_until > arrival)) return true;
+    if (arrival <= goal_rest_blocked_) return false;
+    const SectionCollision c = rest_collision(collision_, data_, task_.q_goal, arrival, o_.goal_rest_until, o_.precision);
+    if (c.status == SectionCollision::Status::Free) return true;
+    goal_rest_blocked_ = std::max(goal_rest_blocked_, c.t);
+    return false;
   }
 
   std::vector<VirtualObstacle> inherited_virtual_obstacles(int n) const {
@@ -650,6 +667,7 @@ class Search {
   std::vector<Node> nodes_;
   std::unordered_map<std::array<long long, 4>, double, KeyHash> seen_;
   Eigen::Vector2d goal_, goal_velocity_;
+  double goal_rest_blocked_ = -kInfinity;  ///< [s] arrivals up to this cannot rest at the goal (goal_rest_free)
   double max_duration_ = 0;
   int iteration_limit_ = 0;
   std::optional<Wavefront> wavefront_;  ///< the fallback pass only

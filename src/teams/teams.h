@@ -2,7 +2,8 @@
 // search for a solvable priority scheme (seed 001, section 3).
 //
 // The robots of a team are planned one after another in a priority order, each with solve()
-// (planner/solve.h). A planned robot's links become moving bodies for every robot planned
+// (planner/solve.h), or, for flat robots, with DKP (dkp/dkp.h, TeamOptions::dkp: each arrives at
+// its earliest arrival and rests at its goal from then on). A planned robot's links become moving bodies for every robot planned
 // after it (robot_as_moving_bodies: exact poses from its trajectory, σ from its joint speeds);
 // before its start time it rests at its start configuration and after its goal time at its
 // goal, for as long as anyone else still moves. Robots not yet planned are either ignored
@@ -21,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "dkp/dkp.h"
 #include "planner/solve.h"
 
 namespace tvplan {
@@ -50,6 +52,12 @@ struct TeamOptions {
   /// the static obstacles (initial_path.h), since the straight line of a corridor robot runs
   /// through walls and single plans stalled on it (issue 15; README, "Teams").
   InitialTrajectory initial = InitialTrajectory::StaticPath;
+  /// With solve.parameters.planner = PlannerKind::Dkp every member is planned by DKP (seed 002,
+  /// dkp/dkp.h; the members must be flat) with these parameters, among the same bodies, arriving
+  /// at its earliest arrival and resting at its goal from then on (DkpOptions::goal_rest_until:
+  /// free while the robots planned before it still move). Its precision, time limit, termination
+  /// and sample step are solve's. The scene's planner must be Dkp too (verify reads it there).
+  DkpParameters dkp = dkp_parameters(DkpMode::Optimal);
 };
 
 /// One robot's plan within an order.
