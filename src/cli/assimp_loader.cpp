@@ -12,16 +12,7 @@
 
 #include "cli/lazy_library.h"
 
-namespace {
-
-/// libassimp's definition of `name`, the library opened on the first call.
-void* assimp_symbol(const char* name) {
-  static void* const library =
-      tvplan::cli::open_library({"libassimp.so.5", "libassimp.so"}, "libassimp", "the mesh files");
-  return tvplan::cli::library_symbol(library, "libassimp", name);
-}
-
-}  // namespace
+TVPLAN_LAZY_LIBRARY(assimp_symbol, "libassimp", "the mesh files", "libassimp.so.5", "libassimp.so")
 
 #define TVPLAN_ASSIMP_FORWARD(ret, name, params, args) TVPLAN_LAZY_FORWARD(assimp_symbol, ret, , name, params, args)
 

@@ -14,16 +14,7 @@
 
 #include "cli/lazy_library.h"
 
-namespace {
-
-/// libcairo's definition of `name`, the library opened on the first call.
-void* cairo_symbol(const char* name) {
-  static void* const library =
-      tvplan::cli::open_library({"libcairo.so.2", "libcairo.so"}, "libcairo", "the pictures");
-  return tvplan::cli::library_symbol(library, "libcairo", name);
-}
-
-}  // namespace
+TVPLAN_LAZY_LIBRARY(cairo_symbol, "libcairo", "the pictures", "libcairo.so.2", "libcairo.so")
 
 #define TVPLAN_CAIRO_FORWARD(ret, name, params, args) TVPLAN_LAZY_FORWARD(cairo_symbol, ret, , name, params, args)
 

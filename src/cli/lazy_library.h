@@ -36,6 +36,17 @@ inline void* library_symbol(void* library, const char* library_name, const char*
 
 }  // namespace tvplan::cli
 
+/// Defines `void* symbol_of(const char* name)` (internal linkage): the library's own definition
+/// of `name`, the library — the first of the file names `...` that dlopen finds — opened on the
+/// first call and kept (a function-local static). `library_name` and `purpose` word the error.
+#define TVPLAN_LAZY_LIBRARY(symbol_of, library_name, purpose, ...)                               \
+  namespace {                                                                                   \
+  void* symbol_of(const char* name) {                                                           \
+    static void* const library = ::tvplan::cli::open_library({__VA_ARGS__}, library_name, purpose); \
+    return ::tvplan::cli::library_symbol(library, library_name, name);                          \
+  }                                                                                             \
+  }
+
 /// One forwarder: `ret call name params` looks the real `name` up once through `symbol_of`
 /// (a function const char* → void*), then calls it with `args`. `call` is the calling
 /// convention macro of the library's header (GLAPIENTRY), or empty.

@@ -10,16 +10,7 @@
 
 #include "cli/lazy_library.h"
 
-namespace {
-
-/// libOSMesa's definition of `name`, the library opened on the first call.
-void* osmesa_symbol(const char* name) {
-  static void* const library =
-      tvplan::cli::open_library({"libOSMesa.so.8", "libOSMesa.so"}, "libOSMesa", "the pictures");
-  return tvplan::cli::library_symbol(library, "libOSMesa", name);
-}
-
-}  // namespace
+TVPLAN_LAZY_LIBRARY(osmesa_symbol, "libOSMesa", "the pictures", "libOSMesa.so.8", "libOSMesa.so")
 
 #define TVPLAN_OSMESA_FORWARD(ret, name, params, args) \
   TVPLAN_LAZY_FORWARD(osmesa_symbol, ret, GLAPIENTRY, name, params, args)
