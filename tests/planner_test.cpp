@@ -337,6 +337,33 @@ TEST(Planner, FreeStraightLineNeedsNoSearch) {
   EXPECT_EQ(res.safety_distances, SafetyDistances::Exact);  // validated
 }
 
+// PlanOptions::initial that does not meet the task is refused out loud (PlanResult::initial_refused)
+// and the search starts from the trivial trajectory; a usable one is taken without a word. Fails
+// if the fallback is silent again or a usable initial is called refused.
+TEST(Planner, AnInitialTrajectoryThatMissesTheTaskIsRefusedOutLoud) {
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  AnalyticRater rater;
+  PlanOptions options;
+  const Task& task = scene.tasks[0];
+  options.initial.points = {BasePoint{task.q_start, task.t_start}, BasePoint{Eigen::Vector2d(0, 1), 2},
+                            BasePoint{task.q_goal, task.t_goal}};
+  const PlanResult used = plan(scene, 0, rater, point_parameters(), options);
+  EXPECT_EQ(used.status, PlanStatus::Solved);
+  EXPECT_TRUE(used.initial_refused.empty()) << used.initial_refused;
+  EXPECT_EQ(used.base_points.points.size(), 3u);  // the free initial is taken as it is
+
+  options.initial.points.back().q = Eigen::Vector2d(1.4, 0);  // not the task's goal
+  const PlanResult refused = plan(scene, 0, rater, point_parameters(), options);
+  EXPECT_NE(refused.initial_refused.find("does not end at the task's goal"), std::string::npos)
+      << refused.initial_refused;
+  EXPECT_EQ(refused.status, PlanStatus::Solved);
+  EXPECT_EQ(refused.base_points.points.size(), 2u);  // from the straight trajectory instead
+
+  options.initial.points.back().q = task.q_goal;
+  options.initial.points[1].t = 0.05;  // less than δ = 0.1 s after the start
+  EXPECT_NE(plan(scene, 0, rater, point_parameters(), options).initial_refused.find("time distance"), std::string::npos);
+}
+
 TEST(Planner, DetoursAroundStaticDisc) {
   Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
   AnalyticRater rater;

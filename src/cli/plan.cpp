@@ -354,6 +354,7 @@ nlohmann::json summary_json(const PlanCommandOptions& o, const Scene& scene, con
        {{"trajectory", files.csv.string()}, {"base_points", files.base_points.string()}, {"pictures", files.pictures}}},
   };
   if (!files.note.empty()) j["outputs"]["note"] = files.note;
+  if (!result.initial_refused.empty()) j["initial_refused"] = result.initial_refused;
   j.update(statistics_json(solution));
   j["timings_s"] = timings_json(times);
   return j;

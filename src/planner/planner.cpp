@@ -133,15 +133,23 @@ bool within_limits(const RobotModel& robot, const Eigen::VectorXd& q, std::strin
   return true;
 }
 
-/// Whether PlanOptions::initial can replace the trivial trajectory: at least two base points,
-/// from the task's start to its goal (exactly), times spaced by δ.
-bool usable_initial(const BasePointTrajectory& bp, const Task& task, double delta) {
-  if (bp.points.size() < 2) return false;
+/// Why PlanOptions::initial cannot replace the trivial trajectory, or "" when it can: at least two
+/// base points, from the task's start to its goal (exactly), times at least δ apart. An empty initial
+/// (none given) is not refused.
+std::string initial_refusal(const BasePointTrajectory& bp, const Task& task, double delta) {
+  if (bp.points.empty()) return {};
+  if (bp.points.size() < 2) return "the initial trajectory has only one base point";
   const BasePoint &a = bp.points.front(), &b = bp.points.back();
-  if (a.t != task.t_start || b.t != task.t_goal || a.q != task.q_start || b.q != task.q_goal) return false;
-  for (size_t i = 1; i < bp.points.size(); ++i)
-    if (bp.points[i].q.size() != task.q_start.size() || !spaced(bp.points[i - 1].t, bp.points[i].t, delta)) return false;
-  return true;
+  if (a.t != task.t_start || a.q != task.q_start) return "the initial trajectory does not begin at the task's start";
+  if (b.t != task.t_goal || b.q != task.q_goal) return "the initial trajectory does not end at the task's goal";
+  for (size_t i = 1; i < bp.points.size(); ++i) {
+    if (bp.points[i].q.size() != task.q_start.size())
+      return "base point " + std::to_string(i + 1) + " of the initial trajectory has the wrong number of dimensions";
+    if (!spaced(bp.points[i - 1].t, bp.points[i].t, delta))
+      return "base points " + std::to_string(i) + " and " + std::to_string(i + 1) +
+             " of the initial trajectory are less than the time distance δ apart";
+  }
+  return {};
 }
 
 /// Bottom-up ⇄ top-down (best search has no order).
@@ -164,7 +172,8 @@ class Planner {
         explore_random_(parameters.seed ^ 0x9E3779B97F4A7C15ULL) {
     // Issue 17: the task's end velocities (empty: at rest) ride on the start and goal base points.
     trivial_.points = {BasePoint{task.q_start, task.t_start, task.v_start}, BasePoint{task.q_goal, task.t_goal, task.v_goal}};
-    if (usable_initial(options.initial, task, parameters.time_distance)) {
+    initial_refused_ = initial_refusal(options.initial, task, parameters.time_distance);
+    if (!options.initial.points.empty() && initial_refused_.empty()) {
       trivial_ = options.initial;
       trivial_.points.front().qd = task.v_start, trivial_.points.back().qd = task.v_goal;
     }
@@ -198,6 +207,7 @@ class Planner {
   ProgressReporter progress_;
   SearchContext ctx_;
   BasePointTrajectory trivial_;
+  std::string initial_refused_;  ///< why PlanOptions::initial was not used (PlanResult::initial_refused)
   bool order_switched_ = false;  ///< switched since the last accepted change
   bool exact_needed_ = false;
   std::optional<RatedTrajectory> best_;
@@ -475,6 +485,7 @@ PlanResult Planner::finish(PlanResult res) {
   stats.ratings_cut = counts.cut;
   stats.wall_seconds = progress_.elapsed();
   res.exact_safety_needed = exact_needed_;
+  res.initial_refused = initial_refused_;
   res.statistics = stats;
   PlanProgress pr;
   pr.elapsed = stats.wall_seconds;

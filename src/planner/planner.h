@@ -140,7 +140,7 @@ struct PlanOptions {
   /// Where the search starts instead of the trivial start→goal trajectory (issue 17: a goal-time
   /// search reuses the trajectory of an earlier attempt, see arrival/arrival.h). Its first and
   /// last base points must be the task's start and goal, its times spaced by δ. Empty: the
-  /// dissertation's trivial trajectory.
+  /// dissertation's trivial trajectory. One that is not usable is refused (PlanResult::initial_refused).
   BasePointTrajectory initial;
 };
 
@@ -178,6 +178,10 @@ struct PlanResult {
   double worst_rating = 0;                   ///< rating.front(), or c_o when zero
   SafetyDistances safety_distances = SafetyDistances::Approximate; ///< the mode section_ratings were made with
   bool exact_safety_needed = false;          ///< the approximate solution failed exact validation (3.3)
+  /// Why PlanOptions::initial was refused and the search began from the trivial trajectory
+  /// instead (its ends are not the task's, or its times are not δ apart); empty when it was used
+  /// or none was given. The summary reports it, so that a refused start is never silent.
+  std::string initial_refused;
   PlanStatistics statistics;
 };
 
