@@ -859,3 +859,23 @@ TEST(Cli, RateCountsTheVelocityLimits) {
   EXPECT_NE(r.output.find("total: collision 0, torque 0, limits "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("(not free)"), std::string::npos) << r.output;
 }
+
+// Issue 21 item 1: a task proven to have no solution (verify/doomed.h) says so in its status,
+// on stdout and in summary.json, and keeps exit status 1 (planned, not solved). Fails if the
+// proof is lost, or the exit status or the summary's "infeasible" object changes.
+TEST(Cli, SaysWhenTheStartIsProvenDoomed) {
+  fs::path d = out_dir();
+  Exec r = run("plan " + src("tests/scenes/doomed_wall.xml") + " -o " + d.string() + " --no-render");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("doomed_wall: infeasible: the start is doomed (every motion within the limits from rest there "
+                          "collides with wall (link link1) at t = "),
+            std::string::npos)
+      << r.output;
+  auto j = nlohmann::json::parse(slurp(d / "doomed_wall.summary.json"));
+  EXPECT_EQ(j["status"].get<std::string>().rfind("infeasible: the start is doomed", 0), 0u) << j["status"];
+  EXPECT_FALSE(j["solved"].get<bool>());
+  EXPECT_EQ(j["infeasible"]["end"], "start");
+  EXPECT_EQ(j["infeasible"]["obstacle"], "wall");
+  EXPECT_EQ(j["infeasible"]["link"], "link1");
+  EXPECT_GT(j["infeasible"]["t"].get<double>(), 2.8);
+}

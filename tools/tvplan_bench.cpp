@@ -218,6 +218,7 @@ struct RunOutcome {
   long long sections_rated = 0;  ///< SectionRater::rate_section calls
   long long collision_tests = 0; ///< RatingStatistics::collision_tests
   bool exact_safety_needed = false;
+  std::string infeasible;        ///< Solution::doomed's message: proven to have no solution (verify/doomed.h); "" if not
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -252,6 +253,7 @@ RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& param
   o.write_wall = csv_write_seconds(scene.robots[static_cast<size_t>(scene.tasks[static_cast<size_t>(task)].robot)], solution);
   o.status = r.status;
   o.message = r.message;
+  if (solution.doomed.proof.proven) o.infeasible = solution.doomed.message;
   o.wall = r.statistics.wall_seconds;
   o.base_points = static_cast<int>(r.base_points.points.size());
   o.returned = r.base_points;
@@ -367,6 +369,7 @@ std::string progress_line(const RunOutcome& o) {
     if (o.worst_section >= 0)
       s << " (worst section " << o.worst_section << ", t " << fmt(o.worst_t0) << "-" << fmt(o.worst_t1) << " s)";
     if (!o.message.empty()) s << "; " << o.message;
+    if (!o.infeasible.empty()) s << "; proven infeasible: " << o.infeasible;
   }
   if (o.verify_ran)
     s << "; verify " << (o.verified ? "ok" : "FAILED: " + o.violations) << " (" << fmt(o.verify_wall) << " s)";
@@ -719,6 +722,23 @@ void write_stop_causes(std::ostream& out, const SeriesRow& row, const Options& o
       << " the wall-clock cap, " << by_verify << " failed verification, " << refused << " refused (invalid start or goal)\n";
 }
 
+/// Issue 21 item 1: solved, not solved, and proven infeasible (a doomed start or goal,
+/// verify/doomed.h), and the share of the tasks not proven infeasible that were solved.
+void write_feasibility(std::ostream& out, const SeriesRow& row) {
+  int solved = 0, infeasible = 0;
+  std::string which;
+  for (size_t i = 0; i < row.runs.size(); ++i) {
+    solved += row.runs[i].solved ? 1 : 0;
+    if (row.runs[i].infeasible.empty()) continue;
+    ++infeasible;
+    which += (which.empty() ? "" : ", ") + std::to_string(row.task_numbers[i]);
+  }
+  const int open = static_cast<int>(row.runs.size()) - infeasible;
+  out << "  - " << solved << " solved, " << open - solved << " not solved, " << infeasible << " proven infeasible"
+      << (which.empty() ? "" : " (tasks " + which + ")") << "; solved " << fmt(open > 0 ? 100.0 * solved / open : 0, 1)
+      << " % of the " << open << " not proven infeasible\n";
+}
+
 void write_report(std::ostream& out, Report& rep, const Options& opt) {
   out << "Machine: " << rep.machine << "\n\n";
   out << "Command: `" << rep.command << "`\n\n";
@@ -831,6 +851,7 @@ void write_report(std::ostream& out, Report& rep, const Options& opt) {
             << "° (the thesis's parameters for the series)";
       out << "; " << row.rejected_samples << " random configurations resampled because they were not free\n";
       write_stop_causes(out, row, opt);
+      write_feasibility(out, row);
     }
   }
 

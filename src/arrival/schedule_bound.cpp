@@ -4,111 +4,12 @@
 #include <array>
 #include <cmath>
 
+#include "verify/blocked_cell.h"
 #include "kinematics/kinematics.h"
 
 namespace tvplan {
 
 namespace {
-
-/// A segment c + s·u, s ∈ [−1, 1], in the world [m].
-struct Segment {
-  Eigen::Vector3d c, u;
-};
-
-/// An obstacle box at one time: centre, axes (columns of R) and half extents [m].
-struct PlacedBox {
-  Eigen::Matrix3d R;
-  Eigen::Vector3d c, e;
-};
-
-/// The robot's box shapes as link frame boxes, and per link the displacement bound m_l [m] for a
-/// move from a cell's centre to any configuration of the cell (kInfinity: the link is left out).
-struct LinkBoxes {
-  std::vector<std::pair<int, Pose>> boxes;  ///< (link, X_LS · half-extent scale): the box's three half axes as columns
-  std::vector<double> margin;               ///< per link
-};
-
-double corner_radius(const Shape& s) {
-  double r = 0;
-  for (int k = 0; k < 8; ++k) {
-    const Eigen::Vector3d corner(k & 1 ? 0.5 : -0.5, k & 2 ? 0.5 : -0.5, k & 4 ? 0.5 : -0.5);
-    r = std::max(r, (s.X_FS * corner.cwiseProduct(s.box_size)).norm());
-  }
-  return r;
-}
-
-/// Σ over the joints from the base to link l of |a_j|·h_{d(j)}·r_j (revolute; r_j bounds the
-/// distance of the link's box points from the joint origin, a point of its axis: the box radius
-/// plus the fixed offsets of the joints between, plus the prismatic travel) or |a_j|·h_{d(j)}
-/// (prismatic). Moving one dimension after another, each joint moves a point by at most that much
-/// (a chord is shorter than its arc). kInfinity when a prismatic joint on the way has no finite limits.
-double link_margin(const RobotModel& robot, int l, double radius, const Eigen::VectorXd& half_width) {
-  double dist = radius, margin = 0;
-  for (int link = l; robot.links[static_cast<size_t>(link)].parent_joint >= 0;) {
-    const Joint& j = robot.joints[static_cast<size_t>(robot.links[static_cast<size_t>(link)].parent_joint)];
-    const double h = std::abs(j.dep_a) * half_width[j.dof];
-    switch (j.type) {
-      case JointType::Revolute:
-        margin += h * dist;
-        dist += j.X_PJ.translation().norm();
-        break;
-      case JointType::Prismatic: {
-        const double travel = std::max(std::abs(j.lower), std::abs(j.upper));
-        if (!std::isfinite(travel)) return kInfinity;
-        margin += h;
-        dist += j.X_PJ.translation().norm() + travel;
-        break;
-      }
-    }
-    link = j.parent_link;
-  }
-  return margin;
-}
-
-LinkBoxes link_boxes(const RobotModel& robot, const Eigen::VectorXd& half_width) {
-  LinkBoxes out;
-  out.margin.assign(static_cast<size_t>(robot.num_links()), kInfinity);
-  for (int l = 0; l < robot.num_links(); ++l) {
-    double radius = 0;
-    for (const Shape& s : robot.links[static_cast<size_t>(l)].shapes) {
-      if (s.kind != Shape::Kind::Box) continue;
-      Pose half = s.X_FS;
-      half.linear() = s.X_FS.linear() * (0.5 * s.box_size).asDiagonal();
-      out.boxes.push_back({l, half});
-      radius = std::max(radius, corner_radius(s));
-    }
-    out.margin[static_cast<size_t>(l)] = link_margin(robot, l, radius, half_width);
-  }
-  return out;
-}
-
-/// Whether every curve within `m` of the segment (each point moved by at most m, continuously)
-/// meets the box: for some axis a of the box, on the part of the segment at least m inside the
-/// two other pairs of faces, x_a takes a value ≤ e_a − m and a value ≥ −e_a + m (the file
-/// comment's intermediate-value argument). The comparisons are strict by 1e-12 m of rounding.
-bool crosses(const Segment& s, const PlacedBox& b, double m) {
-  const Eigen::Vector3d p = b.R.transpose() * (s.c - b.c), d = b.R.transpose() * s.u;
-  constexpr double kRound = 1e-12;
-  for (int a = 0; a < 3; ++a) {
-    double s0 = -1, s1 = 1;
-    for (int k = 0; k < 3 && s0 <= s1; ++k) {
-      if (k == a) continue;
-      const double limit = b.e[k] - m - kRound;  // |p_k + s·d_k| ≤ limit
-      if (limit < 0) s0 = 1, s1 = -1;
-      else if (d[k] == 0) {
-        if (std::abs(p[k]) > limit) s0 = 1, s1 = -1;
-      } else {
-        double lo = (-limit - p[k]) / d[k], hi = (limit - p[k]) / d[k];
-        if (lo > hi) std::swap(lo, hi);
-        s0 = std::max(s0, lo), s1 = std::min(s1, hi);
-      }
-    }
-    if (s0 > s1) continue;
-    const double x0 = p[a] + s0 * d[a], x1 = p[a] + s1 * d[a];
-    if (std::min(x0, x1) < b.e[a] - m - kRound && std::max(x0, x1) > -b.e[a] + m + kRound) return true;
-  }
-  return false;
-}
 
 /// The grid over the configuration space: per dimension the cell count, width and stride.
 struct Grid {
@@ -180,30 +81,15 @@ Grid make_grid(const RobotModel& robot, int cells_per_dof, std::string& why_not)
 }
 
 /// Each cell's box segments at its centre: per (cell, box) the box's centre and three half axes.
-std::vector<std::array<Segment, 3>> cell_segments(const RobotModel& robot, const Grid& g, const LinkBoxes& boxes) {
-  std::vector<std::array<Segment, 3>> segments(static_cast<size_t>(g.size) * boxes.boxes.size());
+std::vector<std::array<blocked::Segment, 3>> cell_segments(const RobotModel& robot, const Grid& g, const blocked::LinkBoxes& boxes) {
+  std::vector<std::array<blocked::Segment, 3>> segments;
+  segments.reserve(static_cast<size_t>(g.size) * boxes.boxes.size());
   KinematicsData kin = make_kinematics_data(robot);
   for (long long c = 0; c < g.size; ++c) {
     forward_kinematics(robot, g.centre(c), kin);
-    for (size_t b = 0; b < boxes.boxes.size(); ++b) {
-      const Pose X = kin.X_WL[static_cast<size_t>(boxes.boxes[b].first)] * boxes.boxes[b].second;
-      for (int a = 0; a < 3; ++a) segments[static_cast<size_t>(c) * boxes.boxes.size() + b][static_cast<size_t>(a)] = {X.translation(), X.linear().col(a)};
-    }
+    blocked::box_segments(kin, boxes, segments);
   }
   return segments;
-}
-
-/// The obstacles' box shapes placed at time t, each with its obstacle's index.
-void obstacle_boxes_at(const Scene& scene, double t, std::vector<std::pair<int, PlacedBox>>& out) {
-  out.clear();
-  for (size_t o = 0; o < scene.obstacles.size(); ++o) {
-    const Pose X_WO = scene.obstacles[o].motion->pose(t);
-    for (const Shape& s : scene.obstacles[o].shapes) {
-      if (s.kind != Shape::Kind::Box) continue;
-      const Pose X = X_WO * s.X_FS;
-      out.push_back({static_cast<int>(o), {X.linear(), X.translation(), 0.5 * s.box_size}});
-    }
-  }
 }
 
 }  // namespace
@@ -224,26 +110,12 @@ ScheduleBound schedule_lower_bound(const Scene& scene, int robot_index, const Ei
   for (int k = 0; k < dofs; ++k) half[k] = 0.5 * g.width[static_cast<size_t>(k)];
   out.dt = dt, out.cells = g.size;
 
-  const LinkBoxes boxes = link_boxes(robot, half);
-  const std::vector<std::array<Segment, 3>> segments = cell_segments(robot, g, boxes);
-  auto excluded = [&](int link, int obstacle) {
-    const auto& ex = robot.obstacle_collision_excluded;
-    return std::find(ex.begin(), ex.end(), std::make_pair(link, obstacle)) != ex.end();
-  };
-  std::vector<std::pair<int, PlacedBox>> obstacle_boxes;  // (obstacle, box) at the step's time
+  const blocked::LinkBoxes boxes = blocked::link_boxes(robot, half);
+  const std::vector<std::array<blocked::Segment, 3>> segments = cell_segments(robot, g, boxes);
+  std::vector<std::pair<int, blocked::PlacedBox>> obstacle_boxes;  // (obstacle, box) at the step's time
   // Whether every configuration of cell c collides with an obstacle box (the header's proof).
-  auto blocked = [&](long long c) {
-    for (size_t b = 0; b < boxes.boxes.size(); ++b) {
-      const int link = boxes.boxes[b].first;
-      const double m = boxes.margin[static_cast<size_t>(link)];
-      if (!std::isfinite(m)) continue;
-      for (const auto& [o, box] : obstacle_boxes) {
-        if (excluded(link, o)) continue;
-        for (const Segment& s : segments[static_cast<size_t>(c) * boxes.boxes.size() + b])
-          if (crosses(s, box, m)) return true;
-      }
-    }
-    return false;
+  auto is_blocked = [&](long long c) {
+    return blocked::blocking_pair(robot, boxes, &segments[static_cast<size_t>(c) * boxes.boxes.size()], obstacle_boxes).has_value();
   };
 
   std::vector<char> reach(static_cast<size_t>(g.size), 0), scratch;
@@ -265,11 +137,11 @@ ScheduleBound schedule_lower_bound(const Scene& scene, int robot_index, const Ei
       break;
     }
     // R_{k+1}: grown minus the cells blocked at t + Δt.
-    obstacle_boxes_at(scene, t + dt, obstacle_boxes);
+    blocked::obstacle_boxes_at(scene, t + dt, obstacle_boxes);
     for (long long c = 0; c < g.size; ++c) {
       if (!grown[static_cast<size_t>(c)]) continue;
       ++out.blocked_tests;
-      if (blocked(c)) grown[static_cast<size_t>(c)] = 0;
+      if (is_blocked(c)) grown[static_cast<size_t>(c)] = 0;
     }
     reach = std::move(grown);
     out.steps = k + 1;

@@ -354,6 +354,15 @@ nlohmann::json summary_json(const PlanCommandOptions& o, const Scene& scene, con
        {{"trajectory", files.csv.string()}, {"base_points", files.base_points.string()}, {"pictures", files.pictures}}},
   };
   if (!files.note.empty()) j["outputs"]["note"] = files.note;
+  if (solution.doomed.proof.proven) {  // issue 21 item 1: a proof that no trajectory exists (verify/doomed.h)
+    const DoomedProof& p = solution.doomed.proof;
+    j["infeasible"] = {{"end", solution.doomed.end == RestEnd::Start ? "start" : "goal"},
+                       {"t", p.t},
+                       {"obstacle", scene.obstacles[static_cast<size_t>(p.obstacle)].name},
+                       {"link", scene.robots[static_cast<size_t>(p.robot)].links[static_cast<size_t>(p.link)].name},
+                       {"reach", std::vector<double>(p.reach.data(), p.reach.data() + p.reach.size())},
+                       {"message", solution.doomed.message}};
+  }
   j.update(statistics_json(solution));
   j["timings_s"] = timings_json(times);
   return j;

@@ -118,6 +118,9 @@ Solution solve(const PlanningProblem& problem, const SolveOptions& options) {
     return solution;
   }
   if (!solution.plan.trajectory) return solution;
+  // Not solved: perhaps it cannot be (issue 21 item 1). The search's decisions are made already.
+  if ((solution.plan.status == PlanStatus::NotSolved || solution.plan.status == PlanStatus::TimeLimit) && !stop.flagged())
+    solution.doomed = doomed_task(scene, task);
 
   // The planner's own verdict is checked again from the samples alone; a disagreement makes
   // the run unsolved.
@@ -134,6 +137,7 @@ Solution solve(const PlanningProblem& problem, const SolveOptions& options) {
 
 std::string status_text(const Solution& solution) {
   if (solution.solved()) return "solved";
+  if (solution.doomed.proof.proven) return "infeasible: " + solution.doomed.message;
   if (solution.verification_skipped) return "time limit (not verified)";
   if (solution.plan.status == PlanStatus::Solved) return "unsolved (verification failed)";
   return to_string(solution.plan.status);

@@ -19,6 +19,7 @@
 #include "planner/planner.h"
 #include "rating/rating.h"
 #include "trajectory/trajectory.h"
+#include "verify/doomed.h"
 #include "verify/verify.h"
 
 namespace tvplan {
@@ -71,6 +72,9 @@ struct Solution {
   int threads = 1;                ///< planning threads used
   double plan_cpu_seconds = 0;    ///< [s] processor time of the search, all threads (std::clock)
   double verify_seconds = 0;      ///< [s] wall time of sampling, efforts and the re-check
+  /// When the search ends unsolved (NotSolved, TimeLimit): whether the task is proven to have no
+  /// solution because its start or goal is doomed (verify/doomed.h). Not tried otherwise.
+  DoomedTask doomed;
   /// The search found a solution (Def. 8.5) and the independent re-check confirms it.
   bool solved() const { return plan.status == PlanStatus::Solved && verified && verification.ok; }
 };
@@ -84,7 +88,7 @@ struct Solution {
 Solution solve(const PlanningProblem& problem, const SolveOptions& options);
 
 /// One word for a solution: "solved", "unsolved (verification failed)", "time limit (not
-/// verified)", or the search's status.
+/// verified)", "infeasible: the start is doomed (…)" (Solution::doomed), or the search's status.
 std::string status_text(const Solution& solution);
 
 }  // namespace tvplan
