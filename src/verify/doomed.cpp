@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "verify/blocked_cell.h"
 #include "dynamics/dynamics.h"
@@ -207,6 +208,12 @@ DoomedProof doomed_rest(const Scene& scene, int robot_index, const Eigen::Vector
       return out;
     }
   }
+  if (out.times_tested == 0) {  // e.g. a wrist's small inertia: λ_min(M) below ρ·‖L‖ for every ρ
+    std::ostringstream why;
+    why << "the energy bound holds in no ball about q (lambda_min(M) " << energy.lambda_start << ", |dM/dq| <= " << energy.lipschitz
+        << ") and no speed or acceleration limit bounds every dimension";
+    out.why_not = why.str();
+  }
   return out;
 }
 
@@ -235,12 +242,15 @@ DoomedTask doomed_task(const Scene& scene, const Task& task, const DoomedOptions
     return out;
   }
   out.proof = doomed_rest(scene, task.robot, task.q_start, task.t_start, task.t_goal, RestEnd::Start, options);
-  if (out.proof.proven || !out.proof.why_not.empty()) {
-    out.message = doomed_message(scene, out);
-    return out;
+  if (!out.proof.proven) {
+    DoomedProof goal = doomed_rest(scene, task.robot, task.q_goal, task.t_goal, task.t_start, RestEnd::Goal, options);
+    if (goal.proven) {
+      out.proof = std::move(goal);
+      out.end = RestEnd::Goal;
+    } else if (out.proof.why_not.empty()) {
+      out.proof.why_not = goal.why_not;  // why the goal had no bound, if only the start had one
+    }
   }
-  out.end = RestEnd::Goal;
-  out.proof = doomed_rest(scene, task.robot, task.q_goal, task.t_goal, task.t_start, RestEnd::Goal, options);
   out.message = doomed_message(scene, out);
   return out;
 }

@@ -54,7 +54,8 @@ struct DoomedProof {
 DoomedProof doomed_rest(const Scene& scene, int robot, const Eigen::VectorXd& q, double t_rest, double t_other, RestEnd end,
                         const DoomedOptions& options = {});
 
-/// doomed_rest() at the task's start, then at its goal; the first proof, or why there is none.
+/// doomed_rest() at the task's start, then at its goal; the first proof, or why an end had no
+/// bound of its reachable box.
 /// A task whose goal is not fixed (a goal window or a moving goal) is not tried (why_not).
 struct DoomedTask {
   DoomedProof proof;
