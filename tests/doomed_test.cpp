@@ -189,6 +189,32 @@ RC_GTEST_PROP(Doomed, CubeProofsHoldForSimulatedMotions, ()) {
   check_against_simulation(scene, q_s, uniform(0, 60));
 }
 
+// The same with the cube turning 20 times as fast (2 rad/s): proofs of free starts, up to the
+// energy bound's horizon, which tests the mass matrix's bound on a 2-dof arm.
+RC_GTEST_PROP(Doomed, FastCubeProofsHoldForSimulatedMotions, ()) {
+  static const Scene scene = [] {
+    const std::string path = std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/rotating-cube.xml";
+    std::string xml = test::slurp(path);
+    auto replace = [&](const std::string& from, const std::string& to) { xml.replace(xml.find(from), from.size(), to); };
+    replace("yaw=\"0.1*t*180/pi\"", "yaw=\"2*t*180/pi\"");
+    replace("rotational=\"5.7296\"", "rotational=\"114.6\"");
+    return parse_scene(xml, path);
+  }();
+  const CollisionWorld world = make_collision_world(scene, 0);
+  CollisionData data = make_collision_data(world);
+  KinematicsData kin = make_kinematics_data(scene.robots[0]);
+  Eigen::VectorXd q_s(2);
+  double t_s = 0;
+  for (int attempt = 0; attempt < 50; ++attempt) {  // a start free at rest, most of the time
+    q_s << uniform(-2.79, 2.79), uniform(-2.79, 2.79);
+    t_s = uniform(0, 60);
+    forward_kinematics(scene.robots[0], q_s, kin);
+    place_bodies(world, data, kin.X_WL, t_s);
+    if (!in_collision(world, data)) break;
+  }
+  check_against_simulation(scene, q_s, t_s);
+}
+
 // The wall scene with random torque limits, wall speeds, starts and start times: free starts.
 RC_GTEST_PROP(Doomed, WallProofsHoldForSimulatedMotions, ()) {
   Scene scene = wall_scene_at(uniform(0.1, 0.7));

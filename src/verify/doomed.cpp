@@ -24,6 +24,8 @@ namespace {
 // λ is proven in the ball B_ρ about q_s: λ = λ_min(M(q_s)) − ρ·‖L‖, L_k ≥ ‖∂M/∂q_k‖ everywhere
 // (Weyl: λ_min moves by at most ‖M(q) − M(q_s)‖ ≤ Σ_k |Δq_k|·L_k ≤ ‖Δq‖·‖L‖ along the segment).
 // The bound then holds while K·τ²/(2λ) ≤ ρ: at the first time q left B_ρ it would be strictly inside.
+// The smallest such ball at τ solves ρ = K·τ²/(2(λ_s − ρ‖L‖)): ρ(τ) = (λ_s − (λ_s² − 2‖L‖Kτ²)^½)/(2‖L‖)
+// (K·τ²/(2λ_s) when ‖L‖ = 0), and it exists while λ_s² ≥ 2‖L‖·K·τ²: the energy bound's horizon.
 //
 // L_k, from ∂(xᵀMx)/∂q_k for ‖x‖ = 1 with xᵀMx = Σ_l m_l‖v_l‖² + ω_lᵀ I_l ω_l (velocity v_l of
 // link l's centre of mass c_l, inertia I_l about it, angular velocity ω_l in the link frame),
@@ -156,6 +158,10 @@ DoomedProof doomed_rest(const Scene& scene, int robot_index, const Eigen::Vector
   const int n = robot.num_dofs();
   EnergyBound energy;
   const std::string no_energy = energy_bound(scene, robot, q, energy);
+  if (no_energy.empty() && energy.lambda_start > 0)
+    out.horizon = energy.lipschitz == 0 || energy.K == 0
+                      ? kInfinity
+                      : energy.lambda_start / std::sqrt(2 * energy.lipschitz * energy.K);
   out.why_not = dimension_bounds(robot, no_energy.empty());
   if (!out.why_not.empty()) {
     out.why_not += no_energy.empty() ? "" : " and no torque bound (" + no_energy + ")";
@@ -179,18 +185,17 @@ DoomedProof doomed_rest(const Scene& scene, int robot_index, const Eigen::Vector
   for (long long step = 1;; ++step) {
     const double tau = static_cast<double>(step) * options.dt;
     if (tau > tau_max) break;
-    // The energy bound of the smallest ball that still holds at τ.
+    // The energy bound in the smallest ball that holds at τ (file comment above).
     double lambda = 0, torque_reach = kInfinity;
-    if (no_energy.empty())
-      for (double rho : options.radii) {
-        const double lam = energy.lambda_start - rho * energy.lipschitz;
-        if (lam <= 0) break;
-        const double reach = energy.K * tau * tau / (2 * lam);
-        if (reach <= rho) {
-          lambda = lam, torque_reach = reach;
-          break;
-        }
+    if (no_energy.empty() && energy.lambda_start > 0) {
+      const double a = energy.K * tau * tau, lam = energy.lambda_start, L = energy.lipschitz;
+      const double disc = lam * lam - 2 * L * a;
+      if (L == 0) {
+        torque_reach = a / (2 * lam), lambda = lam;
+      } else if (disc >= 0) {
+        torque_reach = (lam - std::sqrt(disc)) / (2 * L), lambda = lam - torque_reach * L;
       }
+    }
     bool bounded = true;
     for (int d = 0; d < n; ++d) {
       const Dof& dof = robot.dofs[static_cast<size_t>(d)];
@@ -208,10 +213,10 @@ DoomedProof doomed_rest(const Scene& scene, int robot_index, const Eigen::Vector
       return out;
     }
   }
-  if (out.times_tested == 0) {  // e.g. a wrist's small inertia: λ_min(M) below ρ·‖L‖ for every ρ
+  if (out.times_tested == 0) {  // e.g. a wrist's small inertia: a horizon below options.dt
     std::ostringstream why;
-    why << "the energy bound holds in no ball about q (lambda_min(M) " << energy.lambda_start << ", |dM/dq| <= " << energy.lipschitz
-        << ") and no speed or acceleration limit bounds every dimension";
+    why << "the energy bound's horizon is below " << options.dt << " s (lambda_min(M) " << energy.lambda_start << ", |dM/dq| <= "
+        << energy.lipschitz << ", K " << energy.K << ") and no speed or acceleration limit bounds every dimension";
     out.why_not = why.str();
   }
   return out;

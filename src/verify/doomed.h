@@ -14,13 +14,15 @@
 // - the energy bound (Σ θ_j² )^½ + G over the torque limits θ_j and a bound G on the gravity
 //   load ‖g(q)‖, K·τ² / (2 λ), with λ a proven lower bound of the smallest eigenvalue of the
 //   mass matrix M(q) in a ball of radius ρ about q_s, valid while K·τ²/(2λ) ≤ ρ (doomed.cpp
-//   derives both). Only for robots of revolute joints, one joint per dimension, on a fixed base.
+//   derives both and takes the smallest such ρ at each τ). Only for robots of revolute joints,
+//   one joint per dimension, on a fixed base.
 //
 // What the proof leaves out can only make it rarer, never wrong: the joint limits, self-collision,
 // shapes that are not boxes, the moving bodies of other robots, the safety distances.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "model/model.h"
 
@@ -29,9 +31,6 @@ namespace tvplan {
 struct DoomedOptions {
   double horizon = 5;       ///< [s] the latest τ tested (never past the other end of the task)
   double dt = 0.002;        ///< [s] spacing of the times τ tested
-  /// ρ [rad] of the balls about q_s the energy bound is proven in, smallest first (a smaller ball
-  /// gives a larger λ but holds for a shorter τ).
-  std::vector<double> radii = {0.02, 0.05, 0.1, 0.2, 0.4};
 };
 
 enum class RestEnd { Start, Goal };
@@ -45,6 +44,7 @@ struct DoomedProof {
   int obstacle = -1;        ///< the obstacle (index into Scene::obstacles)
   Eigen::VectorXd reach;    ///< [rad | m] half widths of the reachable box at `t`
   double lambda = 0;        ///< [kg·m²] the lower bound of M's smallest eigenvalue used at `t` (0: none)
+  double horizon = 0;       ///< [s] the energy bound's horizon from the rest (kInfinity: none; 0: no energy bound)
   long long times_tested = 0;  ///< times τ whose box was tested
 };
 
