@@ -190,10 +190,9 @@ DoomedProof doomed_rest(const Scene& scene, int robot_index, const Eigen::Vector
     if (no_energy.empty() && energy.lambda_start > 0) {
       const double a = energy.K * tau * tau, lam = energy.lambda_start, L = energy.lipschitz;
       const double disc = lam * lam - 2 * L * a;
-      if (L == 0) {
-        torque_reach = a / (2 * lam), lambda = lam;
-      } else if (disc >= 0) {
-        torque_reach = (lam - std::sqrt(disc)) / (2 * L), lambda = lam - torque_reach * L;
+      if (disc >= 0) {  // ρ(τ) as a / (λ_s + √disc): the same root without cancellation, and a/(2λ_s) for L = 0
+        torque_reach = a / (lam + std::sqrt(disc));
+        lambda = lam - torque_reach * L;
       }
     }
     bool bounded = true;
@@ -213,7 +212,7 @@ DoomedProof doomed_rest(const Scene& scene, int robot_index, const Eigen::Vector
       return out;
     }
   }
-  if (out.times_tested == 0) {  // e.g. a wrist's small inertia: a horizon below options.dt
+  if (out.times_tested == 0 && tau_max >= options.dt) {  // e.g. a wrist's small inertia: a horizon below dt
     std::ostringstream why;
     why << "the energy bound's horizon is below " << options.dt << " s (lambda_min(M) " << energy.lambda_start << ", |dM/dq| <= "
         << energy.lipschitz << ", K " << energy.K << ") and no speed or acceleration limit bounds every dimension";
