@@ -326,7 +326,7 @@ TEST(CollisionWorld, BoxPairsAnswerAsTheirTriangles) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> size(0.02, 0.6), ud(0, 0.3), near(-1e-6, 1e-6);
   detail::TraversalScratch scratch;
-  int by_axes = 0, by_gjk = 0, too_close = 0, unknown = 0, inside_free = 0;
+  int by_axes = 0, by_gjk = 0, too_close = 0, too_close_by_corner = 0, unknown = 0, inside_free = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     // Every tenth pair: B a small cube inside A, its surface apart from A's (meshes are
     // surfaces: the triangles find such a pair free beyond d, which the solids' overlap must
@@ -361,17 +361,21 @@ TEST(CollisionWorld, BoxPairsAnswerAsTheirTriangles) {
     EXPECT_EQ(answer == detail::BoxPairAnswer::Free, triangles) << "trial " << trial << " d " << d;
     if (answer == detail::BoxPairAnswer::TooClose) {
       ++too_close;
+      if (detail::box_corner_within(*A, *B, X_AB, d)) ++too_close_by_corner;  // else by GJK's points
     } else {
       const Pose X_ab = A->box->X_BS.inverse() * X_AB * B->box->X_BS;
       detail::boxes_separated(X_ab.linear(), X_ab.translation(), A->box->half, B->box->half, d + 1e-12) ? ++by_axes
                                                                                                       : ++by_gjk;
     }
   }
-  std::printf("free by the axes %d, free by GJK %d, too close %d, left to the triangles %d; inside and free %d\n",
-              by_axes, by_gjk, too_close, unknown, inside_free);
+  std::printf("free by the axes %d, free by GJK %d, too close %d (by a corner %d), left to the triangles %d; "
+              "inside and free %d\n",
+              by_axes, by_gjk, too_close, too_close_by_corner, unknown, inside_free);
   EXPECT_GT(by_axes, 100);
   EXPECT_GT(by_gjk, 20);
   EXPECT_GT(too_close, 100);
+  EXPECT_GT(too_close_by_corner, 50);               // the corner certificate (box_corner_within)
+  EXPECT_GT(too_close - too_close_by_corner, 20);   // and GJK's points where no corner is near
   EXPECT_GT(unknown, 100);
   EXPECT_GT(inside_free, 100);
 }

@@ -163,9 +163,43 @@ bool boxes_apart(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB,
   return boxes_separated(X_ab.linear(), X_ab.translation(), a.half, b.half, d + kBoxMargin);
 }
 
+namespace {
+
+/// The smallest distance [m] from a corner of box (half-extents `corners`, placed in the
+/// other box's frame by X) to the box of half-extents `box` centred at the origin of that
+/// frame: each corner against its nearest point of the box (the corner clamped to it).
+double nearest_corner_distance(const Pose& X, const Vec3& corners, const Vec3& box) {
+  double best = kInfinity;
+  for (int k = 0; k < 8; ++k) {
+    const Vec3 c((k & 1) ? corners.x() : -corners.x(), (k & 2) ? corners.y() : -corners.y(),
+                 (k & 4) ? corners.z() : -corners.z());
+    const Vec3 v = X * c;
+    best = std::min(best, (v - v.cwiseMax(-box).cwiseMin(box)).squaredNorm());
+  }
+  return std::sqrt(best);
+}
+
+}  // namespace
+
+bool box_corner_within(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d) {
+  if (!A.box || !B.box || !(d > kBoxMargin)) return false;
+  const MeshGeometry::BoxShape& a = *A.box;
+  const MeshGeometry::BoxShape& b = *B.box;
+  const Pose X_ab = a.X_SB * X_AB * b.X_BS;  // B's box in A's box
+  const double need = d - kBoxMargin;
+  return nearest_corner_distance(X_ab, b.half, a.half) < need ||
+         nearest_corner_distance(X_ab.inverse(Eigen::Isometry), a.half, b.half) < need;
+}
+
 BoxPairAnswer box_pair_answer(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d) {
   constexpr double kMargin = kBoxMargin;
   if (boxes_apart(A, B, X_AB, d)) return BoxPairAnswer::Free;
+  // Solids that the separating axes do not show apart overlap (or touch): GJK cannot decide
+  // them either (it fails on overlap), so the triangles do.
+  if (!boxes_apart(A, B, X_AB, 0)) return BoxPairAnswer::Unknown;
+  // Disjoint, and a corner of one within d of the other: too close, without GJK (the usual
+  // case of a link's end near a wall; on rotating-cube 93 % of the box pairs that reach here).
+  if (box_corner_within(A, B, X_AB, d)) return BoxPairAnswer::TooClose;
   const MeshGeometry::BoxShape& a = *A.box;
   const MeshGeometry::BoxShape& b = *B.box;
   const Pose X_Bb = X_AB * b.X_BS;  // B's box in A's frame

@@ -176,6 +176,11 @@ bool boxes_apart(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB,
 /// (GJK's direction was tried too and cost more than the descents it spared on puma-trap.)
 bool convex_bounds_apart(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d);
 
+/// True if A and B are both boxes, d > 10⁻¹² m, and a corner of one box lies within
+/// d − 10⁻¹² m of the other box (B placed in A's frame by X_AB): a pair of points of the two
+/// solids closer than d, which with the solids shown disjoint is box_pair_answer's TooClose.
+bool box_corner_within(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d);
+
 /// What the exact distance of two boxes decides about "farther apart than d".
 enum class BoxPairAnswer { Free, TooClose, Unknown };
 
@@ -184,8 +189,10 @@ enum class BoxPairAnswer { Free, TooClose, Unknown };
 /// overlap, or when GJK fails (the caller then descends their trees). Certificates, not GJK's
 /// word: Free needs an axis along which the boxes' projections are more than d apart (the
 /// fifteen of the separating-axis test, then the direction between GJK's nearest points) — a
-/// lower bound on the distance; TooClose needs GJK's two points (in the boxes) closer than d
-/// and such an axis proving the solids disjoint. The distance of disjoint solids is that of
+/// lower bound on the distance; TooClose needs two points (in the boxes) closer than d — a
+/// corner of one and its nearest point of the other (box_corner_within), else GJK's — and
+/// such an axis proving the solids disjoint. Solids the fifteen axes do not show disjoint are
+/// Unknown without GJK. The distance of disjoint solids is that of
 /// their surfaces, which the triangle test measures; a margin of 10⁻¹² m either side of d
 /// leaves the rounding to the triangle test, so the answer is the triangle test's.
 BoxPairAnswer box_pair_answer(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d);
