@@ -209,6 +209,14 @@ TEST(CollisionTriangles, DistanceMatchesDenseSampling) {
       EXPECT_EQ(detail::triangles_farther_than(a, b, d * f), d > 0) << "trial " << trial << ", " << f << " d";
     for (double f : {1.01, 1.1, 2.0})
       EXPECT_FALSE(detail::triangles_farther_than(a, b, d * f + 1e-12)) << "trial " << trial << ", " << f << " d";
+    // triangles_within stops at the first pair within d: exactly triangle_distance ≤ d, also at
+    // the distance itself and one ulp below it.
+    const detail::PreparedTriangle qa = detail::prepare(a), qb = detail::prepare(b);
+    EXPECT_TRUE(detail::triangles_within(qa, qb, d)) << "trial " << trial;
+    if (d > 0) {
+      EXPECT_FALSE(detail::triangles_within(qa, qb, std::nextafter(d, 0.0))) << "trial " << trial;
+    }
+    EXPECT_EQ(detail::triangles_within(qa, qb, 0.5), d <= 0.5) << "trial " << trial;
   }
 }
 

@@ -33,9 +33,7 @@ struct Partner {
 };
 
 bool intersection(const PreparedTriangle& a, const PreparedTriangle& b, TriangleIntersection& x) {
-  if (separated_by_planes(a, b, 0)) return false;
-  x = intersect_triangles(a, b);
-  return x.num_points > 0;
+  return !separated_by_planes_else_intersect(a, b, 0, x) && x.num_points > 0;
 }
 
 /// The search for C_l of one link: its partners, then the steps of section 7.2.
@@ -242,8 +240,8 @@ void LinkValue::push(int p, int i, int j) {
 /// nearest point, or a near pair's far + d_r (no better than the best so far if far ≥ min_c).
 void LinkValue::rate_leaf(const Partner& P, int ia, int ib, const PreparedTriangle& pa, const PreparedTriangle& pb) {
   ++data_.triangle_tests;
-  if (separated_by_planes(pa, pb, d_)) return;
-  const TriangleIntersection x = intersect_triangles(pa, pb);
+  TriangleIntersection x;
+  if (separated_by_planes_else_intersect(pa, pb, d_, x)) return;
   if (x.num_points > 0) {
     const double c = distance_to_intersection(o_, x);
     if (c < min_c_) {

@@ -82,13 +82,17 @@ void plane_cut(const Triangle& t, const double d[3], const Vec3& D, Vec3& lo, Ve
   }
 }
 
-// Signed distances (scaled by |n|) of t's vertices to the plane (n, o), snapped to zero
-// within the rounding tolerance. Returns +1 / −1 if all are strictly on one side, else 0.
-int plane_side(const Triangle& t, const Vec3& n, double n_norm, const Vec3& o, double scale, double d[3]) {
+// Signed distances (scaled by |n|) of t's vertices to the plane (n, o).
+void plane_distances(const Triangle& t, const Vec3& n, const Vec3& o, double d[3]) {
+  for (int i = 0; i < 3; ++i) d[i] = n.dot(vertex(t, i) - o);
+}
+
+// The distances d snapped to zero within the rounding tolerance of a plane of normal length
+// n_norm. Returns +1 / −1 if all are strictly on one side, else 0.
+int snapped_side(double n_norm, double scale, double d[3]) {
   const double eps = kPlaneEps * n_norm * scale;
   int pos = 0, neg = 0;
   for (int i = 0; i < 3; ++i) {
-    d[i] = n.dot(vertex(t, i) - o);
     if (std::abs(d[i]) <= eps) d[i] = 0;
     pos += d[i] > 0;
     neg += d[i] < 0;
@@ -98,21 +102,22 @@ int plane_side(const Triangle& t, const Vec3& n, double n_norm, const Vec3& o, d
   return 0;
 }
 
-double edges_distance_squared(const Triangle& a, const Triangle& b, Vec3* on_a, Vec3* on_b) {
-  double best = std::numeric_limits<double>::infinity();
-  Vec3 pa, pb;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const double s = segment_segment_closest(vertex(a, i), vertex(a, (i + 1) % 3), vertex(b, j),
-                                               vertex(b, (j + 1) % 3), pa, pb);
-      if (s < best) {
-        best = s;
-        if (on_a) *on_a = pa;
-        if (on_b) *on_b = pb;
-      }
-    }
-  return best;
+// Signed distances (scaled by |n|) of t's vertices to the plane (n, o), snapped to zero
+// within the rounding tolerance. Returns +1 / −1 if all are strictly on one side, else 0.
+int plane_side(const Triangle& t, const Vec3& n, double n_norm, const Vec3& o, double scale, double d[3]) {
+  plane_distances(t, n, o, d);
+  return snapped_side(n_norm, scale, d);
 }
+
+// Whether all three distances lie beyond lim on one side (separated_by_planes for one plane).
+bool beyond(const double s[3], double lim) {
+  return std::min({s[0], s[1], s[2]}) > lim || std::max({s[0], s[1], s[2]}) < -lim;
+}
+
+// intersect_triangles of two triangles that are not degenerate, from the unsnapped signed
+// distances db of b's vertices to a's plane and da of a's to b's.
+TriangleIntersection intersect_from_distances(const PreparedTriangle& pa_, const PreparedTriangle& pb_, double da[3],
+                                              double db[3]);
 
 }  // namespace
 
@@ -242,8 +247,40 @@ TriangleIntersection intersect_triangles(const PreparedTriangle& pa_, const Prep
     return x;
   }
   double da[3], db[3];
-  if (plane_side(b, na, pa_.n_norm, a.v0, scale, db) != 0) return x;
-  if (plane_side(a, nb, pb_.n_norm, b.v0, scale, da) != 0) return x;
+  plane_distances(b, na, a.v0, db);
+  plane_distances(a, nb, b.v0, da);
+  return intersect_from_distances(pa_, pb_, da, db);
+}
+
+bool separated_by_planes_else_intersect(const PreparedTriangle& a, const PreparedTriangle& b, double d,
+                                        TriangleIntersection& x) {
+  if (a.degenerate || b.degenerate) {
+    if (separated_by_planes(a, b, d)) return true;
+    x = intersect_triangles(a, b);
+    return false;
+  }
+  // Not degenerate: both normals are non-zero (separated_by_planes's la, lb > 0), and its
+  // projections are plane_side's distances before snapping.
+  double da[3], db[3];
+  plane_distances(b.t, a.n, a.t.v0, db);
+  if (beyond(db, d * a.n_norm)) return true;
+  plane_distances(a.t, b.n, b.t.v0, da);
+  if (beyond(da, d * b.n_norm)) return true;
+  x = intersect_from_distances(a, b, da, db);
+  return false;
+}
+
+namespace {
+TriangleIntersection intersect_from_distances(const PreparedTriangle& pa_, const PreparedTriangle& pb_, double da[3],
+                                              double db[3]) {
+  const Triangle& a = pa_.t;
+  const Triangle& b = pb_.t;
+  TriangleIntersection x;
+  const Vec3& na = pa_.n;
+  const Vec3& nb = pb_.n;
+  const double scale = std::max(pa_.max_edge, pb_.max_edge);
+  if (snapped_side(pa_.n_norm, scale, db) != 0) return x;
+  if (snapped_side(pb_.n_norm, scale, da) != 0) return x;
   if (da[0] == 0 && da[1] == 0 && da[2] == 0) return coplanar_intersection(a, b, nb);
   if (db[0] == 0 && db[1] == 0 && db[2] == 0) return coplanar_intersection(b, a, na);
   const Vec3 D = na.cross(nb);  // direction of the line where the two planes meet
@@ -260,12 +297,19 @@ TriangleIntersection intersect_triangles(const PreparedTriangle& pa_, const Prep
   x.p[1] = sahi <= sbhi ? ahi : bhi;
   return x;
 }
+}  // namespace
 
 double triangle_distance(const Triangle& a, const Triangle& b, Vec3* on_a, Vec3* on_b) {
   return triangle_distance(prepare(a), prepare(b), on_a, on_b);
 }
 
-double triangle_distance(const PreparedTriangle& pa_, const PreparedTriangle& pb_, Vec3* on_a, Vec3* on_b) {
+namespace {
+
+/// The candidates of triangle_distance in its order: f(s, p, q) with a squared distance s [m²]
+/// between p on a and q on b; their minimum is the squared distance. Intersecting triangles
+/// give the one candidate 0. Stops when f returns false.
+template <class F>
+void for_each_distance_candidate(const PreparedTriangle& pa_, const PreparedTriangle& pb_, F&& f) {
   const Triangle& a = pa_.t;
   const Triangle& b = pb_.t;
   const bool deg = pa_.degenerate || pb_.degenerate;
@@ -277,14 +321,18 @@ double triangle_distance(const PreparedTriangle& pa_, const PreparedTriangle& pb
     if (plane_side(b, pa_.n, pa_.n_norm, a.v0, scale, db) == 0 && plane_side(a, pb_.n, pb_.n_norm, b.v0, scale, da) == 0) {
       const TriangleIntersection x = intersect_triangles(pa_, pb_);
       if (x.num_points > 0) {
-        if (on_a) *on_a = x.p[0];
-        if (on_b) *on_b = x.p[0];
-        return 0;
+        f(0.0, x.p[0], x.p[0]);
+        return;
       }
     }
   }
   Vec3 pa, pb;
-  double best = edges_distance_squared(a, b, &pa, &pb);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const double s = segment_segment_closest(vertex(a, i), vertex(a, (i + 1) % 3), vertex(b, j),
+                                               vertex(b, (j + 1) % 3), pa, pb);
+      if (!f(s, pa, pb)) return;
+    }
   if (deg) {
     // For a sliver, an edge of the other triangle piercing it is an edge–edge contact; its
     // own edges piercing the other (full) triangle are found where they cross its plane.
@@ -301,24 +349,45 @@ double triangle_distance(const PreparedTriangle& pa_, const PreparedTriangle& pb
         const Vec3 hit = p + (q - p) * (dp / (dp - dq));
         Vec3 c;
         const double s = point_triangle_closest(hit, *full, false, c);
-        if (s < best) {
-          best = s;
-          pa = full == &a ? c : hit;
-          pb = full == &a ? hit : c;
-        }
+        if (!(full == &a ? f(s, c, hit) : f(s, hit, c))) return;
       }
     }
   }
   Vec3 c;
   for (int i = 0; i < 3; ++i) {
     const double s = point_triangle_closest(vertex(a, i), b, pb_.degenerate, c);
-    if (s < best) { best = s; pa = vertex(a, i); pb = c; }
+    if (!f(s, vertex(a, i), c)) return;
     const double r = point_triangle_closest(vertex(b, i), a, pa_.degenerate, c);
-    if (r < best) { best = r; pa = c; pb = vertex(b, i); }
+    if (!f(r, c, vertex(b, i))) return;
   }
+}
+
+}  // namespace
+
+double triangle_distance(const PreparedTriangle& pa_, const PreparedTriangle& pb_, Vec3* on_a, Vec3* on_b) {
+  double best = std::numeric_limits<double>::infinity();
+  Vec3 pa, pb;
+  for_each_distance_candidate(pa_, pb_, [&](double s, const Vec3& p, const Vec3& q) {
+    if (s < best) {
+      best = s;
+      pa = p;
+      pb = q;
+    }
+    return true;
+  });
   if (on_a) *on_a = pa;
   if (on_b) *on_b = pb;
   return std::sqrt(best);
+}
+
+bool triangles_within(const PreparedTriangle& a, const PreparedTriangle& b, double d) {
+  // √ is monotone and correctly rounded, so √(min s) ≤ d iff some candidate has √s ≤ d.
+  bool within = false;
+  for_each_distance_candidate(a, b, [&](double s, const Vec3&, const Vec3&) {
+    within = std::sqrt(s) <= d;
+    return !within;
+  });
+  return within;
 }
 
 bool separated_by_planes(const Triangle& a, const Triangle& b, double d) {
@@ -390,7 +459,15 @@ namespace {
 /// triangles_farther_than after the box gap: the plane projections, the edge-pair axes, then
 /// the exact distance.
 bool farther_than_beyond_box_gap(const PreparedTriangle& pa, const PreparedTriangle& pb, double d) {
-  return separated_by_planes(pa, pb, d) || separated_by_edge_axes(pa.t, pb.t, d) || triangle_distance(pa, pb) > d;
+  if (separated_by_planes(pa, pb, d)) return true;
+  // A pair of points clearly within d (by more than the rounding of either test: 1e-9 of the
+  // triangles' scale) means no edge-pair axis can show a gap above d, so the answer is "not
+  // farther" as the full sequence below would give it — found without the nine axes, which
+  // rarely separate pairs this close (rotating-cube: 146 of 3,353 calls; most of the pairs
+  // left after the planes are within d).
+  const double clear = 1e-9 * std::max({1.0, pa.max_edge, pb.max_edge, pa.t.v0.cwiseAbs().maxCoeff()});
+  if (d > clear && triangles_within(pa, pb, d - clear)) return false;
+  return separated_by_edge_axes(pa.t, pb.t, d) || !triangles_within(pa, pb, d);
 }
 }  // namespace
 

@@ -59,11 +59,20 @@ double triangle_distance(const Triangle& a, const Triangle& b, Vec3* on_a = null
 double triangle_distance(const PreparedTriangle& a, const PreparedTriangle& b, Vec3* on_a = nullptr,
                          Vec3* on_b = nullptr);
 
+/// True if triangle_distance(a, b) ≤ d, stopping at the first pair of points within d.
+bool triangles_within(const PreparedTriangle& a, const PreparedTriangle& b, double d);
+
 /// True if one triangle lies wholly more than d ≥ 0 beyond the plane of the other (the
 /// projections on the two normals, the first two of the seventeen of section 7.2). Cheap;
 /// "false" decides nothing.
 bool separated_by_planes(const Triangle& a, const Triangle& b, double d);
 bool separated_by_planes(const PreparedTriangle& a, const PreparedTriangle& b, double d);
+
+/// separated_by_planes(a, b, d), and where that is false, x = intersect_triangles(a, b): the
+/// signed distances to the two planes computed once for both tests (the same values, so the
+/// same answers). x is left as it was when the planes separate.
+bool separated_by_planes_else_intersect(const PreparedTriangle& a, const PreparedTriangle& b, double d,
+                                        TriangleIntersection& x);
 
 /// True if the distance of a and b is greater than d ≥ 0 [m]: cheap plane tests first (the
 /// first two of the seventeen projections of section 7.2), the exact distance only if needed.
