@@ -154,9 +154,10 @@ inline double box_gap(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b
 /// Pair-by-pair search nearest a point first: f(ia, ib, ta, tb) (prepared triangles in A's frame) for
 /// the triangle pairs of A and B whose boxes are at most `d` apart, A's triangles taken in
 /// `order_a` (increasing `bound_a`, a lower bound of what a pair with that triangle can give)
-/// until the bound reaches `limit`, and B's skipped where their placed box lies at least
-/// `limit` from the point p (in A's frame); f returns false to stop. `limit` is read for every
-/// pair, so f may lower it.
+/// until the bound reaches `limit`, and B's skipped where their placed box — or, when `limit`
+/// is finite at the start, the placed triangle itself, less 10⁻⁹ of the scale for rounding —
+/// lies at least `limit` from the point p (in A's frame); f returns false to stop. `limit` is
+/// read for every pair, so f may lower it.
 template <class F>
 void for_each_pair_nearest(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
                            const std::vector<int>& order_a, const std::vector<double>& bound_a, const Vec3& p,
@@ -355,11 +356,20 @@ void for_each_pair_nearest(const MeshGeometry& A, const MeshGeometry& B, const P
   scratch.placed_boxes.resize(static_cast<size_t>(nb));
   scratch.placed_bounds.resize(static_cast<size_t>(nb));
   Eigen::AlignedBox3d all;  // of B's placed triangles
+  // A search with a finite limit (C_l's step 2b) skips most of B's triangles by their exact
+  // distance from p, which a wall's placed boxes bound loosely; the others only need the box.
+  const bool exact = limit < kInfinity;
+  const double rounding = 1e-9 * (1 + p.cwiseAbs().maxCoeff());
   for (int ib = 0; ib < nb; ++ib) {
     const size_t k = static_cast<size_t>(ib);
     scratch.placed[k] = prepare(placed_triangle(B, ib, R0, T0));
     scratch.placed_boxes[k] = triangle_box(scratch.placed[k].t);
     scratch.placed_bounds[k] = scratch.placed_boxes[k].exteriorDistance(p);
+    if (exact) {
+      Vec3 on_t;
+      scratch.placed_bounds[k] = std::max(scratch.placed_bounds[k],
+                                          std::sqrt(point_triangle_closest(p, scratch.placed[k].t, on_t)) - rounding);
+    }
     all.extend(scratch.placed_boxes[k]);
   }
   for (size_t n = 0; n < order_a.size(); ++n) {
