@@ -456,17 +456,31 @@ bool separated_by_edge_axes(const Triangle& a, const Triangle& b, double d) {
 }  // namespace
 
 namespace {
-/// triangles_farther_than after the box gap: the plane projections, the edge-pair axes, then
+/// True if a vertex of one triangle lies within r of the other (a pair of points within r).
+/// Only vertices within r of the other's plane can: the rest are not measured.
+bool vertex_within(const PreparedTriangle& pa, const PreparedTriangle& pb, double r) {
+  Vec3 on;
+  for (int i = 0; i < 3; ++i) {
+    const Vec3& v = vertex(pb.t, i);
+    if (std::abs(pa.n.dot(v - pa.t.v0)) <= r * pa.n_norm && std::sqrt(point_triangle_closest(v, pa.t, pa.degenerate, on)) <= r)
+      return true;
+    const Vec3& w = vertex(pa.t, i);
+    if (std::abs(pb.n.dot(w - pb.t.v0)) <= r * pb.n_norm && std::sqrt(point_triangle_closest(w, pb.t, pb.degenerate, on)) <= r)
+      return true;
+  }
+  return false;
+}
+
+/// triangles_farther_than after the box gap: the plane projections, then a vertex clearly
+/// within d (by more than the rounding of the tests: 10⁻⁹ of the scale), where no edge-pair
+/// axis could show a gap above d and the answer is "not farther" as the edge axes and the
+/// exact distance would give it, found without the nine axes (rotating-cube: of the 3,353
+/// pairs that reach the axes, 3,207 are within d, 146 separated); then the edge-pair axes and
 /// the exact distance.
 bool farther_than_beyond_box_gap(const PreparedTriangle& pa, const PreparedTriangle& pb, double d) {
   if (separated_by_planes(pa, pb, d)) return true;
-  // A pair of points clearly within d (by more than the rounding of either test: 1e-9 of the
-  // triangles' scale) means no edge-pair axis can show a gap above d, so the answer is "not
-  // farther" as the full sequence below would give it — found without the nine axes, which
-  // rarely separate pairs this close (rotating-cube: 146 of 3,353 calls; most of the pairs
-  // left after the planes are within d).
   const double clear = 1e-9 * std::max({1.0, pa.max_edge, pb.max_edge, pa.t.v0.cwiseAbs().maxCoeff()});
-  if (d > clear && triangles_within(pa, pb, d - clear)) return false;
+  if (d > clear && vertex_within(pa, pb, d - clear)) return false;
   return separated_by_edge_axes(pa.t, pb.t, d) || !triangles_within(pa, pb, d);
 }
 }  // namespace
