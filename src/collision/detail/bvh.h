@@ -368,7 +368,7 @@ void for_each_pair_nearest(const MeshGeometry& A, const MeshGeometry& B, const P
     if (exact) {
       Vec3 on_t;
       scratch.placed_bounds[k] = std::max(scratch.placed_bounds[k],
-                                          std::sqrt(point_triangle_closest(p, scratch.placed[k].t, on_t)) - rounding);
+                                          std::sqrt(point_triangle_closest(p, scratch.placed[k], on_t)) - rounding);
     }
     all.extend(scratch.placed_boxes[k]);
   }

@@ -169,6 +169,10 @@ double point_triangle_closest(const Vec3& p, const Triangle& t, Vec3& on_t) {
   return point_triangle_closest(p, t, degenerate(t, normal(t)), on_t);
 }
 
+double point_triangle_closest(const Vec3& p, const PreparedTriangle& t, Vec3& on_t) {
+  return point_triangle_closest(p, t.t, t.degenerate, on_t);
+}
+
 PreparedTriangle prepare(const Triangle& t) {
   PreparedTriangle r;
   r.t = t;

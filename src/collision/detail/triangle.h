@@ -37,6 +37,8 @@ double segment_segment_closest(const Vec3& p0, const Vec3& p1, const Vec3& q0, c
 /// Closest point of triangle t to point p (all seven Voronoi regions; degenerate triangles
 /// fall back to their edges). Returns the squared distance [m²].
 double point_triangle_closest(const Vec3& p, const Triangle& t, Vec3& on_t);
+/// The same for a prepared triangle (its degenerate flag, not computed again).
+double point_triangle_closest(const Vec3& p, const PreparedTriangle& t, Vec3& on_t);
 
 /// Closest point of segment [s0, s1] to point p.
 Vec3 point_segment_closest(const Vec3& p, const Vec3& s0, const Vec3& s1);
