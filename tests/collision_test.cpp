@@ -220,6 +220,43 @@ TEST(CollisionTriangles, DistanceMatchesDenseSampling) {
   }
 }
 
+TEST(CollisionTriangles, PlaneTestAndIntersectionFromSharedDistances) {
+  // separated_by_planes_else_intersect (C_l's leaves) computes the two plane tests and the
+  // intersection from one set of signed distances: the same answers and the same points as
+  // separated_by_planes then intersect_triangles, on random pairs (a third intersecting, some
+  // with a degenerate triangle) and safety distances 0 and 0.2.
+  const uint64_t seed = 20261224;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int separated = 0, intersecting = 0, neither = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const double shift = trial % 3 == 0 ? 0.2 : 1.2;
+    Triangle a{{u(rng), u(rng), u(rng)}, {u(rng), u(rng), u(rng)}, {u(rng), u(rng), u(rng)}};
+    const Triangle b{{u(rng) + shift, u(rng), u(rng)}, {u(rng) + shift, u(rng), u(rng)}, {u(rng) + shift, u(rng), u(rng)}};
+    if (trial % 50 == 7) a.v2 = a.v1;  // a sliver
+    const detail::PreparedTriangle pa = detail::prepare(a), pb = detail::prepare(b);
+    for (double d : {0.0, 0.2}) {
+      detail::TriangleIntersection x;
+      const bool sep = detail::separated_by_planes_else_intersect(pa, pb, d, x);
+      ASSERT_EQ(sep, detail::separated_by_planes(pa, pb, d)) << "trial " << trial;
+      if (sep) {
+        ++separated;
+        continue;
+      }
+      const detail::TriangleIntersection y = detail::intersect_triangles(pa, pb);
+      ASSERT_EQ(x.num_points, y.num_points) << "trial " << trial;
+      ASSERT_EQ(x.coplanar, y.coplanar) << "trial " << trial;
+      for (int i = 0; i < x.num_points; ++i) EXPECT_EQ(x.p[i], y.p[i]) << "trial " << trial;
+      x.num_points > 0 ? ++intersecting : ++neither;
+    }
+  }
+  std::printf("separated %d, intersecting %d, neither %d\n", separated, intersecting, neither);
+  EXPECT_GT(separated, 100);
+  EXPECT_GT(intersecting, 50);
+  EXPECT_GT(neither, 50);
+}
+
 TEST(CollisionTriangles, BoxSeparationWithSafetyDistance) {
   // Two unit cubes (half-extent 0.5), b shifted by 1.3 along x: gap 0.3.
   const Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
