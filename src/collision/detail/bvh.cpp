@@ -198,7 +198,7 @@ BoxPairAnswer box_pair_answer(const MeshGeometry& A, const MeshGeometry& B, cons
   // them either (it fails on overlap), so the triangles do.
   if (!boxes_apart(A, B, X_AB, 0)) return BoxPairAnswer::Unknown;
   // Disjoint, and a corner of one within d of the other: too close, without GJK (the usual
-  // case of a link's end near a wall; on rotating-cube 93 % of the box pairs that reach here).
+  // case of a link's end near a wall; on rotating-cube every pair that reaches here).
   if (box_corner_within(A, B, X_AB, d)) return BoxPairAnswer::TooClose;
   const MeshGeometry::BoxShape& a = *A.box;
   const MeshGeometry::BoxShape& b = *B.box;
