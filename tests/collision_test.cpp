@@ -209,7 +209,52 @@ TEST(CollisionTriangles, DistanceMatchesDenseSampling) {
       EXPECT_EQ(detail::triangles_farther_than(a, b, d * f), d > 0) << "trial " << trial << ", " << f << " d";
     for (double f : {1.01, 1.1, 2.0})
       EXPECT_FALSE(detail::triangles_farther_than(a, b, d * f + 1e-12)) << "trial " << trial << ", " << f << " d";
+    // triangles_within stops at the first pair within d: exactly triangle_distance ≤ d, also at
+    // the distance itself and one ulp below it.
+    const detail::PreparedTriangle qa = detail::prepare(a), qb = detail::prepare(b);
+    EXPECT_TRUE(detail::triangles_within(qa, qb, d)) << "trial " << trial;
+    if (d > 0) {
+      EXPECT_FALSE(detail::triangles_within(qa, qb, std::nextafter(d, 0.0))) << "trial " << trial;
+    }
+    EXPECT_EQ(detail::triangles_within(qa, qb, 0.5), d <= 0.5) << "trial " << trial;
   }
+}
+
+TEST(CollisionTriangles, PlaneTestAndIntersectionFromSharedDistances) {
+  // separated_by_planes_else_intersect (C_l's leaves) computes the two plane tests and the
+  // intersection from one set of signed distances: the same answers and the same points as
+  // separated_by_planes then intersect_triangles, on random pairs (a third intersecting, some
+  // with a degenerate triangle) and safety distances 0 and 0.2.
+  const uint64_t seed = 20261224;
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int separated = 0, intersecting = 0, neither = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const double shift = trial % 3 == 0 ? 0.2 : 1.2;
+    Triangle a{{u(rng), u(rng), u(rng)}, {u(rng), u(rng), u(rng)}, {u(rng), u(rng), u(rng)}};
+    const Triangle b{{u(rng) + shift, u(rng), u(rng)}, {u(rng) + shift, u(rng), u(rng)}, {u(rng) + shift, u(rng), u(rng)}};
+    if (trial % 50 == 7) a.v2 = a.v1;  // a sliver
+    const detail::PreparedTriangle pa = detail::prepare(a), pb = detail::prepare(b);
+    for (double d : {0.0, 0.2}) {
+      detail::TriangleIntersection x;
+      const bool sep = detail::separated_by_planes_else_intersect(pa, pb, d, x);
+      ASSERT_EQ(sep, detail::separated_by_planes(pa, pb, d)) << "trial " << trial;
+      if (sep) {
+        ++separated;
+        continue;
+      }
+      const detail::TriangleIntersection y = detail::intersect_triangles(pa, pb);
+      ASSERT_EQ(x.num_points, y.num_points) << "trial " << trial;
+      ASSERT_EQ(x.coplanar, y.coplanar) << "trial " << trial;
+      for (int i = 0; i < x.num_points; ++i) EXPECT_EQ(x.p[i], y.p[i]) << "trial " << trial;
+      x.num_points > 0 ? ++intersecting : ++neither;
+    }
+  }
+  std::printf("separated %d, intersecting %d, neither %d\n", separated, intersecting, neither);
+  EXPECT_GT(separated, 100);
+  EXPECT_GT(intersecting, 50);
+  EXPECT_GT(neither, 50);
 }
 
 TEST(CollisionTriangles, BoxSeparationWithSafetyDistance) {
@@ -326,7 +371,7 @@ TEST(CollisionWorld, BoxPairsAnswerAsTheirTriangles) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> size(0.02, 0.6), ud(0, 0.3), near(-1e-6, 1e-6);
   detail::TraversalScratch scratch;
-  int by_axes = 0, by_gjk = 0, too_close = 0, unknown = 0, inside_free = 0;
+  int by_axes = 0, by_gjk = 0, too_close = 0, too_close_by_corner = 0, unknown = 0, inside_free = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     // Every tenth pair: B a small cube inside A, its surface apart from A's (meshes are
     // surfaces: the triangles find such a pair free beyond d, which the solids' overlap must
@@ -361,17 +406,21 @@ TEST(CollisionWorld, BoxPairsAnswerAsTheirTriangles) {
     EXPECT_EQ(answer == detail::BoxPairAnswer::Free, triangles) << "trial " << trial << " d " << d;
     if (answer == detail::BoxPairAnswer::TooClose) {
       ++too_close;
+      if (detail::box_corner_within(*A, *B, X_AB, d)) ++too_close_by_corner;  // else by GJK's points
     } else {
       const Pose X_ab = A->box->X_BS.inverse() * X_AB * B->box->X_BS;
       detail::boxes_separated(X_ab.linear(), X_ab.translation(), A->box->half, B->box->half, d + 1e-12) ? ++by_axes
                                                                                                       : ++by_gjk;
     }
   }
-  std::printf("free by the axes %d, free by GJK %d, too close %d, left to the triangles %d; inside and free %d\n",
-              by_axes, by_gjk, too_close, unknown, inside_free);
+  std::printf("free by the axes %d, free by GJK %d, too close %d (by a corner %d), left to the triangles %d; "
+              "inside and free %d\n",
+              by_axes, by_gjk, too_close, too_close_by_corner, unknown, inside_free);
   EXPECT_GT(by_axes, 100);
   EXPECT_GT(by_gjk, 20);
   EXPECT_GT(too_close, 100);
+  EXPECT_GT(too_close_by_corner, 50);               // the corner certificate (box_corner_within)
+  EXPECT_GT(too_close - too_close_by_corner, 20);   // and GJK's points where no corner is near
   EXPECT_GT(unknown, 100);
   EXPECT_GT(inside_free, 100);
 }

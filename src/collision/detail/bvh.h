@@ -154,9 +154,10 @@ inline double box_gap(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b
 /// Pair-by-pair search nearest a point first: f(ia, ib, ta, tb) (prepared triangles in A's frame) for
 /// the triangle pairs of A and B whose boxes are at most `d` apart, A's triangles taken in
 /// `order_a` (increasing `bound_a`, a lower bound of what a pair with that triangle can give)
-/// until the bound reaches `limit`, and B's skipped where their placed box lies at least
-/// `limit` from the point p (in A's frame); f returns false to stop. `limit` is read for every
-/// pair, so f may lower it.
+/// until the bound reaches `limit`, and B's skipped where their placed box — or, when `limit`
+/// is finite at the start, the placed triangle itself, less 10⁻⁹ of the scale for rounding —
+/// lies at least `limit` from the point p (in A's frame); f returns false to stop. `limit` is
+/// read for every pair, so f may lower it.
 template <class F>
 void for_each_pair_nearest(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d,
                            const std::vector<int>& order_a, const std::vector<double>& bound_a, const Vec3& p,
@@ -176,6 +177,11 @@ bool boxes_apart(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB,
 /// (GJK's direction was tried too and cost more than the descents it spared on puma-trap.)
 bool convex_bounds_apart(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d);
 
+/// True if A and B are both boxes, d > 10⁻¹² m, and a corner of one box lies within
+/// d − 10⁻¹² m of the other box (B placed in A's frame by X_AB): a pair of points of the two
+/// solids closer than d, which with the solids shown disjoint is box_pair_answer's TooClose.
+bool box_corner_within(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d);
+
 /// What the exact distance of two boxes decides about "farther apart than d".
 enum class BoxPairAnswer { Free, TooClose, Unknown };
 
@@ -184,8 +190,10 @@ enum class BoxPairAnswer { Free, TooClose, Unknown };
 /// overlap, or when GJK fails (the caller then descends their trees). Certificates, not GJK's
 /// word: Free needs an axis along which the boxes' projections are more than d apart (the
 /// fifteen of the separating-axis test, then the direction between GJK's nearest points) — a
-/// lower bound on the distance; TooClose needs GJK's two points (in the boxes) closer than d
-/// and such an axis proving the solids disjoint. The distance of disjoint solids is that of
+/// lower bound on the distance; TooClose needs two points (in the boxes) closer than d — a
+/// corner of one and its nearest point of the other (box_corner_within), else GJK's — and
+/// such an axis proving the solids disjoint. Solids the fifteen axes do not show disjoint are
+/// Unknown without GJK. The distance of disjoint solids is that of
 /// their surfaces, which the triangle test measures; a margin of 10⁻¹² m either side of d
 /// leaves the rounding to the triangle test, so the answer is the triangle test's.
 BoxPairAnswer box_pair_answer(const MeshGeometry& A, const MeshGeometry& B, const Pose& X_AB, double d);
@@ -348,11 +356,20 @@ void for_each_pair_nearest(const MeshGeometry& A, const MeshGeometry& B, const P
   scratch.placed_boxes.resize(static_cast<size_t>(nb));
   scratch.placed_bounds.resize(static_cast<size_t>(nb));
   Eigen::AlignedBox3d all;  // of B's placed triangles
+  // A search with a finite limit (C_l's step 2b) skips most of B's triangles by their exact
+  // distance from p, which a wall's placed boxes bound loosely; the others only need the box.
+  const bool exact = limit < kInfinity;
+  const double rounding = 1e-9 * (1 + p.cwiseAbs().maxCoeff());
   for (int ib = 0; ib < nb; ++ib) {
     const size_t k = static_cast<size_t>(ib);
     scratch.placed[k] = prepare(placed_triangle(B, ib, R0, T0));
     scratch.placed_boxes[k] = triangle_box(scratch.placed[k].t);
     scratch.placed_bounds[k] = scratch.placed_boxes[k].exteriorDistance(p);
+    if (exact) {
+      Vec3 on_t;
+      scratch.placed_bounds[k] = std::max(scratch.placed_bounds[k],
+                                          std::sqrt(point_triangle_closest(p, scratch.placed[k], on_t)) - rounding);
+    }
     all.extend(scratch.placed_boxes[k]);
   }
   for (size_t n = 0; n < order_a.size(); ++n) {
