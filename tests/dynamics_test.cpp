@@ -8,6 +8,7 @@
 #include <random>
 
 #include "dynamics/dynamics.h"
+#include "kinematics/kinematics.h"
 #include "sample_robots.h"
 
 namespace {
@@ -200,6 +201,33 @@ TEST(Dynamics, BranchedRobotWithTiltedBaseAndProductsOfInertia) {
     inverse_dynamics(r, d, q, qd, qdd, Eigen::Vector3d(0, 0, -9.81));
     expect_close(d.tau, ktau, index, "tilted seed 99 trial " + std::to_string(trial));
   }
+}
+
+// Newton–Euler with the sines and cosines of forward_kinematics at the same q (what the torque
+// rating passes) gives bit for bit the torques it computes alone, on a branched robot with a
+// prismatic joint; sines and cosines of another robot are refused. Fails if the given values are
+// applied to the wrong joints or the prismatic joint takes them.
+TEST(Dynamics, SinesAndCosinesOfTheKinematicsGiveTheSameTorques) {
+  const RobotModel r = sample::branched_gripper_robot();
+  DynamicsData alone = make_dynamics_data(r), given = make_dynamics_data(r);
+  KinematicsData k = make_kinematics_data(r);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int nd = r.num_dofs();
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::VectorXd q(nd), qd(nd), qdd(nd);
+    for (int i = 0; i < nd; ++i) {
+      const Dof& dof = r.dofs[i];
+      const double lo = std::isfinite(dof.lower) ? dof.lower : -M_PI, hi = std::isfinite(dof.upper) ? dof.upper : M_PI;
+      q[i] = lo + (hi - lo) * (u(rng) + 1) / 2, qd[i] = 2 * u(rng), qdd[i] = 5 * u(rng);
+    }
+    forward_kinematics(r, q, k);
+    inverse_dynamics(r, alone, q, qd, qdd, Eigen::Vector3d(0, 0, -9.81));
+    inverse_dynamics(r, given, q, qd, qdd, Eigen::Vector3d(0, 0, -9.81), k.sin_theta, k.cos_theta);
+    for (int j = 0; j < r.num_joints(); ++j) EXPECT_EQ(alone.tau[j], given.tau[j]) << "joint " << j << " trial " << trial;
+  }
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nd), short_trig = Eigen::VectorXd::Zero(r.num_joints() - 1);
+  EXPECT_THROW(inverse_dynamics(r, given, zero, zero, zero, Eigen::Vector3d::Zero(), short_trig, short_trig), InputError);
 }
 
 TEST(Dynamics, PlanarArmHandComputedGravityTorque) {

@@ -43,8 +43,12 @@ DynamicsData make_dynamics_data(const RobotModel& robot) {
   return d;
 }
 
-void inverse_dynamics(const RobotModel& robot, DynamicsData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                      const Eigen::VectorXd& qdd, const Eigen::Vector3d& gravity_W) {
+namespace {
+
+/// Newton–Euler; `sin_theta` and `cos_theta`, if given, are the joints' sines and cosines at q.
+void newton_euler(const RobotModel& robot, DynamicsData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                  const Eigen::VectorXd& qdd, const Eigen::Vector3d& gravity_W, const Eigen::VectorXd* sin_theta,
+                  const Eigen::VectorXd* cos_theta) {
   const int nd = robot.num_dofs(), nj = robot.num_joints(), nl = robot.num_links();
   if (q.size() != nd || qd.size() != nd || qdd.size() != nd)
     throw InputError("inverse_dynamics: robot '" + robot.name + "' has " + std::to_string(nd) + " dimensions, got q, q̇, q̈ of sizes " +
@@ -69,7 +73,10 @@ void inverse_dynamics(const RobotModel& robot, DynamicsData& data, const Eigen::
     data.theta_dd[j] = thdd;
 
     Pose& X = data.X_PL[c];  // child link frame in the parent link frame: X_PJ · jE(υ)
-    apply_joint_motion(jt.type, jt.X_PJ, th, X);
+    if (sin_theta && jt.type == JointType::Revolute)
+      apply_revolute_motion(jt.X_PJ, (*sin_theta)[j], (*cos_theta)[j], X);  // υ_j as the kinematics had it
+    else
+      apply_joint_motion(jt.type, jt.X_PJ, th, X);
     const Eigen::Matrix3d Rt = X.linear().transpose();
     const Eigen::Vector3d& pv = X.translation();
 
@@ -118,6 +125,22 @@ void inverse_dynamics(const RobotModel& robot, DynamicsData& data, const Eigen::
     data.force[p] += f_in_parent;
     data.moment[p] += X.linear() * data.moment[c] + X.translation().cross(f_in_parent);
   }
+}
+
+}  // namespace
+
+void inverse_dynamics(const RobotModel& robot, DynamicsData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                      const Eigen::VectorXd& qdd, const Eigen::Vector3d& gravity_W) {
+  newton_euler(robot, data, q, qd, qdd, gravity_W, nullptr, nullptr);
+}
+
+void inverse_dynamics(const RobotModel& robot, DynamicsData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                      const Eigen::VectorXd& qdd, const Eigen::Vector3d& gravity_W, const Eigen::VectorXd& sin_theta,
+                      const Eigen::VectorXd& cos_theta) {
+  if (sin_theta.size() != robot.num_joints() || cos_theta.size() != robot.num_joints())
+    throw InputError("inverse_dynamics: robot '" + robot.name + "' has " + std::to_string(robot.num_joints()) +
+                     " joints, got " + std::to_string(sin_theta.size()) + " sines and " + std::to_string(cos_theta.size()) + " cosines");
+  newton_euler(robot, data, q, qd, qdd, gravity_W, &sin_theta, &cos_theta);
 }
 
 void add_efforts(const RobotModel& robot, const Eigen::Vector3d& gravity_W, SampledTrajectory& samples) {

@@ -35,6 +35,12 @@ DynamicsData make_dynamics_data(const RobotModel& robot);
 /// each joint must exert about/along its z axis. Throws InputError on wrong sizes.
 void inverse_dynamics(const RobotModel& robot, DynamicsData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                       const Eigen::VectorXd& qdd, const Eigen::Vector3d& gravity_W);
+/// The same, with sin υ_j and cos υ_j of every joint at this q given (KinematicsData::sin_theta,
+/// cos_theta of forward_kinematics at the same q; entries of prismatic joints unused): taken
+/// instead of computed again. The same result.
+void inverse_dynamics(const RobotModel& robot, DynamicsData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                      const Eigen::VectorXd& qdd, const Eigen::Vector3d& gravity_W, const Eigen::VectorXd& sin_theta,
+                      const Eigen::VectorXd& cos_theta);
 
 /// The effort of every joint at every sample (eq. 6.8 at each (q, q̇, q̈)): fills
 /// samples.effort, one vector of num_joints() values [N·m | N] per sample.

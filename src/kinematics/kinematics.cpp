@@ -42,12 +42,26 @@ void forward_kinematics(const RobotModel& robot, const Eigen::VectorXd& q, Kinem
   joint_values(robot, q, data.joint_values);
   if (static_cast<int>(data.X_WL.size()) != robot.num_links()) data.X_WL.resize(robot.num_links());
   if (static_cast<int>(data.X_WJ.size()) != robot.num_joints()) data.X_WJ.resize(robot.num_joints());
+  data.sin_theta.resize(robot.num_joints());
+  data.cos_theta.resize(robot.num_joints());
   data.X_WL[0] = robot.X_WB;
   for (int j : robot.topology.joint_order) {
     const Joint& jt = robot.joints[j];
     const Pose X_WJ = data.X_WL[jt.parent_link] * jt.X_PJ;
     data.X_WJ[j] = X_WJ;
-    apply_joint_motion(jt.type, X_WJ, data.joint_values[j], data.X_WL[jt.child_link]);
+    Pose& X_WL = data.X_WL[jt.child_link];
+    switch (jt.type) {
+      case JointType::Prismatic:
+        data.sin_theta[j] = 0, data.cos_theta[j] = 1;
+        apply_joint_motion(jt.type, X_WJ, data.joint_values[j], X_WL);
+        break;
+      case JointType::Revolute: {
+        const double v = data.joint_values[j], s = std::sin(v), c = std::cos(v);  // one sincos
+        data.sin_theta[j] = s, data.cos_theta[j] = c;
+        apply_revolute_motion(X_WJ, s, c, X_WL);
+        break;
+      }
+    }
   }
 }
 

@@ -14,6 +14,9 @@ struct KinematicsData {
   Eigen::VectorXd joint_values; ///< θ_j per joint [rad | m]
   std::vector<Pose> X_WL;       ///< pose of every link frame in the world
   std::vector<Pose> X_WJ;       ///< pose of every joint frame in the world (after the fixed origin, before the motion)
+  /// sin θ_j, cos θ_j per joint (revolute; 0 and 1 for prismatic): inverse_dynamics at the same
+  /// q takes them instead of computing them again (the torque rating does both per sample).
+  Eigen::VectorXd sin_theta, cos_theta;
 };
 KinematicsData make_kinematics_data(const RobotModel& robot);
 
@@ -33,26 +36,26 @@ void forward_kinematics(const RobotModel& robot, const Eigen::VectorXd& q, Kinem
 /// it: c, 0 − s, 0; 0 + s, c, 0; 0, 0, (1 − c) + c) forms each entry as the same two or one
 /// rounded products summed, plus products with exact zeros, and the translation plus R·0: so the
 /// same values, only the sign of an exact zero may differ (test
-/// `Kinematics.JointMotionEqualsTheGeneralProduct`).
-inline void apply_joint_motion(JointType type, const Pose& X_J, double value, Pose& X_L) {
+/// `Kinematics.JointMotionEqualsTheGeneralProduct`). apply_revolute_motion takes sin υ and cos υ.
+inline void apply_revolute_motion(const Pose& X_J, double s, double c, Pose& X_L) {
   const auto R = X_J.linear();
+  auto L = X_L.linear();
+  for (int i = 0; i < 3; ++i) {
+    const double x = R(i, 0), y = R(i, 1);
+    L(i, 0) = c * x + s * y;
+    L(i, 1) = c * y - s * x;
+    L(i, 2) = R(i, 2) * ((1 - c) + c);
+  }
+  X_L.translation() = X_J.translation();
+}
+
+inline void apply_joint_motion(JointType type, const Pose& X_J, double value, Pose& X_L) {
   switch (type) {
     case JointType::Prismatic:
-      X_L.linear() = R;
-      X_L.translation() = R.col(2) * value + X_J.translation();
+      X_L.linear() = X_J.linear();
+      X_L.translation() = X_J.linear().col(2) * value + X_J.translation();
       return;
-    case JointType::Revolute: {
-      const double s = std::sin(value), c = std::cos(value);
-      auto L = X_L.linear();
-      for (int i = 0; i < 3; ++i) {
-        const double x = R(i, 0), y = R(i, 1);
-        L(i, 0) = c * x + s * y;
-        L(i, 1) = c * y - s * x;
-        L(i, 2) = R(i, 2) * ((1 - c) + c);
-      }
-      X_L.translation() = X_J.translation();
-      return;
-    }
+    case JointType::Revolute: apply_revolute_motion(X_J, std::sin(value), std::cos(value), X_L); return;
   }
 }
 

@@ -48,8 +48,8 @@ struct Rater {
     return result.cut;
   }
 
-  /// State and placed reference points at time t.
-  void sample(double t, TrajectoryState& s, std::vector<LinkReferencePoints>& points) {
+  /// State, placed reference points and the joints' sines and cosines at time t.
+  void sample(double t, TrajectoryState& s, std::vector<LinkReferencePoints>& points, JointTrig& trig) {
     ++samples;
     T.evaluate(t, s);
     if (s.q.size() != robot.num_dofs() || s.qd.size() != robot.num_dofs() || s.qdd.size() != robot.num_dofs())
@@ -57,11 +57,17 @@ struct Rater {
                        std::to_string(robot.num_dofs()));
     forward_kinematics(robot, s.q, d.kinematics);
     place_reference_points(d.reference_points, d.kinematics.X_WL, points);
+    trig.sin_theta = d.kinematics.sin_theta;
+    trig.cos_theta = d.kinematics.cos_theta;
   }
 
-  /// Newton–Euler at one sample and the per-joint maxima of eq. 6.9.
-  void rate(const TrajectoryState& s) {
-    inverse_dynamics(robot, d.dynamics, s.q, s.qd, s.qdd, g);
+  /// Newton–Euler at one sample and the per-joint maxima of eq. 6.9; `trig`: the sample's
+  /// sines and cosines if sample() made it.
+  void rate(const TrajectoryState& s, const JointTrig* trig = nullptr) {
+    if (trig)
+      inverse_dynamics(robot, d.dynamics, s.q, s.qd, s.qdd, g, trig->sin_theta, trig->cos_theta);
+    else
+      inverse_dynamics(robot, d.dynamics, s.q, s.qd, s.qdd, g);
     ++result.evaluations;
     for (int j = 0; j < robot.num_joints(); ++j)
       result.joint_overload[j] = std::max(result.joint_overload[j], relative_overload(d.dynamics.tau[j], robot.joints[j].max_effort));
@@ -91,17 +97,18 @@ struct Rater {
   }
 
   void embedded(int depth, double ts, double tg, const std::vector<LinkReferencePoints>& Ps,
-                const std::vector<LinkReferencePoints>& Pg, const TrajectoryState& Sg) {
+                const std::vector<LinkReferencePoints>& Pg, const TrajectoryState& Sg, const JointTrig& Tg) {
     if (cut()) return;
     if (depth < kMaxDepth && max_reference_movement(Ps, Pg) > p) {
       const double tm = 0.5 * (ts + tg);
       TrajectoryState& Sm = d.level_state[depth];
       std::vector<LinkReferencePoints>& Pm = d.level_points[depth];
-      sample(tm, Sm, Pm);
-      embedded(depth + 1, ts, tm, Ps, Pm, Sm);
-      embedded(depth + 1, tm, tg, Pm, Pg, Sg);
+      JointTrig& Tm = d.level_trig[depth];
+      sample(tm, Sm, Pm, Tm);
+      embedded(depth + 1, ts, tm, Ps, Pm, Sm, Tm);
+      embedded(depth + 1, tm, tg, Pm, Pg, Sg, Tg);
     } else {
-      rate(Sg);
+      rate(Sg, &Tg);
     }
   }
 };
@@ -150,6 +157,7 @@ TorqueRatingData make_torque_rating_data(const RobotModel& robot) {
   d.kinematics = make_kinematics_data(robot);
   d.level_state.resize(kMaxDepth);
   d.level_points.resize(kMaxDepth);
+  d.level_trig.resize(kMaxDepth);
   return d;
 }
 
@@ -161,10 +169,10 @@ TorqueRating rate_torque_interval(const RobotModel& robot, TorqueRatingData& dat
   if (static_cast<int>(data.reference_points.size()) != robot.num_links()) data = make_torque_rating_data(robot);
   Rater r{robot, data, trajectory, precision, gravity_W, termination, {}};
   r.result.joint_overload = Eigen::VectorXd::Zero(robot.num_joints());
-  r.sample(t_s, data.end_state[0], data.end_points[0]);
-  r.rate(data.end_state[0]);
-  r.sample(t_g, data.end_state[1], data.end_points[1]);
-  r.embedded(0, t_s, t_g, data.end_points[0], data.end_points[1], data.end_state[1]);
+  r.sample(t_s, data.end_state[0], data.end_points[0], data.end_trig[0]);
+  r.rate(data.end_state[0], &data.end_trig[0]);
+  r.sample(t_g, data.end_state[1], data.end_points[1], data.end_trig[1]);
+  r.embedded(0, t_s, t_g, data.end_points[0], data.end_points[1], data.end_state[1], data.end_trig[1]);
   r.switching_times(t_s, t_g);
   r.result.rating = r.result.joint_overload.sum();
   return r.result;

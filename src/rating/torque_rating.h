@@ -50,6 +50,11 @@ struct TorqueRating {
 };
 
 /// Per-thread scratch for rate_torque, sized for one robot by make_torque_rating_data().
+/// sin υ_j, cos υ_j per joint at one configuration.
+struct JointTrig {
+  Eigen::VectorXd sin_theta, cos_theta;
+};
+
 struct TorqueRatingData {
   std::vector<LinkReferencePoints> reference_points; ///< of the robot, fixed
   DynamicsData dynamics;
@@ -61,6 +66,10 @@ struct TorqueRatingData {
   std::vector<std::vector<LinkReferencePoints>> level_points;
   std::array<TrajectoryState, 2> end_state;
   std::array<std::vector<LinkReferencePoints>, 2> end_points;
+  /// sin υ_j and cos υ_j at each level's and each end's state (KinematicsData::sin_theta,
+  /// cos_theta, as placed): the state's Newton–Euler takes them instead of computing them again.
+  std::vector<JointTrig> level_trig;
+  std::array<JointTrig, 2> end_trig;
   std::vector<double> switches;  ///< the interval's switching times (Trajectory::switching_times)
 };
 TorqueRatingData make_torque_rating_data(const RobotModel& robot);
