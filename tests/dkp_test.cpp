@@ -383,3 +383,75 @@ TEST(Dkp, EscapePassIsDeterministic) {
   expect_same_plan(a, b);
   EXPECT_EQ(a.statistics.escapes, b.statistics.escapes);
 }
+
+// --- Waiting among moving bodies (issue 15): time in the duplicate filter, stop-and-stay pieces ---
+
+namespace {
+
+/// A dead-end corridor 0.9 m wide (walls' faces at y = ±0.45, a back wall's face at x = −0.45)
+/// with the robot (radius 0.3 m) at rest at its closed end, (0, 0), and a disk of radius 0.3 m
+/// standing just ahead (centre x = 0.75, 0.15 m from the robot) that leaves southwards at
+/// 0.05 m/s: the way along the corridor is clear only after about 14 s. The robot has 0.15 m of
+/// play each way, so it must wait, not go.
+const char* kPasser = R"(
+  <obstacle name="back"><box size="0.2 1.2 1"/><pose x="-0.55" y="0" z="0.5"/></obstacle>
+  <obstacle name="north"><box size="6 0.2 1"/><pose x="2.5" y="0.55" z="0.5"/></obstacle>
+  <obstacle name="south"><box size="6 0.2 1"/><pose x="2.5" y="-0.55" z="0.5"/></obstacle>
+  <obstacle name="passer"><cylinder radius="0.3" length="1"/>
+    <formula x="0.75" y="-0.05*t" z="0.5"><max_speed translational="0.05" rotational="0"/></formula></obstacle>)";
+
+Scene passer_scene() { return disk_scene(kPasser, R"(<start t="0" q="0 0"/>)", R"(<goal t="40" q="4 0"/>)"); }
+
+/// DKP as it was before waiting: no time in the duplicate key, no stop-and-stay pieces.
+DkpParameters without_waiting(DkpParameters p) {
+  p.time_resolution = kInfinity;
+  p.wait_durations.clear();
+  return p;
+}
+
+}  // namespace
+
+// The robot must wait for the disk to pass: with the waits the paper's pass solves it, arriving
+// after the corridor clears, sound between samples; without them the same pass cannot.
+TEST(Dkp, WaitsForAMovingBodyToPass) {
+  const Scene scene = passer_scene();
+  DkpOptions o;
+  o.parameters = dkp_parameters(DkpMode::Optimal);
+  o.parameters.fallback = false;  // the paper's pass alone, 500 propagations: a counted budget
+  o.precision = scene.parameters.precision;
+  const DkpResult with = plan_dkp(scene, 0, o);
+  ASSERT_EQ(with.status, DkpStatus::Solved) << with.message;
+  EXPECT_GT(with.statistics.waits, 0);
+  EXPECT_GT(with.arrival, 10.0);  // the disk still blocks the corridor at 10 s
+  expect_sound(scene, with, {4, 0});
+
+  o.parameters = without_waiting(o.parameters);
+  const DkpResult without = plan_dkp(scene, 0, o);
+  EXPECT_NE(without.status, DkpStatus::Solved) << without.message;
+  EXPECT_EQ(without.statistics.waits, 0);
+}
+
+TEST(Dkp, WaitingIsDeterministic) {
+  const Scene scene = passer_scene();
+  DkpOptions o;
+  o.parameters = dkp_parameters(DkpMode::Optimal);
+  o.parameters.fallback = false;
+  o.precision = scene.parameters.precision;
+  expect_same_plan(plan_dkp(scene, 0, o), plan_dkp(scene, 0, o));
+}
+
+// In a static world neither time nor the stop-and-stay pieces enter: the same plan, bit for bit,
+// with and without them (the pocket, through the paper's pass, the fallback and the shortcut).
+TEST(Dkp, StaticWorldIgnoresWaiting) {
+  const Scene scene = disk_scene(kPocket, R"(<start t="0" q="-0.5 0" velocity="0.8 0"/>)", R"(<goal t="30" q="3 0"/>)");
+  DkpOptions o;
+  o.parameters = dkp_parameters(DkpMode::Optimal);
+  o.precision = scene.parameters.precision;
+  const DkpResult with = plan_dkp(scene, 0, o);
+  o.parameters = without_waiting(o.parameters);
+  const DkpResult without = plan_dkp(scene, 0, o);
+  EXPECT_EQ(with.status, DkpStatus::Solved) << with.message;
+  EXPECT_EQ(with.statistics.waits, 0);
+  expect_same_plan(with, without);
+  EXPECT_EQ(with.statistics.duplicates, without.statistics.duplicates);
+}

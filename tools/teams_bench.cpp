@@ -223,6 +223,9 @@ struct Options {
   /// budgets, DkpParameters::max_iterations propagations (then the fallback's and the escape's).
   long long plan_iterations = 100;
   int dkp_iterations = DkpParameters{}.max_iterations;
+  /// DKP among moving bodies: time in the duplicate filter and the "stop and stay" pieces
+  /// (DkpParameters::time_resolution, wait_durations); off: DKP as it was before them (the A/B).
+  bool dkp_wait = true;
   /// Which of the four strategies run (indices into kStrategies; --strategies): all by default.
   std::vector<int> strategies{3, 0, 1, 2};
   /// [s] wall per plan of a second look at each failed constrained search: its best order planned
@@ -245,6 +248,7 @@ TeamOptions team_options(const Scene& s, TeamRule rule, const Options& bench) {
   o.initial = bench.initial;
   o.dkp = dkp_parameters(s.parameters.dkp_mode);
   o.dkp.max_iterations = bench.dkp_iterations;
+  if (!bench.dkp_wait) o.dkp.time_resolution = kInfinity, o.dkp.wait_durations.clear();
   return o;
 }
 
@@ -471,6 +475,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--dkp-iterations", o.dkp_iterations, "DKP: propagations of the paper's pass (DkpParameters::max_iterations)")
       ->capture_default_str();
+  app.add_option("--dkp-wait", o.dkp_wait,
+                 "DKP: 1 waits among moving bodies (time in the duplicate filter, stop-and-stay pieces), 0 does not")
+      ->capture_default_str();
   app.add_option("--seed", o.seed, "of the instances and searches")->capture_default_str();
   app.add_option("--diagnose-time-limit", o.diagnose_time_limit,
                  "[s] wall per plan: each failed constrained search's best order planned again with it (stderr)");
@@ -595,7 +602,8 @@ int main(int argc, char** argv) {
     // The report so far (--markdown is rewritten after every cell, so that a run stopped early
     // keeps what it measured), and at the end on stdout.
     auto report = [&](std::ostream& out) {
-    out << "planner " << (o.planner == PlannerKind::Dkp ? "dkp (" + std::to_string(o.dkp_iterations) + " propagations, then its fallback and escape passes)"
+    out << "planner " << (o.planner == PlannerKind::Dkp ? "dkp (" + std::to_string(o.dkp_iterations) + " propagations, then its fallback and escape passes; " +
+                                                               (o.dkp_wait ? "waits" : "no waits") + ")"
                                                          : "base_points (max_iterations " + std::to_string(o.plan_iterations) + ")")
         << ", wall cap per plan " << o.plan_time_limit << " s, goal times " << o.goal_rule.factor << "·d/v + " << o.goal_rule.slack << " s ("
         << (o.goal_rule.common ? "the team's latest for every robot" : "each robot its own") << "), instances per cell: " << o.instances << ", maxTries = " << o.max_tries << ", maxFlips = " << o.max_flips

@@ -49,6 +49,17 @@ struct DkpParameters {
   int trigger = 4;             ///< backtracks at one node before it is removed too (IV-D)
   double position_resolution = 0.25;  ///< [m] duplicate filter on endpoints (IV-A)
   double speed_resolution = 0.25;      ///< [m/s] duplicate filter on end velocities (IV-A)
+  /// Among moving obstacles (any obstacle or moving body not static) only: [s] the duplicate
+  /// filter also keys on the end time, so that a node at rest where an earlier one rested is
+  /// kept (a robot that waits for another to pass, issue 15); in a static world time is not in
+  /// the key and the paper's filter is unchanged.
+  double time_resolution = 0.5;
+  /// Among moving obstacles only: the "stop and stay" pieces (tvplan's, issue 15): from a node
+  /// at rest, a piece resting in place for each of these durations [s]; from a moving node, the
+  /// piece braking at A+ straight to rest. Each is admissible in E and proven free by the exact
+  /// collision test like every other piece; those longer than the longest of `durations` are
+  /// skipped (E is built up to it). Empty: neither (the paper's propagation alone).
+  std::vector<double> wait_durations{0.5, 1, 2};
 
   // tvplan's additions beyond the paper (issue 16); false / 0 gives the paper's method alone.
   /// When the paper's pass ends with its tree died out (Exhausted) or at max_iterations, search
@@ -149,6 +160,7 @@ struct DkpStatistics {
   long long point_tests = 0;   ///< accelerations tested against all constraints
   int shortcuts = 0;           ///< rounds of the shortcut that made the solution earlier
   int escapes = 0;             ///< escape pass: the start's escapes proven free (DkpParameters::escape)
+  long long waits = 0;         ///< "stop and stay" children added (DkpParameters::wait_durations)
   double wall_seconds = 0;     ///< [s]
 };
 

@@ -74,6 +74,10 @@ double time_to_go(double d, double u, double A, double S, bool stop) {
   return t + (S - u) / A + S / A + (d - (S * S - u * u) / (2 * A) - S * S / (2 * A)) / S;
 }
 
+/// The duplicate filter's cell (IV-A): quantised end position and velocity, and among moving
+/// obstacles the quantised end time (DkpParameters::time_resolution; else 0).
+using DuplicateKey = std::array<long long, 5>;
+
 struct Node {
   int parent = -1;
   std::vector<QuadraticPiece> pieces;  ///< from the parent's end (a goal node may have two); root: none
@@ -87,11 +91,11 @@ struct Node {
   std::vector<int> children;
   size_t next_child = 0;
   bool propagated = false;
-  std::array<long long, 4> key{};
+  DuplicateKey key{};
 };
 
 struct KeyHash {
-  size_t operator()(const std::array<long long, 4>& k) const {
+  size_t operator()(const DuplicateKey& k) const {
     size_t h = 1469598103934665603ull;
     for (long long x : k) h = (h ^ static_cast<size_t>(x)) * 1099511628211ull;
     return h;
@@ -122,6 +126,8 @@ class Search {
     if (P_.durations.empty()) throw InputError("DKP: no subtrajectory durations");
     max_duration_ = *std::max_element(P_.durations.begin(), P_.durations.end());
     iteration_limit_ = P_.max_iterations;
+    time_varying_ = std::any_of(world_.obstacles.begin(), world_.obstacles.end(),
+                                [](const Obstacle* o) { return !o->is_static(); });
   }
 
   DkpResult run() {
@@ -275,10 +281,11 @@ class Search {
     return time_to_go(d, u, planar_.max_acceleration, planar_.max_speed, stop);
   }
 
-  std::array<long long, 4> key_of(const NodeState& s) const {
+  DuplicateKey key_of(const NodeState& s) const {
     auto q = [](double x, double r) { return static_cast<long long>(std::floor(x / r)); };
     return {q(s.p0.x(), P_.position_resolution), q(s.p0.y(), P_.position_resolution),
-            q(s.v0.x(), P_.speed_resolution), q(s.v0.y(), P_.speed_resolution)};
+            q(s.v0.x(), P_.speed_resolution), q(s.v0.y(), P_.speed_resolution),
+            time_varying_ ? q(s.t0, P_.time_resolution) : 0};
   }
 
   /// Adds a child of n made of `pieces`; returns its index or −1 if the duplicate filter drops it
@@ -357,8 +364,31 @@ class Search {
       }
     }
     if (!task_.goal_velocity_free) arrivals(n, s, c, virtuals, children);
+    if (time_varying_) stop_and_stay(n, s, c, children);
     stats_.point_tests += c.point_tests;
     return children;
+  }
+
+  /// The "stop and stay" pieces among moving obstacles (DkpParameters::wait_durations, issue
+  /// 15): the paper's propagation always aims at the goal and its filter keeps one node per
+  /// cell, so a robot that must let another pass (seed 001, section 2.2: in a room, or where it
+  /// is) had no motion that does. From a node at rest: a = 0 for each wait duration; from a
+  /// moving node: a = −A+·v0/|v0| for |v0|/A+, to rest. Admissible in E (the moving polygons at
+  /// the instants) and, like every child, proven free by the exact test before it grows (check).
+  void stop_and_stay(int n, const NodeState& s, const Constraints& c, std::vector<int>& children) {
+    const double A = planar_.max_acceleration, speed = s.v0.norm();
+    auto add = [&](double T, const Eigen::Vector2d& a) {
+      if (!(T > 0) || T > max_duration_ + 1e-9 || s.t0 + T > task_.t_goal + 1e-9 || !admissible(c, T, a)) return;
+      if (int k = add_child(n, {QuadraticPiece{s.t0, T, s.p0, s.v0, a}}, false); k >= 0) {
+        children.push_back(k);
+        ++stats_.waits;
+      }
+    };
+    if (speed <= 1e-9) {  // at rest (a stop piece ends within rounding of v = 0)
+      for (double T : P_.wait_durations) add(T, Eigen::Vector2d::Zero());
+    } else if (!P_.wait_durations.empty() && std::isfinite(A) && A > 0) {
+      add(speed / A, -A / speed * s.v0);
+    }
   }
 
   /// Two subtrajectories T1, T2 from s that end at the goal with the goal velocity: linear in
@@ -665,11 +695,12 @@ class Search {
   CollisionWorld collision_;
   CollisionRatingData data_;
   std::vector<Node> nodes_;
-  std::unordered_map<std::array<long long, 4>, double, KeyHash> seen_;
+  std::unordered_map<DuplicateKey, double, KeyHash> seen_;
   Eigen::Vector2d goal_, goal_velocity_;
   double goal_rest_blocked_ = -kInfinity;  ///< [s] arrivals up to this cannot rest at the goal (goal_rest_free)
   double max_duration_ = 0;
   int iteration_limit_ = 0;
+  bool time_varying_ = false;  ///< an obstacle or moving body moves: time in the duplicate key, stop-and-stay pieces
   std::optional<Wavefront> wavefront_;  ///< the fallback pass only
   DkpStatistics stats_;
 };
