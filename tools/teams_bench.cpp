@@ -226,6 +226,7 @@ struct Options {
   /// DKP among moving bodies: time in the duplicate filter and the "stop and stay" pieces
   /// (DkpParameters::time_resolution, wait_durations); off: DKP as it was before them (the A/B).
   bool dkp_wait = true;
+  int dkp_directions = -1;  ///< DkpParameters::directions (−1: the mode's default)
   /// Which of the four strategies run (indices into kStrategies; --strategies): all by default.
   std::vector<int> strategies{3, 0, 1, 2};
   /// [s] wall per plan of a second look at each failed constrained search: its best order planned
@@ -248,8 +249,29 @@ TeamOptions team_options(const Scene& s, TeamRule rule, const Options& bench) {
   o.initial = bench.initial;
   o.dkp = dkp_parameters(s.parameters.dkp_mode);
   o.dkp.max_iterations = bench.dkp_iterations;
+  if (bench.dkp_directions >= 0) o.dkp.directions = bench.dkp_directions;
   if (!bench.dkp_wait) o.dkp.time_resolution = kInfinity, o.dkp.wait_durations.clear();
   return o;
+}
+
+/// Where a failed search's best order stopped: how many members it solved, the first member
+/// not solved (its task, status and message, the plan's CPU), for the progress log.
+std::string first_failure(const TeamProblem& problem, const TeamSolution& best) {
+  int solved = 0;
+  std::string first;
+  for (int m : best.order) {
+    const MemberPlan& p = best.plans[static_cast<size_t>(m)];
+    if (p.solution && p.solution->solved()) {
+      ++solved;
+    } else if (p.solution && first.empty()) {
+      const Task& task = problem.scene->tasks[static_cast<size_t>(problem.tasks[static_cast<size_t>(m)])];
+      first = "task '" + task.name + "' (" + std::to_string(solved + 1) + "th in its order): " +
+              to_string(p.solution->plan.status) + ", " + p.solution->plan.message + ", " +
+              bench::fixed(p.solution->plan_cpu_seconds, 2) + " s CPU";
+    }
+  }
+  return std::to_string(solved) + " of " + std::to_string(best.order.size()) + " members solved in its best order" +
+         (first.empty() ? "" : "; first not solved: " + first);
 }
 
 /// Every solved team checked again at a finer precision (verify_team).
@@ -317,6 +339,7 @@ void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t
                 << (t.solved() ? " (team solved)" : t.all_planned_solved ? " (team verification fails)" : ", then " + why)
                 << ", " << fmt(cpu_now() - c1, 1) << " s CPU\n";
     }
+    if (k == 3 && !r.found) std::cerr << "bench-teams: constrained search failed: " << first_failure(problem, r.best) << "\n";
     if (k == 3) {
       for (const auto& [key, plan] : cache.plans()) {
         run.plan_cpu.push_back(plan.solution->plan_cpu_seconds);
@@ -478,6 +501,8 @@ int main(int argc, char** argv) {
   app.add_option("--dkp-wait", o.dkp_wait,
                  "DKP: 1 waits among moving bodies (time in the duplicate filter, stop-and-stay pieces), 0 does not")
       ->capture_default_str();
+  app.add_option("--dkp-directions", o.dkp_directions,
+                 "DKP: extra targets per duration, A+ in evenly spread directions (DkpParameters::directions; -1: default)");
   app.add_option("--seed", o.seed, "of the instances and searches")->capture_default_str();
   app.add_option("--diagnose-time-limit", o.diagnose_time_limit,
                  "[s] wall per plan: each failed constrained search's best order planned again with it (stderr)");
