@@ -411,8 +411,9 @@ DkpParameters without_waiting(DkpParameters p) {
 
 }  // namespace
 
-// The robot must wait for the disk to pass: with the waits the paper's pass solves it, arriving
-// after the corridor clears, sound between samples; without them the same pass cannot.
+// The robot must wait for the disk to pass: the paper's pass cannot, the waiting pass (the same
+// pass with waits) solves it, arriving after the corridor clears, sound between samples;
+// without waits (wait_durations empty) it stays unsolved.
 TEST(Dkp, WaitsForAMovingBodyToPass) {
   const Scene scene = passer_scene();
   DkpOptions o;
@@ -421,6 +422,8 @@ TEST(Dkp, WaitsForAMovingBodyToPass) {
   o.precision = scene.parameters.precision;
   const DkpResult with = plan_dkp(scene, 0, o);
   ASSERT_EQ(with.status, DkpStatus::Solved) << with.message;
+  EXPECT_EQ(with.pass, 4);
+  EXPECT_NE(with.paper_status, DkpStatus::Solved);
   EXPECT_GT(with.statistics.waits, 0);
   EXPECT_GT(with.arrival, 10.0);  // the disk still blocks the corridor at 10 s
   expect_sound(scene, with, {4, 0});

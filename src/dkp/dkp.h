@@ -49,16 +49,17 @@ struct DkpParameters {
   int trigger = 4;             ///< backtracks at one node before it is removed too (IV-D)
   double position_resolution = 0.25;  ///< [m] duplicate filter on endpoints (IV-A)
   double speed_resolution = 0.25;      ///< [m/s] duplicate filter on end velocities (IV-A)
-  /// Among moving obstacles (any obstacle or moving body not static) only: [s] the duplicate
-  /// filter also keys on the end time, so that a node at rest where an earlier one rested is
-  /// kept (a robot that waits for another to pass, issue 15); in a static world time is not in
-  /// the key and the paper's filter is unchanged.
+  /// The waiting pass (tvplan's, issue 15): among moving obstacles (any obstacle or moving body
+  /// not static), once every other pass has failed, the paper's pass again from the start
+  /// (max_iterations more propagations) with the end time in the duplicate key, quantised by
+  /// time_resolution [s], so that a node at rest where an earlier one rested is kept (a robot
+  /// that waits for another to pass), and with the "stop and stay" pieces: from a node at rest,
+  /// a piece resting in place for each of wait_durations [s]; from a moving node, the piece
+  /// braking at A+ straight to rest. Each is admissible in E and proven free by the exact
+  /// collision test like every other piece; waits longer than the longest of `durations` are
+  /// skipped (E is built up to it). wait_durations empty: no waiting pass. A static world never
+  /// has one: its plans are the paper's passes alone.
   double time_resolution = 0.5;
-  /// Among moving obstacles only: the "stop and stay" pieces (tvplan's, issue 15): from a node
-  /// at rest, a piece resting in place for each of these durations [s]; from a moving node, the
-  /// piece braking at A+ straight to rest. Each is admissible in E and proven free by the exact
-  /// collision test like every other piece; those longer than the longest of `durations` are
-  /// skipped (E is built up to it). Empty: neither (the paper's propagation alone).
   std::vector<double> wait_durations{0.5, 1, 2};
 
   // tvplan's additions beyond the paper (issue 16); false / 0 gives the paper's method alone.
@@ -173,7 +174,7 @@ struct DkpResult {
   PlanarRobot robot;
   /// The paper's pass alone (DkpParameters::fallback and shortcut are tvplan's): its outcome and,
   /// if it solved, its arrival before the shortcut [s]. `pass` says which pass solved: 1 the
-  /// paper's, 2 the wavefront fallback, 3 the escape pass (0: not solved).
+  /// paper's, 2 the wavefront fallback, 3 the escape pass, 4 the waiting pass (0: not solved).
   DkpStatus paper_status = DkpStatus::Exhausted;
   double paper_arrival = 0;
   int pass = 0;

@@ -153,6 +153,10 @@ class Search {
         goal = escape(r);
         if (goal >= 0) r.pass = 3;
       }
+      if (failed() && time_varying_ && !P_.wait_durations.empty()) {
+        goal = waiting(r);
+        if (goal >= 0) r.pass = 4;
+      }
       if (goal >= 0) {
         r.status = DkpStatus::Solved;
         for (int n = goal; n > 0; n = nodes_[static_cast<size_t>(n)].parent) {
@@ -165,6 +169,7 @@ class Search {
         std::ostringstream m;
         m << "reached the goal at t = " << r.arrival << " s in " << r.pieces.size() << " subtrajectories";
         if (r.pass == 2) m << " (by the wavefront fallback: the paper's pass " << to_string(r.paper_status) << ")";
+        if (r.pass == 4) m << " (by the waiting pass: the paper's pass " << to_string(r.paper_status) << ")";
         if (r.pass == 3)
           m << " (by the escape pass, " << stats_.escapes << " escapes free: the paper's pass and the fallback "
             << to_string(r.paper_status) << ")";
@@ -285,7 +290,7 @@ class Search {
     auto q = [](double x, double r) { return static_cast<long long>(std::floor(x / r)); };
     return {q(s.p0.x(), P_.position_resolution), q(s.p0.y(), P_.position_resolution),
             q(s.v0.x(), P_.speed_resolution), q(s.v0.y(), P_.speed_resolution),
-            time_varying_ ? q(s.t0, P_.time_resolution) : 0};
+            waits_ ? q(s.t0, P_.time_resolution) : 0};
   }
 
   /// Adds a child of n made of `pieces`; returns its index or −1 if the duplicate filter drops it
@@ -364,7 +369,7 @@ class Search {
       }
     }
     if (!task_.goal_velocity_free) arrivals(n, s, c, virtuals, children);
-    if (time_varying_) stop_and_stay(n, s, c, children);
+    if (waits_) stop_and_stay(n, s, c, children);
     stats_.point_tests += c.point_tests;
     return children;
   }
@@ -553,6 +558,22 @@ class Search {
     return best_first(r, seeds);
   }
 
+  /// The waiting pass (tvplan's, issue 15; DkpParameters::time_resolution, wait_durations), last,
+  /// among moving obstacles only: the paper's pass again from the start, with its own parameters
+  /// and max_iterations more propagations, time in the duplicate key and the stop-and-stay
+  /// pieces. Last, so that every plan the other passes find is found as before; waiting widens
+  /// the tree by the time axis, which the earlier passes cannot afford (measured on rooms-4:
+  /// with waits in every pass, single orders solved fewer teams).
+  int waiting(DkpResult& r) {
+    P_ = o_.parameters;
+    max_duration_ = *std::max_element(P_.durations.begin(), P_.durations.end());
+    wavefront_.reset();
+    restart_tree();
+    iteration_limit_ = stats_.iterations + P_.max_iterations;
+    waits_ = true;
+    return P_.mode == DkpMode::Backtracking ? backtracking(r) : best_first(r);
+  }
+
   /// One "accelerate, then coast" motion from a state to a target position (see shortcut()).
   struct Direct {
     double arrival = kInfinity;
@@ -700,7 +721,8 @@ class Search {
   double goal_rest_blocked_ = -kInfinity;  ///< [s] arrivals up to this cannot rest at the goal (goal_rest_free)
   double max_duration_ = 0;
   int iteration_limit_ = 0;
-  bool time_varying_ = false;  ///< an obstacle or moving body moves: time in the duplicate key, stop-and-stay pieces
+  bool time_varying_ = false;  ///< an obstacle or moving body moves (the waiting pass may run)
+  bool waits_ = false;         ///< the waiting pass: time in the duplicate key, stop-and-stay pieces
   std::optional<Wavefront> wavefront_;  ///< the fallback pass only
   DkpStatistics stats_;
 };
