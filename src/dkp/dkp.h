@@ -49,6 +49,18 @@ struct DkpParameters {
   int trigger = 4;             ///< backtracks at one node before it is removed too (IV-D)
   double position_resolution = 0.25;  ///< [m] duplicate filter on endpoints (IV-A)
   double speed_resolution = 0.25;      ///< [m/s] duplicate filter on end velocities (IV-A)
+  /// The waiting pass (tvplan's, issue 15): among moving obstacles (any obstacle or moving body
+  /// not static), once every other pass has failed, the paper's pass again from the start
+  /// (max_iterations more propagations) with the end time in the duplicate key, quantised by
+  /// time_resolution [s], so that a node at rest where an earlier one rested is kept (a robot
+  /// that waits for another to pass), and with the "stop and stay" pieces: from a node at rest,
+  /// a piece resting in place for each of wait_durations [s]; from a moving node, the piece
+  /// braking at A+ straight to rest. Each is admissible in E and proven free by the exact
+  /// collision test like every other piece; waits longer than the longest of `durations` are
+  /// skipped (E is built up to it). wait_durations empty: no waiting pass. A static world never
+  /// has one: its plans are the paper's passes alone.
+  double time_resolution = 0.5;
+  std::vector<double> wait_durations{0.5, 1, 2};
 
   // tvplan's additions beyond the paper (issue 16); false / 0 gives the paper's method alone.
   /// When the paper's pass ends with its tree died out (Exhausted) or at max_iterations, search
@@ -149,6 +161,7 @@ struct DkpStatistics {
   long long point_tests = 0;   ///< accelerations tested against all constraints
   int shortcuts = 0;           ///< rounds of the shortcut that made the solution earlier
   int escapes = 0;             ///< escape pass: the start's escapes proven free (DkpParameters::escape)
+  long long waits = 0;         ///< "stop and stay" children added (DkpParameters::wait_durations)
   double wall_seconds = 0;     ///< [s]
 };
 
@@ -161,7 +174,7 @@ struct DkpResult {
   PlanarRobot robot;
   /// The paper's pass alone (DkpParameters::fallback and shortcut are tvplan's): its outcome and,
   /// if it solved, its arrival before the shortcut [s]. `pass` says which pass solved: 1 the
-  /// paper's, 2 the wavefront fallback, 3 the escape pass (0: not solved).
+  /// paper's, 2 the wavefront fallback, 3 the escape pass, 4 the waiting pass (0: not solved).
   DkpStatus paper_status = DkpStatus::Exhausted;
   double paper_arrival = 0;
   int pass = 0;

@@ -74,6 +74,10 @@ double time_to_go(double d, double u, double A, double S, bool stop) {
   return t + (S - u) / A + S / A + (d - (S * S - u * u) / (2 * A) - S * S / (2 * A)) / S;
 }
 
+/// The duplicate filter's cell (IV-A): quantised end position and velocity, and among moving
+/// obstacles the quantised end time (DkpParameters::time_resolution; else 0).
+using DuplicateKey = std::array<long long, 5>;
+
 struct Node {
   int parent = -1;
   std::vector<QuadraticPiece> pieces;  ///< from the parent's end (a goal node may have two); root: none
@@ -87,11 +91,11 @@ struct Node {
   std::vector<int> children;
   size_t next_child = 0;
   bool propagated = false;
-  std::array<long long, 4> key{};
+  DuplicateKey key{};
 };
 
 struct KeyHash {
-  size_t operator()(const std::array<long long, 4>& k) const {
+  size_t operator()(const DuplicateKey& k) const {
     size_t h = 1469598103934665603ull;
     for (long long x : k) h = (h ^ static_cast<size_t>(x)) * 1099511628211ull;
     return h;
@@ -122,6 +126,8 @@ class Search {
     if (P_.durations.empty()) throw InputError("DKP: no subtrajectory durations");
     max_duration_ = *std::max_element(P_.durations.begin(), P_.durations.end());
     iteration_limit_ = P_.max_iterations;
+    time_varying_ = std::any_of(world_.obstacles.begin(), world_.obstacles.end(),
+                                [](const Obstacle* o) { return !o->is_static(); });
   }
 
   DkpResult run() {
@@ -147,6 +153,10 @@ class Search {
         goal = escape(r);
         if (goal >= 0) r.pass = 3;
       }
+      if (failed() && time_varying_ && !P_.wait_durations.empty()) {
+        goal = waiting(r);
+        if (goal >= 0) r.pass = 4;
+      }
       if (goal >= 0) {
         r.status = DkpStatus::Solved;
         for (int n = goal; n > 0; n = nodes_[static_cast<size_t>(n)].parent) {
@@ -159,6 +169,7 @@ class Search {
         std::ostringstream m;
         m << "reached the goal at t = " << r.arrival << " s in " << r.pieces.size() << " subtrajectories";
         if (r.pass == 2) m << " (by the wavefront fallback: the paper's pass " << to_string(r.paper_status) << ")";
+        if (r.pass == 4) m << " (by the waiting pass: the paper's pass " << to_string(r.paper_status) << ")";
         if (r.pass == 3)
           m << " (by the escape pass, " << stats_.escapes << " escapes free: the paper's pass and the fallback "
             << to_string(r.paper_status) << ")";
@@ -275,10 +286,11 @@ class Search {
     return time_to_go(d, u, planar_.max_acceleration, planar_.max_speed, stop);
   }
 
-  std::array<long long, 4> key_of(const NodeState& s) const {
+  DuplicateKey key_of(const NodeState& s) const {
     auto q = [](double x, double r) { return static_cast<long long>(std::floor(x / r)); };
     return {q(s.p0.x(), P_.position_resolution), q(s.p0.y(), P_.position_resolution),
-            q(s.v0.x(), P_.speed_resolution), q(s.v0.y(), P_.speed_resolution)};
+            q(s.v0.x(), P_.speed_resolution), q(s.v0.y(), P_.speed_resolution),
+            waits_ ? q(s.t0, P_.time_resolution) : 0};
   }
 
   /// Adds a child of n made of `pieces`; returns its index or −1 if the duplicate filter drops it
@@ -357,8 +369,31 @@ class Search {
       }
     }
     if (!task_.goal_velocity_free) arrivals(n, s, c, virtuals, children);
+    if (waits_) stop_and_stay(n, s, c, children);
     stats_.point_tests += c.point_tests;
     return children;
+  }
+
+  /// The "stop and stay" pieces among moving obstacles (DkpParameters::wait_durations, issue
+  /// 15): the paper's propagation always aims at the goal and its filter keeps one node per
+  /// cell, so a robot that must let another pass (seed 001, section 2.2: in a room, or where it
+  /// is) had no motion that does. From a node at rest: a = 0 for each wait duration; from a
+  /// moving node: a = −A+·v0/|v0| for |v0|/A+, to rest. Admissible in E (the moving polygons at
+  /// the instants) and, like every child, proven free by the exact test before it grows (check).
+  void stop_and_stay(int n, const NodeState& s, const Constraints& c, std::vector<int>& children) {
+    const double A = planar_.max_acceleration, speed = s.v0.norm();
+    auto add = [&](double T, const Eigen::Vector2d& a) {
+      if (!(T > 0) || T > max_duration_ + 1e-9 || s.t0 + T > task_.t_goal + 1e-9 || !admissible(c, T, a)) return;
+      if (int k = add_child(n, {QuadraticPiece{s.t0, T, s.p0, s.v0, a}}, false); k >= 0) {
+        children.push_back(k);
+        ++stats_.waits;
+      }
+    };
+    if (speed <= 1e-9) {  // at rest (a stop piece ends within rounding of v = 0)
+      for (double T : P_.wait_durations) add(T, Eigen::Vector2d::Zero());
+    } else if (!P_.wait_durations.empty() && std::isfinite(A) && A > 0) {
+      add(speed / A, -A / speed * s.v0);
+    }
   }
 
   /// Two subtrajectories T1, T2 from s that end at the goal with the goal velocity: linear in
@@ -523,6 +558,22 @@ class Search {
     return best_first(r, seeds);
   }
 
+  /// The waiting pass (tvplan's, issue 15; DkpParameters::time_resolution, wait_durations), last,
+  /// among moving obstacles only: the paper's pass again from the start, with its own parameters
+  /// and max_iterations more propagations, time in the duplicate key and the stop-and-stay
+  /// pieces. Last, so that every plan the other passes find is found as before; waiting widens
+  /// the tree by the time axis, which the earlier passes cannot afford (measured on rooms-4:
+  /// with waits in every pass, single orders solved fewer teams).
+  int waiting(DkpResult& r) {
+    P_ = o_.parameters;
+    max_duration_ = *std::max_element(P_.durations.begin(), P_.durations.end());
+    wavefront_.reset();
+    restart_tree();
+    iteration_limit_ = stats_.iterations + P_.max_iterations;
+    waits_ = true;
+    return P_.mode == DkpMode::Backtracking ? backtracking(r) : best_first(r);
+  }
+
   /// One "accelerate, then coast" motion from a state to a target position (see shortcut()).
   struct Direct {
     double arrival = kInfinity;
@@ -665,11 +716,13 @@ class Search {
   CollisionWorld collision_;
   CollisionRatingData data_;
   std::vector<Node> nodes_;
-  std::unordered_map<std::array<long long, 4>, double, KeyHash> seen_;
+  std::unordered_map<DuplicateKey, double, KeyHash> seen_;
   Eigen::Vector2d goal_, goal_velocity_;
   double goal_rest_blocked_ = -kInfinity;  ///< [s] arrivals up to this cannot rest at the goal (goal_rest_free)
   double max_duration_ = 0;
   int iteration_limit_ = 0;
+  bool time_varying_ = false;  ///< an obstacle or moving body moves (the waiting pass may run)
+  bool waits_ = false;         ///< the waiting pass: time in the duplicate key, stop-and-stay pieces
   std::optional<Wavefront> wavefront_;  ///< the fallback pass only
   DkpStatistics stats_;
 };
