@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "dynamics/dynamics.h"
 #include "rating/torque_rating.h"
@@ -217,6 +218,34 @@ TEST(TorqueRating, RealTrajectoriesOnThePuma) {
     }
     EXPECT_GT(total, 0.0) << "type " << static_cast<int>(type);
   }
+}
+
+TEST(TorqueRating, ABoundStopsTheRatingAtALowerBound) {
+  // Branch and bound (issue 21): the fast swing of OverloadAtAnInteriorPeakIsFound, rated with
+  // a bound. One that never rejects changes nothing, bit for bit; one that rejects half the
+  // full rating stops with a lower bound between the two, in fewer samples; the bound is asked
+  // only when the per-joint maxima have grown.
+  const RobotModel r = vertical_arm(8);
+  TorqueRatingData data = make_torque_rating_data(r);
+  const TestTrajectory T = two_points(vec2(-1.2, 1.0), 0, vec2(1.2, -1.0), 1.2);
+  const TorqueRating full = rate_torque(r, data, T, 0, 0.001, kGravity);
+  ASSERT_GT(full.rating, 0);
+  int asked = 0;
+  const std::function<bool(double)> never = [&](double) { return ++asked, false; };
+  const TorqueRating same = rate_torque(r, data, T, 0, 0.001, kGravity, nullptr, &never);
+  EXPECT_FALSE(same.cut);
+  EXPECT_EQ(same.rating, full.rating);
+  EXPECT_EQ(same.joint_overload, full.joint_overload);
+  EXPECT_EQ(same.evaluations, full.evaluations);
+  EXPECT_GT(asked, 0);
+  EXPECT_LT(asked, full.evaluations);
+  const double half = 0.5 * full.rating;
+  const std::function<bool(double)> above_half = [half](double rt) { return rt > half; };
+  const TorqueRating cut = rate_torque(r, data, T, 0, 0.001, kGravity, nullptr, &above_half);
+  EXPECT_TRUE(cut.cut);
+  EXPECT_GT(cut.rating, half);
+  EXPECT_LE(cut.rating, full.rating);
+  EXPECT_LT(cut.evaluations, full.evaluations);
 }
 
 TEST(TorqueRating, BadArgumentsAreInputErrors) {

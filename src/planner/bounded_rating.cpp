@@ -63,6 +63,7 @@ class BoundedRating {
     // rejected the move, which rating it in order would not have started.
     bound.cancel = ceiling_.cancel ? ceiling_.cancel : &rejected_;
     bound.rejects_collision = [this, s](double rc) { return !possible(s, ev_.weighted_collision(rc)); };
+    bound.rejects_rating = [this, s](const SectionRating& lower) { return !possible(s, ev_.mandatory(lower)); };
     return bound;
   }
 

@@ -51,8 +51,10 @@ SectionRating Evaluator::rate_section(const Trajectory& exact, int s, const Rati
 
 void Evaluator::store(RatedTrajectory& r, int s, const SectionRating& rating) const {
   r.ratings[s] = rating;
-  r.mandatory[s] = mandatory_rating(rating, p_);
+  r.mandatory[s] = mandatory(rating);
 }
+
+double Evaluator::mandatory(const SectionRating& rating) const { return mandatory_rating(rating, p_); }
 
 double Evaluator::weighted_collision(double collision) const {
   return weighted_rating(collision, p_.collision_factor, p_.collision_exponent);

@@ -77,6 +77,8 @@ class Evaluator {
   void store(RatedTrajectory& r, int s, const SectionRating& rating) const;
   /// f_c·r_c^e_c of a collision rating.
   double weighted_collision(double collision) const;
+  /// The mandatory rating of a section's rating (mandatory_rating, Def. 8.2).
+  double mandatory(const SectionRating& rating) const;
   bool take_from_precedent() const { return options_.take_from_precedent; }
 
  private:

@@ -34,7 +34,7 @@ std::string RatingCache::key(const Trajectory& exact, int s, SafetyDistances mod
 std::optional<SectionRating> RatingCache::find(const std::string& key, const RatingBound& bound) {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto hit = entries_.find(key);
-  if (hit == entries_.end() || (hit->second.exceeded && !bound.rejects(hit->second.collision))) return std::nullopt;
+  if (hit == entries_.end() || (hit->second.exceeded && !bound.rejects(hit->second))) return std::nullopt;
   ++counts_.hits;
   return hit->second;
 }

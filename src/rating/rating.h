@@ -79,7 +79,19 @@ struct RatingBound {
   bool cancelled() const { return cancel && cancel->load(std::memory_order_relaxed); }
   /// Whether `termination` says stop (a clock read: ask it every few dozen tests, not every one).
   bool terminated() const { return termination && (*termination)(); }
+  /// Optional, and tighter than `rejects_collision`: whether a lower bound of the section's
+  /// whole rating (collision, torque and limits so far; each only grows as more instants and
+  /// samples are rated) rejects it, as the planner's Def. 8.4 ceiling does for the mandatory
+  /// rating f_c·r_c^e_c + f_t·r_t^e_t + r_l. Monotone in each component. With it the torque
+  /// rating stops once its per-joint maxima so far reject the section (issue 21), and the
+  /// collision rating counts the limit rating, made first. The rating then comes back exceeded.
+  /// It must reject whatever `rejects_collision` rejects; where it is set, it is asked alone.
+  std::function<bool(const SectionRating&)> rejects_rating;
   bool rejects(double collision) const { return rejects_collision && rejects_collision(collision); }
+  /// Whether the lower bound `lower` of a section's rating is rejected.
+  bool rejects(const SectionRating& lower) const {
+    return rejects_rating ? rejects_rating(lower) : rejects(lower.collision);
+  }
   /// The plain ceiling: rejects a rating above `c`, or (inclusive) at least `c`.
   static RatingBound ceiling(double c, bool inclusive = false) {
     RatingBound b;

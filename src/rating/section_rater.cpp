@@ -2,6 +2,7 @@
 // rating (ch. 6) and the velocity and acceleration limit rating (limit_rating.h) of one robot
 // in one scene, with the time shares of Table 9.2.
 #include <chrono>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -15,6 +16,15 @@
 namespace tvplan {
 
 namespace {
+
+/// A lower bound of a section's rating with these components (RatingBound::rejects_rating).
+SectionRating lower_bound(double collision, double torque, double limits) {
+  SectionRating r;
+  r.collision = collision;
+  r.torque = torque;
+  r.limits = limits;
+  return r;
+}
 
 class SceneSectionRater final : public SectionRater {
  public:
@@ -39,7 +49,22 @@ class SceneSectionRater final : public SectionRater {
     if (robot_.planar_base) r.limits += rate_planar_base(robot_, trajectory, section);  // issue 16
     auto t0 = Clock::now();
     stats_.limit_rating_seconds += std::chrono::duration<double>(t0 - tl).count();
-    CollisionRatingResult c = rate_collision(world_, collision_, trajectory, section, p, mode, bound);
+    // With a bound on the whole rating, the exact limit rating counts towards the collision
+    // rating's bound and the torque rating's (RatingBound::rejects_rating).
+    RatingBound collision_bound;
+    const RatingBound* cb = &bound;
+    if (bound.rejects_rating) {
+      if (bound.rejects(lower_bound(0, 0, r.limits))) {
+        r.exceeded = true;  // the limits alone reject the section
+        return r;
+      }
+      collision_bound = bound;
+      collision_bound.rejects_collision = [&bound, limits = r.limits](double rc) {
+        return bound.rejects(lower_bound(rc, 0, limits));
+      };
+      cb = &collision_bound;
+    }
+    CollisionRatingResult c = rate_collision(world_, collision_, trajectory, section, p, mode, *cb);
     auto t1 = Clock::now();
     r.collision = c.rating;
     r.worst_time = c.worst_time;
@@ -50,7 +75,13 @@ class SceneSectionRater final : public SectionRater {
     stats_.collision_tests += c.statistics.tests;
     stats_.outcomes_taken += c.statistics.reused_outcomes + c.statistics.reused_values;
     if (c.exceeded) return r;  // the caller rejects the section whatever its torque rating
-    TorqueRating t = rate_torque(robot_, torque_, trajectory, section, p, scene_.gravity, bound.termination);
+    std::function<bool(double)> torque_rejects;
+    if (bound.rejects_rating)
+      torque_rejects = [&bound, rc = r.collision, limits = r.limits](double rt) {
+        return bound.rejects(lower_bound(rc, rt, limits));
+      };
+    TorqueRating t = rate_torque(robot_, torque_, trajectory, section, p, scene_.gravity, bound.termination,
+                                 torque_rejects ? &torque_rejects : nullptr);
     auto t2 = Clock::now();
     r.torque = t.rating;
     stats_.torque_rating_seconds += std::chrono::duration<double>(t2 - t1).count();

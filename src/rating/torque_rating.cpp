@@ -39,6 +39,7 @@ struct Rater {
   double p;
   const Eigen::Vector3d& g;
   const TerminationCondition* termination;
+  const std::function<bool(double)>* rejects;
   TorqueRating result;
   long long samples = 0;
 
@@ -69,8 +70,17 @@ struct Rater {
     else
       inverse_dynamics(robot, d.dynamics, s.q, s.qd, s.qdd, g);
     ++result.evaluations;
-    for (int j = 0; j < robot.num_joints(); ++j)
-      result.joint_overload[j] = std::max(result.joint_overload[j], relative_overload(d.dynamics.tau[j], robot.joints[j].max_effort));
+    bool grown = false;
+    for (int j = 0; j < robot.num_joints(); ++j) {
+      const double o = relative_overload(d.dynamics.tau[j], robot.joints[j].max_effort);
+      if (o > result.joint_overload[j]) {
+        result.joint_overload[j] = o;
+        grown = true;
+      }
+    }
+    // The per-joint maxima only grow, so their sum is a lower bound of r_t: once the bound
+    // rejects it, the remaining samples cannot change the answer.
+    if (grown && rejects && (*rejects)(result.joint_overload.sum())) result.cut = true;
   }
 
   /// Both sides of every switching time b in (t_s, t_g]: b itself (evaluate() takes the piece
@@ -163,11 +173,11 @@ TorqueRatingData make_torque_rating_data(const RobotModel& robot) {
 
 TorqueRating rate_torque_interval(const RobotModel& robot, TorqueRatingData& data, const Trajectory& trajectory, double t_s,
                                   double t_g, double precision, const Eigen::Vector3d& gravity_W,
-                                  const TerminationCondition* termination) {
+                                  const TerminationCondition* termination, const std::function<bool(double)>* rejects) {
   if (!(precision > 0) || !std::isfinite(precision)) throw InputError("rate_torque: precision p must be a positive length");
   if (!(t_g > t_s)) throw InputError("rate_torque: needs t_s < t_g");
   if (static_cast<int>(data.reference_points.size()) != robot.num_links()) data = make_torque_rating_data(robot);
-  Rater r{robot, data, trajectory, precision, gravity_W, termination, {}};
+  Rater r{robot, data, trajectory, precision, gravity_W, termination, rejects, {}};
   r.result.joint_overload = Eigen::VectorXd::Zero(robot.num_joints());
   r.sample(t_s, data.end_state[0], data.end_points[0], data.end_trig[0]);
   r.rate(data.end_state[0], &data.end_trig[0]);
@@ -180,13 +190,13 @@ TorqueRating rate_torque_interval(const RobotModel& robot, TorqueRatingData& dat
 
 TorqueRating rate_torque(const RobotModel& robot, TorqueRatingData& data, const Trajectory& trajectory, int section,
                          double precision, const Eigen::Vector3d& gravity_W,
-                         const TerminationCondition* termination) {
+                         const TerminationCondition* termination, const std::function<bool(double)>* rejects) {
   const BasePointTrajectory& bp = trajectory.base_points();
   if (section < 0 || section >= bp.num_sections())
     throw InputError("rate_torque: section " + std::to_string(section) + " of a trajectory with " + std::to_string(bp.num_sections()) +
                      " sections");
   return rate_torque_interval(robot, data, trajectory, bp.points[section].t, bp.points[section + 1].t, precision, gravity_W,
-                              termination);
+                              termination, rejects);
 }
 
 }  // namespace tvplan

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <vector>
 
 #include "dynamics/dynamics.h"
@@ -84,14 +85,18 @@ TorqueRatingData make_torque_rating_data(const RobotModel& robot);
 /// precision p [m] under gravity_W [m/s²] (world frame). `termination` (optional) is asked every
 /// few dozen samples; once it says stop the rating returns at once, marked cut. Throws
 /// InputError for a section out of range, p ≤ 0, or a trajectory whose size does not match the
-/// robot.
+/// robot. `rejects` (optional, monotone: true for a value, true for every larger one) is asked
+/// whenever the sum of the per-joint maxima so far — a lower bound of r_t — has grown; once it
+/// says true the rating returns at once, marked cut (branch and bound, RatingBound).
 TorqueRating rate_torque(const RobotModel& robot, TorqueRatingData& data, const Trajectory& trajectory, int section,
                          double precision, const Eigen::Vector3d& gravity_W,
-                         const TerminationCondition* termination = nullptr);
+                         const TerminationCondition* termination = nullptr,
+                         const std::function<bool(double)>* rejects = nullptr);
 
 /// The same over any interval [t_s, t_g] (t_s < t_g) of the trajectory.
 TorqueRating rate_torque_interval(const RobotModel& robot, TorqueRatingData& data, const Trajectory& trajectory, double t_s,
                                   double t_g, double precision, const Eigen::Vector3d& gravity_W,
-                                  const TerminationCondition* termination = nullptr);
+                                  const TerminationCondition* termination = nullptr,
+                                  const std::function<bool(double)>* rejects = nullptr);
 
 }  // namespace tvplan
