@@ -1327,3 +1327,42 @@ TEST(Termination, AFlagSetFromAnotherThreadStopsTwoPlans) {
 
 }  // namespace
 }  // namespace tvplan
+
+namespace tvplan {
+namespace {
+
+TEST(SectionRater, ATorqueCutRatingKeepsItsCollisionRatingForTheNextRequest) {
+  // Issue 21: a bound on the whole rating (RatingBound::rejects_rating) stops the torque rating
+  // of an overloaded section early, after its collision rating is complete (torque_cut). Rated
+  // again from that rating (collision_known), the section gets the full rating bit for bit,
+  // without a single collision test more. The demo task squeezed into 0.2 s overloads the arm.
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/demo.xml");
+  const Task& task = scene.tasks[0];
+  BasePointTrajectory bp;
+  bp.points = {{task.q_start, 0}, {0.5 * (task.q_start + task.q_goal), 0.1}, {task.q_goal, 0.2}};
+  const auto T = make_trajectory(scene.parameters.trajectory_type, bp, scene.robots[0].dofs);
+  auto rater = make_section_rater(scene, 0, scene.parameters);
+  const SectionRating full = rater->rate_section(*T, 0, SafetyDistances::Approximate);
+  ASSERT_GT(full.torque, 0) << "the squeezed demo task must overload the arm";
+  RatingBound bound;
+  bound.rejects_rating = [](const SectionRating& lower) { return lower.torque > 0; };
+  const SectionRating cut = rater->rate_section(*T, 0, SafetyDistances::Approximate, bound);
+  EXPECT_TRUE(cut.exceeded);
+  EXPECT_TRUE(cut.torque_cut);
+  EXPECT_EQ(cut.collision, full.collision);
+  EXPECT_GT(cut.torque, 0);
+  EXPECT_LE(cut.torque, full.torque);
+  const long long tests = rater->statistics().collision_tests;
+  RatingBound again;
+  again.collision_known = &cut;
+  const SectionRating rerated = rater->rate_section(*T, 0, SafetyDistances::Approximate, again);
+  EXPECT_EQ(rater->statistics().collision_tests, tests);
+  EXPECT_FALSE(rerated.exceeded);
+  EXPECT_FALSE(rerated.torque_cut);
+  EXPECT_EQ(rerated.collision, full.collision);
+  EXPECT_EQ(rerated.torque, full.torque);
+  EXPECT_EQ(rerated.limits, full.limits);
+}
+
+}  // namespace
+}  // namespace tvplan
