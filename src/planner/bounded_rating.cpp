@@ -87,7 +87,9 @@ class BoundedRating {
     probe.hint_path_only = true;
     const SectionRating rating = ev_.rate_section(*r_.exact, s, probe, w);
     if (!rating.exceeded) return done(i, rating);
-    lower_[static_cast<size_t>(s - first_)] = ev_.weighted_collision(rating.collision);
+    // Every part of a cut rating is a lower bound (torque too, when a cached rating was cut in
+    // its torque rating; limits are exact).
+    lower_[static_cast<size_t>(s - first_)] = ev_.mandatory(rating);
     if (!possible(-1, 0)) rejected_ = true;
   }
 
