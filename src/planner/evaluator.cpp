@@ -38,9 +38,6 @@ SectionRating Evaluator::rate_section(const Trajectory& exact, int s, const Rati
   SectionRater& rater = worker.main ? rater_ : *options_.helper_raters[static_cast<size_t>(worker.helper)];
   RatingBound with_termination = bound;
   with_termination.termination = &termination_;  // a long rating stops within the deadline too
-  // A rating cut in its torque rating has its collision rating in full: only torque is rated again.
-  const std::optional<SectionRating> known = cache_.find_torque_cut(key);
-  if (known) with_termination.collision_known = &*known;
   const SectionRating rating = rater.rate_section(exact, s, mode_, with_termination);
   // A rating cut by the termination condition is a lower bound like a cancelled one; the
   // search stops at its next question, and the cut rating is not kept.

@@ -39,13 +39,6 @@ std::optional<SectionRating> RatingCache::find(const std::string& key, const Rat
   return hit->second;
 }
 
-std::optional<SectionRating> RatingCache::find_torque_cut(const std::string& key) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  const auto hit = entries_.find(key);
-  if (hit == entries_.end() || !hit->second.torque_cut) return std::nullopt;
-  return hit->second;
-}
-
 void RatingCache::insert(std::string key, const SectionRating& rating) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++counts_.rated;

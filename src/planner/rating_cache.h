@@ -37,8 +37,6 @@ class RatingCache {
   /// The rating kept under `key` if it answers a request with `bound` (a full rating, or a
   /// lower bound that `bound` rejects too); counts a hit.
   std::optional<SectionRating> find(const std::string& key, const RatingBound& bound);
-  /// The rating kept under `key` if it is torque_cut (its collision part is exact), else nullopt.
-  std::optional<SectionRating> find_torque_cut(const std::string& key) const;
   /// Keeps a rating just made (and counts it). Its record is dropped beyond the record budget.
   void insert(std::string key, const SectionRating& rating);
 

@@ -38,9 +38,6 @@ struct SectionRating {
   /// only lower bounds (`torque` is 0 when it was not rated); `limits`, cheap and rated
   /// first, is exact.
   bool exceeded = false;
-  /// Exceeded by the torque rating's bound (RatingBound::rejects_rating): `collision`,
-  /// `worst_time` and `record` are the full collision rating's, only `torque` is a lower bound.
-  bool torque_cut = false;
   /// The outcomes of the collision rating's tests, for rating a moved copy of the section
   /// (RatingBound::precedent); null if the rater keeps none.
   std::shared_ptr<const CollisionRecord> record = nullptr;
@@ -79,9 +76,6 @@ struct RatingBound {
   const TerminationCondition* termination = nullptr;
   const Trajectory* precedent = nullptr;
   std::shared_ptr<const CollisionRecord> precedent_record = nullptr;
-  /// (optional) An earlier rating of this very section that was torque_cut: its collision
-  /// rating is taken as it is, and only the torque rating is made again.
-  const SectionRating* collision_known = nullptr;
   bool cancelled() const { return cancel && cancel->load(std::memory_order_relaxed); }
   /// Whether `termination` says stop (a clock read: ask it every few dozen tests, not every one).
   bool terminated() const { return termination && (*termination)(); }

@@ -64,23 +64,17 @@ class SceneSectionRater final : public SectionRater {
       };
       cb = &collision_bound;
     }
-    if (bound.collision_known) {  // the collision rating of an earlier, torque-cut rating
-      r.collision = bound.collision_known->collision;
-      r.worst_time = bound.collision_known->worst_time;
-      r.record = bound.collision_known->record;
-    } else {
-      CollisionRatingResult c = rate_collision(world_, collision_, trajectory, section, p, mode, *cb);
-      r.collision = c.rating;
-      r.worst_time = c.worst_time;
-      r.exceeded = c.exceeded;
-      r.record = std::move(c.record);
-      stats_.collision_test_seconds += c.statistics.test_seconds;
-      stats_.collision_tests += c.statistics.tests;
-      stats_.outcomes_taken += c.statistics.reused_outcomes + c.statistics.reused_values;
-    }
+    CollisionRatingResult c = rate_collision(world_, collision_, trajectory, section, p, mode, *cb);
     auto t1 = Clock::now();
+    r.collision = c.rating;
+    r.worst_time = c.worst_time;
+    r.exceeded = c.exceeded;
+    r.record = std::move(c.record);
     stats_.collision_rating_seconds += std::chrono::duration<double>(t1 - t0).count();
-    if (r.exceeded) return r;  // the caller rejects the section whatever its torque rating
+    stats_.collision_test_seconds += c.statistics.test_seconds;
+    stats_.collision_tests += c.statistics.tests;
+    stats_.outcomes_taken += c.statistics.reused_outcomes + c.statistics.reused_values;
+    if (c.exceeded) return r;  // the caller rejects the section whatever its torque rating
     std::function<bool(double)> torque_rejects;
     if (bound.rejects_rating)
       torque_rejects = [&bound, rc = r.collision, limits = r.limits](double rt) {
@@ -93,7 +87,6 @@ class SceneSectionRater final : public SectionRater {
     stats_.torque_rating_seconds += std::chrono::duration<double>(t2 - t1).count();
     stats_.torque_evaluations += t.evaluations;
     r.exceeded = t.cut;  // a lower bound, like a cancelled rating
-    r.torque_cut = t.cut && !(bound.termination && (*bound.termination)());
     return r;
   }
   const RatingStatistics& statistics() const override { return stats_; }
