@@ -124,7 +124,7 @@ class Search {
     root.checked = true;
     nodes_.push_back(root);
     if (P_.durations.empty()) throw InputError("DKP: no subtrajectory durations");
-    max_duration_ = *std::max_element(P_.durations.begin(), P_.durations.end());
+    durations_changed();
     iteration_limit_ = P_.max_iterations;
     time_varying_ = std::any_of(world_.obstacles.begin(), world_.obstacles.end(),
                                 [](const Obstacle* o) { return !o->is_static(); });
@@ -505,24 +505,27 @@ class Search {
     P_.clearance = P_.fallback_clearance;
     P_.quadtree_depth = std::max(P_.quadtree_depth, 8);  // thin parameter spaces near obstacles
     wavefront_ = make_wavefront(world_, start, goal_, planar_.radius + P_.clearance, P_.wavefront_cell);
-    restart_tree();
+    restart_tree(P_.fallback_iterations);
     const DkpParameters paper = dkp_parameters(DkpMode::Optimal);
     P_.durations = paper.durations;
     P_.durations.insert(P_.durations.begin(), {0.2, 0.3});
-    max_duration_ = *std::max_element(P_.durations.begin(), P_.durations.end());
+    durations_changed();
     P_.bias = std::max(P_.bias, P_.fallback_bias);
     return best_first(r);
   }
 
   /// The tree cut back to its root, for a pass that searches again from the start, with
-  /// fallback_iterations more propagations.
-  void restart_tree() {
+  /// `propagations` more propagations.
+  void restart_tree(int propagations) {
     nodes_.resize(1);
     nodes_[0].children.clear(), nodes_[0].virtual_obstacles.clear(), nodes_[0].backtracks = 0;
     nodes_[0].propagated = false, nodes_[0].next_child = 0;
     seen_.clear();
-    iteration_limit_ = stats_.iterations + P_.fallback_iterations;
+    iteration_limit_ = stats_.iterations + propagations;
   }
+
+  /// The longest subtrajectory duration, after every change of P_.durations.
+  void durations_changed() { max_duration_ = *std::max_element(P_.durations.begin(), P_.durations.end()); }
 
   /// The escape pass (tvplan's, see DkpParameters::escape), after the fallback (its parameters
   /// and wavefront kept): the fallback's search seeded with the start and with each of its
@@ -531,7 +534,7 @@ class Search {
   /// taken outside E and rest on the exact test alone); its end velocity within S+ (|v| is
   /// convex along a piece, so the ends suffice), its extent within the position limits.
   int escape(DkpResult& r) {
-    restart_tree();
+    restart_tree(P_.fallback_iterations);
     const NodeState s = nodes_[0].end;
     const double A = planar_.max_acceleration, S = planar_.max_speed;
     if (!std::isfinite(A) || !(A > 0) || P_.escape_directions <= 0) return fail(r, r.status, r.message);
@@ -566,10 +569,9 @@ class Search {
   /// with waits in every pass, single orders solved fewer teams).
   int waiting(DkpResult& r) {
     P_ = o_.parameters;
-    max_duration_ = *std::max_element(P_.durations.begin(), P_.durations.end());
+    durations_changed();
     wavefront_.reset();
-    restart_tree();
-    iteration_limit_ = stats_.iterations + P_.max_iterations;
+    restart_tree(P_.max_iterations);
     waits_ = true;
     return P_.mode == DkpMode::Backtracking ? backtracking(r) : best_first(r);
   }
