@@ -872,6 +872,20 @@ TEST(Planner, TakingFromPrecedentsChangesNoDecision) {
   EXPECT_GT(r.rated_with.outcomes_taken, 0);
 }
 
+TEST(Planner, ProbingRejectionInstantsChangesNoDecision) {
+  // PlanOptions::probe_rejection_instants: a moved section is probed where ratings of it were
+  // last cut (RejectionInstants). A probe gives only a lower bound, so the same moves are
+  // rejected and the same search path taken; the probes must have run and rejected moves.
+  PlanOptions plain;
+  plain.probe_rejection_instants = false;
+  const PumaStarRuns r = plan_puma_star_with_and_without(plain);
+  expect_same_search_path(r.without, r.with);
+  EXPECT_EQ(r.without.statistics.instant_probes, 0);
+  EXPECT_GT(r.with.statistics.instant_probes, 0);
+  EXPECT_GT(r.with.statistics.instant_rejections, 0);
+  EXPECT_LE(r.with.statistics.instant_rejections, r.with.statistics.instant_probes);
+}
+
 /// The analytic rater with its collision ratings rounded up to steps of `step` (none if 0); in
 /// steps of 0.1 several sections often rate alike, and the worst rating of Def. 8.4 (8.1) is
 /// then shared by k ≥ 2 sections. It honours RatingBound as the real rater does (a rating the

@@ -555,7 +555,7 @@ struct Options {
 const std::vector<std::string>& extension_names() {
   static const std::vector<std::string> names = {"step-escalation", "reduce-epsilon", "bounded-ratings",
                                                  "precedent", "add-at-worst-instant", "switch-order",
-                                                 "restart", "more-restarts", "explore"};
+                                                 "restart", "more-restarts", "explore", "rejection-instants"};
   return names;
 }
 void switch_off(PlanOptions& o, const std::string& name) {
@@ -568,6 +568,7 @@ void switch_off(PlanOptions& o, const std::string& name) {
   if (name == "restart") o.restart_other_order = false;
   if (name == "more-restarts") o.max_restarts = 1;  // the one restart in the other order only
   if (name == "explore") o.explore_on_stall = false;
+  if (name == "rejection-instants") o.probe_rejection_instants = false;
 }
 
 bool selected(const Options& o, const std::string& name) {
@@ -930,7 +931,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256));
   app.add_option("--without", opt.without,
                  "switch off planner extensions beyond the dissertation (ablation): step-escalation, reduce-epsilon, "
-                 "bounded-ratings, precedent, add-at-worst-instant, switch-order, restart, more-restarts, or all")
+                 "bounded-ratings, precedent, add-at-worst-instant, switch-order, restart, more-restarts, explore, "
+                 "rejection-instants, or all")
       ->delimiter(',');
   try {
     app.parse(argc, argv);

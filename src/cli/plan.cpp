@@ -316,6 +316,8 @@ nlohmann::json statistics_json(const Solution& solution) {
           {"sections_rated", ps.sections_rated},
           {"sections_rated_bounded", ps.ratings_cut},
           {"rating_cache_hits", ps.rating_cache_hits},
+          {"instant_probes", ps.instant_probes},
+          {"instant_rejections", ps.instant_rejections},
           {"threads", solution.threads},
           {"speculative_ratings", ps.speculative_ratings},
           {"validations", ps.validations},

@@ -36,6 +36,13 @@ class BoundedRating {
     // full rating below stop earlier: one section's bisection is cut by what the others are
     // known to reach.
     if (base_ && n >= 2) ev_.for_each_index(n, worker, rejected_, [&](size_t i, const Worker& w) { probe(i, w); });
+    // Then the hint paths to where ratings of these sections were last cut (RejectionInstants),
+    // the latest instants first: a move often fails where the last one failed.
+    if (RejectionInstants* instants = ev_.rejection_instants())
+      for (int k = 0; k < RejectionInstants::kKept && !rejected_; ++k)
+        ev_.for_each_index(n, worker, rejected_, [&](size_t i, const Worker& w) {
+          probe_at_instant(i, instants->of(order_[i])[static_cast<size_t>(k)], w);
+        });
     ev_.for_each_index(n, worker, rejected_, [&](size_t i, const Worker& w) { full(i, w); });
     r_.partial = rejected_;
   }
@@ -79,18 +86,41 @@ class BoundedRating {
   void probe(size_t i, const Worker& w) {
     const int s = order_[i];
     if (!std::isfinite(base_->ratings[s].worst_time)) return;
+    probe_path(i, base_->ratings[s].worst_time, w);
+  }
+
+  /// probe() at instant t, if it lies inside the section and the section is not rated yet.
+  void probe_at_instant(size_t i, double t, const Worker& w) {
+    const int s = order_[i];
+    const double t0 = r_.bp.points[static_cast<size_t>(s)].t, t1 = r_.bp.points[static_cast<size_t>(s) + 1].t;
+    if (rated_[i] || !(t > t0 && t < t1)) return;
+    const bool rejects = probe_path(i, t, w);
+    ev_.count_instant_probe(rejects);
+  }
+
+  /// The rating of section order_[i] on the hint path to instant t: a lower bound of its rating
+  /// (or the rating itself, if the rater rated it fully). Returns whether it rejected the move.
+  bool probe_path(size_t i, double t, const Worker& w) {
+    const int s = order_[i];
     if (ev_.stop(w)) {
       rejected_ = true;
-      return;
+      return false;
     }
     RatingBound probe = bound_of(s);
+    probe.hint_time = t;
     probe.hint_path_only = true;
     const SectionRating rating = ev_.rate_section(*r_.exact, s, probe, w);
-    if (!rating.exceeded) return done(i, rating);
+    if (!rating.exceeded) {
+      done(i, rating);
+      return rejected_;
+    }
     // Every part of a cut rating is a lower bound (torque too, when a cached rating was cut in
-    // its torque rating; limits are exact).
-    lower_[static_cast<size_t>(s - first_)] = ev_.mandatory(rating);
+    // its torque rating; limits are exact). Raised only: a later probe may find less.
+    std::atomic<double>& lower = lower_[static_cast<size_t>(s - first_)];
+    const double m = ev_.mandatory(rating);
+    if (m > lower.load(std::memory_order_relaxed)) lower = m;
     if (!possible(-1, 0)) rejected_ = true;
+    return rejected_;
   }
 
   void full(size_t i, const Worker& w) {
@@ -103,6 +133,9 @@ class BoundedRating {
     const SectionRating rating = ev_.rate_section(*r_.exact, s, bound_of(s), w);
     if (rating.exceeded) {
       ev_.store(r_, s, rating);
+      // Cut by its own bound, not because another section or thread rejected the move first.
+      if (!rejected_)
+        if (RejectionInstants* instants = ev_.rejection_instants()) instants->note(s, rating.worst_time);
       rejected_ = true;
       return;
     }

@@ -17,6 +17,7 @@
 #include "planner/progress.h"
 #include "planner/rated_trajectory.h"
 #include "planner/rating_cache.h"
+#include "planner/rejection_instants.h"
 #include "planner/termination.h"
 #include "planner/worker_pool.h"
 
@@ -80,6 +81,16 @@ class Evaluator {
   /// The mandatory rating of a section's rating (mandatory_rating, Def. 8.2).
   double mandatory(const SectionRating& rating) const;
   bool take_from_precedent() const { return options_.take_from_precedent; }
+  /// Where bounded ratings of each section were last cut (PlanOptions::probe_rejection_instants);
+  /// null when the option is off.
+  RejectionInstants* rejection_instants() { return options_.probe_rejection_instants ? &rejection_instants_ : nullptr; }
+  /// Probes made at remembered instants, and of those the ones that rejected their move.
+  void count_instant_probe(bool rejected) {
+    ++instant_probes_;
+    if (rejected) ++instant_rejections_;
+  }
+  long long instant_probes() const { return instant_probes_; }
+  long long instant_rejections() const { return instant_rejections_; }
 
  private:
   RatedTrajectory blank(BasePointTrajectory bp) const;
@@ -95,6 +106,8 @@ class Evaluator {
   std::atomic<bool> stopped_{false};
   SafetyDistances mode_ = SafetyDistances::Approximate;
   RatingCache cache_;
+  RejectionInstants rejection_instants_;
+  std::atomic<long long> instant_probes_{0}, instant_rejections_{0};
   std::unique_ptr<WorkerPool> pool_;  ///< helper threads, one per PlanOptions::helper_raters
   bool pool_busy_ = false;            ///< the planning thread is running jobs on pool_ (for_each_index)
 };

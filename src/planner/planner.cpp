@@ -483,6 +483,8 @@ PlanResult Planner::finish(PlanResult res) {
   stats.sections_rated = counts.rated;
   stats.rating_cache_hits = counts.hits;
   stats.ratings_cut = counts.cut;
+  stats.instant_probes = ctx_.evaluator.instant_probes();
+  stats.instant_rejections = ctx_.evaluator.instant_rejections();
   stats.wall_seconds = progress_.elapsed();
   res.exact_safety_needed = exact_needed_;
   res.initial_refused = initial_refused_;

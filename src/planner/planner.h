@@ -109,6 +109,9 @@ struct PlanOptions {
   /// A moved section's collision rating takes the test outcomes of links the move leaves alone
   /// from the rating before the move (RatingBound::precedent). No decision.
   bool take_from_precedent = true;
+  /// A moved section is first probed where bounded ratings of it were last cut, as well as
+  /// where it was worst (RejectionInstants, issue 21). No decision.
+  bool probe_rejection_instants = true;
   /// addSection (8.2.2) tries the section's worst-rated instant before its middle. false: the
   /// middle only.
   bool add_at_worst_instant = true;
@@ -156,6 +159,8 @@ struct PlanStatistics {
   long long sections_rated = 0;  ///< calls of SectionRater::rate_section
   long long rating_cache_hits = 0; ///< section ratings taken from the cache instead (same motion rated before)
   long long ratings_cut = 0;     ///< of sections_rated: stopped early by their bound (bounded_ratings)
+  long long instant_probes = 0;  ///< of sections_rated: probes where a rating was last cut (probe_rejection_instants)
+  long long instant_rejections = 0;  ///< of instant_probes: those that rejected their move
   long long speculative_ratings = 0; ///< moved trajectories rated ahead by helper threads (helper_raters)
   long long restarts = 0;        ///< searches started again from the trivial trajectory (restart_other_order, max_restarts)
   long long order_switches = 0;  ///< stalls met by switching the move list's order (switch_order_on_stall)
