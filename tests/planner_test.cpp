@@ -1205,6 +1205,46 @@ TEST(Search, MoveSectionLowersThatSectionAndKeepsTheOthers) {
   EXPECT_GT(ctx.statistics.moves, 0);
 }
 
+/// Rates every section by where base point 1 is in y: 2 − y on a slope that ends at a cliff
+/// (rating 10) at y = 1.45 m.
+class SlopeRater : public SectionRater {
+ public:
+  SectionRating rate_section(const Trajectory& trajectory, int, SafetyDistances) override {
+    const double y = trajectory.base_points().points[1].q[1];
+    SectionRating r;
+    r.collision = y < 1.45 ? 2 - y : 10;
+    return r;
+  }
+  const RatingStatistics& statistics() const override { return stats_; }
+
+ private:
+  RatingStatistics stats_;
+};
+
+TEST(Search, StepMemoryBisectsTowardsTheStepThatFailed) {
+  // PlanOptions::step_memory. Base point 1 climbs the slope in y with λ = 0.1 m: 0.1, 0.2, 0.4,
+  // 0.8 accepted, 1.6 over the cliff. The dissertation starts again at λ from 0.8 and doubles
+  // (0.9, 1.0, 1.2; then 1.3, 1.4): 9 accepted steps. With the memory the next steps start at
+  // half the last one (+0.4: 1.2, then +0.2: 1.4), and λ (1.5) fails: 6 steps to the same point.
+  Scene scene = point_robot_scene({-1.5, 0}, 0, {1.5, 0}, 4);
+  const PlannerParameters p = point_parameters();
+  auto climb = [&](bool memory) {
+    SlopeRater rater;
+    PlanOptions options;
+    options.step_memory = memory;
+    options.step_escalations = 0;
+    SearchContext ctx(scene.robots[0], rater, p, options, TerminationCondition::never());
+    const RatedTrajectory to = rated(ctx, {{-1.5, 0, 0}, {0, 0, 2}, {1.5, 0, 4}});
+    ctx.list = generate_list(ctx);
+    RatedTrajectory tn;
+    EXPECT_TRUE(move_section(ctx, tn, to, 0, true));
+    EXPECT_NEAR(tn.bp.points[1].q[1], 1.4, 1e-9);
+    return ctx.statistics.moves;
+  };
+  EXPECT_EQ(climb(false), 9);
+  EXPECT_EQ(climb(true), 6);
+}
+
 TEST(Search, MoveKeepsTheTimeDistance) {
   // Fails if a time move may bring a base point closer than δ to a neighbour (the planner's
   // move() and trajectory/'s shift_section_times disagree) or if a move changes the start.

@@ -555,7 +555,7 @@ struct Options {
 const std::vector<std::string>& extension_names() {
   static const std::vector<std::string> names = {"step-escalation", "reduce-epsilon", "bounded-ratings",
                                                  "precedent", "add-at-worst-instant", "switch-order",
-                                                 "restart", "more-restarts", "explore", "rejection-instants"};
+                                                 "restart", "more-restarts", "explore", "rejection-instants", "step-memory"};
   return names;
 }
 void switch_off(PlanOptions& o, const std::string& name) {
@@ -569,6 +569,7 @@ void switch_off(PlanOptions& o, const std::string& name) {
   if (name == "more-restarts") o.max_restarts = 1;  // the one restart in the other order only
   if (name == "explore") o.explore_on_stall = false;
   if (name == "rejection-instants") o.probe_rejection_instants = false;
+  if (name == "step-memory") o.step_memory = false;
 }
 
 bool selected(const Options& o, const std::string& name) {
@@ -932,7 +933,7 @@ int main(int argc, char** argv) {
   app.add_option("--without", opt.without,
                  "switch off planner extensions beyond the dissertation (ablation): step-escalation, reduce-epsilon, "
                  "bounded-ratings, precedent, add-at-worst-instant, switch-order, restart, more-restarts, explore, "
-                 "rejection-instants, or all")
+                 "rejection-instants, step-memory, or all")
       ->delimiter(',');
   try {
     app.parse(argc, argv);

@@ -94,16 +94,46 @@ std::optional<RatedTrajectory> first_step(SearchContext& ctx, Prefetch& prefetch
   return rate_ahead(ctx, prefetch, ta, ts, s, range, scale0, e, std::move(bp), std::move(changed), c);
 }
 
+/// Step memory of a first-improvement scan (PlanOptions::step_memory): per tuple (by
+/// tuple_key), the exponent k of its last accepted step scale0·2^k in its last run of steps.
+using StepMemory = std::unordered_map<int, int>;
+
+int tuple_key(const MoveTuple& t) { return (t.dim * 3 + (t.dp + 1)) * 3 + (t.dn + 1); }
+
 /// The steps of tuple e from anchor ta: the first at scale0·λ, each further one doubled ("if a
 /// step in one direction was successful, the step size is doubled"), while each is ε-smaller
 /// than ts, which takes every accepted step. Returns whether the tuple improved ts.
+///
+/// With `memory` (our extension, PlanOptions::step_memory): the anchor is where the tuple's last
+/// steps ended, scale0·2^k beyond their anchor, because scale0·2^(k+1) was not ε-smaller. The
+/// dissertation starts again at λ' and doubles, which climbs λ', 2λ', … back towards the point
+/// that failed, one fully rated trajectory per step. The first step is tried at half the last
+/// accepted one, scale0·2^(k−1), instead — a bisection towards that point — and at scale0 as
+/// before if it is not ε-smaller. So a tuple is still given up only when its step at λ' fails,
+/// as in 8.2.1.
 bool step_tuple(SearchContext& ctx, Prefetch& prefetch, const RatedTrajectory& ta, RatedTrajectory& ts, int s,
-                std::pair<int, int> range, double scale0, size_t e) {
+                std::pair<int, int> range, double scale0, size_t e, StepMemory* memory) {
   const MoveTuple mt = ctx.list[e];
   BasePointTrajectory bp;
   std::vector<int> changed;
   bool improved = false;
   double scale = scale0;
+  int exponent = 0;  // of the last accepted step: scale0·2^exponent
+  if (memory) {
+    const auto last = memory->find(tuple_key(mt));
+    const int k = last == memory->end() ? 0 : last->second - 1;
+    if (k > 0 && !ctx.order.zero(ts) && move(ctx, ta.bp, s, mt, std::ldexp(scale0, k), bp, changed)) {
+      RatedTrajectory tt = ctx.evaluator.derive(ta, bp, changed, ctx.order.ceiling(ts, range));
+      ++ctx.statistics.move_attempts;
+      if (!tt.partial && ctx.order.smaller_on(tt, ts, range)) {
+        ts = std::move(tt);
+        ++ctx.statistics.moves;
+        improved = true;
+        exponent = k;
+        scale = std::ldexp(scale0, k + 1);
+      }
+    }
+  }
   while (!ctx.order.zero(ts)) {
     std::optional<RatedTrajectory> tt;
     if (!improved) {
@@ -120,8 +150,15 @@ bool step_tuple(SearchContext& ctx, Prefetch& prefetch, const RatedTrajectory& t
     if (tt->partial || !ctx.order.smaller_on(*tt, ts, range)) break;
     ts = std::move(*tt);
     ++ctx.statistics.moves;
+    if (improved) ++exponent;
     improved = true;
     scale *= 2;
+  }
+  if (memory) {
+    if (improved)
+      (*memory)[tuple_key(mt)] = exponent;
+    else
+      memory->erase(tuple_key(mt));
   }
   return improved;
 }
@@ -134,12 +171,14 @@ bool move_section_at(SearchContext& ctx, RatedTrajectory& tn, const RatedTraject
   bool moved_any = false;
   bool moved_one = true;
   Prefetch prefetch;  // first steps of later tuples, rated ahead from the anchor ta
+  StepMemory memory;  // of this scan; best search keeps its anchor, so it has none
+  StepMemory* const steps = ctx.first && ctx.options.step_memory ? &memory : nullptr;
   while (moved_one && !ctx.order.zero(ts)) {
     moved_one = false;
     size_t e = 0;
     prefetch.clear();
     while (e < ctx.list.size() && !ctx.order.zero(ts)) {
-      const bool improved = step_tuple(ctx, prefetch, ta, ts, s, range, scale0, e);
+      const bool improved = step_tuple(ctx, prefetch, ta, ts, s, range, scale0, e, steps);
       if (improved) moved_one = moved_any = true;
       if (ctx.first && improved) {
         ta = ts;

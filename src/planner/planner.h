@@ -101,6 +101,10 @@ struct PlanOptions {
   /// up to 2^step_escalations·λ'. A collision rating flat where a link's parent collides (7.4)
   /// often needs more than one step to clear an obstacle. 0: the dissertation's rule.
   int step_escalations = 3;
+  /// moveSection (8.2.1), first improvement: a tuple whose steps were accepted starts its next
+  /// steps in the same scan at half its last accepted step, and at λ' only if that is not
+  /// ε-smaller (move_section.cpp, step_tuple). false: the dissertation's λ' every time.
+  bool step_memory = true;
   /// Reduce ε near the optimum with the factor of λ (not below 10⁻³ε). false: the fixed ε of 8.1.
   bool reduce_epsilon = true;
   /// Branch and bound: a moved section's collision rating stops once it shows the move cannot
