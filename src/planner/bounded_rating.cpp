@@ -37,12 +37,12 @@ class BoundedRating {
     // known to reach.
     if (base_ && n >= 2) ev_.for_each_index(n, worker, rejected_, [&](size_t i, const Worker& w) { probe(i, w); });
     // Then the hint paths to where ratings of these sections were last cut (RejectionInstants),
-    // the latest instants first: a move often fails where the last one failed.
+    // the latest instants first: a move often fails where the last one failed. On this thread
+    // alone: a few tests each, less than handing them to the helper threads costs.
     if (RejectionInstants* instants = ev_.rejection_instants())
-      for (int k = 0; k < RejectionInstants::kKept && !rejected_; ++k)
-        ev_.for_each_index(n, worker, rejected_, [&](size_t i, const Worker& w) {
-          probe_at_instant(i, instants->of(order_[i])[static_cast<size_t>(k)], w);
-        });
+      for (int k = 0; k < RejectionInstants::kKept; ++k)
+        for (size_t i = 0; i < n && !rejected_; ++i)
+          probe_at_instant(i, instants->of(order_[i])[static_cast<size_t>(k)], worker);
     ev_.for_each_index(n, worker, rejected_, [&](size_t i, const Worker& w) { full(i, w); });
     r_.partial = rejected_;
   }
@@ -94,6 +94,7 @@ class BoundedRating {
     const int s = order_[i];
     const double t0 = r_.bp.points[static_cast<size_t>(s)].t, t1 = r_.bp.points[static_cast<size_t>(s) + 1].t;
     if (rated_[i] || !(t > t0 && t < t1)) return;
+    if (base_ && t == base_->ratings[s].worst_time) return;  // probe() went there already
     const bool rejects = probe_path(i, t, w);
     ev_.count_instant_probe(rejects);
   }
