@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "verify/blocked_cell.h"
+#include "verify/phase_reach.h"
 #include "dynamics/dynamics.h"
 #include "kinematics/kinematics.h"
 
@@ -49,6 +50,10 @@ struct EnergyBound {
   double K = 0;                  ///< [N·m] (Σ θ_j²)^½ + G
   double lambda_start = 0;       ///< [kg·m²] λ_min(M(q_s)), less a rounding allowance
   double lipschitz = 0;          ///< [kg·m²/rad] ‖L‖
+  Eigen::VectorXd L;             ///< [kg·m²/rad] L_k per dimension (‖∂M/∂q_k‖ ≤ L_k everywhere)
+  double G = 0;                  ///< [N·m] the bound of ‖g(q)‖
+  Eigen::VectorXd theta;         ///< [N·m] the torque limit of each dimension's joint
+  Eigen::MatrixXd M;             ///< [kg·m²] M(q_s), symmetrised
 };
 
 /// The joints from the base to link l, base first.
@@ -80,6 +85,7 @@ std::string energy_bound(const Scene& scene, const RobotModel& robot, const Eige
   const int n = robot.num_dofs();
   if (robot.num_joints() != n) return "joints that share a configuration dimension";
   double theta2 = 0;
+  out.theta = Eigen::VectorXd::Zero(n);
   for (const Joint& j : robot.joints) {
     switch (j.type) {
       case JointType::Revolute: break;
@@ -88,6 +94,7 @@ std::string energy_bound(const Scene& scene, const RobotModel& robot, const Eige
     if (j.dep_a != 1) return "a dependent joint (" + j.name + ")";
     if (!std::isfinite(j.max_effort)) return "joint " + j.name + " has no torque limit";
     theta2 += j.max_effort * j.max_effort;
+    out.theta[j.dof] = j.max_effort;
   }
   KinematicsData kin = make_kinematics_data(robot);
   forward_kinematics(robot, q, kin);
@@ -134,6 +141,9 @@ std::string energy_bound(const Scene& scene, const RobotModel& robot, const Eige
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(M, Eigen::EigenvaluesOnly);
   out.lambda_start = eig.eigenvalues().minCoeff() - 1e-12 * M.norm();  // rounding of Newton–Euler and the solver
   out.lipschitz = L.norm();
+  out.L = L;
+  out.G = gload.norm();
+  out.M = M;
   out.K = std::sqrt(theta2) + gload.norm();
   return "";
 }
@@ -221,6 +231,85 @@ DoomedProof doomed_rest(const Scene& scene, int robot_index, const Eigen::Vector
   return out;
 }
 
+// The torque bound of q̈ (doomed.h, torque_acceleration_bound), about a centre q_c.
+// - M: with δ = Σ_k radius_k·L_k ≥ ‖M(q) − M(q_c)‖ (the energy bound's L_k, along the straight
+//   segment from q_c), Weyl gives λ_min(M(q)) ≥ λ_c − δ =: λ, and M(q)⁻¹ = M_c⁻¹ + E with
+//   E = M_c⁻¹(M_c − M(q))M(q)⁻¹, ‖E‖ ≤ δ/(λ_c·λ).
+// - C q̇ = Ṁ q̇ − ½∇_q(q̇ᵀM q̇) = Σ_k q̇_k ∂_kM q̇ − ½(q̇ᵀ∂_iM q̇)_i (the Christoffel form of the
+//   rigid-body terms Newton–Euler computes). At q_c it is the quadratic form Γ(q_c) Newton–Euler
+//   gives exactly (q̈ = 0, no gravity: τ(e_j) = Γ_·jj, τ(e_j + e_k) − τ(e_j) − τ(e_k) = 2Γ_·jk),
+//   so |(C(q_c)q̇)_i| ≤ c_i = Σ_jk |Γ_ijk|·s_j·s_k for |q̇_j| ≤ s_j. Away from q_c: for fixed x,
+//   xᵀM(q)x is a trigonometric polynomial of degree ≤ 2 in each revolute q_l (the link velocities
+//   are linear in cos q_l, sin q_l), and so is xᵀ∂_kM x; Bernstein's inequality gives
+//   ‖∂_l∂_kM‖ ≤ 2·L_k, hence ‖∂_kM(q) − ∂_kM(q_c)‖ ≤ 2L_k·Σ_l radius_l =: 2L_k·ρ and
+//   ‖C(q)q̇ − C(q_c)q̇‖ ≤ 2ρ·‖s‖·(Σ_k L_k s_k + ½‖L‖‖s‖) =: ΔC.
+// - q̈ = M⁻¹(τ − C q̇ − g) with |τ_j| ≤ θ_j, ‖g‖ ≤ G:
+//   |q̈_d| ≤ Σ_j |(M_c⁻¹)_dj|·(θ_j + c_j) + ‖E‖·‖θ + c‖ + (ΔC + G)/λ.
+TorqueAccelerationModel torque_acceleration_model(const Scene& scene, int robot_index, const Eigen::VectorXd& q) {
+  TorqueAccelerationModel out;
+  const RobotModel& robot = scene.robots[static_cast<size_t>(robot_index)];
+  const int n = robot.num_dofs();
+  EnergyBound e;
+  out.why_not = energy_bound(scene, robot, q, e);
+  if (!out.why_not.empty()) return out;
+  out.lambda = e.lambda_start, out.L = e.L, out.lipschitz = e.lipschitz, out.G = e.G, out.theta = e.theta;
+  out.M_inv_abs = e.M.inverse().cwiseAbs();
+  // Γ(q_c) from Newton–Euler: tau_of(v) = C(q_c, v)·v per dimension.
+  DynamicsData dyn = make_dynamics_data(robot);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  auto tau_of = [&](const Eigen::VectorXd& v) {
+    inverse_dynamics(robot, dyn, q, v, zero, Eigen::Vector3d::Zero());
+    Eigen::VectorXd t(n);
+    for (int j = 0; j < n; ++j) t[robot.joints[static_cast<size_t>(j)].dof] = dyn.tau[j];
+    return t;
+  };
+  std::vector<Eigen::VectorXd> diag(static_cast<size_t>(n));
+  for (int j = 0; j < n; ++j) diag[static_cast<size_t>(j)] = tau_of(Eigen::VectorXd::Unit(n, j));
+  out.gamma.assign(static_cast<size_t>(n * n), Eigen::VectorXd::Zero(n));
+  double scale = 0;
+  for (int j = 0; j < n; ++j) {
+    out.gamma[static_cast<size_t>(j * n + j)] = diag[static_cast<size_t>(j)].cwiseAbs();
+    scale += diag[static_cast<size_t>(j)].cwiseAbs().sum();
+    for (int k = j + 1; k < n; ++k) {
+      const Eigen::VectorXd both = tau_of(Eigen::VectorXd::Unit(n, j) + Eigen::VectorXd::Unit(n, k));
+      out.gamma[static_cast<size_t>(j * n + k)] = (both - diag[static_cast<size_t>(j)] - diag[static_cast<size_t>(k)]).cwiseAbs();  // |2Γ_·jk|
+      scale += both.cwiseAbs().sum();
+    }
+  }
+  out.rounding = 1e-12 * (scale + 1);  // of Newton–Euler and of the differences
+  return out;
+}
+
+AccelerationBound torque_acceleration_bound(const TorqueAccelerationModel& m, const Eigen::VectorXd& radius, const Eigen::VectorXd& speed) {
+  AccelerationBound out;
+  if (!m.why_not.empty()) {
+    out.why_not = m.why_not;
+    return out;
+  }
+  const int n = static_cast<int>(m.theta.size());
+  const double delta = radius.cwiseAbs().dot(m.L);
+  const double lambda = m.lambda - delta;
+  if (!(lambda > 0)) {
+    out.why_not = "the mass matrix is not proven positive definite within the radius";
+    return out;
+  }
+  const Eigen::VectorXd s = speed.cwiseAbs();
+  Eigen::VectorXd c = Eigen::VectorXd::Constant(n, m.rounding * s.squaredNorm());
+  for (int j = 0; j < n; ++j)
+    for (int k = j; k < n; ++k) c += m.gamma[static_cast<size_t>(j * n + k)] * (s[j] * s[k]);
+  const double rho = radius.cwiseAbs().sum();
+  const double dC = 2 * rho * s.norm() * (m.L.dot(s) + 0.5 * m.lipschitz * s.norm());
+  const double E = delta / (m.lambda * lambda);
+  // 1e-9 relative: the rounding of the inverse (M_c is well conditioned where λ_c > 0 is proven).
+  out.a = (m.M_inv_abs * (m.theta + c)).array() * (1 + 1e-9) + E * (m.theta + c).norm() + (dC + m.G) / lambda;
+  return out;
+}
+
+AccelerationBound torque_acceleration_bound(const Scene& scene, int robot_index, const Eigen::VectorXd& q,
+                                            const Eigen::VectorXd& radius, const Eigen::VectorXd& speed) {
+  return torque_acceleration_bound(torque_acceleration_model(scene, robot_index, q), radius, speed);
+}
+
 namespace {
 
 std::string doomed_message(const Scene& scene, const DoomedTask& doomed) {
@@ -233,6 +322,14 @@ std::string doomed_message(const Scene& scene, const DoomedTask& doomed) {
     << (doomed.end == RestEnd::Start ? "from" : "to") << " rest there collides with "
     << scene.obstacles[static_cast<size_t>(p.obstacle)].name << " (link " << robot.links[static_cast<size_t>(p.link)].name
     << ") at t = " << p.t << " s)";
+  if (doomed.method == "phase space") {  // every motion collides at one of the step times, the last cells at t
+    s.str("");
+    s << "the " << (doomed.end == RestEnd::Start ? "start" : "goal") << " is doomed (every motion within the limits "
+      << (doomed.end == RestEnd::Start ? "from" : "to") << " rest there collides by t = " << p.t
+      << " s, the last ones with " << scene.obstacles[static_cast<size_t>(p.obstacle)].name << " (link "
+      << robot.links[static_cast<size_t>(p.link)].name << "); phase-space reachability, no cell left after "
+      << doomed.phase.steps << " steps, at most " << doomed.phase.cells_max << " cells)";
+  }
   return s.str();
 }
 
@@ -253,6 +350,21 @@ DoomedTask doomed_task(const Scene& scene, const Task& task, const DoomedOptions
       out.end = RestEnd::Goal;
     } else if (out.proof.why_not.empty()) {
       out.proof.why_not = goal.why_not;  // why the goal had no bound, if only the start had one
+    }
+  }
+  if (out.proof.proven) out.method = "reach box";
+  if (!out.proof.proven && options.phase_space) {
+    for (const RestEnd end : {RestEnd::Start, RestEnd::Goal}) {
+      const bool start = end == RestEnd::Start;
+      out.phase = phase_reach_rest(scene, task.robot, start ? task.q_start : task.q_goal, start ? task.t_start : task.t_goal,
+                                   start ? task.t_goal : task.t_start, end, options.phase);
+      if (!out.phase.proven) continue;
+      DoomedProof& p = out.proof;
+      p.proven = true, p.t = out.phase.t, p.robot = task.robot, p.link = out.phase.link, p.obstacle = out.phase.obstacle;
+      p.reach = out.phase.reach;
+      out.end = end;
+      out.method = "phase space";
+      break;
     }
   }
   out.message = doomed_message(scene, out);

@@ -25,12 +25,15 @@
 #include <vector>
 
 #include "model/model.h"
+#include "verify/phase_reach.h"
 
 namespace tvplan {
 
 struct DoomedOptions {
   double horizon = 5;       ///< [s] the latest τ tested (never past the other end of the task)
   double dt = 0.002;        ///< [s] spacing of the times τ tested
+  bool phase_space = true;  ///< doomed_task: where the box proves nothing, try phase_reach_rest (verify/phase_reach.h)
+  PhaseReachOptions phase;
 };
 
 enum class RestEnd { Start, Goal };
@@ -54,8 +57,9 @@ struct DoomedProof {
 DoomedProof doomed_rest(const Scene& scene, int robot, const Eigen::VectorXd& q, double t_rest, double t_other, RestEnd end,
                         const DoomedOptions& options = {});
 
-/// doomed_rest() at the task's start, then at its goal; the first proof, or why an end had no
-/// bound of its reachable box.
+/// doomed_rest() at the task's start, then at its goal; where neither is proven (and
+/// options.phase_space), phase_reach_rest() at the start, then at the goal; the first proof, or
+/// why an end had no bound of its reachable box.
 /// A task whose goal is not fixed (a goal window or a moving goal) is not tried (why_not).
 struct DoomedTask {
   DoomedProof proof;
@@ -63,7 +67,39 @@ struct DoomedTask {
   /// When proven: "the start is doomed (every motion within the limits from rest there collides
   /// with cube (link arm1) at t = 17.9 s)"; else "".
   std::string message;
+  /// Which method proved it: "reach box" (doomed_rest) or "phase space" (phase_reach_rest); "" if none.
+  std::string method;
+  /// The phase-space method's run at the end it proved, else at the last end it was tried on
+  /// (why_not / stopped say why it proved nothing).
+  PhaseReachProof phase;
 };
 DoomedTask doomed_task(const Scene& scene, const Task& task, const DoomedOptions& options = {});
+
+/// A per-dimension bound of |q̈_d| [rad/s² | m/s²] for every motion of `robot` within its torque
+/// limits while |q_d − q_d(centre)| ≤ radius_d and |q̇_d| ≤ speed_d (doomed.cpp derives it from
+/// M(q), the Coriolis form and the energy bound's L_k and G). Empty `a` and a reason when there
+/// is none (the energy bound's preconditions, or M not proven positive definite within the radius).
+/// Assumes the torque limits hold at every instant (the planner checks them at its samples).
+struct AccelerationBound {
+  std::string why_not;
+  Eigen::VectorXd a;
+};
+AccelerationBound torque_acceleration_bound(const Scene& scene, int robot, const Eigen::VectorXd& q, const Eigen::VectorXd& radius,
+                                            const Eigen::VectorXd& speed);
+
+/// What torque_acceleration_bound() needs of the centre q alone (M(q)⁻¹, λ_min(M(q)), the
+/// Coriolis form at q, the energy bound's L_k and G), to bound many regions about one centre.
+struct TorqueAccelerationModel {
+  std::string why_not;                 ///< as AccelerationBound::why_not ("" if there is a model)
+  Eigen::MatrixXd M_inv_abs;           ///< |M(q)⁻¹| entrywise
+  double lambda = 0;                   ///< λ_min(M(q)), less a rounding allowance
+  Eigen::VectorXd L, theta;            ///< L_k; the torque limit per dimension
+  double lipschitz = 0, G = 0;         ///< ‖L‖; the bound of ‖g‖
+  std::vector<Eigen::VectorXd> gamma;  ///< [j·n + k], j ≤ k: |Γ_·jj| (j = k), |2Γ_·jk| (j < k)
+  double rounding = 0;                 ///< allowance on the Coriolis bound per (rad/s)²
+};
+TorqueAccelerationModel torque_acceleration_model(const Scene& scene, int robot, const Eigen::VectorXd& q);
+AccelerationBound torque_acceleration_bound(const TorqueAccelerationModel& model, const Eigen::VectorXd& radius,
+                                            const Eigen::VectorXd& speed);
 
 }  // namespace tvplan
