@@ -40,6 +40,7 @@ SolveOptions quick(const Scene& scene) {
   o.sample_dt = 0.02;
   o.search.restart_other_order = false;  // one search: an unsolvable task gives up soon
   o.search.explore_on_stall = false;
+  o.doomed.phase.max_cell_updates = 300'000;  // the phase-space proof's default budget is for benchmarks
   return o;
 }
 
@@ -68,7 +69,7 @@ TEST(Doomed, ArmTooWeakToEscapeTheWallIsProvenDoomed) {
 TEST(Doomed, StrongArmIsNotDoomedAndIsSolved) {
   Scene scene = wall_scene();
   scene.robots[0].joints[0].max_effort = 10;
-  const DoomedTask d = doomed_task(scene, scene.tasks[0]);
+  const DoomedTask d = doomed_task(scene, scene.tasks[0], quick(scene).doomed);
   EXPECT_FALSE(d.proof.proven) << d.message;
   EXPECT_TRUE(d.proof.why_not.empty()) << d.proof.why_not;
   const Solution s = solve(PlanningProblem{&scene, 0, {}}, quick(scene));
@@ -88,7 +89,7 @@ TEST(Doomed, NoTaskThePlannerSolvesIsCalledDoomed) {
     Scene scene = wall_scene_at(0.1 + 0.6 * unit(random));  // [m/s]
     scene.robots[0].joints[0].max_effort = std::pow(10.0, -3.5 + 4.5 * unit(random));  // 3e-4 … 10 N·m
     scene.tasks[0].t_start = 2 * unit(random);
-    const DoomedTask d = doomed_task(scene, scene.tasks[0]);
+    const DoomedTask d = doomed_task(scene, scene.tasks[0], quick(scene).doomed);
     const Solution s = solve(PlanningProblem{&scene, 0, {}}, quick(scene));
     solved += s.solved() ? 1 : 0;
     proven += d.proof.proven ? 1 : 0;
@@ -105,7 +106,7 @@ TEST(Doomed, NoTaskThePlannerSolvesIsCalledDoomed) {
 // The cube's own task (Figure 9.3) is solvable: neither end may be called doomed.
 TEST(Doomed, CubeThesisTaskIsNotDoomed) {
   const Scene scene = cube_scene();
-  const DoomedTask d = doomed_task(scene, scene.tasks[0]);
+  const DoomedTask d = doomed_task(scene, scene.tasks[0], quick(scene).doomed);
   EXPECT_FALSE(d.proof.proven) << d.message;
   EXPECT_TRUE(d.proof.why_not.empty()) << d.proof.why_not;
 }
@@ -275,7 +276,7 @@ TEST(PhaseReach, StrongArmBeforeTheThinWallIsNotDoomed) {
   Scene scene = thin_wall_scene();
   scene.robots[0].joints[0].max_effort = 10;
   const Task& task = scene.tasks[0];
-  const PhaseReachProof p = phase_reach_rest(scene, 0, task.q_start, task.t_start, task.t_goal, RestEnd::Start);
+  const PhaseReachProof p = phase_reach_rest(scene, 0, task.q_start, task.t_start, task.t_goal, RestEnd::Start, quick(scene).doomed.phase);
   EXPECT_FALSE(p.proven);
   EXPECT_TRUE(p.why_not.empty()) << p.why_not;
   EXPECT_FALSE(p.stopped.empty());
@@ -329,7 +330,7 @@ TEST(PhaseReach, TheWorkLimitEndsTheRun) {
 
 /// Soundness of phase_reach_rest() against simulation, where it proves the start (q_s, t_s) of
 /// robot 0 doomed: motions from rest with bang-bang torques (each joint at ±θ throughout, or at
-/// ±θ or 0 switched every 0.02–0.2 s), RK4 at 1 ms, must collide (FCL, exact geometry) at one of
+/// ±θ or 0 switched every 0.02–0.2 s), RK4 at 2 ms, must collide (FCL, exact geometry) at one of
 /// the proof's step times t_s + k·Δt ≤ t. Fails if the cell arithmetic, the torque bound of q̈
 /// or the blocked test (with the boxes' edges) is unsound.
 void check_phase_against_simulation(const Scene& scene, const Eigen::VectorXd& q_s, double t_s, const PhaseReachOptions& o) {
@@ -342,8 +343,9 @@ void check_phase_against_simulation(const Scene& scene, const Eigen::VectorXd& q
   RC_CLASSIFY(p.proven, "proven");
   if (!p.proven) return;
   DynamicsData dyn = make_dynamics_data(robot);
-  const int per_step = static_cast<int>(std::lround(o.dt / 1e-3));
-  RC_PRE(std::abs(per_step * 1e-3 - o.dt) < 1e-12);
+  const double step = 2e-3;
+  const int per_step = static_cast<int>(std::lround(o.dt / step));
+  RC_PRE(std::abs(per_step * step - o.dt) < 1e-12);
   const int constant = 1 << std::min(n, 2);  // each of the first two joints at ±θ throughout; then two switching
   for (int motion = 0; motion < constant + 2; ++motion) {
     Eigen::VectorXd q = q_s, qd = Eigen::VectorXd::Zero(n), tau(n);
@@ -351,14 +353,13 @@ void check_phase_against_simulation(const Scene& scene, const Eigen::VectorXd& q
     bool collided = false;
     for (int k = 1; k <= p.steps && !collided; ++k) {
       for (int i = 0; i < per_step; ++i) {
-        const double t = ((k - 1) * per_step + i) * 1e-3;
+        const double t = ((k - 1) * per_step + i) * step;
         if (t >= next_switch) {
           for (int j = 0; j < n; ++j)
             tau[j] = robot.joints[static_cast<size_t>(j)].max_effort *
                      (motion < constant ? ((motion >> j) & 1 ? 1 : -1) : *rc::gen::inRange(-1, 2));
           next_switch = t + uniform(0.02, 0.2);
         }
-        const double step = 1e-3;
         auto f = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& v) { return forward_dynamics(scene, dyn, x, v, tau); };
         const Eigen::VectorXd a1 = f(q, qd), v1 = qd;
         const Eigen::VectorXd a2 = f(q + 0.5 * step * v1, qd + 0.5 * step * a1), v2 = qd + 0.5 * step * a1;

@@ -362,7 +362,8 @@ nlohmann::json summary_json(const PlanCommandOptions& o, const Scene& scene, con
                        {"obstacle", scene.obstacles[static_cast<size_t>(p.obstacle)].name},
                        {"link", scene.robots[static_cast<size_t>(p.robot)].links[static_cast<size_t>(p.link)].name},
                        {"reach", std::vector<double>(p.reach.data(), p.reach.data() + p.reach.size())},
-                       {"message", solution.doomed.message}};
+                       {"message", solution.doomed.message},
+                       {"method", solution.doomed.method}};
   }
   j.update(statistics_json(solution));
   j["timings_s"] = timings_json(times);

@@ -120,7 +120,7 @@ Solution solve(const PlanningProblem& problem, const SolveOptions& options) {
   if (!solution.plan.trajectory) return solution;
   // Not solved: perhaps it cannot be (issue 21 item 1). The search's decisions are made already.
   if ((solution.plan.status == PlanStatus::NotSolved || solution.plan.status == PlanStatus::TimeLimit) && !stop.flagged())
-    solution.doomed = doomed_task(scene, task);
+    solution.doomed = doomed_task(scene, task, options.doomed);
 
   // The planner's own verdict is checked again from the samples alone; a disagreement makes
   // the run unsolved.

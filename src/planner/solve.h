@@ -57,6 +57,8 @@ struct SolveOptions {
   /// dissertation's straight line, or a path among the static obstacles for two-dimensional
   /// robots (issue 15; team plans use it by default, TeamOptions::initial).
   InitialTrajectory initial = InitialTrajectory::Straight;
+  /// The proof tried when the search ends unsolved (verify/doomed.h): its bounds of work.
+  DoomedOptions doomed;
 };
 
 /// The outcome: the search's result, the samples that are its output, and their re-check.
