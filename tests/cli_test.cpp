@@ -879,3 +879,20 @@ TEST(Cli, SaysWhenTheStartIsProvenDoomed) {
   EXPECT_EQ(j["infeasible"]["link"], "link1");
   EXPECT_GT(j["infeasible"]["t"].get<double>(), 2.8);
 }
+
+// The method that proved it is named: the reach box for doomed_wall.xml, phase space for the thin
+// wall, which the reach box cannot prove (tests/scenes/doomed_thin_wall.xml).
+TEST(Cli, SaysWhichMethodProvedTheTaskInfeasible) {
+  fs::path d = out_dir();
+  Exec r = run("plan " + src("tests/scenes/doomed_thin_wall.xml") + " -o " + d.string() + " --no-render");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("infeasible: the start is doomed (every motion within the limits from rest there collides by t = "),
+            std::string::npos)
+      << r.output;
+  auto j = nlohmann::json::parse(slurp(d / "doomed_thin_wall.summary.json"));
+  EXPECT_EQ(j["infeasible"]["method"], "phase space");
+  EXPECT_EQ(j["infeasible"]["obstacle"], "wall");
+  Exec box = run("plan " + src("tests/scenes/doomed_wall.xml") + " -o " + d.string() + " --no-render");
+  EXPECT_EQ(box.status, 1) << box.output;
+  EXPECT_EQ(nlohmann::json::parse(slurp(d / "doomed_wall.summary.json"))["infeasible"]["method"], "reach box");
+}
