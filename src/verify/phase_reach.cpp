@@ -39,6 +39,7 @@
 // Bounded: the live cells of a step (max_cells) and the cell updates (max_cell_updates) are
 // counted; `stopped` says which bound ended it. Left out (they can only make the proof rarer): the joint
 // position limits, self-collision, shapes that are not boxes, other robots, safety distances.
+// Not tried: robots on a planar base, and robots of more than 7 dimensions (the cell key).
 #include "verify/phase_reach.h"
 
 #include <algorithm>
@@ -125,6 +126,10 @@ PhaseReachProof phase_reach_rest(const Scene& scene, int robot_index, const Eige
   const double T = std::min(options.horizon, std::abs(t_other - t_rest));
   if (T < dt) {
     out.why_not = "the task is shorter than one time step";
+    return out;
+  }
+  if (robot.planar_base) {  // its dimensions need not be joints the link margins account for
+    out.why_not = "a planar base";
     return out;
   }
   // A cell's key: its indices X_d + 2^(bits−1) packed into 63 bits.
