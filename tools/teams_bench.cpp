@@ -195,6 +195,10 @@ struct Run {
   /// Why the plans made in the search that failed failed, by status ("invalid goal", "time limit", …;
   /// "verification" for a search that was solved but failed the re-check): counts.
   std::map<std::string, int> failures;
+  /// --initial space-time-path: plans whose space-time search gave the warm start, and the
+  /// states it expanded over all plans made in the search (SpaceTimePathStatistics).
+  int space_time_starts = 0;
+  long long space_time_expansions = 0;
 };
 
 struct Cell {  // one environment, one team size, one rule
@@ -343,6 +347,8 @@ void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t
     if (k == 3) {
       for (const auto& [key, plan] : cache.plans()) {
         run.plan_cpu.push_back(plan.solution->plan_cpu_seconds);
+        run.space_time_starts += plan.solution->space_time_path.base_points > 0;
+        run.space_time_expansions += plan.solution->space_time_path.expansions;
         const PlanResult& p = plan.solution->plan;
         if (!plan.solution->solved())
           ++run.failures[p.status == PlanStatus::Solved         ? "plan verification"
@@ -351,6 +357,10 @@ void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t
       }
       if (!r.found && r.best.all_planned_solved) ++run.failures["team verification of its best order"];
     }
+    if (k == 3 && o.initial == InitialTrajectory::SpaceTimePath)
+      std::cerr << "bench-teams: constrained search: " << (r.found ? "solved" : "not solved") << ", " << run.plans_made
+                << " plans, " << fmt(run.cpu, 1) << " s CPU; space-time warm start in " << run.space_time_starts
+                << " plans, " << run.space_time_expansions << " expansions\n";
     if (r.found) run.reverified = reverify(problem, r.best, o.verify_precision);
     cell.runs[static_cast<size_t>(k)].push_back(run);
   }
@@ -517,7 +527,7 @@ int main(int argc, char** argv) {
   app.add_option("--plot", o.plot, "PNG of % solved per team size (Figs. 8, 9)");
   app.add_option("--markdown", o.markdown, "the tables, rewritten after every team size and environment");
   std::string initial = to_string(o.initial);
-  app.add_option("--initial", initial, "where each robot's plan starts: static-path or straight")->capture_default_str();
+  app.add_option("--initial", initial, "where each robot's plan starts: static-path, space-time-path or straight")->capture_default_str();
   bool goal_times = false, cycles_only = false;
   app.add_flag("--cycles-only", cycles_only,
                "only Fig. 10: robots on cycles per team size under both rules' constraints (plans alone only), and stop");
@@ -558,7 +568,7 @@ int main(int argc, char** argv) {
       if (k != 3 && std::find(o.strategies.begin(), o.strategies.end(), k) == o.strategies.end()) o.strategies.push_back(k);
   }
   if (!parse_initial_trajectory(initial, o.initial)) {
-    std::cerr << "bench-teams: --initial must be static-path or straight\n";
+    std::cerr << "bench-teams: --initial must be static-path, space-time-path or straight\n";
     return 2;
   }
   std::vector<TeamRule> rules;

@@ -112,8 +112,9 @@ CLI::App* add_plan_command(CLI::App& app, PlanCommandOptions& plan) {
   cmd->add_option("--initial", plan.initial,
                   "where each search starts: straight (the dissertation's start-goal line; default for one task) | "
                   "static-path (a shortest path among the static obstacles, for robots of two dimensions; default "
-                  "for a team)")
-      ->check(CLI::IsMember({"straight", "static-path"}));
+                  "for a team) | space-time-path (seed 001's A* in time-space among the moving obstacles and "
+                  "the robots planned before, else static-path)")
+      ->check(CLI::IsMember({"straight", "static-path", "space-time-path"}));
   cmd->add_option("--initial-basepoints", plan.initial_basepoints,
                   "base-point CSV the search starts from (t, one column per dimension, as written by plan); its "
                   "first and last rows must be the task's start and goal, its times spaced by delta")

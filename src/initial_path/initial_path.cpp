@@ -6,8 +6,7 @@
 #include <cmath>
 #include <queue>
 
-#include "collision/collision.h"
-#include "kinematics/kinematics.h"
+#include "initial_path/internal.h"
 
 namespace tvplan {
 
@@ -15,79 +14,87 @@ const char* to_string(InitialTrajectory initial) {
   switch (initial) {
     case InitialTrajectory::Straight: return "straight";
     case InitialTrajectory::StaticPath: return "static-path";
+    case InitialTrajectory::SpaceTimePath: return "space-time-path";
   }
   return "?";
 }
 
 bool parse_initial_trajectory(const std::string& name, InitialTrajectory& out) {
-  for (InitialTrajectory i : {InitialTrajectory::Straight, InitialTrajectory::StaticPath})
+  for (InitialTrajectory i : {InitialTrajectory::Straight, InitialTrajectory::StaticPath,
+                              InitialTrajectory::SpaceTimePath})
     if (name == to_string(i)) return out = i, true;
   return false;
 }
 
+namespace initial_path_detail {
+
+/// The grid over the two dimensions' limits and the half-cell step of the shortcut; false if a
+/// range is not finite and positive.
+bool make_grid(const RobotModel& model, const PlannerParameters& parameters, Grid& g, Eigen::VectorXd& step) {
+  step.resize(2);
+  for (int j = 0; j < 2; ++j) {
+    const Dof& dof = model.dofs[j];
+    const double range = dof.upper - dof.lower;
+    if (!std::isfinite(range) || range <= 0) return false;
+    // Prismatic: the precision p, the distance the rating counts as touching; revolute: 1/200 of
+    // the range (no length to compare with p). At most kMaxCells points.
+    const bool prismatic = model.joints[static_cast<size_t>(dof.primary_joint)].type == JointType::Prismatic;
+    g.h[j] = std::max(prismatic ? parameters.precision : range / 200, range / (kMaxCells - 1));
+    g.lower[j] = dof.lower;
+    g.n[j] = static_cast<int>(std::floor(range / g.h[j] + 1e-9)) + 1;
+    step[j] = g.h[j] / 2;
+  }
+  return true;
+}
+
+std::vector<int> attached_grid_points(StaticWorld& world, const Grid& g, const Eigen::VectorXd& q,
+                                      const Eigen::VectorXd& step, double d, const std::function<bool(int)>& is_free) {
+  std::vector<std::pair<double, int>> near;
+  const int i0 = static_cast<int>(std::floor((q[0] - g.lower[0]) / g.h[0]));
+  const int j0 = static_cast<int>(std::floor((q[1] - g.lower[1]) / g.h[1]));
+  for (int i = i0 - 1; i <= i0 + 2; ++i)
+    for (int j = j0 - 1; j <= j0 + 2; ++j)
+      if (i >= 0 && j >= 0 && i < g.n[0] && j < g.n[1]) near.push_back({(g.point(g.index(i, j)) - q).norm(), g.index(i, j)});
+  std::sort(near.begin(), near.end());
+  std::vector<int> out;
+  for (const auto& [dist, c] : near)
+    if (is_free(c) && world.free_segment(q, g.point(c), step, d)) out.push_back(c);
+  return out;
+}
+
+std::vector<size_t> shortcut_indices(size_t n, const std::function<bool(size_t, size_t)>& free) {
+  std::vector<size_t> out{0};
+  const size_t last = n - 1;
+  for (size_t i = 0; i < last;) {
+    size_t good = i + 1, bad = last + 1;
+    for (size_t s = 2; i + s <= last; s *= 2) {
+      if (!free(i, i + s)) {
+        bad = i + s;
+        break;
+      }
+      good = i + s;
+    }
+    if (bad == last + 1 && good != last && free(i, last)) good = last;
+    else if (bad == last + 1) bad = last;
+    while (bad - good > 1) {
+      const size_t mid = (good + bad) / 2;
+      (free(i, mid) ? good : bad) = mid;
+    }
+    out.push_back(good);
+    i = good;
+  }
+  return out;
+}
+
+}  // namespace initial_path_detail
+
 namespace {
+
+using namespace initial_path_detail;
 
 /// At most this many configurations are tested before the search gives up (the straight line
 /// then): a bound on the warm start's cost, a few per cent of a corridor plan.
 constexpr long long kMaxTests = 60000;
-/// Grid points per dimension at most.
-constexpr int kMaxCells = 1000;
-
-/// The robot of one task against the scene's static obstacles: one configuration at a time.
-class StaticWorld {
- public:
-  StaticWorld(const Scene& scene, const Task& task, double t, long long& tests)
-      : scene_(scene),
-        model_(scene.robots[static_cast<size_t>(task.robot)]),
-        world_(make_collision_world(scene, task.robot)),
-        data_(make_collision_data(world_)),
-        kinematics_(make_kinematics_data(model_)),
-        t_(t),
-        tests_(tests) {}
-
-  /// Whether q is within the limits and every link farther than d from every static obstacle.
-  bool free(const Eigen::VectorXd& q, double d) {
-    ++tests_;
-    for (int j = 0; j < model_.num_dofs(); ++j)
-      if (q[j] < model_.dofs[j].lower || q[j] > model_.dofs[j].upper) return false;
-    forward_kinematics(model_, q, kinematics_);
-    place_bodies(world_, data_, kinematics_.X_WL, t_);
-    for (const CollisionPair& p : pairs_within_distance(world_, data_, d))
-      if (p.other.kind == BodyId::Kind::Obstacle && p.other.index < world_.num_scene_obstacles &&
-          scene_.obstacles[static_cast<size_t>(p.other.index)].is_static())
-        return false;
-    return true;
-  }
-
-  /// Whether the straight segment a→b is free at d, tested every `step` (per dimension).
-  bool free_segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& step, double d) {
-    const int n = std::max(1, static_cast<int>(std::ceil(((b - a).cwiseAbs().cwiseQuotient(step)).maxCoeff())));
-    for (int k = 1; k < n; ++k)
-      if (!free(a + (b - a) * (static_cast<double>(k) / n), d)) return false;
-    return free(b, d);
-  }
-
-  long long tests() const { return tests_; }
-
- private:
-  const Scene& scene_;
-  const RobotModel& model_;
-  CollisionWorld world_;
-  CollisionData data_;
-  KinematicsData kinematics_;
-  double t_;
-  long long& tests_;
-};
-
-/// The grid over the joint limits: point (i, j) at lower + h·(i, j).
-struct Grid {
-  Eigen::Vector2d lower, h;
-  int n[2] = {0, 0};
-  int index(int i, int j) const { return j * n[0] + i; }
-  Eigen::VectorXd point(int c) const {
-    return Eigen::Vector2d(lower[0] + h[0] * (c % n[0]), lower[1] + h[1] * (c / n[0]));
-  }
-};
 
 /// Grid points of a shortest grid path (8 neighbours, A* with the Euclidean distance) from a grid
 /// point visible from q_start to one visible from q_goal, every point free at d; empty if none.
@@ -99,21 +106,8 @@ std::vector<Eigen::VectorXd> grid_path(StaticWorld& world, const Grid& g, const 
     if (s == 0) s = world.free(g.point(c), d) ? 1 : 2;
     return s == 1;
   };
-  // The grid points near q (within two cells), nearest first, that a free segment reaches.
-  auto attach = [&](const Eigen::VectorXd& q) {
-    std::vector<std::pair<double, int>> near;
-    const int i0 = static_cast<int>(std::floor((q[0] - g.lower[0]) / g.h[0]));
-    const int j0 = static_cast<int>(std::floor((q[1] - g.lower[1]) / g.h[1]));
-    for (int i = i0 - 1; i <= i0 + 2; ++i)
-      for (int j = j0 - 1; j <= j0 + 2; ++j)
-        if (i >= 0 && j >= 0 && i < g.n[0] && j < g.n[1]) near.push_back({(g.point(g.index(i, j)) - q).norm(), g.index(i, j)});
-    std::sort(near.begin(), near.end());
-    std::vector<int> out;
-    for (const auto& [dist, c] : near)
-      if (is_free(c) && world.free_segment(q, g.point(c), step, d)) out.push_back(c);
-    return out;
-  };
-  const std::vector<int> sources = attach(q_start), targets = attach(q_goal);
+  const std::vector<int> sources = attached_grid_points(world, g, q_start, step, d, is_free);
+  const std::vector<int> targets = attached_grid_points(world, g, q_goal, step, d, is_free);
   if (sources.empty() || targets.empty()) return {};
   std::vector<char> target(state.size(), 0);
   for (int c : targets) target[static_cast<size_t>(c)] = 1;
@@ -167,50 +161,13 @@ std::vector<Eigen::VectorXd> turning_points(const std::vector<Eigen::VectorXd>& 
   return out;
 }
 
-/// Shortcuts: from each kept vertex, the farthest later vertex a free segment at d reaches
-/// (searched by doubling, then bisection; the next vertex is always taken).
+/// Shortcuts: from each kept vertex, the farthest later vertex a free segment at d reaches.
 std::vector<Eigen::VectorXd> shortcut(StaticWorld& world, const std::vector<Eigen::VectorXd>& v,
                                       const Eigen::VectorXd& step, double d) {
-  std::vector<Eigen::VectorXd> out{v.front()};
-  const size_t last = v.size() - 1;
-  for (size_t i = 0; i < last;) {
-    size_t good = i + 1, bad = last + 1;
-    for (size_t s = 2; i + s <= last; s *= 2) {
-      if (!world.free_segment(v[i], v[i + s], step, d)) {
-        bad = i + s;
-        break;
-      }
-      good = i + s;
-    }
-    if (bad == last + 1 && good != last && world.free_segment(v[i], v[last], step, d)) good = last;
-    else if (bad == last + 1) bad = last;
-    while (bad - good > 1) {
-      const size_t mid = (good + bad) / 2;
-      (world.free_segment(v[i], v[mid], step, d) ? good : bad) = mid;
-    }
-    out.push_back(v[good]);
-    i = good;
-  }
+  std::vector<Eigen::VectorXd> out;
+  for (size_t k : shortcut_indices(v.size(), [&](size_t a, size_t b) { return world.free_segment(v[a], v[b], step, d); }))
+    out.push_back(v[k]);
   return out;
-}
-
-/// The grid over the two dimensions' limits and the half-cell step of the shortcut; false if a
-/// range is not finite and positive.
-bool make_grid(const RobotModel& model, const PlannerParameters& parameters, Grid& g, Eigen::VectorXd& step) {
-  step.resize(2);
-  for (int j = 0; j < 2; ++j) {
-    const Dof& dof = model.dofs[j];
-    const double range = dof.upper - dof.lower;
-    if (!std::isfinite(range) || range <= 0) return false;
-    // Prismatic: the precision p, the distance the rating counts as touching; revolute: 1/200 of
-    // the range (no length to compare with p). At most kMaxCells points.
-    const bool prismatic = model.joints[static_cast<size_t>(dof.primary_joint)].type == JointType::Prismatic;
-    g.h[j] = std::max(prismatic ? parameters.precision : range / 200, range / (kMaxCells - 1));
-    g.lower[j] = dof.lower;
-    g.n[j] = static_cast<int>(std::floor(range / g.h[j] + 1e-9)) + 1;
-    step[j] = g.h[j] / 2;
-  }
-  return true;
 }
 
 /// Around each corner of the path v, points at a short distance c (at most c0, a third of either

@@ -28,8 +28,9 @@ namespace tvplan {
 enum class InitialTrajectory {
   Straight,    ///< the dissertation's trivial start→goal trajectory
   StaticPath,  ///< static_path_initial for robots of two dimensions, else Straight
+  SpaceTimePath,  ///< space_time_path_initial among moving obstacles, else StaticPath
 };
-/// "straight", "static-path".
+/// "straight", "static-path", "space-time-path".
 const char* to_string(InitialTrajectory initial);
 /// The enum of a name given by to_string; false if `name` is none.
 bool parse_initial_trajectory(const std::string& name, InitialTrajectory& out);
@@ -55,5 +56,29 @@ BasePointTrajectory static_path_initial(const Scene& scene, int task, const Plan
 /// Empty under the same conditions as static_path_initial, or for fewer than two points.
 BasePointTrajectory timed_path_initial(const Scene& scene, int task, const PlannerParameters& parameters,
                                        const std::vector<Eigen::VectorXd>& path);
+
+/// What space_time_path_initial did (for benchmarks and tests).
+struct SpaceTimePathStatistics {
+  long long expansions = 0;     ///< states (grid point, time step) taken from A*'s open list
+  long long static_tests = 0;   ///< configurations tested against the static obstacles
+  long long moving_tests = 0;   ///< (configuration, time) tested against the moving obstacles
+  double time_step = 0;         ///< [s] of one move or wait (0: no search)
+  int steps = 0;                ///< time steps from t_start to the arrival at the goal
+  int waits = 0;                ///< of them, steps the robot waits (goal rest not counted)
+  int base_points = 0;          ///< of the trajectory returned (0: none)
+};
+
+/// Seed 001's A* in the configuration time-space (section 2.2), as a warm start among moving
+/// obstacles (issue 15): for a robot of two dimensions, A* over (grid point, time step) with
+/// moves to the 8 neighbours and a wait, each one time step, every state free of the static
+/// obstacles and of the scene's moving obstacles and `moving_bodies` at its time (in a team plan
+/// the robots planned before), the goal free from the arrival to t_goal. Its base points keep
+/// the path's own times (a wait is a rest: two base points at one place). See
+/// space_time_path.cpp for the step, the margins and the bound on the search. Empty under the
+/// conditions of static_path_initial, when nothing in the world moves (static_path_initial is
+/// the better start then), or when the search finds no path within its bound.
+BasePointTrajectory space_time_path_initial(const Scene& scene, int task, const PlannerParameters& parameters,
+                                            const std::vector<Obstacle>& moving_bodies,
+                                            SpaceTimePathStatistics* statistics = nullptr);
 
 }  // namespace tvplan

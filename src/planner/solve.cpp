@@ -106,7 +106,10 @@ Solution solve(const PlanningProblem& problem, const SolveOptions& options) {
   const TerminationCondition stop = TerminationCondition::either(
       options.search.termination, TerminationCondition::after(options.parameters.time_limit));
   const std::clock_t cpu0 = std::clock();
-  if (options.initial == InitialTrajectory::StaticPath && search.initial.points.empty())
+  if (options.initial == InitialTrajectory::SpaceTimePath && search.initial.points.empty())
+    search.initial = space_time_path_initial(scene, problem.task, options.parameters, problem.moving_bodies,
+                                             &solution.space_time_path);  // counted in plan_cpu_seconds
+  if (options.initial != InitialTrajectory::Straight && search.initial.points.empty())
     search.initial = static_path_initial(scene, problem.task, options.parameters);  // counted in plan_cpu_seconds
   solution.plan = plan(scene, problem.task, *raters.front(), options.parameters, search);
   solution.plan_cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;

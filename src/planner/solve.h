@@ -75,6 +75,8 @@ struct Solution {
   /// When the search ends unsolved (NotSolved, TimeLimit): whether the task is proven to have no
   /// solution because its start or goal is doomed (verify/doomed.h). Not tried otherwise.
   DoomedTask doomed;
+  /// What the space-time warm start did (InitialTrajectory::SpaceTimePath; zero otherwise).
+  SpaceTimePathStatistics space_time_path;
   /// The search found a solution (Def. 8.5) and the independent re-check confirms it.
   bool solved() const { return plan.status == PlanStatus::Solved && verified && verification.ok; }
 };

@@ -1,0 +1,319 @@
+// The space-time warm start (initial_path.h): seed 001's A* in the configuration time-space
+// (section 2.2, lines 130–140), with hard constraints instead of the seed's costs.
+//
+// Seed 001 prices a location (x, y) at time t by its occupancy probability plus the probability
+// that a robot of higher priority covers it (the OCR text reads "P(occ,,,)"; read as P(occ_xy)).
+// Our worlds are exact: a state is either free or not, so here a state (grid point, time step)
+// is free when the robot there keeps p from the static obstacles and p + m from every moving
+// obstacle at that time, and A* minimises the arrival time (every move and every wait is one
+// step). Rules chosen here (the seed leaves them open):
+// - The grid is static_path_initial's (cell h = p along a prismatic dimension).
+// - One step lasts τ = max_j h_j / (½ v_max,j): a move of one cell per step is at most half the
+//   speed limit along each dimension, which leaves the bang-bang blends of the planner's
+//   trajectory (section 5.4) room to accelerate. Unless the static shortest path (in steps)
+//   would then take more than 60 % of the task's time (the rest is for waiting): then τ is
+//   shorter, down to the speed limit's h_j / v_max,j. (rooms-5's goal times, 2·d/v + 4 s,
+//   leave only 4 s for waits at half the speed limit.)
+// - The margin m = σ_max·τ_½/2 (σ_max the largest translational σ of the moving obstacles, τ_½
+//   the half-speed step): a state is tested only at its step's instant, and within half a step
+//   of it a moving obstacle moves at most that far (a rotating one may move more: the planner
+//   proves, this only guides).
+// - Before t_start the robot rests at its start (the planner's start rest); the goal state is a
+//   grid point next to the goal (one a free segment reaches), and the goal itself must stay free
+//   from the arrival to t_goal. After t_goal a team member rests at its goal while the others
+//   still move; that the team checks before planning the member (goal_blocked_after_arrival).
+// - Heuristic: the number of steps of the shortest 8-neighbour path among the static obstacles
+//   (a breadth-first search from the goal over the static grid): admissible, since every move
+//   of the space-time search is such a step.
+// - At most kMaxExpansions states are expanded (a count, not a clock, so that the same scene
+//   gives the same start on every machine); the caller then falls back to static_path_initial.
+// The path found is shortened in space-time (a straight piece of constant velocity replaces a
+// run of states where it stays free of both kinds of obstacle), and its base points keep its
+// own times: a wait becomes a rest, two base points at one place.
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <tuple>
+#include <unordered_map>
+
+#include "initial_path/initial_path.h"
+#include "initial_path/internal.h"
+
+namespace tvplan {
+namespace {
+
+using namespace initial_path_detail;
+
+/// States expanded at most before the search gives up (a few per cent of a corridor plan).
+constexpr long long kMaxExpansions = 200000;
+/// A move of one cell per step is this fraction of the speed limit (see the top).
+constexpr double kSpeedFraction = 0.5;
+/// The static shortest path takes at most this share of the task's time if the speed limit
+/// allows (see τ below).
+constexpr double kPathShare = 0.6;
+
+/// The scene with its moving obstacles only (the static ones are StaticWorld's, cached per grid
+/// point), for the robot of `robot` without self-collision tests: the robot's exclusions of
+/// obstacles renumbered, every pair of its own links excluded.
+Scene moving_part(const Scene& scene, int robot) {
+  Scene out = scene;
+  out.obstacles.clear();
+  std::vector<int> index(scene.obstacles.size(), -1);
+  for (size_t o = 0; o < scene.obstacles.size(); ++o)
+    if (!scene.obstacles[o].is_static()) {
+      index[o] = static_cast<int>(out.obstacles.size());
+      out.obstacles.push_back(scene.obstacles[o]);
+    }
+  RobotModel& model = out.robots[static_cast<size_t>(robot)];
+  std::vector<std::pair<int, int>> excluded;
+  for (const auto& [link, o] : model.obstacle_collision_excluded)
+    if (index[static_cast<size_t>(o)] >= 0) excluded.push_back({link, index[static_cast<size_t>(o)]});
+  model.obstacle_collision_excluded = excluded;
+  model.self_collision_excluded.clear();
+  for (int a = 0; a < model.num_links(); ++a)
+    for (int b = a + 1; b < model.num_links(); ++b) model.self_collision_excluded.push_back({a, b});
+  return out;
+}
+
+/// The robot of one task against the moving obstacles (the scene's and the given bodies), one
+/// (configuration, time) at a time, every link farther than d from each.
+class MovingWorld {
+ public:
+  MovingWorld(const Scene& scene, int robot, const std::vector<Obstacle>& moving_bodies, double d)
+      : scene_(moving_part(scene, robot)),
+        model_(scene_.robots[static_cast<size_t>(robot)]),
+        world_(make_collision_world(scene_, robot, moving_bodies)),
+        data_(make_collision_data(world_)),
+        kinematics_(make_kinematics_data(model_)),
+        d_(d) {}
+  MovingWorld(const MovingWorld&) = delete;  // world_ points to scene_
+
+  bool empty() const { return world_.obstacles.empty(); }
+  bool free(const Eigen::VectorXd& q, double t) {
+    ++tests_;
+    forward_kinematics(model_, q, kinematics_);
+    place_bodies(world_, data_, kinematics_.X_WL, t);
+    return free_with_safety_distance(world_, data_, d_);
+  }
+  long long tests() const { return tests_; }
+
+ private:
+  Scene scene_;
+  const RobotModel& model_;
+  CollisionWorld world_;
+  CollisionData data_;
+  KinematicsData kinematics_;
+  double d_;
+  long long tests_ = 0;
+};
+
+/// The largest translational σ of the world's moving obstacles [m/s].
+double max_moving_speed(const Scene& scene, const std::vector<Obstacle>& moving_bodies) {
+  double s = 0;
+  for (const Obstacle& o : scene.obstacles) s = std::max(s, o.sigma.translational);
+  for (const Obstacle& o : moving_bodies) s = std::max(s, o.sigma.translational);
+  return s;
+}
+
+/// Steps to cover q → grid point c, one cell per step along each dimension.
+int steps_between(const Grid& g, const Eigen::VectorXd& q, const Eigen::VectorXd& c) {
+  int k = 0;
+  for (int j = 0; j < 2; ++j) k = std::max(k, static_cast<int>(std::ceil(std::abs(c[j] - q[j]) / g.h[j] - 1e-9)));
+  return k;
+}
+
+/// The search's world: the grid, the static freedom of its points (cached), the moving test.
+struct SpaceTime {
+  const Grid& g;
+  StaticWorld& statics;
+  MovingWorld& moving;
+  double t_start, tau, d_point;
+  int K;  ///< the step of t_goal
+  std::vector<char> static_state;  ///< per grid point: 0 untested, 1 free, 2 blocked
+  std::unordered_map<long long, char> moving_state;  ///< per state id: 1 free, 2 blocked
+
+  long long id(int c, int k) const { return static_cast<long long>(k) * g.n[0] * g.n[1] + c; }
+  double time(int k) const { return t_start + tau * k; }
+  bool static_free(int c) {
+    char& s = static_state[static_cast<size_t>(c)];
+    if (s == 0) s = statics.free(g.point(c), d_point) ? 1 : 2;
+    return s == 1;
+  }
+  bool free(int c, int k) {
+    if (!static_free(c)) return false;
+    char& s = moving_state[id(c, k)];
+    if (s == 0) s = moving.free(g.point(c), time(k)) ? 1 : 2;
+    return s == 1;
+  }
+  /// Whether a diagonal move from (i, j) by (di, dj) cuts no blocked corner (static_path's rule).
+  bool corner_free(int i, int j, int di, int dj) {
+    return di == 0 || dj == 0 || (static_free(g.index(i + di, j)) && static_free(g.index(i, j + dj)));
+  }
+};
+
+/// Steps from each grid point to the nearest of `targets` over the static grid (8 neighbours,
+/// one step each, no corner cut); −1 where none is reached within `limit` steps.
+std::vector<int> static_steps_to(SpaceTime& s, const std::vector<int>& targets, int limit) {
+  const Grid& g = s.g;
+  std::vector<int> steps(static_cast<size_t>(g.n[0] * g.n[1]), -1);
+  std::queue<int> queue;
+  for (int c : targets) steps[static_cast<size_t>(c)] = 0, queue.push(c);
+  while (!queue.empty()) {
+    const int c = queue.front();
+    queue.pop();
+    if (steps[static_cast<size_t>(c)] >= limit) continue;
+    const int i = c % g.n[0], j = c / g.n[0];
+    for (int di = -1; di <= 1; ++di)
+      for (int dj = -1; dj <= 1; ++dj) {
+        const int ni = i + di, nj = j + dj;
+        if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= g.n[0] || nj >= g.n[1]) continue;
+        const int nc = g.index(ni, nj);
+        if (steps[static_cast<size_t>(nc)] >= 0 || !s.static_free(nc) || !s.corner_free(i, j, di, dj)) continue;
+        steps[static_cast<size_t>(nc)] = steps[static_cast<size_t>(c)] + 1;
+        queue.push(nc);
+      }
+  }
+  return steps;
+}
+
+/// A state of the path: grid point (or q_start / q_goal) at step k.
+struct TimedPoint {
+  Eigen::VectorXd q;
+  int k = 0;
+};
+
+/// A* over (grid point, step) from the grid points next to q_start to a grid point next to
+/// q_goal from which q_goal is reached and stays free to t_goal; the path with its ends, or
+/// empty.
+std::vector<TimedPoint> space_time_search(SpaceTime& s, const Task& task, const std::vector<int>& sources,
+                                          const std::vector<int>& targets, const std::vector<int>& h,
+                                          SpaceTimePathStatistics& stats) {
+  const Grid& g = s.g;
+  // The goal stays free from step goal_free on (to K).
+  int goal_free = s.K + 1;
+  while (goal_free > 0 && s.moving.free(task.q_goal, s.time(goal_free - 1))) --goal_free;
+  if (goal_free > s.K) return {};
+  std::unordered_map<int, int> to_goal;  // target grid point → steps to q_goal
+  for (int c : targets) to_goal[c] = steps_between(g, task.q_goal, g.point(c));
+
+  using Item = std::tuple<int, int, long long>;  // (f = k + h, −k: deeper first, state id)
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  std::unordered_map<long long, long long> parent;  // state id → parent id (−1 for a source)
+  auto push = [&](int c, int k, long long from) {
+    if (k > s.K || h[static_cast<size_t>(c)] < 0 || k + h[static_cast<size_t>(c)] > s.K) return;
+    if (parent.count(s.id(c, k)) || !s.free(c, k)) return;
+    parent[s.id(c, k)] = from;
+    open.push({k + h[static_cast<size_t>(c)], -k, s.id(c, k)});
+  };
+  for (int c : sources) push(c, steps_between(g, task.q_start, g.point(c)), -1);
+  const long long layer = static_cast<long long>(g.n[0]) * g.n[1];
+  long long reached = -1;
+  while (!open.empty() && stats.expansions < kMaxExpansions) {
+    const long long state = std::get<2>(open.top());
+    open.pop();
+    ++stats.expansions;
+    const int c = static_cast<int>(state % layer), k = static_cast<int>(state / layer);
+    if (const auto t = to_goal.find(c); t != to_goal.end() && k + t->second >= goal_free && k + t->second <= s.K) {
+      reached = state;
+      break;
+    }
+    const int i = c % g.n[0], j = c / g.n[0];
+    for (int di = -1; di <= 1; ++di)
+      for (int dj = -1; dj <= 1; ++dj) {
+        const int ni = i + di, nj = j + dj;
+        if (ni < 0 || nj < 0 || ni >= g.n[0] || nj >= g.n[1] || !s.corner_free(i, j, di, dj)) continue;
+        push(g.index(ni, nj), k + 1, state);  // di = dj = 0: the wait
+      }
+  }
+  if (reached < 0) return {};
+  std::vector<TimedPoint> path;
+  for (long long state = reached; state >= 0; state = parent[state])
+    path.push_back({g.point(static_cast<int>(state % layer)), static_cast<int>(state / layer)});
+  std::reverse(path.begin(), path.end());
+  stats.steps = path.back().k;
+  for (size_t n = 1; n < path.size(); ++n) stats.waits += (path[n].q - path[n - 1].q).norm() < 1e-12 ? 1 : 0;
+  path.insert(path.begin(), TimedPoint{task.q_start, 0});
+  path.push_back({task.q_goal, path.back().k + to_goal[static_cast<int>(reached % layer)]});
+  if (path.back().k < s.K) path.push_back({task.q_goal, s.K});
+  return path;
+}
+
+/// Whether the straight piece a → b of constant velocity in (q, t) stays free: of the static
+/// obstacles at d along it (every half cell), of the moving ones at each step's instant.
+bool free_piece(SpaceTime& s, const TimedPoint& a, const TimedPoint& b, const Eigen::VectorXd& step, double d) {
+  if (!s.statics.free_segment(a.q, b.q, step, d)) return false;
+  for (int k = a.k + 1; k < b.k; ++k)
+    if (!s.moving.free(a.q + (b.q - a.q) * (static_cast<double>(k - a.k) / (b.k - a.k)), s.time(k))) return false;
+  return true;
+}
+
+}  // namespace
+
+BasePointTrajectory space_time_path_initial(const Scene& scene, int task_index, const PlannerParameters& parameters,
+                                            const std::vector<Obstacle>& moving_bodies,
+                                            SpaceTimePathStatistics* statistics) {
+  SpaceTimePathStatistics local;
+  SpaceTimePathStatistics& stats = statistics ? *statistics : local;
+  stats = {};
+  const Task& task = scene.tasks[static_cast<size_t>(task_index)];
+  const RobotModel& model = scene.robots[static_cast<size_t>(task.robot)];
+  if (model.num_dofs() != 2 || !task.timing.fixed() || !task.at_rest_at_both_ends()) return {};
+  Grid g;
+  Eigen::VectorXd step;
+  if (!make_grid(model, parameters, g, step)) return {};
+  const double T = task.t_goal - task.t_start;
+  double sigma = max_moving_speed(scene, moving_bodies), tau_min = 0, tau_max = 0;
+  for (int j = 0; j < 2; ++j) {
+    tau_min = std::max(tau_min, g.h[j] / model.dofs[static_cast<size_t>(j)].max_velocity);
+    tau_max = std::max(tau_max, g.h[j] / (kSpeedFraction * model.dofs[static_cast<size_t>(j)].max_velocity));
+  }
+  if (!(tau_min > 0) || !std::isfinite(tau_max) || !(T > 0) || T / tau_min > 1e6) return {};
+  // The moving test's margin is fixed before τ is (it depends on τ): the slowest step's.
+  MovingWorld moving(scene, task.robot, moving_bodies, parameters.precision + sigma * tau_max / 2);
+  if (moving.empty()) return {};
+  long long static_tests = 0;
+  StaticWorld statics(scene, task, task.t_start, static_tests);
+  SpaceTime s{g, statics, moving, task.t_start, 0, parameters.precision, 0,
+              std::vector<char>(static_cast<size_t>(g.n[0] * g.n[1]), 0), {}};
+  auto static_free = [&](int c) { return s.static_free(c); };
+  const std::vector<int> sources = attached_grid_points(statics, g, task.q_start, step, s.d_point, static_free);
+  const std::vector<int> targets = attached_grid_points(statics, g, task.q_goal, step, s.d_point, static_free);
+  const std::vector<int> h = static_steps_to(s, targets, g.n[0] * g.n[1]);
+  int shortest = -1;  // steps of the static shortest path from a source
+  for (int c : sources)
+    if (h[static_cast<size_t>(c)] >= 0 && (shortest < 0 || h[static_cast<size_t>(c)] < shortest)) shortest = h[static_cast<size_t>(c)];
+  if (shortest < 0) {
+    stats.static_tests = static_tests;
+    return {};
+  }
+  // τ: the slow step of kSpeedFraction, unless the static shortest path would then take more
+  // than kPathShare of the task's time (the rest is for waiting); never above the speed limit.
+  s.tau = std::max(tau_min, std::min(tau_max, kPathShare * T / std::max(1, shortest + 4)));
+  s.K = static_cast<int>(std::floor(T / s.tau + 1e-9));
+  stats.time_step = s.tau;
+  std::vector<TimedPoint> path = space_time_search(s, task, sources, targets, h, stats);
+  if (path.size() < 2) {
+    stats.static_tests = static_tests, stats.moving_tests = moving.tests();
+    return {};
+  }
+  // Shortened in space-time, its pieces free at p + h/2 of the static obstacles (as
+  // static_path_initial's shortcuts, so that the blends stay off the walls).
+  const double d_segment = parameters.precision + g.h.minCoeff() / 2;
+  const std::vector<size_t> kept = shortcut_indices(
+      path.size(), [&](size_t a, size_t b) { return free_piece(s, path[a], path[b], step, d_segment); });
+  stats.static_tests = static_tests, stats.moving_tests = moving.tests();
+  // Base points at the path's own times; the last one is the goal at t_goal (a point less than
+  // δ after the previous one is left out, as static_path_initial does).
+  BasePointTrajectory out;
+  out.points.push_back(BasePoint{task.q_start, task.t_start});
+  for (size_t n = 1; n + 1 < kept.size(); ++n) {
+    const TimedPoint& p = path[kept[n]];
+    if (s.time(p.k) - out.points.back().t >= parameters.time_distance && task.t_goal - s.time(p.k) >= parameters.time_distance)
+      out.points.push_back(BasePoint{p.q, s.time(p.k)});
+  }
+  out.points.push_back(BasePoint{task.q_goal, task.t_goal});
+  stats.base_points = static_cast<int>(out.points.size());
+  return out;
+}
+
+}  // namespace tvplan

@@ -1,0 +1,144 @@
+// The space-time warm start (initial_path.h, space_time_path.cpp): seed 001's A* in the
+// configuration time-space among moving obstacles.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "collision/collision.h"
+#include "initial_path/initial_path.h"
+#include "io/io.h"
+#include "kinematics/kinematics.h"
+#include "planner/solve.h"
+
+using namespace tvplan;
+
+namespace {
+
+/// A disk robot (radius 0.3 m, 1 m/s, 1 m/s² per axis) in a corridor along x, 1 m wide (walls'
+/// faces at y = ±0.5), from (−2, 0) to (2, 0) in 20 s. A niche opens south at x = 0 (from
+/// x = −0.6 to 0.6, 1.2 m deep). A disk of radius 0.3 m comes the other way along the corridor
+/// at 0.5 m/s (x = 4 − 0.5·t): it passes x = 0 at 8 s and the robot's start at 12 s, so the
+/// robot must step aside into the niche and wait there until the disk has passed.
+Scene waiting_scene() {
+  std::ostringstream s;
+  s << R"X(<scene><units length="m" angle="deg"/><parameters precision="0.05" step_size_prismatic="0.25" step_size_time="0.5"/>
+  <robot name="disk"><origin xyz="0 0 0.3"/><link name="base"/><link name="carriage"/>
+    <link name="body"><sphere radius="0.3"/><inertial mass="10" inertia="0.36 0 0 0.36 0 0.36"/></link>
+    <joint name="x" type="prismatic" parent="base" child="carriage"><origin rpy="0 90 0"/>
+      <limit lower="-3" upper="3" effort="100" velocity="1" acceleration="1"/></joint>
+    <joint name="y" type="prismatic" parent="carriage" child="body"><origin rpy="-90 0 0"/>
+      <limit lower="-2" upper="1" effort="100" velocity="1" acceleration="1"/></joint>
+  </robot>
+  <obstacle name="north"><box size="7 0.2 1"/><pose x="0" y="0.6" z="0.5"/></obstacle>
+  <obstacle name="south-west"><box size="2.9 0.2 1"/><pose x="-2.05" y="-0.6" z="0.5"/></obstacle>
+  <obstacle name="south-east"><box size="2.9 0.2 1"/><pose x="2.05" y="-0.6" z="0.5"/></obstacle>
+  <obstacle name="niche-west"><box size="0.2 1.2 1"/><pose x="-0.7" y="-1.1" z="0.5"/></obstacle>
+  <obstacle name="niche-east"><box size="0.2 1.2 1"/><pose x="0.7" y="-1.1" z="0.5"/></obstacle>
+  <obstacle name="niche-back"><box size="1.6 0.2 1"/><pose x="0" y="-1.8" z="0.5"/></obstacle>
+  <obstacle name="passer"><cylinder radius="0.3" length="1"/>
+    <formula x="4 - 0.5*t" y="0" z="0.5"><max_speed translational="0.5" rotational="0"/></formula></obstacle>
+  <task name="t"><start t="0" q="-2 0"/><goal t="20" q="2 0"/></task></scene>)X";
+  return parse_scene(s.str(), "space_time_path_test.xml");
+}
+
+SolveOptions options_of(const Scene& scene, InitialTrajectory initial) {
+  SolveOptions o;
+  o.parameters = scene.parameters;
+  o.parameters.time_limit = 120;  // a safety cap only: the budget is the count below
+  o.search.max_iterations = 200;
+  o.search.max_restarts = 0;
+  o.initial = initial;
+  return o;
+}
+
+}  // namespace
+
+// Fails if the search does not step aside and wait for the disk: its states are free when tested again with the project's collision test
+// (static obstacles at p, the disk at its time), it is in the niche while the disk passes, and the base points keep their own
+// times from the task's start to its goal.
+TEST(SpaceTimePath, WaitsForTheMovingDiskAndItsStatesAreFree) {
+  const Scene scene = waiting_scene();
+  const Task& task = scene.tasks[0];
+  SpaceTimePathStatistics stats;
+  const BasePointTrajectory bp = space_time_path_initial(scene, 0, scene.parameters, {}, &stats);
+  ASSERT_GE(bp.points.size(), 3u);
+  EXPECT_EQ(stats.base_points, static_cast<int>(bp.points.size()));
+  EXPECT_GT(stats.expansions, 0);
+  EXPECT_GT(stats.waits, 0);
+  EXPECT_LE(stats.expansions, 200000);
+  EXPECT_EQ(bp.points.front().q, task.q_start);
+  EXPECT_EQ(bp.points.front().t, task.t_start);
+  EXPECT_EQ(bp.points.back().q, task.q_goal);
+  EXPECT_EQ(bp.points.back().t, task.t_goal);
+  for (size_t k = 1; k < bp.points.size(); ++k)
+    EXPECT_GE(bp.points[k].t - bp.points[k - 1].t, scene.parameters.time_distance);
+  // Linear between base points (the search's own pieces): every 0.05 s free of the walls and of
+  // the disk at that time, and in the niche while the disk passes it (around 8 s).
+  const CollisionWorld world = make_collision_world(scene, 0);
+  CollisionData data = make_collision_data(world);
+  KinematicsData kin = make_kinematics_data(scene.robots[0]);
+  for (size_t k = 1; k < bp.points.size(); ++k) {
+    const BasePoint &a = bp.points[k - 1], &b = bp.points[k];
+    for (double t = a.t; t <= b.t; t += 0.05) {
+      const Eigen::VectorXd q = a.q + (b.q - a.q) * ((t - a.t) / (b.t - a.t));
+      forward_kinematics(scene.robots[0], q, kin);
+      place_bodies(world, data, kin.X_WL, t);
+      EXPECT_TRUE(free_with_safety_distance(world, data, 0)) << "at t = " << t << ", q = " << q.transpose();
+      if (t > 7.5 && t < 8.5) {
+        EXPECT_LT(q[1], -0.5) << "not in the niche at t = " << t;
+      }
+    }
+  }
+}
+
+// Fails if the space-time start is not where the search starts, or does not help: with the
+// same counted budget the planner solves the task from it, and from the static path it does not
+// (or only with several times the iterations).
+TEST(SpaceTimePath, ThePlannerSolvesFromItWhereTheStaticPathFails) {
+  const Scene scene = waiting_scene();
+  const PlanningProblem problem{&scene, 0, {}};
+  const Solution from_space_time = solve(problem, options_of(scene, InitialTrajectory::SpaceTimePath));
+  const Solution from_static = solve(problem, options_of(scene, InitialTrajectory::StaticPath));
+  ASSERT_TRUE(from_space_time.solved()) << status_text(from_space_time);
+  EXPECT_GT(from_space_time.space_time_path.base_points, 0);
+  EXPECT_EQ(from_static.space_time_path.base_points, 0);
+  if (from_static.solved()) {
+    EXPECT_GT(from_static.plan.statistics.iterations, 3 * from_space_time.plan.statistics.iterations);
+  }
+  std::cout << "iterations from the space-time path " << from_space_time.plan.statistics.iterations
+            << ", from the static path " << from_static.plan.statistics.iterations
+            << (from_static.solved() ? " (solved)" : " (not solved)") << "; sections rated "
+            << from_space_time.plan.statistics.sections_rated << " / " << from_static.plan.statistics.sections_rated << "\n";
+}
+
+// Fails if the same scene gives another start (the search must not depend on addresses, clocks
+// or hash order).
+TEST(SpaceTimePath, IsDeterministic) {
+  const Scene scene = waiting_scene();
+  const BasePointTrajectory a = space_time_path_initial(scene, 0, scene.parameters, {});
+  const BasePointTrajectory b = space_time_path_initial(scene, 0, scene.parameters, {});
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (size_t k = 0; k < a.points.size(); ++k) {
+    EXPECT_EQ(a.points[k].t, b.points[k].t);
+    EXPECT_EQ(a.points[k].q, b.points[k].q);
+  }
+}
+
+// Fails if a robot of other than two dimensions, or a world where nothing moves, gets a
+// space-time start (the static path is the better start without moving obstacles).
+TEST(SpaceTimePath, NoStartForOtherRobotsOrAStaticWorld) {
+  Scene scene = waiting_scene();
+  Scene still = scene;
+  still.obstacles.pop_back();  // the passer
+  EXPECT_TRUE(space_time_path_initial(still, 0, still.parameters, {}).points.empty());
+  EXPECT_FALSE(static_path_initial(still, 0, still.parameters).points.empty());
+  const Scene arm = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/teams/two-arms.xml");
+  ASSERT_NE(arm.robots[0].num_dofs(), 2);
+  EXPECT_TRUE(space_time_path_initial(arm, 0, arm.parameters, {}).points.empty());
+  SpaceTimePathStatistics stats;
+  stats.expansions = 7;
+  space_time_path_initial(arm, 0, arm.parameters, {}, &stats);
+  EXPECT_EQ(stats.expansions, 0);
+}
