@@ -288,6 +288,8 @@ TEST(InitialPath, TheCommandLineChoosesWhereThePlansStart) {
   ASSERT_EQ(run(scene + " -q --no-render --initial straight -o " + (d / "straight").string()).status, 0);
   EXPECT_NE(slurp(d / "straight" / "crossing.summary.json").find("\"initial\": \"straight\""), std::string::npos);
   EXPECT_EQ(run(scene + " -q --no-render --task 0 --initial static-path -o " + (d / "one").string()).status, 0);
+  ASSERT_EQ(run(scene + " -q --no-render --initial space-time-path -o " + (d / "space-time").string()).status, 0);
+  EXPECT_NE(slurp(d / "space-time" / "crossing.summary.json").find("\"initial\": \"space-time-path\""), std::string::npos);
   EXPECT_NE(run(scene + " -q --no-render --initial sideways -o " + (d / "bad").string()).status, 0);
 }
 

@@ -237,9 +237,10 @@ double csv_write_seconds(const RobotModel& robot, const Solution& solution) {
 }
 
 RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& parameters, PlanOptions options,
-                    int threads, double dt) {
+                    int threads, double dt, InitialTrajectory initial) {
   RunOutcome o;
   SolveOptions solve_options;
+  solve_options.initial = initial;
   solve_options.parameters = parameters;
   solve_options.search = std::move(options);
   solve_options.threads = threads;
@@ -526,6 +527,8 @@ bool refused_within_p(const Scene& scene, const Task& task, PlanStatus status) {
 constexpr long long kSeriesRounds = 200;
 
 struct Options {
+  /// Where each search starts (SolveOptions::initial; --initial): the straight line by default.
+  InitialTrajectory initial = InitialTrajectory::Straight;
   int seeds = 5;
   int random = 100;
   std::vector<int> series_tasks;  ///< plan only these tasks (1-based) of each random series; empty: all
@@ -588,7 +591,7 @@ CellSeriesRow run_cell_series(const Options& opt, const CellSeriesSpec& spec, st
     for (int i = 0; i < opt.random; ++i) {
       Scene task_scene = scene;
       task_scene.tasks = {row.tasks[static_cast<size_t>(i)]};
-      RunOutcome o = run_once(task_scene, 0, task_scene.parameters, opt.plan_options, opt.threads, opt.cell_dt);
+      RunOutcome o = run_once(task_scene, 0, task_scene.parameters, opt.plan_options, opt.threads, opt.cell_dt, opt.initial);
       if (o.status == PlanStatus::InvalidStart || o.status == PlanStatus::InvalidGoal)
         (refused_within_p(task_scene, task_scene.tasks[0], o.status) ? row.refused_within_p : row.refused_other)++;
       if (o.status == PlanStatus::Solved && !o.solved) ++row.solved_unverified;
@@ -924,6 +927,11 @@ int main(int argc, char** argv) {
   app.add_option("--cell-dt", opt.cell_dt, "sampling interval of a cell series' verification [s]")->check(CLI::PositiveNumber);
   app.add_option("--markdown", opt.markdown, "also write the report as Markdown to FILE");
   app.add_option("--task-seed", opt.task_seed, "seed of the random-task generator");
+  std::string initial = to_string(opt.initial);
+  app.add_option("--initial", initial, "where each search starts: straight, static-path or space-time-path")
+      ->check(CLI::IsMember({to_string(InitialTrajectory::Straight), to_string(InitialTrajectory::StaticPath),
+                             to_string(InitialTrajectory::SpaceTimePath)}))
+      ->capture_default_str();
   app.add_flag("--series-scene-parameters", opt.series_scene_parameters,
                "plan the random series with the scene's own precision and step instead of the thesis's for the series");
   app.add_option("--threads", opt.threads, "threads per planning run (PlanOptions::helper_raters; default the machine's, at most 8)")
@@ -937,6 +945,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
+  parse_initial_trajectory(initial, opt.initial);  // checked by the option's IsMember
   for (const std::string& name : opt.without) {
     const auto& names = extension_names();
     if (name == "all") {
@@ -995,7 +1004,7 @@ int main(int argc, char** argv) {
         PlannerParameters p = scene.parameters;
         p.seed = static_cast<std::uint64_t>(s);
         p.time_limit = opt.time_limit;
-        RunOutcome o = run_once(scene, 0, p, opt.plan_options, opt.threads, opt.dt);
+        RunOutcome o = run_once(scene, 0, p, opt.plan_options, opt.threads, opt.dt, opt.initial);
         std::cerr << "[" << name << " seed " << s << "/" << opt.seeds << "] " << progress_line(o) << std::endl;
         row.runs.push_back(std::move(o));
       }
@@ -1037,13 +1046,13 @@ int main(int argc, char** argv) {
           p.seed = 1;
           PlanOptions budgeted = opt.plan_options;
           budgeted.max_iterations = opt.series_rounds;
-          RunOutcome o = run_once(task_scene, 0, p, budgeted, opt.threads, opt.dt);
+          RunOutcome o = run_once(task_scene, 0, p, budgeted, opt.threads, opt.dt, opt.initial);
           std::cerr << "[" << spec.name << " " << (i + 1) << "/" << opt.random << " t " << fmt(task_scene.tasks[0].t_start, 1)
                     << " -> " << fmt(task_scene.tasks[0].t_goal, 1) << " s] " << progress_line(o) << std::endl;
           // --series-seeds N (an oracle of solvability): seeds 2..N until one solves the task.
           for (int seed = 2; seed <= opt.series_seeds && !o.solved; ++seed) {
             p.seed = static_cast<std::uint64_t>(seed);
-            o = run_once(task_scene, 0, p, budgeted, opt.threads, opt.dt);
+            o = run_once(task_scene, 0, p, budgeted, opt.threads, opt.dt, opt.initial);
             std::cerr << "[" << spec.name << " " << (i + 1) << "/" << opt.random << " seed " << seed << "] "
                       << progress_line(o) << std::endl;
           }

@@ -30,16 +30,17 @@ namespace initial_path_detail {
 
 /// The grid over the two dimensions' limits and the half-cell step of the shortcut; false if a
 /// range is not finite and positive.
-bool make_grid(const RobotModel& model, const PlannerParameters& parameters, Grid& g, Eigen::VectorXd& step) {
+bool make_grid(const RobotModel& model, const PlannerParameters& parameters, Grid& g, Eigen::VectorXd& step,
+               int max_cells) {
   step.resize(2);
   for (int j = 0; j < 2; ++j) {
     const Dof& dof = model.dofs[j];
     const double range = dof.upper - dof.lower;
     if (!std::isfinite(range) || range <= 0) return false;
     // Prismatic: the precision p, the distance the rating counts as touching; revolute: 1/200 of
-    // the range (no length to compare with p). At most kMaxCells points.
+    // the range (no length to compare with p). At most max_cells points.
     const bool prismatic = model.joints[static_cast<size_t>(dof.primary_joint)].type == JointType::Prismatic;
-    g.h[j] = std::max(prismatic ? parameters.precision : range / 200, range / (kMaxCells - 1));
+    g.h[j] = std::max(prismatic ? parameters.precision : range / 200, range / (max_cells - 1));
     g.lower[j] = dof.lower;
     g.n[j] = static_cast<int>(std::floor(range / g.h[j] + 1e-9)) + 1;
     step[j] = g.h[j] / 2;

@@ -73,7 +73,9 @@ struct Grid {
 
 /// The grid over the two dimensions' limits and the half-cell step of the segment tests; false
 /// if a range is not finite and positive (see initial_path.cpp).
-bool make_grid(const RobotModel& model, const PlannerParameters& parameters, Grid& g, Eigen::VectorXd& step);
+/// At most max_cells points per dimension.
+bool make_grid(const RobotModel& model, const PlannerParameters& parameters, Grid& g, Eigen::VectorXd& step,
+               int max_cells = kMaxCells);
 
 /// The grid points near q (within two cells), nearest first, that are free (`is_free`) and that
 /// a segment free at d reaches from q.

@@ -7,7 +7,8 @@
 // is free when the robot there keeps p from the static obstacles and p + m from every moving
 // obstacle at that time, and A* minimises the arrival time (every move and every wait is one
 // step). Rules chosen here (the seed leaves them open):
-// - The grid is static_path_initial's (cell h = p along a prismatic dimension).
+// - The grid is static_path_initial's (cell h = p along a prismatic dimension), but of at most
+//   160 points per dimension (rooms-5's 15 m at p = 0.1 m keeps p).
 // - One step lasts τ = max_j h_j / (½ v_max,j): a move of one cell per step is at most half the
 //   speed limit along each dimension, which leaves the bang-bang blends of the planner's
 //   trajectory (section 5.4) room to accelerate. Unless the static shortest path (in steps)
@@ -48,6 +49,10 @@ using namespace initial_path_detail;
 constexpr long long kMaxExpansions = 200000;
 /// A move of one cell per step is this fraction of the speed limit (see the top).
 constexpr double kSpeedFraction = 0.5;
+/// Grid points per dimension at most: coarser than static_path_initial's (1000) where p is fine,
+/// since the search runs over every time step too (crossing.xml's p = 0.01 m would otherwise
+/// give 361 000 grid points, and its breadth-first search alone took 19 s).
+constexpr int kMaxSpaceTimeCells = 160;
 /// The static shortest path takes at most this share of the task's time if the speed limit
 /// allows (see τ below).
 constexpr double kPathShare = 0.6;
@@ -260,7 +265,7 @@ BasePointTrajectory space_time_path_initial(const Scene& scene, int task_index, 
   if (model.num_dofs() != 2 || !task.timing.fixed() || !task.at_rest_at_both_ends()) return {};
   Grid g;
   Eigen::VectorXd step;
-  if (!make_grid(model, parameters, g, step)) return {};
+  if (!make_grid(model, parameters, g, step, kMaxSpaceTimeCells)) return {};
   const double T = task.t_goal - task.t_start;
   double sigma = max_moving_speed(scene, moving_bodies), tau_min = 0, tau_max = 0;
   for (int j = 0; j < 2; ++j) {
@@ -278,7 +283,7 @@ BasePointTrajectory space_time_path_initial(const Scene& scene, int task_index, 
   auto static_free = [&](int c) { return s.static_free(c); };
   const std::vector<int> sources = attached_grid_points(statics, g, task.q_start, step, s.d_point, static_free);
   const std::vector<int> targets = attached_grid_points(statics, g, task.q_goal, step, s.d_point, static_free);
-  const std::vector<int> h = static_steps_to(s, targets, g.n[0] * g.n[1]);
+  const std::vector<int> h = static_steps_to(s, targets, static_cast<int>(std::floor(T / tau_min + 1e-9)));
   int shortest = -1;  // steps of the static shortest path from a source
   for (int c : sources)
     if (h[static_cast<size_t>(c)] >= 0 && (shortest < 0 || h[static_cast<size_t>(c)] < shortest)) shortest = h[static_cast<size_t>(c)];
