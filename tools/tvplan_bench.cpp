@@ -249,6 +249,10 @@ RunOutcome run_once(const Scene& scene, int task, const PlannerParameters& param
   const Solution solution = solve(PlanningProblem{&scene, task, {}}, solve_options);
   const double solve_wall = seconds_since(t0);
   const PlanResult& r = solution.plan;
+  if (initial == InitialTrajectory::SpaceTimePath)
+    std::cerr << "tvplan_bench: space-time warm start: " << solution.space_time_path.base_points << " base points, "
+              << solution.space_time_path.steps << " steps of " << solution.space_time_path.time_step << " s, "
+              << solution.space_time_path.waits << " waits, " << solution.space_time_path.expansions << " expansions\n";
   o.cpu = solution.plan_cpu_seconds;
   o.setup_wall = std::max(0.0, solve_wall - r.statistics.wall_seconds - solution.verify_seconds);
   o.write_wall = csv_write_seconds(scene.robots[static_cast<size_t>(scene.tasks[static_cast<size_t>(task)].robot)], solution);

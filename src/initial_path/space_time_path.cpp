@@ -14,9 +14,10 @@
 //   trajectory (section 5.4) room to accelerate. Unless the static shortest path (in steps)
 //   would then take more than 60 % of the task's time (the rest is for waiting): then τ is
 //   shorter, down to the speed limit's h_j / v_max,j. (rooms-5's goal times, 2·d/v + 4 s,
-//   leave only 4 s for waits at half the speed limit.)
+//   leave only 4 s for waits at half the speed limit.) Without a speed limit (the rotating
+//   cube's arm has torque limits only) τ comes from the 60 % rule alone.
 // - The margin m = σ_max·τ_½/2 (σ_max the largest translational σ of the moving obstacles, τ_½
-//   the half-speed step): a state is tested only at its step's instant, and within half a step
+//   the half-speed step, 2τ without a speed limit): a state is tested only at its step's instant, and within half a step
 //   of it a moving obstacle moves at most that far (a rotating one may move more: the planner
 //   proves, this only guides).
 // - Before t_start the robot rests at its start (the planner's start rest); the goal state is a
@@ -131,7 +132,7 @@ int steps_between(const Grid& g, const Eigen::VectorXd& q, const Eigen::VectorXd
 struct SpaceTime {
   const Grid& g;
   StaticWorld& statics;
-  MovingWorld& moving;
+  MovingWorld* moving = nullptr;  ///< set once τ (and with it the margin) is known
   double t_start, tau, d_point;
   int K;  ///< the step of t_goal
   std::vector<char> static_state;  ///< per grid point: 0 untested, 1 free, 2 blocked
@@ -147,7 +148,7 @@ struct SpaceTime {
   bool free(int c, int k) {
     if (!static_free(c)) return false;
     char& s = moving_state[id(c, k)];
-    if (s == 0) s = moving.free(g.point(c), time(k)) ? 1 : 2;
+    if (s == 0) s = moving->free(g.point(c), time(k)) ? 1 : 2;
     return s == 1;
   }
   /// Whether a diagonal move from (i, j) by (di, dj) cuts no blocked corner (static_path's rule).
@@ -196,7 +197,7 @@ std::vector<TimedPoint> space_time_search(SpaceTime& s, const Task& task, const 
   const Grid& g = s.g;
   // The goal stays free from step goal_free on (to K).
   int goal_free = s.K + 1;
-  while (goal_free > 0 && s.moving.free(task.q_goal, s.time(goal_free - 1))) --goal_free;
+  while (goal_free > 0 && s.moving->free(task.q_goal, s.time(goal_free - 1))) --goal_free;
   if (goal_free > s.K) return {};
   std::unordered_map<int, int> to_goal;  // target grid point → steps to q_goal
   for (int c : targets) to_goal[c] = steps_between(g, task.q_goal, g.point(c));
@@ -248,7 +249,7 @@ std::vector<TimedPoint> space_time_search(SpaceTime& s, const Task& task, const 
 bool free_piece(SpaceTime& s, const TimedPoint& a, const TimedPoint& b, const Eigen::VectorXd& step, double d) {
   if (!s.statics.free_segment(a.q, b.q, step, d)) return false;
   for (int k = a.k + 1; k < b.k; ++k)
-    if (!s.moving.free(a.q + (b.q - a.q) * (static_cast<double>(k - a.k) / (b.k - a.k)), s.time(k))) return false;
+    if (!s.moving->free(a.q + (b.q - a.q) * (static_cast<double>(k - a.k) / (b.k - a.k)), s.time(k))) return false;
   return true;
 }
 
@@ -267,23 +268,25 @@ BasePointTrajectory space_time_path_initial(const Scene& scene, int task_index, 
   Eigen::VectorXd step;
   if (!make_grid(model, parameters, g, step, kMaxSpaceTimeCells)) return {};
   const double T = task.t_goal - task.t_start;
-  double sigma = max_moving_speed(scene, moving_bodies), tau_min = 0, tau_max = 0;
+  // τ_min at the speed limit, τ_½ at half of it (both 0 / ∞ without a limit, e.g. the rotating
+  // cube's arm, which has torque limits only).
+  double tau_min = 0, tau_half = 0;
   for (int j = 0; j < 2; ++j) {
     tau_min = std::max(tau_min, g.h[j] / model.dofs[static_cast<size_t>(j)].max_velocity);
-    tau_max = std::max(tau_max, g.h[j] / (kSpeedFraction * model.dofs[static_cast<size_t>(j)].max_velocity));
+    tau_half = std::max(tau_half, g.h[j] / (kSpeedFraction * model.dofs[static_cast<size_t>(j)].max_velocity));
   }
-  if (!(tau_min > 0) || !std::isfinite(tau_max) || !(T > 0) || T / tau_min > 1e6) return {};
-  // The moving test's margin is fixed before τ is (it depends on τ): the slowest step's.
-  MovingWorld moving(scene, task.robot, moving_bodies, parameters.precision + sigma * tau_max / 2);
-  if (moving.empty()) return {};
+  if (!(T > 0) || (tau_min > 0 && T / tau_min > 1e6)) return {};
+  bool moves = !moving_bodies.empty();
+  for (const Obstacle& o : scene.obstacles) moves |= !o.is_static();
+  if (!moves) return {};
   long long static_tests = 0;
   StaticWorld statics(scene, task, task.t_start, static_tests);
-  SpaceTime s{g, statics, moving, task.t_start, 0, parameters.precision, 0,
+  SpaceTime s{g, statics, nullptr, task.t_start, 0, parameters.precision, 0,
               std::vector<char>(static_cast<size_t>(g.n[0] * g.n[1]), 0), {}};
   auto static_free = [&](int c) { return s.static_free(c); };
   const std::vector<int> sources = attached_grid_points(statics, g, task.q_start, step, s.d_point, static_free);
   const std::vector<int> targets = attached_grid_points(statics, g, task.q_goal, step, s.d_point, static_free);
-  const std::vector<int> h = static_steps_to(s, targets, static_cast<int>(std::floor(T / tau_min + 1e-9)));
+  const std::vector<int> h = static_steps_to(s, targets, tau_min > 0 ? static_cast<int>(std::floor(T / tau_min + 1e-9)) : g.n[0] * g.n[1]);
   int shortest = -1;  // steps of the static shortest path from a source
   for (int c : sources)
     if (h[static_cast<size_t>(c)] >= 0 && (shortest < 0 || h[static_cast<size_t>(c)] < shortest)) shortest = h[static_cast<size_t>(c)];
@@ -293,7 +296,11 @@ BasePointTrajectory space_time_path_initial(const Scene& scene, int task_index, 
   }
   // τ: the slow step of kSpeedFraction, unless the static shortest path would then take more
   // than kPathShare of the task's time (the rest is for waiting); never above the speed limit.
-  s.tau = std::max(tau_min, std::min(tau_max, kPathShare * T / std::max(1, shortest + 4)));
+  s.tau = std::max(tau_min, std::min(tau_half, kPathShare * T / std::max(1, shortest + 4)));
+  // The margin of the half-speed step (the search's own where there is no speed limit).
+  MovingWorld moving(scene, task.robot, moving_bodies,
+                     parameters.precision + max_moving_speed(scene, moving_bodies) * std::min(tau_half, s.tau * 2) / 2);
+  s.moving = &moving;
   s.K = static_cast<int>(std::floor(T / s.tau + 1e-9));
   stats.time_step = s.tau;
   std::vector<TimedPoint> path = space_time_search(s, task, sources, targets, h, stats);
