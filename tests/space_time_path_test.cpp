@@ -142,3 +142,19 @@ TEST(SpaceTimePath, NoStartForOtherRobotsOrAStaticWorld) {
   space_time_path_initial(arm, 0, arm.parameters, {}, &stats);
   EXPECT_EQ(stats.expansions, 0);
 }
+
+// Fails if a robot without speed limits (the rotating cube's arm has torque limits only) gets a
+// step of 0 s: h / ∞ once made τ = 0 and the number of steps T / τ infinite (undefined in the
+// cast to int). Without a limit, τ comes from the task's time, so the disk still waits in the
+// niche for the passer.
+TEST(SpaceTimePath, ARobotWithoutASpeedLimitGetsAStepFromTheTasksTime) {
+  Scene scene = waiting_scene();
+  for (Dof& dof : scene.robots[0].dofs) dof.max_velocity = kInfinity;
+  SpaceTimePathStatistics stats;
+  const BasePointTrajectory bp = space_time_path_initial(scene, 0, scene.parameters, {}, &stats);
+  EXPECT_GT(stats.time_step, 0);
+  EXPECT_LT(stats.time_step, scene.tasks[0].t_goal - scene.tasks[0].t_start);
+  EXPECT_GT(stats.expansions, 0);
+  ASSERT_GE(bp.points.size(), 3u);
+  EXPECT_EQ(bp.points.back().t, scene.tasks[0].t_goal);
+}

@@ -268,13 +268,17 @@ BasePointTrajectory space_time_path_initial(const Scene& scene, int task_index, 
   Eigen::VectorXd step;
   if (!make_grid(model, parameters, g, step, kMaxSpaceTimeCells)) return {};
   const double T = task.t_goal - task.t_start;
-  // τ_min at the speed limit, τ_½ at half of it (both 0 / ∞ without a limit, e.g. the rotating
-  // cube's arm, which has torque limits only).
+  // τ_min at the speed limit, τ_½ at half of it: 0 and ∞ where no dimension has a speed limit
+  // (e.g. the rotating cube's arm, which has torque limits only), so that τ then comes from the
+  // task's time alone. (h / ∞ = 0 would make τ_½ = 0 and the step τ = 0.)
   double tau_min = 0, tau_half = 0;
   for (int j = 0; j < 2; ++j) {
-    tau_min = std::max(tau_min, g.h[j] / model.dofs[static_cast<size_t>(j)].max_velocity);
-    tau_half = std::max(tau_half, g.h[j] / (kSpeedFraction * model.dofs[static_cast<size_t>(j)].max_velocity));
+    const double v = model.dofs[static_cast<size_t>(j)].max_velocity;
+    if (!std::isfinite(v)) continue;
+    tau_min = std::max(tau_min, g.h[j] / v);
+    tau_half = std::max(tau_half, g.h[j] / (kSpeedFraction * v));
   }
+  if (!(tau_half > 0)) tau_half = kInfinity;
   if (!(T > 0) || (tau_min > 0 && T / tau_min > 1e6)) return {};
   bool moves = !moving_bodies.empty();
   for (const Obstacle& o : scene.obstacles) moves |= !o.is_static();
@@ -301,6 +305,7 @@ BasePointTrajectory space_time_path_initial(const Scene& scene, int task_index, 
   MovingWorld moving(scene, task.robot, moving_bodies,
                      parameters.precision + max_moving_speed(scene, moving_bodies) * std::min(tau_half, s.tau * 2) / 2);
   s.moving = &moving;
+  if (!(s.tau > 0) || T / s.tau > 1e6) return {};
   s.K = static_cast<int>(std::floor(T / s.tau + 1e-9));
   stats.time_step = s.tau;
   std::vector<TimedPoint> path = space_time_search(s, task, sources, targets, h, stats);
