@@ -241,9 +241,10 @@ BasePointTrajectory static_path_initial(const Scene& scene, int task_index, cons
   StaticPathStatistics local;
   StaticPathStatistics& stats = statistics ? *statistics : local;
   stats = {};
-  const Task& task = scene.tasks[static_cast<size_t>(task_index)];
+  const Task* const warm = warm_start_task(scene, task_index);
+  if (!warm) return {};
+  const Task& task = *warm;
   const RobotModel& model = scene.robots[static_cast<size_t>(task.robot)];
-  if (model.num_dofs() != 2 || !task.timing.fixed() || !task.at_rest_at_both_ends()) return {};
   Grid g;
   Eigen::VectorXd step;
   if (!make_grid(model, parameters, g, step)) return {};
@@ -272,9 +273,10 @@ BasePointTrajectory static_path_initial(const Scene& scene, int task_index, cons
 
 BasePointTrajectory timed_path_initial(const Scene& scene, int task_index, const PlannerParameters& parameters,
                                        const std::vector<Eigen::VectorXd>& path) {
-  const Task& task = scene.tasks[static_cast<size_t>(task_index)];
+  const Task* const warm = warm_start_task(scene, task_index);
+  if (!warm || path.size() < 2) return {};
+  const Task& task = *warm;
   const RobotModel& model = scene.robots[static_cast<size_t>(task.robot)];
-  if (model.num_dofs() != 2 || !task.timing.fixed() || !task.at_rest_at_both_ends() || path.size() < 2) return {};
   Grid g;
   Eigen::VectorXd step;
   if (!make_grid(model, parameters, g, step)) return {};

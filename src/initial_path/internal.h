@@ -71,6 +71,14 @@ struct Grid {
   }
 };
 
+/// The task both warm starts are for: its robot has two dimensions, its goal time is fixed and
+/// it rests at both ends; null otherwise (the planner then starts from the straight line).
+inline const Task* warm_start_task(const Scene& scene, int task_index) {
+  const Task& task = scene.tasks[static_cast<size_t>(task_index)];
+  const RobotModel& model = scene.robots[static_cast<size_t>(task.robot)];
+  return model.num_dofs() == 2 && task.timing.fixed() && task.at_rest_at_both_ends() ? &task : nullptr;
+}
+
 /// The grid over the two dimensions' limits and the half-cell step of the segment tests; false
 /// if a range is not finite and positive (see initial_path.cpp).
 /// At most max_cells points per dimension.

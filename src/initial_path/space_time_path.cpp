@@ -261,9 +261,10 @@ BasePointTrajectory space_time_path_initial(const Scene& scene, int task_index, 
   SpaceTimePathStatistics local;
   SpaceTimePathStatistics& stats = statistics ? *statistics : local;
   stats = {};
-  const Task& task = scene.tasks[static_cast<size_t>(task_index)];
+  const Task* const warm = warm_start_task(scene, task_index);
+  if (!warm) return {};
+  const Task& task = *warm;
   const RobotModel& model = scene.robots[static_cast<size_t>(task.robot)];
-  if (model.num_dofs() != 2 || !task.timing.fixed() || !task.at_rest_at_both_ends()) return {};
   Grid g;
   Eigen::VectorXd step;
   if (!make_grid(model, parameters, g, step, kMaxSpaceTimeCells)) return {};

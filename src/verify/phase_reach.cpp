@@ -113,6 +113,32 @@ bool cell_acceleration(const TorqueAccelerationModel* model, double h, const dou
   return false;
 }
 
+/// One dimension's step (file comment): cell width h, time step dt, |q̈| ≤ a, |q̇| ≤ v_limit, and
+/// the rounding widths of q and q̇.
+struct OneStep {
+  double h, dt, a, v_limit, eps_q, eps_v;
+};
+
+/// The target cells and velocity boxes, in one dimension, of source cell X with velocities
+/// [vlo, vhi] after one step (file comment, "Step"); false if a target lies outside the
+/// ±half_range cells the keys can hold.
+bool images_of(const OneStep& o, int X, double vlo, double vhi, long long half_range, std::vector<Image>& images) {
+  const double drift = 0.5 * o.a * o.dt * o.dt;
+  const double q_lo = X * o.h + vlo * o.dt - drift - o.eps_q, q_hi = (X + 1) * o.h + vhi * o.dt + drift + o.eps_q;
+  images.clear();
+  const double first = std::floor(q_lo / o.h), last = std::floor(q_hi / o.h);
+  if (first <= static_cast<double>(-half_range) || last >= static_cast<double>(half_range - 1)) return false;
+  for (int c = static_cast<int>(first); c <= static_cast<int>(last); ++c) {
+    const double v0 = std::max(vlo, ((c - X - 1) * o.h - drift) / o.dt - o.eps_v);
+    const double v1 = std::min(vhi, ((c - X + 1) * o.h + drift) / o.dt + o.eps_v);
+    if (v0 > v1) continue;
+    const double w0 = std::max(v0 - o.a * o.dt, -o.v_limit), w1 = std::min(v1 + o.a * o.dt, o.v_limit);
+    if (w0 > w1) continue;
+    images.push_back({c, w0, w1});
+  }
+  return true;
+}
+
 }  // namespace
 
 PhaseReachProof phase_reach_rest(const Scene& scene, int robot_index, const Eigen::VectorXd& q, double t_rest, double t_other,
@@ -214,22 +240,10 @@ PhaseReachProof phase_reach_rest(const Scene& scene, int robot_index, const Eige
       out.acceleration = out.acceleration.cwiseMax(a);
       bool empty = false;
       for (size_t d = 0; d < N && !empty; ++d) {
-        const double ad = a[static_cast<Eigen::Index>(d)], vlo = live.lo[i * N + d], vhi = live.hi[i * N + d];
-        const double drift = 0.5 * ad * dt * dt;
-        const double q_lo = X[d] * h + vlo * dt - drift - eps_q, q_hi = (X[d] + 1) * h + vhi * dt + drift + eps_q;
-        images[d].clear();
-        const double first = std::floor(q_lo / h), last = std::floor(q_hi / h);
-        if (first <= static_cast<double>(-half_range) || last >= static_cast<double>(half_range - 1)) {
+        const OneStep one{h, dt, a[static_cast<Eigen::Index>(d)], vlimit[d], eps_q, eps_v};
+        if (!images_of(one, X[d], live.lo[i * N + d], live.hi[i * N + d], half_range, images[d])) {
           out.stopped = "left the grid";
           return out;
-        }
-        for (int c = static_cast<int>(first); c <= static_cast<int>(last); ++c) {
-          const double v0 = std::max(vlo, ((c - X[d] - 1) * h - drift) / dt - eps_v);
-          const double v1 = std::min(vhi, ((c - X[d] + 1) * h + drift) / dt + eps_v);
-          if (v0 > v1) continue;
-          const double w0 = std::max(v0 - ad * dt, -vlimit[d]), w1 = std::min(v1 + ad * dt, vlimit[d]);
-          if (w0 > w1) continue;
-          images[d].push_back({c, w0, w1});
         }
         empty = images[d].empty();
       }
