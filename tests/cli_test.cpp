@@ -135,6 +135,25 @@ TEST(Cli, ReportsWhereTheProcessTimeWent) {
   EXPECT_EQ(t["plan"].get<double>(), j["wall_time_s"].get<double>());
 }
 
+// `plan --optimise`: the run re-checks once, what it writes (issue 17 item 4, the plan's own
+// re-check taken over by the optimisation): the summary is solved and verified, the
+// optimisation's search has its own phase in timings_s, and `tvplan verify` passes the CSV.
+// Bounded by the optimisation's "no improvement" stop on the demo (budget large), not a time.
+TEST(Cli, OptimisedRunReChecksWhatItWrites) {
+  fs::path d = out_dir();
+  Exec r = run(src("scenes/demo.xml") + " -o " + d.string() + " --no-render --optimise length --optimise-budget 600 --timings");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find(", optimise "), std::string::npos) << r.output;
+  auto j = nlohmann::json::parse(slurp(d / "demo.summary.json"));
+  EXPECT_TRUE(j["solved"].get<bool>()) << j.dump(2);
+  EXPECT_TRUE(j["verification"]["ok"].get<bool>()) << j.dump(2);
+  ASSERT_TRUE(j["timings_s"].contains("optimise"));
+  EXPECT_GT(j["timings_s"]["optimise"].get<double>(), 0);
+  EXPECT_GT(j["optimisation"]["accepted"].get<long long>(), 0) << j["optimisation"].dump(2);
+  Exec v = run("verify " + src("scenes/demo.xml") + " " + (d / "demo.csv").string());
+  EXPECT_EQ(v.status, 0) << v.output;
+}
+
 // tvplan opens libOSMesa only to draw (src/cli/osmesa_loader.cpp): fails if the executable
 // loads it at start-up again, e.g. linked with -lOSMesa. LD_DEBUG=libs is glibc's loader trace.
 TEST(Cli, LoadsOsmesaOnlyToDraw) {

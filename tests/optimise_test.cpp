@@ -127,4 +127,62 @@ TEST_F(OptimiseIndustrial, HeldCornerPathsKeepTheGripperDownAndSaveAFifth) {
 }
 
 }  // namespace
+// SolveOptions::defer_verification: solve() leaves a solved plan sampled but not re-checked,
+// and verify_solution() finishes it to the same verdict and samples as solve()'s own re-check.
+// Fails if the deferred plan counts as solved before its re-check, or if finishing it differs.
+TEST(Optimise, ADeferredReCheckIsFinishedToTheSameVerdict) {
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/demo.xml");
+  SolveOptions so;
+  so.parameters = scene.parameters;
+  so.sample_dt = 0.02;
+  const PlanningProblem problem{&scene, 0, {}};
+  const Solution checked = solve(problem, so);
+  ASSERT_TRUE(checked.solved());
+  so.defer_verification = true;
+  Solution deferred = solve(problem, so);
+  EXPECT_TRUE(deferred.verification_pending);
+  EXPECT_FALSE(deferred.verified);
+  EXPECT_FALSE(deferred.solved());
+  ASSERT_EQ(deferred.samples.t, checked.samples.t);
+  verify_solution(problem, so, TerminationCondition::never(), deferred);
+  EXPECT_FALSE(deferred.verification_pending);
+  EXPECT_TRUE(deferred.solved());
+  EXPECT_EQ(deferred.verification.intervals_checked, checked.verification.intervals_checked);
+  EXPECT_EQ(deferred.verification.bisection_steps, checked.verification.bisection_steps);
+}
+
+// The optimisation from a plan whose re-check is pending: with no candidate accepted it returns
+// the plan re-checked (solved), and with candidates accepted the best re-checked; either way
+// what it returns is solved, and it is the same trajectory as from the checked plan.
+TEST_F(OptimiseIndustrial, TakesOverThePlansReCheckAndReturnsASolvedTrajectory) {
+  SolveOptions deferred_options = so;
+  deferred_options.defer_verification = true;
+  const Solution pending = solve(problem(), deferred_options);
+  ASSERT_TRUE(pending.verification_pending);
+  for (const long long candidates : {0LL, 40LL}) {
+    OptimiseOptions o;
+    o.criteria = parse_criteria("energy");
+    o.budget = 1e6;
+    o.max_candidates = candidates;
+    const OptimiseResult from_pending = optimise(problem(), deferred_options, pending, o);
+    const OptimiseResult from_checked = optimise(problem(), so, feasible, o);
+    EXPECT_TRUE(from_pending.solution.solved()) << candidates;
+    EXPECT_FALSE(from_pending.solution.verification_pending) << candidates;
+    EXPECT_EQ(from_pending.accepted, from_checked.accepted) << candidates;
+    EXPECT_EQ(from_pending.solution.samples.t, from_checked.solution.samples.t) << candidates;
+    ASSERT_EQ(from_pending.solution.plan.base_points.points.size(), from_checked.solution.plan.base_points.points.size());
+    for (size_t k = 0; k < from_pending.solution.plan.base_points.points.size(); ++k)
+      EXPECT_EQ(from_pending.solution.plan.base_points.points[k].q, from_checked.solution.plan.base_points.points[k].q);
+    if (candidates > 0) {
+      EXPECT_GT(from_pending.accepted, 0);
+    }
+  }
+  // Not solved and not pending: refused.
+  Solution unsolved = pending;
+  unsolved.verification_pending = false;
+  OptimiseOptions o;
+  o.criteria = parse_criteria("energy");
+  EXPECT_THROW(optimise(problem(), so, unsolved, o), InputError);
+}
+
 }  // namespace tvplan

@@ -296,8 +296,13 @@ double path_lower_bound(const RobotModel& robot, const SampledTrajectory& sample
   return std::max(t, shared);
 }
 
-TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& options, const TimedSolveOptions& timed) {
+TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& asked, const TimedSolveOptions& timed) {
   const Clock::time_point t0 = Clock::now();
+  // A fixed task is solve()'s alone; the attempts of a timed one are decided by their re-check.
+  SolveOptions options = asked;
+  if (problem.scene && problem.task >= 0 && problem.task < static_cast<int>(problem.scene->tasks.size()) &&
+      !problem.scene->tasks[static_cast<size_t>(problem.task)].timing.fixed())
+    options.defer_verification = false;
   TimedSolution out;
   if (!problem.scene || problem.task < 0 || problem.task >= static_cast<int>(problem.scene->tasks.size())) {
     out.solution = solve(problem, options);  // solve() names the problem

@@ -275,6 +275,7 @@ struct PhaseTimes {
   double setup = 0;   ///< [s] solve() outside the search and the re-check: raters, collision worlds
   double plan = 0;    ///< [s] the search (PlanStatistics::wall_seconds)
   double verify = 0;  ///< [s] sampling, efforts and the re-check (Solution::verify_seconds)
+  double optimise = 0;  ///< [s] the optimisation's search (--optimise; its re-check is in verify)
   double write = 0;   ///< [s] the trajectory and base-point files (the summary's own write excluded)
   double render = 0;  ///< [s] the pictures
   double total = 0;   ///< [s] run_plan up to the summary
@@ -284,8 +285,8 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 nlohmann::json timings_json(const PhaseTimes& t) {
-  return {{"read", t.read},     {"setup", t.setup},   {"plan", t.plan},  {"verify", t.verify},
-          {"write", t.write},   {"render", t.render}, {"total", t.total}};
+  return {{"read", t.read},   {"setup", t.setup},   {"plan", t.plan},   {"verify", t.verify},
+          {"optimise", t.optimise}, {"write", t.write}, {"render", t.render}, {"total", t.total}};
 }
 
 /// The files one planning run writes.
@@ -474,7 +475,10 @@ std::optional<OptimiseResult> optimise_if_asked(const PlanCommandOptions& o, con
     if (o.optimise) throw InputError(std::string("--optimise: ") + e.what());
     throw InputError(scene.source_file, scene.optimisation.source_line, std::string("<parameters> optimise: ") + e.what());
   }
-  if (!timed.solution.solved() || !timed.via_times.empty()) return std::nullopt;
+  const Solution& plan = timed.solution;
+  if (!(plan.solved() || (plan.verification_pending && plan.plan.status == PlanStatus::Solved)) ||
+      !timed.via_times.empty())
+    return std::nullopt;
   const double budget = o.optimise_budget ? *o.optimise_budget : scene.optimisation.budget;
   options.budget = budget >= 0 ? budget : std::max(1.0, timed.solution.plan.statistics.wall_seconds);
   options.clearance = o.clearance ? *o.clearance : scene.optimisation.clearance;
@@ -492,7 +496,7 @@ nlohmann::json optimisation_json(const OptimiseResult& r, const PlanCommandOptio
   return {{"criteria", criteria},           {"weighted_before", r.weighted_before}, {"weighted_after", r.weighted_after},
           {"candidates", r.candidates},     {"rated", r.rated},                     {"infeasible", r.infeasible},
           {"accepted", r.accepted},         {"stopped_by", r.stopped_by},           {"reverted", r.reverted},
-          {"wall_time_s", r.seconds},
+          {"wall_time_s", r.seconds}, {"search_wall_time_s", r.search_seconds},
           {"search_cpu_time_s", r.search_cpu_seconds}, {"cpu_time_s", r.cpu_seconds},
           {"plan_cpu_time_s", r.solution.plan_cpu_seconds}};
 }
@@ -500,7 +504,9 @@ nlohmann::json optimisation_json(const OptimiseResult& r, const PlanCommandOptio
 /// The --timings line on stdout.
 void print_timings(const PhaseTimes& t) {
   std::cout << std::fixed << std::setprecision(4) << "  timings [s]: read " << t.read << ", setup " << t.setup
-            << ", plan " << t.plan << ", verify " << t.verify << ", write " << t.write << ", render " << t.render
+            << ", plan " << t.plan << ", verify " << t.verify;
+  if (t.optimise > 0) std::cout << ", optimise " << t.optimise;
+  std::cout << ", write " << t.write << ", render " << t.render
             << ", total " << t.total << std::defaultfloat << "\n";
 }
 
@@ -587,6 +593,9 @@ int run_plan(const PlanCommandOptions& o) {
   StagedOutputs out(o.out_dir.empty() ? fs::path("out") / scene.name : fs::path(o.out_dir));
 
   SolveOptions options = solve_options_of(o, scene, interrupted);
+  // Issue 17 item 4: the optimisation starts from the mandatory ratings at zero and the run
+  // re-checks once, what it writes (optimise() finishes the plan's re-check if it keeps the plan).
+  options.defer_verification = !(o.optimise ? *o.optimise : scene.optimisation.criteria).empty() && task.timing.fixed();
   ProgressLine progress(!o.quiet);
   ProgressCallback callback = [&](const PlanProgress& p) { progress(p); };
   options.search.progress = &callback;
@@ -597,12 +606,14 @@ int run_plan(const PlanCommandOptions& o) {
   TimedSolution timed = solve_timed(PlanningProblem{&scene, o.task, other_robots_at_rest(scene, o.task)}, options);
   Solution& solution = timed.solution;
   if (timed.timed && !solution.samples.t.empty()) scene.tasks[static_cast<size_t>(o.task)] = timed.task;
-  const std::optional<OptimiseResult> optimised =
-      optimise_if_asked(o, scene, timed, PlanningProblem{&scene, o.task, other_robots_at_rest(scene, o.task)}, options, stop);
+  const PlanningProblem problem{&scene, o.task, other_robots_at_rest(scene, o.task)};
+  const std::optional<OptimiseResult> optimised = optimise_if_asked(o, scene, timed, problem, options, stop);
   if (optimised) solution = optimised->solution;
+  if (solution.verification_pending) verify_solution(problem, options, stop, solution);  // nothing took it over
   times.plan = solution.plan.statistics.wall_seconds;
   times.verify = solution.verify_seconds;
-  times.setup = std::max(0.0, seconds_since(solve_start) - times.plan - times.verify);
+  times.optimise = optimised ? optimised->search_seconds : 0;
+  times.setup = std::max(0.0, seconds_since(solve_start) - times.plan - times.verify - times.optimise);
   progress.finish();
   throw_if_interrupted();
   const PlanResult& result = solution.plan;

@@ -421,6 +421,7 @@ OptimiseResult Optimiser::run(const Solution& feasible, std::clock_t cpu0) {
     }
   }
   r.search_cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  r.search_seconds = seconds_since(t0);
   r.solution = feasible;
   if (r.accepted > 0) {
     // The best, sampled with efforts and re-checked independently as solve() does.
@@ -428,16 +429,14 @@ OptimiseResult Optimiser::run(const Solution& feasible, std::clock_t cpu0) {
     s.plan.base_points = current;
     s.plan.trajectory = make_robot_trajectory(so_.parameters.trajectory_type, current, robot_);
     s.plan.section_ratings.assign(static_cast<size_t>(current.num_sections()), SectionRating{});
-    s.samples = sample_trajectory(*s.plan.trajectory, so_.sample_dt);
-    add_efforts(robot_, scene_.gravity, s.samples);
-    VerifyOptions verify;
-    verify.precision = so_.parameters.precision;
-    verify.trajectory_type = so_.parameters.trajectory_type;
-    verify.moving_bodies = problem_.moving_bodies;
-    s.verification = verify_trajectory(scene_, task_index_, s.samples, verify);
-    if (s.verification.ok) r.solution = std::move(s);
+    s.samples = SampledTrajectory{};
+    verify_solution(problem_, so_, TerminationCondition::never(), s);
+    if (s.solved()) r.solution = std::move(s);
     else r.reverted = true;
   }
+  // The plan's own re-check where solve() left it to this (SolveOptions::defer_verification)
+  // and the plan is what is returned: the run re-checks once, what it returns.
+  if (r.solution.verification_pending) verify_solution(problem_, so_, TerminationCondition::never(), r.solution);
   r.after = r.reverted || r.accepted == 0 ? r.before : v_current;
   r.weighted_after = r.reverted || r.accepted == 0 ? r.weighted_before : c_current;
   r.seconds = seconds_since(t0);
@@ -520,7 +519,8 @@ std::vector<double> criterion_values(const Scene& scene, int task, const std::ve
 
 OptimiseResult optimise(const PlanningProblem& problem, const SolveOptions& solve_options, const Solution& feasible,
                         const OptimiseOptions& options, const std::vector<double>& fixed_times) {
-  if (!feasible.solved()) throw InputError("optimise(): the trajectory to optimise is not solved and verified");
+  if (!feasible.solved() && !(feasible.verification_pending && feasible.plan.status == PlanStatus::Solved))
+    throw InputError("optimise(): the trajectory to optimise is not solved (nor solved with its re-check pending)");
   if (options.criteria.empty()) throw InputError("optimise(): no optimisation criterion given");
   const std::clock_t cpu0 = std::clock();
   Optimiser o(problem, solve_options, options, fixed_times);

@@ -81,7 +81,8 @@ struct OptimiseResult {
   long long accepted = 0;
   long long global_accepted = 0;       ///< of those accepted, corner paths (global moves)
   std::string stopped_by;              ///< "bound", "budget", "candidates", "no improvement", "termination"
-  double seconds = 0;                  ///< [s] search and re-check
+  double seconds = 0;                  ///< [s] search and re-check (with the plan's, if it was pending and kept)
+  double search_seconds = 0;           ///< [s] the search alone (wall)
   /// [s] processor time (std::clock, as Solution::plan_cpu_seconds): the search alone (what
   /// "within 2x the planning time" compares with plan_cpu_seconds), and with the re-check.
   double search_cpu_seconds = 0, cpu_seconds = 0;
@@ -95,7 +96,10 @@ std::vector<double> criterion_values(const Scene& scene, int task, const std::ve
                                      const std::vector<WeightedCriterion>& criteria, double clearance);
 
 /// Optimises `feasible` (a solved Solution of problem.task, whose task holds the goal time as
-/// planned) under `options`. Throws InputError if `feasible` is not solved or no criterion is given.
+/// planned) under `options`. `feasible` may be solved with its re-check still pending
+/// (SolveOptions::defer_verification): the search starts from the mandatory ratings at zero, and
+/// the result's re-check is then the only one, of the best if it passes, else of the plan.
+/// Throws InputError if `feasible` is not solved or no criterion is given.
 /// `fixed_times`: base-point times the search must not move or delete (vias).
 OptimiseResult optimise(const PlanningProblem& problem, const SolveOptions& solve_options, const Solution& feasible,
                         const OptimiseOptions& options, const std::vector<double>& fixed_times = {});

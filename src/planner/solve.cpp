@@ -62,26 +62,42 @@ std::string what_blocks_rest(const PlanningProblem& problem, const SolveOptions&
   return "";
 }
 
-/// Samples the trajectory, adds the efforts and re-checks them (section 3.3's exact safety
-/// distances, dense torque samples). The samples are the run's output even when the deadline
-/// has passed (they are bounded by kMaxSolutionSamples), but not once `stop`'s flag is set; the
-/// re-check is skipped once `stop` says stop. False if a step was skipped.
-bool sample_and_verify(const PlanningProblem& problem, const SolveOptions& options,
-                       const TerminationCondition& stop, Solution& solution) {
+/// Samples the trajectory and adds the efforts: the run's output even when the deadline has
+/// passed (bounded by kMaxSolutionSamples), but not once `stop`'s flag is set. False if skipped.
+bool sample_solution(const PlanningProblem& problem, const SolveOptions& options, const TerminationCondition& stop,
+                     Solution& solution) {
   const Scene& scene = *problem.scene;
   const Task& task = scene.tasks[static_cast<size_t>(problem.task)];
   if (stop.flagged()) return false;
   solution.samples = sample_trajectory(*solution.plan.trajectory, options.sample_dt);
   if (stop.flagged()) return false;
   add_efforts(scene.robots[static_cast<size_t>(task.robot)], scene.gravity, solution.samples);
+  return true;
+}
+
+/// Re-checks the samples (section 3.3's exact safety distances, dense torque samples); skipped
+/// once `stop` says stop. False if skipped.
+bool recheck_samples(const PlanningProblem& problem, const SolveOptions& options, const TerminationCondition& stop,
+                     Solution& solution) {
   if (stop()) return false;
   VerifyOptions verify;
   verify.precision = options.parameters.precision;
   verify.trajectory_type = options.parameters.trajectory_type;
   verify.moving_bodies = problem.moving_bodies;
   verify.termination = stop;  // a re-check cut short is a Budget violation: not solved
-  solution.verification = verify_trajectory(scene, problem.task, solution.samples, verify);
+  solution.verification = verify_trajectory(*problem.scene, problem.task, solution.samples, verify);
   return true;
+}
+
+/// Whether the re-check ran; if not, the solution says so (and drops samples a flag cut short).
+void record_recheck(bool ran, const TerminationCondition& stop, Solution& solution) {
+  solution.verified = ran;
+  solution.verification_pending = false;
+  if (!ran) {
+    solution.verification_skipped = true;
+    if (stop.flagged()) solution.samples = SampledTrajectory{};
+    solution.verification = VerifyResult{};
+  }
 }
 
 }  // namespace
@@ -126,16 +142,26 @@ Solution solve(const PlanningProblem& problem, const SolveOptions& options) {
     solution.doomed = doomed_task(scene, task, options.doomed);
 
   // The planner's own verdict is checked again from the samples alone; a disagreement makes
-  // the run unsolved.
+  // the run unsolved. A caller that re-checks what it returns may take the re-check over.
   const auto t0 = std::chrono::steady_clock::now();
-  solution.verified = sample_and_verify(problem, options, stop, solution);
-  if (!solution.verified) {
-    solution.verification_skipped = true;
-    if (stop.flagged()) solution.samples = SampledTrajectory{};
-    solution.verification = VerifyResult{};
+  const bool sampled = sample_solution(problem, options, stop, solution);
+  if (sampled && options.defer_verification && solution.plan.status == PlanStatus::Solved) {
+    solution.verification_pending = true;
+  } else {
+    record_recheck(sampled && recheck_samples(problem, options, stop, solution), stop, solution);
   }
   solution.verify_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return solution;
+}
+
+void verify_solution(const PlanningProblem& problem, const SolveOptions& options, const TerminationCondition& stop,
+                     Solution& solution) {
+  checked_task(problem);
+  if (!solution.plan.trajectory) throw InputError("verify_solution(): the solution has no trajectory");
+  const auto t0 = std::chrono::steady_clock::now();
+  const bool sampled = !solution.samples.t.empty() || sample_solution(problem, options, stop, solution);
+  record_recheck(sampled && recheck_samples(problem, options, stop, solution), stop, solution);
+  solution.verify_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 std::string status_text(const Solution& solution) {

@@ -59,6 +59,12 @@ struct SolveOptions {
   InitialTrajectory initial = InitialTrajectory::Straight;
   /// The proof tried when the search ends unsolved (verify/doomed.h): its bounds of work.
   DoomedOptions doomed;
+  /// Leave a solved plan sampled but not yet re-checked (Solution::verification_pending), for
+  /// a caller that goes on from the mandatory ratings at zero and re-checks only what it
+  /// returns: the optimisation (issue 17 item 4: "it runs after the mandatory ratings reach
+  /// zero"), which re-checks its best and, where it keeps the plan, finishes the plan's own
+  /// re-check with verify_solution(). A plan not solved is re-checked at once as always.
+  bool defer_verification = false;
 };
 
 /// The outcome: the search's result, the samples that are its output, and their re-check.
@@ -70,6 +76,9 @@ struct Solution {
   /// The termination condition said stop before the re-check (a time limit or
   /// PlanOptions::termination): `verification` is empty, and so is `samples` if its flag was set.
   bool verification_skipped = false;
+  /// SolveOptions::defer_verification: the plan is solved and sampled with efforts, and its
+  /// re-check is left to the caller (verify_solution). solved() is false until then.
+  bool verification_pending = false;
   RatingStatistics rating;        ///< the raters' counters, all threads together
   int threads = 1;                ///< planning threads used
   double plan_cpu_seconds = 0;    ///< [s] processor time of the search, all threads (std::clock)
@@ -90,6 +99,12 @@ struct Solution {
 /// Throws InputError for a task index or parameters out of range, or for more samples than
 /// kMaxSolutionSamples.
 Solution solve(const PlanningProblem& problem, const SolveOptions& options);
+
+/// The independent re-check of `solution.samples` (sampled first if empty) as solve() makes
+/// it, bounded by `stop`: sets verified, verification, verification_skipped and adds to
+/// verify_seconds; clears verification_pending. For a solution solve() left pending.
+void verify_solution(const PlanningProblem& problem, const SolveOptions& options, const TerminationCondition& stop,
+                     Solution& solution);
 
 /// One word for a solution: "solved", "unsolved (verification failed)", "time limit (not
 /// verified)", "infeasible: the start is doomed (…)" (Solution::doomed), or the search's status.
