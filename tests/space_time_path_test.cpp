@@ -2,6 +2,7 @@
 // configuration time-space among moving obstacles.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -157,4 +158,72 @@ TEST(SpaceTimePath, ARobotWithoutASpeedLimitGetsAStepFromTheTasksTime) {
   EXPECT_GT(stats.expansions, 0);
   ASSERT_GE(bp.points.size(), 3u);
   EXPECT_EQ(bp.points.back().t, scene.tasks[0].t_goal);
+}
+
+namespace {
+
+/// The rotating cube (scenes/thesis/rotating-cube.xml) with task 31 of its random series
+/// (tvplan_bench --only rotating-cube-random --series-tasks 31 --dump-dir: the start 16.41 s
+/// after the cube's zero, the goal 35.9 s later), at the series' precision of 10 mm, and the
+/// arm's torque limits set to `effort` [N·m] (the scene's 0.1 or stronger). The arm has no speed
+/// or acceleration limits.
+Scene cube_task_31(double effort) {
+  Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/rotating-cube.xml");
+  scene.parameters.precision = 0.01;
+  for (Joint& j : scene.robots[0].joints)
+    if (std::isfinite(j.max_effort)) j.max_effort = effort;
+  Task& task = scene.tasks[0];
+  task.t_start = 16.407319466549023, task.t_goal = 52.318595411242796;
+  task.q_start = Eigen::Vector2d(1.919467586764506, -1.8180589531251334);
+  task.q_goal = Eigen::Vector2d(0.8682086389015748, 2.654789431863757);
+  return scene;
+}
+
+}  // namespace
+
+// Fails if a robot with torque limits only gets its step from the task's time alone (as until
+// issue 21: on this task τ = 0.167 s, one cell of 2° per step, too slow to leave the start
+// before the cube's wall arrives 1.2 s later, and no path after 778 expansions): with 10 N·m
+// the speeds the torque leaves stand in for speed limits, and the search finds a path that
+// leaves the start within the rest-to-motion rule and keeps the base points' times.
+TEST(SpaceTimePath, ATorqueLimitedArmLeavesTheStartAtTheSpeedItsTorqueAllows) {
+  const Scene scene = cube_task_31(10);
+  const Task& task = scene.tasks[0];
+  SpaceTimePathStatistics stats;
+  const BasePointTrajectory bp = space_time_path_initial(scene, 0, scene.parameters, {}, &stats);
+  ASSERT_GE(bp.points.size(), 3u) << stats.expansions << " expansions, step " << stats.time_step << " s";
+  EXPECT_LT(stats.time_step, 0.05);
+  EXPECT_EQ(bp.points.front().q, task.q_start);
+  EXPECT_EQ(bp.points.back().q, task.q_goal);
+  EXPECT_EQ(bp.points.back().t, task.t_goal);
+  for (size_t k = 1; k < bp.points.size(); ++k)
+    EXPECT_GE(bp.points[k].t - bp.points[k - 1].t, scene.parameters.time_distance);
+  // The states of the path are free of the cube at their times (linear between base points,
+  // tested every 0.02 s with the collision test of the rating, safety distance 0).
+  const CollisionWorld world = make_collision_world(scene, 0);
+  CollisionData data = make_collision_data(world);
+  KinematicsData kin = make_kinematics_data(scene.robots[0]);
+  int blocked = 0;
+  for (size_t k = 1; k < bp.points.size(); ++k) {
+    const BasePoint &a = bp.points[k - 1], &b = bp.points[k];
+    for (double t = a.t; t <= b.t; t += 0.02) {
+      forward_kinematics(scene.robots[0], a.q + (b.q - a.q) * ((t - a.t) / (b.t - a.t)), kin);
+      place_bodies(world, data, kin.X_WL, t);
+      blocked += free_with_safety_distance(world, data, 0) ? 0 : 1;
+    }
+  }
+  EXPECT_EQ(blocked, 0);
+}
+
+// Fails if the rest-to-motion rule lets the scene's own arm (0.1 N·m, at most 0.38 and 1.07 rad/s²
+// from rest at this start) leave as fast as the 10 N·m one: with 0.1 N·m every branch of the
+// search is caught by the cube's wall within 4 s of the start, so there is no space-time start
+// (issue 21 item 1: what the grid says of task 31 under its torque limit; not a proof).
+TEST(SpaceTimePath, TheRestToMotionRuleKeepsAWeakArmNearItsStart) {
+  const Scene scene = cube_task_31(0.1);
+  SpaceTimePathStatistics stats;
+  const BasePointTrajectory bp = space_time_path_initial(scene, 0, scene.parameters, {}, &stats);
+  EXPECT_TRUE(bp.points.empty());
+  EXPECT_GT(stats.expansions, 0);
+  EXPECT_LT(stats.expansions, 200000);  // the search ran out of states, not of its budget
 }

@@ -14,12 +14,18 @@
 //   trajectory (section 5.4) room to accelerate. Unless the static shortest path (in steps)
 //   would then take more than 60 % of the task's time (the rest is for waiting): then τ is
 //   shorter, down to the speed limit's h_j / v_max,j. (rooms-5's goal times, 2·d/v + 4 s,
-//   leave only 4 s for waits at half the speed limit.) Without a speed limit (the rotating
-//   cube's arm has torque limits only) τ comes from the 60 % rule alone.
-// - The margin m = σ_max·τ_½/2 (σ_max the largest translational σ of the moving obstacles, τ_½
-//   the half-speed step, 2τ without a speed limit): a state is tested only at its step's instant, and within half a step
-//   of it a moving obstacle moves at most that far (a rotating one may move more: the planner
-//   proves, this only guides).
+//   leave only 4 s for waits at half the speed limit.)
+// - Without a speed limit (the rotating cube's arm has torque limits only; issue 21 item 1):
+//   the speeds at which speed alone takes a joint's whole torque (torque_speeds) stand in for
+//   the speed limits, a move one cell at their full value, and the search keeps rest-to-motion
+//   at the start: a grid point c is reached at time t after t_start only if
+//   |c_d − q_start,d| ≤ ½·a_d·t² + h_d, a_d the most |q̈_d| the torque limits give at rest at
+//   q_start (rest_accelerations). Neither is a proof; they keep the start's departure within
+//   what the torque allows. Where no joint has a torque limit τ comes from the 60 % rule alone.
+// - The margin m: the rating's safety distance of section 7.3 for half a step (min(τ_½, 2τ)/2:
+//   τ_½ the half-speed step), σ_t·Δt + chord(σ_r·Δt)·e_O, the largest over the moving obstacles:
+//   a state is tested only at its step's instant, and within half a step of it a moving
+//   obstacle moves at most that far (until issue 21 σ_t alone: the rotating cube got none).
 // - Before t_start the robot rests at its start (the planner's start rest); the goal state is a
 //   grid point next to the goal (one a free segment reaches), and the goal itself must stay free
 //   from the arrival to t_goal. After t_goal a team member rests at its goal while the others
@@ -38,8 +44,10 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "dynamics/dynamics.h"
 #include "initial_path/initial_path.h"
 #include "initial_path/internal.h"
+#include "rating/collision_rating.h"
 
 namespace tvplan {
 namespace {
@@ -57,6 +65,13 @@ constexpr int kMaxSpaceTimeCells = 160;
 /// The static shortest path takes at most this share of the task's time if the speed limit
 /// allows (see τ below).
 constexpr double kPathShare = 0.6;
+/// torque_speeds(): configurations probed per dimension.
+constexpr int kTorqueProbes = 9;
+/// Where torque_speeds() stand in for the speed limits, a move of one cell per step may take
+/// this fraction of them. Not kSpeedFraction: on the rotating cube's task 31 (random series)
+/// the grid has no path at half of them even without the rest-to-motion rule (2527 states
+/// expanded, exhaustive), and one at the whole (7551).
+constexpr double kTorqueSpeedFraction = 1;
 
 /// The scene with its moving obstacles only (the static ones are StaticWorld's, cached per grid
 /// point), for the robot of `robot` without self-collision tests: the robot's exclusions of
@@ -81,17 +96,30 @@ Scene moving_part(const Scene& scene, int robot) {
   return out;
 }
 
+/// The margin a moving obstacle needs around a state tested only at its step's instant, within
+/// `half_step` of which the obstacle moves: the rating's safety distance of section 7.3 for that
+/// half interval (σ_t·Δt plus the chord of the rotation σ_r·Δt at the obstacle's radius e_O),
+/// the largest over the world's moving obstacles. (Until issue 21 only σ_t·Δt: the rotating
+/// cube's walls, σ_t = 0, got no margin.)
+double moving_margin(const CollisionWorld& world, double half_step) {
+  double m = 0;
+  for (const ObstacleCollisionGeometry& o : world.obstacles)
+    if (!o.is_static) m = std::max(m, obstacle_safety_distance(o, half_step));
+  return m;
+}
+
 /// The robot of one task against the moving obstacles (the scene's and the given bodies), one
-/// (configuration, time) at a time, every link farther than d from each.
+/// (configuration, time) at a time, every link farther than d from each: d = p + the margin of
+/// the obstacles' motion within half_step of the instant (moving_margin).
 class MovingWorld {
  public:
-  MovingWorld(const Scene& scene, int robot, const std::vector<Obstacle>& moving_bodies, double d)
+  MovingWorld(const Scene& scene, int robot, const std::vector<Obstacle>& moving_bodies, double p, double half_step)
       : scene_(moving_part(scene, robot)),
         model_(scene_.robots[static_cast<size_t>(robot)]),
         world_(make_collision_world(scene_, robot, moving_bodies)),
         data_(make_collision_data(world_)),
         kinematics_(make_kinematics_data(model_)),
-        d_(d) {}
+        d_(p + moving_margin(world_, half_step)) {}
   MovingWorld(const MovingWorld&) = delete;  // world_ points to scene_
 
   bool empty() const { return world_.obstacles.empty(); }
@@ -113,13 +141,59 @@ class MovingWorld {
   long long tests_ = 0;
 };
 
-/// The largest translational σ of the world's moving obstacles [m/s].
-double max_moving_speed(const Scene& scene, const std::vector<Obstacle>& moving_bodies) {
-  double s = 0;
-  for (const Obstacle& o : scene.obstacles) s = std::max(s, o.sigma.translational);
-  for (const Obstacle& o : moving_bodies) s = std::max(s, o.sigma.translational);
-  return s;
+/// The speeds the torque limits leave a robot without speed limits (issue 21 item 1: the
+/// rotating cube's arm), standing in for its speed limits: per dimension d, the speed at which
+/// the torque of speed alone, the Coriolis and centrifugal term C(q, q̇)q̇ of eq. 6.8 (Newton–Euler
+/// with q̈ = 0 and no gravity), takes some joint's whole limit θ_j while d moves alone, the worst
+/// over kTorqueProbes² configurations of the grid's range. The term is quadratic in q̇, so at
+/// q̇ = v·e_d it is v²·C(q, e_d)e_d and v_d = min_j (θ_j / max_q |(C(q, e_d)e_d)_j|)^½; ∞ where
+/// no joint has a torque limit or that motion costs no torque. Faster, speed alone would exceed
+/// the limit: like a speed limit, a bound no motion of d alone passes. A rule for a warm start,
+/// not a proof: the acceleration the path needs is left to the planner, which rates the torque.
+Eigen::Vector2d torque_speeds(const RobotModel& model, const Grid& g) {
+  DynamicsData dyn = make_dynamics_data(model);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(2);
+  Eigen::Vector2d v(kInfinity, kInfinity);
+  for (int d = 0; d < 2; ++d) {
+    Eigen::VectorXd worst = Eigen::VectorXd::Zero(model.num_joints());
+    for (int a = 0; a < kTorqueProbes; ++a)
+      for (int b = 0; b < kTorqueProbes; ++b) {
+        const Eigen::VectorXd q = Eigen::Vector2d(g.lower[0] + g.h[0] * (g.n[0] - 1) * a / (kTorqueProbes - 1),
+                                                  g.lower[1] + g.h[1] * (g.n[1] - 1) * b / (kTorqueProbes - 1));
+        inverse_dynamics(model, dyn, q, Eigen::VectorXd::Unit(2, d), zero, Eigen::Vector3d::Zero());
+        worst = worst.cwiseMax(dyn.tau.cwiseAbs());
+      }
+    for (int j = 0; j < model.num_joints(); ++j) {
+      const double theta = model.joints[static_cast<size_t>(j)].max_effort;
+      if (std::isfinite(theta) && worst[j] > 0) v[d] = std::min(v[d], std::sqrt(theta / worst[j]));
+    }
+  }
+  return v;
 }
+
+/// The accelerations a torque-limited robot has from rest at q, per dimension d: Σ_k |M(q)⁻¹|_dk·θ_k
+/// (M's columns from Newton–Euler with q̇ = 0, q̈ = e_k and no gravity; the Coriolis term is 0 at
+/// rest). The most |q̈_d| any torque within the limits gives there (the other dimension's
+/// acceleration as it falls), a rule near q, not a bound elsewhere (doomed.h bounds a region).
+/// ∞ where a joint has no torque limit.
+Eigen::Vector2d rest_accelerations(const RobotModel& model, const Eigen::VectorXd& q) {
+  DynamicsData dyn = make_dynamics_data(model);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(2);
+  Eigen::Matrix2d M;
+  Eigen::Vector2d theta(0, 0);
+  for (int k = 0; k < 2; ++k) {
+    inverse_dynamics(model, dyn, q, zero, Eigen::VectorXd::Unit(2, k), Eigen::Vector3d::Zero());
+    for (int j = 0; j < model.num_joints(); ++j) M(model.joints[static_cast<size_t>(j)].dof, k) = dyn.tau[j];
+  }
+  for (int j = 0; j < model.num_joints(); ++j) {
+    const Joint& joint = model.joints[static_cast<size_t>(j)];
+    if (joint.dof < 0) continue;
+    if (!std::isfinite(joint.max_effort)) return Eigen::Vector2d::Constant(kInfinity);
+    theta[joint.dof] = joint.max_effort;
+  }
+  return M.inverse().cwiseAbs() * theta;
+}
+
 
 /// Steps to cover q → grid point c, one cell per step along each dimension.
 int steps_between(const Grid& g, const Eigen::VectorXd& q, const Eigen::VectorXd& c) {
@@ -137,7 +211,18 @@ struct SpaceTime {
   int K;  ///< the step of t_goal
   std::vector<char> static_state;  ///< per grid point: 0 untested, 1 free, 2 blocked
   std::unordered_map<long long, char> moving_state;  ///< per state id: 1 free, 2 blocked
+  /// Rest-to-motion at the start (torque-limited robots, rest_accelerations): a grid point c is
+  /// reached at step k only if |c_d − q_start,d| ≤ ½·a_d·(kτ)² + h_d (one cell for the grid);
+  /// ∞: no such rule.
+  Eigen::Vector2d q_start = Eigen::Vector2d::Zero(), a_rest = Eigen::Vector2d::Constant(kInfinity);
 
+  bool reachable_from_rest(int c, int k) const {
+    const Eigen::VectorXd q = g.point(c);
+    const double t = tau * k;
+    for (int d = 0; d < 2; ++d)
+      if (std::abs(q[d] - q_start[d]) > 0.5 * a_rest[d] * t * t + g.h[d]) return false;
+    return true;
+  }
   long long id(int c, int k) const { return static_cast<long long>(k) * g.n[0] * g.n[1] + c; }
   double time(int k) const { return t_start + tau * k; }
   bool static_free(int c) {
@@ -207,7 +292,7 @@ std::vector<TimedPoint> space_time_search(SpaceTime& s, const Task& task, const 
   std::unordered_map<long long, long long> parent;  // state id → parent id (−1 for a source)
   auto push = [&](int c, int k, long long from) {
     if (k > s.K || h[static_cast<size_t>(c)] < 0 || k + h[static_cast<size_t>(c)] > s.K) return;
-    if (parent.count(s.id(c, k)) || !s.free(c, k)) return;
+    if (parent.count(s.id(c, k)) || !s.reachable_from_rest(c, k) || !s.free(c, k)) return;
     parent[s.id(c, k)] = from;
     open.push({k + h[static_cast<size_t>(c)], -k, s.id(c, k)});
   };
@@ -269,15 +354,20 @@ BasePointTrajectory space_time_path_initial(const Scene& scene, int task_index, 
   Eigen::VectorXd step;
   if (!make_grid(model, parameters, g, step, kMaxSpaceTimeCells)) return {};
   const double T = task.t_goal - task.t_start;
-  // τ_min at the speed limit, τ_½ at half of it: 0 and ∞ where no dimension has a speed limit
-  // (e.g. the rotating cube's arm, which has torque limits only), so that τ then comes from the
-  // task's time alone. (h / ∞ = 0 would make τ_½ = 0 and the step τ = 0.)
+  // τ_min at the speed limit, τ_½ at half of it. Where no dimension has a speed limit (the
+  // rotating cube's arm has torque limits only), the speeds the torque limits leave
+  // (torque_speeds) stand in for them, a move then taking kTorqueSpeedFraction of them (issue 21
+  // item 1); where those are ∞ too, τ_min = 0 and τ_½ = ∞, so that τ comes from the task's time
+  // alone. (h / ∞ = 0 would make τ_½ = 0 and the step τ = 0.)
+  bool speed_limited = false;
+  for (int j = 0; j < 2; ++j) speed_limited |= std::isfinite(model.dofs[static_cast<size_t>(j)].max_velocity);
+  const Eigen::Vector2d v_torque = speed_limited ? Eigen::Vector2d(kInfinity, kInfinity) : torque_speeds(model, g);
   double tau_min = 0, tau_half = 0;
   for (int j = 0; j < 2; ++j) {
-    const double v = model.dofs[static_cast<size_t>(j)].max_velocity;
+    const double v = speed_limited ? model.dofs[static_cast<size_t>(j)].max_velocity : v_torque[j];
     if (!std::isfinite(v)) continue;
     tau_min = std::max(tau_min, g.h[j] / v);
-    tau_half = std::max(tau_half, g.h[j] / (kSpeedFraction * v));
+    tau_half = std::max(tau_half, g.h[j] / ((speed_limited ? kSpeedFraction : kTorqueSpeedFraction) * v));
   }
   if (!(tau_half > 0)) tau_half = kInfinity;
   if (!(T > 0) || (tau_min > 0 && T / tau_min > 1e6)) return {};
@@ -288,6 +378,11 @@ BasePointTrajectory space_time_path_initial(const Scene& scene, int task_index, 
   StaticWorld statics(scene, task, task.t_start, static_tests);
   SpaceTime s{g, statics, nullptr, task.t_start, 0, parameters.precision, 0,
               std::vector<char>(static_cast<size_t>(g.n[0] * g.n[1]), 0), {}};
+  if (!speed_limited) {  // rest-to-motion at the start: the accelerations the torque limits (or declared ones) give there
+    s.q_start = task.q_start;
+    s.a_rest = rest_accelerations(model, task.q_start);
+    for (int j = 0; j < 2; ++j) s.a_rest[j] = std::min(s.a_rest[j], model.dofs[static_cast<size_t>(j)].max_acceleration);
+  }
   auto static_free = [&](int c) { return s.static_free(c); };
   const std::vector<int> sources = attached_grid_points(statics, g, task.q_start, step, s.d_point, static_free);
   const std::vector<int> targets = attached_grid_points(statics, g, task.q_goal, step, s.d_point, static_free);
@@ -303,8 +398,7 @@ BasePointTrajectory space_time_path_initial(const Scene& scene, int task_index, 
   // than kPathShare of the task's time (the rest is for waiting); never above the speed limit.
   s.tau = std::max(tau_min, std::min(tau_half, kPathShare * T / std::max(1, shortest + 4)));
   // The margin of the half-speed step (the search's own where there is no speed limit).
-  MovingWorld moving(scene, task.robot, moving_bodies,
-                     parameters.precision + max_moving_speed(scene, moving_bodies) * std::min(tau_half, s.tau * 2) / 2);
+  MovingWorld moving(scene, task.robot, moving_bodies, parameters.precision, std::min(tau_half, s.tau * 2) / 2);
   s.moving = &moving;
   if (!(s.tau > 0) || T / s.tau > 1e6) return {};
   s.K = static_cast<int>(std::floor(T / s.tau + 1e-9));
