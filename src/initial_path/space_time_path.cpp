@@ -175,25 +175,31 @@ Eigen::Vector2d torque_speeds(const RobotModel& model, const Grid& g) {
 /// (M's columns from Newton–Euler with q̇ = 0, q̈ = e_k and no gravity; the Coriolis term is 0 at
 /// rest). The most |q̈_d| any torque within the limits gives there (the other dimension's
 /// acceleration as it falls), a rule near q, not a bound elsewhere (doomed.h bounds a region).
-/// ∞ where a joint has no torque limit.
+/// ∞ where a joint has no torque limit, or the dimensions are not one joint each.
 Eigen::Vector2d rest_accelerations(const RobotModel& model, const Eigen::VectorXd& q) {
+  const Eigen::Vector2d none = Eigen::Vector2d::Constant(kInfinity);
+  std::vector<int> joint_of(2, -1);  // the joint of each dimension
+  for (int j = 0; j < model.num_joints(); ++j) {
+    const int d = model.joints[static_cast<size_t>(j)].dof;
+    if (d < 0) continue;
+    if (joint_of[static_cast<size_t>(d)] >= 0) return none;
+    joint_of[static_cast<size_t>(d)] = j;
+  }
+  Eigen::Vector2d theta;
+  for (int d = 0; d < 2; ++d) {
+    if (joint_of[static_cast<size_t>(d)] < 0) return none;
+    theta[d] = model.joints[static_cast<size_t>(joint_of[static_cast<size_t>(d)])].max_effort;
+    if (!std::isfinite(theta[d])) return none;
+  }
   DynamicsData dyn = make_dynamics_data(model);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(2);
   Eigen::Matrix2d M;
-  Eigen::Vector2d theta(0, 0);
   for (int k = 0; k < 2; ++k) {
     inverse_dynamics(model, dyn, q, zero, Eigen::VectorXd::Unit(2, k), Eigen::Vector3d::Zero());
-    for (int j = 0; j < model.num_joints(); ++j) M(model.joints[static_cast<size_t>(j)].dof, k) = dyn.tau[j];
-  }
-  for (int j = 0; j < model.num_joints(); ++j) {
-    const Joint& joint = model.joints[static_cast<size_t>(j)];
-    if (joint.dof < 0) continue;
-    if (!std::isfinite(joint.max_effort)) return Eigen::Vector2d::Constant(kInfinity);
-    theta[joint.dof] = joint.max_effort;
+    for (int d = 0; d < 2; ++d) M(d, k) = dyn.tau[joint_of[static_cast<size_t>(d)]];
   }
   return M.inverse().cwiseAbs() * theta;
 }
-
 
 /// Steps to cover q → grid point c, one cell per step along each dimension.
 int steps_between(const Grid& g, const Eigen::VectorXd& q, const Eigen::VectorXd& c) {
