@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <optional>
 #include <sstream>
 
@@ -83,7 +84,10 @@ class SegmentSearch {
  private:
   double earliest(const BasePoint& from, const Target& target) const;
   bool attempt(const BasePoint& from, const Target& target, double t);
-  bool attempt_once(const BasePoint& from, const Target& target, double t, bool reuse);
+  bool attempt_retried(const BasePoint& from, const Target& target, double t);
+  bool attempt_once(const BasePoint& from, const Target& target, double t, bool reuse,
+                    const BasePointTrajectory* initial = nullptr);
+  void retime_best(const BasePoint& from, const Target& target);
 
   Scene& work_;
   const PlanningProblem& problem_;
@@ -127,6 +131,49 @@ double SegmentSearch::earliest(const BasePoint& from, const Target& target) cons
 // - an attempt started from the earlier solution once more from the straight trajectory (the
 //   rescaled solution may lead the search astray where the straight one does not).
 bool SegmentSearch::attempt(const BasePoint& from, const Target& target, double t) {
+  const bool solved = attempt_retried(from, target, t);
+  if (solved) retime_best(from, target);
+  return solved;
+}
+
+// The path–velocity decomposition (fastest_timing.h): the solved trajectory's path kept, its
+// fastest timing among the moving obstacles found; where that arrives earlier, an attempt at
+// its arrival rounded up to λ_t starts from the timed path's base points (repaired as a reused
+// start is, then rated, repaired and verified by the planner: nothing of the timing is
+// trusted). Repeated while it solves earlier. Only from rest to rest (the TOPP profile starts
+// and ends there).
+void SegmentSearch::retime_best(const BasePoint& from, const Target& target) {
+  const bool rest = (from.qd.size() == 0 || from.qd.isZero(0)) && !target.moving &&
+                    (target.v.size() == 0 || target.v.isZero(0));
+  if (!rest) return;
+  const double step = options_.parameters.step_size_time;
+  while (best_ && best_->plan.trajectory && !stop_() && attempts_ < timed_.max_attempts) {
+    ArrivalRetiming r;
+    r.segment = segment_, r.from_t_goal = best_t_;
+    FastestTimingOptions fo;
+    fo.t_latest = best_t_;
+    fo.termination = stop_;
+    fo.clearance = options_.parameters.precision;
+    const std::clock_t c0 = std::clock();
+    const FastestTiming f = fastest_timing(*best_->plan.trajectory, work_, problem_.task, from.t, fo, problem_.moving_bodies);
+    r.cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    r.found = f.found, r.why_not = f.why_not, r.t_timing = f.t_arrival, r.topp_s = f.topp.duration;
+    r.states = f.states, r.cells = f.cells, r.cells_not_free = f.cells_not_free, r.cell_tests = f.cell_tests;
+    const double t = std::max(earliest_, from.t + std::ceil((f.t_arrival - from.t) / step - 1e-9) * step);
+    if (f.found && t >= best_t_ - 1e-9) r.why_not = "not earlier once rounded up to λ_t";
+    if (!f.found || !r.why_not.empty()) {
+      out_.retimings.push_back(r);
+      return;
+    }
+    const BasePointTrajectory bp = timed_base_points(*best_->plan.trajectory, f, t, options_.parameters.time_distance);
+    r.t_attempt = t;
+    r.solved = attempt_once(from, target, t, true, &bp);
+    out_.retimings.push_back(r);
+    if (!r.solved) return;
+  }
+}
+
+bool SegmentSearch::attempt_retried(const BasePoint& from, const Target& target, double t) {
   if (attempt_once(from, target, t, true)) return true;
   auto more = [&] { return !stop_() && attempts_ < timed_.max_attempts; };
   const double nudged = t - 0.25 * resolution_;
@@ -134,7 +181,8 @@ bool SegmentSearch::attempt(const BasePoint& from, const Target& target, double 
   return best_ && more() && attempt_once(from, target, t, false);
 }
 
-bool SegmentSearch::attempt_once(const BasePoint& from, const Target& target, double t, bool reuse) {
+bool SegmentSearch::attempt_once(const BasePoint& from, const Target& target, double t, bool reuse,
+                                 const BasePointTrajectory* initial) {
   Task& task = work_.tasks[static_cast<size_t>(problem_.task)];
   task.t_start = from.t;
   task.q_start = from.q;
@@ -146,8 +194,8 @@ bool SegmentSearch::attempt_once(const BasePoint& from, const Target& target, do
   SolveOptions o = options_;
   o.parameters.time_limit = kInfinity;  // the whole search's deadline is in stop_
   o.search.termination = stop_;
-  if (best_ && reuse) {
-    o.search.initial = rescaled(best_->plan.base_points, t, task.q_goal, o.parameters.time_distance);
+  if (initial || (best_ && reuse)) {
+    o.search.initial = initial ? *initial : rescaled(best_->plan.base_points, t, task.q_goal, o.parameters.time_distance);
     // The retimed solution repaired as a whole first (retime_repair.h); its result replaces it
     // only when every section's ratings reach zero (the planner then validates it).
     RetimeRepairOptions ro;
@@ -334,6 +382,10 @@ TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& op
     const double t = s.plan.base_points.points.back().t;
     out.lower_bound += arrival_lower_bound(robot, from.q, targets[k].at(t), from.qd, targets[k].velocity_at(t));
     if (!s.samples.t.empty()) out.path_bound += path_lower_bound(robot, s.samples);
+    const bool rests = (from.qd.size() == 0 || from.qd.isZero(0)) && !targets[k].moving &&
+                       (targets[k].v.size() == 0 || targets[k].v.isZero(0));
+    if (s.plan.trajectory && rests && out.topp_bound >= 0) out.topp_bound += path_topp(robot, *s.plan.trajectory).duration;
+    else out.topp_bound = -1;  // a segment in motion at an end: no TOPP figure
     const bool solved = s.solved();
     if (k == 0) out.solution = std::move(s);
     else join(out.solution, s);
@@ -358,6 +410,7 @@ TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& op
     out.solution.verification = verify_trajectory(work, problem.task, out.solution.samples, verify);
     out.solution.verify_seconds += seconds_since(v0);
   }
+  out.topp_bound = std::max(0.0, out.topp_bound);
   if (out.schedule.computed && out.solution.solved()) out.schedule.t_arrival = std::min(out.schedule.t_arrival, out.task.t_goal);
   out.seconds = seconds_since(t0);
   return out;

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "arrival/fastest_timing.h"
 #include "arrival/schedule_bound.h"
 #include "planner/solve.h"
 
@@ -63,6 +64,21 @@ struct ArrivalAttempt {
   double wall_seconds = 0;  ///< [s] the attempt's search
 };
 
+/// One path–velocity retiming of a solved attempt (fastest_timing.h): the fastest timing of its
+/// path among the moving obstacles, and the attempt made at that arrival rounded up to λ_t.
+struct ArrivalRetiming {
+  int segment = 0;
+  double from_t_goal = 0;      ///< [s] the solved attempt's goal time whose path was retimed
+  bool found = false;          ///< a timing proven free arriving before from_t_goal
+  std::string why_not;         ///< when not found, or not tried
+  double t_timing = 0;         ///< [s] the timing's arrival
+  double topp_s = 0;           ///< [s] the path's TOPP duration (no obstacles)
+  double t_attempt = 0;        ///< [s] the attempt's goal time (t_timing rounded up to λ_t), 0: none
+  bool solved = false;         ///< that attempt solved (and verified)
+  long long states = 0, cells = 0, cells_not_free = 0, cell_tests = 0;
+  double cpu_seconds = 0;      ///< [s] processor time of fastest_timing (std::clock)
+};
+
 struct TimedSolution {
   /// The whole trajectory: samples of all segments joined, their base points joined, the
   /// statistics summed, and its re-check against `task` (vias rest; verify_trajectory).
@@ -84,6 +100,11 @@ struct TimedSolution {
   /// spent, and how many repairs reached zero (and became the attempt's initial trajectory).
   long long repair_ratings = 0;
   int repairs_free = 0;
+  /// The retimings tried, in order; and the time-optimal duration along the path found without
+  /// obstacles under the velocity and acceleration limits (path_topp per segment at rest at both
+  /// ends; 0 when a segment is not), beside path_bound.
+  std::vector<ArrivalRetiming> retimings;
+  double topp_bound = 0;
 };
 
 /// Plans problem.task as solve() does, searching its goal time in its window, meeting a moving

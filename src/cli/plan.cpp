@@ -435,6 +435,18 @@ void print_outcome(const Scene& scene, const Solution& solution, const PlanOutpu
   if (!files.note.empty()) std::cout << "  " << files.note << "\n";
 }
 
+/// Issue 17: the path–velocity retimings of the goal-time search (arrival/fastest_timing.h).
+nlohmann::json retimings_json(const TimedSolution& timed) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const ArrivalRetiming& r : timed.retimings)
+    out.push_back({{"segment", r.segment}, {"from_t_goal_s", r.from_t_goal}, {"found", r.found}, {"note", r.why_not},
+                   {"timing_arrival_s", r.found ? nlohmann::json(r.t_timing) : nlohmann::json()},
+                   {"topp_s", r.topp_s}, {"attempt_t_goal_s", r.t_attempt > 0 ? nlohmann::json(r.t_attempt) : nlohmann::json()},
+                   {"solved", r.solved}, {"states", r.states}, {"cells", r.cells}, {"cells_not_free", r.cells_not_free},
+                   {"cell_tests", r.cell_tests}, {"cpu_time_s", r.cpu_seconds}});
+  return out;
+}
+
 /// Issue 17: the goal-time search's outcome — the arrival, its lower bounds, every attempt.
 nlohmann::json arrival_json(const TimedSolution& timed) {
   const double duration = timed.task.t_goal - timed.task.t_start;
@@ -456,6 +468,9 @@ nlohmann::json arrival_json(const TimedSolution& timed) {
           {"via_times_s", timed.via_times},
           {"search_wall_time_s", timed.seconds},
           {"retime_repair", {{"ratings", timed.repair_ratings}, {"reached_zero", timed.repairs_free}}},
+          {"topp_path_bound_s", timed.topp_bound},
+          {"ratio_to_topp_path_bound", timed.topp_bound > 0 ? duration / timed.topp_bound : 0.0},
+          {"retimings", retimings_json(timed)},
           {"attempts", attempts}};
 }
 

@@ -1,0 +1,434 @@
+#include "arrival/fastest_timing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <queue>
+#include <unordered_map>
+
+#include "collision/collision.h"
+#include "kinematics/kinematics.h"
+#include "rating/collision_rating.h"
+
+namespace tvplan {
+
+namespace {
+
+/// The path on its nodes: τ_i, q'(τ_i) = q̇ and q''(τ_i) = q̈ of the solved trajectory, and per
+/// segment [τ_i, τ_{i+1}] a bound of |q'| on it: the least of the largest section speed of the
+/// trajectory's sections it overlaps and (|q'_i| + |q'_{i+1}|)/2 + A·Δτ/2, A their largest |q̈|
+/// (both conservative bounds of the trajectory; |q'| grows from either end by at most A per s).
+struct PathNodes {
+  double dtau = 0;
+  std::vector<double> tau;
+  std::vector<TrajectoryState> state;
+  std::vector<Eigen::VectorXd> speed;
+};
+
+PathNodes path_nodes(const Trajectory& path, int n) {
+  PathNodes p;
+  n = std::max(3, n);
+  const double t0 = path.start_time(), t1 = path.end_time();
+  p.dtau = (t1 - t0) / (n - 1);
+  p.tau.resize(static_cast<size_t>(n));
+  p.state.resize(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    p.tau[static_cast<size_t>(i)] = i + 1 == n ? t1 : t0 + i * p.dtau;
+    path.evaluate(p.tau[static_cast<size_t>(i)], p.state[static_cast<size_t>(i)]);
+  }
+  p.speed.resize(static_cast<size_t>(n) - 1);
+  for (size_t i = 0; i + 1 < static_cast<size_t>(n); ++i) {
+    const int a = path.section_of(p.tau[i]), b = path.section_of(p.tau[i + 1]);
+    Eigen::VectorXd s = path.section_max_speed(a), acc = path.section_max_acceleration(a);
+    for (int k = a + 1; k <= b; ++k) s = s.cwiseMax(path.section_max_speed(k)), acc = acc.cwiseMax(path.section_max_acceleration(k));
+    for (Eigen::Index d = 0; d < s.size(); ++d)
+      if (std::isfinite(acc[d]))
+        s[d] = std::min(s[d], 0.5 * (std::abs(p.state[i].qd[d]) + std::abs(p.state[i + 1].qd[d]) + acc[d] * p.dtau));
+    p.speed[i] = s;
+  }
+  return p;
+}
+
+/// One acceleration row of segment i: −a ≤ P·u + C·x ≤ a, u = τ̈ on the segment, x = τ̇² at its
+/// start. At node i: P = q'_d(τ_i), C = q''_d(τ_i). At node i+1, where τ̇² = x + 2Δτ·u:
+/// q'_d(τ_{i+1})·u + q''_d(τ_{i+1})·(x + 2Δτ·u), i.e. P = q'_d + 2Δτ·q''_d, C = q''_d there.
+/// Checking both ends keeps a segment that starts where the path rests (q' = 0, as at τ_0)
+/// from accelerating without bound.
+struct Row {
+  double P, C, a;
+};
+
+/// The path's limits on the nodes: per node the speed limit on x (the maximum velocity curve,
+/// capped), per segment its acceleration rows. On a segment τ̇² is linear in τ (constant u), so
+/// τ̇ lies between its values at the two nodes; the speed limit at node i therefore takes the
+/// largest |q'| over both segments next to it, which keeps |q'(τ)|·τ̇ ≤ v between the nodes too.
+struct Limits {
+  std::vector<double> mvc;
+  std::vector<std::vector<Row>> rows;
+};
+
+Limits path_limits(const RobotModel& robot, const PathNodes& p, double max_path_speed) {
+  Limits l;
+  const size_t n = p.tau.size();
+  l.mvc.assign(n, max_path_speed * max_path_speed);
+  l.rows.resize(n - 1);
+  for (size_t i = 0; i < n; ++i)
+    for (int d = 0; d < robot.num_dofs(); ++d) {
+      const Dof& dof = robot.dofs[static_cast<size_t>(d)];
+      double qd = 0;
+      if (i > 0) qd = std::max(qd, p.speed[i - 1][d]);
+      if (i + 1 < n) qd = std::max(qd, p.speed[i][d]);
+      if (std::isfinite(dof.max_velocity) && qd > 0) l.mvc[i] = std::min(l.mvc[i], std::pow(dof.max_velocity / qd, 2));
+      if (!std::isfinite(dof.max_acceleration)) continue;
+      if (i + 1 < n) l.rows[i].push_back({p.state[i].qd[d], p.state[i].qdd[d], dof.max_acceleration});
+      if (i > 0)
+        l.rows[i - 1].push_back({p.state[i].qd[d] + 2 * p.dtau * p.state[i].qdd[d], p.state[i].qdd[d], dof.max_acceleration});
+    }
+  return l;
+}
+
+/// The interval [α, β] of u the rows allow at x; empty (α > β) where x itself breaks a row.
+std::pair<double, double> u_bounds(const std::vector<Row>& rows, double x) {
+  double lo = -kInfinity, hi = kInfinity;
+  for (const Row& r : rows) {
+    const double c = r.C * x;
+    if (r.P == 0) {
+      if (std::abs(c) > r.a) return {kInfinity, -kInfinity};
+      continue;
+    }
+    double a = (-r.a - c) / r.P, b = (r.a - c) / r.P;
+    if (a > b) std::swap(a, b);
+    lo = std::max(lo, a), hi = std::min(hi, b);
+  }
+  return {lo, hi};
+}
+
+}  // namespace
+
+PathTopp path_topp(const RobotModel& robot, const Trajectory& path, const FastestTimingOptions& options) {
+  const PathNodes p = path_nodes(path, options.nodes);
+  const Limits lim = path_limits(robot, p, options.max_path_speed);
+  const size_t n = p.tau.size();
+  const double two_ds = 2 * p.dtau;
+  PathTopp out;
+  out.tau = p.tau;
+  out.controllable.assign(n, 0.0);
+  // Backward: K_i = {x ≤ mvc_i : some u in [α(x), β(x)] leads into [0, K_{i+1}]}, an interval
+  // holding 0 (α is convex in x, β concave: every condition cuts out an interval), so its top
+  // is found by bisection.
+  for (size_t i = n - 1; i-- > 0;) {
+    const double next = out.controllable[i + 1];
+    auto ok = [&](double x) {
+      const auto [a, b] = u_bounds(lim.rows[i], x);
+      return a <= b && x + two_ds * a <= next && x + two_ds * b >= 0;
+    };
+    double lo = 0, hi = lim.mvc[i];
+    if (ok(hi)) {
+      lo = hi;
+    } else {
+      for (int k = 0; k < 100 && hi - lo > 1e-14 * (1 + hi); ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (ok(mid) ? lo : hi) = mid;
+      }
+    }
+    out.controllable[i] = lo;
+  }
+  // Forward: the largest x reachable from the one before, within the controllable set.
+  out.x.assign(n, 0.0);
+  for (size_t i = 0; i + 1 < n; ++i) {
+    const auto [a, b] = u_bounds(lim.rows[i], out.x[i]);
+    (void)a;
+    out.x[i + 1] = std::max(0.0, std::min(out.controllable[i + 1], out.x[i] + two_ds * b));
+  }
+  out.x.back() = 0;
+  out.feasible = true;
+  for (size_t i = 0; i + 1 < n; ++i) {
+    const double s = std::sqrt(out.x[i]) + std::sqrt(out.x[i + 1]);
+    if (s <= 0) {
+      out.feasible = false, out.duration = kInfinity;
+      break;
+    }
+    out.duration += two_ds / s;
+  }
+  return out;
+}
+
+double FastestTiming::time_of(double tau) const {
+  if (!found || timing.empty()) return t_start;
+  const double t0 = topp.tau.front(), dtau = topp.tau.size() > 1 ? topp.tau[1] - topp.tau[0] : 1;
+  const int last = static_cast<int>(topp.tau.size()) - 1;
+  if (tau >= topp.tau.back()) return t_arrival;
+  const int i = std::clamp(static_cast<int>(std::floor((tau - t0) / dtau)), 0, last - 1);
+  for (size_t j = 0; j + 1 < timing.size(); ++j) {
+    if (timing[j].node != i || timing[j + 1].node != i + 1) continue;
+    // Constant u on the segment: τ̇(σ) = √(x_i + 2uσ), and the time to σ is 2σ/(τ̇_i + τ̇(σ)).
+    const double xa = timing[j].x, xb = timing[j + 1].x, u = (xb - xa) / (2 * dtau);
+    const double sigma = std::clamp(tau - topp.tau[static_cast<size_t>(i)], 0.0, dtau);
+    const double va = std::sqrt(xa), vs = std::sqrt(std::max(0.0, xa + 2 * u * sigma));
+    return timing[j].t + (sigma > 0 ? 2 * sigma / (va + vs) : 0.0);
+  }
+  return t_arrival;
+}
+
+namespace {
+
+/// The obstacle map of the header: lazily decided cells (segment, time step), cached.
+class ObstacleMap {
+ public:
+  ObstacleMap(const Scene& scene, int robot, const std::vector<Obstacle>& moving_bodies, const Trajectory& path,
+              const PathNodes& nodes, const FastestTimingOptions& options, FastestTiming& stats)
+      : scene_(without_static_pairs(scene, robot)),
+        world_(make_collision_world(scene_, robot, moving_bodies)),
+        path_(path),
+        nodes_(nodes),
+        options_(options),
+        stats_(stats) {
+    // Self-collision is the path's, not the timing's (header): no self pairs.
+    world_.self_pairs = SelfPairs(std::vector<char>(static_cast<size_t>(world_.num_links()), 0), {});
+    data_ = std::make_unique<CollisionRatingData>(make_collision_rating_data(world_));
+    request_.distances.link.assign(static_cast<size_t>(world_.num_links()), 0.0);
+    request_.distances.obstacle.assign(static_cast<size_t>(world_.num_obstacles()), 0.0);
+    for (const auto& O : world_.obstacles) moving_ = moving_ || !O.is_static;
+  }
+
+  /// Whether segment i is proven free over [ta, tb] (every time cell it touches).
+  bool free(int i, double ta, double tb) {
+    if (!moving_) return true;  // nothing the timing could meet
+    const double h = options_.time_step, t0 = stats_.t_start;
+    const long long k0 = static_cast<long long>(std::floor((ta - t0) / h)), k1 = static_cast<long long>(std::floor((tb - t0) / h));
+    for (long long k = std::max(0LL, k0); k <= k1; ++k)
+      if (!cell_free(i, k)) return false;
+    return true;
+  }
+
+ private:
+  static Scene without_static_pairs(const Scene& scene, int robot) {
+    Scene s = scene;
+    RobotModel& r = s.robots[static_cast<size_t>(robot)];
+    for (size_t o = 0; o < s.obstacles.size(); ++o)
+      if (s.obstacles[o].is_static())
+        for (size_t l = 0; l < r.links.size(); ++l) r.obstacle_collision_excluded.emplace_back(static_cast<int>(l), static_cast<int>(o));
+    return s;
+  }
+
+  bool cell_free(int i, long long k) {
+    const std::uint64_t key = (static_cast<std::uint64_t>(i) << 32) | static_cast<std::uint64_t>(k);
+    if (const auto it = cache_.find(key); it != cache_.end()) return it->second != 0;
+    const double ta = stats_.t_start + static_cast<double>(k) * options_.time_step;
+    const bool f = test(i, nodes_.tau[static_cast<size_t>(i)], nodes_.tau[static_cast<size_t>(i) + 1], ta,
+                        ta + options_.time_step, 0);
+    ++stats_.cells;
+    if (!f) ++stats_.cells_not_free;
+    cache_.emplace(key, f ? 1 : 0);
+    return f;
+  }
+
+  /// The cell [τa, τb] × [ta, tb] of segment i, bisected where it is not proven free at once.
+  bool test(int i, double tau_a, double tau_b, double ta, double tb, int depth) {
+    if (stats_.cell_tests >= options_.max_cell_tests) return false;
+    ++stats_.cell_tests;
+    const double tau_m = 0.5 * (tau_a + tau_b), tm = 0.5 * (ta + tb);
+    path_.evaluate(tau_m, state_);
+    const Eigen::VectorXd reach = nodes_.speed[static_cast<size_t>(i)] * (0.5 * (tau_b - tau_a));
+    const Eigen::VectorXd lo = state_.q - reach, hi = state_.q + reach;
+    link_chain_safety_distances(world_, *data_, state_.q, lo, hi, request_.distances.link);
+    double link_most = 0, obstacle_most = 0;
+    for (double& d : request_.distances.link) link_most = std::max(link_most, d), d += options_.clearance;
+    for (size_t o = 0; o < world_.obstacles.size(); ++o) {
+      const auto& O = world_.obstacles[o];
+      const double d = O.is_static ? 0.0 : obstacle_safety_distance(O, 0.5 * (tb - ta));
+      request_.distances.obstacle[o] = d, obstacle_most = std::max(obstacle_most, d);
+    }
+    forward_kinematics(world_.robot_model(), state_.q, data_->kinematics);
+    place_bodies(world_, data_->collision, data_->kinematics.X_WL, tm);
+    if (free_with_safety_distances(world_, data_->collision, request_, result_)) return true;
+    if (depth >= options_.max_depth) return false;
+    if (link_most >= obstacle_most)
+      return test(i, tau_a, tau_m, ta, tb, depth + 1) && test(i, tau_m, tau_b, ta, tb, depth + 1);
+    return test(i, tau_a, tau_b, ta, tm, depth + 1) && test(i, tau_a, tau_b, tm, tb, depth + 1);
+  }
+
+  const Scene scene_;
+  CollisionWorld world_;
+  const Trajectory& path_;
+  const PathNodes& nodes_;
+  const FastestTimingOptions& options_;
+  FastestTiming& stats_;
+  std::unique_ptr<CollisionRatingData> data_;
+  SafetyDistanceRequest request_;
+  SafetyDistanceResult result_;
+  TrajectoryState state_;
+  bool moving_ = false;  ///< the world holds a moving obstacle
+  std::unordered_map<std::uint64_t, char> cache_;
+};
+
+struct SearchState {
+  int node = 0;
+  double x = 0, t = 0;
+  int parent = -1;
+};
+
+}  // namespace
+
+FastestTiming fastest_timing(const Trajectory& path, const Scene& scene, int task_index, double t_start,
+                             const FastestTimingOptions& options, const std::vector<Obstacle>& moving_bodies) {
+  FastestTiming out;
+  out.t_start = t_start;
+  const Task& task = scene.tasks[static_cast<size_t>(task_index)];
+  const RobotModel& robot = scene.robots[static_cast<size_t>(task.robot)];
+  out.topp = path_topp(robot, path, options);
+  if (!out.topp.feasible) {
+    out.why_not = "the limits leave no timing on the path's nodes";
+    return out;
+  }
+  const PathNodes nodes = path_nodes(path, options.nodes);
+  const Limits lim = path_limits(robot, nodes, options.max_path_speed);
+  ObstacleMap map(scene, task.robot, moving_bodies, path, nodes, options, out);
+  const int n = static_cast<int>(nodes.tau.size()), levels = std::max(1, options.velocity_levels);
+  const double two_ds = 2 * nodes.dtau, h = options.time_step;
+  const std::vector<double>& xf = out.topp.x;
+
+  std::vector<SearchState> states;
+  std::unordered_map<std::uint64_t, int> best;  // (node, level, time step) → earliest state
+  using Entry = std::pair<double, int>;          // (t, state index): the earliest first, ties by index
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  auto level_of = [&](int i, double x) {
+    if (x <= 0 || xf[static_cast<size_t>(i)] <= 0) return 0;
+    return std::clamp(static_cast<int>(std::lround(std::sqrt(x / xf[static_cast<size_t>(i)]) * levels)), 1, levels);
+  };
+  auto push = [&](int i, double x, double t, int parent) {
+    const auto step = static_cast<std::uint64_t>(std::floor((t - t_start) / h));
+    const std::uint64_t key =
+        ((static_cast<std::uint64_t>(i) * static_cast<std::uint64_t>(levels + 1) + static_cast<std::uint64_t>(level_of(i, x))) << 32) | step;
+    const auto it = best.find(key);
+    if (it != best.end() && states[static_cast<size_t>(it->second)].t <= t) return;
+    states.push_back({i, x, t, parent});
+    const int index = static_cast<int>(states.size()) - 1;
+    best[key] = index;
+    open.push({t, index});
+  };
+  push(0, 0.0, t_start, -1);
+  int goal = -1;
+  std::vector<double> candidates;
+  while (!open.empty()) {
+    const auto [t, index] = open.top();
+    open.pop();
+    const SearchState s = states[static_cast<size_t>(index)];
+    if (s.t != t) continue;
+    if (s.node == n - 1) {
+      goal = index;
+      break;
+    }
+    if (out.states >= options.max_states) {
+      out.why_not = "the state budget (" + std::to_string(options.max_states) + ") ended the search";
+      break;
+    }
+    if ((++out.states & 1023) == 0 && options.termination()) {
+      out.why_not = "stopped by the termination condition";
+      break;
+    }
+    // At rest: wait one time step.
+    if (s.x == 0 && t + h <= options.t_latest && map.free(s.node, t, t + h)) push(s.node, 0.0, t + h, index);
+    // On to the next node, with the least and the largest τ̇² the limits allow and the levels between.
+    const auto [ua, ub] = u_bounds(lim.rows[static_cast<size_t>(s.node)], s.x);
+    if (ua > ub) continue;
+    const size_t next = static_cast<size_t>(s.node) + 1;
+    const double lo = std::max(0.0, s.x + two_ds * ua), hi = std::min(xf[next], s.x + two_ds * ub);
+    if (lo > hi) continue;
+    candidates.clear();
+    if (static_cast<int>(next) == n - 1) {
+      if (lo == 0) candidates.push_back(0.0);  // rest at the end
+    } else {
+      candidates.push_back(hi);
+      for (int m = levels; m >= 0; --m) {
+        const double x = xf[next] * std::pow(static_cast<double>(m) / levels, 2);
+        if (x > lo && x < hi) candidates.push_back(x);
+      }
+      if (lo < hi) candidates.push_back(lo);
+    }
+    for (const double x : candidates) {
+      const double speed = std::sqrt(s.x) + std::sqrt(x);
+      if (speed <= 0) continue;
+      const double t2 = t + two_ds / speed;
+      if (t2 > options.t_latest || !map.free(s.node, t, t2)) continue;
+      push(static_cast<int>(next), x, t2, index);
+    }
+  }
+  if (goal < 0) {
+    if (out.why_not.empty())
+      out.why_not = std::isfinite(options.t_latest) ? "no timing proven free arrives by " + std::to_string(options.t_latest) + " s"
+                                                    : "no timing proven free";
+    return out;
+  }
+  for (int k = goal; k >= 0; k = states[static_cast<size_t>(k)].parent) {
+    const SearchState& s = states[static_cast<size_t>(k)];
+    out.timing.push_back({s.node, s.x, s.t});
+  }
+  std::reverse(out.timing.begin(), out.timing.end());
+  out.found = true;
+  out.t_arrival = out.timing.back().t;
+  return out;
+}
+
+BasePointTrajectory timed_base_points(const Trajectory& path, const FastestTiming& timing, double t_goal, double delta) {
+  const auto& pts = path.base_points().points;
+  std::vector<BasePoint> inner;
+  for (size_t k = 1; k + 1 < pts.size(); ++k) inner.push_back({pts[k].q, timing.time_of(pts[k].t)});
+  // Each wait (a node repeated at rest): a base point at its start and one at its end.
+  TrajectoryState state;
+  for (size_t j = 0; j + 1 < timing.timing.size();) {
+    size_t e = j;
+    while (e + 1 < timing.timing.size() && timing.timing[e + 1].node == timing.timing[j].node) ++e;
+    if (e > j) {
+      path.evaluate(timing.topp.tau[static_cast<size_t>(timing.timing[j].node)], state);
+      inner.push_back({state.q, timing.timing[j].t});
+      inner.push_back({state.q, timing.timing[e].t});
+    }
+    j = e + 1;
+  }
+  std::stable_sort(inner.begin(), inner.end(), [](const BasePoint& a, const BasePoint& b) { return a.t < b.t; });
+  const double t0 = timing.t_start, f = (t_goal - t0) / std::max(1e-12, timing.t_arrival - t0);
+  BasePointTrajectory out;
+  out.points.push_back(pts.front());
+  out.points.front().t = t0;
+  for (BasePoint p : inner) {
+    p.t = t0 + (p.t - t0) * f;
+    if (spaced(out.points.back().t, p.t, delta) && spaced(p.t, t_goal, delta)) out.points.push_back(std::move(p));
+  }
+  out.points.push_back(pts.back());
+  out.points.back().t = t_goal;
+  return out;
+}
+
+SampledTrajectory timed_samples(const Trajectory& path, const FastestTiming& timing, double dt) {
+  SampledTrajectory out;
+  if (!timing.found || timing.timing.size() < 2 || !(dt > 0)) return out;
+  const double dtau = timing.topp.tau[1] - timing.topp.tau[0];
+  const long long steps = static_cast<long long>(std::ceil((timing.t_arrival - timing.t_start) / dt - 1e-9));
+  size_t j = 0;
+  TrajectoryState at;
+  for (long long k = 0; k <= steps; ++k) {
+    const double t = k == steps ? timing.t_arrival : timing.t_start + static_cast<double>(k) * dt;
+    while (j + 2 < timing.timing.size() && timing.timing[j + 1].t <= t) ++j;
+    const TimedNode& a = timing.timing[j];
+    const TimedNode& b = timing.timing[j + 1];
+    double tau = timing.topp.tau[static_cast<size_t>(a.node)], v = 0, u = 0;
+    if (b.node != a.node) {  // a move with constant τ̈ = u; else a wait at rest
+      u = (b.x - a.x) / (2 * dtau);
+      const double theta = std::clamp(t - a.t, 0.0, b.t - a.t);
+      v = std::max(0.0, std::sqrt(a.x) + u * theta);
+      tau += std::clamp(std::sqrt(a.x) * theta + 0.5 * u * theta * theta, 0.0, dtau);
+    }
+    path.evaluate(tau, at);
+    TrajectoryState s;
+    s.q = at.q;
+    s.qd = at.qd * v;
+    s.qdd = at.qd * u + at.qdd * (v * v);
+    out.t.push_back(t);
+    out.states.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace tvplan
