@@ -46,7 +46,7 @@ TEST(FastestTiming, OneDofStraightPathWithoutObstaclesIsTheTrapezoid) {
   const double trapezoid = rest_to_rest_time(90 * kDeg, 90 * kDeg, 360 * kDeg);
   ASSERT_NEAR(trapezoid, 1.25, 1e-12);
   FastestTimingOptions o;
-  const PathTopp topp = path_topp(scene.robots[0], *path, o);
+  const PathTopp topp = path_topp(scene.robots[0], scene.gravity, *path, o);
   ASSERT_TRUE(topp.feasible);
   // The limits are checked on the nodes with conservative speeds between them: above the
   // trapezoid by a discretisation error that shrinks with the node spacing.
@@ -54,7 +54,7 @@ TEST(FastestTiming, OneDofStraightPathWithoutObstaclesIsTheTrapezoid) {
   EXPECT_NEAR(topp.duration, trapezoid, 0.03 * trapezoid);
   FastestTimingOptions fine = o;
   fine.nodes = 4 * o.nodes;
-  const PathTopp finer = path_topp(scene.robots[0], *path, fine);
+  const PathTopp finer = path_topp(scene.robots[0], scene.gravity, *path, fine);
   EXPECT_GE(finer.duration, trapezoid);
   EXPECT_LT(finer.duration - trapezoid, 0.35 * (topp.duration - trapezoid));
   const FastestTiming f = fastest_timing(*path, scene, 0, 0.0, o);
@@ -83,6 +83,7 @@ TEST(FastestTiming, WaitsForAMovingObstacleAndIsFreeByVerify) {
   const Scene scene = swing_gate();
   const auto path = straight_path(scene, 4.0);
   FastestTimingOptions o;
+  o.t_latest = 4.0;  // as the goal-time search asks: earlier than the path's own timing
   const FastestTiming f = fastest_timing(*path, scene, 0, 0.0, o);
   ASSERT_TRUE(f.found) << f.why_not;
   EXPECT_GT(f.t_arrival, 2.3);

@@ -54,3 +54,5 @@ endif()
 # Issue 17: a solved trajectory retimed earlier and repaired (arrival/retime_repair.h).
 add_executable(retime_repair_bench ${CMAKE_CURRENT_SOURCE_DIR}/retime_repair_bench.cpp)
 target_link_libraries(retime_repair_bench PRIVATE tvplan_core CLI11::CLI11)
+add_executable(fastest_timing_bench ${CMAKE_CURRENT_SOURCE_DIR}/fastest_timing_bench.cpp)
+target_link_libraries(fastest_timing_bench PRIVATE tvplan_core CLI11::CLI11)

@@ -153,7 +153,6 @@ void SegmentSearch::retime_best(const BasePoint& from, const Target& target) {
     FastestTimingOptions fo;
     fo.t_latest = best_t_;
     fo.termination = stop_;
-    fo.clearance = options_.parameters.precision;
     const std::clock_t c0 = std::clock();
     const FastestTiming f = fastest_timing(*best_->plan.trajectory, work_, problem_.task, from.t, fo, problem_.moving_bodies);
     r.cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
@@ -165,7 +164,12 @@ void SegmentSearch::retime_best(const BasePoint& from, const Target& target) {
       out_.retimings.push_back(r);
       return;
     }
-    const BasePointTrajectory bp = timed_base_points(*best_->plan.trajectory, f, t, options_.parameters.time_distance);
+    // Base points every time step of the timing: the trajectory type's blends between them then
+    // stay close to the timed path (on the rotating cube, its path retimed to 11.6 s through
+    // 232 base points rates 0; through the path's own 4, or one every 0.5 s, torque and the
+    // cube break it).
+    const BasePointTrajectory bp =
+        timed_base_points(*best_->plan.trajectory, f, t, options_.parameters.time_distance, std::max(fo.time_step, 1.5 * options_.parameters.time_distance));
     r.t_attempt = t;
     r.solved = attempt_once(from, target, t, true, &bp);
     out_.retimings.push_back(r);
@@ -384,7 +388,10 @@ TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& op
     if (!s.samples.t.empty()) out.path_bound += path_lower_bound(robot, s.samples);
     const bool rests = (from.qd.size() == 0 || from.qd.isZero(0)) && !targets[k].moving &&
                        (targets[k].v.size() == 0 || targets[k].v.isZero(0));
-    if (s.plan.trajectory && rests && out.topp_bound >= 0) out.topp_bound += path_topp(robot, *s.plan.trajectory).duration;
+    FastestTimingOptions speed_and_acceleration;
+    speed_and_acceleration.torque_limits = false;  // the path bound of item 5: the velocity and acceleration limits
+    if (s.plan.trajectory && rests && out.topp_bound >= 0)
+      out.topp_bound += path_topp(robot, problem.scene->gravity, *s.plan.trajectory, speed_and_acceleration).duration;
     else out.topp_bound = -1;  // a segment in motion at an end: no TOPP figure
     const bool solved = s.solved();
     if (k == 0) out.solution = std::move(s);

@@ -72,7 +72,7 @@ struct ArrivalRetiming {
   bool found = false;          ///< a timing proven free arriving before from_t_goal
   std::string why_not;         ///< when not found, or not tried
   double t_timing = 0;         ///< [s] the timing's arrival
-  double topp_s = 0;           ///< [s] the path's TOPP duration (no obstacles)
+  double topp_s = 0;           ///< [s] the path's TOPP duration (no obstacles; torque limits too)
   double t_attempt = 0;        ///< [s] the attempt's goal time (t_timing rounded up to λ_t), 0: none
   bool solved = false;         ///< that attempt solved (and verified)
   long long states = 0, cells = 0, cells_not_free = 0, cell_tests = 0;

@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "collision/collision.h"
+#include "dynamics/dynamics.h"
 #include "kinematics/kinematics.h"
 #include "rating/collision_rating.h"
 
@@ -50,13 +51,17 @@ PathNodes path_nodes(const Trajectory& path, int n) {
   return p;
 }
 
-/// One acceleration row of segment i: −a ≤ P·u + C·x ≤ a, u = τ̈ on the segment, x = τ̇² at its
-/// start. At node i: P = q'_d(τ_i), C = q''_d(τ_i). At node i+1, where τ̇² = x + 2Δτ·u:
-/// q'_d(τ_{i+1})·u + q''_d(τ_{i+1})·(x + 2Δτ·u), i.e. P = q'_d + 2Δτ·q''_d, C = q''_d there.
-/// Checking both ends keeps a segment that starts where the path rests (q' = 0, as at τ_0)
-/// from accelerating without bound.
+/// One row of segment i: lo ≤ P·u + C·x ≤ hi, u = τ̈ on the segment, x = τ̇² at its start.
+/// Acceleration of dimension d at node i: P = q'_d(τ_i), C = q''_d(τ_i), ±a_d. At node i+1,
+/// where τ̇² = x + 2Δτ·u, any row P'·u + C'·x' there reads (P' + 2Δτ·C')·u + C'·x. Checking
+/// both ends keeps a segment that starts where the path rests (q' = 0, as at τ_0) from
+/// accelerating without bound.
+/// Torque of joint j (TOPP's classic constraint, Bobrow et al. 1985): along the path the
+/// Newton–Euler effort is linear in u and x, τ_j = A_j·u + B_j·x + G_j with G = ID(q, 0, 0)
+/// (gravity), A = ID(q, 0, q') − G (the inertia along q') and B = ID(q, q', q'') − G (inertia
+/// along q'' and the velocity terms, quadratic in q̇ = q'·τ̇), so −θ_j − G_j ≤ A_j·u + B_j·x ≤ θ_j − G_j.
 struct Row {
-  double P, C, a;
+  double P, C, lo, hi;
 };
 
 /// The path's limits on the nodes: per node the speed limit on x (the maximum velocity curve,
@@ -68,7 +73,8 @@ struct Limits {
   std::vector<std::vector<Row>> rows;
 };
 
-Limits path_limits(const RobotModel& robot, const PathNodes& p, double max_path_speed) {
+Limits path_limits(const RobotModel& robot, const Eigen::Vector3d& gravity, const PathNodes& p, const FastestTimingOptions& o) {
+  const double max_path_speed = o.max_path_speed;
   Limits l;
   const size_t n = p.tau.size();
   l.mvc.assign(n, max_path_speed * max_path_speed);
@@ -81,10 +87,30 @@ Limits path_limits(const RobotModel& robot, const PathNodes& p, double max_path_
       if (i + 1 < n) qd = std::max(qd, p.speed[i][d]);
       if (std::isfinite(dof.max_velocity) && qd > 0) l.mvc[i] = std::min(l.mvc[i], std::pow(dof.max_velocity / qd, 2));
       if (!std::isfinite(dof.max_acceleration)) continue;
-      if (i + 1 < n) l.rows[i].push_back({p.state[i].qd[d], p.state[i].qdd[d], dof.max_acceleration});
-      if (i > 0)
-        l.rows[i - 1].push_back({p.state[i].qd[d] + 2 * p.dtau * p.state[i].qdd[d], p.state[i].qdd[d], dof.max_acceleration});
+      const double a = dof.max_acceleration;
+      if (i + 1 < n) l.rows[i].push_back({p.state[i].qd[d], p.state[i].qdd[d], -a, a});
+      if (i > 0) l.rows[i - 1].push_back({p.state[i].qd[d] + 2 * p.dtau * p.state[i].qdd[d], p.state[i].qdd[d], -a, a});
     }
+  if (!o.torque_limits) return l;
+  DynamicsData dyn = make_dynamics_data(robot);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.num_dofs());
+  for (size_t i = 0; i < n; ++i) {
+    const TrajectoryState& s = p.state[i];
+    inverse_dynamics(robot, dyn, s.q, zero, zero, gravity);
+    const Eigen::VectorXd G = dyn.tau;
+    inverse_dynamics(robot, dyn, s.q, zero, s.qd, gravity);
+    const Eigen::VectorXd A = dyn.tau - G;
+    inverse_dynamics(robot, dyn, s.q, s.qd, s.qdd, gravity);
+    const Eigen::VectorXd B = dyn.tau - G;
+    for (size_t j = 0; j < robot.joints.size(); ++j) {
+      const double theta = robot.joints[j].max_effort * (1 - o.torque_margin);
+      if (!std::isfinite(theta)) continue;
+      const auto k = static_cast<Eigen::Index>(j);
+      const double lo = -theta - G[k], hi = theta - G[k];
+      if (i + 1 < n) l.rows[i].push_back({A[k], B[k], lo, hi});
+      if (i > 0) l.rows[i - 1].push_back({A[k] + 2 * p.dtau * B[k], B[k], lo, hi});
+    }
+  }
   return l;
 }
 
@@ -94,10 +120,10 @@ std::pair<double, double> u_bounds(const std::vector<Row>& rows, double x) {
   for (const Row& r : rows) {
     const double c = r.C * x;
     if (r.P == 0) {
-      if (std::abs(c) > r.a) return {kInfinity, -kInfinity};
+      if (c < r.lo || c > r.hi) return {kInfinity, -kInfinity};
       continue;
     }
-    double a = (-r.a - c) / r.P, b = (r.a - c) / r.P;
+    double a = (r.lo - c) / r.P, b = (r.hi - c) / r.P;
     if (a > b) std::swap(a, b);
     lo = std::max(lo, a), hi = std::min(hi, b);
   }
@@ -106,9 +132,10 @@ std::pair<double, double> u_bounds(const std::vector<Row>& rows, double x) {
 
 }  // namespace
 
-PathTopp path_topp(const RobotModel& robot, const Trajectory& path, const FastestTimingOptions& options) {
+PathTopp path_topp(const RobotModel& robot, const Eigen::Vector3d& gravity, const Trajectory& path,
+                   const FastestTimingOptions& options) {
   const PathNodes p = path_nodes(path, options.nodes);
-  const Limits lim = path_limits(robot, p, options.max_path_speed);
+  const Limits lim = path_limits(robot, gravity, p, options);
   const size_t n = p.tau.size();
   const double two_ds = 2 * p.dtau;
   PathTopp out;
@@ -277,13 +304,13 @@ FastestTiming fastest_timing(const Trajectory& path, const Scene& scene, int tas
   out.t_start = t_start;
   const Task& task = scene.tasks[static_cast<size_t>(task_index)];
   const RobotModel& robot = scene.robots[static_cast<size_t>(task.robot)];
-  out.topp = path_topp(robot, path, options);
+  out.topp = path_topp(robot, scene.gravity, path, options);
   if (!out.topp.feasible) {
     out.why_not = "the limits leave no timing on the path's nodes";
     return out;
   }
   const PathNodes nodes = path_nodes(path, options.nodes);
-  const Limits lim = path_limits(robot, nodes, options.max_path_speed);
+  const Limits lim = path_limits(robot, scene.gravity, nodes, options);
   ObstacleMap map(scene, task.robot, moving_bodies, path, nodes, options, out);
   const int n = static_cast<int>(nodes.tau.size()), levels = std::max(1, options.velocity_levels);
   const double two_ds = 2 * nodes.dtau, h = options.time_step;
@@ -330,7 +357,8 @@ FastestTiming fastest_timing(const Trajectory& path, const Scene& scene, int tas
     }
     // At rest: wait one time step.
     if (s.x == 0 && t + h <= options.t_latest && map.free(s.node, t, t + h)) push(s.node, 0.0, t + h, index);
-    // On to the next node, with the least and the largest τ̇² the limits allow and the levels between.
+    // On to the next node, with the least and the largest τ̇² the limits allow, the same τ̇², and
+    // the levels between.
     const auto [ua, ub] = u_bounds(lim.rows[static_cast<size_t>(s.node)], s.x);
     if (ua > ub) continue;
     const size_t next = static_cast<size_t>(s.node) + 1;
@@ -341,6 +369,7 @@ FastestTiming fastest_timing(const Trajectory& path, const Scene& scene, int tas
       if (lo == 0) candidates.push_back(0.0);  // rest at the end
     } else {
       candidates.push_back(hi);
+      if (s.x > lo && s.x < hi) candidates.push_back(s.x);  // cruise: τ̈ = 0
       for (int m = levels; m >= 0; --m) {
         const double x = xf[next] * std::pow(static_cast<double>(m) / levels, 2);
         if (x > lo && x < hi) candidates.push_back(x);
@@ -371,12 +400,44 @@ FastestTiming fastest_timing(const Trajectory& path, const Scene& scene, int tas
   return out;
 }
 
-BasePointTrajectory timed_base_points(const Trajectory& path, const FastestTiming& timing, double t_goal, double delta) {
+namespace {
+
+/// τ, τ̇ and τ̈ of the timing at time t; j is the timing's entry to start looking from (times
+/// asked in increasing order), left at the entry whose move or wait holds t.
+void timing_at(const FastestTiming& timing, double t, size_t& j, double& tau, double& v, double& u) {
+  const double dtau = timing.topp.tau[1] - timing.topp.tau[0];
+  while (j + 2 < timing.timing.size() && timing.timing[j + 1].t <= t) ++j;
+  const TimedNode& a = timing.timing[j];
+  const TimedNode& b = timing.timing[j + 1];
+  tau = timing.topp.tau[static_cast<size_t>(a.node)], v = 0, u = 0;
+  if (b.node != a.node) {  // a move with constant τ̈ = u; else a wait at rest
+    u = (b.x - a.x) / (2 * dtau);
+    const double theta = std::clamp(t - a.t, 0.0, b.t - a.t);
+    v = std::max(0.0, std::sqrt(a.x) + u * theta);
+    tau += std::clamp(std::sqrt(a.x) * theta + 0.5 * u * theta * theta, 0.0, dtau);
+  }
+}
+
+}  // namespace
+
+BasePointTrajectory timed_base_points(const Trajectory& path, const FastestTiming& timing, double t_goal, double delta,
+                                      double spacing) {
   const auto& pts = path.base_points().points;
   std::vector<BasePoint> inner;
-  for (size_t k = 1; k + 1 < pts.size(); ++k) inner.push_back({pts[k].q, timing.time_of(pts[k].t)});
-  // Each wait (a node repeated at rest): a base point at its start and one at its end.
   TrajectoryState state;
+  if (spacing > 0 && timing.found && timing.timing.size() >= 2) {
+    // The timed path every `spacing` of the new time.
+    size_t j = 0;
+    for (double t = timing.t_start + spacing; t < timing.t_arrival - 0.5 * spacing; t += spacing) {
+      double tau = 0, v = 0, u = 0;
+      timing_at(timing, t, j, tau, v, u);
+      path.evaluate(tau, state);
+      inner.push_back({state.q, t});
+    }
+  } else {
+    for (size_t k = 1; k + 1 < pts.size(); ++k) inner.push_back({pts[k].q, timing.time_of(pts[k].t)});
+  }
+  // Each wait (a node repeated at rest): a base point at its start and one at its end.
   for (size_t j = 0; j + 1 < timing.timing.size();) {
     size_t e = j;
     while (e + 1 < timing.timing.size() && timing.timing[e + 1].node == timing.timing[j].node) ++e;
@@ -404,22 +465,13 @@ BasePointTrajectory timed_base_points(const Trajectory& path, const FastestTimin
 SampledTrajectory timed_samples(const Trajectory& path, const FastestTiming& timing, double dt) {
   SampledTrajectory out;
   if (!timing.found || timing.timing.size() < 2 || !(dt > 0)) return out;
-  const double dtau = timing.topp.tau[1] - timing.topp.tau[0];
   const long long steps = static_cast<long long>(std::ceil((timing.t_arrival - timing.t_start) / dt - 1e-9));
   size_t j = 0;
   TrajectoryState at;
   for (long long k = 0; k <= steps; ++k) {
     const double t = k == steps ? timing.t_arrival : timing.t_start + static_cast<double>(k) * dt;
-    while (j + 2 < timing.timing.size() && timing.timing[j + 1].t <= t) ++j;
-    const TimedNode& a = timing.timing[j];
-    const TimedNode& b = timing.timing[j + 1];
-    double tau = timing.topp.tau[static_cast<size_t>(a.node)], v = 0, u = 0;
-    if (b.node != a.node) {  // a move with constant τ̈ = u; else a wait at rest
-      u = (b.x - a.x) / (2 * dtau);
-      const double theta = std::clamp(t - a.t, 0.0, b.t - a.t);
-      v = std::max(0.0, std::sqrt(a.x) + u * theta);
-      tau += std::clamp(std::sqrt(a.x) * theta + 0.5 * u * theta * theta, 0.0, dtau);
-    }
+    double tau = 0, v = 0, u = 0;
+    timing_at(timing, t, j, tau, v, u);
     path.evaluate(tau, at);
     TrajectoryState s;
     s.q = at.q;

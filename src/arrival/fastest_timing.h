@@ -11,6 +11,7 @@
 // u_i = τ̈ = (x_{i+1} − x_i)/(2Δτ). The limits, per configuration dimension d, at node i:
 //   speed:        |q'_d(τ_i)|·τ̇ ≤ v_d
 //   acceleration: −a_d ≤ q'_d(τ_i)·u + q''_d(τ_i)·x ≤ a_d   (linear in u and x)
+//   torque:       −θ_j ≤ A_j(τ_i)·u + B_j(τ_i)·x + G_j(τ_i) ≤ θ_j   (Newton–Euler; optional)
 // Checked at the nodes only, so neither bound below is a proof for the continuous path; both
 // converge as N grows. The planner re-rates and re-verifies whatever is built from a timing.
 //
@@ -19,7 +20,7 @@
 //   that holds 0) and a forward pass (the largest x_{i+1} reachable from x_i).
 // - fastest_timing(): the earliest timing among the moving obstacles, a Dijkstra search over
 //   states (node i, x, t) from rest at τ_0 at t_start to rest at τ_1. From a state the search goes
-//   to node i+1 with the least and the largest x the acceleration limits allow and with every
+//   to node i+1 with the least and the largest x the limits allow, with its own x, and with every
 //   "velocity level" √x = √x_f,i+1 · m/V (m = 0 … V) between them, x_f being path_topp's forward
 //   profile (never exceeded, so the timing never beats path_topp), or, at rest, waits a time
 //   step h. States are merged by (i, level, ⌊(t − t_start)/h⌋), the earliest kept.
@@ -51,14 +52,21 @@ namespace tvplan {
 
 struct FastestTimingOptions {
   int nodes = 200;                 ///< N, path nodes (at least 3)
-  int velocity_levels = 24;        ///< V
+  int velocity_levels = 48;        ///< V (24 found no timing on the rotating cube's torque-bound path, 48 did)
   double time_step = 0.05;         ///< h [s]: the obstacle map's time cells, and the wait
   double clearance = 0;            ///< [m] added to every link's safety distance
-  int max_depth = 4;               ///< bisection levels of a cell not proven free at once
+  /// Bisection levels of a cell not proven free at once (the rotating cube's solved paths pass
+  /// within 10⁻⁴ m of the cube: 4 levels left them no timing at all, 14 did).
+  int max_depth = 14;
   double t_latest = kInfinity;     ///< [s] arrivals after this are not searched (e.g. an arrival already found)
   long long max_states = 3'000'000;    ///< states expanded at most
   long long max_cell_tests = 200'000;  ///< safety-distance tests at most (cells beyond: not used)
   double max_path_speed = 1e3;     ///< τ̇ at most (where the path rests, the limits give none)
+  /// Also the joints' torque limits (Newton–Euler along the path, linear in τ̈ and τ̇²), each
+  /// lowered by torque_margin (a fraction) for what varies between nodes. false: only the
+  /// velocity and acceleration limits (the path bound of issue 17, item 5).
+  bool torque_limits = true;
+  double torque_margin = 0.03;
   TerminationCondition termination = TerminationCondition::never();
 };
 
@@ -71,8 +79,10 @@ struct PathTopp {
   std::vector<double> controllable;  ///< backward pass: the largest x_i from which rest at the end is reachable
 };
 
-/// path_topp of `path` for the limits of `robot` on options.nodes nodes, from rest to rest.
-PathTopp path_topp(const RobotModel& robot, const Trajectory& path, const FastestTimingOptions& options = {});
+/// path_topp of `path` for the limits of `robot` (gravity_W [m/s²] for its torques) on
+/// options.nodes nodes, from rest to rest.
+PathTopp path_topp(const RobotModel& robot, const Eigen::Vector3d& gravity_W, const Trajectory& path,
+                   const FastestTimingOptions& options = {});
 
 /// A timing found: the nodes it passes in order, a wait being a node repeated.
 struct TimedNode {
@@ -103,11 +113,13 @@ struct FastestTiming {
 FastestTiming fastest_timing(const Trajectory& path, const Scene& scene, int task, double t_start,
                              const FastestTimingOptions& options = {}, const std::vector<Obstacle>& moving_bodies = {});
 
-/// Base points of the path with the timing's times: the path's inner base points at time_of(τ),
-/// each wait's start and end, and the path's end at t_goal ≥ t_arrival (the times scaled from
-/// [t_start, t_arrival] to [t_start, t_goal]), inner points closer than δ to the one before or to
-/// the end dropped. The goal's base point is the path's last.
-BasePointTrajectory timed_base_points(const Trajectory& path, const FastestTiming& timing, double t_goal, double delta);
+/// Base points of the path with the timing's times: the path's inner base points at time_of(τ)
+/// (spacing 0) or the timed path every `spacing` [s], each wait's start and end, and the path's
+/// end at t_goal ≥ t_arrival (the times scaled from [t_start, t_arrival] to [t_start, t_goal]),
+/// inner points closer than δ to the one before or to the end dropped. The goal's base point is
+/// the path's last.
+BasePointTrajectory timed_base_points(const Trajectory& path, const FastestTiming& timing, double t_goal, double delta,
+                                      double spacing = 0);
 
 /// The path moved with the timing, sampled every dt [s] from t_start to t_arrival inclusive:
 /// q = q(τ(t)), q̇ = q'(τ)·τ̇, q̈ = q'(τ)·τ̈ + q''(τ)·τ̇² (efforts empty), e.g. for `verify`.

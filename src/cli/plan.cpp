@@ -441,7 +441,7 @@ nlohmann::json retimings_json(const TimedSolution& timed) {
   for (const ArrivalRetiming& r : timed.retimings)
     out.push_back({{"segment", r.segment}, {"from_t_goal_s", r.from_t_goal}, {"found", r.found}, {"note", r.why_not},
                    {"timing_arrival_s", r.found ? nlohmann::json(r.t_timing) : nlohmann::json()},
-                   {"topp_s", r.topp_s}, {"attempt_t_goal_s", r.t_attempt > 0 ? nlohmann::json(r.t_attempt) : nlohmann::json()},
+                   {"topp_with_torque_s", r.topp_s}, {"attempt_t_goal_s", r.t_attempt > 0 ? nlohmann::json(r.t_attempt) : nlohmann::json()},
                    {"solved", r.solved}, {"states", r.states}, {"cells", r.cells}, {"cells_not_free", r.cells_not_free},
                    {"cell_tests", r.cell_tests}, {"cpu_time_s", r.cpu_seconds}});
   return out;
