@@ -7,6 +7,7 @@
 #include "arrival/arrival.h"
 #include "arrival/fastest_timing.h"
 #include "io/io.h"
+#include "planner/solve.h"
 #include "verify/verify.h"
 
 namespace tvplan {
@@ -122,6 +123,45 @@ TEST(FastestTiming, WaitsForAMovingObstacleAndIsFreeByVerify) {
   EXPECT_EQ(bp.points.back().t, f.t_arrival + 0.05);
   EXPECT_EQ(bp.points.back().q, path->base_points().points.back().q);
   for (size_t k = 1; k < bp.points.size(); ++k) EXPECT_GE(bp.points[k].t - bp.points[k - 1].t, scene.parameters.time_distance);
+}
+
+// In the free-time search (solve_timed) on the swing gate: every solved attempt's path is
+// retimed; each retiming says what it proposed; the arrival is a verified solution never below
+// the TOPP path bound (velocity and acceleration limits along the path found); and the same
+// scene and seed give the same arrival, attempts and samples. Fails if a retiming is not
+// recorded, if an attempt the retiming proposed is taken unverified, or if the search depends
+// on anything but the scene and the seed.
+TEST(FastestTiming, TheFreeTimeSearchRetimesItsSolutionsDeterministically) {
+  const Scene scene = swing_gate();
+  SolveOptions o;
+  o.parameters = scene.parameters;
+  TimedSolveOptions t;
+  t.retiming.nodes = 100, t.retiming.velocity_levels = 24;  // a test's budget (the 1-dof path is simple)
+  t.max_attempts = 4;  // the first (2.80 s, fails), 5.61 s (solved), the retimed one, one more
+  const TimedSolution a = solve_timed(PlanningProblem{&scene, 0, {}}, o, t);
+  ASSERT_TRUE(a.solution.solved()) << status_text(a.solution);
+  ASSERT_FALSE(a.retimings.empty());
+  bool proposed_and_solved = false;
+  for (const ArrivalRetiming& r : a.retimings) {
+    EXPECT_TRUE(r.found || !r.why_not.empty());
+    if (r.t_attempt > 0) {
+      EXPECT_GE(r.t_attempt, r.t_timing - 1e-9);
+    }
+    if (r.found) {
+      EXPECT_LT(r.t_timing, r.from_t_goal);
+    }
+    proposed_and_solved = proposed_and_solved || (r.t_attempt > 0 && r.solved);
+  }
+  EXPECT_TRUE(proposed_and_solved) << "a retimed attempt must be solved for the test to mean anything";
+  EXPECT_GT(a.topp_bound, 0);
+  EXPECT_GE(a.task.t_goal - a.task.t_start, a.topp_bound - 1e-9);
+  EXPECT_TRUE(a.solution.verification.ok);
+  const TimedSolution b = solve_timed(PlanningProblem{&scene, 0, {}}, o, t);
+  EXPECT_EQ(b.task.t_goal, a.task.t_goal);
+  ASSERT_EQ(b.attempts.size(), a.attempts.size());
+  for (size_t k = 0; k < a.attempts.size(); ++k) EXPECT_EQ(b.attempts[k].t_goal, a.attempts[k].t_goal);
+  ASSERT_EQ(b.solution.samples.t.size(), a.solution.samples.t.size());
+  for (size_t k = 0; k < a.solution.samples.t.size(); ++k) EXPECT_EQ(b.solution.samples.states[k].q, a.solution.samples.states[k].q);
 }
 
 }  // namespace

@@ -145,12 +145,12 @@ bool SegmentSearch::attempt(const BasePoint& from, const Target& target, double 
 void SegmentSearch::retime_best(const BasePoint& from, const Target& target) {
   const bool rest = (from.qd.size() == 0 || from.qd.isZero(0)) && !target.moving &&
                     (target.v.size() == 0 || target.v.isZero(0));
-  if (!rest) return;
+  if (!rest || !timed_.retime) return;
   const double step = options_.parameters.step_size_time;
   while (best_ && best_->plan.trajectory && !stop_() && attempts_ < timed_.max_attempts) {
     ArrivalRetiming r;
     r.segment = segment_, r.from_t_goal = best_t_;
-    FastestTimingOptions fo;
+    FastestTimingOptions fo = timed_.retiming;
     fo.t_latest = best_t_;
     fo.termination = stop_;
     const std::clock_t c0 = std::clock();

@@ -53,6 +53,10 @@ double path_lower_bound(const RobotModel& robot, const SampledTrajectory& sample
 struct TimedSolveOptions {
   double resolution = 0;  ///< [s] bisection ends when solved and failed times are a quarter of this apart; 0: λ_t (Table 8.1)
   int max_attempts = 40;  ///< plans per segment at most (a free goal time doubles its span up to kFreeGoalSpan)
+  /// Retime each solved attempt's path (fastest_timing.h) and try the arrival it proposes; the
+  /// options of that search (t_latest and termination are the search's own).
+  bool retime = true;
+  FastestTimingOptions retiming;
 };
 
 /// One plan of the goal-time search.
