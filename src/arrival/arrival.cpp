@@ -68,7 +68,8 @@ BasePointTrajectory rescaled(const BasePointTrajectory& bp, double t_new, const 
   return out;
 }
 
-constexpr double kFinerBisection = 0.25;  ///< the bisection ends this fraction of the resolution apart
+constexpr double kFinerBisection = 0.25;
+constexpr int kRetimingsNoneInARow = 2;  ///< retimings finding nothing, after which a segment tries no more  ///< the bisection ends this fraction of the resolution apart
 
 /// The goal-time search over one segment (from `from` to `target`), attempts appended to `out`.
 class SegmentSearch {
@@ -104,6 +105,7 @@ class SegmentSearch {
   double resolution_ = 0;        ///< [s] of the bisection
   double earliest_ = 0;          ///< [s] the earliest time the limits allow
   bool last_near_miss_ = false;  ///< the last attempt's search reached zero, its re-check refused it
+  int retimings_none_ = 0;       ///< retimings in a row that found no earlier timing
 };
 
 /// The earliest time the limits allow: at least the lower bound to the target's configuration
@@ -150,6 +152,14 @@ void SegmentSearch::retime_best(const BasePoint& from, const Target& target) {
   while (best_ && best_->plan.trajectory && !stop_() && attempts_ < timed_.max_attempts) {
     ArrivalRetiming r;
     r.segment = segment_, r.from_t_goal = best_t_;
+    // Later solutions of a segment mostly keep its path's tight spots: after two retimings in a
+    // row found nothing, the next are not tried (on the sliding door freed, seven in a row ended
+    // at the state budget, ~13 s of processor time each).
+    if (retimings_none_ >= kRetimingsNoneInARow) {
+      r.why_not = "not tried: the last " + std::to_string(kRetimingsNoneInARow) + " retimings found no earlier timing";
+      out_.retimings.push_back(r);
+      return;
+    }
     FastestTimingOptions fo = timed_.retiming;
     fo.t_latest = best_t_;
     fo.termination = stop_;
@@ -160,6 +170,7 @@ void SegmentSearch::retime_best(const BasePoint& from, const Target& target) {
     r.states = f.states, r.cells = f.cells, r.cells_not_free = f.cells_not_free, r.cell_tests = f.cell_tests;
     const double t = std::max(earliest_, from.t + std::ceil((f.t_arrival - from.t) / step - 1e-9) * step);
     if (f.found && t >= best_t_ - 1e-9) r.why_not = "not earlier once rounded up to λ_t";
+    retimings_none_ = f.found ? 0 : retimings_none_ + 1;
     if (!f.found || !r.why_not.empty()) {
       out_.retimings.push_back(r);
       return;
