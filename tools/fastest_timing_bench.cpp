@@ -21,13 +21,12 @@ int main(int argc, char** argv) {
   CLI::App app{"the fastest timing of a solved path"};
   std::string scene_file, bp_file, nodes_text = "100,200,400", samples_file;
   tvplan::FastestTimingOptions fo;
-  fo.clearance = -1;
   app.add_option("scene", scene_file)->required()->check(CLI::ExistingFile);
   app.add_option("basepoints", bp_file, "the solved base points (plan's .basepoints.csv)")->required()->check(CLI::ExistingFile);
   app.add_option("--nodes", nodes_text, "path nodes N, comma separated");
   app.add_option("--levels", fo.velocity_levels);
   app.add_option("--time-step", fo.time_step, "[s]");
-  app.add_option("--clearance", fo.clearance, "[m] default: the scene's precision p");
+  app.add_option("--clearance", fo.clearance, "[m] added to every link's safety distance (default 0, as solve_timed)");
   app.add_option("--depth", fo.max_depth, "bisection levels of a cell");
   app.add_option("--torque-margin", fo.torque_margin, "fraction of the torque limits kept free");
   double latest = 0;
@@ -47,7 +46,6 @@ int main(int argc, char** argv) {
   if (no_obstacles) scene.obstacles.clear();
   const tvplan::Task& task = scene.tasks.at(0);
   const tvplan::RobotModel& robot = scene.robots[static_cast<size_t>(task.robot)];
-  if (fo.clearance < 0) fo.clearance = scene.parameters.precision;
   const tvplan::BasePointTrajectory bp = tvplan::read_basepoints_csv(bp_file, robot);
   const auto path = tvplan::make_trajectory(scene.parameters.trajectory_type, bp, robot.dofs);
   const tvplan::SampledTrajectory samples = tvplan::sample_trajectory(*path, 0.01);
