@@ -24,8 +24,16 @@ struct PathNodes {
   double dtau = 0;
   std::vector<double> tau;
   std::vector<TrajectoryState> state;
+  std::vector<TrajectoryState> middle;  ///< per segment, at τ_i + Δτ/2
+  /// Of the first and last kEndSegments segments: the states at σ = k·Δτ/kEndPoints, 0 < k < kEndPoints.
+  std::vector<std::vector<std::pair<double, TrajectoryState>>> inner;
   std::vector<Eigen::VectorXd> speed;
 };
+
+/// Where the path rests (its ends, q' → 0), a constant τ̈ moves the robot with q̈ = q'·τ̈ + q''·τ̇²
+/// that can peak between three checks: those segments are checked at more points.
+constexpr size_t kEndSegments = 2;
+constexpr int kEndPoints = 16;
 
 PathNodes path_nodes(const Trajectory& path, int n) {
   PathNodes p;
@@ -39,7 +47,16 @@ PathNodes path_nodes(const Trajectory& path, int n) {
     path.evaluate(p.tau[static_cast<size_t>(i)], p.state[static_cast<size_t>(i)]);
   }
   p.speed.resize(static_cast<size_t>(n) - 1);
+  p.middle.resize(static_cast<size_t>(n) - 1);
+  p.inner.resize(static_cast<size_t>(n) - 1);
   for (size_t i = 0; i + 1 < static_cast<size_t>(n); ++i) {
+    path.evaluate(0.5 * (p.tau[i] + p.tau[i + 1]), p.middle[i]);
+    if (i < kEndSegments || i + 1 + kEndSegments >= static_cast<size_t>(n))
+      for (int k = 1; k < kEndPoints; ++k) {
+        const double sigma = p.dtau * k / kEndPoints;
+        p.inner[i].emplace_back(sigma, TrajectoryState{});
+        path.evaluate(p.tau[i] + sigma, p.inner[i].back().second);
+      }
     const int a = path.section_of(p.tau[i]), b = path.section_of(p.tau[i + 1]);
     Eigen::VectorXd s = path.section_max_speed(a), acc = path.section_max_acceleration(a);
     for (int k = a + 1; k <= b; ++k) s = s.cwiseMax(path.section_max_speed(k)), acc = acc.cwiseMax(path.section_max_acceleration(k));
@@ -52,10 +69,12 @@ PathNodes path_nodes(const Trajectory& path, int n) {
 }
 
 /// One row of segment i: lo ≤ P·u + C·x ≤ hi, u = τ̈ on the segment, x = τ̇² at its start.
-/// Acceleration of dimension d at node i: P = q'_d(τ_i), C = q''_d(τ_i), ±a_d. At node i+1,
-/// where τ̇² = x + 2Δτ·u, any row P'·u + C'·x' there reads (P' + 2Δτ·C')·u + C'·x. Checking
-/// both ends keeps a segment that starts where the path rests (q' = 0, as at τ_0) from
-/// accelerating without bound.
+/// Acceleration of dimension d at node i: P = q'_d(τ_i), C = q''_d(τ_i), ±a_d. At σ into the
+/// segment, where τ̇² = x + 2σ·u, any row P'·u + C'·x' there reads (P' + 2σ·C')·u + C'·x. Each
+/// segment is checked at its start, middle (σ = Δτ/2) and end (σ = Δτ): the ends keep a segment
+/// that starts where the path rests (q' = 0, as at τ_0) from accelerating without bound, the
+/// middle catches the torque peak of a braking into rest (the rotating cube's 11.8 s timing
+/// needed 0.175 N·m of J1's 0.1 between the last nodes with the ends alone).
 /// Torque of joint j (TOPP's classic constraint, Bobrow et al. 1985): along the path the
 /// Newton–Euler effort is linear in u and x, τ_j = A_j·u + B_j·x + G_j with G = ID(q, 0, 0)
 /// (gravity), A = ID(q, 0, q') − G (the inertia along q') and B = ID(q, q', q'') − G (inertia
@@ -86,16 +105,16 @@ Limits path_limits(const RobotModel& robot, const Eigen::Vector3d& gravity, cons
       if (i > 0) qd = std::max(qd, p.speed[i - 1][d]);
       if (i + 1 < n) qd = std::max(qd, p.speed[i][d]);
       if (std::isfinite(dof.max_velocity) && qd > 0) l.mvc[i] = std::min(l.mvc[i], std::pow(dof.max_velocity / qd, 2));
-      if (!std::isfinite(dof.max_acceleration)) continue;
-      const double a = dof.max_acceleration;
-      if (i + 1 < n) l.rows[i].push_back({p.state[i].qd[d], p.state[i].qdd[d], -a, a});
-      if (i > 0) l.rows[i - 1].push_back({p.state[i].qd[d] + 2 * p.dtau * p.state[i].qdd[d], p.state[i].qdd[d], -a, a});
     }
-  if (!o.torque_limits) return l;
   DynamicsData dyn = make_dynamics_data(robot);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.num_dofs());
-  for (size_t i = 0; i < n; ++i) {
-    const TrajectoryState& s = p.state[i];
+  // The rows of segment i at state s, σ into it.
+  auto add_rows = [&](size_t i, const TrajectoryState& s, double sigma) {
+    for (int d = 0; d < robot.num_dofs(); ++d) {
+      const double a = robot.dofs[static_cast<size_t>(d)].max_acceleration;
+      if (std::isfinite(a)) l.rows[i].push_back({s.qd[d] + 2 * sigma * s.qdd[d], s.qdd[d], -a, a});
+    }
+    if (!o.torque_limits) return;
     inverse_dynamics(robot, dyn, s.q, zero, zero, gravity);
     const Eigen::VectorXd G = dyn.tau;
     inverse_dynamics(robot, dyn, s.q, zero, s.qd, gravity);
@@ -106,10 +125,14 @@ Limits path_limits(const RobotModel& robot, const Eigen::Vector3d& gravity, cons
       const double theta = robot.joints[j].max_effort * (1 - o.torque_margin);
       if (!std::isfinite(theta)) continue;
       const auto k = static_cast<Eigen::Index>(j);
-      const double lo = -theta - G[k], hi = theta - G[k];
-      if (i + 1 < n) l.rows[i].push_back({A[k], B[k], lo, hi});
-      if (i > 0) l.rows[i - 1].push_back({A[k] + 2 * p.dtau * B[k], B[k], lo, hi});
+      l.rows[i].push_back({A[k] + 2 * sigma * B[k], B[k], -theta - G[k], theta - G[k]});
     }
+  };
+  for (size_t i = 0; i + 1 < n; ++i) {
+    add_rows(i, p.state[i], 0.0);
+    add_rows(i, p.middle[i], 0.5 * p.dtau);
+    add_rows(i, p.state[i + 1], p.dtau);
+    for (const auto& [sigma, state] : p.inner[i]) add_rows(i, state, sigma);
   }
   return l;
 }
