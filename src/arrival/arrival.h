@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "arrival/fastest_timing.h"
 #include "arrival/schedule_bound.h"
 #include "planner/solve.h"
 
@@ -52,6 +53,10 @@ double path_lower_bound(const RobotModel& robot, const SampledTrajectory& sample
 struct TimedSolveOptions {
   double resolution = 0;  ///< [s] bisection ends when solved and failed times are a quarter of this apart; 0: λ_t (Table 8.1)
   int max_attempts = 40;  ///< plans per segment at most (a free goal time doubles its span up to kFreeGoalSpan)
+  /// Retime each solved attempt's path (fastest_timing.h) and try the arrival it proposes; the
+  /// options of that search (t_latest and termination are the search's own).
+  bool retime = true;
+  FastestTimingOptions retiming;
 };
 
 /// One plan of the goal-time search.
@@ -61,6 +66,21 @@ struct ArrivalAttempt {
   bool solved = false;
   std::string status;       ///< status_text of the attempt
   double wall_seconds = 0;  ///< [s] the attempt's search
+};
+
+/// One path–velocity retiming of a solved attempt (fastest_timing.h): the fastest timing of its
+/// path among the moving obstacles, and the attempt made at that arrival rounded up to λ_t.
+struct ArrivalRetiming {
+  int segment = 0;
+  double from_t_goal = 0;      ///< [s] the solved attempt's goal time whose path was retimed
+  bool found = false;          ///< a timing proven free arriving before from_t_goal
+  std::string why_not;         ///< when not found, or not tried
+  double t_timing = 0;         ///< [s] the timing's arrival
+  double topp_s = 0;           ///< [s] the path's TOPP duration (no obstacles; torque limits too)
+  double t_attempt = 0;        ///< [s] the attempt's goal time (t_timing rounded up to λ_t), 0: none
+  bool solved = false;         ///< that attempt solved (and verified)
+  long long states = 0, cells = 0, cells_not_free = 0, cell_tests = 0;
+  double cpu_seconds = 0;      ///< [s] processor time of fastest_timing (std::clock)
 };
 
 struct TimedSolution {
@@ -84,6 +104,11 @@ struct TimedSolution {
   /// spent, and how many repairs reached zero (and became the attempt's initial trajectory).
   long long repair_ratings = 0;
   int repairs_free = 0;
+  /// The retimings tried, in order; and the time-optimal duration along the path found without
+  /// obstacles under the velocity and acceleration limits (path_topp per segment at rest at both
+  /// ends; 0 when a segment is not), beside path_bound.
+  std::vector<ArrivalRetiming> retimings;
+  double topp_bound = 0;
 };
 
 /// Plans problem.task as solve() does, searching its goal time in its window, meeting a moving
