@@ -197,12 +197,9 @@ TEST(Teams, TheConstrainedSearchGoesOnWhenItsConstraintsMissTheConflict) {
   EXPECT_THROW(search_priorities(whole_team(scene), search, options, cache), InputError);
 }
 
-// Fails if the constrained search keeps drawing orders of R2 once it has tried them all: a third
-// robot r9, outside the hallway and in nobody's way, is put on a cycle with r1 by the given
-// constraints, so R1 = {r3} (Fig. 1's robot that must not go first) and R2 = {r1, r9} has two
-// orders, both failing; Table 1 within R2 would repeat them for the whole budget of 12, the
-// fallback must reach an order with r1 before r3.
-TEST(Teams, TheConstrainedSearchGoesOnOnceItHasTriedEveryOrderOfR2) {
+namespace {
+/// Fig. 1's dead end with a third robot r9 outside the hallway, in nobody's way.
+Scene dead_end_with_r9() {
   Scene scene = load_scene(source_path("scenes/teams/dead-end.xml"));
   RobotModel r9 = scene.robots[1];
   r9.name = "r9";
@@ -214,6 +211,17 @@ TEST(Teams, TheConstrainedSearchGoesOnOnceItHasTriedEveryOrderOfR2) {
   t.q_start = Eigen::Vector2d(2.5, -2.5);
   t.q_goal = Eigen::Vector2d(1.5, -2.5);
   scene.tasks.push_back(t);
+  return scene;
+}
+}  // namespace
+
+// Fails if the constrained search keeps drawing orders of R2 once it has tried them all: a third
+// robot r9, outside the hallway and in nobody's way, is put on a cycle with r1 by the given
+// constraints, so R1 = {r3} (Fig. 1's robot that must not go first) and R2 = {r1, r9} has two
+// orders, both failing; Table 1 within R2 would repeat them for the whole budget of 12, the
+// fallback must reach an order with r1 before r3.
+TEST(Teams, TheConstrainedSearchGoesOnOnceItHasTriedEveryOrderOfR2) {
+  const Scene scene = dead_end_with_r9();
   const TeamProblem team{&scene, {0, 1, 2}};
   const TeamOptions options = quick(scene, TeamRule::Seed001, 1);
   PlanCache cache;
@@ -228,6 +236,40 @@ TEST(Teams, TheConstrainedSearchGoesOnOnceItHasTriedEveryOrderOfR2) {
   const auto& order = r.best.order;
   EXPECT_LT(std::find(order.begin(), order.end(), 1) - order.begin(), std::find(order.begin(), order.end(), 0) - order.begin());
   EXPECT_LE(r.iterations, search.max_tries * (1 + search.max_flips));
+}
+
+// Fails if the constrained search does not learn from a failure (Search::directed_flip): given no
+// constraints, R1 holds the three robots in member order, r3 first (Fig. 1's unsolvable order);
+// r1's plan fails where r3's body blocks it, so the failed order must name r3 as the blocker, and
+// the first flip must move r1 before r3, which solves the team in the fallback's second order
+// (its first repeats the constrained order from the cache). A random swap of two of the three
+// robots misses it one time in three (r3 and r9 swapped), for some of the seeds below.
+TEST(Teams, TheConstrainedSearchMovesAFailedRobotBeforeTheRobotThatBlockedIt) {
+  const Scene scene = dead_end_with_r9();
+  const TeamProblem team{&scene, {0, 1, 2}};
+  const TeamOptions options = quick(scene, TeamRule::Seed001, 1);
+  PlanCache cache;
+  const TeamSolution wrong = plan_team(team, {0, 1, 2}, options, cache);
+  EXPECT_FALSE(wrong.solved());
+  EXPECT_EQ(wrong.failed_member, 1);
+  EXPECT_EQ(wrong.blocked_by, 0);
+  PrioritySearchOptions search;
+  search.strategy = PrioritySearch::ConstrainedRandomized;
+  search.constraints = std::vector<PriorityConstraint>{};
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    search.seed = seed;
+    const PrioritySearchResult r = search_priorities(team, search, options, cache);
+    ASSERT_TRUE(r.found) << "seed " << seed;
+    EXPECT_EQ(r.best.order, (std::vector<int>{1, 0, 2})) << "seed " << seed;
+    EXPECT_EQ(r.iterations, 3) << "seed " << seed;
+  }
+  search.learn_from_failures = false;  // Table 1's random swaps: more orders for some seed
+  int most = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    search.seed = seed;
+    most = std::max(most, search_priorities(team, search, options, cache).iterations);
+  }
+  EXPECT_GT(most, 3);
 }
 
 // Fails if the static-path warm start (initial_path.h) runs through a wall, misses the task's

@@ -42,6 +42,8 @@
 #include "check/check.h"
 #include "collision/collision.h"
 #include "io/io.h"
+#include "moving_bodies/moving_bodies.h"
+#include "rating/collision_rating.h"
 #include "stats.h"
 #include "teams/teams.h"
 
@@ -236,6 +238,11 @@ struct Options {
   /// [s] wall per plan of a second look at each failed constrained search: its best order planned
   /// again with this limit (0: none). Tells a plan cut by the limit from one that cannot succeed.
   double diagnose_time_limit = 0;
+  /// Why the first member not solved in each failed constrained search's best order failed, in
+  /// counts (diagnose_member).
+  bool diagnose_members = false;
+  /// The constrained randomized search's flips learn from failures (PrioritySearchOptions::learn_from_failures).
+  bool learn_from_failures = true;
   std::uint64_t seed = 1;
   int threads = 1;
   GoalTimeRule goal_rule;
@@ -278,6 +285,87 @@ std::string first_failure(const TeamProblem& problem, const TeamSolution& best) 
          (first.empty() ? "" : "; first not solved: " + first);
 }
 
+/// The first collision of `robot` resting at q over [ta, tb] among `bodies` ("free" if none).
+std::string rest_text(const Scene& s, int robot, const std::vector<Obstacle>& bodies, const Eigen::VectorXd& q, double ta,
+                      double tb) {
+  const CollisionWorld world = make_collision_world(s, robot, bodies);
+  CollisionRatingData data = make_collision_rating_data(world);
+  const SectionCollision c = rest_collision(world, data, q, ta, tb, s.parameters.precision);
+  switch (c.status) {
+    case SectionCollision::Status::Free: return "free";
+    case SectionCollision::Status::Collision: return "swept at t = " + bench::fixed(c.t, 2) + " s (" + c.message + ")";
+    case SectionCollision::Status::TooClose: return "too close at t = " + bench::fixed(c.t, 2) + " s";
+  }
+  return "?";
+}
+
+/// --diagnose-members: why the first member not solved in a failed search's best order failed,
+/// in counts (issue 15, item 6): whether its start or goal rest is swept by a robot planned
+/// before it, what the space-time A* did among their bodies, and the planner's rating of the
+/// A* start and of its own best trajectory (sections with collision / limit ratings).
+void diagnose_member(const TeamProblem& problem, const TeamSolution& best, const TeamOptions& options, TeamRule rule) {
+  const Scene& s = *problem.scene;
+  std::vector<Obstacle> bodies;
+  int m = -1, position = 0;
+  for (int k : best.order) {
+    const MemberPlan& p = best.plans[static_cast<size_t>(k)];
+    if (!p.solution || !p.solution->solved()) {
+      m = k;
+      break;
+    }
+    ++position;
+  }
+  if (m < 0 || !best.plans[static_cast<size_t>(m)].solution) return;
+  for (int k = 0; k < static_cast<int>(problem.tasks.size()); ++k) {
+    if (k == m) continue;
+    const Task& t = s.tasks[static_cast<size_t>(problem.tasks[static_cast<size_t>(k)])];
+    const MemberPlan& p = best.plans[static_cast<size_t>(k)];
+    std::vector<Obstacle> b;
+    if (p.solution && p.solution->solved()) b = robot_as_moving_bodies(s, t.robot, p.solution->plan.trajectory);
+    else if (rule == TeamRule::Revised) b = robot_at_rest_bodies(s, t.robot, t.q_start);
+    bodies.insert(bodies.end(), b.begin(), b.end());
+  }
+  const int task_index = problem.tasks[static_cast<size_t>(m)];
+  const Task& task = s.tasks[static_cast<size_t>(task_index)];
+  const Solution& sol = *best.plans[static_cast<size_t>(m)].solution;
+  const PlannerParameters& par = options.solve.parameters;
+  auto rate = [&](const BasePointTrajectory& bp, int& collision, int& limits, double& worst_t) {
+    collision = limits = 0;
+    worst_t = std::nan("");
+    if (bp.points.size() < 2) return;
+    const auto traj = make_trajectory(par.trajectory_type, bp, s.robots[static_cast<size_t>(task.robot)].dofs);
+    const auto rater = make_section_rater(s, task_index, par, bodies);
+    for (int i = 0; i < traj->num_sections(); ++i) {
+      const SectionRating r = rater->rate_section(*traj, i, SafetyDistances::Approximate);
+      if (r.collision > 0) {
+        if (collision == 0) worst_t = r.worst_time;
+        ++collision;
+      }
+      limits += r.limits > 0;
+    }
+  };
+  SpaceTimePathStatistics st;
+  const BasePointTrajectory initial = space_time_path_initial(s, task_index, par, bodies, &st);
+  int ic = 0, il = 0, bc = 0, bl = 0;
+  double it = 0, bt = 0;
+  rate(initial, ic, il, it);
+  rate(sol.plan.base_points, bc, bl, bt);
+  std::cerr << "bench-teams: diagnose: member " << task.name << " (" << position + 1 << "th of " << best.order.size()
+            << "): " << status_text(sol) << (sol.plan.message.empty() ? "" : " (" + sol.plan.message + ")")
+            << "; start rest " << rest_text(s, task.robot, bodies, task.q_start, task.t_start, task.t_goal)
+            << "; goal rest " << rest_text(s, task.robot, bodies, task.q_goal, task.t_start, task.t_goal)
+            << "; A*: " << to_string(st.outcome) << ", " << st.expansions << " expansions, step " << bench::fixed(st.time_step, 3)
+            << " s, " << st.steps << " steps, " << st.waits << " waits, " << st.base_points << " base points, sections with collision "
+            << ic << " / limits " << il << " of " << std::max(0, static_cast<int>(initial.points.size()) - 1)
+            << (ic > 0 ? " (first at t = " + bench::fixed(it, 2) + " s)" : "") << "; planner: " << sol.plan.statistics.iterations
+            << " iterations" << (sol.plan.statistics.iteration_budget_spent ? " (budget spent)" : "") << ", "
+            << sol.plan.statistics.sections_rated << " sections rated, best trajectory's sections with collision " << bc
+            << " / limits " << bl << " of " << sol.plan.base_points.num_sections()
+            << (bc > 0 ? " (first at t = " + bench::fixed(bt, 2) + " s)" : "")
+            << (sol.plan.initial_refused.empty() ? "" : "; initial refused: " + sol.plan.initial_refused) << ", "
+            << bench::fixed(sol.plan_cpu_seconds, 2) << " s CPU\n";
+}
+
 /// Every solved team checked again at a finer precision (verify_team).
 bool reverify(const TeamProblem& problem, const TeamSolution& s, double precision) {
   std::vector<const SampledTrajectory*> samples;
@@ -311,6 +399,7 @@ void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t
     search.max_flips = o.max_flips;
     search.seed = seed;
     search.conflict_distance = o.conflict_distance;
+    search.learn_from_failures = o.learn_from_failures;
     const int made0 = cache.plans_made();
     const double planning0 = cache.plan_seconds();
     const auto t0 = Clock::now();
@@ -344,6 +433,7 @@ void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t
                 << ", " << fmt(cpu_now() - c1, 1) << " s CPU\n";
     }
     if (k == 3 && !r.found) std::cerr << "bench-teams: constrained search failed: " << first_failure(problem, r.best) << "\n";
+    if (k == 3 && !r.found && o.diagnose_members) diagnose_member(problem, r.best, options, rule);
     if (k == 3) {
       for (const auto& [key, plan] : cache.plans()) {
         run.plan_cpu.push_back(plan.solution->plan_cpu_seconds);
@@ -514,6 +604,10 @@ int main(int argc, char** argv) {
   app.add_option("--dkp-directions", o.dkp_directions,
                  "DKP: extra targets per duration, A+ in evenly spread directions (DkpParameters::directions; -1: default)");
   app.add_option("--seed", o.seed, "of the instances and searches")->capture_default_str();
+  app.add_flag("--learn-from-failures,!--no-learn-from-failures", o.learn_from_failures,
+               "the constrained search's flips move a failed member before the member that blocked it");
+  app.add_flag("--diagnose-members", o.diagnose_members,
+               "why the first member not solved in a failed constrained search's best order failed (counts)");
   app.add_option("--diagnose-time-limit", o.diagnose_time_limit,
                  "[s] wall per plan: each failed constrained search's best order planned again with it (stderr)");
   app.add_option("--goal-factor", o.goal_rule.factor, "goal time = factor·d/v + slack (d the shortest corridor path)")

@@ -57,8 +57,21 @@ BasePointTrajectory static_path_initial(const Scene& scene, int task, const Plan
 BasePointTrajectory timed_path_initial(const Scene& scene, int task, const PlannerParameters& parameters,
                                        const std::vector<Eigen::VectorXd>& path);
 
+/// How space_time_path_initial's search ended (why it gave no start, for the team's diagnosis).
+enum class SpaceTimeOutcome {
+  NotRun,           ///< no search: not two dimensions, nothing moves, or no static path
+  Found,            ///< a path reached the goal
+  GoalNotFree,      ///< the goal is not free at t_goal (or at the last steps before it)
+  StartBlocked,     ///< no grid point next to the start is free at its first step
+  Exhausted,        ///< every reachable state was expanded: no path on the grid
+  ExpansionLimit,   ///< stopped after kMaxExpansions
+};
+/// "not run", "found", "goal not free", "start blocked", "exhausted", "expansion limit".
+const char* to_string(SpaceTimeOutcome outcome);
+
 /// What space_time_path_initial did (for benchmarks and tests).
 struct SpaceTimePathStatistics {
+  SpaceTimeOutcome outcome = SpaceTimeOutcome::NotRun;
   long long expansions = 0;     ///< states (grid point, time step) taken from A*'s open list
   long long static_tests = 0;   ///< configurations tested against the static obstacles
   long long moving_tests = 0;   ///< (configuration, time) tested against the moving obstacles

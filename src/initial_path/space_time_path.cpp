@@ -198,7 +198,10 @@ std::vector<TimedPoint> space_time_search(SpaceTime& s, const Task& task, const 
   // The goal stays free from step goal_free on (to K).
   int goal_free = s.K + 1;
   while (goal_free > 0 && s.moving->free(task.q_goal, s.time(goal_free - 1))) --goal_free;
-  if (goal_free > s.K) return {};
+  if (goal_free > s.K) {
+    stats.outcome = SpaceTimeOutcome::GoalNotFree;
+    return {};
+  }
   std::unordered_map<int, int> to_goal;  // target grid point → steps to q_goal
   for (int c : targets) to_goal[c] = steps_between(g, task.q_goal, g.point(c));
 
@@ -212,6 +215,10 @@ std::vector<TimedPoint> space_time_search(SpaceTime& s, const Task& task, const 
     open.push({k + h[static_cast<size_t>(c)], -k, s.id(c, k)});
   };
   for (int c : sources) push(c, steps_between(g, task.q_start, g.point(c)), -1);
+  if (open.empty()) {
+    stats.outcome = SpaceTimeOutcome::StartBlocked;
+    return {};
+  }
   const long long layer = static_cast<long long>(g.n[0]) * g.n[1];
   long long reached = -1;
   while (!open.empty() && stats.expansions < kMaxExpansions) {
@@ -231,7 +238,11 @@ std::vector<TimedPoint> space_time_search(SpaceTime& s, const Task& task, const 
         push(g.index(ni, nj), k + 1, state);  // di = dj = 0: the wait
       }
   }
-  if (reached < 0) return {};
+  if (reached < 0) {
+    stats.outcome = open.empty() ? SpaceTimeOutcome::Exhausted : SpaceTimeOutcome::ExpansionLimit;
+    return {};
+  }
+  stats.outcome = SpaceTimeOutcome::Found;
   std::vector<TimedPoint> path;
   for (long long state = reached; state >= 0; state = parent[state])
     path.push_back({g.point(static_cast<int>(state % layer)), static_cast<int>(state / layer)});
@@ -254,6 +265,18 @@ bool free_piece(SpaceTime& s, const TimedPoint& a, const TimedPoint& b, const Ei
 }
 
 }  // namespace
+
+const char* to_string(SpaceTimeOutcome outcome) {
+  switch (outcome) {
+    case SpaceTimeOutcome::NotRun: return "not run";
+    case SpaceTimeOutcome::Found: return "found";
+    case SpaceTimeOutcome::GoalNotFree: return "goal not free";
+    case SpaceTimeOutcome::StartBlocked: return "start blocked";
+    case SpaceTimeOutcome::Exhausted: return "exhausted";
+    case SpaceTimeOutcome::ExpansionLimit: return "expansion limit";
+  }
+  return "?";
+}
 
 BasePointTrajectory space_time_path_initial(const Scene& scene, int task_index, const PlannerParameters& parameters,
                                             const std::vector<Obstacle>& moving_bodies,

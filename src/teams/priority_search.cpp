@@ -179,9 +179,17 @@ struct Search {
   const TeamOptions& options;
   PlanCache& cache;
   PrioritySearchResult& result;
+  /// The constrained search's flips learn from failures (directed_flip).
+  bool directed = false;
+  /// Constraints learned from failures: (higher, lower) = the member that failed, the member
+  /// whose body blocked it.
+  std::set<std::pair<int, int>> learned;
+  int last_failed = -1, last_blocked_by = -1;  ///< of the order tried last
+
   bool tried(const std::vector<int>& order) {
     ++result.iterations;
     TeamSolution s = plan_team(problem, order, options, cache);
+    last_failed = s.failed_member, last_blocked_by = s.blocked_by;
     if (result.iterations == 1 || s.solved() || solved_members(s) > solved_members(result.best)) result.best = std::move(s);
     result.found = result.best.solved();
     return result.found;
@@ -212,15 +220,41 @@ struct Search {
       if (try_order(order)) return true;
       if (seen.size() >= orders) return false;  // every order tried (one only: nothing to swap)
       for (int flips = 0; flips < search.max_flips && !stop() && result.iterations < budget; ++flips) {
-        const size_t i = first + static_cast<size_t>(rng() % free);
-        size_t j = first + static_cast<size_t>(rng() % (free - 1));
-        if (j >= i) ++j;
-        std::swap(order[i], order[j]);
+        if (!(directed && directed_flip(order, first))) {
+          const size_t i = first + static_cast<size_t>(rng() % free);
+          size_t j = first + static_cast<size_t>(rng() % (free - 1));
+          if (j >= i) ++j;
+          std::swap(order[i], order[j]);
+        }
         if (try_order(order)) return true;
         if (seen.size() >= orders) return false;
       }
     }
     return false;
+  }
+
+  /// A flip learned from the failure of the order tried last (an addition to Table 1, for the
+  /// constrained search; seed 001 section 3.2 derives constraints from the independent plans
+  /// only): the member that failed moves to just before the member whose body blocked it
+  /// (TeamSolution::blocked_by), i.e. the constraint p_failed > p_blocker, kept with those learned
+  /// before. The members before the blocker keep their plans (reused from the cache). False, and
+  /// `order` unchanged, when nothing is known, the blocker lies before `first` (R1), or the move
+  /// would break a constraint learned before: the caller then swaps at random.
+  bool directed_flip(std::vector<int>& order, size_t first) {
+    if (last_failed < 0 || last_blocked_by < 0 || learned.count({last_blocked_by, last_failed})) return false;
+    const auto position = [&](const std::vector<int>& o, int m) {
+      return static_cast<size_t>(std::find(o.begin(), o.end(), m) - o.begin());
+    };
+    const size_t i = position(order, last_blocked_by), j = position(order, last_failed);
+    if (i < first || i >= j || j >= order.size()) return false;
+    std::vector<int> moved = order;
+    moved.erase(moved.begin() + static_cast<std::ptrdiff_t>(j));
+    moved.insert(moved.begin() + static_cast<std::ptrdiff_t>(i), last_failed);
+    for (const auto& [higher, lower] : learned)
+      if (position(moved, higher) > position(moved, lower)) return false;
+    learned.insert({last_failed, last_blocked_by});
+    order = std::move(moved);
+    return true;
   }
 };
 
@@ -272,7 +306,8 @@ PrioritySearchResult search_priorities(const TeamProblem& problem, const Priorit
     order.insert(order.end(), r2.begin(), r2.end());
     return order;
   };
-  Search s{problem, options, cache, result};
+  Search s{problem, options, cache, result, false, {}, -1, -1};
+  s.directed = search.strategy == PrioritySearch::ConstrainedRandomized && search.learn_from_failures;
   switch (search.strategy) {
     case PrioritySearch::Fixed: s.tried(search.initial_order.empty() ? all : search.initial_order); return result;
     case PrioritySearch::Random:

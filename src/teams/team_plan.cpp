@@ -4,8 +4,10 @@
 #include <ctime>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "collision/collision.h"
+#include "kinematics/kinematics.h"
 #include "moving_bodies/moving_bodies.h"
 #include "rating/collision_rating.h"
 #include "teams/teams.h"
@@ -80,7 +82,7 @@ std::string plan_key(int m, const std::vector<std::pair<int, int>>& higher, Team
 /// The bodies member `m` avoids: the planned members following their trajectories and, in the
 /// revised rule, the members not yet planned resting at their starts; in member order.
 std::vector<Obstacle> bodies_for(const TeamProblem& problem, int m, const std::vector<MemberPlan>& plans,
-                                 TeamRule rule) {
+                                 TeamRule rule, std::vector<int>* owners = nullptr) {
   std::vector<Obstacle> bodies;
   for (int k = 0; k < static_cast<int>(problem.tasks.size()); ++k) {
     if (k == m) continue;
@@ -92,8 +94,49 @@ std::vector<Obstacle> bodies_for(const TeamProblem& problem, int m, const std::v
     else if (rule == TeamRule::Revised)
       b = robot_at_rest_bodies(*problem.scene, task.robot, task.q_start);
     bodies.insert(bodies.end(), b.begin(), b.end());
+    if (owners) owners->insert(owners->end(), b.size(), k);
   }
   return bodies;
+}
+
+/// The member owning a collision pair's other body (a moving body of `bodies`, owned as
+/// `owners` says), or −1 (a static obstacle, a link of the robot itself).
+int owner_of(const CollisionWorld& world, const CollisionPair& pair, const std::vector<int>& owners) {
+  if (pair.other.kind != BodyId::Kind::Obstacle) return -1;
+  const int b = pair.other.index - world.num_scene_obstacles;
+  return b < 0 || b >= static_cast<int>(owners.size()) ? -1 : owners[static_cast<size_t>(b)];
+}
+
+/// Why member m failed, as the member whose body blocked it (TeamSolution::blocked_by): for a
+/// start or goal refused, the body its rest collides with first (rest_collision over the
+/// task's time); else the first sample of its best trajectory that comes within p of a moving
+/// body. A heuristic for the search (which robot to plan after m), not a proof.
+std::pair<int, double> blocking_member(const TeamProblem& problem, int m, const Solution& failed,
+                                       const std::vector<Obstacle>& bodies, const std::vector<int>& owners,
+                                       double precision) {
+  if (bodies.empty()) return {-1, 0};
+  const Scene& scene = *problem.scene;
+  const Task& task = member_task(problem, m);
+  const CollisionWorld world = make_collision_world(scene, task.robot, bodies);
+  const SampledTrajectory& samples = failed.samples;
+  if (samples.states.empty() || failed.plan.status == PlanStatus::InvalidStart || failed.plan.status == PlanStatus::InvalidGoal) {
+    CollisionRatingData data = make_collision_rating_data(world);
+    for (const Eigen::VectorXd* q : {&task.q_start, &task.q_goal}) {
+      const SectionCollision c = rest_collision(world, data, *q, task.t_start, task.t_goal, precision);
+      if (c.status != SectionCollision::Status::Free && owner_of(world, c.pair, owners) >= 0)
+        return {owner_of(world, c.pair, owners), c.t};
+    }
+    return {-1, 0};
+  }
+  CollisionData data = make_collision_data(world);
+  KinematicsData kinematics = make_kinematics_data(scene.robots[static_cast<size_t>(task.robot)]);
+  for (size_t i = 0; i < samples.states.size(); ++i) {
+    forward_kinematics(scene.robots[static_cast<size_t>(task.robot)], samples.states[i].q, kinematics);
+    place_bodies(world, data, kinematics.X_WL, samples.t[i]);
+    for (const CollisionPair& pair : pairs_within_distance(world, data, precision))
+      if (const int owner = owner_of(world, pair, owners); owner >= 0) return {owner, samples.t[i]};
+  }
+  return {-1, 0};
 }
 
 /// [s] when the last of the planned members reaches its goal (their bodies rest from then on).
@@ -188,9 +231,15 @@ TeamSolution plan_team(const TeamProblem& problem, const std::vector<int>& order
   for (int m : order) {
     const std::string key = plan_key(m, higher, options.rule);
     MemberPlan& plan = result.plans[static_cast<size_t>(m)];
-    plan = plan_member(problem, m, bodies_for(problem, m, result.plans, options.rule), key, options, cache,
-                       last_goal_time(problem, result.plans));
-    if (!plan.solution->solved()) return result;
+    std::vector<int> owners;
+    std::vector<Obstacle> bodies = bodies_for(problem, m, result.plans, options.rule, &owners);
+    plan = plan_member(problem, m, bodies, key, options, cache, last_goal_time(problem, result.plans));
+    if (!plan.solution->solved()) {
+      std::tie(result.blocked_by, result.blocked_at) =
+          blocking_member(problem, m, *plan.solution, bodies, owners, options.solve.parameters.precision);
+      result.failed_member = m;
+      return result;
+    }
     higher.insert(std::upper_bound(higher.begin(), higher.end(), std::make_pair(m, -1)), {m, cache.id(key)});
   }
   result.all_planned_solved = true;

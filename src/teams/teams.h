@@ -108,6 +108,12 @@ struct TeamSolution {
   std::vector<MemberPlan> plans;   ///< per member
   TeamVerification verification;   ///< run only when every member is solved
   bool all_planned_solved = false; ///< every member planned and solved
+  /// The member not solved (−1: none), and the member planned before it whose body blocked it
+  /// (−1: not known), first at `blocked_at` [s]: the start or goal rest's first collision for a
+  /// refused start or goal, else the first sample of its best trajectory within p of a moving body
+  /// (a heuristic the constrained search learns from, not a proof).
+  int failed_member = -1, blocked_by = -1;
+  double blocked_at = 0;
   bool solved() const { return all_planned_solved && verification.ok; }
 };
 
@@ -191,6 +197,10 @@ struct PrioritySearchOptions {
   /// For the constrained strategies: these constraints instead of those priority_constraints
   /// finds (e.g. kept from an earlier run of the same team). Members must be in range.
   std::optional<std::vector<PriorityConstraint>> constraints;
+  /// The constrained randomized search's flips learn from failures: the member that failed moves
+  /// before the member that blocked it (TeamSolution::blocked_by), where that keeps R1 and the
+  /// constraints learned before; else a random swap as in Table 1. Off: Table 1's random swaps.
+  bool learn_from_failures = true;
 };
 
 struct PrioritySearchResult {
