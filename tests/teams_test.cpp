@@ -135,6 +135,58 @@ TEST(Teams, AGoalARobotOfHigherPriorityPassesLaterIsRefusedWithoutASearch) {
   EXPECT_EQ(b.statistics.iterations, 0);
 }
 
+// Fails if a start that a robot planned earlier drives through before the start time is not
+// refused at once (start_blocked_before_start, team_plan.cpp): b rests at the crossing's centre
+// until its start time 7 s, a (planned first, from 0 s to 10 s) crosses the centre at about 5 s.
+// b's plan begins at 7 s and cannot see it; no plan of b can repair it. The failed order must
+// also name a as the member that blocked b (TeamSolution::blocked_by).
+TEST(Teams, AStartARobotOfHigherPriorityPassesEarlierIsRefusedWithoutASearch) {
+  Scene scene = load_scene(source_path("scenes/teams/crossing.xml"));
+  scene.tasks[1].q_start = Eigen::Vector2d(0, 0);
+  scene.tasks[1].t_start = 7;
+  scene.tasks[1].t_goal = 12;
+  PlanCache cache;
+  const TeamSolution team = plan_team(whole_team(scene), {0, 1}, quick(scene, TeamRule::Seed001), cache);
+  EXPECT_FALSE(team.solved());
+  ASSERT_TRUE(team.plans[1].solution);
+  const PlanResult& b = team.plans[1].solution->plan;
+  EXPECT_EQ(b.status, PlanStatus::InvalidStart);
+  EXPECT_NE(b.message.find("before the start time"), std::string::npos) << b.message;
+  EXPECT_NE(b.message.find("a.disk"), std::string::npos) << b.message;
+  EXPECT_NE(b.message.find("t = "), std::string::npos) << b.message;
+  EXPECT_EQ(b.statistics.iterations, 0);
+  EXPECT_EQ(team.failed_member, 1);
+  EXPECT_EQ(team.blocked_by, 0);
+  EXPECT_LT(team.blocked_at, 7);
+}
+
+// Fails if a member seed 001's A* finds no way for is still searched by the base-point planner
+// (TeamOptions::refuse_without_space_time_path): in Fig. 1's wrong order r3 sits in the hallway
+// r1 must pass; among r3's body the space-time A* exhausts its grid, so r1 is not solved without
+// a search (0 iterations), and with the rule off the planner searches (and fails too).
+TEST(Teams, AMemberTheSpaceTimeSearchFindsNoWayForIsNotSearched) {
+  const Scene scene = load_scene(source_path("scenes/teams/dead-end.xml"));
+  TeamOptions options = quick(scene, TeamRule::Seed001, 1);
+  options.initial = InitialTrajectory::SpaceTimePath;
+  PlanCache cache;
+  const TeamSolution refused = plan_team(whole_team(scene), {0, 1}, options, cache);
+  ASSERT_TRUE(refused.plans[1].solution);
+  const Solution& r1 = *refused.plans[1].solution;
+  EXPECT_FALSE(r1.solved());
+  EXPECT_EQ(r1.plan.statistics.iterations, 0);
+  EXPECT_EQ(r1.space_time_path.outcome, SpaceTimeOutcome::Exhausted);
+  EXPECT_NE(r1.plan.message.find("configuration time-space"), std::string::npos) << r1.plan.message;
+  EXPECT_EQ(refused.blocked_by, 0);  // r3 in the way of r1's static path
+  options.refuse_without_space_time_path = false;
+  PlanCache again;
+  const TeamSolution searched = plan_team(whole_team(scene), {0, 1}, options, again);
+  EXPECT_FALSE(searched.solved());
+  EXPECT_GT(searched.plans[1].solution->plan.statistics.iterations, 0);
+  // In the right order the A* finds r1's way and the team is solved.
+  options.refuse_without_space_time_path = true;
+  EXPECT_TRUE(plan_team(whole_team(scene), {1, 0}, options, again).solved());
+}
+
 // Fails if the same order planned again is planned anew instead of taken from the cache.
 TEST(Teams, APlanNeededAgainIsReused) {
   const Scene scene = load_scene(source_path("scenes/teams/crossing.xml"));

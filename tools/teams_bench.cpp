@@ -243,6 +243,8 @@ struct Options {
   bool diagnose_members = false;
   /// The constrained randomized search's flips learn from failures (PrioritySearchOptions::learn_from_failures).
   bool learn_from_failures = true;
+  /// TeamOptions::refuse_without_space_time_path (with --initial space-time-path).
+  bool refuse_without_space_time_path = true;
   std::uint64_t seed = 1;
   int threads = 1;
   GoalTimeRule goal_rule;
@@ -258,6 +260,7 @@ TeamOptions team_options(const Scene& s, TeamRule rule, const Options& bench) {
   o.solve.threads = bench.threads;
   o.solve.search.max_iterations = bench.plan_iterations;
   o.initial = bench.initial;
+  o.refuse_without_space_time_path = bench.refuse_without_space_time_path;
   o.dkp = dkp_parameters(s.parameters.dkp_mode);
   o.dkp.max_iterations = bench.dkp_iterations;
   if (bench.dkp_directions >= 0) o.dkp.directions = bench.dkp_directions;
@@ -442,6 +445,7 @@ void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t
         const PlanResult& p = plan.solution->plan;
         if (!plan.solution->solved())
           ++run.failures[p.status == PlanStatus::Solved         ? "plan verification"
+                         : p.statistics.iterations == 0 && p.status == PlanStatus::NotSolved ? "no space-time path"
                          : p.statistics.iteration_budget_spent ? "iteration budget"
                                                                 : to_string(p.status)];
       }
@@ -606,6 +610,8 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed, "of the instances and searches")->capture_default_str();
   app.add_flag("--learn-from-failures,!--no-learn-from-failures", o.learn_from_failures,
                "the constrained search's flips move a failed member before the member that blocked it");
+  app.add_flag("--refuse-without-space-time-path,!--no-refuse-without-space-time-path", o.refuse_without_space_time_path,
+               "with --initial space-time-path: a member the A* finds no way for is not solved in that order, without a search");
   app.add_flag("--diagnose-members", o.diagnose_members,
                "why the first member not solved in a failed constrained search's best order failed (counts)");
   app.add_option("--diagnose-time-limit", o.diagnose_time_limit,

@@ -9,6 +9,7 @@
 #include "collision/collision.h"
 #include "kinematics/kinematics.h"
 #include "moving_bodies/moving_bodies.h"
+#include "planner/planner.h"
 #include "rating/collision_rating.h"
 #include "teams/teams.h"
 
@@ -118,20 +119,37 @@ std::pair<int, double> blocking_member(const TeamProblem& problem, int m, const 
   const Scene& scene = *problem.scene;
   const Task& task = member_task(problem, m);
   const CollisionWorld world = make_collision_world(scene, task.robot, bodies);
-  const SampledTrajectory& samples = failed.samples;
-  if (samples.states.empty() || failed.plan.status == PlanStatus::InvalidStart || failed.plan.status == PlanStatus::InvalidGoal) {
+  const PlanStatus status = failed.plan.status;
+  if (status == PlanStatus::InvalidStart || status == PlanStatus::InvalidGoal) {
+    // The rest refused: at the start from the team's first start (start_blocked_before_start) to
+    // the planner's start rest; at the goal from the planner's goal rest to the team's last goal.
+    double t_begin = task.t_start, t_end = task.t_goal;
+    for (int k = 0; k < static_cast<int>(problem.tasks.size()); ++k)
+      t_begin = std::min(t_begin, member_task(problem, k).t_start), t_end = std::max(t_end, member_task(problem, k).t_goal);
+    const bool start = status == PlanStatus::InvalidStart;
+    const auto [ta, tb] = rest_interval(task, scene.parameters, start);
     CollisionRatingData data = make_collision_rating_data(world);
-    for (const Eigen::VectorXd* q : {&task.q_start, &task.q_goal}) {
-      const SectionCollision c = rest_collision(world, data, *q, task.t_start, task.t_goal, precision);
-      if (c.status != SectionCollision::Status::Free && owner_of(world, c.pair, owners) >= 0)
-        return {owner_of(world, c.pair, owners), c.t};
-    }
-    return {-1, 0};
+    const SectionCollision c = start ? rest_collision(world, data, task.q_start, std::min(t_begin, ta), tb, precision)
+                                     : rest_collision(world, data, task.q_goal, ta, std::max(tb, t_end), precision);
+    if (c.status == SectionCollision::Status::Free) return {-1, 0};
+    return {owner_of(world, c.pair, owners), c.t};
+  }
+  // The best trajectory's first instant within p of a moving body, every 0.05 s (FCL's broad
+  // phase keeps it cheap: a small share of a plan). Without one (a member refused without a
+  // search, refuse_without_space_time_path), the path among the static obstacles: the robot first
+  // in its way.
+  const RobotModel& robot = scene.robots[static_cast<size_t>(task.robot)];
+  std::shared_ptr<const Trajectory> trajectory = failed.plan.trajectory;
+  if (!trajectory) {
+    const BasePointTrajectory path = static_path_initial(scene, problem.tasks[static_cast<size_t>(m)], scene.parameters);
+    if (path.points.size() < 2) return {-1, 0};
+    trajectory = make_trajectory(scene.parameters.trajectory_type, path, robot.dofs);
   }
   CollisionData data = make_collision_data(world);
-  KinematicsData kinematics = make_kinematics_data(scene.robots[static_cast<size_t>(task.robot)]);
+  KinematicsData kinematics = make_kinematics_data(robot);
+  const SampledTrajectory samples = sample_trajectory(*trajectory, 0.05);
   for (size_t i = 0; i < samples.states.size(); ++i) {
-    forward_kinematics(scene.robots[static_cast<size_t>(task.robot)], samples.states[i].q, kinematics);
+    forward_kinematics(robot, samples.states[i].q, kinematics);
     place_bodies(world, data, kinematics.X_WL, samples.t[i]);
     for (const CollisionPair& pair : pairs_within_distance(world, data, precision))
       if (const int owner = owner_of(world, pair, owners); owner >= 0) return {owner, samples.t[i]};
@@ -167,6 +185,35 @@ std::optional<Solution> goal_blocked_after_arrival(const PlanningProblem& p, dou
   return s;
 }
 
+/// [s] when the first of the planned members starts to move (before it every body rests).
+double first_start_time(const TeamProblem& problem, const std::vector<MemberPlan>& plans) {
+  double t = kInfinity;
+  for (int k = 0; k < static_cast<int>(plans.size()); ++k)
+    if (plans[static_cast<size_t>(k)].solution) t = std::min(t, member_task(problem, k).t_start);
+  return t;
+}
+
+/// A member's start rest before its start time (seed 001, section 2.2: before its start time a
+/// robot rests at its start): its plan begins at t_start, so a robot planned before it that
+/// drives through its start earlier makes the order unsolvable, which no plan of this member can
+/// repair and verify_team finds only after every later plan. Tested first, over
+/// [t_begin, t_start] (t_begin: the first start time of the members planned) by rest_collision,
+/// as goal_blocked_after_arrival tests the goal: a collision gives an InvalidStart solution
+/// naming the bodies and the time, without a search.
+std::optional<Solution> start_blocked_before_start(const PlanningProblem& p, double t_begin) {
+  const Task& task = p.scene->tasks[static_cast<size_t>(p.task)];
+  if (!(t_begin < task.t_start) || p.moving_bodies.empty()) return std::nullopt;
+  const CollisionWorld world = make_collision_world(*p.scene, task.robot, p.moving_bodies);
+  CollisionRatingData data = make_collision_rating_data(world);
+  const SectionCollision rest =
+      rest_collision(world, data, task.q_start, t_begin, task.t_start, p.scene->parameters.precision);
+  if (rest.status != SectionCollision::Status::Collision) return std::nullopt;
+  Solution s;
+  s.plan.status = PlanStatus::InvalidStart;
+  s.plan.message = "the start is not free before the start time, while robots planned before it already move: " + rest.message;
+  return s;
+}
+
 /// Member p.task planned by DKP (TeamOptions::dkp) among p.moving_bodies, its goal rest free
 /// until t_end; plan_cpu_seconds is DKP's search alone, as solve() counts the base-point search.
 Solution dkp_member(const PlanningProblem& p, const TeamOptions& options, double t_end) {
@@ -185,10 +232,48 @@ Solution dkp_member(const PlanningProblem& p, const TeamOptions& options, double
   return s;
 }
 
+/// Member p.task planned by the base-point planner (solve). With the space-time warm start, the
+/// A* runs here, before solve, so that its verdict can decide (TeamOptions::
+/// refuse_without_space_time_path): when it has searched its whole grid among the bodies and
+/// found no way (or the start's neighbours or the goal at the goal time are not free), the
+/// member is not solved in this order without a base-point search, seed 001's verdict (section
+/// 2.2: a robot A* finds no path for fails in that order). Otherwise solve starts from its path
+/// (or, when it found none within its bound, from the static path, as solve does itself).
+Solution base_point_member(const PlanningProblem& p, SolveOptions solve_options, const TeamOptions& options) {
+  if (solve_options.initial != InitialTrajectory::SpaceTimePath || !solve_options.search.initial.points.empty())
+    return solve(p, solve_options);
+  SpaceTimePathStatistics st;
+  const std::clock_t cpu0 = std::clock();
+  solve_options.search.initial = space_time_path_initial(*p.scene, p.task, solve_options.parameters, p.moving_bodies, &st);
+  const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  bool no_way = false;
+  switch (st.outcome) {
+    case SpaceTimeOutcome::GoalNotFree:
+    case SpaceTimeOutcome::StartBlocked:
+    case SpaceTimeOutcome::Exhausted: no_way = options.refuse_without_space_time_path; break;
+    case SpaceTimeOutcome::NotRun:
+    case SpaceTimeOutcome::Found:
+    case SpaceTimeOutcome::ExpansionLimit: break;
+  }
+  Solution s;
+  if (no_way) {
+    s.plan.status = PlanStatus::NotSolved;
+    s.plan.message = std::string("no path in the configuration time-space among the robots planned before it (A*: ") +
+                     to_string(st.outcome) + " after " + std::to_string(st.expansions) + " expansions)";
+  } else {
+    if (solve_options.search.initial.points.empty()) solve_options.initial = InitialTrajectory::StaticPath;
+    s = solve(p, solve_options);
+  }
+  s.space_time_path = st;
+  s.plan_cpu_seconds += cpu;
+  return s;
+}
+
 /// Plans member m against `bodies` (or takes the plan from the cache). `t_end`: see
 /// goal_blocked_after_arrival.
 MemberPlan plan_member(const TeamProblem& problem, int m, std::vector<Obstacle> bodies, const std::string& key,
-                       const TeamOptions& options, PlanCache& cache, double t_end = -kInfinity) {
+                       const TeamOptions& options, PlanCache& cache, double t_end = -kInfinity,
+                       double t_begin = kInfinity) {
   if (const MemberPlan* cached = cache.find(key)) {
     MemberPlan plan = *cached;
     plan.reused = true;
@@ -199,13 +284,14 @@ MemberPlan plan_member(const TeamProblem& problem, int m, std::vector<Obstacle> 
   MemberPlan plan;
   SolveOptions solve_options = options.solve;
   solve_options.initial = options.initial;
-  std::optional<Solution> blocked = goal_blocked_after_arrival(p, t_end);
+  std::optional<Solution> blocked = start_blocked_before_start(p, t_begin);
+  if (!blocked) blocked = goal_blocked_after_arrival(p, t_end);
   if (blocked)
     plan.solution = std::make_shared<const Solution>(std::move(*blocked));
   else if (options.solve.parameters.planner == PlannerKind::Dkp)
     plan.solution = std::make_shared<const Solution>(dkp_member(p, options, t_end));
   else
-    plan.solution = std::make_shared<const Solution>(solve(p, solve_options));
+    plan.solution = std::make_shared<const Solution>(base_point_member(p, solve_options, options));
   plan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   cache.add(key, plan);
   return plan;
@@ -233,7 +319,8 @@ TeamSolution plan_team(const TeamProblem& problem, const std::vector<int>& order
     MemberPlan& plan = result.plans[static_cast<size_t>(m)];
     std::vector<int> owners;
     std::vector<Obstacle> bodies = bodies_for(problem, m, result.plans, options.rule, &owners);
-    plan = plan_member(problem, m, bodies, key, options, cache, last_goal_time(problem, result.plans));
+    plan = plan_member(problem, m, bodies, key, options, cache, last_goal_time(problem, result.plans),
+                       first_start_time(problem, result.plans));
     if (!plan.solution->solved()) {
       std::tie(result.blocked_by, result.blocked_at) =
           blocking_member(problem, m, *plan.solution, bodies, owners, options.solve.parameters.precision);

@@ -58,6 +58,12 @@ struct TeamOptions {
   /// free while the robots planned before it still move). Its precision, time limit, termination
   /// and sample step are solve's. The scene's planner must be Dkp too (verify reads it there).
   DkpParameters dkp = dkp_parameters(DkpMode::Optimal);
+  /// With initial = SpaceTimePath: a member for which seed 001's A* in the configuration
+  /// time-space searched its whole grid among the robots planned before it and found no way is
+  /// not solved in that order, without a base-point search (seed 001's verdict, section 2.2; a
+  /// heuristic of the grid and its margin, not a proof: the order search moves on). Off: the
+  /// base-point planner searches from the static path.
+  bool refuse_without_space_time_path = true;
 };
 
 /// One robot's plan within an order.
