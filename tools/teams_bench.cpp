@@ -228,6 +228,8 @@ struct Options {
   /// Base-point planner: PlanOptions::max_iterations of each plan (0: none). DKP: its own counted
   /// budgets, DkpParameters::max_iterations propagations (then the fallback's and the escape's).
   long long plan_iterations = 100;
+  /// Base-point planner: PlanOptions::max_section_ratings of each plan (0: none).
+  long long plan_section_ratings = 0;
   int dkp_iterations = DkpParameters{}.max_iterations;
   /// DKP among moving bodies: time in the duplicate filter and the "stop and stay" pieces
   /// (DkpParameters::time_resolution, wait_durations); off: DKP as it was before them (the A/B).
@@ -259,6 +261,7 @@ TeamOptions team_options(const Scene& s, TeamRule rule, const Options& bench) {
   o.solve.parameters.planner = bench.planner;
   o.solve.threads = bench.threads;
   o.solve.search.max_iterations = bench.plan_iterations;
+  o.solve.search.max_section_ratings = bench.plan_section_ratings;
   o.initial = bench.initial;
   o.refuse_without_space_time_path = bench.refuse_without_space_time_path;
   o.dkp = dkp_parameters(s.parameters.dkp_mode);
@@ -594,6 +597,9 @@ int main(int argc, char** argv) {
   app.add_option("--planner", planner, "base_points (the dissertation's search) or dkp (seed 002)")
       ->capture_default_str()
       ->check(CLI::IsMember({"base_points", "dkp"}));
+  app.add_option("--plan-section-ratings", o.plan_section_ratings,
+                 "base-point planner: section ratings of each plan (PlanOptions::max_section_ratings; 0: none)")
+      ->capture_default_str();
   app.add_option("--plan-iterations", o.plan_iterations,
                  "base-point planner: iterations of each plan (PlanOptions::max_iterations; 0: none)")
       ->capture_default_str();

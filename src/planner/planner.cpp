@@ -290,7 +290,8 @@ PlanResult Planner::search() {
       note_best(t);
       continue;
     }
-    if (options_.max_iterations > 0 && ctx_.statistics.iterations >= options_.max_iterations) {
+    if ((options_.max_iterations > 0 && ctx_.statistics.iterations >= options_.max_iterations) ||
+        (options_.max_section_ratings > 0 && ctx_.evaluator.counts().rated >= options_.max_section_ratings)) {
       ctx_.statistics.iteration_budget_spent = true;
       break;
     }

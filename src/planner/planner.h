@@ -92,6 +92,13 @@ struct PlanOptions {
   /// the outcome repeats on any machine and load, and on any number of threads (rounds are
   /// counted on the planning thread). 0: no budget, the dissertation's rule.
   long long max_iterations = 0;
+  /// A second deterministic budget, of work rather than rounds: once PlanStatistics::
+  /// sections_rated has reached it at the start of a round, the search gives up as at
+  /// max_iterations (iteration_budget_spent set). A round among many moving bodies may rate
+  /// hundreds of sections, so rounds alone leave a plan's cost to the wall-clock cap (issue 15,
+  /// bench-teams). Counted by the planning thread's rater: the same on any load; use one
+  /// planning thread where it must repeat exactly. 0: none.
+  long long max_section_ratings = 0;
   std::vector<OptimisationTerm> optimisation; ///< optimisation ratings (none by default)
   /// ρ of the step-size reduction near the optimum (8.3) [rating units]: while the worst rating
   /// r (minus c_o) is below ρ, each step λ becomes λ·log_{1+ρ}(1 + r). The dissertation used the
