@@ -293,9 +293,10 @@ TEST(Teams, TheConstrainedSearchGoesOnOnceItHasTriedEveryOrderOfR2) {
 // Fails if the constrained search does not learn from a failure (Search::directed_flip): given no
 // constraints, R1 holds the three robots in member order, r3 first (Fig. 1's unsolvable order);
 // r1's plan fails where r3's body blocks it, so the failed order must name r3 as the blocker, and
-// the first flip must move r1 before r3, which solves the team in the fallback's second order
-// (its first repeats the constrained order from the cache). A random swap of two of the three
-// robots misses it one time in three (r3 and r9 swapped), for some of the seeds below.
+// the first flip must move r1 before r3 (within R1: learned constraints override R1's order),
+// which solves the team in the second order. Without learning, R2 is empty and the fallback's
+// random swaps of two of the three robots miss it one time in three (r3 and r9 swapped), for
+// some of the seeds below.
 TEST(Teams, TheConstrainedSearchMovesAFailedRobotBeforeTheRobotThatBlockedIt) {
   const Scene scene = dead_end_with_r9();
   const TeamProblem team{&scene, {0, 1, 2}};
@@ -313,7 +314,7 @@ TEST(Teams, TheConstrainedSearchMovesAFailedRobotBeforeTheRobotThatBlockedIt) {
     const PrioritySearchResult r = search_priorities(team, search, options, cache);
     ASSERT_TRUE(r.found) << "seed " << seed;
     EXPECT_EQ(r.best.order, (std::vector<int>{1, 0, 2})) << "seed " << seed;
-    EXPECT_EQ(r.iterations, 3) << "seed " << seed;
+    EXPECT_EQ(r.iterations, 2) << "seed " << seed;
   }
   search.learn_from_failures = false;  // Table 1's random swaps: more orders for some seed
   int most = 0;

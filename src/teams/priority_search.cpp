@@ -184,12 +184,12 @@ struct Search {
   /// Constraints learned from failures: (higher, lower) = the member that failed, the member
   /// whose body blocked it.
   std::set<std::pair<int, int>> learned;
-  int last_failed = -1, last_blocked_by = -1;  ///< of the order tried last
+  int last_failed = -1, last_blocked_by = -1, last_solved = 0;  ///< of the order tried last
 
   bool tried(const std::vector<int>& order) {
     ++result.iterations;
     TeamSolution s = plan_team(problem, order, options, cache);
-    last_failed = s.failed_member, last_blocked_by = s.blocked_by;
+    last_failed = s.failed_member, last_blocked_by = s.blocked_by, last_solved = solved_members(s);
     if (result.iterations == 1 || s.solved() || solved_members(s) > solved_members(result.best)) result.best = std::move(s);
     result.found = result.best.solved();
     return result.found;
@@ -208,19 +208,34 @@ struct Search {
     const TerminationCondition& stop = options.solve.search.termination;
     const size_t n = problem.tasks.size();
     const size_t free = n - first;
-    size_t orders = 1;  // free!, capped above the budget
-    for (size_t k = 2; k <= free && orders <= static_cast<size_t>(budget); ++k) orders *= k;
+    size_t orders = 1;  // free! (n! when learned flips may move any member), capped above the budget
+    for (size_t k = 2; k <= (directed ? n : free) && orders <= static_cast<size_t>(budget); ++k) orders *= k;
     std::set<std::vector<int>> seen;
     auto try_order = [&](const std::vector<int>& order) {
       seen.insert(order);
       return tried(order);
     };
-    for (int tries = 0; tries < search.max_tries && (tries == 0 || !stop()) && result.iterations < budget; ++tries) {
+    // Directed flips that solve more members than the order before them are free: they count
+    // neither as a flip nor against the budget, at most n per try (see directed_flip).
+    long long free_orders = 0;
+    for (int tries = 0; tries < search.max_tries && (tries == 0 || !stop()) && result.iterations < budget + free_orders;
+         ++tries) {
       std::vector<int> order = start(tries);
+      if (directed) respect_learned(order);
       if (try_order(order)) return true;
       if (seen.size() >= orders) return false;  // every order tried (one only: nothing to swap)
-      for (int flips = 0; flips < search.max_flips && !stop() && result.iterations < budget; ++flips) {
-        if (!(directed && directed_flip(order, first))) {
+      int free_flips = 0;
+      for (int flips = 0; flips < search.max_flips && !stop() && result.iterations < budget + free_orders; ++flips) {
+        const int solved_before = last_solved;
+        const bool learned_flip = directed && directed_flip(order);
+        const size_t failed_at = directed && last_failed >= 0 ? position(order, last_failed) : 0;
+        if (!learned_flip && failed_at > 0 && failed_at < n) {
+          // The learned move would break a constraint learned before (two members that block
+          // each other after those before them): the failed member swaps with a random member
+          // planned before it, so that the members before the failure change.
+          std::swap(order[failed_at], order[static_cast<size_t>(rng() % failed_at)]);
+        } else if (!learned_flip) {
+          if (free < 2) break;  // nothing to swap at random
           const size_t i = first + static_cast<size_t>(rng() % free);
           size_t j = first + static_cast<size_t>(rng() % (free - 1));
           if (j >= i) ++j;
@@ -228,25 +243,51 @@ struct Search {
         }
         if (try_order(order)) return true;
         if (seen.size() >= orders) return false;
+        if (learned_flip && last_solved > solved_before && free_flips < static_cast<int>(n)) ++free_flips, ++free_orders, --flips;
       }
     }
     return false;
+  }
+
+  /// Reorders `order` so that every constraint learned from failures holds (R1 too: a learned
+  /// constraint is evidence, R1's order a heuristic of the independent plans), otherwise keeping its order (a topological sort of the learned constraints that
+  /// takes the earliest member free to go; they are acyclic, since each was added only where
+  /// an order satisfied it with all before). Members not named keep their places relative to
+  /// each other.
+  void respect_learned(std::vector<int>& order) const {
+    if (learned.empty()) return;
+    std::vector<int> rest = order, sorted;
+    while (!rest.empty()) {
+      size_t pick = 0;
+      for (; pick < rest.size(); ++pick) {
+        bool ready = true;  // no member it must come after is still waiting
+        for (const auto& [higher, lower] : learned)
+          ready = ready && !(lower == rest[pick] && std::find(rest.begin(), rest.end(), higher) != rest.end());
+        if (ready) break;
+      }
+      if (pick == rest.size()) return;  // cannot happen (acyclic); leave the order as drawn
+      sorted.push_back(rest[pick]);
+      rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(pick));
+    }
+    order = std::move(sorted);
   }
 
   /// A flip learned from the failure of the order tried last (an addition to Table 1, for the
   /// constrained search; seed 001 section 3.2 derives constraints from the independent plans
   /// only): the member that failed moves to just before the member whose body blocked it
   /// (TeamSolution::blocked_by), i.e. the constraint p_failed > p_blocker, kept with those learned
-  /// before. The members before the blocker keep their plans (reused from the cache). False, and
-  /// `order` unchanged, when nothing is known, the blocker lies before `first` (R1), or the move
-  /// would break a constraint learned before: the caller then swaps at random.
-  bool directed_flip(std::vector<int>& order, size_t first) {
+  /// before. The members before the blocker keep their plans (reused from the cache). Within R1
+  /// too (a deviation: bench-teams, rooms-5 with 20 robots, failed in R1's own prefix or at a
+  /// blocker in R1 in every order, so swaps within R2 repeated one failure 12 times). False, and
+  /// `order` unchanged, when nothing is known or the move would break a constraint learned
+  /// before: the caller then swaps at random (within R2).
+  static size_t position(const std::vector<int>& o, int m) {
+    return static_cast<size_t>(std::find(o.begin(), o.end(), m) - o.begin());
+  }
+  bool directed_flip(std::vector<int>& order) {
     if (last_failed < 0 || last_blocked_by < 0 || learned.count({last_blocked_by, last_failed})) return false;
-    const auto position = [&](const std::vector<int>& o, int m) {
-      return static_cast<size_t>(std::find(o.begin(), o.end(), m) - o.begin());
-    };
     const size_t i = position(order, last_blocked_by), j = position(order, last_failed);
-    if (i < first || i >= j || j >= order.size()) return false;
+    if (i >= j || j >= order.size()) return false;
     std::vector<int> moved = order;
     moved.erase(moved.begin() + static_cast<std::ptrdiff_t>(j));
     moved.insert(moved.begin() + static_cast<std::ptrdiff_t>(i), last_failed);
@@ -306,7 +347,7 @@ PrioritySearchResult search_priorities(const TeamProblem& problem, const Priorit
     order.insert(order.end(), r2.begin(), r2.end());
     return order;
   };
-  Search s{problem, options, cache, result, false, {}, -1, -1};
+  Search s{problem, options, cache, result, false, {}, -1, -1, 0};
   s.directed = search.strategy == PrioritySearch::ConstrainedRandomized && search.learn_from_failures;
   switch (search.strategy) {
     case PrioritySearch::Fixed: s.tried(search.initial_order.empty() ? all : search.initial_order); return result;

@@ -205,7 +205,10 @@ struct PrioritySearchOptions {
   std::optional<std::vector<PriorityConstraint>> constraints;
   /// The constrained randomized search's flips learn from failures: the member that failed moves
   /// before the member that blocked it (TeamSolution::blocked_by), where that keeps R1 and the
-  /// constraints learned before; else a random swap as in Table 1. Off: Table 1's random swaps.
+  /// constraints learned before; else a random swap as in Table 1. A learned flip whose order
+  /// solves more members than the one before it is free (no flip of maxFlips, not counted in the
+  /// budget; at most n per try), and every try's first order keeps the constraints learned so
+  /// far. Off: Table 1's random swaps and budget.
   bool learn_from_failures = true;
 };
 
@@ -218,7 +221,9 @@ struct PrioritySearchResult {
 };
 
 /// Searches for a solvable priority scheme (seed 001, Table 1; section 4.2's strategies). Each
-/// try's first order is planned too, before its swaps: at most maxTries·(1 + maxFlips) orders.
+/// try's first order is planned too, before its swaps: at most maxTries·(1 + maxFlips) orders,
+/// plus, for the constrained randomized search learning from failures, the free learned flips
+/// (at most n per try, see PrioritySearchOptions::learn_from_failures).
 /// The constrained randomized search is never given fewer orders than the randomized one: when
 /// its swaps within R2 end early (fewer than two robots in R2), the rest of the budget goes to
 /// Table 1 over every robot from the constrained order (a deviation from section 4.2, whose
