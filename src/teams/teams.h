@@ -204,8 +204,10 @@ struct PrioritySearchOptions {
   /// finds (e.g. kept from an earlier run of the same team). Members must be in range.
   std::optional<std::vector<PriorityConstraint>> constraints;
   /// The constrained randomized search's flips learn from failures: the member that failed moves
-  /// before the member that blocked it (TeamSolution::blocked_by), where that keeps R1 and the
-  /// constraints learned before; else a random swap as in Table 1. A learned flip whose order
+  /// before the member that blocked it (TeamSolution::blocked_by), where that keeps the
+  /// constraints learned before (it may reorder R1: a deviation from section 4.2, see
+  /// priority_search.cpp); else the failed member swaps with a random member before it, or, with
+  /// no failure named, a random swap within R2 as in Table 1. A learned flip whose order
   /// solves more members than the one before it is free (no flip of maxFlips, not counted in the
   /// budget; at most n per try), and every try's first order keeps the constraints learned so
   /// far. Off: Table 1's random swaps and budget.
