@@ -135,6 +135,58 @@ TEST(Teams, AGoalARobotOfHigherPriorityPassesLaterIsRefusedWithoutASearch) {
   EXPECT_EQ(b.statistics.iterations, 0);
 }
 
+// Fails if a start that a robot planned earlier drives through before the start time is not
+// refused at once (start_blocked_before_start, team_plan.cpp): b rests at the crossing's centre
+// until its start time 7 s, a (planned first, from 0 s to 10 s) crosses the centre at about 5 s.
+// b's plan begins at 7 s and cannot see it; no plan of b can repair it. The failed order must
+// also name a as the member that blocked b (TeamSolution::blocked_by).
+TEST(Teams, AStartARobotOfHigherPriorityPassesEarlierIsRefusedWithoutASearch) {
+  Scene scene = load_scene(source_path("scenes/teams/crossing.xml"));
+  scene.tasks[1].q_start = Eigen::Vector2d(0, 0);
+  scene.tasks[1].t_start = 7;
+  scene.tasks[1].t_goal = 12;
+  PlanCache cache;
+  const TeamSolution team = plan_team(whole_team(scene), {0, 1}, quick(scene, TeamRule::Seed001), cache);
+  EXPECT_FALSE(team.solved());
+  ASSERT_TRUE(team.plans[1].solution);
+  const PlanResult& b = team.plans[1].solution->plan;
+  EXPECT_EQ(b.status, PlanStatus::InvalidStart);
+  EXPECT_NE(b.message.find("before the start time"), std::string::npos) << b.message;
+  EXPECT_NE(b.message.find("a.disk"), std::string::npos) << b.message;
+  EXPECT_NE(b.message.find("t = "), std::string::npos) << b.message;
+  EXPECT_EQ(b.statistics.iterations, 0);
+  EXPECT_EQ(team.failed_member, 1);
+  EXPECT_EQ(team.blocked_by, 0);
+  EXPECT_LT(team.blocked_at, 7);
+}
+
+// Fails if a member seed 001's A* finds no way for is still searched by the base-point planner
+// (TeamOptions::refuse_without_space_time_path): in Fig. 1's wrong order r3 sits in the hallway
+// r1 must pass; among r3's body the space-time A* exhausts its grid, so r1 is not solved without
+// a search (0 iterations), and with the rule off the planner searches (and fails too).
+TEST(Teams, AMemberTheSpaceTimeSearchFindsNoWayForIsNotSearched) {
+  const Scene scene = load_scene(source_path("scenes/teams/dead-end.xml"));
+  TeamOptions options = quick(scene, TeamRule::Seed001, 1);
+  options.initial = InitialTrajectory::SpaceTimePath;
+  PlanCache cache;
+  const TeamSolution refused = plan_team(whole_team(scene), {0, 1}, options, cache);
+  ASSERT_TRUE(refused.plans[1].solution);
+  const Solution& r1 = *refused.plans[1].solution;
+  EXPECT_FALSE(r1.solved());
+  EXPECT_EQ(r1.plan.statistics.iterations, 0);
+  EXPECT_EQ(r1.space_time_path.outcome, SpaceTimeOutcome::Exhausted);
+  EXPECT_NE(r1.plan.message.find("configuration time-space"), std::string::npos) << r1.plan.message;
+  EXPECT_EQ(refused.blocked_by, 0);  // r3 in the way of r1's static path
+  options.refuse_without_space_time_path = false;
+  PlanCache again;
+  const TeamSolution searched = plan_team(whole_team(scene), {0, 1}, options, again);
+  EXPECT_FALSE(searched.solved());
+  EXPECT_GT(searched.plans[1].solution->plan.statistics.iterations, 0);
+  // In the right order the A* finds r1's way and the team is solved.
+  options.refuse_without_space_time_path = true;
+  EXPECT_TRUE(plan_team(whole_team(scene), {1, 0}, options, again).solved());
+}
+
 // Fails if the same order planned again is planned anew instead of taken from the cache.
 TEST(Teams, APlanNeededAgainIsReused) {
   const Scene scene = load_scene(source_path("scenes/teams/crossing.xml"));
@@ -197,12 +249,9 @@ TEST(Teams, TheConstrainedSearchGoesOnWhenItsConstraintsMissTheConflict) {
   EXPECT_THROW(search_priorities(whole_team(scene), search, options, cache), InputError);
 }
 
-// Fails if the constrained search keeps drawing orders of R2 once it has tried them all: a third
-// robot r9, outside the hallway and in nobody's way, is put on a cycle with r1 by the given
-// constraints, so R1 = {r3} (Fig. 1's robot that must not go first) and R2 = {r1, r9} has two
-// orders, both failing; Table 1 within R2 would repeat them for the whole budget of 12, the
-// fallback must reach an order with r1 before r3.
-TEST(Teams, TheConstrainedSearchGoesOnOnceItHasTriedEveryOrderOfR2) {
+namespace {
+/// Fig. 1's dead end with a third robot r9 outside the hallway, in nobody's way.
+Scene dead_end_with_r9() {
   Scene scene = load_scene(source_path("scenes/teams/dead-end.xml"));
   RobotModel r9 = scene.robots[1];
   r9.name = "r9";
@@ -214,6 +263,17 @@ TEST(Teams, TheConstrainedSearchGoesOnOnceItHasTriedEveryOrderOfR2) {
   t.q_start = Eigen::Vector2d(2.5, -2.5);
   t.q_goal = Eigen::Vector2d(1.5, -2.5);
   scene.tasks.push_back(t);
+  return scene;
+}
+}  // namespace
+
+// Fails if the constrained search keeps drawing orders of R2 once it has tried them all: a third
+// robot r9, outside the hallway and in nobody's way, is put on a cycle with r1 by the given
+// constraints, so R1 = {r3} (Fig. 1's robot that must not go first) and R2 = {r1, r9} has two
+// orders, both failing; Table 1 within R2 would repeat them for the whole budget of 12, the
+// fallback must reach an order with r1 before r3.
+TEST(Teams, TheConstrainedSearchGoesOnOnceItHasTriedEveryOrderOfR2) {
+  const Scene scene = dead_end_with_r9();
   const TeamProblem team{&scene, {0, 1, 2}};
   const TeamOptions options = quick(scene, TeamRule::Seed001, 1);
   PlanCache cache;
@@ -228,6 +288,41 @@ TEST(Teams, TheConstrainedSearchGoesOnOnceItHasTriedEveryOrderOfR2) {
   const auto& order = r.best.order;
   EXPECT_LT(std::find(order.begin(), order.end(), 1) - order.begin(), std::find(order.begin(), order.end(), 0) - order.begin());
   EXPECT_LE(r.iterations, search.max_tries * (1 + search.max_flips));
+}
+
+// Fails if the constrained search does not learn from a failure (Search::directed_flip): given no
+// constraints, R1 holds the three robots in member order, r3 first (Fig. 1's unsolvable order);
+// r1's plan fails where r3's body blocks it, so the failed order must name r3 as the blocker, and
+// the first flip must move r1 before r3 (within R1: learned constraints override R1's order),
+// which solves the team in the second order. Without learning, R2 is empty and the fallback's
+// random swaps of two of the three robots miss it one time in three (r3 and r9 swapped), for
+// some of the seeds below.
+TEST(Teams, TheConstrainedSearchMovesAFailedRobotBeforeTheRobotThatBlockedIt) {
+  const Scene scene = dead_end_with_r9();
+  const TeamProblem team{&scene, {0, 1, 2}};
+  const TeamOptions options = quick(scene, TeamRule::Seed001, 1);
+  PlanCache cache;
+  const TeamSolution wrong = plan_team(team, {0, 1, 2}, options, cache);
+  EXPECT_FALSE(wrong.solved());
+  EXPECT_EQ(wrong.failed_member, 1);
+  EXPECT_EQ(wrong.blocked_by, 0);
+  PrioritySearchOptions search;
+  search.strategy = PrioritySearch::ConstrainedRandomized;
+  search.constraints = std::vector<PriorityConstraint>{};
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    search.seed = seed;
+    const PrioritySearchResult r = search_priorities(team, search, options, cache);
+    ASSERT_TRUE(r.found) << "seed " << seed;
+    EXPECT_EQ(r.best.order, (std::vector<int>{1, 0, 2})) << "seed " << seed;
+    EXPECT_EQ(r.iterations, 2) << "seed " << seed;
+  }
+  search.learn_from_failures = false;  // Table 1's random swaps: more orders for some seed
+  int most = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    search.seed = seed;
+    most = std::max(most, search_priorities(team, search, options, cache).iterations);
+  }
+  EXPECT_GT(most, 3);
 }
 
 // Fails if the static-path warm start (initial_path.h) runs through a wall, misses the task's

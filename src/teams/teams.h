@@ -58,6 +58,12 @@ struct TeamOptions {
   /// free while the robots planned before it still move). Its precision, time limit, termination
   /// and sample step are solve's. The scene's planner must be Dkp too (verify reads it there).
   DkpParameters dkp = dkp_parameters(DkpMode::Optimal);
+  /// With initial = SpaceTimePath: a member for which seed 001's A* in the configuration
+  /// time-space searched its whole grid among the robots planned before it and found no way is
+  /// not solved in that order, without a base-point search (seed 001's verdict, section 2.2; a
+  /// heuristic of the grid and its margin, not a proof: the order search moves on). Off: the
+  /// base-point planner searches from the static path.
+  bool refuse_without_space_time_path = true;
 };
 
 /// One robot's plan within an order.
@@ -108,6 +114,12 @@ struct TeamSolution {
   std::vector<MemberPlan> plans;   ///< per member
   TeamVerification verification;   ///< run only when every member is solved
   bool all_planned_solved = false; ///< every member planned and solved
+  /// The member not solved (−1: none), and the member planned before it whose body blocked it
+  /// (−1: not known), first at `blocked_at` [s]: the start or goal rest's first collision for a
+  /// refused start or goal, else the first sample of its best trajectory within p of a moving body
+  /// (a heuristic the constrained search learns from, not a proof).
+  int failed_member = -1, blocked_by = -1;
+  double blocked_at = 0;
   bool solved() const { return all_planned_solved && verification.ok; }
 };
 
@@ -191,6 +203,15 @@ struct PrioritySearchOptions {
   /// For the constrained strategies: these constraints instead of those priority_constraints
   /// finds (e.g. kept from an earlier run of the same team). Members must be in range.
   std::optional<std::vector<PriorityConstraint>> constraints;
+  /// The constrained randomized search's flips learn from failures: the member that failed moves
+  /// before the member that blocked it (TeamSolution::blocked_by), where that keeps the
+  /// constraints learned before (it may reorder R1: a deviation from section 4.2, see
+  /// priority_search.cpp); else the failed member swaps with a random member before it, or, with
+  /// no failure named, a random swap within R2 as in Table 1. A learned flip whose order
+  /// solves more members than the one before it is free (no flip of maxFlips, not counted in the
+  /// budget; at most n per try), and every try's first order keeps the constraints learned so
+  /// far. Off: Table 1's random swaps and budget.
+  bool learn_from_failures = true;
 };
 
 struct PrioritySearchResult {
@@ -202,7 +223,9 @@ struct PrioritySearchResult {
 };
 
 /// Searches for a solvable priority scheme (seed 001, Table 1; section 4.2's strategies). Each
-/// try's first order is planned too, before its swaps: at most maxTries·(1 + maxFlips) orders.
+/// try's first order is planned too, before its swaps: at most maxTries·(1 + maxFlips) orders,
+/// plus, for the constrained randomized search learning from failures, the free learned flips
+/// (at most n per try, see PrioritySearchOptions::learn_from_failures).
 /// The constrained randomized search is never given fewer orders than the randomized one: when
 /// its swaps within R2 end early (fewer than two robots in R2), the rest of the budget goes to
 /// Table 1 over every robot from the constrained order (a deviation from section 4.2, whose
