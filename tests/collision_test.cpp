@@ -9,6 +9,7 @@
 #include <random>
 
 #include "collision/collision.h"
+#include "io/io.h"
 #include "collision/detail/bvh.h"
 #include "collision/detail/triangle.h"
 #include "model/build.h"
@@ -959,6 +960,38 @@ TEST(CollisionExclusions, AnExclusionOutsideTheSceneIsAnInputError) {
   scene.robots.push_back(robot);
   scene.obstacles.push_back(obstacle("table", {box({1, 1, 0.1})}, translation(0, 0, -0.14)));
   EXPECT_THROW(make_collision_world(scene, 0), InputError);
+}
+
+}  // namespace
+}  // namespace tvplan
+
+namespace tvplan {
+namespace {
+
+// place_bodies' pose cache (CollisionData::pose_slot_t) is direct-mapped: a new time overwrites
+// its slot. Fails if a placement ever returns poses other than the motions give at its time:
+// 200,000 placements at 150,000 distinct times of the sliding door (more than the cache's
+// slots, so slots are overwritten), every 7th revisiting a time placed long before.
+TEST(Collision, PlacedObstaclesAreThoseOfTheirMotionsWhateverTheCacheHolds) {
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/sliding-door.xml");
+  const CollisionWorld world = make_collision_world(scene, 0);
+  CollisionData data = make_collision_data(world);
+  const std::vector<Pose> X_WL(world.links.size(), Pose::Identity());
+  std::mt19937_64 rng(7);
+  std::vector<double> times;
+  for (int k = 0; k < 150000; ++k) times.push_back(20.0 * k / 150000.0);
+  int checked = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const double t = k % 7 == 0 ? times[rng() % times.size()] : times[static_cast<size_t>(k) % times.size()];
+    place_bodies(world, data, X_WL, t);
+    for (size_t o = 0; o < world.obstacles.size(); ++o) {
+      const Pose expected = world.obstacles[o].motion->pose(t);
+      ASSERT_TRUE(data.X_WO[o].matrix() == expected.matrix()) << "obstacle " << o << " at t = " << t;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
+  EXPECT_LT(data.pose_slot_t.size(), times.size());  // the cache is smaller than the times placed
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -269,17 +270,29 @@ void place_bodies(const CollisionWorld& world, CollisionData& data, const std::v
                      std::to_string(world.links.size()) + " links");
   data.t = t;
   data.X_WL = X_WL;
-  // The obstacles' poses at t: from the cache when t was placed before (a section's bisection
-  // visits the same times whenever a move leaves its span as it was), else from their motions.
-  const auto known = data.obstacle_poses.find(t);
-  if (known != data.obstacle_poses.end()) {
-    data.X_WO = known->second;
-  } else {
-    for (size_t o = 0; o < world.obstacles.size(); ++o) data.X_WO[o] = world.obstacles[o].motion->pose(t);
-    if (data.obstacle_poses.size() >= CollisionData::kObstaclePoseCache) data.obstacle_poses.clear();
-    data.obstacle_poses.emplace(t, data.X_WO);
-  }
+  const size_t n = world.obstacles.size();
   data.fcl_objects_placed = false;  // FCL's objects are placed when an FCL query needs them
+  if (n == 0) return;
+  // The obstacles' poses at t: from the cache when t was placed before, else from their motions.
+  if (data.pose_slot_t.empty()) {
+    size_t slots = 1;
+    while (2 * slots <= CollisionData::kObstaclePoseSlots &&
+           2 * slots * n * sizeof(Pose) <= CollisionData::kObstaclePoseCacheBytes)
+      slots *= 2;
+    data.pose_slot_t.assign(slots, std::numeric_limits<double>::quiet_NaN());
+    data.pose_slots.resize(slots * n);
+  }
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &t, sizeof bits);
+  const size_t slot = static_cast<size_t>((bits * 0x9E3779B97F4A7C15ull) >> 32) & (data.pose_slot_t.size() - 1);
+  const auto block = data.pose_slots.begin() + static_cast<std::ptrdiff_t>(slot * n);
+  if (data.pose_slot_t[slot] == t) {
+    std::copy(block, block + static_cast<std::ptrdiff_t>(n), data.X_WO.begin());
+    return;
+  }
+  for (size_t o = 0; o < n; ++o) data.X_WO[o] = world.obstacles[o].motion->pose(t);
+  std::copy(data.X_WO.begin(), data.X_WO.end(), block);
+  data.pose_slot_t[slot] = t;
 }
 
 namespace {

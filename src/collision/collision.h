@@ -230,10 +230,17 @@ struct CollisionData {
   /// Whether link_objects and obstacle_objects stand at X_WL and X_WO (place_bodies leaves that
   /// to the queries that use FCL: the safety-distance tests and the rating read the poses).
   bool fcl_objects_placed = false;
-  /// The obstacles' poses by time, as place_bodies evaluated them (at most kObstaclePoseCache
-  /// times, then cleared).
-  std::unordered_map<double, std::vector<Pose>> obstacle_poses;
-  static constexpr size_t kObstaclePoseCache = size_t{1} << 16;
+  /// The obstacles' poses by time, as place_bodies evaluated them: a direct-mapped cache (a
+  /// time's slot from its bits; a new time overwrites the slot's), every slot's poses in one
+  /// block, so that placing allocates nothing once the block is made. A section's bisection
+  /// visits the same times whenever a move leaves its span as it was. A hit returns exactly
+  /// what the motion gives at that time, so the cache changes no answer, only the work.
+  /// Sized by the first placement: kObstaclePoseCacheBytes of poses, at most
+  /// kObstaclePoseSlots slots (a power of two).
+  std::vector<double> pose_slot_t;       ///< the time held by each slot (NaN: none)
+  std::vector<Pose> pose_slots;          ///< slot k's poses at [k·n, (k+1)·n), n obstacles
+  static constexpr size_t kObstaclePoseSlots = size_t{1} << 16;
+  static constexpr size_t kObstaclePoseCacheBytes = size_t{16} << 20;
 };
 CollisionData make_collision_data(const CollisionWorld& world);
 
