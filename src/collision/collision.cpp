@@ -274,13 +274,14 @@ void place_bodies(const CollisionWorld& world, CollisionData& data, const std::v
   data.fcl_objects_placed = false;  // FCL's objects are placed when an FCL query needs them
   if (n == 0) return;
   // The obstacles' poses at t: from the cache when t was placed before, else from their motions.
-  if (data.pose_slot_t.empty()) {
-    size_t slots = 1;
-    while (2 * slots <= CollisionData::kObstaclePoseSlots &&
-           2 * slots * n * sizeof(Pose) <= CollisionData::kObstaclePoseCacheBytes)
-      slots *= 2;
-    data.pose_slot_t.assign(slots, std::numeric_limits<double>::quiet_NaN());
-    data.pose_slots.resize(slots * n);
+  const size_t slots = data.pose_slot_t.size();
+  const bool may_grow = 2 * slots <= CollisionData::kObstaclePoseSlots &&
+                        2 * slots * n * sizeof(Pose) <= CollisionData::kObstaclePoseCacheBytes;
+  if (slots == 0 || (may_grow && ++data.pose_placements > 4 * static_cast<long long>(slots))) {
+    const size_t grown = slots == 0 ? CollisionData::kObstaclePoseFirstSlots : 2 * slots;
+    data.pose_slot_t.assign(grown, std::numeric_limits<double>::quiet_NaN());
+    data.pose_slots.resize(grown * n);
+    data.pose_placements = 0;
   }
   std::uint64_t bits = 0;
   std::memcpy(&bits, &t, sizeof bits);

@@ -235,12 +235,15 @@ struct CollisionData {
   /// block, so that placing allocates nothing once the block is made. A section's bisection
   /// visits the same times whenever a move leaves its span as it was. A hit returns exactly
   /// what the motion gives at that time, so the cache changes no answer, only the work.
-  /// Sized by the first placement: kObstaclePoseCacheBytes of poses, at most
-  /// kObstaclePoseSlots slots (a power of two).
+  /// It starts with kObstaclePoseFirstSlots slots and doubles (emptied) after four placements
+  /// per slot, up to kObstaclePoseCacheBytes of poses and kObstaclePoseSlots slots: a short
+  /// run touches little memory (fresh pages are dear here), a long one gets the whole cache.
   std::vector<double> pose_slot_t;       ///< the time held by each slot (NaN: none)
   std::vector<Pose> pose_slots;          ///< slot k's poses at [k·n, (k+1)·n), n obstacles
+  long long pose_placements = 0;         ///< placements since the cache was last sized
+  static constexpr size_t kObstaclePoseFirstSlots = 64;
   static constexpr size_t kObstaclePoseSlots = size_t{1} << 16;
-  static constexpr size_t kObstaclePoseCacheBytes = size_t{16} << 20;
+  static constexpr size_t kObstaclePoseCacheBytes = size_t{1} << 20;
 };
 CollisionData make_collision_data(const CollisionWorld& world);
 
