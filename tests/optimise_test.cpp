@@ -143,6 +143,7 @@ TEST(Optimise, ADeferredReCheckIsFinishedToTheSameVerdict) {
   EXPECT_TRUE(deferred.verification_pending);
   EXPECT_FALSE(deferred.verified);
   EXPECT_FALSE(deferred.solved());
+  EXPECT_EQ(status_text(deferred), "solved (re-check pending)");
   ASSERT_EQ(deferred.samples.t, checked.samples.t);
   verify_solution(problem, so, TerminationCondition::never(), deferred);
   EXPECT_FALSE(deferred.verification_pending);

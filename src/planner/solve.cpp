@@ -168,6 +168,7 @@ std::string status_text(const Solution& solution) {
   if (solution.solved()) return "solved";
   if (solution.doomed.proof.proven) return "infeasible: " + solution.doomed.message;
   if (solution.verification_skipped) return "time limit (not verified)";
+  if (solution.verification_pending) return "solved (re-check pending)";
   if (solution.plan.status == PlanStatus::Solved) return "unsolved (verification failed)";
   return to_string(solution.plan.status);
 }

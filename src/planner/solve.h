@@ -107,7 +107,8 @@ void verify_solution(const PlanningProblem& problem, const SolveOptions& options
                      Solution& solution);
 
 /// One word for a solution: "solved", "unsolved (verification failed)", "time limit (not
-/// verified)", "infeasible: the start is doomed (…)" (Solution::doomed), or the search's status.
+/// verified)", "solved (re-check pending)" (SolveOptions::defer_verification), "infeasible: the
+/// start is doomed (…)" (Solution::doomed), or the search's status.
 std::string status_text(const Solution& solution);
 
 }  // namespace tvplan
