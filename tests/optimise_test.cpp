@@ -13,6 +13,14 @@
 namespace tvplan {
 namespace {
 
+/// The demo's own parameters, sampled every 0.02 s (the tests' re-checks stay short).
+SolveOptions demo_options(const Scene& scene) {
+  SolveOptions so;
+  so.parameters = scene.parameters;
+  so.sample_dt = 0.02;
+  return so;
+}
+
 TEST(Optimise, ParsesCriteriaWithWeights) {
   const std::vector<WeightedCriterion> c = parse_criteria("energy:2,length,even-load:0.5");
   ASSERT_EQ(c.size(), 3u);
@@ -34,9 +42,7 @@ TEST(Optimise, ParsesCriteriaWithWeights) {
 // or if none was ever refused (then the test would prove nothing).
 TEST(Optimise, NeverAcceptsAnInfeasibleTrajectory) {
   const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/demo.xml");
-  SolveOptions so;
-  so.parameters = scene.parameters;
-  so.sample_dt = 0.02;
+  SolveOptions so = demo_options(scene);
   const PlanningProblem problem{&scene, 0, {}};
   const Solution feasible = solve(problem, so);
   ASSERT_TRUE(feasible.solved());
@@ -132,9 +138,7 @@ TEST_F(OptimiseIndustrial, HeldCornerPathsKeepTheGripperDownAndSaveAFifth) {
 // Fails if the deferred plan counts as solved before its re-check, or if finishing it differs.
 TEST(Optimise, ADeferredReCheckIsFinishedToTheSameVerdict) {
   const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/demo.xml");
-  SolveOptions so;
-  so.parameters = scene.parameters;
-  so.sample_dt = 0.02;
+  SolveOptions so = demo_options(scene);
   const PlanningProblem problem{&scene, 0, {}};
   const Solution checked = solve(problem, so);
   ASSERT_TRUE(checked.solved());

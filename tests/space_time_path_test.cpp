@@ -17,6 +17,16 @@ using namespace tvplan;
 
 namespace {
 
+/// The warm start's base points begin at the task's start, end at its goal at the goal time and
+/// keep the planner's least time distance δ between base points.
+void expect_keeps_task(const BasePointTrajectory& bp, const Task& task, double time_distance) {
+  ASSERT_FALSE(bp.points.empty());
+  EXPECT_EQ(bp.points.front().q, task.q_start);
+  EXPECT_EQ(bp.points.back().q, task.q_goal);
+  EXPECT_EQ(bp.points.back().t, task.t_goal);
+  for (size_t k = 1; k < bp.points.size(); ++k) EXPECT_GE(bp.points[k].t - bp.points[k - 1].t, time_distance);
+}
+
 /// A disk robot (radius 0.3 m, 1 m/s, 1 m/s² per axis) in a corridor along x, 1 m wide (walls'
 /// faces at y = ±0.5), from (−2, 0) to (2, 0) in 20 s. A niche opens south at x = 0 (from
 /// x = −0.6 to 0.6, 1.2 m deep). A disk of radius 0.3 m comes the other way along the corridor
@@ -69,12 +79,8 @@ TEST(SpaceTimePath, WaitsForTheMovingDiskAndItsStatesAreFree) {
   EXPECT_GT(stats.expansions, 0);
   EXPECT_GT(stats.waits, 0);
   EXPECT_LE(stats.expansions, 200000);
-  EXPECT_EQ(bp.points.front().q, task.q_start);
+  expect_keeps_task(bp, task, scene.parameters.time_distance);
   EXPECT_EQ(bp.points.front().t, task.t_start);
-  EXPECT_EQ(bp.points.back().q, task.q_goal);
-  EXPECT_EQ(bp.points.back().t, task.t_goal);
-  for (size_t k = 1; k < bp.points.size(); ++k)
-    EXPECT_GE(bp.points[k].t - bp.points[k - 1].t, scene.parameters.time_distance);
   // Linear between base points (the search's own pieces): every 0.05 s free of the walls and of
   // the disk at that time, and in the niche while the disk passes it (around 8 s).
   const CollisionWorld world = make_collision_world(scene, 0);
@@ -193,11 +199,7 @@ TEST(SpaceTimePath, ATorqueLimitedArmLeavesTheStartAtTheSpeedItsTorqueAllows) {
   const BasePointTrajectory bp = space_time_path_initial(scene, 0, scene.parameters, {}, &stats);
   ASSERT_GE(bp.points.size(), 3u) << stats.expansions << " expansions, step " << stats.time_step << " s";
   EXPECT_LT(stats.time_step, 0.05);
-  EXPECT_EQ(bp.points.front().q, task.q_start);
-  EXPECT_EQ(bp.points.back().q, task.q_goal);
-  EXPECT_EQ(bp.points.back().t, task.t_goal);
-  for (size_t k = 1; k < bp.points.size(); ++k)
-    EXPECT_GE(bp.points[k].t - bp.points[k - 1].t, scene.parameters.time_distance);
+  expect_keeps_task(bp, task, scene.parameters.time_distance);
   // The states of the path are free of the cube at their times (linear between base points,
   // tested every 0.02 s with the collision test of the rating, safety distance 0).
   const CollisionWorld world = make_collision_world(scene, 0);
