@@ -139,172 +139,220 @@ bool images_of(const OneStep& o, int X, double vlo, double vhi, long long half_r
   return true;
 }
 
+/// The set at one step (file comment, "The set"): per live q-cell its indices X and its velocity
+/// box, N values each in lo and hi, and the cells by key.
+struct PhaseCells {
+  std::vector<std::vector<int>> X;
+  std::vector<double> lo, hi;
+  std::unordered_map<unsigned long long, size_t> where;
+  void clear() { X.clear(), lo.clear(), hi.clear(), where.clear(); }
+};
+
+/// The fixed description of one run: the robot, the grid and the limits (per-query data of
+/// phase_reach_rest, built once by make_phase_grid).
+struct PhaseGrid {
+  const Scene* scene = nullptr;
+  int robot_index = -1;
+  const RobotModel* robot = nullptr;
+  Eigen::VectorXd q;  // the rest configuration, the corner of cell 0
+  size_t N = 0;
+  int bits = 0;                 // a cell's key: its indices X_d + 2^(bits−1) packed into 63 bits
+  long long half_range = 0;
+  double h = 0, dt = 0, eps_q = 0, eps_v = 0;
+  Eigen::VectorXd declared;     // the declared acceleration limits (∞ where torque decides)
+  bool torque = false;          // some dimension has no acceleration limit
+  std::vector<double> vlimit;   // the speed limits
+  blocked::LinkBoxes boxes;     // the link boxes and their edges (with_edges)
+
+  unsigned long long key_of(const std::vector<int>& X) const {
+    unsigned long long key = 0;
+    for (size_t d = 0; d < N; ++d) key = (key << bits) | static_cast<unsigned long long>(X[d] + half_range);
+    return key;
+  }
+  void centre(const std::vector<int>& X, Eigen::VectorXd& qc) const {
+    for (size_t d = 0; d < N; ++d) qc[static_cast<Eigen::Index>(d)] = q[static_cast<Eigen::Index>(d)] + (X[d] + 0.5) * h;
+  }
+};
+
+/// The grid of a run, or in why_not why the method does not apply to this robot.
+PhaseGrid make_phase_grid(const Scene& scene, int robot_index, const Eigen::VectorXd& q, const PhaseReachOptions& options,
+                          std::string& why_not) {
+  PhaseGrid g;
+  g.scene = &scene, g.robot_index = robot_index, g.q = q;
+  const RobotModel& robot = scene.robots[static_cast<size_t>(robot_index)];
+  g.robot = &robot;
+  const int n = robot.num_dofs();
+  g.N = static_cast<size_t>(n);
+  g.h = options.cell_width, g.dt = options.dt;
+  if (robot.planar_base) {  // its dimensions need not be joints the link margins account for
+    why_not = "a planar base";
+    return g;
+  }
+  g.bits = n > 0 ? 63 / n : 0;
+  if (g.bits < 8) {
+    why_not = "more than 7 dimensions";
+    return g;
+  }
+  g.half_range = 1LL << (g.bits - 1);
+  g.declared.resize(n);
+  for (int d = 0; d < n; ++d) {
+    g.declared[d] = robot.dofs[g.N > 0 ? static_cast<size_t>(d) : 0].max_acceleration;
+    g.torque = g.torque || !std::isfinite(g.declared[d]);
+  }
+  if (g.torque) {
+    const AccelerationBound b = torque_acceleration_bound(scene, robot_index, q, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n));
+    if (!b.why_not.empty()) {
+      why_not = "a dimension has no acceleration limit and there is no torque bound (" + b.why_not + ")";
+      return g;
+    }
+  }
+  g.boxes = with_edges(robot, 0.5 * g.h);
+  if (g.boxes.boxes.empty()) {
+    why_not = "the robot has no box shapes";
+    return g;
+  }
+  g.vlimit.resize(g.N);
+  for (size_t d = 0; d < g.N; ++d) g.vlimit[d] = robot.dofs[d].max_velocity;
+  g.eps_q = 1e-9 * g.h, g.eps_v = 1e-9 * g.h / g.dt;
+  return g;
+}
+
+/// The step (file comment, "Step"): every live cell's images into `next`, merged by their hull.
+/// False, with out.stopped set, where the step cannot be made within the bounds.
+bool step_images(const PhaseGrid& g, const PhaseCells& live, const PhaseReachOptions& options,
+                 std::unordered_map<unsigned long long, TorqueAccelerationModel>& models, PhaseCells& next,
+                 PhaseReachProof& out) {
+  const size_t N = g.N;
+  std::vector<std::vector<Image>> images(N);
+  std::vector<size_t> pick(N);
+  std::vector<int> target(N);
+  Eigen::VectorXd qc(static_cast<Eigen::Index>(N)), a(static_cast<Eigen::Index>(N));
+  for (size_t i = 0; i < live.X.size(); ++i) {
+    const std::vector<int>& X = live.X[i];
+    const TorqueAccelerationModel* model = nullptr;
+    if (g.torque) {  // the centre's model, once per q-cell (it depends on q alone)
+      auto [it, fresh] = models.try_emplace(g.key_of(X));
+      if (fresh) {
+        g.centre(X, qc);
+        it->second = torque_acceleration_model(*g.scene, g.robot_index, qc);
+      }
+      model = &it->second;
+    }
+    if (!cell_acceleration(model, g.h, &live.lo[i * N], &live.hi[i * N], g.declared, g.dt, a)) {
+      out.stopped = "no acceleration bound for a cell";
+      return false;
+    }
+    out.acceleration = out.acceleration.cwiseMax(a);
+    bool empty = false;
+    for (size_t d = 0; d < N && !empty; ++d) {
+      const OneStep one{g.h, g.dt, a[static_cast<Eigen::Index>(d)], g.vlimit[d], g.eps_q, g.eps_v};
+      if (!images_of(one, X[d], live.lo[i * N + d], live.hi[i * N + d], g.half_range, images[d])) {
+        out.stopped = "left the grid";
+        return false;
+      }
+      empty = images[d].empty();
+    }
+    if (empty) continue;
+    // The product of the per-dimension lists (an odometer over pick).
+    std::fill(pick.begin(), pick.end(), 0);
+    for (;;) {
+      for (size_t d = 0; d < N; ++d) target[d] = images[d][pick[d]].cell;
+      const auto [it, fresh] = next.where.try_emplace(g.key_of(target), next.X.size());
+      if (fresh) {
+        next.X.push_back(target);
+        for (size_t d = 0; d < N; ++d) next.lo.push_back(images[d][pick[d]].v_lo), next.hi.push_back(images[d][pick[d]].v_hi);
+      } else {
+        const size_t t = it->second;
+        for (size_t d = 0; d < N; ++d) {
+          next.lo[t * N + d] = std::min(next.lo[t * N + d], images[d][pick[d]].v_lo);
+          next.hi[t * N + d] = std::max(next.hi[t * N + d], images[d][pick[d]].v_hi);
+        }
+      }
+      if (++out.cell_updates > options.max_cell_updates) {
+        out.stopped = "work limit";
+        return false;
+      }
+      size_t d = 0;
+      while (d < N && ++pick[d] == images[d].size()) pick[d++] = 0;
+      if (d == N) break;
+    }
+  }
+  if (static_cast<long long>(next.X.size()) > options.max_cells) {
+    out.stopped = "cell limit";
+    return false;
+  }
+  return true;
+}
+
+/// Removal (file comment): the cells of `next` not blocked at time t become `live`; `reach` gets
+/// per dimension the largest |q − q_rest| of a kept cell.
+void remove_blocked(const PhaseGrid& g, double t, const PhaseCells& next, KinematicsData& kin, PhaseCells& live,
+                    Eigen::VectorXd& reach, PhaseReachProof& out) {
+  const size_t N = g.N;
+  std::vector<std::pair<int, blocked::PlacedBox>> obstacles;
+  blocked::obstacle_boxes_at(*g.scene, t, obstacles);
+  std::vector<std::array<blocked::Segment, 3>> segments;
+  Eigen::VectorXd qc(static_cast<Eigen::Index>(N));
+  live.clear();
+  reach = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(N));
+  for (size_t i = 0; i < next.X.size(); ++i) {
+    g.centre(next.X[i], qc);
+    forward_kinematics(*g.robot, qc, kin);
+    segments.clear();
+    blocked::box_segments(kin, g.boxes, segments);
+    if (const auto pair = blocked::blocking_pair(*g.robot, g.boxes, segments.data(), obstacles)) {
+      ++out.cells_blocked;
+      out.link = pair->link, out.obstacle = pair->obstacle;
+      continue;
+    }
+    live.X.push_back(next.X[i]);
+    live.lo.insert(live.lo.end(), next.lo.begin() + static_cast<std::ptrdiff_t>(i * N),
+                   next.lo.begin() + static_cast<std::ptrdiff_t>((i + 1) * N));
+    live.hi.insert(live.hi.end(), next.hi.begin() + static_cast<std::ptrdiff_t>(i * N),
+                   next.hi.begin() + static_cast<std::ptrdiff_t>((i + 1) * N));
+    for (size_t d = 0; d < N; ++d)
+      reach[static_cast<Eigen::Index>(d)] =
+          std::max({reach[static_cast<Eigen::Index>(d)], std::abs(next.X[i][d] * g.h), std::abs((next.X[i][d] + 1) * g.h)});
+  }
+}
+
 }  // namespace
 
 PhaseReachProof phase_reach_rest(const Scene& scene, int robot_index, const Eigen::VectorXd& q, double t_rest, double t_other,
                                  RestEnd end, const PhaseReachOptions& options) {
   PhaseReachProof out;
   out.robot = robot_index;
-  const RobotModel& robot = scene.robots[static_cast<size_t>(robot_index)];
-  const int n = robot.num_dofs();
-  const size_t N = static_cast<size_t>(n);
-  const double h = options.cell_width, dt = options.dt;
   const double T = std::min(options.horizon, std::abs(t_other - t_rest));
-  if (T < dt) {
+  if (T < options.dt) {
     out.why_not = "the task is shorter than one time step";
     return out;
   }
-  if (robot.planar_base) {  // its dimensions need not be joints the link margins account for
-    out.why_not = "a planar base";
-    return out;
-  }
-  // A cell's key: its indices X_d + 2^(bits−1) packed into 63 bits.
-  const int bits = n > 0 ? 63 / n : 0;
-  if (bits < 8) {
-    out.why_not = "more than 7 dimensions";
-    return out;
-  }
-  const long long half_range = 1LL << (bits - 1);
-  Eigen::VectorXd declared(n);
-  bool torque = false;
-  for (int d = 0; d < n; ++d) {
-    declared[d] = robot.dofs[N > 0 ? static_cast<size_t>(d) : 0].max_acceleration;
-    torque = torque || !std::isfinite(declared[d]);
-  }
-  if (torque) {
-    const AccelerationBound b = torque_acceleration_bound(scene, robot_index, q, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n));
-    if (!b.why_not.empty()) {
-      out.why_not = "a dimension has no acceleration limit and there is no torque bound (" + b.why_not + ")";
-      return out;
-    }
-  }
-  const blocked::LinkBoxes boxes = with_edges(robot, 0.5 * h);
-  if (boxes.boxes.empty()) {
-    out.why_not = "the robot has no box shapes";
-    return out;
-  }
-  struct Cells {
-    std::vector<std::vector<int>> X;
-    std::vector<double> lo, hi;  // velocity boxes, N per cell
-    std::unordered_map<unsigned long long, size_t> where;
-    void clear() { X.clear(), lo.clear(), hi.clear(), where.clear(); }
-  };
-  Cells live, next;
-  live.X.push_back(std::vector<int>(N, 0));
-  live.lo.assign(N, 0), live.hi.assign(N, 0);
-  std::vector<double> vlimit(N);
-  for (size_t d = 0; d < N; ++d) vlimit[d] = robot.dofs[d].max_velocity;
+  const PhaseGrid g = make_phase_grid(scene, robot_index, q, options, out.why_not);
+  if (!out.why_not.empty()) return out;
+  const Eigen::Index n = static_cast<Eigen::Index>(g.N);
+  PhaseCells live, next;
+  live.X.push_back(std::vector<int>(g.N, 0));
+  live.lo.assign(g.N, 0), live.hi.assign(g.N, 0);
   const double sign = end == RestEnd::Start ? 1 : -1;
-  KinematicsData kin = make_kinematics_data(robot);
-  std::vector<std::array<blocked::Segment, 3>> segments;
-  std::vector<std::pair<int, blocked::PlacedBox>> obstacles;
-  std::vector<std::vector<Image>> images(N);
-  std::vector<size_t> pick(N);
-  std::vector<int> target(N);
-  Eigen::VectorXd qc(n), a(n);
+  KinematicsData kin = make_kinematics_data(*g.robot);
   out.reach = Eigen::VectorXd::Zero(n);
   out.acceleration = Eigen::VectorXd::Zero(n);
-  const double eps_q = 1e-9 * h, eps_v = 1e-9 * h / dt;
-  auto key_of = [&](const std::vector<int>& X) {
-    unsigned long long key = 0;
-    for (size_t d = 0; d < N; ++d) key = (key << bits) | static_cast<unsigned long long>(X[d] + half_range);
-    return key;
-  };
   std::unordered_map<unsigned long long, TorqueAccelerationModel> models;
-  auto centre = [&](const std::vector<int>& X) {
-    for (size_t d = 0; d < N; ++d) qc[static_cast<Eigen::Index>(d)] = q[static_cast<Eigen::Index>(d)] + (X[d] + 0.5) * h;
-  };
+  Eigen::VectorXd reach;
   for (int k = 0;; ++k) {
-    const double t_next = static_cast<double>(k + 1) * dt;
+    const double t_next = static_cast<double>(k + 1) * g.dt;
     if (t_next > T + 1e-12) {
       out.stopped = "horizon";
       return out;
     }
     next.clear();
-    // The step (file comment): every live cell's images, merged by their hull.
-    for (size_t i = 0; i < live.X.size(); ++i) {
-      const std::vector<int>& X = live.X[i];
-      const TorqueAccelerationModel* model = nullptr;
-      if (torque) {  // the centre's model, once per q-cell (it depends on q alone)
-        auto [it, fresh] = models.try_emplace(key_of(X));
-        if (fresh) {
-          centre(X);
-          it->second = torque_acceleration_model(scene, robot_index, qc);
-        }
-        model = &it->second;
-      }
-      if (!cell_acceleration(model, h, &live.lo[i * N], &live.hi[i * N], declared, dt, a)) {
-        out.stopped = "no acceleration bound for a cell";
-        return out;
-      }
-      out.acceleration = out.acceleration.cwiseMax(a);
-      bool empty = false;
-      for (size_t d = 0; d < N && !empty; ++d) {
-        const OneStep one{h, dt, a[static_cast<Eigen::Index>(d)], vlimit[d], eps_q, eps_v};
-        if (!images_of(one, X[d], live.lo[i * N + d], live.hi[i * N + d], half_range, images[d])) {
-          out.stopped = "left the grid";
-          return out;
-        }
-        empty = images[d].empty();
-      }
-      if (empty) continue;
-      // The product of the per-dimension lists (an odometer over pick).
-      std::fill(pick.begin(), pick.end(), 0);
-      for (;;) {
-        for (size_t d = 0; d < N; ++d) target[d] = images[d][pick[d]].cell;
-        const auto [it, fresh] = next.where.try_emplace(key_of(target), next.X.size());
-        if (fresh) {
-          next.X.push_back(target);
-          for (size_t d = 0; d < N; ++d) next.lo.push_back(images[d][pick[d]].v_lo), next.hi.push_back(images[d][pick[d]].v_hi);
-        } else {
-          const size_t t = it->second;
-          for (size_t d = 0; d < N; ++d) {
-            next.lo[t * N + d] = std::min(next.lo[t * N + d], images[d][pick[d]].v_lo);
-            next.hi[t * N + d] = std::max(next.hi[t * N + d], images[d][pick[d]].v_hi);
-          }
-        }
-        if (++out.cell_updates > options.max_cell_updates) {
-          out.stopped = "work limit";
-          return out;
-        }
-        size_t d = 0;
-        while (d < N && ++pick[d] == images[d].size()) pick[d++] = 0;
-        if (d == N) break;
-      }
-    }
-    if (static_cast<long long>(next.X.size()) > options.max_cells) {
-      out.stopped = "cell limit";
-      return out;
-    }
-    // Removal (file comment): cells every configuration of which collides at t_{k+1}.
-    const double t = t_rest + sign * t_next;
-    blocked::obstacle_boxes_at(scene, t, obstacles);
-    live.clear();
-    Eigen::VectorXd reach = Eigen::VectorXd::Zero(n);
-    for (size_t i = 0; i < next.X.size(); ++i) {
-      centre(next.X[i]);
-      forward_kinematics(robot, qc, kin);
-      segments.clear();
-      blocked::box_segments(kin, boxes, segments);
-      if (const auto pair = blocked::blocking_pair(robot, boxes, segments.data(), obstacles)) {
-        ++out.cells_blocked;
-        out.link = pair->link, out.obstacle = pair->obstacle;
-        continue;
-      }
-      live.X.push_back(next.X[i]);
-      live.lo.insert(live.lo.end(), next.lo.begin() + static_cast<std::ptrdiff_t>(i * N),
-                     next.lo.begin() + static_cast<std::ptrdiff_t>((i + 1) * N));
-      live.hi.insert(live.hi.end(), next.hi.begin() + static_cast<std::ptrdiff_t>(i * N),
-                     next.hi.begin() + static_cast<std::ptrdiff_t>((i + 1) * N));
-      for (size_t d = 0; d < N; ++d)
-        reach[static_cast<Eigen::Index>(d)] =
-            std::max({reach[static_cast<Eigen::Index>(d)], std::abs(next.X[i][d] * h), std::abs((next.X[i][d] + 1) * h)});
-    }
+    if (!step_images(g, live, options, models, next, out)) return out;
+    remove_blocked(g, t_rest + sign * t_next, next, kin, live, reach, out);
     out.steps = k + 1;
     out.cells_max = std::max(out.cells_max, static_cast<long long>(live.X.size()));
     if (live.X.empty()) {
       out.proven = true;
-      out.t = t;
+      out.t = t_rest + sign * t_next;
       return out;
     }
     out.reach = reach;
