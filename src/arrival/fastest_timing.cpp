@@ -319,6 +319,29 @@ struct SearchState {
   int parent = -1;
 };
 
+/// The τ̇² to try at node `next` from τ̇² = x at the node before it (the section "On to the next
+/// node"): the largest the limits allow, the same τ̇² (cruise, τ̈ = 0), the velocity levels between
+/// and the least; at the last node only rest. Empty where the limits leave none.
+void next_speeds(const std::pair<double, double>& u_range, double x, double xf_next, bool last, int levels, double two_ds,
+                 std::vector<double>& candidates) {
+  candidates.clear();
+  const auto [ua, ub] = u_range;
+  if (ua > ub) return;
+  const double lo = std::max(0.0, x + two_ds * ua), hi = std::min(xf_next, x + two_ds * ub);
+  if (lo > hi) return;
+  if (last) {
+    if (lo == 0) candidates.push_back(0.0);  // rest at the end
+    return;
+  }
+  candidates.push_back(hi);
+  if (x > lo && x < hi) candidates.push_back(x);  // cruise: τ̈ = 0
+  for (int m = levels; m >= 0; --m) {
+    const double level = xf_next * std::pow(static_cast<double>(m) / levels, 2);
+    if (level > lo && level < hi) candidates.push_back(level);
+  }
+  if (lo < hi) candidates.push_back(lo);
+}
+
 }  // namespace
 
 FastestTiming fastest_timing(const Trajectory& path, const Scene& scene, int task_index, double t_start,
@@ -380,25 +403,10 @@ FastestTiming fastest_timing(const Trajectory& path, const Scene& scene, int tas
     }
     // At rest: wait one time step.
     if (s.x == 0 && t + h <= options.t_latest && map.free(s.node, t, t + h)) push(s.node, 0.0, t + h, index);
-    // On to the next node, with the least and the largest τ̇² the limits allow, the same τ̇², and
-    // the levels between.
-    const auto [ua, ub] = u_bounds(lim.rows[static_cast<size_t>(s.node)], s.x);
-    if (ua > ub) continue;
+    // On to the next node (next_speeds).
     const size_t next = static_cast<size_t>(s.node) + 1;
-    const double lo = std::max(0.0, s.x + two_ds * ua), hi = std::min(xf[next], s.x + two_ds * ub);
-    if (lo > hi) continue;
-    candidates.clear();
-    if (static_cast<int>(next) == n - 1) {
-      if (lo == 0) candidates.push_back(0.0);  // rest at the end
-    } else {
-      candidates.push_back(hi);
-      if (s.x > lo && s.x < hi) candidates.push_back(s.x);  // cruise: τ̈ = 0
-      for (int m = levels; m >= 0; --m) {
-        const double x = xf[next] * std::pow(static_cast<double>(m) / levels, 2);
-        if (x > lo && x < hi) candidates.push_back(x);
-      }
-      if (lo < hi) candidates.push_back(lo);
-    }
+    next_speeds(u_bounds(lim.rows[static_cast<size_t>(s.node)], s.x), s.x, xf[next], static_cast<int>(next) == n - 1, levels,
+                two_ds, candidates);
     for (const double x : candidates) {
       const double speed = std::sqrt(s.x) + std::sqrt(x);
       if (speed <= 0) continue;
