@@ -355,6 +355,46 @@ bool free_piece(SpaceTime& s, const TimedPoint& a, const TimedPoint& b, const Ei
   return true;
 }
 
+/// The search's time steps (per grid cell): τ_min at the speed limit, τ_½ at half of it. Where no
+/// dimension has a speed limit (the rotating cube's arm has torque limits only), the speeds the
+/// torque limits leave (torque_speeds) stand in for them, a move then taking kTorqueSpeedFraction
+/// of them (issue 21 item 1); where those are ∞ too, τ_min = 0 and τ_½ = ∞, so that τ comes from
+/// the task's time alone. (h / ∞ = 0 would make τ_½ = 0 and the step τ = 0.)
+struct StepTimes {
+  double tau_min = 0, tau_half = 0;
+  bool speed_limited = false;  ///< some dimension has a speed limit
+};
+
+StepTimes step_times(const RobotModel& model, const Grid& g) {
+  StepTimes out;
+  for (int j = 0; j < 2; ++j) out.speed_limited |= std::isfinite(model.dofs[static_cast<size_t>(j)].max_velocity);
+  const Eigen::Vector2d v_torque = out.speed_limited ? Eigen::Vector2d(kInfinity, kInfinity) : torque_speeds(model, g);
+  for (int j = 0; j < 2; ++j) {
+    const double v = out.speed_limited ? model.dofs[static_cast<size_t>(j)].max_velocity : v_torque[j];
+    if (!std::isfinite(v)) continue;
+    out.tau_min = std::max(out.tau_min, g.h[j] / v);
+    out.tau_half = std::max(out.tau_half, g.h[j] / ((out.speed_limited ? kSpeedFraction : kTorqueSpeedFraction) * v));
+  }
+  if (!(out.tau_half > 0)) out.tau_half = kInfinity;
+  return out;
+}
+
+/// Base points at the shortened path's own times (the points `kept` of `path`); the last one is
+/// the goal at t_goal (a point less than δ = time_distance after the previous one, or before the
+/// goal, is left out, as static_path_initial does).
+BasePointTrajectory base_points_of(const SpaceTime& s, const std::vector<TimedPoint>& path, const std::vector<size_t>& kept,
+                                   const Task& task, double time_distance) {
+  BasePointTrajectory out;
+  out.points.push_back(BasePoint{task.q_start, task.t_start});
+  for (size_t n = 1; n + 1 < kept.size(); ++n) {
+    const TimedPoint& p = path[kept[n]];
+    if (s.time(p.k) - out.points.back().t >= time_distance && task.t_goal - s.time(p.k) >= time_distance)
+      out.points.push_back(BasePoint{p.q, s.time(p.k)});
+  }
+  out.points.push_back(BasePoint{task.q_goal, task.t_goal});
+  return out;
+}
+
 }  // namespace
 
 const char* to_string(SpaceTimeOutcome outcome) {
@@ -383,22 +423,7 @@ BasePointTrajectory space_time_path_initial(const Scene& scene, int task_index, 
   Eigen::VectorXd step;
   if (!make_grid(model, parameters, g, step, kMaxSpaceTimeCells)) return {};
   const double T = task.t_goal - task.t_start;
-  // τ_min at the speed limit, τ_½ at half of it. Where no dimension has a speed limit (the
-  // rotating cube's arm has torque limits only), the speeds the torque limits leave
-  // (torque_speeds) stand in for them, a move then taking kTorqueSpeedFraction of them (issue 21
-  // item 1); where those are ∞ too, τ_min = 0 and τ_½ = ∞, so that τ comes from the task's time
-  // alone. (h / ∞ = 0 would make τ_½ = 0 and the step τ = 0.)
-  bool speed_limited = false;
-  for (int j = 0; j < 2; ++j) speed_limited |= std::isfinite(model.dofs[static_cast<size_t>(j)].max_velocity);
-  const Eigen::Vector2d v_torque = speed_limited ? Eigen::Vector2d(kInfinity, kInfinity) : torque_speeds(model, g);
-  double tau_min = 0, tau_half = 0;
-  for (int j = 0; j < 2; ++j) {
-    const double v = speed_limited ? model.dofs[static_cast<size_t>(j)].max_velocity : v_torque[j];
-    if (!std::isfinite(v)) continue;
-    tau_min = std::max(tau_min, g.h[j] / v);
-    tau_half = std::max(tau_half, g.h[j] / ((speed_limited ? kSpeedFraction : kTorqueSpeedFraction) * v));
-  }
-  if (!(tau_half > 0)) tau_half = kInfinity;
+  const auto [tau_min, tau_half, speed_limited] = step_times(model, g);
   if (!(T > 0) || (tau_min > 0 && T / tau_min > 1e6)) return {};
   bool moves = !moving_bodies.empty();
   for (const Obstacle& o : scene.obstacles) moves |= !o.is_static();
@@ -443,16 +468,7 @@ BasePointTrajectory space_time_path_initial(const Scene& scene, int task_index, 
   const std::vector<size_t> kept = shortcut_indices(
       path.size(), [&](size_t a, size_t b) { return free_piece(s, path[a], path[b], step, d_segment); });
   stats.static_tests = static_tests, stats.moving_tests = moving.tests();
-  // Base points at the path's own times; the last one is the goal at t_goal (a point less than
-  // δ after the previous one is left out, as static_path_initial does).
-  BasePointTrajectory out;
-  out.points.push_back(BasePoint{task.q_start, task.t_start});
-  for (size_t n = 1; n + 1 < kept.size(); ++n) {
-    const TimedPoint& p = path[kept[n]];
-    if (s.time(p.k) - out.points.back().t >= parameters.time_distance && task.t_goal - s.time(p.k) >= parameters.time_distance)
-      out.points.push_back(BasePoint{p.q, s.time(p.k)});
-  }
-  out.points.push_back(BasePoint{task.q_goal, task.t_goal});
+  BasePointTrajectory out = base_points_of(s, path, kept, task, parameters.time_distance);
   stats.base_points = static_cast<int>(out.points.size());
   return out;
 }
