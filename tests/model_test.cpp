@@ -23,6 +23,34 @@ TEST(Model, PoseCoordinatesYawPitchRoll) {
   EXPECT_NEAR((X * Eigen::Vector3d(1, 0, 0) - Eigen::Vector3d(1, 1, 0)).norm(), 0, 1e-12);
 }
 
+// to_pose keeps the identity for three angles of +0 without computing the rotations: the
+// same bits as the product of the rotations by +0, and −0 still takes the product.
+TEST(Model, PoseCoordinatesWithoutRotationAreThePoseOfTheProduct) {
+  PoseCoordinates c;
+  c.x = 0.25; c.y = -1.5; c.z = 3;
+  const Pose X = to_pose(c);
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_EQ(X.linear()(i, j), R(i, j)) << i << ", " << j;
+      EXPECT_EQ(std::signbit(X.linear()(i, j)), std::signbit(R(i, j))) << i << ", " << j;
+    }
+  EXPECT_EQ(X.translation(), Eigen::Vector3d(0.25, -1.5, 3));
+  // −0 and tiny angles go through the product.
+  for (const double a : {-0.0, 1e-300, -1e-300, 1e-3}) {
+    PoseCoordinates r = c;
+    r.pitch = a;
+    const Eigen::Matrix3d Rr = (Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitZ()) *
+                                Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()) *
+                                Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitX()))
+                                   .toRotationMatrix();
+    EXPECT_EQ(to_pose(r).linear(), Rr) << a;
+  }
+}
+
 // ---- finalize_robot: topology (section 4.1) -------------------------------------------------
 
 using BoolMatrix = std::vector<std::vector<bool>>;

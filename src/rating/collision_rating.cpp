@@ -89,14 +89,15 @@ struct Section {
   double t0 = 0, t1 = 0;
   SectionBounds bounds;
   Eigen::VectorXd speed, q_lo, q_hi;
-  TrajectoryState ref_state;
-  KinematicsData ref_kinematics;
+  TrajectoryState& ref_state;       ///< data.ref_state
+  KinematicsData& ref_kinematics;   ///< data.ref_kinematics
   CollisionRatingStatistics stats;
   std::uint64_t test_ticks = 0;  ///< ticks() inside the static tests
   RatingBound bound;
-  /// The record being made, and the precedent's with which test outcomes it may take (per
-  /// outcome entry: the link, or both links of the self pair, move alike).
-  std::shared_ptr<CollisionRecord> record;
+  /// The record being made (data.record, emptied), and the precedent's with which test
+  /// outcomes it may take (per outcome entry: the link, or both links of the self pair, move
+  /// alike).
+  CollisionRecord& record;
   const CollisionRecord* precedent = nullptr;
   std::vector<char> alike;
   /// Per link: it and every body it is rated against (its rating partners) move alike.
@@ -112,7 +113,8 @@ struct Section {
 
   Section(const CollisionWorld& w, CollisionRatingData& d, const Trajectory& tr, int section, double precision,
           SafetyDistances m)
-      : world(w), data(d), trajectory(tr), p(precision), mode(m), floor(precision / (1 << kFinerLevels)) {
+      : world(w), data(d), trajectory(tr), p(precision), mode(m), ref_state(d.ref_state),
+        ref_kinematics(d.ref_kinematics), record(d.record), floor(precision / (1 << kFinerLevels)) {
     check_section(tr, section, precision);
     const RobotModel& robot = w.robot_model();
     const auto& points = tr.base_points().points;
@@ -127,15 +129,19 @@ struct Section {
         speed = tr.section_max_speed(section);
         break;
       case SafetyDistances::Approximate:
-        ref_kinematics = make_kinematics_data(robot);
+        if (static_cast<int>(ref_kinematics.X_WL.size()) != robot.num_links()) ref_kinematics = make_kinematics_data(robot);
         break;
     }
     d.test.distances.link.assign(w.links.size(), 0.0);
     d.test.distances.obstacle.assign(w.obstacles.size(), 0.0);
-    record = std::make_shared<CollisionRecord>();
-    record->mode = m;
-    record->precision = precision;
-    record->entries = num_test_outcomes(w);
+    record.mode = m;
+    record.precision = precision;
+    record.entries = num_test_outcomes(w);
+    record.intervals.clear();
+    record.outcomes.clear();
+    record.rated.clear();
+    record.active.clear();
+    record.values.clear();
   }
 
   /// Takes the precedent's record if it was made in the same mode with the same precision for
@@ -144,14 +150,14 @@ struct Section {
   /// (and else none). The base moves alike with any trajectory of the same span.
   void take_precedent(const RatingBound& bound, int section) {
     const CollisionRecord* r = bound.precedent_record.get();
-    if (!bound.precedent || !r || r->mode != mode || r->precision != p || r->entries != record->entries) return;
+    if (!bound.precedent || !r || r->mode != mode || r->precision != p || r->entries != record.entries) return;
     const auto& other = bound.precedent->base_points().points;
     if (section + 1 >= static_cast<int>(other.size()) || other[static_cast<size_t>(section)].t != t0 ||
         other[static_cast<size_t>(section) + 1].t != t1)
       return;
     const std::vector<char> dims = trajectory.dimensions_alike(section, *bound.precedent);
     const RobotModel& robot = world.robot_model();
-    alike.assign(record->entries, 0);
+    alike.assign(record.entries, 0);
     bool any = false;
     for (size_t l = 0; l < world.links.size(); ++l) {
       bool same = true;
@@ -198,9 +204,9 @@ struct Section {
         }
       }
     const double value = rate_configuration(world, data.collision, d, nullptr, &active, &values);
-    record->rated.push_back({name, d, static_cast<std::uint32_t>(record->values.size())});
-    record->active.insert(record->active.end(), active.begin(), active.end());
-    record->values.insert(record->values.end(), values.begin(), values.end());
+    record.rated.push_back({name, d, static_cast<std::uint32_t>(record.values.size())});
+    record.active.insert(record.active.end(), active.begin(), active.end());
+    record.values.insert(record.values.end(), values.begin(), values.end());
     return value;
   }
 
@@ -215,7 +221,7 @@ struct Section {
     request.decide_every_link = true;
     request.record_outcomes = true;
     std::vector<TestOutcome>& known = request.known_outcomes;
-    known.assign(record->entries, kUnknownOutcome);
+    known.assign(record.entries, kUnknownOutcome);
     if (precedent)
       if (const TestOutcome* was = precedent->find(name))
         for (size_t e = 0; e < known.size(); ++e)
@@ -224,8 +230,8 @@ struct Section {
             ++stats.reused_outcomes;
           }
     const bool free = free_with_safety_distances(world, data.collision, request, result);
-    record->intervals.emplace_back(name, static_cast<std::uint32_t>(record->outcomes.size()));
-    record->outcomes.insert(record->outcomes.end(), result.outcomes.begin(), result.outcomes.end());
+    record.intervals.emplace_back(name, static_cast<std::uint32_t>(record.outcomes.size()));
+    record.outcomes.insert(record.outcomes.end(), result.outcomes.begin(), result.outcomes.end());
     return free;
   }
 
@@ -529,7 +535,8 @@ CollisionRatingResult rate_collision(const CollisionWorld& world, CollisionRatin
   CollisionRatingResult result;
   switch (mode) {
     case SafetyDistances::Approximate: {
-      ReferenceSample a, b;
+      ReferenceSample& a = data.ends[0];
+      ReferenceSample& b = data.ends[1];
       reference_sample_at(s, s.t0, a);
       reference_sample_at(s, s.t1, b);
       rate_interval(s, s.t0, s.t1, 0, 0, 1, active, &a, &b);
@@ -539,16 +546,13 @@ CollisionRatingResult rate_collision(const CollisionWorld& world, CollisionRatin
       rate_interval(s, s.t0, s.t1, 0, 0, 1, active, nullptr, nullptr);
       break;
   }
-  // Kept with the rating (and in the planner's cache): no more memory than it needs.
-  CollisionRecord& record = *s.record;
+  // Kept with the rating (and in the planner's cache): a copy of the scratch record, with no
+  // more memory than it needs (the scratch's vectors keep their capacity for the next rating,
+  // so building a record grows no vector).
+  CollisionRecord& record = s.record;
   std::sort(record.intervals.begin(), record.intervals.end());
   std::sort(record.rated.begin(), record.rated.end());
-  record.intervals.shrink_to_fit();
-  record.outcomes.shrink_to_fit();
-  record.rated.shrink_to_fit();
-  record.active.shrink_to_fit();
-  record.values.shrink_to_fit();
-  result.record = std::move(s.record);
+  result.record = std::make_shared<const CollisionRecord>(record);
   result.rating = s.worst;
   result.worst_time = s.worst_time;
   result.exceeded = s.exceeded || bound.hint_path_only;  // the path's maximum is a lower bound

@@ -47,20 +47,6 @@ struct BisectionLevel {
   std::vector<char> still;
 };
 
-/// Per-query scratch of the collision rating (one per thread).
-struct CollisionRatingData {
-  KinematicsData kinematics;
-  CollisionData collision;
-  TrajectoryState state;
-  SafetyDistanceRequest test;  ///< the current interval's safety-distance test (its distances: place_interval)
-  SafetyDistanceRequest contact;        ///< the test with safety distance 0 (does the midpoint touch?)
-  SafetyDistanceResult contact_result;  ///< its result (the touching pair)
-  std::vector<std::vector<int>> chains;  ///< per link: the joints from the base to it, base first
-  std::vector<BisectionLevel> levels;    ///< one per depth of the bisection (never resized: frames hold them)
-  std::vector<std::pair<int, int>> self_pairs;  ///< world.self_pairs as a list (list_self_pairs; walked at every interval)
-};
-CollisionRatingData make_collision_rating_data(const CollisionWorld& world);
-
 /// What the free tests of one section's rating found (section 7.4's bisection), kept with the
 /// rating (SectionRating::record): per bisection interval visited, the outcomes of its
 /// safety-distance test (free_with_safety_distances). A move in one dimension leaves the links
@@ -96,6 +82,28 @@ struct CollisionRecord {
            rated.capacity() * sizeof(RatedInstant) + active.capacity() + values.capacity() * sizeof(double);
   }
 };
+
+/// Per-query scratch of the collision rating (one per thread).
+struct CollisionRatingData {
+  KinematicsData kinematics;
+  CollisionData collision;
+  TrajectoryState state;
+  SafetyDistanceRequest test;  ///< the current interval's safety-distance test (its distances: place_interval)
+  SafetyDistanceRequest contact;        ///< the test with safety distance 0 (does the midpoint touch?)
+  SafetyDistanceResult contact_result;  ///< its result (the touching pair)
+  std::vector<std::vector<int>> chains;  ///< per link: the joints from the base to it, base first
+  std::vector<BisectionLevel> levels;    ///< one per depth of the bisection (never resized: frames hold them)
+  std::vector<std::pair<int, int>> self_pairs;  ///< world.self_pairs as a list (list_self_pairs; walked at every interval)
+  /// The record of the section being rated: rate_collision fills it and keeps an exactly sized
+  /// copy with the rating. Its vectors keep their capacity from one section to the next, so
+  /// building a record grows none of them (growing and then trimming each record's vectors
+  /// cost allocations, copies and fresh pages at every section).
+  CollisionRecord record;
+  TrajectoryState ref_state;      ///< approximate mode: the reference samples' trajectory state
+  KinematicsData ref_kinematics;  ///< and forward kinematics (sized by the first rating)
+  std::array<ReferenceSample, 2> ends;  ///< approximate mode: the reference samples at the section's ends
+};
+CollisionRatingData make_collision_rating_data(const CollisionWorld& world);
 
 /// Counters of one or more section ratings.
 struct CollisionRatingStatistics {
