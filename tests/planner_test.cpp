@@ -30,6 +30,7 @@
 #include "planner/planner.h"
 #include "planner/random_section.h"
 #include "planner/search_context.h"
+#include "planner/section_share.h"
 #include "planner/termination.h"
 #include "rating/collision_rating.h"
 #include "verify/verify.h"
@@ -1029,6 +1030,36 @@ TEST(Planner, GivingUpChecksTheBestTrajectoryWithExactSafetyDistances) {
   EXPECT_EQ(res.safety_distances, SafetyDistances::Exact);
   EXPECT_GE(res.statistics.validations, 1);
   for (const SectionRating& r : res.section_ratings) EXPECT_EQ(r.collision, 0.0);
+}
+
+TEST(SectionShare, HelpRunsTheOfferUntilWithdrawnAndWithdrawWaitsForHelpers) {
+  SectionShare share;
+  EXPECT_FALSE(share.help(kMainThread));  // nothing offered
+  std::atomic<int> taken{0}, next{0};
+  std::atomic<bool> helper_inside{false}, release{false};
+  const SectionShare::Help take = [&](const Worker& w) {
+    if (!w.main) {  // the helper stays inside until the owner has begun to withdraw
+      helper_inside = true;
+      while (!release) std::this_thread::yield();
+    }
+    while (next++ < 8) ++taken;
+  };
+  share.offer(take);
+  std::thread helper([&] { EXPECT_TRUE(share.help(Worker{false, 0})); });
+  while (!helper_inside) std::this_thread::yield();
+  std::atomic<bool> withdrawn{false};
+  std::thread owner([&] {
+    share.withdraw();
+    withdrawn = true;
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_FALSE(withdrawn);  // the helper is still running `take`
+  release = true;
+  helper.join();
+  owner.join();
+  EXPECT_TRUE(withdrawn);
+  EXPECT_FALSE(share.help(kMainThread));  // the offer has ended
+  EXPECT_EQ(taken, 8);  // every item taken once, all by the helper
 }
 
 /// Plans with no helper threads and with `helpers`, and expects the same search path.

@@ -562,7 +562,8 @@ struct Options {
 const std::vector<std::string>& extension_names() {
   static const std::vector<std::string> names = {"step-escalation", "reduce-epsilon", "bounded-ratings",
                                                  "precedent", "add-at-worst-instant", "switch-order",
-                                                 "restart", "more-restarts", "explore", "rejection-instants", "step-memory"};
+                                                 "restart", "more-restarts", "explore", "rejection-instants", "step-memory",
+                                                 "share-sections"};
   return names;
 }
 void switch_off(PlanOptions& o, const std::string& name) {
@@ -577,6 +578,7 @@ void switch_off(PlanOptions& o, const std::string& name) {
   if (name == "explore") o.explore_on_stall = false;
   if (name == "rejection-instants") o.probe_rejection_instants = false;
   if (name == "step-memory") o.step_memory = false;
+  if (name == "share-sections") o.share_sections = false;
 }
 
 bool selected(const Options& o, const std::string& name) {
@@ -945,7 +947,7 @@ int main(int argc, char** argv) {
   app.add_option("--without", opt.without,
                  "switch off planner extensions beyond the dissertation (ablation): step-escalation, reduce-epsilon, "
                  "bounded-ratings, precedent, add-at-worst-instant, switch-order, restart, more-restarts, explore, "
-                 "rejection-instants, step-memory, or all")
+                 "rejection-instants, step-memory, share-sections, or all")
       ->delimiter(',');
   try {
     app.parse(argc, argv);

@@ -50,7 +50,8 @@ void add_statistics(PlanStatistics& a, const PlanStatistics& b) {
   a.deletes += b.deletes, a.random_moves += b.random_moves, a.sections_rated += b.sections_rated;
   a.rating_cache_hits += b.rating_cache_hits, a.ratings_cut += b.ratings_cut;
   a.instant_probes += b.instant_probes, a.instant_rejections += b.instant_rejections;
-  a.speculative_ratings += b.speculative_ratings, a.restarts += b.restarts, a.order_switches += b.order_switches;
+  a.speculative_ratings += b.speculative_ratings, a.speculative_dropped += b.speculative_dropped;
+  a.shared_sections += b.shared_sections, a.restarts += b.restarts, a.order_switches += b.order_switches;
   a.validations += b.validations, a.wall_seconds += b.wall_seconds;
 }
 

@@ -321,6 +321,8 @@ nlohmann::json statistics_json(const Solution& solution) {
           {"instant_rejections", ps.instant_rejections},
           {"threads", solution.threads},
           {"speculative_ratings", ps.speculative_ratings},
+          {"speculative_dropped", ps.speculative_dropped},
+          {"shared_sections", ps.shared_sections},
           {"validations", ps.validations},
           {"time_shares",
            {{"torque_rating", share(rs.torque_rating_seconds)},

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "planner/evaluator.h"
+#include "planner/section_share.h"
 
 namespace tvplan {
 
@@ -26,7 +27,7 @@ class BoundedRating {
     lower_.reset(new std::atomic<double>[order_.size()]);
     for (size_t i = 0; i < order_.size(); ++i) lower_[i] = 0.0;
     rated_.assign(order_.size(), 0);
-    rejected_ = !possible(-1, 0);
+    if (!possible(-1, 0)) reject();
   }
 
   void run(const Worker& worker) {
@@ -43,11 +44,42 @@ class BoundedRating {
       for (int k = 0; k < RejectionInstants::kKept; ++k)
         for (size_t i = 0; i < n && !rejected_; ++i)
           probe_at_instant(i, instants->of(order_[i])[static_cast<size_t>(k)], worker);
-    ev_.for_each_index(n, worker, rejected_, [&](size_t i, const Worker& w) { full(i, w); });
+    if (ceiling_.share && n >= 2 && !rejected_)
+      shared_full(worker);
+    else
+      ev_.for_each_index(n, worker, rejected_, [&](size_t i, const Worker& w) { full(i, w); });
     r_.partial = rejected_;
   }
 
  private:
+  /// The move is rejected: r stays partial, and its sections rated on other threads (the helper
+  /// threads', or those it is shared with) stop at their next cancel check.
+  void reject() {
+    rejected_ = true;
+    if (ceiling_.cancel) *ceiling_.cancel = true;
+  }
+
+  /// The full phase with the sections offered to the threads of the batch this rating belongs
+  /// to (Ceiling::share): each thread takes the next section in order_ until none is left or
+  /// the move is rejected, as for_each_index shares them among the helper threads.
+  void shared_full(const Worker& worker) {
+    std::atomic<size_t> next{0};
+    const SectionShare::Help take = [&](const Worker& w) {
+      while (!rejected_) {  // checked before a section is taken: every section taken is rated
+        const size_t i = next++;
+        if (i >= order_.size()) break;
+        if (w.main != worker.main || w.helper != worker.helper) ev_.count_shared_section();
+        full(i, w);
+      }
+    };
+    ceiling_.share->offer(take);
+    struct Withdraw {  // also when a rating throws: the other threads stop using `take` first
+      SectionShare& share;
+      ~Withdraw() { share.withdraw(); }
+    } withdraw{*ceiling_.share};
+    take(worker);
+  }
+
   /// Whether r can still be kept with section s at mandatory rating m (s < 0: none).
   bool possible(int s, double m) const {
     std::vector<double> mandatory(r_.mandatory.size());
@@ -68,7 +100,7 @@ class BoundedRating {
     // A move rated ahead of the scan is cancelled when it is no longer needed (rate_ahead); a
     // section rated beside others on the helper threads stops as soon as another one has
     // rejected the move, which rating it in order would not have started.
-    bound.cancel = ceiling_.cancel ? ceiling_.cancel : &rejected_;
+    bound.cancel = ceiling_.cancel ? ceiling_.cancel : &rejected_;  // reject() sets both
     bound.rejects_collision = [this, s](double rc) { return !possible(s, ev_.weighted_collision(rc)); };
     bound.rejects_rating = [this, s](const SectionRating& lower) { return !possible(s, ev_.mandatory(lower)); };
     return bound;
@@ -80,7 +112,7 @@ class BoundedRating {
     ev_.store(r_, s, rating);
     rated_[i] = 1;
     lower_[static_cast<size_t>(s - first_)] = r_.mandatory[s];
-    if (!possible(-1, 0)) rejected_ = true;
+    if (!possible(-1, 0)) reject();
   }
 
   void probe(size_t i, const Worker& w) {
@@ -104,7 +136,7 @@ class BoundedRating {
   bool probe_path(size_t i, double t, const Worker& w) {
     const int s = order_[i];
     if (ev_.stop(w)) {
-      rejected_ = true;
+      reject();
       return false;
     }
     RatingBound probe = bound_of(s);
@@ -120,7 +152,7 @@ class BoundedRating {
     std::atomic<double>& lower = lower_[static_cast<size_t>(s - first_)];
     const double m = ev_.mandatory(rating);
     if (m > lower.load(std::memory_order_relaxed)) lower = m;
-    if (!possible(-1, 0)) rejected_ = true;
+    if (!possible(-1, 0)) reject();
     return rejected_;
   }
 
@@ -128,7 +160,7 @@ class BoundedRating {
     if (rated_[i]) return;
     const int s = order_[i];
     if (ev_.stop(w)) {
-      rejected_ = true;
+      reject();
       return;
     }
     const SectionRating rating = ev_.rate_section(*r_.exact, s, bound_of(s), w);
@@ -137,7 +169,7 @@ class BoundedRating {
       // Cut by its own bound, not because another section or thread rejected the move first.
       if (!rejected_)
         if (RejectionInstants* instants = ev_.rejection_instants()) instants->note(s, rating.worst_time);
-      rejected_ = true;
+      reject();
       return;
     }
     done(i, rating);

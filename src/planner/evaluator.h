@@ -89,6 +89,9 @@ class Evaluator {
     ++instant_probes_;
     if (rejected) ++instant_rejections_;
   }
+  /// A section of a moved trajectory rated by a thread it was shared with (SectionShare).
+  void count_shared_section() { ++shared_sections_; }
+  long long shared_sections() const { return shared_sections_; }
   long long instant_probes() const { return instant_probes_; }
   long long instant_rejections() const { return instant_rejections_; }
 
@@ -107,7 +110,7 @@ class Evaluator {
   SafetyDistances mode_ = SafetyDistances::Approximate;
   RatingCache cache_;
   RejectionInstants rejection_instants_;
-  std::atomic<long long> instant_probes_{0}, instant_rejections_{0};
+  std::atomic<long long> instant_probes_{0}, instant_rejections_{0}, shared_sections_{0};
   std::unique_ptr<WorkerPool> pool_;  ///< helper threads, one per PlanOptions::helper_raters
   bool pool_busy_ = false;            ///< the planning thread is running jobs on pool_ (for_each_index)
 };

@@ -10,6 +10,7 @@
 
 #include "planner/move.h"
 #include "planner/move_section.h"
+#include "planner/section_share.h"
 
 namespace tvplan {
 
@@ -45,23 +46,34 @@ std::optional<RatedTrajectory> rate_ahead(SearchContext& ctx, Prefetch& prefetch
   std::vector<std::optional<RatedTrajectory>> out(n);
   std::atomic<bool> decided{false};
   std::atomic<size_t> earliest{n};  // the earliest accepted entry found so far
-  std::unique_ptr<std::atomic<bool>[]> unneeded(new std::atomic<bool>[n]);
-  for (size_t i = 0; i < n; ++i) unneeded[i] = false;
+  // unneeded[i]: entry i comes after an accepted one. halt[i]: its rating's cancel, set then
+  // and by its own rejection (Ceiling::cancel). shares[i]: its sections, offered to the other
+  // threads while it is in its full phase (SectionShare).
+  std::unique_ptr<std::atomic<bool>[]> unneeded(new std::atomic<bool>[n]), halt(new std::atomic<bool>[n]);
+  for (size_t i = 0; i < n; ++i) unneeded[i] = halt[i] = false;
+  std::unique_ptr<SectionShare[]> shares(new SectionShare[n]);
+  std::atomic<long long> dropped{0};
   ctx.evaluator.for_each_index(n, kMainThread, decided, [&](size_t i, const Worker& w) {
     if (i > earliest) return;
     Ceiling ci = c;
-    ci.cancel = &unneeded[i];
+    ci.cancel = &halt[i];
+    if (ctx.options.share_sections) ci.share = &shares[i];
     out[i] = ctx.evaluator.derive(ta, moved[i], moved_points[i], ci, w);
     if (unneeded[i]) {
       out[i].reset();
-      return;
+      ++dropped;
+    } else if (!out[i]->partial && ctx.order.smaller_on(*out[i], ts, range)) {
+      for (size_t k = earliest; i < k && !earliest.compare_exchange_weak(k, i);) {
+      }
+      for (size_t k = i + 1; k < n; ++k) unneeded[k] = halt[k] = true;
+      decided = true;
     }
-    if (out[i]->partial || !ctx.order.smaller_on(*out[i], ts, range)) return;
-    for (size_t k = earliest; i < k && !earliest.compare_exchange_weak(k, i);) {
-    }
-    for (size_t k = i + 1; k < n; ++k) unneeded[k] = true;
-    decided = true;
+    // Before a later entry: help those still being rated up to the earliest accepted one.
+    // They are needed whatever is decided, and the batch ends only once they are.
+    for (size_t j = 0; j < n && j <= earliest && ctx.options.share_sections; ++j)
+      if (j != i) shares[j].help(w);
   });
+  ctx.statistics.speculative_dropped += dropped;
   for (size_t i = 1; i < index.size(); ++i)
     if (out[i]) {
       prefetch.emplace(index[i], Prefetched{std::move(*out[i]), ctx.statistics.moves});
@@ -85,6 +97,7 @@ std::optional<RatedTrajectory> first_step(SearchContext& ctx, Prefetch& prefetch
     std::optional<RatedTrajectory> r = std::move(hit->second.rated);
     prefetch.erase(hit);
     if (valid) return r;
+    ++ctx.statistics.speculative_dropped;  // rejected against an earlier ts: rated again
   }
   BasePointTrajectory bp;
   std::vector<int> changed;
@@ -92,6 +105,13 @@ std::optional<RatedTrajectory> first_step(SearchContext& ctx, Prefetch& prefetch
   const Ceiling c = ctx.order.ceiling(ts, range);
   if (ctx.evaluator.helpers() == 0 || !c.bounded()) return ctx.evaluator.derive(ta, std::move(bp), changed, c);
   return rate_ahead(ctx, prefetch, ta, ts, s, range, scale0, e, std::move(bp), std::move(changed), c);
+}
+
+/// Clears the prefetched trajectories (the anchor moved, or the scan ended), counting them as
+/// dropped.
+void drop(SearchContext& ctx, Prefetch& prefetch) {
+  ctx.statistics.speculative_dropped += static_cast<long long>(prefetch.size());
+  prefetch.clear();
 }
 
 /// Step memory of a first-improvement scan (PlanOptions::step_memory): per tuple (by
@@ -176,7 +196,7 @@ bool move_section_at(SearchContext& ctx, RatedTrajectory& tn, const RatedTraject
   while (moved_one && !ctx.order.zero(ts)) {
     moved_one = false;
     size_t e = 0;
-    prefetch.clear();
+    drop(ctx, prefetch);
     while (e < ctx.list.size() && !ctx.order.zero(ts)) {
       const bool improved = step_tuple(ctx, prefetch, ta, ts, s, range, scale0, e, steps);
       if (improved) moved_one = moved_any = true;
@@ -184,13 +204,14 @@ bool move_section_at(SearchContext& ctx, RatedTrajectory& tn, const RatedTraject
         ta = ts;
         move_to_front(ctx.list, ctx.list[e].dim);
         e = 0;
-        prefetch.clear();  // rated from the old anchor
+        drop(ctx, prefetch);  // rated from the old anchor
         continue;
       }
       ++e;
     }
     if (!ctx.first && moved_one) ta = ts;
   }
+  drop(ctx, prefetch);
   tn = std::move(ts);
   return moved_any;
 }

@@ -486,6 +486,7 @@ PlanResult Planner::finish(PlanResult res) {
   stats.ratings_cut = counts.cut;
   stats.instant_probes = ctx_.evaluator.instant_probes();
   stats.instant_rejections = ctx_.evaluator.instant_rejections();
+  stats.shared_sections = ctx_.evaluator.shared_sections();
   stats.wall_seconds = progress_.elapsed();
   res.exact_safety_needed = exact_needed_;
   res.initial_refused = initial_refused_;

@@ -112,6 +112,10 @@ struct PlanOptions {
   /// steps in the same scan at half its last accepted step, and at λ' only if that is not
   /// ε-smaller (move_section.cpp, step_tuple). false: the dissertation's λ' every time.
   bool step_memory = true;
+  /// With helper threads: a thread whose moved trajectory of a batch rated ahead is done first
+  /// helps rate the sections of the earlier ones still in their full phase, and only then takes
+  /// the next move of the list (SectionShare). No decision. false: it takes the next move.
+  bool share_sections = true;
   /// Reduce ε near the optimum with the factor of λ (not below 10⁻³ε). false: the fixed ε of 8.1.
   bool reduce_epsilon = true;
   /// Branch and bound: a moved section's collision rating stops once it shows the move cannot
@@ -173,6 +177,10 @@ struct PlanStatistics {
   long long instant_probes = 0;  ///< of sections_rated: probes where a rating was last cut (probe_rejection_instants)
   long long instant_rejections = 0;  ///< of instant_probes: those that rejected their move
   long long speculative_ratings = 0; ///< moved trajectories rated ahead by helper threads (helper_raters)
+  /// Of the moved trajectories begun ahead of the scan: those thrown away unused — cancelled
+  /// because an earlier one was accepted, or rated but cleared when the anchor moved.
+  long long speculative_dropped = 0;
+  long long shared_sections = 0;  ///< sections of a moved trajectory rated by another thread of its batch (SectionShare)
   long long restarts = 0;        ///< searches started again from the trivial trajectory (restart_other_order, max_restarts)
   long long order_switches = 0;  ///< stalls met by switching the move list's order (switch_order_on_stall)
   long long validations = 0;     ///< re-ratings of a zero trajectory with exact safety distances

@@ -13,6 +13,8 @@
 
 namespace tvplan {
 
+class SectionShare;
+
 /// A base-point trajectory with its exact trajectory and its section ratings.
 struct RatedTrajectory {
   BasePointTrajectory bp;
@@ -42,7 +44,14 @@ struct Target {
 /// every section is rated fully.
 struct Ceiling {
   std::function<bool(const std::vector<double>& mandatory)> possible;
-  const std::atomic<bool>* cancel = nullptr;  ///< RatingBound::cancel of every section
+  /// RatingBound::cancel of every section: set by the caller when the rating is no longer
+  /// needed, and by rate_bounded once the move is rejected (which stops its sections on the
+  /// threads it shares them with).
+  std::atomic<bool>* cancel = nullptr;
+  /// Where rate_bounded offers the sections of its full phase to other threads (SectionShare);
+  /// null: the sections are rated on the rating's own thread, or with the helper threads when
+  /// it is the planning thread's and they are idle.
+  SectionShare* share = nullptr;
   bool bounded() const { return static_cast<bool>(possible); }
 };
 
