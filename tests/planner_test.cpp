@@ -28,6 +28,7 @@
 #include "planner/move.h"
 #include "planner/move_section.h"
 #include "planner/planner.h"
+#include "planner/rating_cache.h"
 #include "planner/random_section.h"
 #include "planner/search_context.h"
 #include "planner/section_share.h"
@@ -1182,6 +1183,23 @@ TEST(Planner, EpsilonShrinksNearZero) {
   EXPECT_LT(with_fixed.worst_rating, 2 * p.epsilon);
   EXPECT_EQ(with_reduced.status, PlanStatus::Solved);
   EXPECT_LE(max_penetration(with_reduced, rater.inner.regions, 0), kSamplingTolerance);
+}
+
+// A rating that replaces one under the same key gives the old record's bytes back: the same
+// section rated again with a 40 MB record (more than half of the 64 MB budget) keeps its record.
+// Before, the budget counted both and dropped the second record.
+TEST(Planner, RatingCacheGivesAReplacedRecordsBytesBack) {
+  RatingCache cache;
+  auto record = std::make_shared<CollisionRecord>();
+  record->active.assign(size_t{40} << 20, 0);
+  SectionRating rating;
+  rating.record = record;
+  for (int round = 0; round < 3; ++round) {
+    cache.insert("section", rating);
+    const std::optional<SectionRating> kept = cache.find("section", RatingBound{});
+    ASSERT_TRUE(kept.has_value()) << "round " << round;
+    EXPECT_NE(kept->record, nullptr) << "round " << round;
+  }
 }
 
 TEST(Planner, RatingCacheAvoidsRatingTheSameMotionTwice) {

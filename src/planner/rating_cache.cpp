@@ -48,8 +48,11 @@ void RatingCache::insert(std::string key, const SectionRating& rating) {
     record_bytes_ = 0;
   }
   // Records beyond their budget are not kept (a later move made from this rating then tests
-  // its links again).
-  SectionRating& kept = entries_[std::move(key)] = rating;
+  // its links again). A rating that replaces one under the same key (a cut rating, later made
+  // in full) gives the old one's record bytes back.
+  SectionRating& kept = entries_[std::move(key)];
+  record_bytes_ -= record_bytes(kept);
+  kept = rating;
   if (record_bytes_ + record_bytes(kept) > kRecordBytes)
     kept.record.reset();
   else
