@@ -651,9 +651,11 @@ std::vector<std::pair<std::string, int>> every_scene_task() {
   for (const fs::path& f : files) {
     // Seed 001's corridors are team scenes by design: one task planned with the other robots
     // resting at their starts is blocked (rooms-5's r1 must enter the room r2 starts in), and a
-    // team plan takes minutes. tools/bench-teams plans them; TeamScenes tests their ends.
+    // team plan takes minutes; so are their twice-size variants (-2x). tools/bench-teams plans
+    // them; TeamScenes tests their ends.
     const std::string stem = f.stem().string();
-    if (f.parent_path().filename() == "teams" && (stem == "cyclic-corridor" || stem == "rooms" || stem == "rooms-5")) continue;
+    const std::string floor = stem.size() > 3 && stem.substr(stem.size() - 3) == "-2x" ? stem.substr(0, stem.size() - 3) : stem;
+    if (f.parent_path().filename() == "teams" && (floor == "cyclic-corridor" || floor == "rooms" || floor == "rooms-5")) continue;
     const std::string text = slurp(f);
     int tasks = 0;
     for (size_t at = text.find("<task"); at != std::string::npos; at = text.find("<task", at + 1)) ++tasks;

@@ -822,6 +822,39 @@ TEST(TeamScenes, TheCorridorScenesEndsAreUsableAndTheirCorridorsTooNarrowToPass)
   }
 }
 
+// Fails if a twice-size corridor scene (scenes/teams/*-2x.xml, tools/bench-teams' floors) no
+// longer holds what its comment says: every robot's start and goal usable, and two disks side by
+// side in a 2 m corridor (centres 0.8 m apart across it), each clear of the walls by the planner's
+// precision p, which in the 1 m corridors of the narrow files does not fit.
+TEST(TeamScenes, TheTwiceSizeCorridorsLetTwoRobotsPass) {
+  for (const char* name : {"cyclic-corridor", "rooms", "rooms-5"}) {
+    SCOPED_TRACE(name);
+    const bool cyclic = std::string(name) == "cyclic-corridor";
+    // The middle corridor (cyclic) or the room at x = 0 (south side), half way along.
+    const Eigen::Vector2d centre(0, cyclic ? 4.0 : -5.0), aside(0.4, 0);
+    const Scene scene = load_scene(source_path(std::string("scenes/teams/") + name + "-2x.xml"));
+    ASSERT_GE(scene.tasks.size(), 4u);
+    for (const Task& task : scene.tasks) {
+      const CollisionWorld world = make_collision_world(scene, task.robot);
+      CollisionData data = make_collision_data(world);
+      EXPECT_TRUE(check_task_end(scene, task, world, data, true).usable()) << task.name;
+      EXPECT_TRUE(check_task_end(scene, task, world, data, false).usable()) << task.name;
+    }
+    const double p = scene.parameters.precision;
+    const CollisionWorld world = make_collision_world(scene, 0);
+    CollisionData data = make_collision_data(world);
+    EXPECT_TRUE(check_configuration(scene, 0, world, data, Eigen::Vector2d(centre - aside), 0, p).within_precision.empty());
+    EXPECT_TRUE(check_configuration(scene, 0, world, data, Eigen::Vector2d(centre + aside), 0, p).within_precision.empty());
+    EXPECT_GT(2 * aside.norm(), 2 * 0.3 + p);  // the two disks keep p from each other too
+    // The narrow file's corridor at the same place, at half the scale: the same offset hits a wall.
+    const Scene narrow = load_scene(source_path(std::string("scenes/teams/") + name + ".xml"));
+    const CollisionWorld narrow_world = make_collision_world(narrow, 0);
+    CollisionData narrow_data = make_collision_data(narrow_world);
+    EXPECT_FALSE(
+        check_configuration(narrow, 0, narrow_world, narrow_data, Eigen::Vector2d(centre / 2 + aside), 0, p).within_precision.empty());
+  }
+}
+
 // ---- teams planned by DKP (issue 15: the corridor disks are flat robots, seed 002) ------------
 
 namespace {
