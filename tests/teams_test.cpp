@@ -373,6 +373,30 @@ TEST(InitialPath, TheStaticPathGoesRoundTheCornersAndTheTeamPlanStartsFromIt) {
   EXPECT_GT(team_path_length(one), (task.q_goal - task.q_start).norm() + 1);
 }
 
+// Fails if the static path gives up on an end closer than p to an obstacle (a start or goal the
+// planner accepts): the bench drew this goal 0.02 m clear of a block's corner in the twice-size
+// cyclic corridor, no segment from it to a grid point was free at p, the robot's plan started
+// from the straight line through the block and was not solved even alone (100 iterations).
+TEST(InitialPath, TheStaticPathLeavesAnEndCloserThanPToAnObstacle) {
+  Scene scene = load_scene(source_path("scenes/teams/cyclic-corridor-2x.xml"));
+  Task& task = scene.tasks[0];
+  task.q_start = Eigen::Vector2d(6.3, -6.6);
+  task.q_goal = Eigen::Vector2d(-10.1, 6.3);  // block1's corner is at (-10, 6): 0.016 m to spare
+  task.t_goal = 61;
+  const CollisionWorld world = make_collision_world(scene, task.robot);
+  CollisionData data = make_collision_data(world);
+  ASSERT_TRUE(check_task_end(scene, task, world, data, false).usable());
+  ASSERT_FALSE(check_configuration(scene, task.robot, world, data, task.q_goal, 0, scene.parameters.precision)
+                   .within_precision.empty());
+  const BasePointTrajectory bp = static_path_initial(scene, 0, scene.parameters);
+  ASSERT_GE(bp.points.size(), 3u);
+  EXPECT_EQ(bp.points.back().q, task.q_goal);
+  TeamOptions options = quick(scene, TeamRule::Seed001);
+  options.solve.search.max_iterations = 100;
+  PlanCache cache;
+  EXPECT_TRUE(plan_independently(TeamProblem{&scene, {0}}, options, cache)[0]->solved());
+}
+
 // Fails if --initial is not read: a team run says in its summary where its plans started (the
 // static path by default, the straight line when asked), and a single task takes it too.
 TEST(InitialPath, TheCommandLineChoosesWhereThePlansStart) {

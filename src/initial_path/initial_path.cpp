@@ -57,9 +57,17 @@ std::vector<int> attached_grid_points(StaticWorld& world, const Grid& g, const E
     for (int j = j0 - 1; j <= j0 + 2; ++j)
       if (i >= 0 && j >= 0 && i < g.n[0] && j < g.n[1]) near.push_back({(g.point(g.index(i, j)) - q).norm(), g.index(i, j)});
   std::sort(near.begin(), near.end());
+  // An end closer than d to an obstacle (a start or goal the planner accepts: usable at its own
+  // safety distance, which may be below p; e.g. a bench goal 0.02 m clear of a block's corner)
+  // reaches no grid point by a segment free at d, and the warm start fell back to the straight
+  // line through the walls. The segment from it is tested at the largest of d, d/2, …, d/16 (or 0)
+  // at which the end itself is free; the grid points keep d. The planner proves everything.
+  double d_end = d;
+  while (d_end > d / 16 && !world.free(q, d_end)) d_end /= 2;
+  if (!world.free(q, d_end)) d_end = 0;
   std::vector<int> out;
   for (const auto& [dist, c] : near)
-    if (is_free(c) && world.free_segment(q, g.point(c), step, d)) out.push_back(c);
+    if (is_free(c) && world.free_segment(q, g.point(c), step, d_end)) out.push_back(c);
   return out;
 }
 

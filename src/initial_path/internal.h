@@ -86,7 +86,7 @@ bool make_grid(const RobotModel& model, const PlannerParameters& parameters, Gri
                int max_cells = kMaxCells);
 
 /// The grid points near q (within two cells), nearest first, that are free (`is_free`) and that
-/// a segment free at d reaches from q.
+/// a segment free at d reaches from q (at less than d where q itself is not free at d).
 std::vector<int> attached_grid_points(StaticWorld& world, const Grid& g, const Eigen::VectorXd& q,
                                       const Eigen::VectorXd& step, double d, const std::function<bool(int)>& is_free);
 
