@@ -389,9 +389,20 @@ void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t
   for (int t = 0; t < static_cast<int>(s.tasks.size()); ++t) problem.tasks.push_back(t);
   const TeamOptions options = team_options(s, rule, o);
   PlanCache shared;
-  for (const auto& plan : plan_independently(problem, options, shared)) {
-    cell.independent_plan_cpu.push_back(plan->plan_cpu_seconds);
-    cell.unsolved_alone += !plan->solved();
+  const auto alone = plan_independently(problem, options, shared);
+  for (size_t m = 0; m < alone.size(); ++m) {
+    const Solution& plan = *alone[m];
+    cell.independent_plan_cpu.push_back(plan.plan_cpu_seconds);
+    cell.unsolved_alone += !plan.solved();
+    if (plan.solved()) continue;
+    // A robot not solved even alone fails every order (progress log: which task, and why).
+    const Task& task = s.tasks[m];
+    std::cerr << "bench-teams: " << s.name << " " << task.name << " not solved alone: start (" << fmt(task.q_start[0], 2)
+              << ", " << fmt(task.q_start[1], 2) << "), goal (" << fmt(task.q_goal[0], 2) << ", " << fmt(task.q_goal[1], 2)
+              << ") at " << fmt(task.t_goal, 1) << " s: " << status_text(plan)
+              << (plan.plan.message.empty() ? "" : " (" + plan.plan.message + ")") << ", " << plan.plan.statistics.iterations
+              << " iterations" << (plan.plan.statistics.iteration_budget_spent ? " (budget spent)" : "") << ", "
+              << fmt(plan.plan_cpu_seconds, 2) << " s CPU\n";
   }
   // The constrained search first, with a cache of its own, so that its time and plans are those
   // of a run alone (section 4.3's costs); the other three share `cache` (their results are those
