@@ -822,6 +822,18 @@ TEST(TeamScenes, TheTwoArmsCollideAloneAndNotAsATeam) {
   EXPECT_TRUE(plan_team(whole_team(scene), {0, 1}, options, cache).solved());
 }
 
+/// Every task's start and goal of a team scene usable (free, within limits, free at rest); at
+/// least four tasks.
+void expect_team_ends_usable(const Scene& scene) {
+  ASSERT_GE(scene.tasks.size(), 4u);
+  for (const Task& task : scene.tasks) {
+    const CollisionWorld world = make_collision_world(scene, task.robot);
+    CollisionData data = make_collision_data(world);
+    EXPECT_TRUE(check_task_end(scene, task, world, data, true).usable()) << task.name;
+    EXPECT_TRUE(check_task_end(scene, task, world, data, false).usable()) << task.name;
+  }
+}
+
 // Fails if a corridor scene (seed 001's environments for disk robots) no longer holds what its
 // comment says: every robot's start and goal usable (free, within limits, free at rest), and a
 // 1 m corridor too narrow for two disks side by side (0.6 m each).
@@ -829,13 +841,7 @@ TEST(TeamScenes, TheCorridorScenesEndsAreUsableAndTheirCorridorsTooNarrowToPass)
   for (const char* name : {"cyclic-corridor", "rooms", "rooms-5"}) {
     SCOPED_TRACE(name);
     const Scene scene = load_scene(source_path(std::string("scenes/teams/") + name + ".xml"));
-    ASSERT_GE(scene.tasks.size(), 4u);
-    for (const Task& task : scene.tasks) {
-      const CollisionWorld world = make_collision_world(scene, task.robot);
-      CollisionData data = make_collision_data(world);
-      EXPECT_TRUE(check_task_end(scene, task, world, data, true).usable()) << task.name;
-      EXPECT_TRUE(check_task_end(scene, task, world, data, false).usable()) << task.name;
-    }
+    expect_team_ends_usable(scene);
     // Two disks side by side across the corridor at x = 0 (south side in the rooms, the middle
     // corridor in the cyclic one): each alone fits, the second does not fit beside the first.
     const CollisionWorld world = make_collision_world(scene, 0);
@@ -857,13 +863,7 @@ TEST(TeamScenes, TheTwiceSizeCorridorsLetTwoRobotsPass) {
     // The middle corridor (cyclic) or the room at x = 0 (south side), half way along.
     const Eigen::Vector2d centre(0, cyclic ? 4.0 : -5.0), aside(0.4, 0);
     const Scene scene = load_scene(source_path(std::string("scenes/teams/") + name + "-2x.xml"));
-    ASSERT_GE(scene.tasks.size(), 4u);
-    for (const Task& task : scene.tasks) {
-      const CollisionWorld world = make_collision_world(scene, task.robot);
-      CollisionData data = make_collision_data(world);
-      EXPECT_TRUE(check_task_end(scene, task, world, data, true).usable()) << task.name;
-      EXPECT_TRUE(check_task_end(scene, task, world, data, false).usable()) << task.name;
-    }
+    expect_team_ends_usable(scene);
     const double p = scene.parameters.precision;
     const CollisionWorld world = make_collision_world(scene, 0);
     CollisionData data = make_collision_data(world);
