@@ -373,6 +373,30 @@ TEST(InitialPath, TheStaticPathGoesRoundTheCornersAndTheTeamPlanStartsFromIt) {
   EXPECT_GT(team_path_length(one), (task.q_goal - task.q_start).norm() + 1);
 }
 
+// Fails if the static path gives up on an end closer than p to an obstacle (a start or goal the
+// planner accepts): the bench drew this goal 0.02 m clear of a block's corner in the twice-size
+// cyclic corridor, no segment from it to a grid point was free at p, the robot's plan started
+// from the straight line through the block and was not solved even alone (100 iterations).
+TEST(InitialPath, TheStaticPathLeavesAnEndCloserThanPToAnObstacle) {
+  Scene scene = load_scene(source_path("scenes/teams/cyclic-corridor-2x.xml"));
+  Task& task = scene.tasks[0];
+  task.q_start = Eigen::Vector2d(6.3, -6.6);
+  task.q_goal = Eigen::Vector2d(-10.1, 6.3);  // block1's corner is at (-10, 6): 0.016 m to spare
+  task.t_goal = 61;
+  const CollisionWorld world = make_collision_world(scene, task.robot);
+  CollisionData data = make_collision_data(world);
+  ASSERT_TRUE(check_task_end(scene, task, world, data, false).usable());
+  ASSERT_FALSE(check_configuration(scene, task.robot, world, data, task.q_goal, 0, scene.parameters.precision)
+                   .within_precision.empty());
+  const BasePointTrajectory bp = static_path_initial(scene, 0, scene.parameters);
+  ASSERT_GE(bp.points.size(), 3u);
+  EXPECT_EQ(bp.points.back().q, task.q_goal);
+  TeamOptions options = quick(scene, TeamRule::Seed001);
+  options.solve.search.max_iterations = 100;
+  PlanCache cache;
+  EXPECT_TRUE(plan_independently(TeamProblem{&scene, {0}}, options, cache)[0]->solved());
+}
+
 // Fails if --initial is not read: a team run says in its summary where its plans started (the
 // static path by default, the straight line when asked), and a single task takes it too.
 TEST(InitialPath, TheCommandLineChoosesWhereThePlansStart) {
@@ -798,6 +822,18 @@ TEST(TeamScenes, TheTwoArmsCollideAloneAndNotAsATeam) {
   EXPECT_TRUE(plan_team(whole_team(scene), {0, 1}, options, cache).solved());
 }
 
+/// Every task's start and goal of a team scene usable (free, within limits, free at rest); at
+/// least four tasks.
+void expect_team_ends_usable(const Scene& scene) {
+  ASSERT_GE(scene.tasks.size(), 4u);
+  for (const Task& task : scene.tasks) {
+    const CollisionWorld world = make_collision_world(scene, task.robot);
+    CollisionData data = make_collision_data(world);
+    EXPECT_TRUE(check_task_end(scene, task, world, data, true).usable()) << task.name;
+    EXPECT_TRUE(check_task_end(scene, task, world, data, false).usable()) << task.name;
+  }
+}
+
 // Fails if a corridor scene (seed 001's environments for disk robots) no longer holds what its
 // comment says: every robot's start and goal usable (free, within limits, free at rest), and a
 // 1 m corridor too narrow for two disks side by side (0.6 m each).
@@ -805,13 +841,7 @@ TEST(TeamScenes, TheCorridorScenesEndsAreUsableAndTheirCorridorsTooNarrowToPass)
   for (const char* name : {"cyclic-corridor", "rooms", "rooms-5"}) {
     SCOPED_TRACE(name);
     const Scene scene = load_scene(source_path(std::string("scenes/teams/") + name + ".xml"));
-    ASSERT_GE(scene.tasks.size(), 4u);
-    for (const Task& task : scene.tasks) {
-      const CollisionWorld world = make_collision_world(scene, task.robot);
-      CollisionData data = make_collision_data(world);
-      EXPECT_TRUE(check_task_end(scene, task, world, data, true).usable()) << task.name;
-      EXPECT_TRUE(check_task_end(scene, task, world, data, false).usable()) << task.name;
-    }
+    expect_team_ends_usable(scene);
     // Two disks side by side across the corridor at x = 0 (south side in the rooms, the middle
     // corridor in the cyclic one): each alone fits, the second does not fit beside the first.
     const CollisionWorld world = make_collision_world(scene, 0);
@@ -819,6 +849,33 @@ TEST(TeamScenes, TheCorridorScenesEndsAreUsableAndTheirCorridorsTooNarrowToPass)
     const double y = std::string(name) == "cyclic-corridor" ? 2.0 : -2.5;
     EXPECT_TRUE(check_configuration(scene, 0, world, data, Eigen::Vector2d(0, y), 0, 0).colliding.empty());
     EXPECT_FALSE(check_configuration(scene, 0, world, data, Eigen::Vector2d(0.6, y), 0, 0).colliding.empty());
+  }
+}
+
+// Fails if a twice-size corridor scene (scenes/teams/*-2x.xml, tools/bench-teams' floors) no
+// longer holds what its comment says: every robot's start and goal usable, and two disks side by
+// side in a 2 m corridor (centres 0.8 m apart across it), each clear of the walls by the planner's
+// precision p, which in the 1 m corridors of the narrow files does not fit.
+TEST(TeamScenes, TheTwiceSizeCorridorsLetTwoRobotsPass) {
+  for (const char* name : {"cyclic-corridor", "rooms", "rooms-5"}) {
+    SCOPED_TRACE(name);
+    const bool cyclic = std::string(name) == "cyclic-corridor";
+    // The middle corridor (cyclic) or the room at x = 0 (south side), half way along.
+    const Eigen::Vector2d centre(0, cyclic ? 4.0 : -5.0), aside(0.4, 0);
+    const Scene scene = load_scene(source_path(std::string("scenes/teams/") + name + "-2x.xml"));
+    expect_team_ends_usable(scene);
+    const double p = scene.parameters.precision;
+    const CollisionWorld world = make_collision_world(scene, 0);
+    CollisionData data = make_collision_data(world);
+    EXPECT_TRUE(check_configuration(scene, 0, world, data, Eigen::Vector2d(centre - aside), 0, p).within_precision.empty());
+    EXPECT_TRUE(check_configuration(scene, 0, world, data, Eigen::Vector2d(centre + aside), 0, p).within_precision.empty());
+    EXPECT_GT(2 * aside.norm(), 2 * 0.3 + p);  // the two disks keep p from each other too
+    // The narrow file's corridor at the same place, at half the scale: the same offset hits a wall.
+    const Scene narrow = load_scene(source_path(std::string("scenes/teams/") + name + ".xml"));
+    const CollisionWorld narrow_world = make_collision_world(narrow, 0);
+    CollisionData narrow_data = make_collision_data(narrow_world);
+    EXPECT_FALSE(
+        check_configuration(narrow, 0, narrow_world, narrow_data, Eigen::Vector2d(centre / 2 + aside), 0, p).within_precision.empty());
   }
 }
 
