@@ -319,6 +319,46 @@ struct SearchState {
   int parent = -1;
 };
 
+/// The search's states and its open list (Dijkstra over (node, τ̇², t) by arrival time): a state is
+/// kept only if it is the earliest of its (node, velocity level, time step) key.
+struct TimingFrontier {
+  const std::vector<double>& xf;  ///< the TOPP's τ̇² per node, the top of the levels
+  int levels;
+  double t_start, h;              ///< [s] the search's start and time step
+  std::vector<SearchState> states;
+  std::unordered_map<std::uint64_t, int> best;  // (node, level, time step) → earliest state
+  using Entry = std::pair<double, int>;          // (t, state index): the earliest first, ties by index
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+
+  TimingFrontier(const std::vector<double>& xf_, int levels_, double t_start_, double h_)
+      : xf(xf_), levels(levels_), t_start(t_start_), h(h_) {}
+  int level_of(int i, double x) const {
+    if (x <= 0 || xf[static_cast<size_t>(i)] <= 0) return 0;
+    return std::clamp(static_cast<int>(std::lround(std::sqrt(x / xf[static_cast<size_t>(i)]) * levels)), 1, levels);
+  }
+  void push(int i, double x, double t, int parent) {
+    const auto step = static_cast<std::uint64_t>(std::floor((t - t_start) / h));
+    const std::uint64_t key =
+        ((static_cast<std::uint64_t>(i) * static_cast<std::uint64_t>(levels + 1) + static_cast<std::uint64_t>(level_of(i, x))) << 32) | step;
+    const auto it = best.find(key);
+    if (it != best.end() && states[static_cast<size_t>(it->second)].t <= t) return;
+    states.push_back({i, x, t, parent});
+    const int index = static_cast<int>(states.size()) - 1;
+    best[key] = index;
+    open.push({t, index});
+  }
+  /// The timing from the start to state `goal`, in time order.
+  std::vector<TimedNode> timing_to(int goal) const {
+    std::vector<TimedNode> out;
+    for (int k = goal; k >= 0; k = states[static_cast<size_t>(k)].parent) {
+      const SearchState& s = states[static_cast<size_t>(k)];
+      out.push_back({s.node, s.x, s.t});
+    }
+    std::reverse(out.begin(), out.end());
+    return out;
+  }
+};
+
 /// The τ̇² to try at node `next` from τ̇² = x at the node before it (the section "On to the next
 /// node"): the largest the limits allow, the same τ̇² (cruise, τ̈ = 0), the velocity levels between
 /// and the least; at the last node only rest. Empty where the limits leave none.
@@ -362,32 +402,14 @@ FastestTiming fastest_timing(const Trajectory& path, const Scene& scene, int tas
   const double two_ds = 2 * nodes.dtau, h = options.time_step;
   const std::vector<double>& xf = out.topp.x;
 
-  std::vector<SearchState> states;
-  std::unordered_map<std::uint64_t, int> best;  // (node, level, time step) → earliest state
-  using Entry = std::pair<double, int>;          // (t, state index): the earliest first, ties by index
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  auto level_of = [&](int i, double x) {
-    if (x <= 0 || xf[static_cast<size_t>(i)] <= 0) return 0;
-    return std::clamp(static_cast<int>(std::lround(std::sqrt(x / xf[static_cast<size_t>(i)]) * levels)), 1, levels);
-  };
-  auto push = [&](int i, double x, double t, int parent) {
-    const auto step = static_cast<std::uint64_t>(std::floor((t - t_start) / h));
-    const std::uint64_t key =
-        ((static_cast<std::uint64_t>(i) * static_cast<std::uint64_t>(levels + 1) + static_cast<std::uint64_t>(level_of(i, x))) << 32) | step;
-    const auto it = best.find(key);
-    if (it != best.end() && states[static_cast<size_t>(it->second)].t <= t) return;
-    states.push_back({i, x, t, parent});
-    const int index = static_cast<int>(states.size()) - 1;
-    best[key] = index;
-    open.push({t, index});
-  };
-  push(0, 0.0, t_start, -1);
+  TimingFrontier frontier(xf, levels, t_start, h);
+  frontier.push(0, 0.0, t_start, -1);
   int goal = -1;
   std::vector<double> candidates;
-  while (!open.empty()) {
-    const auto [t, index] = open.top();
-    open.pop();
-    const SearchState s = states[static_cast<size_t>(index)];
+  while (!frontier.open.empty()) {
+    const auto [t, index] = frontier.open.top();
+    frontier.open.pop();
+    const SearchState s = frontier.states[static_cast<size_t>(index)];
     if (s.t != t) continue;
     if (s.node == n - 1) {
       goal = index;
@@ -402,7 +424,7 @@ FastestTiming fastest_timing(const Trajectory& path, const Scene& scene, int tas
       break;
     }
     // At rest: wait one time step.
-    if (s.x == 0 && t + h <= options.t_latest && map.free(s.node, t, t + h)) push(s.node, 0.0, t + h, index);
+    if (s.x == 0 && t + h <= options.t_latest && map.free(s.node, t, t + h)) frontier.push(s.node, 0.0, t + h, index);
     // On to the next node (next_speeds).
     const size_t next = static_cast<size_t>(s.node) + 1;
     next_speeds(u_bounds(lim.rows[static_cast<size_t>(s.node)], s.x), s.x, xf[next], static_cast<int>(next) == n - 1, levels,
@@ -412,7 +434,7 @@ FastestTiming fastest_timing(const Trajectory& path, const Scene& scene, int tas
       if (speed <= 0) continue;
       const double t2 = t + two_ds / speed;
       if (t2 > options.t_latest || !map.free(s.node, t, t2)) continue;
-      push(static_cast<int>(next), x, t2, index);
+      frontier.push(static_cast<int>(next), x, t2, index);
     }
   }
   if (goal < 0) {
@@ -421,11 +443,7 @@ FastestTiming fastest_timing(const Trajectory& path, const Scene& scene, int tas
                                                     : "no timing proven free";
     return out;
   }
-  for (int k = goal; k >= 0; k = states[static_cast<size_t>(k)].parent) {
-    const SearchState& s = states[static_cast<size_t>(k)];
-    out.timing.push_back({s.node, s.x, s.t});
-  }
-  std::reverse(out.timing.begin(), out.timing.end());
+  out.timing = frontier.timing_to(goal);
   out.found = true;
   out.t_arrival = out.timing.back().t;
   return out;
