@@ -39,6 +39,10 @@ target_link_libraries(dkp_bench PRIVATE tvplan_core CLI11::CLI11 PkgConfig::CAIR
 add_executable(schedule_bound_bench ${CMAKE_CURRENT_SOURCE_DIR}/schedule_bound_bench.cpp)
 target_link_libraries(schedule_bound_bench PRIVATE tvplan_core CLI11::CLI11)
 
+# Issue 17: the torque lower bound for several time steps and sub-box widths (README, free time).
+add_executable(torque_bound_bench ${CMAKE_CURRENT_SOURCE_DIR}/torque_bound_bench.cpp)
+target_link_libraries(torque_bound_bench PRIVATE tvplan_core CLI11::CLI11)
+
 # Issue 17: the energy of hand-made base-point paths (README, optimisation paragraph).
 add_executable(energy_paths ${CMAKE_CURRENT_SOURCE_DIR}/energy_paths.cpp)
 target_link_libraries(energy_paths PRIVATE tvplan_core)

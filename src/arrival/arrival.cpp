@@ -394,8 +394,11 @@ TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& as
     ScheduleBoundOptions o;
     o.termination = stop;
     out.schedule = schedule_lower_bound(*problem.scene, task.robot, task.q_start, task.t_start, task.q_goal, latest, o);
+    if (task.at_rest_at_both_ends()) out.torque = torque_lower_bound(*problem.scene, task.robot, task.q_start, task.q_goal);
+    else out.torque.why_not = "not at rest at both ends";
   } else {
     out.schedule.why_not = targets.size() > 1 ? "a task with vias" : "a moving goal";
+    out.torque.why_not = out.schedule.why_not;
   }
   for (size_t k = 0; k < targets.size(); ++k) {
     SegmentSearch search(work, problem, options, timed, stop, static_cast<int>(k), out, total);

@@ -24,6 +24,7 @@
 
 #include "arrival/fastest_timing.h"
 #include "arrival/schedule_bound.h"
+#include "arrival/torque_bound.h"
 #include "planner/solve.h"
 
 namespace tvplan {
@@ -99,6 +100,11 @@ struct TimedSolution {
   /// The duration it proves is schedule_duration() (never below lower_bound).
   ScheduleBound schedule;
   double schedule_duration() const { return std::max(lower_bound, schedule.t_arrival - task.t_start); }
+  /// The torque limits: torque_lower_bound() from rest at the start to rest at the goal, for a
+  /// task without vias whose goal is fixed (obstacles left out; the duration it proves is
+  /// torque_duration(), never below lower_bound). Reported only: the search does not use it.
+  TorqueBound torque;
+  double torque_duration() const { return std::max(lower_bound, torque.duration); }
   double seconds = 0;                 ///< [s] wall time of the whole search
   /// The retimed solutions repaired before an attempt (retime_repair.h): trajectory ratings
   /// spent, and how many repairs reached zero (and became the attempt's initial trajectory).

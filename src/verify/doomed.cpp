@@ -241,8 +241,10 @@ DoomedProof doomed_rest(const Scene& scene, int robot_index, const Eigen::Vector
 //   so |(C(q_c)q̇)_i| ≤ c_i = Σ_jk |Γ_ijk|·s_j·s_k for |q̇_j| ≤ s_j. Away from q_c: for fixed x,
 //   xᵀM(q)x is a trigonometric polynomial of degree ≤ 2 in each revolute q_l (the link velocities
 //   are linear in cos q_l, sin q_l), and so is xᵀ∂_kM x; Bernstein's inequality gives
-//   ‖∂_l∂_kM‖ ≤ 2·L_k, hence ‖∂_kM(q) − ∂_kM(q_c)‖ ≤ 2L_k·Σ_l radius_l =: 2L_k·ρ and
-//   ‖C(q)q̇ − C(q_c)q̇‖ ≤ 2ρ·‖s‖·(Σ_k L_k s_k + ½‖L‖‖s‖) =: ΔC.
+//   ‖∂_l∂_kM‖ ≤ 2·L_k, and in q_k on xᵀ∂_lM x, ‖∂_k∂_lM‖ ≤ 2·L_l; hence ‖∂_kM(q) − ∂_kM(q_c)‖ ≤
+//   D_k := 2·Σ_l radius_l·min(L_k, L_l) (a dimension with L_l = 0, on which M does not depend,
+//   adds nothing however large its radius) and
+//   ‖C(q)q̇ − C(q_c)q̇‖ ≤ ‖s‖·(Σ_k D_k s_k + ½‖D‖‖s‖) =: ΔC.
 // - q̈ = M⁻¹(τ − C q̇ − g) with |τ_j| ≤ θ_j, ‖g‖ ≤ G:
 //   |q̈_d| ≤ Σ_j |(M_c⁻¹)_dj|·(θ_j + c_j) + ‖E‖·‖θ + c‖ + (ΔC + G)/λ.
 TorqueAccelerationModel torque_acceleration_model(const Scene& scene, int robot_index, const Eigen::VectorXd& q) {
@@ -297,8 +299,10 @@ AccelerationBound torque_acceleration_bound(const TorqueAccelerationModel& m, co
   Eigen::VectorXd c = Eigen::VectorXd::Constant(n, m.rounding * s.squaredNorm());
   for (int j = 0; j < n; ++j)
     for (int k = j; k < n; ++k) c += m.gamma[static_cast<size_t>(j * n + k)] * (s[j] * s[k]);
-  const double rho = radius.cwiseAbs().sum();
-  const double dC = 2 * rho * s.norm() * (m.L.dot(s) + 0.5 * m.lipschitz * s.norm());
+  Eigen::VectorXd D = Eigen::VectorXd::Zero(n);
+  for (int k = 0; k < n; ++k)
+    for (int l = 0; l < n; ++l) D[k] += 2 * std::abs(radius[l]) * std::min(m.L[k], m.L[l]);
+  const double dC = s.norm() * (D.dot(s) + 0.5 * D.norm() * s.norm());
   const double E = delta / (m.lambda * lambda);
   // 1e-9 relative: the rounding of the inverse (M_c is well conditioned where λ_c > 0 is proven).
   out.a = (m.M_inv_abs * (m.theta + c)).array() * (1 + 1e-9) + E * (m.theta + c).norm() + (dC + m.G) / lambda;
