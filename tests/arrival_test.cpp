@@ -73,6 +73,11 @@ TEST(Arrival, EarliestArrivalMatchesBruteForceOnAOneDofGate) {
   ASSERT_TRUE(timed.schedule.computed) << timed.schedule.why_not;
   EXPECT_LE(timed.schedule_duration(), arrival + 1e-12);
   EXPECT_GT(timed.schedule_duration(), 4.0);
+  // The torque bound (arrival/torque_bound.h) is computed for a fixed goal at rest, never above
+  // the arrival nor below the speed limits' bound.
+  ASSERT_TRUE(timed.torque.computed) << timed.torque.why_not;
+  EXPECT_LE(timed.torque_duration(), arrival + 1e-12);
+  EXPECT_GE(timed.torque_duration(), timed.lower_bound);
 }
 
 }  // namespace
@@ -162,6 +167,8 @@ TEST(Arrival, MovingGoalPositionIsMetAtArrival) {
   EXPECT_NEAR(goal_velocity[0], 0.2, 1e-6);
   EXPECT_LT((timed.solution.samples.states.back().qd - goal_velocity).lpNorm<Eigen::Infinity>(), 1e-9);
   EXPECT_LT((timed.task.v_goal - goal_velocity).lpNorm<Eigen::Infinity>(), 1e-12);
+  EXPECT_FALSE(timed.torque.computed);  // rest to rest only
+  EXPECT_EQ(timed.torque.why_not, "a moving goal");
   const RobotModel& robot = scene.robots[0];
   EXPECT_GE(t - scene.tasks[0].t_start + 1e-9,
             arrival_lower_bound(robot, scene.tasks[0].q_start, goal, Eigen::VectorXd(), goal_velocity));

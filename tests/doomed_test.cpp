@@ -13,6 +13,7 @@
 #include "kinematics/kinematics.h"
 #include "planner/solve.h"
 #include "rc_require.h"
+#include "simulate.h"
 #include "test_files.h"
 #include "verify/doomed.h"
 #include "verify/phase_reach.h"
@@ -120,21 +121,6 @@ TEST(Doomed, NoBoundWithoutTorqueOrSpeedLimits) {
   EXPECT_NE(d.proof.why_not.find("no torque limit"), std::string::npos) << d.proof.why_not;
 }
 
-/// Forward dynamics q̈ = M⁻¹(τ − C q̇ − g) of a robot with one joint per dimension, from
-/// Newton–Euler (M column by column, the rest at q̈ = 0).
-Eigen::VectorXd forward_dynamics(const Scene& scene, DynamicsData& dyn, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                 const Eigen::VectorXd& tau) {
-  const RobotModel& robot = scene.robots[0];
-  const int n = robot.num_dofs();
-  Eigen::MatrixXd M(n, n);
-  for (int k = 0; k < n; ++k) {
-    inverse_dynamics(robot, dyn, q, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Unit(n, k), Eigen::Vector3d::Zero());
-    M.col(k) = dyn.tau;
-  }
-  inverse_dynamics(robot, dyn, q, qd, Eigen::VectorXd::Zero(n), scene.gravity);
-  return M.ldlt().solve(tau - dyn.tau);
-}
-
 /// Soundness against simulation, where doomed_rest() proves the start (q_s, t_s) of robot 0
 /// doomed: motions from rest with bang-bang torques (each joint at ±θ throughout, or at ±θ or 0
 /// switched every 0.02–0.2 s) integrated by RK4 at 1 ms must lie within the proven reach at the
@@ -165,13 +151,7 @@ void check_against_simulation(const Scene& scene, const Eigen::VectorXd& q_s, do
         next_switch = t + uniform(0.02, 0.2);
       }
       const double step = std::min(h, p.t - t);
-      auto f = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& v) { return forward_dynamics(scene, dyn, x, v, tau); };
-      const Eigen::VectorXd a1 = f(q, qd), v1 = qd;
-      const Eigen::VectorXd a2 = f(q + 0.5 * step * v1, qd + 0.5 * step * a1), v2 = qd + 0.5 * step * a1;
-      const Eigen::VectorXd a3 = f(q + 0.5 * step * v2, qd + 0.5 * step * a2), v3 = qd + 0.5 * step * a2;
-      const Eigen::VectorXd a4 = f(q + step * v3, qd + step * a3), v4 = qd + step * a3;
-      q += step / 6 * (v1 + 2 * v2 + 2 * v3 + v4);
-      qd += step / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+      test::rk4_step(scene, dyn, tau, step, q, qd);
       t += step;
     }
     // 1e-9 rad: RK4's error over a few seconds at 1 ms, far below the bound's slack.
@@ -360,13 +340,7 @@ void check_phase_against_simulation(const Scene& scene, const Eigen::VectorXd& q
                      (motion < constant ? ((motion >> j) & 1 ? 1 : -1) : *rc::gen::inRange(-1, 2));
           next_switch = t + uniform(0.02, 0.2);
         }
-        auto f = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& v) { return forward_dynamics(scene, dyn, x, v, tau); };
-        const Eigen::VectorXd a1 = f(q, qd), v1 = qd;
-        const Eigen::VectorXd a2 = f(q + 0.5 * step * v1, qd + 0.5 * step * a1), v2 = qd + 0.5 * step * a1;
-        const Eigen::VectorXd a3 = f(q + 0.5 * step * v2, qd + 0.5 * step * a2), v3 = qd + 0.5 * step * a2;
-        const Eigen::VectorXd a4 = f(q + step * v3, qd + step * a3), v4 = qd + step * a3;
-        q += step / 6 * (v1 + 2 * v2 + 2 * v3 + v4);
-        qd += step / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+        test::rk4_step(scene, dyn, tau, step, q, qd);
       }
       forward_kinematics(robot, q, kin);
       place_bodies(world, data, kin.X_WL, t_s + k * o.dt);
@@ -434,7 +408,7 @@ RC_GTEST_PROP(PhaseReach, TorqueAccelerationBoundHoldsInItsRegion, ()) {
       qd[d] = speed[d] * (i % 2 ? uniform(-1, 1) : (uniform(0, 1) < 0.5 ? -1 : 1));
       tau[d] = robot.joints[static_cast<size_t>(d)].max_effort * (uniform(0, 1) < 0.5 ? -1 : 1);
     }
-    const Eigen::VectorXd qdd = forward_dynamics(scene, dyn, q, qd, tau);
+    const Eigen::VectorXd qdd = test::forward_dynamics(scene, dyn, q, qd, tau);
     REQUIRE((qdd.cwiseAbs().array() <= b.a.array()).all(), "q̈ " << qdd.transpose() << " bound " << b.a.transpose());
   }
 }

@@ -13,6 +13,7 @@
 #include "dynamics/dynamics.h"
 #include "io/io.h"
 #include "rc_require.h"
+#include "simulate.h"
 #include "test_files.h"
 #include "trajectory/trajectory.h"
 
@@ -108,20 +109,6 @@ TEST(TorqueBound, WithoutTorqueLimitsTheDeclaredLimitsDecide) {
   EXPECT_GT(b.duration, speed_bound - 0.01);
 }
 
-/// Forward dynamics q̈ = M⁻¹(τ − C q̇ − g) from Newton–Euler (M column by column).
-Eigen::VectorXd forward_dynamics(const Scene& scene, DynamicsData& dyn, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                                 const Eigen::VectorXd& tau) {
-  const RobotModel& robot = scene.robots[0];
-  const int n = robot.num_dofs();
-  Eigen::MatrixXd M(n, n);
-  for (int k = 0; k < n; ++k) {
-    inverse_dynamics(robot, dyn, q, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Unit(n, k), Eigen::Vector3d::Zero());
-    M.col(k) = dyn.tau;
-  }
-  inverse_dynamics(robot, dyn, q, qd, Eigen::VectorXd::Zero(n), scene.gravity);
-  return M.ldlt().solve(tau - dyn.tau);
-}
-
 // Soundness of the speed envelope against simulation: the rotating cube's arm with its torque
 // limits only (no speed or acceleration limit, so the torque bound alone decides), from rest at
 // a random configuration, bang-bang torques (each joint at ±θ or 0, switched every 0.02–0.3 s),
@@ -146,13 +133,7 @@ RC_GTEST_PROP(TorqueBound, SpeedEnvelopeHoldsForSimulatedMotions, ()) {
       for (int j = 0; j < 2; ++j) tau[j] = robot.joints[static_cast<size_t>(j)].max_effort * *rc::gen::inRange(-1, 2);
       next_switch = t + uniform(0.02, 0.3);
     }
-    auto f = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& v) { return forward_dynamics(scene, dyn, x, v, tau); };
-    const Eigen::VectorXd a1 = f(q, qd), v1 = qd;
-    const Eigen::VectorXd a2 = f(q + 0.5 * step * v1, qd + 0.5 * step * a1), v2 = qd + 0.5 * step * a1;
-    const Eigen::VectorXd a3 = f(q + 0.5 * step * v2, qd + 0.5 * step * a2), v3 = qd + 0.5 * step * a2;
-    const Eigen::VectorXd a4 = f(q + step * v3, qd + step * a3), v4 = qd + step * a3;
-    q += step / 6 * (v1 + 2 * v2 + 2 * v3 + v4);
-    qd += step / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+    test::rk4_step(scene, dyn, tau, step, q, qd);
     for (Eigen::Index d = 0; d < 2; ++d)
       REQUIRE(std::abs(qd[d]) <= env.speed(d, t + step) + 1e-9,
               "dimension " << d << " at " << t + step << " s: |q̇| " << std::abs(qd[d]) << " above " << env.speed(d, t + step));

@@ -1,6 +1,7 @@
 // Issue 17: the torque lower bound (arrival/torque_bound.h) of a scene's task for several time
 // steps and sub-box half widths, with the CPU time. Not part of ctest.
 // Usage: torque_bound_bench SCENE [--dt 0.004,0.002,0.001] [--width 0.04,0.01,0.0025] [--task N]
+// Then the straight line's TOPP with torque (no obstacles) at N = 200, 400, 800 nodes, a timing above the bound.
 #include <CLI/CLI.hpp>
 
 #include <ctime>
@@ -9,8 +10,10 @@
 #include <vector>
 
 #include "arrival/arrival.h"
+#include "arrival/fastest_timing.h"
 #include "arrival/torque_bound.h"
 #include "io/io.h"
+#include "trajectory/trajectory.h"
 
 namespace {
 std::vector<double> numbers(const std::string& text) {
@@ -52,5 +55,18 @@ int main(int argc, char** argv) {
                 << " / " << b.goal_torque_time << " | " << speed << " | " << cpu << " |"
                 << (b.torque_note.empty() ? "" : " (" + b.torque_note + ")") << "\n";
     }
+  // Above the bound: the straight line's TOPP with the torque limits (no obstacles), a timing
+  // that keeps every limit at its nodes, so the free-space optimum lies between the two.
+  const tvplan::RobotModel& robot = scene.robots[static_cast<size_t>(task.robot)];
+  tvplan::BasePointTrajectory line;
+  line.points = {{task.q_start, 0.0}, {task.q_goal, 100.0}};
+  const auto path = tvplan::make_trajectory(tvplan::TrajectoryType::BangBangPointToPoint, line, robot.dofs);
+  for (int nodes : {200, 400, 800}) {
+    tvplan::FastestTimingOptions o;
+    o.nodes = nodes;
+    const tvplan::PathTopp topp = tvplan::path_topp(robot, scene.gravity, *path, o);
+    std::cout << "straight line, TOPP with torque, N = " << nodes << ": " << (topp.feasible ? std::to_string(topp.duration) : "infeasible")
+              << " s\n";
+  }
   return 0;
 }
