@@ -132,6 +132,43 @@ TEST_F(OptimiseIndustrial, HeldCornerPathsKeepTheGripperDownAndSaveAFifth) {
   }
 }
 
+// A corner path is taken on its coarse samples' criterion and rated on the output's samples only
+// by the re-check (the global phase alone: the 31 held corner paths, then the count ends it).
+// What the result reports must be the criterion of the samples it returns, below the input's;
+// fails if the coarse value were reported, or if a path not lower were returned.
+TEST_F(OptimiseIndustrial, ACornerPathTakenOnCoarseSamplesIsRatedOnTheReturnedSamples) {
+  const OptimiseResult r = optimise_energy(31, false);
+  ASSERT_EQ(r.global_accepted, 1);
+  EXPECT_EQ(r.stopped_by, "candidates");
+  EXPECT_FALSE(r.not_lower);
+  ASSERT_TRUE(r.solution.solved());
+  const std::vector<double> returned = criterion_values(scene, 0, {}, r.solution.samples, r.solution.plan.base_points,
+                                                        parse_criteria("energy"), 0.05);
+  EXPECT_DOUBLE_EQ(r.after[0], returned[0]);
+  EXPECT_LT(r.after[0], 0.8 * r.before[0]);
+  // The samples are those of the returned base points (made once, for the re-check).
+  SampledTrajectory again = sample_trajectory(*r.solution.plan.trajectory, so.sample_dt);
+  ASSERT_EQ(again.t, r.solution.samples.t);
+}
+
+// A budget that cannot cover a rating on the output's samples (it costs about what sampling the
+// plan did, Solution::sample_cpu_seconds) ends the search before one is started; the corner
+// path found in the budget is still returned, rated by the re-check.
+TEST_F(OptimiseIndustrial, AShortBudgetStartsNoRatingOnTheOutputsSamples) {
+  ASSERT_GT(feasible.sample_cpu_seconds, 0);
+  Solution costly = feasible;
+  costly.sample_cpu_seconds = 1e3;  // no budget covers it
+  OptimiseOptions o;
+  o.criteria = parse_criteria("energy");
+  o.budget = 100;  // less than the sampling is said to cost
+  const OptimiseResult r = optimise(problem(), so, costly, o);
+  EXPECT_EQ(r.stopped_by, "budget");
+  EXPECT_EQ(r.accepted, 1);  // the corner path, taken on coarse samples
+  EXPECT_LT(r.search_seconds, 10.0);
+  EXPECT_TRUE(r.solution.solved());
+  EXPECT_LT(r.after[0], 0.8 * r.before[0]);
+}
+
 }  // namespace
 // SolveOptions::defer_verification: solve() leaves a solved plan sampled but not re-checked,
 // and verify_solution() finishes it to the same verdict and samples as solve()'s own re-check.

@@ -191,14 +191,15 @@ class Optimiser {
 
   /// The corner paths of the dimensions `dims` (with `wrist` ≥ 0: that dimension holding the
   /// tool at the corners), ranked on coarse samples and tried best-first; takes the first
-  /// feasible one that lowers the criterion and says whether it took one.
-  bool corner_paths(const std::vector<int>& dims, int wrist, BasePointTrajectory& current, double& c_current,
-                    std::vector<double>& v_current, OptimiseResult& r, const std::function<bool()>& stop);
+  /// feasible one whose criterion on the coarse samples is below `coarse_current` and says
+  /// whether it took one (its criterion on the output's samples is not known yet: see run()).
+  bool corner_paths(const std::vector<int>& dims, int wrist, BasePointTrajectory& current, double& coarse_current,
+                    OptimiseResult& r, const std::function<bool()>& stop);
 
   /// Global moves (before the local search): the corner paths from the first to the last base
-  /// point, ranked on coarse samples; the best feasible one that lowers the criterion is taken.
-  void global_moves(BasePointTrajectory& current, double& c_current, std::vector<double>& v_current,
-                    OptimiseResult& r, const std::function<bool()>& stop);
+  /// point, ranked on coarse samples; the best feasible one that is lower there is taken.
+  bool global_moves(BasePointTrajectory& current, double& coarse_current, OptimiseResult& r,
+                    const std::function<bool()>& stop);
 
   /// `cpu0`: std::clock() before the optimiser was made (its processor time counts from there).
   OptimiseResult run(const Solution& feasible, std::clock_t cpu0);
@@ -279,20 +280,20 @@ void ordered_partitions(const std::vector<int>& items, std::vector<std::vector<i
   }
 }
 
-void Optimiser::global_moves(BasePointTrajectory& current, double& c_current, std::vector<double>& v_current,
-                             OptimiseResult& r, const std::function<bool()>& stop) {
+bool Optimiser::global_moves(BasePointTrajectory& current, double& coarse_current, OptimiseResult& r,
+                             const std::function<bool()>& stop) {
   // Why (README, optimisation): the joints' work depends on which joints move while others
   // hold the arm folded or stretched; the local steps around the planned path do not reach
   // that. A corner path moves groups of dimensions from start to goal one group after the
   // other. Not for vias (their times are fixed) and only for at most five moving dimensions
   // (541 orders).
-  if (!fixed_.empty() || current.points.size() < 2) return;
+  if (!fixed_.empty() || current.points.size() < 2) return false;
   const BasePoint& a = current.points.front();
   const BasePoint& b = current.points.back();
   std::vector<int> moving;
   for (int d = 0; d < robot_.num_dofs(); ++d)
     if (std::abs(b.q[d] - a.q[d]) > 1e-9) moving.push_back(d);
-  if (moving.empty() || moving.size() > 5) return;
+  if (moving.empty() || moving.size() > 5) return false;
   // First the held corner paths: the other moving dimensions in every order with the wrist
   // holding the tool (hold_tool), as a cell carrying a part would move; then, if none of them
   // is feasible and better, the plain ones (every moving dimension in a group).
@@ -301,20 +302,20 @@ void Optimiser::global_moves(BasePointTrajectory& current, double& c_current, st
     std::vector<int> others;
     for (int d : moving)
       if (d != wrist) others.push_back(d);
-    if (corner_paths(others, wrist, current, c_current, v_current, r, stop)) return;
+    if (corner_paths(others, wrist, current, coarse_current, r, stop)) return true;
   }
-  corner_paths(moving, -1, current, c_current, v_current, r, stop);
+  return corner_paths(moving, -1, current, coarse_current, r, stop);
 }
 
-bool Optimiser::corner_paths(const std::vector<int>& dims, int wrist, BasePointTrajectory& current, double& c_current,
-                             std::vector<double>& v_current, OptimiseResult& r, const std::function<bool()>& stop) {
+bool Optimiser::corner_paths(const std::vector<int>& dims, int wrist, BasePointTrajectory& current,
+                             double& coarse_current, OptimiseResult& r, const std::function<bool()>& stop) {
   const BasePoint a = current.points.front();
   const BasePoint b = current.points.back();
   std::vector<std::vector<int>> prefix;
   std::vector<std::vector<std::vector<int>>> orders;
   ordered_partitions(dims, prefix, orders);
-  // Ranked on about 100 samples over the whole task (the criterion's order, not its value; the
-  // candidate taken is rated on the output's samples).
+  // Ranked on about 100 samples over the whole task and compared there with the current
+  // trajectory (the criterion's order; its value on the output's samples comes later, run()).
   const double coarse_dt = coarse_sample_dt(current);
   struct Ranked {
     double coarse;
@@ -352,17 +353,14 @@ bool Optimiser::corner_paths(const std::vector<int>& dims, int wrist, BasePointT
   std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& x, const Ranked& y) { return x.coarse < y.coarse; });
   for (Ranked& c : ranked) {
     if (stop()) return false;
-    if (!(c.coarse < c_current)) return false;  // ranked: no later one is better on the coarse samples
+    if (!(c.coarse < coarse_current - 1e-9 * (1 + coarse_current))) return false;  // ranked: no later one is lower
     // Feasibility first: most of the best-ranked collide, and the rating stops at the first hit.
     ++r.rated;
     if (!is_feasible(c.bp)) {
       ++r.infeasible;
       continue;
     }
-    const std::vector<double> v = values(c.bp);
-    const double w = weighted(v);
-    if (!(w < c_current - 1e-9 * (1 + c_current))) continue;
-    current = std::move(c.bp), c_current = w, v_current = v;
+    current = std::move(c.bp), coarse_current = c.coarse;
     ++r.accepted, ++r.global_accepted;
     if (o_.keep_history) r.history.push_back(current);
     return true;
@@ -379,6 +377,15 @@ OptimiseResult Optimiser::run(const Solution& feasible, std::clock_t cpu0) {
   const std::function<bool()> stop = [&] {
     return wall() || static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC > o_.cpu_budget;
   };
+  // A rating on the output's samples costs about what sampling the plan did
+  // (Solution::sample_cpu_seconds, 4–5 ms on the industrial scenes, the whole global phase's
+  // worth): it is started only if both budgets' remainders cover that, so a short budget is
+  // not overrun by a step that cannot finish within it.
+  const auto covers_output_rating = [&] {
+    const double cost = feasible.sample_cpu_seconds;
+    return o_.budget - seconds_since(t0) >= cost &&
+           o_.cpu_budget - static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC >= cost;
+  };
   OptimiseResult r;
   BasePointTrajectory current = feasible.plan.base_points;
   start_ = criterion_values(scene_, task_index_, problem_.moving_bodies, feasible.samples, current, o_.criteria, o_.clearance);
@@ -386,22 +393,44 @@ OptimiseResult Optimiser::run(const Solution& feasible, std::clock_t cpu0) {
   double c_current = weighted(start_);
   r.weighted_before = c_current;
   std::vector<double> v_current = start_;
-  global_moves(current, c_current, v_current, r, stop);
   const double coarse_dt = coarse_sample_dt(current);
   double coarse_current = weighted(values_at(current, coarse_dt));
+  // `current`'s criterion on the output's samples (v_current, c_current) is known
+  // (exact_known), with those samples, if it was rated on them (current_samples: they go to
+  // the re-check, which would sample them again otherwise). After a corner path it is not: it
+  // was taken on the coarse samples, and sampling 4,501 instants with efforts costs more than
+  // the whole global phase (README, optimisation). It is rated there only if the local search
+  // goes on from it; otherwise the re-check's samples give it (run's end). Either way a corner
+  // path that is not lower there than the input is not returned.
+  bool changed = global_moves(current, coarse_current, r, stop);  // current differs from the input
+  bool exact_known = !changed;
+  SampledTrajectory current_samples;
+  const auto back_to_input = [&] {
+    current = feasible.plan.base_points, v_current = start_, c_current = r.weighted_before;
+    coarse_current = weighted(values_at(current, coarse_dt)), current_samples = SampledTrajectory{};
+    changed = false, exact_known = true, r.not_lower = true;
+  };
   double scale = 1;
   while (true) {
-    if (c_current <= o_.bound + 1e-12) { r.stopped_by = "bound"; break; }
+    if (exact_known && c_current <= o_.bound + 1e-12) { r.stopped_by = "bound"; break; }
     if (stop()) { r.stopped_by = o_.termination() ? "termination" : "budget"; break; }
     if (out_of_candidates(r)) { r.stopped_by = "candidates"; break; }
-    bool improved = false;
+    if (!exact_known) {
+      if (!covers_output_rating()) { r.stopped_by = "budget"; break; }
+      v_current = values(current, &current_samples), c_current = weighted(v_current), exact_known = true;
+      if (!(c_current < r.weighted_before - 1e-9 * (1 + r.weighted_before))) back_to_input();
+      continue;
+    }
+    bool improved = false, short_of_budget = false;
     for (BasePointTrajectory& c : candidates(current, scale)) {
       if (stop() || out_of_candidates(r)) break;
       ++r.candidates;
       // Cheap first: the criterion on the coarse samples must fall, then the exact one.
       const double coarse = weighted(values_at(c, coarse_dt));
       if (!(coarse < coarse_current - 1e-9 * (1 + coarse_current))) continue;
-      const std::vector<double> v = values(c);
+      if (!covers_output_rating()) { short_of_budget = true; break; }
+      SampledTrajectory samples;
+      const std::vector<double> v = values(c, &samples);
       const double w = weighted(v);
       if (!(w < c_current - 1e-9 * (1 + c_current))) continue;
       ++r.rated;
@@ -409,12 +438,13 @@ OptimiseResult Optimiser::run(const Solution& feasible, std::clock_t cpu0) {
         ++r.infeasible;
         continue;
       }
-      coarse_current = coarse;
+      coarse_current = coarse, current_samples = std::move(samples), changed = true;
       current = std::move(c), c_current = w, v_current = v, improved = true;
       ++r.accepted;
       if (o_.keep_history) r.history.push_back(current);
       break;
     }
+    if (short_of_budget) { r.stopped_by = "budget"; break; }
     if (!improved && !stop() && !out_of_candidates(r)) {
       scale /= 2;
       if (scale < o_.min_step_fraction) { r.stopped_by = "no improvement"; break; }
@@ -423,22 +453,30 @@ OptimiseResult Optimiser::run(const Solution& feasible, std::clock_t cpu0) {
   r.search_cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   r.search_seconds = seconds_since(t0);
   r.solution = feasible;
-  if (r.accepted > 0) {
-    // The best, sampled with efforts and re-checked independently as solve() does.
+  if (changed) {
+    // The best, sampled with efforts (or with the samples it was rated on, the same) and
+    // re-checked independently as solve() does.
     Solution s = feasible;
     s.plan.base_points = current;
     s.plan.trajectory = make_robot_trajectory(so_.parameters.trajectory_type, current, robot_);
     s.plan.section_ratings.assign(static_cast<size_t>(current.num_sections()), SectionRating{});
-    s.samples = SampledTrajectory{};
+    s.samples = exact_known ? std::move(current_samples) : SampledTrajectory{};
     verify_solution(problem_, so_, TerminationCondition::never(), s);
-    if (s.solved()) r.solution = std::move(s);
-    else r.reverted = true;
+    if (!s.solved()) {
+      r.reverted = true, changed = false;
+    } else if (!exact_known) {  // a corner path taken on the coarse samples: its value on the re-check's
+      v_current = criterion_values(scene_, task_index_, problem_.moving_bodies, s.samples, current, o_.criteria,
+                                   o_.clearance);
+      c_current = weighted(v_current);
+      if (!(c_current < r.weighted_before - 1e-9 * (1 + r.weighted_before))) r.not_lower = true, changed = false;
+    }
+    if (changed) r.solution = std::move(s);
   }
   // The plan's own re-check where solve() left it to this (SolveOptions::defer_verification)
   // and the plan is what is returned: the run re-checks once, what it returns.
   if (r.solution.verification_pending) verify_solution(problem_, so_, TerminationCondition::never(), r.solution);
-  r.after = r.reverted || r.accepted == 0 ? r.before : v_current;
-  r.weighted_after = r.reverted || r.accepted == 0 ? r.weighted_before : c_current;
+  r.after = changed ? v_current : r.before;
+  r.weighted_after = changed ? c_current : r.weighted_before;
   r.seconds = seconds_since(t0);
   r.cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   return r;

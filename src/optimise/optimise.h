@@ -12,7 +12,10 @@
 // when a whole pass improves nothing. A candidate is taken only if the weighted criterion falls
 // and every section's mandatory ratings (collision with exact safety distances, torque,
 // limits) are zero; the best is sampled and re-checked (verify_trajectory), and if that fails
-// the feasible input is kept. It never returns a trajectory worse or less feasible than it got.
+// the feasible input is kept. A corner path is taken on the coarse samples' criterion; on the
+// output's samples it is rated only when the local search goes on from it, else on the
+// re-check's (the same samples, made once), and kept only if lower there than the input.
+// It never returns a trajectory worse or less feasible than it got.
 //
 // Criteria, each computed from the samples with Newton–Euler efforts, with the bound b it
 // cannot go below (the search stops when every weighted criterion has reached its bound):
@@ -87,6 +90,10 @@ struct OptimiseResult {
   /// "within 2x the planning time" compares with plan_cpu_seconds), and with the re-check.
   double search_cpu_seconds = 0, cpu_seconds = 0;
   bool reverted = false;               ///< the best failed the re-check and the input was kept
+  /// The corner path taken on the coarse samples was not lower than the input on the output's
+  /// samples, so the search went on from the input, or (found by the re-check's samples) the
+  /// input was kept.
+  bool not_lower = false;
   std::vector<BasePointTrajectory> history;  ///< with keep_history
 };
 

@@ -69,9 +69,11 @@ bool sample_solution(const PlanningProblem& problem, const SolveOptions& options
   const Scene& scene = *problem.scene;
   const Task& task = scene.tasks[static_cast<size_t>(problem.task)];
   if (stop.flagged()) return false;
+  const std::clock_t cpu0 = std::clock();
   solution.samples = sample_trajectory(*solution.plan.trajectory, options.sample_dt);
   if (stop.flagged()) return false;
   add_efforts(scene.robots[static_cast<size_t>(task.robot)], scene.gravity, solution.samples);
+  solution.sample_cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   return true;
 }
 

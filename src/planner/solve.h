@@ -83,6 +83,9 @@ struct Solution {
   int threads = 1;                ///< planning threads used
   double plan_cpu_seconds = 0;    ///< [s] processor time of the search, all threads (std::clock)
   double verify_seconds = 0;      ///< [s] wall time of sampling, efforts and the re-check
+  /// [s] processor time of sampling the plan with efforts (std::clock; what rating another
+  /// trajectory of the task on the output's samples costs: optimise() budgets with it)
+  double sample_cpu_seconds = 0;
   /// When the search ends unsolved (NotSolved, TimeLimit): whether the task is proven to have no
   /// solution because its start or goal is doomed (verify/doomed.h). Not tried otherwise.
   DoomedTask doomed;
