@@ -169,6 +169,32 @@ TEST_F(OptimiseIndustrial, AShortBudgetStartsNoRatingOnTheOutputsSamples) {
   EXPECT_LT(r.after[0], 0.8 * r.before[0]);
 }
 
+// The probes before a candidate's full rating (OptimiseOptions::probe) refuse only what the
+// full rating would: with and without them the same candidates are refused and the same
+// trajectory is returned, and they refuse most of the corner paths that collide. Fails if a
+// probe refused a feasible candidate (or accepted one: the full rating follows every probe).
+TEST_F(OptimiseIndustrial, ProbesRefuseOnlyWhatTheFullRatingRefuses) {
+  for (const long long candidates : {31LL, 60LL}) {
+    OptimiseOptions o;
+    o.criteria = parse_criteria("energy");
+    o.budget = 1e6;
+    o.max_candidates = candidates;
+    o.keep_history = true;
+    const OptimiseResult probed = optimise(problem(), so, feasible, o);
+    o.probe = false;
+    const OptimiseResult full = optimise(problem(), so, feasible, o);
+    EXPECT_EQ(full.probed_out, 0);
+    EXPECT_GT(probed.probed_out, probed.infeasible / 2) << candidates;
+    EXPECT_EQ(probed.infeasible, full.infeasible) << candidates;
+    EXPECT_EQ(probed.accepted, full.accepted) << candidates;
+    ASSERT_EQ(probed.history.size(), full.history.size());
+    for (size_t k = 0; k < probed.history.size(); ++k)
+      for (size_t i = 0; i < probed.history[k].points.size(); ++i)
+        EXPECT_EQ(probed.history[k].points[i].q, full.history[k].points[i].q) << candidates << " " << k << " " << i;
+    EXPECT_EQ(probed.after, full.after) << candidates;
+  }
+}
+
 }  // namespace
 // SolveOptions::defer_verification: solve() leaves a solved plan sampled but not re-checked,
 // and verify_solution() finishes it to the same verdict and samples as solve()'s own re-check.

@@ -513,7 +513,7 @@ nlohmann::json optimisation_json(const OptimiseResult& r, const PlanCommandOptio
   return {{"criteria", criteria},           {"weighted_before", r.weighted_before}, {"weighted_after", r.weighted_after},
           {"candidates", r.candidates},     {"rated", r.rated},                     {"infeasible", r.infeasible},
           {"accepted", r.accepted},         {"stopped_by", r.stopped_by},           {"reverted", r.reverted},
-          {"not_lower", r.not_lower},
+          {"not_lower", r.not_lower},       {"probed_out", r.probed_out},
           {"wall_time_s", r.seconds}, {"search_wall_time_s", r.search_seconds},
           {"search_cpu_time_s", r.search_cpu_seconds}, {"cpu_time_s", r.cpu_seconds},
           {"plan_cpu_time_s", r.solution.plan_cpu_seconds}};

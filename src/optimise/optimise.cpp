@@ -132,14 +132,47 @@ class Optimiser {
   double coarse_sample_dt(const BasePointTrajectory& bp) const {
     return std::max(so_.sample_dt, (bp.points.back().t - bp.points.front().t) / 100);
   }
-  bool is_feasible(const BasePointTrajectory& bp) {
+  /// Every section's mandatory ratings with exact safety distances are zero. Probes first
+  /// (probe_finds_collision): most of the corner paths ranked best collide, often in a later
+  /// section than the first, which the full rating would prove free first.
+  bool is_feasible(const BasePointTrajectory& bp, OptimiseResult& result) {
     const auto trajectory = make_robot_trajectory(so_.parameters.trajectory_type, bp, robot_);
+    if (o_.probe && probe_finds_collision(*trajectory)) {
+      ++result.probed_out;
+      return false;
+    }
     const RatingBound any = RatingBound::ceiling(0);
     for (int s = 0; s < trajectory->num_sections(); ++s) {
       const SectionRating r = rater_->rate_section(*trajectory, s, SafetyDistances::Exact, any);
+      if (r.collision > 0 && std::isfinite(r.worst_time)) remember_collision(r.worst_time);
       if (r.exceeded || r.collision > 0 || r.torque > 0 || r.limits > 0) return false;
     }
     return true;
+  }
+  /// Whether the rating on the bisection's path to one instant (RatingBound::hint_path_only, a
+  /// lower bound, as the planner's bounded rating probes) finds `trajectory` not free, or its
+  /// limits exceeded, at an instant where an earlier candidate collided (collision_times_) or
+  /// at a section's middle. Not free there proves the full rating is not zero; free there
+  /// proves nothing (the full rating follows).
+  bool probe_finds_collision(const Trajectory& trajectory) {
+    std::vector<double> times = collision_times_;
+    const std::vector<BasePoint>& points = trajectory.base_points().points;
+    for (size_t s = 0; s + 1 < points.size(); ++s) times.push_back(0.5 * (points[s].t + points[s + 1].t));
+    for (double t : times) {
+      if (t < points.front().t || t > points.back().t) continue;
+      RatingBound probe = RatingBound::ceiling(0);
+      probe.hint_time = t;
+      probe.hint_path_only = true;
+      const SectionRating r = rater_->rate_section(trajectory, trajectory.section_of(t), SafetyDistances::Exact, probe);
+      if (r.collision > 0 || r.limits > 0) return true;
+    }
+    return false;
+  }
+  /// Keeps the latest few instants where a full rating found a collision (probed first).
+  void remember_collision(double t) {
+    if (std::find(collision_times_.begin(), collision_times_.end(), t) != collision_times_.end()) return;
+    collision_times_.insert(collision_times_.begin(), t);
+    if (collision_times_.size() > 4) collision_times_.pop_back();
   }
   bool is_fixed(double t) const {
     return std::any_of(fixed_.begin(), fixed_.end(), [&](double f) { return std::abs(f - t) < 1e-12; });
@@ -216,6 +249,7 @@ class Optimiser {
   std::vector<double> fixed_;
   std::unique_ptr<SectionRater> rater_;
   std::vector<double> bounds_, start_;
+  std::vector<double> collision_times_;  ///< [s] where full ratings found collisions, latest first (probe_finds_collision)
   KinematicsData scratch_kinematics_;  ///< hold_tool's (per-query scratch)
 };
 
@@ -356,7 +390,7 @@ bool Optimiser::corner_paths(const std::vector<int>& dims, int wrist, BasePointT
     if (!(c.coarse < coarse_current - 1e-9 * (1 + coarse_current))) return false;  // ranked: no later one is lower
     // Feasibility first: most of the best-ranked collide, and the rating stops at the first hit.
     ++r.rated;
-    if (!is_feasible(c.bp)) {
+    if (!is_feasible(c.bp, r)) {
       ++r.infeasible;
       continue;
     }
@@ -434,7 +468,7 @@ OptimiseResult Optimiser::run(const Solution& feasible, std::clock_t cpu0) {
       const double w = weighted(v);
       if (!(w < c_current - 1e-9 * (1 + c_current))) continue;
       ++r.rated;
-      if (!is_feasible(c)) {
+      if (!is_feasible(c, r)) {
         ++r.infeasible;
         continue;
       }

@@ -72,6 +72,9 @@ struct OptimiseOptions {
   TerminationCondition termination = TerminationCondition::never();
   bool keep_history = false;   ///< keep every accepted base-point trajectory (tests)
   long long max_candidates = -1;  ///< stop after this many candidates (< 0: no limit; deterministic tests)
+  /// Probe the rating on a few instants' bisection paths before the full rating of a candidate
+  /// (a collision found there refuses it at a fraction of the cost; off: tests compare)
+  bool probe = true;
 };
 
 struct OptimiseResult {
@@ -81,6 +84,7 @@ struct OptimiseResult {
   long long candidates = 0;            ///< base-point trajectories generated
   long long rated = 0;                 ///< of those rated for feasibility (the criterion fell)
   long long infeasible = 0;            ///< of those refused: a mandatory rating was not zero
+  long long probed_out = 0;            ///< of those, refused by a probe (OptimiseOptions::probe)
   long long accepted = 0;
   long long global_accepted = 0;       ///< of those accepted, corner paths (global moves)
   std::string stopped_by;              ///< "bound", "budget", "candidates", "no improvement", "termination"
