@@ -625,8 +625,8 @@ int run_plan(const PlanCommandOptions& o) {
   Solution& solution = timed.solution;
   if (timed.timed && !solution.samples.t.empty()) scene.tasks[static_cast<size_t>(o.task)] = timed.task;
   const PlanningProblem problem{&scene, o.task, other_robots_at_rest(scene, o.task)};
-  const std::optional<OptimiseResult> optimised = optimise_if_asked(o, scene, timed, problem, options, stop);
-  if (optimised) solution = optimised->solution;
+  std::optional<OptimiseResult> optimised = optimise_if_asked(o, scene, timed, problem, options, stop);
+  if (optimised) solution = std::move(optimised->solution);  // its scalars stay for the summary (plan_cpu_time_s)
   if (solution.verification_pending) verify_solution(problem, options, stop, solution);  // nothing took it over
   times.plan = solution.plan.statistics.wall_seconds;
   times.verify = solution.verify_seconds;

@@ -486,7 +486,6 @@ OptimiseResult Optimiser::run(const Solution& feasible, std::clock_t cpu0) {
   }
   r.search_cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   r.search_seconds = seconds_since(t0);
-  r.solution = feasible;
   if (changed) {
     // The best, sampled with efforts (or with the samples it was rated on, the same) and
     // re-checked independently as solve() does.
@@ -506,6 +505,7 @@ OptimiseResult Optimiser::run(const Solution& feasible, std::clock_t cpu0) {
     }
     if (changed) r.solution = std::move(s);
   }
+  if (!changed) r.solution = feasible;
   // The plan's own re-check where solve() left it to this (SolveOptions::defer_verification)
   // and the plan is what is returned: the run re-checks once, what it returns.
   if (r.solution.verification_pending) verify_solution(problem_, so_, TerminationCondition::never(), r.solution);
