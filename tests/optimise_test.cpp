@@ -132,6 +132,69 @@ TEST_F(OptimiseIndustrial, HeldCornerPathsKeepTheGripperDownAndSaveAFifth) {
   }
 }
 
+// A corner path is taken on its coarse samples' criterion and rated on the output's samples only
+// by the re-check (the global phase alone: the 31 held corner paths, then the count ends it).
+// What the result reports must be the criterion of the samples it returns, below the input's;
+// fails if the coarse value were reported, or if a path not lower were returned.
+TEST_F(OptimiseIndustrial, ACornerPathTakenOnCoarseSamplesIsRatedOnTheReturnedSamples) {
+  const OptimiseResult r = optimise_energy(31, false);
+  ASSERT_EQ(r.global_accepted, 1);
+  EXPECT_EQ(r.stopped_by, "candidates");
+  EXPECT_FALSE(r.not_lower);
+  ASSERT_TRUE(r.solution.solved());
+  const std::vector<double> returned = criterion_values(scene, 0, {}, r.solution.samples, r.solution.plan.base_points,
+                                                        parse_criteria("energy"), 0.05);
+  EXPECT_DOUBLE_EQ(r.after[0], returned[0]);
+  EXPECT_LT(r.after[0], 0.8 * r.before[0]);
+  // The samples are those of the returned base points (made once, for the re-check).
+  SampledTrajectory again = sample_trajectory(*r.solution.plan.trajectory, so.sample_dt);
+  ASSERT_EQ(again.t, r.solution.samples.t);
+}
+
+// A budget that cannot cover a rating on the output's samples (it costs about what sampling the
+// plan did, Solution::sample_cpu_seconds) ends the search before one is started; the corner
+// path found in the budget is still returned, rated by the re-check.
+TEST_F(OptimiseIndustrial, AShortBudgetStartsNoRatingOnTheOutputsSamples) {
+  ASSERT_GT(feasible.sample_cpu_seconds, 0);
+  Solution costly = feasible;
+  costly.sample_cpu_seconds = 1e3;  // no budget covers it
+  OptimiseOptions o;
+  o.criteria = parse_criteria("energy");
+  o.budget = 100;  // less than the sampling is said to cost
+  const OptimiseResult r = optimise(problem(), so, costly, o);
+  EXPECT_EQ(r.stopped_by, "budget");
+  EXPECT_EQ(r.accepted, 1);  // the corner path, taken on coarse samples
+  EXPECT_LT(r.search_seconds, 10.0);
+  EXPECT_TRUE(r.solution.solved());
+  EXPECT_LT(r.after[0], 0.8 * r.before[0]);
+}
+
+// The probes before a candidate's full rating (OptimiseOptions::probe) refuse only what the
+// full rating would: with and without them the same candidates are refused and the same
+// trajectory is returned, and they refuse most of the corner paths that collide. Fails if a
+// probe refused a feasible candidate (or accepted one: the full rating follows every probe).
+TEST_F(OptimiseIndustrial, ProbesRefuseOnlyWhatTheFullRatingRefuses) {
+  for (const long long candidates : {31LL, 60LL}) {
+    OptimiseOptions o;
+    o.criteria = parse_criteria("energy");
+    o.budget = 1e6;
+    o.max_candidates = candidates;
+    o.keep_history = true;
+    const OptimiseResult probed = optimise(problem(), so, feasible, o);
+    o.probe = false;
+    const OptimiseResult full = optimise(problem(), so, feasible, o);
+    EXPECT_EQ(full.probed_out, 0);
+    EXPECT_GT(probed.probed_out, probed.infeasible / 2) << candidates;
+    EXPECT_EQ(probed.infeasible, full.infeasible) << candidates;
+    EXPECT_EQ(probed.accepted, full.accepted) << candidates;
+    ASSERT_EQ(probed.history.size(), full.history.size());
+    for (size_t k = 0; k < probed.history.size(); ++k)
+      for (size_t i = 0; i < probed.history[k].points.size(); ++i)
+        EXPECT_EQ(probed.history[k].points[i].q, full.history[k].points[i].q) << candidates << " " << k << " " << i;
+    EXPECT_EQ(probed.after, full.after) << candidates;
+  }
+}
+
 }  // namespace
 // SolveOptions::defer_verification: solve() leaves a solved plan sampled but not re-checked,
 // and verify_solution() finishes it to the same verdict and samples as solve()'s own re-check.

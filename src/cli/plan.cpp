@@ -518,6 +518,7 @@ nlohmann::json optimisation_json(const OptimiseResult& r, const PlanCommandOptio
   return {{"criteria", criteria},           {"weighted_before", r.weighted_before}, {"weighted_after", r.weighted_after},
           {"candidates", r.candidates},     {"rated", r.rated},                     {"infeasible", r.infeasible},
           {"accepted", r.accepted},         {"stopped_by", r.stopped_by},           {"reverted", r.reverted},
+          {"not_lower", r.not_lower},       {"probed_out", r.probed_out},
           {"wall_time_s", r.seconds}, {"search_wall_time_s", r.search_seconds},
           {"search_cpu_time_s", r.search_cpu_seconds}, {"cpu_time_s", r.cpu_seconds},
           {"plan_cpu_time_s", r.solution.plan_cpu_seconds}};
@@ -629,8 +630,8 @@ int run_plan(const PlanCommandOptions& o) {
   Solution& solution = timed.solution;
   if (timed.timed && !solution.samples.t.empty()) scene.tasks[static_cast<size_t>(o.task)] = timed.task;
   const PlanningProblem problem{&scene, o.task, other_robots_at_rest(scene, o.task)};
-  const std::optional<OptimiseResult> optimised = optimise_if_asked(o, scene, timed, problem, options, stop);
-  if (optimised) solution = optimised->solution;
+  std::optional<OptimiseResult> optimised = optimise_if_asked(o, scene, timed, problem, options, stop);
+  if (optimised) solution = std::move(optimised->solution);  // its scalars stay for the summary (plan_cpu_time_s)
   if (solution.verification_pending) verify_solution(problem, options, stop, solution);  // nothing took it over
   times.plan = solution.plan.statistics.wall_seconds;
   times.verify = solution.verify_seconds;

@@ -12,7 +12,10 @@
 // when a whole pass improves nothing. A candidate is taken only if the weighted criterion falls
 // and every section's mandatory ratings (collision with exact safety distances, torque,
 // limits) are zero; the best is sampled and re-checked (verify_trajectory), and if that fails
-// the feasible input is kept. It never returns a trajectory worse or less feasible than it got.
+// the feasible input is kept. A corner path is taken on the coarse samples' criterion; on the
+// output's samples it is rated only when the local search goes on from it, else on the
+// re-check's (the same samples, made once), and kept only if lower there than the input.
+// It never returns a trajectory worse or less feasible than it got.
 //
 // Criteria, each computed from the samples with Newton–Euler efforts, with the bound b it
 // cannot go below (the search stops when every weighted criterion has reached its bound):
@@ -69,6 +72,9 @@ struct OptimiseOptions {
   TerminationCondition termination = TerminationCondition::never();
   bool keep_history = false;   ///< keep every accepted base-point trajectory (tests)
   long long max_candidates = -1;  ///< stop after this many candidates (< 0: no limit; deterministic tests)
+  /// Probe the rating on a few instants' bisection paths before the full rating of a candidate
+  /// (a collision found there refuses it at a fraction of the cost; off: tests compare)
+  bool probe = true;
 };
 
 struct OptimiseResult {
@@ -78,6 +84,7 @@ struct OptimiseResult {
   long long candidates = 0;            ///< base-point trajectories generated
   long long rated = 0;                 ///< of those rated for feasibility (the criterion fell)
   long long infeasible = 0;            ///< of those refused: a mandatory rating was not zero
+  long long probed_out = 0;            ///< of those, refused by a probe (OptimiseOptions::probe)
   long long accepted = 0;
   long long global_accepted = 0;       ///< of those accepted, corner paths (global moves)
   std::string stopped_by;              ///< "bound", "budget", "candidates", "no improvement", "termination"
@@ -87,6 +94,10 @@ struct OptimiseResult {
   /// "within 2x the planning time" compares with plan_cpu_seconds), and with the re-check.
   double search_cpu_seconds = 0, cpu_seconds = 0;
   bool reverted = false;               ///< the best failed the re-check and the input was kept
+  /// The corner path taken on the coarse samples was not lower than the input on the output's
+  /// samples, so the search went on from the input, or (found by the re-check's samples) the
+  /// input was kept.
+  bool not_lower = false;
   std::vector<BasePointTrajectory> history;  ///< with keep_history
 };
 
