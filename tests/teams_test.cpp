@@ -592,6 +592,11 @@ TEST(Teams, VerifyRefusesFilesThatDoNotMatchTheTeam) {
   r = run("verify " + scene + " " + gripper_csv + " " + b);
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find(gripper_csv + ":1:"), std::string::npos) << r.output;
+  // A one-robot scene with a second file (say the base points written beside the CSV).
+  const std::string single = source_path("scenes/thesis/rotating-cube.xml");
+  r = run("verify " + single + " " + a + " " + b);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(single + ":" + std::to_string(line_of(single, "<robot")) + ": 2 trajectory files for a scene with one robot"), std::string::npos) << r.output;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -451,6 +451,11 @@ int run_team_verify(const VerifyOptions& o) {
   Scene scene = load_scene(o.scene);
   if (o.overrides.precision) scene.parameters.precision = *o.overrides.precision;
   if (o.overrides.planner) scene.parameters.planner = *o.overrides.planner == "dkp" ? PlannerKind::Dkp : PlannerKind::BasePoints;
+  if (scene.robots.size() < 2)
+    throw InputError(scene.source_file, scene.robots.empty() ? 0 : scene.robots[0].source_line,
+                     std::to_string(1 + o.team_trajectories.size()) +
+                         " trajectory files for a scene with one robot (verify takes one CSV per robot; the "
+                         "base-point file is not a trajectory)");
   PlanCommandOptions team_request;
   team_request.team.search = "fixed";  // bad input if the scene is no team
   const std::vector<int> tasks = team_tasks(scene, team_request);
