@@ -56,3 +56,9 @@ add_executable(retime_repair_bench ${CMAKE_CURRENT_SOURCE_DIR}/retime_repair_ben
 target_link_libraries(retime_repair_bench PRIVATE tvplan_core CLI11::CLI11)
 add_executable(fastest_timing_bench ${CMAKE_CURRENT_SOURCE_DIR}/fastest_timing_bench.cpp)
 target_link_libraries(fastest_timing_bench PRIVATE tvplan_core CLI11::CLI11)
+
+# Issue 21 item 1: a torque-limited state-space search as an oracle (tools/torque_oracle.cpp).
+add_executable(torque_oracle ${CMAKE_CURRENT_SOURCE_DIR}/torque_oracle.cpp)
+target_link_libraries(torque_oracle PRIVATE tvplan_core CLI11::CLI11)
+add_executable(phase_reach_probe ${CMAKE_CURRENT_SOURCE_DIR}/phase_reach_probe.cpp)
+target_link_libraries(phase_reach_probe PRIVATE tvplan_core CLI11::CLI11)
