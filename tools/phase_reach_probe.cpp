@@ -8,6 +8,7 @@
 #include <string>
 
 #include "io/io.h"
+#include "task_from.h"
 #include "verify/doomed.h"
 #include "verify/phase_reach.h"
 
@@ -17,6 +18,8 @@ int main(int argc, char** argv) {
   CLI::App app{"phase_reach_probe: the phase-space proof of a doomed start or goal, with its options"};
   std::string scene_file, task_from, end = "start";
   PhaseReachOptions o;
+  Scene scene;
+  Task task;
   app.add_option("scene", scene_file, "scene file (XML)")->required()->check(CLI::ExistingFile);
   app.add_option("--task-from", task_from, "base-point CSV (tvplan_bench --dump-dir): start = first row, goal = last row");
   app.add_option("--end", end, "start | goal")->check(CLI::IsMember({"start", "goal"}));
@@ -30,20 +33,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  Scene scene;
-  Task task;
-  try {
-    scene = load_scene(scene_file);
-    task = scene.tasks.at(0);
-    if (!task_from.empty()) {
-      const BasePointTrajectory b = read_basepoints_csv(task_from, scene.robots.at(static_cast<size_t>(task.robot)));
-      task.q_start = b.points.front().q, task.t_start = b.points.front().t;
-      task.q_goal = b.points.back().q, task.t_goal = b.points.back().t;
-    }
-  } catch (const std::exception& e) {
-    std::cerr << "phase_reach_probe: " << e.what() << "\n";
-    return 2;
-  }
+  if (!bench::load_task("phase_reach_probe", scene_file, 0, task_from, 0, scene, task)) return 2;
   const bool start = end == "start";
   const auto t0 = std::chrono::steady_clock::now();
   const PhaseReachProof p = phase_reach_rest(scene, task.robot, start ? task.q_start : task.q_goal,

@@ -28,6 +28,7 @@
 #include "collision/collision.h"
 #include "dynamics/dynamics.h"
 #include "io/io.h"
+#include "task_from.h"
 #include "kinematics/kinematics.h"
 
 using namespace tvplan;
@@ -136,19 +137,7 @@ int main(int argc, char** argv) {
   }
   Scene scene;
   Task task;
-  try {
-    scene = load_scene(scene_file);
-    task = scene.tasks.at(static_cast<size_t>(task_index));
-    if (precision > 0) scene.parameters.precision = precision;
-    if (!task_from.empty()) {
-      const BasePointTrajectory b = read_basepoints_csv(task_from, scene.robots.at(static_cast<size_t>(task.robot)));
-      task.q_start = b.points.front().q, task.t_start = b.points.front().t;
-      task.q_goal = b.points.back().q, task.t_goal = b.points.back().t;
-    }
-  } catch (const std::exception& e) {
-    std::cerr << "torque_oracle: " << e.what() << "\n";
-    return 2;
-  }
+  if (!bench::load_task("torque_oracle", scene_file, task_index, task_from, precision, scene, task)) return 2;
   const RobotModel& robot = scene.robots.at(static_cast<size_t>(task.robot));
   const int n = robot.num_dofs();
   if (robot.num_joints() != n) {
