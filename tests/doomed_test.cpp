@@ -284,6 +284,30 @@ TEST(PhaseReach, StrongArmBeforeTheThinWallIsNotDoomed) {
   EXPECT_TRUE(s.solved()) << status_text(s);
 }
 
+// The position limits bound the reach too: the strong arm before the thin wall, confined to
+// ±0.05 rad about its start (which the wall sweeps across whole), is proven doomed; the same
+// arm without the limits is not (StrongArmBeforeTheThinWallIsNotDoomed). Fails if the proof
+// ignores the limits, or if it removes cells that straddle them (then it would also prove the
+// arm confined to ±1.5 rad, where it can turn out of the wall's way).
+TEST(PhaseReach, PositionLimitsConfineTheStrongArm) {
+  Scene scene = thin_wall_scene();
+  scene.robots[0].joints[0].max_effort = 10;
+  const Task& task = scene.tasks[0];
+  auto confine = [&](double half) {
+    Scene s = scene;
+    s.robots[0].dofs[0].lower = s.robots[0].joints[0].lower = task.q_start[0] - half;
+    s.robots[0].dofs[0].upper = s.robots[0].joints[0].upper = task.q_start[0] + half;
+    PhaseReachOptions o;
+    o.max_cell_updates = 5'000'000;  // confined, the fast arm's images span the whole band: ~40,000 updates per step
+    return phase_reach_rest(s, 0, task.q_start, task.t_start, task.t_goal, RestEnd::Start, o);
+  };
+  const PhaseReachProof p = confine(0.05);
+  ASSERT_TRUE(p.proven) << p.why_not << p.stopped;
+  EXPECT_GT(p.t, 2.8);
+  EXPECT_LE(p.reach[0], 0.05 + 0.0005 + 1e-12);  // the limits and at most the cell that straddles each
+  EXPECT_FALSE(confine(1.5).proven);
+}
+
 // Backwards from the goal: the thin wall sweeps across the arm's line at rest at q = 0 shortly
 // before the goal time, so every motion that arrives there at rest collides (time-reversed).
 TEST(PhaseReach, GoalTheWallSweepsJustBeforeIsProvenBackwards) {
@@ -370,9 +394,12 @@ void check_phase_against_simulation(const Scene& scene, const Eigen::VectorXd& q
       }
       forward_kinematics(robot, q, kin);
       place_bodies(world, data, kin.X_WL, t_s + k * o.dt);
-      collided = in_collision(world, data);
+      // Outside the position limits at a step time is no solution either (the proof removes
+      // the cells wholly outside them).
+      collided = in_collision(world, data) || !within_limits(robot, q);
     }
-    REQUIRE(collided, "motion " << motion << " free at every step up to t = " << p.t << ", ends at q " << q.transpose());
+    REQUIRE(collided, "motion " << motion << " free and within the limits at every step up to t = " << p.t
+                                << ", ends at q " << q.transpose());
   }
 }
 

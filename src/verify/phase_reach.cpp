@@ -36,9 +36,15 @@
 // samples (as doomed.h's energy bound does): a motion over the torque limit between samples is
 // not covered. A cell with no such bound ends the run without a proof.
 //
+// - Position limits. A target cell that lies wholly outside a dimension's position limits
+//   (Dof::lower, upper) is not kept: a solution keeps them at every instant (the planner clamps
+//   its base points to them and verify checks every sample), so no solution is there at t_{k+1}.
+//   A cell that straddles a limit is kept whole (issue 21 item 1: 33's goal has j2 0.021 rad
+//   below its 160°).
+//
 // Bounded: the live cells of a step (max_cells) and the cell updates (max_cell_updates) are
-// counted; `stopped` says which bound ended it. Left out (they can only make the proof rarer): the joint
-// position limits, self-collision, shapes that are not boxes, other robots, safety distances.
+// counted; `stopped` says which bound ended it. Left out (they can only make the proof rarer):
+// self-collision, shapes that are not boxes, other robots, safety distances.
 // Not tried: robots on a planar base, and robots of more than 7 dimensions (the cell key).
 #include "verify/phase_reach.h"
 
@@ -117,6 +123,7 @@ bool cell_acceleration(const TorqueAccelerationModel* model, double h, const dou
 /// the rounding widths of q and q̇.
 struct OneStep {
   double h, dt, a, v_limit, eps_q, eps_v;
+  double q_lo, q_hi;  ///< the dimension's position limits relative to q_rest (±∞ where none)
 };
 
 /// The target cells and velocity boxes, in one dimension, of source cell X with velocities
@@ -129,6 +136,7 @@ bool images_of(const OneStep& o, int X, double vlo, double vhi, long long half_r
   const double first = std::floor(q_lo / o.h), last = std::floor(q_hi / o.h);
   if (first <= static_cast<double>(-half_range) || last >= static_cast<double>(half_range - 1)) return false;
   for (int c = static_cast<int>(first); c <= static_cast<int>(last); ++c) {
+    if ((c + 1) * o.h < o.q_lo - o.eps_q || c * o.h > o.q_hi + o.eps_q) continue;  // wholly outside the position limits
     const double v0 = std::max(vlo, ((c - X - 1) * o.h - drift) / o.dt - o.eps_v);
     const double v1 = std::min(vhi, ((c - X + 1) * o.h + drift) / o.dt + o.eps_v);
     if (v0 > v1) continue;
@@ -162,6 +170,7 @@ struct PhaseGrid {
   Eigen::VectorXd declared;     // the declared acceleration limits (∞ where torque decides)
   bool torque = false;          // some dimension has no acceleration limit
   std::vector<double> vlimit;   // the speed limits
+  std::vector<double> q_lo, q_hi;  // the position limits relative to q (±∞ where none)
   blocked::LinkBoxes boxes;     // the link boxes and their edges (with_edges)
 
   unsigned long long key_of(const std::vector<int>& X) const {
@@ -213,6 +222,11 @@ PhaseGrid make_phase_grid(const Scene& scene, int robot_index, const Eigen::Vect
   }
   g.vlimit.resize(g.N);
   for (size_t d = 0; d < g.N; ++d) g.vlimit[d] = robot.dofs[d].max_velocity;
+  g.q_lo.resize(g.N), g.q_hi.resize(g.N);
+  for (size_t d = 0; d < g.N; ++d) {
+    g.q_lo[d] = robot.dofs[d].lower - q[static_cast<Eigen::Index>(d)];
+    g.q_hi[d] = robot.dofs[d].upper - q[static_cast<Eigen::Index>(d)];
+  }
   g.eps_q = 1e-9 * g.h, g.eps_v = 1e-9 * g.h / g.dt;
   return g;
 }
@@ -245,7 +259,7 @@ bool step_images(const PhaseGrid& g, const PhaseCells& live, const PhaseReachOpt
     out.acceleration = out.acceleration.cwiseMax(a);
     bool empty = false;
     for (size_t d = 0; d < N && !empty; ++d) {
-      const OneStep one{g.h, g.dt, a[static_cast<Eigen::Index>(d)], g.vlimit[d], g.eps_q, g.eps_v};
+      const OneStep one{g.h, g.dt, a[static_cast<Eigen::Index>(d)], g.vlimit[d], g.eps_q, g.eps_v, g.q_lo[d], g.q_hi[d]};
       if (!images_of(one, X[d], live.lo[i * N + d], live.hi[i * N + d], g.half_range, images[d])) {
         out.stopped = "left the grid";
         return false;
