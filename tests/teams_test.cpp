@@ -397,6 +397,34 @@ TEST(InitialPath, TheStaticPathLeavesAnEndCloserThanPToAnObstacle) {
   EXPECT_TRUE(plan_independently(TeamProblem{&scene, {0}}, options, cache)[0]->solved());
 }
 
+// Fails if the warm start's timing asks more than the acceleration limit: this task of a
+// 20-robot bench instance on rooms-5-2x leaves a room round the corner of its door on a staircase
+// of short grid steps and goes 22 m along the hallway; timed at the corners' caps alone, the
+// speed jumped between sections of different caps and at the end sections' steeper lines (up to
+// 1.2 m/s² of the disk's 1 m/s²), and the search of 100 iterations gave up on it even alone
+// (every order of the team failed there). Now the warm start is within every limit and free.
+TEST(InitialPath, TheStaticPathIsTimedWithinTheAccelerationLimit) {
+  Scene scene = load_scene(source_path("scenes/teams/rooms-5-2x.xml"));
+  Task& task = scene.tasks[0];
+  task.q_start = Eigen::Vector2d(-12.3, -3.5);
+  task.q_goal = Eigen::Vector2d(12.3, -5.4);
+  task.t_goal = 62;
+  const BasePointTrajectory bp = static_path_initial(scene, 0, scene.parameters);
+  ASSERT_GE(bp.points.size(), 3u);
+  const std::unique_ptr<Trajectory> trajectory =
+      make_trajectory(scene.parameters.trajectory_type, bp, scene.robots[0].dofs);
+  for (int s = 0; s < trajectory->num_sections(); ++s) {
+    EXPECT_GE(bp.points[static_cast<size_t>(s) + 1].t - bp.points[static_cast<size_t>(s)].t, scene.parameters.time_distance);
+    const Eigen::VectorXd a = trajectory->section_max_acceleration(s);
+    for (int j = 0; j < 2; ++j) EXPECT_LE(a[j], scene.robots[0].dofs[static_cast<size_t>(j)].max_acceleration) << "section " << s;
+  }
+  TeamOptions options = quick(scene, TeamRule::Seed001);
+  options.solve.search.max_iterations = 100;
+  PlanCache cache;
+  const auto alone = plan_independently(TeamProblem{&scene, {0}}, options, cache);
+  EXPECT_TRUE(alone[0]->solved()) << status_text(*alone[0]);
+}
+
 // Fails if --initial is not read: a team run says in its summary where its plans started (the
 // static path by default, the straight line when asked), and a single task takes it too.
 TEST(InitialPath, TheCommandLineChoosesWhereThePlansStart) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <queue>
 
 #include "initial_path/internal.h"
@@ -194,24 +195,87 @@ std::vector<Eigen::VectorXd> with_corner_points(const std::vector<Eigen::VectorX
   return q;
 }
 
-/// The path q timed from the task's start to its goal time. Speeds: a blend of the bang-bang path
+/// The base points of path q timed at section speeds `speed`, from the task's start to its goal
+/// time; a base point less than δ after the previous one (or before the goal) is left out.
+/// origin[i]: the index in q of base point i.
+BasePointTrajectory timed_at(const Task& task, const std::vector<Eigen::VectorXd>& q, const std::vector<double>& length,
+                             const std::vector<double>& speed, double delta, std::vector<size_t>& origin) {
+  BasePointTrajectory out;
+  out.points.push_back(BasePoint{task.q_start, task.t_start});
+  origin = {0};
+  double t = task.t_start;
+  for (size_t k = 1; k + 1 < q.size(); ++k) {
+    t += length[k - 1] / speed[k - 1];
+    if (t - out.points.back().t >= delta && task.t_goal - t >= delta)
+      out.points.push_back(BasePoint{q[k], t}), origin.push_back(k);
+  }
+  out.points.push_back(BasePoint{task.q_goal, task.t_goal});
+  origin.push_back(q.size() - 1);
+  return out;
+}
+
+/// Ramps: on each section of v longer than 4·c, points at c, 2c, 4c, … from either end (up to a
+/// quarter of it), so that the speed can change from a corner's (or a rest's) to the path speed
+/// over sections of growing length. on[k]: the section of v that section k of the result lies
+/// on; vertex[i]: the index of v[i] in the result.
+std::vector<Eigen::VectorXd> with_ramps(const std::vector<Eigen::VectorXd>& v, double c, std::vector<size_t>& on,
+                                        std::vector<size_t>& vertex) {
+  std::vector<Eigen::VectorXd> q{v.front()};
+  on.clear(), vertex = {0};
+  for (size_t i = 0; i + 1 < v.size(); ++i) {
+    const double l = (v[i + 1] - v[i]).norm();
+    std::vector<double> at;  // distances from v[i]
+    for (double d = c; d <= l / 4; d *= 2) at.push_back(d), at.push_back(l - d);
+    std::sort(at.begin(), at.end());
+    for (double d : at) q.push_back(v[i] + (v[i + 1] - v[i]) * (d / l)), on.push_back(i);
+    q.push_back(v[i + 1]), on.push_back(i);
+    vertex.push_back(q.size() - 1);
+  }
+  return q;
+}
+
+/// The path v timed from the task's start to its goal time. Speeds: a blend of the bang-bang path
 /// lasts the shorter of the sections at its base point (section 5.4.3), so the turn |Δd| of the
 /// unit direction at a base point, at speed s, asks an acceleration s²·|Δd|/l of the shorter
 /// section l: each section is capped at the speed that keeps that within half the limit a_max at
-/// both its ends, and the path speed u, below the caps, is the one that ends the path at t_goal
-/// (bisection). Without time enough for that, one speed for the whole path (the planner's search
+/// both its ends. A change of speed s → s' between two sections asks |s' − s|/Δt of the shorter:
+/// on the ramps (with_ramps) a section's cap is √(s_v² + a_max/2·d), s_v the cap at the vertex
+/// nearest it (for a rest at the path's ends the speed of a 3/16·a_max·d end blend, eq. 5.10's
+/// end line being 4/3 of its section's mean slope) and d the distance of the section's near end
+/// from it: the speed grows by half the limit over each section. The path speed u, below the
+/// caps, is the one that ends the path at t_goal (bisection). Then the timed trajectory of `type`
+/// is generated and, where a section's acceleration still exceeds half a dimension's limit by a
+/// factor r, the caps of the sections under it and its two neighbours are lowered to their speed
+/// times 0.9/√r and the path timed again, at most kTimingPasses times. Without time enough for the
+/// caps, one speed for the whole path, or the last timing that had time (the planner's search
 /// takes it from there). A base point less than δ after the previous one (or before the goal) is
 /// left out. Empty if the path has no length or the task no time.
-BasePointTrajectory timed_path(const Task& task, const std::vector<Eigen::VectorXd>& q, double a_max, double delta) {
+BasePointTrajectory timed_path(const Task& task, const std::vector<Eigen::VectorXd>& v, double c,
+                               const std::vector<Dof>& dofs, TrajectoryType type, double delta) {
+  constexpr int kTimingPasses = 20;
+  double a_max = kInfinity;
+  for (const Dof& dof : dofs) a_max = std::min(a_max, dof.max_acceleration);
+  std::vector<size_t> on, vertex;
+  const std::vector<Eigen::VectorXd> q = with_ramps(v, std::isfinite(a_max) ? c : kInfinity, on, vertex);
   const size_t m = q.size() - 1;  // sections
-  std::vector<double> length(m), cap(m, kInfinity);
+  std::vector<double> length(m), cap(m, kInfinity), turn_cap(q.size(), kInfinity);
   std::vector<Eigen::VectorXd> dir(m);
   for (size_t k = 0; k < m; ++k) length[k] = (q[k + 1] - q[k]).norm(), dir[k] = (q[k + 1] - q[k]) / length[k];
   for (size_t k = 1; k < m && std::isfinite(a_max); ++k) {
     const double turn = (dir[k] - dir[k - 1]).norm();
     if (turn < 1e-9) continue;
-    const double s = std::sqrt(0.5 * a_max * std::min(length[k - 1], length[k]) / turn);
-    cap[k - 1] = std::min(cap[k - 1], s), cap[k] = std::min(cap[k], s);
+    turn_cap[k] = std::sqrt(0.5 * a_max * std::min(length[k - 1], length[k]) / turn);
+    cap[k - 1] = std::min(cap[k - 1], turn_cap[k]), cap[k] = std::min(cap[k], turn_cap[k]);
+  }
+  if (std::isfinite(a_max)) {
+    turn_cap.front() = std::sqrt(3.0 / 16 * a_max * length.front());
+    turn_cap.back() = std::sqrt(3.0 / 16 * a_max * length.back());
+    for (size_t k = 0; k < m; ++k) {
+      const size_t i = on[k];
+      const double s_a = turn_cap[vertex[i]], s_b = turn_cap[vertex[i + 1]];
+      const double d_a = (q[k] - v[i]).norm(), d_b = (q[k + 1] - v[i + 1]).norm();
+      cap[k] = std::min({cap[k], std::sqrt(s_a * s_a + 0.5 * a_max * d_a), std::sqrt(s_b * s_b + 0.5 * a_max * d_b)});
+    }
   }
   const double T = task.t_goal - task.t_start;
   double total = 0;
@@ -222,23 +286,36 @@ BasePointTrajectory timed_path(const Task& task, const std::vector<Eigen::Vector
     for (size_t k = 0; k < m; ++k) d += length[k] / std::min(u, cap[k]);
     return d;
   };
-  std::vector<double> speed(m, total / T);
-  if (duration(1e9) < T) {
+  std::vector<double> speed(m);
+  std::vector<size_t> origin;
+  BasePointTrajectory out;
+  for (int pass = 0; pass < kTimingPasses; ++pass) {
+    std::fill(speed.begin(), speed.end(), total / T);
+    // No time for the caps: one speed (first pass), or the last timing that had it.
+    if (!(duration(1e9) < T)) return pass == 0 ? timed_at(task, q, length, speed, delta, origin) : out;
     double lo = total / T, hi = 1e9;  // duration(lo) ≥ T > duration(hi)
     for (int i = 0; i < 100; ++i) {
       const double mid = 0.5 * (lo + hi);
       (duration(mid) >= T ? lo : hi) = mid;
     }
     for (size_t k = 0; k < m; ++k) speed[k] = std::min(hi, cap[k]);
+    out = timed_at(task, q, length, speed, delta, origin);
+    if (!std::isfinite(a_max)) return out;
+    const std::unique_ptr<Trajectory> trajectory = make_trajectory(type, out, dofs);
+    bool within = true;
+    const int sections = out.num_sections();
+    for (int i = 0; i < sections; ++i) {
+      const Eigen::VectorXd a = trajectory->section_max_acceleration(i);
+      double r = 0;
+      for (int j = 0; j < static_cast<int>(dofs.size()); ++j) r = std::max(r, a[j] / (0.5 * dofs[j].max_acceleration));
+      if (!(r > 1) || !std::isfinite(r)) continue;
+      within = false;
+      const size_t from = origin[static_cast<size_t>(std::max(0, i - 1))];
+      const size_t to = origin[static_cast<size_t>(std::min(sections, i + 2))];
+      for (size_t k = from; k < to; ++k) cap[k] = std::min(cap[k], speed[k] * 0.9 / std::sqrt(r));
+    }
+    if (within) return out;
   }
-  BasePointTrajectory out;
-  out.points.push_back(BasePoint{task.q_start, task.t_start});
-  double t = task.t_start;
-  for (size_t k = 1; k < m; ++k) {
-    t += length[k - 1] / speed[k - 1];
-    if (t - out.points.back().t >= delta && task.t_goal - t >= delta) out.points.push_back(BasePoint{q[k], t});
-  }
-  out.points.push_back(BasePoint{task.q_goal, task.t_goal});
   return out;
 }
 
@@ -288,9 +365,8 @@ BasePointTrajectory timed_path_initial(const Scene& scene, int task_index, const
   Grid g;
   Eigen::VectorXd step;
   if (!make_grid(model, parameters, g, step)) return {};
-  double a_max = kInfinity;
-  for (const Dof& dof : model.dofs) a_max = std::min(a_max, dof.max_acceleration);
-  return timed_path(task, with_corner_points(path, 2 * g.h.maxCoeff()), a_max, parameters.time_distance);
+  return timed_path(task, with_corner_points(path, 2 * g.h.maxCoeff()), 2 * g.h.maxCoeff(), model.dofs, parameters.trajectory_type,
+                    parameters.time_distance);
 }
 
 }  // namespace tvplan
