@@ -63,7 +63,8 @@ using bench::median;
 // ---- the environment: free cells and corridor distances ---------------------------------------
 
 /// The free cells of an environment on a square grid over the disk's joint limits: a cell is free
-/// when the disk resting at its centre is usable (check_configuration) with `margin` to spare.
+/// when the disk resting at its centre is usable (check_configuration) and no obstacle is within
+/// `margin` of it (before session 19 the margin was not read: ends were drawn as close as usable).
 struct FreeGrid {
   double x0 = 0, y0 = 0, h = 0.1;  ///< [m] the first cell's centre, the spacing
   int nx = 0, ny = 0;
@@ -88,7 +89,9 @@ FreeGrid free_grid(const Scene& env, double h, double margin) {
   CollisionData data = make_collision_data(world);
   for (int c = 0; c < g.nx * g.ny; ++c) {
     const Eigen::Vector2d p = g.centre(c);
-    g.free[static_cast<size_t>(c)] = check_configuration(env, 0, world, data, Eigen::Vector2d(p), 0, margin).usable();
+    // usable() alone does not read within_precision: the margin is that list being empty.
+    const ConfigurationCheck check = check_configuration(env, 0, world, data, Eigen::Vector2d(p), 0, margin);
+    g.free[static_cast<size_t>(c)] = check.usable() && check.within_precision.empty();
   }
   return g;
 }
