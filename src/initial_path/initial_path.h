@@ -12,8 +12,11 @@
 // straight segment stays free, short sections put around each corner so that the blends of the
 // bang-bang path (section 5.4) cut it little, and the base points timed along the path from
 // t_start to t_goal: one path speed, slower where a turn would ask more than half the
-// acceleration limit. The planner still rates and proves everything (an addition to the
-// dissertation, not a decision: nothing of the warm start is trusted).
+// acceleration limit, on ramps of growing sections from each corner and rest, the generated
+// trajectory checked and retimed where it still asks more (session 19: a staircase round a
+// door's corner had asked 1.2 m/s² of a 1 m/s² disk). The planner still rates and proves
+// everything (an addition to the dissertation, not a decision: nothing of the warm start is
+// trusted).
 #pragma once
 
 #include <string>
