@@ -602,6 +602,19 @@ TEST(Teams, BadTeamInputNamesFileAndLine) {
   EXPECT_FALSE(fs::exists(d / "out"));
 }
 
+// Fails if the constrained search's learned flip moves a member blocked by the START of a
+// robot planned after it (the revised rule) anywhere but after that robot: on the 1 m rooms
+// floor r3 is blocked by r4's start in every order with r3 before r4, and the flips kept
+// moving r3 earlier (12 orders, none solved, before the fix).
+TEST(Teams, ALearnedFlipPutsAMemberBlockedByALaterStartAfterIt) {
+  const fs::path d = out_dir();
+  const Exec r = run("plan " + source_path("scenes/teams/rooms.xml") +
+                     " --planner dkp --priority-search constrained-randomized --conflict-distance 0.6 -q --no-render -o " +
+                     d.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(d / "rooms.r3.csv")) << r.output;
+}
+
 // Fails if `verify` accepts trajectory files that are not the team's: too many, or a robot's
 // file in another robot's place.
 TEST(Teams, VerifyRefusesFilesThatDoNotMatchTheTeam) {

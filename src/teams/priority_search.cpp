@@ -276,7 +276,8 @@ struct Search {
   /// constrained search; seed 001 section 3.2 derives constraints from the independent plans
   /// only): the member that failed moves to just before the member whose body blocked it
   /// (TeamSolution::blocked_by), i.e. the constraint p_failed > p_blocker, kept with those learned
-  /// before. The members before the blocker keep their plans (reused from the cache). Within R1
+  /// before; or, where the blocker is planned after it (its start blocked it, the revised rule),
+  /// to just after the blocker (p_blocker > p_failed). The members before the blocker keep their plans (reused from the cache). Within R1
   /// too (a deviation: bench-teams, rooms-5 with 20 robots, failed in R1's own prefix or at a
   /// blocker in R1 in every order, so swaps within R2 repeated one failure 12 times). False, and
   /// `order` unchanged, when nothing is known or the move would break a constraint learned
@@ -285,15 +286,23 @@ struct Search {
     return static_cast<size_t>(std::find(o.begin(), o.end(), m) - o.begin());
   }
   bool directed_flip(std::vector<int>& order) {
-    if (last_failed < 0 || last_blocked_by < 0 || learned.count({last_blocked_by, last_failed})) return false;
+    if (last_failed < 0 || last_blocked_by < 0) return false;
     const size_t i = position(order, last_blocked_by), j = position(order, last_failed);
-    if (i >= j || j >= order.size()) return false;
+    if (i == j || i >= order.size() || j >= order.size()) return false;
+    // A blocker planned before the failed member blocked it with its trajectory: the failed member
+    // goes just before it (p_failed > p_blocker). A blocker planned after it blocked it with its
+    // start (the revised rule: every robot avoids the starts of those planned after it): the
+    // failed member goes just after it (p_blocker > p_failed), so that the blocker has left.
+    const bool before = i < j;
+    const std::pair<int, int> learn = before ? std::pair{last_failed, last_blocked_by} : std::pair{last_blocked_by, last_failed};
+    if (learned.count({learn.second, learn.first})) return false;
     std::vector<int> moved = order;
     moved.erase(moved.begin() + static_cast<std::ptrdiff_t>(j));
+    // At i: before the blocker, or (the erase moved the blocker to i − 1) just after it.
     moved.insert(moved.begin() + static_cast<std::ptrdiff_t>(i), last_failed);
     for (const auto& [higher, lower] : learned)
       if (position(moved, higher) > position(moved, lower)) return false;
-    learned.insert({last_failed, last_blocked_by});
+    learned.insert(learn);
     order = std::move(moved);
     return true;
   }
