@@ -60,6 +60,14 @@ TeamOptions quick(const Scene& scene, TeamRule rule, double time_limit = 60) {
   return o;
 }
 
+/// quick() with a budget of iterations per plan instead of a short wall-clock limit: the same
+/// plans on any machine and build (a 1 s limit failed the solvable orders under ASan).
+TeamOptions quick_iterations(const Scene& scene, TeamRule rule, int iterations = 30) {
+  TeamOptions o = quick(scene, rule);
+  o.solve.search.max_iterations = iterations;
+  return o;
+}
+
 TeamProblem whole_team(const Scene& scene) { return TeamProblem{&scene, {0, 1}}; }
 
 /// q of a sampled trajectory at the sample nearest t.
@@ -166,7 +174,7 @@ TEST(Teams, AStartARobotOfHigherPriorityPassesEarlierIsRefusedWithoutASearch) {
 // a search (0 iterations), and with the rule off the planner searches (and fails too).
 TEST(Teams, AMemberTheSpaceTimeSearchFindsNoWayForIsNotSearched) {
   const Scene scene = load_scene(source_path("scenes/teams/dead-end.xml"));
-  TeamOptions options = quick(scene, TeamRule::Seed001, 1);
+  TeamOptions options = quick_iterations(scene, TeamRule::Seed001);
   options.initial = InitialTrajectory::SpaceTimePath;
   PlanCache cache;
   const TeamSolution refused = plan_team(whole_team(scene), {0, 1}, options, cache);
@@ -204,7 +212,7 @@ TEST(Teams, APlanNeededAgainIsReused) {
 // not reach the solvable order.
 TEST(Teams, TheSearchFindsTheOnlySolvableOrderOfFigure1) {
   const Scene scene = load_scene(source_path("scenes/teams/dead-end.xml"));
-  const TeamOptions options = quick(scene, TeamRule::Seed001, 1);
+  const TeamOptions options = quick_iterations(scene, TeamRule::Seed001);
   PlanCache cache;
   PrioritySearchOptions search;
   search.conflict_distance = 0.2;
@@ -232,7 +240,7 @@ TEST(Teams, TheSearchFindsTheOnlySolvableOrderOfFigure1) {
 // unconstrained search must reach r1 first, within the randomized search's maxTries·(1 + maxFlips).
 TEST(Teams, TheConstrainedSearchGoesOnWhenItsConstraintsMissTheConflict) {
   const Scene scene = load_scene(source_path("scenes/teams/dead-end.xml"));
-  const TeamOptions options = quick(scene, TeamRule::Seed001, 1);
+  const TeamOptions options = quick_iterations(scene, TeamRule::Seed001);
   PlanCache cache;
   PrioritySearchOptions search;
   search.strategy = PrioritySearch::ConstrainedRandomized;
@@ -275,7 +283,7 @@ Scene dead_end_with_r9() {
 TEST(Teams, TheConstrainedSearchGoesOnOnceItHasTriedEveryOrderOfR2) {
   const Scene scene = dead_end_with_r9();
   const TeamProblem team{&scene, {0, 1, 2}};
-  const TeamOptions options = quick(scene, TeamRule::Seed001, 1);
+  const TeamOptions options = quick_iterations(scene, TeamRule::Seed001);
   PlanCache cache;
   PrioritySearchOptions search;
   search.strategy = PrioritySearch::ConstrainedRandomized;
@@ -300,7 +308,7 @@ TEST(Teams, TheConstrainedSearchGoesOnOnceItHasTriedEveryOrderOfR2) {
 TEST(Teams, TheConstrainedSearchMovesAFailedRobotBeforeTheRobotThatBlockedIt) {
   const Scene scene = dead_end_with_r9();
   const TeamProblem team{&scene, {0, 1, 2}};
-  const TeamOptions options = quick(scene, TeamRule::Seed001, 1);
+  const TeamOptions options = quick_iterations(scene, TeamRule::Seed001);
   PlanCache cache;
   const TeamSolution wrong = plan_team(team, {0, 1, 2}, options, cache);
   EXPECT_FALSE(wrong.solved());
