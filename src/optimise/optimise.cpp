@@ -236,6 +236,8 @@ class Optimiser {
 
   /// `cpu0`: std::clock() before the optimiser was made (its processor time counts from there).
   OptimiseResult run(const Solution& feasible, std::clock_t cpu0);
+  void take_result(const Solution& feasible, const BasePointTrajectory& current, SampledTrajectory current_samples,
+                   bool exact_known, bool changed, std::vector<double> v_current, double c_current, OptimiseResult& r);
 
  private:
   bool out_of_candidates(const OptimiseResult& r) const { return o_.max_candidates >= 0 && r.candidates >= o_.max_candidates; }
@@ -402,6 +404,40 @@ bool Optimiser::corner_paths(const std::vector<int>& dims, int wrist, BasePointT
   return false;
 }
 
+/// The result of run(): the best `current` (changed: it differs from the input), sampled with
+/// efforts (or with the samples it was rated on, exact_known: the same) and re-checked
+/// independently as solve() does; the feasible input where that fails or, for a corner path
+/// taken on the coarse samples, where it is not lower on the re-check's samples.
+void Optimiser::take_result(const Solution& feasible, const BasePointTrajectory& current, SampledTrajectory current_samples,
+                            bool exact_known, bool changed, std::vector<double> v_current, double c_current,
+                            OptimiseResult& r) {
+  if (changed) {
+    // The best, sampled with efforts (or with the samples it was rated on, the same) and
+    // re-checked independently as solve() does.
+    Solution s = feasible;
+    s.plan.base_points = current;
+    s.plan.trajectory = make_robot_trajectory(so_.parameters.trajectory_type, current, robot_);
+    s.plan.section_ratings.assign(static_cast<size_t>(current.num_sections()), SectionRating{});
+    s.samples = exact_known ? std::move(current_samples) : SampledTrajectory{};
+    verify_solution(problem_, so_, TerminationCondition::never(), s);
+    if (!s.solved()) {
+      r.reverted = true, changed = false;
+    } else if (!exact_known) {  // a corner path taken on the coarse samples: its value on the re-check's
+      v_current = criterion_values(scene_, task_index_, problem_.moving_bodies, s.samples, current, o_.criteria,
+                                   o_.clearance);
+      c_current = weighted(v_current);
+      if (!(c_current < r.weighted_before - 1e-9 * (1 + r.weighted_before))) r.not_lower = true, changed = false;
+    }
+    if (changed) r.solution = std::move(s);
+  }
+  if (!changed) r.solution = feasible;
+  // The plan's own re-check where solve() left it to this (SolveOptions::defer_verification)
+  // and the plan is what is returned: the run re-checks once, what it returns.
+  if (r.solution.verification_pending) verify_solution(problem_, so_, TerminationCondition::never(), r.solution);
+  r.after = changed ? v_current : r.before;
+  r.weighted_after = changed ? c_current : r.weighted_before;
+}
+
 OptimiseResult Optimiser::run(const Solution& feasible, std::clock_t cpu0) {
   const Clock::time_point t0 = Clock::now();
   const TerminationCondition wall =
@@ -486,31 +522,7 @@ OptimiseResult Optimiser::run(const Solution& feasible, std::clock_t cpu0) {
   }
   r.search_cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   r.search_seconds = seconds_since(t0);
-  if (changed) {
-    // The best, sampled with efforts (or with the samples it was rated on, the same) and
-    // re-checked independently as solve() does.
-    Solution s = feasible;
-    s.plan.base_points = current;
-    s.plan.trajectory = make_robot_trajectory(so_.parameters.trajectory_type, current, robot_);
-    s.plan.section_ratings.assign(static_cast<size_t>(current.num_sections()), SectionRating{});
-    s.samples = exact_known ? std::move(current_samples) : SampledTrajectory{};
-    verify_solution(problem_, so_, TerminationCondition::never(), s);
-    if (!s.solved()) {
-      r.reverted = true, changed = false;
-    } else if (!exact_known) {  // a corner path taken on the coarse samples: its value on the re-check's
-      v_current = criterion_values(scene_, task_index_, problem_.moving_bodies, s.samples, current, o_.criteria,
-                                   o_.clearance);
-      c_current = weighted(v_current);
-      if (!(c_current < r.weighted_before - 1e-9 * (1 + r.weighted_before))) r.not_lower = true, changed = false;
-    }
-    if (changed) r.solution = std::move(s);
-  }
-  if (!changed) r.solution = feasible;
-  // The plan's own re-check where solve() left it to this (SolveOptions::defer_verification)
-  // and the plan is what is returned: the run re-checks once, what it returns.
-  if (r.solution.verification_pending) verify_solution(problem_, so_, TerminationCondition::never(), r.solution);
-  r.after = changed ? v_current : r.before;
-  r.weighted_after = changed ? c_current : r.weighted_before;
+  take_result(feasible, current, std::move(current_samples), exact_known, changed, std::move(v_current), c_current, r);
   r.seconds = seconds_since(t0);
   r.cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   return r;
