@@ -863,6 +863,25 @@ TEST(Planner, BoundedRatingsChangeNoDecision) {
   EXPECT_LT(r.rated_with.collision_tests, r.rated_without.collision_tests);
 }
 
+TEST(Planner, BoundedRatingTestsAreCountedByPhase) {
+  // PlanStatistics::bounded_tests: the collision tests of bounded ratings by phase. Without
+  // bounds there are none; with them every phase has tests on puma-star (it rejects thousands
+  // of moves, by probes and in full ratings, and accepts some), and together they are the
+  // tests of the bounded ratings, a part of all the rater made (the unbounded ratings of the
+  // first trajectory, addSection and validation are the rest).
+  PlanOptions full;
+  full.bounded_ratings = false;
+  const PumaStarRuns r = plan_puma_star_with_and_without(full);
+  const BoundedRatingTests& none = r.without.statistics.bounded_tests;
+  EXPECT_EQ(none.probes + none.instant_probes + none.rejected + none.complete, 0);
+  const BoundedRatingTests& t = r.with.statistics.bounded_tests;
+  EXPECT_GT(t.probes, 0);
+  EXPECT_GT(t.instant_probes, 0);
+  EXPECT_GT(t.rejected, 0);
+  EXPECT_GT(t.complete, 0);
+  EXPECT_LT(t.probes + t.instant_probes + t.rejected + t.complete, r.rated_with.collision_tests);
+}
+
 TEST(Planner, TakingFromPrecedentsChangesNoDecision) {
   // PlanOptions::take_from_precedent: a moved section takes the outcomes of links the move
   // leaves where they were from the rating before the move. Same answers, so the same search.

@@ -52,6 +52,8 @@ void add_statistics(PlanStatistics& a, const PlanStatistics& b) {
   a.instant_probes += b.instant_probes, a.instant_rejections += b.instant_rejections;
   a.speculative_ratings += b.speculative_ratings, a.speculative_dropped += b.speculative_dropped;
   a.shared_sections += b.shared_sections, a.restarts += b.restarts, a.order_switches += b.order_switches;
+  a.bounded_tests.probes += b.bounded_tests.probes, a.bounded_tests.instant_probes += b.bounded_tests.instant_probes;
+  a.bounded_tests.rejected += b.bounded_tests.rejected, a.bounded_tests.complete += b.bounded_tests.complete;
   a.validations += b.validations, a.wall_seconds += b.wall_seconds;
 }
 

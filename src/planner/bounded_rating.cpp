@@ -36,7 +36,9 @@ class BoundedRating {
     // few tests. A move is dropped at once if these bounds show it, and otherwise they let each
     // full rating below stop earlier: one section's bisection is cut by what the others are
     // known to reach.
+    tests_ = &probe_tests_;
     if (base_ && n >= 2) ev_.for_each_index(n, worker, rejected_, [&](size_t i, const Worker& w) { probe(i, w); });
+    tests_ = &instant_tests_;
     // Then the hint paths to where ratings of these sections were last cut (RejectionInstants),
     // the latest instants first: a move often fails where the last one failed. On this thread
     // alone: a few tests each, less than handing them to the helper threads costs.
@@ -44,11 +46,13 @@ class BoundedRating {
       for (int k = 0; k < RejectionInstants::kKept; ++k)
         for (size_t i = 0; i < n && !rejected_; ++i)
           probe_at_instant(i, instants->of(order_[i])[static_cast<size_t>(k)], worker);
+    tests_ = &full_tests_;
     if (ceiling_.share && n >= 2 && !rejected_)
       shared_full(worker);
     else
       ev_.for_each_index(n, worker, rejected_, [&](size_t i, const Worker& w) { full(i, w); });
     r_.partial = rejected_;
+    ev_.count_bounded_tests(probe_tests_, instant_tests_, full_tests_, !r_.partial);
   }
 
  private:
@@ -142,7 +146,7 @@ class BoundedRating {
     RatingBound probe = bound_of(s);
     probe.hint_time = t;
     probe.hint_path_only = true;
-    const SectionRating rating = ev_.rate_section(*r_.exact, s, probe, w);
+    const SectionRating rating = ev_.rate_section(*r_.exact, s, probe, w, tests_);
     if (!rating.exceeded) {
       done(i, rating);
       return rejected_;
@@ -163,7 +167,7 @@ class BoundedRating {
       reject();
       return;
     }
-    const SectionRating rating = ev_.rate_section(*r_.exact, s, bound_of(s), w);
+    const SectionRating rating = ev_.rate_section(*r_.exact, s, bound_of(s), w, tests_);
     if (rating.exceeded) {
       ev_.store(r_, s, rating);
       // Cut by its own bound, not because another section or thread rejected the move first.
@@ -184,6 +188,10 @@ class BoundedRating {
   std::unique_ptr<std::atomic<double>[]> lower_;
   std::vector<char> rated_;  ///< each entry written by one thread; read after the join
   std::atomic<bool> rejected_{false};
+  /// Collision tests of the phases (BoundedRatingTests), and the current phase's counter: set
+  /// by the rating's own thread between phases, read by the threads rating in the phase.
+  std::atomic<long long> probe_tests_{0}, instant_tests_{0}, full_tests_{0};
+  std::atomic<long long>* tests_ = &probe_tests_;
 };
 
 }  // namespace

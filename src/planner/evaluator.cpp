@@ -32,13 +32,16 @@ bool Evaluator::stop(const Worker& worker) {
   return false;
 }
 
-SectionRating Evaluator::rate_section(const Trajectory& exact, int s, const RatingBound& bound, const Worker& worker) {
+SectionRating Evaluator::rate_section(const Trajectory& exact, int s, const RatingBound& bound, const Worker& worker,
+                                      std::atomic<long long>* tests) {
   std::string key = RatingCache::key(exact, s, mode_);
   if (std::optional<SectionRating> hit = cache_.find(key, bound)) return *hit;
   SectionRater& rater = worker.main ? rater_ : *options_.helper_raters[static_cast<size_t>(worker.helper)];
   RatingBound with_termination = bound;
   with_termination.termination = &termination_;  // a long rating stops within the deadline too
+  const long long tests_before = rater.statistics().collision_tests;
   const SectionRating rating = rater.rate_section(exact, s, mode_, with_termination);
+  if (tests) *tests += rater.statistics().collision_tests - tests_before;
   // A rating cut by the termination condition is a lower bound like a cancelled one; the
   // search stops at its next question, and the cut rating is not kept.
   if (rating.exceeded && termination_()) {

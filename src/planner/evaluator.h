@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "planner/planner.h"
@@ -72,8 +73,10 @@ class Evaluator {
   /// Whether to stop rating: asks the termination condition (and ticks progress on the
   /// planning thread).
   bool stop(const Worker& worker);
-  /// SectionRater::rate_section of the worker's rater, through the cache.
-  SectionRating rate_section(const Trajectory& exact, int s, const RatingBound& bound, const Worker& worker);
+  /// SectionRater::rate_section of the worker's rater, through the cache; adds the collision
+  /// tests it made (none on a cache hit) to *tests if given.
+  SectionRating rate_section(const Trajectory& exact, int s, const RatingBound& bound, const Worker& worker,
+                             std::atomic<long long>* tests = nullptr);
   /// Stores a section's rating and its mandatory rating in r.
   void store(RatedTrajectory& r, int s, const SectionRating& rating) const;
   /// f_c·r_c^e_c of a collision rating.
@@ -92,6 +95,17 @@ class Evaluator {
   /// A section of a moved trajectory rated by a thread it was shared with (SectionShare).
   void count_shared_section() { ++shared_sections_; }
   long long shared_sections() const { return shared_sections_; }
+  /// A bounded rating's collision tests by phase (rate_bounded); `complete`: r came out rated fully.
+  void count_bounded_tests(long long probes, long long instant_probes, long long full, bool complete) {
+    std::lock_guard<std::mutex> lock(bounded_tests_mutex_);
+    bounded_tests_.probes += probes;
+    bounded_tests_.instant_probes += instant_probes;
+    (complete ? bounded_tests_.complete : bounded_tests_.rejected) += full;
+  }
+  BoundedRatingTests bounded_tests() const {
+    std::lock_guard<std::mutex> lock(bounded_tests_mutex_);
+    return bounded_tests_;
+  }
   long long instant_probes() const { return instant_probes_; }
   long long instant_rejections() const { return instant_rejections_; }
 
@@ -111,6 +125,8 @@ class Evaluator {
   RatingCache cache_;
   RejectionInstants rejection_instants_;
   std::atomic<long long> instant_probes_{0}, instant_rejections_{0}, shared_sections_{0};
+  mutable std::mutex bounded_tests_mutex_;
+  BoundedRatingTests bounded_tests_;
   std::unique_ptr<WorkerPool> pool_;  ///< helper threads, one per PlanOptions::helper_raters
   bool pool_busy_ = false;            ///< the planning thread is running jobs on pool_ (for_each_index)
 };

@@ -487,6 +487,7 @@ PlanResult Planner::finish(PlanResult res) {
   stats.instant_probes = ctx_.evaluator.instant_probes();
   stats.instant_rejections = ctx_.evaluator.instant_rejections();
   stats.shared_sections = ctx_.evaluator.shared_sections();
+  stats.bounded_tests = ctx_.evaluator.bounded_tests();
   stats.wall_seconds = progress_.elapsed();
   res.exact_safety_needed = exact_needed_;
   res.initial_refused = initial_refused_;

@@ -162,6 +162,16 @@ struct PlanOptions {
   BasePointTrajectory initial;
 };
 
+/// The collision tests of bounded ratings (rate_bounded: moved trajectories and the random set)
+/// by phase: where a moved trajectory's tests go (issue 21, the sliding door). Ratings without
+/// a bound (the first trajectory, addSection, deleteSection, validation) are in none of them.
+struct BoundedRatingTests {
+  long long probes = 0;          ///< hint paths to the worst instants of the trajectory moved from
+  long long instant_probes = 0;  ///< hint paths to where ratings were last cut (RejectionInstants)
+  long long rejected = 0;        ///< full phase of trajectories that came out partial (rejected or cancelled)
+  long long complete = 0;        ///< full phase of trajectories rated completely
+};
+
 /// Counters of one planning run.
 struct PlanStatistics {
   long long iterations = 0;      ///< rounds of the planTrajectory loop
@@ -181,6 +191,7 @@ struct PlanStatistics {
   /// because an earlier one was accepted, or rated but cleared when the anchor moved.
   long long speculative_dropped = 0;
   long long shared_sections = 0;  ///< sections of a moved trajectory rated by another thread of its batch (SectionShare)
+  BoundedRatingTests bounded_tests;  ///< collision tests of bounded ratings by phase
   long long restarts = 0;        ///< searches started again from the trivial trajectory (restart_other_order, max_restarts)
   long long order_switches = 0;  ///< stalls met by switching the move list's order (switch_order_on_stall)
   long long validations = 0;     ///< re-ratings of a zero trajectory with exact safety distances
