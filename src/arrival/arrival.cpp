@@ -362,6 +362,59 @@ double path_lower_bound(const RobotModel& robot, const SampledTrajectory& sample
   return std::max(t, shared);
 }
 
+namespace {
+
+/// The proven lower bounds of a task without vias whose goal is fixed: the obstacles' schedule
+/// (a proof: no attempt before it can be solved, so the first attempt is there) and the torque
+/// limits (reported only). Otherwise their why_not says why none was computed.
+void prove_arrival_bounds(const Scene& scene, const Task& task, const std::vector<Target>& targets,
+                          const TerminationCondition& stop, TimedSolution& out) {
+  if (targets.size() == 1 && !targets[0].moving) {
+    const double latest = std::isfinite(targets[0].t_max) ? targets[0].t_max : task.t_start + kFreeGoalSpan;
+    ScheduleBoundOptions o;
+    o.termination = stop;
+    out.schedule = schedule_lower_bound(scene, task.robot, task.q_start, task.t_start, task.q_goal, latest, o);
+    if (task.at_rest_at_both_ends()) out.torque = torque_lower_bound(scene, task.robot, task.q_start, task.q_goal);
+    else out.torque.why_not = "not at rest at both ends";
+  } else {
+    out.schedule.why_not = targets.size() > 1 ? "a task with vias" : "a moving goal";
+    out.torque.why_not = out.schedule.why_not;
+  }
+}
+
+/// Adds one segment's figures (from `from` to `target`, reached at t by `s`) to the durations
+/// the summary compares the arrival with: the limits' least time, the path's (path_lower_bound)
+/// and the path's TOPP under the velocity and acceleration limits (item 5; −1 once a segment is
+/// in motion at an end, which has no TOPP figure).
+void add_segment_bounds(const Scene& scene, const RobotModel& robot, const BasePoint& from, const Target& target,
+                        double t, const Solution& s, TimedSolution& out) {
+  out.lower_bound += arrival_lower_bound(robot, from.q, target.at(t), from.qd, target.velocity_at(t));
+  if (!s.samples.t.empty()) out.path_bound += path_lower_bound(robot, s.samples);
+  const bool rests = (from.qd.size() == 0 || from.qd.isZero(0)) && !target.moving && (target.v.size() == 0 || target.v.isZero(0));
+  FastestTimingOptions speed_and_acceleration;
+  speed_and_acceleration.torque_limits = false;
+  if (s.plan.trajectory && rests && out.topp_bound >= 0)
+    out.topp_bound += path_topp(robot, scene.gravity, *s.plan.trajectory, speed_and_acceleration).duration;
+  else out.topp_bound = -1;
+}
+
+/// The trajectory joined from several segments, re-checked as a whole against the task as
+/// planned (out.task).
+void recheck_joined(Scene& work, const PlanningProblem& problem, const SolveOptions& options,
+                    const TerminationCondition& stop, TimedSolution& out) {
+  const Clock::time_point v0 = Clock::now();
+  work.tasks[static_cast<size_t>(problem.task)] = out.task;
+  VerifyOptions verify;
+  verify.precision = options.parameters.precision;
+  verify.trajectory_type = options.parameters.trajectory_type;
+  verify.moving_bodies = problem.moving_bodies;
+  verify.termination = stop;
+  out.solution.verification = verify_trajectory(work, problem.task, out.solution.samples, verify);
+  out.solution.verify_seconds += seconds_since(v0);
+}
+
+}  // namespace
+
 TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& asked, const TimedSolveOptions& timed) {
   const Clock::time_point t0 = Clock::now();
   // A fixed task is solve()'s alone; the attempts of a timed one are decided by their re-check.
@@ -389,32 +442,12 @@ TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& as
   BasePoint from{task.q_start, task.t_start};
   const std::vector<Target> targets = targets_of(task);
   PlanStatistics total;
-  // The obstacles' schedule bounds the arrival from below (a proof: no attempt before it can be
-  // solved), so the first attempt is there.
-  if (targets.size() == 1 && !targets[0].moving) {
-    const double latest = std::isfinite(targets[0].t_max) ? targets[0].t_max : task.t_start + kFreeGoalSpan;
-    ScheduleBoundOptions o;
-    o.termination = stop;
-    out.schedule = schedule_lower_bound(*problem.scene, task.robot, task.q_start, task.t_start, task.q_goal, latest, o);
-    if (task.at_rest_at_both_ends()) out.torque = torque_lower_bound(*problem.scene, task.robot, task.q_start, task.q_goal);
-    else out.torque.why_not = "not at rest at both ends";
-  } else {
-    out.schedule.why_not = targets.size() > 1 ? "a task with vias" : "a moving goal";
-    out.torque.why_not = out.schedule.why_not;
-  }
+  prove_arrival_bounds(*problem.scene, task, targets, stop, out);
   for (size_t k = 0; k < targets.size(); ++k) {
     SegmentSearch search(work, problem, options, timed, stop, static_cast<int>(k), out, total);
     Solution s = search.run(from, targets[k]);
     const double t = s.plan.base_points.points.back().t;
-    out.lower_bound += arrival_lower_bound(robot, from.q, targets[k].at(t), from.qd, targets[k].velocity_at(t));
-    if (!s.samples.t.empty()) out.path_bound += path_lower_bound(robot, s.samples);
-    const bool rests = (from.qd.size() == 0 || from.qd.isZero(0)) && !targets[k].moving &&
-                       (targets[k].v.size() == 0 || targets[k].v.isZero(0));
-    FastestTimingOptions speed_and_acceleration;
-    speed_and_acceleration.torque_limits = false;  // the path bound of item 5: the velocity and acceleration limits
-    if (s.plan.trajectory && rests && out.topp_bound >= 0)
-      out.topp_bound += path_topp(robot, problem.scene->gravity, *s.plan.trajectory, speed_and_acceleration).duration;
-    else out.topp_bound = -1;  // a segment in motion at an end: no TOPP figure
+    add_segment_bounds(*problem.scene, robot, from, targets[k], t, s, out);
     const bool solved = s.solved();
     if (k == 0) out.solution = std::move(s);
     else join(out.solution, s);
@@ -427,18 +460,7 @@ TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& as
   out.task.q_goal = from.q;
   out.task.v_goal = from.qd;
   out.task.timing = TaskTiming{};
-  if (targets.size() > 1 && out.solution.solved()) {
-    // The joined trajectory, re-checked as a whole against the task as planned.
-    const Clock::time_point v0 = Clock::now();
-    work.tasks[static_cast<size_t>(problem.task)] = out.task;
-    VerifyOptions verify;
-    verify.precision = options.parameters.precision;
-    verify.trajectory_type = options.parameters.trajectory_type;
-    verify.moving_bodies = problem.moving_bodies;
-    verify.termination = stop;
-    out.solution.verification = verify_trajectory(work, problem.task, out.solution.samples, verify);
-    out.solution.verify_seconds += seconds_since(v0);
-  }
+  if (targets.size() > 1 && out.solution.solved()) recheck_joined(work, problem, options, stop, out);
   out.topp_bound = std::max(0.0, out.topp_bound);
   if (out.schedule.computed && out.solution.solved()) out.schedule.t_arrival = std::min(out.schedule.t_arrival, out.task.t_goal);
   out.seconds = seconds_since(t0);
