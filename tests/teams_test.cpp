@@ -195,6 +195,40 @@ TEST(Teams, AMemberTheSpaceTimeSearchFindsNoWayForIsNotSearched) {
   EXPECT_TRUE(plan_team(whole_team(scene), {1, 0}, options, again).solved());
 }
 
+// Fails if a member whose static path meets a robot planned before it does not start from seed
+// 001's space-time A* path (TeamOptions::space_time_where_blocked; session 20: such members were
+// the teams' tail plans, 6-20 s at the iteration budget), or if a member with nothing in its way
+// runs the A* at all. Fig. 1's right order: r1 is planned first (nothing moves: static path);
+// r3's static path runs into r1 on its way out of the dead end, so r3 starts from the A*'s path
+// and the team is solved; in the wrong order r1 is refused without a search (the A* finds no way
+// past r3); with the option off r3 starts from the static path (no A*).
+TEST(Teams, AMemberWhoseStaticPathIsBlockedStartsFromTheSpaceTimePath) {
+  const Scene scene = load_scene(source_path("scenes/teams/dead-end.xml"));
+  TeamOptions options = quick_iterations(scene, TeamRule::Seed001);
+  ASSERT_EQ(options.initial, InitialTrajectory::StaticPath);
+  ASSERT_TRUE(options.space_time_where_blocked);  // the default
+  PlanCache cache;
+  const TeamSolution team = plan_team(whole_team(scene), {1, 0}, options, cache);
+  EXPECT_TRUE(team.solved());
+  ASSERT_TRUE(team.plans[0].solution && team.plans[1].solution);
+  EXPECT_EQ(team.plans[1].solution->space_time_path.outcome, SpaceTimeOutcome::NotRun);  // planned first
+  const Solution& r3 = *team.plans[0].solution;
+  EXPECT_EQ(r3.space_time_path.outcome, SpaceTimeOutcome::Found);
+  EXPECT_GT(r3.space_time_path.base_points, 0);
+  // Fig. 1's wrong order: r1's static path runs into r3, among whose body the A* exhausts its
+  // grid: r1 is refused without a search (refuse_without_space_time_path, the default).
+  const TeamSolution wrong = plan_team(whole_team(scene), {0, 1}, options, cache);
+  ASSERT_TRUE(wrong.plans[1].solution);
+  EXPECT_FALSE(wrong.plans[1].solution->solved());
+  EXPECT_EQ(wrong.plans[1].solution->space_time_path.outcome, SpaceTimeOutcome::Exhausted);
+  EXPECT_EQ(wrong.plans[1].solution->plan.statistics.iterations, 0);
+  options.space_time_where_blocked = false;
+  PlanCache off;
+  const TeamSolution static_only = plan_team(whole_team(scene), {1, 0}, options, off);
+  ASSERT_TRUE(static_only.plans[0].solution);
+  EXPECT_EQ(static_only.plans[0].solution->space_time_path.outcome, SpaceTimeOutcome::NotRun);
+}
+
 // Fails if the same order planned again is planned anew instead of taken from the cache.
 TEST(Teams, APlanNeededAgainIsReused) {
   const Scene scene = load_scene(source_path("scenes/teams/crossing.xml"));

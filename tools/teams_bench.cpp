@@ -246,10 +246,15 @@ struct Options {
   /// Why the first member not solved in each failed constrained search's best order failed, in
   /// counts (diagnose_member).
   bool diagnose_members = false;
+  /// [s] CPU: every plan of the constrained search at least this long is described on stderr
+  /// (slow_plan: its place in the order, why it took long, what its warm start met; 0: none).
+  double slow_plans = 0;
   /// The constrained randomized search's flips learn from failures (PrioritySearchOptions::learn_from_failures).
   bool learn_from_failures = true;
   /// TeamOptions::refuse_without_space_time_path (with --initial space-time-path).
   bool refuse_without_space_time_path = true;
+  /// TeamOptions::space_time_where_blocked (with --initial static-path).
+  bool space_time_where_blocked = true;
   std::uint64_t seed = 1;
   int threads = 1;
   GoalTimeRule goal_rule;
@@ -267,6 +272,7 @@ TeamOptions team_options(const Scene& s, TeamRule rule, const Options& bench) {
   o.solve.search.max_section_ratings = bench.plan_section_ratings;
   o.initial = bench.initial;
   o.refuse_without_space_time_path = bench.refuse_without_space_time_path;
+  o.space_time_where_blocked = bench.space_time_where_blocked;
   o.dkp = dkp_parameters(s.parameters.dkp_mode);
   o.dkp.max_iterations = bench.dkp_iterations;
   if (bench.dkp_directions >= 0) o.dkp.directions = bench.dkp_directions;
@@ -308,6 +314,24 @@ std::string rest_text(const Scene& s, int robot, const std::vector<Obstacle>& bo
   return "?";
 }
 
+/// The sections of `bp` (task `task_index`'s trajectory) that the rating among `bodies` gives a
+/// collision or a limit value, and the first collision's time (NaN if none).
+void rate_sections(const Scene& s, int task_index, const std::vector<Obstacle>& bodies, const BasePointTrajectory& bp,
+                   int& collision, int& limits, double& first_collision) {
+  collision = limits = 0;
+  first_collision = std::nan("");
+  if (bp.points.size() < 2) return;
+  const PlannerParameters& par = s.parameters;
+  const Task& task = s.tasks[static_cast<size_t>(task_index)];
+  const auto traj = make_trajectory(par.trajectory_type, bp, s.robots[static_cast<size_t>(task.robot)].dofs);
+  const auto rater = make_section_rater(s, task_index, par, bodies);
+  for (int i = 0; i < traj->num_sections(); ++i) {
+    const SectionRating r = rater->rate_section(*traj, i, SafetyDistances::Approximate);
+    if (r.collision > 0 && collision++ == 0) first_collision = r.worst_time;
+    limits += r.limits > 0;
+  }
+}
+
 /// --diagnose-members: why the first member not solved in a failed search's best order failed,
 /// in counts (issue 15, item 6): whether its start or goal rest is swept by a robot planned
 /// before it, what the space-time A* did among their bodies, and the planner's rating of the
@@ -339,19 +363,7 @@ void diagnose_member(const TeamProblem& problem, const TeamSolution& best, const
   const Solution& sol = *best.plans[static_cast<size_t>(m)].solution;
   const PlannerParameters& par = options.solve.parameters;
   auto rate = [&](const BasePointTrajectory& bp, int& collision, int& limits, double& worst_t) {
-    collision = limits = 0;
-    worst_t = std::nan("");
-    if (bp.points.size() < 2) return;
-    const auto traj = make_trajectory(par.trajectory_type, bp, s.robots[static_cast<size_t>(task.robot)].dofs);
-    const auto rater = make_section_rater(s, task_index, par, bodies);
-    for (int i = 0; i < traj->num_sections(); ++i) {
-      const SectionRating r = rater->rate_section(*traj, i, SafetyDistances::Approximate);
-      if (r.collision > 0) {
-        if (collision == 0) worst_t = r.worst_time;
-        ++collision;
-      }
-      limits += r.limits > 0;
-    }
+    rate_sections(s, task_index, bodies, bp, collision, limits, worst_t);
   };
   SpaceTimePathStatistics st;
   const BasePointTrajectory initial = space_time_path_initial(s, task_index, par, bodies, &st);
@@ -373,6 +385,65 @@ void diagnose_member(const TeamProblem& problem, const TeamSolution& best, const
             << (bc > 0 ? " (first at t = " + bench::fixed(bt, 2) + " s)" : "")
             << (sol.plan.initial_refused.empty() ? "" : "; initial refused: " + sol.plan.initial_refused) << ", "
             << bench::fixed(sol.plan_cpu_seconds, 2) << " s CPU\n";
+}
+
+/// --slow-plans: one line per plan of the constrained search's cache that took at least
+/// `threshold` s CPU (the tails that decide a team's time, issue 15 item 6): the member, how
+/// many robots were planned before it, the plan's outcome and search, and what its static-path
+/// warm start meets among those robots' bodies (sections in collision, the first one's time
+/// and owner) and what seed 001's space-time A* does among them (outcome, expansions, CPU).
+void slow_plans(const TeamProblem& problem, const PlanCache& cache, TeamRule rule, double threshold) {
+  const Scene& s = *problem.scene;
+  std::map<int, const MemberPlan*> by_id;
+  for (const auto& [key, plan] : cache.plans()) by_id[cache.id(key)] = &plan;
+  for (const auto& [key, plan] : cache.plans()) {
+    const Solution& sol = *plan.solution;
+    if (sol.plan_cpu_seconds < threshold) continue;
+    // The key: "m<member>;<k>#<id>,…" (plan_key, team_plan.cpp): the members planned before.
+    const int m = std::stoi(key.substr(1, key.find(';') - 1));
+    std::vector<Obstacle> bodies;
+    std::vector<int> planned;
+    std::stringstream ss(key.substr(key.find(';') + 1));
+    for (std::string item; std::getline(ss, item, ',');) {
+      const auto hash = item.find('#');
+      if (hash == std::string::npos) continue;
+      const int k = std::stoi(item.substr(0, hash)), id = std::stoi(item.substr(hash + 1));
+      const Task& t = s.tasks[static_cast<size_t>(problem.tasks[static_cast<size_t>(k)])];
+      const auto b = robot_as_moving_bodies(s, t.robot, by_id.at(id)->solution->plan.trajectory);
+      bodies.insert(bodies.end(), b.begin(), b.end());
+      planned.push_back(k);
+    }
+    if (rule == TeamRule::Revised)
+      for (int k = 0; k < static_cast<int>(problem.tasks.size()); ++k) {
+        if (k == m || std::find(planned.begin(), planned.end(), k) != planned.end()) continue;
+        const Task& t = s.tasks[static_cast<size_t>(problem.tasks[static_cast<size_t>(k)])];
+        const auto b = robot_at_rest_bodies(s, t.robot, t.q_start);
+        bodies.insert(bodies.end(), b.begin(), b.end());
+      }
+    const int task_index = problem.tasks[static_cast<size_t>(m)];
+    const Task& task = s.tasks[static_cast<size_t>(task_index)];
+    const PlannerParameters& par = s.parameters;
+    const BasePointTrajectory warm = static_path_initial(s, task_index, par);
+    int collision = 0, limits = 0;
+    double first_t = 0;
+    rate_sections(s, task_index, bodies, warm, collision, limits, first_t);
+    const std::string first = collision > 0 ? " (first at t = " + bench::fixed(first_t, 2) + " s)" : "";
+    SpaceTimePathStatistics st;
+    const double c0 = cpu_now();
+    space_time_path_initial(s, task_index, par, bodies, &st);
+    const double st_cpu = cpu_now() - c0;
+    const PlanStatistics& ps = sol.plan.statistics;
+    std::cerr << "bench-teams: slow plan: " << task.name << " after " << planned.size() << " robots: " << status_text(sol)
+              << (sol.plan.message.empty() ? "" : " (" + sol.plan.message + ")") << ", " << bench::fixed(sol.plan_cpu_seconds, 2)
+              << " s CPU, " << ps.iterations << " iterations" << (ps.iteration_budget_spent ? " (budget spent)" : "") << ", "
+              << ps.restarts << " restarts, " << ps.explorations << " explorations (" << ps.explorations_found << " found), "
+              << ps.sections_rated << " sections rated, " << sol.plan.base_points.points.size() << " base points"
+              << (sol.plan.initial_refused.empty() ? "" : "; initial refused: " + sol.plan.initial_refused)
+              << "; started from the " << (sol.space_time_path.base_points > 0 ? "space-time" : "static")
+              << " path; static path: " << warm.points.size() << " base points, sections with collision " << collision << first
+              << " / limits " << limits << "; space-time A*: " << to_string(st.outcome) << ", " << st.expansions
+              << " expansions, " << bench::fixed(st_cpu, 2) << " s CPU\n";
+  }
 }
 
 /// Every solved team checked again at a finer precision (verify_team).
@@ -454,6 +525,7 @@ void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t
     }
     if (k == 3 && !r.found) std::cerr << "bench-teams: constrained search failed: " << first_failure(problem, r.best) << "\n";
     if (k == 3 && !r.found && o.diagnose_members) diagnose_member(problem, r.best, options, rule);
+    if (k == 3 && o.slow_plans > 0) slow_plans(problem, cache, rule, o.slow_plans);
     if (k == 3) {
       for (const auto& [key, plan] : cache.plans()) {
         run.plan_cpu.push_back(plan.solution->plan_cpu_seconds);
@@ -468,7 +540,7 @@ void run_instance(const Scene& s, const Options& o, TeamRule rule, std::uint64_t
       }
       if (!r.found && r.best.all_planned_solved) ++run.failures["team verification of its best order"];
     }
-    if (k == 3 && o.initial == InitialTrajectory::SpaceTimePath)
+    if (k == 3 && o.initial != InitialTrajectory::Straight)
       std::cerr << "bench-teams: constrained search: " << (r.found ? "solved" : "not solved") << ", " << run.plans_made
                 << " plans, " << fmt(run.cpu, 1) << " s CPU; space-time warm start in " << run.space_time_starts
                 << " plans, " << run.space_time_expansions << " expansions\n";
@@ -630,10 +702,15 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed, "of the instances and searches")->capture_default_str();
   app.add_flag("--learn-from-failures,!--no-learn-from-failures", o.learn_from_failures,
                "the constrained search's flips move a failed member before the member that blocked it");
+  app.add_flag("--space-time-where-blocked,!--no-space-time-where-blocked", o.space_time_where_blocked,
+               "static-path start: a member whose static path meets a robot planned before starts from the space-time A* path")
+      ->capture_default_str();
   app.add_flag("--refuse-without-space-time-path,!--no-refuse-without-space-time-path", o.refuse_without_space_time_path,
                "with --initial space-time-path: a member the A* finds no way for is not solved in that order, without a search");
   app.add_flag("--diagnose-members", o.diagnose_members,
                "why the first member not solved in a failed constrained search's best order failed (counts)");
+  app.add_option("--slow-plans", o.slow_plans, "[s] CPU: describe every plan of the constrained search at least this long (0: none)")
+      ->capture_default_str();
   app.add_option("--diagnose-time-limit", o.diagnose_time_limit,
                  "[s] wall per plan: each failed constrained search's best order planned again with it (stderr)");
   app.add_option("--goal-factor", o.goal_rule.factor, "goal time = factor·d/v + slack (d the shortest corridor path)")

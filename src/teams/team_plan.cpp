@@ -108,6 +108,29 @@ int owner_of(const CollisionWorld& world, const CollisionPair& pair, const std::
   return b < 0 || b >= static_cast<int>(owners.size()) ? -1 : owners[static_cast<size_t>(b)];
 }
 
+/// The first instant, every 0.05 s, at which the robot following `trajectory` comes within
+/// `precision` of one of the moving bodies added to `world` (make_collision_world's
+/// extra obstacles): that body's index among them, or −1 (none). FCL's broad phase keeps it
+/// cheap: a small share of a plan. A sampled test, not a proof (the planner's rating is).
+struct MovingContact {
+  int body = -1;
+  double t = 0;
+};
+MovingContact first_moving_contact(const CollisionWorld& world, const RobotModel& robot, const Trajectory& trajectory,
+                                   double precision) {
+  CollisionData data = make_collision_data(world);
+  KinematicsData kinematics = make_kinematics_data(robot);
+  const SampledTrajectory samples = sample_trajectory(trajectory, 0.05);
+  for (size_t i = 0; i < samples.states.size(); ++i) {
+    forward_kinematics(robot, samples.states[i].q, kinematics);
+    place_bodies(world, data, kinematics.X_WL, samples.t[i]);
+    for (const CollisionPair& pair : pairs_within_distance(world, data, precision))
+      if (pair.other.kind == BodyId::Kind::Obstacle && pair.other.index >= world.num_scene_obstacles)
+        return {pair.other.index - world.num_scene_obstacles, samples.t[i]};
+  }
+  return {};
+}
+
 /// Why member m failed, as the member whose body blocked it (TeamSolution::blocked_by): for a
 /// start or goal refused, the body its rest collides with first (rest_collision over the
 /// task's time); else the first sample of its best trajectory that comes within p of a moving
@@ -134,8 +157,7 @@ std::pair<int, double> blocking_member(const TeamProblem& problem, int m, const 
     if (c.status == SectionCollision::Status::Free) return {-1, 0};
     return {owner_of(world, c.pair, owners), c.t};
   }
-  // The best trajectory's first instant within p of a moving body, every 0.05 s (FCL's broad
-  // phase keeps it cheap: a small share of a plan). Without one (a member refused without a
+  // The best trajectory's first instant within p of a moving body (first_moving_contact). Without one (a member refused without a
   // search, refuse_without_space_time_path), the path among the static obstacles: the robot first
   // in its way.
   const RobotModel& robot = scene.robots[static_cast<size_t>(task.robot)];
@@ -145,16 +167,8 @@ std::pair<int, double> blocking_member(const TeamProblem& problem, int m, const 
     if (path.points.size() < 2) return {-1, 0};
     trajectory = make_trajectory(scene.parameters.trajectory_type, path, robot.dofs);
   }
-  CollisionData data = make_collision_data(world);
-  KinematicsData kinematics = make_kinematics_data(robot);
-  const SampledTrajectory samples = sample_trajectory(*trajectory, 0.05);
-  for (size_t i = 0; i < samples.states.size(); ++i) {
-    forward_kinematics(robot, samples.states[i].q, kinematics);
-    place_bodies(world, data, kinematics.X_WL, samples.t[i]);
-    for (const CollisionPair& pair : pairs_within_distance(world, data, precision))
-      if (const int owner = owner_of(world, pair, owners); owner >= 0) return {owner, samples.t[i]};
-  }
-  return {-1, 0};
+  const MovingContact contact = first_moving_contact(world, robot, *trajectory, precision);
+  return contact.body < 0 ? std::make_pair(-1, 0.0) : std::make_pair(owners[static_cast<size_t>(contact.body)], contact.t);
 }
 
 /// [s] when the last of the planned members reaches its goal (their bodies rest from then on).
@@ -232,31 +246,63 @@ Solution dkp_member(const PlanningProblem& p, const TeamOptions& options, double
   return s;
 }
 
-/// Member p.task planned by the base-point planner (solve). With the space-time warm start, the
-/// A* runs here, before solve, so that its verdict can decide (TeamOptions::
+/// Seed 001's verdict (section 2.2) from the space-time A*: it searched its whole grid among the
+/// robots planned before and found no way, or the start's neighbours or the goal at the goal
+/// time are not free (a heuristic of the grid and its margin, not a proof).
+bool no_space_time_way(SpaceTimeOutcome outcome) {
+  switch (outcome) {
+    case SpaceTimeOutcome::GoalNotFree:
+    case SpaceTimeOutcome::StartBlocked:
+    case SpaceTimeOutcome::Exhausted: return true;
+    case SpaceTimeOutcome::NotRun:
+    case SpaceTimeOutcome::Found:
+    case SpaceTimeOutcome::ExpansionLimit: return false;
+  }
+  return false;
+}
+
+/// TeamOptions::space_time_where_blocked: the warm start of member p.task is the static path,
+/// or, where that path comes within p of a robot planned before it (first_moving_contact), seed
+/// 001's A* path in the configuration time-space among them (when the A* finds one; else the
+/// static path). The A* is run only where the static path is blocked: elsewhere the static path
+/// is the better start (README, "--initial space-time-path"). `st`: what the A* did (NotRun if
+/// it was not needed).
+BasePointTrajectory static_or_space_time_start(const PlanningProblem& p, const PlannerParameters& parameters,
+                                               SpaceTimePathStatistics& st) {
+  const Scene& scene = *p.scene;
+  const Task& task = scene.tasks[static_cast<size_t>(p.task)];
+  const RobotModel& robot = scene.robots[static_cast<size_t>(task.robot)];
+  BasePointTrajectory start = static_path_initial(scene, p.task, parameters);
+  if (start.points.size() < 2) return start;
+  const CollisionWorld world = make_collision_world(scene, task.robot, p.moving_bodies);
+  const auto path = make_trajectory(parameters.trajectory_type, start, robot.dofs);
+  if (first_moving_contact(world, robot, *path, parameters.precision).body < 0) return start;
+  BasePointTrajectory around = space_time_path_initial(scene, p.task, parameters, p.moving_bodies, &st);
+  return around.points.empty() ? start : around;
+}
+
+/// Member p.task planned by the base-point planner (solve). With the space-time warm start (or
+/// the static path with TeamOptions::space_time_where_blocked, where its A* runs), the A* runs
+/// here, before solve, so that its verdict can decide (TeamOptions::
 /// refuse_without_space_time_path): when it has searched its whole grid among the bodies and
 /// found no way (or the start's neighbours or the goal at the goal time are not free), the
 /// member is not solved in this order without a base-point search, seed 001's verdict (section
 /// 2.2: a robot A* finds no path for fails in that order). Otherwise solve starts from its path
-/// (or, when it found none within its bound, from the static path, as solve does itself).
+/// (or, when it found none within its bound, from the static path, as solve does itself). The
+/// warm starts count in plan_cpu_seconds, as in solve.
 Solution base_point_member(const PlanningProblem& p, SolveOptions solve_options, const TeamOptions& options) {
-  if (solve_options.initial != InitialTrajectory::SpaceTimePath || !solve_options.search.initial.points.empty())
-    return solve(p, solve_options);
+  const bool given = !solve_options.search.initial.points.empty();
+  const bool where_blocked = solve_options.initial == InitialTrajectory::StaticPath && options.space_time_where_blocked &&
+                             !p.moving_bodies.empty();
+  if (given || (solve_options.initial != InitialTrajectory::SpaceTimePath && !where_blocked)) return solve(p, solve_options);
   SpaceTimePathStatistics st;
   const std::clock_t cpu0 = std::clock();
-  solve_options.search.initial = space_time_path_initial(*p.scene, p.task, solve_options.parameters, p.moving_bodies, &st);
+  solve_options.search.initial =
+      where_blocked ? static_or_space_time_start(p, solve_options.parameters, st)
+                    : space_time_path_initial(*p.scene, p.task, solve_options.parameters, p.moving_bodies, &st);
   const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
-  bool no_way = false;
-  switch (st.outcome) {
-    case SpaceTimeOutcome::GoalNotFree:
-    case SpaceTimeOutcome::StartBlocked:
-    case SpaceTimeOutcome::Exhausted: no_way = options.refuse_without_space_time_path; break;
-    case SpaceTimeOutcome::NotRun:
-    case SpaceTimeOutcome::Found:
-    case SpaceTimeOutcome::ExpansionLimit: break;
-  }
   Solution s;
-  if (no_way) {
+  if (options.refuse_without_space_time_path && no_space_time_way(st.outcome)) {
     s.plan.status = PlanStatus::NotSolved;
     s.plan.message = std::string("no path in the configuration time-space among the robots planned before it (A*: ") +
                      to_string(st.outcome) + " after " + std::to_string(st.expansions) + " expansions)";

@@ -58,12 +58,18 @@ struct TeamOptions {
   /// free while the robots planned before it still move). Its precision, time limit, termination
   /// and sample step are solve's. The scene's planner must be Dkp too (verify reads it there).
   DkpParameters dkp = dkp_parameters(DkpMode::Optimal);
-  /// With initial = SpaceTimePath: a member for which seed 001's A* in the configuration
-  /// time-space searched its whole grid among the robots planned before it and found no way is
-  /// not solved in that order, without a base-point search (seed 001's verdict, section 2.2; a
-  /// heuristic of the grid and its margin, not a proof: the order search moves on). Off: the
-  /// base-point planner searches from the static path.
+  /// With initial = SpaceTimePath, or StaticPath with space_time_where_blocked where the A* is
+  /// run: a member for which seed 001's A* in the configuration time-space searched its whole
+  /// grid among the robots planned before it and found no way is not solved in that order,
+  /// without a base-point search (seed 001's verdict, section 2.2; a heuristic of the grid and
+  /// its margin, not a proof: the order search moves on). Off: the base-point planner searches
+  /// from the static path.
   bool refuse_without_space_time_path = true;
+  /// With initial = StaticPath (base-point planner): a member whose static path comes within p
+  /// of a robot planned before it starts from seed 001's space-time A* path among them instead
+  /// (section 2.2; when it finds one, else from the static path; refused as above when the A*
+  /// finds no way). Off: the static path always (the team default until session 20).
+  bool space_time_where_blocked = true;
 };
 
 /// One robot's plan within an order.
