@@ -486,7 +486,10 @@ TEST(InitialPath, TheCommandLineChoosesWhereThePlansStart) {
 // ignores the cost function it is given: here a cost that prefers b planned first.
 TEST(Teams, HillClimbingKeepsTheCheapestSolvedOrder) {
   const Scene scene = load_scene(source_path("scenes/teams/crossing.xml"));
-  const TeamOptions options = quick(scene, TeamRule::Seed001);
+  TeamOptions options = quick(scene, TeamRule::Seed001);
+  // The static path for both, so that b waits on its straight line (the path length below): from
+  // the space-time A* start (b's static path meets a) b steps aside, 10.015 m in all.
+  options.space_time_where_blocked = false;
   PlanCache cache;
   const TeamSolution start = plan_team(whole_team(scene), {0, 1}, options, cache);
   ASSERT_TRUE(start.solved());
