@@ -157,9 +157,9 @@ std::pair<int, double> blocking_member(const TeamProblem& problem, int m, const 
     if (c.status == SectionCollision::Status::Free) return {-1, 0};
     return {owner_of(world, c.pair, owners), c.t};
   }
-  // The best trajectory's first instant within p of a moving body (first_moving_contact). Without one (a member refused without a
-  // search, refuse_without_space_time_path), the path among the static obstacles: the robot first
-  // in its way.
+  // The best trajectory's first instant within p of a moving body (first_moving_contact).
+  // Without one (a member refused without a search, refuse_without_space_time_path), the path
+  // among the static obstacles: the robot first in its way.
   const RobotModel& robot = scene.robots[static_cast<size_t>(task.robot)];
   std::shared_ptr<const Trajectory> trajectory = failed.plan.trajectory;
   if (!trajectory) {
