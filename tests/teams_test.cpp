@@ -578,6 +578,21 @@ TEST(Teams, TheOrderComesFromPriorityOrTheCommandLine) {
   EXPECT_NE(slurp(d / "2" / "team.summary.json").find("\"order\": [\n    \"a\",\n    \"b\"\n  ]"), std::string::npos);
 }
 
+// Fails if --no-space-time-start does not reach the team's options (its summary) or is taken
+// for a one-robot scene, where it means nothing (bad input, exit 2).
+TEST(Teams, TheSpaceTimeStartCanBeSwitchedOff) {
+  const fs::path d = out_dir();
+  const std::string scene = source_path("scenes/teams/crossing.xml");
+  ASSERT_EQ(run(scene + " -q --no-render -o " + (d / "on").string()).status, 0);
+  EXPECT_NE(slurp(d / "on" / "crossing.summary.json").find("\"space_time_start\": true"), std::string::npos);
+  ASSERT_EQ(run(scene + " -q --no-render --no-space-time-start -o " + (d / "off").string()).status, 0);
+  EXPECT_NE(slurp(d / "off" / "crossing.summary.json").find("\"space_time_start\": false"), std::string::npos);
+  const Exec one = run(source_path("scenes/thesis/rotating-cube.xml") + " -q --no-render --no-space-time-start -o " +
+                       (d / "one").string());
+  EXPECT_EQ(one.status, 2) << one.output;
+  EXPECT_NE(one.output.find("team options"), std::string::npos) << one.output;
+}
+
 namespace {
 
 /// crossing.xml with each `from` replaced by its `to`, written into `d`; returns the path.

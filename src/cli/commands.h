@@ -68,8 +68,11 @@ struct TeamCommandOptions {
   int max_flips = 3;                    ///< Table 1's maxFlips
   double conflict_distance = 0.2;       ///< δ between bodies [m] for the constraints (section 3.2)
   int improve = 0;                      ///< hill-climbing iterations after a solved order (section 4.4)
+  /// --no-space-time-start: TeamOptions::space_time_where_blocked off (members always start from
+  /// the static path, and seed 001's A* never refuses one).
+  bool space_time_start = true;
   /// A team option was given: the scene must then be a team (bad input otherwise).
-  bool requested() const { return !priorities.empty() || rule || search || improve > 0; }
+  bool requested() const { return !priorities.empty() || rule || search || improve > 0 || !space_time_start; }
 };
 
 struct PlanCommandOptions {

@@ -88,6 +88,11 @@ void add_team_options(CLI::App& app, TeamCommandOptions& t) {
   app.add_option("--improve", t.improve,
                  "hill-climbing iterations lowering the sum of path lengths once an order is solved (seed 001, 4.4)")
       ->group(g)->check(CLI::Range(0, 100000));
+  app.add_flag("--space-time-start,!--no-space-time-start", t.space_time_start,
+               "a robot whose static path meets a robot planned before it starts from seed 001's space-time A* path, "
+               "and fails in that order without a search where the A* finds no way (default on; the A*'s grid "
+               "is a heuristic: off, every robot is searched from the static path)")
+      ->group(g);
 }
 
 CLI::App* add_plan_command(CLI::App& app, PlanCommandOptions& plan) {

@@ -99,6 +99,7 @@ TeamOptions team_options(const PlanCommandOptions& o, const Scene& scene, const 
   options.solve.search.restart_other_order = o.restarts > 0;
   options.solve.search.explore_on_stall = o.explore;
   if (o.initial) parse_initial_trajectory(*o.initial, options.initial);  // checked by the option's IsMember
+  options.space_time_where_blocked = o.team.space_time_start;
   options.solve.search.termination = stop;
   options.dkp = dkp_parameters(scene.parameters.dkp_mode);  // used with --planner dkp (issue 15)
   return options;
@@ -425,6 +426,7 @@ int run_team_plan(const PlanCommandOptions& o, const Scene& scene, const std::ve
                             {"max_tries", search.max_tries}, {"max_flips", search.max_flips},
                             {"conflict_distance_m", search.conflict_distance}, {"seed", search.seed},
                             {"initial", to_string(options.initial)},
+                            {"space_time_start", options.space_time_where_blocked},
                             {"solved", r.best.solved()}, {"robots", robots},
                             {"time_limit_s", std::isfinite(scene.parameters.time_limit) ? nlohmann::json(scene.parameters.time_limit)
                                                                                          : nlohmann::json(nullptr)},
