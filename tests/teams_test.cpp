@@ -195,6 +195,26 @@ TEST(Teams, AMemberTheSpaceTimeSearchFindsNoWayForIsNotSearched) {
   EXPECT_TRUE(plan_team(whole_team(scene), {1, 0}, options, again).solved());
 }
 
+// Fails if a one-order strategy lets the A*'s grid refuse a member without a search: with no
+// other order to move on to, the verdict (a heuristic) would end the run. Fig. 1's wrong order,
+// as in the test above: the fixed order searches r1 (iterations > 0), a search over orders may
+// refuse it.
+TEST(Teams, AOneOrderStrategySearchesAMemberTheSpaceTimeSearchFindsNoWayFor) {
+  const Scene scene = load_scene(source_path("scenes/teams/dead-end.xml"));
+  TeamOptions options = quick_iterations(scene, TeamRule::Seed001);
+  options.initial = InitialTrajectory::SpaceTimePath;
+  PrioritySearchOptions search;
+  search.strategy = PrioritySearch::Fixed;
+  search.initial_order = {0, 1};
+  PlanCache cache;
+  const PrioritySearchResult r = search_priorities(whole_team(scene), search, options, cache);
+  ASSERT_TRUE(r.best.plans[1].solution);
+  const Solution& r1 = *r.best.plans[1].solution;
+  EXPECT_GT(r1.plan.statistics.iterations, 0);
+  EXPECT_EQ(r1.plan.message.find("configuration time-space"), std::string::npos) << r1.plan.message;
+  EXPECT_EQ(r1.space_time_path.outcome, SpaceTimeOutcome::Exhausted);  // the A* ran and found no way
+}
+
 // Fails if a member whose static path meets a robot planned before it does not start from seed
 // 001's space-time A* path (TeamOptions::space_time_where_blocked; session 20: such members were
 // the teams' tail plans, 6-20 s at the iteration budget), or if a member with nothing in its way

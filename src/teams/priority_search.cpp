@@ -356,7 +356,13 @@ PrioritySearchResult search_priorities(const TeamProblem& problem, const Priorit
     order.insert(order.end(), r2.begin(), r2.end());
     return order;
   };
-  Search s{problem, options, cache, result, false, {}, -1, -1, 0};
+  // With one order there is no other order to move on to: a member the A*'s grid refuses (a
+  // heuristic, TeamOptions::refuse_without_space_time_path) is searched instead.
+  TeamOptions one_order = options;
+  one_order.refuse_without_space_time_path = false;
+  const bool single = search.strategy == PrioritySearch::Fixed || search.strategy == PrioritySearch::Random ||
+                      search.strategy == PrioritySearch::ConstrainedSingle;
+  Search s{problem, single ? one_order : options, cache, result, false, {}, -1, -1, 0};
   s.directed = search.strategy == PrioritySearch::ConstrainedRandomized && search.learn_from_failures;
   switch (search.strategy) {
     case PrioritySearch::Fixed: s.tried(search.initial_order.empty() ? all : search.initial_order); return result;

@@ -69,14 +69,16 @@ void check_team(const TeamProblem& problem, const std::vector<int>& order) {
 }
 
 /// The cache key of member `m` planned after `higher` (members with their plans' ids): the plan
-/// is a function of these alone, since the moving bodies are built in member order.
-std::string plan_key(int m, const std::vector<std::pair<int, int>>& higher, TeamRule rule) {
+/// is a function of these alone, since the moving bodies are built in member order, and of the
+/// rule and whether the A*'s verdict may refuse it (one-order strategies search instead).
+std::string plan_key(int m, const std::vector<std::pair<int, int>>& higher, TeamRule rule, bool refuse = true) {
   std::string key = "m" + std::to_string(m) + ";";
   for (const auto& [member, id] : higher) key += std::to_string(member) + "#" + std::to_string(id) + ",";
   switch (rule) {
     case TeamRule::Seed001: break;
     case TeamRule::Revised: key += ";revised"; break;
   }
+  if (!refuse) key += ";searched";
   return key;
 }
 
@@ -361,7 +363,7 @@ TeamSolution plan_team(const TeamProblem& problem, const std::vector<int>& order
   result.plans.resize(problem.tasks.size());
   std::vector<std::pair<int, int>> higher;  // (member, plan id), ascending by member
   for (int m : order) {
-    const std::string key = plan_key(m, higher, options.rule);
+    const std::string key = plan_key(m, higher, options.rule, options.refuse_without_space_time_path);
     MemberPlan& plan = result.plans[static_cast<size_t>(m)];
     std::vector<int> owners;
     std::vector<Obstacle> bodies = bodies_for(problem, m, result.plans, options.rule, &owners);

@@ -63,7 +63,8 @@ struct TeamOptions {
   /// grid among the robots planned before it and found no way is not solved in that order,
   /// without a base-point search (seed 001's verdict, section 2.2; a heuristic of the grid and
   /// its margin, not a proof: the order search moves on). Off: the base-point planner searches
-  /// from the static path.
+  /// from the static path. The one-order strategies (fixed, random, constrained-single) have no
+  /// other order to move on to and always search (search_priorities turns it off for them).
   bool refuse_without_space_time_path = true;
   /// With initial = StaticPath (base-point planner): a member whose static path comes within p
   /// of a robot planned before it starts from seed 001's space-time A* path among them instead
