@@ -494,6 +494,9 @@ TEST(InitialPath, TheCommandLineChoosesWhereThePlansStart) {
   const std::string scene = source_path("scenes/teams/crossing.xml");
   ASSERT_EQ(run(scene + " -q --no-render -o " + (d / "team").string()).status, 0);
   EXPECT_NE(slurp(d / "team" / "crossing.summary.json").find("\"initial\": \"static-path\""), std::string::npos);
+  // The default team run also starts blocked members from the space-time A* (--no-space-time-start
+  // turns it off: Teams.TheSpaceTimeStartCanBeSwitchedOff).
+  EXPECT_NE(slurp(d / "team" / "crossing.summary.json").find("\"space_time_start\": true"), std::string::npos);
   ASSERT_EQ(run(scene + " -q --no-render --initial straight -o " + (d / "straight").string()).status, 0);
   EXPECT_NE(slurp(d / "straight" / "crossing.summary.json").find("\"initial\": \"straight\""), std::string::npos);
   EXPECT_EQ(run(scene + " -q --no-render --task 0 --initial static-path -o " + (d / "one").string()).status, 0);
@@ -598,13 +601,12 @@ TEST(Teams, TheOrderComesFromPriorityOrTheCommandLine) {
   EXPECT_NE(slurp(d / "2" / "team.summary.json").find("\"order\": [\n    \"a\",\n    \"b\"\n  ]"), std::string::npos);
 }
 
-// Fails if --no-space-time-start does not reach the team's options (its summary) or is taken
-// for a one-robot scene, where it means nothing (bad input, exit 2).
+// Fails if --no-space-time-start does not reach the team's options (its summary; the default's
+// true is checked in InitialPath.TheCommandLineChoosesWhereThePlansStart) or is taken for a
+// one-robot scene, where it means nothing (bad input, exit 2).
 TEST(Teams, TheSpaceTimeStartCanBeSwitchedOff) {
   const fs::path d = out_dir();
   const std::string scene = source_path("scenes/teams/crossing.xml");
-  ASSERT_EQ(run(scene + " -q --no-render -o " + (d / "on").string()).status, 0);
-  EXPECT_NE(slurp(d / "on" / "crossing.summary.json").find("\"space_time_start\": true"), std::string::npos);
   ASSERT_EQ(run(scene + " -q --no-render --no-space-time-start -o " + (d / "off").string()).status, 0);
   EXPECT_NE(slurp(d / "off" / "crossing.summary.json").find("\"space_time_start\": false"), std::string::npos);
   const Exec one = run(source_path("scenes/thesis/rotating-cube.xml") + " -q --no-render --no-space-time-start -o " +
