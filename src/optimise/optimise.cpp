@@ -234,10 +234,29 @@ class Optimiser {
   bool global_moves(BasePointTrajectory& current, double& coarse_current, OptimiseResult& r,
                     const std::function<bool()>& stop);
 
+  /// The search's current trajectory and what is known of it: its criterion values `v` and
+  /// weighted value `c` on the output's samples (with those samples, which go to the re-check,
+  /// since sampling 4,501 instants with efforts costs more than the whole global phase: README,
+  /// optimisation) where exact_known; its weighted value on the coarse samples; whether it
+  /// differs from the input. After a corner path exact_known is false: it was taken on the
+  /// coarse samples and is rated on the output's only if the local search goes on from it
+  /// (else the re-check's samples give it, take_result).
+  struct Incumbent {
+    BasePointTrajectory bp;
+    std::vector<double> v;
+    double c = 0;
+    double coarse = 0;
+    SampledTrajectory samples;
+    bool changed = false;
+    bool exact_known = true;
+  };
+  enum class Step { Improved, None, ShortOfBudget };
+  Step local_step(Incumbent& in, double scale, double coarse_dt, OptimiseResult& r, const std::function<bool()>& stop,
+                  const std::function<bool()>& covers_output_rating);
+
   /// `cpu0`: std::clock() before the optimiser was made (its processor time counts from there).
   OptimiseResult run(const Solution& feasible, std::clock_t cpu0);
-  void take_result(const Solution& feasible, const BasePointTrajectory& current, SampledTrajectory current_samples,
-                   bool exact_known, bool changed, std::vector<double> v_current, double c_current, OptimiseResult& r);
+  void take_result(const Solution& feasible, Incumbent in, OptimiseResult& r);
 
  private:
   bool out_of_candidates(const OptimiseResult& r) const { return o_.max_candidates >= 0 && r.candidates >= o_.max_candidates; }
@@ -404,38 +423,65 @@ bool Optimiser::corner_paths(const std::vector<int>& dims, int wrist, BasePointT
   return false;
 }
 
-/// The result of run(): the best `current` (changed: it differs from the input), sampled with
+/// The result of run(): the incumbent `in` (changed: it differs from the input), sampled with
 /// efforts (or with the samples it was rated on, exact_known: the same) and re-checked
 /// independently as solve() does; the feasible input where that fails or, for a corner path
 /// taken on the coarse samples, where it is not lower on the re-check's samples.
-void Optimiser::take_result(const Solution& feasible, const BasePointTrajectory& current, SampledTrajectory current_samples,
-                            bool exact_known, bool changed, std::vector<double> v_current, double c_current,
-                            OptimiseResult& r) {
-  if (changed) {
+void Optimiser::take_result(const Solution& feasible, Incumbent in, OptimiseResult& r) {
+  if (in.changed) {
     // The best, sampled with efforts (or with the samples it was rated on, the same) and
     // re-checked independently as solve() does.
     Solution s = feasible;
-    s.plan.base_points = current;
-    s.plan.trajectory = make_robot_trajectory(so_.parameters.trajectory_type, current, robot_);
-    s.plan.section_ratings.assign(static_cast<size_t>(current.num_sections()), SectionRating{});
-    s.samples = exact_known ? std::move(current_samples) : SampledTrajectory{};
+    s.plan.base_points = in.bp;
+    s.plan.trajectory = make_robot_trajectory(so_.parameters.trajectory_type, in.bp, robot_);
+    s.plan.section_ratings.assign(static_cast<size_t>(in.bp.num_sections()), SectionRating{});
+    s.samples = in.exact_known ? std::move(in.samples) : SampledTrajectory{};
     verify_solution(problem_, so_, TerminationCondition::never(), s);
     if (!s.solved()) {
-      r.reverted = true, changed = false;
-    } else if (!exact_known) {  // a corner path taken on the coarse samples: its value on the re-check's
-      v_current = criterion_values(scene_, task_index_, problem_.moving_bodies, s.samples, current, o_.criteria,
-                                   o_.clearance);
-      c_current = weighted(v_current);
-      if (!(c_current < r.weighted_before - 1e-9 * (1 + r.weighted_before))) r.not_lower = true, changed = false;
+      r.reverted = true, in.changed = false;
+    } else if (!in.exact_known) {  // a corner path taken on the coarse samples: its value on the re-check's
+      in.v = criterion_values(scene_, task_index_, problem_.moving_bodies, s.samples, in.bp, o_.criteria, o_.clearance);
+      in.c = weighted(in.v);
+      if (!(in.c < r.weighted_before - 1e-9 * (1 + r.weighted_before))) r.not_lower = true, in.changed = false;
     }
-    if (changed) r.solution = std::move(s);
+    if (in.changed) r.solution = std::move(s);
   }
-  if (!changed) r.solution = feasible;
+  if (!in.changed) r.solution = feasible;
   // The plan's own re-check where solve() left it to this (SolveOptions::defer_verification)
   // and the plan is what is returned: the run re-checks once, what it returns.
   if (r.solution.verification_pending) verify_solution(problem_, so_, TerminationCondition::never(), r.solution);
-  r.after = changed ? v_current : r.before;
-  r.weighted_after = changed ? c_current : r.weighted_before;
+  r.after = in.changed ? in.v : r.before;
+  r.weighted_after = in.changed ? in.c : r.weighted_before;
+}
+
+/// One pass of the local search at step scale `scale` (the candidates of candidates(), first
+/// improvement taken): Improved, None (no candidate lower and feasible), or ShortOfBudget (a
+/// candidate needed a rating on the output's samples the budgets no longer cover).
+Optimiser::Step Optimiser::local_step(Incumbent& in, double scale, double coarse_dt, OptimiseResult& r,
+                                      const std::function<bool()>& stop, const std::function<bool()>& covers_output_rating) {
+  for (BasePointTrajectory& c : candidates(in.bp, scale)) {
+    if (stop() || out_of_candidates(r)) break;
+    ++r.candidates;
+    // Cheap first: the criterion on the coarse samples must fall, then the exact one.
+    const double coarse = weighted(values_at(c, coarse_dt));
+    if (!(coarse < in.coarse - 1e-9 * (1 + in.coarse))) continue;
+    if (!covers_output_rating()) return Step::ShortOfBudget;
+    SampledTrajectory samples;
+    const std::vector<double> v = values(c, &samples);
+    const double w = weighted(v);
+    if (!(w < in.c - 1e-9 * (1 + in.c))) continue;
+    ++r.rated;
+    if (!is_feasible(c, r)) {
+      ++r.infeasible;
+      continue;
+    }
+    in.coarse = coarse, in.samples = std::move(samples), in.changed = true;
+    in.bp = std::move(c), in.c = w, in.v = v;
+    ++r.accepted;
+    if (o_.keep_history) r.history.push_back(in.bp);
+    return Step::Improved;
+  }
+  return Step::None;
 }
 
 OptimiseResult Optimiser::run(const Solution& feasible, std::clock_t cpu0) {
@@ -451,78 +497,48 @@ OptimiseResult Optimiser::run(const Solution& feasible, std::clock_t cpu0) {
   // (Solution::sample_cpu_seconds, 4–5 ms on the industrial scenes, the whole global phase's
   // worth): it is started only if both budgets' remainders cover that, so a short budget is
   // not overrun by a step that cannot finish within it.
-  const auto covers_output_rating = [&] {
+  const std::function<bool()> covers_output_rating = [&] {
     const double cost = feasible.sample_cpu_seconds;
     return o_.budget - seconds_since(t0) >= cost &&
            o_.cpu_budget - static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC >= cost;
   };
   OptimiseResult r;
-  BasePointTrajectory current = feasible.plan.base_points;
-  start_ = criterion_values(scene_, task_index_, problem_.moving_bodies, feasible.samples, current, o_.criteria, o_.clearance);
-  r.before = start_;
-  double c_current = weighted(start_);
-  r.weighted_before = c_current;
-  std::vector<double> v_current = start_;
-  const double coarse_dt = coarse_sample_dt(current);
-  double coarse_current = weighted(values_at(current, coarse_dt));
-  // `current`'s criterion on the output's samples (v_current, c_current) is known
-  // (exact_known), with those samples, if it was rated on them (current_samples: they go to
-  // the re-check, which would sample them again otherwise). After a corner path it is not: it
-  // was taken on the coarse samples, and sampling 4,501 instants with efforts costs more than
-  // the whole global phase (README, optimisation). It is rated there only if the local search
-  // goes on from it; otherwise the re-check's samples give it (run's end). Either way a corner
-  // path that is not lower there than the input is not returned.
-  bool changed = global_moves(current, coarse_current, r, stop);  // current differs from the input
-  bool exact_known = !changed;
-  SampledTrajectory current_samples;
-  const auto back_to_input = [&] {
-    current = feasible.plan.base_points, v_current = start_, c_current = r.weighted_before;
-    coarse_current = weighted(values_at(current, coarse_dt)), current_samples = SampledTrajectory{};
-    changed = false, exact_known = true, r.not_lower = true;
-  };
+  Incumbent in;
+  in.bp = feasible.plan.base_points;
+  start_ = criterion_values(scene_, task_index_, problem_.moving_bodies, feasible.samples, in.bp, o_.criteria, o_.clearance);
+  r.before = in.v = start_;
+  r.weighted_before = in.c = weighted(start_);
+  const double coarse_dt = coarse_sample_dt(in.bp);
+  in.coarse = weighted(values_at(in.bp, coarse_dt));
+  // A corner path is taken on the coarse samples (Incumbent::exact_known false), so it is not
+  // returned unless it is lower than the input on the output's samples too.
+  in.changed = global_moves(in.bp, in.coarse, r, stop);
+  in.exact_known = !in.changed;
   double scale = 1;
   while (true) {
-    if (exact_known && c_current <= o_.bound + 1e-12) { r.stopped_by = "bound"; break; }
+    if (in.exact_known && in.c <= o_.bound + 1e-12) { r.stopped_by = "bound"; break; }
     if (stop()) { r.stopped_by = o_.termination() ? "termination" : "budget"; break; }
     if (out_of_candidates(r)) { r.stopped_by = "candidates"; break; }
-    if (!exact_known) {
+    if (!in.exact_known) {
       if (!covers_output_rating()) { r.stopped_by = "budget"; break; }
-      v_current = values(current, &current_samples), c_current = weighted(v_current), exact_known = true;
-      if (!(c_current < r.weighted_before - 1e-9 * (1 + r.weighted_before))) back_to_input();
+      in.v = values(in.bp, &in.samples), in.c = weighted(in.v), in.exact_known = true;
+      if (!(in.c < r.weighted_before - 1e-9 * (1 + r.weighted_before))) {  // back to the input
+        in = Incumbent{feasible.plan.base_points, start_, r.weighted_before, weighted(values_at(feasible.plan.base_points, coarse_dt)),
+                       SampledTrajectory{}, false, true};
+        r.not_lower = true;
+      }
       continue;
     }
-    bool improved = false, short_of_budget = false;
-    for (BasePointTrajectory& c : candidates(current, scale)) {
-      if (stop() || out_of_candidates(r)) break;
-      ++r.candidates;
-      // Cheap first: the criterion on the coarse samples must fall, then the exact one.
-      const double coarse = weighted(values_at(c, coarse_dt));
-      if (!(coarse < coarse_current - 1e-9 * (1 + coarse_current))) continue;
-      if (!covers_output_rating()) { short_of_budget = true; break; }
-      SampledTrajectory samples;
-      const std::vector<double> v = values(c, &samples);
-      const double w = weighted(v);
-      if (!(w < c_current - 1e-9 * (1 + c_current))) continue;
-      ++r.rated;
-      if (!is_feasible(c, r)) {
-        ++r.infeasible;
-        continue;
-      }
-      coarse_current = coarse, current_samples = std::move(samples), changed = true;
-      current = std::move(c), c_current = w, v_current = v, improved = true;
-      ++r.accepted;
-      if (o_.keep_history) r.history.push_back(current);
-      break;
-    }
-    if (short_of_budget) { r.stopped_by = "budget"; break; }
-    if (!improved && !stop() && !out_of_candidates(r)) {
+    const Step step = local_step(in, scale, coarse_dt, r, stop, covers_output_rating);
+    if (step == Step::ShortOfBudget) { r.stopped_by = "budget"; break; }
+    if (step == Step::None && !stop() && !out_of_candidates(r)) {
       scale /= 2;
       if (scale < o_.min_step_fraction) { r.stopped_by = "no improvement"; break; }
     }
   }
   r.search_cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   r.search_seconds = seconds_since(t0);
-  take_result(feasible, current, std::move(current_samples), exact_known, changed, std::move(v_current), c_current, r);
+  take_result(feasible, std::move(in), r);
   r.seconds = seconds_since(t0);
   r.cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   return r;
