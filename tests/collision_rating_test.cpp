@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "io/io.h"
 #include "kinematics/kinematics.h"
 #include "model/build.h"
 #include "rating/collision_rating.h"
@@ -411,6 +412,61 @@ TEST(CollisionSectionRating, PrecedentGivesTheSameRatingWithFewerTests) {
     }
   }
   EXPECT_GT(values_taken, 0);
+}
+
+TEST(CollisionSectionRating, IntervalsThatCannotRaiseTheRatingAreNotVisited) {
+  // RatingBound::prune_below_worst: an interval whose links not proven free (and their
+  // descendants, which count r_l + d once their parent collides) cannot reach the largest
+  // value rated so far is skipped. The sliding door's six-link arm swept through the bar and
+  // the door, on sections of one to four base-point spans: each section's rating, its time
+  // and, with a bound, whether it is exceeded must be those of the unpruned bisection, with
+  // fewer tests. Fails if the bound leaves out the descendants (checked: the ratings of the
+  // arm in the bar then come out too low).
+  const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/sliding-door.xml");
+  const Task& task = scene.tasks[0];
+  const CollisionWorld world = make_collision_world(scene, task.robot);
+  CollisionRatingData data = make_collision_rating_data(world);
+  std::mt19937_64 random(21);
+  std::uniform_real_distribution<double> angle(-1.5, 1.5);
+  long long tests_pruned = 0, tests_full = 0, pruned = 0;
+  int nonzero = 0;
+  for (int sections = 1; sections <= 4; ++sections) {
+    BasePointTrajectory bp;
+    bp.points.push_back({task.q_start, task.t_start});
+    for (int k = 1; k < sections; ++k) {
+      Eigen::VectorXd q = task.q_start + (task.q_goal - task.q_start) * k / sections;
+      for (Eigen::Index j = 0; j < q.size(); ++j) q[j] += angle(random);
+      bp.points.push_back({q, task.t_start + (task.t_goal - task.t_start) * k / sections});
+    }
+    bp.points.push_back({task.q_goal, task.t_goal});
+    const auto trajectory = make_trajectory(TrajectoryType::BangBangPath, bp, scene.robots[0].dofs);
+    for (SafetyDistances mode : {SafetyDistances::Approximate, SafetyDistances::Exact})
+      for (int s = 0; s < sections; ++s) {
+        SCOPED_TRACE(testing::Message() << sections << " sections, section " << s << ", mode " << static_cast<int>(mode));
+        RatingBound all;
+        all.prune_below_worst = false;
+        const CollisionRatingResult full = rate_collision(world, data, *trajectory, s, 0.01, mode, all);
+        const CollisionRatingResult fewer = rate_collision(world, data, *trajectory, s, 0.01, mode);
+        EXPECT_EQ(fewer.rating, full.rating);
+        EXPECT_TRUE(fewer.worst_time == full.worst_time || (std::isnan(fewer.worst_time) && std::isnan(full.worst_time)));
+        EXPECT_EQ(full.statistics.pruned_intervals, 0);
+        EXPECT_LE(fewer.statistics.tests, full.statistics.tests);
+        tests_pruned += fewer.statistics.tests;
+        tests_full += full.statistics.tests;
+        pruned += fewer.statistics.pruned_intervals;
+        if (full.rating > 0) ++nonzero;
+        // A ceiling between 0 and the rating: exceeded either way, a lower bound above it.
+        if (full.rating > 0) {
+          RatingBound c = RatingBound::ceiling(full.rating / 2);
+          const CollisionRatingResult cut = rate_collision(world, data, *trajectory, s, 0.01, mode, c);
+          EXPECT_TRUE(cut.exceeded);
+          EXPECT_GT(cut.rating, full.rating / 2);
+        }
+      }
+  }
+  EXPECT_GT(nonzero, 4);
+  EXPECT_GT(pruned, 0);
+  EXPECT_LT(tests_pruned, tests_full);
 }
 
 TEST(CollisionSectionRating, PrecedentOfAnotherTimeSpanGivesNothing) {

@@ -107,6 +107,7 @@ struct Section {
   /// of safety distances (Section::decide): kFinerLevels, or more for verify's finer re-check.
   int finer_levels = kFinerLevels;
   double floor = 0;
+  std::vector<char> can_rate;  ///< scratch of largest_possible: per link, whether it may be nonzero
   double worst = 0;  ///< largest rated value so far
   double worst_time = std::numeric_limits<double>::quiet_NaN();
   bool exceeded = false;  ///< bound.rejects(worst): stop
@@ -263,6 +264,24 @@ struct Section {
     return Verdict::Bisect;
   }
 
+  /// An upper bound of the value of every instant of an interval whose links not proven free
+  /// are `active`, rated with safety distance p (section 7.2): C_l = max(0, r_l + d − c) ≤
+  /// r_l + d for an active link, r_l + d for a link whose parent (not the base) is not 0, and 0
+  /// for any other link (rate_configuration). So Σ (r_l + p) over the active links and their
+  /// descendants bounds the instants below it (their d is p; only the depth guard rates with
+  /// more, at 2⁻⁴⁰ of a section).
+  double largest_possible(const std::vector<char>& active) {
+    can_rate.assign(world.links.size(), 0);
+    double sum = 0;
+    for (int l : world.link_order) {
+      const LinkCollisionGeometry& L = world.links[static_cast<size_t>(l)];
+      const bool may = active[static_cast<size_t>(l)] || (L.parent > 0 && can_rate[static_cast<size_t>(L.parent)]);
+      can_rate[static_cast<size_t>(l)] = may;
+      if (may) sum += L.extension + p;
+    }
+    return sum;
+  }
+
   /// Rates the placed instant tm of interval `name` with safety distance d and keeps the
   /// section's maximum (and its time) in worst; asks the bound when the maximum grows.
   void rate_leaf(std::uint64_t name, double tm, double d, const std::vector<char>& active) {
@@ -394,6 +413,13 @@ void rate_interval(Section& s, double ta, double tb, int depth, int finer, std::
     s.exceeded = true;  // s.worst is still a lower bound
     return;
   }
+  // The section's rating is the largest value of its rated instants: an interval none of whose
+  // instants can exceed the largest found so far cannot change it (nor its time, the earliest
+  // of the largest: strictly below). It is not visited.
+  if (s.bound.prune_below_worst && s.worst > 0 && s.largest_possible(active) < s.worst) {
+    ++s.stats.pruned_intervals;
+    return;
+  }
   BisectionLevel& level = s.data.levels[static_cast<size_t>(depth)];  // this frame's until it returns
   ReferenceSample& m = level.sample;
   const double largest = place_interval(s, ta, tb, active, a, b, &m);
@@ -438,6 +464,7 @@ void CollisionRatingStatistics::add(const CollisionRatingStatistics& o) {
   test_seconds += o.test_seconds;
   reused_outcomes += o.reused_outcomes;
   reused_values += o.reused_values;
+  pruned_intervals += o.pruned_intervals;
 }
 
 size_t record_bytes(const SectionRating& rating) { return rating.record ? rating.record->bytes() : 0; }

@@ -113,6 +113,7 @@ struct CollisionRatingStatistics {
   int max_depth = 0;          ///< deepest bisection level
   long long reused_outcomes = 0;  ///< link and self-pair test outcomes taken from a precedent
   long long reused_values = 0;    ///< link values C_l taken from a precedent
+  long long pruned_intervals = 0;  ///< intervals not visited: none of their instants could raise the rating
   double test_seconds = 0;    ///< wall time inside the static tests [s]
   void add(const CollisionRatingStatistics& o);
 };

@@ -76,6 +76,11 @@ struct RatingBound {
   const TerminationCondition* termination = nullptr;
   const Trajectory* precedent = nullptr;
   std::shared_ptr<const CollisionRecord> precedent_record = nullptr;
+  /// The collision rating does not visit an interval none of whose instants can exceed the
+  /// largest value rated so far (rate_collision: Σ r_l + p over the links not proven free and
+  /// their descendants). The rating, its time and whether it is 0 stay the same; only fewer
+  /// tests are made. false: every interval is visited (tests compare the two).
+  bool prune_below_worst = true;
   bool cancelled() const { return cancel && cancel->load(std::memory_order_relaxed); }
   /// Whether `termination` says stop (a clock read: ask it every few dozen tests, not every one).
   bool terminated() const { return termination && (*termination)(); }
