@@ -268,8 +268,8 @@ struct Section {
   /// are `active`, rated with safety distance p (section 7.2): C_l = max(0, r_l + d − c) ≤
   /// r_l + d for an active link, r_l + d for a link whose parent (not the base) is not 0, and 0
   /// for any other link (rate_configuration). So Σ (r_l + p) over the active links and their
-  /// descendants bounds the instants below it (their d is p; only the depth guard rates with
-  /// more, at 2⁻⁴⁰ of a section).
+  /// descendants bounds the instants below it. (Their d is p; only the depth guard, at 2⁻⁴⁰ of
+  /// a section, rates with max(p, the pair distance), where this could fall short.)
   double largest_possible(const std::vector<char>& active) {
     can_rate.assign(world.links.size(), 0);
     double sum = 0;
