@@ -229,3 +229,51 @@ TEST(SpaceTimePath, TheRestToMotionRuleKeepsAWeakArmNearItsStart) {
   EXPECT_GT(stats.expansions, 0);
   EXPECT_LT(stats.expansions, 200000);  // the search ran out of states, not of its budget
 }
+
+namespace {
+
+/// The disk of waiting_scene in a corridor along x only 0.14 m wider than it (walls' faces at
+/// y = ±0.37: 0.07 m to spare on each side, between p = 0.05 m and p + h/2 = 0.075 m), from
+/// (−2, 0) to (2, 0) in 20 s; a disk far outside the corridor moves (so that the space-time
+/// search runs) without coming near it.
+Scene tight_corridor_scene() {
+  std::ostringstream s;
+  s << R"X(<scene><units length="m" angle="deg"/><parameters precision="0.05" step_size_prismatic="0.25" step_size_time="0.5"/>
+  <robot name="disk"><origin xyz="0 0 0.3"/><link name="base"/><link name="carriage"/>
+    <link name="body"><sphere radius="0.3"/><inertial mass="10" inertia="0.36 0 0 0.36 0 0.36"/></link>
+    <joint name="x" type="prismatic" parent="base" child="carriage"><origin rpy="0 90 0"/>
+      <limit lower="-3" upper="3" effort="100" velocity="1" acceleration="1"/></joint>
+    <joint name="y" type="prismatic" parent="carriage" child="body"><origin rpy="-90 0 0"/>
+      <limit lower="-1" upper="1" effort="100" velocity="1" acceleration="1"/></joint>
+  </robot>
+  <obstacle name="north"><box size="7 0.2 1"/><pose x="0" y="0.47" z="0.5"/></obstacle>
+  <obstacle name="south"><box size="7 0.2 1"/><pose x="0" y="-0.47" z="0.5"/></obstacle>
+  <obstacle name="far"><cylinder radius="0.3" length="1"/>
+    <formula x="10 + 0.1*t" y="5" z="0.5"><max_speed translational="0.1" rotational="0"/></formula></obstacle>
+  <task name="t"><start t="0" q="-2 0"/><goal t="20" q="2 0"/></task></scene>)X";
+  return parse_scene(s.str(), "space_time_path_test.xml");
+}
+
+}  // namespace
+
+// Fails if a run of the search's states at one velocity is not one piece: the shortcuts test
+// their pieces at p + h/2 of the walls, farther than these states are, so that every state of
+// the straight run through the tight corridor became a base point (about 80, one per step; rooms-5-2x's team
+// members got starts of 60–138 base points, with acceleration ratings at every step, that the
+// planner did not finish in 100 iterations, session 20). From its turning states the start
+// is the straight run, a few base points, and the planner solves the task from it.
+TEST(SpaceTimePath, ARunAtOneVelocityIsOnePiece) {
+  const Scene scene = tight_corridor_scene();
+  const Task& task = scene.tasks[0];
+  SpaceTimePathStatistics stats;
+  const BasePointTrajectory bp = space_time_path_initial(scene, 0, scene.parameters, {}, &stats);
+  ASSERT_EQ(stats.outcome, SpaceTimeOutcome::Found);
+  EXPECT_GE(stats.steps, 75);
+  EXPECT_LE(bp.points.size(), 5u);
+  expect_keeps_task(bp, task, scene.parameters.time_distance);
+  for (const BasePoint& b : bp.points) EXPECT_NEAR(b.q[1], 0, 1e-9);
+  const PlanningProblem problem{&scene, 0, {}};
+  const Solution s = solve(problem, options_of(scene, InitialTrajectory::SpaceTimePath));
+  EXPECT_TRUE(s.solved()) << status_text(s);
+  EXPECT_GT(s.space_time_path.base_points, 0);
+}

@@ -430,8 +430,11 @@ void slow_plans(const TeamProblem& problem, const PlanCache& cache, TeamRule rul
     const std::string first = collision > 0 ? " (first at t = " + bench::fixed(first_t, 2) + " s)" : "";
     SpaceTimePathStatistics st;
     const double c0 = cpu_now();
-    space_time_path_initial(s, task_index, par, bodies, &st);
+    const BasePointTrajectory around = space_time_path_initial(s, task_index, par, bodies, &st);
     const double st_cpu = cpu_now() - c0;
+    int st_collision = 0, st_limits = 0;
+    double st_first = 0;
+    rate_sections(s, task_index, bodies, around, st_collision, st_limits, st_first);
     const PlanStatistics& ps = sol.plan.statistics;
     std::cerr << "bench-teams: slow plan: " << task.name << " after " << planned.size() << " robots: " << status_text(sol)
               << (sol.plan.message.empty() ? "" : " (" + sol.plan.message + ")") << ", " << bench::fixed(sol.plan_cpu_seconds, 2)
@@ -442,7 +445,11 @@ void slow_plans(const TeamProblem& problem, const PlanCache& cache, TeamRule rul
               << "; started from the " << (sol.space_time_path.base_points > 0 ? "space-time" : "static")
               << " path; static path: " << warm.points.size() << " base points, sections with collision " << collision << first
               << " / limits " << limits << "; space-time A*: " << to_string(st.outcome) << ", " << st.expansions
-              << " expansions, " << bench::fixed(st_cpu, 2) << " s CPU\n";
+              << " expansions, " << bench::fixed(st_cpu, 2) << " s CPU"
+              << (around.points.empty() ? std::string()
+                                        : ", its start " + std::to_string(around.points.size()) + " base points, sections with collision " +
+                                              std::to_string(st_collision) + " / limits " + std::to_string(st_limits))
+              << "\n";
   }
 }
 

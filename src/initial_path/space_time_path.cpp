@@ -35,9 +35,10 @@
 //   of the space-time search is such a step.
 // - At most kMaxExpansions states are expanded (a count, not a clock, so that the same scene
 //   gives the same start on every machine); the caller then falls back to static_path_initial.
-// The path found is shortened in space-time (a straight piece of constant velocity replaces a
-// run of states where it stays free of both kinds of obstacle), and its base points keep its
-// own times: a wait becomes a rest, two base points at one place.
+// The path found is shortened in space-time: a run of states at one velocity is one piece (the
+// A*'s own states), and a straight piece of constant velocity replaces a run of such pieces
+// where it stays free of both kinds of obstacle; its base points keep its own times: a wait
+// becomes a rest, two base points at one place.
 #include <algorithm>
 #include <cmath>
 #include <queue>
@@ -355,6 +356,20 @@ bool free_piece(SpaceTime& s, const TimedPoint& a, const TimedPoint& b, const Ei
   return true;
 }
 
+/// The indices of the states of `path` where its velocity (the move per step) changes, its ends
+/// kept: between two of them the path is one piece of constant velocity in (q, t), made of the
+/// A*'s own free states. (Shortcuts over every state kept nearly every state where a run passes
+/// within p + h/2 of a wall: rooms-5-2x's starts had 60–138 base points, session 20.)
+std::vector<size_t> turning_states(const std::vector<TimedPoint>& path) {
+  std::vector<size_t> out{0};
+  auto velocity = [&](size_t n) { return Eigen::VectorXd((path[n + 1].q - path[n].q) / (path[n + 1].k - path[n].k)); };
+  for (size_t n = 1; n + 1 < path.size(); ++n)
+    if (path[n + 1].k == path[n].k || path[n].k == path[n - 1].k || (velocity(n) - velocity(n - 1)).norm() > 1e-9)
+      out.push_back(n);
+  out.push_back(path.size() - 1);
+  return out;
+}
+
 /// The search's time steps (per grid cell): τ_min at the speed limit, τ_½ at half of it. Where no
 /// dimension has a speed limit (the rotating cube's arm has torque limits only), the speeds the
 /// torque limits leave (torque_speeds) stand in for them, a move then taking kTorqueSpeedFraction
@@ -462,11 +477,16 @@ BasePointTrajectory space_time_path_initial(const Scene& scene, int task_index, 
     stats.static_tests = static_tests, stats.moving_tests = moving.tests();
     return {};
   }
-  // Shortened in space-time, its pieces free at p + h/2 of the static obstacles (as
-  // static_path_initial's shortcuts, so that the blends stay off the walls).
+  // Shortened in space-time: first to its turning states (runs of one velocity are the A*'s own
+  // free states, as static_path_initial's turning points), then by shortcuts over those, pieces
+  // free at p + h/2 of the static obstacles (as static_path_initial's, so that the blends stay off
+  // the walls).
+  const std::vector<size_t> turning = turning_states(path);
   const double d_segment = parameters.precision + g.h.minCoeff() / 2;
-  const std::vector<size_t> kept = shortcut_indices(
-      path.size(), [&](size_t a, size_t b) { return free_piece(s, path[a], path[b], step, d_segment); });
+  std::vector<size_t> kept = shortcut_indices(turning.size(), [&](size_t a, size_t b) {
+    return free_piece(s, path[turning[a]], path[turning[b]], step, d_segment);
+  });
+  for (size_t& k : kept) k = turning[k];
   stats.static_tests = static_tests, stats.moving_tests = moving.tests();
   BasePointTrajectory out = base_points_of(s, path, kept, task, parameters.time_distance);
   stats.base_points = static_cast<int>(out.points.size());
