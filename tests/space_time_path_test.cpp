@@ -27,12 +27,10 @@ void expect_keeps_task(const BasePointTrajectory& bp, const Task& task, double t
   for (size_t k = 1; k < bp.points.size(); ++k) EXPECT_GE(bp.points[k].t - bp.points[k - 1].t, time_distance);
 }
 
-/// A disk robot (radius 0.3 m, 1 m/s, 1 m/s² per axis) in a corridor along x, 1 m wide (walls'
-/// faces at y = ±0.5), from (−2, 0) to (2, 0) in 20 s. A niche opens south at x = 0 (from
-/// x = −0.6 to 0.6, 1.2 m deep). A disk of radius 0.3 m comes the other way along the corridor
-/// at 0.5 m/s (x = 4 − 0.5·t): it passes x = 0 at 8 s and the robot's start at 12 s, so the
-/// robot must step aside into the niche and wait there until the disk has passed.
-Scene waiting_scene() {
+/// A scene of p = 0.05 m with a disk robot (radius 0.3 m, 1 m/s, 1 m/s² per axis) on two
+/// prismatic joints, x in [−3, 3] and y in [y_lower, 1], the given obstacles (XML) and the task
+/// from (−2, 0) to (2, 0) in 20 s.
+Scene disk_scene(double y_lower, const std::string& obstacles) {
   std::ostringstream s;
   s << R"X(<scene><units length="m" angle="deg"/><parameters precision="0.05" step_size_prismatic="0.25" step_size_time="0.5"/>
   <robot name="disk"><origin xyz="0 0 0.3"/><link name="base"/><link name="carriage"/>
@@ -40,8 +38,19 @@ Scene waiting_scene() {
     <joint name="x" type="prismatic" parent="base" child="carriage"><origin rpy="0 90 0"/>
       <limit lower="-3" upper="3" effort="100" velocity="1" acceleration="1"/></joint>
     <joint name="y" type="prismatic" parent="carriage" child="body"><origin rpy="-90 0 0"/>
-      <limit lower="-2" upper="1" effort="100" velocity="1" acceleration="1"/></joint>
-  </robot>
+      <limit lower=")X" << y_lower << R"X(" upper="1" effort="100" velocity="1" acceleration="1"/></joint>
+  </robot>)X" << obstacles << R"X(
+  <task name="t"><start t="0" q="-2 0"/><goal t="20" q="2 0"/></task></scene>)X";
+  return parse_scene(s.str(), "space_time_path_test.xml");
+}
+
+/// A disk robot (radius 0.3 m, 1 m/s, 1 m/s² per axis) in a corridor along x, 1 m wide (walls'
+/// faces at y = ±0.5), from (−2, 0) to (2, 0) in 20 s. A niche opens south at x = 0 (from
+/// x = −0.6 to 0.6, 1.2 m deep). A disk of radius 0.3 m comes the other way along the corridor
+/// at 0.5 m/s (x = 4 − 0.5·t): it passes x = 0 at 8 s and the robot's start at 12 s, so the
+/// robot must step aside into the niche and wait there until the disk has passed.
+Scene waiting_scene() {
+  return disk_scene(-2, R"X(
   <obstacle name="north"><box size="7 0.2 1"/><pose x="0" y="0.6" z="0.5"/></obstacle>
   <obstacle name="south-west"><box size="2.9 0.2 1"/><pose x="-2.05" y="-0.6" z="0.5"/></obstacle>
   <obstacle name="south-east"><box size="2.9 0.2 1"/><pose x="2.05" y="-0.6" z="0.5"/></obstacle>
@@ -49,9 +58,7 @@ Scene waiting_scene() {
   <obstacle name="niche-east"><box size="0.2 1.2 1"/><pose x="0.7" y="-1.1" z="0.5"/></obstacle>
   <obstacle name="niche-back"><box size="1.6 0.2 1"/><pose x="0" y="-1.8" z="0.5"/></obstacle>
   <obstacle name="passer"><cylinder radius="0.3" length="1"/>
-    <formula x="4 - 0.5*t" y="0" z="0.5"><max_speed translational="0.5" rotational="0"/></formula></obstacle>
-  <task name="t"><start t="0" q="-2 0"/><goal t="20" q="2 0"/></task></scene>)X";
-  return parse_scene(s.str(), "space_time_path_test.xml");
+    <formula x="4 - 0.5*t" y="0" z="0.5"><max_speed translational="0.5" rotational="0"/></formula></obstacle>)X");
 }
 
 SolveOptions options_of(const Scene& scene, InitialTrajectory initial) {
@@ -237,21 +244,11 @@ namespace {
 /// (−2, 0) to (2, 0) in 20 s; a disk far outside the corridor moves (so that the space-time
 /// search runs) without coming near it.
 Scene tight_corridor_scene() {
-  std::ostringstream s;
-  s << R"X(<scene><units length="m" angle="deg"/><parameters precision="0.05" step_size_prismatic="0.25" step_size_time="0.5"/>
-  <robot name="disk"><origin xyz="0 0 0.3"/><link name="base"/><link name="carriage"/>
-    <link name="body"><sphere radius="0.3"/><inertial mass="10" inertia="0.36 0 0 0.36 0 0.36"/></link>
-    <joint name="x" type="prismatic" parent="base" child="carriage"><origin rpy="0 90 0"/>
-      <limit lower="-3" upper="3" effort="100" velocity="1" acceleration="1"/></joint>
-    <joint name="y" type="prismatic" parent="carriage" child="body"><origin rpy="-90 0 0"/>
-      <limit lower="-1" upper="1" effort="100" velocity="1" acceleration="1"/></joint>
-  </robot>
+  return disk_scene(-1, R"X(
   <obstacle name="north"><box size="7 0.2 1"/><pose x="0" y="0.47" z="0.5"/></obstacle>
   <obstacle name="south"><box size="7 0.2 1"/><pose x="0" y="-0.47" z="0.5"/></obstacle>
   <obstacle name="far"><cylinder radius="0.3" length="1"/>
-    <formula x="10 + 0.1*t" y="5" z="0.5"><max_speed translational="0.1" rotational="0"/></formula></obstacle>
-  <task name="t"><start t="0" q="-2 0"/><goal t="20" q="2 0"/></task></scene>)X";
-  return parse_scene(s.str(), "space_time_path_test.xml");
+    <formula x="10 + 0.1*t" y="5" z="0.5"><max_speed translational="0.1" rotational="0"/></formula></obstacle>)X");
 }
 
 }  // namespace
@@ -264,16 +261,16 @@ Scene tight_corridor_scene() {
 // is the straight run, a few base points, and the planner solves the task from it.
 TEST(SpaceTimePath, ARunAtOneVelocityIsOnePiece) {
   const Scene scene = tight_corridor_scene();
-  const Task& task = scene.tasks[0];
-  SpaceTimePathStatistics stats;
-  const BasePointTrajectory bp = space_time_path_initial(scene, 0, scene.parameters, {}, &stats);
-  ASSERT_EQ(stats.outcome, SpaceTimeOutcome::Found);
-  EXPECT_GE(stats.steps, 75);
-  EXPECT_LE(bp.points.size(), 5u);
-  expect_keeps_task(bp, task, scene.parameters.time_distance);
-  for (const BasePoint& b : bp.points) EXPECT_NEAR(b.q[1], 0, 1e-9);
   const PlanningProblem problem{&scene, 0, {}};
   const Solution s = solve(problem, options_of(scene, InitialTrajectory::SpaceTimePath));
   EXPECT_TRUE(s.solved()) << status_text(s);
-  EXPECT_GT(s.space_time_path.base_points, 0);
+  const SpaceTimePathStatistics& st = s.space_time_path;
+  ASSERT_EQ(st.outcome, SpaceTimeOutcome::Found);
+  EXPECT_GE(st.steps, 75);
+  EXPECT_GT(st.base_points, 0);
+  EXPECT_LE(st.base_points, 5);
+  const BasePointTrajectory bp = space_time_path_initial(scene, 0, scene.parameters, {});
+  EXPECT_EQ(static_cast<int>(bp.points.size()), st.base_points);
+  expect_keeps_task(bp, scene.tasks[0], scene.parameters.time_distance);
+  for (const BasePoint& b : bp.points) EXPECT_NEAR(b.q[1], 0, 1e-9);
 }
