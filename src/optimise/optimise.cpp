@@ -523,8 +523,8 @@ OptimiseResult Optimiser::run(const Solution& feasible, std::clock_t cpu0) {
       if (!covers_output_rating()) { r.stopped_by = "budget"; break; }
       in.v = values(in.bp, &in.samples), in.c = weighted(in.v), in.exact_known = true;
       if (!(in.c < r.weighted_before - 1e-9 * (1 + r.weighted_before))) {  // back to the input
-        in = Incumbent{feasible.plan.base_points, start_, r.weighted_before, weighted(values_at(feasible.plan.base_points, coarse_dt)),
-                       SampledTrajectory{}, false, true};
+        const double coarse_input = weighted(values_at(feasible.plan.base_points, coarse_dt));
+        in = Incumbent{feasible.plan.base_points, start_, r.weighted_before, coarse_input, SampledTrajectory{}, false, true};
         r.not_lower = true;
       }
       continue;
