@@ -215,6 +215,30 @@ TEST(Teams, AOneOrderStrategySearchesAMemberTheSpaceTimeSearchFindsNoWayFor) {
   EXPECT_EQ(r1.space_time_path.outcome, SpaceTimeOutcome::Exhausted);  // the A* ran and found no way
 }
 
+// Fails if a search over orders that solved no order ends on the A*'s verdict alone: its best
+// order must be planned once more with the refused member searched. Dead end, the A* start for
+// every member, one constraint putting r3 before r1 (the wrong order, Fig. 1) and a budget of one
+// order: r1 is refused in it (AMemberWhoseStaticPathIsBlockedStartsFromTheSpaceTimePath), and then
+// searched.
+TEST(Teams, ASearchOverOrdersThatSolvedNoneSearchesTheRefusedMemberOfItsBestOrder) {
+  const Scene scene = load_scene(source_path("scenes/teams/dead-end.xml"));
+  TeamOptions options = quick_iterations(scene, TeamRule::Seed001);
+  options.initial = InitialTrajectory::SpaceTimePath;
+  ASSERT_TRUE(options.refuse_without_space_time_path);  // the default
+  PrioritySearchOptions search;
+  search.strategy = PrioritySearch::ConstrainedRandomized;
+  search.max_tries = 1, search.max_flips = 0;
+  search.constraints = std::vector<PriorityConstraint>{PriorityConstraint{0, 1}};
+  PlanCache cache;
+  const PrioritySearchResult r = search_priorities(whole_team(scene), search, options, cache);
+  EXPECT_EQ(r.best.order, (std::vector<int>{0, 1}));
+  EXPECT_TRUE(r.replanned_without_refusal);
+  ASSERT_TRUE(r.best.plans[1].solution);
+  const Solution& r1 = *r.best.plans[1].solution;
+  EXPECT_EQ(r1.space_time_path.outcome, SpaceTimeOutcome::Exhausted);  // the A* found no way
+  EXPECT_GT(r1.plan.statistics.iterations, 0);                          // and r1 was searched
+}
+
 // Fails if a member whose static path meets a robot planned before it does not start from seed
 // 001's space-time A* path (TeamOptions::space_time_where_blocked; session 20: such members were
 // the teams' tail plans, 6-20 s at the iteration budget), or if a member with nothing in its way

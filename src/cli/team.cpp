@@ -146,6 +146,7 @@ nlohmann::json search_json(const Scene& scene, const std::vector<int>& tasks, co
   for (const PriorityConstraint& c : r.constraints) constraints.push_back({name(c.higher), name(c.lower)});
   const double cost = team_path_length(r.best);
   return {{"order", names(r.best.order)}, {"iterations", r.iterations}, {"found", r.found},
+          {"replanned_without_refusal", r.replanned_without_refusal},
           {"plans_made", cache.plans_made()}, {"plans_reused", cache.plans_reused()},
           {"team_cost", std::isfinite(cost) ? nlohmann::json(cost) : nlohmann::json(nullptr)},
           {"team_cost_is", "sum of the robots' path lengths in configuration space"},

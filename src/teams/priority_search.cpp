@@ -373,6 +373,20 @@ PrioritySearchResult search_priorities(const TeamProblem& problem, const Priorit
   }
   const TerminationCondition& stop = options.solve.search.termination;
   const int budget = search.max_tries * (1 + search.max_flips);
+  // The searches over orders move on from a member the A*'s grid refuses; where no order was
+  // solved, the best order is planned once more with that member searched (the grid's verdict is
+  // a heuristic: rooms-2x's 20-robot instance 7 had every order refused at its 3rd member, and
+  // the search without the refusal solves it). Its plans before the refused member come from the
+  // cache.
+  const auto plan_best_without_refusal = [&] {
+    if (result.found || !options.refuse_without_space_time_path || stop() || result.best.order.empty()) return;
+    result.replanned_without_refusal = true;
+    ++result.iterations;
+    TeamSolution again = plan_team(problem, result.best.order, one_order, cache);
+    // Kept where it solves as many members: it then names the member searched, not refused.
+    if (solved_members(again) >= solved_members(result.best)) result.best = std::move(again);
+    result.found = result.best.solved();
+  };
   std::vector<int> constrained_order;
   if (s.table_1(result.split.r1.size(), [&](int) { return constrained_order = start_order(); }, search, budget, rng))
     return result;
@@ -394,6 +408,7 @@ PrioritySearchResult search_priorities(const TeamProblem& problem, const Priorit
           return order;
         },
         search, budget, rng);
+  plan_best_without_refusal();
   return result;
 }
 

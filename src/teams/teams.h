@@ -225,6 +225,9 @@ struct PrioritySearchResult {
   TeamSolution best;   ///< the solved order found, else the last order tried
   int iterations = 0;  ///< orders planned
   bool found = false;
+  /// No order was solved with the A*'s refusal (TeamOptions::refuse_without_space_time_path), so
+  /// the best one was planned once more without it (searches over orders only).
+  bool replanned_without_refusal = false;
   std::vector<PriorityConstraint> constraints;  ///< for the constrained strategies
   ConstraintSplit split;                        ///< for the constrained strategies
 };
