@@ -49,6 +49,13 @@ TEST(Arrival, EarliestArrivalMatchesBruteForceOnAOneDofGate) {
   EXPECT_GE(arrival, timed.lower_bound);
   EXPECT_GE(timed.path_bound, 1.5 - 1e-9);
   EXPECT_DOUBLE_EQ(timed.solution.samples.t.back(), arrival);
+  // The proven bound along the path (path_bound.h): the gate covers the goal until about 4.2 s
+  // (below), which the goal's occupancy proves to within its margins; never above the arrival.
+  ASSERT_TRUE(timed.path_limits_computed) << timed.path_limits_note;
+  EXPECT_GE(timed.path_limits_bound, timed.lower_bound - 0.05);
+  EXPECT_LE(timed.path_limits_bound, arrival);
+  EXPECT_GT(timed.proven_path_bound, 4.0);
+  EXPECT_LE(timed.proven_path_bound, arrival);
 
   Scene fixed = scene;
   fixed.tasks[0].timing = TaskTiming{};

@@ -14,7 +14,7 @@
 #include "io/io.h"
 #include "rc_require.h"
 #include "simulate.h"
-#include "test_files.h"
+#include "edited_scene.h"
 #include "trajectory/trajectory.h"
 
 namespace tvplan {
@@ -22,20 +22,9 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180;
 
-/// A scene file with `from` replaced by `to` (each once).
-Scene edited(const std::string& file, std::vector<std::pair<std::string, std::string>> edits) {
-  const std::string path = std::string(TVPLAN_SOURCE_DIR) + "/" + file;
-  std::string xml = test::slurp(path);
-  for (const auto& [from, to] : edits) xml.replace(xml.find(from), from.size(), to);
-  return parse_scene(xml, path);
-}
+using test::edited_scene;
+using test::inertia_of;
 
-/// The joint-space inertia of a 1-dof robot without gravity (τ at q̈ = 1, at rest).
-double inertia_of(const RobotModel& robot) {
-  DynamicsData dyn = make_dynamics_data(robot);
-  inverse_dynamics(robot, dyn, Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1), Eigen::VectorXd::Ones(1), Eigen::Vector3d::Zero());
-  return dyn.tau[0];
-}
 
 // The swing gate's arm (1 dof, no gravity, so τ = I·q̈ exactly) with 1 N·m: the torque allows
 // 1/I ≈ 3 rad/s², below the declared 360°/s². The time-optimal motion from rest to rest is then
@@ -43,7 +32,7 @@ double inertia_of(const RobotModel& robot) {
 // exceed it, and lies within 0.01 s of it. With the original 100 N·m it is the declared limits'
 // trapezoid, and never above the obstacles' brute-force arrival (ScheduleBound's test: ≥ 2.7 s).
 TEST(TorqueBound, OneDofArmMeetsTheTimeOptimalMotionAndNeverExceedsIt) {
-  const Scene weak = edited("tests/scenes/swing_gate.xml", {{"effort=\"100\"", "effort=\"1\""}});
+  const Scene weak = edited_scene("tests/scenes/swing_gate.xml", {{"effort=\"100\"", "effort=\"1\""}});
   const RobotModel& robot = weak.robots[0];
   const Task& task = weak.tasks[0];
   const double v = robot.dofs[0].max_velocity, declared = robot.dofs[0].max_acceleration;
@@ -68,7 +57,7 @@ TEST(TorqueBound, OneDofArmMeetsTheTimeOptimalMotionAndNeverExceedsIt) {
 
 Scene cube_freed() {
   const std::string limits = "effort=\"0.1\" velocity=\"30\" acceleration=\"60\"/>";
-  return edited("scenes/thesis/rotating-cube.xml", {{"effort=\"0.1\"/>", limits}, {"effort=\"0.1\"/>", limits}});
+  return edited_scene("scenes/thesis/rotating-cube.xml", {{"effort=\"0.1\"/>", limits}, {"effort=\"0.1\"/>", limits}});
 }
 
 // The rotating cube's arm freed (30°/s, 60°/s², as tools/bench-time makes it): J2's 0.1 N·m

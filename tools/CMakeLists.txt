@@ -66,3 +66,7 @@ add_executable(torque_oracle ${CMAKE_CURRENT_SOURCE_DIR}/torque_oracle.cpp)
 target_link_libraries(torque_oracle PRIVATE tvplan_core CLI11::CLI11)
 add_executable(phase_reach_probe ${CMAKE_CURRENT_SOURCE_DIR}/phase_reach_probe.cpp)
 target_link_libraries(phase_reach_probe PRIVATE tvplan_core CLI11::CLI11)
+
+# Issue 17 item 5: the proven lower bound along a written path (arrival/path_bound.h).
+add_executable(path_bound ${CMAKE_CURRENT_SOURCE_DIR}/path_bound.cpp)
+target_link_libraries(path_bound PRIVATE tvplan_core CLI11::CLI11)

@@ -385,11 +385,21 @@ void prove_arrival_bounds(const Scene& scene, const Task& task, const std::vecto
 /// Adds one segment's figures (from `from` to `target`, reached at t by `s`) to the durations
 /// the summary compares the arrival with: the limits' least time, the path's (path_lower_bound)
 /// and the path's TOPP under the velocity and acceleration limits (item 5; −1 once a segment is
-/// in motion at an end, which has no TOPP figure).
-void add_segment_bounds(const Scene& scene, const RobotModel& robot, const BasePoint& from, const Target& target,
-                        double t, const Solution& s, TimedSolution& out) {
+/// in motion at an end, which has no TOPP figure), and the proven bound along its path
+/// (path_bound.h; once a segment has none, the sum is not computed).
+void add_segment_bounds(const Scene& scene, int robot_index, const BasePoint& from, const Target& target, double t,
+                        const Solution& s, bool first, TimedSolution& out) {
+  const RobotModel& robot = scene.robots[static_cast<size_t>(robot_index)];
   out.lower_bound += arrival_lower_bound(robot, from.q, target.at(t), from.qd, target.velocity_at(t));
   if (!s.samples.t.empty()) out.path_bound += path_lower_bound(robot, s.samples);
+  if (s.plan.trajectory && (first || out.path_limits_computed)) {
+    const PathLimitsBound b = path_limits_lower_bound(scene, robot_index, *s.plan.trajectory);
+    out.path_limits_computed = b.computed;
+    out.path_limits_bound += b.duration;
+    if (!b.torque_note.empty()) out.path_limits_note = "torque not counted: " + b.torque_note;
+  } else if (!s.plan.trajectory) {
+    out.path_limits_computed = false, out.path_limits_note = "a segment without a trajectory";
+  }
   const bool rests = (from.qd.size() == 0 || from.qd.isZero(0)) && !target.moving && (target.v.size() == 0 || target.v.isZero(0));
   FastestTimingOptions speed_and_acceleration;
   speed_and_acceleration.torque_limits = false;
@@ -435,7 +445,6 @@ TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& as
     return out;
   }
   out.timed = true;
-  const RobotModel& robot = problem.scene->robots[static_cast<size_t>(task.robot)];
   const TerminationCondition stop =
       TerminationCondition::either(options.search.termination, TerminationCondition::after(options.parameters.time_limit));
   Scene work = *problem.scene;
@@ -447,7 +456,7 @@ TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& as
     SegmentSearch search(work, problem, options, timed, stop, static_cast<int>(k), out, total);
     Solution s = search.run(from, targets[k]);
     const double t = s.plan.base_points.points.back().t;
-    add_segment_bounds(*problem.scene, robot, from, targets[k], t, s, out);
+    add_segment_bounds(*problem.scene, task.robot, from, targets[k], t, s, k == 0, out);
     const bool solved = s.solved();
     if (k == 0) out.solution = std::move(s);
     else join(out.solution, s);
@@ -463,6 +472,19 @@ TimedSolution solve_timed(const PlanningProblem& problem, const SolveOptions& as
   if (targets.size() > 1 && out.solution.solved()) recheck_joined(work, problem, options, stop, out);
   out.topp_bound = std::max(0.0, out.topp_bound);
   if (out.schedule.computed && out.solution.solved()) out.schedule.t_arrival = std::min(out.schedule.t_arrival, out.task.t_goal);
+  if (out.path_limits_computed) {
+    // Every bound here is proven for any retiming of the path found (the global ones for every
+    // path): the largest, then the goal's occupancy from there.
+    double d = std::max(out.path_limits_bound, out.lower_bound);
+    if (out.schedule.computed) d = std::max(d, out.schedule_duration());
+    if (out.torque.computed) d = std::max(d, out.torque_duration());
+    out.proven_path_bound = d;
+    if (targets.size() == 1 && !targets[0].moving && out.solution.solved()) {
+      out.goal_blocked_tested = true;
+      out.goal_blocked = goal_blocked_until(*problem.scene, task.robot, task.q_goal, task.t_start, task.t_start + d, out.task.t_goal);
+      out.proven_path_bound = std::max(d, out.goal_blocked.t - task.t_start);
+    }
+  }
   out.seconds = seconds_since(t0);
   return out;
 }

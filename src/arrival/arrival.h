@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "arrival/fastest_timing.h"
+#include "arrival/path_bound.h"
 #include "arrival/schedule_bound.h"
 #include "arrival/torque_bound.h"
 #include "planner/solve.h"
@@ -115,6 +116,21 @@ struct TimedSolution {
   /// ends; 0 when a segment is not), beside path_bound.
   std::vector<ArrivalRetiming> retimings;
   double topp_bound = 0;
+  /// The proven bound along the path found (path_bound.h): path_limits_lower_bound() of each
+  /// segment's path summed (speed, acceleration and torque limits at every τ); path_limits_note
+  /// says why it was not computed or why torque did not count ("" if it did).
+  bool path_limits_computed = false;
+  double path_limits_bound = 0;
+  std::string path_limits_note;
+  /// The goal's occupancy (a task without vias whose goal is fixed, once solved): from the
+  /// largest proven duration (path_limits_bound and the global bounds), the steps in which the
+  /// goal configuration is proven to collide, crossed (goal_blocked_until); its t is the
+  /// earliest arrival any retiming of the path found can have.
+  bool goal_blocked_tested = false;
+  GoalBlocked goal_blocked;
+  /// [s] the lower bound of item 1: the largest of the proven durations above, moved past the
+  /// goal's proven occupancy (0 when path_limits_computed is false).
+  double proven_path_bound = 0;
 };
 
 /// Plans problem.task as solve() does, searching its goal time in its window, meeting a moving

@@ -484,6 +484,15 @@ nlohmann::json arrival_json(const TimedSolution& timed) {
           {"topp_path_bound_s", timed.topp_bound},
           {"ratio_to_topp_path_bound", timed.topp_bound > 0 ? duration / timed.topp_bound : 0.0},
           {"retimings", retimings_json(timed)},
+          {"path_limits_lower_bound_s", timed.path_limits_computed ? nlohmann::json(timed.path_limits_bound) : nlohmann::json()},
+          {"path_limits_lower_bound_note", timed.path_limits_note},
+          {"ratio_to_path_limits_bound", timed.path_limits_computed && timed.path_limits_bound > 0 ? duration / timed.path_limits_bound : 0.0},
+          {"goal_blocked", timed.goal_blocked_tested && timed.goal_blocked.obstacle >= 0
+                               ? nlohmann::json{{"from_s", timed.goal_blocked.blocked_from}, {"until_s", timed.goal_blocked.t},
+                                                {"steps_tested", timed.goal_blocked.steps_tested}}
+                               : nlohmann::json()},
+          {"proven_path_lower_bound_s", timed.path_limits_computed ? nlohmann::json(timed.proven_path_bound) : nlohmann::json()},
+          {"ratio_to_proven_path_bound", timed.path_limits_computed && timed.proven_path_bound > 0 ? duration / timed.proven_path_bound : 0.0},
           {"attempts", attempts}};
 }
 
