@@ -42,6 +42,11 @@
 // 4. The bound. T ≥ Σ_k Δτ_k/√X_k: it never overestimates. Where the path rests (q' = 0 on a
 //    segment: a wait) no row and no cap apply and the segment costs 0, as a retiming may pass it
 //    at any τ̇; the robot, at rest there, may also move on faster than the path did.
+//    A retiming (τ̇ finite) is at rest wherever the path is, and so is any motion along the same
+//    curve where the path turns there (a corner, or a reversal). Only a wait between two
+//    stretches in the same direction could be passed without stopping by a motion that is not
+//    a retiming; such a motion is not bounded here. (The measured cube and door paths have no
+//    rest between their ends: every inner 10 ms sample moves.)
 //
 // Weaker than path_topp (fastest_timing.h, checked at nodes only, converging from above): every
 // quantity is a range over a segment instead of a value at a node; the torque rows take gravity
