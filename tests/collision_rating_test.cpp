@@ -414,22 +414,18 @@ TEST(CollisionSectionRating, PrecedentGivesTheSameRatingWithFewerTests) {
   EXPECT_GT(values_taken, 0);
 }
 
-TEST(CollisionSectionRating, IntervalsThatCannotRaiseTheRatingAreNotVisited) {
-  // RatingBound::prune_below_worst: an interval whose links not proven free (and their
-  // descendants, which count r_l + d once their parent collides) cannot reach the largest
-  // value rated so far is skipped. The sliding door's six-link arm swept through the bar and
-  // the door, on sections of one to four base-point spans: each section's rating, its time
-  // and, with a bound, whether it is exceeded must be those of the unpruned bisection, with
-  // fewer tests. Fails if the bound leaves out the descendants (checked: the ratings of the
-  // arm in the bar then come out too low).
+/// Calls f(world, data, trajectory, base points, s, mode) for every section s of the sliding
+/// door's task on one to four sections, in both safety-distance modes: the straight line from
+/// start to goal, its inner base points moved by up to 1.5 in every dimension (random, from
+/// `seed`), which sweeps the six-link arm through the bar and the door.
+template <class F>
+void for_each_door_section(std::uint64_t seed, F&& f) {
   const Scene scene = load_scene(std::string(TVPLAN_SOURCE_DIR) + "/scenes/thesis/sliding-door.xml");
   const Task& task = scene.tasks[0];
   const CollisionWorld world = make_collision_world(scene, task.robot);
   CollisionRatingData data = make_collision_rating_data(world);
-  std::mt19937_64 random(21);
+  std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> angle(-1.5, 1.5);
-  long long tests_pruned = 0, tests_full = 0, pruned = 0;
-  int nonzero = 0;
   for (int sections = 1; sections <= 4; ++sections) {
     BasePointTrajectory bp;
     bp.points.push_back({task.q_start, task.t_start});
@@ -443,30 +439,110 @@ TEST(CollisionSectionRating, IntervalsThatCannotRaiseTheRatingAreNotVisited) {
     for (SafetyDistances mode : {SafetyDistances::Approximate, SafetyDistances::Exact})
       for (int s = 0; s < sections; ++s) {
         SCOPED_TRACE(testing::Message() << sections << " sections, section " << s << ", mode " << static_cast<int>(mode));
-        RatingBound all;
-        all.prune_below_worst = false;
-        const CollisionRatingResult full = rate_collision(world, data, *trajectory, s, 0.01, mode, all);
-        const CollisionRatingResult fewer = rate_collision(world, data, *trajectory, s, 0.01, mode);
-        EXPECT_EQ(fewer.rating, full.rating);
-        EXPECT_TRUE(fewer.worst_time == full.worst_time || (std::isnan(fewer.worst_time) && std::isnan(full.worst_time)));
-        EXPECT_EQ(full.statistics.pruned_intervals, 0);
-        EXPECT_LE(fewer.statistics.tests, full.statistics.tests);
-        tests_pruned += fewer.statistics.tests;
-        tests_full += full.statistics.tests;
-        pruned += fewer.statistics.pruned_intervals;
-        if (full.rating > 0) ++nonzero;
-        // A ceiling between 0 and the rating: exceeded either way, a lower bound above it.
-        if (full.rating > 0) {
-          RatingBound c = RatingBound::ceiling(full.rating / 2);
-          const CollisionRatingResult cut = rate_collision(world, data, *trajectory, s, 0.01, mode, c);
-          EXPECT_TRUE(cut.exceeded);
-          EXPECT_GT(cut.rating, full.rating / 2);
-        }
+        f(world, data, *trajectory, bp, s, mode);
       }
   }
+}
+
+TEST(CollisionSectionRating, IntervalsThatCannotRaiseTheRatingAreNotVisited) {
+  // RatingBound::prune_below_worst: an interval whose links not proven free (and their
+  // descendants, which count r_l + d once their parent collides) cannot reach the largest
+  // value rated so far is skipped. The sliding door's six-link arm swept through the bar and
+  // the door, on sections of one to four base-point spans: each section's rating, its time
+  // and, with a bound, whether it is exceeded must be those of the unpruned bisection, with
+  // fewer tests. Fails if the bound leaves out the descendants (checked: the ratings of the
+  // arm in the bar then come out too low).
+  long long tests_pruned = 0, tests_full = 0, pruned = 0;
+  int nonzero = 0;
+  for_each_door_section(21, [&](const CollisionWorld& world, CollisionRatingData& data, const Trajectory& trajectory,
+                                 const BasePointTrajectory&, int s, SafetyDistances mode) {
+    RatingBound all;
+    all.prune_below_worst = false;
+    const CollisionRatingResult full = rate_collision(world, data, trajectory, s, 0.01, mode, all);
+    const CollisionRatingResult fewer = rate_collision(world, data, trajectory, s, 0.01, mode);
+    EXPECT_EQ(fewer.rating, full.rating);
+    EXPECT_TRUE(fewer.worst_time == full.worst_time || (std::isnan(fewer.worst_time) && std::isnan(full.worst_time)));
+    EXPECT_EQ(full.statistics.pruned_intervals, 0);
+    EXPECT_LE(fewer.statistics.tests, full.statistics.tests);
+    tests_pruned += fewer.statistics.tests;
+    tests_full += full.statistics.tests;
+    pruned += fewer.statistics.pruned_intervals;
+    if (full.rating > 0) ++nonzero;
+    // A ceiling between 0 and the rating: exceeded either way, a lower bound above it.
+    if (full.rating > 0) {
+      RatingBound c = RatingBound::ceiling(full.rating / 2);
+      const CollisionRatingResult cut = rate_collision(world, data, trajectory, s, 0.01, mode, c);
+      EXPECT_TRUE(cut.exceeded);
+      EXPECT_GT(cut.rating, full.rating / 2);
+    }
+  });
   EXPECT_GT(nonzero, 4);
   EXPECT_GT(pruned, 0);
   EXPECT_LT(tests_pruned, tests_full);
+}
+
+TEST(CollisionSectionRating, AnEarlierCutRatingOfTheSameMotionGivesItsTestsWhole) {
+  // RatingBound::own_record: the record of a cut rating of the same section (a hint-path probe,
+  // or a rating stopped at its ceiling) gives the full rating every test and rated instant it
+  // made. The sliding door's arm on one to four sections: the rating, its time and the record
+  // (every interval's outcomes, every rated instant's values, every contact test) must be
+  // those of the rating made alone, with the taken tests counted in own_tests instead of
+  // tests. A link value C_l agrees to the rounding only: its search starts from the last
+  // witness pair, which depends on what the scratch rated before, so the same instant rated
+  // twice may differ in the last bit (1 ulp here). Fails if a taken outcome or value is not the
+  // one the test would give (checked: the records then differ, and the ratings of the arm in
+  // the bar too).
+  long long taken = 0, tests_alone = 0, tests_after = 0;
+  int nonzero = 0;
+  for_each_door_section(22, [&](const CollisionWorld& world, CollisionRatingData& data, const Trajectory& trajectory,
+                                 const BasePointTrajectory& bp, int s, SafetyDistances mode) {
+    const CollisionRatingResult alone = rate_collision(world, data, trajectory, s, 0.01, mode);
+    if (alone.rating > 0) ++nonzero;
+    // The earlier cut ratings: the hint path to the worst instant and to the section's first
+    // quarter, and (if it collides) a rating stopped by a ceiling at half its value.
+    std::vector<RatingBound> earlier(2);
+    const double t0 = bp.points[static_cast<size_t>(s)].t, t1 = bp.points[static_cast<size_t>(s) + 1].t;
+    earlier[0].hint_time = std::isnan(alone.worst_time) ? (t0 + t1) / 2 : alone.worst_time;
+    earlier[1].hint_time = t0 + (t1 - t0) / 4;
+    for (RatingBound& b : earlier) b.hint_path_only = true;
+    if (alone.rating > 0) earlier.push_back(RatingBound::ceiling(alone.rating / 2));
+    for (const RatingBound& b : earlier) {
+      const CollisionRatingResult cut = rate_collision(world, data, trajectory, s, 0.01, mode, b);
+      ASSERT_TRUE(cut.exceeded);
+      RatingBound with;
+      with.own_record = cut.record;
+      const CollisionRatingResult after = rate_collision(world, data, trajectory, s, 0.01, mode, with);
+      EXPECT_EQ(after.rating, alone.rating);
+      EXPECT_TRUE(after.worst_time == alone.worst_time || (std::isnan(after.worst_time) && std::isnan(alone.worst_time)));
+      EXPECT_FALSE(after.exceeded);
+      EXPECT_EQ(after.statistics.tests + after.statistics.own_tests, alone.statistics.tests);
+      EXPECT_GT(after.statistics.own_tests, 0);
+      const CollisionRecord &x = *after.record, &y = *alone.record;
+      EXPECT_EQ(x.intervals, y.intervals);
+      EXPECT_EQ(x.outcomes, y.outcomes);
+      EXPECT_EQ(x.active, y.active);
+      EXPECT_EQ(x.touches, y.touches);
+      ASSERT_EQ(x.rated.size(), y.rated.size());
+      for (size_t k = 0; k < x.rated.size(); ++k) EXPECT_TRUE(x.rated[k].name == y.rated[k].name && x.rated[k].d == y.rated[k].d);
+      ASSERT_EQ(x.values.size(), y.values.size());
+      for (size_t k = 0; k < x.values.size(); ++k)
+        EXPECT_TRUE(std::abs(x.values[k] - y.values[k]) <= 1e-12 * std::abs(y.values[k]) ||
+                    (std::isnan(x.values[k]) && std::isnan(y.values[k])))
+            << k << ": " << x.values[k] << " against " << y.values[k];
+      taken += after.statistics.own_tests;
+      tests_alone += alone.statistics.tests;
+      tests_after += after.statistics.tests;
+      // A record of another mode is not taken.
+      RatingBound other;
+      other.own_record = cut.record;
+      const SafetyDistances other_mode =
+          mode == SafetyDistances::Exact ? SafetyDistances::Approximate : SafetyDistances::Exact;
+      EXPECT_EQ(rate_collision(world, data, trajectory, s, 0.01, other_mode, other).statistics.own_tests, 0);
+    }
+  });
+  EXPECT_GT(nonzero, 4);
+  EXPECT_GT(taken, 0);
+  EXPECT_LT(tests_after, tests_alone);
 }
 
 TEST(CollisionSectionRating, PrecedentOfAnotherTimeSpanGivesNothing) {

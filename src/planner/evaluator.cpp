@@ -35,10 +35,14 @@ bool Evaluator::stop(const Worker& worker) {
 SectionRating Evaluator::rate_section(const Trajectory& exact, int s, const RatingBound& bound, const Worker& worker,
                                       std::atomic<long long>* tests) {
   std::string key = RatingCache::key(exact, s, mode_);
-  if (std::optional<SectionRating> hit = cache_.find(key, bound)) return *hit;
+  std::shared_ptr<const CollisionRecord> cut_record;
+  if (std::optional<SectionRating> hit = cache_.find(key, bound, &cut_record)) return *hit;
   SectionRater& rater = worker.main ? rater_ : *options_.helper_raters[static_cast<size_t>(worker.helper)];
   RatingBound with_termination = bound;
   with_termination.termination = &termination_;  // a long rating stops within the deadline too
+  // An earlier cut rating of this motion (a probe's hint path, a rating stopped at its ceiling):
+  // the tests it made are not made again (equal keys: the same motion over the same times).
+  with_termination.own_record = std::move(cut_record);
   const long long tests_before = rater.statistics().collision_tests;
   const SectionRating rating = rater.rate_section(exact, s, mode_, with_termination);
   if (tests) *tests += rater.statistics().collision_tests - tests_before;

@@ -31,10 +31,15 @@ std::string RatingCache::key(const Trajectory& exact, int s, SafetyDistances mod
   return key;
 }
 
-std::optional<SectionRating> RatingCache::find(const std::string& key, const RatingBound& bound) {
+std::optional<SectionRating> RatingCache::find(const std::string& key, const RatingBound& bound,
+                                              std::shared_ptr<const CollisionRecord>* cut_record) {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto hit = entries_.find(key);
-  if (hit == entries_.end() || (hit->second.exceeded && !bound.rejects(hit->second))) return std::nullopt;
+  if (hit == entries_.end()) return std::nullopt;
+  if (hit->second.exceeded && !bound.rejects(hit->second)) {
+    if (cut_record) *cut_record = hit->second.record;
+    return std::nullopt;
+  }
   ++counts_.hits;
   return hit->second;
 }

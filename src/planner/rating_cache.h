@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -35,8 +36,11 @@ class RatingCache {
   static std::string key(const Trajectory& exact, int s, SafetyDistances mode);
 
   /// The rating kept under `key` if it answers a request with `bound` (a full rating, or a
-  /// lower bound that `bound` rejects too); counts a hit.
-  std::optional<SectionRating> find(const std::string& key, const RatingBound& bound);
+  /// lower bound that `bound` rejects too); counts a hit. Otherwise `cut_record` (optional)
+  /// receives the record of the lower bound kept under `key`, if any (RatingBound::own_record:
+  /// its tests need not be made again).
+  std::optional<SectionRating> find(const std::string& key, const RatingBound& bound,
+                                    std::shared_ptr<const CollisionRecord>* cut_record = nullptr);
   /// Keeps a rating just made (and counts it). Its record is dropped beyond the record budget.
   void insert(std::string key, const SectionRating& rating);
 

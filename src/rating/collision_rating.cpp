@@ -100,6 +100,8 @@ struct Section {
   CollisionRecord& record;
   const CollisionRecord* precedent = nullptr;
   std::vector<char> alike;
+  /// An earlier rating's record of this section's own motion (RatingBound::own_record), or null.
+  const CollisionRecord* own = nullptr;
   /// Per link: it and every body it is rated against (its rating partners) move alike.
   std::vector<char> value_alike;
   std::vector<double> values;         ///< scratch of one rated instant
@@ -143,6 +145,7 @@ struct Section {
     record.rated.clear();
     record.active.clear();
     record.values.clear();
+    record.touches.clear();
   }
 
   /// Takes the precedent's record if it was made in the same mode with the same precision for
@@ -184,13 +187,31 @@ struct Section {
     if (any) precedent = r;
   }
 
+  /// Takes the earlier record of the section's own motion if it was made in the same mode with
+  /// the same precision (the caller vouches for the motion: RatingBound::own_record).
+  void take_own(const RatingBound& bound) {
+    const CollisionRecord* r = bound.own_record.get();
+    if (r && r->mode == mode && r->precision == p && r->entries == record.entries) own = r;
+  }
+
   /// Rates the placed configuration of interval `name` with safety distance d (rate_configuration),
   /// taking from the precedent the values of links that move alike with their partners where d
   /// and the activity of the link and its partners are as there; records the values.
   double rate_instant(std::uint64_t name, double d, const std::vector<char>& active) {
     const size_t n = world.links.size();
     values.assign(n, std::numeric_limits<double>::quiet_NaN());
-    if (precedent)
+    const CollisionRecord::RatedInstant* mine = own ? own->find_rated(name) : nullptr;
+    if (mine && mine->d != d) mine = nullptr;
+    if (mine) {
+      // The same configuration, d and active links: every value computed there (the others
+      // were not needed there, nor are they here).
+      std::copy_n(&own->values[mine->offset], n, values.begin());
+      ++stats.own_tests;
+    } else {
+      ++stats.tests;
+      ++stats.rated_tests;
+    }
+    if (!mine && precedent)
       if (const CollisionRecord::RatedInstant* known = precedent->find_rated(name); known && known->d == d) {
         const char* was_active = &precedent->active[known->offset];
         const double* was = &precedent->values[known->offset];
@@ -216,14 +237,22 @@ struct Section {
   /// the outcomes. True if free.
   bool test_interval(std::uint64_t name, const std::vector<char>& active, SafetyDistanceResult& result) {
     TickWatch w(test_ticks);
-    ++stats.tests;
     SafetyDistanceRequest& request = data.test;
     request.active = active;
     request.decide_every_link = true;
     request.record_outcomes = true;
     std::vector<TestOutcome>& known = request.known_outcomes;
     known.assign(record.entries, kUnknownOutcome);
-    if (precedent)
+    const TestOutcome* mine = own ? own->find(name) : nullptr;
+    if (mine) {
+      // Every test the earlier rating made here; those it did not make (inactive links, pairs
+      // of links already not free) are not made here either.
+      std::copy_n(mine, record.entries, known.begin());
+      ++stats.own_tests;
+    } else {
+      ++stats.tests;
+    }
+    if (!mine && precedent)
       if (const TestOutcome* was = precedent->find(name))
         for (size_t e = 0; e < known.size(); ++e)
           if (alike[e] && was[e] != kUnknownOutcome) {
@@ -244,6 +273,14 @@ struct Section {
     data.contact.active = active;
     return !free_with_safety_distances(world, data.collision, data.contact, data.contact_result);
   }
+  /// touching() of interval `name`, taken from the own record where it was made there; recorded.
+  bool touching(std::uint64_t name, const std::vector<char>& active) {
+    const int known = own ? own->find_touch(name) : -1;
+    if (known >= 0) ++stats.own_tests;
+    const bool touches = known >= 0 ? known == 1 : touching(active);
+    record.touches.emplace_back(name, static_cast<char>(touches));
+    return touches;
+  }
 
   /// The one clearance criterion of rate_collision and first_collision (so of `tvplan rate`,
   /// `plan`, its refusals, `check` and `verify`) for the placed interval `name`, whose largest
@@ -260,7 +297,7 @@ struct Section {
     if (test_interval(name, active, result)) return Verdict::Free;
     if (depth >= kMaxDepth) return Verdict::Rate;
     if (largest > p) return Verdict::Bisect;
-    if (finer >= finer_levels || largest <= floor || touching(active)) return Verdict::Rate;
+    if (finer >= finer_levels || largest <= floor || touching(name, active)) return Verdict::Rate;
     return Verdict::Bisect;
   }
 
@@ -286,8 +323,6 @@ struct Section {
   /// section's maximum (and its time) in worst; asks the bound when the maximum grows.
   void rate_leaf(std::uint64_t name, double tm, double d, const std::vector<char>& active) {
     TickWatch w(test_ticks);
-    ++stats.tests;
-    ++stats.rated_tests;
     const double value = rate_instant(name, d, active);
     // The earliest instant on ties, so that worst_time does not depend on the visiting order.
     if (value > worst || (value > 0 && value == worst && tm < worst_time)) {
@@ -465,6 +500,7 @@ void CollisionRatingStatistics::add(const CollisionRatingStatistics& o) {
   reused_outcomes += o.reused_outcomes;
   reused_values += o.reused_values;
   pruned_intervals += o.pruned_intervals;
+  own_tests += o.own_tests;
 }
 
 size_t record_bytes(const SectionRating& rating) { return rating.record ? rating.record->bytes() : 0; }
@@ -472,6 +508,11 @@ size_t record_bytes(const SectionRating& rating) { return rating.record ? rating
 const CollisionRecord::RatedInstant* CollisionRecord::find_rated(std::uint64_t name) const {
   const auto it = std::lower_bound(rated.begin(), rated.end(), RatedInstant{name, 0, 0});
   return it != rated.end() && it->name == name ? &*it : nullptr;
+}
+
+int CollisionRecord::find_touch(std::uint64_t name) const {
+  const auto it = std::lower_bound(touches.begin(), touches.end(), std::make_pair(name, char{0}));
+  return it != touches.end() && it->first == name ? it->second : -1;
 }
 
 const TestOutcome* CollisionRecord::find(std::uint64_t name) const {
@@ -558,6 +599,7 @@ CollisionRatingResult rate_collision(const CollisionWorld& world, CollisionRatin
   Section s(world, data, trajectory, section, precision, mode);
   s.bound = bound;
   s.take_precedent(bound, section);
+  s.take_own(bound);
   const std::vector<char> active(world.links.size(), 1);
   CollisionRatingResult result;
   switch (mode) {
@@ -579,6 +621,7 @@ CollisionRatingResult rate_collision(const CollisionWorld& world, CollisionRatin
   CollisionRecord& record = s.record;
   std::sort(record.intervals.begin(), record.intervals.end());
   std::sort(record.rated.begin(), record.rated.end());
+  std::sort(record.touches.begin(), record.touches.end());
   result.record = std::make_shared<const CollisionRecord>(record);
   result.rating = s.worst;
   result.worst_time = s.worst_time;

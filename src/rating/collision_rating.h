@@ -73,13 +73,20 @@ struct CollisionRecord {
   std::vector<RatedInstant> rated;  ///< sorted by name
   std::vector<char> active;
   std::vector<double> values;       ///< [m], NaN where not rated
+  /// The contact tests made (Section::decide's "does the midpoint touch?"): (name, whether it
+  /// touches), sorted by name. For RatingBound::own_record only: they test every active link
+  /// against everything, so a precedent that shares some links' motion cannot take them.
+  std::vector<std::pair<std::uint64_t, char>> touches;
   /// The outcomes of interval `name`, or null if it was not tested.
   const TestOutcome* find(std::uint64_t name) const;
   /// The rated instant of interval `name`, or null.
   const RatedInstant* find_rated(std::uint64_t name) const;
+  /// The contact test of interval `name`: 1 touching, 0 not, −1 not made.
+  int find_touch(std::uint64_t name) const;
   size_t bytes() const {
     return sizeof *this + intervals.capacity() * sizeof intervals[0] + outcomes.capacity() * sizeof(TestOutcome) +
-           rated.capacity() * sizeof(RatedInstant) + active.capacity() + values.capacity() * sizeof(double);
+           rated.capacity() * sizeof(RatedInstant) + active.capacity() + values.capacity() * sizeof(double) +
+           touches.capacity() * sizeof touches[0];
   }
 };
 
@@ -114,6 +121,7 @@ struct CollisionRatingStatistics {
   long long reused_outcomes = 0;  ///< link and self-pair test outcomes taken from a precedent
   long long reused_values = 0;    ///< link values C_l taken from a precedent
   long long pruned_intervals = 0;  ///< intervals not visited: none of their instants could raise the rating
+  long long own_tests = 0;  ///< tests not made: taken whole from an earlier rating of the same motion (RatingBound::own_record)
   double test_seconds = 0;    ///< wall time inside the static tests [s]
   void add(const CollisionRatingStatistics& o);
 };

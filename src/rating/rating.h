@@ -76,6 +76,14 @@ struct RatingBound {
   const TerminationCondition* termination = nullptr;
   const Trajectory* precedent = nullptr;
   std::shared_ptr<const CollisionRecord> precedent_record = nullptr;
+  /// Optional: the record of an earlier rating of this very section's motion (the same exact
+  /// motion over the same times, rated in the same mode with the same precision) that stopped
+  /// at its bound — a hint-path probe, or a full rating cut by its ceiling. The bisection names
+  /// the same intervals with the same active links there (they depend only on the tests above
+  /// them), so every test it made, and every rated instant, has the same answer here: the
+  /// rating takes them whole instead of making them again, and is the one it would be
+  /// without (only faster).
+  std::shared_ptr<const CollisionRecord> own_record = nullptr;
   /// The collision rating does not visit an interval none of whose instants can exceed the
   /// largest value rated so far (rate_collision: Σ r_l + p over the links not proven free and
   /// their descendants). The rating, its time and whether it is 0 stay the same; only fewer
