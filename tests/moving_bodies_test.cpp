@@ -220,5 +220,38 @@ TEST(MovingBodies, SigmaIsTightForThePlanarArm) {
   EXPECT_FALSE(arm2.is_static());
 }
 
+TEST(MovingBodies, SpeedWithinAnIntervalBoundsTheMotionThereAndIsZeroAtRest) {
+  // Robot A's arm sweeps over [1 s, 3 s] and rests before and after (through()), and B's arm
+  // sweeps in two sections, fast over [0 s, 1 s], slowly over [1 s, 5 s]. Fails if the bound
+  // over an interval is not zero where the arm rests, misses the speed sampled within it, or is
+  // not tighter than σ where the arm moves slowly (what the space-time A*'s margins rely on).
+  TwoArms s;
+  const Obstacle& arm2 = s.bodies[2];
+  auto within = [](const Obstacle& o, double t0, double t1) { return max_speed_within(*o.motion, o.sigma, t0, t1); };
+  EXPECT_EQ(within(arm2, 0, 0.9).translational, 0);
+  EXPECT_EQ(within(arm2, 3.1, 10).rotational, 0);
+  const MaxSpeed whole = within(arm2, 0, 4);
+  EXPECT_EQ(whole.translational, arm2.sigma.translational);
+  EXPECT_EQ(whole.rotational, arm2.sigma.rotational);
+  const std::vector<Obstacle> b = robot_as_moving_bodies(
+      s.scene, 1,
+      s.b_motion({{Eigen::Vector2d(deg(90), 0), 0}, {Eigen::Vector2d(deg(0), 0), 1}, {Eigen::Vector2d(deg(-10), 0), 5}}));
+  const Obstacle& b2 = b[2];
+  const MaxSpeed slow = within(b2, 2, 4), fast = within(b2, 0.2, 0.8);
+  EXPECT_LT(slow.translational, 0.5 * b2.sigma.translational);
+  // Around t = 1 s, where B's arm stops between its sections (point to point), the speed and
+  // the acceleration bound there leave little.
+  EXPECT_LT(within(b2, 0.98, 1.02).translational, 0.2 * b2.sigma.translational);
+  EXPECT_LE(fast.translational, b2.sigma.translational);
+  for (const auto& [t0, t1] : {std::pair{2.0, 4.0}, std::pair{0.2, 0.8}, std::pair{0.5, 3.0}, std::pair{0.9, 1.1}, std::pair{0.98, 1.02}}) {
+    const MaxSpeed bound = within(b2, t0, t1), seen = observed_speed(b2, t0, t1, 1e-4);
+    EXPECT_LE(seen.translational, bound.translational * (1 + 1e-6)) << t0 << " .. " << t1;
+    EXPECT_LE(seen.rotational, bound.rotational * (1 + 1e-6)) << t0 << " .. " << t1;
+  }
+  // Any other motion: its σ.
+  const MaxSpeed given{0.7, 0.1};
+  EXPECT_EQ(max_speed_within(*make_delayed_motion(arm2.motion, 10), given, 0, 1).translational, 0.7);
+}
+
 }  // namespace
 }  // namespace tvplan

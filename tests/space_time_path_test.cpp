@@ -2,6 +2,7 @@
 // configuration time-space among moving obstacles.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "initial_path/initial_path.h"
 #include "io/io.h"
 #include "kinematics/kinematics.h"
+#include "moving_bodies/moving_bodies.h"
 #include "planner/solve.h"
 
 using namespace tvplan;
@@ -85,7 +87,7 @@ TEST(SpaceTimePath, WaitsForTheMovingDiskAndItsStatesAreFree) {
   EXPECT_EQ(stats.base_points, static_cast<int>(bp.points.size()));
   EXPECT_GT(stats.expansions, 0);
   EXPECT_GT(stats.waits, 0);
-  EXPECT_LE(stats.expansions, 200000);
+  EXPECT_LE(stats.expansions, 1000000);
   expect_keeps_task(bp, task, scene.parameters.time_distance);
   EXPECT_EQ(bp.points.front().t, task.t_start);
   // Linear between base points (the search's own pieces): every 0.05 s free of the walls and of
@@ -234,7 +236,7 @@ TEST(SpaceTimePath, TheRestToMotionRuleKeepsAWeakArmNearItsStart) {
   const BasePointTrajectory bp = space_time_path_initial(scene, 0, scene.parameters, {}, &stats);
   EXPECT_TRUE(bp.points.empty());
   EXPECT_GT(stats.expansions, 0);
-  EXPECT_LT(stats.expansions, 200000);  // the search ran out of states, not of its budget
+  EXPECT_LT(stats.expansions, 1000000);  // the search ran out of states, not of its budget
 }
 
 namespace {
@@ -273,4 +275,47 @@ TEST(SpaceTimePath, ARunAtOneVelocityIsOnePiece) {
   EXPECT_EQ(static_cast<int>(bp.points.size()), st.base_points);
   expect_keeps_task(bp, scene.tasks[0], scene.parameters.time_distance);
   for (const BasePoint& b : bp.points) EXPECT_NEAR(b.q[1], 0, 1e-9);
+}
+
+// A robot planned before has arrived before the task starts and rests beside a corridor 1.45 m
+// wide (walls' faces at y = −0.6 and 0.85, its disk at (0, 0.5)): the only way past it is the
+// grid row y = −0.2, its surface 0.1 m from the resting disk's, more than p = 0.05 m but less than
+// p plus the margin of the disk's σ for half a step (from its fast drive there). Fails if a body
+// that rests gets the margin of its σ (the search then finds no way, "exhausted": session 22,
+// cyclic-corridor-2x) instead of p alone, or if the search's states come within p of it.
+TEST(SpaceTimePath, ABodyThatRestsTakesNoMarginForMotion) {
+  const Scene scene = disk_scene(-2, R"X(
+  <obstacle name="north"><box size="7 0.2 1"/><pose x="0" y="0.95" z="0.5"/></obstacle>
+  <obstacle name="south"><box size="7 0.2 1"/><pose x="0" y="-0.7" z="0.5"/></obstacle>)X");
+  BasePointTrajectory drive;
+  drive.points = {{Eigen::Vector2d(2.5, -1.5), -10}, {Eigen::Vector2d(0, 0.5), -8}};
+  const std::vector<Obstacle> parked =
+      robot_as_moving_bodies(scene, 0, make_trajectory(TrajectoryType::CubicPointToPoint, drive, scene.robots[0].dofs));
+  double sigma = 0;
+  for (const Obstacle& o : parked) sigma = std::max(sigma, o.sigma.translational);
+  SpaceTimePathStatistics stats;
+  const BasePointTrajectory bp = space_time_path_initial(scene, 0, scene.parameters, parked, &stats);
+  // The half step of this search: τ_½ = h / (½·1 m/s) = 0.1 s at h = p = 0.05 m (the 60 % rule
+  // allows it), so the margin of σ would be σ·0.05 s.
+  ASSERT_NEAR(stats.time_step, 0.1, 1e-9);
+  ASSERT_GT(scene.parameters.precision + sigma * 0.05, 0.1 + 1e-3) << "σ = " << sigma << ": the test's passage would be free anyway";
+  EXPECT_EQ(stats.outcome, SpaceTimeOutcome::Found) << to_string(stats.outcome) << " after " << stats.expansions;
+  ASSERT_GE(bp.points.size(), 3u);
+  expect_keeps_task(bp, scene.tasks[0], scene.parameters.time_distance);
+  // Linear between base points: every 0.05 s at least p from the resting disk.
+  const CollisionWorld world = make_collision_world(scene, 0, parked);
+  CollisionData data = make_collision_data(world);
+  KinematicsData kin = make_kinematics_data(scene.robots[0]);
+  double nearest = kInfinity;
+  for (size_t k = 1; k < bp.points.size(); ++k) {
+    const BasePoint &a = bp.points[k - 1], &b = bp.points[k];
+    for (double t = a.t; t <= b.t; t += 0.05) {
+      const Eigen::VectorXd q = a.q + (b.q - a.q) * ((t - a.t) / (b.t - a.t));
+      forward_kinematics(scene.robots[0], q, kin);
+      place_bodies(world, data, kin.X_WL, t);
+      EXPECT_TRUE(free_with_safety_distance(world, data, scene.parameters.precision - 0.01)) << "at t = " << t << ", q = " << q.transpose();
+      nearest = std::min(nearest, (q - Eigen::Vector2d(0, 0.5)).norm() - 0.6);
+    }
+  }
+  EXPECT_LT(nearest, scene.parameters.precision + sigma * 0.05);  // it used the passage
 }

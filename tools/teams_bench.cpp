@@ -217,6 +217,9 @@ struct Options {
   std::vector<std::string> scenes;
   std::vector<int> sizes;
   int instances = 100, max_tries = 3, max_flips = 3, match_tries = 0;
+  /// Of the `instances` drawn per cell, only these run (1-based; empty: all). The instances are
+  /// drawn as without it, so instance k is the same team either way (to look at one again).
+  std::vector<int> only_instances;
   int improve_robots = 0, improve_iterations = 100;
   /// seed 001's rule by default: the paper's setting (section 2.2: a robot ignores those of lower
   /// priority), under which the constraints are section 3.2's (priority_constraints).
@@ -671,6 +674,9 @@ int main(int argc, char** argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--sizes", sizes, "team sizes: a range a-b, or a list a,b,c")->capture_default_str();
   app.add_option("--instances", o.instances, "random instances per environment and team size")->capture_default_str();
+  app.add_option("--only-instances", o.only_instances, "run only these of the instances drawn (1-based, a list)")
+      ->delimiter(',')
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--max-tries", o.max_tries, "Table 1's maxTries")->capture_default_str();
   app.add_option("--max-flips", o.max_flips, "Table 1's maxFlips")->capture_default_str();
   app.add_option("--match-tries", o.match_tries,
@@ -919,6 +925,9 @@ int main(int argc, char** argv) {
           std::mt19937_64 rng(o.seed * 7919 + e * 104729 + static_cast<std::uint64_t>(n));
           for (int i = 0; i < o.instances; ++i) {
             const Scene s = make_instance(envs[e], grids[e], n, o.conflict_distance + 2 * radius, rng, o.goal_rule);
+            if (!o.only_instances.empty() &&
+                std::find(o.only_instances.begin(), o.only_instances.end(), i + 1) == o.only_instances.end())
+              continue;
             run_instance(s, o, rules[ri], o.seed + static_cast<std::uint64_t>(i), cell);
             std::cerr << "bench-teams: " << names[e] << " n=" << n << " instance " << i + 1 << ":";  // progress
             for (int k = 0; k < kNumStrategies; ++k) std::cerr << " " << (cell.runs[k].empty() ? std::string("-") : std::to_string(cell.runs[k].back().found));

@@ -23,9 +23,12 @@
 //   q_start (rest_accelerations). Neither is a proof; they keep the start's departure within
 //   what the torque allows. Where no joint has a torque limit τ comes from the 60 % rule alone.
 // - The margin m: the rating's safety distance of section 7.3 for half a step (min(τ_½, 2τ)/2:
-//   τ_½ the half-speed step), σ_t·Δt + chord(σ_r·Δt)·e_O, the largest over the moving obstacles:
-//   a state is tested only at its step's instant, and within half a step of it a moving
-//   obstacle moves at most that far (until issue 21 σ_t alone: the rotating cube got none).
+//   τ_½ the half-speed step), σ_t·Δt + chord(σ_r·Δt)·e_O, per moving obstacle and instant, σ
+//   the bound its motion gives within half a step of the instant (max_speed_within of
+//   moving_bodies.h; almost 0 for a robot planned before while it rests), else its σ: a state is
+//   tested only at its step's instant, and within half a step of it the obstacle moves at most
+//   that far (until issue 21 σ_t alone: the rotating cube got none; until session 22 the largest
+//   margin of all moving obstacles for each of them at every instant).
 // - Before t_start the robot rests at its start (the planner's start rest); the goal state is a
 //   grid point next to the goal (one a free segment reaches), and the goal itself must stay free
 //   from the arrival to t_goal. After t_goal a team member rests at its goal while the others
@@ -41,6 +44,7 @@
 // becomes a rest, two base points at one place.
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <queue>
 #include <tuple>
 #include <unordered_map>
@@ -48,6 +52,7 @@
 #include "dynamics/dynamics.h"
 #include "initial_path/initial_path.h"
 #include "initial_path/internal.h"
+#include "moving_bodies/moving_bodies.h"
 #include "rating/collision_rating.h"
 
 namespace tvplan {
@@ -55,8 +60,11 @@ namespace {
 
 using namespace initial_path_detail;
 
-/// States expanded at most before the search gives up (a few per cent of a corridor plan).
-constexpr long long kMaxExpansions = 200000;
+/// States expanded at most before the search gives up. 1 000 000 since session 22 (was 200 000):
+/// of cyclic-corridor-2x's 47 member plans of ≥ 1 s CPU in its 10 20-robot teams, 28 started from
+/// the static path after the A* stopped at the old bound (0.13–0.39 s CPU), 23 of them then not
+/// solved in 5–20 s (bench/RESULTS.md, "Session 22").
+constexpr long long kMaxExpansions = 1000000;
 /// A move of one cell per step is this fraction of the speed limit (see the top).
 constexpr double kSpeedFraction = 0.5;
 /// Grid points per dimension at most: coarser than static_path_initial's (1000) where p is fine,
@@ -97,21 +105,25 @@ Scene moving_part(const Scene& scene, int robot) {
   return out;
 }
 
-/// The margin a moving obstacle needs around a state tested only at its step's instant, within
+/// The margin a moving obstacle needs around a state tested only at instant t, within
 /// `half_step` of which the obstacle moves: the rating's safety distance of section 7.3 for that
-/// half interval (σ_t·Δt plus the chord of the rotation σ_r·Δt at the obstacle's radius e_O),
-/// the largest over the world's moving obstacles. (Until issue 21 only σ_t·Δt: the rotating
-/// cube's walls, σ_t = 0, got no margin.)
-double moving_margin(const CollisionWorld& world, double half_step) {
-  double m = 0;
-  for (const ObstacleCollisionGeometry& o : world.obstacles)
-    if (!o.is_static) m = std::max(m, obstacle_safety_distance(o, half_step));
-  return m;
+/// half interval (σ_t·Δt plus the chord of the rotation σ_r·Δt at the obstacle's radius e_O), with
+/// the σ of its motion over [t − half_step, t + half_step] (max_speed_within: a robot planned
+/// before, its trajectory there, almost 0 while it rests), else its σ. (Until issue 21
+/// only σ_t·Δt: the rotating cube's walls, σ_t = 0, got no margin. Until session 22 the largest
+/// margin of any moving obstacle for all of them at every instant: on cyclic-corridor-2x, 2 m
+/// corridors, step 0.3 s, a disk resting against a wall kept up to 0.3 m more than p around it,
+/// σ_t up to 2 m/s, so that no other disk passed it on the grid: 1 m beside it, 1.1 m needed.)
+double moving_margin(const ObstacleCollisionGeometry& o, double t, double half_step) {
+  if (o.is_static) return 0;
+  ObstacleCollisionGeometry local = o;
+  local.sigma = max_speed_within(*o.motion, o.sigma, t - half_step, t + half_step);
+  return obstacle_safety_distance(local, half_step);
 }
 
 /// The robot of one task against the moving obstacles (the scene's and the given bodies), one
-/// (configuration, time) at a time, every link farther than d from each: d = p + the margin of
-/// the obstacles' motion within half_step of the instant (moving_margin).
+/// (configuration, time) at a time, every link farther than p + the margin of each obstacle's
+/// motion within half_step of the instant (moving_margin) from it.
 class MovingWorld {
  public:
   MovingWorld(const Scene& scene, int robot, const std::vector<Obstacle>& moving_bodies, double p, double half_step)
@@ -120,7 +132,8 @@ class MovingWorld {
         world_(make_collision_world(scene_, robot, moving_bodies)),
         data_(make_collision_data(world_)),
         kinematics_(make_kinematics_data(model_)),
-        d_(p + moving_margin(world_, half_step)) {}
+        p_(p),
+        half_step_(half_step) {}
   MovingWorld(const MovingWorld&) = delete;  // world_ points to scene_
 
   bool empty() const { return world_.obstacles.empty(); }
@@ -128,17 +141,30 @@ class MovingWorld {
     ++tests_;
     forward_kinematics(model_, q, kinematics_);
     place_bodies(world_, data_, kinematics_.X_WL, t);
-    return free_with_safety_distance(world_, data_, d_);
+    return free_with_safety_distances(world_, data_, request_at(t), result_);
   }
   long long tests() const { return tests_; }
 
  private:
+  /// The safety distances at instant t (cached: the search tests at its steps' instants only).
+  const SafetyDistanceRequest& request_at(double t) {
+    auto [it, added] = requests_.try_emplace(t);
+    if (added) {
+      it->second.distances.link.assign(world_.links.size(), 0);
+      for (const ObstacleCollisionGeometry& o : world_.obstacles)
+        it->second.distances.obstacle.push_back(p_ + moving_margin(o, t, half_step_));
+    }
+    return it->second;
+  }
+
   Scene scene_;
   const RobotModel& model_;
   CollisionWorld world_;
   CollisionData data_;
   KinematicsData kinematics_;
-  double d_;
+  double p_, half_step_;
+  std::map<double, SafetyDistanceRequest> requests_;
+  SafetyDistanceResult result_;
   long long tests_ = 0;
 };
 

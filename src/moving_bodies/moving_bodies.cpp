@@ -33,6 +33,50 @@ std::vector<Joint> chain_to(const RobotModel& robot, int l) {
   return chain;
 }
 
+/// Per configuration dimension over some time of a trajectory: the largest |q̇| and the range of q.
+struct DimensionBounds {
+  Eigen::VectorXd speed, q_lo, q_hi;
+};
+
+/// DimensionBounds over sections first … last (first ≤ last), from their section bounds and speeds.
+DimensionBounds section_range_bounds(const Trajectory& trajectory, int first, int last) {
+  DimensionBounds d;
+  for (int s = first; s <= last; ++s) {
+    const Eigen::VectorXd v = trajectory.section_max_speed(s).cwiseAbs();
+    const SectionBounds b = trajectory.section_bounds(s);
+    d.speed = s == first ? v : d.speed.cwiseMax(v);
+    d.q_lo = s == first ? b.q_min : d.q_lo.cwiseMin(b.q_min);
+    d.q_hi = s == first ? b.q_max : d.q_hi.cwiseMax(b.q_max);
+  }
+  return d;
+}
+
+/// σ of the link at the end of `chain` (its joints from the base, each following a dimension
+/// that `d` bounds) while the dimensions keep to `d` (see the header comment).
+MaxSpeed chain_max_speed(const std::vector<Joint>& chain, const DimensionBounds& d) {
+  MaxSpeed sigma;
+  double R = 0;  // bound on |p_L − p_J| for the joint frame J being looked at
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    const Joint& j = *it;
+    const double rate = std::abs(j.dep_a) * d.speed[j.dof];  // max |θ̇_j|
+    switch (j.type) {
+      case JointType::Revolute:
+        sigma.translational += rate * R;
+        sigma.rotational += rate;
+        R += j.X_PJ.translation().norm();
+        break;
+      case JointType::Prismatic: {
+        sigma.translational += rate;
+        const double travel =
+            std::max(std::abs(j.dep_a * d.q_lo[j.dof] + j.dep_b), std::abs(j.dep_a * d.q_hi[j.dof] + j.dep_b));
+        R += travel + j.X_PJ.translation().norm();
+        break;
+      }
+    }
+  }
+  return sigma;
+}
+
 /// X_WL(t) of one link of a robot following a trajectory: forward kinematics along the link's
 /// chain only, with the same operations as forward_kinematics (so the same poses bit for bit).
 class LinkMotion final : public ObstacleMotion {
@@ -51,6 +95,24 @@ class LinkMotion final : public ObstacleMotion {
     return X;
   }
   bool is_static() const override { return fixed_; }
+  /// σ over [t0, t1] (max_speed_within, moving_bodies.h).
+  MaxSpeed max_speed_within(double t0, double t1) const {
+    const Trajectory& trajectory = *trajectory_;
+    const double a = std::max(t0, trajectory.start_time()), b = std::min(t1, trajectory.end_time());
+    if (fixed_ || !(a <= b)) return MaxSpeed{};
+    const int first = trajectory.section_of(a), last = trajectory.section_of(b);
+    DimensionBounds d = section_range_bounds(trajectory, first, last);
+    // Within [a, b], |q̇| is at most its value at the middle plus max |q̈| times half the length
+    // (q̇ is continuous for every trajectory type of chapter 5).
+    Eigen::VectorXd acceleration = trajectory.section_max_acceleration(first).cwiseAbs();
+    for (int s = first + 1; s <= last; ++s) acceleration = acceleration.cwiseMax(trajectory.section_max_acceleration(s).cwiseAbs());
+    TrajectoryState middle;
+    trajectory.evaluate((a + b) / 2, middle);
+    for (Eigen::Index k = 0; k < d.speed.size(); ++k)
+      if (std::isfinite(acceleration[k]))
+        d.speed[k] = std::min(d.speed[k], std::abs(middle.qd[k]) + acceleration[k] * ((b - a) / 2));
+    return chain_max_speed(chain_, d);
+  }
 
  private:
   Pose X_WB_;
@@ -78,37 +140,15 @@ MaxSpeed link_max_speed(const RobotModel& robot, int link, const Trajectory& tra
     throw InputError("moving bodies: the trajectory has " +
                      std::to_string(trajectory.base_points().points.front().q.size()) +
                      " configuration dimensions, robot '" + robot.name + "' " + std::to_string(n));
-  // Over the whole trajectory: the largest |q̇| and the range of q per dimension.
-  Eigen::VectorXd speed = Eigen::VectorXd::Zero(n), q_lo, q_hi;
-  for (int s = 0; s < trajectory.num_sections(); ++s) {
-    speed = speed.cwiseMax(trajectory.section_max_speed(s).cwiseAbs());
-    const SectionBounds b = trajectory.section_bounds(s);
-    q_lo = s == 0 ? b.q_min : q_lo.cwiseMin(b.q_min);
-    q_hi = s == 0 ? b.q_max : q_hi.cwiseMax(b.q_max);
-  }
   const std::vector<Joint> chain = chain_to(robot, link);
-  MaxSpeed sigma;
-  double R = 0;  // bound on |p_L − p_J| for the joint frame J being looked at
-  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-    const Joint& j = *it;
-    if (j.dof < 0 || j.dof >= n)
-      throw InputError("", j.source_line, "joint '" + j.name + "' follows no configuration dimension");
-    const double rate = std::abs(j.dep_a) * speed[j.dof];  // max |θ̇_j|
-    switch (j.type) {
-      case JointType::Revolute:
-        sigma.translational += rate * R;
-        sigma.rotational += rate;
-        R += j.X_PJ.translation().norm();
-        break;
-      case JointType::Prismatic: {
-        sigma.translational += rate;
-        const double travel = std::max(std::abs(j.dep_a * q_lo[j.dof] + j.dep_b), std::abs(j.dep_a * q_hi[j.dof] + j.dep_b));
-        R += travel + j.X_PJ.translation().norm();
-        break;
-      }
-    }
-  }
-  return sigma;
+  for (const Joint& j : chain)
+    if (j.dof < 0 || j.dof >= n) throw InputError("", j.source_line, "joint '" + j.name + "' follows no configuration dimension");
+  return chain_max_speed(chain, section_range_bounds(trajectory, 0, trajectory.num_sections() - 1));
+}
+
+MaxSpeed max_speed_within(const ObstacleMotion& motion, const MaxSpeed& sigma, double t0, double t1) {
+  const auto* link = dynamic_cast<const LinkMotion*>(&motion);
+  return link ? link->max_speed_within(t0, t1) : sigma;
 }
 
 std::vector<Obstacle> robot_as_moving_bodies(const Scene& scene, int robot, std::shared_ptr<const Trajectory> trajectory) {

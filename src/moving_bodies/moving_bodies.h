@@ -41,6 +41,15 @@ MaxSpeed link_max_speed(const RobotModel& robot, int link, const Trajectory& tra
 /// "<robot>.<link>"; a link that does not move (σ = 0) is static.
 std::vector<Obstacle> robot_as_moving_bodies(const Scene& scene, int robot, std::shared_ptr<const Trajectory> trajectory);
 
+/// Bounds like σ but over [t0, t1] only: for the motion of a body of robot_as_moving_bodies,
+/// link_max_speed's bound from the sections of its trajectory that [t0, t1] meets, per dimension
+/// no more than |q̇| at the middle of that time plus max |q̈| of those sections times half its
+/// length (section_max_acceleration, never below the true maximum), and zero while it rests
+/// before its trajectory's start or after its end; for any other motion `sigma`. For margins
+/// that need not cover the whole motion (the space-time A*'s, initial_path.h): a robot waiting
+/// for another gets almost none.
+MaxSpeed max_speed_within(const ObstacleMotion& motion, const MaxSpeed& sigma, double t0, double t1);
+
 /// The links of robot `robot` of `scene` standing still at configuration q: static bodies
 /// (σ = 0) at the poses of forward kinematics, named as by robot_as_moving_bodies.
 std::vector<Obstacle> robot_at_rest_bodies(const Scene& scene, int robot, const Eigen::VectorXd& q);
