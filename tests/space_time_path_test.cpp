@@ -63,6 +63,23 @@ Scene waiting_scene() {
     <formula x="4 - 0.5*t" y="0" z="0.5"><max_speed translational="0.5" rotational="0"/></formula></obstacle>)X");
 }
 
+/// Calls f(t, q, data) every 0.05 s along `bp` joined linearly (the search's own pieces), with
+/// robot 0 of `scene` placed at q in `world` at time t.
+template <class F>
+void for_each_linear_state(const Scene& scene, const CollisionWorld& world, const BasePointTrajectory& bp, F&& f) {
+  CollisionData data = make_collision_data(world);
+  KinematicsData kin = make_kinematics_data(scene.robots[0]);
+  for (size_t k = 1; k < bp.points.size(); ++k) {
+    const BasePoint &a = bp.points[k - 1], &b = bp.points[k];
+    for (double t = a.t; t <= b.t; t += 0.05) {
+      const Eigen::VectorXd q = a.q + (b.q - a.q) * ((t - a.t) / (b.t - a.t));
+      forward_kinematics(scene.robots[0], q, kin);
+      place_bodies(world, data, kin.X_WL, t);
+      f(t, q, data);
+    }
+  }
+}
+
 SolveOptions options_of(const Scene& scene, InitialTrajectory initial) {
   SolveOptions o;
   o.parameters = scene.parameters;
@@ -93,20 +110,12 @@ TEST(SpaceTimePath, WaitsForTheMovingDiskAndItsStatesAreFree) {
   // Linear between base points (the search's own pieces): every 0.05 s free of the walls and of
   // the disk at that time, and in the niche while the disk passes it (around 8 s).
   const CollisionWorld world = make_collision_world(scene, 0);
-  CollisionData data = make_collision_data(world);
-  KinematicsData kin = make_kinematics_data(scene.robots[0]);
-  for (size_t k = 1; k < bp.points.size(); ++k) {
-    const BasePoint &a = bp.points[k - 1], &b = bp.points[k];
-    for (double t = a.t; t <= b.t; t += 0.05) {
-      const Eigen::VectorXd q = a.q + (b.q - a.q) * ((t - a.t) / (b.t - a.t));
-      forward_kinematics(scene.robots[0], q, kin);
-      place_bodies(world, data, kin.X_WL, t);
-      EXPECT_TRUE(free_with_safety_distance(world, data, 0)) << "at t = " << t << ", q = " << q.transpose();
-      if (t > 7.5 && t < 8.5) {
-        EXPECT_LT(q[1], -0.5) << "not in the niche at t = " << t;
-      }
+  for_each_linear_state(scene, world, bp, [&](double t, const Eigen::VectorXd& q, CollisionData& data) {
+    EXPECT_TRUE(free_with_safety_distance(world, data, 0)) << "at t = " << t << ", q = " << q.transpose();
+    if (t > 7.5 && t < 8.5) {
+      EXPECT_LT(q[1], -0.5) << "not in the niche at t = " << t;
     }
-  }
+  });
 }
 
 // Fails if the space-time start is not where the search starts, or does not help: with the
@@ -304,18 +313,11 @@ TEST(SpaceTimePath, ABodyThatRestsTakesNoMarginForMotion) {
   expect_keeps_task(bp, scene.tasks[0], scene.parameters.time_distance);
   // Linear between base points: every 0.05 s at least p from the resting disk.
   const CollisionWorld world = make_collision_world(scene, 0, parked);
-  CollisionData data = make_collision_data(world);
-  KinematicsData kin = make_kinematics_data(scene.robots[0]);
   double nearest = kInfinity;
-  for (size_t k = 1; k < bp.points.size(); ++k) {
-    const BasePoint &a = bp.points[k - 1], &b = bp.points[k];
-    for (double t = a.t; t <= b.t; t += 0.05) {
-      const Eigen::VectorXd q = a.q + (b.q - a.q) * ((t - a.t) / (b.t - a.t));
-      forward_kinematics(scene.robots[0], q, kin);
-      place_bodies(world, data, kin.X_WL, t);
-      EXPECT_TRUE(free_with_safety_distance(world, data, scene.parameters.precision - 0.01)) << "at t = " << t << ", q = " << q.transpose();
-      nearest = std::min(nearest, (q - Eigen::Vector2d(0, 0.5)).norm() - 0.6);
-    }
-  }
+  for_each_linear_state(scene, world, bp, [&](double t, const Eigen::VectorXd& q, CollisionData& data) {
+    EXPECT_TRUE(free_with_safety_distance(world, data, scene.parameters.precision - 0.01))
+        << "at t = " << t << ", q = " << q.transpose();
+    nearest = std::min(nearest, (q - Eigen::Vector2d(0, 0.5)).norm() - 0.6);
+  });
   EXPECT_LT(nearest, scene.parameters.precision + sigma * 0.05);  // it used the passage
 }
