@@ -60,10 +60,9 @@ namespace {
 
 using namespace initial_path_detail;
 
-/// States expanded at most before the search gives up. 1 000 000 since session 22 (was 200 000):
-/// of cyclic-corridor-2x's 47 member plans of ≥ 1 s CPU in its 10 20-robot teams, 28 started from
-/// the static path after the A* stopped at the old bound (0.13–0.39 s CPU), 23 of them then not
-/// solved in 5–20 s (bench/RESULTS.md, "Session 22").
+/// States expanded at most before the search gives up (a count, see the top). 1 000 000 since
+/// session 22, was 200 000: most of cyclic-corridor-2x's slow member plans had started from the
+/// static path after the A* stopped there (bench/RESULTS.md, "Session 22").
 constexpr long long kMaxExpansions = 1000000;
 /// A move of one cell per step is this fraction of the speed limit (see the top).
 constexpr double kSpeedFraction = 0.5;
