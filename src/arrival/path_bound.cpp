@@ -180,16 +180,15 @@ SegmentRanges segment_ranges(const Trajectory& path, double tau_a, double tau_b)
   return r;
 }
 
-PathLimitsBound path_limits_lower_bound(const Scene& scene, int robot_index, const Trajectory& path,
-                                        const PathBoundOptions& options) {
-  PathLimitsBound out;
+namespace {
+
+/// The segments of step 1 with their rows and caps (step 2); `torque_note` says why the torque
+/// rows were left out, if they were.
+std::vector<Segment> make_segments(const Scene& scene, int robot_index, const Trajectory& path, int segments,
+                                  std::string& torque_note) {
   const RobotModel& robot = scene.robots[static_cast<size_t>(robot_index)];
   const int n = robot.num_dofs();
-  if (!(path.end_time() > path.start_time())) {
-    out.computed = true;
-    return out;
-  }
-  const std::vector<double> ends = segment_ends(path, options.segments);
+  const std::vector<double> ends = segment_ends(path, segments);
   std::vector<Segment> segs(ends.size() - 1);
   DynamicsData dyn = make_dynamics_data(robot);
   TrajectoryState centre;
@@ -214,7 +213,7 @@ PathLimitsBound path_limits_lower_bound(const Scene& scene, int robot_index, con
     }
     path.evaluate(ends[k] + 0.5 * g.length, centre);
     const TorqueAccelerationModel m = torque_acceleration_model(scene, robot_index, centre.q);
-    if (!m.why_not.empty()) out.torque_note = m.why_not;
+    if (!m.why_not.empty()) torque_note = m.why_not;
     else add_torque_rows(robot, m, dyn, centre.q, r, g.length, g.rows);
     // Every row bounds u from above and below at each x; an x at which some row's lower bound
     // exceeds another's upper bound is no τ̇² of a retiming (the maximum velocity curve of
@@ -227,64 +226,85 @@ PathLimitsBound path_limits_lower_bound(const Scene& scene, int robot_index, con
     for (const Growth& u : ups)
       for (const Growth& d : downs) g.cap = std::min(g.cap, pair_cap(u, d) * (1 + kRounding));
   }
-  // The pointwise caps at an end (step 3): speed, and the acceleration of a dimension at rest
-  // there (q̈_d = q''_d·x when q'_d = 0).
-  auto end_cap = [&](double tau) {
-    TrajectoryState s;
-    path.evaluate(tau, s);
-    double cap = kInfinity;
+  return segs;
+}
+
+// The pointwise caps at an end (step 3): speed, and the acceleration of a dimension at rest
+// there (q̈_d = q''_d·x when q'_d = 0).
+double end_cap(const RobotModel& robot, const Trajectory& path, double tau) {
+  const int n = robot.num_dofs();
+  TrajectoryState s;
+  path.evaluate(tau, s);
+  double cap = kInfinity;
+  for (int d = 0; d < n; ++d) {
+    const Dof& dof = robot.dofs[static_cast<size_t>(d)];
+    if (s.qd[d] != 0 && std::isfinite(dof.max_velocity)) cap = std::min(cap, std::pow(dof.max_velocity / s.qd[d], 2));
+    if (s.qd[d] == 0 && s.qdd[d] != 0 && std::isfinite(dof.max_acceleration))
+      cap = std::min(cap, dof.max_acceleration / std::abs(s.qdd[d]));
+  }
+  return cap * (1 + kRounding);
+}
+
+// The largest x on each segment, forward from the start or backward from the end (step 3).
+// Beside the rows' envelope y of x, per dimension w_d = q̇_d² = q'_d²·x: its derivative in τ is
+// 2·q'_d·q̈_d, so w_d grows by at most 2·a_d·∫|q'_d| dτ over a segment, and w_d ≤ v_d² (step 3's
+// second envelope: each dimension a double integrator along its own path, from its speed at
+// the end). Each bounds the other where q'_d ≠ 0: x ≤ w_d/q'_d², w_d ≤ q'_d²·x. Near a rest,
+// where the rows' P ranges hold 0, it is w that keeps x down (x ≤ a_d/|q''_d| there).
+std::vector<double> envelope_peaks(const RobotModel& robot, const Trajectory& path, const std::vector<Segment>& segs,
+                                   bool forward) {
+  const int n = robot.num_dofs();
+  const size_t K = segs.size();
+  std::vector<double> peak(K);
+  double y = end_cap(robot, path, forward ? path.start_time() : path.end_time());
+  Eigen::VectorXd w(n);
+  const Segment& first = forward ? segs.front() : segs.back();
+  for (int d = 0; d < n; ++d) {
+    const double qd = forward ? first.qd_a[d] : first.qd_b[d];
+    w[d] = qd == 0 ? 0.0 : qd * qd * y;
+  }
+  for (size_t i = 0; i < K; ++i) {
+    const size_t k = forward ? i : K - 1 - i;
+    const Segment& g = segs[k];
+    const Eigen::VectorXd& q_in = forward ? g.qd_a : g.qd_b;
+    const Eigen::VectorXd& q_out = forward ? g.qd_b : g.qd_a;
+    for (int d = 0; d < n; ++d)
+      if (q_in[d] != 0) y = std::min(y, w[d] / (q_in[d] * q_in[d]) * (1 + kRounding));
+    for (int d = 0; d < n; ++d)
+      if (std::isfinite(y)) w[d] = std::min(w[d], q_in[d] * q_in[d] * y * (1 + kRounding));
+    double next = kInfinity;
+    for (const Row& r : g.rows)
+      if (const auto gr = forward ? growth(r.P_lo, r.P_hi, r) : growth(-r.P_hi, -r.P_lo, r)) next = std::min(next, grow(*gr, y, g.length));
+    double p = std::max(y, next);
     for (int d = 0; d < n; ++d) {
       const Dof& dof = robot.dofs[static_cast<size_t>(d)];
-      if (s.qd[d] != 0 && std::isfinite(dof.max_velocity)) cap = std::min(cap, std::pow(dof.max_velocity / s.qd[d], 2));
-      if (s.qd[d] == 0 && s.qdd[d] != 0 && std::isfinite(dof.max_acceleration))
-        cap = std::min(cap, dof.max_acceleration / std::abs(s.qdd[d]));
+      const double v2 = dof.max_velocity * dof.max_velocity;
+      const double gain = g.speed_hi[d] > 0 ? 2 * dof.max_acceleration * g.speed_hi[d] * g.length : 0.0;
+      w[d] = std::min(v2, w[d] + gain) * (1 + kRounding);
+      if (g.speed_lo[d] > 0) p = std::min(p, w[d] / (g.speed_lo[d] * g.speed_lo[d]));
     }
-    return cap * (1 + kRounding);
-  };
+    peak[k] = p;
+    y = std::min(next, g.cap);
+    for (int d = 0; d < n; ++d)
+      if (q_out[d] != 0) y = std::min(y, w[d] / (q_out[d] * q_out[d]) * (1 + kRounding));
+  }
+  return peak;
+}
+
+}  // namespace
+
+PathLimitsBound path_limits_lower_bound(const Scene& scene, int robot_index, const Trajectory& path,
+                                        const PathBoundOptions& options) {
+  PathLimitsBound out;
+  const RobotModel& robot = scene.robots[static_cast<size_t>(robot_index)];
+  if (!(path.end_time() > path.start_time())) {
+    out.computed = true;
+    return out;
+  }
+  const std::vector<Segment> segs = make_segments(scene, robot_index, path, options.segments, out.torque_note);
   const size_t K = segs.size();
-  // Forward: peak_f[k] bounds x on segment k from the start; backward the same from the end.
-  // Beside the rows' envelope y of x, per dimension w_d = q̇_d² = q'_d²·x: its derivative in τ is
-  // 2·q'_d·q̈_d, so w_d grows by at most 2·a_d·∫|q'_d| dτ over a segment, and w_d ≤ v_d² (step 3's
-  // second envelope: each dimension a double integrator along its own path, from its speed at
-  // the end). Each bounds the other where q'_d ≠ 0: x ≤ w_d/q'_d², w_d ≤ q'_d²·x. Near a rest,
-  // where the rows' P ranges hold 0, it is w that keeps x down (x ≤ a_d/|q''_d| there).
-  auto sweep = [&](bool forward, std::vector<double>& peak) {
-    double y = end_cap(forward ? path.start_time() : path.end_time());
-    Eigen::VectorXd w(n);
-    const Segment& first = forward ? segs.front() : segs.back();
-    for (int d = 0; d < n; ++d) {
-      const double qd = forward ? first.qd_a[d] : first.qd_b[d];
-      w[d] = qd == 0 ? 0.0 : qd * qd * y;
-    }
-    for (size_t i = 0; i < K; ++i) {
-      const size_t k = forward ? i : K - 1 - i;
-      const Segment& g = segs[k];
-      const Eigen::VectorXd& q_in = forward ? g.qd_a : g.qd_b;
-      const Eigen::VectorXd& q_out = forward ? g.qd_b : g.qd_a;
-      for (int d = 0; d < n; ++d)
-        if (q_in[d] != 0) y = std::min(y, w[d] / (q_in[d] * q_in[d]) * (1 + kRounding));
-      for (int d = 0; d < n; ++d)
-        if (std::isfinite(y)) w[d] = std::min(w[d], q_in[d] * q_in[d] * y * (1 + kRounding));
-      double next = kInfinity;
-      for (const Row& r : g.rows)
-        if (const auto gr = forward ? growth(r.P_lo, r.P_hi, r) : growth(-r.P_hi, -r.P_lo, r)) next = std::min(next, grow(*gr, y, g.length));
-      double p = std::max(y, next);
-      for (int d = 0; d < n; ++d) {
-        const Dof& dof = robot.dofs[static_cast<size_t>(d)];
-        const double v2 = dof.max_velocity * dof.max_velocity;
-        const double gain = g.speed_hi[d] > 0 ? 2 * dof.max_acceleration * g.speed_hi[d] * g.length : 0.0;
-        w[d] = std::min(v2, w[d] + gain) * (1 + kRounding);
-        if (g.speed_lo[d] > 0) p = std::min(p, w[d] / (g.speed_lo[d] * g.speed_lo[d]));
-      }
-      peak[k] = p;
-      y = std::min(next, g.cap);
-      for (int d = 0; d < n; ++d)
-        if (q_out[d] != 0) y = std::min(y, w[d] / (q_out[d] * q_out[d]) * (1 + kRounding));
-    }
-  };
-  std::vector<double> peak_f(K), peak_b(K);
-  sweep(true, peak_f);
-  sweep(false, peak_b);
+  const std::vector<double> peak_f = envelope_peaks(robot, path, segs, true);
+  const std::vector<double> peak_b = envelope_peaks(robot, path, segs, false);
   // Step 4: each segment lasts at least its length over the largest τ̇ the envelope allows there.
   double T = 0;
   for (size_t k = 0; k < K; ++k) {
